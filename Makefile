@@ -1,0 +1,38 @@
+# Every target bootstraps what it needs: a fresh clone needs only python3 (>= 3.11).
+PYTHON ?= python3
+VENV   ?= .venv
+PY      = $(VENV)/bin/python
+STAMP   = $(VENV)/.installed
+
+BENCH_VENV ?= .venv-bench
+BPY         = $(BENCH_VENV)/bin/python
+BSTAMP      = $(BENCH_VENV)/.installed
+
+.PHONY: demo test bench viewer clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/coopsim demo
+
+test: $(STAMP)
+	$(PY) -m pytest -q
+
+$(BSTAMP): pyproject.toml benchmarks/requirements.txt
+	$(PYTHON) -m venv $(BENCH_VENV)
+	$(BPY) -m pip install --quiet --upgrade pip
+	$(BPY) -m pip install --quiet -e '.[test]' -r benchmarks/requirements.txt
+	touch $(BSTAMP)
+
+bench: $(BSTAMP)
+	$(BPY) benchmarks/run_all.py
+
+viewer:
+	cd viewer && npm ci && npm run build
+
+clean:
+	rm -rf $(VENV) $(BENCH_VENV) coopsim-demo

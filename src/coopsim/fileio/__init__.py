@@ -1,0 +1,1 @@
+"""File I/O: declared units, YAML loading with line numbers, schemas, exports."""

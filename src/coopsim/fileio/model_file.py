@@ -1,0 +1,218 @@
+"""Robot model files (YAML) -> :class:`coopsim.robots.model.RobotModel`.
+
+The schema is checked with pydantic (structure, types, unknown keys); the values are
+then converted from the file's declared units to SI/radians. Every error is an
+:class:`InputError` naming the file, the field path and the line.
+See docs/task-format.md, section "Robot model files".
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
+
+from coopsim.errors import InputError
+from coopsim.fileio.frames import frame_from_value
+from coopsim.fileio.units import Units
+from coopsim.fileio.yamlsrc import Source, load_yaml, pydantic_to_input_error
+from coopsim.robots.model import MODIFIED, PRISMATIC, REVOLUTE, STANDARD, RobotModel
+
+MODELS_DIR = Path(__file__).resolve().parent.parent / "robots" / "models"
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+def _finite(v):
+    if v is not None and not np.all(np.isfinite(np.asarray(v, dtype=float))):
+        raise ValueError(f"non-finite number {v!r}")
+    return v
+
+
+class DHRow(_Strict):
+    a: float = 0.0
+    alpha: float = 0.0
+    d: float = 0.0
+    theta: float = 0.0
+    _fin = field_validator("a", "alpha", "d", "theta")(_finite)
+
+
+class Limits(_Strict):
+    min: float
+    max: float
+    _fin = field_validator("min", "max")(_finite)
+
+
+class Drive(_Strict):
+    gear_ratio: float = 1.0
+    encoder_counts_per_motor_rev: float = 1.0
+    motor_inertia: float = 0.0         # kg m^2 at the motor (SI always)
+    viscous_friction: float = 0.0      # N m s/rad at the joint (SI always)
+    coulomb_friction: float = 0.0      # N m at the joint (SI always)
+
+
+class LinkSpec(_Strict):
+    mass: float = 0.0
+    com: list[float] = [0.0, 0.0, 0.0]
+    inertia: list[list[float]] | list[float] | None = None   # 3x3 or [ixx, iyy, izz, ixy, iyz, ixz]
+    radius: float = 0.0
+    _fin = field_validator("mass", "radius", "com")(_finite)
+
+
+class JointSpec(_Strict):
+    name: str | None = None
+    type: Literal["revolute", "prismatic"] = "revolute"
+    dh: DHRow
+    limits: Limits
+    max_speed: float | None = None
+    max_torque: float | None = None
+    drive: Drive = Drive()
+    link: LinkSpec = LinkSpec()
+
+
+class ToolSpec(_Strict):
+    frame: object = None
+    length: float = 0.0
+    radius: float = 0.0
+
+
+class ModelFile(_Strict):
+    name: str
+    units: dict | None = None
+    convention: Literal["standard", "modified"] = "standard"
+    base: object = None
+    tool: ToolSpec = ToolSpec()
+    notes: str = ""
+    joints: list[JointSpec]
+
+
+def _inertia(value, path: str, units: Units, src: Source) -> np.ndarray:
+    if value is None:
+        return np.zeros((3, 3))
+    arr = np.asarray(value, dtype=float)
+    if arr.shape == (6,):
+        ixx, iyy, izz, ixy, iyz, ixz = arr
+        arr = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    if arr.shape != (3, 3):
+        raise src.error(f"inertia must be 3x3 or [ixx, iyy, izz, ixy, iyz, ixz], got shape "
+                        f"{arr.shape}", path)
+    if not np.all(np.isfinite(arr)):
+        raise src.error("inertia has a non-finite entry", path)
+    if not np.allclose(arr, arr.T, atol=1e-12):
+        raise src.error("inertia tensor must be symmetric", path)
+    eig = np.linalg.eigvalsh(arr)
+    if eig.min() < -1e-12:
+        raise src.error(f"inertia tensor is not positive semi-definite (eigenvalue "
+                        f"{eig.min():.3g})", path)
+    return arr * units.inertia_factor
+
+
+def model_from_data(data, src: Source) -> RobotModel:
+    """Build a RobotModel from parsed YAML ``data``; errors name ``src``."""
+    if not isinstance(data, dict):
+        raise src.error("a robot model file must be a mapping with name, units and joints", "")
+    try:
+        spec = ModelFile.model_validate(data)
+    except ValidationError as exc:
+        raise pydantic_to_input_error(exc, src) from None
+    units = Units.from_mapping(spec.units, "units", src.name)
+    L, A = units.length_factor, units.angle_factor
+    if not spec.joints:
+        raise src.error("a robot needs at least one joint", "joints")
+    names, types = [], []
+    cols = {k: [] for k in ("a", "alpha", "d", "theta", "qmin", "qmax", "qd", "tau", "mass",
+                            "com", "I", "r", "gear", "enc", "jm", "bv", "bc")}
+    for i, j in enumerate(spec.joints):
+        p = f"joints[{i}]"
+        rev = j.type == REVOLUTE
+        names.append(j.name or f"q{i + 1}")
+        types.append(j.type)
+        cols["a"].append(j.dh.a * L)
+        cols["alpha"].append(j.dh.alpha * A)
+        cols["d"].append(j.dh.d * L)
+        cols["theta"].append(j.dh.theta * A)
+        jf = A if rev else L  # joint variable unit
+        lo, hi = j.limits.min * jf, j.limits.max * jf
+        if lo >= hi:
+            raise src.error(f"limits.min ({j.limits.min}) must be below limits.max "
+                            f"({j.limits.max})", f"{p}.limits")
+        cols["qmin"].append(lo)
+        cols["qmax"].append(hi)
+        for key, val, fac, nm in (("qd", j.max_speed, jf, "max_speed"),
+                                  ("tau", j.max_torque, 1.0, "max_torque")):
+            if val is not None and not (np.isfinite(val) and val > 0):
+                raise src.error(f"{nm} must be a positive number, got {val}", f"{p}.{nm}")
+            cols[key].append(np.inf if val is None else val * fac)
+        if j.link.mass < 0:
+            raise src.error(f"mass must not be negative, got {j.link.mass}", f"{p}.link.mass")
+        if j.link.radius < 0:
+            raise src.error(f"radius must not be negative, got {j.link.radius}",
+                            f"{p}.link.radius")
+        if len(j.link.com) != 3:
+            raise src.error(f"com must be [x, y, z], got {j.link.com}", f"{p}.link.com")
+        cols["mass"].append(j.link.mass * units.mass_factor)
+        cols["com"].append(np.asarray(j.link.com, dtype=float) * L)
+        cols["I"].append(_inertia(j.link.inertia, f"{p}.link.inertia", units, src))
+        cols["r"].append(j.link.radius * L)
+        dr = j.drive
+        for nm in ("gear_ratio", "encoder_counts_per_motor_rev"):
+            if not getattr(dr, nm) > 0:
+                raise src.error(f"{nm} must be positive, got {getattr(dr, nm)}",
+                                f"{p}.drive.{nm}")
+        cols["gear"].append(dr.gear_ratio)
+        cols["enc"].append(dr.encoder_counts_per_motor_rev)
+        cols["jm"].append(dr.motor_inertia)
+        cols["bv"].append(dr.viscous_friction)
+        cols["bc"].append(dr.coulomb_friction)
+    try:
+        X_base = frame_from_value(spec.base, units)
+    except InputError as exc:
+        raise src.wrap(exc, "base") from None
+    try:
+        X_tool = frame_from_value(spec.tool.frame, units)
+    except InputError as exc:
+        raise src.wrap(exc, "tool.frame") from None
+    arr = {k: np.asarray(v, dtype=float) for k, v in cols.items()}
+    return RobotModel(
+        name=spec.name, joint_names=tuple(names), joint_types=tuple(types),
+        a=arr["a"], alpha=arr["alpha"], d=arr["d"], theta=arr["theta"],
+        q_min=arr["qmin"], q_max=arr["qmax"], qd_max=arr["qd"], tau_max=arr["tau"],
+        link_mass=arr["mass"], link_com=arr["com"].reshape(-1, 3),
+        link_inertia=arr["I"].reshape(-1, 3, 3), link_radius=arr["r"],
+        gear_ratio=arr["gear"], encoder_counts=arr["enc"], motor_inertia=arr["jm"],
+        viscous_friction=arr["bv"], coulomb_friction=arr["bc"],
+        X_base=X_base, X_tool=X_tool,
+        convention=MODIFIED if spec.convention == "modified" else STANDARD,
+        units=units, notes=spec.notes.strip(), tool_length=spec.tool.length * L,
+        tool_radius=spec.tool.radius * L, source=src.name)
+
+
+def builtin_models() -> dict[str, Path]:
+    """Shipped model files by name (file stem), e.g. ``rhino_xr3``, ``puma560``."""
+    return {p.stem: p for p in sorted(MODELS_DIR.glob("*.yaml"))}
+
+
+def resolve_model_path(name_or_path, base_dir: Path | None = None) -> Path:
+    """A model file path from a shipped name or a path (relative to ``base_dir``)."""
+    s = str(name_or_path)
+    shipped = builtin_models()
+    if s in shipped:
+        return shipped[s]
+    p = Path(s)
+    if not p.is_absolute() and base_dir is not None and (base_dir / p).exists():
+        return base_dir / p
+    if p.exists():
+        return p
+    raise InputError(f"unknown model {s!r}: not a file and not a shipped model "
+                     f"({', '.join(shipped)})")
+
+
+def load_model(name_or_path, base_dir: Path | None = None) -> RobotModel:
+    """Load a robot model from a shipped name (``"rhino_xr3"``) or a YAML file path."""
+    path = resolve_model_path(name_or_path, base_dir)
+    data, src = load_yaml(path)
+    return model_from_data(data, src)

@@ -1,0 +1,1 @@
+"""coopsim.interference"""

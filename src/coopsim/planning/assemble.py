@@ -1,0 +1,86 @@
+"""Assemble a :class:`Plan` from joint motions (the last step of planning).
+
+Shared by the planner and by anyone who has joint trajectories already (tests,
+imported controller logs): it computes every derived per-sample quantity once,
+batched over samples.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
+from coopsim.planning.workcell import Workcell
+from coopsim.robots.kinematics import fk_frames, jacobian_from_frames, manipulability
+from coopsim.spatial import invert_transforms, pose_errors
+
+
+def finite_difference(y, t) -> np.ndarray:
+    """Time derivative of samples ``y`` ``(N, ...)`` on grid ``t`` (second order)."""
+    y = np.asarray(y, dtype=float)
+    if len(t) < 2:
+        return np.zeros_like(y)
+    return np.gradient(y, t, axis=0, edge_order=2 if len(t) > 2 else 1)
+
+
+def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
+                     X_BT_target=None, V_BT_target=None, grasped=None,
+                     orientation_off=None, twist_residual=None) -> RobotTrajectory:
+    """A :class:`RobotTrajectory` from joint positions ``q`` ``(N, n)``.
+
+    Missing velocities/accelerations are finite differences of ``q``; a missing
+    target is the achieved pose (no error).
+    """
+    rp = workcell.robots[index]
+    m = rp.model
+    q = np.asarray(q, dtype=float)
+    N = len(q)
+    qd = finite_difference(q, t) if qd is None else np.asarray(qd, dtype=float)
+    qdd = finite_difference(qd, t) if qdd is None else np.asarray(qdd, dtype=float)
+    frames_B = fk_frames(q, **m.dh_args())
+    X_BT = frames_B[:, -1] @ m.X_tool
+    J = jacobian_from_frames(frames_B, m.X_tool, m.is_revolute, m.modified)
+    frames_R = rp.X_RB @ frames_B
+    if X_BT_target is None:
+        X_BT_target = X_BT.copy()
+    pos_err, rot_err = pose_errors(X_BT, X_BT_target)
+    if V_BT_target is None:
+        V_BT_target = np.einsum("nij,nj->ni", J, qd)
+    return RobotTrajectory(
+        name=rp.name, q=q, qd=qd, qdd=qdd, X_BT=X_BT, X_BT_target=np.asarray(X_BT_target),
+        V_BT_target=np.asarray(V_BT_target), frames=frames_R,
+        status=np.zeros(N, dtype=np.uint16), manipulability=manipulability(J),
+        grasped=np.zeros(N, bool) if grasped is None else np.asarray(grasped, bool),
+        pos_error=pos_err, rot_error=rot_err,
+        orientation_off=np.zeros(N) if orientation_off is None else orientation_off,
+        twist_residual=np.zeros(N) if twist_residual is None else twist_residual)
+
+
+def plan_from_joint_motion(workcell: Workcell, t, q_per_robot, phase="home", X_RP=None,
+                           grasped=None, task_name: str = "") -> Plan:
+    """A Plan from per-robot joint trajectories on one time grid ``t`` ``(N,)``.
+
+    ``phase`` is a phase name for all samples or an ``(N,)`` array of codes.
+    ``X_RP`` ``(N, 4, 4)`` defaults to the object resting at its start pose.
+    ``grasped`` ``(N, n_robots)`` bool, default False.
+    """
+    t = np.asarray(t, dtype=float)
+    N = len(t)
+    if isinstance(phase, str):
+        phase = np.full(N, PHASE_CODE[phase], dtype=np.int8)
+    if X_RP is None:
+        X_RP = np.broadcast_to(workcell.object.X_RP0, (N, 4, 4)).copy()
+    robots = []
+    for i, q in enumerate(q_per_robot):
+        g = None if grasped is None else np.asarray(grasped)[:, i]
+        robots.append(robot_trajectory(workcell, i, t, q, grasped=g))
+    V = np.zeros((N, 6))
+    V[:, :3] = finite_difference(X_RP[:, :3, 3], t)
+    return Plan(t=t, phase=np.asarray(phase, dtype=np.int8), X_RP=np.asarray(X_RP), V_RP=V,
+                A_RP=np.concatenate([finite_difference(V[:, :3], t), np.zeros((N, 3))], axis=1),
+                robots=robots, workcell=workcell, task_name=task_name)
+
+
+def tool_targets_from_object(X_RB, X_RP, X_PT) -> np.ndarray:
+    """Equation (1): ``X_BT(t) = inv(X_RB) @ X_RP(t) @ X_PT`` ``(N, 4, 4)``."""
+    return invert_transforms(X_RB) @ np.asarray(X_RP) @ X_PT

@@ -1,0 +1,159 @@
+"""Batched forward kinematics, geometric Jacobian and manipulability.
+
+The kernels are plain functions on arrays with no hidden state (so they can move
+to compiled code without touching callers). They take the DH table as arrays
+(``RobotModel.dh_args()``) and joint vectors ``(N, n)``.
+
+Why not ``(N, 4, 4) @ (N, 4, 4)`` per joint: numpy's batched matmul on 4x4 blocks
+costs several times more than updating the three frame axes and the origin as
+``(N, 3)`` arrays with the DH structure written out (zeros and ones skipped).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from coopsim.spatial import check_joint_vectors
+
+
+def _as_q(q, n):
+    q = np.asarray(q, dtype=float)
+    if q.ndim == 1:
+        q = q[None, :]
+    if q.ndim != 2 or q.shape[1] != n:
+        check_joint_vectors(q, n)
+    return q
+
+
+def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
+    """Walk the DH chain; yield frames as (x, y, z, p) each (N, 3)."""
+    N, n = q.shape
+    R0 = np.asarray(X_base, dtype=float)
+    x = np.broadcast_to(R0[:3, 0], (N, 3))
+    y = np.broadcast_to(R0[:3, 1], (N, 3))
+    z = np.broadcast_to(R0[:3, 2], (N, 3))
+    p = np.broadcast_to(R0[:3, 3], (N, 3))
+    frames = [(x, y, z, p)] if keep else None
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    for i in range(n):
+        if is_revolute[i]:
+            th = q[:, i] + theta[i]
+            c = np.cos(th)[:, None]
+            s = np.sin(th)[:, None]
+            di = d[i]
+        else:
+            c = np.cos(theta[i])
+            s = np.sin(theta[i])
+            di = (q[:, i] + d[i])[:, None]
+        if not modified:
+            # Rz(theta) Tz(d) Tx(a) Rx(alpha)
+            xn = c * x + s * y
+            yr = c * y - s * x
+            p = p + di * z + a[i] * xn
+            yn = ca[i] * yr + sa[i] * z
+            z = ca[i] * z - sa[i] * yr
+            x, y = xn, yn
+        else:
+            # Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)
+            p = p + a[i] * x
+            y1 = ca[i] * y + sa[i] * z
+            z = ca[i] * z - sa[i] * y
+            xn = c * x + s * y1
+            y = c * y1 - s * x
+            x = xn
+            p = p + di * z
+        if keep:
+            frames.append((x, y, z, p))
+    return frames if keep else (x, y, z, p)
+
+
+def _assemble(x, y, z, p, X_tool=None):
+    N = x.shape[0]
+    out = np.empty((N, 4, 4))
+    out[:, :3, 0] = x
+    out[:, :3, 1] = y
+    out[:, :3, 2] = z
+    out[:, :3, 3] = p
+    out[:, 3, :3] = 0.0
+    out[:, 3, 3] = 1.0
+    if X_tool is not None and not np.array_equal(X_tool, np.eye(4)):
+        out = out @ X_tool
+    return out
+
+
+def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None) -> np.ndarray:
+    """Tool poses ``X_BT`` ``(N, 4, 4)`` for joint vectors ``q`` ``(N, n)``.
+
+    ``X_BT = X_base @ A_1(q_1) ... A_n(q_n) @ X_tool`` in the robot's base frame B.
+    """
+    q = _as_q(q, len(a))
+    x, y, z, p = _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep=False)
+    return _assemble(x, y, z, p, X_tool)
+
+
+def fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified=False) -> np.ndarray:
+    """All joint frames ``(N, n+1, 4, 4)`` in the base frame: frame 0 (= ``X_base``) to n.
+
+    Frame n is the last DH frame; the tool frame is ``frames[:, n] @ X_tool``.
+    """
+    q = _as_q(q, len(a))
+    N, n = q.shape
+    frames = _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep=True)
+    out = np.empty((N, n + 1, 4, 4))
+    for k, (x, y, z, p) in enumerate(frames):
+        out[:, k, :3, 0] = x
+        out[:, k, :3, 1] = y
+        out[:, k, :3, 2] = z
+        out[:, k, :3, 3] = p
+    out[:, :, 3, :3] = 0.0
+    out[:, :, 3, 3] = 1.0
+    return out
+
+
+def jacobian_from_frames(frames, X_tool, is_revolute, modified=False) -> np.ndarray:
+    """Geometric Jacobian ``(N, 6, n)`` ``[v; omega]`` of the tool point, in base frame.
+
+    ``frames`` from :func:`fk_frames`. Joint i turns/slides along z of frame i-1
+    (standard DH) or of frame i (modified DH).
+    """
+    frames = np.asarray(frames)
+    n = frames.shape[1] - 1
+    p_tool = frames[:, n, :3, :3] @ np.asarray(X_tool)[:3, 3] + frames[:, n, :3, 3]
+    sel = slice(1, n + 1) if modified else slice(0, n)
+    z = frames[:, sel, :3, 2]            # (N, n, 3)
+    o = frames[:, sel, :3, 3]
+    rev = np.asarray(is_revolute, dtype=bool)
+    Jv = np.where(rev[None, :, None], np.cross(z, p_tool[:, None, :] - o), z)
+    Jw = np.where(rev[None, :, None], z, 0.0)
+    return np.concatenate([np.swapaxes(Jv, 1, 2), np.swapaxes(Jw, 1, 2)], axis=1)
+
+
+def jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None):
+    """Geometric Jacobian ``(N, 6, n)`` in the base frame: ``[v; omega] = J @ qdot``."""
+    frames = fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified)
+    return jacobian_from_frames(frames, np.eye(4) if X_tool is None else X_tool,
+                                is_revolute, modified)
+
+
+def manipulability(J) -> np.ndarray:
+    """Yoshikawa's measure ``sqrt(det(J J^T))`` ``(N,)`` (``sqrt(det(J^T J))`` if n < 6)."""
+    J = np.asarray(J, dtype=float)
+    M = J @ np.swapaxes(J, -1, -2) if J.shape[-1] >= J.shape[-2] else np.swapaxes(J, -1, -2) @ J
+    return np.sqrt(np.clip(np.linalg.det(M), 0.0, None))
+
+
+# --- model-level conveniences -----------------------------------------------------
+
+def forward_kinematics(model, q) -> np.ndarray:
+    """Tool poses ``X_BT`` ``(N, 4, 4)`` of ``model`` at joint vectors ``q`` ``(N, n)``."""
+    return fk(q, X_tool=model.X_tool, **model.dh_args())
+
+
+def joint_frames(model, q) -> np.ndarray:
+    """All joint frames ``(N, n+1, 4, 4)`` of ``model`` (see :func:`fk_frames`)."""
+    return fk_frames(q, **model.dh_args())
+
+
+def geometric_jacobian(model, q) -> np.ndarray:
+    """Geometric Jacobian ``(N, 6, n)`` of ``model``'s tool point in its base frame."""
+    return jacobian(q, X_tool=model.X_tool, **model.dh_args())

@@ -1,0 +1,25 @@
+"""Batched spatial math: rotations, homogeneous transforms, validation.
+
+Shapes: ``(..., 3, 3)`` rotations, ``(..., 4, 4)`` transforms, ``(..., 3)`` vectors.
+A single pose is the empty-batch case.
+"""
+
+from coopsim.spatial._checks import (ORTHONORMAL_TOL, check_finite, check_joint_vectors,
+                                     check_rotation, check_shape, check_transform)
+from coopsim.spatial._rotations import (DEFAULT_EULER, axis_angle_from_matrices,
+                                        euler_from_matrices, euler_rate_matrices,
+                                        matrices_from_axis_angle, matrices_from_euler,
+                                        matrices_from_quaternions, quaternions_from_matrices,
+                                        skew, unwrap_angles)
+from coopsim.spatial._transforms import (apply_transforms, compose, invert_transforms,
+                                         pose_errors, rotation_angle_between,
+                                         transforms_from, transforms_from_pos_rot)
+
+__all__ = [
+    "ORTHONORMAL_TOL", "check_finite", "check_joint_vectors", "check_rotation", "check_shape",
+    "check_transform", "DEFAULT_EULER", "axis_angle_from_matrices", "euler_from_matrices",
+    "euler_rate_matrices", "matrices_from_axis_angle", "matrices_from_euler",
+    "matrices_from_quaternions", "quaternions_from_matrices", "skew", "unwrap_angles",
+    "apply_transforms", "compose", "invert_transforms", "pose_errors",
+    "rotation_angle_between", "transforms_from", "transforms_from_pos_rot",
+]
