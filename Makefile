@@ -28,8 +28,12 @@ $(BSTAMP): pyproject.toml benchmarks/requirements.txt
 	$(BPY) -m pip install --quiet -e '.[test]' -r benchmarks/requirements.txt
 	touch $(BSTAMP)
 
+# OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE (set on some machines for old OpenBLAS builds)
+# slow a current numpy: unset them for the benchmark command only (run_all.py reports
+# the BLAS kernel in use). BENCH_ARGS e.g. --quick or --write-md BENCHMARKS.md
+BENCH_ARGS ?=
 bench: $(BSTAMP)
-	$(BPY) benchmarks/run_all.py
+	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(BPY) benchmarks/run_all.py $(BENCH_ARGS)
 
 viewer:
 	cd viewer && npm ci && npm run build

@@ -78,6 +78,7 @@ class Plan:
     report: dict = field(default_factory=dict)
     interference: object = None
     dynamics: object = None
+    phase_spans: list = field(default_factory=list)   #: (kind, t_start, t_end) per phase
 
     @property
     def n_samples(self) -> int:

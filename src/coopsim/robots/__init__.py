@@ -1,10 +1,23 @@
 """Robot models (the paper's ROBOT/JOINT/LINK) and their batched kinematics."""
 
-from coopsim.fileio.model_file import builtin_models, load_model
 from coopsim.robots.kinematics import (fk, fk_frames, forward_kinematics, geometric_jacobian,
                                        jacobian, jacobian_from_frames, joint_frames,
                                        manipulability)
 from coopsim.robots.model import PRISMATIC, REVOLUTE, RobotModel
+
+
+
+def load_model(name_or_path, base_dir=None) -> RobotModel:
+    """Load a robot model from a shipped name (``"rhino_xr3"``, ``"puma560"``) or a file."""
+    from coopsim.fileio.model_file import load_model as _load  # file I/O layer, imported late
+    return _load(name_or_path, base_dir)
+
+
+def builtin_models() -> dict:
+    """Shipped model files by name."""
+    from coopsim.fileio.model_file import builtin_models as _b
+    return _b()
+
 
 __all__ = ["builtin_models", "load_model", "fk", "fk_frames", "forward_kinematics",
            "geometric_jacobian", "jacobian", "jacobian_from_frames", "joint_frames",

@@ -157,3 +157,47 @@ def joint_frames(model, q) -> np.ndarray:
 def geometric_jacobian(model, q) -> np.ndarray:
     """Geometric Jacobian ``(N, 6, n)`` of ``model``'s tool point in its base frame."""
     return jacobian(q, X_tool=model.X_tool, **model.dh_args())
+
+
+def jacobian_dot_qd(frames, X_tool, is_revolute, qd, modified=False) -> np.ndarray:
+    """The bias acceleration ``dJ/dt @ qd`` ``(N, 6)`` of the tool point, in base frame.
+
+    With it, ``[a; alpha] = J @ qdd + jacobian_dot_qd(...)``, so joint accelerations
+    follow from a tool acceleration without differentiating samples.
+    ``frames`` from :func:`fk_frames`, ``qd`` ``(N, n)``.
+
+    Joint k's axis ``z_k`` (at ``o_k``) is fixed in a frame that turns with
+    ``w_k = sum_{j<k} z_j qd_j`` (revolute j), so ``dz_k/dt = w_k x z_k``;
+    for a revolute joint ``d/dt [z x (p - o)] = dz x (p - o) + z x (dp - do)``.
+    """
+    frames = np.asarray(frames)
+    qd = np.asarray(qd, dtype=float)
+    n = frames.shape[1] - 1
+    sel = slice(1, n + 1) if modified else slice(0, n)
+    z = frames[:, sel, :3, 2]
+    o = frames[:, sel, :3, 3]
+    p = frames[:, n, :3, :3] @ np.asarray(X_tool)[:3, 3] + frames[:, n, :3, 3]
+    rev = np.asarray(is_revolute, dtype=bool)
+    N = len(qd)
+    w = np.zeros((N, 3))        # angular velocity of the frame holding the current axis
+    out_v = np.zeros((N, 3))
+    out_w = np.zeros((N, 3))
+    # velocity of the tool point and of every axis origin (sum of the joints before it)
+    Jv = np.where(rev[None, :, None], np.cross(z, p[:, None, :] - o), z)
+    p_dot = np.einsum("nkj,nk->nj", Jv, qd)
+    for k in range(n):
+        zdot = np.cross(w, z[:, k])
+        # origin velocity of axis k: contributions of joints j < k
+        o_dot = np.zeros((N, 3))
+        for j in range(k):
+            if rev[j]:
+                o_dot += np.cross(z[:, j], o[:, k] - o[:, j]) * qd[:, j:j + 1]
+            else:
+                o_dot += z[:, j] * qd[:, j:j + 1]
+        if rev[k]:
+            out_v += (np.cross(zdot, p - o[:, k]) + np.cross(z[:, k], p_dot - o_dot)) * qd[:, k:k + 1]
+            out_w += zdot * qd[:, k:k + 1]
+            w = w + z[:, k] * qd[:, k:k + 1]
+        else:
+            out_v += zdot * qd[:, k:k + 1]
+    return np.concatenate([out_v, out_w], axis=1)

@@ -45,7 +45,7 @@ joints:
       radius: 4.0
   - name: elbow
     dh: {theta: 0, d: 0, a: 22.86, alpha: 0}
-    limits: {min: -150, max: 150}          # assumed
+    limits: {min: -165, max: 165}          # assumed
     max_speed: 60
     drive: {gear_ratio: 524, encoder_counts_per_motor_rev: 24}
     link:                                  # estimated: forearm with wrist motors
@@ -55,7 +55,7 @@ joints:
       radius: 3.5
   - name: tool_pitch
     dh: {theta: 0, d: 0, a: 0.95, alpha: -90}
-    limits: {min: -150, max: 150}          # assumed
+    limits: {min: -270, max: 270}          # assumed (the pitch gear train has no hard stop near 180)
     max_speed: 60
     drive: {gear_ratio: 524, encoder_counts_per_motor_rev: 24}
     link:                                  # estimated: wrist housing
@@ -65,7 +65,7 @@ joints:
       radius: 3.0
   - name: tool_roll
     dh: {theta: 0, d: 16.83, a: 0, alpha: 0}
-    limits: {min: -180, max: 180}          # assumed
+    limits: {min: -270, max: 270}          # assumed
     max_speed: 90
     drive: {gear_ratio: 384, encoder_counts_per_motor_rev: 12}
     link:                                  # estimated: hand and gripper

@@ -1,0 +1,301 @@
+"""Kinematics side by side (issue 2): FK, Jacobian and IK of the Rhino XR-3.
+
+coopsim's batch kernels against the tools a user would pick instead, in one run:
+
+- roboticstoolbox-python: ``DHRobot.fkine`` / ``DHRobot.jacob0`` on the Rhino built as a
+  ``DHRobot`` from the model's DH table (``a, alpha, d, theta``), its compiled
+  ``robot.ets().fkine`` / ``ets().jacob0``, and ``ikine_LM`` with a 5-DOF mask;
+- pinocchio: a per-configuration loop of ``forwardKinematics`` + ``updateFramePlacement``
+  and ``computeFrameJacobian`` on the same arm built with ``pin.Model.addJoint``.
+
+Every tool's result is compared with coopsim's (largest difference reported) before its
+time is trusted. Slow per-sample tools run on fewer configurations; all times are per
+configuration (median of repeats).
+
+Run alone: ``python benchmarks/bench_kinematics.py [--quick]``.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from _harness import (Row, Section, median_time, optional_import, max_abs_diff,  # noqa: E402
+                      pending, skipped)
+
+from coopsim.robots import forward_kinematics, geometric_jacobian, load_model  # noqa: E402
+
+GROUP = "kinematics"
+FK, JAC, IK = "FK tool pose", "Jacobian (6 x n)", "IK (5-DOF: position + approach)"
+COOPSIM = "coopsim batch"
+CLOSED, NUMERIC = "coopsim closed form", "coopsim numerical (DLS)"
+RTB_MASK_5DOF = [1, 1, 1, 1, 1, 0]   # vx vy vz wx wy (base frame); wz left free
+
+
+# --- the same arm in the other tools ----------------------------------------------
+
+def _rz(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def _rx(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[1.0, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
+
+
+def _tr(x, y, z):
+    T = np.eye(4)
+    T[:3, 3] = (x, y, z)
+    return T
+
+
+def rtb_robot(model, rtb=None):
+    """``model`` as a roboticstoolbox ``DHRobot`` (same DH table, base and tool)."""
+    rtb = rtb or optional_import("roboticstoolbox")
+    from spatialmath import SE3
+    links = []
+    for i in range(model.n):
+        kw = dict(a=model.a[i], alpha=model.alpha[i], qlim=[model.q_min[i], model.q_max[i]])
+        if model.is_revolute[i]:
+            cls = rtb.RevoluteMDH if model.modified else rtb.RevoluteDH
+            links.append(cls(d=model.d[i], offset=model.theta[i], **kw))
+        else:
+            cls = rtb.PrismaticMDH if model.modified else rtb.PrismaticDH
+            links.append(cls(theta=model.theta[i], offset=model.d[i], **kw))
+    return rtb.DHRobot(links, name=model.name, base=SE3(model.X_base, check=False),
+                       tool=SE3(model.X_tool, check=False))
+
+
+def pin_model(model, pin=None):
+    """``model`` as a pinocchio ``Model`` built joint by joint from its DH table.
+
+    Returns ``(pin_model, tool_frame_id)``. Standard DH: joint i turns about z of DH
+    frame i-1, so joint 1 sits at ``X_base`` and joint i+1 at ``A_i(q_i = 0)`` in joint
+    i's frame. Modified DH: joint i sits at ``Rx(alpha) Tx(a) Rz(theta) Tz(d)`` in joint
+    i-1's frame (``Rz(q)`` commutes with ``Tz(d)``). The tool frame hangs off the last
+    joint. Inertias are zero: only kinematics is compared here.
+    """
+    pin = pin or optional_import("pinocchio")
+    pm = pin.Model()
+    parent, placement = 0, np.asarray(model.X_base, dtype=float)
+    for i in range(model.n):
+        rev = model.is_revolute[i]
+        if model.modified:
+            placement = placement @ _rx(model.alpha[i]) @ _tr(model.a[i], 0, 0) \
+                @ _rz(model.theta[i]) @ _tr(0, 0, model.d[i])
+        jtype = pin.JointModelRZ() if rev else pin.JointModelPZ()
+        jid = pm.addJoint(parent, jtype, pin.SE3(placement), f"joint{i + 1}")
+        pm.appendBodyToJoint(jid, pin.Inertia.Zero(), pin.SE3.Identity())
+        parent = jid
+        if model.modified:
+            placement = np.eye(4)
+        else:
+            placement = _rz(model.theta[i]) @ _tr(0, 0, model.d[i]) \
+                @ _tr(model.a[i], 0, 0) @ _rx(model.alpha[i])
+    fid = pm.addFrame(pin.Frame("tool", parent, 0, pin.SE3(placement @ model.X_tool),
+                                pin.FrameType.OP_FRAME))
+    return pm, fid
+
+
+def pin_fk_loop(pm, fid, q, pin):
+    """Tool poses ``(N, 4, 4)`` by a per-configuration pinocchio loop."""
+    data = pm.createData()
+    out = np.empty((len(q), 4, 4))
+    for k in range(len(q)):
+        pin.forwardKinematics(pm, data, q[k])
+        out[k] = pin.updateFramePlacement(pm, data, fid).homogeneous
+    return out
+
+
+def pin_jacobian_loop(pm, fid, q, pin):
+    """Tool Jacobians ``(N, 6, n)`` ``[v; omega]`` in the base frame, per configuration."""
+    data = pm.createData()
+    out = np.empty((len(q), 6, pm.nv))
+    frame = pin.LOCAL_WORLD_ALIGNED   # tool-point velocity, axes of the base (= world)
+    for k in range(len(q)):
+        out[k] = pin.computeFrameJacobian(pm, data, q[k], fid, frame)
+    return out
+
+
+def rtb_fkine(robot, q):
+    """``DHRobot.fkine`` on a batch; poses ``(N, 4, 4)``."""
+    return np.asarray(robot.fkine(q).A).reshape(len(q), 4, 4)
+
+
+def rtb_ets_fkine(ets, q):
+    return np.asarray(ets.fkine(q).A).reshape(len(q), 4, 4)
+
+
+def rtb_ikine_lm(robot, X_BT, seeds):
+    """``ikine_LM`` per target with the 5-DOF mask; ``(q (N, n), success (N,))``."""
+    from spatialmath import SE3
+    q = np.empty(seeds.shape)
+    ok = np.empty(len(seeds), dtype=bool)
+    for k in range(len(seeds)):
+        sol = robot.ikine_LM(SE3(X_BT[k], check=False), q0=seeds[k], mask=RTB_MASK_5DOF)
+        q[k], ok[k] = sol.q, sol.success
+    return q, ok
+
+
+def position_axis_error(X, Y) -> float:
+    """Largest position (m) or approach-axis (unit vector) difference of two pose batches."""
+    return max(max_abs_diff(X[:, :3, 3], Y[:, :3, 3]), max_abs_diff(X[:, :3, 2], Y[:, :3, 2]))
+
+
+def find_ik():
+    """coopsim's IK entry points ``(closed_form, numerical)``; None where not written yet."""
+    rhino = optional_import("coopsim.robots.ik_rhino")
+    numeric = optional_import("coopsim.robots.ik_numeric")
+    return (getattr(rhino, "rhino_ik", None) if rhino else None,
+            getattr(numeric, "ik_dls", None) if numeric else None)
+
+
+# --- the benchmark ------------------------------------------------------------------
+
+def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: int = 10_000,
+        n_ik_rtb: int = 1_000, repeats: int = 5, seed: int = 0, model_name: str = "rhino_xr3",
+        use_rtb: bool = True, use_pin: bool = True) -> Section:
+    """Measure FK, Jacobian and IK per configuration; returns the section's rows.
+
+    ``n`` configurations for coopsim's batch calls; ``n_loop`` for the compiled per-sample
+    tools (pinocchio, rtb ETS); ``n_slow`` for rtb's pure-Python ``DHRobot`` calls;
+    ``n_ik_numeric`` for coopsim's iterative IK; ``n_ik_rtb`` for ``ikine_LM``.
+    ``use_rtb`` / ``use_pin`` False act as if the tool were not installed.
+    """
+    sec = Section(f"Kinematics, {model_name} (per configuration)")
+    model = load_model(model_name)
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(model.q_min, model.q_max, (n, model.n))
+    ql = q[:n_loop]
+    rows = sec.rows
+
+    # coopsim, batch
+    X = forward_kinematics(model, q)
+    J = geometric_jacobian(model, q)
+    t = median_time(lambda: forward_kinematics(model, q), repeats)
+    rows.append(Row(GROUP, FK, COOPSIM, n, t / n))
+    t = median_time(lambda: geometric_jacobian(model, q), repeats)
+    rows.append(Row(GROUP, JAC, COOPSIM, n, t / n))
+
+    rtb = optional_import("roboticstoolbox") if use_rtb else None
+    pin = optional_import("pinocchio") if use_pin else None
+    miss_rtb = "roboticstoolbox-python not importable"
+    miss_pin = "pinocchio (PyPI: pin) not importable"
+
+    # pinocchio loop
+    if pin is None:
+        rows += [skipped(GROUP, FK, "pinocchio loop", miss_pin),
+                 skipped(GROUP, JAC, "pinocchio loop", miss_pin)]
+    else:
+        pm, fid = pin_model(model, pin)
+        Xp = pin_fk_loop(pm, fid, ql, pin)
+        t = median_time(lambda: pin_fk_loop(pm, fid, ql, pin), repeats)
+        rows.append(Row(GROUP, FK, "pinocchio loop", n_loop, t / n_loop, COOPSIM,
+                        max_abs_diff(Xp, X[:n_loop]), "(pose entries, m)",
+                        note="forwardKinematics + updateFramePlacement"))
+        Jp = pin_jacobian_loop(pm, fid, ql, pin)
+        t = median_time(lambda: pin_jacobian_loop(pm, fid, ql, pin), repeats)
+        rows.append(Row(GROUP, JAC, "pinocchio loop", n_loop, t / n_loop, COOPSIM,
+                        max_abs_diff(Jp, J[:n_loop]), "(m/rad, 1)",
+                        note="computeFrameJacobian, LOCAL_WORLD_ALIGNED"))
+
+    # roboticstoolbox
+    if rtb is None:
+        for case, tool in ((FK, "rtb DHRobot.fkine"), (FK, "rtb ets().fkine"),
+                           (JAC, "rtb DHRobot.jacob0"), (JAC, "rtb ets().jacob0 loop")):
+            rows.append(skipped(GROUP, case, tool, miss_rtb))
+    else:
+        robot = rtb_robot(model, rtb)
+        ets = robot.ets()
+        qs = q[:n_slow]
+        reps_slow = max(1, min(repeats, 3))
+        Xr = rtb_fkine(robot, qs)
+        t = median_time(lambda: rtb_fkine(robot, qs), reps_slow)
+        rows.append(Row(GROUP, FK, "rtb DHRobot.fkine", n_slow, t / n_slow, COOPSIM,
+                        max_abs_diff(Xr, X[:n_slow]), "(pose entries, m)"))
+        Xe = rtb_ets_fkine(ets, ql)
+        t = median_time(lambda: rtb_ets_fkine(ets, ql), repeats)
+        rows.append(Row(GROUP, FK, "rtb ets().fkine", n_loop, t / n_loop, COOPSIM,
+                        max_abs_diff(Xe, X[:n_loop]), "(pose entries, m)",
+                        note="trajectory (N, n) in one call"))
+        jac_dh = lambda: np.array([robot.jacob0(qk) for qk in qs])  # noqa: E731
+        t = median_time(jac_dh, reps_slow)
+        rows.append(Row(GROUP, JAC, "rtb DHRobot.jacob0", n_slow, t / n_slow, COOPSIM,
+                        max_abs_diff(jac_dh(), J[:n_slow]), "(m/rad, 1)"))
+        jac_ets = lambda: np.array([ets.jacob0(qk) for qk in ql])  # noqa: E731
+        t = median_time(jac_ets, repeats)
+        rows.append(Row(GROUP, JAC, "rtb ets().jacob0 loop", n_loop, t / n_loop, COOPSIM,
+                        max_abs_diff(jac_ets(), J[:n_loop]), "(m/rad, 1)"))
+
+    # inverse kinematics: targets are FK of known configurations (reachable by construction)
+    closed, numeric = find_ik()
+    q_seed = np.clip(q + rng.normal(0.0, 0.1, q.shape), model.q_min, model.q_max)
+    if closed is None:
+        rows.append(pending(GROUP, IK, CLOSED, "coopsim.robots.ik_rhino.rhino_ik not there yet"))
+    else:
+        res = closed(model, X, seed=q)
+        t = median_time(lambda: closed(model, X, seed=q), repeats)
+        err = position_axis_error(forward_kinematics(model, res.q), X)
+        rows.append(Row(GROUP, IK, CLOSED, n, t / n, None, err, "(m, axis)",
+                        note=f"ok {np.mean(res.ok):.1%}; |q - q_true| max "
+                             f"{max_abs_diff(_wrap(res.q - q), 0 * q):.1e} rad (seed = q_true)"))
+    if numeric is None:
+        rows.append(pending(GROUP, IK, NUMERIC,
+                            "coopsim.robots.ik_numeric.ik_dls not there yet"))
+    else:
+        m_ = min(n, n_ik_numeric)
+        res = numeric(model, X[:m_], q_seed[:m_], mask="position+axis")
+        t = median_time(lambda: numeric(model, X[:m_], q_seed[:m_], mask="position+axis"),
+                        max(1, min(repeats, 3)))
+        err = position_axis_error(forward_kinematics(model, res.q), X[:m_])
+        rows.append(Row(GROUP, IK, NUMERIC, m_, t / m_, CLOSED if closed else None, err,
+                        "(m, axis)", note=f"converged {np.mean(res.converged):.1%}, "
+                                          "seed = q_true + N(0, 0.1 rad)"))
+    if rtb is None:
+        rows.append(skipped(GROUP, IK, "rtb ikine_LM", miss_rtb))
+    else:
+        m_ = min(n, n_ik_rtb)
+        qr, ok = rtb_ikine_lm(robot, X[:m_], q_seed[:m_])
+        t = median_time(lambda: rtb_ikine_lm(robot, X[:m_], q_seed[:m_]), 1, warmup=0)
+        err = position_axis_error(forward_kinematics(model, qr[ok]), X[:m_][ok])
+        base = CLOSED if closed else (NUMERIC if numeric else None)
+        rows.append(Row(GROUP, IK, "rtb ikine_LM", m_, t / m_, base, err, "(m, axis)",
+                        note=f"success {np.mean(ok):.1%}, mask {RTB_MASK_5DOF}, same seeds"))
+
+    sec.target_at_most("FK <= 300 ns per configuration", FK, COOPSIM, 300e-9)
+    sec.target_at_most("closed-form IK <= 300 ns per configuration", IK, CLOSED, 300e-9)
+    sec.target_ratio("FK >= 4x faster than the pinocchio loop", FK, "pinocchio loop", COOPSIM, 4)
+    sec.target_ratio("FK >= 100x faster than DHRobot.fkine", FK, "rtb DHRobot.fkine",
+                     COOPSIM, 100)
+    sec.notes.append(f"coopsim batch calls at N = {n:,}; compiled per-sample loops at "
+                     f"{n_loop:,}; rtb DHRobot (pure Python) at {n_slow:,}; "
+                     f"numerical IK at {min(n, n_ik_numeric):,}; ikine_LM at "
+                     f"{min(n, n_ik_rtb):,} (one timed run). Median of {repeats} repeats.")
+    return sec
+
+
+def _wrap(a):
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
+def main(quick: bool = False) -> Section:
+    from rich.console import Console
+
+    from _harness import rich_table, target_lines
+    kw = dict(n=2_000, n_loop=200, n_slow=50, n_ik_numeric=500, n_ik_rtb=50,
+              repeats=3) if quick else {}
+    sec = run(**kw)
+    con = Console()
+    con.print(rich_table(sec.title, sec.rows))
+    for line in target_lines(sec) + sec.notes:
+        con.print(line)
+    return sec
+
+
+if __name__ == "__main__":
+    main(quick="--quick" in sys.argv)

@@ -1,0 +1,104 @@
+"""``coopsim info MODEL``: the robot model's data as tables (the paper's Table 1 items).
+
+Values are shown in the model file's declared units (``model.units``: length and
+angle; masses in its mass unit), converted back from the SI values held in memory.
+Drive data (motor inertia, friction) are SI, as in the file.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from rich.console import Console
+from rich.panel import Panel
+from rich.table import Table
+
+
+def _fmt(v: float, digits: int = 4) -> str:
+    if not np.isfinite(v):
+        return "-"
+    return f"{v:.{digits}g}"
+
+
+def model_tables(model) -> list:
+    """Rich renderables describing ``model``: DH table, limits, links, drives, notes.
+
+    Parameters
+    ----------
+    model : RobotModel
+
+    Returns
+    -------
+    list of rich renderables
+        Tables ``"Denavit-Hartenberg"``, ``"Joint limits"``, ``"Links"``, ``"Drives"``
+        and a panel with the model's notes (which values are assumed or estimated).
+    """
+    u = model.units
+    L, A, M = u.length_factor, u.angle_factor, u.mass_factor
+    lu, au, mu = u.length, u.angle, u.mass
+    rev = model.is_revolute
+
+    def joint_unit(i):
+        return au if rev[i] else lu
+
+    def joint_value(i, v):
+        return v / (A if rev[i] else L)
+
+    dh = Table(title=f"{model.name}: Denavit-Hartenberg ({model.convention})")
+    for col in ("i", "joint", "type", f"theta ({au})", f"d ({lu})", f"a ({lu})",
+                f"alpha ({au})"):
+        dh.add_column(col, justify="right" if col != "joint" else "left")
+    for i in range(model.n):
+        var = "q" if rev[i] else ""
+        dh.add_row(str(i + 1), model.joint_names[i], model.joint_types[i],
+                   (f"{var}{i + 1} + " if rev[i] else "") + _fmt(model.theta[i] / A),
+                   _fmt(model.d[i] / L) + ("" if rev[i] else f" + q{i + 1}"),
+                   _fmt(model.a[i] / L), _fmt(model.alpha[i] / A))
+
+    lim = Table(title="Joint limits")
+    for col in ("joint", "min", "max", "max speed", "max torque/force"):
+        lim.add_column(col, justify="left" if col == "joint" else "right")
+    for i in range(model.n):
+        ju = joint_unit(i)
+        lim.add_row(model.joint_names[i], f"{_fmt(joint_value(i, model.q_min[i]))} {ju}",
+                    f"{_fmt(joint_value(i, model.q_max[i]))} {ju}",
+                    f"{_fmt(joint_value(i, model.qd_max[i]))} {ju}/s"
+                    if np.isfinite(model.qd_max[i]) else "-",
+                    f"{_fmt(model.tau_max[i])} {'N m' if rev[i] else 'N'}"
+                    if np.isfinite(model.tau_max[i]) else "-")
+
+    links = Table(title="Links (centre of mass and inertia in link frame i)")
+    for col in ("link", f"mass ({mu})", f"com ({lu})", f"inertia diag ({mu} {lu}^2)",
+                f"radius ({lu})"):
+        links.add_column(col, justify="left" if col == "link" else "right")
+    inertia_factor = u.inertia_factor
+    for i in range(model.n):
+        com = model.link_com[i] / L
+        diag = np.diag(model.link_inertia[i]) / inertia_factor
+        links.add_row(str(i + 1), _fmt(model.link_mass[i] / M),
+                      "[" + ", ".join(_fmt(c) for c in com) + "]",
+                      "[" + ", ".join(_fmt(c) for c in diag) + "]",
+                      _fmt(model.link_radius[i] / L))
+
+    drives = Table(title="Drives")
+    for col in ("joint", "gear ratio", "counts/motor rev", "counts/joint rev", "counts/deg",
+                "motor inertia (kg m^2)", "viscous (N m s/rad)", "coulomb (N m)"):
+        drives.add_column(col, justify="left" if col == "joint" else "right")
+    per_rev = model.counts_per_joint_rev
+    for i in range(model.n):
+        drives.add_row(model.joint_names[i], _fmt(model.gear_ratio[i], 6),
+                       _fmt(model.encoder_counts[i], 6),
+                       _fmt(per_rev[i], 6) if rev[i] else "-",
+                       f"{per_rev[i] / 360.0:.2f}" if rev[i] else "-",
+                       _fmt(model.motor_inertia[i]), _fmt(model.viscous_friction[i]),
+                       _fmt(model.coulomb_friction[i]))
+
+    notes = model.notes or "(no notes)"
+    source = f"\nsource: {model.source}" if model.source else ""
+    return [dh, lim, links, drives, Panel(notes + source, title="Notes")]
+
+
+def print_model_info(model, console: Console | None = None) -> None:
+    """Print :func:`model_tables` of ``model`` to ``console`` (default: stdout)."""
+    console = console or Console()
+    for item in model_tables(model):
+        console.print(item)

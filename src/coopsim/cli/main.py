@@ -1,0 +1,192 @@
+"""The ``coopsim`` command.
+
+    coopsim run FILE [-o DIR]   plan, report, write exports and the 3D view
+    coopsim check FILE          validate and plan, report, no exports
+    coopsim demo [-o DIR]       the paper's Example 1 into ./coopsim-demo/
+    coopsim info MODEL          a robot model's tables
+    coopsim view PLAN.json      write a 3D viewer from a saved plan
+
+Exit status: 0 feasible, 1 planned but infeasible, 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from rich.console import Console
+
+from coopsim.errors import InputError
+
+EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT = 0, 1, 2
+EXAMPLES_DIR = Path(__file__).resolve().parent.parent / "examples"
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # usage errors are bad input: one line, exit 2
+        self.print_usage(sys.stderr)
+        sys.stderr.write(f"coopsim: error: {message}\n")
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="coopsim", description="Plan and simulate cooperating robots carrying "
+                                            "one rigid object.")
+    p.add_argument("--version", action="version", version=_version())
+    sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
+    for name, hlp in (("run", "plan, report, write exports and the 3D view"),
+                      ("check", "validate and plan, report, no exports")):
+        s = sub.add_parser(name, help=hlp)
+        s.add_argument("file", help="task file (YAML)")
+        if name == "run":
+            s.add_argument("-o", "--out", default=None,
+                           help="output folder (default: <file stem>-out next to the file)")
+            s.add_argument("--gif", action="store_true", help="also write animation.gif")
+            s.add_argument("--mp4", action="store_true",
+                           help="also write animation.mp4 (needs ffmpeg)")
+            s.add_argument("--no-view", action="store_true", help="do not write viewer.html")
+        s.add_argument("--clearance", type=float, default=0.0,
+                       help="required clearance between bodies, in the file's length unit")
+        s.add_argument("--margin", type=float, default=0.0,
+                       help="extra safety margin, in the file's length unit")
+        s.add_argument("--no-interference", action="store_true", help="skip interference")
+        s.add_argument("--no-dynamics", action="store_true", help="skip dynamics")
+        s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    s = sub.add_parser("demo", help="the paper's Example 1, end to end")
+    s.add_argument("-o", "--out", default="coopsim-demo")
+    s.add_argument("-q", "--quiet", action="store_true")
+    s = sub.add_parser("info", help="print a robot model's tables")
+    s.add_argument("model", help="shipped model name (rhino_xr3, puma560) or a model file")
+    s = sub.add_parser("view", help="write a 3D viewer from a saved plan.json")
+    s.add_argument("plan", help="plan.json written by coopsim run")
+    s.add_argument("-o", "--out", default=None, help="viewer file (default: viewer.html "
+                                                     "next to the plan)")
+    return p
+
+
+def _version() -> str:
+    from coopsim import __version__
+    return f"coopsim {__version__}"
+
+
+def _plan_with_progress(task, args, console):
+    from coopsim.planning.planner import plan_task
+
+    L = task.workcell.units.length_factor
+    kw = dict(interference=not getattr(args, "no_interference", False),
+              dynamics=not getattr(args, "no_dynamics", False),
+              clearance=getattr(args, "clearance", 0.0) * L,
+              margin=getattr(args, "margin", 0.0) * L)
+    if getattr(args, "quiet", False) or not console.is_terminal:
+        return plan_task(task, **kw)
+    from rich.progress import Progress
+    with Progress(console=console, transient=True) as prog:
+        bar = prog.add_task("planning", total=len(task.phases) + 2)
+
+        def cb(k, n, kind):
+            prog.update(bar, completed=k, description=f"planning: {kind}")
+        plan = plan_task(task, progress=cb, **kw)
+        prog.update(bar, completed=len(task.phases) + 2)
+    return plan
+
+
+def cmd_plan(args, console, write: bool, out_default=None) -> int:
+    from coopsim.cli.report import print_report
+    from coopsim.fileio.task_file import load_task
+
+    task = load_task(args.file)
+    plan = _plan_with_progress(task, args, console)
+    print_report(plan, console)
+    if write:
+        out = Path(args.out) if args.out else (out_default or
+                                               Path(args.file).with_name(Path(args.file).stem
+                                                                         + "-out"))
+        files = write_all(plan, out, view=not getattr(args, "no_view", False),
+                          gif=getattr(args, "gif", False), mp4=getattr(args, "mp4", False),
+                          console=console)
+        console.print(f"Wrote {len(files)} files to {out}/: "
+                      + ", ".join(sorted(f.name for f in files)))
+    return EXIT_OK if plan.feasible else EXIT_INFEASIBLE
+
+
+def write_all(plan, out: Path, view=True, gif=False, mp4=False, console=None) -> list[Path]:
+    """All exports of ``coopsim run`` into ``out`` (each file whole or not at all)."""
+    from coopsim.fileio.export import write_exports
+
+    extra = {}
+    try:
+        from coopsim.viz.plots import plot_joints, plot_object
+        extra["joints.png"] = lambda p: plot_joints(plan, p)
+        extra["object.png"] = lambda p: plot_object(plan, p)
+    except ImportError:
+        pass
+    try:
+        from coopsim.dynamics.drives import write_drives_csv
+        if plan.dynamics is not None:
+            extra["drives.csv"] = lambda p: write_drives_csv(plan, p)
+    except ImportError:
+        pass
+    if view:
+        from coopsim.viz.viewer import write_viewer
+        extra["viewer.html"] = lambda p: write_viewer(plan, p)
+    files = write_exports(plan, out, extra)
+    for flag, name in ((gif, "animation.gif"), (mp4, "animation.mp4")):
+        if flag:
+            from coopsim.viz.animation import write_animation
+            write_animation(plan, out / name, progress=console is not None)
+            files.append(out / name)
+    return files
+
+
+def cmd_info(args, console) -> int:
+    from coopsim.cli.info import print_model_info
+    from coopsim.fileio.model_file import load_model
+
+    print_model_info(load_model(args.model), console)
+    return EXIT_OK
+
+
+def cmd_view(args, console) -> int:
+    from coopsim.fileio.export import load_plan_json
+    from coopsim.viz.viewer import write_viewer
+
+    plan = load_plan_json(args.plan)
+    out = Path(args.out) if args.out else Path(args.plan).with_name("viewer.html")
+    write_viewer(plan, out)
+    console.print(f"Wrote {out}")
+    return EXIT_OK
+
+
+def cmd_demo(args, console) -> int:
+    ex = EXAMPLES_DIR / "paper_example1.yaml"
+    console.print(f"[bold]coopsim demo[/bold]: the paper's Example 1 ({ex.name}): two Rhino "
+                  "XR-3 arms lift a 30 cm bar 17 cm, then turn it 90 degrees.")
+    args.file = str(ex)
+    return cmd_plan(args, console, write=True)
+
+
+def main(argv=None) -> int:
+    args = _parser().parse_args(argv)
+    console = Console()
+    err = Console(stderr=True)
+    try:
+        if args.cmd in ("run", "check"):
+            return cmd_plan(args, console, write=args.cmd == "run")
+        if args.cmd == "demo":
+            return cmd_demo(args, console)
+        if args.cmd == "info":
+            return cmd_info(args, console)
+        if args.cmd == "view":
+            return cmd_view(args, console)
+    except InputError as exc:
+        err.print(f"coopsim: error: {exc}", markup=False, highlight=False, soft_wrap=True)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        err.print("coopsim: interrupted")
+        return 130
+    return EXIT_BAD_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())

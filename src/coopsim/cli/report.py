@@ -1,0 +1,101 @@
+"""Rendering of the plan report with rich tables, in the task file's units."""
+
+from __future__ import annotations
+
+import math
+
+from rich.console import Console
+from rich.table import Table
+
+from coopsim.planning.plan import Plan
+from coopsim.planning.status import Status
+
+PHASE_LABEL = {"home": "home", "single": "single op.", "cooperation": "cooperation",
+               "release": "release", "retreat": "retreat", "return": "return"}
+
+
+def _ang(v, u):
+    return v / u.angle_factor
+
+
+def _fmt(v, digits=3):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return f"{v:.{digits}g}"
+
+
+def value_text(status: str, value, plan: Plan, robot_index: int) -> str:
+    """A status kind's worst value in the file's units."""
+    if value is None:
+        return "-"
+    u = plan.workcell.units
+    bit = Status[status]
+    if bit in (Status.UNREACHABLE, Status.COLLISION):
+        return f"{value / u.length_factor:.3g} {u.length}"
+    if bit == Status.ORIENTATION_OUT_OF_REACH:
+        return f"{_ang(value, u):.3g} {u.angle} off the plane"
+    if bit == Status.JOINT_LIMIT:
+        return f"{_ang(value, u):.3g} {u.angle} beyond"
+    if bit in (Status.JOINT_SPEED_LIMIT, Status.TORQUE_LIMIT):
+        return f"{100 * value:.0f}% of limit"
+    if bit == Status.NEAR_SINGULAR:
+        return f"manipulability {value:.3g}"
+    return f"{value:.3g}"
+
+
+def print_report(plan: Plan, console: Console | None = None) -> None:
+    console = console or Console()
+    rep = plan.report
+    u = plan.workcell.units
+    console.print(f"[bold]{rep.get('task') or plan.task_name}[/bold]: {rep['n_samples']} samples"
+                  f" over {rep['duration']:.3f} s"
+                  + (f" at {rep['rate']:.0f} Hz" if rep.get("rate") else ""))
+    tb = Table(title="Per robot and phase", show_lines=False)
+    for col in ("robot", "phase", "reachable", f"min limit margin ({u.angle})",
+                "peak speed / limit", "min manipulability",
+                f"max pose error ({u.length}, {u.angle})"):
+        tb.add_column(col, justify="left" if col in ("robot", "phase") else "right")
+    for i, r in enumerate(rep["robots"]):
+        m = plan.workcell.robots[i].model
+        for ph, s in r["phases"].items():
+            if not s:
+                continue
+            j = s["peak_speed_joint"]
+            if math.isfinite(s["peak_speed_limit"]):
+                speed = (f"{100 * s['peak_speed_ratio']:.0f}% "
+                         f"({m.joint_names[j]} at {s['peak_speed_time']:.2f} s)")
+            else:
+                speed = f"{_ang(s['peak_speed'], u):.3g} {u.angle}/s (no limit)"
+            margin = (f"{_ang(s['min_limit_margin'], u):.3g} "
+                      f"({m.joint_names[s['min_limit_margin_joint']]})")
+            reach = "[green]yes[/green]" if s["reachable"] else "[red]no[/red]"
+            err = (f"{s['max_pos_error'] / u.length_factor:.2g}, "
+                   f"{_ang(s['max_rot_error'], u):.2g}")
+            tb.add_row(r["name"], PHASE_LABEL.get(ph, ph), reach, margin, speed,
+                       _fmt(s["min_manipulability"]), err)
+    console.print(tb)
+    cr = rep["constraint_residual"]
+    console.print(f"Worst residual of conditions (2) and (3) while holding the object: "
+                  f"position {cr['position'] / u.length_factor:.3g} {u.length}, "
+                  f"rotation {_ang(cr['rotation'], u):.3g} {u.angle}")
+    for key in ("interference", "dynamics"):
+        res = getattr(plan, key, None)
+        if res is not None and hasattr(res, "summary_lines"):
+            for line in res.summary_lines(u):
+                console.print(line)
+    v = rep["violations"]
+    if not v:
+        console.print("[bold green]Feasible:[/bold green] no status bit set for any robot "
+                      "at any sample.")
+        return
+    tv = Table(title="Infeasible: first violation of each kind")
+    for col in ("robot", "status", "first at (s)", "phase", "samples", "worst", "worst at (s)"):
+        tv.add_column(col)
+    names = [r.name for r in plan.robots]
+    for row in v:
+        tv.add_row(row["robot"], row["status"], f"{row['first_time']:.3f}", row["first_phase"],
+                   str(row["count"]), value_text(row["status"], row["worst_value"], plan,
+                                                 names.index(row["robot"])),
+                   "-" if row["worst_time"] is None else f"{row['worst_time']:.3f}")
+    console.print(tv)
+    console.print("[bold red]Infeasible.[/bold red]")

@@ -1,0 +1,232 @@
+"""The carried object's load and how the grasping robots share it.
+
+Sign convention (used throughout :mod:`coopsim.dynamics`)
+----------------------------------------------------------
+A *grasp wrench* ``w_i = [f_i; n_i]`` is the force and moment that robot i's tool
+applies **on the object**, expressed in the reference frame R, the moment taken
+about the grasp point (the tool point, at ``p_i`` from the object-frame origin).
+The robot feels the opposite, ``-w_i``, at its flange: that is the wrench the
+environment applies to the arm, which :func:`coopsim.dynamics.rnea.rnea` takes as
+``f_ext_tool``.
+
+The *object wrench* ``W = [f; n]`` is the total the grasps must apply (moment about
+the object-frame origin, in R) so that the object follows its path under gravity;
+``W = G w`` with the grasp matrix ``G`` of :func:`grasp_matrix`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from coopsim.errors import InputError
+from coopsim.spatial import check_finite, check_shape, check_transform, skew
+
+
+def _vec(a, n_tail, name):
+    arr = check_finite(a, name)
+    return check_shape(arr, n_tail, name)
+
+
+def object_wrench(mass, com, inertia, X_RP, V_RP, A_RP, gravity) -> np.ndarray:
+    r"""Wrench ``[f; n]`` the grasps must apply to move the object along its path.
+
+    Newton-Euler equations of the rigid object (Table 2: its mass and inertia)
+    written at the object-frame origin, with the origin's twist and acceleration
+    as the path gives them (section 2.2, the ``v`` and ``v̇`` of equations (4)-(6)):
+
+    .. math::
+
+        c = R\,c_P, \quad I_R = R\,I_P\,R^T, \quad
+        a_c = a + \alpha \times c + \omega \times (\omega \times c) \\
+        f = m\,(a_c - g), \quad
+        n = I_R\,\alpha + \omega \times I_R\,\omega + c \times f
+
+    Parameters
+    ----------
+    mass : float
+        Object mass (kg), >= 0.
+    com : (3,) array
+        Centre of mass in the object frame P (m).
+    inertia : (3, 3) array
+        Inertia about the centre of mass, in the object frame (kg m^2).
+    X_RP : (N, 4, 4) array
+        Object pose in the reference frame.
+    V_RP : (N, 6) array
+        ``[v; omega]``: velocity of the object-frame origin and angular velocity,
+        in R (m/s, rad/s).
+    A_RP : (N, 6) array
+        ``[a; alpha]``: acceleration of the object-frame origin and angular
+        acceleration, in R (m/s^2, rad/s^2).
+    gravity : (3,) array
+        Gravitational acceleration in R (m/s^2), e.g. ``[0, 0, -9.81]``.
+
+    Returns
+    -------
+    (N, 6) array
+        ``[f; n]`` in R (N, N m), moment about the object-frame origin.
+    """
+    mass = float(mass)
+    if not np.isfinite(mass) or mass < 0:
+        raise InputError(f"must be a non-negative number, got {mass}", "object.mass")
+    com = _vec(com, (3,), "object.com").reshape(3)
+    inertia = _vec(inertia, (3, 3), "object.inertia").reshape(3, 3)
+    X_RP = check_transform(X_RP, "X_RP").reshape(-1, 4, 4)
+    N = len(X_RP)
+    V = _vec(V_RP, (6,), "V_RP").reshape(-1, 6)
+    A = _vec(A_RP, (6,), "A_RP").reshape(-1, 6)
+    if len(V) != N or len(A) != N:
+        raise InputError(f"expected {N} samples like X_RP, got V_RP {len(V)} and A_RP {len(A)}",
+                         "V_RP")
+    g = _vec(gravity, (3,), "gravity").reshape(3)
+    R = X_RP[:, :3, :3]
+    w, a, alpha = V[:, 3:], A[:, :3], A[:, 3:]
+    c = R @ com                                           # (N, 3)
+    I_R = R @ inertia @ np.swapaxes(R, 1, 2)               # (N, 3, 3)
+    a_c = a + np.cross(alpha, c) + np.cross(w, np.cross(w, c))
+    f = mass * (a_c - g)
+    Iw = np.einsum("nij,nj->ni", I_R, w)
+    n = np.einsum("nij,nj->ni", I_R, alpha) + np.cross(w, Iw) + np.cross(c, f)
+    return np.concatenate([f, n], axis=1)
+
+
+def grasp_matrix(p) -> np.ndarray:
+    r"""Grasp matrix ``G`` ``(N, 6, 6k)``: object wrench from the k grasp wrenches.
+
+    ``W = G w`` with ``w = [f_1; n_1; ...; f_k; n_k]``; block i is the paper's
+    ``h_i`` of equation (4), ``[[I3, 0], [skew(p_i), I3]]`` — the transpose of the
+    map from the object's twist to the twist of tool i (statics is the dual of
+    equation (4)).
+
+    Parameters
+    ----------
+    p : (N, k, 3) array
+        Vectors from the object-frame origin to each grasp point, in R (m).
+
+    Returns
+    -------
+    (N, 6, 6k) array
+    """
+    p = _vec(p, (3,), "p")
+    if p.ndim != 3:
+        raise InputError(f"expected shape (N, k, 3), got shape {p.shape}", "p")
+    N, k, _ = p.shape
+    G = np.zeros((N, 6, 6 * k))
+    eye = np.eye(3)
+    for i in range(k):                      # k is the number of robots (2 or 3)
+        G[:, :3, 6 * i:6 * i + 3] = eye
+        G[:, 3:, 6 * i:6 * i + 3] = skew(p[:, i])
+        G[:, 3:, 6 * i + 3:6 * i + 6] = eye
+    return G
+
+
+@dataclass(eq=False)
+class LoadShare:
+    """How the grasps share an object wrench (see the module's sign convention).
+
+    wrench_R : (N, k, 6)
+        ``[f; n]`` each tool applies on the object, in R, moment about its tool point.
+    wrench_T : (N, k, 6)
+        The same in the tool frame T_i (coordinates of T_i, moment about the tool point).
+    internal : (N, k, 6)
+        The internal (squeezing) part of ``wrench_R``: it lies in the null space of
+        ``G`` and adds nothing to the object wrench. Zero unless asked for.
+    G : (N, 6, 6k)
+        The grasp matrix.
+    residual : (N,)
+        ``|G w - W|``; non-zero only where no robot carries load (all weights 0).
+    """
+
+    wrench_R: np.ndarray
+    wrench_T: np.ndarray
+    internal: np.ndarray
+    G: np.ndarray
+    residual: np.ndarray
+
+    @property
+    def flange_wrench_R(self) -> np.ndarray:
+        """``(N, k, 6)`` what each robot feels at its flange: ``-wrench_R``."""
+        return -self.wrench_R
+
+
+def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
+    r"""Share the object wrench ``W`` among k grasps: weighted minimum-norm solution.
+
+    Solves ``G w = W`` (:func:`grasp_matrix`) for the grasp wrenches ``w`` with the
+    least ``sum_i |w_i|^2 / weight_i``:
+
+    .. math::
+
+        w = D\,G^T (G\,D\,G^T)^{+}\,W, \qquad D = \mathrm{diag}(\mathrm{weights}_i I_6)
+
+    so a robot with twice the weight carries about twice the load, and a weight of
+    0 carries nothing (robots that do not hold the object at a sample). With equal
+    weights this is ``G^+ W``, which is orthogonal to the null space of ``G``: no
+    internal (squeezing) force. Forces (N) and moments (N m) enter one norm, so the
+    split of a moment between a force couple and grasp moments depends on the
+    length unit; SI is used.
+
+    Parameters
+    ----------
+    W : (N, 6) array
+        Object wrench ``[f; n]`` in R, moment about the object-frame origin
+        (:func:`object_wrench`).
+    X_RP : (N, 4, 4) array
+        Object pose in R.
+    X_PT : sequence of k (4, 4) arrays
+        Grasps: tool frame of each robot in the object frame.
+    weights : (k,) or (N, k) array, optional
+        Non-negative share weights (default all 1).
+    internal : (N, 6k) or (6k,) array, optional
+        Wanted internal wrenches ``[f_1; n_1; ...]`` (R, moment about each grasp
+        point); only their part in the null space of ``G`` is added.
+
+    Returns
+    -------
+    LoadShare
+    """
+    W = _vec(W, (6,), "W").reshape(-1, 6)
+    X_RP = check_transform(X_RP, "X_RP").reshape(-1, 4, 4)
+    N = len(X_RP)
+    if len(W) != N:
+        raise InputError(f"expected {N} samples like X_RP, got {len(W)}", "W")
+    X_PT = [check_transform(X, f"X_PT[{i}]").reshape(4, 4) for i, X in enumerate(X_PT)]
+    k = len(X_PT)
+    if k == 0:
+        raise InputError("needs at least one grasp", "X_PT")
+    X_PT = np.stack(X_PT)                                   # (k, 4, 4)
+    X_RT = np.einsum("nij,kjl->nkil", X_RP, X_PT)             # (N, k, 4, 4)
+    p = X_RT[:, :, :3, 3] - X_RP[:, None, :3, 3]              # (N, k, 3)
+    G = grasp_matrix(p)
+    if weights is None:
+        wts = np.ones((N, k))
+    else:
+        wts = check_finite(weights, "weights")
+        if wts.shape not in ((k,), (N, k)):
+            raise InputError(f"expected shape ({k},) or ({N}, {k}), got shape {wts.shape}",
+                             "weights")
+        if np.any(wts < 0):
+            raise InputError(f"weights must not be negative, got {wts.min():g}", "weights")
+        wts = np.broadcast_to(wts, (N, k))
+    D = np.repeat(wts, 6, axis=1)                              # (N, 6k) diagonal
+    GD = G * D[:, None, :]
+    M = GD @ np.swapaxes(G, 1, 2)                              # (N, 6, 6)
+    lam = np.einsum("nij,nj->ni", np.linalg.pinv(M, hermitian=True), W)
+    w = np.einsum("nji,nj->ni", GD, lam)                       # D G^T lam
+    w_int = np.zeros((N, 6 * k))
+    if internal is not None:
+        z = _vec(internal, (6 * k,), "internal")
+        z = np.broadcast_to(z.reshape(-1, 6 * k), (N, 6 * k))
+        # Null-space projector I - G^+ G; lstsq-free: G^+ = G^T (G G^T)^-1 (G has rank 6).
+        Gp = np.swapaxes(G, 1, 2) @ np.linalg.inv(G @ np.swapaxes(G, 1, 2))
+        w_int = z - np.einsum("nij,nj->ni", Gp @ G, z)
+        w = w + w_int
+    residual = np.linalg.norm(np.einsum("nij,nj->ni", G, w) - W, axis=1)
+    w = w.reshape(N, k, 6)
+    R_RT = X_RT[:, :, :3, :3]
+    RtT = np.swapaxes(R_RT, -1, -2)
+    w_T = np.concatenate([np.einsum("nkij,nkj->nki", RtT, w[..., :3]),
+                          np.einsum("nkij,nkj->nki", RtT, w[..., 3:])], axis=-1)
+    return LoadShare(wrench_R=w, wrench_T=w_T, internal=w_int.reshape(N, k, 6), G=G,
+                     residual=residual)

@@ -1,0 +1,245 @@
+"""Batched recursive Newton-Euler inverse dynamics of a serial DH arm.
+
+The kernel :func:`rnea` is a plain function on arrays (no model object, no hidden
+state), vectorised over the ``N`` samples with a Python loop over the ``n`` joints
+only. Every vector is expressed in the robot's base frame B (the frames come from
+:func:`coopsim.robots.kinematics.fk_frames`, so ``X_base`` is honoured); this keeps
+the recursion free of per-joint frame changes and lets it reuse the batched FK.
+
+Link inertial data (Table 1, item 2) follow robotics-toolbox's convention for both
+DH conventions: link i's centre of mass ``com[i]`` is given in link frame i, and
+its inertia ``inertia[i]`` is about that centre of mass, with axes of frame i.
+(Standard DH: frame i sits at the distal end of link i, on joint i+1's axis;
+modified DH: at its proximal end, on joint i's axis.)
+
+Why not pinocchio or robotics-toolbox at run time: neither is a runtime dependency
+of the package; ``benchmarks/rnea_vs_pinocchio.py`` cross-checks this kernel against
+pinocchio.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from coopsim.errors import InputError
+from coopsim.robots.kinematics import fk_frames
+from coopsim.spatial import check_finite, check_joint_vectors, check_shape
+
+
+def _cross(u, v):
+    """``u x v`` over the last axis (3); np.cross passed over: its axis handling costs
+    more than the product itself on these small trailing dimensions."""
+    u0, u1, u2 = u[..., 0], u[..., 1], u[..., 2]
+    v0, v1, v2 = v[..., 0], v[..., 1], v[..., 2]
+    return np.stack([u1 * v2 - u2 * v1, u2 * v0 - u0 * v2, u0 * v1 - u1 * v0], axis=-1)
+
+
+def _rot(R, v):
+    """``R @ v`` for stacks of 3x3 matrices ``(..., 3, 3)`` and vectors ``(..., 3)``."""
+    return np.sum(R * v[..., None, :], axis=-1)
+
+
+def _rot_t(R, v):
+    """``R^T @ v`` for stacks of 3x3 matrices and vectors."""
+    return np.sum(R * v[..., :, None], axis=-2)
+
+
+def _joint_arrays(q, qd, qdd, n):
+    q = check_joint_vectors(q, n, "q")
+    qd = check_joint_vectors(qd, n, "qd")
+    qdd = check_joint_vectors(qdd, n, "qdd")
+    if not (len(q) == len(qd) == len(qdd)):
+        raise InputError(f"q, qd and qdd need the same number of samples, got {len(q)}, "
+                         f"{len(qd)} and {len(qdd)}", "qd")
+    return q, qd, qdd
+
+
+def rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com, inertia,
+         gravity_base, X_base, f_ext_tool=None, X_tool=None) -> np.ndarray:
+    r"""Joint torques ``tau`` ``(N, n)`` of a rigid serial arm (recursive Newton-Euler).
+
+    Forward pass (joint i about/along unit axis ``z`` through point ``o``; standard
+    DH: ``z_{i-1}, o_{i-1}``, modified DH: ``z_i, o_i``), the base accelerating at
+    ``-g`` so that gravity needs no separate term:
+
+    .. math::
+
+        \omega_i = \omega_{i-1} + z\,\dot q_i, \quad
+        \dot\omega_i = \dot\omega_{i-1} + z\,\ddot q_i + \omega_{i-1}\times z\,\dot q_i \\
+        a_{c,i} = a_{o} + \dot\omega_i \times r_{c,i} + \omega_i\times(\omega_i\times r_{c,i})
+
+    (prismatic: ``omega`` unchanged, plus ``2 omega x z qd + z qdd``). Backward pass,
+    moments about each joint's axis point:
+
+    .. math::
+
+        f_i = m_i a_{c,i} + f_{i+1}, \quad
+        n_i = I_i\dot\omega_i + \omega_i\times I_i\omega_i + r_{c,i}\times m_i a_{c,i}
+              + n_{i+1} + (o_{i+1} - o_i)\times f_{i+1}, \quad
+        \tau_i = z^T n_i \ (\text{revolute}),\ z^T f_i \ (\text{prismatic})
+
+    with ``f_{n+1} = -f_ext``, ``n_{n+1} = -n_ext`` at the tool point.
+
+    Parameters
+    ----------
+    q, qd, qdd : (N, n) arrays
+        Joint positions, velocities, accelerations (rad or m, per s, per s^2).
+    a, alpha, d, theta : (n,) arrays
+        DH table (m, rad), as :meth:`RobotModel.dh_args` gives it.
+    is_revolute : (n,) bool array
+    modified : bool
+        Modified (Craig) instead of standard DH.
+    mass : (n,) array
+        Link masses (kg).
+    com : (n, 3) array
+        Link centres of mass in link frame i (m).
+    inertia : (n, 3, 3) array
+        Link inertias about the centre of mass, axes of link frame i (kg m^2).
+    gravity_base : (3,) array
+        Gravity in the robot's base frame B (m/s^2).
+    X_base : (4, 4) array
+        DH frame 0 in the base frame B.
+    f_ext_tool : (N, 6) or (6,) array, optional
+        Wrench ``[f; n]`` the environment applies to the arm at the tool point,
+        coordinates of B, moment about the tool point (N, N m).
+    X_tool : (4, 4) array, optional
+        Tool frame in the last DH frame (only its origin, the tool point, matters).
+
+    Returns
+    -------
+    (N, n) array
+        Joint torques (N m) or forces (N) of the rigid links (no drive terms).
+    """
+    a = np.asarray(a, dtype=float)
+    n = len(a)
+    q, qd, qdd = _joint_arrays(q, qd, qdd, n)
+    N = len(q)
+    mass = check_shape(check_finite(mass, "mass"), (n,), "mass")
+    com = check_shape(check_finite(com, "com"), (n, 3), "com")
+    inertia = check_shape(check_finite(inertia, "inertia"), (n, 3, 3), "inertia")
+    g = check_shape(check_finite(gravity_base, "gravity_base"), (3,), "gravity_base")
+    rev = np.asarray(is_revolute, dtype=bool)
+
+    frames = fk_frames(q, a, alpha, d, theta, rev, X_base, modified)   # (N, n+1, 4, 4)
+    Rf = frames[:, :, :3, :3]
+    of = frames[:, :, :3, 3]
+    # Joint i's axis and axis point (index into frames).
+    jf = np.arange(1, n + 1) if modified else np.arange(0, n)
+    z_ax = Rf[:, jf][..., 2]                                  # (N, n, 3)
+    o_ax = of[:, jf]                                          # (N, n, 3)
+    # Link COMs in B.
+    R_link = Rf[:, 1:]                                        # (N, n, 3, 3)
+    p_c = of[:, 1:] + _rot(R_link, com[None])                 # (N, n, 3)
+    rc = p_c - o_ax                                           # axis point -> COM
+
+    if X_tool is None:
+        p_tool = of[:, n]
+    else:
+        Xt = np.asarray(X_tool, dtype=float)
+        p_tool = of[:, n] + Rf[:, n] @ Xt[:3, 3]
+
+    # Forward pass (the recursion only): angular velocity/acceleration of link i and
+    # the acceleration of its joint's axis point (a point of link i, coincident with
+    # one of link i-1). The per-link Newton-Euler terms follow for all links at once.
+    W = np.empty((N, n, 3))
+    DW = np.empty((N, n, 3))
+    A_o = np.empty((N, n, 3))
+    w = np.zeros((N, 3))
+    dw = np.zeros((N, 3))
+    a_o = np.broadcast_to(-g, (N, 3)).copy()   # the base accelerates at -g ...
+    prev_o = of[:, 0]                           # ... and translates only: any point
+    for i in range(n):
+        z = z_ax[:, i]
+        r = o_ax[:, i] - prev_o
+        # Carry a_o to joint i's axis point through link i-1 (rigid, w/dw of link i-1).
+        a_o = a_o + _cross(dw, r) + _cross(w, _cross(w, r))
+        if rev[i]:
+            wz = z * qd[:, i:i + 1]
+            dw = dw + z * qdd[:, i:i + 1] + _cross(w, wz)
+            w = w + wz
+        else:
+            # The axis point slides with the joint: relative velocity z qd.
+            a_o = a_o + 2.0 * _cross(w, z * qd[:, i:i + 1]) + z * qdd[:, i:i + 1]
+        prev_o = o_ax[:, i]
+        W[:, i], DW[:, i], A_o[:, i] = w, dw, a_o
+
+    # Newton-Euler of every link: force, and moment about its joint's axis point.
+    # The Euler term is formed in link frame i, where the inertia is constant.
+    a_c = A_o + _cross(DW, rc) + _cross(W, _cross(W, rc))
+    F = mass[None, :, None] * a_c
+    w_L = _rot_t(R_link, W)
+    dw_L = _rot_t(R_link, DW)
+    euler_L = _rot(inertia[None], dw_L) + _cross(w_L, _rot(inertia[None], w_L))
+    Nm = _rot(R_link, euler_L) + _cross(rc, F)
+
+    # Backward pass.
+    if f_ext_tool is None:
+        f = np.zeros((N, 3))
+        m = np.zeros((N, 3))
+    else:
+        fe = check_shape(check_finite(f_ext_tool, "f_ext_tool"), (6,), "f_ext_tool")
+        fe = np.broadcast_to(fe.reshape(-1, 6), (N, 6))
+        f = -fe[:, :3]
+        m = -fe[:, 3:]
+    next_o = p_tool
+    tau = np.empty((N, n))
+    for i in range(n - 1, -1, -1):
+        m = m + _cross(next_o - o_ax[:, i], f) + Nm[:, i]
+        f = f + F[:, i]
+        next_o = o_ax[:, i]
+        tau[:, i] = np.sum(z_ax[:, i] * (m if rev[i] else f), axis=1)
+    return tau
+
+
+def drive_torques(qd, qdd, gear_ratio, motor_inertia, viscous_friction, coulomb_friction,
+                  friction=True, motor_inertia_term=True) -> np.ndarray:
+    r"""Drive terms at the joint ``(N, n)``: rotor inertia and friction (Table 1, item 3).
+
+    .. math::
+
+        \tau_{drive} = G^2 J_m \ddot q + B\,\dot q + \tau_C\,\mathrm{sign}(\dot q)
+
+    ``J_m`` at the motor (kg m^2); ``B`` (N m s/rad) and ``tau_C`` (N m) already
+    referred to the joint. Ideal (lossless) gearbox.
+    """
+    qd = np.asarray(qd, dtype=float)
+    out = np.zeros_like(qd)
+    if motor_inertia_term:
+        out = out + (np.asarray(gear_ratio) ** 2 * np.asarray(motor_inertia)) * np.asarray(qdd)
+    if friction:
+        out = out + np.asarray(viscous_friction) * qd + np.asarray(coulomb_friction) * np.sign(qd)
+    return out
+
+
+def inverse_dynamics(model, q, qd, qdd, gravity_base=(0.0, 0.0, -9.81), f_tool=None,
+                     friction=True, motor_inertia=True) -> np.ndarray:
+    """Joint torques ``(N, n)`` of ``model`` including its drive terms when it has them.
+
+    Parameters
+    ----------
+    model : RobotModel
+    q, qd, qdd : (N, n) or (n,) arrays
+        Joint positions, velocities, accelerations.
+    gravity_base : (3,) array
+        Gravity in the robot's base frame B (m/s^2).
+    f_tool : (N, 6) or (6,) array, optional
+        Wrench ``[f; n]`` the environment applies at the tool point (B coordinates,
+        moment about the tool point). A robot holding an object feels minus the grasp
+        wrench it applies (see :mod:`coopsim.dynamics.load`).
+    friction, motor_inertia : bool
+        Add the model's joint friction and reflected rotor inertia ``G^2 J_m qdd``.
+
+    Returns
+    -------
+    (N, n) array
+        Joint torques (N m) or forces (N).
+    """
+    q, qd, qdd = _joint_arrays(q, qd, qdd, model.n)
+    tau = rnea(q, qd, qdd, mass=model.link_mass, com=model.link_com,
+               inertia=model.link_inertia, gravity_base=gravity_base, f_ext_tool=f_tool,
+               X_tool=model.X_tool, **model.dh_args())
+    if friction or motor_inertia:
+        tau = tau + drive_torques(qd, qdd, model.gear_ratio, model.motor_inertia,
+                                  model.viscous_friction, model.coulomb_friction,
+                                  friction=friction, motor_inertia_term=motor_inertia)
+    return tau

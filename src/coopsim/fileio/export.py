@@ -1,0 +1,317 @@
+"""Exports of a plan: ``trajectory.csv``, ``plan.json``, ``joints.npz``.
+
+Lengths are written in the task file's declared length unit, joint values in radians
+(metres for prismatic joints) as the column names say; ``plan.json`` states its units.
+Every file is written completely or not at all: to a temporary file in the same
+folder, then renamed over the target (:func:`atomic_write`); a set of files is first
+written to temporaries and renamed together (:class:`AtomicFileSet`).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from coopsim.errors import InputError
+from coopsim.planning.plan import PHASE_CODE, PHASES, Plan
+from coopsim.planning.status import Status
+from coopsim.spatial import quaternions_from_matrices
+
+FORMAT = "coopsim.plan"
+FORMAT_VERSION = 1
+
+
+class AtomicFileSet:
+    """Collect files as temporaries in their target folders; rename all on commit."""
+
+    def __init__(self):
+        self._pending: list[tuple[str, Path]] = []
+
+    def path_for(self, target) -> str:
+        target = Path(target)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        os.close(fd)
+        self._pending.append((tmp, target))
+        return tmp
+
+    def write_bytes(self, target, data: bytes) -> None:
+        with open(self.path_for(target), "wb") as fh:
+            fh.write(data)
+
+    def write_text(self, target, text: str) -> None:
+        self.write_bytes(target, text.encode("utf-8"))
+
+    def commit(self) -> list[Path]:
+        done = []
+        for tmp, target in self._pending:
+            os.replace(tmp, target)
+            done.append(target)
+        self._pending = []
+        return done
+
+    def abort(self) -> None:
+        for tmp, _ in self._pending:
+            try:
+                os.unlink(tmp)
+            except FileNotFoundError:
+                pass
+        self._pending = []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            self.commit()
+        else:
+            self.abort()
+        return False
+
+
+def atomic_write(target, data: bytes | str) -> Path:
+    """Write one file completely or not at all."""
+    with AtomicFileSet() as fs:
+        if isinstance(data, str):
+            fs.write_text(target, data)
+        else:
+            fs.write_bytes(target, data)
+    return Path(target)
+
+
+def trajectory_columns(plan: Plan) -> list[str]:
+    cols = ["t", "phase", "object.x", "object.y", "object.z", "object.qx", "object.qy",
+            "object.qz", "object.qw"]
+    for r in plan.robots:
+        cols += [f"{r.name}.q{k + 1}" for k in range(r.q.shape[1])] + [f"{r.name}.status"]
+    return cols
+
+
+def trajectory_csv(plan: Plan) -> str:
+    """One row per sample: time, phase, object pose (file length unit + quaternion),
+    joints of every robot (rad / m) and its status bits."""
+    L = plan.workcell.units.length_factor
+    quat = quaternions_from_matrices(plan.X_RP[:, :3, :3])
+    blocks = [plan.X_RP[:, :3, 3] / L, quat]
+    for r in plan.robots:
+        blocks += [r.q, r.status[:, None].astype(float)]
+    data = np.hstack(blocks)
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(trajectory_columns(plan))
+    names = np.array(PHASES)[plan.phase]
+    nq = [r.q.shape[1] for r in plan.robots]
+    for k in range(plan.n_samples):
+        row = [f"{plan.t[k]:.6f}", names[k]]
+        vals = data[k]
+        row += [f"{v:.10g}" for v in vals[:7]]
+        j = 7
+        for n in nq:
+            row += [f"{v:.12g}" for v in vals[j:j + n]] + [str(int(vals[j + n]))]
+            j += n + 1
+        w.writerow(row)
+    return buf.getvalue()
+
+
+def _mat(X, L):
+    X = np.array(X, dtype=float)
+    X[..., :3, 3] /= L
+    return X
+
+
+def plan_to_dict(plan: Plan) -> dict:
+    """Everything of the plan as JSON-able data (lengths in the file's unit, angles rad)."""
+    wc = plan.workcell
+    u = wc.units
+    L = u.length_factor
+    robots_wc = []
+    for rp in wc.robots:
+        m = rp.model
+        robots_wc.append({
+            "name": rp.name, "model": m.name, "model_source": m.source, "color": rp.color,
+            "X_RB": _mat(rp.X_RB, L).tolist(), "X_PT": _mat(rp.X_PT, L).tolist(),
+            "q_home": rp.q_home.tolist(), "q_start": rp.q_start.tolist(),
+            "joints": [{"name": nm, "type": tp, "a": a / L, "alpha": al, "d": d / L,
+                        "theta": th, "q_min": lo, "q_max": hi,
+                        "qd_max": None if not np.isfinite(v) else v,
+                        "link_radius": r / L}
+                       for nm, tp, a, al, d, th, lo, hi, v, r in zip(
+                           m.joint_names, m.joint_types, m.a, m.alpha, m.d, m.theta, m.q_min,
+                           m.q_max, m.qd_max, m.link_radius)],
+            "convention": m.convention, "X_base": _mat(m.X_base, L).tolist(),
+            "X_tool": _mat(m.X_tool, L).tolist(),
+            "tool_length": m.tool_length / L, "tool_radius": m.tool_radius / L,
+        })
+    o = wc.object
+    obj = {"name": o.name, "shape": o.shape, "size": (o.size / L).tolist(), "mass": o.mass,
+           "com": (o.com / L).tolist(), "inertia": o.inertia.tolist(),
+           "X_RP0": _mat(o.X_RP0, L).tolist()}
+    d = {
+        "format": FORMAT, "version": FORMAT_VERSION, "task": plan.task_name,
+        "units": {"length": u.length, "angle": "rad", "time": "s", "mass": "kg",
+                  "inertia": "kg m^2", "declared": u.as_dict(),
+                  "note": "lengths in the task file's length unit; joint values in rad "
+                          "(revolute) or that length unit (prismatic); angles in rad"},
+        "workcell": {"name": wc.name, "source": wc.source, "robots": robots_wc, "object": obj,
+                     "floor_z": None if wc.floor_z is None else wc.floor_z / L,
+                     "gravity": (wc.gravity / L).tolist(),
+                     "obstacles": [{"name": ob.name, "X_RO": _mat(ob.X_RO, L).tolist(),
+                                    "half_extents": (ob.half_extents / L).tolist()}
+                                   for ob in wc.obstacles]},
+        "phases": list(PHASES),
+        "status_bits": {s.name: int(s) for s in Status},
+        "t": plan.t.tolist(),
+        "phase": [PHASES[c] for c in plan.phase],
+        "object": {"position": (plan.X_RP[:, :3, 3] / L).tolist(),
+                   "quaternion_xyzw": quaternions_from_matrices(plan.X_RP[:, :3, :3]).tolist()},
+        "robots": [],
+        "report": plan.report,
+    }
+    for i, r in enumerate(plan.robots):
+        pf = np.where(wc.robots[i].model.is_revolute, 1.0, 1.0 / L)
+        d["robots"].append({
+            "name": r.name, "q": (r.q * pf).tolist(), "qd": (r.qd * pf).tolist(),
+            "qdd": (r.qdd * pf).tolist(), "status": r.status.astype(int).tolist(),
+            "grasped": r.grasped.astype(bool).tolist(),
+            "tool_position": (r.X_BT[:, :3, 3] / L).tolist(),
+            "tool_quaternion_xyzw": quaternions_from_matrices(r.X_BT[:, :3, :3]).tolist(),
+            "tau": None if r.tau is None else r.tau.tolist(),
+        })
+    return d
+
+
+def plan_to_json(plan: Plan) -> str:
+    return json.dumps(plan_to_dict(plan), separators=(",", ":"), allow_nan=False,
+                      default=_json_default)
+
+
+def _json_default(o):
+    if isinstance(o, (np.integer,)):
+        return int(o)
+    if isinstance(o, (np.floating,)):
+        return float(o) if np.isfinite(o) else None
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+def joints_npz(plan: Plan) -> bytes:
+    arrays = {"t": plan.t, "phase": plan.phase, "phase_names": np.array(PHASES),
+              "X_RP": plan.X_RP}
+    for r in plan.robots:
+        arrays[f"{r.name}.q"] = r.q
+        arrays[f"{r.name}.qd"] = r.qd
+        arrays[f"{r.name}.qdd"] = r.qdd
+        arrays[f"{r.name}.status"] = r.status
+        arrays[f"{r.name}.X_BT"] = r.X_BT
+        if r.tau is not None:
+            arrays[f"{r.name}.tau"] = r.tau
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **arrays)
+    return buf.getvalue()
+
+
+def write_exports(plan: Plan, out_dir, extra=None) -> list[Path]:
+    """Write trajectory.csv, plan.json, joints.npz (and ``extra``: {name: writer(path)})
+    into ``out_dir``, all or nothing."""
+    out = Path(out_dir)
+    fs = AtomicFileSet()
+    try:
+        fs.write_text(out / "trajectory.csv", trajectory_csv(plan))
+        fs.write_text(out / "plan.json", plan_to_json(plan))
+        fs.write_bytes(out / "joints.npz", joints_npz(plan))
+        for name, writer in (extra or {}).items():
+            writer(fs.path_for(out / name))
+    except BaseException:
+        fs.abort()
+        raise
+    return fs.commit()
+
+
+def load_plan_json(path) -> Plan:
+    """Rebuild a :class:`Plan` from ``plan.json`` (for ``coopsim view``).
+
+    The robot models are rebuilt from the DH data stored in the file; joint frames
+    and tool poses are recomputed by forward kinematics.
+    """
+    from coopsim.fileio.units import Units
+    from coopsim.planning.assemble import robot_trajectory
+    from coopsim.planning.workcell import Obstacle, ObjectSpec, RobotPlacement, Workcell
+    from coopsim.robots.model import RobotModel
+    from coopsim.spatial import matrices_from_quaternions, transforms_from
+
+    p = Path(path)
+    try:
+        d = json.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError("file not found", None, str(path)) from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"not a readable JSON file: {exc}", None, str(path)) from None
+    if not isinstance(d, dict) or d.get("format") != FORMAT:
+        raise InputError(f"not a coopsim plan (expected format {FORMAT!r})", "format", str(path))
+    try:
+        u = Units.from_mapping(d["units"]["declared"], "units.declared", str(path))
+        L = u.length_factor
+
+        def mat(X):
+            X = np.array(X, dtype=float)
+            X[..., :3, 3] *= L
+            return X
+
+        wd = d["workcell"]
+        placements = []
+        for r in wd["robots"]:
+            js = r["joints"]
+            n = len(js)
+            f = lambda k: np.array([j[k] for j in js], dtype=float)  # noqa: E731
+            model = RobotModel(
+                name=r["model"], joint_names=tuple(j["name"] for j in js),
+                joint_types=tuple(j["type"] for j in js), a=f("a") * L, alpha=f("alpha"),
+                d=f("d") * L, theta=f("theta"), q_min=f("q_min"), q_max=f("q_max"),
+                qd_max=np.array([np.inf if j["qd_max"] is None else j["qd_max"] for j in js]),
+                tau_max=np.full(n, np.inf), link_mass=np.zeros(n), link_com=np.zeros((n, 3)),
+                link_inertia=np.zeros((n, 3, 3)), link_radius=f("link_radius") * L,
+                gear_ratio=np.ones(n), encoder_counts=np.ones(n), motor_inertia=np.zeros(n),
+                viscous_friction=np.zeros(n), coulomb_friction=np.zeros(n),
+                X_base=mat(r["X_base"]), X_tool=mat(r["X_tool"]), convention=r["convention"],
+                units=u, tool_length=r["tool_length"] * L, tool_radius=r["tool_radius"] * L)
+            placements.append(RobotPlacement(r["name"], model, mat(r["X_RB"]), mat(r["X_PT"]),
+                                             np.array(r["q_home"]), np.array(r["q_start"]),
+                                             r.get("color")))
+        o = wd["object"]
+        obj = ObjectSpec(o["name"], o["mass"], np.array(o["inertia"]), o["shape"],
+                         np.array(o["size"]) * L, mat(o["X_RP0"]), np.array(o["com"]) * L)
+        obs = [Obstacle(b["name"], mat(b["X_RO"]), np.array(b["half_extents"]) * L)
+               for b in wd.get("obstacles", [])]
+        wc = Workcell(wd["name"], placements, obj, np.array(wd["gravity"]) * L,
+                      None if wd["floor_z"] is None else wd["floor_z"] * L, obs, u,
+                      wd.get("source", ""))
+        t = np.array(d["t"], dtype=float)
+        phase = np.array([PHASE_CODE[k] for k in d["phase"]], dtype=np.int8)
+        X_RP = transforms_from(matrices_from_quaternions(np.array(d["object"]["quaternion_xyzw"])),
+                               np.array(d["object"]["position"]) * L)
+        robots = []
+        for i, r in enumerate(d["robots"]):
+            pf = np.where(placements[i].model.is_revolute, 1.0, L)
+            rt = robot_trajectory(wc, i, t, np.array(r["q"]) * pf, np.array(r["qd"]) * pf,
+                                  np.array(r["qdd"]) * pf, grasped=np.array(r["grasped"]))
+            rt.status = np.array(r["status"], dtype=np.uint16)
+            if r.get("tau") is not None:
+                rt.tau = np.array(r["tau"])
+            robots.append(rt)
+    except (KeyError, TypeError, ValueError, IndexError) as exc:
+        raise InputError(f"malformed plan file: {type(exc).__name__}: {exc}", None,
+                         str(path)) from None
+    N = len(t)
+    plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=np.zeros((N, 6)), A_RP=np.zeros((N, 6)),
+                robots=robots, workcell=wc, task_name=d.get("task", ""),
+                report=d.get("report") or {})
+    plan.phase_spans = [(s["phase"], s["start"], s["end"])
+                        for s in (plan.report.get("phases") or [])]
+    return plan

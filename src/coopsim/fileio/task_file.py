@@ -1,0 +1,500 @@
+"""Task files (YAML): a workcell (the paper's Table 2) and the phases of a task.
+
+Structure is checked with pydantic (unknown keys, missing fields, types); values are
+converted from the file's declared units to SI on load; frames are validated (a
+reflection is rejected with the field that holds it). Every problem is a one-line
+:class:`InputError` naming the file, the field path and the line.
+The format is documented in docs/task-format.md.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from coopsim.errors import InputError
+from coopsim.fileio.frames import frame_from_value
+from coopsim.fileio.model_file import load_model
+from coopsim.fileio.units import Units
+from coopsim.fileio.yamlsrc import Source, join, load_yaml, load_yaml_text, pydantic_to_input_error
+from coopsim.planning.task import Phase, PhaseTiming, Task, ViaSpec
+from coopsim.planning.workcell import Obstacle, ObjectSpec, RobotPlacement, Workcell
+from coopsim.spatial import matrices_from_axis_angle, transforms_from
+
+Number = float
+
+
+class _S(BaseModel):
+    model_config = ConfigDict(extra="forbid", arbitrary_types_allowed=True)
+
+
+class RobotEntry(_S):
+    name: str
+    model: str
+    base: object
+    grasp: object
+    home: list[Number]
+    start: list[Number] | None = None
+    color: str | None = None
+
+
+class ObjectEntry(_S):
+    name: str = "object"
+    shape: Literal["box", "plate", "cylinder"]
+    size: list[Number]
+    mass: Number
+    inertia: list[list[Number]] | list[Number] | None = None
+    com: list[Number] = [0.0, 0.0, 0.0]
+    pose: object = None
+
+
+class ObstacleEntry(_S):
+    name: str
+    pose: object = None
+    size: list[Number]
+
+
+class WorkcellEntry(_S):
+    name: str | None = None
+    units: dict | None = None
+    gravity: list[Number] | None = None
+    floor_z: Number | None = 0.0
+    robots: list[RobotEntry]
+    object: ObjectEntry
+    obstacles: list[ObstacleEntry] = []
+
+
+class TimingEntry(_S):
+    T1: Number | None = None
+    T2: Number | None = None
+    Tf: Number | None = None
+    duration: Number | None = None
+    accel_fraction: Number = 0.25
+    v_max: Number | None = None
+    a_max: Number | None = None
+    w_max: Number | None = None
+    alpha_max: Number | None = None
+
+
+class ViaEntry(_S):
+    name: str | None = None
+    pose: object = None
+    translate: list[Number] | None = None
+    rotate: dict | None = None          # {axis: [x, y, z], angle: a}
+    timing: TimingEntry | None = None
+    duration: Number | None = None
+
+
+class PhaseEntry(_S):
+    home: dict | None = None
+    single: dict | None = None
+    cooperation: dict | None = None
+    release: dict | None = None
+    retreat: dict | None = None
+    # `return` is a Python keyword: accepted through an alias
+    return_: dict | None = None
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+
+class TaskEntry(_S):
+    name: str | None = None
+    units: dict | None = None
+    rate: Number = 100.0
+    leader: str | None = None
+    speed_fraction: Number = 0.5
+    manipulability_min: Number = 1e-4
+    workcell: object
+    phases: list[dict]
+
+
+PHASE_KINDS = ("home", "single", "cooperation", "release", "retreat", "return")
+_PHASE_KEYS = {
+    "home": {"duration", "timing", "accel_fraction"},
+    "single": {"duration", "timing", "accel_fraction", "approach", "approach_duration",
+               "approach_timing"},
+    "cooperation": {"vias", "mode", "rotation", "convention", "blend_time"},
+    "release": {"duration"},
+    "retreat": {"distance", "duration", "timing", "accel_fraction"},
+    "return": {"duration", "timing", "accel_fraction"},
+}
+
+
+def _finite(value, src: Source, path: str, positive=False, nonneg=False) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise src.error(f"expected a number, got {value!r}", path) from None
+    if not math.isfinite(v):
+        raise src.error(f"non-finite number {value!r}", path)
+    if positive and v <= 0:
+        raise src.error(f"must be positive, got {value!r}", path)
+    if nonneg and v < 0:
+        raise src.error(f"must not be negative, got {value!r}", path)
+    return v
+
+
+def _vector(value, n, src, path, what="values") -> np.ndarray:
+    if not isinstance(value, (list, tuple)) or len(value) != n:
+        got = f"{len(value)} values" if isinstance(value, (list, tuple)) else repr(value)
+        raise src.error(f"expected {n} {what}, got {got}", path)
+    return np.array([_finite(v, src, join(path, i)) for i, v in enumerate(value)])
+
+
+def _frame(value, units: Units, src: Source, path: str, required=True) -> np.ndarray:
+    if value is None and required:
+        raise src.error("missing required field", path)
+    try:
+        return frame_from_value(value, units)
+    except InputError as exc:
+        raise src.wrap(exc, path) from None
+
+
+def _timing(entry: dict | None, src: Source, path: str, units: Units,
+            default_duration: float | None = None) -> PhaseTiming:
+    """Phase timing from ``duration`` (+ ``accel_fraction``) or ``timing: {T1, T2, Tf}``."""
+    entry = entry or {}
+    tf = entry.get("timing")
+    T = units.time_factor
+    if tf is not None:
+        if not isinstance(tf, dict):
+            raise src.error("timing must be a mapping {T1, T2, Tf}", join(path, "timing"))
+        for key in tf:
+            if key not in ("T1", "T2", "Tf"):
+                raise src.error("unknown field (use T1, T2, Tf)", join(join(path, "timing"), key))
+        for key in ("T1", "T2", "Tf"):
+            if key not in tf:
+                raise src.error("missing required field", join(join(path, "timing"), key))
+        T1, T2, Tf = (_finite(tf[k], src, join(join(path, "timing"), k), nonneg=True) * T
+                      for k in ("T1", "T2", "Tf"))
+        _check_order(T1, T2, Tf, src, join(path, "timing"))
+        return PhaseTiming(T1, T2, Tf)
+    if "duration" in entry:
+        D = _finite(entry["duration"], src, join(path, "duration"), nonneg=True) * T
+        frac = _finite(entry.get("accel_fraction", 0.25), src, join(path, "accel_fraction"))
+        if not 0 <= frac <= 0.5:
+            raise src.error(f"accel_fraction must be within [0, 0.5], got {frac}",
+                            join(path, "accel_fraction"))
+        return PhaseTiming.from_duration(D, frac)
+    if default_duration is not None:
+        return PhaseTiming.from_duration(default_duration)
+    return PhaseTiming()
+
+
+def _check_order(T1, T2, Tf, src, path):
+    if Tf <= 0:
+        raise src.error(f"Tf must be positive, got {Tf:g}", join(path, "Tf"))
+    if T1 > T2:
+        raise src.error(f"timing out of order: T1 ({T1:g}) must not exceed T2 ({T2:g})",
+                        join(path, "T1"))
+    if T2 > Tf:
+        raise src.error(f"timing out of order: T2 ({T2:g}) must not exceed Tf ({Tf:g})",
+                        join(path, "T2"))
+
+
+def _inertia(value, mass, shape, size, units, src, path) -> np.ndarray:
+    if value is None:
+        return shape_inertia(shape, size, mass)
+    arr = np.asarray(value, dtype=float)
+    if arr.shape == (3,):
+        arr = np.diag(arr)
+    elif arr.shape == (6,):
+        ixx, iyy, izz, ixy, iyz, ixz = arr
+        arr = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    if arr.shape != (3, 3):
+        raise src.error(f"inertia must be [ixx, iyy, izz], [ixx, iyy, izz, ixy, iyz, ixz] or "
+                        f"3x3, got shape {arr.shape}", path)
+    if not np.all(np.isfinite(arr)):
+        raise src.error("inertia has a non-finite entry", path)
+    if not np.allclose(arr, arr.T, rtol=0, atol=1e-12 * max(1.0, np.abs(arr).max())):
+        raise src.error("inertia tensor must be symmetric", path)
+    eig = np.linalg.eigvalsh(arr)
+    if eig.min() <= 0:
+        raise src.error(f"inertia tensor must be positive definite (smallest eigenvalue "
+                        f"{eig.min():.3g})", path)
+    return arr * units.inertia_factor
+
+
+def shape_inertia(shape: str, size, mass: float) -> np.ndarray:
+    """Inertia about the centre of a uniform solid of the given shape (SI)."""
+    if shape in ("box", "plate"):
+        lx, ly, lz = size
+        return mass / 12.0 * np.diag([ly ** 2 + lz ** 2, lx ** 2 + lz ** 2, lx ** 2 + ly ** 2])
+    r, h = size
+    ixx = mass * (3 * r ** 2 + h ** 2) / 12.0
+    return np.diag([ixx, ixx, mass * r ** 2 / 2.0])
+
+
+def _joint_vector(value, model, units, src, path) -> np.ndarray:
+    v = _vector(value, model.n, src, path, f"joint values (the model {model.name!r} has "
+                f"{model.n} joints)")
+    fac = np.where(model.is_revolute, units.angle_factor, units.length_factor)
+    return v * fac
+
+
+def workcell_from_data(data, src: Source, units: Units, path: str = "workcell") -> Workcell:
+    if not isinstance(data, dict):
+        raise src.error("expected a mapping with robots and object", path)
+    try:
+        w = WorkcellEntry.model_validate(data)
+    except ValidationError as exc:
+        raise pydantic_to_input_error(exc, src, path) from None
+    if w.units is not None:
+        units = Units.from_mapping(w.units, join(path, "units"), src.name)
+    L = units.length_factor
+    if len(w.robots) < 1:
+        raise src.error("a workcell needs at least one robot", join(path, "robots"))
+    robots, names = [], set()
+    for i, r in enumerate(w.robots):
+        p = join(join(path, "robots"), i)
+        if r.name in names:
+            raise src.error(f"duplicate robot name {r.name!r}", join(p, "name"))
+        names.add(r.name)
+        try:
+            model = load_model(r.model, src.base_dir)
+        except InputError as exc:
+            if exc.source is None:
+                raise src.error(exc.message, join(p, "model")) from None
+            raise
+        X_RB = _frame(r.base, units, src, join(p, "base"))
+        X_PT = _frame(r.grasp, units, src, join(p, "grasp"))
+        q_home = _joint_vector(r.home, model, units, src, join(p, "home"))
+        q_start = q_home if r.start is None else _joint_vector(r.start, model, units, src,
+                                                               join(p, "start"))
+        for nm, qv in (("home", q_home), ("start", q_start)):
+            bad = (qv < model.q_min - 1e-9) | (qv > model.q_max + 1e-9)
+            if np.any(bad):
+                k = int(np.argmax(bad))
+                f = units.angle_factor if model.is_revolute[k] else L
+                raise src.error(
+                    f"joint {k + 1} ({model.joint_names[k]}) = {qv[k] / f:g} is outside its "
+                    f"limits [{model.q_min[k] / f:g}, {model.q_max[k] / f:g}]",
+                    join(join(p, nm), k))
+        if r.color is not None and not (isinstance(r.color, str) and len(r.color) == 7
+                                        and r.color.startswith("#")):
+            raise src.error(f"color must be '#rrggbb', got {r.color!r}", join(p, "color"))
+        robots.append(RobotPlacement(r.name, model, X_RB, X_PT, q_home, q_start, r.color))
+    o = w.object
+    op = join(path, "object")
+    mass = _finite(o.mass, src, join(op, "mass"))
+    if mass <= 0:
+        raise src.error(f"mass must be positive, got {o.mass}", join(op, "mass"))
+    mass *= units.mass_factor
+    nsize = 2 if o.shape == "cylinder" else 3
+    size = _vector(o.size, nsize, src, join(op, "size"),
+                   "sizes ([radius, length])" if o.shape == "cylinder" else "sizes ([lx, ly, lz])")
+    if np.any(size <= 0):
+        raise src.error(f"sizes must be positive, got {o.size}", join(op, "size"))
+    size = size * L
+    inertia = _inertia(o.inertia, mass, o.shape, size, units, src, join(op, "inertia"))
+    com = _vector(o.com, 3, src, join(op, "com")) * L
+    X_RP0 = _frame(o.pose, units, src, join(op, "pose"), required=False)
+    obj = ObjectSpec(o.name, mass, inertia, o.shape, size, X_RP0, com)
+    obstacles = []
+    for i, ob in enumerate(w.obstacles):
+        p = join(join(path, "obstacles"), i)
+        sz = _vector(ob.size, 3, src, join(p, "size"), "sizes ([lx, ly, lz])")
+        if np.any(sz <= 0):
+            raise src.error(f"sizes must be positive, got {ob.size}", join(p, "size"))
+        obstacles.append(Obstacle(ob.name, _frame(ob.pose, units, src, join(p, "pose"), False),
+                                  sz * L / 2.0))
+    g = (np.array([0.0, 0.0, -9.81]) if w.gravity is None else
+         _vector(w.gravity, 3, src, join(path, "gravity")) * L / units.time_factor ** 2)
+    floor = None if w.floor_z is None else _finite(w.floor_z, src, join(path, "floor_z")) * L
+    return Workcell(w.name or Path(src.name).stem, robots, obj, g, floor, obstacles, units,
+                    src.name)
+
+
+def _via(entry, prev_X, units, src, path) -> ViaSpec:
+    if not isinstance(entry, dict):
+        raise src.error("a via point must be a mapping (pose or translate/rotate, timing)", path)
+    try:
+        v = ViaEntry.model_validate(entry)
+    except ValidationError as exc:
+        raise pydantic_to_input_error(exc, src, path) from None
+    if v.pose is not None and (v.translate is not None or v.rotate is not None):
+        raise src.error("give either pose or translate/rotate, not both", path)
+    if v.pose is not None:
+        X = _frame(v.pose, units, src, join(path, "pose"))
+    else:
+        if v.translate is None and v.rotate is None:
+            raise src.error("missing pose (or translate/rotate relative to the previous point)",
+                            path)
+        X = prev_X.copy()
+        if v.rotate is not None:
+            rp = join(path, "rotate")
+            if set(v.rotate) - {"axis", "angle"} or "axis" not in v.rotate or "angle" not in v.rotate:
+                raise src.error("rotate must be {axis: [x, y, z], angle: a}", rp)
+            axis = _vector(v.rotate["axis"], 3, src, join(rp, "axis"))
+            n = np.linalg.norm(axis)
+            if n < 1e-12:
+                raise src.error("rotation axis must not be zero", join(rp, "axis"))
+            ang = _finite(v.rotate["angle"], src, join(rp, "angle")) * units.angle_factor
+            # rotate about an axis through the frame's origin, axis given in the reference
+            X[:3, :3] = matrices_from_axis_angle(axis / n * ang) @ X[:3, :3]
+        if v.translate is not None:
+            X[:3, 3] += _vector(v.translate, 3, src, join(path, "translate")) * units.length_factor
+    tim = None
+    lim = {}
+    if v.timing is not None and v.duration is not None:
+        raise src.error("give either duration or timing, not both", path)
+    if v.duration is not None:
+        D = _finite(v.duration, src, join(path, "duration"), positive=True) * units.time_factor
+        tim = PhaseTiming.from_duration(D)
+    elif v.timing is not None:
+        t = v.timing
+        tp = join(path, "timing")
+        if t.Tf is not None or t.T1 is not None or t.T2 is not None:
+            for k in ("T1", "T2", "Tf"):
+                if getattr(t, k) is None:
+                    raise src.error("missing required field", join(tp, k))
+            T1, T2, Tf = (_finite(getattr(t, k), src, join(tp, k), nonneg=True) * units.time_factor
+                          for k in ("T1", "T2", "Tf"))
+            _check_order(T1, T2, Tf, src, tp)
+            tim = PhaseTiming(T1, T2, Tf)
+        elif t.duration is not None:
+            tim = PhaseTiming.from_duration(
+                _finite(t.duration, src, join(tp, "duration"), positive=True) * units.time_factor,
+                t.accel_fraction)
+        else:
+            L, A, T = units.length_factor, units.angle_factor, units.time_factor
+            for k, fac in (("v_max", L / T), ("a_max", L / T ** 2), ("w_max", A / T),
+                           ("alpha_max", A / T ** 2)):
+                val = getattr(t, k)
+                if val is not None:
+                    lim[k] = _finite(val, src, join(tp, k), positive=True) * fac
+            if not lim:
+                raise src.error("timing needs T1/T2/Tf, duration, or limits (v_max, a_max, "
+                                "w_max, alpha_max)", tp)
+    else:
+        raise src.error("missing timing: give duration, timing {T1, T2, Tf} or limits", path)
+    return ViaSpec(X, tim, name=v.name, **lim)
+
+
+def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
+    if not isinstance(entry, dict) or len(entry) != 1:
+        raise src.error(f"each phase is a mapping with one key of {', '.join(PHASE_KINDS)}", path)
+    kind, body = next(iter(entry.items()))
+    if kind not in PHASE_KINDS:
+        raise src.error(f"unknown phase {kind!r}: use one of {', '.join(PHASE_KINDS)}", path)
+    body = {} if body is None else body
+    p = join(path, kind)
+    if not isinstance(body, dict):
+        raise src.error("phase options must be a mapping", p)
+    for key in body:
+        if key not in _PHASE_KEYS[kind]:
+            raise src.error(f"unknown field (the {kind} phase takes "
+                            f"{', '.join(sorted(_PHASE_KEYS[kind]))})", join(p, key))
+    ph = Phase(kind)
+    L = units.length_factor
+    if kind in ("home", "return", "retreat"):
+        ph.timing = _timing(body, src, p, units)
+    if kind == "release":
+        D = _finite(body.get("duration", 0.5), src, join(p, "duration"), nonneg=True)
+        ph.timing = PhaseTiming(0.0, 0.0, D * units.time_factor) if D > 0 else PhaseTiming(0, 0, 0)
+    if kind == "single":
+        ph.timing = _timing({k: body[k] for k in ("duration", "timing", "accel_fraction")
+                             if k in body}, src, p, units)
+        at = {}
+        if "approach_duration" in body:
+            at["duration"] = body["approach_duration"]
+        if "approach_timing" in body:
+            at["timing"] = body["approach_timing"]
+        ph.approach_timing = _timing(at, src, p, units)
+        ph.distance = _finite(body.get("approach", 5.0 / L * 0.01), src, join(p, "approach"),
+                              nonneg=True) * L
+    if kind == "retreat":
+        if "distance" in body:
+            ph.distance = _finite(body["distance"], src, join(p, "distance"), nonneg=True) * L
+        else:
+            ph.distance = None
+    if kind == "cooperation":
+        ph.mode = body.get("mode", "stop")
+        if ph.mode not in ("stop", "blend"):
+            raise src.error(f"mode must be stop or blend, got {ph.mode!r}", join(p, "mode"))
+        ph.rotation = body.get("rotation", "euler")
+        if ph.rotation not in ("euler", "axis"):
+            raise src.error(f"rotation must be euler or axis, got {ph.rotation!r}",
+                            join(p, "rotation"))
+        ph.convention = body.get("convention", "ZYX")
+        try:
+            from coopsim.spatial._rotations import _check_convention
+            _check_convention(ph.convention)
+        except InputError as exc:
+            raise src.error(exc.message, join(p, "convention")) from None
+        if "blend_time" in body:
+            ph.blend_time = _finite(body["blend_time"], src, join(p, "blend_time"),
+                                    positive=True) * units.time_factor
+        vias = body.get("vias")
+        if not isinstance(vias, list) or not vias:
+            raise src.error("missing or empty list of via points", join(p, "vias"))
+        prev = X_start
+        for i, ve in enumerate(vias):
+            v = _via(ve, prev, units, src, join(join(p, "vias"), i))
+            ph.vias.append(v)
+            prev = v.X
+    return ph
+
+
+def task_from_data(data, src: Source) -> Task:
+    if not isinstance(data, dict):
+        raise src.error("a task file must be a mapping with units, workcell and phases", "")
+    try:
+        t = TaskEntry.model_validate(data)
+    except ValidationError as exc:
+        raise pydantic_to_input_error(exc, src) from None
+    units = Units.from_mapping(t.units, "units", src.name)
+    wdata = t.workcell
+    wsrc = src
+    wpath = "workcell"
+    if isinstance(wdata, str):  # a separate workcell file
+        wpath_file = (src.base_dir / wdata) if src.base_dir else Path(wdata)
+        wdata, wsrc = load_yaml(wpath_file)
+        wpath = ""
+        if isinstance(wdata, dict) and "workcell" in wdata:
+            wdata, wpath = wdata["workcell"], "workcell"
+    wc = workcell_from_data(wdata, wsrc, units, wpath) if wpath else \
+        workcell_from_data(wdata, wsrc, units, "")
+    rate = _finite(t.rate, src, "rate", positive=True)
+    leader = t.leader
+    if leader is not None and leader not in wc.robot_names:
+        raise src.error(f"unknown robot {leader!r}: the workcell has {', '.join(wc.robot_names)}",
+                        "leader")
+    X_start = wc.object.X_RP0
+    if leader is not None:
+        X_start = X_start @ wc.robot(leader).X_PT
+    phases = []
+    kinds = []
+    for i, pe in enumerate(t.phases):
+        ph = _phase(pe, units, src, join("phases", i), wc, X_start)
+        if ph.kind in kinds:
+            raise src.error(f"phase {ph.kind!r} appears twice", join("phases", i))
+        if kinds and PHASE_KINDS.index(ph.kind) < PHASE_KINDS.index(kinds[-1]):
+            raise src.error(f"phase {ph.kind!r} cannot come after {kinds[-1]!r} (order: "
+                            f"{', '.join(PHASE_KINDS)})", join("phases", i))
+        kinds.append(ph.kind)
+        phases.append(ph)
+    if "cooperation" not in kinds:
+        raise src.error("a task needs a cooperation phase", "phases")
+    if "single" not in kinds and kinds[0] != "cooperation":
+        pass
+    sf = _finite(t.speed_fraction, src, "speed_fraction", positive=True)
+    if sf > 1:
+        raise src.error(f"speed_fraction must be within (0, 1], got {sf}", "speed_fraction")
+    return Task(t.name or Path(src.name).stem, wc, phases, rate, leader, sf,
+                _finite(t.manipulability_min, src, "manipulability_min", nonneg=True), src.name)
+
+
+def load_task(path) -> Task:
+    """Load a task file (workcell + phases) into a :class:`Task` (SI units)."""
+    data, src = load_yaml(path)
+    return task_from_data(data, src)
+
+
+def load_task_text(text: str, name: str = "<task>", base_dir=None) -> Task:
+    """Load a task from YAML text (for tests and the Python API)."""
+    data, src = load_yaml_text(text, name, Path(base_dir) if base_dir else None)
+    return task_from_data(data, src)

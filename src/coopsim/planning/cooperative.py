@@ -1,0 +1,78 @@
+"""The paper's cooperative kinematics, section II: equations (1)-(6), each once.
+
+Shapes: poses ``(N, 4, 4)``, twists ``[v; omega]`` and accelerations ``[a; alpha]``
+``(N, 6)``. Names follow the monogram notation: ``X_RP`` object in reference,
+``X_RB`` base in reference, ``X_PT`` grasp, ``X_BT`` tool in base.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from coopsim.planning.assemble import tool_targets_from_object  # equation (1)
+from coopsim.spatial import rotation_angle_between
+
+__all__ = ["tool_targets_from_object", "tool_motion_from_object", "twists_in_base",
+           "constraint_residuals"]
+
+
+def tool_motion_from_object(X_RP, V_RP, A_RP, X_PT):
+    """Equations (4) and (6) in the reference frame: a tool's motion from the object's.
+
+    Parameters
+    ----------
+    X_RP : (N, 4, 4) object poses in R
+    V_RP : (N, 6) object twist ``[v; omega]`` (velocity of the object-frame origin), in R
+    A_RP : (N, 6) object acceleration ``[a; alpha]``, in R
+    X_PT : (4, 4) grasp (tool frame in object frame), constant
+
+    Returns
+    -------
+    X_RT : (N, 4, 4)
+    V_RT : (N, 6) equation (4): ``v_T = v + omega x p_i``, ``omega_T = omega``
+        (``h_i^T v`` with ``h_i = [[I, 0], [skew(p_i), I]]``)
+    A_RT : (N, 6) equation (6) (in R): ``a_T = a + alpha x p_i + omega x (omega x p_i)``,
+        ``alpha_T = alpha``
+
+    ``p_i = R_RP @ p_PT``, the vector from the object origin to the tool origin, in R.
+    """
+    X_RP = np.asarray(X_RP, dtype=float)
+    V_RP = np.asarray(V_RP, dtype=float)
+    A_RP = np.asarray(A_RP, dtype=float)
+    X_RT = X_RP @ X_PT
+    p = X_RP[:, :3, :3] @ np.asarray(X_PT)[:3, 3]
+    v, w = V_RP[:, :3], V_RP[:, 3:]
+    a, al = A_RP[:, :3], A_RP[:, 3:]
+    V_RT = np.concatenate([v + np.cross(w, p), w], axis=1)
+    N_i = np.cross(w, np.cross(w, p))                      # the paper's N_i (linear part)
+    A_RT = np.concatenate([a + np.cross(al, p) + N_i, al], axis=1)
+    return X_RT, V_RT, A_RT
+
+
+def twists_in_base(X_RB, V_R) -> np.ndarray:
+    """Equation (5) (and the base-frame part of (6)): ``R_i^T @ V`` with
+    ``R_i = blockdiag(R_RB, R_RB)``: a twist or acceleration in R expressed in base B."""
+    R = np.asarray(X_RB)[:3, :3]
+    V_R = np.asarray(V_R, dtype=float)
+    return np.concatenate([V_R[:, :3] @ R, V_R[:, 3:] @ R], axis=1)
+
+
+def constraint_residuals(X_RB, X_RP, X_PT, X_BT):
+    """Residuals of conditions (2) and (3) for achieved tool poses ``X_BT`` ``(N, 4, 4)``.
+
+    (2)  ``p(Y) - R(B)^T (R(X) p(C) + p(X) - p(B)) = 0``
+    (3)  ``R(Y) - R(B)^T R(X) R(C) = 0``
+
+    Returns the position residual norm (m) and the rotation residual angle (rad), ``(N,)``.
+    """
+    X_RB = np.asarray(X_RB)
+    X_RP = np.asarray(X_RP)
+    X_BT = np.asarray(X_BT)
+    RB, pB = X_RB[:3, :3], X_RB[:3, 3]
+    RC, pC = np.asarray(X_PT)[:3, :3], np.asarray(X_PT)[:3, 3]
+    RX, pX = X_RP[:, :3, :3], X_RP[:, :3, 3]
+    p_expected = (RX @ pC + pX - pB) @ RB                  # R(B)^T (...) for row vectors
+    R_expected = RB.T @ RX @ RC
+    pos = np.linalg.norm(X_BT[:, :3, 3] - p_expected, axis=-1)
+    rot = rotation_angle_between(X_BT[:, :3, :3], R_expected)
+    return pos, rot

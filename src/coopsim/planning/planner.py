@@ -1,0 +1,445 @@
+"""The cooperative task planner (sections II and V of the paper).
+
+:func:`plan_task` turns a :class:`~coopsim.planning.task.Task` into a
+:class:`~coopsim.planning.plan.Plan` on one common time base:
+
+1. every phase is sampled on the global grid ``t_k = k / rate`` (phase durations are
+   rounded up to whole samples; a motion that ends earlier holds its end state);
+2. joint-space phases (home, the move to pre-grasp, return) use the paper's S(t) in
+   joint space, all joints of a robot finishing together;
+3. Cartesian phases (approach, cooperation, retreat) give each tool's pose, twist and
+   acceleration in the reference frame (equations (1), (4), (6)), expressed in the
+   robot's base (equation (5)); inverse kinematics runs along the whole path at once
+   (one branch, chosen at the path's start), joint rates follow through the Jacobian
+   (least squares for 5-DOF arms, with the residual of what the arm cannot follow);
+4. the status bits are set per robot and sample; interference and dynamics, when
+   asked for, add theirs; the report summarises.
+
+Everything is batched over samples: the only Python loops run over phases, robots
+and joints.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from coopsim.planning.assemble import robot_trajectory
+from coopsim.planning.cooperative import (constraint_residuals, tool_motion_from_object,
+                                          tool_targets_from_object, twists_in_base)
+from coopsim.planning.plan import PHASE_CODE, Plan
+from coopsim.planning.status import Status
+from coopsim.planning.task import Phase, PhaseTiming, Task
+from coopsim.robots.ik import inverse_kinematics
+from coopsim.robots.kinematics import fk_frames, jacobian_dot_qd, jacobian_from_frames
+from coopsim.spatial import invert_transforms, transforms_from
+from coopsim.trajectory.joint import JointMove
+from coopsim.trajectory.path import CartesianPath, ViaPoint
+from coopsim.trajectory.timelaw import Timing
+
+#: Straight-line approach/retreat speed used when no timing is given (m/s).
+DEFAULT_LINEAR_SPEED = 0.05
+#: Shortest automatic motion (s).
+MIN_MOTION_TIME = 0.5
+#: Orientation off the reachable plane tolerated as numerical noise (rad).
+ORIENTATION_TOL = 1e-6
+#: Default accel/decel fraction of an automatic timing.
+ACCEL_FRACTION = 0.25
+
+
+@dataclass
+class _Seg:
+    """Per-robot samples of one phase (local to the phase)."""
+
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    X_BT_target: np.ndarray
+    V_BT: np.ndarray
+    grasped: np.ndarray
+    orientation_off: np.ndarray
+    twist_residual: np.ndarray
+    unreachable: np.ndarray
+    reach_excess: np.ndarray
+
+
+def _timing(pt: PhaseTiming | None, auto_duration: float) -> Timing:
+    if pt is not None and pt.given:
+        return Timing(pt.T1, pt.T2, pt.Tf)
+    D = max(auto_duration, MIN_MOTION_TIME) if auto_duration > 0 else 0.0
+    return Timing(ACCEL_FRACTION * D, (1 - ACCEL_FRACTION) * D, D)
+
+
+def _joint_auto_duration(model, q0, q1, speed_fraction) -> float:
+    """Shortest Tf of S(t) whose peak speed K |dq| = |dq| / ((1 - f) Tf) keeps every
+    joint within ``speed_fraction`` of its speed limit (1 rad/s or 0.2 m/s when none)."""
+    dq = np.abs(np.asarray(q1) - np.asarray(q0))
+    if not np.any(dq > 1e-12):
+        return 0.0
+    default = np.where(model.is_revolute, 1.0, 0.2)
+    v = np.where(np.isfinite(model.qd_max), model.qd_max, default) * speed_fraction
+    return float(np.max(dq / (v * (1 - ACCEL_FRACTION))))
+
+
+def _line_auto_duration(distance: float) -> float:
+    return distance / (DEFAULT_LINEAR_SPEED * (1 - ACCEL_FRACTION)) if distance > 1e-12 else 0.0
+
+
+def _n_steps(duration: float, dt: float) -> int:
+    return int(math.ceil(duration / dt - 1e-9)) if duration > 0 else 0
+
+
+class _Planner:
+    def __init__(self, task: Task, progress=None):
+        self.task = task
+        self.wc = task.workcell
+        self.dt = 1.0 / task.rate
+        self.progress = progress
+        nR = len(self.wc.robots)
+        self.segs: list[list[_Seg]] = [[] for _ in range(nR)]
+        self.phase_codes: list[np.ndarray] = []
+        self.obj: list[tuple] = []          # (X_RP, V_RP, A_RP) per phase
+        self.phase_spans: list[tuple[str, float, float]] = []
+        self.t_now = 0.0
+        self.q_now = [r.q_start.copy() for r in self.wc.robots]
+        self.X_RP_now = self.wc.object.X_RP0.copy()
+        self.first = True
+        # leader-follower: the object frame is the leader's tool frame
+        self.X_PT = [r.X_PT for r in self.wc.robots]
+        self.X_PL = np.eye(4)    # leader tool -> object correction (object in leader frame)
+        if task.leader is not None:
+            X_PT_lead = self.wc.robot(task.leader).X_PT
+            self.X_PT = [invert_transforms(X_PT_lead) @ X for X in self.X_PT]
+            self.X_PL = invert_transforms(X_PT_lead)   # object frame in leader-tool frame
+        self.ik_failures: list[str] = []
+
+    # --- sampling ------------------------------------------------------------------
+    def _local_times(self, duration: float) -> np.ndarray:
+        m = _n_steps(duration, self.dt)
+        j0 = 0 if self.first else 1
+        return np.arange(j0, m + 1) * self.dt
+
+    # --- per-robot motions -----------------------------------------------------------
+    def _joint_seg(self, i, move: JointMove | None, tau, q_hold) -> _Seg:
+        n = len(q_hold)
+        N = len(tau)
+        if move is None or move.duration <= 0:
+            q = np.broadcast_to(q_hold, (N, n)).copy()
+            qd = np.zeros((N, n))
+            qdd = np.zeros((N, n))
+        else:
+            q, qd, qdd = move.evaluate(tau)
+        return self._seg_from_joint(i, q, qd, qdd)
+
+    def _seg_from_joint(self, i, q, qd, qdd, grasped=False) -> _Seg:
+        m = self.wc.robots[i].model
+        N = len(q)
+        frames = fk_frames(q, **m.dh_args())
+        X = frames[:, -1] @ m.X_tool
+        J = jacobian_from_frames(frames, m.X_tool, m.is_revolute, m.modified)
+        return _Seg(q, qd, qdd, X, np.einsum("nij,nj->ni", J, qd), np.full(N, grasped),
+                    np.zeros(N), np.zeros(N), np.zeros(N, bool), np.zeros(N))
+
+    def _cartesian_seg(self, i, X_RT, V_RT, A_RT, seed, grasped) -> _Seg:
+        """IK along a tool path given in R, joint rates through the Jacobian."""
+        rp = self.wc.robots[i]
+        m = rp.model
+        X_BT = invert_transforms(rp.X_RB) @ X_RT
+        V_B = twists_in_base(rp.X_RB, V_RT)                    # equation (5)
+        A_B = twists_in_base(rp.X_RB, A_RT)                    # equation (6), base frame
+        res, q = self._ik_path(i, X_BT, seed)
+        frames = fk_frames(q, **m.dh_args())
+        J = jacobian_from_frames(frames, m.X_tool, m.is_revolute, m.modified)
+        Jp = np.linalg.pinv(J, rcond=1e-10)
+        qd = np.einsum("nij,nj->ni", Jp, V_B)
+        resid = np.linalg.norm(np.einsum("nij,nj->ni", J, qd) - V_B, axis=-1)
+        bias = jacobian_dot_qd(frames, m.X_tool, m.is_revolute, qd, m.modified)
+        qdd = np.einsum("nij,nj->ni", Jp, A_B - bias)
+        off = np.asarray(res.orientation_off, dtype=float)
+        unreach = ~np.asarray(res.reachable, dtype=bool)
+        excess = np.asarray(getattr(res, "reach_excess", np.zeros(len(q))), dtype=float)
+        N = len(q)
+        return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess)
+
+    def _ik_path(self, i, X_BT, seed, lookahead=None):
+        """IK along a path of tool poses in the base frame, on one branch throughout.
+
+        Closed form: every branch is solved for the whole path (and ``lookahead``, the
+        poses the robot must reach later on the same branch); the branch kept is the
+        one feasible everywhere (reachable, within limits after 2 pi shifts) whose
+        start is nearest the seed; if none is, the one with the fewest bad samples.
+        Numerical: warm-started along the path from the seed.
+        """
+        m = self.wc.robots[i].model
+        probe = inverse_kinematics(m, X_BT[:1], seed=seed)
+        if probe.method != "closed_form":
+            res = inverse_kinematics(m, X_BT, seed=seed, path=True)
+            return res, _unwrap_to_seed(res.q, seed, m)
+        allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
+        best = None
+        for b in range(4):
+            r = inverse_kinematics(m, allX, seed=seed, branch=b)
+            q = _unwrap_to_seed(r.q, seed, m)
+            bad = ~np.asarray(r.reachable) | (np.asarray(r.orientation_off) > ORIENTATION_TOL)
+            bad |= ~m.within_limits(q)
+            cost = (int(bad.sum()), float(np.sum((q[0] - seed) ** 2)))
+            if best is None or cost < best[0]:
+                best = (cost, b)
+        b = best[1]
+        res = inverse_kinematics(m, X_BT, seed=seed, branch=b)
+        return res, _unwrap_to_seed(res.q, seed, m)
+
+    def _ik_point(self, i, X_RT, seed, lookahead=None):
+        rp = self.wc.robots[i]
+        X_BT = invert_transforms(rp.X_RB) @ X_RT
+        res, q = self._ik_path(i, X_BT[None], seed, lookahead)
+        return q[0], res
+
+    def _lookahead(self, i, X_RT_pre, X_RT_g, n=40):
+        """Tool poses (base frame) robot ``i`` must reach after the pre-grasp on the same
+        branch: the approach line and a coarse sampling of the cooperation path."""
+        rp = self.wc.robots[i]
+        X_R = [X_RT_g[None]]
+        coop = [ph for ph in self.task.phases if ph.kind == "cooperation"]
+        if coop:
+            path = self._object_path(coop[0])
+            s = path.evaluate(np.linspace(0.0, path.duration, n))
+            X_R.append(s.X @ self.X_PT[i])
+        return invert_transforms(rp.X_RB) @ np.concatenate(X_R)
+
+    def _object_path(self, ph: Phase, X_start=None):
+        if X_start is None:
+            X_start = self.X_RP_now @ invert_transforms(self.X_PL)
+        vias = [ViaPoint(v.X, timing=None if v.timing is None else
+                         Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
+                         v_max=v.v_max, a_max=v.a_max, w_max=v.w_max, alpha_max=v.alpha_max,
+                         name=v.name) for v in ph.vias]
+        kw = {}
+        if ph.mode == "blend" and ph.blend_time is not None:
+            kw["blend_time"] = ph.blend_time
+        return CartesianPath(X_start, vias, mode=ph.mode, rotation=ph.rotation,
+                             convention=ph.convention, **kw)
+
+    # --- phases ------------------------------------------------------------------------
+    def _append(self, kind: str, tau, segs, obj):
+        for i, s in enumerate(segs):
+            self.segs[i].append(s)
+            self.q_now[i] = s.q[-1].copy()
+        self.phase_codes.append(np.full(len(tau), PHASE_CODE[kind], dtype=np.int8))
+        self.obj.append(obj)
+        t0 = self.t_now
+        if len(tau):
+            self.t_now = t0 + tau[-1] if not self.first else tau[-1]
+        self.phase_spans.append((kind, t0, self.t_now))
+        self.first = False
+
+    def _static_object(self, N):
+        return (np.broadcast_to(self.X_RP_now, (N, 4, 4)).copy(), np.zeros((N, 6)),
+                np.zeros((N, 6)))
+
+    def phase_joint(self, ph: Phase, targets, kind: str, grasped=False):
+        tf = self.task.speed_fraction
+        moves = []
+        for i, rp in enumerate(self.wc.robots):
+            auto = _joint_auto_duration(rp.model, self.q_now[i], targets[i], tf)
+            tim = _timing(ph.timing, auto) if auto > 0 or ph.timing.given else Timing(0, 0, 0)
+            moves.append(JointMove(self.q_now[i], targets[i], timing=tim) if tim.Tf > 0 else None)
+        D = max([mv.duration for mv in moves if mv is not None] + [0.0])
+        tau = self._local_times(D)
+        segs = [self._joint_seg(i, moves[i], tau, self.q_now[i]) for i in range(len(moves))]
+        self._append(kind, tau, segs, self._static_object(len(tau)))
+
+    def phase_single(self, ph: Phase):
+        """Each robot: joint move home -> pre-grasp, then a straight line in to the grasp;
+        robots that finish early wait (hold) until all are at their grasps."""
+        plans = []
+        for i, rp in enumerate(self.wc.robots):
+            X_RT_g = self.X_RP_now @ rp.X_PT
+            X_RT_pre = X_RT_g @ transforms_from(None, [0.0, 0.0, -ph.distance])
+            look = self._lookahead(i, X_RT_pre, X_RT_g)
+            q_pre, _ = self._ik_point(i, X_RT_pre, self.q_now[i], look)
+            auto = _joint_auto_duration(rp.model, self.q_now[i], q_pre, self.task.speed_fraction)
+            tim = _timing(ph.timing, auto) if auto > 0 or ph.timing.given else Timing(0, 0, 0)
+            move = JointMove(self.q_now[i], q_pre, timing=tim) if tim.Tf > 0 else None
+            atim = _timing(ph.approach_timing, _line_auto_duration(ph.distance))
+            path = (CartesianPath(X_RT_pre, [ViaPoint(X_RT_g, timing=atim)], rotation="axis")
+                    if atim.Tf > 0 else None)
+            plans.append((move, path, q_pre, X_RT_g))
+        D = max((mv.duration if mv else 0.0) + (pa.duration if pa else 0.0)
+                for mv, pa, _, _ in plans)
+        tau = self._local_times(D)
+        segs = []
+        for i, (move, path, q_pre, X_RT_g) in enumerate(plans):
+            D1 = move.duration if move else 0.0
+            in_move = tau <= D1 + 1e-12
+            s1 = self._joint_seg(i, move, tau[in_move], self.q_now[i])
+            if path is not None and np.any(~in_move):
+                sp = path.evaluate(np.clip(tau[~in_move] - D1, 0.0, path.duration))
+                s2 = self._cartesian_seg(i, sp.X, sp.V, sp.A, q_pre, grasped=False)
+            else:
+                rest = int(np.sum(~in_move))
+                s2 = self._seg_from_joint(i, np.broadcast_to(q_pre, (rest, len(q_pre))).copy(),
+                                          np.zeros((rest, len(q_pre))),
+                                          np.zeros((rest, len(q_pre))))
+            segs.append(_concat([s1, s2]))
+        self._append("single", tau, segs, self._static_object(len(tau)))
+
+    def phase_cooperation(self, ph: Phase):
+        path = self._object_path(ph)
+        tau = self._local_times(path.duration)
+        s = path.evaluate(tau)
+        segs = []
+        for i in range(len(self.wc.robots)):
+            X_RT, V_RT, A_RT = tool_motion_from_object(s.X, s.V, s.A, self.X_PT[i])
+            segs.append(self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True))
+        # the real object: path frame -> object frame (identity unless leader-follower)
+        obj = tool_motion_from_object(s.X, s.V, s.A, self.X_PL)
+        self._append("cooperation", tau, segs, obj)
+        self.X_RP_now = obj[0][-1].copy()
+
+    def phase_release(self, ph: Phase):
+        D = ph.timing.Tf or 0.0
+        tau = self._local_times(D)
+        segs = [self._joint_seg(i, None, tau, self.q_now[i]) for i in range(len(self.wc.robots))]
+        self._append("release", tau, segs, self._static_object(len(tau)))
+
+    def phase_retreat(self, ph: Phase, distance: float):
+        paths = []
+        for i, rp in enumerate(self.wc.robots):
+            m = rp.model
+            X_RT = rp.X_RB @ (fk_frames(self.q_now[i][None], **m.dh_args())[0, -1] @ m.X_tool)
+            X_RT_back = X_RT @ transforms_from(None, [0.0, 0.0, -distance])
+            tim = _timing(ph.timing, _line_auto_duration(distance))
+            paths.append(CartesianPath(X_RT, [ViaPoint(X_RT_back, timing=tim)], rotation="axis")
+                         if tim.Tf > 0 else None)
+        D = max([p.duration for p in paths if p is not None] + [0.0])
+        tau = self._local_times(D)
+        segs = []
+        for i, p in enumerate(paths):
+            if p is None:
+                segs.append(self._joint_seg(i, None, tau, self.q_now[i]))
+            else:
+                sp = p.evaluate(np.clip(tau, 0.0, p.duration))
+                segs.append(self._cartesian_seg(i, sp.X, sp.V, sp.A, self.q_now[i], False))
+        self._append("retreat", tau, segs, self._static_object(len(tau)))
+
+    def run(self) -> Plan:
+        approach = 0.05
+        for k, ph in enumerate(self.task.phases):
+            if self.progress:
+                self.progress(k, len(self.task.phases), ph.kind)
+            if ph.kind == "home":
+                self.phase_joint(ph, [r.q_home for r in self.wc.robots], "home")
+            elif ph.kind == "single":
+                approach = ph.distance
+                self.phase_single(ph)
+            elif ph.kind == "cooperation":
+                self.phase_cooperation(ph)
+            elif ph.kind == "release":
+                self.phase_release(ph)
+            elif ph.kind == "retreat":
+                self.phase_retreat(ph, approach if ph.distance is None else ph.distance)
+            elif ph.kind == "return":
+                self.phase_joint(ph, [r.q_home for r in self.wc.robots], "return")
+        return self._assemble()
+
+    def _assemble(self) -> Plan:
+        phase = np.concatenate(self.phase_codes)
+        N = len(phase)
+        t = np.arange(N) * self.dt
+        X_RP = np.concatenate([o[0] for o in self.obj])
+        V_RP = np.concatenate([o[1] for o in self.obj])
+        A_RP = np.concatenate([o[2] for o in self.obj])
+        robots = []
+        for i, segs in enumerate(self.segs):
+            s = _concat(segs)
+            rt = robot_trajectory(self.wc, i, t, s.q, s.qd, s.qdd, X_BT_target=s.X_BT_target,
+                                  V_BT_target=s.V_BT, grasped=s.grasped,
+                                  orientation_off=s.orientation_off,
+                                  twist_residual=s.twist_residual)
+            rt.values = {}
+            robots.append((rt, s))
+        plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
+                    robots=[r for r, _ in robots], workcell=self.wc, task_name=self.task.name)
+        plan.phase_spans = self.phase_spans
+        for i, (rt, s) in enumerate(robots):
+            set_kinematic_status(plan, i, s.unreachable, s.reach_excess,
+                                 self.task.manipulability_min)
+        return plan
+
+
+def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: float) -> None:
+    """Set UNREACHABLE, ORIENTATION_OUT_OF_REACH, JOINT_LIMIT, JOINT_SPEED_LIMIT and
+    NEAR_SINGULAR for robot ``i`` with their worst values per sample."""
+    rt = plan.robots[i]
+    m = plan.workcell.robots[i].model
+    plan.set_status(i, Status.UNREACHABLE, unreachable, reach_excess)
+    plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, rt.orientation_off > ORIENTATION_TOL,
+                    rt.orientation_off)
+    excess = np.maximum(m.q_min - rt.q, rt.q - m.q_max).max(axis=1)
+    plan.set_status(i, Status.JOINT_LIMIT, excess > 1e-9, excess)
+    ratio = (np.abs(rt.qd) / m.qd_max).max(axis=1)
+    plan.set_status(i, Status.JOINT_SPEED_LIMIT, ratio > 1.0 + 1e-9, ratio)
+    plan.set_status(i, Status.NEAR_SINGULAR, rt.manipulability < w_min, rt.manipulability)
+
+
+def _concat(segs: list[_Seg]) -> _Seg:
+    segs = [s for s in segs if len(s.q)]
+    if len(segs) == 1:
+        return segs[0]
+    return _Seg(*[np.concatenate([getattr(s, f) for s in segs])
+                  for f in _Seg.__dataclass_fields__])
+
+
+def _unwrap_to_seed(q, seed, model):
+    """Make revolute joints continuous along the path, starting nearest ``seed``, then
+    shift each joint's whole path by the multiple of 2 pi that fits it within the joint
+    limits (nearest the seed among those that fit; unchanged when none fits)."""
+    q = np.array(q, dtype=float)
+    if seed is None or len(q) == 0:
+        return q
+    rev = model.is_revolute
+    seed = np.asarray(seed, dtype=float)
+    q[:, rev] = np.unwrap(np.vstack([seed[rev], q[:, rev]]), axis=0)[1:]
+    for k in np.nonzero(rev)[0]:
+        lo, hi = q[:, k].min(), q[:, k].max()
+        best = None
+        for m in range(-2, 3):
+            sh = 2 * np.pi * m
+            if lo + sh >= model.q_min[k] - 1e-9 and hi + sh <= model.q_max[k] + 1e-9:
+                cost = abs(q[0, k] + sh - seed[k])
+                if best is None or cost < best[0]:
+                    best = (cost, sh)
+        if best is not None:
+            q[:, k] += best[1]
+    return q
+
+
+def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
+              progress=None, clearance: float = 0.0, margin: float = 0.0) -> Plan:
+    """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
+
+    ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
+    inverse dynamics (torques, TORQUE_LIMIT bits), when those modules are available.
+    ``progress(k, n_phases, kind)`` is called before each phase.
+    """
+    t0 = time.perf_counter()
+    plan = _Planner(task, progress).run()
+    timings = {"kinematics_s": time.perf_counter() - t0}
+    if interference:
+        t1 = time.perf_counter()
+        from coopsim.interference.check import check_interference
+        check_interference(plan, clearance=clearance, margin=margin)
+        timings["interference_s"] = time.perf_counter() - t1
+    if dynamics:
+        t1 = time.perf_counter()
+        from coopsim.dynamics.evaluate import evaluate_dynamics
+        evaluate_dynamics(plan)
+        timings["dynamics_s"] = time.perf_counter() - t1
+    from coopsim.planning.report import build_report
+    plan.report = build_report(plan, task)
+    plan.report["timings"] = timings
+    return plan

@@ -1,0 +1,117 @@
+"""The feasibility report of a plan: what is feasible, what is not, when, by how much.
+
+:func:`build_report` returns plain JSON-able data (SI units, radians); rendering in
+the file's units is done by :mod:`coopsim.cli.report`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from coopsim.planning.cooperative import constraint_residuals
+from coopsim.planning.plan import PHASES, Plan
+from coopsim.planning.status import Status
+
+
+def _argext(values, fn):
+    if len(values) == 0:
+        return None, None
+    k = int(fn(values))
+    return float(values[k]), k
+
+
+def phase_summary(plan: Plan, i: int, mask) -> dict:
+    """Per robot and phase: reachable, smallest joint-limit margin, peak speed against
+    its limit, smallest manipulability, worst constraint residual."""
+    rt = plan.robots[i]
+    m = plan.workcell.robots[i].model
+    t = plan.t[mask]
+    if not np.any(mask):
+        return {}
+    q, qd = rt.q[mask], rt.qd[mask]
+    margin = np.minimum(q - m.q_min, m.q_max - q)            # (M, n)
+    k_s, k_j = np.unravel_index(np.argmin(margin), margin.shape)
+    ratio = np.abs(qd) / m.qd_max
+    speed = np.abs(qd)
+    s_s, s_j = np.unravel_index(np.argmax(ratio if np.any(np.isfinite(m.qd_max)) else speed),
+                                ratio.shape)
+    w, kw = _argext(rt.manipulability[mask], np.argmin)
+    st = rt.status[mask]
+    pe, ke = _argext(rt.pos_error[mask], np.argmax)
+    re, kr = _argext(rt.rot_error[mask], np.argmax)
+    return {
+        "reachable": bool(not np.any(st & (Status.UNREACHABLE | Status.ORIENTATION_OUT_OF_REACH))),
+        "min_limit_margin": float(margin[k_s, k_j]), "min_limit_margin_joint": int(k_j),
+        "min_limit_margin_time": float(t[k_s]),
+        "peak_speed": float(speed[s_s, s_j]), "peak_speed_joint": int(s_j),
+        "peak_speed_limit": float(m.qd_max[s_j]), "peak_speed_ratio": float(ratio[s_s, s_j]),
+        "peak_speed_time": float(t[s_s]),
+        "min_manipulability": w, "min_manipulability_time": float(t[kw]),
+        "max_pos_error": pe, "max_rot_error": re,
+        "max_twist_residual": float(rt.twist_residual[mask].max()),
+        "status_bits": int(np.bitwise_or.reduce(st)) if len(st) else 0,
+    }
+
+
+def violations(plan: Plan) -> list[dict]:
+    """The first occurrence and the worst value of each status kind per robot."""
+    out = []
+    for i, rt in enumerate(plan.robots):
+        for bit in Status:
+            mask = (rt.status & int(bit)) != 0
+            if not np.any(mask):
+                continue
+            k_first = int(np.argmax(mask))
+            vals = rt.values.get(bit)
+            worst, k_worst = None, None
+            if vals is not None:
+                v = np.where(mask, vals, np.nan)
+                if np.any(np.isfinite(v)):
+                    # NEAR_SINGULAR: worst is the smallest manipulability
+                    k_worst = int(np.nanargmin(v) if bit == Status.NEAR_SINGULAR else
+                                  np.nanargmax(v))
+                    worst = float(v[k_worst])
+            out.append({"robot": rt.name, "status": bit.name, "count": int(mask.sum()),
+                        "first_time": float(plan.t[k_first]),
+                        "first_phase": PHASES[plan.phase[k_first]],
+                        "worst_value": worst,
+                        "worst_time": None if k_worst is None else float(plan.t[k_worst])})
+    out.sort(key=lambda v: v["first_time"])
+    return out
+
+
+def build_report(plan: Plan, task=None) -> dict:
+    """The report as plain data (SI units)."""
+    wc = plan.workcell
+    robots = []
+    worst_pos, worst_rot = 0.0, 0.0
+    for i, rt in enumerate(plan.robots):
+        phases = {}
+        for code in np.unique(plan.phase):
+            phases[PHASES[code]] = phase_summary(plan, i, plan.phase == code)
+        g = rt.grasped
+        if np.any(g):
+            # conditions (2) and (3) on the achieved poses while the object is held
+            X_PT = wc.robots[i].X_PT
+            pos, rot = constraint_residuals(wc.robots[i].X_RB, plan.X_RP[g], X_PT, rt.X_BT[g])
+            worst_pos = max(worst_pos, float(pos.max()))
+            worst_rot = max(worst_rot, float(rot.max()))
+        robots.append({"name": rt.name, "model": wc.robots[i].model.name, "phases": phases,
+                       "status_bits": int(np.bitwise_or.reduce(rt.status))})
+    rep = {
+        "task": plan.task_name, "feasible": plan.feasible, "n_samples": int(plan.n_samples),
+        "duration": float(plan.t[-1]) if plan.n_samples else 0.0,
+        "rate": float(1.0 / (plan.t[1] - plan.t[0])) if plan.n_samples > 1 else None,
+        "phases": [{"phase": k, "start": a, "end": b} for k, a, b in plan.phase_spans],
+        "robots": robots, "violations": violations(plan),
+        "constraint_residual": {"position": worst_pos, "rotation": worst_rot},
+    }
+    if plan.interference is not None and hasattr(plan.interference, "to_dict"):
+        d = plan.interference.to_dict()
+        rep["interference"] = {k: v for k, v in d.items()
+                               if not isinstance(v, list) or len(v) < 64}
+    if plan.dynamics is not None and hasattr(plan.dynamics, "to_dict"):
+        d = plan.dynamics.to_dict()
+        rep["dynamics"] = {k: v for k, v in d.items()
+                           if not isinstance(v, list) or len(v) < 64}
+    return rep

@@ -1,0 +1,94 @@
+"""A task: the phases a workcell runs through, in order (the paper's section V).
+
+Phases: ``home`` (each robot from its current configuration to home), ``single``
+(each robot alone from home to a pre-grasp pose backed off along its tool axis, then a
+straight line in to the grasp; robots wait for each other), ``cooperation`` (the object
+path), ``release`` (grippers open: a dwell), ``retreat`` (straight line back along
+each tool axis) and ``return`` (joint move back home).
+All values SI / radians.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from coopsim.planning.workcell import Workcell
+
+
+@dataclass
+class PhaseTiming:
+    """Timing of one motion: explicit ``T1 <= T2 <= Tf`` (s), or ``None`` for automatic."""
+
+    T1: float | None = None
+    T2: float | None = None
+    Tf: float | None = None
+
+    @classmethod
+    def from_duration(cls, duration: float, accel_fraction: float = 0.25) -> "PhaseTiming":
+        return cls(accel_fraction * duration, (1 - accel_fraction) * duration, duration)
+
+    @property
+    def given(self) -> bool:
+        return self.Tf is not None
+
+
+@dataclass
+class ViaSpec:
+    """One via point of the cooperation path: the target pose and its segment's timing.
+
+    ``X`` is the pose (object frame in reference, or the leader's tool frame in
+    leader-follower mode). Timing: ``timing`` (times) or limits (``v_max`` m/s, ``a_max``
+    m/s^2, ``w_max`` rad/s, ``alpha_max`` rad/s^2).
+    """
+
+    X: np.ndarray
+    timing: PhaseTiming | None = None
+    v_max: float | None = None
+    a_max: float | None = None
+    w_max: float | None = None
+    alpha_max: float | None = None
+    name: str | None = None
+
+
+@dataclass
+class Phase:
+    """One phase of a task.
+
+    kind : one of ``home, single, cooperation, release, retreat, return``
+    timing : the phase's motion timing (for ``single``: the joint move to pre-grasp)
+    approach_timing : ``single``: timing of the straight line in to the grasp
+    distance : ``single``/``retreat``: the back-off along the tool axis (m)
+    vias, mode, rotation, convention, blend_time : ``cooperation`` path options
+    """
+
+    kind: str
+    timing: PhaseTiming = field(default_factory=PhaseTiming)
+    approach_timing: PhaseTiming = field(default_factory=PhaseTiming)
+    distance: float = 0.05
+    vias: list[ViaSpec] = field(default_factory=list)
+    mode: str = "stop"
+    rotation: str = "euler"
+    convention: str = "ZYX"
+    blend_time: float | None = None
+
+
+@dataclass
+class Task:
+    """A workcell and the phases to run in it.
+
+    rate : samples per second of the plan's common time base
+    leader : name of the leading robot (leader-follower variant) or None (object path)
+    speed_fraction : automatic joint-move timing uses this fraction of each speed limit
+    manipulability_min : NEAR_SINGULAR threshold
+    """
+
+    name: str
+    workcell: Workcell
+    phases: list[Phase]
+    rate: float = 100.0
+    leader: str | None = None
+    speed_fraction: float = 0.5
+    manipulability_min: float = 1e-4
+    source: str = ""

@@ -1,0 +1,339 @@
+"""Closed-form inverse kinematics of the Rhino XR-3 and arms of the same structure.
+
+Structure (standard DH, 5 revolute joints): ``alpha = [-90, 0, 0, -90, *]`` deg,
+``a1 = 0``, ``d2 = d3 = d4 = 0``; any ``d1, a2, a3, a4, d5``, joint offsets ``theta``,
+``a5``, ``alpha5``, ``X_base`` and ``X_tool``. Joints 2-4 turn about parallel
+horizontal axes, so the arm moves its tool in the vertical plane through the base
+axis, turned by the waist q1; the tool roll q5 turns about the approach vector.
+
+Method (R. J. Schilling, *Fundamentals of Robotics*, 1990, pp. 62-64), with ``p`` the
+position and ``r3`` the approach vector (third column) of the wrist target
+``W = A_1 ... A_4 Rz(theta_5) Tz(d5)`` in frame 0 (notation ``C1 = cos(theta_1)``,
+``C234 = cos(theta_2 + theta_3 + theta_4)``, ``theta_i = q_i + offset_i``)::
+
+    theta1   = atan2(p_y, p_x)                      (or + pi: the "back" branches)
+    theta234 = atan2(-(C1 r3_x + S1 r3_y), -r3_z)
+    b1 = C1 p_x + S1 p_y - a4 C234 + d5 S234
+    b2 = d1 - a4 S234 - d5 C234 - p_z
+    theta3 = +-arccos((b1^2 + b2^2 - a2^2 - a3^2) / (2 a2 a3))
+    theta2 = atan2((a2 + a3 C3) b2 - a3 S3 b1, (a2 + a3 C3) b1 + a3 S3 b2)
+    theta4 = theta234 - theta2 - theta3
+    theta5 = the roll about r3 that best matches the target's x and y axes
+
+Pitfalls of published code avoided here: ``C23`` is ``cos(theta2 + theta3)``, not
+``C2 C3``; step 5 uses ``a3`` (not ``a4``); all angles are radians.
+
+5-DOF restriction: the approach vector is reachable only in the arm's vertical
+plane, ``-S1 r3_x + C1 r3_y = 0``. Other orientations are reported with their angle
+out of that plane (``orientation_off``) and ``ok = False``; ``q`` then realises the
+projected orientation (the nearest one the arm can reach).
+
+Singular waist: when the target point lies on the base axis (``p_x = p_y = 0``), the
+position does not fix theta1. It is then taken from the approach vector (the plane
+must contain it) and, when that is vertical too, from the seed's q1 (0 without seed).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from coopsim.errors import InputError
+from coopsim.robots.ik import IKResult, seed_vectors, target_poses
+from coopsim.robots.kinematics import fk
+from coopsim.spatial import check_shape, invert_transforms, pose_errors
+
+#: Branch names, in the order of the kernel's branch axis: waist facing the target
+#: ("front", theta1 = atan2(p_y, p_x)) or turned by pi ("back"), elbow up (q3 > 0 with
+#: the Rhino's DH: the elbow above the shoulder-wrist line) or down.
+BRANCHES = ("front_up", "front_down", "back_up", "back_down")
+
+_RHINO_ALPHA = np.array([-np.pi / 2, 0.0, 0.0, -np.pi / 2])
+
+
+def is_rhino_like(model, tol: float = 1e-12) -> bool:
+    """True if ``model`` has the Rhino XR-3's kinematic structure (module docstring).
+
+    Parameters
+    ----------
+    model : RobotModel
+    tol : float
+        Tolerance on the structural zeros (m) and on the twist angles (rad).
+    """
+    if model.n != 5 or model.modified or not np.all(model.is_revolute):
+        return False
+    if np.any(np.abs(np.asarray(model.alpha[:4]) - _RHINO_ALPHA) > tol):
+        return False
+    a, d = np.asarray(model.a), np.asarray(model.d)
+    return bool(abs(a[0]) <= tol and np.all(np.abs(d[1:4]) <= tol)
+                and abs(a[1]) > tol and abs(a[2]) > tol)
+
+
+def rhino_ik_kernel(R, p, d1, a2, a3, a4, d5, theta_offset, q_min, q_max, q1_fallback,
+                    waist_tol=1e-12, reach_tol=1e-12, limit_tol=1e-9):
+    """All four closed-form branches for ``N`` wrist targets at once.
+
+    Plain-array kernel (no model object, no hidden state).
+
+    Parameters
+    ----------
+    R : (N, 3, 3) ndarray
+        Rotation of the wrist target ``W = A_1 A_2 A_3 A_4 Rz(theta_5) Tz(d5)`` in DH
+        frame 0.
+    p : (N, 3) ndarray
+        Its position (m).
+    d1, a2, a3, a4, d5 : float
+        DH lengths (m).
+    theta_offset : (5,) ndarray
+        Joint offsets (rad): ``theta_i = q_i + theta_offset[i]``.
+    q_min, q_max : (5,) ndarray
+        Joint limits (rad).
+    q1_fallback : (N,) ndarray
+        q1 used where neither the position nor the approach vector fixes it.
+    waist_tol : float
+        Horizontal distance (m) from the base axis, and horizontal length of the unit
+        approach vector, below which it is taken as on the axis.
+    reach_tol : float
+        Reach excess (m) still counted as reachable.
+    limit_tol : float
+        Tolerance (rad) on the joint limits.
+
+    Returns
+    -------
+    q : (N, 4, 5) ndarray
+        Joint vectors (rad) of the branches :data:`BRANCHES`, shifted by 2*pi into
+        the limits where that makes them fit.
+    reachable : (N, 4) bool ndarray
+    within_limits : (N, 4) bool ndarray
+    reach_excess : (N, 4) ndarray
+        Distance (m) of the wrist-pitch point beyond the reach of links 2 and 3.
+    orientation_off : (N,) ndarray
+        Angle (rad) of the approach vector out of the arm's vertical plane.
+    """
+    N = len(p)
+    px, py, pz = p[:, 0], p[:, 1], p[:, 2]
+    r3x, r3y, r3z = R[:, 0, 2], R[:, 1, 2], R[:, 2, 2]
+    # sqrt(x*x + y*y) rather than np.hypot: hypot guards against overflow, which cannot
+    # happen with lengths of metres, and costs ~10x more.
+    rad = np.sqrt(px * px + py * py)
+    th1 = np.arctan2(py, px)
+    inv_rad = 1.0 / np.where(rad > 0, rad, 1.0)
+    c1 = px * inv_rad
+    s1 = py * inv_rad
+    sing = rad < waist_tol
+    if np.any(sing):
+        # Target on the base axis: the vertical plane must hold the approach vector;
+        # when that is vertical too, any theta1 works and the fallback is kept.
+        hx, hy = r3x[sing], r3y[sing]
+        th_s = np.where(np.sqrt(hx * hx + hy * hy) > waist_tol, np.arctan2(hy, hx),
+                        q1_fallback[sing] + theta_offset[0])
+        th1[sing] = th_s
+        c1[sing] = np.cos(th_s)
+        s1[sing] = np.sin(th_s)
+    # Waist branches on axis 0 (front: theta1, back: theta1 + pi), samples on axis 1.
+    sgn = np.array([[1.0], [-1.0]])
+    C1 = sgn * c1                                            # (2, N)
+    S1 = sgn * s1
+    # In-plane (u) and normal (m) components of the approach vector.
+    u0 = c1 * r3x + s1 * r3y                                 # front; back is -u0
+    m = c1 * r3y - s1 * r3x
+    h = np.sqrt(u0 * u0 + r3z * r3z)                         # same for both branches
+    orientation_off = np.arctan2(np.abs(m), h)
+    # theta234 = atan2(-u, -r3z): its cosine and sine from the projected approach vector
+    # (exactly the in-plane direction when r3 is off the plane).
+    h_ok = h > 0
+    inv_h = 1.0 / np.where(h_ok, h, 1.0)
+    C234 = np.where(h_ok, -r3z * inv_h, 1.0)                 # same for both branches
+    S234 = sgn * np.where(h_ok, -u0 * inv_h, 0.0)            # (2, N)
+    TH234 = np.arctan2(S234, C234)
+    rr = sgn * (c1 * px + s1 * py)
+    b1 = rr - a4 * C234 + d5 * S234                          # (2, N)
+    b2 = (d1 - pz - d5 * C234) - a4 * S234
+    dsq = b1 * b1 + b2 * b2
+    dist = np.sqrt(dsq)
+    excess = np.maximum(np.maximum(dist - (a2 + a3), abs(a2 - a3) - dist), 0.0)
+    reachable = excess <= reach_tol
+    excess = np.where(reachable, 0.0, excess)
+    D = np.clip((dsq - (a2 * a2 + a3 * a3)) / (2.0 * a2 * a3), -1.0, 1.0)
+    th3 = np.arccos(D)                                       # (2, N), elbow up
+    s3 = np.sqrt(1.0 - D * D)
+    # Elbow branches: (waist, elbow) -> branch index 2 * waist + elbow, axis 0 of (4, N).
+    TH3 = np.stack([th3[0], -th3[0], th3[1], -th3[1]])
+    S3 = np.stack([s3[0], -s3[0], s3[1], -s3[1]])
+    k1 = np.repeat(a2 + a3 * D, 2, axis=0)
+    k2 = a3 * S3
+    B1 = np.repeat(b1, 2, axis=0)
+    B2 = np.repeat(b2, 2, axis=0)
+    TH2 = np.arctan2(k1 * B2 - k2 * B1, k1 * B1 + k2 * B2)
+    TH4 = np.repeat(TH234, 2, axis=0) - TH2 - TH3
+    # Roll: frame 4 axes x4 = (C234 C1, C234 S1, -S234), y4 = (S1, -C1, 0); the roll
+    # about z4 nearest the target maximises trace(R5^T R):
+    # theta5 = atan2(y4.x_t - x4.y_t, x4.x_t + y4.y_t).
+    xtx, xty, xtz = R[:, 0, 0], R[:, 1, 0], R[:, 2, 0]
+    ytx, yty, ytz = R[:, 0, 1], R[:, 1, 1], R[:, 2, 1]
+    x4_xt = C234 * sgn * (c1 * xtx + s1 * xty) - S234 * xtz
+    x4_yt = C234 * sgn * (c1 * ytx + s1 * yty) - S234 * ytz
+    y4_xt = sgn * (s1 * xtx - c1 * xty)
+    y4_yt = sgn * (s1 * ytx - c1 * yty)
+    TH5 = np.arctan2(y4_xt - x4_yt, x4_xt + y4_yt)           # (2, N)
+    TH1 = np.stack([th1, th1 + np.pi])
+    cols = [np.repeat(TH1, 2, axis=0), TH2, TH3, TH4, np.repeat(TH5, 2, axis=0)]
+    within = np.ones((4, N), dtype=bool)
+    two_pi = 2.0 * np.pi
+    for j in range(5):
+        qj = cols[j] if theta_offset[j] == 0.0 else cols[j] - theta_offset[j]
+        # Principal value (-pi, pi]: atan2/arccos give it already except for the back
+        # waist, theta4 (a sum) and offset joints.
+        if j in (0, 3) or theta_offset[j] != 0.0:
+            qj = qj - two_pi * np.floor((qj + np.pi) / two_pi)
+        lo, hi = q_min[j], q_max[j]
+        # A 2*pi shift can bring a principal value into [lo, hi] only if hi >= pi or
+        # lo <= -pi; and when [lo, hi] holds [-pi, pi] every value is inside already.
+        if hi >= np.pi and lo > -np.pi:
+            qj = np.where((qj < lo) & (qj + two_pi <= hi), qj + two_pi, qj)
+        if lo <= -np.pi and hi < np.pi:
+            qj = np.where((qj > hi) & (qj - two_pi >= lo), qj - two_pi, qj)
+        if not (lo <= -np.pi - limit_tol and hi >= np.pi + limit_tol):
+            within &= (qj >= lo - limit_tol) & (qj <= hi + limit_tol)
+        cols[j] = qj
+    q = np.stack(cols, axis=-1).transpose(1, 0, 2)           # (N, 4, 5)
+    reach4 = np.repeat(reachable, 2, axis=0).T
+    excess4 = np.repeat(excess, 2, axis=0).T
+    return q, reach4, within.T, excess4, orientation_off
+
+
+def _branch_index(branch) -> int:
+    if isinstance(branch, str):
+        if branch not in BRANCHES:
+            raise InputError(f"unknown branch {branch!r}: use one of {', '.join(BRANCHES)}",
+                             "branch")
+        return BRANCHES.index(branch)
+    if isinstance(branch, (int, np.integer)) and 0 <= int(branch) < len(BRANCHES):
+        return int(branch)
+    raise InputError(f"branch must be a name ({', '.join(BRANCHES)}) or an index 0-3, got "
+                     f"{branch!r}", "branch")
+
+
+def _dh_tail(alpha5: float, a5: float) -> np.ndarray:
+    """``Tx(a5) Rx(alpha5)``, the part of ``A_5`` after ``Rz(theta_5) Tz(d5)``."""
+    c, s = np.cos(alpha5), np.sin(alpha5)
+    return np.array([[1.0, 0.0, 0.0, a5], [0.0, c, -s, 0.0], [0.0, s, c, 0.0],
+                     [0.0, 0.0, 0.0, 1.0]])
+
+
+def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
+             accept_tol: float = 1e-6, waist_tol: float = 1e-12,
+             reach_tol: float = 1e-12) -> IKResult:
+    """Closed-form IK of a Rhino-like arm for tool poses ``X_BT`` (all samples at once).
+
+    Solves for the last DH frame ``inv(X_base) @ X_BT @ inv(X_tool)``, computes the four
+    branches with :func:`rhino_ik_kernel` and picks one per sample.
+
+    Parameters
+    ----------
+    model : RobotModel
+        Must satisfy :func:`is_rhino_like`.
+    X_BT : (N, 4, 4) or (4, 4) array_like
+        Tool poses in the robot's base frame (m).
+    seed : (5,) or (N, 5) array_like, optional
+        Per sample, the valid branch nearest to the seed (sum of squared joint
+        differences) is taken, and revolute values are shifted by 2*pi towards the
+        seed where the limits allow. Without a seed the first valid branch in
+        :data:`BRANCHES` order is taken. The seed's q1 is also the waist angle used
+        for targets on the base axis with a vertical approach vector.
+    branch : str or int, optional
+        Force one branch (name from :data:`BRANCHES` or its index) for every sample.
+    plane_tol : float
+        Angle (rad) of the approach vector out of the arm's plane still accepted.
+    accept_tol : float
+        Largest FK(q) position (m) and rotation (rad) error accepted as ``ok``.
+    waist_tol, reach_tol : float
+        See :func:`rhino_ik_kernel`.
+
+    Returns
+    -------
+    IKResult
+        With ``method="closed_form"``; where no branch is valid, the branch chosen
+        is the nearest reachable (or, if none is, the nearest) one.
+    """
+    if not is_rhino_like(model):
+        raise InputError(f"model {model.name!r} does not have the Rhino XR-3 structure "
+                         "(5 revolute joints, alpha = [-90, 0, 0, -90, *] deg, a1 = 0, "
+                         "d2 = d3 = d4 = 0)", "model")
+    X = check_shape(X_BT, (4, 4), "X_BT")
+    if X.ndim == 2:
+        X = X[None]
+    N = len(X)
+    seeds = seed_vectors(seed, N, 5)
+    b_fixed = None if branch is None else _branch_index(branch)
+    out = dict(q=np.empty((N, 5)), ok=np.empty(N, bool), reachable=np.empty(N, bool),
+               reach_excess=np.empty(N), orientation_off=np.empty(N),
+               within_limits=np.empty(N, bool), pos_error=np.empty(N),
+               rot_error=np.empty(N), branch=np.empty(N, np.int64),
+               converged=np.empty(N, bool))
+    # Blocks of BLOCK samples keep numpy's temporaries in the CPU cache (about three
+    # times faster than one pass over 100,000 samples); the loop is over blocks.
+    for i in range(0, N, BLOCK):
+        sl = slice(i, min(i + BLOCK, N))
+        try:
+            Xb = target_poses(X[sl])
+        except InputError:
+            target_poses(X)  # raises the same error, indexed in the whole batch
+            raise
+        part = _rhino_block(model, Xb, None if seeds is None else seeds[sl], b_fixed,
+                            plane_tol, accept_tol, waist_tol, reach_tol)
+        for key, val in part.items():
+            out[key][sl] = val
+    return IKResult(**out, iterations=np.zeros(N, dtype=np.int64), method="closed_form",
+                    mask="full")
+
+
+#: Samples per block in :func:`rhino_ik`.
+BLOCK = 4096
+
+
+def _rhino_block(model, X, seeds, b_fixed, plane_tol, accept_tol, waist_tol, reach_tol):
+    """:func:`rhino_ik` on one block of validated samples."""
+    N = len(X)
+    # Wrist target W = inv(X_base) X_BT inv(X_tool) inv(Tx(a5) Rx(alpha5)).
+    tail = model.X_tool @ _dh_tail(model.alpha[4], model.a[4])
+    W = X
+    if not np.array_equal(tail, np.eye(4)):
+        W = W @ invert_transforms(tail)
+    if not np.array_equal(model.X_base, np.eye(4)):
+        W = invert_transforms(model.X_base) @ W
+    q1_fb = seeds[:, 0] if seeds is not None else np.zeros(N)
+    a, d = model.a, model.d
+    q_all, reach, within, excess, off = rhino_ik_kernel(
+        W[:, :3, :3], W[:, :3, 3], d[0], a[1], a[2], a[3], d[4], model.theta,
+        model.q_min, model.q_max, q1_fb, waist_tol=waist_tol, reach_tol=reach_tol)
+    rows = np.arange(N)
+    if seeds is not None:
+        # 2*pi-equivalent values nearest the seed, where they fit the limits (only
+        # joints whose limits span 2*pi or more can hold two equivalent values).
+        two_pi = 2.0 * np.pi
+        for j in np.flatnonzero(model.q_max - model.q_min >= two_pi):
+            qj = q_all[:, :, j]
+            near = qj + two_pi * np.rint((seeds[:, j:j + 1] - qj) / two_pi)
+            fits = (near >= model.q_min[j]) & (near <= model.q_max[j])
+            q_all[:, :, j] = np.where(fits, near, qj)
+    if b_fixed is not None:
+        b = np.full(N, b_fixed)
+    else:
+        if seeds is not None:
+            cost = np.sum((q_all - seeds[:, None, :]) ** 2, axis=2)
+        else:
+            cost = np.broadcast_to(np.arange(4.0), (N, 4))
+        # Invalid branches only when nothing better exists; unreachable ones last.
+        big = 1e6 + cost.max(initial=0.0)
+        cost = cost + np.where(reach & within, 0.0, big) + np.where(reach, 0.0, big)
+        b = np.argmin(cost, axis=1)
+    q = q_all[rows, b]
+    X_fk = fk(q, X_tool=model.X_tool, **model.dh_args())
+    pos_err, rot_err = pose_errors(X_fk, X)
+    reachable = reach[rows, b]
+    within_b = within[rows, b]
+    exact = reachable & (off <= plane_tol)
+    ok = exact & within_b & (pos_err <= accept_tol) & (rot_err <= accept_tol)
+    return dict(q=q, ok=ok, reachable=reachable, reach_excess=excess[rows, b],
+                orientation_off=off, within_limits=within_b, pos_error=pos_err,
+                rot_error=rot_err, branch=b, converged=exact)

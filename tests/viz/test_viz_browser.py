@@ -1,0 +1,158 @@
+"""The viewer in a real browser: headless Chromium screenshots and DOM dumps.
+
+Skipped (with the reason shown) when Chromium is not installed; CI installs it.
+The Chromium runs of a test start together so the test takes about one page load.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from matplotlib.colors import hex2color, rgb_to_hsv
+from matplotlib.image import imread
+from viz_plans import make_plan
+
+from coopsim.planning.status import Status
+from coopsim.viz import viewer_data, write_viewer
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE1 = ROOT / "examples" / "paper_example1.yaml"
+RED = "#e0162b"                           # the viewer's status colour
+XSS = ("</script><script>document.documentElement.setAttribute('data-xss','1')</script>"
+       "<img src=x onerror=\"document.documentElement.setAttribute('data-xss','2')\">")
+WIDTH, HEIGHT = 1280, 800
+
+
+def _chromium() -> str:
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    if exe is None and Path("/usr/bin/chromium").exists():
+        exe = "/usr/bin/chromium"
+    if exe is None:
+        pytest.skip("chromium not installed (apt-get install chromium): browser test not run")
+    return exe
+
+
+def _flags(user_dir: str) -> list[str]:
+    return ["--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+            "--disable-quic", "--no-first-run", "--disable-background-networking",
+            "--disable-component-update", "--disable-sync", f"--user-data-dir={user_dir}",
+            f"--window-size={WIDTH},{HEIGHT}", "--virtual-time-budget=4000"]
+
+
+def run_chromium(jobs: list[tuple[str, Path | None]], timeout: float = 120.0) -> list[str]:
+    """Load each ``(url, screenshot_png or None)``; None dumps the DOM. Returns stdouts."""
+    exe = _chromium()
+    procs = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for k, (url, png) in enumerate(jobs):
+            user_dir = Path(tmp) / f"profile{k}"           # a new empty profile per run
+            user_dir.mkdir()
+            extra = [f"--screenshot={png}"] if png is not None else ["--dump-dom"]
+            procs.append(subprocess.Popen([exe, *_flags(str(user_dir)), *extra, url],
+                                          stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                          text=True))
+        outs = []
+        for p, (url, png) in zip(procs, jobs):
+            try:
+                out, err = p.communicate(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                out, err = p.communicate()
+                pytest.fail(f"chromium timed out on {url}")
+            if png is not None:
+                assert png.exists() and png.stat().st_size > 0, \
+                    f"no screenshot of {url}: {err[-500:]}"
+            outs.append(out)
+    return outs
+
+
+def _rgb(png: Path) -> np.ndarray:
+    img = imread(png)[..., :3]
+    assert img.shape == (HEIGHT, WIDTH, 3)
+    return img.astype(float)
+
+
+def hue_mask(img: np.ndarray, color: str, tol_deg: float = 10.0) -> np.ndarray:
+    """Pixels of ``color``'s hue (any lighting): saturated, not dark, hue within ``tol``."""
+    hsv = rgb_to_hsv(np.clip(img, 0, 1))
+    h0 = rgb_to_hsv(np.array(hex2color(color)))[0]
+    dh = np.abs((hsv[..., 0] - h0 + 0.5) % 1.0 - 0.5) * 360.0
+    return (dh < tol_deg) & (hsv[..., 1] > 0.4) & (hsv[..., 2] > 0.15)
+
+
+def n_colours(img: np.ndarray) -> int:
+    q = np.rint(img * 255).astype(np.int64)
+    return len(np.unique(q[..., 0] << 16 | q[..., 1] << 8 | q[..., 2]))
+
+
+def _example_or_constructed_plan(rhino):
+    """The paper's Example 1 planned by coopsim when available, else a constructed plan."""
+    if EXAMPLE1.exists():
+        try:
+            from coopsim.fileio.task_file import load_task
+            from coopsim.planning.planner import plan_task
+        except ImportError:
+            pass
+        else:
+            return plan_task(load_task(EXAMPLE1), interference=False, dynamics=False)
+    return make_plan(rhino, 2, duration=4.0, rate=100.0)
+
+
+def test_viewer_renders_and_robots_move(rhino, tmp_path):
+    plan = _example_or_constructed_plan(rhino)
+    # this test is about drawing: show every robot in its own colour (status is tested below)
+    for r in plan.robots:
+        r.status[:] = 0
+    html = write_viewer(plan, tmp_path / "viewer.html")
+    d = viewer_data(plan)
+    M = d["n_shown"]
+    # two frames far apart where the arms stand differently
+    P = np.stack([np.array(r["points"]).reshape(M, -1, 3) for r in d["robots"]], axis=1)
+    a, b = 0, int(np.argmax(np.abs(P - P[0]).max(axis=(1, 2, 3))))
+    assert b > 0
+    shots = [tmp_path / "a.png", tmp_path / "b.png"]
+    run_chromium([(f"{html.as_uri()}#frame={a}", shots[0]), (f"{html.as_uri()}#frame={b}", shots[1])])
+    img_a, img_b = _rgb(shots[0]), _rgb(shots[1])
+    for img in (img_a, img_b):
+        assert n_colours(img) > 1500, "the screenshot looks empty (no lit 3D scene)"
+        for r in d["robots"]:
+            # far more than the legend swatch (14 x 14 px) and the thin tool path
+            assert hue_mask(img, r["color"]).sum() > 3000, f"{r['name']} ({r['color']}) not drawn"
+    changed = np.abs(img_a - img_b).max(axis=-1) > 0.15
+    for r in d["robots"]:
+        robot = hue_mask(img_a, r["color"]) | hue_mask(img_b, r["color"])
+        assert (changed & robot).sum() > 2000, f"{r['name']} did not move between frames {a}, {b}"
+
+
+def test_status_in_red_and_names_are_text(rhino, tmp_path):
+    plan = make_plan(rhino, 2, duration=4.0, rate=100.0, names=[XSS, "robot2"])
+    plan.task_name = XSS
+    plan.set_status(0, Status.JOINT_LIMIT, (plan.t > 1.0) & (plan.t < 2.0))
+    html = write_viewer(plan, tmp_path / "viewer.html")
+    d = viewer_data(plan)
+    k_bad = int(np.flatnonzero(np.array(d["robots"][0]["status"]))[5])
+    shot = tmp_path / "bad.png"
+    dom, _ = run_chromium([(f"{html.as_uri()}#frame=7", None),
+                           (f"{html.as_uri()}#frame={k_bad}", shot)])
+
+    # the page loaded, took the frame from the URL and injected nothing
+    body = re.search(r"<body[^>]*>", dom).group(0)
+    assert 'data-ready="1"' in body and 'data-frame="7"' in body
+    assert f'data-n-frames="{d["n_shown"]}"' in body
+    assert "data-error" not in body
+    assert re.search(r"<html[^>]*data-xss", dom) is None, "a script from a robot name ran"
+    assert "<img" not in dom
+    escaped = XSS.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+    assert f'class="robot-name">{escaped}</span>' in dom        # shown as literal text
+    assert "showing 121 of 401 samples" in dom
+    assert "phase: home" in dom                                  # frame 7 is at t = 0.23 s
+
+    img = _rgb(shot)
+    assert hue_mask(img, RED, tol_deg=8).sum() > 3000, "the flagged robot is not drawn in red"
+    assert hue_mask(img, d["robots"][1]["color"]).sum() > 3000   # the other keeps its colour
