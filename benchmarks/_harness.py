@@ -138,6 +138,7 @@ def blas_info() -> list[str]:
     if tp is None:
         return ["threadpoolctl not installed: BLAS kernel unknown"]
     import scipy.linalg  # noqa: F401 - load scipy's BLAS too, so it is listed
+    del scipy
     lines = []
     for info in tp.threadpool_info():
         if info.get("user_api") != "blas":

@@ -34,6 +34,9 @@ FK, JAC, IK = "FK tool pose", "Jacobian (6 x n)", "IK (5-DOF: position + approac
 COOPSIM = "coopsim batch"
 CLOSED, NUMERIC = "coopsim closed form", "coopsim numerical (DLS)"
 RTB_MASK_5DOF = [1, 1, 1, 1, 1, 0]   # vx vy vz wx wy (base frame); wz left free
+#: ikine_LM stops when E = 1/2 e^T W e < tol. Its default 1e-6 leaves errors of about
+#: 1 mm / 0.02 rad; 1e-20 (|e| < 1.4e-10) makes its answers comparable with coopsim's.
+RTB_TOL = 1e-20
 
 
 # --- the same arm in the other tools ----------------------------------------------
@@ -137,7 +140,8 @@ def rtb_ikine_lm(robot, X_BT, seeds):
     q = np.empty(seeds.shape)
     ok = np.empty(len(seeds), dtype=bool)
     for k in range(len(seeds)):
-        sol = robot.ikine_LM(SE3(X_BT[k], check=False), q0=seeds[k], mask=RTB_MASK_5DOF)
+        sol = robot.ikine_LM(SE3(X_BT[k], check=False), q0=seeds[k], mask=RTB_MASK_5DOF,
+                             tol=RTB_TOL)
         q[k], ok[k] = sol.q, sol.success
     return q, ok
 
@@ -265,7 +269,8 @@ def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: 
         err = position_axis_error(forward_kinematics(model, qr[ok]), X[:m_][ok])
         base = CLOSED if closed else (NUMERIC if numeric else None)
         rows.append(Row(GROUP, IK, "rtb ikine_LM", m_, t / m_, base, err, "(m, axis)",
-                        note=f"success {np.mean(ok):.1%}, mask {RTB_MASK_5DOF}, same seeds"))
+                        note=f"success {np.mean(ok):.1%}, mask {RTB_MASK_5DOF}, "
+                             f"tol {RTB_TOL:g}, same seeds"))
 
     sec.target_at_most("FK <= 300 ns per configuration", FK, COOPSIM, 300e-9)
     sec.target_at_most("closed-form IK <= 300 ns per configuration", IK, CLOSED, 300e-9)
@@ -290,7 +295,7 @@ def main(quick: bool = False) -> Section:
     kw = dict(n=2_000, n_loop=200, n_slow=50, n_ik_numeric=500, n_ik_rtb=50,
               repeats=3) if quick else {}
     sec = run(**kw)
-    con = Console()
+    con = Console(width=max(Console().width, 150))
     con.print(rich_table(sec.title, sec.rows))
     for line in target_lines(sec) + sec.notes:
         con.print(line)

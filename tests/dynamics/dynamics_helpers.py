@@ -143,7 +143,20 @@ def link_velocities(model: RobotModel, q, qd):
 
 
 def energy(model: RobotModel, q, qd, gravity, rotors=False):
-    """Kinetic + potential energy ``(N,)``: sum 1/2 m v_c^2 + 1/2 w^T I w - m g . p_c.
+    """Kinetic + potential energy ``(N,)`` (see :func:`kinetic_potential`)."""
+    ke, pe = kinetic_potential(model, q, qd, gravity, rotors)
+    return ke + pe
+
+
+def lagrangian(model: RobotModel, q, qd, gravity, rotors=False):
+    """``L = KE - PE`` ``(N,)``."""
+    ke, pe = kinetic_potential(model, q, qd, gravity, rotors)
+    return ke - pe
+
+
+def kinetic_potential(model: RobotModel, q, qd, gravity, rotors=False):
+    """Kinetic and potential energy ``(N,)`` each: sum 1/2 m v_c^2 + 1/2 w^T I w and
+    sum -m g . p_c.
 
     With ``rotors`` the reflected rotor energy ``1/2 G^2 J_m qd^2`` is added.
     """
@@ -154,7 +167,32 @@ def energy(model: RobotModel, q, qd, gravity, rotors=False):
     pe = -np.einsum("k,nki,i->n", model.link_mass, p_c, np.asarray(gravity))
     if rotors:
         ke += 0.5 * np.sum(model.gear_ratio ** 2 * model.motor_inertia * qd ** 2, axis=1)
-    return ke + pe
+    return ke, pe
+
+
+def lagrange_torques(model: RobotModel, qf, qdf, t, gravity, rotors=False, h_t=1e-4,
+                     h=1e-4):
+    """Torques ``(N, n)`` from Lagrange's equations by finite differences:
+    ``tau_j = d/dt dL/dqd_j - dL/dq_j`` along the motion ``qf(t)``, ``qdf(t)``.
+
+    ``dL/dqd`` is exact under central differences (L is quadratic in qd); the time
+    derivative and ``dL/dq`` are central differences with steps ``h_t`` and ``h``.
+    """
+    n = model.n
+    E = np.eye(n)
+
+    def dL_dqd(tt):
+        q, qd = qf(tt), qdf(tt)
+        return np.stack([(lagrangian(model, q, qd + h * E[j], gravity, rotors)
+                          - lagrangian(model, q, qd - h * E[j], gravity, rotors)) / (2 * h)
+                         for j in range(n)], axis=1)
+
+    q, qd = qf(t), qdf(t)
+    ddt = (dL_dqd(t + h_t) - dL_dqd(t - h_t)) / (2 * h_t)
+    dq = np.stack([(lagrangian(model, q + h * E[j], qd, gravity, rotors)
+                    - lagrangian(model, q - h * E[j], qd, gravity, rotors)) / (2 * h)
+                   for j in range(n)], axis=1)
+    return ddt - dq
 
 
 def smooth_trajectory(rng, n, n_freq=3):

@@ -9,9 +9,10 @@ from coopsim.dynamics.rnea import drive_torques, inverse_dynamics, rnea
 from coopsim.errors import InputError
 from coopsim.fileio.model_file import load_model
 from coopsim.robots.kinematics import geometric_jacobian
-from dynamics_helpers import (G0, L1, L2, LC1, LC2, M1, M2, energy, planar_2link,
-                              planar_2link_torques, random_arm, smooth_trajectory,
-                              to_modified)
+from coopsim.robots.kinematics import forward_kinematics
+from dynamics_helpers import (G0, L1, LC1, LC2, M1, M2, energy, lagrange_torques,
+                              planar_2link, planar_2link_torques, random_arm,
+                              smooth_trajectory, to_modified)
 
 GRAV_Y = np.array([0.0, -G0, 0.0])   # planar arm: gravity along -y of its base
 
@@ -78,6 +79,23 @@ def test_power_balance(which):
     np.testing.assert_allclose(power, dE, atol=1e-6 * scale)
 
 
+@pytest.mark.parametrize("which", ["puma560", "random_std", "random_mod"])
+def test_lagrange_equations(which):
+    """Every joint torque equals d/dt dL/dqd - dL/dq (L from the link velocities)."""
+    rng = np.random.default_rng(11)
+    if which.startswith("random"):
+        m = random_arm(rng, modified=which.endswith("mod"))
+    else:
+        m = load_model(which)
+    m = dataclasses.replace(m, viscous_friction=np.zeros(m.n), coulomb_friction=np.zeros(m.n))
+    g = np.array([0.5, 0.2, -9.7])
+    qf, qdf, qddf = smooth_trajectory(rng, m.n)
+    t = np.linspace(0.0, 2.0, 6)
+    tau = inverse_dynamics(m, qf(t), qdf(t), qddf(t), g)       # with rotor inertia
+    expected = lagrange_torques(m, qf, qdf, t, g, rotors=True)
+    np.testing.assert_allclose(tau, expected, atol=1e-6 * np.abs(expected).max())
+
+
 def test_power_balance_with_rotor_inertia():
     rng = np.random.default_rng(4)
     m = dataclasses.replace(random_arm(rng), viscous_friction=np.zeros(5),
@@ -135,7 +153,6 @@ def test_modified_and_standard_dh_agree(name):
     q, qd, qdd = (rng.normal(size=(30, std.n)) for _ in range(3))
     f = rng.normal(scale=5.0, size=(30, 6))
     g = np.array([0.0, 0.0, -G0])
-    from coopsim.robots.kinematics import forward_kinematics
     np.testing.assert_allclose(forward_kinematics(mod, q), forward_kinematics(std, q),
                                atol=1e-12)   # the two tables describe one arm
     np.testing.assert_allclose(inverse_dynamics(mod, q, qd, qdd, g, f_tool=f),

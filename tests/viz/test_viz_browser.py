@@ -46,14 +46,14 @@ def _flags(user_dir: str) -> list[str]:
 
 
 def run_chromium(jobs: list[tuple[str, Path | None]], timeout: float = 120.0) -> list[str]:
-    """Load each ``(url, screenshot_png or None)``; None dumps the DOM. Returns stdouts."""
+    """Load each ``(url, screenshot_png or None)``; return each page's DOM after its scripts."""
     exe = _chromium()
     procs = []
     with tempfile.TemporaryDirectory() as tmp:
         for k, (url, png) in enumerate(jobs):
             user_dir = Path(tmp) / f"profile{k}"           # a new empty profile per run
             user_dir.mkdir()
-            extra = [f"--screenshot={png}"] if png is not None else ["--dump-dom"]
+            extra = ["--dump-dom"] + ([f"--screenshot={png}"] if png is not None else [])
             procs.append(subprocess.Popen([exe, *_flags(str(user_dir)), *extra, url],
                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                           text=True))
@@ -78,9 +78,12 @@ def _rgb(png: Path) -> np.ndarray:
     return img.astype(float)
 
 
-def hue_mask(img: np.ndarray, color: str, tol_deg: float = 10.0) -> np.ndarray:
+def _hsv(img: np.ndarray) -> np.ndarray:
+    return rgb_to_hsv(np.clip(img, 0, 1))
+
+
+def hue_mask(hsv: np.ndarray, color: str, tol_deg: float = 10.0) -> np.ndarray:
     """Pixels of ``color``'s hue (any lighting): saturated, not dark, hue within ``tol``."""
-    hsv = rgb_to_hsv(np.clip(img, 0, 1))
     h0 = rgb_to_hsv(np.array(hex2color(color)))[0]
     dh = np.abs((hsv[..., 0] - h0 + 0.5) % 1.0 - 0.5) * 360.0
     return (dh < tol_deg) & (hsv[..., 1] > 0.4) & (hsv[..., 2] > 0.15)
@@ -117,16 +120,21 @@ def test_viewer_renders_and_robots_move(rhino, tmp_path):
     a, b = 0, int(np.argmax(np.abs(P - P[0]).max(axis=(1, 2, 3))))
     assert b > 0
     shots = [tmp_path / "a.png", tmp_path / "b.png"]
-    run_chromium([(f"{html.as_uri()}#frame={a}", shots[0]), (f"{html.as_uri()}#frame={b}", shots[1])])
+    doms = run_chromium([(f"{html.as_uri()}#frame={a}", shots[0]),
+                         (f"{html.as_uri()}#frame={b}", shots[1])])
+    for dom, k in zip(doms, (a, b)):
+        assert re.search(rf'<body[^>]*data-frame="{k}"[^>]*data-ready="1"', dom), \
+            "the viewer did not get ready at the frame from the URL"
     img_a, img_b = _rgb(shots[0]), _rgb(shots[1])
-    for img in (img_a, img_b):
+    hsv_a, hsv_b = _hsv(img_a), _hsv(img_b)
+    for img, hsv in ((img_a, hsv_a), (img_b, hsv_b)):
         assert n_colours(img) > 1500, "the screenshot looks empty (no lit 3D scene)"
         for r in d["robots"]:
             # far more than the legend swatch (14 x 14 px) and the thin tool path
-            assert hue_mask(img, r["color"]).sum() > 3000, f"{r['name']} ({r['color']}) not drawn"
+            assert hue_mask(hsv, r["color"]).sum() > 3000, f"{r['name']} ({r['color']}) not drawn"
     changed = np.abs(img_a - img_b).max(axis=-1) > 0.15
     for r in d["robots"]:
-        robot = hue_mask(img_a, r["color"]) | hue_mask(img_b, r["color"])
+        robot = hue_mask(hsv_a, r["color"]) | hue_mask(hsv_b, r["color"])
         assert (changed & robot).sum() > 2000, f"{r['name']} did not move between frames {a}, {b}"
 
 
@@ -136,23 +144,31 @@ def test_status_in_red_and_names_are_text(rhino, tmp_path):
     plan.set_status(0, Status.JOINT_LIMIT, (plan.t > 1.0) & (plan.t < 2.0))
     html = write_viewer(plan, tmp_path / "viewer.html")
     d = viewer_data(plan)
-    k_bad = int(np.flatnonzero(np.array(d["robots"][0]["status"]))[5])
+    k_bad = int(np.flatnonzero(np.array(d["robots"][0]["status"]))[5])    # t = 1.2 s
+    # a page script selects the frame through the hook (the URL asks for frame 0)
+    hook = ("<script>(function poll(){const v=window.coopsimViewer;"
+            "if(!v||!v.ready){setTimeout(poll,20);return;}"
+            f"const got=v.setFrame({k_bad});"
+            "document.body.setAttribute('data-hook',v.nFrames+':'+got+':'+v.frame);})();</script>")
+    page = html.read_text(encoding="utf-8")
+    html.write_text(page.replace("</body>", hook + "</body>"), encoding="utf-8")
     shot = tmp_path / "bad.png"
-    dom, _ = run_chromium([(f"{html.as_uri()}#frame=7", None),
-                           (f"{html.as_uri()}#frame={k_bad}", shot)])
+    dom, = run_chromium([(f"{html.as_uri()}#frame=0", shot)])
 
     # the page loaded, took the frame from the URL and injected nothing
     body = re.search(r"<body[^>]*>", dom).group(0)
-    assert 'data-ready="1"' in body and 'data-frame="7"' in body
+    assert 'data-ready="1"' in body and f'data-frame="{k_bad}"' in body
     assert f'data-n-frames="{d["n_shown"]}"' in body
+    assert f'data-hook="{d["n_shown"]}:{k_bad}:{k_bad}"' in body      # nFrames, setFrame()
     assert "data-error" not in body
     assert re.search(r"<html[^>]*data-xss", dom) is None, "a script from a robot name ran"
     assert "<img" not in dom
     escaped = XSS.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
     assert f'class="robot-name">{escaped}</span>' in dom        # shown as literal text
     assert "showing 121 of 401 samples" in dom
-    assert "phase: home" in dom                                  # frame 7 is at t = 0.23 s
+    assert "phase: single operation" in dom           # t = 1.2 s: single is [1 s, 2 s)
+    assert "JOINT_LIMIT" in dom                                  # the HUD names the bit
 
-    img = _rgb(shot)
-    assert hue_mask(img, RED, tol_deg=8).sum() > 3000, "the flagged robot is not drawn in red"
-    assert hue_mask(img, d["robots"][1]["color"]).sum() > 3000   # the other keeps its colour
+    hsv = _hsv(_rgb(shot))
+    assert hue_mask(hsv, RED, tol_deg=8).sum() > 3000, "the flagged robot is not drawn in red"
+    assert hue_mask(hsv, d["robots"][1]["color"]).sum() > 3000   # the other keeps its colour

@@ -13,7 +13,7 @@ from rich.panel import Panel
 from rich.table import Table
 
 
-def _fmt(v: float, digits: int = 4) -> str:
+def _fmt(v: float, digits: int = 6) -> str:
     if not np.isfinite(v):
         return "-"
     return f"{v:.{digits}g}"

@@ -169,6 +169,8 @@ def cmd_demo(args, console) -> int:
 def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     console = Console()
+    if not console.is_terminal:   # piped or redirected: wide enough for the report tables
+        console = Console(width=132)
     err = Console(stderr=True)
     try:
         if args.cmd in ("run", "check"):

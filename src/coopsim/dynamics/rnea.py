@@ -35,13 +35,16 @@ def _cross(u, v):
 
 
 def _rot(R, v):
-    """``R @ v`` for stacks of 3x3 matrices ``(..., 3, 3)`` and vectors ``(..., 3)``."""
-    return np.sum(R * v[..., None, :], axis=-1)
+    """``R @ v`` for stacks of 3x3 matrices ``(..., 3, 3)`` and vectors ``(..., 3)``.
+
+    Written as a sum of columns: faster than einsum or matmul on 3x3 stacks."""
+    return R[..., 0] * v[..., 0:1] + R[..., 1] * v[..., 1:2] + R[..., 2] * v[..., 2:3]
 
 
 def _rot_t(R, v):
-    """``R^T @ v`` for stacks of 3x3 matrices and vectors."""
-    return np.sum(R * v[..., :, None], axis=-2)
+    """``R^T @ v`` for stacks of 3x3 matrices and vectors (sum of rows)."""
+    return (R[..., 0, :] * v[..., 0:1] + R[..., 1, :] * v[..., 1:2]
+            + R[..., 2, :] * v[..., 2:3])
 
 
 def _joint_arrays(q, qd, qdd, n):

@@ -57,7 +57,7 @@ workcell:
     size: [3, 30, 3]       # cm, long axis along the object's y axis
     mass: 0.5              # kg (not given by the paper)
     inertia: [37.9, 37.9, 0.75]   # kg cm^2 about the centre: uniform box of that size
-    pose: {position: [65, 7, 4]}  # object frame parallel to the reference frame
+    pose: {position: [65, -6, 7]}  # object frame parallel to the reference frame
 phases:
   - home: {duration: 2.0}
   - single:
@@ -70,11 +70,11 @@ phases:
       mode: stop           # decelerate into each via point, accelerate out of it
       vias:
         - name: lifted
-          translate: [0, 0, 17]
+          translate: [0, 14, 17]
           timing: {T1: 0.75, T2: 2.25, Tf: 3.0}
         - name: turned
           rotate: {axis: [1, 0, 0], angle: 90}
-          timing: {T1: 1.5, T2: 5.5, Tf: 7.0}
+          timing: {T1: 2.0, T2: 6.0, Tf: 8.0}
   - release: {duration: 0.5}
   - retreat: {distance: 3.0, duration: 2.0}
   - return: {duration: 5.0}

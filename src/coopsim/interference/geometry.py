@@ -99,7 +99,6 @@ def capsule_layout(model) -> CapsuleLayout:
     links, kinds, radii = [], [], []
     rev = model.is_revolute
     for i in range(n):
-        pieces = []
         d_piece = ("d", (not rev[i]) or abs(model.d[i]) > LENGTH_TOL)
         a_piece = ("a", abs(model.a[i]) > LENGTH_TOL)
         order = (a_piece, d_piece) if model.modified else (d_piece, a_piece)

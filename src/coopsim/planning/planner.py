@@ -164,38 +164,48 @@ class _Planner:
         N = len(q)
         return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess)
 
-    def _ik_path(self, i, X_BT, seed, lookahead=None):
+    def _ik_path(self, i, X_BT, seed, lookahead=None, free_start=False):
         """IK along a path of tool poses in the base frame, on one branch throughout.
 
-        Closed form: every branch is solved for the whole path (and ``lookahead``, the
-        poses the robot must reach later on the same branch); the branch kept is the
-        one feasible everywhere (reachable, within limits after 2 pi shifts) whose
-        start is nearest the seed; if none is, the one with the fewest bad samples.
-        Numerical: warm-started along the path from the seed.
+        A path that continues from the robot's current configuration (``free_start``
+        False) starts on the branch nearest ``seed`` and stays continuous with it (no
+        2 pi shifts: a limit it cannot keep is reported, not hidden by a jump).
+        A free start (the pre-grasp pose, reached by a joint move) picks the branch and
+        the 2 pi shifts for which the path and ``lookahead`` (the poses the robot must
+        reach later on the same branch) are feasible everywhere - reachable and within
+        the joint limits - and, among those, the one nearest ``seed``.
+        The numerical solver is warm-started along the path from the seed.
         """
         m = self.wc.robots[i].model
         probe = inverse_kinematics(m, X_BT[:1], seed=seed)
         if probe.method != "closed_form":
-            res = inverse_kinematics(m, X_BT, seed=seed, path=True)
-            return res, _unwrap_to_seed(res.q, seed, m)
-        allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
+            allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
+            res = inverse_kinematics(m, allX, seed=seed, path=True)
+            q = _unwrap_to_seed(res.q, seed, m, shift=free_start)
+            return res, q[:len(X_BT)]
+        allX = X_BT if lookahead is None or not free_start else np.concatenate([X_BT, lookahead])
         best = None
         for b in range(4):
             r = inverse_kinematics(m, allX, seed=seed, branch=b)
-            q = _unwrap_to_seed(r.q, seed, m)
-            bad = ~np.asarray(r.reachable) | (np.asarray(r.orientation_off) > ORIENTATION_TOL)
-            bad |= ~m.within_limits(q)
-            cost = (int(bad.sum()), float(np.sum((q[0] - seed) ** 2)))
+            q = _unwrap_to_seed(r.q, seed, m, shift=free_start)
+            d0 = float(np.sum((q[0] - seed) ** 2))
+            if free_start:
+                bad = ~np.asarray(r.reachable) | (np.asarray(r.orientation_off) > ORIENTATION_TOL)
+                bad |= ~m.within_limits(q)
+                cost = (int(bad.sum()), d0)
+            else:
+                cost = (0, d0)
             if best is None or cost < best[0]:
-                best = (cost, b)
-        b = best[1]
-        res = inverse_kinematics(m, X_BT, seed=seed, branch=b)
-        return res, _unwrap_to_seed(res.q, seed, m)
+                best = (cost, b, r, q)
+        _, b, r, q = best
+        if len(allX) != len(X_BT):
+            r = inverse_kinematics(m, X_BT, seed=seed, branch=b)
+        return r, q[:len(X_BT)]
 
     def _ik_point(self, i, X_RT, seed, lookahead=None):
         rp = self.wc.robots[i]
         X_BT = invert_transforms(rp.X_RB) @ X_RT
-        res, q = self._ik_path(i, X_BT[None], seed, lookahead)
+        res, q = self._ik_path(i, X_BT[None], seed, lookahead, free_start=True)
         return q[0], res
 
     def _lookahead(self, i, X_RT_pre, X_RT_g, n=40):
@@ -394,17 +404,18 @@ def _concat(segs: list[_Seg]) -> _Seg:
                   for f in _Seg.__dataclass_fields__])
 
 
-def _unwrap_to_seed(q, seed, model):
-    """Make revolute joints continuous along the path, starting nearest ``seed``, then
-    shift each joint's whole path by the multiple of 2 pi that fits it within the joint
-    limits (nearest the seed among those that fit; unchanged when none fits)."""
+def _unwrap_to_seed(q, seed, model, shift=True):
+    """Make revolute joints continuous along the path, starting nearest ``seed``; with
+    ``shift``, then move each joint's whole path by the multiple of 2 pi that fits it
+    within the joint limits (nearest the seed among those that fit; unchanged when none
+    fits)."""
     q = np.array(q, dtype=float)
     if seed is None or len(q) == 0:
         return q
     rev = model.is_revolute
     seed = np.asarray(seed, dtype=float)
     q[:, rev] = np.unwrap(np.vstack([seed[rev], q[:, rev]]), axis=0)[1:]
-    for k in np.nonzero(rev)[0]:
+    for k in np.nonzero(rev)[0] if shift else ():
         lo, hi = q[:, k].min(), q[:, k].max()
         best = None
         for m in range(-2, 3):

@@ -4,6 +4,9 @@ from coopsim.robots.kinematics import (fk, fk_frames, forward_kinematics, geomet
                                        jacobian, jacobian_from_frames, joint_frames,
                                        manipulability)
 from coopsim.robots.model import PRISMATIC, REVOLUTE, RobotModel
+from coopsim.robots.ik import IKResult, inverse_kinematics
+from coopsim.robots.ik_numeric import ik_dls
+from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like, rhino_ik
 
 
 
@@ -21,4 +24,5 @@ def builtin_models() -> dict:
 
 __all__ = ["builtin_models", "load_model", "fk", "fk_frames", "forward_kinematics",
            "geometric_jacobian", "jacobian", "jacobian_from_frames", "joint_frames",
-           "manipulability", "PRISMATIC", "REVOLUTE", "RobotModel"]
+           "manipulability", "PRISMATIC", "REVOLUTE", "RobotModel",
+           "IKResult", "inverse_kinematics", "ik_dls", "BRANCHES", "is_rhino_like", "rhino_ik"]

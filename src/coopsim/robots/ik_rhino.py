@@ -222,7 +222,7 @@ def _dh_tail(alpha5: float, a5: float) -> np.ndarray:
 
 def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
              accept_tol: float = 1e-6, waist_tol: float = 1e-12,
-             reach_tol: float = 1e-12) -> IKResult:
+             reach_tol: float = 1e-12, validate: bool = True) -> IKResult:
     """Closed-form IK of a Rhino-like arm for tool poses ``X_BT`` (all samples at once).
 
     Solves for the last DH frame ``inv(X_base) @ X_BT @ inv(X_tool)``, computes the four
@@ -248,6 +248,9 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
         Largest FK(q) position (m) and rotation (rad) error accepted as ``ok``.
     waist_tol, reach_tol : float
         See :func:`rhino_ik_kernel`.
+    validate : bool
+        Check that every target is a proper rigid transform (about a third of the
+        run time); a caller passing poses it computed itself may switch it off.
 
     Returns
     -------
@@ -274,11 +277,13 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
     # times faster than one pass over 100,000 samples); the loop is over blocks.
     for i in range(0, N, BLOCK):
         sl = slice(i, min(i + BLOCK, N))
-        try:
-            Xb = target_poses(X[sl])
-        except InputError:
-            target_poses(X)  # raises the same error, indexed in the whole batch
-            raise
+        Xb = X[sl]
+        if validate:
+            try:
+                Xb = target_poses(Xb)
+            except InputError:
+                target_poses(X)  # raises the same error, indexed in the whole batch
+                raise
         part = _rhino_block(model, Xb, None if seeds is None else seeds[sl], b_fixed,
                             plane_tol, accept_tol, waist_tol, reach_tol)
         for key, val in part.items():
@@ -295,7 +300,7 @@ def _rhino_block(model, X, seeds, b_fixed, plane_tol, accept_tol, waist_tol, rea
     """:func:`rhino_ik` on one block of validated samples."""
     N = len(X)
     # Wrist target W = inv(X_base) X_BT inv(X_tool) inv(Tx(a5) Rx(alpha5)).
-    tail = model.X_tool @ _dh_tail(model.alpha[4], model.a[4])
+    tail = _dh_tail(model.alpha[4], model.a[4]) @ model.X_tool
     W = X
     if not np.array_equal(tail, np.eye(4)):
         W = W @ invert_transforms(tail)

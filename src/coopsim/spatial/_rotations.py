@@ -104,18 +104,22 @@ def matrices_from_axis_angle(rotvec) -> np.ndarray:
 def axis_angle_from_matrices(R, continuous: bool = True, axis: int = 0) -> np.ndarray:
     """Equivalent-axis vectors ``axis * angle`` ``(..., 3)``, angle in ``[0, pi]``.
 
-    With ``continuous``, a sequence along ``axis`` is made continuous: where the
-    angle passes pi the vector is replaced by the equivalent ``(angle - 2 pi) * axis``.
+    With ``continuous``, a sequence along ``axis`` is made continuous: each vector is
+    replaced by the equivalent ``(angle + 2 pi m) * axis`` nearest the previous one.
     """
     r = _batched(lambda m: Rotation.from_matrix(m).as_rotvec(), R, 2)
     if continuous and r.ndim == 2 and len(r) > 1 and axis == 0:
         r = r.copy()
         for k in range(1, len(r)):  # sequence walk is inherently sequential; cheap per sample
             ang = np.linalg.norm(r[k])
-            if ang > 1e-12:
-                alt = r[k] * (ang - 2 * np.pi) / ang
-                if np.linalg.norm(alt - r[k - 1]) < np.linalg.norm(r[k] - r[k - 1]):
-                    r[k] = alt
+            prev = np.linalg.norm(r[k - 1])
+            # (ang + 2 pi m) * axis is the same rotation for every integer m: take the
+            # one nearest the previous sample (a sequence may turn many times). At a
+            # zero angle the axis is free: keep the previous one.
+            if ang > 1e-12 or prev > 1e-12:
+                u = r[k] / ang if ang > 1e-12 else r[k - 1] / prev
+                m = np.rint((u @ r[k - 1] - ang) / (2 * np.pi))
+                r[k] = u * (ang + 2 * np.pi * m)
     return r
 
 

@@ -33,7 +33,7 @@ from coopsim.trajectory.timelaw import Timing
 
 __all__ = ["ROTATION_OPTIONS", "euler_rate_matrices_dot", "euler_alternative",
            "euler_parameters", "euler_chain", "euler_kinematics", "rotation_chain_kinematics",
-           "cartesian_line", "check_rotation_option", "check_convention"]
+           "cartesian_line", "axis_parameters", "check_rotation_option", "check_convention"]
 
 #: Rotation parameterisations accepted by ``rotation=``.
 ROTATION_OPTIONS = ("euler", "axis")

@@ -77,7 +77,7 @@ def bin_starts(shown: np.ndarray, N: int) -> np.ndarray:
     return starts
 
 
-def _or_bins(values: np.ndarray, starts: np.ndarray) -> np.ndarray:
+def or_bins(values: np.ndarray, starts: np.ndarray) -> np.ndarray:
     """Bitwise OR of ``values`` ``(N,)`` over the runs beginning at ``starts``."""
     return np.bitwise_or.reduceat(np.asarray(values, dtype=np.int64), starts)
 
@@ -227,7 +227,7 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         # joint sphere at origin k sits between link k and link k+1 (origin n: the wrist)
         joint_r = 1.15 * np.maximum(np.append(link_r[:1], link_r), np.append(link_r, tool_r))
         grip = max(tool_r, 0.005)
-        status = _or_bins(tr.status, starts)
+        status = or_bins(tr.status, starts)
         coll = _collision_masks(plan, i, N, n)
         X_RB = np.asarray(rp.X_RB, dtype=float)
         robots.append({
@@ -253,7 +253,7 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
             "tool": _pose12(X_RT),
             "status": status.tolist(),
             "collision_bit": int(Status.COLLISION),
-            "collision": None if coll is None else _or_bins(coll, starts).tolist(),
+            "collision": None if coll is None else or_bins(coll, starts).tolist(),
         })
         all_pts.append(X_RB[None, :3, 3])
 

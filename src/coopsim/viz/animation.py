@@ -15,7 +15,8 @@ from matplotlib.figure import Figure
 
 from coopsim.errors import InputError
 from coopsim.planning.plan import PHASES, Plan
-from coopsim.viz._data import PALETTE, PHASE_LABELS, display_indices, link_polylines
+from coopsim.viz._data import (PALETTE, PHASE_LABELS, bin_starts, display_indices,
+                              link_polylines, or_bins)
 from coopsim.viz._io import atomic_path
 
 RED = "#e0162b"
@@ -132,7 +133,8 @@ def write_animation(plan: Plan, path, fps: float = 15.0, progress: bool = True,
         ax.plot_surface(gx, gy, np.full_like(gx, wc.floor_z), color="0.85", alpha=0.4)
     ax.legend(loc="upper left", fontsize="small")
     label = ax.text2D(0.02, 0.02, "", transform=ax.transAxes, fontsize="small")
-    statuses = [np.asarray(tr.status)[shown] for tr in plan.robots]
+    starts = bin_starts(shown, len(t))      # a frame is red if any sample it stands for is
+    statuses = [or_bins(tr.status, starts) for tr in plan.robots]
 
     def draw(k):
         for arm, poly, col, st in zip(arms, polys, colors, statuses):

@@ -1,0 +1,455 @@
+"""The whole cooperation pipeline side by side (issue 8), the paper's Example 1.
+
+The cooperation phase of ``examples/paper_example1.yaml`` (lift the bar 17 cm, turn it
+90 degrees about x; 10 s) at 1 kHz and 10 kHz, computed three ways:
+
+(a) coopsim, batched over samples: object path (equations (7), (8)) -> tool poses and
+    twists (equations (1), (4), (5)) -> closed-form IK on one branch -> FK + Jacobian ->
+    joint rates ``J^+ V`` -> plan assembly -> interference distances;
+(b) roboticstoolbox-python as a user would assemble it: ``ctraj`` (with the same
+    trapezoidal ``S(t)``: rtb's ``trapezoidal`` at peak speed K) for the object path, the
+    constraint ``X_BT = inv(X_RB) X_RP X_PT`` in numpy, ``ikine_LM`` with the 5-DOF mask per
+    sample warm-started from the previous sample, ``ets().jacob0`` + least squares for the
+    rates. Per-sample steps run on a contiguous block of samples (they take milliseconds
+    each) and are reported per sample;
+(c) a pinocchio per-sample loop for FK + Jacobian (``computeJointJacobians``,
+    ``updateFramePlacement``, ``getFrameJacobian``), IK by coopsim.
+
+All three must give the same joint trajectories (and rates): the largest differences
+are reported. Then scaling of (a): time and peak memory (tracemalloc, which numpy
+reports its buffers to) as samples grow 1k -> 1M and as robots grow 2 -> 16 around one
+object.
+
+Run alone: ``python benchmarks/bench_pipeline.py [--quick]``.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from _harness import (Row, Section, median_time, optional_import, pending,  # noqa: E402
+                      skipped)
+from bench_kinematics import RTB_MASK_5DOF, RTB_TOL, pin_model, rtb_robot  # noqa: E402
+
+from coopsim.robots import forward_kinematics, load_model  # noqa: E402
+from coopsim.robots.kinematics import fk_frames, jacobian_from_frames  # noqa: E402
+from coopsim.spatial import invert_transforms  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLE1 = ROOT / "examples" / "paper_example1.yaml"
+GROUP = "pipeline"
+A, B, C = "coopsim (a)", "rtb (b)", "pinocchio loop (c)"
+STEPS_FK_J = "FK + Jacobian"
+
+
+def _wrap(a):
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
+# --- the pieces coopsim's planner is made of ------------------------------------------
+
+def _api():
+    """coopsim's planning API, or the name of the first missing piece."""
+    need = {"coopsim.planning.planner": ["plan_task"],
+            "coopsim.fileio.task_file": ["load_task"],
+            "coopsim.planning.cooperative": ["tool_motion_from_object", "twists_in_base"],
+            "coopsim.robots.ik": ["inverse_kinematics"],
+            "coopsim.trajectory.path": ["CartesianPath", "ViaPoint"],
+            "coopsim.trajectory.timelaw": ["Timing"],
+            "coopsim.interference.check": ["check_interference"],
+            "coopsim.planning.assemble": ["plan_from_joint_motion"]}
+    api = {}
+    for mod, names in need.items():
+        m = optional_import(mod)
+        for name in names:
+            if m is None or not hasattr(m, name):
+                return None, f"{mod}.{name}"
+            api[name] = getattr(m, name)
+    return api, None
+
+
+def object_path_from_phase(api, X_start, phase):
+    """The cooperation phase's object path, built as the planner builds it."""
+    Timing, ViaPoint = api["Timing"], api["ViaPoint"]
+    vias = [ViaPoint(v.X, timing=None if v.timing is None else
+                     Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
+                     v_max=v.v_max, a_max=v.a_max, w_max=v.w_max, alpha_max=v.alpha_max,
+                     name=v.name) for v in phase.vias]
+    return api["CartesianPath"](X_start, vias, mode=phase.mode, rotation=phase.rotation,
+                                convention=phase.convention)
+
+
+def example1_setup(api):
+    """Workcell, cooperation path and the joint configuration at its start.
+
+    The start configurations come from planning the whole task once at its own rate
+    (100 Hz), without interference and dynamics.
+    """
+    task = api["load_task"](EXAMPLE1)
+    plan = api["plan_task"](task, interference=False, dynamics=False)
+    from coopsim.planning.plan import PHASE_CODE
+    # the planner's cooperation samples start one step into the path: its start state is
+    # the sample before (grasp reached, object at rest)
+    k0 = int(np.argmax(plan.phase == PHASE_CODE["cooperation"])) - 1
+    q0 = [r.q[k0].copy() for r in plan.robots]
+    phase = next(ph for ph in task.phases if ph.kind == "cooperation")
+    path = object_path_from_phase(api, plan.X_RP[k0], phase)
+    return task, task.workcell, path, q0
+
+
+def ring_setup(api, n_robots: int, radius_base=0.44, radius_grasp=0.10, height=0.04,
+               lift=0.17):
+    """``n_robots`` Rhino arms evenly around a disc they lift by ``lift`` in 3 s.
+
+    Each base faces the disc's centre (so q1 is near 0); each tool points radially
+    inward, horizontally, as in Example 1 (tool x axis down): within the 5-DOF arm's
+    reachable plane all along a vertical lift.
+    """
+    from coopsim.planning.workcell import ObjectSpec, RobotPlacement, Workcell
+    model = load_model("rhino_xr3")
+    centre = np.array([0.0, 0.0, height])
+    robots = []
+    for k in range(n_robots):
+        phi = 2 * np.pi * k / n_robots
+        u = np.array([np.cos(phi), np.sin(phi), 0.0])       # centre -> robot
+        X_RB = np.eye(4)
+        X_RB[:3, 0] = -u                                     # base x toward the centre
+        X_RB[:3, 1] = np.cross([0.0, 0.0, 1.0], -u)
+        X_RB[:3, 3] = centre + radius_base * u - [0, 0, height - 0.02]
+        X_PT = np.eye(4)
+        z_t, x_t = -u, np.array([0.0, 0.0, -1.0])
+        X_PT[:3, 0], X_PT[:3, 1], X_PT[:3, 2] = x_t, np.cross(z_t, x_t), z_t
+        X_PT[:3, 3] = radius_grasp * u
+        q_home = np.array([0.0, -1.0, 1.0, 0.0, 0.0])
+        robots.append(RobotPlacement(f"robot{k + 1}", model, X_RB, X_PT, q_home,
+                                     q_home.copy()))
+    X0 = np.eye(4)
+    X0[:3, 3] = centre
+    obj = ObjectSpec("disc", 1.0, np.eye(3) * 1e-3, "cylinder", np.array([0.08, 0.03]), X0)
+    wc = Workcell(f"ring of {n_robots}", robots, obj)
+    X1 = X0.copy()
+    X1[2, 3] += lift
+    path = api["CartesianPath"](X0, [api["ViaPoint"](X1, timing=api["Timing"](0.75, 2.25, 3.0))])
+    return wc, path, [r.q_home for r in robots]
+
+
+def choose_branch(api, model, X_BT0, seed):
+    """The closed-form branch whose solution at the path's first pose is nearest ``seed``
+    among the valid ones (as the planner does), or None for a numerical-IK model."""
+    ik = api["inverse_kinematics"]
+    best = None
+    for b in range(4):
+        r = ik(model, X_BT0[None], seed=seed, branch=b)
+        if r.method != "closed_form":
+            return None
+        cost = (not bool(r.ok[0]), float(np.sum(_wrap(r.q[0] - seed) ** 2)))
+        if best is None or cost < best[0]:
+            best = (cost, b)
+    return best[1]
+
+
+def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, timer=None):
+    """(a): the cooperation phase for all robots; returns per-robot ``(q, qd)`` and the plan.
+
+    ``timer(step_name, seconds)`` is called after each step when given.
+    """
+    tick = time.perf_counter
+
+    def lap(name, t0):
+        if timer is not None:
+            timer(name, tick() - t0)
+        return tick()
+
+    t0 = tick()
+    s = path.evaluate(t)
+    t0 = lap("object path (eqs 7, 8)", t0)
+    targets = []
+    for rp in wc.robots:
+        X_RT, V_RT, _ = api["tool_motion_from_object"](s.X, s.V, s.A, rp.X_PT)
+        targets.append((invert_transforms(rp.X_RB) @ X_RT, api["twists_in_base"](rp.X_RB, V_RT)))
+    t0 = lap("tool poses + twists (eqs 1, 4, 5)", t0)
+    if branches is None:
+        branches = [choose_branch(api, rp.model, X[0], q) for rp, (X, _), q
+                    in zip(wc.robots, targets, q0)]
+    qs, oks = [], []
+    for rp, (X_BT, _), q, b in zip(wc.robots, targets, q0, branches):
+        kw = {} if b is None else {"branch": b}
+        res = api["inverse_kinematics"](rp.model, X_BT, seed=q, **kw)
+        qs.append(res.q)
+        oks.append(res.ok)
+    t0 = lap("IK (closed form, one branch)", t0)
+    Js = []
+    for rp, q in zip(wc.robots, qs):
+        m = rp.model
+        frames = fk_frames(q, **m.dh_args())
+        Js.append(jacobian_from_frames(frames, m.X_tool, m.is_revolute, m.modified))
+    t0 = lap(STEPS_FK_J, t0)
+    qds = [np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
+           for J, (_, V) in zip(Js, targets)]
+    t0 = lap("joint rates J+ V", t0)
+    plan = None
+    if interference:
+        grasped = np.ones((len(t), len(wc.robots)), dtype=bool)
+        plan = api["plan_from_joint_motion"](wc, t, qs, phase="cooperation", X_RP=s.X,
+                                             grasped=grasped)
+        t0 = lap("plan assembly (frames in R)", t0)
+        api["check_interference"](plan)
+        lap("interference distances", t0)
+    return qs, qds, targets, plan, branches, oks
+
+
+# --- (b) roboticstoolbox -------------------------------------------------------------
+
+def rtb_object_path(rtb, path, t):
+    """Object poses ``(N, 4, 4)`` with ``ctraj`` per segment, S(t) from ``trapezoidal``."""
+    from spatialmath import SE3
+    out = np.empty((len(t), 4, 4))
+    frames = [path.X_start] + [v.X for v in path.vias]
+    t_start = 0.0
+    for k, tim in enumerate(path.timings):
+        last = k == len(path.timings) - 1
+        sel = (t >= t_start) & ((t <= t_start + tim.Tf) if last else (t < t_start + tim.Tf))
+        tau = t[sel] - t_start
+        K = 2.0 / (tim.Tf + tim.T2 - tim.T1)   # peak speed of S(t), equation (8)
+        # trapezoidal() takes the motion's duration from max(t): append the segment's
+        # end time so that a grid stopping short of it is still timed over Tf.
+        s = rtb.trapezoidal(0.0, 1.0, np.append(tau, tim.Tf), V=K).q[:-1]
+        traj = rtb.ctraj(SE3(frames[k], check=False), SE3(frames[k + 1], check=False),
+                         s=s)
+        out[sel] = np.asarray(traj.A).reshape(-1, 4, 4)
+        t_start += tim.Tf
+    return out
+
+
+def rtb_block(robot, X_BT, V_B, q_seed):
+    """``ikine_LM`` warm-started sample to sample + ``jacob0`` rates on a block of poses."""
+    from spatialmath import SE3
+    ets = robot.ets()
+    q = np.empty((len(X_BT), len(q_seed)))
+    qd = np.empty_like(q)
+    ok = np.empty(len(X_BT), dtype=bool)
+    prev = np.asarray(q_seed, dtype=float)
+    for k in range(len(X_BT)):
+        sol = robot.ikine_LM(SE3(X_BT[k], check=False), q0=prev, mask=RTB_MASK_5DOF,
+                             tol=RTB_TOL)
+        q[k], ok[k] = sol.q, sol.success
+        prev = sol.q
+        J = ets.jacob0(sol.q)
+        qd[k] = np.linalg.lstsq(J, V_B[k], rcond=None)[0]
+    return q, qd, ok
+
+
+# --- (c) pinocchio ----------------------------------------------------------------------
+
+def pin_fk_jacobian_loop(pin, pm, fid, q):
+    """Tool poses ``(N, 4, 4)`` and Jacobians ``(N, 6, n)`` by a per-sample loop."""
+    data = pm.createData()
+    X = np.empty((len(q), 4, 4))
+    J = np.empty((len(q), 6, pm.nv))
+    rf = pin.LOCAL_WORLD_ALIGNED
+    for k in range(len(q)):
+        pin.computeJointJacobians(pm, data, q[k])
+        X[k] = pin.updateFramePlacement(pm, data, fid).homogeneous
+        J[k] = pin.getFrameJacobian(pm, data, fid, rf)
+    return X, J
+
+
+# --- the benchmark --------------------------------------------------------------------
+
+def _steps_rows(case_prefix, tool, n, step_times, n_robots):
+    rows = []
+    total = 0.0
+    for name, sec in step_times.items():
+        total += sec
+        rows.append(Row(GROUP, f"{case_prefix}: {name}", tool, n, sec / n))
+    rows.append(Row(GROUP, f"{case_prefix}: total", tool, n, total / n,
+                    note=f"{n_robots} robots; per sample = all robots"))
+    return rows
+
+
+def _timed_pipeline(api, wc, path, t, q0, branches, repeats, interference=True):
+    """Median per-step times of the coopsim pipeline over ``repeats`` runs."""
+    runs = []
+    out = None
+    for _ in range(max(1, repeats)):
+        steps = {}
+        out = coopsim_pipeline(api, wc, path, t, q0, branches, interference,
+                               timer=lambda k, s: steps.__setitem__(k, s))
+        runs.append(steps)
+    return {k: float(np.median([r[k] for r in runs])) for k in runs[0]}, out
+
+
+def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
+        scale_samples=(1_000, 10_000, 100_000, 1_000_000), scale_robots=(2, 4, 8, 16),
+        n_scale_robots: int = 10_000, use_rtb: bool = True, use_pin: bool = True) -> Section:
+    """Example 1's cooperation phase through (a), (b), (c), then the scaling runs."""
+    sec = Section("Example 1 cooperation phase, per sample (all robots)")
+    api, missing = _api()
+    if api is None or not EXAMPLE1.exists():
+        why = f"{missing} not there yet" if api is None else f"{EXAMPLE1.name} missing"
+        sec.rows.append(pending(GROUP, "Example 1 pipeline", A, why))
+        return sec
+    _, wc, path, q0 = example1_setup(api)
+    rtb = optional_import("roboticstoolbox") if use_rtb else None
+    pin = optional_import("pinocchio") if use_pin else None
+    nR = len(wc.robots)
+    for rate in rates:
+        pre = f"{rate / 1000:g} kHz"
+        t = np.arange(0.0, path.duration + 0.5 / rate, 1.0 / rate)
+        n = len(t)
+        warm = coopsim_pipeline(api, wc, path, t[:50], q0)   # branch choice + warm-up
+        branches = warm[4]
+        steps, (qs, qds, targets, plan, _, oks) = _timed_pipeline(api, wc, path, t, q0, branches,
+                                                             repeats)
+        sec.rows += _steps_rows(pre, A, n, steps, nR)
+        err = max(float(np.max(np.abs(forward_kinematics(rp.model, q) - X_BT)))
+                  for rp, q, (X_BT, _) in zip(wc.robots, qs, targets))
+        sec.notes.append(f"{pre}: {n:,} samples; coopsim IK ok on "
+                         f"{min(float(np.mean(o)) for o in oks):.1%} of samples, FK(q) vs "
+                         f"target max {err:.1e} (pose entries, m); min clearance "
+                         f"{float(np.min(plan.interference.min_distance)):.4f} m")
+
+        # (c) pinocchio loop for FK + Jacobian over every sample
+        if pin is None:
+            sec.rows.append(skipped(GROUP, f"{pre}: {STEPS_FK_J}", C,
+                                    "pinocchio (PyPI: pin) not importable"))
+        else:
+            models = [pin_model(rp.model, pin) for rp in wc.robots]
+            res_c = []
+
+            def loop_c():
+                res_c.clear()
+                for (pm, fid), q in zip(models, qs):
+                    res_c.append(pin_fk_jacobian_loop(pin, pm, fid, q))
+            tc = median_time(loop_c, repeats, warmup=0)
+            d_rate = max(float(np.max(np.abs(
+                np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V) - qd)))
+                for (_, J), (_, V), qd in zip(res_c, targets, qds))
+            d_pose = max(float(np.max(np.abs(X - Xt))) for (X, _), (Xt, _)
+                         in zip(res_c, targets))
+            sec.rows.append(Row(GROUP, f"{pre}: {STEPS_FK_J}", C, n, tc / n, A, d_rate,
+                                "rad/s (rates)", note=f"pose vs target {d_pose:.1e}; "
+                                "IK by coopsim"))
+            sec.target_ratio(f"{pre}: FK + Jacobian >= 5x faster than the pinocchio loop",
+                             f"{pre}: {STEPS_FK_J}", C, A, 5)
+
+        # (b) roboticstoolbox: path + constraint on all samples, per-sample steps on a block
+        if rtb is None:
+            sec.rows.append(skipped(GROUP, f"{pre}: total", B,
+                                    "roboticstoolbox-python not importable"))
+            continue
+        robots = [rtb_robot(rp.model, rtb) for rp in wc.robots]
+        X_RP_b = rtb_object_path(rtb, path, t)
+        tb_path = median_time(lambda: rtb_object_path(rtb, path, t), 1, warmup=0)
+        d_path = float(np.max(np.abs(X_RP_b - plan.X_RP)))
+
+        def constraint():
+            return [invert_transforms(rp.X_RB) @ X_RP_b @ rp.X_PT for rp in wc.robots]
+        tb_con = median_time(constraint, repeats)
+        X_BT_b = constraint()
+        k0 = n // 3                          # a block inside the turn
+        blk = slice(k0, min(n, k0 + n_block))
+        m_blk = blk.stop - blk.start
+        diffs_q, diffs_qd, oks = [], [], []
+        t0 = time.perf_counter()
+        for rb, X_BT, (_, V_B), q, qd in zip(robots, X_BT_b, targets, qs, qds):
+            qb, qdb, ok = rtb_block(rb, X_BT[blk], V_B[blk], q[blk.start])
+            diffs_q.append(float(np.max(np.abs(_wrap(qb - q[blk])))))
+            diffs_qd.append(float(np.max(np.abs(qdb - qd[blk]))))
+            oks.append(float(np.mean(ok)))
+        tb_block = time.perf_counter() - t0
+        per_b = tb_path / n + tb_con / n + tb_block / m_blk
+        sec.rows.append(Row(GROUP, f"{pre}: object path (eqs 7, 8)", B, n, tb_path / n, A,
+                            d_path, "(pose entries, m)", note="ctraj + trapezoidal"))
+        sec.rows.append(Row(GROUP, f"{pre}: tool poses + twists (eqs 1, 4, 5)", B, n,
+                            tb_con / n, A, note="numpy constraint composition"))
+        sec.rows.append(Row(GROUP, f"{pre}: IK + rates (ikine_LM + jacob0)", B, m_blk,
+                            tb_block / m_blk, None, max(diffs_q), "rad (q)",
+                            note=f"block of {m_blk} samples warm-started; rates max diff "
+                                 f"{max(diffs_qd):.1e} rad/s; success {min(oks):.0%}"))
+        sec.rows.append(Row(GROUP, f"{pre}: total", B, m_blk, per_b, A,
+                            max(diffs_q), "rad (q)", note="path + constraint + IK + rates"))
+        sec.target_ratio(f"{pre}: whole pipeline >= 100x faster per sample than rtb (b)",
+                         f"{pre}: total", B, A, 100)
+
+    if scale_samples:
+        sec.rows += scaling_samples(api, wc, path, q0, scale_samples)
+    if scale_robots:
+        sec.rows += scaling_robots(api, scale_robots, n_scale_robots)
+    sec.notes.append("x faster on a pipeline row = that tool's time per sample / coopsim's for "
+                     "the same step; rtb's IK + rates are per sample of a warm-started block.")
+    return sec
+
+
+def _measure(api, wc, path, t, q0, branches):
+    """(seconds, peak traced MiB) of one pipeline run: timed first, traced second."""
+    gc_t0 = time.perf_counter()
+    coopsim_pipeline(api, wc, path, t, q0, branches)
+    secs = time.perf_counter() - gc_t0
+    tracemalloc.start()
+    try:
+        coopsim_pipeline(api, wc, path, t, q0, branches)
+        peak = tracemalloc.get_traced_memory()[1] / 2**20
+    finally:
+        tracemalloc.stop()
+    return secs, peak
+
+
+def scaling_samples(api, wc, path, q0, sizes):
+    rows = []
+    branches = coopsim_pipeline(api, wc, path, np.linspace(0, path.duration, 20), q0)[4]
+    for n in sizes:
+        t = np.linspace(0.0, path.duration, n)
+        secs, peak = _measure(api, wc, path, t, q0, branches)
+        rows.append(Row("scaling", "samples (Example 1, 2 robots)", A, n, secs / n,
+                        note=f"total {secs:.3g} s; peak {peak:.0f} MiB "
+                             f"({peak * 2**20 / n / 1024:.2f} KiB/sample)",
+                        extra={"seconds": secs, "peak_mib": peak}))
+    return rows
+
+
+def scaling_robots(api, counts, n_samples):
+    rows = []
+    for k in counts:
+        wc, path, q0 = ring_setup(api, k)
+        t = np.linspace(0.0, path.duration, n_samples)
+        branches = coopsim_pipeline(api, wc, path, t[:20], q0)[4]
+        secs, peak = _measure(api, wc, path, t, q0, branches)
+        steps = {}
+        oks = coopsim_pipeline(api, wc, path, t, q0, branches,
+                               timer=lambda s, v: steps.__setitem__(s, v))[5]
+        inter = steps.get("interference distances", 0.0)
+        rows.append(Row("scaling", f"robots around one disc ({n_samples:,} samples)", A,
+                        n_samples, secs / n_samples,
+                        note=f"{k} robots: {secs:.3g} s, {secs / n_samples / k * 1e6:.3g} us "
+                             f"per sample per robot, interference {inter / secs:.0%}; "
+                             f"peak {peak:.0f} MiB; IK ok "
+                             f"{min(float(np.mean(o)) for o in oks):.0%}",
+                        extra={"robots": k, "seconds": secs, "peak_mib": peak,
+                               "interference_s": inter}))
+    return rows
+
+
+def main(quick: bool = False) -> Section:
+    from rich.console import Console
+
+    from _harness import rich_table, target_lines
+    kw = dict(rates=(200,), n_block=20, repeats=1, scale_samples=(500, 1_000),
+              scale_robots=(2, 3), n_scale_robots=300) if quick else {}
+    sec = run(**kw)
+    con = Console(width=max(Console().width, 150))
+    con.print(rich_table(sec.title, sec.rows))
+    for line in target_lines(sec) + sec.notes:
+        con.print(line)
+    return sec
+
+
+if __name__ == "__main__":
+    main(quick="--quick" in sys.argv)

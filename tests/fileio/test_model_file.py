@@ -1,0 +1,103 @@
+"""Robot model files: the shipped models load in SI, bad files name file, field and line."""
+
+import textwrap
+
+import numpy as np
+import pytest
+
+from coopsim.errors import InputError
+from coopsim.fileio.model_file import builtin_models, load_model
+
+GOOD = """\
+name: two link
+units: {length: cm, angle: deg, mass: g}
+joints:
+  - name: j1
+    dh: {theta: 0, d: 10, a: 20, alpha: 90}
+    limits: {min: -90, max: 90}
+    link: {mass: 500, com: [1, 2, 3], inertia: [1, 2, 3, 0, 0, 0], radius: 2}
+  - name: j2
+    dh: {a: 15}
+    limits: {min: -120, max: 120}
+    max_speed: 45
+"""
+
+
+def write(tmp_path, text, name="arm.yaml"):
+    p = tmp_path / name
+    p.write_text(textwrap.dedent(text))
+    return p
+
+
+def test_shipped_models_load_in_si():
+    assert {"rhino_xr3", "puma560"} <= set(builtin_models())
+    rhino = load_model("rhino_xr3")
+    assert rhino.n == 5 and rhino.units.length == "cm"
+    assert rhino.d[0] == pytest.approx(0.2604)
+    assert rhino.alpha[0] == pytest.approx(-np.pi / 2)
+    np.testing.assert_allclose(rhino.a, [0, 0.2286, 0.2286, 0.0095, 0])
+    assert rhino.link_inertia[0, 0, 0] == pytest.approx(69.0e-4)     # kg cm^2 -> kg m^2
+    assert rhino.qd_max[0] == pytest.approx(np.radians(60))
+    puma = load_model("puma560")
+    assert puma.n == 6 and puma.a[1] == pytest.approx(0.4318)
+    assert puma.q_min[1] == pytest.approx(np.radians(-45))
+
+
+def test_small_file_converted(tmp_path):
+    m = load_model(write(tmp_path, GOOD))
+    np.testing.assert_allclose(m.d, [0.10, 0.0])
+    np.testing.assert_allclose(m.a, [0.20, 0.15])
+    np.testing.assert_allclose(m.alpha, [np.pi / 2, 0.0])
+    assert m.link_mass[0] == pytest.approx(0.5)
+    np.testing.assert_allclose(m.link_com[0], [0.01, 0.02, 0.03])
+    np.testing.assert_allclose(np.diag(m.link_inertia[0]), np.array([1, 2, 3]) * 1e-3 * 1e-4)
+    assert m.qd_max[1] == pytest.approx(np.radians(45)) and m.qd_max[0] == np.inf
+
+
+@pytest.mark.parametrize("old, new, pattern", [
+    ("  - name: j1\n", "  - name: j1\n    colour: red\n",
+     r"arm\.yaml:5: joints\[0\]\.colour: unknown field"),
+    ("    limits: {min: -90, max: 90}\n", "",
+     r"arm\.yaml:4: joints\[0\]\.limits: missing required field"),
+    ("name: two link\n", "",
+     r"arm\.yaml: name: missing required field"),
+    ("limits: {min: -120, max: 120}", "limits: {min: 120, max: 120}",
+     r"arm\.yaml:10: joints\[1\]\.limits: limits\.min \(120\.0\) must be below limits\.max"),
+    ("mass: 500", "mass: -5",
+     r"arm\.yaml:7: joints\[0\]\.link\.mass: mass must not be negative, got -5"),
+    ("inertia: [1, 2, 3, 0, 0, 0]", "inertia: [1, 1, 1, 5, 0, 0]",
+     r"arm\.yaml:7: joints\[0\]\.link\.inertia: inertia tensor is not positive semi-definite"),
+    ("units: {length: cm", "units: {length: furlong",
+     r"arm\.yaml: units\.length: unknown length unit 'furlong'"),
+    ("max_speed: 45", "max_speed: -1",
+     r"arm\.yaml:11: joints\[1\]\.max_speed: max_speed must be a positive number"),
+])
+def test_bad_model_files(tmp_path, old, new, pattern):
+    assert old in GOOD
+    with pytest.raises(InputError, match=pattern):
+        load_model(write(tmp_path, GOOD.replace(old, new, 1)))
+
+
+def test_yaml_syntax_error_has_line(tmp_path):
+    bad = GOOD.replace("    dh: {a: 15}\n", "    dh: {a: 15\n")
+    # the flow mapping opened on line 10 runs into line 11's "limits:"
+    with pytest.raises(InputError, match=r"arm\.yaml:1[01]: YAML syntax error: expected ','"):
+        load_model(write(tmp_path, bad))
+
+
+def test_error_fields(tmp_path):
+    with pytest.raises(InputError) as info:
+        load_model(write(tmp_path, GOOD.replace("mass: 500", "mass: -5")))
+    assert info.value.field == "joints[0].link.mass" and info.value.line == 7
+    assert str(info.value.source).endswith("arm.yaml")
+
+
+def test_reflection_as_base_is_rejected(tmp_path):
+    text = GOOD.replace("joints:\n", "base: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 0]]\njoints:\n")
+    with pytest.raises(InputError, match=r"arm\.yaml:3: base: determinant -1\.000: a reflection"):
+        load_model(write(tmp_path, text))
+
+
+def test_unknown_model_and_missing_file(tmp_path):
+    with pytest.raises(InputError, match="unknown model 'nope': not a file and not a shipped"):
+        load_model("nope")

@@ -1,0 +1,52 @@
+"""The dispatcher picks the closed form for Rhino-like arms, the numerical solver otherwise."""
+
+import numpy as np
+import pytest
+
+from coopsim.errors import InputError
+from coopsim.robots import forward_kinematics, load_model
+from coopsim.robots.ik import default_mask, inverse_kinematics, wrap_into_limits
+
+
+def test_rhino_uses_closed_form_and_puma_numeric():
+    rhino, puma = load_model("rhino_xr3"), load_model("puma560")
+    qr = np.radians([[20, -40, 60, 10, 30]])
+    r = inverse_kinematics(rhino, forward_kinematics(rhino, qr), seed=qr)
+    assert r.method == "closed_form" and r.ok[0]
+    np.testing.assert_allclose(r.q, qr, atol=1e-9)
+    qp = np.array([[0.2, 0.5, -0.7, 0.3, 0.8, 0.1]])
+    p = inverse_kinematics(puma, forward_kinematics(puma, qp), seed=qp + 0.05)
+    assert p.method == "numeric" and p.mask == "full" and p.ok[0]
+    n = inverse_kinematics(rhino, forward_kinematics(rhino, qr), seed=qr + 0.05,
+                           method="numeric")
+    assert n.method == "numeric" and n.mask == "position+axis" and n.ok[0]
+    np.testing.assert_allclose(n.q[:, :4], qr[:, :4], atol=1e-8)
+    # the roll does not move the tool axis, so it stays where the seed put it
+    assert n.q[0, 4] == pytest.approx(qr[0, 4] + 0.05)
+
+
+def test_default_masks():
+    assert default_mask(6) == default_mask(7) == "full"
+    assert default_mask(5) == "position+axis"
+    assert default_mask(3) == "position"
+
+
+def test_errors():
+    with pytest.raises(InputError, match="^method: unknown IK method 'fast'"):
+        inverse_kinematics(load_model("puma560"), np.eye(4), method="fast")
+    with pytest.raises(InputError, match="no closed-form IK for 'PUMA 560'"):
+        inverse_kinematics(load_model("puma560"), np.eye(4), method="closed_form")
+
+
+def test_wrap_into_limits():
+    lo, hi = np.radians([-270, -90, 0]), np.radians([270, 90, 1])
+    rev = np.array([True, True, False])
+    q = np.radians([[200, 100, 0.5]])
+    # 200 deg fits as it is; 100 deg fits no shift (left for the caller to report); the
+    # prismatic value is never shifted
+    np.testing.assert_allclose(wrap_into_limits(q, lo, hi, rev), q)
+    ref = np.radians([[-170, 0, 0]])
+    np.testing.assert_allclose(wrap_into_limits(q, lo, hi, rev, ref=ref),
+                               np.radians([[-160, 100, 0.5]]))
+    np.testing.assert_allclose(wrap_into_limits(np.radians([[-300, 0, 0]]), lo, hi, rev),
+                               np.radians([[60, 0, 0]]))
