@@ -402,16 +402,30 @@ def _measure(api, wc, path, t, q0, branches):
     return secs, peak
 
 
-def scaling_samples(api, wc, path, q0, sizes):
+#: Largest peak memory (MiB) a scaling run may be predicted to need before it is skipped
+#: (the machine's memory is shared with other work).
+MEMORY_BUDGET_MIB = 6 * 1024
+
+
+def scaling_samples(api, wc, path, q0, sizes, budget_mib=MEMORY_BUDGET_MIB):
     rows = []
     branches = coopsim_pipeline(api, wc, path, np.linspace(0, path.duration, 20), q0)[4]
+    per_sample_mib = None
     for n in sizes:
+        if per_sample_mib is not None and per_sample_mib * n > budget_mib:
+            rows.append(skipped("scaling", "samples (Example 1, 2 robots)", A,
+                                f"{n:,} samples not run: predicted peak "
+                                f"{per_sample_mib * n / 1024:.1f} GiB > budget "
+                                f"{budget_mib / 1024:.0f} GiB"))
+            rows[-1].n = n
+            continue
         t = np.linspace(0.0, path.duration, n)
         secs, peak = _measure(api, wc, path, t, q0, branches)
         rows.append(Row("scaling", "samples (Example 1, 2 robots)", A, n, secs / n,
                         note=f"total {secs:.3g} s; peak {peak:.0f} MiB "
                              f"({peak * 2**20 / n / 1024:.2f} KiB/sample)",
                         extra={"seconds": secs, "peak_mib": peak}))
+        per_sample_mib = peak / n
     return rows
 
 

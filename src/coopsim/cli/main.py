@@ -128,7 +128,7 @@ def write_all(plan, out: Path, view=True, gif=False, mp4=False, console=None) ->
     except ImportError:
         pass
     if view:
-        from coopsim.viz.viewer import write_viewer
+        from coopsim.viz import write_viewer
         extra["viewer.html"] = lambda p: write_viewer(plan, p)
     files = write_exports(plan, out, extra)
     for flag, name in ((gif, "animation.gif"), (mp4, "animation.mp4")):
@@ -149,7 +149,7 @@ def cmd_info(args, console) -> int:
 
 def cmd_view(args, console) -> int:
     from coopsim.fileio.export import load_plan_json
-    from coopsim.viz.viewer import write_viewer
+    from coopsim.viz import write_viewer
 
     plan = load_plan_json(args.plan)
     out = Path(args.out) if args.out else Path(args.plan).with_name("viewer.html")

@@ -15,28 +15,19 @@ workcell:
     - name: armA
       model: rhino_xr3
       base: {position: [0.0, 45.0, 0], euler: [-90, 0, 0]}   # facing the centre
-      grasp:               # tool pointing down onto the disc, x axis radial
-        - [0.0, 1.0, 0, 0.0]
-        - [1.0, -0.0, 0, 10.0]
-        - [0, 0, -1, 2.0]
+      grasp: {position: [0.0, 10.0, 2.0], euler: [90, 0, 180]}   # tool down, x radial
       home: [0, -60, 60, 0, 0]
       color: "#9467bd"
     - name: armB
       model: rhino_xr3
       base: {position: [-38.971, -22.5, 0], euler: [30, 0, 0]}   # facing the centre
-      grasp:               # tool pointing down onto the disc, x axis radial
-        - [-0.866025, -0.5, 0, -8.66]
-        - [-0.5, 0.866025, 0, -5.0]
-        - [0, 0, -1, 2.0]
+      grasp: {position: [-8.6603, -5.0, 2.0], euler: [210, 0, 180]}   # tool down, x radial
       home: [0, -60, 60, 0, 0]
       color: "#8c564b"
     - name: armC
       model: rhino_xr3
       base: {position: [38.971, -22.5, 0], euler: [150, 0, 0]}   # facing the centre
-      grasp:               # tool pointing down onto the disc, x axis radial
-        - [0.866025, -0.5, 0, 8.66]
-        - [-0.5, -0.866025, 0, -5.0]
-        - [0, 0, -1, 2.0]
+      grasp: {position: [8.6603, -5.0, 2.0], euler: [330, 0, 180]}   # tool down, x radial
       home: [0, -60, 60, 0, 0]
       color: "#17becf"
   object:

@@ -36,8 +36,15 @@ class AtomicFileSet:
     def path_for(self, target) -> str:
         target = Path(target)
         target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        # the temporary keeps the target's suffix: writers that pick the format from the
+        # name (matplotlib's savefig) must see ".png", not ".tmp"
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=f".tmp{target.suffix}",
+                                   dir=target.parent)
         os.close(fd)
+        # mkstemp makes the file private (0600); give it the mode a plain open() would
+        mask = os.umask(0o022)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)
         self._pending.append((tmp, target))
         return tmp
 

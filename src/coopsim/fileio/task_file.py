@@ -137,6 +137,14 @@ def _finite(value, src: Source, path: str, positive=False, nonneg=False) -> floa
     return v
 
 
+def _units(value, src: Source, path: str) -> Units:
+    """Declared units; an error names the line of the bad unit."""
+    try:
+        return Units.from_mapping(value, path, src.name)
+    except InputError as exc:
+        raise src.error(exc.message, exc.field or path) from None
+
+
 def _vector(value, n, src, path, what="values") -> np.ndarray:
     if not isinstance(value, (list, tuple)) or len(value) != n:
         got = f"{len(value)} values" if isinstance(value, (list, tuple)) else repr(value)
@@ -243,7 +251,7 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell") 
     except ValidationError as exc:
         raise pydantic_to_input_error(exc, src, path) from None
     if w.units is not None:
-        units = Units.from_mapping(w.units, join(path, "units"), src.name)
+        units = _units(w.units, src, join(path, "units"))
     L = units.length_factor
     if len(w.robots) < 1:
         raise src.error("a workcell needs at least one robot", join(path, "robots"))
@@ -446,7 +454,7 @@ def task_from_data(data, src: Source) -> Task:
         t = TaskEntry.model_validate(data)
     except ValidationError as exc:
         raise pydantic_to_input_error(exc, src) from None
-    units = Units.from_mapping(t.units, "units", src.name)
+    units = _units(t.units, src, "units")
     wdata = t.workcell
     wsrc = src
     wpath = "workcell"

@@ -106,6 +106,8 @@ def load_yaml(path) -> tuple[object, Source]:
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise InputError("file not found", None, str(path)) from None
+    except IsADirectoryError:
+        raise InputError("is a directory, not a file", None, str(path)) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"cannot read file: {exc}", None, str(path)) from None
     return load_yaml_text(text, str(path), p.resolve().parent)
@@ -113,7 +115,10 @@ def load_yaml(path) -> tuple[object, Source]:
 
 def pydantic_to_input_error(exc, source: Source, prefix: str = "") -> InputError:
     """Turn the first error of a pydantic ``ValidationError`` into a one-line InputError."""
-    err = exc.errors()[0]
+    errors = exc.errors()
+    # A misspelt key shows up twice: as an unknown key and as a missing one. Name the
+    # unknown (misspelt) key, which is what the user wrote.
+    err = next((e for e in errors if e.get("type") == "extra_forbidden"), errors[0])
     path = prefix
     for part in err.get("loc", ()):
         path = join(path, part)

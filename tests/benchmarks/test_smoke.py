@@ -1,0 +1,215 @@
+"""Smoke tests of the benchmark scripts: they run on tiny inputs in the test environment.
+
+roboticstoolbox-python and pinocchio are installed only in the benchmark environment
+(.venv-bench); here the comparison parts must skip cleanly. No timing is asserted:
+only that the scripts run, report what they skipped, and compute right results.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+BENCH = Path(__file__).resolve().parents[2] / "benchmarks"
+sys.path.insert(0, str(BENCH))
+
+import _harness as h  # noqa: E402
+import bench_kinematics as bk  # noqa: E402
+import bench_pipeline as bp  # noqa: E402
+import run_all  # noqa: E402
+
+from coopsim.robots import forward_kinematics, load_model  # noqa: E402
+
+TINY_KIN = dict(n=300, n_loop=10, n_slow=5, n_ik_numeric=40, n_ik_rtb=5, repeats=1)
+TINY_PIPE = dict(rates=(100,), n_block=5, repeats=1, scale_samples=(200,),
+                 scale_robots=(2,), n_scale_robots=100)
+
+
+# --- harness ---------------------------------------------------------------------------
+
+def test_median_time_is_the_median_of_the_repeats(monkeypatch):
+    # fake clock read around each timed call: durations 5, 1, 3 s -> median 3
+    # (the warm-up call is not timed)
+    ticks = iter([10, 15, 20, 21, 30, 33])
+    monkeypatch.setattr(h.time, "perf_counter", lambda: next(ticks))
+    calls = []
+    assert h.median_time(lambda: calls.append(1), repeats=3, warmup=1) == 3
+    assert len(calls) == 4
+
+
+def test_ratio_is_baseline_tool_time_over_coopsim_time():
+    rows = [h.Row("g", "FK", "coopsim", 10, 2e-7),
+            h.Row("g", "FK", "other", 10, 1e-6, baseline="coopsim"),
+            h.Row("g", "J", "other", 10, 1e-6, baseline="coopsim")]  # no coopsim J row
+    assert h.ratios(rows) == {1: pytest.approx(5.0)}
+    cells = h.table_cells(rows)
+    assert cells[1][4] == "5x" and cells[2][4] == ""
+
+
+@pytest.mark.parametrize("seconds, text", [(2.5e-7, "250 ns"), (1.5e-6, "1.5 us"),
+                                           (0.0123, "12.3 ms"), (2.0, "2 s"),
+                                           (None, "-")])
+def test_fmt_time_units(seconds, text):
+    assert h.fmt_time(seconds) == text
+
+
+def test_max_abs_diff_rejects_different_shapes():
+    assert h.max_abs_diff([1.0, 2.0], [1.5, 1.0]) == 1.0
+    with pytest.raises(ValueError, match=r"shapes differ: \(2,\) vs \(3,\)"):
+        h.max_abs_diff([1.0, 2.0], [1.0, 2.0, 3.0])
+
+
+def test_targets_report_met_not_met_and_not_measured():
+    sec = h.Section("s", [h.Row("g", "FK", "coopsim", 1, 2e-7),
+                          h.Row("g", "FK", "pin", 1, 6e-7)])
+    sec.target_at_most("fast", "FK", "coopsim", 3e-7)
+    sec.target_ratio("4x pin", "FK", "pin", "coopsim", 4)
+    sec.target_at_most("missing", "IK", "coopsim", 3e-7)
+    assert [t.met for t in sec.targets] == [True, False, None]
+    assert h.target_lines(sec)[1] == "NOT MET: 4x pin (measured 3x)"
+
+
+def test_markdown_block_replaces_only_between_markers(tmp_path):
+    f = tmp_path / "B.md"
+    f.write_text("# Title\n\nreading before\n\n<!-- results:start -->\nold\n"
+                 "<!-- results:end -->\n\nreading after\n")
+    run_all.write_markdown(f, "new table\n")
+    text = f.read_text()
+    assert "old" not in text and "new table" in text
+    assert text.startswith("# Title\n\nreading before") and text.endswith("reading after\n")
+    g = tmp_path / "fresh.md"
+    run_all.write_markdown(g, "x\n")
+    assert g.read_text() == "# Benchmarks\n\n<!-- results:start -->\nx\n<!-- results:end -->\n"
+
+
+# --- the same arm in the other tools (checked only where they are installed) -----------
+
+def test_rhino_zero_pose_matches_the_data_sheet():
+    # data sheet: at q = 0 the tool tip is at (46.67, 0, 9.21) cm, tool axis straight down
+    X = forward_kinematics(load_model("rhino_xr3"), np.zeros((1, 5)))[0]
+    assert np.allclose(X[:3, 3], [0.4667, 0.0, 0.0921], atol=5e-5)
+    assert np.allclose(X[:3, 2], [0, 0, -1], atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["rhino_xr3", "puma560"])
+def test_pinocchio_arm_built_from_dh_gives_the_same_poses(name):
+    pin = pytest.importorskip("pinocchio")
+    m = load_model(name)
+    q = np.random.default_rng(1).uniform(m.q_min, m.q_max, (20, m.n))
+    pm, fid = bk.pin_model(m, pin)
+    assert np.allclose(bk.pin_fk_loop(pm, fid, q, pin), forward_kinematics(m, q), atol=1e-12)
+    J = np.stack([np.column_stack([(forward_kinematics(m, q[k:k + 1] + 1e-7 * e)[0, :3, 3]
+                                    - forward_kinematics(m, q[k:k + 1] - 1e-7 * e)[0, :3, 3])
+                                   / 2e-7 for e in np.eye(m.n)]) for k in range(3)])
+    assert np.allclose(bk.pin_jacobian_loop(pm, fid, q[:3], pin)[:, :3], J, atol=1e-6)
+
+
+def test_rtb_robot_built_from_dh_gives_the_same_poses():
+    rtb = pytest.importorskip("roboticstoolbox")
+    m = load_model("rhino_xr3")
+    q = np.random.default_rng(2).uniform(m.q_min, m.q_max, (20, m.n))
+    robot = bk.rtb_robot(m, rtb)
+    assert np.allclose(bk.rtb_fkine(robot, q), forward_kinematics(m, q), atol=1e-12)
+    assert np.allclose(bk.rtb_ets_fkine(robot.ets(), q), forward_kinematics(m, q), atol=1e-12)
+
+
+# --- the scripts run on tiny inputs ------------------------------------------------------
+
+def test_kinematics_runs_and_skips_missing_tools():
+    sec = bk.run(**TINY_KIN, use_rtb=False, use_pin=False)
+    fk = sec.row(bk.FK, bk.COOPSIM)
+    assert fk.status == "ok" and fk.per_item > 0 and fk.n == 300
+    skipped = [r for r in sec.rows if r.status == "skipped"]
+    assert {r.tool for r in skipped} >= {"pinocchio loop", "rtb DHRobot.fkine",
+                                         "rtb ikine_LM"}
+    assert all("not importable" in r.note for r in skipped)
+    assert [t.met for t in sec.targets][2:] == [None, None]   # ratios not measurable
+
+
+def test_kinematics_ik_rows_check_fk_of_the_answer():
+    sec = bk.run(**TINY_KIN, use_rtb=False, use_pin=False)
+    for tool in (bk.CLOSED, bk.NUMERIC):
+        r = sec.row(bk.IK, tool)
+        if r.status == "pending":
+            continue
+        # targets are FK of known configurations, so FK of the answer must meet them
+        assert r.max_diff < 1e-8, (tool, r.max_diff)
+
+
+def test_pipeline_reports_pending_when_planner_api_is_missing(monkeypatch):
+    monkeypatch.setattr(bp, "_api", lambda: (None, "coopsim.planning.planner.plan_task"))
+    sec = bp.run(**TINY_PIPE)
+    assert [r.status for r in sec.rows] == ["pending"]
+    assert "plan_task not there yet" in sec.rows[0].note
+
+
+def _api_or_skip():
+    api, missing = bp._api()
+    if api is None or not bp.EXAMPLE1.exists():
+        pytest.skip(f"planner pieces not there yet: {missing or bp.EXAMPLE1.name}")
+    return api
+
+
+def test_pipeline_runs_on_tiny_inputs_without_rtb_and_pinocchio():
+    api = _api_or_skip()
+    duration = bp.example1_setup(api)[2].duration
+    sec = bp.run(**TINY_PIPE, use_rtb=False, use_pin=False)
+    total = sec.row("0.1 kHz: total", bp.A)
+    # 100 samples per second from t = 0 to the path's end, both ends included
+    assert total.status == "ok" and total.n == round(duration * 100) + 1
+    assert total.per_item > 0
+    steps = [r for r in sec.rows if r.tool == bp.A and r.case.startswith("0.1 kHz:")
+             and not r.case.endswith("total")]
+    assert total.per_item == pytest.approx(sum(r.per_item for r in steps))
+    assert {r.tool for r in sec.rows if r.status == "skipped"} == {bp.B, bp.C}
+    assert [r.group for r in sec.rows].count("scaling") == 2
+
+
+def test_ring_workcell_targets_are_reachable_by_a_5dof_arm():
+    api = _api_or_skip()
+    wc, path, q0 = bp.ring_setup(api, 5)
+    t = np.linspace(0.0, path.duration, 7)
+    qs, _, targets, plan, _, oks = bp.coopsim_pipeline(api, wc, path, t, q0,
+                                                       interference=False)
+    for rp, q, (X_BT, _), ok in zip(wc.robots, qs, targets, oks):
+        p, r3 = X_BT[:, :3, 3], X_BT[:, :3, 2]
+        # grasp 0.10 m from the disc centre, base 0.44 m away: 0.34 m horizontally
+        assert np.allclose(np.hypot(p[:, 0], p[:, 1]), 0.34, atol=1e-12)
+        # data sheet: reachable only if the approach lies in the vertical plane through
+        # the base axis and the tool point: -S1 r3_x + C1 r3_y = 0 with q1 = atan2(py, px)
+        q1 = np.arctan2(p[:, 1], p[:, 0])
+        assert np.allclose(-np.sin(q1) * r3[:, 0] + np.cos(q1) * r3[:, 1], 0, atol=1e-12)
+        assert np.all(ok)
+        assert np.allclose(forward_kinematics(rp.model, q), X_BT, atol=1e-9)
+
+
+def test_rtb_object_path_matches_coopsim_path():
+    rtb = pytest.importorskip("roboticstoolbox")
+    api = _api_or_skip()
+    _, _, path, _ = bp.example1_setup(api)
+    t = np.arange(0.0, path.duration + 1e-9, 0.01)
+    assert np.allclose(bp.rtb_object_path(rtb, path, t), path.evaluate(t).X, atol=1e-12)
+
+
+def test_run_other_captures_output_and_errors(tmp_path, monkeypatch):
+    (tmp_path / "fake_ok.py").write_text("def main(quick=False):\n    print('quick', quick)\n")
+    (tmp_path / "fake_bad.py").write_text("def main():\n    raise RuntimeError('boom')\n")
+    monkeypatch.setattr(run_all, "HERE", tmp_path)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    assert run_all.run_other("fake_ok", quick=True) == ("ok", "quick True\n")
+    status, out = run_all.run_other("fake_bad", quick=False)
+    assert status == "error" and "RuntimeError: boom" in out
+    assert run_all.run_other("fake_missing", quick=True) == ("missing", "")
+
+
+def test_run_all_writes_markdown_with_machine_and_tables(tmp_path):
+    out = tmp_path / "BENCH.md"
+    assert run_all.main(["--quick", "--only", "kinematics", "--no-rtb", "--no-pin",
+                         "--write-md", str(out)]) == 0
+    text = out.read_text()
+    assert "- Machine: " in text and "cores" in text and "numpy " in text
+    assert "| FK tool pose | coopsim batch | 2,000 |" in text
+    assert "SKIPPED: pinocchio (PyPI: pin) not importable" in text

@@ -1,0 +1,87 @@
+"""Equations (1)-(6) against independent evidence: finite differences and composition."""
+
+import numpy as np
+import pytest
+
+from coopsim.planning.cooperative import (constraint_residuals, tool_motion_from_object,
+                                          tool_targets_from_object, twists_in_base)
+from coopsim.spatial import (axis_angle_from_matrices, invert_transforms, matrices_from_axis_angle,
+                             matrices_from_euler, transforms_from)
+
+
+def _object_motion(t):
+    """A smooth object motion with analytic pose only (derivatives taken numerically)."""
+    p = np.stack([0.1 * np.sin(t), 0.05 * t ** 2, 0.2 + 0.03 * np.cos(2 * t)], axis=-1)
+    ang = np.stack([0.3 * t, 0.2 * np.sin(t), 0.1 * t ** 2], axis=-1)
+    return transforms_from(matrices_from_euler(ang, "ZYX"), p)
+
+
+def _numeric_twist(fn, t, h=1e-5):
+    Xp, Xm, X0 = fn(t + h), fn(t - h), fn(t)
+    v = (Xp[:, :3, 3] - Xm[:, :3, 3]) / (2 * h)
+    w = axis_angle_from_matrices(Xp[:, :3, :3] @ np.swapaxes(Xm[:, :3, :3], 1, 2),
+                                 continuous=False) / (2 * h)
+    a = (Xp[:, :3, 3] - 2 * X0[:, :3, 3] + Xm[:, :3, 3]) / h ** 2
+    return v, w, a
+
+
+def test_equation_1_composes_frames_in_monogram_order():
+    rng = np.random.default_rng(3)
+    X_RB = transforms_from(matrices_from_axis_angle(rng.normal(size=3)), rng.normal(size=3))
+    X_PT = transforms_from(matrices_from_axis_angle(rng.normal(size=3)), rng.normal(size=3))
+    X_RP = _object_motion(np.linspace(0, 2, 7))
+    X_BT = tool_targets_from_object(X_RB, X_RP, X_PT)
+    # the tool seen from R two ways: through the base and through the object
+    assert np.allclose(X_RB @ X_BT, X_RP @ X_PT, atol=1e-14)
+    pos, rot = constraint_residuals(X_RB, X_RP, X_PT, X_BT)
+    assert pos.max() < 1e-14 and rot.max() < 1e-7
+
+
+def test_residuals_measure_a_known_offset():
+    X_RB = transforms_from(matrices_from_axis_angle([0, 0, np.pi]), [0.65, 0.455, 0.02])
+    X_PT = transforms_from(None, [0, 0.11, 0])
+    X_RP = _object_motion(np.linspace(0, 1, 5))
+    X_BT = tool_targets_from_object(X_RB, X_RP, X_PT)
+    bad = X_BT.copy()
+    bad[:, :3, 3] += [0.003, -0.004, 0.0]                       # 5 mm off
+    bad[:, :3, :3] = bad[:, :3, :3] @ matrices_from_axis_angle([0.0, 0.02, 0.0])
+    pos, rot = constraint_residuals(X_RB, X_RP, X_PT, bad)
+    assert np.allclose(pos, 0.005, atol=1e-12)
+    assert np.allclose(rot, 0.02, atol=1e-9)
+
+
+def test_equations_4_and_6_against_finite_differences():
+    X_PT = transforms_from(matrices_from_axis_angle([0.3, -0.2, 0.1]), [0.0, 0.11, -0.02])
+    t = np.linspace(0.2, 1.8, 9)
+    v, w, a = _numeric_twist(_object_motion, t)
+    h = 1e-4
+    alpha = (_numeric_twist(_object_motion, t + h)[1] - _numeric_twist(_object_motion, t - h)[1]) / (2 * h)
+    V = np.concatenate([v, w], axis=1)
+    A = np.concatenate([a, alpha], axis=1)
+    X_RT, V_RT, A_RT = tool_motion_from_object(_object_motion(t), V, A, X_PT)
+    vt, wt, at = _numeric_twist(lambda s: _object_motion(s) @ X_PT, t)
+    assert np.allclose(X_RT, _object_motion(t) @ X_PT)
+    assert np.allclose(V_RT[:, :3], vt, atol=1e-7)
+    assert np.allclose(V_RT[:, 3:], wt, atol=1e-7)
+    assert np.allclose(A_RT[:, :3], at, atol=2e-4)
+    assert np.allclose(A_RT[:, 3:], alpha, atol=1e-12)
+
+
+def test_equation_5_expresses_twists_in_the_base_frame():
+    rng = np.random.default_rng(0)
+    R = matrices_from_axis_angle(rng.normal(size=3))
+    X_RB = transforms_from(R, rng.normal(size=3))
+    V_R = rng.normal(size=(4, 6))
+    V_B = twists_in_base(X_RB, V_R)
+    Ri = np.zeros((6, 6))
+    Ri[:3, :3] = R
+    Ri[3:, 3:] = R
+    assert np.allclose(V_B, V_R @ Ri)                      # R_i^T v for each row
+    assert np.allclose(np.einsum("ij,nj->ni", Ri, V_B), V_R)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_invert_composition_identity(seed):
+    rng = np.random.default_rng(seed)
+    X = transforms_from(matrices_from_axis_angle(rng.normal(size=(5, 3))), rng.normal(size=(5, 3)))
+    assert np.allclose(invert_transforms(X) @ X, np.eye(4), atol=1e-14)
