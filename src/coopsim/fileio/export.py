@@ -194,8 +194,26 @@ def plan_to_dict(plan: Plan) -> dict:
 
 
 def plan_to_json(plan: Plan) -> str:
-    return json.dumps(plan_to_dict(plan), separators=(",", ":"), allow_nan=False,
-                      default=_json_default)
+    """``plan.json`` text: strict JSON, a non-finite number (e.g. the speed limit of a
+    joint that has none, ``inf``) is written as ``null``."""
+    d = plan_to_dict(plan)
+    try:
+        return json.dumps(d, separators=(",", ":"), allow_nan=False, default=_json_default)
+    except ValueError:   # a NaN or an infinity somewhere: rare, so only then walk it all
+        return json.dumps(_finite_or_none(d), separators=(",", ":"), allow_nan=False,
+                          default=_json_default)
+
+
+def _finite_or_none(o):
+    if isinstance(o, float):
+        return o if np.isfinite(o) else None
+    if isinstance(o, dict):
+        return {k: _finite_or_none(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_finite_or_none(v) for v in o]
+    if isinstance(o, np.ndarray):
+        return _finite_or_none(o.tolist())
+    return o
 
 
 def _json_default(o):

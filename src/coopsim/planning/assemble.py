@@ -25,11 +25,13 @@ def finite_difference(y, t) -> np.ndarray:
 
 def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
                      X_BT_target=None, V_BT_target=None, grasped=None,
-                     orientation_off=None, twist_residual=None) -> RobotTrajectory:
+                     orientation_off=None, twist_residual=None, frames_B=None,
+                     J=None) -> RobotTrajectory:
     """A :class:`RobotTrajectory` from joint positions ``q`` ``(N, n)``.
 
     Missing velocities/accelerations are finite differences of ``q``; a missing
-    target is the achieved pose (no error).
+    target is the achieved pose (no error). ``frames_B`` (joint frames in the base
+    frame) and ``J`` (Jacobians) may be passed when the caller has them already.
     """
     rp = workcell.robots[index]
     m = rp.model
@@ -37,9 +39,11 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     N = len(q)
     qd = finite_difference(q, t) if qd is None else np.asarray(qd, dtype=float)
     qdd = finite_difference(qd, t) if qdd is None else np.asarray(qdd, dtype=float)
-    frames_B = fk_frames(q, **m.dh_args())
+    if frames_B is None:
+        frames_B = fk_frames(q, **m.dh_args())
     X_BT = frames_B[:, -1] @ m.X_tool
-    J = jacobian_from_frames(frames_B, m.X_tool, m.is_revolute, m.modified)
+    if J is None:
+        J = jacobian_from_frames(frames_B, m.X_tool, m.is_revolute, m.modified)
     frames_R = rp.X_RB @ frames_B
     if X_BT_target is None:
         X_BT_target = X_BT.copy()

@@ -64,6 +64,8 @@ class _Seg:
     twist_residual: np.ndarray
     unreachable: np.ndarray
     reach_excess: np.ndarray
+    frames_B: np.ndarray      # (N, n+1, 4, 4) joint frames in the base frame
+    J: np.ndarray             # (N, 6, n) Jacobians
 
 
 def _timing(pt: PhaseTiming | None, auto_duration: float) -> Timing:
@@ -141,7 +143,7 @@ class _Planner:
         X = frames[:, -1] @ m.X_tool
         J = jacobian_from_frames(frames, m.X_tool, m.is_revolute, m.modified)
         return _Seg(q, qd, qdd, X, np.einsum("nij,nj->ni", J, qd), np.full(N, grasped),
-                    np.zeros(N), np.zeros(N), np.zeros(N, bool), np.zeros(N))
+                    np.zeros(N), np.zeros(N), np.zeros(N, bool), np.zeros(N), frames, J)
 
     def _cartesian_seg(self, i, X_RT, V_RT, A_RT, seed, grasped) -> _Seg:
         """IK along a tool path given in R, joint rates through the Jacobian."""
@@ -153,16 +155,16 @@ class _Planner:
         res, q = self._ik_path(i, X_BT, seed)
         frames = fk_frames(q, **m.dh_args())
         J = jacobian_from_frames(frames, m.X_tool, m.is_revolute, m.modified)
-        Jp = np.linalg.pinv(J, rcond=1e-10)
-        qd = np.einsum("nij,nj->ni", Jp, V_B)
+        qd = joint_rates(J, V_B)
         resid = np.linalg.norm(np.einsum("nij,nj->ni", J, qd) - V_B, axis=-1)
         bias = jacobian_dot_qd(frames, m.X_tool, m.is_revolute, qd, m.modified)
-        qdd = np.einsum("nij,nj->ni", Jp, A_B - bias)
+        qdd = joint_rates(J, A_B - bias)
         off = np.asarray(res.orientation_off, dtype=float)
         unreach = ~np.asarray(res.reachable, dtype=bool)
         excess = np.asarray(getattr(res, "reach_excess", np.zeros(len(q))), dtype=float)
         N = len(q)
-        return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess)
+        return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess,
+                    frames, J)
 
     def _ik_path(self, i, X_BT, seed, lookahead=None, free_start=False):
         """IK along a path of tool poses in the base frame, on one branch throughout.
@@ -183,18 +185,24 @@ class _Planner:
             res = inverse_kinematics(m, allX, seed=seed, path=True)
             q = _unwrap_to_seed(res.q, seed, m, shift=free_start)
             return res, q[:len(X_BT)]
-        allX = X_BT if lookahead is None or not free_start else np.concatenate([X_BT, lookahead])
+        if not free_start:
+            # continuing: the branch whose start is nearest the current configuration
+            d0 = []
+            for b in range(4):
+                r0 = inverse_kinematics(m, X_BT[:1], seed=seed, branch=b)
+                d0.append(float(np.sum((_unwrap_to_seed(r0.q, seed, m, shift=False)[0]
+                                        - seed) ** 2)))
+            r = inverse_kinematics(m, X_BT, seed=seed, branch=int(np.argmin(d0)))
+            return r, _unwrap_to_seed(r.q, seed, m, shift=False)
+        allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
         best = None
         for b in range(4):
             r = inverse_kinematics(m, allX, seed=seed, branch=b)
             q = _unwrap_to_seed(r.q, seed, m, shift=free_start)
             d0 = float(np.sum((q[0] - seed) ** 2))
-            if free_start:
-                bad = ~np.asarray(r.reachable) | (np.asarray(r.orientation_off) > ORIENTATION_TOL)
-                bad |= ~m.within_limits(q)
-                cost = (int(bad.sum()), d0)
-            else:
-                cost = (0, d0)
+            bad = ~np.asarray(r.reachable) | (np.asarray(r.orientation_off) > ORIENTATION_TOL)
+            bad |= ~m.within_limits(q)
+            cost = (int(bad.sum()), d0)
             if best is None or cost < best[0]:
                 best = (cost, b, r, q)
         _, b, r, q = best
@@ -369,7 +377,7 @@ class _Planner:
             rt = robot_trajectory(self.wc, i, t, s.q, s.qd, s.qdd, X_BT_target=s.X_BT_target,
                                   V_BT_target=s.V_BT, grasped=s.grasped,
                                   orientation_off=s.orientation_off,
-                                  twist_residual=s.twist_residual)
+                                  twist_residual=s.twist_residual, frames_B=s.frames_B, J=s.J)
             rt.values = {}
             robots.append((rt, s))
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
@@ -394,6 +402,29 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     ratio = (np.abs(rt.qd) / m.qd_max).max(axis=1)
     plan.set_status(i, Status.JOINT_SPEED_LIMIT, ratio > 1.0 + 1e-9, ratio)
     plan.set_status(i, Status.NEAR_SINGULAR, rt.manipulability < w_min, rt.manipulability)
+
+
+def joint_rates(J, V, damping: float = 0.0) -> np.ndarray:
+    """Least-squares joint rates ``(N, n)`` for task-space rates ``V`` ``(N, 6)``.
+
+    Square Jacobians are solved directly; a 5-DOF arm's ``(6, 5)`` Jacobian through
+    the normal equations ``(J^T J + damping^2 I) qd = J^T V`` (the least-squares
+    solution; the residual ``J qd - V`` is the part the arm cannot follow). Samples whose
+    system is singular fall back to the pseudo-inverse.
+    """
+    J = np.asarray(J, dtype=float)
+    V = np.asarray(V, dtype=float)
+    n = J.shape[-1]
+    if J.shape[-2] == n:
+        A, b = J, V
+    else:
+        Jt = np.swapaxes(J, -1, -2)
+        A = Jt @ J + damping ** 2 * np.eye(n)
+        b = np.einsum("nij,nj->ni", Jt, V)
+    try:
+        return np.linalg.solve(A, b[..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        return np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
 
 
 def _concat(segs: list[_Seg]) -> _Seg:
