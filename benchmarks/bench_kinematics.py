@@ -163,13 +163,14 @@ def find_ik():
 
 def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: int = 10_000,
         n_ik_rtb: int = 1_000, repeats: int = 5, seed: int = 0, model_name: str = "rhino_xr3",
-        use_rtb: bool = True, use_pin: bool = True) -> Section:
+        use_rtb: bool = True, use_pin: bool = True, sweep=(1_000, 10_000)) -> Section:
     """Measure FK, Jacobian and IK per configuration; returns the section's rows.
 
     ``n`` configurations for coopsim's batch calls; ``n_loop`` for the compiled per-sample
     tools (pinocchio, rtb ETS); ``n_slow`` for rtb's pure-Python ``DHRobot`` calls;
     ``n_ik_numeric`` for coopsim's iterative IK; ``n_ik_rtb`` for ``ikine_LM``.
-    ``use_rtb`` / ``use_pin`` False act as if the tool were not installed.
+    ``use_rtb`` / ``use_pin`` False act as if the tool were not installed. ``sweep``:
+    smaller batch sizes at which coopsim's FK and Jacobian are timed too.
     """
     sec = Section(f"Kinematics, {model_name} (per configuration)")
     model = load_model(model_name)
@@ -185,6 +186,19 @@ def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: 
     rows.append(Row(GROUP, FK, COOPSIM, n, t / n))
     t = median_time(lambda: geometric_jacobian(model, q), repeats)
     rows.append(Row(GROUP, JAC, COOPSIM, n, t / n))
+
+    # the same batch calls at smaller N: does the time per configuration stay flat?
+    for m_ in sweep:
+        if m_ >= n:
+            continue
+        qm = q[:m_]
+        reps = max(repeats, min(50, n // m_))
+        t = median_time(lambda: forward_kinematics(model, qm), reps)
+        rows.append(Row(GROUP, FK, f"coopsim batch, N = {m_:,}", m_, t / m_, None,
+                        note="size sweep"))
+        t = median_time(lambda: geometric_jacobian(model, qm), reps)
+        rows.append(Row(GROUP, JAC, f"coopsim batch, N = {m_:,}", m_, t / m_, None,
+                        note="size sweep"))
 
     rtb = optional_import("roboticstoolbox") if use_rtb else None
     pin = optional_import("pinocchio") if use_pin else None

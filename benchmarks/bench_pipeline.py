@@ -47,6 +47,9 @@ EXAMPLE1 = ROOT / "examples" / "paper_example1.yaml"
 GROUP = "pipeline"
 A, B, C = "coopsim (a)", "rtb (b)", "pinocchio loop (c)"
 STEPS_FK_J = "FK + Jacobian"
+SAME_AS_B = "path + poses + IK + rates"
+STEPS_AS_B = ("object path (eqs 7, 8)", "tool poses + twists (eqs 1, 4, 5)",
+              "IK (closed form, one branch)", STEPS_FK_J, "joint rates J+ V")
 
 
 def _wrap(a):
@@ -309,6 +312,9 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
         steps, (qs, qds, targets, plan, _, oks) = _timed_pipeline(api, wc, path, t, q0, branches,
                                                              repeats)
         sec.rows += _steps_rows(pre, A, n, steps, nR)
+        same = sum(v for k, v in steps.items() if k in STEPS_AS_B)
+        sec.rows.append(Row(GROUP, f"{pre}: {SAME_AS_B}", A, n, same / n,
+                            note="the steps (b) has: no plan assembly, no interference"))
         err = max(float(np.max(np.abs(forward_kinematics(rp.model, q) - X_BT)))
                   for rp, q, (X_BT, _) in zip(wc.robots, qs, targets))
         sec.notes.append(f"{pre}: {n:,} samples; coopsim IK ok on "
@@ -374,10 +380,14 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
                             tb_block / m_blk, None, max(diffs_q), "rad (q)",
                             note=f"block of {m_blk} samples warm-started; rates max diff "
                                  f"{max(diffs_qd):.1e} rad/s; success {min(oks):.0%}"))
-        sec.rows.append(Row(GROUP, f"{pre}: total", B, m_blk, per_b, A,
+        sec.rows.append(Row(GROUP, f"{pre}: {SAME_AS_B}", B, m_blk, per_b, A,
                             max(diffs_q), "rad (q)", note="path + constraint + IK + rates"))
-        sec.target_ratio(f"{pre}: whole pipeline >= 100x faster per sample than rtb (b)",
-                         f"{pre}: total", B, A, 100)
+        sec.target_ratio(f"{pre}: >= 100x faster per sample than rtb (b), same steps",
+                         f"{pre}: {SAME_AS_B}", B, A, 100)
+        b_row, a_tot = sec.rows[-1], sec.row(f"{pre}: total", A)
+        x = b_row.per_item / a_tot.per_item
+        sec.notes.append(f"{pre}: rtb (b) per sample / whole coopsim pipeline (a) including "
+                         f"plan assembly and interference, which (b) lacks: {x:.3g}x")
 
     if scale_samples:
         sec.rows += scaling_samples(api, wc, path, q0, scale_samples)
@@ -440,10 +450,11 @@ def scaling_robots(api, counts, n_samples):
         oks = coopsim_pipeline(api, wc, path, t, q0, branches,
                                timer=lambda s, v: steps.__setitem__(s, v))[5]
         inter = steps.get("interference distances", 0.0)
+        share = inter / sum(steps.values())       # both from the same (step-timed) run
         rows.append(Row("scaling", f"robots around one disc ({n_samples:,} samples)", A,
                         n_samples, secs / n_samples,
                         note=f"{k} robots: {secs:.3g} s, {secs / n_samples / k * 1e6:.3g} us "
-                             f"per sample per robot, interference {inter / secs:.0%}; "
+                             f"per sample per robot, interference {share:.0%} of it; "
                              f"peak {peak:.0f} MiB; IK ok "
                              f"{min(float(np.mean(o)) for o in oks):.0%}",
                         extra={"robots": k, "seconds": secs, "peak_mib": peak,

@@ -163,7 +163,7 @@ def test_pipeline_runs_on_tiny_inputs_without_rtb_and_pinocchio():
     assert total.per_item > 0
     steps = [r for r in sec.rows if r.tool == bp.A and r.case.startswith("0.1 kHz:")
              and not r.case.endswith("total")]
-    assert total.per_item == pytest.approx(sum(r.per_item for r in steps))
+    assert total.per_item == pytest.approx(sum(r.per_item for r in steps if "+ rates" not in r.case))
     assert {r.tool for r in sec.rows if r.status == "skipped"} == {bp.B, bp.C}
     assert [r.group for r in sec.rows].count("scaling") == 2
 

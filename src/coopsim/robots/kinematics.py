@@ -6,7 +6,8 @@ to compiled code without touching callers). They take the DH table as arrays
 
 Why not ``(N, 4, 4) @ (N, 4, 4)`` per joint: numpy's batched matmul on 4x4 blocks
 costs several times more than updating the three frame axes and the origin as
-``(N, 3)`` arrays with the DH structure written out (zeros and ones skipped).
+``(3, N)`` arrays with the DH structure written out (zeros and ones skipped); the
+component-major layout keeps every numpy loop long and contiguous.
 """
 
 from __future__ import annotations
@@ -26,25 +27,27 @@ def _as_q(q, n):
 
 
 def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
-    """Walk the DH chain; yield frames as (x, y, z, p) each (N, 3)."""
+    """Walk the DH chain; return frames as (x, y, z, p), each ``(3, N)`` (component-major,
+    so every update is a long contiguous loop over samples)."""
     N, n = q.shape
     R0 = np.asarray(X_base, dtype=float)
-    x = np.broadcast_to(R0[:3, 0], (N, 3))
-    y = np.broadcast_to(R0[:3, 1], (N, 3))
-    z = np.broadcast_to(R0[:3, 2], (N, 3))
-    p = np.broadcast_to(R0[:3, 3], (N, 3))
+    x = np.repeat(R0[:3, 0:1], N, axis=1)
+    y = np.repeat(R0[:3, 1:2], N, axis=1)
+    z = np.repeat(R0[:3, 2:3], N, axis=1)
+    p = np.repeat(R0[:3, 3:4], N, axis=1)
     frames = [(x, y, z, p)] if keep else None
     ca, sa = np.cos(alpha), np.sin(alpha)
+    qT = q.T
     for i in range(n):
         if is_revolute[i]:
-            th = q[:, i] + theta[i]
-            c = np.cos(th)[:, None]
-            s = np.sin(th)[:, None]
+            th = qT[i] + theta[i]
+            c = np.cos(th)
+            s = np.sin(th)
             di = d[i]
         else:
             c = np.cos(theta[i])
             s = np.sin(theta[i])
-            di = (q[:, i] + d[i])[:, None]
+            di = qT[i] + d[i]
         if not modified:
             # Rz(theta) Tz(d) Tx(a) Rx(alpha)
             xn = c * x + s * y
@@ -67,18 +70,9 @@ def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
     return frames if keep else (x, y, z, p)
 
 
-def _assemble(x, y, z, p, X_tool=None):
-    N = x.shape[0]
-    out = np.empty((N, 4, 4))
-    out[:, :3, 0] = x
-    out[:, :3, 1] = y
-    out[:, :3, 2] = z
-    out[:, :3, 3] = p
-    out[:, 3, :3] = 0.0
-    out[:, 3, 3] = 1.0
-    if X_tool is not None and not np.array_equal(X_tool, np.eye(4)):
-        out = out @ X_tool
-    return out
+#: Samples per block in :func:`fk`: the working arrays of a block stay in cache, which
+#: is several times faster than one pass over a large batch (memory-bound).
+BLOCK = 8192
 
 
 def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None) -> np.ndarray:
@@ -87,8 +81,21 @@ def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None) 
     ``X_BT = X_base @ A_1(q_1) ... A_n(q_n) @ X_tool`` in the robot's base frame B.
     """
     q = _as_q(q, len(a))
-    x, y, z, p = _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep=False)
-    return _assemble(x, y, z, p, X_tool)
+    N = len(q)
+    out = np.empty((N, 4, 4))
+    out[:, 3, :3] = 0.0
+    out[:, 3, 3] = 1.0
+    for k0 in range(0, N, BLOCK):          # blocks of samples, not single samples
+        x, y, z, p = _chain(q[k0:k0 + BLOCK], a, alpha, d, theta, is_revolute, X_base,
+                            modified, keep=False)
+        blk = out[k0:k0 + BLOCK]
+        blk[:, :3, 0] = x.T
+        blk[:, :3, 1] = y.T
+        blk[:, :3, 2] = z.T
+        blk[:, :3, 3] = p.T
+    if X_tool is not None and not np.array_equal(X_tool, np.eye(4)):
+        out = out @ X_tool
+    return out
 
 
 def fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified=False) -> np.ndarray:
@@ -101,10 +108,10 @@ def fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified=False) -> np.
     frames = _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep=True)
     out = np.empty((N, n + 1, 4, 4))
     for k, (x, y, z, p) in enumerate(frames):
-        out[:, k, :3, 0] = x
-        out[:, k, :3, 1] = y
-        out[:, k, :3, 2] = z
-        out[:, k, :3, 3] = p
+        out[:, k, :3, 0] = x.T
+        out[:, k, :3, 1] = y.T
+        out[:, k, :3, 2] = z.T
+        out[:, k, :3, 3] = p.T
     out[:, :, 3, :3] = 0.0
     out[:, :, 3, 3] = 1.0
     return out

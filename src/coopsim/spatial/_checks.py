@@ -53,6 +53,14 @@ def check_shape(a, shape_tail: tuple[int, ...], name: str | None = None) -> np.n
     return arr
 
 
+def _det3(R) -> np.ndarray:
+    """Determinants of ``(..., 3, 3)`` matrices by the rule of Sarrus (np.linalg.det goes
+    through an LU factorisation per matrix, several times slower for 3x3 batches)."""
+    return (R[..., 0, 0] * (R[..., 1, 1] * R[..., 2, 2] - R[..., 1, 2] * R[..., 2, 1])
+            - R[..., 0, 1] * (R[..., 1, 0] * R[..., 2, 2] - R[..., 1, 2] * R[..., 2, 0])
+            + R[..., 0, 2] * (R[..., 1, 0] * R[..., 2, 1] - R[..., 1, 1] * R[..., 2, 0]))
+
+
 def check_rotation(R, name: str | None = None, tol: float = ORTHONORMAL_TOL) -> np.ndarray:
     """Validate rotation matrices of shape ``(..., 3, 3)``.
 
@@ -67,7 +75,7 @@ def check_rotation(R, name: str | None = None, tol: float = ORTHONORMAL_TOL) -> 
     R = check_shape(R, (3, 3), name)
     R = check_finite(R, name)
     err = np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max(axis=(-2, -1))
-    det = np.linalg.det(R)
+    det = _det3(R)
     bad_orth = err > tol
     if np.any(bad_orth):
         i = _first_bad(bad_orth)
