@@ -160,10 +160,13 @@ def test_pipeline_runs_on_tiny_inputs_without_rtb_and_pinocchio():
     total = sec.row("0.1 kHz: total", bp.A)
     # 100 samples per second from t = 0 to the path's end, both ends included
     assert total.status == "ok" and total.n == round(duration * 100) + 1
-    assert total.per_item > 0
-    steps = [r for r in sec.rows if r.tool == bp.A and r.case.startswith("0.1 kHz:")
-             and not r.case.endswith("total")]
-    assert total.per_item == pytest.approx(sum(r.per_item for r in steps if "+ rates" not in r.case))
+    steps = {r.case[len("0.1 kHz: "):]: r.per_item for r in sec.rows
+             if r.tool == bp.A and r.case.startswith("0.1 kHz:")}
+    whole = steps.pop("total")
+    same_as_b = steps.pop(bp.SAME_AS_B)
+    assert whole == pytest.approx(sum(steps.values()))
+    assert same_as_b == pytest.approx(sum(steps[k] for k in bp.STEPS_AS_B))
+    assert whole > same_as_b
     assert {r.tool for r in sec.rows if r.status == "skipped"} == {bp.B, bp.C}
     assert [r.group for r in sec.rows].count("scaling") == 2
 
