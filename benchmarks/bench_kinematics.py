@@ -270,10 +270,11 @@ def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: 
         res = numeric(model, X[:m_], q_seed[:m_], mask="position+axis")
         t = median_time(lambda: numeric(model, X[:m_], q_seed[:m_], mask="position+axis"),
                         max(1, min(repeats, 3)))
-        err = position_axis_error(forward_kinematics(model, res.q), X[:m_])
+        conv = np.asarray(res.converged, dtype=bool)
+        err = position_axis_error(forward_kinematics(model, res.q[conv]), X[:m_][conv])
         rows.append(Row(GROUP, IK, NUMERIC, m_, t / m_, CLOSED if closed else None, err,
-                        "(m, axis)", note=f"converged {np.mean(res.converged):.1%}, "
-                                          "seed = q_true + N(0, 0.1 rad)"))
+                        "(m, axis)", note=f"not converged {np.sum(~conv)} of {m_} (max diff "
+                                          "over the converged); seed = q_true + N(0, 0.1 rad)"))
     if rtb is None:
         rows.append(skipped(GROUP, IK, "rtb ikine_LM", miss_rtb))
     else:
@@ -283,7 +284,7 @@ def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: 
         err = position_axis_error(forward_kinematics(model, qr[ok]), X[:m_][ok])
         base = CLOSED if closed else (NUMERIC if numeric else None)
         rows.append(Row(GROUP, IK, "rtb ikine_LM", m_, t / m_, base, err, "(m, axis)",
-                        note=f"success {np.mean(ok):.1%}, mask {RTB_MASK_5DOF}, "
+                        note=f"failed {np.sum(~ok)} of {m_}, mask {RTB_MASK_5DOF}, "
                              f"tol {RTB_TOL:g}, same seeds"))
 
     sec.target_at_most("FK <= 300 ns per configuration", FK, COOPSIM, 300e-9)

@@ -21,6 +21,7 @@ import contextlib
 import importlib
 import inspect
 import io
+import os
 import sys
 import time
 import traceback
@@ -68,6 +69,8 @@ def run_other(name: str, quick: bool) -> tuple[str, str]:
         return "missing", ""
     buf = io.StringIO()
     status = "ok"
+    wide = {"COLUMNS": os.environ.get("COLUMNS")}
+    os.environ["COLUMNS"] = "150"     # rich tables printed into the capture: keep them wide
     with contextlib.redirect_stdout(buf):
         try:
             mod = importlib.import_module(name)
@@ -84,6 +87,11 @@ def run_other(name: str, quick: bool) -> tuple[str, str]:
         except Exception:  # noqa: BLE001 - one failing script must not stop the report
             status = "error"
             traceback.print_exc(file=buf)
+        finally:
+            if wide["COLUMNS"] is None:
+                os.environ.pop("COLUMNS", None)
+            else:
+                os.environ["COLUMNS"] = wide["COLUMNS"]
     return status, buf.getvalue()
 
 

@@ -76,21 +76,21 @@
   message: "sizes must be positive"
   line: "size: [3, -30, 3]"
 - id: inertia-not-positive-definite
-  old: "inertia: [37.9, 37.9, 0.75]"
-  new: "inertia: [37.9, 37.9, -0.75]"
+  old: "inertia: [37.875, 0.75, 37.875]"
+  new: "inertia: [37.875, 0.75, -37.875]"
   field: workcell.object.inertia
   message: "inertia tensor must be positive definite"
   line: "    inertia:"
 - id: inertia-indefinite-products
-  # positive diagonal, but ixy = 40 > sqrt(ixx iyy): eigenvalue 37.9 - 40 < 0
-  old: "inertia: [37.9, 37.9, 0.75]"
-  new: "inertia: [37.9, 37.9, 0.75, 40, 0, 0]"
+  # positive diagonal, but ixy = 6 > sqrt(ixx iyy) = 5.33: one eigenvalue < 0
+  old: "inertia: [37.875, 0.75, 37.875]"
+  new: "inertia: [37.875, 0.75, 37.875, 6, 0, 0]"
   field: workcell.object.inertia
   message: "inertia tensor must be positive definite"
   line: "    inertia:"
 - id: inertia-not-symmetric
-  old: "inertia: [37.9, 37.9, 0.75]"
-  new: "inertia: [[37.9, 1, 0], [0, 37.9, 0], [0, 0, 0.75]]"
+  old: "inertia: [37.875, 0.75, 37.875]"
+  new: "inertia: [[37.875, 1, 0], [0, 0.75, 0], [0, 0, 37.875]]"
   field: workcell.object.inertia
   message: "inertia tensor must be symmetric"
   line: "    inertia:"
@@ -194,7 +194,7 @@
 - id: bad-frame-euler-convention
   old: "pose: {position: [65, -6, 7]}"
   new: "pose: {position: [65, -6, 7], euler: [0, 0, 0], convention: zyq}"
-  field: workcell.object.pose.euler
+  field: workcell.object.pose.convention
   message: "unknown Euler convention 'zyq'"
   line: "    pose:"
 - id: unknown-frame-key

@@ -35,7 +35,7 @@ workcell:
     shape: box
     size: [3, 30, 3]
     mass: 0.5
-    inertia: [37.9, 37.9, 0.75]
+    inertia: [37.875, 0.75, 37.875]
     pose: {position: [65, -6, 7]}
 phases:
   - home: {duration: 2.0}

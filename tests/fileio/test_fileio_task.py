@@ -1,6 +1,7 @@
 """Task files: bad input names file, field and line; frames and units load to SI; the
 paper's two misprinted rotations are rejected as printed and corrected in the examples."""
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -115,8 +116,7 @@ def test_corrections_differ_from_print_by_one_sign():
 
 def test_base_task_of_the_bad_cases_loads():
     task = load_task(DATA / "two_rhinos.yaml")
-    assert task.workcell.robot_names == ["robot1", "robot2"] or \
-        list(task.workcell.robot_names) == ["robot1", "robot2"]
+    assert list(task.workcell.robot_names) == ["robot1", "robot2"]
     assert [p.kind for p in task.phases] == ["home", "single", "cooperation", "release",
                                              "retreat", "return"]
 
@@ -125,7 +125,7 @@ def test_base_task_of_the_bad_cases_loads():
 def test_bad_task_text_names_field_line_and_problem(case):
     text = replace_once(BASE_TASK, case["old"], case["new"])
     line = line_of(text, case["line"], case.get("after"))
-    with pytest.raises(InputError, match=pytest_escape(case["message"])) as ei:
+    with pytest.raises(InputError, match=re.escape(case["message"])) as ei:
         load_task_text(text, name="bad.yaml", base_dir=DATA)
     e = ei.value
     assert e.field == case["field"]
@@ -136,11 +136,6 @@ def test_bad_task_text_names_field_line_and_problem(case):
     assert msg.startswith(f"bad.yaml:{line}: ")
     if case["field"]:
         assert f": {case['field']}: " in msg
-
-
-def pytest_escape(text: str) -> str:
-    import re
-    return re.escape(text)
 
 
 def test_bad_task_file_names_the_file(tmp_path):
@@ -358,12 +353,19 @@ def test_si_values_by_hand():
     assert n["via1.v_max"] == pytest.approx(0.05)
 
 
-def test_example1_units_cm_deg_kg_cm2():
-    wc = load_task(EXAMPLES / "paper_example1.yaml").workcell
+# box 3 x 30 x 3 cm, 0.5 kg, by hand: Ixx = m (ly^2 + lz^2) / 12 = 0.5 * 909 / 12,
+# Iyy = m (lx^2 + lz^2) / 12 = 0.5 * 18 / 12, Izz = m (lx^2 + ly^2) / 12 (kg cm^2)
+BAR_INERTIA_KG_CM2 = np.diag([37.875, 0.75, 37.875])
+
+
+def test_units_cm_deg_kg_cm2():
+    wc = load_task(DATA / "two_rhinos.yaml").workcell
     np.testing.assert_allclose(wc.robot("robot1").X_RB[:3, 3], [0.65, 0.455, 0.02])
+    np.testing.assert_allclose(wc.robot("robot1").q_start,
+                               np.radians([60, -90, 90, 0, 0]))
     np.testing.assert_allclose(wc.object.size, [0.03, 0.30, 0.03])
-    # kg cm^2 -> kg m^2: the file's [37.9, 37.9, 0.75]
-    np.testing.assert_allclose(wc.object.inertia, np.diag([37.9, 37.9, 0.75]) * 1e-4)
+    # kg cm^2 -> kg m^2: the file's [37.875, 0.75, 37.875]
+    np.testing.assert_allclose(wc.object.inertia, BAR_INERTIA_KG_CM2 * 1e-4)
 
 
 def test_time_unit_ms():
@@ -375,11 +377,9 @@ def test_time_unit_ms():
 
 
 def test_omitted_inertia_is_a_uniform_solid():
-    # box 3 x 30 x 3 cm, 0.5 kg: Ixx = m (ly^2 + lz^2) / 12 = 0.5 * 909 / 12 kg cm^2,
-    # the 37.9 that Example 1 writes out
-    text = replace_once(BASE_TASK, "    inertia: [37.9, 37.9, 0.75]\n", "")
+    text = replace_once(BASE_TASK, "    inertia: [37.875, 0.75, 37.875]\n", "")
     inertia = load_task_text(text).workcell.object.inertia
-    np.testing.assert_allclose(inertia, np.diag([37.875, 37.875, 0.75]) * 1e-4, rtol=1e-12)
+    np.testing.assert_allclose(inertia, BAR_INERTIA_KG_CM2 * 1e-4, rtol=1e-12)
     # cylinder r = 12 cm, h = 4 cm, 1.2 kg: Ixx = m (3 r^2 + h^2) / 12, Izz = m r^2 / 2
     disc = load_task(EXAMPLES / "three_robots.yaml").workcell.object
     assert disc.shape == "cylinder"
@@ -395,3 +395,8 @@ def test_leader_starts_the_path_at_its_grasp_pose():
     X0 = transform([[1, 0, 0, 65], [0, 1, 0, -6], [0, 0, 1, 7]]) @ GRASP2
     np.testing.assert_allclose(coop.vias[0].X[:3, :3], X0[:3, :3], atol=1e-15)
     np.testing.assert_allclose(coop.vias[0].X[:3, 3], X0[:3, 3] + [0, 0.14, 0.17])
+
+
+def test_example1_bar_inertia_is_the_uniform_box_its_comment_claims():
+    wc = load_task(EXAMPLES / "paper_example1.yaml").workcell
+    np.testing.assert_allclose(wc.object.inertia, BAR_INERTIA_KG_CM2 * 1e-4, rtol=2e-3)

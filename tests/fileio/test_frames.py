@@ -50,7 +50,7 @@ def test_rows_round_trip():
     ({"position": [0, 0]}, r"position must have shape \(3,\), got shape \(2,\)"),
     ({"axis_angle": [0, 0, 0, 30]}, "^axis_angle: axis_angle axis must not be zero"),
     ({"quaternion": [0, 0, 0, 0]}, "^quaternion: zero quaternion cannot be normalised"),
-    ({"euler": [0, 0, 0], "convention": "ZZY"}, "^euler: unknown Euler convention 'ZZY'"),
+    ({"euler": [0, 0, 0], "convention": "ZZY"}, "^convention: unknown Euler convention 'ZZY'"),
     ({"rotation": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]},
      "determinant -1.000: a reflection, not a rotation"),
     ({"rotation": [[1, 0, 0], [0, 2, 0], [0, 0, 1]]}, "not orthonormal"),

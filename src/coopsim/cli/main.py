@@ -6,12 +6,14 @@
     coopsim info MODEL          a robot model's tables
     coopsim view PLAN.json      write a 3D viewer from a saved plan
 
-Exit status: 0 feasible, 1 planned but infeasible, 2 bad input.
+Exit status: 0 feasible, 1 planned but infeasible, 2 bad input (or an output that
+cannot be written), 3 an internal error (a bug; COOPSIM_DEBUG=1 shows the traceback).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -19,7 +21,7 @@ from rich.console import Console
 
 from coopsim.errors import InputError
 
-EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 EXAMPLES_DIR = Path(__file__).resolve().parent.parent / "examples"
 
 
@@ -184,9 +186,21 @@ def main(argv=None) -> int:
     except InputError as exc:
         err.print(f"coopsim: error: {exc}", markup=False, highlight=False, soft_wrap=True)
         return EXIT_BAD_INPUT
+    except OSError as exc:   # e.g. an output folder that cannot be written
+        where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
+        err.print(f"coopsim: error: {where}{exc.strerror or exc}", markup=False,
+                  highlight=False, soft_wrap=True)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         err.print("coopsim: interrupted")
         return 130
+    except Exception as exc:  # noqa: BLE001 - a bug: one line, traceback only on request
+        if os.environ.get("COOPSIM_DEBUG"):
+            raise
+        err.print(f"coopsim: internal error: {type(exc).__name__}: {exc} (this is a bug in "
+                  "coopsim; set COOPSIM_DEBUG=1 for the traceback)", markup=False,
+                  highlight=False, soft_wrap=True)
+        return EXIT_INTERNAL
     return EXIT_BAD_INPUT
 
 

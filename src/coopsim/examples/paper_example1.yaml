@@ -56,7 +56,7 @@ workcell:
     shape: box
     size: [3, 30, 3]       # cm, long axis along the object's y axis
     mass: 0.5              # kg (not given by the paper)
-    inertia: [37.9, 37.9, 0.75]   # kg cm^2 about the centre: uniform box of that size
+    inertia: [37.875, 0.75, 37.875]   # kg cm^2 about the centre: uniform box of that size
     pose: {position: [65, -6, 7]}  # object frame parallel to the reference frame
 phases:
   - home: {duration: 2.0}

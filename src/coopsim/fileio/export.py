@@ -57,7 +57,11 @@ class AtomicFileSet:
 
     def commit(self) -> list[Path]:
         done = []
+        mask = os.umask(0o022)
+        os.umask(mask)
         for tmp, target in self._pending:
+            # a writer may have replaced our temporary by one of its own (mode 0600)
+            os.chmod(tmp, 0o666 & ~mask)
             os.replace(tmp, target)
             done.append(target)
         self._pending = []

@@ -56,8 +56,11 @@ def frame_from_value(value, units: Units) -> np.ndarray:
                 R = np.eye(3)
             elif given[0] == "euler":
                 conv = value.get("convention", DEFAULT_EULER)
-                R = matrices_from_euler(_numbers(value["euler"], (3,), "euler")
-                                        * units.angle_factor, conv)
+                angles = _numbers(value["euler"], (3,), "euler") * units.angle_factor
+                try:
+                    R = matrices_from_euler(angles, conv)
+                except InputError as exc:
+                    raise InputError(exc.message, "convention") from None
             elif given[0] == "axis_angle":
                 aa = _numbers(value["axis_angle"], (4,), "axis_angle [ax, ay, az, angle]")
                 n = np.linalg.norm(aa[:3])
@@ -69,6 +72,8 @@ def frame_from_value(value, units: Units) -> np.ndarray:
             else:
                 R = _numbers(value["rotation"], (3, 3), "rotation")
         except InputError as exc:
+            if exc.field == "convention":
+                raise
             raise exc.with_context(given[0] if given else None, prefix_field=False) from None
         return check_transform(transforms_from(R, p))
     try:

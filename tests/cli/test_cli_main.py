@@ -1,0 +1,295 @@
+"""The ``coopsim`` command: exit status 0 / 1 / 2, one-line errors, the files of ``run``,
+``view``, ``info``, ``demo``; in-process for speed, and as a real subprocess."""
+
+import contextlib
+import csv
+import io
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import coopsim
+from coopsim.cli.main import EXIT_BAD_INPUT, EXIT_INFEASIBLE, EXIT_OK, main, write_all
+from coopsim.fileio.export import load_plan_json
+from coopsim.fileio.task_file import load_task
+from coopsim.planning.planner import plan_task
+
+DATA = Path(__file__).resolve().parent.parent / "data"
+EXAMPLES = Path(coopsim.__file__).resolve().parent / "examples"
+BASE_TASK = (DATA / "two_rhinos.yaml").read_text()
+BAD_CASES = yaml.safe_load((DATA / "bad_tasks.yaml").read_text())
+RUN_FILES = ["drives.csv", "joints.npz", "joints.png", "object.png", "plan.json",
+             "trajectory.csv", "viewer.html"]
+CM = 0.01
+
+
+def run_cli(args):
+    """``main(args)`` in-process; return (exit status, stdout, stderr)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = main(args)
+        except SystemExit as exc:       # argparse: --version, usage errors
+            rc = exc.code
+    return rc, out.getvalue(), err.getvalue()
+
+
+def assert_one_line_error(err: str, *parts: str):
+    assert "Traceback" not in err
+    lines = err.splitlines()
+    assert len(lines) == 1, err
+    assert lines[0].startswith("coopsim: error: ")
+    for part in parts:
+        assert part in lines[0]
+
+
+def first_nonzero_status_time(trajectory_csv: Path) -> float:
+    with open(trajectory_csv, newline="") as fh:
+        rows = list(csv.reader(fh))
+    status_cols = [k for k, name in enumerate(rows[0]) if name.endswith(".status")]
+    return next(float(r[0]) for r in rows[1:] if any(int(r[k]) for k in status_cols))
+
+
+# --- runs of the shipped examples, each planned once ---------------------------------
+
+@pytest.fixture(scope="module")
+def shipped_runs(tmp_path_factory):
+    runs = {}
+    for name in ("paper_example1", "paper_example2"):
+        out = tmp_path_factory.mktemp(name)
+        rc, stdout, stderr = run_cli(["run", str(EXAMPLES / f"{name}.yaml"), "-o", str(out),
+                                      "-q"])
+        runs[name] = {"rc": rc, "out": out, "stdout": stdout, "stderr": stderr}
+    return runs
+
+
+@pytest.mark.parametrize("name", ["paper_example1", "paper_example2"])
+def test_run_shipped_example_is_feasible_and_writes_every_file(shipped_runs, name):
+    r = shipped_runs[name]
+    assert r["rc"] == EXIT_OK, r["stdout"][-2000:] + r["stderr"]
+    assert r["stderr"] == ""
+    assert sorted(p.name for p in r["out"].iterdir()) == RUN_FILES     # and no temporaries
+    assert "Feasible" in r["stdout"]
+    assert f"Wrote {len(RUN_FILES)} files to {r['out']}" in r["stdout"]
+    for png in ("joints.png", "object.png"):
+        assert (r["out"] / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    html = (r["out"] / "viewer.html").read_text(encoding="utf-8")
+    assert html.lstrip().lower().startswith("<!doctype html")
+
+
+def test_check_three_robots_is_feasible():
+    rc, out, err = run_cli(["check", str(EXAMPLES / "three_robots.yaml"), "-q"])
+    assert (rc, err) == (EXIT_OK, "")
+    assert "Feasible" in out
+
+
+def test_run_trajectory_csv_agrees_with_python_api(shipped_runs):
+    out = shipped_runs["paper_example1"]["out"]
+    plan = plan_task(load_task(EXAMPLES / "paper_example1.yaml"))
+    with open(out / "trajectory.csv", newline="") as fh:
+        rows = list(csv.reader(fh))
+    header, body = rows[0], rows[1:]
+    assert header == (["t", "phase", "object.x", "object.y", "object.z", "object.qx",
+                       "object.qy", "object.qz", "object.qw"]
+                      + [f"robot1.q{k}" for k in range(1, 6)] + ["robot1.status"]
+                      + [f"robot2.q{k}" for k in range(1, 6)] + ["robot2.status"])
+    assert len(body) == plan.n_samples
+    col = {name: k for k, name in enumerate(header)}
+
+    def column(name):
+        return np.array([float(r[col[name]]) for r in body])
+
+    np.testing.assert_allclose(column("t"), plan.t, atol=1e-6)
+    for axis, k in (("x", 0), ("y", 1), ("z", 2)):         # cm in the file
+        np.testing.assert_allclose(column(f"object.{axis}") * CM, plan.X_RP[:, k, 3],
+                                   rtol=1e-9, atol=1e-12)
+    quat = np.stack([column(f"object.q{a}") for a in "xyzw"], axis=1)
+    np.testing.assert_allclose(np.linalg.norm(quat, axis=1), 1.0, atol=1e-8)
+    for r in plan.robots:
+        q = np.stack([column(f"{r.name}.q{k}") for k in range(1, 6)], axis=1)
+        np.testing.assert_allclose(q, r.q, rtol=1e-11, atol=1e-12)
+        np.testing.assert_array_equal(column(f"{r.name}.status"), 0)
+
+
+def test_run_plan_json_joints_npz_and_view(shipped_runs, tmp_path):
+    out = shipped_runs["paper_example2"]["out"]
+    text = (out / "plan.json").read_text()
+
+    def no_constants(name):
+        raise AssertionError(f"plan.json holds {name}")
+    d = json.loads(text, parse_constant=no_constants)
+    assert {"workcell", "units", "report"} <= d.keys()
+    assert d["units"]["length"] == "cm"
+    assert d["report"]["feasible"] is True and d["report"]["violations"] == []
+    with np.load(out / "joints.npz") as z:
+        npz = {k: z[k] for k in z.files}
+    assert {"robot1.q", "robot2.q", "robot1.status", "robot2.status", "t"} <= npz.keys()
+    back = load_plan_json(out / "plan.json")
+    for r in back.robots:
+        np.testing.assert_array_equal(r.q, npz[f"{r.name}.q"])
+    np.testing.assert_array_equal(back.t, npz["t"])
+    rc, stdout, err = run_cli(["view", str(out / "plan.json"), "-o", str(tmp_path / "v.html")])
+    assert (rc, err) == (EXIT_OK, "")
+    assert (tmp_path / "v.html").read_text(encoding="utf-8").lower().lstrip().startswith(
+        "<!doctype html")
+
+
+def test_run_drives_csv_has_one_row_per_sample(shipped_runs):
+    out = shipped_runs["paper_example1"]["out"]
+    with open(out / "drives.csv", newline="") as fh:
+        rows = list(csv.reader(fh))
+    with open(out / "trajectory.csv", newline="") as fh:
+        n = sum(1 for _ in fh) - 1
+    assert rows[0][0] == "t"
+    assert any(c.startswith("robot1.") and c.endswith(".counts") for c in rows[0])
+    assert len(rows) - 1 == n
+
+
+# --- infeasible: exit 1, files still written -------------------------------------------
+
+def infeasible_task(tmp_path) -> Path:
+    """A valid task whose first via point lifts the bar 60 cm: out of the arms' reach."""
+    old = "translate: [0, 14, 17]"
+    assert BASE_TASK.count(old) == 1
+    p = tmp_path / "too_high.yaml"
+    p.write_text(BASE_TASK.replace(old, "translate: [0, 14, 60]"))
+    return p
+
+
+def test_run_infeasible_exits_1_reports_first_violation_and_writes_files(tmp_path):
+    task = infeasible_task(tmp_path)
+    out = tmp_path / "out"
+    rc, stdout, err = run_cli(["run", str(task), "-o", str(out), "-q", "--no-view"])
+    assert rc == EXIT_INFEASIBLE, stdout[-2000:] + err
+    assert err == ""
+    assert sorted(p.name for p in out.iterdir()) == [f for f in RUN_FILES
+                                                     if f != "viewer.html"]
+    assert "Infeasible" in stdout
+    # the first violation: the first sample with any status bit set, read from the CSV
+    t_first = first_nonzero_status_time(out / "trajectory.csv")
+    report = json.loads((out / "plan.json").read_text())["report"]
+    assert report["feasible"] is False
+    first = report["violations"][0]
+    assert first["first_time"] == pytest.approx(t_first, abs=1e-6)
+    assert first["first_phase"] == "cooperation"
+    row = next(line for line in stdout.splitlines()
+               if first["robot"] in line and first["status"] in line)
+    assert f"{t_first:.3f}" in row
+
+
+# --- bad input: exit 2, one line --------------------------------------------------------
+
+@pytest.mark.parametrize("case", BAD_CASES, ids=[c["id"] for c in BAD_CASES])
+def test_check_bad_task_exits_2_with_one_line(case, tmp_path):
+    assert BASE_TASK.count(case["old"]) == 1
+    p = tmp_path / "bad.yaml"
+    p.write_text(BASE_TASK.replace(case["old"], case["new"]))
+    rc, out, err = run_cli(["check", str(p), "-q"])
+    assert rc == EXIT_BAD_INPUT
+    assert out == ""
+    parts = [str(p), case["message"]] + ([case["field"]] if case["field"] else [])
+    assert_one_line_error(err, *parts)
+
+
+@pytest.mark.parametrize("what", ["missing", "directory"])
+def test_check_unreadable_file_exits_2(tmp_path, what):
+    p = tmp_path / "nope.yaml" if what == "missing" else tmp_path
+    rc, out, err = run_cli(["check", str(p)])
+    assert rc == EXIT_BAD_INPUT
+    assert_one_line_error(err, str(p), "file not found" if what == "missing" else
+                          "is a directory")
+
+
+def test_run_bad_task_writes_nothing(tmp_path):
+    p = tmp_path / "bad.yaml"
+    p.write_text(BASE_TASK.replace("model: rhino_xr3", "model: rhino_xr9", 1))
+    rc, _, err = run_cli(["run", str(p), "-o", str(tmp_path / "out"), "-q"])
+    assert rc == EXIT_BAD_INPUT
+    assert_one_line_error(err, "workcell.robots[0].model", "rhino_xr9")
+    assert not (tmp_path / "out").exists()
+
+
+def test_as_a_subprocess_bad_input_exits_2_without_traceback(tmp_path):
+    p = tmp_path / "bad.yaml"
+    p.write_text(BASE_TASK.replace("mass: 0.5", "mass: -0.5"))
+    res = subprocess.run([sys.executable, "-m", "coopsim.cli.main", "check", str(p)],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2
+    assert res.stdout == ""
+    assert_one_line_error(res.stderr, f"{p}:", "workcell.object.mass",
+                          "mass must be positive")
+
+
+def test_as_a_subprocess_infeasible_exits_1(tmp_path):
+    res = subprocess.run([sys.executable, "-m", "coopsim.cli.main", "check",
+                          str(infeasible_task(tmp_path)), "-q", "--no-dynamics"],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 1, res.stderr
+    assert res.stderr == ""
+    assert "Infeasible" in res.stdout
+
+
+# --- info, demo, version, usage ------------------------------------------------------------
+
+@pytest.mark.parametrize("model, values", [
+    ("rhino_xr3", ["26.04", "22.86", "0.95", "16.83", "-90"]),     # cm and degrees
+    ("puma560", ["0.4318", "0.15005", "0.0203", "-90"]),            # m and degrees
+])
+def test_info_prints_the_dh_table_in_file_units(model, values):
+    rc, out, err = run_cli(["info", model])
+    assert (rc, err) == (EXIT_OK, "")
+    assert "Denavit-Hartenberg" in out
+    for v in values:
+        assert v in out
+
+
+def test_info_unknown_model_exits_2():
+    rc, out, err = run_cli(["info", "nonexistent"])
+    assert rc == EXIT_BAD_INPUT
+    assert_one_line_error(err, "unknown model 'nonexistent'")
+
+
+def test_demo_writes_the_files(tmp_path):
+    rc, out, err = run_cli(["demo", "-o", str(tmp_path / "demo"), "-q"])
+    assert (rc, err) == (EXIT_OK, "")
+    assert sorted(p.name for p in (tmp_path / "demo").iterdir()) == RUN_FILES
+
+
+def test_version():
+    rc, out, err = run_cli(["--version"])
+    assert rc == 0
+    assert out.strip() == f"coopsim {coopsim.__version__}"
+
+
+@pytest.mark.parametrize("args", [["frobnicate"], [], ["run"], ["check", "a.yaml", "--bogus"]])
+def test_usage_error_exits_2(args):
+    rc, out, err = run_cli(args)
+    assert rc == EXIT_BAD_INPUT
+    assert "Traceback" not in err
+    assert err.splitlines()[-1].startswith("coopsim: error: ")
+
+
+# --- all or nothing --------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def low_rate_plan():
+    return plan_task(load_task(DATA / "two_rhinos.yaml"))
+
+
+def test_write_all_failure_midway_leaves_no_file(low_rate_plan, tmp_path, monkeypatch):
+    import coopsim.viz.plots as plots
+
+    def boom(plan, path):
+        Path(path).write_bytes(b"\x89PNG half")
+        raise RuntimeError("renderer crashed")
+    monkeypatch.setattr(plots, "plot_object", boom)
+    (tmp_path / "plan.json").write_text("{}")
+    with pytest.raises(RuntimeError, match="renderer crashed"):
+        write_all(low_rate_plan, tmp_path, view=False)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.json"]
+    assert (tmp_path / "plan.json").read_text() == "{}"

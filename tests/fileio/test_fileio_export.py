@@ -1,0 +1,214 @@
+"""Exports of a plan: trajectory.csv, plan.json, joints.npz agree with the Plan (in the
+file's units), plan.json is strict JSON and round-trips, files are written all or nothing."""
+
+import csv
+import io
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import coopsim
+from coopsim.errors import InputError
+from coopsim.fileio import export
+from coopsim.fileio.export import (atomic_write, joints_npz, load_plan_json, plan_to_json,
+                                   trajectory_csv, write_exports)
+from coopsim.fileio.task_file import load_task_text
+from coopsim.planning.assemble import plan_from_joint_motion
+from coopsim.planning.plan import PHASES
+from coopsim.planning.planner import plan_task
+from coopsim.planning.report import build_report
+
+EXAMPLES = Path(coopsim.__file__).resolve().parent / "examples"
+CM = 0.01
+
+
+@pytest.fixture(scope="module")
+def plan():
+    """The paper's Example 1 at 20 samples/s (lengths in cm)."""
+    text = (EXAMPLES / "paper_example1.yaml").read_text()
+    assert "\nrate: 100" in text
+    task = load_task_text(text.replace("\nrate: 100", "\nrate: 20"), "ex1.yaml", EXAMPLES)
+    return plan_task(task)
+
+
+def _strict_json(text):
+    def bad(name):
+        raise AssertionError(f"plan.json holds {name}, which is not JSON")
+    return json.loads(text, parse_constant=bad)
+
+
+def _rows(plan):
+    rows = list(csv.reader(io.StringIO(trajectory_csv(plan))))
+    return rows[0], rows[1:]
+
+
+def test_trajectory_columns_exactly(plan):
+    header, _ = _rows(plan)
+    expected = ["t", "phase", "object.x", "object.y", "object.z",
+                "object.qx", "object.qy", "object.qz", "object.qw"]
+    for robot in ("robot1", "robot2"):
+        expected += [f"{robot}.q{k}" for k in range(1, 6)] + [f"{robot}.status"]
+    assert header == expected
+
+
+def test_trajectory_values_agree_with_plan(plan):
+    header, rows = _rows(plan)
+    assert len(rows) == plan.n_samples
+    col = {name: k for k, name in enumerate(header)}
+    num = np.array([[float(v) for k, v in enumerate(r) if k != col["phase"]] for r in rows])
+    c = {name: (k if k < col["phase"] else k - 1) for name, k in col.items() if name != "phase"}
+    np.testing.assert_allclose(num[:, c["t"]], plan.t, atol=1e-6)
+    assert [r[col["phase"]] for r in rows] == [PHASES[k] for k in plan.phase]
+    # object position in the file's length unit (cm)
+    pos = num[:, [c["object.x"], c["object.y"], c["object.z"]]]
+    np.testing.assert_allclose(pos * CM, plan.X_RP[:, :3, 3], rtol=1e-9, atol=1e-12)
+    quat = num[:, [c["object.qx"], c["object.qy"], c["object.qz"], c["object.qw"]]]
+    np.testing.assert_allclose(np.linalg.norm(quat, axis=1), 1.0, atol=1e-8)
+    np.testing.assert_allclose(Rotation.from_quat(quat).as_matrix(), plan.X_RP[:, :3, :3],
+                               atol=1e-8)
+    for r in plan.robots:
+        q = num[:, [c[f"{r.name}.q{k}"] for k in range(1, 6)]]
+        np.testing.assert_allclose(q, r.q, rtol=1e-11, atol=1e-12)      # rad
+        np.testing.assert_array_equal(num[:, c[f"{r.name}.status"]], r.status)
+    # the plan really moves: the object is lifted 17 cm during cooperation
+    assert pos[:, 2].max() - pos[0, 2] == pytest.approx(17.0, abs=1e-6)
+
+
+def test_plan_json_is_strict_and_complete(plan):
+    d = _strict_json(plan_to_json(plan))
+    assert {"workcell", "units", "report", "t", "phase", "object", "robots"} <= d.keys()
+    assert d["units"]["length"] == "cm" and d["units"]["angle"] == "rad"
+    assert d["report"]["feasible"] is True
+    wc = d["workcell"]
+    assert [r["name"] for r in wc["robots"]] == ["robot1", "robot2"]
+    # Table 3 (corrected) robot 1 base, in cm as the file wrote it
+    np.testing.assert_allclose(wc["robots"][0]["X_RB"],
+                               [[-1, 0, 0, 65.0], [0, -1, 0, 45.5], [0, 0, 1, 2.0],
+                                [0, 0, 0, 1]], atol=1e-12)
+    np.testing.assert_allclose(wc["robots"][0]["joints"][0]["d"], 26.04)   # Rhino d1, cm
+    np.testing.assert_allclose(d["object"]["position"], plan.X_RP[:, :3, 3] / CM, atol=1e-9)
+    for rd, r in zip(d["robots"], plan.robots):
+        np.testing.assert_allclose(rd["q"], r.q, atol=0)
+        assert rd["status"] == r.status.tolist()
+
+
+def test_plan_json_without_speed_limits_is_still_strict_json():
+    # the PUMA 560 model has no joint speed limits: the report holds inf, written as null
+    task = load_task_text("""
+units: {length: m, angle: deg}
+workcell:
+  robots:
+    - {name: p, model: puma560, base: identity, grasp: identity, home: [0, 0, 0, 0, 0, 0]}
+  object: {shape: box, size: [0.1, 0.1, 0.1], mass: 1, pose: {position: [0.5, 0, 0.3]}}
+phases:
+  - cooperation: {vias: [{translate: [0, 0, 0.05], duration: 1}]}
+""")
+    t = np.linspace(0.0, 1.0, 11)
+    p = plan_from_joint_motion(task.workcell, t, [np.outer(t, np.full(6, 0.1))])
+    p.report = build_report(p)
+    assert p.report["robots"][0]["phases"]["home"]["peak_speed_limit"] == np.inf
+    d = _strict_json(plan_to_json(p))
+    assert d["report"]["robots"][0]["phases"]["home"]["peak_speed_limit"] is None
+    assert all(j["qd_max"] is None for j in d["workcell"]["robots"][0]["joints"])
+
+
+def test_load_plan_json_round_trip(plan, tmp_path):
+    path = atomic_write(tmp_path / "plan.json", plan_to_json(plan))
+    back = load_plan_json(path)
+    np.testing.assert_allclose(back.t, plan.t, atol=0)
+    np.testing.assert_array_equal(back.phase, plan.phase)
+    np.testing.assert_allclose(back.X_RP, plan.X_RP, atol=1e-12)
+    assert back.task_name == plan.task_name
+    for rb, r, rp in zip(back.robots, plan.robots, plan.workcell.robots):
+        assert rb.name == r.name
+        np.testing.assert_array_equal(rb.q, r.q)
+        np.testing.assert_array_equal(rb.status, r.status)
+        # tool poses recomputed by forward kinematics from the stored DH data
+        np.testing.assert_allclose(rb.X_BT, r.X_BT, atol=1e-12)
+    for wb, wp in zip(back.workcell.robots, plan.workcell.robots):
+        np.testing.assert_allclose(wb.X_RB, wp.X_RB, atol=1e-15)
+        np.testing.assert_allclose(wb.X_PT, wp.X_PT, atol=1e-15)
+
+
+def test_load_plan_json_rejects_other_files(tmp_path):
+    p = tmp_path / "other.json"
+    p.write_text('{"format": "something"}')
+    with pytest.raises(InputError, match=r"not a coopsim plan") as ei:
+        load_plan_json(p)
+    assert ei.value.source == str(p)
+    p.write_text("{not json")
+    with pytest.raises(InputError, match=r"not a readable JSON file"):
+        load_plan_json(p)
+
+
+def test_joints_npz_has_per_robot_arrays(plan):
+    with np.load(io.BytesIO(joints_npz(plan))) as z:
+        np.testing.assert_array_equal(z["t"], plan.t)
+        np.testing.assert_array_equal(z["X_RP"], plan.X_RP)
+        assert list(z["phase_names"]) == list(PHASES)
+        for r in plan.robots:
+            np.testing.assert_array_equal(z[f"{r.name}.q"], r.q)
+            np.testing.assert_array_equal(z[f"{r.name}.qd"], r.qd)
+            np.testing.assert_array_equal(z[f"{r.name}.status"], r.status)
+            assert z[f"{r.name}.X_BT"].shape == (plan.n_samples, 4, 4)
+
+
+# --- all or nothing ------------------------------------------------------------------
+
+def _listing(folder):
+    return sorted(p.name for p in Path(folder).iterdir())
+
+
+def test_write_exports_writes_every_file_with_normal_permissions(plan, tmp_path):
+    files = write_exports(plan, tmp_path / "out")
+    assert sorted(f.name for f in files) == ["joints.npz", "plan.json", "trajectory.csv"]
+    assert _listing(tmp_path / "out") == ["joints.npz", "plan.json", "trajectory.csv"]
+    assert (tmp_path / "out" / "trajectory.csv").read_text() == trajectory_csv(plan)
+    mask = os.umask(0o022)
+    os.umask(mask)
+    for f in files:   # not the private 0600 of a temporary file
+        assert f.stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_extra_writer_sees_the_target_suffix(plan, tmp_path):
+    from coopsim.viz.plots import plot_joints
+    seen = []
+
+    def writer(path):
+        seen.append(Path(path).suffix)
+        plot_joints(plan, path)     # matplotlib picks the format from the name
+    write_exports(plan, tmp_path, {"joints.png": writer})
+    assert seen == [".png"]
+    assert (tmp_path / "joints.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "joints.png" in _listing(tmp_path)
+
+
+@pytest.mark.parametrize("fail", ["npz", "extra"])
+def test_failure_midway_leaves_nothing_behind(plan, tmp_path, monkeypatch, fail):
+    (tmp_path / "trajectory.csv").write_text("old content\n")
+    if fail == "npz":
+        def boom(plan):
+            raise RuntimeError("disk on fire")
+        monkeypatch.setattr(export, "joints_npz", boom)
+        extra = None
+    else:
+        def boom(path):
+            Path(path).write_text("half a fi")        # a partly written file, then failure
+            raise RuntimeError("disk on fire")
+        extra = {"notes.txt": lambda p: Path(p).write_text("fine"), "bad.txt": boom}
+    with pytest.raises(RuntimeError, match="disk on fire"):
+        write_exports(plan, tmp_path, extra)
+    assert _listing(tmp_path) == ["trajectory.csv"]          # no target, no temporary
+    assert (tmp_path / "trajectory.csv").read_text() == "old content\n"
+
+
+def test_atomic_write_text_and_bytes(tmp_path):
+    atomic_write(tmp_path / "a.txt", "héllo")
+    atomic_write(tmp_path / "b.bin", b"\x00\x01")
+    assert (tmp_path / "a.txt").read_text(encoding="utf-8") == "héllo"
+    assert (tmp_path / "b.bin").read_bytes() == b"\x00\x01"
+    assert _listing(tmp_path) == ["a.txt", "b.bin"]
