@@ -11,7 +11,7 @@ import numpy as np
 
 from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
 from coopsim.planning.workcell import Workcell
-from coopsim.robots.kinematics import fk_frames, jacobian_from_frames, manipulability
+from coopsim.robots.kinematics import fk_jacobian, manipulability
 from coopsim.spatial import invert_transforms, pose_errors
 
 
@@ -39,11 +39,9 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     N = len(q)
     qd = finite_difference(q, t) if qd is None else np.asarray(qd, dtype=float)
     qdd = finite_difference(qd, t) if qdd is None else np.asarray(qdd, dtype=float)
-    if frames_B is None:
-        frames_B = fk_frames(q, **m.dh_args())
+    if frames_B is None or J is None:
+        _, J, frames_B = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
     X_BT = frames_B[:, -1] @ m.X_tool
-    if J is None:
-        J = jacobian_from_frames(frames_B, m.X_tool, m.is_revolute, m.modified)
     frames_R = rp.X_RB @ frames_B
     if X_BT_target is None:
         X_BT_target = X_BT.copy()

@@ -34,7 +34,7 @@ from coopsim.planning.plan import PHASE_CODE, Plan
 from coopsim.planning.status import Status
 from coopsim.planning.task import Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics
-from coopsim.robots.kinematics import fk_frames, jacobian_dot_qd, jacobian_from_frames
+from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd
 from coopsim.spatial import invert_transforms, transforms_from
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, ViaPoint
@@ -139,9 +139,7 @@ class _Planner:
     def _seg_from_joint(self, i, q, qd, qdd, grasped=False) -> _Seg:
         m = self.wc.robots[i].model
         N = len(q)
-        frames = fk_frames(q, **m.dh_args())
-        X = frames[:, -1] @ m.X_tool
-        J = jacobian_from_frames(frames, m.X_tool, m.is_revolute, m.modified)
+        X, J, frames = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
         return _Seg(q, qd, qdd, X, np.einsum("nij,nj->ni", J, qd), np.full(N, grasped),
                     np.zeros(N), np.zeros(N), np.zeros(N, bool), np.zeros(N), frames, J)
 
@@ -153,8 +151,7 @@ class _Planner:
         V_B = twists_in_base(rp.X_RB, V_RT)                    # equation (5)
         A_B = twists_in_base(rp.X_RB, A_RT)                    # equation (6), base frame
         res, q = self._ik_path(i, X_BT, seed)
-        frames = fk_frames(q, **m.dh_args())
-        J = jacobian_from_frames(frames, m.X_tool, m.is_revolute, m.modified)
+        _, J, frames = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
         qd = joint_rates(J, V_B)
         resid = np.linalg.norm(np.einsum("nij,nj->ni", J, qd) - V_B, axis=-1)
         bias = jacobian_dot_qd(frames, m.X_tool, m.is_revolute, qd, m.modified)
@@ -328,7 +325,7 @@ class _Planner:
         paths = []
         for i, rp in enumerate(self.wc.robots):
             m = rp.model
-            X_RT = rp.X_RB @ (fk_frames(self.q_now[i][None], **m.dh_args())[0, -1] @ m.X_tool)
+            X_RT = rp.X_RB @ fk(self.q_now[i][None], X_tool=m.X_tool, **m.dh_args())[0]
             X_RT_back = X_RT @ transforms_from(None, [0.0, 0.0, -distance])
             tim = _timing(ph.timing, _line_auto_duration(distance))
             paths.append(CartesianPath(X_RT, [ViaPoint(X_RT_back, timing=tim)], rotation="axis")

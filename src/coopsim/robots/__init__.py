@@ -1,6 +1,6 @@
 """Robot models (the paper's ROBOT/JOINT/LINK) and their batched kinematics."""
 
-from coopsim.robots.kinematics import (fk, fk_frames, forward_kinematics, geometric_jacobian,
+from coopsim.robots.kinematics import (fk, fk_frames, fk_jacobian, forward_kinematics, geometric_jacobian,
                                        jacobian, jacobian_from_frames, joint_frames,
                                        manipulability)
 from coopsim.robots.model import PRISMATIC, REVOLUTE, RobotModel
@@ -22,7 +22,7 @@ def builtin_models() -> dict:
     return _b()
 
 
-__all__ = ["builtin_models", "load_model", "fk", "fk_frames", "forward_kinematics",
+__all__ = ["builtin_models", "load_model", "fk", "fk_frames", "fk_jacobian", "forward_kinematics",
            "geometric_jacobian", "jacobian", "jacobian_from_frames", "joint_frames",
            "manipulability", "PRISMATIC", "REVOLUTE", "RobotModel",
            "IKResult", "inverse_kinematics", "ik_dls", "BRANCHES", "is_rhino_like", "rhino_ik"]

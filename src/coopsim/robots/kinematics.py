@@ -135,11 +135,69 @@ def jacobian_from_frames(frames, X_tool, is_revolute, modified=False) -> np.ndar
     return np.concatenate([np.swapaxes(Jv, 1, 2), np.swapaxes(Jw, 1, 2)], axis=1)
 
 
+def fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None,
+                return_frames=False):
+    """Tool poses ``X_BT`` ``(N, 4, 4)`` and geometric Jacobians ``(N, 6, n)`` in one pass.
+
+    The same chain walk as :func:`fk`, keeping each joint axis ``z`` and origin ``o``
+    (``(3, N)`` blocks, in cache): column i is ``[z x (p_tool - o); z]`` for a revolute
+    joint and ``[z; 0]`` for a prismatic one, in the base frame. With ``return_frames``
+    the joint frames ``(N, n+1, 4, 4)`` of :func:`fk_frames` are returned third.
+    """
+    q = _as_q(q, len(a))
+    N, n = q.shape
+    X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
+    t = X_tool[:3, 3]
+    rev = np.asarray(is_revolute, dtype=bool)
+    X = np.empty((N, 4, 4))
+    X[:, 3, :3] = 0.0
+    X[:, 3, 3] = 1.0
+    J = np.empty((N, 6, n))
+    F = None
+    if return_frames:
+        F = np.empty((N, n + 1, 4, 4))
+        F[:, :, 3, :3] = 0.0
+        F[:, :, 3, 3] = 1.0
+    for k0 in range(0, N, BLOCK):
+        k1 = min(N, k0 + BLOCK)
+        frames = _chain(q[k0:k1], a, alpha, d, theta, is_revolute, X_base, modified, keep=True)
+        if F is not None:
+            for k, (fx, fy, fz, fp) in enumerate(frames):
+                F[k0:k1, k, :3, 0] = fx.T
+                F[k0:k1, k, :3, 1] = fy.T
+                F[k0:k1, k, :3, 2] = fz.T
+                F[k0:k1, k, :3, 3] = fp.T
+        x, y, z, p = frames[-1]
+        pt = p + x * t[0] + y * t[1] + z * t[2]
+        Jc = np.empty((6, n, k1 - k0))          # component-major, one transpose at the end
+        for i in range(n):
+            _, _, zi, oi = frames[i + 1] if modified else frames[i]
+            if rev[i]:
+                r = pt - oi
+                np.multiply(zi[1], r[2], out=Jc[0, i])
+                Jc[0, i] -= zi[2] * r[1]
+                np.multiply(zi[2], r[0], out=Jc[1, i])
+                Jc[1, i] -= zi[0] * r[2]
+                np.multiply(zi[0], r[1], out=Jc[2, i])
+                Jc[2, i] -= zi[1] * r[0]
+                Jc[3:, i] = zi
+            else:
+                Jc[:3, i] = zi
+                Jc[3:, i] = 0.0
+        J[k0:k1] = Jc.transpose(2, 0, 1)
+        blk = X[k0:k1]
+        blk[:, :3, 0] = x.T
+        blk[:, :3, 1] = y.T
+        blk[:, :3, 2] = z.T
+        blk[:, :3, 3] = pt.T
+    if not np.array_equal(X_tool[:3, :3], np.eye(3)):
+        X[:, :3, :3] = X[:, :3, :3] @ X_tool[:3, :3]
+    return (X, J, F) if return_frames else (X, J)
+
+
 def jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None):
     """Geometric Jacobian ``(N, 6, n)`` in the base frame: ``[v; omega] = J @ qdot``."""
-    frames = fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified)
-    return jacobian_from_frames(frames, np.eye(4) if X_tool is None else X_tool,
-                                is_revolute, modified)
+    return fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool)[1]
 
 
 def manipulability(J) -> np.ndarray:
