@@ -90,22 +90,34 @@ class ModelFile(_Strict):
     joints: list[JointSpec]
 
 
-def _inertia(value, path: str, units: Units, src: Source) -> np.ndarray:
-    if value is None:
-        return np.zeros((3, 3))
-    arr = np.asarray(value, dtype=float)
-    if arr.shape == (6,):
+def inertia_from_value(value, units: Units, src: Source, path: str,
+                       definite: bool = False) -> np.ndarray:
+    """An inertia tensor from a file: ``[ixx, iyy, izz]``, ``[ixx, iyy, izz, ixy, iyz, ixz]``
+    or 3x3, in the file's mass x length^2 unit; returned in kg m^2.
+
+    It must be finite, symmetric and positive semi-definite (``definite``: positive
+    definite, as for a rigid object's inertia)."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise src.error(f"inertia must be numbers, got {value!r}", path) from None
+    if arr.shape == (3,):
+        arr = np.diag(arr)
+    elif arr.shape == (6,):
         ixx, iyy, izz, ixy, iyz, ixz = arr
         arr = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
     if arr.shape != (3, 3):
-        raise src.error(f"inertia must be 3x3 or [ixx, iyy, izz, ixy, iyz, ixz], got shape "
-                        f"{arr.shape}", path)
+        raise src.error(f"inertia must be [ixx, iyy, izz], [ixx, iyy, izz, ixy, iyz, ixz] or "
+                        f"3x3, got shape {arr.shape}", path)
     if not np.all(np.isfinite(arr)):
         raise src.error("inertia has a non-finite entry", path)
-    if not np.allclose(arr, arr.T, atol=1e-12):
+    if not np.allclose(arr, arr.T, rtol=0, atol=1e-12 * max(1.0, np.abs(arr).max())):
         raise src.error("inertia tensor must be symmetric", path)
     eig = np.linalg.eigvalsh(arr)
-    if eig.min() < -1e-12:
+    if definite and eig.min() <= 0:
+        raise src.error(f"inertia tensor must be positive definite (smallest eigenvalue "
+                        f"{eig.min():.3g})", path)
+    if eig.min() < -1e-12 * max(1.0, np.abs(arr).max()):
         raise src.error(f"inertia tensor is not positive semi-definite (eigenvalue "
                         f"{eig.min():.3g})", path)
     return arr * units.inertia_factor
@@ -156,7 +168,8 @@ def model_from_data(data, src: Source) -> RobotModel:
             raise src.error(f"com must be [x, y, z], got {j.link.com}", f"{p}.link.com")
         cols["mass"].append(j.link.mass * units.mass_factor)
         cols["com"].append(np.asarray(j.link.com, dtype=float) * L)
-        cols["I"].append(_inertia(j.link.inertia, f"{p}.link.inertia", units, src))
+        cols["I"].append(np.zeros((3, 3)) if j.link.inertia is None else
+                         inertia_from_value(j.link.inertia, units, src, f"{p}.link.inertia"))
         cols["r"].append(j.link.radius * L)
         dr = j.drive
         for nm in ("gear_ratio", "encoder_counts_per_motor_rev"):

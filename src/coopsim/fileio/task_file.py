@@ -18,7 +18,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from coopsim.errors import InputError
 from coopsim.fileio.frames import frame_from_value
-from coopsim.fileio.model_file import load_model
+from coopsim.fileio.model_file import inertia_from_value, load_model
 from coopsim.fileio.units import Units
 from coopsim.fileio.yamlsrc import Source, join, load_yaml, load_yaml_text, pydantic_to_input_error
 from coopsim.planning.task import Phase, PhaseTiming, Task, ViaSpec
@@ -173,13 +173,7 @@ def _timing(entry: dict | None, src: Source, path: str, units: Units,
         for key in tf:
             if key not in ("T1", "T2", "Tf"):
                 raise src.error("unknown field (use T1, T2, Tf)", join(join(path, "timing"), key))
-        for key in ("T1", "T2", "Tf"):
-            if key not in tf:
-                raise src.error("missing required field", join(join(path, "timing"), key))
-        T1, T2, Tf = (_finite(tf[k], src, join(join(path, "timing"), k), nonneg=True) * T
-                      for k in ("T1", "T2", "Tf"))
-        _check_order(T1, T2, Tf, src, join(path, "timing"))
-        return PhaseTiming(T1, T2, Tf)
+        return _explicit_times(tf, src, join(path, "timing"), T)
     if "duration" in entry:
         D = _finite(entry["duration"], src, join(path, "duration"), nonneg=True) * T
         frac = _finite(entry.get("accel_fraction", 0.25), src, join(path, "accel_fraction"))
@@ -192,6 +186,16 @@ def _timing(entry: dict | None, src: Source, path: str, units: Units,
     return PhaseTiming()
 
 
+def _explicit_times(tf: dict, src: Source, path: str, T: float) -> PhaseTiming:
+    """``{T1, T2, Tf}`` (all three required, non-negative, in order) -> SI timing."""
+    for key in ("T1", "T2", "Tf"):
+        if key not in tf:
+            raise src.error("missing required field", join(path, key))
+    T1, T2, Tf = (_finite(tf[k], src, join(path, k), nonneg=True) * T for k in ("T1", "T2", "Tf"))
+    _check_order(T1, T2, Tf, src, path)
+    return PhaseTiming(T1, T2, Tf)
+
+
 def _check_order(T1, T2, Tf, src, path):
     if Tf <= 0:
         raise src.error(f"Tf must be positive, got {Tf:g}", join(path, "Tf"))
@@ -201,29 +205,6 @@ def _check_order(T1, T2, Tf, src, path):
     if T2 > Tf:
         raise src.error(f"timing out of order: T2 ({T2:g}) must not exceed Tf ({Tf:g})",
                         join(path, "T2"))
-
-
-def _inertia(value, mass, shape, size, units, src, path) -> np.ndarray:
-    if value is None:
-        return shape_inertia(shape, size, mass)
-    arr = np.asarray(value, dtype=float)
-    if arr.shape == (3,):
-        arr = np.diag(arr)
-    elif arr.shape == (6,):
-        ixx, iyy, izz, ixy, iyz, ixz = arr
-        arr = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-    if arr.shape != (3, 3):
-        raise src.error(f"inertia must be [ixx, iyy, izz], [ixx, iyy, izz, ixy, iyz, ixz] or "
-                        f"3x3, got shape {arr.shape}", path)
-    if not np.all(np.isfinite(arr)):
-        raise src.error("inertia has a non-finite entry", path)
-    if not np.allclose(arr, arr.T, rtol=0, atol=1e-12 * max(1.0, np.abs(arr).max())):
-        raise src.error("inertia tensor must be symmetric", path)
-    eig = np.linalg.eigvalsh(arr)
-    if eig.min() <= 0:
-        raise src.error(f"inertia tensor must be positive definite (smallest eigenvalue "
-                        f"{eig.min():.3g})", path)
-    return arr * units.inertia_factor
 
 
 def shape_inertia(shape: str, size, mass: float) -> np.ndarray:
@@ -297,7 +278,8 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell") 
     if np.any(size <= 0):
         raise src.error(f"sizes must be positive, got {o.size}", join(op, "size"))
     size = size * L
-    inertia = _inertia(o.inertia, mass, o.shape, size, units, src, join(op, "inertia"))
+    inertia = (shape_inertia(o.shape, size, mass) if o.inertia is None else
+               inertia_from_value(o.inertia, units, src, join(op, "inertia"), definite=True))
     com = _vector(o.com, 3, src, join(op, "com")) * L
     X_RP0 = _frame(o.pose, units, src, join(op, "pose"), required=False)
     obj = ObjectSpec(o.name, mass, inertia, o.shape, size, X_RP0, com)
@@ -356,13 +338,8 @@ def _via(entry, prev_X, units, src, path) -> ViaSpec:
         t = v.timing
         tp = join(path, "timing")
         if t.Tf is not None or t.T1 is not None or t.T2 is not None:
-            for k in ("T1", "T2", "Tf"):
-                if getattr(t, k) is None:
-                    raise src.error("missing required field", join(tp, k))
-            T1, T2, Tf = (_finite(getattr(t, k), src, join(tp, k), nonneg=True) * units.time_factor
-                          for k in ("T1", "T2", "Tf"))
-            _check_order(T1, T2, Tf, src, tp)
-            tim = PhaseTiming(T1, T2, Tf)
+            tim = _explicit_times({k: getattr(t, k) for k in ("T1", "T2", "Tf")
+                                   if getattr(t, k) is not None}, src, tp, units.time_factor)
         elif t.duration is not None:
             tim = PhaseTiming.from_duration(
                 _finite(t.duration, src, join(tp, "duration"), positive=True) * units.time_factor,
