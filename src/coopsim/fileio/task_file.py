@@ -111,6 +111,9 @@ class TaskEntry(_S):
     phases: list[dict]
 
 
+#: Back-off of the pre-grasp pose along the tool axis when none is given (m).
+DEFAULT_APPROACH = 0.05
+
 PHASE_KINDS = ("home", "single", "cooperation", "release", "retreat", "return")
 _PHASE_KEYS = {
     "home": {"duration", "timing", "accel_fraction"},
@@ -389,8 +392,8 @@ def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
         if "approach_timing" in body:
             at["timing"] = body["approach_timing"]
         ph.approach_timing = _timing(at, src, p, units)
-        ph.distance = _finite(body.get("approach", 5.0 / L * 0.01), src, join(p, "approach"),
-                              nonneg=True) * L
+        ph.distance = _finite(body.get("approach", DEFAULT_APPROACH / L), src,
+                              join(p, "approach"), nonneg=True) * L
     if kind == "retreat":
         if "distance" in body:
             ph.distance = _finite(body["distance"], src, join(p, "distance"), nonneg=True) * L
@@ -464,8 +467,6 @@ def task_from_data(data, src: Source) -> Task:
         phases.append(ph)
     if "cooperation" not in kinds:
         raise src.error("a task needs a cooperation phase", "phases")
-    if "single" not in kinds and kinds[0] != "cooperation":
-        pass
     sf = _finite(t.speed_fraction, src, "speed_fraction", positive=True)
     if sf > 1:
         raise src.error(f"speed_fraction must be within (0, 1], got {sf}", "speed_fraction")
