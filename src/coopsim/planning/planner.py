@@ -69,10 +69,19 @@ class _Seg:
 
 
 def _timing(pt: PhaseTiming | None, auto_duration: float) -> Timing:
+    """The given timing, or an automatic one of ``auto_duration`` (at least
+    :data:`MIN_MOTION_TIME`; zero when nothing moves)."""
     if pt is not None and pt.given:
         return Timing(pt.T1, pt.T2, pt.Tf)
     D = max(auto_duration, MIN_MOTION_TIME) if auto_duration > 0 else 0.0
     return Timing(ACCEL_FRACTION * D, (1 - ACCEL_FRACTION) * D, D)
+
+
+def _joint_move(model, q0, q1, pt: PhaseTiming, speed_fraction) -> JointMove | None:
+    """A synchronised joint move q0 -> q1 with the given or automatic timing; None when
+    it takes no time."""
+    tim = _timing(pt, _joint_auto_duration(model, q0, q1, speed_fraction))
+    return JointMove(q0, q1, timing=tim) if tim.Tf > 0 else None
 
 
 def _joint_auto_duration(model, q0, q1, speed_fraction) -> float:
@@ -116,7 +125,6 @@ class _Planner:
             X_PT_lead = self.wc.robot(task.leader).X_PT
             self.X_PT = [invert_transforms(X_PT_lead) @ X for X in self.X_PT]
             self.X_PL = invert_transforms(X_PT_lead)   # object frame in leader-tool frame
-        self.ik_failures: list[str] = []
 
     # --- sampling ------------------------------------------------------------------
     def _local_times(self, duration: float) -> np.ndarray:
@@ -256,12 +264,8 @@ class _Planner:
                 np.zeros((N, 6)))
 
     def phase_joint(self, ph: Phase, targets, kind: str, grasped=False):
-        tf = self.task.speed_fraction
-        moves = []
-        for i, rp in enumerate(self.wc.robots):
-            auto = _joint_auto_duration(rp.model, self.q_now[i], targets[i], tf)
-            tim = _timing(ph.timing, auto) if auto > 0 or ph.timing.given else Timing(0, 0, 0)
-            moves.append(JointMove(self.q_now[i], targets[i], timing=tim) if tim.Tf > 0 else None)
+        moves = [_joint_move(rp.model, self.q_now[i], targets[i], ph.timing,
+                             self.task.speed_fraction) for i, rp in enumerate(self.wc.robots)]
         D = max([mv.duration for mv in moves if mv is not None] + [0.0])
         tau = self._local_times(D)
         segs = [self._joint_seg(i, moves[i], tau, self.q_now[i]) for i in range(len(moves))]
@@ -276,9 +280,8 @@ class _Planner:
             X_RT_pre = X_RT_g @ transforms_from(None, [0.0, 0.0, -ph.distance])
             look = self._lookahead(i, X_RT_pre, X_RT_g)
             q_pre, _ = self._ik_point(i, X_RT_pre, self.q_now[i], look)
-            auto = _joint_auto_duration(rp.model, self.q_now[i], q_pre, self.task.speed_fraction)
-            tim = _timing(ph.timing, auto) if auto > 0 or ph.timing.given else Timing(0, 0, 0)
-            move = JointMove(self.q_now[i], q_pre, timing=tim) if tim.Tf > 0 else None
+            move = _joint_move(rp.model, self.q_now[i], q_pre, ph.timing,
+                               self.task.speed_fraction)
             atim = _timing(ph.approach_timing, _line_auto_duration(ph.distance))
             path = (CartesianPath(X_RT_pre, [ViaPoint(X_RT_g, timing=atim)], rotation="axis")
                     if atim.Tf > 0 else None)
