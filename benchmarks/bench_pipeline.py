@@ -39,7 +39,8 @@ from _harness import (Row, Section, median_time, optional_import, pending,  # no
 from bench_kinematics import RTB_MASK_5DOF, RTB_TOL, pin_model, rtb_robot  # noqa: E402
 
 from coopsim.robots import forward_kinematics, load_model  # noqa: E402
-from coopsim.robots.kinematics import fk_frames, jacobian_from_frames  # noqa: E402
+from coopsim.planning.planner import joint_rates  # noqa: E402
+from coopsim.robots.kinematics import fk_jacobian  # noqa: E402
 from coopsim.spatial import invert_transforms  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -49,7 +50,7 @@ A, B, C = "coopsim (a)", "rtb (b)", "pinocchio loop (c)"
 STEPS_FK_J = "FK + Jacobian"
 SAME_AS_B = "path + poses + IK + rates"
 STEPS_AS_B = ("object path (eqs 7, 8)", "tool poses + twists (eqs 1, 4, 5)",
-              "IK (closed form, one branch)", STEPS_FK_J, "joint rates J+ V")
+              "IK (closed form, one branch)", STEPS_FK_J, "joint rates (least squares)")
 
 
 def _wrap(a):
@@ -191,12 +192,10 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
     Js = []
     for rp, q in zip(wc.robots, qs):
         m = rp.model
-        frames = fk_frames(q, **m.dh_args())
-        Js.append(jacobian_from_frames(frames, m.X_tool, m.is_revolute, m.modified))
+        Js.append(fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())[1])
     t0 = lap(STEPS_FK_J, t0)
-    qds = [np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
-           for J, (_, V) in zip(Js, targets)]
-    t0 = lap("joint rates J+ V", t0)
+    qds = [joint_rates(J, V) for J, (_, V) in zip(Js, targets)]
+    t0 = lap("joint rates (least squares)", t0)
     plan = None
     if interference:
         grasped = np.ones((len(t), len(wc.robots)), dtype=bool)
@@ -336,7 +335,7 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
                     res_c.append(pin_fk_jacobian_loop(pin, pm, fid, q))
             tc = median_time(loop_c, repeats, warmup=0)
             d_rate = max(float(np.max(np.abs(
-                np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V) - qd)))
+                joint_rates(J, V) - qd)))
                 for (_, J), (_, V), qd in zip(res_c, targets, qds))
             d_pose = max(float(np.max(np.abs(X - Xt))) for (X, _), (Xt, _)
                          in zip(res_c, targets))
