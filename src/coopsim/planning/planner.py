@@ -182,6 +182,8 @@ class _Planner:
         reach later on the same branch) are feasible everywhere - reachable and within
         the joint limits - and, among those, the one nearest ``seed``.
         The numerical solver is warm-started along the path from the seed.
+        The targets are computed poses (proper rigid transforms by construction), so the
+        closed form skips re-validating them.
         """
         m = self.wc.robots[i].model
         probe = inverse_kinematics(m, X_BT[:1], seed=seed)
@@ -194,15 +196,15 @@ class _Planner:
             # continuing: the branch whose start is nearest the current configuration
             d0 = []
             for b in range(4):
-                r0 = inverse_kinematics(m, X_BT[:1], seed=seed, branch=b)
+                r0 = inverse_kinematics(m, X_BT[:1], seed=seed, branch=b, validate=False)
                 d0.append(float(np.sum((_unwrap_to_seed(r0.q, seed, m, shift=False)[0]
                                         - seed) ** 2)))
-            r = inverse_kinematics(m, X_BT, seed=seed, branch=int(np.argmin(d0)))
+            r = inverse_kinematics(m, X_BT, seed=seed, branch=int(np.argmin(d0)), validate=False)
             return r, _unwrap_to_seed(r.q, seed, m, shift=False)
         allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
         best = None
         for b in range(4):
-            r = inverse_kinematics(m, allX, seed=seed, branch=b)
+            r = inverse_kinematics(m, allX, seed=seed, branch=b, validate=False)
             q = _unwrap_to_seed(r.q, seed, m, shift=free_start)
             d0 = float(np.sum((q[0] - seed) ** 2))
             bad = ~np.asarray(r.reachable) | (np.asarray(r.orientation_off) > ORIENTATION_TOL)
@@ -212,7 +214,7 @@ class _Planner:
                 best = (cost, b, r, q)
         _, b, r, q = best
         if len(allX) != len(X_BT):
-            r = inverse_kinematics(m, X_BT, seed=seed, branch=b)
+            r = inverse_kinematics(m, X_BT, seed=seed, branch=b, validate=False)
         return r, q[:len(X_BT)]
 
     def _ik_point(self, i, X_RT, seed, lookahead=None):
