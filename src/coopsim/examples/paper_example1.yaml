@@ -16,9 +16,15 @@
 #   axis. Both base axes lie in the plane x = 65 cm, so the object stays in that plane and
 #   the 90-degree turn is about the x axis (the plane's normal): both tool axes then turn
 #   within the plane and stay reachable.
-# - The bar starts lying along y, its centre at (65, 7, 4) cm (its underside 2.5 cm above the table); the
-#   start pose was chosen so that both arms stay well inside their reach (elbow cosine
-#   within +-0.9) and joint limits over the whole lift and turn.
+# - Robot 1's grasp (Table 3) points its tool horizontally away from its own base, at the
+#   bar's near end, so near the table its forearm must fold down beside its waist. The bar
+#   therefore starts farther from robot 1: lying along y, its centre at (65, -6, 7) cm
+#   (underside 5.5 cm above the table, on a stand). It is lifted 17 cm while it moves
+#   14 cm toward robot 1, which keeps robot 1 within reach for the turn, where its tool
+#   ends pointing down above the bar. This start pose and shift were found by planning a
+#   grid of candidates and keeping one that is feasible everywhere: all joints within
+#   their (assumed) limits and speed limits, no collision, smallest clearance 1.1 cm
+#   (robot 1's waist and forearm, during the turn).
 name: Paper example 1 - lift a bar 17 cm, turn it 90 degrees
 units: {length: cm, angle: deg, mass: kg, time: s}
 rate: 100                  # samples per second of the plan
