@@ -8,6 +8,9 @@ from coopsim.errors import InputError
 from coopsim.interference.distance import (PARALLEL_TOL, capsule_box_distance, capsule_capsule_distance,
                                            capsule_plane_distance,
                                            closest_points_segment_segment, point_box_distance,
+                                           points_to_box_frame_components,
+                                           segment_aabb_distance,
+                                           segment_aabb_distance_components,
                                            segment_box_distance, segment_segment_distance)
 
 SQ2 = np.sqrt(2.0)
@@ -259,3 +262,57 @@ def test_capsule_box_subtracts_radius_and_broadcasts_poses():
 def test_box_bad_half_extents():
     with pytest.raises(InputError, match="half_extents: half extents must be 3 finite values"):
         segment_box_distance([0, 0, 0], [1, 0, 0], np.eye(4), [1, -1, 1])
+
+
+# --- component-major box kernels ---------------------------------------------------------
+
+def test_component_box_kernel_equals_the_tested_segment_box_distance():
+    rng = np.random.default_rng(11)
+    M = 3000
+    h = np.array([0.3, 0.05, 0.2])
+    p = rng.uniform(-0.8, 0.8, size=(M, 3))
+    q = p + rng.normal(size=(M, 3)) * rng.uniform(0.0, 0.6, size=(M, 1))
+    q[:50] = p[:50]                                  # points
+    q[50:100, 1:] = p[50:100, 1:]                    # parallel to the box's x edges
+    p[100:150] = q[100:150] * 0.1                    # one end inside the box
+    q[150:200] = rng.uniform(-1, 1, size=(50, 3)) * h   # wholly inside
+    p[150:200] = rng.uniform(-1, 1, size=(50, 3)) * h
+    ref = segment_aabb_distance(p, q, h)
+    got = segment_aabb_distance_components(np.ascontiguousarray(p.T), np.ascontiguousarray(q.T),
+                                           h)
+    assert got.shape == (M,)
+    np.testing.assert_allclose(got, ref, rtol=0, atol=1e-15)
+    assert np.any(got < 0) and np.any(got > 0.1)
+    # flat box (a plate of zero thickness): still the same distance
+    h0 = np.array([0.3, 0.2, 0.0])
+    np.testing.assert_allclose(
+        segment_aabb_distance_components(np.ascontiguousarray(p.T), np.ascontiguousarray(q.T),
+                                         h0), segment_aabb_distance(p, q, h0), rtol=0,
+        atol=1e-15)
+
+
+def test_component_box_kernel_hand_computed():
+    # unit cube half extents 1; segment parallel to the z edge at x = y = 2: distance sqrt(2)
+    p = np.array([[2.0], [2.0], [-0.5]])
+    q = np.array([[2.0], [2.0], [0.5]])
+    assert segment_aabb_distance_components(p, q, np.ones(3))[0] == pytest.approx(SQ2)
+    # passing the x = 1, z = 1 edge diagonally (line x + z = 3.5 in y = 0): closest to the
+    # edge at (1.75, 0, 1.75), distance 1.5 / sqrt(2)
+    p = np.array([[2.5], [0.0], [1.0]])
+    q = np.array([[1.0], [0.0], [2.5]])
+    assert segment_aabb_distance_components(p, q, np.ones(3))[0] == pytest.approx(1.5 / SQ2)
+
+
+def test_points_to_box_frame_components_is_the_inverse_pose():
+    rng = np.random.default_rng(12)
+    rot = Rotation.random(40, random_state=13)
+    o = rng.normal(size=(40, 3))
+    x = rng.normal(size=(40, 5, 3))
+    got = points_to_box_frame_components(np.moveaxis(x, -1, 0), rot.as_matrix()[:, None],
+                                         o[:, None])
+    ref = np.stack([rot[k].inv().apply(x[k] - o[k]) for k in range(40)])
+    np.testing.assert_allclose(np.moveaxis(got, 0, -1), ref, atol=1e-14)
+    # one pose for all points
+    got1 = points_to_box_frame_components(np.moveaxis(x, -1, 0), rot[0].as_matrix(), o[0])
+    np.testing.assert_allclose(np.moveaxis(got1, 0, -1), rot[0].inv().apply(
+        (x - o[0]).reshape(-1, 3)).reshape(x.shape), atol=1e-14)

@@ -20,6 +20,36 @@ Collision rule: ``clearance`` is the required minimum gap between surfaces and
 ``margin`` an extra safety allowance on top of it; a sample is in COLLISION for the
 robots of a pair when that pair's distance is below ``clearance + margin``. The
 status value stored is the penetration ``(clearance + margin) - distance`` (m).
+
+How it is computed
+------------------
+The pair columns (which capsule against which capsule, box or plane) are listed
+once per plan. The samples are then processed in blocks of :data:`SAMPLE_BLOCK`
+(fewer when there are many pairs, see :data:`PAIR_BLOCK`): the capsule end points
+of a block are gathered once into component-major ``(3, samples x capsules)``
+arrays and each kind of pair is evaluated for the whole block in one vectorised
+call, in this order: floor (all pairs, exact), self pairs (all, exact), the
+carried object when it is a cylinder, robot against robot, the object when it is
+a box, obstacles. Only the block's reductions are kept, so the memory used does
+not grow with the plan beyond the result arrays.
+
+Bound-first culling: before the exact distance of a pair is computed at a sample,
+a cheap lower bound ``lb`` of it is formed: for robot pairs the distance between
+the two robots' bounding spheres, then for each capsule pair the distance between
+the capsules' bounding spheres (midpoint, half length plus radius); for a box the
+distance from the capsule segment's bounding box (in the box frame) to the box,
+minus the radius. The exact distance is computed unless
+
+    lb > (smallest exact distance found so far for each robot of the pair) and
+    lb >= clearance + margin
+
+(with a :data:`CULL_SLACK` allowance for rounding). A pair skipped that way is
+farther than a distance already found for each of its robots and is not in
+collision, so it can change none of the outputs: ``min_distance``, ``pair`` (ties
+go to the lowest column, as in a dense argmin), ``per_robot_min``,
+``in_collision`` and ``collision_links`` are exactly those of evaluating every pair
+at every sample (the tests compare with such a dense reference). Only the
+distances of skipped pairs are never known; the result does not hold them.
 """
 
 from __future__ import annotations
@@ -30,8 +60,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from coopsim.errors import InputError
-from coopsim.interference.distance import (capsule_box_distance, capsule_capsule_distance,
-                                           capsule_plane_distance,
+from coopsim.interference.distance import (points_to_box_frame_components,
+                                           segment_aabb_distance_components,
                                            segment_distance_sq_components)
 from coopsim.interference.geometry import (capsule_layout, object_geometry, robot_capsules,
                                            tool_offset)
@@ -40,8 +70,17 @@ from coopsim.planning.status import Status
 OBJECT = "object"
 FLOOR = "floor"
 
-#: Pair-samples per block when gathering capsule pairs (bounds the memory used).
+#: Samples per block: the check works through the plan this many samples at a time, so
+#: its intermediates stay bounded (a few MiB) whatever the plan's length.
+SAMPLE_BLOCK = 4096
+
+#: Pair-samples per block at most: with many pairs (many robots) a block has fewer
+#: samples, ``min(SAMPLE_BLOCK, PAIR_BLOCK // pairs)``.
 PAIR_BLOCK = 1 << 18
+
+#: A pair is skipped only when its lower bound exceeds what it is compared with by more
+#: than this (m): far above the rounding of the bounds and of the exact kernels.
+CULL_SLACK = 1e-9
 
 
 @dataclass(frozen=True)
@@ -171,47 +210,6 @@ def _check_threshold(value, name):
     return v
 
 
-class _Pairs:
-    """Distance columns ``(N, P)`` with the names and owners of each column."""
-
-    def __init__(self, N):
-        self.N = N
-        self.cols = []          # list of (N, p) arrays
-        self.names = []         # per column (name_a, name_b)
-        self.owners = []        # per column ((robot, link) or None, (robot, link) or None)
-
-    def add(self, D, names, owners):
-        self.cols.append(np.asarray(D, dtype=float).reshape(self.N, -1))
-        self.names.extend(names)
-        self.owners.extend(owners)
-
-    def matrix(self):
-        if not self.cols:
-            return np.empty((self.N, 0))
-        return np.concatenate(self.cols, axis=1)
-
-
-def _capsule_pair_distances(At, Bt, radius, I, J):
-    """Signed capsule distances ``(N, P)`` for capsule index pairs ``I, J`` ``(P,)``.
-
-    ``At, Bt`` ``(3, N, K)`` component-major end points of all capsules.
-    """
-    N = At.shape[1]
-    P = len(I)
-    out = np.empty((N, P))
-    if P == 0:
-        return out
-    step = max(1, PAIR_BLOCK // P)
-    for lo in range(0, N, step):
-        sl = slice(lo, min(lo + step, N))
-        p1 = At[:, sl][:, :, I].reshape(3, -1)
-        d1 = Bt[:, sl][:, :, I].reshape(3, -1) - p1
-        p2 = At[:, sl][:, :, J].reshape(3, -1)
-        d2 = Bt[:, sl][:, :, J].reshape(3, -1) - p2
-        out[sl] = np.sqrt(segment_distance_sq_components(p1, d1, p2, d2)).reshape(-1, P)
-    return out - radius[I] - radius[J]
-
-
 def _self_pairs(layout):
     """Capsule index pairs of one robot checked for self collision (see module notes)."""
     L = layout.n_links
@@ -229,9 +227,419 @@ def _self_pairs(layout):
     return pairs
 
 
+# --- the pair table: what is checked, built once per plan ----------------------------
+
+@dataclass
+class _Group:
+    """Pair columns of one kind, in ascending column order.
+
+    ``caps`` (and ``other``) are capsule indices; ``cols`` the columns; ``owners``
+    per robot the local indices of the columns that robot takes part in.
+    """
+
+    kind: str                       # "plane", "self", "robots", "object", "box"
+    caps: np.ndarray
+    cols: np.ndarray
+    other: np.ndarray | None = None
+    owners: list = field(default_factory=list)
+    grip: np.ndarray | None = None  # per column: robot whose grasp skips it, or -1
+    box: tuple | None = None        # (R (3, 3), o (3,), h (3,)) of a static box
+    extra: dict = field(default_factory=dict)
+
+
+class _Table:
+    """Capsules of all robots and every pair column checked (independent of the samples).
+
+    Column order (which fixes ``pair_names`` and the tie-break between equal
+    distances: the lowest column wins): for each robot i its pairs with every later
+    robot j (all capsule pairs), then its self pairs; then every robot against the
+    object; then per robot the floor and each obstacle (links from the second on).
+    """
+
+    def __init__(self, wc, layouts, obj, self_collision):
+        self.layouts = layouts
+        self.robots = list(wc.robots)
+        self.models = [rp.model for rp in wc.robots]
+        self.names = [rp.name for rp in wc.robots]
+        self.floor_z = None if wc.floor_z is None else float(wc.floor_z)
+        n_r = len(layouts)
+        self.offsets = np.cumsum([0] + [lay.n_capsules for lay in layouts]).astype(int)
+        self.K = int(self.offsets[-1])
+        self.obj = obj
+        self.object_capsule = obj.kind == "capsule"
+        # the cylinder's capsule comes after the robots' capsules
+        radius = [lay.radius for lay in layouts]
+        self.robot_of = np.concatenate([np.full(lay.n_capsules, i) for i, lay in
+                                        enumerate(layouts)] + [np.zeros(0)]).astype(int)
+        self.link_of = np.concatenate([lay.link for lay in layouts] + [np.zeros(0)]).astype(int)
+        if self.object_capsule:
+            radius.append([obj.radius])
+        self.radius = np.concatenate(radius + [np.zeros(0)]).astype(float)
+        self.Kc = len(self.radius)
+        names, ra, la, rb, lb = [], [], [], [], []
+
+        def cname(g):
+            r = self.robot_of[g]
+            return f"{self.names[r]}.{layouts[r].link_names[self.link_of[g]]}"
+
+        def add(g, other=None, other_name=None):
+            names.append((cname(g), cname(other) if other_name is None else other_name))
+            ra.append(self.robot_of[g])
+            la.append(self.link_of[g])
+            rb.append(-1 if other_name is not None else self.robot_of[other])
+            lb.append(-1 if other_name is not None else self.link_of[other])
+            return len(names) - 1
+
+        rr_I, rr_J, rr_cols, rp = [], [], [], []
+        sf_I, sf_J, sf_cols = [], [], []
+        off = self.offsets
+        for i in range(n_r):
+            for j in range(i + 1, n_r):
+                start = len(rr_I)
+                for a in range(off[i], off[i + 1]):
+                    for b in range(off[j], off[j + 1]):
+                        rr_I.append(a)
+                        rr_J.append(b)
+                        rr_cols.append(add(a, b))
+                if len(rr_I) > start:
+                    rp.append((i, j, start, len(rr_I) - start))
+            if self_collision:
+                for a, b in _self_pairs(layouts[i]):
+                    sf_I.append(off[i] + a)
+                    sf_J.append(off[i] + b)
+                    sf_cols.append(add(off[i] + a, off[i] + b))
+        ob_caps, ob_cols, ob_grip = [], [], []
+        for i, (rp_, lay) in enumerate(zip(wc.robots, layouts)):
+            n = rp_.model.n
+            for c in range(lay.n_capsules):
+                ob_caps.append(off[i] + c)
+                ob_cols.append(add(off[i] + c, other_name=OBJECT))
+                ob_grip.append(i if lay.link[c] >= n - 1 else -1)
+        pl_caps, pl_cols = [], []
+        obst = [([], []) for _ in wc.obstacles]
+        for i, lay in enumerate(layouts):
+            sel = off[i] + np.flatnonzero(lay.link >= 1)
+            if not len(sel):
+                continue
+            if wc.floor_z is not None:
+                for g in sel:
+                    pl_caps.append(g)
+                    pl_cols.append(add(g, other_name=FLOOR))
+            for k, ob in enumerate(wc.obstacles):
+                for g in sel:
+                    obst[k][0].append(g)
+                    obst[k][1].append(add(g, other_name=f"obstacle:{ob.name}"))
+        self.col_names = names
+        self.P = len(names)
+        self.col_ra, self.col_la = np.array(ra, dtype=int), np.array(la, dtype=int)
+        self.col_rb, self.col_lb = np.array(rb, dtype=int), np.array(lb, dtype=int)
+        # link-level pair names (a link with two capsules gives one name)
+        self.pair_names, self.col_pair, index = [], np.empty(self.P + 1, dtype=int), {}
+        for c, nm in enumerate(names):
+            if nm not in index:
+                index[nm] = len(self.pair_names)
+                self.pair_names.append(nm)
+            self.col_pair[c] = index[nm]
+        self.col_pair[self.P] = -1                    # "no pair" sentinel column
+
+        def group(kind, caps, cols, other=None, **kw):
+            g = _Group(kind, np.array(caps, dtype=int), np.array(cols, dtype=int),
+                       None if other is None else np.array(other, dtype=int), **kw)
+            for r in range(n_r):
+                own = (self.col_ra[g.cols] == r) | (self.col_rb[g.cols] == r)
+                if np.any(own):
+                    g.owners.append((r, np.flatnonzero(own)))
+            return g
+
+        # evaluation order: exact cheap kinds first, so that their per-robot minima
+        # cull the costlier ones (the order changes speed only, never the result)
+        self.groups = []
+        if pl_cols:
+            self.groups.append(group("plane", pl_caps, pl_cols))
+        if sf_cols:
+            self.groups.append(group("self", sf_I, sf_cols, sf_J))
+        obj_group = None
+        if ob_cols:
+            obj_group = group("object", ob_caps, ob_cols,
+                              np.full(len(ob_caps), self.Kc - 1) if self.object_capsule
+                              else None, grip=np.array(ob_grip, dtype=int))
+        if obj_group is not None and self.object_capsule:
+            self.groups.append(obj_group)
+        if rr_cols:
+            g = group("robots", rr_I, rr_cols, rr_J)
+            g.extra = {name: np.array([x[k] for x in rp], dtype=int) for k, name in
+                       enumerate(("ri", "rj", "start", "count"))}
+            self.groups.append(g)
+        if obj_group is not None and not self.object_capsule:
+            obj_group.box = (None, None, obj.half_extents)
+            self.groups.append(obj_group)
+        for ob, (caps, cols) in zip(wc.obstacles, obst):
+            if cols:
+                X = np.asarray(ob.X_RO, dtype=float)
+                self.groups.append(group("box", caps, cols, box=(
+                    X[:3, :3], X[:3, 3], np.asarray(ob.half_extents, dtype=float))))
+
+    def grasp_skip(self, i, frames, X_RP, grasped):
+        """``(b,)`` bool: robot ``i``'s gripper is not checked against the object.
+
+        While it holds the object, and while its tool point is within the gripper's
+        length (last link plus tool capsule) of the grasp point ``X_RP @ X_PT``.
+        ``frames`` ``(b, n+1, 4, 4)``, ``X_RP`` ``(b, 4, 4)``, ``grasped`` ``(b,)``.
+        """
+        rp, lay = self.robots[i], self.layouts[i]
+        model = rp.model
+        n = model.n
+        X_RT = frames[:, n] @ model.X_tool
+        p_grasp = (X_RP @ rp.X_PT)[:, :3, 3]
+        reach = lay.link_length[n - 1] + tool_offset(model)
+        near = np.linalg.norm(X_RT[:, :3, 3] - p_grasp, axis=-1) < reach
+        return grasped | near
+
+
+# --- one block of samples -----------------------------------------------------------
+
+class _BlockState:
+    """Running minima of one block of ``b`` samples."""
+
+    def __init__(self, tab, b, thr, links):
+        self.tab, self.b, self.thr = tab, b, thr
+        self.best = np.full(b, np.inf)
+        self.best_col = np.full(b, tab.P, dtype=int)
+        self.rmin = np.full((len(tab.layouts), b), np.inf)
+        self.links = links                   # per robot (b, n + 1) bool views
+
+    def merge(self, gm, gc):
+        """Fold a group's per-sample minimum ``gm`` at column ``gc`` into the best."""
+        upd = (gm < self.best) | ((gm == self.best) & (gc < self.best_col))
+        np.copyto(self.best, gm, where=upd)
+        np.copyto(self.best_col, gc, where=upd)
+
+    def hits(self, k, cols):
+        """Mark the links of pair columns ``cols`` at block samples ``k`` in collision."""
+        tab = self.tab
+        for r_of, l_of in ((tab.col_ra, tab.col_la), (tab.col_rb, tab.col_lb)):
+            r, lk = r_of[cols], l_of[cols]
+            for i in np.unique(r[r >= 0]):
+                sel = r == i
+                self.links[i][k[sel], lk[sel]] = True
+
+    def dense(self, g, D):
+        """All ``(b, p)`` distances of group ``g``."""
+        a = np.argmin(D, axis=1)
+        self.merge(D[np.arange(self.b), a], g.cols[a])
+        for r, loc in g.owners:
+            np.minimum(self.rmin[r], D[:, loc].min(axis=1), out=self.rmin[r])
+        hit = D < self.thr
+        if hit.any():
+            k, c = np.nonzero(hit)
+            self.hits(k, g.cols[c])
+
+    def sparse(self, k, cols, v):
+        """Distances ``v`` at block samples ``k`` of columns ``cols`` (the rest culled)."""
+        if not len(v):
+            return
+        tab, b = self.tab, self.b
+        gm = np.full(b, np.inf)
+        np.minimum.at(gm, k, v)
+        eq = v == gm[k]
+        gc = np.full(b, tab.P, dtype=int)
+        np.minimum.at(gc, k[eq], cols[eq])
+        self.merge(gm, gc)
+        flat = self.rmin.reshape(-1)
+        np.minimum.at(flat, tab.col_ra[cols] * b + k, v)
+        rb = tab.col_rb[cols]
+        two = rb >= 0
+        if np.any(two):
+            np.minimum.at(flat, rb[two] * b + k[two], v[two])
+        hit = v < self.thr
+        if np.any(hit):
+            self.hits(k[hit], cols[hit])
+
+    def needed(self, lb, ra, rb, k):
+        """Entries whose lower bound ``lb`` does not rule them out (see module notes).
+
+        ``ra`` ``(E,)`` robot of each entry, ``rb`` the other robot or None.
+        """
+        lbs = lb - CULL_SLACK
+        flat = self.rmin.reshape(-1)
+        need = lbs < self.thr
+        need |= lbs <= flat[ra * self.b + k]
+        if rb is not None:
+            need |= lbs <= flat[rb * self.b + k]
+        return need
+
+
+def _take(X, idx):
+    """Columns ``idx`` of a component-major ``(3, M)`` array (``np.take`` on axis 1 runs
+    several times faster than the equivalent ``X[:, idx]``)."""
+    return np.take(X, idx, axis=1)
+
+
+def _cc_exact(A, Dv, radius, fi, fj, ci, cj):
+    """Signed capsule distances of flat capsule-sample indices ``fi``, ``fj`` ``(E,)``."""
+    d2 = segment_distance_sq_components(_take(A, fi), _take(Dv, fi), _take(A, fj), _take(Dv, fj))
+    return np.sqrt(d2) - radius[ci] - radius[cj]
+
+
+def _cc_culled(st, g, A, Dv, Mid, ext, k, loc):
+    """Capsule pairs of group ``g`` at entries ``(k, loc)``: bound first, exact if needed."""
+    tab = st.tab
+    I, J = g.caps[loc], g.other[loc]
+    fi, fj = k * tab.Kc + I, k * tab.Kc + J
+    dm = _take(Mid, fi)
+    dm -= _take(Mid, fj)
+    dist = np.sqrt(np.einsum("ij,ij->j", dm, dm))      # between the capsules' midpoints
+    cols = g.cols[loc]
+    rb = tab.col_rb[cols] if g.kind == "robots" else None
+    need = st.needed(dist - ext[fi] - ext[fj], tab.col_ra[cols], rb, k)
+    sel = np.flatnonzero(need)
+    k, fi, fj, I, J, cols = (x[sel] for x in (k, fi, fj, I, J, cols))
+    st.sparse(k, cols, _cc_exact(A, Dv, tab.radius, fi, fj, I, J))
+
+
+def _box_culled(st, g, P, Q, R, o, skip):
+    """Capsules of group ``g`` against a box: AABB-gap bound first, exact if needed.
+
+    ``R`` ``(b, 3, 3)`` or ``(3, 3)``, ``o`` ``(b, 3)`` or ``(3,)`` box pose; ``skip``
+    ``(b, p)`` bool entries not checked (gripper at its grasp), or None.
+    """
+    tab = st.tab
+    h = g.box[2]
+    caps = g.caps
+    if R.ndim == 3:                       # one pose per sample: broadcast over the capsules
+        R, o = R[:, None], o[:, None]
+    Pb = points_to_box_frame_components(np.take(P, caps, axis=2), R, o)
+    Qb = points_to_box_frame_components(np.take(Q, caps, axis=2), R, o)
+    # distance from the segment's bounding box to the box; when they overlap the
+    # segment may meet the box, and nothing is ruled out
+    gap = np.zeros(Pb.shape[1:])
+    for ax in range(3):
+        lo = np.minimum(Pb[ax], Qb[ax]) - h[ax]
+        hi = -h[ax] - np.maximum(Pb[ax], Qb[ax])
+        np.maximum(lo, hi, out=lo)
+        np.maximum(lo, 0.0, out=lo)
+        gap += lo * lo
+    np.sqrt(gap, out=gap)
+    lb = np.where(gap > 0.0, gap, -np.inf) - tab.radius[caps]
+    b, p = lb.shape
+    k = np.repeat(np.arange(b), p)
+    loc = np.tile(np.arange(p), b)
+    lb = lb.reshape(-1)
+    need = st.needed(lb, tab.col_ra[g.cols[loc]], None, k)
+    if skip is not None:
+        need &= ~skip.reshape(-1)
+    sel = np.flatnonzero(need)
+    k, loc = k[sel], loc[sel]
+    Pb, Qb = _take(Pb.reshape(3, -1), sel), _take(Qb.reshape(3, -1), sel)
+    st.sparse(k, g.cols[loc], segment_aabb_distance_components(Pb, Qb, h) - tab.radius[caps[loc]])
+
+
+def _robot_pairs(st, g, P, Q, A, Dv, Mid, ext):
+    """Robot-robot capsule pairs: per-robot bounding spheres first, then per pair."""
+    tab, b = st.tab, st.b
+    n_r = len(tab.layouts)
+    C = np.empty((3, b, n_r))
+    Rad = np.empty((b, n_r))
+    for i in range(n_r):
+        sl = slice(tab.offsets[i], tab.offsets[i + 1])
+        if sl.start == sl.stop:
+            C[:, :, i] = 0.0
+            Rad[:, i] = -np.inf
+            continue
+        pts = np.concatenate([P[:, :, sl], Q[:, :, sl]], axis=2)     # (3, b, 2 K_i)
+        c = 0.5 * (pts.min(axis=2) + pts.max(axis=2))
+        C[:, :, i] = c
+        pts -= c[:, :, None]
+        Rad[:, i] = np.sqrt(np.einsum("ijk,ijk->jk", pts, pts).max(axis=1))
+        Rad[:, i] += tab.radius[sl].max()
+    ri, rj, start, count = (g.extra[x] for x in ("ri", "rj", "start", "count"))
+    dc = C[:, :, ri] - C[:, :, rj]
+    lbs = np.sqrt(np.einsum("ijk,ijk->jk", dc, dc)) - Rad[:, ri] - Rad[:, rj] - CULL_SLACK
+    need = (lbs < st.thr) | (lbs <= st.rmin[ri].T) | (lbs <= st.rmin[rj].T)
+    k, q = np.nonzero(need)                        # (sample, robot pair) left
+    if not len(k):
+        return
+    cnt = count[q]
+    E = int(cnt.sum())
+    first = np.cumsum(cnt) - cnt
+    loc = np.arange(E) + np.repeat(start[q] - first, cnt)
+    _cc_culled(st, g, A, Dv, Mid, ext, np.repeat(k, cnt), loc)
+
+
+def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links):
+    """Evaluate every group on samples ``lo:hi``; returns the block's state."""
+    b = hi - lo
+    Kc = tab.Kc
+    P = np.empty((3, b, Kc))
+    Q = np.empty((3, b, Kc))
+    Dv = np.empty((3, b, Kc))
+    for i, lay in enumerate(tab.layouts):
+        if not lay.n_capsules:
+            continue
+        sl = slice(tab.offsets[i], tab.offsets[i + 1])
+        p, q = robot_capsules(tab.models[i], frames[i][lo:hi], lay)
+        P[:, :, sl] = p.transpose(2, 0, 1)
+        Q[:, :, sl] = q.transpose(2, 0, 1)
+        Dv[:, :, sl] = (q - p).transpose(2, 0, 1)
+    X = X_RP[lo:hi]
+    if tab.object_capsule:
+        op = X[:, None, :3, :3] @ tab.obj.p + X[:, None, :3, 3]
+        oq = X[:, None, :3, :3] @ tab.obj.q + X[:, None, :3, 3]
+        P[:, :, -1], Q[:, :, -1], Dv[:, :, -1] = op[:, 0].T, oq[:, 0].T, (oq - op)[:, 0].T
+    st = _BlockState(tab, b, thr, [c[lo:hi] for c in links])
+    A, Dvf = P.reshape(3, -1), Dv.reshape(3, -1)
+    Mid = ext = None
+    for g in tab.groups:
+        if g.kind == "plane":
+            D = (np.minimum(np.take(P[2], g.caps, axis=1), np.take(Q[2], g.caps, axis=1))
+                 - tab.floor_z
+                 - tab.radius[g.caps])
+            st.dense(g, D)
+        elif g.kind == "self":
+            p = len(g.cols)
+            k = np.repeat(np.arange(b), p)
+            fi = k * Kc + np.tile(g.caps, b)
+            fj = k * Kc + np.tile(g.other, b)
+            d2 = segment_distance_sq_components(_take(A, fi), _take(Dvf, fi), _take(A, fj),
+                                                _take(Dvf, fj))
+            st.dense(g, np.sqrt(d2).reshape(b, p) - tab.radius[g.caps] - tab.radius[g.other])
+        else:
+            skip = None
+            if g.grip is not None:
+                skip = np.zeros((b, len(g.cols)), dtype=bool)
+                for i in np.unique(g.grip[g.grip >= 0]):
+                    skip[:, g.grip == i] = tab.grasp_skip(i, frames[i][lo:hi], X,
+                                                          grasped[i][lo:hi])[:, None]
+            if g.kind in ("object", "robots") and Mid is None and g.other is not None:
+                Mid = (P + 0.5 * Dv).reshape(3, -1)
+                ext = (0.5 * np.sqrt(np.einsum("ijk,ijk->jk", Dv, Dv))
+                       + tab.radius).reshape(-1)
+            if g.kind == "robots":
+                _robot_pairs(st, g, P, Q, A, Dvf, Mid, ext)
+            elif g.kind == "object" and g.other is not None:
+                p = len(g.cols)
+                k = np.repeat(np.arange(b), p)
+                loc = np.tile(np.arange(p), b)
+                keep = ~skip.reshape(-1)
+                _cc_culled(st, g, A, Dvf, Mid, ext, k[keep], loc[keep])
+            elif g.kind == "object":
+                _box_culled(st, g, P, Q, X[:, :3, :3], X[:, :3, 3], skip)
+            else:
+                R, o, _ = g.box
+                _box_culled(st, g, P, Q, R, o, None)
+    return st
+
+
 def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                        self_collision: bool = True) -> InterferenceResult:
     """Check a plan for interference at all its samples and mark collisions.
+
+    The samples are processed in blocks of at most :data:`SAMPLE_BLOCK` (fewer when
+    there are many pairs: at most :data:`PAIR_BLOCK` pair-samples per block), so the
+    memory used stays bounded whatever the plan's length. Within a block, pairs
+    that a cheap lower bound shows to be farther apart than what is already known
+    are not evaluated exactly; every reported value is still exact (see the module
+    notes).
 
     Parameters
     ----------
@@ -267,143 +675,50 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     if len(plan.robots) != len(wc.robots):
         raise InputError(f"plan has {len(plan.robots)} robot trajectories, workcell has "
                          f"{len(wc.robots)} robots", "plan.robots")
-    names = [rp.name for rp in wc.robots]
-    layouts, caps = [], []
+    layouts, frames = [], []
     for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
         model = rp.model
-        frames = np.asarray(tr.frames, dtype=float)
-        if frames.shape != (N, model.n + 1, 4, 4):
+        fr = np.asarray(tr.frames, dtype=float)
+        if fr.shape != (N, model.n + 1, 4, 4):
             raise InputError(f"expected joint frames of shape ({N}, {model.n + 1}, 4, 4), got "
-                             f"shape {frames.shape}", f"plan.robots[{i}].frames")
-        lay = capsule_layout(model)
-        layouts.append(lay)
-        caps.append(robot_capsules(model, frames, lay))
-
-    def cname(i, c):
-        return f"{names[i]}.{layouts[i].link_names[layouts[i].link[c]]}"
-
-    def owner(i, c):
-        return (i, int(layouts[i].link[c]))
-
-    # all capsules of all robots, component-major (3, N, K)
-    offsets = np.cumsum([0] + [lay.n_capsules for lay in layouts])
-    K = int(offsets[-1])
-    pairs = _Pairs(N)
-    if K:
-        A = np.concatenate([c[0] for c in caps], axis=1)
-        B = np.concatenate([c[1] for c in caps], axis=1)
-        At = np.ascontiguousarray(A.transpose(2, 0, 1))
-        Bt = np.ascontiguousarray(B.transpose(2, 0, 1))
-        radius = np.concatenate([lay.radius for lay in layouts])
-        robot_of = np.concatenate([np.full(lay.n_capsules, i) for i, lay in enumerate(layouts)])
-        local = np.concatenate([np.arange(lay.n_capsules) for lay in layouts])
-        I, J = [], []
-        for i in range(len(layouts)):
-            for j in range(i + 1, len(layouts)):
-                for a in range(offsets[i], offsets[i + 1]):
-                    for b in range(offsets[j], offsets[j + 1]):
-                        I.append(a)
-                        J.append(b)
-            if self_collision:
-                for a, b in _self_pairs(layouts[i]):
-                    I.append(offsets[i] + a)
-                    J.append(offsets[i] + b)
-        I, J = np.array(I, dtype=int), np.array(J, dtype=int)
-        if len(I):
-            pairs.add(_capsule_pair_distances(At, Bt, radius, I, J),
-                      [(cname(robot_of[a], local[a]), cname(robot_of[b], local[b]))
-                       for a, b in zip(I, J)],
-                      [(owner(robot_of[a], local[a]), owner(robot_of[b], local[b]))
-                       for a, b in zip(I, J)])
-
-    # object
+                             f"shape {fr.shape}", f"plan.robots[{i}].frames")
+        layouts.append(capsule_layout(model))
+        frames.append(fr)
     obj = object_geometry(wc.object)
     X_RP = np.asarray(plan.X_RP, dtype=float)
     if X_RP.shape != (N, 4, 4):
         raise InputError(f"expected object poses of shape ({N}, 4, 4), got shape {X_RP.shape}",
                          "plan.X_RP")
-    for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
-        lay, (p, q) = layouts[i], caps[i]
-        if not lay.n_capsules:
-            continue
-        if obj.kind == "box":
-            D = capsule_box_distance(p, q, lay.radius, X_RP[:, None], obj.half_extents)
-        else:
-            op = X_RP[:, None, :3, :3] @ obj.p + X_RP[:, None, :3, 3]
-            oq = X_RP[:, None, :3, :3] @ obj.q + X_RP[:, None, :3, 3]
-            D = capsule_capsule_distance(p, q, lay.radius, op, oq, obj.radius)
-        # gripper excluded while holding and while within its length of the grasp point
-        model = rp.model
-        n = model.n
-        gripper = lay.link >= n - 1
-        if np.any(gripper):
-            X_RT = np.asarray(tr.frames)[:, n] @ model.X_tool
-            p_grasp = (X_RP @ rp.X_PT)[:, :3, 3]
-            reach = lay.link_length[n - 1] + tool_offset(model)
-            near = np.linalg.norm(X_RT[:, :3, 3] - p_grasp, axis=-1) < reach
-            skip = np.asarray(tr.grasped, dtype=bool) | near
-            D[:, gripper] = np.where(skip[:, None], np.inf, D[:, gripper])
-        pairs.add(D, [(cname(i, c), OBJECT) for c in range(lay.n_capsules)],
-                  [(owner(i, c), None) for c in range(lay.n_capsules)])
+    grasped = [np.asarray(tr.grasped, dtype=bool) for tr in plan.robots]
+    tab = _Table(wc, layouts, obj, self_collision)
 
-    # floor and obstacles: not the first link
-    for i in range(len(layouts)):
-        lay, (p, q) = layouts[i], caps[i]
-        sel = np.flatnonzero(lay.link >= 1)
-        if not len(sel):
-            continue
-        ps, qs, rs = p[:, sel], q[:, sel], lay.radius[sel]
-        if wc.floor_z is not None:
-            pairs.add(capsule_plane_distance(ps, qs, rs, np.array([0.0, 0.0, 1.0]),
-                                             float(wc.floor_z)),
-                      [(cname(i, c), FLOOR) for c in sel], [(owner(i, c), None) for c in sel])
-        for ob in wc.obstacles:
-            pairs.add(capsule_box_distance(ps, qs, rs, np.asarray(ob.X_RO, dtype=float),
-                                           np.asarray(ob.half_extents, dtype=float)),
-                      [(cname(i, c), f"obstacle:{ob.name}") for c in sel],
-                      [(owner(i, c), None) for c in sel])
-
-    return _collect(plan, t, pairs, names, layouts, clearance, margin, thr)
-
-
-def _collect(plan, t, pairs, names, layouts, clearance, margin, thr):
-    """Reduce the distance columns to per-sample and per-robot results; set status bits."""
-    D = pairs.matrix()
-    N, P = D.shape
-    # link-level pair names (a link with two capsules gives one name)
-    pair_names, col_pair, index = [], np.empty(P, dtype=int), {}
-    for c, nm in enumerate(pairs.names):
-        if nm not in index:
-            index[nm] = len(pair_names)
-            pair_names.append(nm)
-        col_pair[c] = index[nm]
-    if P:
-        best = np.argmin(D, axis=1)
-        min_distance = D[np.arange(N), best]
-        pair = np.where(np.isfinite(min_distance), col_pair[best], -1)
-    else:
-        min_distance = np.full(N, np.inf)
-        pair = np.full(N, -1, dtype=int)
-    hit = D < thr
-    n_r = len(names)
+    n_r = len(layouts)
+    min_distance = np.full(N, np.inf)
+    pair = np.full(N, -1, dtype=int)
     per_robot_min = np.full((n_r, N), np.inf)
     collision_links = [np.zeros((N, lay.n_links), dtype=bool) for lay in layouts]
-    own_a = [o[0] for o in pairs.owners]
-    own_b = [o[1] for o in pairs.owners]
-    for i in range(n_r):
-        cols = [c for c in range(P) if (own_a[c] and own_a[c][0] == i)
-                or (own_b[c] and own_b[c][0] == i)]
-        if cols:
-            per_robot_min[i] = D[:, cols].min(axis=1)
-        for link in range(layouts[i].n_links):
-            lc = [c for c in cols if own_a[c] == (i, link) or own_b[c] == (i, link)]
-            if lc:
-                collision_links[i][:, link] = hit[:, lc].any(axis=1)
+    if tab.P:
+        step = max(1, min(SAMPLE_BLOCK, PAIR_BLOCK // tab.P))
+        for lo in range(0, N, step):
+            hi = min(lo + step, N)
+            st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links)
+            min_distance[lo:hi] = st.best
+            pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)
+            per_robot_min[:, lo:hi] = st.rmin
+    return _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
+                   clearance, margin, thr)
+
+
+def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, clearance,
+            margin, thr):
+    """Collision flags, status bits, events; the result (also stored on the plan)."""
+    N = len(t)
     in_collision = per_robot_min < thr
-    for i in range(n_r):
+    for i in range(len(tab.layouts)):
         mask = in_collision[i]
         if np.any(mask):
             plan.set_status(i, Status.COLLISION, mask, value=thr - per_robot_min[i])
+    pair_names = tab.pair_names
 
     def event(k):
         return ClearanceEvent(float(min_distance[k]), float(t[k]), int(k), pair_names[pair[k]])
@@ -416,10 +731,11 @@ def _collect(plan, t, pairs, names, layouts, clearance, margin, thr):
     if np.any(any_hit):
         first_collision = event(int(np.argmax(any_hit)))
     result = InterferenceResult(
-        t=t, min_distance=min_distance, pair=pair, pair_names=pair_names, robot_names=names,
-        per_robot_min=per_robot_min, in_collision=in_collision,
-        collision_links=collision_links, link_names=[list(lay.link_names) for lay in layouts],
+        t=t, min_distance=min_distance, pair=pair, pair_names=pair_names,
+        robot_names=tab.names, per_robot_min=per_robot_min, in_collision=in_collision,
+        collision_links=collision_links,
+        link_names=[list(lay.link_names) for lay in tab.layouts],
         min_clearance=min_clearance, first_collision=first_collision, clearance=clearance,
-        margin=margin, n_pairs_checked=P)
+        margin=margin, n_pairs_checked=tab.P)
     plan.interference = result
     return result

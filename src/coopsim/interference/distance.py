@@ -379,3 +379,155 @@ def capsule_box_distance(p, q, r, X_WB, half_extents) -> np.ndarray:
     apart; when the segment meets the box see :func:`segment_aabb_distance`.
     """
     return segment_box_distance(p, q, X_WB, half_extents) - np.asarray(r)
+
+
+# --- component-major box kernels (hot path of the interference check) -----------------
+
+def points_to_box_frame_components(x, R, o):
+    """Points in world, component-major ``(3, ...)``, to a box frame: ``R^T (x - o)``.
+
+    Parameters
+    ----------
+    x : (3, ...) ndarray
+        Points in the world frame W (m), component first.
+    R : (3, 3) or (..., 3, 3) ndarray
+        Box orientation ``R_WB``; leading dimensions broadcast against ``x[0]``.
+    o : (3,) or (..., 3) ndarray
+        Box centre ``p_WoBo_W`` (m).
+
+    Returns
+    -------
+    (3, ...) ndarray
+        The points in the box frame B (m).
+    """
+    v = [x[j] - o[..., j] for j in range(3)]
+    out = np.empty((3,) + np.broadcast_shapes(v[0].shape, R[..., 0, 0].shape))
+    for i in range(3):
+        np.multiply(R[..., 0, i], v[0], out=out[i])
+        out[i] += R[..., 1, i] * v[1]
+        out[i] += R[..., 2, i] * v[2]
+    return out
+
+
+def _point_aabb_block(x, h, out, tmp, inside):
+    """Signed point-box distance of ``x`` ``(3, m)`` (see :func:`point_aabb_distance`)."""
+    out.fill(0.0)
+    for k in range(3):
+        np.abs(x[k], out=tmp)
+        tmp -= h[k]
+        if k == 0:
+            inside[...] = tmp
+        else:
+            np.maximum(inside, tmp, out=inside)
+        np.maximum(tmp, 0.0, out=tmp)
+        tmp *= tmp
+        out += tmp
+    np.sqrt(out, out=out)
+    np.minimum(inside, 0.0, out=inside)
+    out += inside
+    return out
+
+
+def _segment_aabb_block(p, q, h, out):
+    """:func:`segment_aabb_distance_components` on one block ``(3, m)``, ``m <= BLOCK``."""
+    m = out.shape[0]
+    d = q - p
+    # does the segment meet the box (slab clipping, as _segment_meets_aabb)
+    lo, hi, ok = np.zeros(m), np.ones(m), np.ones(m, dtype=bool)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for k in range(3):
+            pk, dk, hk = p[k], d[k], h[k]
+            flat = np.abs(dk) <= 1e-300
+            t1 = (-hk - pk) / dk
+            t2 = (hk - pk) / dk
+            ok &= ~flat | (np.abs(pk) <= hk)
+            np.maximum(lo, np.where(flat, -np.inf, np.minimum(t1, t2)), out=lo)
+            np.minimum(hi, np.where(flat, np.inf, np.maximum(t1, t2)), out=hi)
+    meets = ok & (lo <= hi)
+    tmp, inside, ends = np.empty(m), np.empty(m), np.empty(m)
+    _point_aabb_block(p, h, ends, tmp, inside)
+    dq = _point_aabb_block(q, h, np.empty(m), tmp, inside)
+    np.minimum(ends, dq, out=ends)
+    # the 12 edges: an edge along axis k is p2 + t d2 with p2 = corner (-h_k on axis k)
+    # and d2 = 2 h_k e_k. The arithmetic is that of _block_sq with those d2 (products
+    # with the zero components of d2 are exact zeros), so the values equal
+    # segment_segment_distance against the edges bit for bit, at about half the work.
+    a = _dot3(d, d, np.empty(m), tmp)
+    inv_a = np.zeros(m)
+    np.divide(1.0, a, out=inv_a, where=a > DEGENERATE_SQ)
+    best = np.full(m, np.inf)
+    r = np.empty((3, m))
+    c, f, s, t, den, b, sq = (np.empty(m) for _ in range(7))
+    okp = np.empty(m, dtype=bool)
+    for k in range(3):
+        i, j = [x for x in range(3) if x != k]
+        L = 2.0 * h[k]
+        e = L * L
+        inv_e = 1.0 / e if e > DEGENERATE_SQ else 0.0
+        np.multiply(d[k], L, out=b)
+        np.multiply(a, e, out=tmp)
+        np.multiply(b, b, out=den)
+        np.subtract(tmp, den, out=den)
+        tmp *= PARALLEL_TOL
+        np.greater(den, tmp, out=okp)
+        for si, sj in _SIGNS:
+            np.subtract(p[i], si * h[i], out=r[i])
+            np.subtract(p[j], sj * h[j], out=r[j])
+            np.subtract(p[k], -h[k], out=r[k])
+            _dot3(d, r, c, tmp)
+            np.multiply(r[k], L, out=f)
+            np.multiply(b, f, out=s)
+            np.multiply(c, e, out=tmp)
+            s -= tmp
+            np.divide(s, den, out=s, where=okp)
+            s *= okp
+            np.clip(s, 0.0, 1.0, out=s)
+            np.multiply(b, s, out=t)
+            t += f
+            t *= inv_e
+            np.clip(t, 0.0, 1.0, out=t)
+            np.multiply(b, t, out=s)
+            s -= c
+            s *= inv_a
+            np.clip(s, 0.0, 1.0, out=s)
+            for x in range(3):
+                np.multiply(s, d[x], out=tmp)
+                r[x] += tmp
+            np.multiply(t, L, out=tmp)
+            r[k] -= tmp
+            _dot3(r, r, sq, tmp)
+            np.minimum(best, sq, out=best)
+    np.sqrt(best, out=best)
+    np.minimum(ends, best, out=out)
+    np.minimum(ends, 0.0, out=ends)
+    np.copyto(out, ends, where=meets)
+    return out
+
+
+def segment_aabb_distance_components(p, q, h) -> np.ndarray:
+    """Distance of segments to the box ``|x_k| <= h_k``, component-major (the hot kernel).
+
+    The same value as :func:`segment_aabb_distance` (exact while apart; when the
+    segment meets the box, ``min(0, signed distance of the deeper end point)``), on
+    ``(3, M)`` arrays in blocks of :data:`BLOCK`, with the 12 box-edge distances
+    written out for axis-aligned edges.
+
+    Parameters
+    ----------
+    p, q : (3, M) ndarray
+        Segment end points in the box frame (m), component-major.
+    h : (3,) ndarray
+        Half extents (m), each >= 0.
+
+    Returns
+    -------
+    (M,) ndarray
+        Distances (m), <= 0 when the segment meets the box.
+    """
+    h = np.asarray(h, dtype=float)
+    M = p.shape[1]
+    out = np.empty(M)
+    for lo in range(0, M, BLOCK):
+        sl = slice(lo, min(lo + BLOCK, M))
+        _segment_aabb_block(p[:, sl], q[:, sl], h, out[sl])
+    return out

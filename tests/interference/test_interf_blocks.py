@@ -1,0 +1,223 @@
+"""The blocked, bound-culled interference check against a dense all-pairs reference.
+
+The reference below evaluates every pair column at every sample with the plain public
+kernels (``capsule_capsule_distance``, ``capsule_box_distance``,
+``capsule_plane_distance``) and reduces the full ``(N, P)`` matrix directly; the check
+must give the same per-sample minimum, pair, per-robot minima, collision flags and
+collision links on random configurations of mixed robots, for block sizes that cut
+the samples into many blocks.
+"""
+
+import tracemalloc
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import coopsim.interference.check as check_mod
+from coopsim.fileio.model_file import load_model
+from coopsim.interference import check_interference
+from coopsim.interference.distance import (capsule_box_distance, capsule_capsule_distance,
+                                           capsule_plane_distance)
+from coopsim.interference.geometry import capsule_layout, robot_capsules, tool_offset
+from coopsim.planning.assemble import plan_from_joint_motion
+from coopsim.planning.workcell import ObjectSpec, Obstacle, RobotPlacement, Workcell
+
+RHINO = load_model("rhino_xr3")
+PUMA = load_model("puma560")
+
+
+def _pose(rng, centre, spread, angle=np.pi):
+    X = np.eye(4)
+    X[:3, :3] = Rotation.from_rotvec(rng.normal(size=3) * angle / 3).as_matrix()
+    X[:3, 3] = np.asarray(centre) + rng.uniform(-spread, spread, 3)
+    return X
+
+
+def _base(angle, p):
+    X = np.eye(4)
+    c, s = np.cos(angle), np.sin(angle)
+    X[:2, :2] = [[c, -s], [s, c]]
+    X[:3, 3] = p
+    return X
+
+
+def _random_plan(shape="box", N=300, seed=0):
+    """Two Rhinos and a Puma close enough to touch, random joints at every sample."""
+    rng = np.random.default_rng(seed)
+    models = [RHINO, RHINO, PUMA]
+    bases = [_base(0.0, (0.0, 0.0, 0.0)), _base(np.pi, (0.55, 0.05, 0.0)),
+             _base(np.pi / 2, (0.3, -0.75, -0.3))]
+    size = np.array([0.06, 0.3, 0.04]) if shape == "box" else np.array([0.04, 0.3])
+    X_RP0 = _pose(rng, (0.3, 0.0, 0.2), 0.0)
+    obj = ObjectSpec("part", 1.0, np.eye(3) * 1e-3, shape, size, X_RP0)
+    robots = [RobotPlacement(f"r{i + 1}", m, X, _pose(rng, (0.0, 0.0, 0.0), 0.1),
+                             np.zeros(m.n), np.zeros(m.n))
+              for i, (m, X) in enumerate(zip(models, bases))]
+    obstacles = [Obstacle("crate", _pose(rng, (0.3, 0.4, 0.1), 0.0, angle=1.0),
+                          np.array([0.1, 0.08, 0.1]))]
+    wc = Workcell("random", robots, obj, floor_z=0.02, obstacles=obstacles)
+    t = np.arange(N) * 0.01
+    q = [rng.uniform(m.q_min, m.q_max, size=(N, m.n)) for m in models]
+    X_RP = np.stack([_pose(rng, (0.3, 0.0, 0.25), 0.25) for _ in range(N)])
+    grasped = rng.random((N, 3)) < 0.3
+    return plan_from_joint_motion(wc, t, q, X_RP=X_RP, grasped=grasped)
+
+
+def _self_link_pairs(lay):
+    """Non-adjacent link pairs whose links in between are longer than the two radii."""
+    rad = [float(lay.radius[lay.link == j].max(initial=0.0)) for j in range(lay.n_links)]
+    return {(i, j) for i in range(lay.n_links) for j in range(i + 2, lay.n_links)
+            if lay.link_length[i + 1:j].sum() > rad[i] + rad[j]}
+
+
+def _reference(plan, clearance, margin, self_collision):
+    """Dense all pairs at all samples with the plain kernels; the straightforward result."""
+    wc = plan.workcell
+    thr = clearance + margin
+    N = len(plan.t)
+    lays = [capsule_layout(rp.model) for rp in wc.robots]
+    caps = [robot_capsules(rp.model, tr.frames, lay)
+            for rp, tr, lay in zip(wc.robots, plan.robots, lays)]
+
+    def name(i, c):
+        return f"{wc.robots[i].name}.{lays[i].link_names[lays[i].link[c]]}"
+
+    def own(i, c):
+        return (i, int(lays[i].link[c]))
+
+    cols = []                      # (distances (N,), name pair, owners)
+    for i in range(len(lays)):
+        (pi, qi), ri = caps[i], lays[i].radius
+        for j in range(i + 1, len(lays)):
+            (pj, qj), rj = caps[j], lays[j].radius
+            for a in range(lays[i].n_capsules):
+                for b in range(lays[j].n_capsules):
+                    d = capsule_capsule_distance(pi[:, a], qi[:, a], ri[a], pj[:, b], qj[:, b],
+                                                 rj[b])
+                    cols.append((d, (name(i, a), name(j, b)), (own(i, a), own(j, b))))
+        if self_collision:
+            links = _self_link_pairs(lays[i])
+            for a in range(lays[i].n_capsules):
+                for b in range(a + 1, lays[i].n_capsules):
+                    la, lb = sorted((lays[i].link[a], lays[i].link[b]))
+                    if (la, lb) in links:
+                        d = capsule_capsule_distance(pi[:, a], qi[:, a], ri[a], pi[:, b],
+                                                     qi[:, b], ri[b])
+                        cols.append((d, (name(i, a), name(i, b)), (own(i, a), own(i, b))))
+    X_RP = plan.X_RP
+    size = np.asarray(wc.object.size, dtype=float)
+    for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
+        (p, q), lay, n = caps[i], lays[i], rp.model.n
+        tip = (tr.frames[:, n] @ rp.model.X_tool)[:, :3, 3]
+        grasp = (X_RP @ rp.X_PT)[:, :3, 3]
+        near = np.linalg.norm(tip - grasp, axis=1) < lay.link_length[n - 1] + tool_offset(
+            rp.model)
+        for c in range(lay.n_capsules):
+            if wc.object.shape == "box":
+                d = capsule_box_distance(p[:, c], q[:, c], lay.radius[c], X_RP, size / 2)
+            else:
+                half = np.array([0.0, 0.0, size[1] / 2])
+                a = X_RP[:, :3, :3] @ -half + X_RP[:, :3, 3]
+                b = X_RP[:, :3, :3] @ half + X_RP[:, :3, 3]
+                d = capsule_capsule_distance(p[:, c], q[:, c], lay.radius[c], a, b, size[0])
+            if lay.link[c] >= n - 1:
+                d = np.where(tr.grasped | near, np.inf, d)
+            cols.append((d, (name(i, c), "object"), (own(i, c), None)))
+    for i in range(len(lays)):
+        (p, q), lay = caps[i], lays[i]
+        for c in np.flatnonzero(lay.link >= 1):
+            d = capsule_plane_distance(p[:, c], q[:, c], lay.radius[c], [0.0, 0.0, 1.0],
+                                       wc.floor_z)
+            cols.append((d, (name(i, c), "floor"), (own(i, c), None)))
+        for ob in wc.obstacles:
+            for c in np.flatnonzero(lay.link >= 1):
+                d = capsule_box_distance(p[:, c], q[:, c], lay.radius[c], ob.X_RO,
+                                         ob.half_extents)
+                cols.append((d, (name(i, c), f"obstacle:{ob.name}"), (own(i, c), None)))
+    D = np.stack([c[0] for c in cols], axis=1)                     # (N, P)
+    names = list(dict.fromkeys(c[1] for c in cols))
+    col_name = np.array([names.index(c[1]) for c in cols])
+    best = np.argmin(D, axis=1)
+    dmin = D[np.arange(N), best]
+    per_robot = np.full((len(lays), N), np.inf)
+    links = [np.zeros((N, lay.n_links), dtype=bool) for lay in lays]
+    for c, (d, _, owners) in enumerate(cols):
+        for o in owners:
+            if o is not None:
+                per_robot[o[0]] = np.minimum(per_robot[o[0]], d)
+                links[o[0]][:, o[1]] |= d < thr
+    return dict(min_distance=dmin, pair=np.where(np.isfinite(dmin), col_name[best], -1),
+                pair_names=names, per_robot_min=per_robot, links=links, P=D.shape[1], D=D,
+                owners=[c[2] for c in cols], col_names=[c[1] for c in cols])
+
+
+def _assert_same(res, ref, thr):
+    assert res.pair_names == ref["pair_names"]
+    assert res.n_pairs_checked == ref["P"]
+    np.testing.assert_allclose(res.min_distance, ref["min_distance"], rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(res.pair, ref["pair"])
+    np.testing.assert_allclose(res.per_robot_min, ref["per_robot_min"], rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(res.in_collision, ref["per_robot_min"] < thr)
+    for got, want in zip(res.collision_links, ref["links"]):
+        np.testing.assert_array_equal(got, want)
+    k = int(np.argmin(ref["min_distance"]))
+    assert res.min_clearance.sample == k
+    assert res.min_clearance.pair == ref["pair_names"][ref["pair"][k]]
+
+
+@pytest.mark.parametrize("shape", ["box", "cylinder"])
+@pytest.mark.parametrize("clearance,margin,self_collision",
+                         [(0.0, 0.0, True), (0.03, 0.01, True), (0.0, 0.0, False)])
+def test_blocked_culled_check_equals_dense_reference(monkeypatch, shape, clearance, margin,
+                                                     self_collision):
+    plan = _random_plan(shape, seed=3 if shape == "box" else 4)
+    ref = _reference(plan, clearance, margin, self_collision)
+    thr = clearance + margin
+    # the random scene must hold both close and distant pairs, collisions and clear samples
+    assert 0.05 < np.mean(ref["per_robot_min"] < thr) < 0.95
+    # ... and samples where a robot's smallest distance is to the object
+    assert any(np.any(ref["D"][:, c] == ref["per_robot_min"][o[0][0]])
+               for c, (nm, o) in enumerate(zip(ref["col_names"], ref["owners"]))
+               if nm[1] == "object")
+    monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 37)         # many blocks, a ragged last
+    res = check_interference(plan, clearance, margin, self_collision)
+    _assert_same(res, ref, thr)
+
+
+def test_result_does_not_depend_on_the_block_size(monkeypatch):
+    plan = _random_plan("box", N=120, seed=5)
+    ref = _reference(plan, 0.01, 0.0, True)
+    for block in (1, 16, 4096):
+        monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", block)
+        _assert_same(check_interference(plan, 0.01), ref, 0.01)
+    # the pair budget shrinks the block when there are many pairs
+    monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 4096)
+    monkeypatch.setattr(check_mod, "PAIR_BLOCK", 500)
+    _assert_same(check_interference(plan, 0.01), ref, 0.01)
+
+
+def _traced_peak(plan):
+    tracemalloc.start()
+    try:
+        check_interference(plan)
+        return tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+
+
+def test_peak_memory_grows_only_with_the_outputs(monkeypatch):
+    # with blocks of 64 samples the intermediates stay the same size; what grows with N
+    # is the result: min_distance, pair (8 + 8 B), per robot its minimum (8 B), flags
+    # and link flags (1 + n + 1 B), a few (N,) temporaries of the final reduction.
+    # The dense computation it replaced held ~12 KB per sample for two robots.
+    monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 64)
+    plans = [_random_plan("box", N=n, seed=6) for n in (256, 2048)]
+    for p in plans:                       # two robots only
+        p.workcell.robots = p.workcell.robots[:2]
+        p.robots = p.robots[:2]
+    small, large = (_traced_peak(p) for p in plans)
+    per_sample = (large - small) / (2048 - 256)
+    outputs = 8 + 8 + 2 * (8 + 1 + 6)
+    print(f"peak {small} B at 256 samples, {large} B at 2048: {per_sample:.0f} B per sample")
+    assert per_sample < 3 * outputs + 64
