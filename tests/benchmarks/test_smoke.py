@@ -216,3 +216,13 @@ def test_run_all_writes_markdown_with_machine_and_tables(tmp_path):
     assert "- Machine: " in text and "cores" in text and "numpy " in text
     assert "| FK tool pose | coopsim batch | 2,000 |" in text
     assert "SKIPPED: pinocchio (PyPI: pin) not importable" in text
+
+
+def test_planning_and_other_scripts_run_quick(capsys):
+    import bench_planning
+    med = bench_planning.main(quick=True)
+    out = capsys.readouterr().out
+    assert "feasible=True" in out and "plan_task in all" in out
+    # the steps are parts of the whole
+    assert med["kinematics_s"] + med["interference_s"] + med["dynamics_s"] <= med["total_s"] * 1.2
+    assert "bench_planning" in run_all.OTHER_SCRIPTS
