@@ -162,11 +162,9 @@ def fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_to
         k1 = min(N, k0 + BLOCK)
         frames = _chain(q[k0:k1], a, alpha, d, theta, is_revolute, X_base, modified, keep=True)
         if F is not None:
-            for k, (fx, fy, fz, fp) in enumerate(frames):
-                F[k0:k1, k, :3, 0] = fx.T
-                F[k0:k1, k, :3, 1] = fy.T
-                F[k0:k1, k, :3, 2] = fz.T
-                F[k0:k1, k, :3, 3] = fp.T
+            # (n+1, 4 columns, 3 rows, B) component-major, then one transposing copy
+            Fc = np.array(frames)
+            F[k0:k1, :, :3, :] = Fc.transpose(3, 0, 2, 1)
         x, y, z, p = frames[-1]
         pt = p + x * t[0] + y * t[1] + z * t[2]
         Jc = np.empty((6, n, k1 - k0))          # component-major, one transpose at the end
