@@ -37,6 +37,11 @@ def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
     p = np.repeat(R0[:3, 3:4], N, axis=1)
     frames = [(x, y, z, p)] if keep else None
     ca, sa = np.cos(alpha), np.sin(alpha)
+    # exact zeros and ones for the common twists (cos(pi/2) is 6e-17, not 0)
+    ca = np.where(np.abs(ca) < 1e-15, 0.0, ca)
+    sa = np.where(np.abs(sa) < 1e-15, 0.0, sa)
+    ca = np.where(np.abs(np.abs(ca) - 1) < 1e-15, np.sign(ca), ca)
+    sa = np.where(np.abs(np.abs(sa) - 1) < 1e-15, np.sign(sa), sa)
     qT = q.T
     for i in range(n):
         if is_revolute[i]:
@@ -49,12 +54,22 @@ def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
             s = np.sin(theta[i])
             di = qT[i] + d[i]
         if not modified:
-            # Rz(theta) Tz(d) Tx(a) Rx(alpha)
+            # Rz(theta) Tz(d) Tx(a) Rx(alpha); terms that vanish for the table's constant
+            # a, d = 0 or alpha = 0, +-90 deg are skipped (most arms are built of those)
             xn = c * x + s * y
             yr = c * y - s * x
-            p = p + di * z + a[i] * xn
-            yn = ca[i] * yr + sa[i] * z
-            z = ca[i] * z - sa[i] * yr
+            if not (np.isscalar(di) and di == 0.0):
+                p = p + di * z
+            if a[i] != 0.0:
+                p = p + a[i] * xn
+            if sa[i] == 0.0 and ca[i] == 1.0:
+                yn = yr
+            elif ca[i] == 0.0:
+                yn = z if sa[i] > 0 else -z
+                z = -yr if sa[i] > 0 else yr
+            else:
+                yn = ca[i] * yr + sa[i] * z
+                z = ca[i] * z - sa[i] * yr
             x, y = xn, yn
         else:
             # Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)
