@@ -61,6 +61,19 @@ def _det3(R) -> np.ndarray:
             + R[..., 0, 2] * (R[..., 1, 0] * R[..., 2, 1] - R[..., 1, 1] * R[..., 2, 0]))
 
 
+def _orthonormality_error(R) -> np.ndarray:
+    """``max |R^T R - I|`` per matrix, from the six column dot products written out
+    (numpy's batched matmul runs a separate small product per 3x3 matrix)."""
+    c = [[R[..., k, i] for k in range(3)] for i in range(3)]   # c[i][k] = R[k, i]
+    err = None
+    for i in range(3):
+        for j in range(i, 3):
+            dot = c[i][0] * c[j][0] + c[i][1] * c[j][1] + c[i][2] * c[j][2]
+            e = np.abs(dot - 1.0) if i == j else np.abs(dot)
+            err = e if err is None else np.maximum(err, e)
+    return err
+
+
 def check_rotation(R, name: str | None = None, tol: float = ORTHONORMAL_TOL) -> np.ndarray:
     """Validate rotation matrices of shape ``(..., 3, 3)``.
 
@@ -74,7 +87,7 @@ def check_rotation(R, name: str | None = None, tol: float = ORTHONORMAL_TOL) -> 
     """
     R = check_shape(R, (3, 3), name)
     R = check_finite(R, name)
-    err = np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max(axis=(-2, -1))
+    err = _orthonormality_error(R)
     det = _det3(R)
     bad_orth = err > tol
     if np.any(bad_orth):
