@@ -161,6 +161,23 @@ def find_ik():
 
 # --- the benchmark ------------------------------------------------------------------
 
+def _kernel_call(model, X):
+    """A call of the bare closed-form kernel on ``X`` (blocked as rhino_ik does), or None."""
+    try:
+        from coopsim.robots.ik_rhino import BLOCK, rhino_ik_kernel
+    except ImportError:
+        return None
+    a, d = model.a, model.d
+    q1 = np.zeros(len(X))
+
+    def call():
+        for i in range(0, len(X), BLOCK):
+            Xb = X[i:i + BLOCK]
+            rhino_ik_kernel(Xb[:, :3, :3], Xb[:, :3, 3], d[0], a[1], a[2], a[3], d[4],
+                            model.theta, model.q_min, model.q_max, q1[i:i + BLOCK])
+    return call
+
+
 def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: int = 10_000,
         n_ik_rtb: int = 1_000, repeats: int = 5, seed: int = 0, model_name: str = "rhino_xr3",
         use_rtb: bool = True, use_pin: bool = True, sweep=(1_000, 10_000)) -> Section:
@@ -261,7 +278,14 @@ def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: 
         err = position_axis_error(forward_kinematics(model, res.q), X)
         rows.append(Row(GROUP, IK, CLOSED, n, t / n, None, err, "(m, axis)",
                         note=f"ok {np.mean(res.ok):.1%}; |q - q_true| max "
-                             f"{max_abs_diff(_wrap(res.q - q), 0 * q):.1e} rad (seed = q_true)"))
+                             f"{max_abs_diff(_wrap(res.q - q), 0 * q):.1e} rad (seed = q_true); "
+                             "validation, 4 branches, choice, FK check of every answer"))
+        kern = _kernel_call(model, X)
+        if kern is not None:
+            t = median_time(kern, repeats)
+            rows.append(Row(GROUP, IK, CLOSED + " kernel", n, t / n, None, None, "",
+                            note="rhino_ik_kernel alone: all 4 branches, no validation, no "
+                                 "choice, no FK check (blocks of 4096)"))
     if numeric is None:
         rows.append(pending(GROUP, IK, NUMERIC,
                             "coopsim.robots.ik_numeric.ik_dls not there yet"))
