@@ -7,6 +7,7 @@ The Chromium runs of a test start together so the test takes about one page load
 from __future__ import annotations
 
 import re
+import os
 import shutil
 import subprocess
 import tempfile
@@ -34,6 +35,8 @@ def _chromium() -> str:
     if exe is None and Path("/usr/bin/chromium").exists():
         exe = "/usr/bin/chromium"
     if exe is None:
+        if os.environ.get("CI"):   # .ci/run installs it: in CI a missing browser is a failure
+            pytest.fail("chromium not installed although CI is set: .ci/run must install it")
         pytest.skip("chromium not installed (apt-get install chromium): browser test not run")
     return exe
 
