@@ -6,8 +6,8 @@ The Chromium runs of a test start together so the test takes about one page load
 
 from __future__ import annotations
 
-import re
 import os
+import re
 import shutil
 import subprocess
 import tempfile
