@@ -179,3 +179,14 @@ def test_rnea_kernel_rejects_bad_shapes():
         rnea(np.zeros(2), np.zeros(2), np.zeros(2), mass=m.link_mass, com=m.link_com,
              inertia=m.link_inertia, gravity_base=GRAV_Y, f_ext_tool=[np.nan] * 6,
              **m.dh_args())
+
+
+def test_coulomb_friction_is_zero_for_a_joint_held_still():
+    """Round-off speeds (1e-17 rad/s) of a joint that does not move give no Coulomb
+    torque; a real motion gets the full +-tau_C."""
+    from coopsim.dynamics.rnea import COULOMB_DEADBAND, drive_torques
+    qd = np.array([[1e-17, -1.7e-17, 0.0, 0.3, -0.2]])
+    tau = drive_torques(qd, np.zeros_like(qd), np.ones(5), np.zeros(5), np.zeros(5),
+                        np.full(5, 2.0))
+    assert np.allclose(tau, [[0.0, 0.0, 0.0, 2.0, -2.0]])
+    assert COULOMB_DEADBAND < 1e-6

@@ -148,14 +148,62 @@ def test_unreachable_via_is_reported_with_time_and_excess():
     assert not plan.feasible
     v = [x for x in plan.report["violations"] if x["status"] == "UNREACHABLE"]
     assert v and v[0]["first_phase"] == "cooperation"
-    # the excess reported equals the distance of the asked wrist beyond full reach:
-    # check against FK: the achieved tool point is short of the asked one
-    r = plan.robots[0] if v[0]["robot"] == "robot1" else plan.robots[1]
+    i = [r.name for r in plan.robots].index(v[0]["robot"])
+    r, m = plan.robots[i], task.workcell.robots[i].model
     k = np.nonzero(r.status & Status.UNREACHABLE)[0]
-    assert np.all(r.pos_error[k] > 0)
-    assert v[0]["worst_value"] == pytest.approx(r.values[Status.UNREACHABLE][k].max())
-    t_first = plan.t[k[0]]
-    assert v[0]["first_time"] == pytest.approx(t_first)
+    assert v[0]["first_time"] == pytest.approx(plan.t[k[0]])
+    # independent evidence from FK alone: the nearest configuration stretches the arm
+    # toward the target; the asked wrist point is the asked tool point less the achieved
+    # wrist-to-tool offset, and it lies beyond the shoulder's reach a2 + a3 by the excess
+    from coopsim.robots.kinematics import joint_frames
+    F = joint_frames(m, r.q[k])
+    shoulder, wrist = F[:, 1, :3, 3], F[:, 3, :3, 3]
+    tool = forward_kinematics(m, r.q[k])[:, :3, 3]
+    asked_wrist = r.X_BT_target[k, :3, 3] - (tool - wrist)
+    excess = np.linalg.norm(asked_wrist - shoulder, axis=1) - (m.a[1] + m.a[2])
+    assert np.allclose(r.values[Status.UNREACHABLE][k], excess, atol=1e-9)
+    assert v[0]["worst_value"] == pytest.approx(excess.max(), abs=1e-9)
+    assert np.all(np.abs(r.q[k, 2]) < 1e-6)              # elbow straight
+
+
+def test_cooperation_without_single_phase_is_flagged_as_a_jump():
+    """Without the single-operation phase the robots are not at their grasps when the
+    cooperation starts: the joint path jumps there, and the plan says so."""
+    src = (EXAMPLES / "paper_example1.yaml").read_text().replace("rate: 100", "rate: 50")
+    i0, i1 = src.index("  - single:"), src.index("  - cooperation:")
+    task = load_task_text(src[:i0] + src[i1:], "nosingle.yaml", base_dir=EXAMPLES)
+    plan = plan_task(task, interference=False, dynamics=False)
+    assert not plan.feasible
+    t_coop = plan.t[np.argmax(plan.phase == PHASE_CODE["cooperation"])]
+    for r in plan.robots:
+        k = np.nonzero(r.status & Status.DISCONTINUITY)[0]
+        assert len(k) >= 1 and plan.t[k[0]] == pytest.approx(t_coop)
+        step = np.abs(r.q[k[0]] - r.q[k[0] - 1]).max()
+        assert r.values[Status.DISCONTINUITY][k[0]] == pytest.approx(step, rel=1e-3)
+    # a feasible plan has no such bit: the shipped example is continuous everywhere
+    ok = plan_task(load_task_text(src, "ex1.yaml", base_dir=EXAMPLES), interference=False,
+                   dynamics=False)
+    assert ok.feasible
+
+
+def test_rates_stay_bounded_where_the_arm_is_out_of_reach():
+    task = _variant("translate: [0, 14, 17]", "translate: [0, 14, 57]")
+    plan = plan_task(task, interference=False, dynamics=False)
+    for r in plan.robots:
+        assert np.all(np.isfinite(r.qd)) and np.all(np.isfinite(r.qdd))
+        bad = (r.status & (Status.UNREACHABLE | Status.NEAR_SINGULAR)) != 0
+        # damped least squares: bounded by |V| / (2 * damping) per joint
+        from coopsim.planning.planner import SINGULAR_DAMPING
+        bound = np.linalg.norm(r.V_BT_target[bad], axis=1) / (2 * SINGULAR_DAMPING)
+        assert np.all(np.abs(r.qd[bad]).max(axis=1) <= bound + 1e-9)
+
+
+def test_zero_duration_that_must_move_is_an_input_error():
+    from coopsim.errors import InputError
+    task = _variant("  - home: {duration: 2.0}", "  - home: {duration: 0}")
+    with pytest.raises(InputError, match=r"phases\[0\]\.home\.duration: a duration of 0 "
+                                         r"cannot move robot1"):
+        plan_task(task, interference=False, dynamics=False)
 
 
 def test_turn_about_a_wrong_axis_leaves_the_5dof_plane():

@@ -26,6 +26,11 @@ from coopsim.robots.kinematics import fk_frames
 from coopsim.spatial import check_finite, check_joint_vectors, check_shape
 
 
+
+#: Joint speed (rad/s or m/s) below which a joint counts as standing still for Coulomb
+#: friction: far below any real motion, far above the round-off of a joint held still.
+COULOMB_DEADBAND = 1e-9
+
 def _cross(u, v):
     """``u x v`` over the last axis (3); np.cross passed over: its axis handling costs
     more than the product itself on these small trailing dimensions."""
@@ -210,7 +215,10 @@ def drive_torques(qd, qdd, gear_ratio, motor_inertia, viscous_friction, coulomb_
     if motor_inertia_term:
         out = out + (np.asarray(gear_ratio) ** 2 * np.asarray(motor_inertia)) * np.asarray(qdd)
     if friction:
-        out = out + np.asarray(viscous_friction) * qd + np.asarray(coulomb_friction) * np.sign(qd)
+        # speeds below COULOMB_DEADBAND are numerically zero (round-off of a joint that
+        # does not move): their Coulomb term is 0, not a +-tau_C chatter
+        sgn = np.where(np.abs(qd) > COULOMB_DEADBAND, np.sign(qd), 0.0)
+        out = out + np.asarray(viscous_friction) * qd + np.asarray(coulomb_friction) * sgn
     return out
 
 

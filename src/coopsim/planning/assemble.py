@@ -76,11 +76,31 @@ def plan_from_joint_motion(workcell: Workcell, t, q_per_robot, phase="home", X_R
     for i, q in enumerate(q_per_robot):
         g = None if grasped is None else np.asarray(grasped)[:, i]
         robots.append(robot_trajectory(workcell, i, t, q, grasped=g))
-    V = np.zeros((N, 6))
-    V[:, :3] = finite_difference(X_RP[:, :3, 3], t)
-    return Plan(t=t, phase=np.asarray(phase, dtype=np.int8), X_RP=np.asarray(X_RP), V_RP=V,
-                A_RP=np.concatenate([finite_difference(V[:, :3], t), np.zeros((N, 3))], axis=1),
-                robots=robots, workcell=workcell, task_name=task_name)
+    X_RP = np.asarray(X_RP, dtype=float)
+    V = np.concatenate([finite_difference(X_RP[:, :3, 3], t), angular_velocity(X_RP, t)], axis=1)
+    return Plan(t=t, phase=np.asarray(phase, dtype=np.int8), X_RP=X_RP, V_RP=V,
+                A_RP=finite_difference(V, t), robots=robots, workcell=workcell,
+                task_name=task_name)
+
+
+def angular_velocity(X, t) -> np.ndarray:
+    """Angular velocity ``(N, 3)`` in the reference frame of sampled poses ``X`` ``(N, 4, 4)``:
+    central differences ``log(R_{k+1} R_{k-1}^T) / (t_{k+1} - t_{k-1})``, one-sided at the
+    ends (second order inside, first order at the ends)."""
+    from coopsim.spatial import axis_angle_from_matrices
+
+    R = np.asarray(X, dtype=float)[:, :3, :3]
+    t = np.asarray(t, dtype=float)
+    N = len(R)
+    if N < 2:
+        return np.zeros((N, 3))
+    w = np.empty((N, 3))
+    rel = lambda a, b: axis_angle_from_matrices(a @ np.swapaxes(b, 1, 2), continuous=False)  # noqa: E731
+    if N > 2:
+        w[1:-1] = rel(R[2:], R[:-2]) / (t[2:] - t[:-2])[:, None]
+    w[0] = rel(R[1:2], R[0:1])[0] / (t[1] - t[0])
+    w[-1] = rel(R[-1:], R[-2:-1])[0] / (t[-1] - t[-2])
+    return w
 
 
 def tool_targets_from_object(X_RB, X_RP, X_PT) -> np.ndarray:

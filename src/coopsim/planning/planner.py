@@ -27,14 +27,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from coopsim.errors import InputError
 from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import (constraint_residuals, tool_motion_from_object,
                                           tool_targets_from_object, twists_in_base)
 from coopsim.planning.plan import PHASE_CODE, Plan
 from coopsim.planning.status import Status
-from coopsim.planning.task import Phase, PhaseTiming, Task
+from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics
-from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd
+from coopsim.robots.ik_rhino import BRANCHES
+from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
 from coopsim.spatial import invert_transforms, transforms_from
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, ViaPoint
@@ -48,6 +50,11 @@ MIN_MOTION_TIME = 0.5
 ORIENTATION_TOL = 1e-6
 #: Default accel/decel fraction of an automatic timing.
 ACCEL_FRACTION = 0.25
+#: Damping (m) of the joint-rate solve at samples that are out of reach or near singular.
+SINGULAR_DAMPING = 0.01
+#: A joint step between samples that differs from the integrated joint rates by more than
+#: this (rad or m) is a jump in the path: the DISCONTINUITY status bit.
+JUMP_TOL = 1e-3
 
 
 @dataclass
@@ -160,12 +167,16 @@ class _Planner:
         A_B = twists_in_base(rp.X_RB, A_RT)                    # equation (6), base frame
         res, q = self._ik_path(i, X_BT, seed)
         _, J, frames = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
-        qd = joint_rates(J, V_B)
+        unreach = ~np.asarray(res.reachable, dtype=bool)
+        # where the arm is (near) singular or out of reach, the exact least-squares rates
+        # grow without bound: damp them there (those samples are flagged anyway)
+        lam = np.where(unreach | (manipulability(J) < self.task.manipulability_min),
+                       SINGULAR_DAMPING, 0.0)
+        qd = joint_rates(J, V_B, lam)
         resid = np.linalg.norm(np.einsum("nij,nj->ni", J, qd) - V_B, axis=-1)
         bias = jacobian_dot_qd(frames, m.X_tool, m.is_revolute, qd, m.modified)
-        qdd = joint_rates(J, A_B - bias)
+        qdd = joint_rates(J, A_B - bias, lam)
         off = np.asarray(res.orientation_off, dtype=float)
-        unreach = ~np.asarray(res.reachable, dtype=bool)
         excess = np.asarray(getattr(res, "reach_excess", np.zeros(len(q))), dtype=float)
         N = len(q)
         return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess,
@@ -195,7 +206,7 @@ class _Planner:
         if not free_start:
             # continuing: the branch whose start is nearest the current configuration
             d0 = []
-            for b in range(4):
+            for b in range(len(BRANCHES)):
                 r0 = inverse_kinematics(m, X_BT[:1], seed=seed, branch=b, validate=False)
                 d0.append(float(np.sum((_unwrap_to_seed(r0.q, seed, m, shift=False)[0]
                                         - seed) ** 2)))
@@ -203,7 +214,7 @@ class _Planner:
             return r, _unwrap_to_seed(r.q, seed, m, shift=False)
         allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
         best = None
-        for b in range(4):
+        for b in range(len(BRANCHES)):
             r = inverse_kinematics(m, allX, seed=seed, branch=b, validate=False)
             q = _unwrap_to_seed(r.q, seed, m, shift=free_start)
             d0 = float(np.sum((q[0] - seed) ** 2))
@@ -223,9 +234,10 @@ class _Planner:
         res, q = self._ik_path(i, X_BT[None], seed, lookahead, free_start=True)
         return q[0], res
 
-    def _lookahead(self, i, X_RT_pre, X_RT_g, n=40):
+    def _lookahead(self, i, X_RT_g, n=40):
         """Tool poses (base frame) robot ``i`` must reach after the pre-grasp on the same
-        branch: the approach line and a coarse sampling of the cooperation path."""
+        branch: the grasp (the end of the approach line) and a coarse sampling of the
+        cooperation path."""
         rp = self.wc.robots[i]
         X_R = [X_RT_g[None]]
         coop = [ph for ph in self.task.phases if ph.kind == "cooperation"]
@@ -268,10 +280,20 @@ class _Planner:
     def phase_joint(self, ph: Phase, targets, kind: str, grasped=False):
         moves = [_joint_move(rp.model, self.q_now[i], targets[i], ph.timing,
                              self.task.speed_fraction) for i, rp in enumerate(self.wc.robots)]
+        for i, mv in enumerate(moves):
+            self._check_move(ph, kind, i, mv, targets[i])
         D = max([mv.duration for mv in moves if mv is not None] + [0.0])
         tau = self._local_times(D)
         segs = [self._joint_seg(i, moves[i], tau, self.q_now[i]) for i in range(len(moves))]
         self._append(kind, tau, segs, self._static_object(len(tau)))
+
+    def _check_move(self, ph: Phase, kind: str, i: int, move, target) -> None:
+        """A given zero duration cannot move robot ``i`` if it is not at ``target`` yet."""
+        if move is None and np.abs(np.asarray(target) - self.q_now[i]).max() > 1e-12:
+            k = self.task.phases.index(ph)
+            raise InputError(f"a duration of 0 cannot move {self.wc.robots[i].name} from where "
+                             "it is: give a positive duration or leave it out",
+                             f"phases[{k}].{kind}.duration", self.task.source or None)
 
     def phase_single(self, ph: Phase):
         """Each robot: joint move home -> pre-grasp, then a straight line in to the grasp;
@@ -280,10 +302,11 @@ class _Planner:
         for i, rp in enumerate(self.wc.robots):
             X_RT_g = self.X_RP_now @ rp.X_PT
             X_RT_pre = X_RT_g @ transforms_from(None, [0.0, 0.0, -ph.distance])
-            look = self._lookahead(i, X_RT_pre, X_RT_g)
+            look = self._lookahead(i, X_RT_g)
             q_pre, _ = self._ik_point(i, X_RT_pre, self.q_now[i], look)
             move = _joint_move(rp.model, self.q_now[i], q_pre, ph.timing,
                                self.task.speed_fraction)
+            self._check_move(ph, "single", i, move, q_pre)
             atim = _timing(ph.approach_timing, _line_auto_duration(ph.distance))
             path = (CartesianPath(X_RT_pre, [ViaPoint(X_RT_g, timing=atim)], rotation="axis")
                     if atim.Tf > 0 else None)
@@ -347,7 +370,7 @@ class _Planner:
         self._append("retreat", tau, segs, self._static_object(len(tau)))
 
     def run(self) -> Plan:
-        approach = 0.05
+        approach = DEFAULT_APPROACH
         for k, ph in enumerate(self.task.phases):
             if self.progress:
                 self.progress(k, len(self.task.phases), ph.kind)
@@ -380,7 +403,6 @@ class _Planner:
                                   V_BT_target=s.V_BT, grasped=s.grasped,
                                   orientation_off=s.orientation_off,
                                   twist_residual=s.twist_residual, frames_B=s.frames_B, J=s.J)
-            rt.values = {}
             robots.append((rt, s))
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                     robots=[r for r, _ in robots], workcell=self.wc, task_name=self.task.name)
@@ -404,24 +426,33 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     ratio = (np.abs(rt.qd) / m.qd_max).max(axis=1)
     plan.set_status(i, Status.JOINT_SPEED_LIMIT, ratio > 1.0 + 1e-9, ratio)
     plan.set_status(i, Status.NEAR_SINGULAR, rt.manipulability < w_min, rt.manipulability)
+    if len(plan.t) > 1:
+        # a step of q that the joint rates do not explain (trapezoidal rule) is a jump
+        dt = np.diff(plan.t)[:, None]
+        gap = np.abs(np.diff(rt.q, axis=0) - dt * (rt.qd[1:] + rt.qd[:-1]) / 2).max(axis=1)
+        jump = np.concatenate([[0.0], gap])
+        plan.set_status(i, Status.DISCONTINUITY, jump > JUMP_TOL, jump)
 
 
-def joint_rates(J, V, damping: float = 0.0) -> np.ndarray:
+def joint_rates(J, V, damping=0.0) -> np.ndarray:
     """Least-squares joint rates ``(N, n)`` for task-space rates ``V`` ``(N, 6)``.
 
-    Square Jacobians are solved directly; a 5-DOF arm's ``(6, 5)`` Jacobian through
-    the normal equations ``(J^T J + damping^2 I) qd = J^T V`` (the least-squares
-    solution; the residual ``J qd - V`` is the part the arm cannot follow). Samples whose
-    system is singular fall back to the pseudo-inverse.
+    Solves the normal equations ``(J^T J + damping^2 I) qd = J^T V``: with no damping the
+    least-squares solution (for a 5-DOF arm's ``(6, 5)`` Jacobian the residual
+    ``J qd - V`` is the part of the motion the arm cannot follow; a square Jacobian is
+    solved directly); ``damping`` (a scalar or one value per sample, in the Jacobian's
+    units) gives the damped least-squares solution, bounded near singularities.
+    Samples whose undamped system is exactly singular fall back to the pseudo-inverse.
     """
     J = np.asarray(J, dtype=float)
     V = np.asarray(V, dtype=float)
     n = J.shape[-1]
-    if J.shape[-2] == n:
+    lam2 = np.broadcast_to(np.asarray(damping, dtype=float) ** 2, J.shape[:-2])
+    if J.shape[-2] == n and not np.any(lam2):
         A, b = J, V
     else:
         Jt = np.swapaxes(J, -1, -2)
-        A = Jt @ J + damping ** 2 * np.eye(n)
+        A = Jt @ J + lam2[..., None, None] * np.eye(n)
         b = np.einsum("nij,nj->ni", Jt, V)
     try:
         return np.linalg.solve(A, b[..., None])[..., 0]

@@ -53,10 +53,37 @@ def phase_summary(plan: Plan, i: int, mask) -> dict:
     }
 
 
+def _worst_joint(plan: Plan, i: int, bit: Status, k: int) -> int | None:
+    """The joint (index) with the worst value of ``bit`` at sample ``k`` of robot ``i``:
+    furthest beyond its limit (JOINT_LIMIT), or with the largest ratio to its speed
+    (JOINT_SPEED_LIMIT) or torque (TORQUE_LIMIT) limit; None for the other kinds."""
+    rt = plan.robots[i]
+    m = plan.workcell.robots[i].model
+    if m.n == 0:
+        return None
+    if bit == Status.JOINT_LIMIT:
+        v = np.maximum(m.q_min - rt.q[k], rt.q[k] - m.q_max)
+    elif bit == Status.JOINT_SPEED_LIMIT:
+        v = np.abs(rt.qd[k]) / m.qd_max
+    elif bit == Status.TORQUE_LIMIT and rt.tau is not None:
+        v = np.abs(np.asarray(rt.tau)[k]) / m.tau_max
+    else:
+        return None
+    return int(np.argmax(np.nan_to_num(v, nan=-np.inf)))
+
+
 def violations(plan: Plan) -> list[dict]:
-    """The first occurrence and the worst value of each status kind per robot."""
+    """The first occurrence and the worst value of each status kind per robot.
+
+    Each entry: ``robot``, ``status`` (the bit's name), ``count`` (samples),
+    ``first_time`` (s), ``first_phase``, ``worst_value`` (SI: m, rad, a ratio or a
+    manipulability, see :data:`coopsim.planning.status.STATUS_VALUE_UNITS`),
+    ``worst_time`` (s), and for joint kinds ``worst_joint`` / ``worst_joint_name``: the
+    joint with the worst value at the worst sample (else None).
+    """
     out = []
     for i, rt in enumerate(plan.robots):
+        names = plan.workcell.robots[i].model.joint_names
         for bit in Status:
             mask = (rt.status & int(bit)) != 0
             if not np.any(mask):
@@ -71,17 +98,44 @@ def violations(plan: Plan) -> list[dict]:
                     k_worst = int(np.nanargmin(v) if bit == Status.NEAR_SINGULAR else
                                   np.nanargmax(v))
                     worst = float(v[k_worst])
+            j = None if k_worst is None else _worst_joint(plan, i, bit, k_worst)
             out.append({"robot": rt.name, "status": bit.name, "count": int(mask.sum()),
                         "first_time": float(plan.t[k_first]),
                         "first_phase": PHASES[plan.phase[k_first]],
                         "worst_value": worst,
-                        "worst_time": None if k_worst is None else float(plan.t[k_worst])})
+                        "worst_time": None if k_worst is None else float(plan.t[k_worst]),
+                        "worst_joint": j,
+                        "worst_joint_name": None if j is None else names[j]})
     out.sort(key=lambda v: v["first_time"])
     return out
 
 
+#: Largest number of items a value of the interference / dynamics summaries may hold to
+#: be kept in the report (per-sample arrays are left out: they belong in joints.npz).
+SUMMARY_MAX_ITEMS = 64
+
+
+def _n_items(v) -> int:
+    """Items in ``v`` as :func:`numpy.size` counts them (a dict is one item), also for
+    ragged nested lists, which :func:`numpy.size` refuses."""
+    if isinstance(v, np.ndarray):
+        return int(v.size)
+    if isinstance(v, (list, tuple)):
+        return sum(_n_items(x) for x in v)
+    return 1
+
+
+def summary_only(d: dict) -> dict:
+    """The entries of ``d`` holding at most :data:`SUMMARY_MAX_ITEMS` items."""
+    return {k: v for k, v in d.items() if _n_items(v) <= SUMMARY_MAX_ITEMS}
+
+
 def build_report(plan: Plan, task=None) -> dict:
-    """The report as plain data (SI units)."""
+    """The report as plain data (SI units: m, rad, s, kg, N, N m).
+
+    The interference and dynamics blocks keep only their summary values
+    (:func:`summary_only`): per-sample arrays would make ``plan.json`` grow with the rate.
+    """
     wc = plan.workcell
     robots = []
     worst_pos, worst_rot = 0.0, 0.0
@@ -108,10 +162,8 @@ def build_report(plan: Plan, task=None) -> dict:
     }
     if plan.interference is not None and hasattr(plan.interference, "to_dict"):
         d = plan.interference.to_dict()
-        rep["interference"] = {k: v for k, v in d.items()
-                               if not isinstance(v, list) or len(v) < 64}
+        rep["interference"] = summary_only(d)
     if plan.dynamics is not None and hasattr(plan.dynamics, "to_dict"):
         d = plan.dynamics.to_dict()
-        rep["dynamics"] = {k: v for k, v in d.items()
-                           if not isinstance(v, list) or len(v) < 64}
+        rep["dynamics"] = summary_only(d)
     return rep

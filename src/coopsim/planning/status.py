@@ -15,6 +15,7 @@ class Status(IntFlag):
     NEAR_SINGULAR = 16             #: manipulability below the threshold
     COLLISION = 32                 #: clearance below the configured minimum (interference)
     TORQUE_LIMIT = 64              #: a joint torque above its limit (dynamics)
+    DISCONTINUITY = 128            #: the joint path jumps between two samples
 
 
 #: Units of the "worst value" reported for each status kind.
@@ -26,6 +27,7 @@ STATUS_VALUE_UNITS = {
     Status.NEAR_SINGULAR: "none",            # manipulability
     Status.COLLISION: "length",              # penetration below clearance
     Status.TORQUE_LIMIT: "ratio",            # |tau| / tau_max
+    Status.DISCONTINUITY: "joint",           # size of the jump not explained by qd
 }
 
 

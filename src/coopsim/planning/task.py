@@ -16,6 +16,10 @@ import numpy as np
 
 from coopsim.planning.workcell import Workcell
 
+#: Back-off of the pre-grasp pose (and of the retreat) along the tool axis when none is
+#: given (m).
+DEFAULT_APPROACH = 0.05
+
 
 @dataclass
 class PhaseTiming:
@@ -66,7 +70,7 @@ class Phase:
     kind: str
     timing: PhaseTiming = field(default_factory=PhaseTiming)
     approach_timing: PhaseTiming = field(default_factory=PhaseTiming)
-    distance: float = 0.05
+    distance: float = DEFAULT_APPROACH
     vias: list[ViaSpec] = field(default_factory=list)
     mode: str = "stop"
     rotation: str = "euler"
