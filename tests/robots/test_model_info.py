@@ -25,4 +25,18 @@ def test_puma_info_in_metres():
     text = render(m)
     assert "0.4318" in text and "0.15005" in text and "d (m)" in text
     assert "62.61" in text                       # waist gear ratio
-    assert len(model_tables(m)) == 5
+    assert len(model_tables(m)) == 6   # DH, limits, links, drives, frames, notes
+
+
+def test_info_shows_base_and_tool_frames_in_file_units():
+    import io
+
+    from rich.console import Console
+
+    from coopsim.cli.info import print_model_info
+    from coopsim.robots import load_model
+    buf = io.StringIO()
+    print_model_info(load_model("rhino_xr3"), Console(file=buf, width=200))
+    text = buf.getvalue()
+    assert "Base and tool frames ([R | p], p in cm)" in text
+    assert "radius 2 cm" in text                      # the Rhino file's tool radius, in cm

@@ -29,8 +29,9 @@ def model_tables(model) -> list:
     Returns
     -------
     list of rich renderables
-        Tables ``"Denavit-Hartenberg"``, ``"Joint limits"``, ``"Links"``, ``"Drives"``
-        and a panel with the model's notes (which values are assumed or estimated).
+        Tables ``"Denavit-Hartenberg"``, ``"Joint limits"``, ``"Links"``, ``"Drives"``,
+        ``"Base and tool frames"`` and a panel with the model's notes (which values are
+        assumed or estimated).
     """
     u = model.units
     L, A, M = u.length_factor, u.angle_factor, u.mass_factor
@@ -92,9 +93,20 @@ def model_tables(model) -> list:
                        _fmt(model.motor_inertia[i]), _fmt(model.viscous_friction[i]),
                        _fmt(model.coulomb_friction[i]))
 
+    frames = Table(title=f"Base and tool frames ([R | p], p in {lu})")
+    for col in ("frame", "row 1", "row 2", "row 3"):
+        frames.add_column(col, justify="left" if col == "frame" else "right")
+    for label, X in (("DH frame 0 in the base", model.X_base),
+                     ("tool in the last DH frame", model.X_tool)):
+        rows = [" ".join(_fmt(v) for v in X[r, :3]) + f" | {_fmt(X[r, 3] / L)}" for r in range(3)]
+        frames.add_row(label, *rows)
+    if model.tool_length or model.tool_radius:
+        frames.caption = (f"gripper drawn as a capsule: length {_fmt(model.tool_length / L)} "
+                          f"{lu} beyond the tool frame, radius {_fmt(model.tool_radius / L)} {lu}")
+
     notes = model.notes or "(no notes)"
     source = f"\nsource: {model.source}" if model.source else ""
-    return [dh, lim, links, drives, Panel(notes + source, title="Notes")]
+    return [dh, lim, links, drives, frames, Panel(notes + source, title="Notes")]
 
 
 def print_model_info(model, console: Console | None = None) -> None:
