@@ -233,3 +233,118 @@
   field: units.length
   message: "unknown length unit 'furlong'"
   line: "units:"
+- id: via-speed-limit-without-accel-limit
+  old: "{T1: 0.75, T2: 2.25, Tf: 3.0}"
+  new: "{v_max: 5}"
+  field: phases[2].cooperation.vias[0].timing.a_max
+  message: "needed with v_max (without it the speed would jump)"
+  line: "timing: {v_max: 5}"
+- id: via-rotation-speed-limit-without-accel-limit
+  old: "{T1: 2.0, T2: 6.0, Tf: 8.0}"
+  new: "{w_max: 30}"
+  field: phases[2].cooperation.vias[1].timing.alpha_max
+  message: "needed with w_max (without it the speed would jump)"
+  line: "timing: {w_max: 30}"
+- id: via-rotation-with-only-position-limits
+  old: "{T1: 2.0, T2: 6.0, Tf: 8.0}"
+  new: "{v_max: 5, a_max: 10}"
+  field: phases[2].cooperation.vias[1]
+  message: "rotation moves 1.5708 rad but neither w_max nor alpha_max is given"
+  line: "        - name: turned"
+- id: via-accel-fraction-out-of-range
+  old: "{T1: 0.75, T2: 2.25, Tf: 3.0}"
+  new: "{duration: 3, accel_fraction: 0.9}"
+  field: phases[2].cooperation.vias[0].timing.accel_fraction
+  message: "accel_fraction must be within [0, 0.5], got 0.9"
+  line: "timing: {duration: 3, accel_fraction: 0.9}"
+- id: via-accel-fraction-without-duration
+  old: "{T1: 0.75, T2: 2.25, Tf: 3.0}"
+  new: "{T1: 0.75, T2: 2.25, Tf: 3.0, accel_fraction: 0.3}"
+  field: phases[2].cooperation.vias[0].timing.accel_fraction
+  message: "accel_fraction is only used with duration"
+  line: "accel_fraction: 0.3"
+- id: via-times-and-limits
+  old: "{T1: 0.75, T2: 2.25, Tf: 3.0}"
+  new: "{T1: 0.75, T2: 2.25, Tf: 3.0, v_max: 5, a_max: 10}"
+  field: phases[2].cooperation.vias[0].timing.v_max
+  message: "give either times (T1, T2, Tf) or duration, or limits, not both"
+  line: "v_max: 5"
+- id: via-duration-and-limits
+  old: "{T1: 0.75, T2: 2.25, Tf: 3.0}"
+  new: "{duration: 3, a_max: 10}"
+  field: phases[2].cooperation.vias[0].timing.a_max
+  message: "give either times (T1, T2, Tf) or duration, or limits, not both"
+  line: "a_max: 10"
+- id: via-times-and-duration
+  old: "{T1: 0.75, T2: 2.25, Tf: 3.0}"
+  new: "{T1: 0.75, T2: 2.25, Tf: 3.0, duration: 4}"
+  field: phases[2].cooperation.vias[0].timing.duration
+  message: "give either times (T1, T2, Tf) or duration, or limits, not both"
+  line: "duration: 4"
+- id: approach-timing-out-of-order
+  old: "approach_duration: 2.0"
+  new: "approach_timing: {T1: 3, T2: 1, Tf: 4}"
+  field: phases[1].single.approach_timing.T1
+  message: "timing out of order: T1 (3) must not exceed T2 (1)"
+  line: "  - single:"
+- id: approach-duration-and-timing
+  old: "approach_duration: 2.0"
+  new: "approach_duration: 2.0, approach_timing: {T1: 1, T2: 1, Tf: 2}"
+  field: phases[1].single.approach_timing
+  message: "give either approach_duration or approach_timing, not both"
+  line: "  - single:"
+- id: phase-duration-and-timing
+  old: "  - home: {duration: 2.0}"
+  new: "  - home: {duration: 2.0, timing: {T1: 0.5, T2: 1.5, Tf: 2.0}}"
+  field: phases[0].home.timing
+  message: "give either duration or timing, not both"
+  line: "  - home:"
+- id: phase-accel-fraction-without-duration
+  old: "  - return: {duration: 5.0}"
+  new: "  - return: {accel_fraction: 0.3}"
+  field: phases[5].return.accel_fraction
+  message: "accel_fraction is only used with duration"
+  line: "  - return:"
+- id: blend-time-with-stop-mode
+  old: "      mode: stop\n"
+  new: "      mode: stop\n      blend_time: 0.5\n"
+  field: phases[2].cooperation.blend_time
+  message: "blend_time needs mode: blend"
+  line: "blend_time: 0.5"
+- id: frame-convention-without-euler
+  old: "pose: {position: [65, -6, 7]}"
+  new: "pose: {position: [65, -6, 7], convention: ZYX}"
+  field: workcell.object.pose.convention
+  message: "convention is only used with euler angles"
+  line: "    pose:"
+- id: frame-convention-with-axis-angle
+  old: "pose: {position: [65, -6, 7]}"
+  new: "pose: {position: [65, -6, 7], axis_angle: [0, 0, 1, 90], convention: xyz}"
+  field: workcell.object.pose.convention
+  message: "convention is only used with euler angles"
+  line: "    pose:"
+- id: bad-color
+  old: "      home: [90, -60, 60, 0, 0]\n"
+  new: "      home: [90, -60, 60, 0, 0]\n      color: \"#zzzzzz\"\n"
+  field: workcell.robots[0].color
+  message: "color must be '#rrggbb' (# and 6 hex digits), got '#zzzzzz'"
+  line: "      color:"
+- id: short-color
+  old: "      home: [90, -60, 60, 0, 0]\n"
+  new: "      home: [90, -60, 60, 0, 0]\n      color: \"#fff\"\n"
+  field: workcell.robots[0].color
+  message: "color must be '#rrggbb' (# and 6 hex digits), got '#fff'"
+  line: "      color:"
+- id: rate-above-limit
+  old: "rate: 20"
+  new: "rate: 1e9"
+  field: rate
+  message: "rate 1e+09 samples/s is above the limit of 100000"
+  line: "rate: 1e9"
+- id: too-many-samples
+  # the phases give 2 + 5 + 2 + (3 + 8) + 0.5 + 2 + 5 = 27.5 s: 1.375 million samples
+  old: "rate: 20"
+  new: "rate: 50000"
+  field: rate
+  message: "over the 27.5 s the phases give makes 1.38e+06 samples, more than the limit of 1000000"
+  line: "rate: 50000"

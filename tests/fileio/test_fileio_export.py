@@ -212,3 +212,207 @@ def test_atomic_write_text_and_bytes(tmp_path):
     assert (tmp_path / "a.txt").read_text(encoding="utf-8") == "héllo"
     assert (tmp_path / "b.bin").read_bytes() == b"\x00\x01"
     assert _listing(tmp_path) == ["a.txt", "b.bin"]
+
+
+# --- units: plan.json in the file's unit (report SI), joints.npz SI --------------------
+
+SLIDER_TASK = """
+units: {length: cm, angle: deg}
+workcell:
+  robots:
+    - {name: p, model: puma560, base: identity, grasp: identity, home: [0, 0, 0, 0, 0, 0]}
+  object: {shape: box, size: [10, 10, 10], mass: 1, pose: {position: [50, 0, 30]}}
+phases:
+  - cooperation: {vias: [{translate: [0, 0, 5], duration: 1}]}
+"""
+
+
+def slider_plan():
+    """A PUMA 560 whose third joint is made prismatic (0 .. 0.5 m, 0.25 m/s), in a task
+    whose length unit is cm; the slider moves 0.1 -> 0.3 m in 1 s."""
+    import dataclasses
+    task = load_task_text(SLIDER_TASK)
+    rp = task.workcell.robots[0]
+    m = rp.model
+    types = list(m.joint_types)
+    types[2] = "prismatic"
+    q_min, q_max, qd_max = m.q_min.copy(), m.q_max.copy(), m.qd_max.copy()
+    q_min[2], q_max[2], qd_max[2] = 0.0, 0.5, 0.25
+    rp.model = dataclasses.replace(m, joint_types=tuple(types), q_min=q_min, q_max=q_max,
+                                   qd_max=qd_max)
+    rp.q_home = np.array([0.0, 0.0, 0.2, 0.0, 0.0, 0.0])
+    rp.q_start = np.array([0.0, 0.0, 0.1, 0.0, 0.0, 0.0])
+    t = np.linspace(0.0, 1.0, 11)
+    q = np.zeros((11, 6))
+    q[:, 2] = 0.1 + 0.2 * t
+    p = plan_from_joint_motion(task.workcell, t, [q])
+    p.report = build_report(p)
+    return p
+
+
+def test_plan_json_prismatic_joint_values_are_in_the_file_length_unit():
+    p = slider_plan()
+    d = _strict_json(plan_to_json(p))
+    assert d["units"]["length"] == "cm"
+    assert d["units"]["report"] == "SI: m, rad, s, kg, N, N m"
+    rd, wr = d["robots"][0], d["workcell"]["robots"][0]
+    j3 = wr["joints"][2]
+    assert j3["type"] == "prismatic"
+    assert (j3["q_min"], j3["q_max"]) == pytest.approx((0.0, 50.0))    # 0.5 m = 50 cm
+    assert j3["qd_max"] == pytest.approx(25.0)                          # 0.25 m/s, cm/s
+    assert wr["q_home"][2] == pytest.approx(20.0) and wr["q_start"][2] == pytest.approx(10.0)
+    q3 = np.array(rd["q"])[:, 2]
+    np.testing.assert_allclose(q3, 10.0 + 20.0 * p.t, rtol=1e-12)      # 0.1 + 0.2 t m
+    np.testing.assert_allclose(np.array(rd["qd"])[5:8, 2], 20.0, rtol=1e-9)   # cm/s
+    # revolute joints stay in rad
+    np.testing.assert_allclose(wr["joints"][1]["q_max"], np.radians(225.0), rtol=1e-12)
+    # the report is SI: the smallest limit margin of the home phase, 0.1 m of the slider
+    home = d["report"]["robots"][0]["phases"]["home"]
+    assert home["min_limit_margin"] == pytest.approx(0.1)
+    assert home["min_limit_margin_joint"] == 2
+
+
+def test_load_plan_json_round_trips_a_prismatic_joint(tmp_path):
+    p = slider_plan()
+    back = load_plan_json(atomic_write(tmp_path / "plan.json", plan_to_json(p)))
+    m, mb = p.workcell.robots[0].model, back.workcell.robots[0].model
+    np.testing.assert_allclose(mb.q_min, m.q_min, rtol=1e-12)
+    np.testing.assert_allclose(mb.q_max, m.q_max, rtol=1e-12)
+    np.testing.assert_allclose(mb.qd_max, m.qd_max, rtol=1e-12)
+    np.testing.assert_allclose(back.workcell.robots[0].q_home, [0, 0, 0.2, 0, 0, 0],
+                               rtol=1e-12)
+    np.testing.assert_allclose(back.workcell.robots[0].q_start, [0, 0, 0.1, 0, 0, 0],
+                               rtol=1e-12)
+    np.testing.assert_allclose(back.robots[0].q, p.robots[0].q, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(back.robots[0].X_BT, p.robots[0].X_BT, atol=1e-12)
+
+
+def test_trajectory_csv_prismatic_joint_in_the_file_length_unit():
+    p = slider_plan()
+    header, rows = _rows(p)
+    k = header.index("p.q3")
+    np.testing.assert_allclose([float(r[k]) for r in rows], 10.0 + 20.0 * p.t, rtol=1e-11)
+
+
+def test_joints_npz_says_it_is_si(plan):
+    with np.load(io.BytesIO(joints_npz(plan))) as z:
+        units = str(z["units"])
+        assert z["units"].dtype.kind == "U" and z["units"].shape == ()
+        np.testing.assert_array_equal(z["robot1.q"], plan.robots[0].q)    # rad, not deg
+        np.testing.assert_array_equal(z["X_RP"], plan.X_RP)               # m, not cm
+    assert units.startswith("SI: m, rad, s")
+
+
+# --- trajectory.csv: the vectorised writer gives the text of the row-by-row one ---------
+
+def _trajectory_csv_by_rows(plan):
+    """The former row-by-row writer (revolute joints), the reference for the text."""
+    L = plan.workcell.units.length_factor
+    quat = export.quaternions_from_matrices(plan.X_RP[:, :3, :3])
+    blocks = [plan.X_RP[:, :3, 3] / L, quat]
+    for r in plan.robots:
+        blocks += [r.q, r.status[:, None].astype(float)]
+    data = np.hstack(blocks)
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(export.trajectory_columns(plan))
+    names = np.array(PHASES)[plan.phase]
+    nq = [r.q.shape[1] for r in plan.robots]
+    for k in range(plan.n_samples):
+        row = [f"{plan.t[k]:.6f}", names[k]]
+        vals = data[k]
+        row += [f"{v:.10g}" for v in vals[:7]]
+        j = 7
+        for n in nq:
+            row += [f"{v:.12g}" for v in vals[j:j + n]] + [str(int(vals[j + n]))]
+            j += n + 1
+        w.writerow(row)
+    return buf.getvalue()
+
+
+def test_trajectory_csv_text_equals_the_row_by_row_writer(plan):
+    status = plan.robots[0].status.copy()
+    plan.robots[0].status[3] = 4 | 32          # some status bits, to see them written
+    try:
+        text = trajectory_csv(plan)
+        assert text == _trajectory_csv_by_rows(plan)
+        header, rows = _rows(plan)
+        assert rows[3][header.index("robot1.status")] == "36"
+    finally:
+        plan.robots[0].status[:] = status
+
+
+# --- the report holds summaries only ------------------------------------------------------
+
+class _FakeInterference:
+    """Stands for an interference result: summaries and per-sample arrays."""
+
+    def __init__(self, N):
+        self.N = N
+
+    def to_dict(self):
+        N = self.N
+        return {"length_unit": "m", "clearance": 0.0, "margin": 0.0, "collision_free": True,
+                "min_clearance": {"value": 0.01, "time": 0.5, "sample": 3,
+                                  "pair": ["robot1.tool", "robot2.tool"]},
+                "first_collision": None, "robot_names": ["p"], "link_names": [["a", "tool"]],
+                "collision_samples": [0],
+                "pair_names": [["p.a", "p.tool"]], "t": np.linspace(0, 1, N).tolist(),
+                "min_distance": [0.1] * N, "pair": [0] * N, "per_robot_min": [[0.1] * N],
+                "in_collision": [[False] * N], "collision_links": [[[False] * 7] * N]}
+
+
+class _FakeDynamics:
+    def __init__(self, N):
+        self.N = N
+
+    def to_dict(self):
+        return {"object": {"peak_force": 1.0, "peak_moment": 0.1},
+                "robots": [{"name": "p", "peak_grasp_force": 1.0, "torque_limit_samples": 0,
+                            "joints": [{"joint": f"j{k}", "peak": 1.0} for k in range(6)]}],
+                "tau": [np.zeros((self.N, 6)).tolist()]}
+
+
+@pytest.mark.parametrize("N", [21, 1001])
+def test_report_keeps_only_summaries_of_interference_and_dynamics(N):
+    task = load_task_text(SLIDER_TASK)
+    t = np.linspace(0.0, 1.0, N)
+    p = plan_from_joint_motion(task.workcell, t, [np.zeros((N, 6))])
+    p.interference, p.dynamics = _FakeInterference(N), _FakeDynamics(N)
+    rep = build_report(p)
+    assert set(rep["interference"]) == {"length_unit", "clearance", "margin",
+                                        "collision_free", "min_clearance", "first_collision",
+                                        "robot_names", "link_names", "collision_samples"}
+    assert set(rep["dynamics"]) == {"object", "robots"}
+    # the size of those blocks does not grow with the number of samples
+    size = len(json.dumps(rep["interference"])) + len(json.dumps(rep["dynamics"]))
+    assert size < 1500
+
+
+def test_report_of_example1_is_small(plan):
+    """Example 1 with interference and dynamics: the report is a few kB, with no
+    per-sample list in its interference and dynamics blocks."""
+    assert plan.interference is not None and plan.dynamics is not None
+    d = _strict_json(plan_to_json(plan))
+    assert len(json.dumps(d["report"])) < 20_000
+
+    def longest_list(v):
+        if isinstance(v, dict):
+            return max((longest_list(x) for x in v.values()), default=0)
+        if isinstance(v, list):
+            return max([len(v)] + [longest_list(x) for x in v])
+        return 0
+    for key in ("interference", "dynamics"):
+        assert longest_list(d["report"][key]) < plan.n_samples
+
+
+# --- errors name the target, not the temporary ---------------------------------------
+
+def test_unwritable_target_error_names_the_target(tmp_path):
+    (tmp_path / "file").write_text("x")
+    target = tmp_path / "file" / "v.html"          # its "folder" is a regular file
+    with pytest.raises(OSError) as ei:
+        atomic_write(target, "<html>")
+    assert ei.value.filename == str(target)
+    assert ".tmp" not in str(ei.value)
+    assert _listing(tmp_path) == ["file"]

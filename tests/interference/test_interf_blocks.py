@@ -3,9 +3,9 @@
 The reference below evaluates every pair column at every sample with the plain public
 kernels (``capsule_capsule_distance``, ``capsule_box_distance``,
 ``capsule_plane_distance``) and reduces the full ``(N, P)`` matrix directly; the check
-must give the same per-sample minimum, pair, per-robot minima, collision flags and
-collision links on random configurations of mixed robots, for block sizes that cut
-the samples into many blocks.
+must give the same per-sample minimum, pair, per-robot minima, collision flags,
+collision links and per-category minima on random configurations of mixed robots, for
+block sizes that cut the samples into many blocks.
 """
 
 import tracemalloc
@@ -42,19 +42,23 @@ def _base(angle, p):
     return X
 
 
-def _random_plan(shape="box", N=300, seed=0):
-    """Two Rhinos and a Puma close enough to touch, random joints at every sample."""
+def _random_plan(shape="box", N=300, seed=0, spread=1.0):
+    """Two Rhinos and a Puma close enough to touch, random joints at every sample.
+
+    ``spread`` scales the bases' distances from the first robot (and the obstacle's):
+    with 3 the robots never meet and the floor and self distances are the smallest.
+    """
     rng = np.random.default_rng(seed)
     models = [RHINO, RHINO, PUMA]
-    bases = [_base(0.0, (0.0, 0.0, 0.0)), _base(np.pi, (0.55, 0.05, 0.0)),
-             _base(np.pi / 2, (0.3, -0.75, -0.3))]
+    bases = [_base(0.0, (0.0, 0.0, 0.0)), _base(np.pi, (0.55 * spread, 0.05, 0.0)),
+             _base(np.pi / 2, (0.3, -0.75 * spread, -0.3))]
     size = np.array([0.06, 0.3, 0.04]) if shape == "box" else np.array([0.04, 0.3])
     X_RP0 = _pose(rng, (0.3, 0.0, 0.2), 0.0)
     obj = ObjectSpec("part", 1.0, np.eye(3) * 1e-3, shape, size, X_RP0)
     robots = [RobotPlacement(f"r{i + 1}", m, X, _pose(rng, (0.0, 0.0, 0.0), 0.1),
                              np.zeros(m.n), np.zeros(m.n))
               for i, (m, X) in enumerate(zip(models, bases))]
-    obstacles = [Obstacle("crate", _pose(rng, (0.3, 0.4, 0.1), 0.0, angle=1.0),
+    obstacles = [Obstacle("crate", _pose(rng, (0.3, 0.4 * spread, 0.1), 0.0, angle=1.0),
                           np.array([0.1, 0.08, 0.1]))]
     wc = Workcell("random", robots, obj, floor_z=0.02, obstacles=obstacles)
     t = np.arange(N) * 0.01
@@ -147,9 +151,31 @@ def _reference(plan, clearance, margin, self_collision):
             if o is not None:
                 per_robot[o[0]] = np.minimum(per_robot[o[0]], d)
                 links[o[0]][:, o[1]] |= d < thr
+    categories = {}
+    for cat in ("robot-robot", "robot-object", "environment", "self"):
+        sel = np.array([_category(c[1], c[2]) == cat for c in cols])
+        if not np.any(sel):
+            continue
+        Dc = D[:, sel]
+        m = Dc.min()
+        if not np.isfinite(m):
+            continue
+        k = int(np.flatnonzero((Dc == m).any(axis=1))[0])       # first sample reaching it
+        col = np.flatnonzero(sel)[np.flatnonzero(Dc[k] == m)[0]]    # lowest column there
+        categories[cat] = (m, k, names[col_name[col]])
     return dict(min_distance=dmin, pair=np.where(np.isfinite(dmin), col_name[best], -1),
                 pair_names=names, per_robot_min=per_robot, links=links, P=D.shape[1], D=D,
-                owners=[c[2] for c in cols], col_names=[c[1] for c in cols])
+                owners=[c[2] for c in cols], col_names=[c[1] for c in cols],
+                categories=categories)
+
+
+def _category(names, owners):
+    """Category of a reference column from its names and owners."""
+    if names[1] == "object":
+        return "robot-object"
+    if names[1] == "floor" or names[1].startswith("obstacle:"):
+        return "environment"
+    return "self" if owners[0][0] == owners[1][0] else "robot-robot"
 
 
 def _assert_same(res, ref, thr):
@@ -164,6 +190,19 @@ def _assert_same(res, ref, thr):
     k = int(np.argmin(ref["min_distance"]))
     assert res.min_clearance.sample == k
     assert res.min_clearance.pair == ref["pair_names"][ref["pair"][k]]
+    assert set(res.categories) == set(ref["categories"])
+    for name, (m, k, pair) in ref["categories"].items():
+        ev = res.categories[name]
+        assert ev.value == pytest.approx(m, rel=0, abs=1e-12), name
+        assert (ev.sample, ev.pair, ev.time) == (k, pair, res.t[k]), name
+    # the worst collision is the deepest penetration, with its pair
+    if np.min(ref["min_distance"]) < thr:
+        w = res.worst_collision
+        assert w.value == pytest.approx(np.min(ref["min_distance"]), rel=0, abs=1e-12)
+        assert w.pair == ref["pair_names"][ref["pair"][w.sample]]
+        assert thr - w.value == pytest.approx(np.max(thr - ref["per_robot_min"]), abs=1e-12)
+    else:
+        assert res.worst_collision is None
 
 
 @pytest.mark.parametrize("shape", ["box", "cylinder"])
@@ -183,6 +222,33 @@ def test_blocked_culled_check_equals_dense_reference(monkeypatch, shape, clearan
     monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 37)         # many blocks, a ragged last
     res = check_interference(plan, clearance, margin, self_collision)
     _assert_same(res, ref, thr)
+
+
+def test_category_minima_survive_the_culling(monkeypatch):
+    # robots 1.1 m and more apart: at every sample each robot's nearest is the floor,
+    # its own links or the object, so the per-sample rule alone would skip most
+    # robot-robot pairs (here also the one of the smallest distance over the plan);
+    # the robot-robot minimum must still be the dense one
+    plan = _random_plan("box", N=200, seed=7, spread=2.0)
+    ref = _reference(plan, 0.0, 0.0, True)
+    rr = [c for c, (nm, o) in enumerate(zip(ref["col_names"], ref["owners"]))
+          if _category(nm, o) == "robot-robot"]
+    D_rr = ref["D"][:, rr].min(axis=1)
+    assert np.all(D_rr > ref["per_robot_min"].max(axis=0))      # never a robot's nearest
+    assert ref["categories"]["robot-robot"][0] > 0.3
+    evaluated = []
+    exact = check_mod._cc_exact
+
+    def counting(A, Dv, radius, fi, fj, ci, cj):
+        evaluated.append(len(fi))
+        return exact(A, Dv, radius, fi, fj, ci, cj)
+
+    monkeypatch.setattr(check_mod, "_cc_exact", counting)
+    monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 23)
+    res = check_interference(plan)
+    _assert_same(res, ref, 0.0)
+    # and the culling still works: far fewer exact capsule pairs than the dense count
+    assert sum(evaluated) < 0.2 * len(rr) * len(plan.t)
 
 
 def test_result_does_not_depend_on_the_block_size(monkeypatch):

@@ -117,6 +117,30 @@ def test_first_collision_time_and_links_match_dense_computation():
     assert np.all(res.min_distance[:k] >= 0)
 
 
+def test_worst_collision_is_the_deepest_penetration():
+    wc, plan, (q1, q2), bases, t = _facing_plan(N=51)
+    res = check_interference(plan, clearance=0.01)
+    s1, s2 = _segments(bases[0], q1), _segments(bases[1], q2)
+    brute = [_brute_all(s1[m], s2[m]) for m in range(len(t))]
+    d = np.array([b[0] for b in brute])
+    step = 0.2286 / (POINTS - 1)                 # brute force is at most this much high
+    w, fc = res.worst_collision, res.first_collision
+    assert w is not None and w.sample != fc.sample
+    # deepest: no sample goes deeper, by the brute-force distances
+    assert w.value <= d.min() + 1e-9 and d.min() - w.value <= step
+    assert d[w.sample] - w.value <= step
+    i, j = brute[w.sample][1]
+    assert w.pair == (f"robot1.{LINKS[i]}", f"robot2.{LINKS[j]}")
+    lines = res.summary_lines(wc.units)
+    pen = (0.01 - w.value) * 100
+    assert (f"  COLLISION worst at t = {w.time:.4g} s: {w.pair[0]} / {w.pair[1]}, distance "
+            f"{w.value * 100:.4g} cm (penetration {pen:.4g} cm)") in lines
+    data = json.loads(json.dumps(res.to_dict(wc.units)))
+    assert data["worst_collision"]["sample"] == w.sample
+    assert data["worst_collision"]["value"] == pytest.approx(w.value * 100)
+    assert data["categories"]["robot-robot"]["value"] == pytest.approx(w.value * 100)
+
+
 def test_per_sample_distances_match_brute_force_and_status_bits():
     wc, plan, (q1, q2), bases, t = _facing_plan(N=21)
     res = check_interference(plan, clearance=0.01, margin=0.005)
@@ -160,18 +184,37 @@ def test_clear_motion_reports_min_clearance_and_no_collision():
     assert res.min_clearance.pair == ("robot1.tool_pitch", "robot2.tool_pitch")
     lines = res.summary_lines(wc.units)
     assert f"{gap * 100:.4g} cm" in lines[0]
-    assert "no collision" in lines[2]
+    assert lines[1] == "  collision when a distance < clearance + margin = 0 cm"
+    assert f"  clearance robot-robot {gap * 100:.4g} cm at t = 0.00 s (robot1.tool_pitch / " \
+           "robot2.tool_pitch)" in lines
+    assert "  no collision" in lines
+    assert not any("COLLISION" in ln or "clearance self" in ln for ln in lines)
     data = json.loads(json.dumps(res.to_dict(wc.units)))
     assert data["length_unit"] == "cm"
-    assert data["first_collision"] is None
+    assert data["first_collision"] is None and data["worst_collision"] is None
     assert data["min_clearance"]["value"] == pytest.approx(gap * 100)
     assert len(data["min_distance"]) == 11
+    assert set(data["categories"]) == {"robot-robot", "robot-object"}    # no floor, no self
+    assert data["categories"]["robot-robot"] == {
+        "value": pytest.approx(gap * 100), "time": 0.0, "sample": 0,
+        "pair": ["robot1.tool_pitch", "robot2.tool_pitch"]}
     # with the floor at z = 0 the nearest is the gripper over the floor: the tool tip
     # is 9.21 cm up (the published check value) and the gripper's radius 2.5 cm
     wc.floor_z = 0.0
     res = check_interference(plan, self_collision=False)
     assert res.min_clearance.value == pytest.approx(0.0921 - 0.025, abs=1e-4)
     assert res.min_clearance.pair == ("robot1.tool_roll", "floor")
+    # the headline is now the floor; the robot-robot line still gives the arms' gap
+    env, rr = res.categories["environment"], res.categories["robot-robot"]
+    assert env.value == res.min_clearance.value and env.pair == ("robot1.tool_roll", "floor")
+    assert rr.value == pytest.approx(gap, abs=1e-9)
+    assert rr.pair == ("robot1.tool_pitch", "robot2.tool_pitch")
+    lines = res.summary_lines(wc.units)
+    assert f"  clearance environment {(0.0921 - 0.025) * 100:.3g}" in "\n".join(lines)
+    res = check_interference(plan, clearance=0.01, margin=0.005, self_collision=False)
+    assert res.summary_lines(wc.units)[1] == ("  collision when a distance < clearance + "
+                                              "margin = 1 cm + 0.5 cm = 1.5 cm")
+    assert res.to_dict(wc.units)["threshold"] == pytest.approx(1.5)
 
 
 # --- self collision -----------------------------------------------------------------

@@ -1,7 +1,10 @@
 """Exports of a plan: ``trajectory.csv``, ``plan.json``, ``joints.npz``.
 
 Lengths are written in the task file's declared length unit, joint values in radians
-(metres for prismatic joints) as the column names say; ``plan.json`` states its units.
+(revolute) or that length unit (prismatic), everywhere in ``trajectory.csv`` and
+``plan.json`` except ``plan.json``'s ``report`` block and torques, which are SI (m, rad,
+s, kg, N, N m); ``plan.json`` states this in its ``units``. ``joints.npz`` is SI
+throughout and says so in its ``units`` entry.
 Every file is written completely or not at all: to a temporary file in the same
 folder, then renamed over the target (:func:`atomic_write`); a set of files is first
 written to temporaries and renamed together (:class:`AtomicFileSet`).
@@ -25,6 +28,13 @@ from coopsim.spatial import quaternions_from_matrices
 
 FORMAT = "coopsim.plan"
 FORMAT_VERSION = 1
+#: Units of ``plan.json``'s ``report`` block (:func:`coopsim.planning.report.build_report`).
+REPORT_UNITS = "SI: m, rad, s, kg, N, N m"
+#: Units of the joint torques ``tau`` (plan.json and joints.npz).
+TAU_UNITS = "N m (revolute) or N (prismatic)"
+#: The ``units`` entry of ``joints.npz``.
+NPZ_UNITS = ("SI: m, rad, s, kg, N, N m; joint values in rad (revolute) or m (prismatic), "
+             "tau in N m (revolute) or N (prismatic)")
 
 
 class AtomicFileSet:
@@ -34,12 +44,23 @@ class AtomicFileSet:
         self._pending: list[tuple[str, Path]] = []
 
     def path_for(self, target) -> str:
+        """A new temporary file next to ``target``, renamed over it on :meth:`commit`.
+
+        Raises
+        ------
+        OSError
+            If the folder cannot be created or written; its ``filename`` is ``target``
+            (not the temporary's name, which means nothing to the user).
+        """
         target = Path(target)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        # the temporary keeps the target's suffix: writers that pick the format from the
-        # name (matplotlib's savefig) must see ".png", not ".tmp"
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=f".tmp{target.suffix}",
-                                   dir=target.parent)
+        try:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            # the temporary keeps the target's suffix: writers that pick the format from
+            # the name (matplotlib's savefig) must see ".png", not ".tmp"
+            fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.",
+                                       suffix=f".tmp{target.suffix}", dir=target.parent)
+        except OSError as exc:
+            raise OSError(exc.errno, exc.strerror or str(exc), str(target)) from None
         os.close(fd)
         # mkstemp makes the file private (0600); give it the mode a plain open() would
         mask = os.umask(0o022)
@@ -61,8 +82,11 @@ class AtomicFileSet:
         os.umask(mask)
         for tmp, target in self._pending:
             # a writer may have replaced our temporary by one of its own (mode 0600)
-            os.chmod(tmp, 0o666 & ~mask)
-            os.replace(tmp, target)
+            try:
+                os.chmod(tmp, 0o666 & ~mask)
+                os.replace(tmp, target)
+            except OSError as exc:
+                raise OSError(exc.errno, exc.strerror or str(exc), str(target)) from None
             done.append(target)
         self._pending = []
         return done
@@ -105,29 +129,36 @@ def trajectory_columns(plan: Plan) -> list[str]:
 
 
 def trajectory_csv(plan: Plan) -> str:
-    """One row per sample: time, phase, object pose (file length unit + quaternion),
-    joints of every robot (rad / m) and its status bits."""
+    """``trajectory.csv`` text: one row per sample.
+
+    Columns (:func:`trajectory_columns`): time (s, ``%.6f``), phase name, object position
+    (file length unit) and quaternion xyzw (``%.10g``), the joints of every robot (rad or
+    the file's length unit, ``%.12g``) and its status bits (integer).
+    """
     L = plan.workcell.units.length_factor
+    N = plan.n_samples
     quat = quaternions_from_matrices(plan.X_RP[:, :3, :3])
-    blocks = [plan.X_RP[:, :3, 3] / L, quat]
-    for r in plan.robots:
-        blocks += [r.q, r.status[:, None].astype(float)]
-    data = np.hstack(blocks)
+    # one object table (N, ncols) formatted by a single %-operation on a repeated row
+    # format: no per-sample Python loop (np.savetxt formats row by row in Python)
+    cols = [plan.t, np.array(PHASES, dtype=object)[plan.phase]]
+    cols += list((plan.X_RP[:, :3, 3] / L).T) + list(quat.T)
+    fmt = ["%.6f", "%s"] + ["%.10g"] * 7
+    for r, rp in zip(plan.robots, plan.workcell.robots):
+        pf = _joint_factor(rp.model, L)
+        cols += list((r.q * pf).T) + [r.status.astype(np.int64)]
+        fmt += ["%.12g"] * r.q.shape[1] + ["%d"]
+    table = np.empty((N, len(cols)), dtype=object)
+    for k, c in enumerate(cols):
+        table[:, k] = c.tolist() if isinstance(c, np.ndarray) and c.dtype != object else c
     buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(trajectory_columns(plan))
-    names = np.array(PHASES)[plan.phase]
-    nq = [r.q.shape[1] for r in plan.robots]
-    for k in range(plan.n_samples):
-        row = [f"{plan.t[k]:.6f}", names[k]]
-        vals = data[k]
-        row += [f"{v:.10g}" for v in vals[:7]]
-        j = 7
-        for n in nq:
-            row += [f"{v:.12g}" for v in vals[j:j + n]] + [str(int(vals[j + n]))]
-            j += n + 1
-        w.writerow(row)
+    csv.writer(buf, lineterminator="\n").writerow(trajectory_columns(plan))
+    buf.write((",".join(fmt) + "\n") * N % tuple(table.ravel().tolist()))
     return buf.getvalue()
+
+
+def _joint_factor(model, L) -> np.ndarray:
+    """(n,) factor from SI joint values to the file's: 1 (rad) or 1 / L (prismatic)."""
+    return np.where(model.is_revolute, 1.0, 1.0 / L)
 
 
 def _mat(X, L):
@@ -144,17 +175,18 @@ def plan_to_dict(plan: Plan) -> dict:
     robots_wc = []
     for rp in wc.robots:
         m = rp.model
+        pf = _joint_factor(m, L)    # SI joint value -> file unit
         robots_wc.append({
             "name": rp.name, "model": m.name, "model_source": m.source, "color": rp.color,
             "X_RB": _mat(rp.X_RB, L).tolist(), "X_PT": _mat(rp.X_PT, L).tolist(),
-            "q_home": rp.q_home.tolist(), "q_start": rp.q_start.tolist(),
+            "q_home": (rp.q_home * pf).tolist(), "q_start": (rp.q_start * pf).tolist(),
             "joints": [{"name": nm, "type": tp, "a": a / L, "alpha": al, "d": d / L,
                         "theta": th, "q_min": lo, "q_max": hi,
                         "qd_max": None if not np.isfinite(v) else v,
                         "link_radius": r / L}
                        for nm, tp, a, al, d, th, lo, hi, v, r in zip(
-                           m.joint_names, m.joint_types, m.a, m.alpha, m.d, m.theta, m.q_min,
-                           m.q_max, m.qd_max, m.link_radius)],
+                           m.joint_names, m.joint_types, m.a, m.alpha, m.d, m.theta,
+                           m.q_min * pf, m.q_max * pf, m.qd_max * pf, m.link_radius)],
             "convention": m.convention, "X_base": _mat(m.X_base, L).tolist(),
             "X_tool": _mat(m.X_tool, L).tolist(),
             "tool_length": m.tool_length / L, "tool_radius": m.tool_radius / L,
@@ -167,8 +199,11 @@ def plan_to_dict(plan: Plan) -> dict:
         "format": FORMAT, "version": FORMAT_VERSION, "task": plan.task_name,
         "units": {"length": u.length, "angle": "rad", "time": "s", "mass": "kg",
                   "inertia": "kg m^2", "declared": u.as_dict(),
-                  "note": "lengths in the task file's length unit; joint values in rad "
-                          "(revolute) or that length unit (prismatic); angles in rad"},
+                  "joint": f"rad (revolute) or {u.length} (prismatic)",
+                  "tau": TAU_UNITS, "report": REPORT_UNITS,
+                  "note": f"lengths in {u.length}, joint values (q, qd, qdd, limits, home, "
+                          f"start) in rad or {u.length}, angles in rad; except 'report' "
+                          "and 'tau', which are SI"},
         "workcell": {"name": wc.name, "source": wc.source, "robots": robots_wc, "object": obj,
                      "floor_z": None if wc.floor_z is None else wc.floor_z / L,
                      "gravity": (wc.gravity / L).tolist(),
@@ -185,7 +220,7 @@ def plan_to_dict(plan: Plan) -> dict:
         "report": plan.report,
     }
     for i, r in enumerate(plan.robots):
-        pf = np.where(wc.robots[i].model.is_revolute, 1.0, 1.0 / L)
+        pf = _joint_factor(wc.robots[i].model, L)
         d["robots"].append({
             "name": r.name, "q": (r.q * pf).tolist(), "qd": (r.qd * pf).tolist(),
             "qdd": (r.qdd * pf).tolist(), "status": r.status.astype(int).tolist(),
@@ -231,8 +266,9 @@ def _json_default(o):
 
 
 def joints_npz(plan: Plan) -> bytes:
-    arrays = {"t": plan.t, "phase": plan.phase, "phase_names": np.array(PHASES),
-              "X_RP": plan.X_RP}
+    """``joints.npz`` bytes: SI arrays (its ``units`` entry says so)."""
+    arrays = {"units": np.array(NPZ_UNITS), "t": plan.t, "phase": plan.phase,
+              "phase_names": np.array(PHASES), "X_RP": plan.X_RP}
     for r in plan.robots:
         arrays[f"{r.name}.q"] = r.q
         arrays[f"{r.name}.qd"] = r.qd
@@ -299,11 +335,14 @@ def load_plan_json(path) -> Plan:
             js = r["joints"]
             n = len(js)
             f = lambda k: np.array([j[k] for j in js], dtype=float)  # noqa: E731
+            # joint values are in rad (revolute) or the file's length unit (prismatic)
+            pf = np.where([j["type"] == "revolute" for j in js], 1.0, L)
             model = RobotModel(
                 name=r["model"], joint_names=tuple(j["name"] for j in js),
                 joint_types=tuple(j["type"] for j in js), a=f("a") * L, alpha=f("alpha"),
-                d=f("d") * L, theta=f("theta"), q_min=f("q_min"), q_max=f("q_max"),
-                qd_max=np.array([np.inf if j["qd_max"] is None else j["qd_max"] for j in js]),
+                d=f("d") * L, theta=f("theta"), q_min=f("q_min") * pf, q_max=f("q_max") * pf,
+                qd_max=np.array([np.inf if j["qd_max"] is None else j["qd_max"]
+                                 for j in js], dtype=float) * pf,
                 tau_max=np.full(n, np.inf), link_mass=np.zeros(n), link_com=np.zeros((n, 3)),
                 link_inertia=np.zeros((n, 3, 3)), link_radius=f("link_radius") * L,
                 gear_ratio=np.ones(n), encoder_counts=np.ones(n), motor_inertia=np.zeros(n),
@@ -311,7 +350,8 @@ def load_plan_json(path) -> Plan:
                 X_base=mat(r["X_base"]), X_tool=mat(r["X_tool"]), convention=r["convention"],
                 units=u, tool_length=r["tool_length"] * L, tool_radius=r["tool_radius"] * L)
             placements.append(RobotPlacement(r["name"], model, mat(r["X_RB"]), mat(r["X_PT"]),
-                                             np.array(r["q_home"]), np.array(r["q_start"]),
+                                             np.array(r["q_home"], dtype=float) * pf,
+                                             np.array(r["q_start"], dtype=float) * pf,
                                              r.get("color")))
         o = wd["object"]
         obj = ObjectSpec(o["name"], o["mass"], np.array(o["inertia"]), o["shape"],

@@ -5,7 +5,8 @@ Accepted forms (lengths in the file's length unit, angles in its angle unit):
 - the paper's 3x4 ``[R | p]`` rows: ``[[r11, r12, r13, px], [..], [..]]``
 - a full 4x4 matrix (last row ``[0, 0, 0, 1]``)
 - a mapping with ``position: [x, y, z]`` and at most one of
-  ``euler: [a, b, c]`` (with optional ``convention:``, default intrinsic ``ZYX``),
+  ``euler: [a, b, c]`` (with optional ``convention:``, default intrinsic ``ZYX``;
+  ``convention`` without ``euler`` is an error),
   ``axis_angle: [ax, ay, az, angle]``, ``quaternion: [x, y, z, w]``,
   ``rotation: [[3x3]]``
 - the string ``identity``
@@ -50,6 +51,9 @@ def frame_from_value(value, units: Units) -> np.ndarray:
         given = [k for k in ("euler", "axis_angle", "quaternion", "rotation") if k in value]
         if len(given) > 1:
             raise InputError(f"give only one rotation, got {given}")
+        if "convention" in value and given != ["euler"]:
+            raise InputError("convention is only used with euler angles: add euler: [a, b, c] "
+                             "or remove convention", "convention")
         p = _numbers(value.get("position", [0, 0, 0]), (3,), "position") * L
         try:
             if not given:

@@ -10,6 +10,7 @@ The format is documented in docs/task-format.md.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 from typing import Literal
 
@@ -21,9 +22,11 @@ from coopsim.fileio.frames import frame_from_value
 from coopsim.fileio.model_file import inertia_from_value, load_model
 from coopsim.fileio.units import Units
 from coopsim.fileio.yamlsrc import Source, join, load_yaml, load_yaml_text, pydantic_to_input_error
-from coopsim.planning.task import Phase, PhaseTiming, Task, ViaSpec
+from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task, ViaSpec
 from coopsim.planning.workcell import Obstacle, ObjectSpec, RobotPlacement, Workcell
 from coopsim.spatial import matrices_from_axis_angle, transforms_from
+from coopsim.trajectory.path import CartesianPath, ViaPoint
+from coopsim.trajectory.timelaw import Timing
 
 Number = float
 
@@ -73,7 +76,7 @@ class TimingEntry(_S):
     T2: Number | None = None
     Tf: Number | None = None
     duration: Number | None = None
-    accel_fraction: Number = 0.25
+    accel_fraction: Number | None = None
     v_max: Number | None = None
     a_max: Number | None = None
     w_max: Number | None = None
@@ -111,8 +114,21 @@ class TaskEntry(_S):
     phases: list[dict]
 
 
-#: Back-off of the pre-grasp pose along the tool axis when none is given (m).
-DEFAULT_APPROACH = 0.05
+#: Dwell of the ``release`` phase when no duration is given (s, whatever the file's unit).
+DEFAULT_RELEASE = 0.5
+#: Share of a ``duration`` spent accelerating (and decelerating) when none is given.
+DEFAULT_ACCEL_FRACTION = 0.25
+#: Highest accepted ``rate`` (samples per second).
+MAX_RATE = 100_000.0
+#: Most samples a task may ask for, counted from the durations the file gives (the
+#: automatic durations are only known when planning). A plan of two 5-joint robots
+#: holds about 4 kB per sample, so this is about 4 GB.
+MAX_SAMPLES = 1_000_000
+#: A viewer colour.
+_COLOR = re.compile(r"#[0-9a-fA-F]{6}")
+#: Limits of a via point, as the trajectory layer names them (``vias[k].a_max``).
+_LIMIT_FIELD = re.compile(r"(vias\[\d+\])\.(v_max|a_max|w_max|alpha_max)$")
+_EXCLUSIVE_TIMING = "give either times (T1, T2, Tf) or duration, or limits, not both"
 
 PHASE_KINDS = ("home", "single", "cooperation", "release", "retreat", "return")
 _PHASE_KEYS = {
@@ -164,28 +180,46 @@ def _frame(value, units: Units, src: Source, path: str, required=True) -> np.nda
         raise src.wrap(exc, path) from None
 
 
+def _accel_fraction(value, src: Source, path: str) -> float:
+    """``accel_fraction`` of a ``duration``: within [0, 0.5] (T1 <= T2)."""
+    if value is None:
+        return DEFAULT_ACCEL_FRACTION
+    frac = _finite(value, src, path)
+    if not 0 <= frac <= 0.5:
+        raise src.error(f"accel_fraction must be within [0, 0.5], got {frac:g}", path)
+    return frac
+
+
 def _timing(entry: dict | None, src: Source, path: str, units: Units,
-            default_duration: float | None = None) -> PhaseTiming:
-    """Phase timing from ``duration`` (+ ``accel_fraction``) or ``timing: {T1, T2, Tf}``."""
+            duration_key: str = "duration", timing_key: str = "timing",
+            fraction_key: str | None = "accel_fraction") -> PhaseTiming:
+    """Phase timing from ``duration`` (+ ``accel_fraction``) or ``timing: {T1, T2, Tf}``.
+
+    The keys are named by the caller (``approach_duration``/``approach_timing`` for the
+    straight line of a ``single`` phase), so that errors name the field as written.
+    Neither given: automatic timing (``PhaseTiming()``).
+    """
     entry = entry or {}
-    tf = entry.get("timing")
+    tf = entry.get(timing_key)
     T = units.time_factor
+    tp = join(path, timing_key)
+    if fraction_key is not None and fraction_key in entry and duration_key not in entry:
+        raise src.error(f"{fraction_key} is only used with {duration_key}",
+                        join(path, fraction_key))
     if tf is not None:
+        if duration_key in entry:
+            raise src.error(f"give either {duration_key} or {timing_key}, not both", tp)
         if not isinstance(tf, dict):
-            raise src.error("timing must be a mapping {T1, T2, Tf}", join(path, "timing"))
+            raise src.error(f"{timing_key} must be a mapping {{T1, T2, Tf}}", tp)
         for key in tf:
             if key not in ("T1", "T2", "Tf"):
-                raise src.error("unknown field (use T1, T2, Tf)", join(join(path, "timing"), key))
-        return _explicit_times(tf, src, join(path, "timing"), T)
-    if "duration" in entry:
-        D = _finite(entry["duration"], src, join(path, "duration"), nonneg=True) * T
-        frac = _finite(entry.get("accel_fraction", 0.25), src, join(path, "accel_fraction"))
-        if not 0 <= frac <= 0.5:
-            raise src.error(f"accel_fraction must be within [0, 0.5], got {frac}",
-                            join(path, "accel_fraction"))
+                raise src.error("unknown field (use T1, T2, Tf)", join(tp, key))
+        return _explicit_times(tf, src, tp, T)
+    if duration_key in entry:
+        D = _finite(entry[duration_key], src, join(path, duration_key), nonneg=True) * T
+        frac = (DEFAULT_ACCEL_FRACTION if fraction_key is None else
+                _accel_fraction(entry.get(fraction_key), src, join(path, fraction_key)))
         return PhaseTiming.from_duration(D, frac)
-    if default_duration is not None:
-        return PhaseTiming.from_duration(default_duration)
     return PhaseTiming()
 
 
@@ -265,9 +299,9 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell") 
                     f"joint {k + 1} ({model.joint_names[k]}) = {qv[k] / f:g} is outside its "
                     f"limits [{model.q_min[k] / f:g}, {model.q_max[k] / f:g}]",
                     join(join(p, nm), k))
-        if r.color is not None and not (isinstance(r.color, str) and len(r.color) == 7
-                                        and r.color.startswith("#")):
-            raise src.error(f"color must be '#rrggbb', got {r.color!r}", join(p, "color"))
+        if r.color is not None and not _COLOR.fullmatch(r.color):
+            raise src.error(f"color must be '#rrggbb' (# and 6 hex digits), got {r.color!r}",
+                            join(p, "color"))
         robots.append(RobotPlacement(r.name, model, X_RB, X_PT, q_home, q_start, r.color))
     o = w.object
     op = join(path, "object")
@@ -340,13 +374,25 @@ def _via(entry, prev_X, units, src, path) -> ViaSpec:
     elif v.timing is not None:
         t = v.timing
         tp = join(path, "timing")
-        if t.Tf is not None or t.T1 is not None or t.T2 is not None:
+        given = [k for k in ("T1", "T2", "Tf", "duration", "v_max", "a_max", "w_max",
+                             "alpha_max") if getattr(t, k) is not None]
+        kinds = {"times" if k in ("T1", "T2", "Tf") else "limits" if k.endswith("_max")
+                 else k for k in given}
+        if len(kinds) > 1:
+            # name the first field of the second kind written: the one that conflicts
+            second = next(k for k in given if k not in ("T1", "T2", "Tf")) \
+                if "times" in kinds else next(k for k in given if k.endswith("_max"))
+            raise src.error(_EXCLUSIVE_TIMING, join(tp, second))
+        if t.accel_fraction is not None and t.duration is None:
+            raise src.error("accel_fraction is only used with duration",
+                            join(tp, "accel_fraction"))
+        if "times" in kinds:
             tim = _explicit_times({k: getattr(t, k) for k in ("T1", "T2", "Tf")
                                    if getattr(t, k) is not None}, src, tp, units.time_factor)
         elif t.duration is not None:
             tim = PhaseTiming.from_duration(
                 _finite(t.duration, src, join(tp, "duration"), positive=True) * units.time_factor,
-                t.accel_fraction)
+                _accel_fraction(t.accel_fraction, src, join(tp, "accel_fraction")))
         else:
             L, A, T = units.length_factor, units.angle_factor, units.time_factor
             for k, fac in (("v_max", L / T), ("a_max", L / T ** 2), ("w_max", A / T),
@@ -381,17 +427,15 @@ def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
     if kind in ("home", "return", "retreat"):
         ph.timing = _timing(body, src, p, units)
     if kind == "release":
-        D = _finite(body.get("duration", 0.5), src, join(p, "duration"), nonneg=True)
-        ph.timing = PhaseTiming(0.0, 0.0, D * units.time_factor) if D > 0 else PhaseTiming(0, 0, 0)
+        # the default is in seconds, not in the file's time unit
+        D = (_finite(body["duration"], src, join(p, "duration"), nonneg=True) * units.time_factor
+             if "duration" in body else DEFAULT_RELEASE)
+        ph.timing = PhaseTiming(0.0, 0.0, D)
     if kind == "single":
         ph.timing = _timing({k: body[k] for k in ("duration", "timing", "accel_fraction")
                              if k in body}, src, p, units)
-        at = {}
-        if "approach_duration" in body:
-            at["duration"] = body["approach_duration"]
-        if "approach_timing" in body:
-            at["timing"] = body["approach_timing"]
-        ph.approach_timing = _timing(at, src, p, units)
+        ph.approach_timing = _timing(body, src, p, units, "approach_duration",
+                                     "approach_timing", None)
         ph.distance = _finite(body.get("approach", DEFAULT_APPROACH / L), src,
                               join(p, "approach"), nonneg=True) * L
     if kind == "retreat":
@@ -414,6 +458,9 @@ def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
         except InputError as exc:
             raise src.error(exc.message, join(p, "convention")) from None
         if "blend_time" in body:
+            if ph.mode != "blend":
+                raise src.error(f"blend_time needs mode: blend (mode is {ph.mode})",
+                                join(p, "blend_time"))
             ph.blend_time = _finite(body["blend_time"], src, join(p, "blend_time"),
                                     positive=True) * units.time_factor
         vias = body.get("vias")
@@ -425,6 +472,53 @@ def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
             ph.vias.append(v)
             prev = v.X
     return ph
+
+
+def _check_path(ph: Phase, X_start: np.ndarray, src: Source, path: str) -> CartesianPath:
+    """Build the cooperation phase's :class:`CartesianPath` as the planner will, so that
+    every check of the trajectory layer (a speed limit without its acceleration limit, a
+    rotation with only position limits...) is reported now, with the file and line.
+
+    ``X_start`` is the path's start frame: the object's start pose, or the leader's tool
+    frame at its grasp in leader-follower mode. Limits, which the trajectory layer names
+    ``vias[k].a_max``, are reported where the file writes them: ``vias[k].timing.a_max``.
+    """
+    vias = [ViaPoint(v.X, timing=None if v.timing is None else
+                     Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
+                     v_max=v.v_max, a_max=v.a_max, w_max=v.w_max, alpha_max=v.alpha_max,
+                     name=v.name) for v in ph.vias]
+    kw = {} if ph.blend_time is None else {"blend_time": ph.blend_time}
+    try:
+        return CartesianPath(X_start, vias, mode=ph.mode, rotation=ph.rotation,
+                             convention=ph.convention, **kw)
+    except InputError as exc:
+        field = _LIMIT_FIELD.sub(r"\1.timing.\2", exc.field or "")
+        raise src.error(exc.message, join(path, field) if field else path) from None
+
+
+def given_duration(phases: list[Phase], path_duration: float = 0.0) -> float:
+    """Sum of the durations a task's phases fix before planning (s).
+
+    ``path_duration`` is the cooperation path's duration (via points timed by limits
+    included, blends overlapping), which the phase's own fields do not hold. Joint
+    moves and straight lines without a timing get theirs from the planner and count 0,
+    so this is a lower bound of the plan's duration.
+    """
+    total = float(path_duration)
+    for ph in phases:
+        for tm in (ph.timing, ph.approach_timing):
+            if tm.Tf is not None:
+                total += tm.Tf
+    return total
+
+
+def _check_sample_count(phases: list[Phase], path_duration: float, rate: float,
+                        src: Source) -> None:
+    total = given_duration(phases, path_duration)
+    n = rate * total
+    if n > MAX_SAMPLES:
+        raise src.error(f"rate {rate:g} samples/s over the {total:g} s the phases give makes "
+                        f"{n:.3g} samples, more than the limit of {MAX_SAMPLES}", "rate")
 
 
 def task_from_data(data, src: Source) -> Task:
@@ -444,9 +538,10 @@ def task_from_data(data, src: Source) -> Task:
         wpath = ""
         if isinstance(wdata, dict) and "workcell" in wdata:
             wdata, wpath = wdata["workcell"], "workcell"
-    wc = workcell_from_data(wdata, wsrc, units, wpath) if wpath else \
-        workcell_from_data(wdata, wsrc, units, "")
+    wc = workcell_from_data(wdata, wsrc, units, wpath)
     rate = _finite(t.rate, src, "rate", positive=True)
+    if rate > MAX_RATE:
+        raise src.error(f"rate {rate:g} samples/s is above the limit of {MAX_RATE:g}", "rate")
     leader = t.leader
     if leader is not None and leader not in wc.robot_names:
         raise src.error(f"unknown robot {leader!r}: the workcell has {', '.join(wc.robot_names)}",
@@ -456,8 +551,12 @@ def task_from_data(data, src: Source) -> Task:
         X_start = X_start @ wc.robot(leader).X_PT
     phases = []
     kinds = []
+    path_duration = 0.0
     for i, pe in enumerate(t.phases):
         ph = _phase(pe, units, src, join("phases", i), wc, X_start)
+        if ph.kind == "cooperation":
+            path = _check_path(ph, X_start, src, join(join("phases", i), "cooperation"))
+            path_duration += path.duration
         if ph.kind in kinds:
             raise src.error(f"phase {ph.kind!r} appears twice", join("phases", i))
         if kinds and PHASE_KINDS.index(ph.kind) < PHASE_KINDS.index(kinds[-1]):
@@ -467,6 +566,7 @@ def task_from_data(data, src: Source) -> Task:
         phases.append(ph)
     if "cooperation" not in kinds:
         raise src.error("a task needs a cooperation phase", "phases")
+    _check_sample_count(phases, path_duration, rate, src)
     sf = _finite(t.speed_fraction, src, "speed_fraction", positive=True)
     if sf > 1:
         raise src.error(f"speed_fraction must be within (0, 1], got {sf}", "speed_fraction")

@@ -41,15 +41,25 @@ distance from the capsule segment's bounding box (in the box frame) to the box,
 minus the radius. The exact distance is computed unless
 
     lb > (smallest exact distance found so far for each robot of the pair) and
+    lb > (smallest exact distance found so far in the pair's category over the plan) and
     lb >= clearance + margin
 
 (with a :data:`CULL_SLACK` allowance for rounding). A pair skipped that way is
-farther than a distance already found for each of its robots and is not in
-collision, so it can change none of the outputs: ``min_distance``, ``pair`` (ties
-go to the lowest column, as in a dense argmin), ``per_robot_min``,
-``in_collision`` and ``collision_links`` are exactly those of evaluating every pair
-at every sample (the tests compare with such a dense reference). Only the
-distances of skipped pairs are never known; the result does not hold them.
+farther than a distance already found for each of its robots and in its category,
+and is not in collision, so it can change none of the outputs: ``min_distance``,
+``pair`` (ties go to the lowest column, as in a dense argmin), ``per_robot_min``,
+``in_collision``, ``collision_links`` and the per-category minima ``categories``
+are exactly those of evaluating every pair at every sample (the tests compare with
+such a dense reference). Only the distances of skipped pairs are never known; the
+result does not hold them.
+
+Categories (:data:`CATEGORIES`): ``"robot-robot"`` links of two different robots,
+``"robot-object"`` a robot against the carried object, ``"environment"`` the floor
+and the obstacles, ``"self"`` two links of one robot. So that the category term
+culls from the first block on, each culled kind is evaluated in two passes: first
+the entries the other terms (and the running category minimum) keep, plus the entry
+of smallest bound; then the remaining entries whose bound is not above the category
+minimum those gave.
 """
 
 from __future__ import annotations
@@ -82,6 +92,12 @@ PAIR_BLOCK = 1 << 18
 #: than this (m): far above the rounding of the bounds and of the exact kernels.
 CULL_SLACK = 1e-9
 
+#: Pair categories reported separately (see the module notes), in report order.
+CATEGORIES = ("robot-robot", "robot-object", "environment", "self")
+
+# category index of each kind of pair group
+_KIND_CATEGORY = {"robots": 0, "object": 1, "plane": 2, "box": 2, "self": 3}
+
 
 @dataclass(frozen=True)
 class ClearanceEvent:
@@ -113,6 +129,11 @@ class InterferenceResult:
     link_names : per robot the ``n + 1`` link names (joint names, then ``"tool"``)
     min_clearance : the smallest distance over the plan, or None when nothing is checked
     first_collision : the first sample in collision (its smallest pair), or None
+    worst_collision : the sample of deepest penetration (smallest distance below
+        ``clearance + margin``) and its pair, or None
+    categories : ``{category: ClearanceEvent}`` for each of :data:`CATEGORIES` with a
+        pair checked: the smallest distance of that category over the plan, its
+        first sample and pair (lowest column on a tie)
     clearance, margin : the thresholds used (m)
     """
 
@@ -131,6 +152,8 @@ class InterferenceResult:
     margin: float = 0.0
     n_pairs_checked: int = 0
     notes: list = field(default_factory=list)
+    worst_collision: ClearanceEvent | None = None
+    categories: dict = field(default_factory=dict)
 
     @property
     def threshold(self) -> float:
@@ -154,10 +177,14 @@ class InterferenceResult:
             "length_unit": unit,
             "clearance": self.clearance / f,
             "margin": self.margin / f,
+            "threshold": self.threshold / f,
             "collision_free": self.collision_free,
             "min_clearance": None if self.min_clearance is None else self.min_clearance.to_dict(f),
             "first_collision": (None if self.first_collision is None
                                 else self.first_collision.to_dict(f)),
+            "worst_collision": (None if self.worst_collision is None
+                                else self.worst_collision.to_dict(f)),
+            "categories": {name: ev.to_dict(f) for name, ev in self.categories.items()},
             "pair_names": [list(p) for p in self.pair_names],
             "robot_names": list(self.robot_names),
             "link_names": [list(n) for n in self.link_names],
@@ -171,25 +198,44 @@ class InterferenceResult:
         }
 
     def summary_lines(self, units=None) -> list[str]:
-        """Report lines, lengths in ``units.length`` (metres when None)."""
+        """Report lines, lengths in ``units.length`` (metres when None).
+
+        The overall minimum, what counts as a collision, one line per category
+        (:data:`CATEGORIES`) present, the first and the worst collision, per robot
+        its smallest distance.
+        """
         f = 1.0 if units is None else units.length_factor
         u = "m" if units is None else units.length
-        lines = []
+
+        def length(v):
+            return f"{v / f:.4g} {u}"
+
         if self.min_clearance is None:
             return ["interference: nothing to check"]
         mc = self.min_clearance
-        lines.append(f"interference: minimum clearance {mc.value / f:.4g} {u} at t = "
-                     f"{mc.time:.4g} s between {mc.pair[0]} and {mc.pair[1]}")
-        lines.append(f"  required gap {self.clearance / f:.4g} {u} + margin "
-                     f"{self.margin / f:.4g} {u}")
+        lines = [f"interference: minimum clearance {length(mc.value)} at t = {mc.time:.4g} s "
+                 f"between {mc.pair[0]} and {mc.pair[1]}"]
+        rule = "  collision when a distance < clearance + margin = "
+        if self.clearance or self.margin:
+            rule += f"{length(self.clearance)} + {length(self.margin)} = "
+        lines.append(rule + length(self.threshold))
+        for name in CATEGORIES:
+            ev = self.categories.get(name)
+            if ev is not None:
+                lines.append(f"  clearance {name} {length(ev.value)} at t = {ev.time:.2f} s "
+                             f"({ev.pair[0]} / {ev.pair[1]})")
         if self.first_collision is None:
             lines.append("  no collision")
         else:
-            fc = self.first_collision
+            fc, wc = self.first_collision, self.worst_collision
             n_bad = int(np.count_nonzero(self.in_collision.any(axis=0)))
             lines.append(f"  COLLISION first at t = {fc.time:.4g} s: {fc.pair[0]} / "
-                         f"{fc.pair[1]}, distance {fc.value / f:.4g} {u}; "
+                         f"{fc.pair[1]}, distance {length(fc.value)}; "
                          f"{n_bad} of {len(self.t)} samples in collision")
+            if wc is not None:
+                lines.append(f"  COLLISION worst at t = {wc.time:.4g} s: {wc.pair[0]} / "
+                             f"{wc.pair[1]}, distance {length(wc.value)} (penetration "
+                             f"{length(self.threshold - wc.value)})")
         for name, row in zip(self.robot_names, self.per_robot_min):
             lines.append(f"  {name}: smallest distance {np.min(row, initial=np.inf) / f:.4g} {u}")
         return lines
@@ -398,11 +444,33 @@ class _Table:
 
 # --- one block of samples -----------------------------------------------------------
 
-class _BlockState:
-    """Running minima of one block of ``b`` samples."""
+class _CategoryMinima:
+    """Running smallest distance of each category over the plan (all blocks so far).
 
-    def __init__(self, tab, b, thr, links):
+    Per category (:data:`CATEGORIES`): ``value`` (m), the first ``sample`` (plan index)
+    reaching it and the lowest ``col`` there; ``sample`` -1 while none was found.
+    """
+
+    def __init__(self, P):
+        n = len(CATEGORIES)
+        self.value = np.full(n, np.inf)
+        self.sample = np.full(n, -1, dtype=int)
+        self.col = np.full(n, P, dtype=int)
+
+    def offer(self, c, v, k, col):
+        """Fold the candidate ``v`` at plan sample ``k``, column ``col`` into category ``c``."""
+        if (v, k, col) < (self.value[c], self.sample[c] if self.sample[c] >= 0 else math.inf,
+                          self.col[c]):
+            self.value[c], self.sample[c], self.col[c] = v, k, col
+
+
+class _BlockState:
+    """Running minima of one block of ``b`` samples starting at plan sample ``lo``;
+    the category minima ``cat`` are those of the whole plan, updated in place."""
+
+    def __init__(self, tab, b, thr, links, cat, lo):
         self.tab, self.b, self.thr = tab, b, thr
+        self.cat, self.lo = cat, lo
         self.best = np.full(b, np.inf)
         self.best_col = np.full(b, tab.P, dtype=int)
         self.rmin = np.full((len(tab.layouts), b), np.inf)
@@ -425,6 +493,11 @@ class _BlockState:
 
     def dense(self, g, D):
         """All ``(b, p)`` distances of group ``g``."""
+        if D.size:
+            # row-major argmin: the first sample, then the lowest column (cols ascend)
+            k, loc = divmod(int(np.argmin(D)), D.shape[1])
+            self.cat.offer(_KIND_CATEGORY[g.kind], float(D[k, loc]), self.lo + k,
+                           int(g.cols[loc]))
         a = np.argmin(D, axis=1)
         self.merge(D[np.arange(self.b), a], g.cols[a])
         for r, loc in g.owners:
@@ -434,11 +507,17 @@ class _BlockState:
             k, c = np.nonzero(hit)
             self.hits(k, g.cols[c])
 
-    def sparse(self, k, cols, v):
-        """Distances ``v`` at block samples ``k`` of columns ``cols`` (the rest culled)."""
+    def sparse(self, k, cols, v, c):
+        """Distances ``v`` at block samples ``k`` of columns ``cols`` (the rest culled),
+        all of category ``c``."""
         if not len(v):
             return
         tab, b = self.tab, self.b
+        m = float(v.min())
+        if m <= self.cat.value[c]:
+            eq = np.flatnonzero(v == m)
+            i = eq[np.lexsort((cols[eq], k[eq]))[0]]           # first sample, lowest column
+            self.cat.offer(c, m, self.lo + int(k[i]), int(cols[i]))
         gm = np.full(b, np.inf)
         np.minimum.at(gm, k, v)
         eq = v == gm[k]
@@ -456,7 +535,8 @@ class _BlockState:
             self.hits(k[hit], cols[hit])
 
     def needed(self, lb, ra, rb, k):
-        """Entries whose lower bound ``lb`` does not rule them out (see module notes).
+        """Entries whose lower bound ``lb`` the per-sample terms do not rule out (see
+        module notes; the category term is :meth:`two_passes`' second pass).
 
         ``ra`` ``(E,)`` robot of each entry, ``rb`` the other robot or None.
         """
@@ -467,6 +547,20 @@ class _BlockState:
         if rb is not None:
             need |= lbs <= flat[rb * self.b + k]
         return need
+
+    def two_passes(self, lb, need, run, c):
+        """Evaluate (``run(indices)``) the entries ``need`` and the one of smallest bound
+        ``lb``, then those left whose bound is not above category ``c``'s minimum (over
+        the plan so far, now including the first pass's: the first pass leaves it
+        finite, so the second stays small even in the first block)."""
+        if not len(lb):
+            return
+        need[np.argmin(lb)] = True
+        run(np.flatnonzero(need))
+        more = lb - CULL_SLACK <= self.cat.value[c]
+        more &= ~need
+        if np.any(more):
+            run(np.flatnonzero(more))
 
 
 def _take(X, idx):
@@ -484,6 +578,7 @@ def _cc_exact(A, Dv, radius, fi, fj, ci, cj):
 def _cc_culled(st, g, A, Dv, Mid, ext, k, loc):
     """Capsule pairs of group ``g`` at entries ``(k, loc)``: bound first, exact if needed."""
     tab = st.tab
+    c = _KIND_CATEGORY[g.kind]
     I, J = g.caps[loc], g.other[loc]
     fi, fj = k * tab.Kc + I, k * tab.Kc + J
     dm = _take(Mid, fi)
@@ -491,10 +586,14 @@ def _cc_culled(st, g, A, Dv, Mid, ext, k, loc):
     dist = np.sqrt(np.einsum("ij,ij->j", dm, dm))      # between the capsules' midpoints
     cols = g.cols[loc]
     rb = tab.col_rb[cols] if g.kind == "robots" else None
-    need = st.needed(dist - ext[fi] - ext[fj], tab.col_ra[cols], rb, k)
-    sel = np.flatnonzero(need)
-    k, fi, fj, I, J, cols = (x[sel] for x in (k, fi, fj, I, J, cols))
-    st.sparse(k, cols, _cc_exact(A, Dv, tab.radius, fi, fj, I, J))
+    lb = dist - ext[fi] - ext[fj]
+    need = st.needed(lb, tab.col_ra[cols], rb, k)
+
+    def run(sel):
+        st.sparse(k[sel], cols[sel], _cc_exact(A, Dv, tab.radius, fi[sel], fj[sel], I[sel],
+                                               J[sel]), c)
+
+    st.two_passes(lb, need, run, c)
 
 
 def _box_culled(st, g, P, Q, R, o, skip):
@@ -525,13 +624,18 @@ def _box_culled(st, g, P, Q, R, o, skip):
     k = np.repeat(np.arange(b), p)
     loc = np.tile(np.arange(p), b)
     lb = lb.reshape(-1)
+    Pb, Qb = Pb.reshape(3, -1), Qb.reshape(3, -1)
+    if skip is not None:                  # entries not checked take no part at all
+        keep = np.flatnonzero(~skip.reshape(-1))
+        k, loc, lb, Pb, Qb = k[keep], loc[keep], lb[keep], _take(Pb, keep), _take(Qb, keep)
+    c = _KIND_CATEGORY[g.kind]
     need = st.needed(lb, tab.col_ra[g.cols[loc]], None, k)
-    if skip is not None:
-        need &= ~skip.reshape(-1)
-    sel = np.flatnonzero(need)
-    k, loc = k[sel], loc[sel]
-    Pb, Qb = _take(Pb.reshape(3, -1), sel), _take(Qb.reshape(3, -1), sel)
-    st.sparse(k, g.cols[loc], segment_aabb_distance_components(Pb, Qb, h) - tab.radius[caps[loc]])
+
+    def run(sel):
+        d = segment_aabb_distance_components(_take(Pb, sel), _take(Qb, sel), h)
+        st.sparse(k[sel], g.cols[loc[sel]], d - tab.radius[caps[loc[sel]]], c)
+
+    st.two_passes(lb, need, run, c)
 
 
 def _robot_pairs(st, g, P, Q, A, Dv, Mid, ext):
@@ -554,20 +658,25 @@ def _robot_pairs(st, g, P, Q, A, Dv, Mid, ext):
         Rad[:, i] += tab.radius[sl].max()
     ri, rj, start, count = (g.extra[x] for x in ("ri", "rj", "start", "count"))
     dc = C[:, :, ri] - C[:, :, rj]
-    lbs = np.sqrt(np.einsum("ijk,ijk->jk", dc, dc)) - Rad[:, ri] - Rad[:, rj] - CULL_SLACK
+    lb = np.sqrt(np.einsum("ijk,ijk->jk", dc, dc)) - Rad[:, ri] - Rad[:, rj]   # (b, pairs)
+    lbs = lb - CULL_SLACK
+    c = _KIND_CATEGORY[g.kind]
     need = (lbs < st.thr) | (lbs <= st.rmin[ri].T) | (lbs <= st.rmin[rj].T)
-    k, q = np.nonzero(need)                        # (sample, robot pair) left
-    if not len(k):
-        return
-    cnt = count[q]
-    E = int(cnt.sum())
-    first = np.cumsum(cnt) - cnt
-    loc = np.arange(E) + np.repeat(start[q] - first, cnt)
-    _cc_culled(st, g, A, Dv, Mid, ext, np.repeat(k, cnt), loc)
+
+    def run(sel):
+        k, q = np.unravel_index(sel, lb.shape)        # (sample, robot pair) left
+        cnt = count[q]
+        E = int(cnt.sum())
+        first = np.cumsum(cnt) - cnt
+        loc = np.arange(E) + np.repeat(start[q] - first, cnt)
+        _cc_culled(st, g, A, Dv, Mid, ext, np.repeat(k, cnt), loc)
+
+    st.two_passes(lb.reshape(-1), need.reshape(-1), run, c)
 
 
-def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links):
-    """Evaluate every group on samples ``lo:hi``; returns the block's state."""
+def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat):
+    """Evaluate every group on samples ``lo:hi``; returns the block's state (the
+    category minima ``cat`` updated in place)."""
     b = hi - lo
     Kc = tab.Kc
     P = np.empty((3, b, Kc))
@@ -586,7 +695,7 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links):
         op = X[:, None, :3, :3] @ tab.obj.p + X[:, None, :3, 3]
         oq = X[:, None, :3, :3] @ tab.obj.q + X[:, None, :3, 3]
         P[:, :, -1], Q[:, :, -1], Dv[:, :, -1] = op[:, 0].T, oq[:, 0].T, (oq - op)[:, 0].T
-    st = _BlockState(tab, b, thr, [c[lo:hi] for c in links])
+    st = _BlockState(tab, b, thr, [c[lo:hi] for c in links], cat, lo)
     A, Dvf = P.reshape(3, -1), Dv.reshape(3, -1)
     Mid = ext = None
     for g in tab.groups:
@@ -697,20 +806,21 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     pair = np.full(N, -1, dtype=int)
     per_robot_min = np.full((n_r, N), np.inf)
     collision_links = [np.zeros((N, lay.n_links), dtype=bool) for lay in layouts]
+    cat = _CategoryMinima(tab.P)
     if tab.P:
         step = max(1, min(SAMPLE_BLOCK, PAIR_BLOCK // tab.P))
         for lo in range(0, N, step):
             hi = min(lo + step, N)
-            st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links)
+            st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat)
             min_distance[lo:hi] = st.best
             pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)
             per_robot_min[:, lo:hi] = st.rmin
     return _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
-                   clearance, margin, thr)
+                   clearance, margin, thr, cat)
 
 
 def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, clearance,
-            margin, thr):
+            margin, thr, cat):
     """Collision flags, status bits, events; the result (also stored on the plan)."""
     N = len(t)
     in_collision = per_robot_min < thr
@@ -728,14 +838,23 @@ def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, cl
         min_clearance = event(int(np.argmin(min_distance)))
     first_collision = None
     any_hit = min_distance < thr
+    worst_collision = None
     if np.any(any_hit):
         first_collision = event(int(np.argmax(any_hit)))
+        worst_collision = min_clearance          # deepest penetration: smallest distance
+    categories = {}
+    for c, name in enumerate(CATEGORIES):
+        k = int(cat.sample[c])
+        if k >= 0 and math.isfinite(cat.value[c]):
+            categories[name] = ClearanceEvent(float(cat.value[c]), float(t[k]), k,
+                                              pair_names[tab.col_pair[cat.col[c]]])
     result = InterferenceResult(
         t=t, min_distance=min_distance, pair=pair, pair_names=pair_names,
         robot_names=tab.names, per_robot_min=per_robot_min, in_collision=in_collision,
         collision_links=collision_links,
         link_names=[list(lay.link_names) for lay in tab.layouts],
         min_clearance=min_clearance, first_collision=first_collision, clearance=clearance,
-        margin=margin, n_pairs_checked=tab.P)
+        margin=margin, n_pairs_checked=tab.P, worst_collision=worst_collision,
+        categories=categories)
     plan.interference = result
     return result

@@ -64,7 +64,9 @@ def write_animation(plan: Plan, path, fps: float = 15.0, progress: bool = True,
 
     The plan is shown at ``fps`` frames per second of task time (subsampled with
     :func:`coopsim.viz.display_indices`, so at most ``fps`` samples per second), drawn
-    with matplotlib's 3D axes. Written atomically.
+    with matplotlib's 3D axes, lengths in the workcell's length unit
+    (``plan.workcell.units.length``), the time and phase as the figure's title.
+    Written atomically.
 
     Parameters
     ----------
@@ -97,21 +99,45 @@ def write_animation(plan: Plan, path, fps: float = 15.0, progress: bool = True,
     except InputError as exc:
         raise exc.with_context(field="fps", prefix_field=False) from None
     writer = _writer(path, float(fps))
+    fig, draw = _scene(plan, shown, size, dpi)
+    anim = animation.FuncAnimation(fig, draw, frames=len(shown), blit=False)
+    with atomic_path(path) as tmp:
+        if progress:
+            from rich.progress import Progress
+
+            with Progress(transient=True) as bar:
+                task = bar.add_task(f"writing {path.name}", total=len(shown))
+                anim.save(tmp, writer=writer, dpi=dpi,
+                          progress_callback=lambda i, n: bar.update(task, completed=i + 1))
+        else:
+            anim.save(tmp, writer=writer, dpi=dpi)
+    return path
+
+
+def _scene(plan: Plan, shown: np.ndarray, size, dpi):
+    """The animation's figure and its ``draw(k)`` for frame ``k`` (sample ``shown[k]``).
+
+    Lengths are drawn in the workcell's length unit (``plan.workcell.units``); the
+    caption (time and phase) is the figure's title, above the axes and their ticks.
+    """
     wc = plan.workcell
+    f = wc.units.length_factor                   # file unit -> m
+    u = wc.units.length
     t = np.asarray(plan.t, dtype=float)
 
     polys = []
     for rp, tr in zip(wc.robots, plan.robots):
         m = rp.model
         polys.append(link_polylines(np.asarray(tr.frames)[shown], m.a, m.modified, m.X_tool,
-                                    m.tool_length))
+                                    m.tool_length) / f)
     X_RP = np.asarray(plan.X_RP, dtype=float)[shown]
     obj = _object_lines(wc.object.shape, wc.object.size)                       # (k, 2, 3)
-    obj_R = np.einsum("nij,kpj->nkpi", X_RP[:, :3, :3], obj) + X_RP[:, None, None, :3, 3]
+    obj_R = (np.einsum("nij,kpj->nkpi", X_RP[:, :3, :3], obj)
+             + X_RP[:, None, None, :3, 3]) / f
 
     P = np.concatenate([p.reshape(-1, 3) for p in polys] + [obj_R.reshape(-1, 3)])
     lo, hi = P.min(axis=0), P.max(axis=0)
-    c, half = (lo + hi) / 2, max(float(np.max(hi - lo)) / 2, 0.05) * 1.05
+    c, half = (lo + hi) / 2, max(float(np.max(hi - lo)) / 2, 0.05 / f) * 1.05
 
     fig = Figure(figsize=size, dpi=dpi)
     FigureCanvasAgg(fig)
@@ -120,9 +146,9 @@ def write_animation(plan: Plan, path, fps: float = 15.0, progress: bool = True,
     ax.set_ylim(c[1] - half, c[1] + half)
     ax.set_zlim(c[2] - half, c[2] + half)
     ax.set_box_aspect((1, 1, 1))
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_zlabel("z [m]")
+    ax.set_xlabel(f"x [{u}]")
+    ax.set_ylabel(f"y [{u}]")
+    ax.set_zlabel(f"z [{u}]")
     colors = [rp.color or PALETTE[i % len(PALETTE)] for i, rp in enumerate(wc.robots)]
     arms = [ax.plot([], [], [], "-o", lw=4, ms=4, color=col, label=rp.name)[0]
             for rp, col in zip(wc.robots, colors)]
@@ -130,9 +156,10 @@ def write_animation(plan: Plan, path, fps: float = 15.0, progress: bool = True,
     if wc.floor_z is not None:
         gx, gy = np.meshgrid(np.linspace(c[0] - half, c[0] + half, 2),
                              np.linspace(c[1] - half, c[1] + half, 2))
-        ax.plot_surface(gx, gy, np.full_like(gx, wc.floor_z), color="0.85", alpha=0.4)
+        ax.plot_surface(gx, gy, np.full_like(gx, wc.floor_z / f), color="0.85", alpha=0.4)
     ax.legend(loc="upper left", fontsize="small")
-    label = ax.text2D(0.02, 0.02, "", transform=ax.transAxes, fontsize="small")
+    # the caption is the figure's title: in the 3D axes' corner it met the x tick labels
+    label = fig.suptitle("", fontsize="small")
     starts = bin_starts(shown, len(t))      # a frame is red if any sample it stands for is
     statuses = [or_bins(tr.status, starts) for tr in plan.robots]
 
@@ -146,15 +173,4 @@ def write_animation(plan: Plan, path, fps: float = 15.0, progress: bool = True,
         label.set_text(f"t = {t[i]:.2f} s  {PHASE_LABELS[PHASES[plan.phase[i]]]}")
         return arms + obj_lines + [label]
 
-    anim = animation.FuncAnimation(fig, draw, frames=len(shown), blit=False)
-    with atomic_path(path) as tmp:
-        if progress:
-            from rich.progress import Progress
-
-            with Progress(transient=True) as bar:
-                task = bar.add_task(f"writing {path.name}", total=len(shown))
-                anim.save(tmp, writer=writer, dpi=dpi,
-                          progress_callback=lambda i, n: bar.update(task, completed=i + 1))
-        else:
-            anim.save(tmp, writer=writer, dpi=dpi)
-    return path
+    return fig, draw
