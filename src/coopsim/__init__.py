@@ -21,7 +21,8 @@ from coopsim.errors import CoopsimError, InputError  # noqa: E402,F401
 from coopsim.fileio.export import load_plan_json, write_exports  # noqa: E402,F401
 from coopsim.fileio.model_file import load_model  # noqa: E402,F401
 from coopsim.fileio.task_file import load_task, load_task_text  # noqa: E402,F401
+from coopsim.outputs import write_outputs  # noqa: E402,F401
 from coopsim.planning.planner import plan_task  # noqa: E402,F401
 
-__all__ = ["CoopsimError", "InputError", "load_plan_json", "write_exports", "load_model",
+__all__ = ["CoopsimError", "InputError", "load_plan_json", "write_exports", "write_outputs", "load_model",
            "load_task", "load_task_text", "plan_task", "__version__"]

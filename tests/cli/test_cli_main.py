@@ -14,7 +14,7 @@ import pytest
 import yaml
 
 import coopsim
-from coopsim.cli.main import EXIT_BAD_INPUT, EXIT_INFEASIBLE, EXIT_OK, main, write_all
+from coopsim.cli.main import EXIT_BAD_INPUT, EXIT_INFEASIBLE, EXIT_OK, main
 from coopsim.fileio.export import load_plan_json
 from coopsim.fileio.task_file import load_task
 from coopsim.planning.planner import plan_task
@@ -281,7 +281,7 @@ def low_rate_plan():
     return plan_task(load_task(DATA / "two_rhinos.yaml"))
 
 
-def test_write_all_failure_midway_leaves_no_file(low_rate_plan, tmp_path, monkeypatch):
+def test_write_outputs_failure_midway_leaves_no_file(low_rate_plan, tmp_path, monkeypatch):
     import coopsim.viz.plots as plots
 
     def boom(plan, path):
@@ -290,6 +290,79 @@ def test_write_all_failure_midway_leaves_no_file(low_rate_plan, tmp_path, monkey
     monkeypatch.setattr(plots, "plot_object", boom)
     (tmp_path / "plan.json").write_text("{}")
     with pytest.raises(RuntimeError, match="renderer crashed"):
-        write_all(low_rate_plan, tmp_path, view=False)
+        coopsim.write_outputs(low_rate_plan, tmp_path, view=False)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.json"]
     assert (tmp_path / "plan.json").read_text() == "{}"
+
+
+def test_write_outputs_writes_what_the_readme_table_lists(low_rate_plan, tmp_path):
+    files = coopsim.write_outputs(low_rate_plan, tmp_path / "out")
+    assert sorted(f.name for f in files) == RUN_FILES
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == RUN_FILES
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
+    table = [line for line in readme.splitlines() if line.startswith("| `")]
+    for name in RUN_FILES:
+        assert any(f"`{name}`" in line for line in table), name
+    files = coopsim.write_outputs(low_rate_plan, tmp_path / "few", view=False, plots=False,
+                                  drives=False)
+    assert sorted(f.name for f in files) == ["joints.npz", "plan.json", "trajectory.csv"]
+
+
+# --- the output folder: default, checked before planning ----------------------------------
+
+def test_run_default_output_folder_is_in_the_current_folder(tmp_path, monkeypatch):
+    task = tmp_path / "tasks" / "lift.yaml"
+    task.parent.mkdir()
+    task.write_text(BASE_TASK)
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    rc, out, err = run_cli(["run", str(task), "-q", "--no-view", "--no-interference"])
+    assert (rc, err) == (EXIT_OK, "")
+    assert (work / "lift-out" / "plan.json").exists()
+    assert sorted(p.name for p in task.parent.iterdir()) == ["lift.yaml"]   # nothing there
+
+
+def test_run_help_names_the_default_output_folder():
+    rc, out, _ = run_cli(["run", "--help"])
+    assert rc == 0
+    assert "./<file stem>-out" in out
+
+
+@pytest.mark.parametrize("where", ["under_a_file", "sys"])
+def test_run_unwritable_output_folder_fails_before_planning(tmp_path, monkeypatch, where):
+    import coopsim.planning.planner as planner
+
+    def no_planning(*a, **k):
+        raise AssertionError("planned before checking the output folder")
+    monkeypatch.setattr(planner, "plan_task", no_planning)
+    if where == "sys":
+        if not Path("/sys/kernel").is_dir():
+            pytest.skip("no /sys")
+        out = Path("/sys/coopsim-out")
+    else:
+        (tmp_path / "file").write_text("x")
+        out = tmp_path / "file" / "out"
+    rc, stdout, err = run_cli(["run", str(DATA / "two_rhinos.yaml"), "-o", str(out), "-q"])
+    assert rc == EXIT_BAD_INPUT
+    assert stdout == ""
+    assert_one_line_error(err, str(out))
+
+
+def test_view_unwritable_target_names_the_target(shipped_runs, tmp_path):
+    plan_json = shipped_runs["paper_example1"]["out"] / "plan.json"
+    (tmp_path / "file").write_text("x")
+    target = tmp_path / "file" / "v.html"
+    rc, out, err = run_cli(["view", str(plan_json), "-o", str(target)])
+    assert rc == EXIT_BAD_INPUT
+    assert_one_line_error(err, f"{target}: ")
+    assert ".tmp" not in err and ".v.html." not in err
+
+
+@pytest.mark.parametrize("option", ["--clearance", "--margin"])
+@pytest.mark.parametrize("value", ["-1", "-0.5", "nan", "abc"])
+def test_negative_clearance_or_margin_exits_2(option, value):
+    rc, out, err = run_cli(["check", str(DATA / "two_rhinos.yaml"), f"{option}={value}", "-q"])
+    assert rc == EXIT_BAD_INPUT
+    assert out == ""
+    assert f"argument {option}" in err.splitlines()[-1]

@@ -178,8 +178,13 @@ def test_cooperation_without_single_phase_is_flagged_as_a_jump():
     for r in plan.robots:
         k = np.nonzero(r.status & Status.DISCONTINUITY)[0]
         assert len(k) >= 1 and plan.t[k[0]] == pytest.approx(t_coop)
-        step = np.abs(r.q[k[0]] - r.q[k[0] - 1]).max()
-        assert r.values[Status.DISCONTINUITY][k[0]] == pytest.approx(step, rel=1e-3)
+        step = np.abs(r.q[k[0]] - r.q[k[0] - 1])
+        assert r.values[Status.DISCONTINUITY][k[0]] == pytest.approx(step.max(), rel=1e-3)
+    for v in plan.report["violations"]:
+        if v["status"] == "DISCONTINUITY":
+            r = plan.robot(v["robot"])
+            k0 = int(np.argmin(np.abs(plan.t - v["worst_time"])))
+            assert v["worst_joint"] == int(np.argmax(np.abs(r.q[k0] - r.q[k0 - 1])))
     # a feasible plan has no such bit: the shipped example is continuous everywhere
     ok = plan_task(load_task_text(src, "ex1.yaml", base_dir=EXAMPLES), interference=False,
                    dynamics=False)

@@ -1,6 +1,7 @@
 """The ``coopsim`` command.
 
     coopsim run FILE [-o DIR]   plan, report, write exports and the 3D view
+                                (default DIR: ./<file stem>-out in the current folder)
     coopsim check FILE          validate and plan, report, no exports
     coopsim demo [-o DIR]       the paper's Example 1 into ./coopsim-demo/
     coopsim info MODEL          a robot model's tables
@@ -13,8 +14,10 @@ cannot be written), 3 an internal error (a bug; COOPSIM_DEBUG=1 shows the traceb
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 from rich.console import Console
@@ -32,6 +35,17 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(EXIT_BAD_INPUT)
 
 
+def _non_negative(text: str) -> float:
+    """argparse type: a finite number >= 0."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(v) or v < 0:
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text}")
+    return v
+
+
 def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="coopsim", description="Plan and simulate cooperating robots carrying "
                                             "one rigid object.")
@@ -43,15 +57,17 @@ def _parser() -> argparse.ArgumentParser:
         s.add_argument("file", help="task file (YAML)")
         if name == "run":
             s.add_argument("-o", "--out", default=None,
-                           help="output folder (default: <file stem>-out next to the file)")
+                           help="output folder (default: ./<file stem>-out in the current "
+                                "folder)")
             s.add_argument("--gif", action="store_true", help="also write animation.gif")
             s.add_argument("--mp4", action="store_true",
                            help="also write animation.mp4 (needs ffmpeg)")
             s.add_argument("--no-view", action="store_true", help="do not write viewer.html")
-        s.add_argument("--clearance", type=float, default=0.0,
-                       help="required clearance between bodies, in the file's length unit")
-        s.add_argument("--margin", type=float, default=0.0,
-                       help="extra safety margin, in the file's length unit")
+        s.add_argument("--clearance", type=_non_negative, default=0.0,
+                       help="required clearance between bodies, in the file's length unit "
+                            "(>= 0)")
+        s.add_argument("--margin", type=_non_negative, default=0.0,
+                       help="extra safety margin, in the file's length unit (>= 0)")
         s.add_argument("--no-interference", action="store_true", help="skip interference")
         s.add_argument("--no-dynamics", action="store_true", help="skip dynamics")
         s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
@@ -93,52 +109,50 @@ def _plan_with_progress(task, args, console):
     return plan
 
 
+def default_out_dir(task_file) -> Path:
+    """``./<file stem>-out`` in the current folder (not next to the task file, which may
+    be inside the installed package)."""
+    return Path.cwd() / f"{Path(task_file).stem}-out"
+
+
+def ensure_writable_dir(out: Path) -> None:
+    """Create ``out`` (and its parents) and check a file can be created in it.
+
+    Raises
+    ------
+    OSError
+        Naming ``out``: it cannot be created, is not a folder, or is not writable.
+    """
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        if not out.is_dir():
+            raise NotADirectoryError(20, "not a folder", str(out))
+        # os.access says nothing of read-only mounts: really create a file
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror or str(exc), str(out)) from None
+
+
 def cmd_plan(args, console, write: bool, out_default=None) -> int:
     from coopsim.cli.report import print_report
     from coopsim.fileio.task_file import load_task
+    from coopsim.outputs import write_outputs
 
     task = load_task(args.file)
+    out = None
+    if write:   # find an unwritable output folder before planning, not after
+        out = Path(args.out) if args.out else (out_default or default_out_dir(args.file))
+        ensure_writable_dir(out)
     plan = _plan_with_progress(task, args, console)
     print_report(plan, console)
     if write:
-        out = Path(args.out) if args.out else (out_default or
-                                               Path(args.file).with_name(Path(args.file).stem
-                                                                         + "-out"))
-        files = write_all(plan, out, view=not getattr(args, "no_view", False),
-                          gif=getattr(args, "gif", False), mp4=getattr(args, "mp4", False),
-                          console=console)
+        files = write_outputs(plan, out, view=not getattr(args, "no_view", False),
+                              gif=getattr(args, "gif", False), mp4=getattr(args, "mp4", False),
+                              progress=not getattr(args, "quiet", False))
         console.print(f"Wrote {len(files)} files to {out}/: "
                       + ", ".join(sorted(f.name for f in files)))
     return EXIT_OK if plan.feasible else EXIT_INFEASIBLE
-
-
-def write_all(plan, out: Path, view=True, gif=False, mp4=False, console=None) -> list[Path]:
-    """All exports of ``coopsim run`` into ``out`` (each file whole or not at all)."""
-    from coopsim.fileio.export import write_exports
-
-    extra = {}
-    try:
-        from coopsim.viz.plots import plot_joints, plot_object
-        extra["joints.png"] = lambda p: plot_joints(plan, p)
-        extra["object.png"] = lambda p: plot_object(plan, p)
-    except ImportError:
-        pass
-    try:
-        from coopsim.dynamics.drives import write_drives_csv
-        if plan.dynamics is not None:
-            extra["drives.csv"] = lambda p: write_drives_csv(plan, p)
-    except ImportError:
-        pass
-    if view:
-        from coopsim.viz import write_viewer
-        extra["viewer.html"] = lambda p: write_viewer(plan, p)
-    files = write_exports(plan, out, extra)
-    for flag, name in ((gif, "animation.gif"), (mp4, "animation.mp4")):
-        if flag:
-            from coopsim.viz.animation import write_animation
-            write_animation(plan, out / name, progress=console is not None)
-            files.append(out / name)
-    return files
 
 
 def cmd_info(args, console) -> int:
@@ -150,12 +164,13 @@ def cmd_info(args, console) -> int:
 
 
 def cmd_view(args, console) -> int:
-    from coopsim.fileio.export import load_plan_json
+    from coopsim.fileio.export import AtomicFileSet, load_plan_json
     from coopsim.viz import write_viewer
 
     plan = load_plan_json(args.plan)
     out = Path(args.out) if args.out else Path(args.plan).with_name("viewer.html")
-    write_viewer(plan, out)
+    with AtomicFileSet() as fs:     # an error names `out`, not a temporary file
+        write_viewer(plan, fs.path_for(out))
     console.print(f"Wrote {out}")
     return EXIT_OK
 

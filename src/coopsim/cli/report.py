@@ -9,6 +9,7 @@ from rich.table import Table
 
 from coopsim.planning.plan import Plan
 from coopsim.planning.status import Status
+from coopsim.robots.ik_rhino import is_rhino_like
 
 PHASE_LABEL = {"home": "home", "single": "single op.", "cooperation": "cooperation",
                "release": "release", "retreat": "retreat", "return": "return"}
@@ -24,22 +25,38 @@ def _fmt(v, digits=3):
     return f"{v:.{digits}g}"
 
 
-def value_text(status: str, value, plan: Plan, robot_index: int) -> str:
-    """A status kind's worst value in the file's units."""
+def _joint_text(v, m, j, u, rate: bool = False) -> str:
+    """A joint value (SI) of joint ``j`` of model ``m`` in the file's units: its angle
+    unit for a revolute joint, its length unit for a prismatic one."""
+    if j is not None and not m.is_revolute[j]:
+        return f"{v / u.length_factor:.3g} {u.length}" + ("/s" if rate else "")
+    return f"{_ang(v, u):.3g} {u.angle}" + ("/s" if rate else "")
+
+
+def value_text(status: str, value, plan: Plan, robot_index: int, joint=None) -> str:
+    """A status kind's worst value in the file's units (``joint``: the index of the joint
+    it belongs to, for JOINT_LIMIT, JOINT_SPEED_LIMIT, TORQUE_LIMIT)."""
     if value is None:
         return "-"
     u = plan.workcell.units
-    bit = Status[status]
+    m = plan.workcell.robots[robot_index].model
+    bit = Status.__members__.get(status)   # None: a kind this renderer does not know
     if bit in (Status.UNREACHABLE, Status.COLLISION):
         return f"{value / u.length_factor:.3g} {u.length}"
     if bit == Status.ORIENTATION_OUT_OF_REACH:
-        return f"{_ang(value, u):.3g} {u.angle} off the plane"
+        if is_rhino_like(m):
+            return f"{_ang(value, u):.3g} {u.angle} off the arm's plane"
+        return f"{_ang(value, u):.3g} {u.angle} orientation error"
     if bit == Status.JOINT_LIMIT:
-        return f"{_ang(value, u):.3g} {u.angle} beyond"
+        return f"{_joint_text(value, m, joint, u)} beyond"
     if bit in (Status.JOINT_SPEED_LIMIT, Status.TORQUE_LIMIT):
-        return f"{100 * value:.0f}% of limit"
+        return f"{100 * value:.3g}% of limit"
     if bit == Status.NEAR_SINGULAR:
         return f"manipulability {value:.3g}"
+    if bit is not None and bit.name == "DISCONTINUITY":
+        if joint is None and not all(m.is_revolute):
+            return f"{value:.3g} (rad or m) jump"     # joint unknown: SI as stored
+        return f"{_joint_text(value, m, joint, u)} jump"
     return f"{value:.3g}"
 
 
@@ -51,7 +68,7 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
                   f" over {rep['duration']:.3f} s"
                   + (f" at {rep['rate']:.0f} Hz" if rep.get("rate") else ""))
     tb = Table(title="Per robot and phase", show_lines=False)
-    for col in ("robot", "phase", "reachable", f"min limit margin ({u.angle})",
+    for col in ("robot", "phase", "reachable", "min limit margin",
                 "peak speed / limit", "min manipulability",
                 f"max pose error ({u.length}, {u.angle})"):
         tb.add_column(col, justify="left" if col in ("robot", "phase") else "right")
@@ -62,12 +79,12 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
                 continue
             j = s["peak_speed_joint"]
             if math.isfinite(s["peak_speed_limit"]):
-                speed = (f"{100 * s['peak_speed_ratio']:.0f}% "
+                speed = (f"{100 * s['peak_speed_ratio']:.3g}% "
                          f"({m.joint_names[j]} at {s['peak_speed_time']:.2f} s)")
             else:
-                speed = f"{_ang(s['peak_speed'], u):.3g} {u.angle}/s (no limit)"
-            margin = (f"{_ang(s['min_limit_margin'], u):.3g} "
-                      f"({m.joint_names[s['min_limit_margin_joint']]})")
+                speed = f"{_joint_text(s['peak_speed'], m, j, u, rate=True)} (no limit)"
+            jm = s["min_limit_margin_joint"]
+            margin = f"{_joint_text(s['min_limit_margin'], m, jm, u)} ({m.joint_names[jm]})"
             reach = "[green]yes[/green]" if s["reachable"] else "[red]no[/red]"
             err = (f"{s['max_pos_error'] / u.length_factor:.2g}, "
                    f"{_ang(s['max_rot_error'], u):.2g}")
@@ -89,13 +106,17 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
                       "at any sample.")
         return
     tv = Table(title="Infeasible: first violation of each kind")
-    for col in ("robot", "status", "first at (s)", "phase", "samples", "worst", "worst at (s)"):
+    for col in ("robot", "status", "joint", "first at (s)", "phase", "samples", "worst",
+                "worst at (s)"):
         tv.add_column(col)
     names = [r.name for r in plan.robots]
     for row in v:
-        tv.add_row(row["robot"], row["status"], f"{row['first_time']:.3f}", row["first_phase"],
-                   str(row["count"]), value_text(row["status"], row["worst_value"], plan,
-                                                 names.index(row["robot"])),
+        i = names.index(row["robot"])
+        j = row.get("worst_joint")
+        tv.add_row(row["robot"], row["status"],
+                   "-" if j is None else plan.workcell.robots[i].model.joint_names[j],
+                   f"{row['first_time']:.3f}", row["first_phase"], str(row["count"]),
+                   value_text(row["status"], row["worst_value"], plan, i, j),
                    "-" if row["worst_time"] is None else f"{row['worst_time']:.3f}")
     console.print(tv)
     console.print("[bold red]Infeasible.[/bold red]")

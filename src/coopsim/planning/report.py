@@ -55,8 +55,9 @@ def phase_summary(plan: Plan, i: int, mask) -> dict:
 
 def _worst_joint(plan: Plan, i: int, bit: Status, k: int) -> int | None:
     """The joint (index) with the worst value of ``bit`` at sample ``k`` of robot ``i``:
-    furthest beyond its limit (JOINT_LIMIT), or with the largest ratio to its speed
-    (JOINT_SPEED_LIMIT) or torque (TORQUE_LIMIT) limit; None for the other kinds."""
+    furthest beyond its limit (JOINT_LIMIT), with the largest ratio to its speed
+    (JOINT_SPEED_LIMIT) or torque (TORQUE_LIMIT) limit, or with the largest jump
+    (DISCONTINUITY); None for the other kinds."""
     rt = plan.robots[i]
     m = plan.workcell.robots[i].model
     if m.n == 0:
@@ -67,6 +68,10 @@ def _worst_joint(plan: Plan, i: int, bit: Status, k: int) -> int | None:
         v = np.abs(rt.qd[k]) / m.qd_max
     elif bit == Status.TORQUE_LIMIT and rt.tau is not None:
         v = np.abs(np.asarray(rt.tau)[k]) / m.tau_max
+    elif bit == Status.DISCONTINUITY and k > 0:
+        # the step not explained by the joint rates (as the planner measures the jump)
+        dt = plan.t[k] - plan.t[k - 1]
+        v = np.abs(rt.q[k] - rt.q[k - 1] - dt * (rt.qd[k] + rt.qd[k - 1]) / 2)
     else:
         return None
     return int(np.argmax(np.nan_to_num(v, nan=-np.inf)))
@@ -110,24 +115,20 @@ def violations(plan: Plan) -> list[dict]:
     return out
 
 
-#: Largest number of items a value of the interference / dynamics summaries may hold to
-#: be kept in the report (per-sample arrays are left out: they belong in joints.npz).
-SUMMARY_MAX_ITEMS = 64
+#: The summary entries of the interference and dynamics results kept in the report; the
+#: per-sample arrays (``t``, ``min_distance``, ``pair``, ``per_robot_min``,
+#: ``in_collision``, ``collision_links``, ...) are left out: they would make plan.json
+#: grow with the rate (they are in the results themselves, and joints.npz has the plan).
+SUMMARY_KEYS = {
+    "interference": ("length_unit", "clearance", "margin", "collision_free", "min_clearance",
+                     "first_collision", "robot_names", "link_names", "collision_samples"),
+    "dynamics": ("object", "robots"),
+}
 
 
-def _n_items(v) -> int:
-    """Items in ``v`` as :func:`numpy.size` counts them (a dict is one item), also for
-    ragged nested lists, which :func:`numpy.size` refuses."""
-    if isinstance(v, np.ndarray):
-        return int(v.size)
-    if isinstance(v, (list, tuple)):
-        return sum(_n_items(x) for x in v)
-    return 1
-
-
-def summary_only(d: dict) -> dict:
-    """The entries of ``d`` holding at most :data:`SUMMARY_MAX_ITEMS` items."""
-    return {k: v for k, v in d.items() if _n_items(v) <= SUMMARY_MAX_ITEMS}
+def summary_only(d: dict, kind: str) -> dict:
+    """The entries of ``d`` (a result's ``to_dict()``) named in ``SUMMARY_KEYS[kind]``."""
+    return {k: d[k] for k in SUMMARY_KEYS[kind] if k in d}
 
 
 def build_report(plan: Plan, task=None) -> dict:
@@ -162,8 +163,8 @@ def build_report(plan: Plan, task=None) -> dict:
     }
     if plan.interference is not None and hasattr(plan.interference, "to_dict"):
         d = plan.interference.to_dict()
-        rep["interference"] = summary_only(d)
+        rep["interference"] = summary_only(d, "interference")
     if plan.dynamics is not None and hasattr(plan.dynamics, "to_dict"):
         d = plan.dynamics.to_dict()
-        rep["dynamics"] = summary_only(d)
+        rep["dynamics"] = summary_only(d, "dynamics")
     return rep

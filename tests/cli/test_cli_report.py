@@ -1,0 +1,121 @@
+"""The printed report: each worst value in the unit of its joint, ratios that stay short
+for huge values, the orientation wording per arm, the joint named in the violations."""
+
+import dataclasses
+import io
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rich.console import Console
+
+from coopsim.cli.report import print_report, value_text
+from coopsim.fileio.task_file import load_task, load_task_text
+from coopsim.planning.assemble import plan_from_joint_motion
+from coopsim.planning.report import build_report
+from coopsim.planning.status import Status
+
+DATA = Path(__file__).resolve().parent.parent / "data"
+
+SLIDER_TASK = """
+units: {length: cm, angle: deg}
+workcell:
+  robots:
+    - {name: p, model: puma560, base: identity, grasp: identity, home: [0, 0, 0, 0, 0, 0]}
+  object: {shape: box, size: [10, 10, 10], mass: 1, pose: {position: [50, 0, 30]}}
+phases:
+  - cooperation: {vias: [{translate: [0, 0, 5], duration: 1}]}
+"""
+
+
+def slider_plan():
+    """A PUMA 560 with a prismatic third joint (0 .. 0.5 m, at most 0.25 m/s) and torque
+    limits of 100 N m (N): the slider goes 0.1 -> 0.6 m in 1 s, 0.1 m beyond its limit
+    and at 0.5 m/s, twice its speed limit; wrist_1 (joint 4) is given 250 N m."""
+    task = load_task_text(SLIDER_TASK)
+    rp = task.workcell.robots[0]
+    m = rp.model
+    types = list(m.joint_types)
+    types[2] = "prismatic"
+    q_min, q_max, qd_max = m.q_min.copy(), m.q_max.copy(), m.qd_max.copy()
+    q_min[2], q_max[2], qd_max[2] = 0.0, 0.5, 0.25
+    rp.model = dataclasses.replace(m, joint_types=tuple(types), q_min=q_min, q_max=q_max,
+                                   qd_max=qd_max, tau_max=np.full(6, 100.0))
+    t = np.linspace(0.0, 1.0, 11)
+    q = np.zeros((11, 6))
+    q[:, 2] = 0.1 + 0.5 * t
+    p = plan_from_joint_motion(task.workcell, t, [q])
+    rt = p.robots[0]
+    rt.tau = np.zeros((11, 6))
+    rt.tau[7, 3] = 250.0
+    # the status bits, with their worst values, as the planner sets them (hand-computed)
+    beyond = np.maximum(q[:, 2] - 0.5, 0.0)
+    p.set_status(0, Status.JOINT_LIMIT, beyond > 1e-9, beyond)
+    p.set_status(0, Status.JOINT_SPEED_LIMIT, np.ones(11, bool), np.full(11, 2.0))
+    tau_ratio = np.abs(rt.tau).max(axis=1) / 100.0
+    p.set_status(0, Status.TORQUE_LIMIT, tau_ratio > 1, tau_ratio)
+    p.report = build_report(p)
+    return p
+
+
+def report_text(plan) -> str:
+    console = Console(record=True, width=220, file=io.StringIO())
+    print_report(plan, console)
+    return console.export_text()
+
+
+def violation_row(text, status):
+    return next(line for line in text.splitlines() if f" {status} " in line)
+
+
+def test_violations_name_the_worst_joint_from_the_plan_arrays():
+    p = slider_plan()
+    v = {x["status"]: x for x in p.report["violations"]}
+    assert v["JOINT_LIMIT"]["worst_joint_name"] == "elbow"       # the slider
+    assert v["JOINT_LIMIT"]["worst_value"] == pytest.approx(0.1)
+    assert v["JOINT_LIMIT"]["worst_time"] == pytest.approx(1.0)
+    assert v["JOINT_SPEED_LIMIT"]["worst_joint_name"] == "elbow"  # others have no limit
+    assert v["TORQUE_LIMIT"]["worst_joint_name"] == "wrist_1"
+    assert v["TORQUE_LIMIT"]["worst_time"] == pytest.approx(0.7)
+    text = report_text(p)
+    for status in ("JOINT_LIMIT", "JOINT_SPEED_LIMIT"):
+        assert " elbow " in violation_row(text, status)
+    assert " wrist_1 " in violation_row(text, "TORQUE_LIMIT")
+
+
+def test_prismatic_joint_values_are_printed_in_the_length_unit():
+    text = report_text(slider_plan())
+    assert "10 cm beyond" in violation_row(text, "JOINT_LIMIT")          # 0.1 m
+    assert "200% of limit" in violation_row(text, "JOINT_SPEED_LIMIT")
+    assert "250% of limit" in violation_row(text, "TORQUE_LIMIT")
+    # per phase: the smallest limit margin, -10 cm on the slider
+    assert "-10 cm (elbow)" in text
+    assert "deg beyond" not in text
+
+
+def test_huge_ratios_are_printed_short():
+    p = slider_plan()
+    assert value_text("JOINT_SPEED_LIMIT", 1e60, p, 0, 2) == "1e+62% of limit"
+    assert value_text("TORQUE_LIMIT", 12.345, p, 0, 3) == "1.23e+03% of limit"
+    assert value_text("JOINT_LIMIT", np.radians(5.0), p, 0, 1) == "5 deg beyond"
+
+
+def test_orientation_wording_depends_on_the_arm():
+    rhinos = load_task(DATA / "two_rhinos.yaml")
+    t = np.linspace(0.0, 1.0, 5)
+    wc = rhinos.workcell
+    p = plan_from_joint_motion(wc, t, [np.tile(rp.q_home, (5, 1)) for rp in wc.robots])
+    assert value_text("ORIENTATION_OUT_OF_REACH", np.radians(3.0), p, 0) == \
+        "3 deg off the arm's plane"
+    puma = slider_plan()
+    assert value_text("ORIENTATION_OUT_OF_REACH", np.radians(3.0), puma, 0) == \
+        "3 deg orientation error"
+
+
+def test_discontinuity_jump_in_the_angle_unit():
+    if "DISCONTINUITY" not in Status.__members__:
+        pytest.skip("no DISCONTINUITY status bit")
+    rhinos = load_task(DATA / "two_rhinos.yaml")
+    wc = rhinos.workcell
+    p = plan_from_joint_motion(wc, np.linspace(0, 1, 3), [np.zeros((3, 5))] * 2)
+    assert value_text("DISCONTINUITY", np.radians(30.0), p, 0) == "30 deg jump"
