@@ -175,3 +175,17 @@ def test_status_in_red_and_names_are_text(rhino, tmp_path):
     hsv = _hsv(_rgb(shot))
     assert hue_mask(hsv, RED, tol_deg=8).sum() > 3000, "the flagged robot is not drawn in red"
     assert hue_mask(hsv, d["robots"][1]["color"]).sum() > 3000   # the other keeps its colour
+
+
+def test_time_in_the_url_selects_the_nearest_displayed_sample(rhino, tmp_path):
+    """``#t=SECONDS`` opens the viewer at the displayed sample nearest that time (the
+    report gives times; ``#frame=N`` counts displayed samples)."""
+    plan = make_plan(rhino, 2, duration=4.0, rate=100.0)
+    html = write_viewer(plan, tmp_path / "viewer.html")
+    t_shown = np.array(viewer_data(plan)["t"])
+    want = 2.345
+    k = int(np.argmin(np.abs(t_shown - want)))
+    dom, = run_chromium([(f"{html.as_uri()}#t={want}", None)])
+    body = re.search(r"<body[^>]*>", dom).group(0)
+    assert 'data-ready="1"' in body and f'data-frame="{k}"' in body
+    assert f"t = {t_shown[k]:.2f} s" in dom

@@ -525,14 +525,25 @@ class Viewer {
 }
 
 // ---------------------------------------------------------------------------------------
-function frameFromHash() {
+function frameFromHash(times) {
+  // #frame=N: the N-th displayed sample; #t=SECONDS: the displayed sample nearest that time
   const m = /(?:^|[#&])frame=(-?\d+)/.exec(window.location.hash);
-  return m ? Number(m[1]) : null;
+  if (m) return Number(m[1]);
+  const mt = /(?:^|[#&])t=(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)/.exec(window.location.hash);
+  return mt ? frameAtTime(times, Number(mt[1])) : null;
+}
+
+function frameAtTime(times, t) {
+  let best = 0;
+  for (let i = 1; i < times.length; i++) {
+    if (Math.abs(times[i] - t) < Math.abs(times[best] - t)) best = i;
+  }
+  return best;
 }
 
 function start() {
   const api = { ready: false, nFrames: 0, error: null, frame: 0,
-    setFrame: () => 0, play: () => {}, pause: () => {} };
+    setFrame: () => 0, setTime: () => 0, play: () => {}, pause: () => {} };
   window.coopsimViewer = api;
   const root = document.getElementById("coopsim-root") || document.body;
   try {
@@ -550,10 +561,11 @@ function start() {
     api.play = () => v.play();
     api.pause = () => v.pause();
     api.viewer = v;
-    const initial = frameFromHash();
+    api.setTime = (t) => api.setFrame(frameAtTime(data.t, t));
+    const initial = frameFromHash(data.t);
     api.setFrame(initial === null ? 0 : initial);
     window.addEventListener("hashchange", () => {
-      const f = frameFromHash();
+      const f = frameFromHash(data.t);
       if (f !== null) { v.pause(); api.setFrame(f); }
     });
     requestAnimationFrame(() => {
