@@ -119,3 +119,43 @@ def test_discontinuity_jump_in_the_angle_unit():
     wc = rhinos.workcell
     p = plan_from_joint_motion(wc, np.linspace(0, 1, 3), [np.zeros((3, 5))] * 2)
     assert value_text("DISCONTINUITY", np.radians(30.0), p, 0) == "30 deg jump"
+
+
+def test_report_says_when_a_plan_is_leader_follower(tmp_path):
+    import io
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from coopsim.cli.report import print_report
+    from coopsim.fileio.task_file import load_task_text
+    from coopsim.planning.planner import plan_task
+    ex = Path(__file__).resolve().parents[2] / "examples"
+    src = (ex / "paper_example1.yaml").read_text().replace("rate: 100", "rate: 20")
+    for leader, expected in (("robot1", True), (None, False)):
+        text = src if leader is None else src.replace("rate: 20", f"rate: 20\nleader: {leader}")
+        plan = plan_task(load_task_text(text, "t.yaml", base_dir=ex), interference=False,
+                         dynamics=False)
+        assert plan.report["leader"] == leader
+        buf = io.StringIO()
+        print_report(plan, Console(file=buf, width=200))
+        assert ("leader-follower: the cooperation path is robot1's tool frame"
+                in buf.getvalue()) == expected
+
+
+def test_names_with_rich_markup_are_printed_literally():
+    import io
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from coopsim.cli.report import print_report
+    from coopsim.fileio.task_file import load_task_text
+    from coopsim.planning.planner import plan_task
+    ex = Path(__file__).resolve().parents[2] / "examples"
+    src = (ex / "paper_example1.yaml").read_text().replace("rate: 100", "rate: 20")
+    src = src.replace("name: robot1", "name: '[red]arm[/red]'")
+    plan = plan_task(load_task_text(src, "t.yaml", base_dir=ex), dynamics=False)
+    buf = io.StringIO()
+    print_report(plan, Console(file=buf, width=250))
+    assert "[red]arm[/red]" in buf.getvalue()

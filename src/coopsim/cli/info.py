@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 from rich.console import Console
 from rich.panel import Panel
+from rich.markup import escape
 from rich.table import Table
 
 
@@ -44,13 +45,13 @@ def model_tables(model) -> list:
     def joint_value(i, v):
         return v / (A if rev[i] else L)
 
-    dh = Table(title=f"{model.name}: Denavit-Hartenberg ({model.convention})")
+    dh = Table(title=f"{escape(model.name)}: Denavit-Hartenberg ({model.convention})")
     for col in ("i", "joint", "type", f"theta ({au})", f"d ({lu})", f"a ({lu})",
                 f"alpha ({au})"):
         dh.add_column(col, justify="right" if col != "joint" else "left")
     for i in range(model.n):
         var = "q" if rev[i] else ""
-        dh.add_row(str(i + 1), model.joint_names[i], model.joint_types[i],
+        dh.add_row(str(i + 1), escape(model.joint_names[i]), model.joint_types[i],
                    (f"{var}{i + 1} + " if rev[i] else "") + _fmt(model.theta[i] / A),
                    _fmt(model.d[i] / L) + ("" if rev[i] else f" + q{i + 1}"),
                    _fmt(model.a[i] / L), _fmt(model.alpha[i] / A))
@@ -60,7 +61,7 @@ def model_tables(model) -> list:
         lim.add_column(col, justify="left" if col == "joint" else "right")
     for i in range(model.n):
         ju = joint_unit(i)
-        lim.add_row(model.joint_names[i], f"{_fmt(joint_value(i, model.q_min[i]))} {ju}",
+        lim.add_row(escape(model.joint_names[i]), f"{_fmt(joint_value(i, model.q_min[i]))} {ju}",
                     f"{_fmt(joint_value(i, model.q_max[i]))} {ju}",
                     f"{_fmt(joint_value(i, model.qd_max[i]))} {ju}/s"
                     if np.isfinite(model.qd_max[i]) else "-",
@@ -86,7 +87,7 @@ def model_tables(model) -> list:
         drives.add_column(col, justify="left" if col == "joint" else "right")
     per_rev = model.counts_per_joint_rev
     for i in range(model.n):
-        drives.add_row(model.joint_names[i], _fmt(model.gear_ratio[i], 6),
+        drives.add_row(escape(model.joint_names[i]), _fmt(model.gear_ratio[i], 6),
                        _fmt(model.encoder_counts[i], 6),
                        _fmt(per_rev[i], 6) if rev[i] else "-",
                        f"{per_rev[i] / 360.0:.2f}" if rev[i] else "-",

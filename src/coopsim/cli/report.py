@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from coopsim.planning.plan import Plan
@@ -64,9 +65,14 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
     console = console or Console()
     rep = plan.report
     u = plan.workcell.units
-    console.print(f"[bold]{rep.get('task') or plan.task_name}[/bold]: {rep['n_samples']} samples"
+    console.print(f"[bold]{escape(rep.get('task') or plan.task_name)}[/bold]: "
+                  f"{rep['n_samples']} samples"
                   f" over {rep['duration']:.3f} s"
-                  + (f" at {rep['rate']:.0f} Hz" if rep.get("rate") else ""))
+                  + (f" at {rep['rate']:.0f} Hz" if rep.get("rate") else ""),
+                  markup=True, highlight=False)
+    if rep.get("leader"):
+        console.print(f"leader-follower: the cooperation path is {rep['leader']}'s tool frame; "
+                      "the other robots follow it", markup=False, highlight=False)
     tb = Table(title="Per robot and phase", show_lines=False)
     for col in ("robot", "phase", "reachable", "min limit margin",
                 "peak speed / limit", "min manipulability",
@@ -88,7 +94,7 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
             reach = "[green]yes[/green]" if s["reachable"] else "[red]no[/red]"
             err = (f"{s['max_pos_error'] / u.length_factor:.2g}, "
                    f"{_ang(s['max_rot_error'], u):.2g}")
-            tb.add_row(r["name"], PHASE_LABEL.get(ph, ph), reach, margin, speed,
+            tb.add_row(escape(r["name"]), PHASE_LABEL.get(ph, ph), reach, margin, speed,
                        _fmt(s["min_manipulability"]), err)
     console.print(tb)
     cr = rep["constraint_residual"]
@@ -99,7 +105,7 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
         res = getattr(plan, key, None)
         if res is not None and hasattr(res, "summary_lines"):
             for line in res.summary_lines(u):
-                console.print(line)
+                console.print(line, markup=False, highlight=False)
     v = rep["violations"]
     if not v:
         console.print("[bold green]Feasible:[/bold green] no status bit set for any robot "
@@ -113,7 +119,7 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
     for row in v:
         i = names.index(row["robot"])
         j = row.get("worst_joint")
-        tv.add_row(row["robot"], row["status"],
+        tv.add_row(escape(row["robot"]), row["status"],
                    "-" if j is None else plan.workcell.robots[i].model.joint_names[j],
                    f"{row['first_time']:.3f}", row["first_phase"], str(row["count"]),
                    value_text(row["status"], row["worst_value"], plan, i, j),

@@ -155,6 +155,7 @@ def build_report(plan: Plan, task=None) -> dict:
                        "status_bits": int(np.bitwise_or.reduce(rt.status))})
     rep = {
         "task": plan.task_name, "feasible": plan.feasible, "n_samples": int(plan.n_samples),
+        "leader": None if task is None else task.leader,
         "duration": float(plan.t[-1]) if plan.n_samples else 0.0,
         "rate": float(1.0 / (plan.t[1] - plan.t[0])) if plan.n_samples > 1 else None,
         "phases": [{"phase": k, "start": a, "end": b} for k, a, b in plan.phase_spans],
