@@ -15,6 +15,10 @@ from coopsim.robots.kinematics import fk_jacobian, manipulability
 from coopsim.spatial import invert_transforms, pose_errors
 
 
+#: Samples per block when assembling a robot's trajectory.
+ASSEMBLY_BLOCK = 8192
+
+
 def finite_difference(y, t) -> np.ndarray:
     """Time derivative of samples ``y`` ``(N, ...)`` on grid ``t`` (second order)."""
     y = np.asarray(y, dtype=float)
@@ -36,22 +40,38 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     rp = workcell.robots[index]
     m = rp.model
     q = np.asarray(q, dtype=float)
-    N = len(q)
+    N, n = q.shape
     qd = finite_difference(q, t) if qd is None else np.asarray(qd, dtype=float)
     qdd = finite_difference(qd, t) if qdd is None else np.asarray(qdd, dtype=float)
-    if frames_B is None or J is None:
-        _, J, frames_B = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
-    X_BT = frames_B[:, -1] @ m.X_tool
-    frames_R = rp.X_RB @ frames_B
-    if X_BT_target is None:
+    given_target = X_BT_target is not None
+    X_BT = np.empty((N, 4, 4))
+    frames_R = np.empty((N, n + 1, 4, 4))
+    w = np.empty(N)
+    V = None if V_BT_target is not None else np.empty((N, 6))
+    # blocks of samples: the per-sample matrices of a block stay in cache, so the cost
+    # per sample does not grow with the length of the plan
+    for k0 in range(0, N, ASSEMBLY_BLOCK):
+        sl = slice(k0, min(N, k0 + ASSEMBLY_BLOCK))
+        if frames_B is None or J is None:
+            _, Jb, fB = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **m.dh_args())
+        else:
+            Jb, fB = J[sl], frames_B[sl]
+        X_BT[sl] = fB[:, -1] @ m.X_tool
+        frames_R[sl] = rp.X_RB @ fB
+        w[sl] = manipulability(Jb)
+        if V is not None:
+            V[sl] = np.einsum("nij,nj->ni", Jb, qd[sl])
+    if given_target:
+        X_BT_target = np.asarray(X_BT_target)
+        pos_err, rot_err = pose_errors(X_BT, X_BT_target)
+    else:
         X_BT_target = X_BT.copy()
-    pos_err, rot_err = pose_errors(X_BT, X_BT_target)
-    if V_BT_target is None:
-        V_BT_target = np.einsum("nij,nj->ni", J, qd)
+        pos_err, rot_err = np.zeros(N), np.zeros(N)
+    V_BT_target = V if V is not None else V_BT_target
     return RobotTrajectory(
         name=rp.name, q=q, qd=qd, qdd=qdd, X_BT=X_BT, X_BT_target=np.asarray(X_BT_target),
         V_BT_target=np.asarray(V_BT_target), frames=frames_R,
-        status=np.zeros(N, dtype=np.uint16), manipulability=manipulability(J),
+        status=np.zeros(N, dtype=np.uint16), manipulability=w,
         grasped=np.zeros(N, bool) if grasped is None else np.asarray(grasped, bool),
         pos_error=pos_err, rot_error=rot_err,
         orientation_off=np.zeros(N) if orientation_off is None else orientation_off,
