@@ -5,7 +5,6 @@ time from the right start frame."""
 import re
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from coopsim.errors import InputError

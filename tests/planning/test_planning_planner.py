@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from coopsim.fileio.task_file import load_task, load_task_text
+from coopsim.fileio.task_file import load_task_text
 from coopsim.planning.plan import PHASE_CODE, PHASES
 from coopsim.planning.planner import plan_task
 from coopsim.planning.status import Status

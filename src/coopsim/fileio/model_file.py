@@ -18,7 +18,7 @@ from coopsim.errors import InputError
 from coopsim.fileio.frames import frame_from_value
 from coopsim.fileio.units import Units
 from coopsim.fileio.yamlsrc import Source, load_yaml, pydantic_to_input_error
-from coopsim.robots.model import MODIFIED, PRISMATIC, REVOLUTE, STANDARD, RobotModel
+from coopsim.robots.model import MODIFIED, REVOLUTE, STANDARD, RobotModel
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "robots" / "models"
 

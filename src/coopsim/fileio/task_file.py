@@ -24,7 +24,7 @@ from coopsim.fileio.units import Units
 from coopsim.fileio.yamlsrc import Source, join, load_yaml, load_yaml_text, pydantic_to_input_error
 from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task, ViaSpec
 from coopsim.planning.workcell import Obstacle, ObjectSpec, RobotPlacement, Workcell
-from coopsim.spatial import matrices_from_axis_angle, transforms_from
+from coopsim.spatial import matrices_from_axis_angle
 from coopsim.trajectory.path import CartesianPath, ViaPoint
 from coopsim.trajectory.timelaw import Timing
 

@@ -29,8 +29,7 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.planning.assemble import robot_trajectory
-from coopsim.planning.cooperative import (constraint_residuals, tool_motion_from_object,
-                                          tool_targets_from_object, twists_in_base)
+from coopsim.planning.cooperative import tool_motion_from_object, twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan
 from coopsim.planning.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task

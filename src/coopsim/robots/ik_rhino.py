@@ -131,8 +131,6 @@ def rhino_ik_kernel(R, p, d1, a2, a3, a4, d5, theta_offset, q_min, q_max, q1_fal
         s1[sing] = np.sin(th_s)
     # Waist branches on axis 0 (front: theta1, back: theta1 + pi), samples on axis 1.
     sgn = np.array([[1.0], [-1.0]])
-    C1 = sgn * c1                                            # (2, N)
-    S1 = sgn * s1
     # In-plane (u) and normal (m) components of the approach vector.
     u0 = c1 * r3x + s1 * r3y                                 # front; back is -u0
     m = c1 * r3y - s1 * r3x
