@@ -53,7 +53,7 @@ def transform(rows_cm) -> np.ndarray:
     return X
 
 
-# The paper's Tables 3 and 4 as the digest prints them (rows of [R | p], cm).
+# The paper's Tables 3 and 4 as printed (rows of [R | p], cm).
 TABLE3_BASE1_PRINTED = [[-1, 0, 0, 65.0], [0, -1, 0, 45.5], [0, 0, -1, 2.0]]
 TABLE3_BASE1_CORRECTED = [[-1, 0, 0, 65.0], [0, -1, 0, 45.5], [0, 0, 1, 2.0]]
 TABLE3_BASE2 = [[-1, 0, 0, 65.0], [0, -1, 0, -40.5], [0, 0, 1, 2.0]]

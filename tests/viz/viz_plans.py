@@ -1,6 +1,6 @@
 """Test plans for the viewer and plots: Rhino XR-3 arms placed like the paper's Example 1.
 
-Bases (Table 3, robot 1's printed reflection corrected as in the digest): a 180° turn
+Bases (Table 3, robot 1's printed reflection corrected as in examples/paper_example1.yaml): a 180° turn
 about z at (65.0, 45.5, 2.0) cm and (65.0, -40.5, 2.0) cm; a third arm for the size test
 stands between them, further back. The joint motions are smooth and inside the limits;
 the object (a 30 cm bar) is lifted 17 cm, like Example 1.
