@@ -259,3 +259,13 @@ class Section:
 def target_lines(section: Section) -> list[str]:
     word = {True: "MET", False: "NOT MET", None: "NOT MEASURED"}
     return [f"{word[t.met]}: {t.text} (measured {t.measured})" for t in section.targets]
+
+
+def print_section(sec) -> None:
+    """Print a :class:`Section`'s table, its target lines and notes (scripts' ``main``)."""
+    from rich.console import Console
+
+    con = Console(width=max(Console().width, 150))
+    con.print(rich_table(sec.title, sec.rows))
+    for line in target_lines(sec) + sec.notes:
+        con.print(line)

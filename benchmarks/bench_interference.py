@@ -94,7 +94,7 @@ def bench_example1(repeats: int, rates=(1_000, 10_000), n_memory: int = 100_000)
         plan = _plan(setup, t)
         res = []
 
-        def run():
+        def run(plan=plan, res=res):
             res.append(check_interference(plan))
         dt = _median(run, repeats)
         r = res[-1]

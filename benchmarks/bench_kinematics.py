@@ -328,16 +328,11 @@ def _wrap(a):
 
 
 def main(quick: bool = False) -> Section:
-    from rich.console import Console
-
-    from _harness import rich_table, target_lines
+    from _harness import print_section
     kw = dict(n=2_000, n_loop=200, n_slow=50, n_ik_numeric=500, n_ik_rtb=50,
               repeats=3) if quick else {}
     sec = run(**kw)
-    con = Console(width=max(Console().width, 150))
-    con.print(rich_table(sec.title, sec.rows))
-    for line in target_lines(sec) + sec.notes:
-        con.print(line)
+    print_section(sec)
     return sec
 
 

@@ -462,16 +462,11 @@ def scaling_robots(api, counts, n_samples):
 
 
 def main(quick: bool = False) -> Section:
-    from rich.console import Console
-
-    from _harness import rich_table, target_lines
+    from _harness import print_section
     kw = dict(rates=(200,), n_block=20, repeats=1, scale_samples=(500, 1_000),
               scale_robots=(2, 3), n_scale_robots=300) if quick else {}
     sec = run(**kw)
-    con = Console(width=max(Console().width, 150))
-    con.print(rich_table(sec.title, sec.rows))
-    for line in target_lines(sec) + sec.notes:
-        con.print(line)
+    print_section(sec)
     return sec
 
 

@@ -207,15 +207,10 @@ def run(n: int = 2000, n_loop: int = 500, repeats: int = 5, seed: int = 0,
 
 
 def main(quick: bool = False) -> Section:
-    from rich.console import Console
-
-    from _harness import rich_table, target_lines
+    from _harness import print_section
     kw = dict(n=500, n_loop=200, repeats=3) if quick else {}
     sec = run(**kw)
-    con = Console()
-    con.print(rich_table(sec.title, sec.rows))
-    for line in target_lines(sec) + sec.notes:
-        con.print(line)
+    print_section(sec)
     return sec
 
 

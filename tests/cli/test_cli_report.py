@@ -17,15 +17,7 @@ from coopsim.planning.status import Status
 
 DATA = Path(__file__).resolve().parent.parent / "data"
 
-SLIDER_TASK = """
-units: {length: cm, angle: deg}
-workcell:
-  robots:
-    - {name: p, model: puma560, base: identity, grasp: identity, home: [0, 0, 0, 0, 0, 0]}
-  object: {shape: box, size: [10, 10, 10], mass: 1, pose: {position: [50, 0, 30]}}
-phases:
-  - cooperation: {vias: [{translate: [0, 0, 5], duration: 1}]}
-"""
+SLIDER_TASK = (DATA / "puma_slider_task.yaml").read_text(encoding="utf-8")
 
 
 def slider_plan():

@@ -24,6 +24,7 @@ from coopsim.planning.report import build_report
 
 EXAMPLES = Path(coopsim.__file__).resolve().parent / "examples"
 CM = 0.01
+DATA = Path(__file__).resolve().parents[1] / "data"
 
 
 @pytest.fixture(scope="module")
@@ -216,15 +217,7 @@ def test_atomic_write_text_and_bytes(tmp_path):
 
 # --- units: plan.json in the file's unit (report SI), joints.npz SI --------------------
 
-SLIDER_TASK = """
-units: {length: cm, angle: deg}
-workcell:
-  robots:
-    - {name: p, model: puma560, base: identity, grasp: identity, home: [0, 0, 0, 0, 0, 0]}
-  object: {shape: box, size: [10, 10, 10], mass: 1, pose: {position: [50, 0, 30]}}
-phases:
-  - cooperation: {vias: [{translate: [0, 0, 5], duration: 1}]}
-"""
+SLIDER_TASK = (DATA / "puma_slider_task.yaml").read_text(encoding="utf-8")
 
 
 def slider_plan():
