@@ -1,0 +1,97 @@
+"""coopsim's compiled kernels (C, vectorised over samples), when they were built.
+
+The package installs with or without a C compiler: ``setup.py`` builds the extension
+``coopsim._native._kernels`` as optional. Where it is missing, stale, or switched off
+with the environment variable ``COOPSIM_NATIVE=0``, :func:`library` returns ``None`` and
+every caller runs its numpy kernel instead; both give the same results (the tests
+compare them). :func:`status` says which is in use and why.
+
+The C kernels are plain functions on arrays, called through :mod:`ctypes` (one call per
+batch, not per sample, so the call's microsecond of overhead does not matter).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+
+import numpy as np
+
+#: Environment variable: ``0`` runs the numpy kernels even when the compiled ones exist.
+ENV_SWITCH = "COOPSIM_NATIVE"
+
+#: Calling-convention version this Python side expects (``coopsim_native_abi()`` in
+#: ``module.c``); a library built from other sources is not used.
+ABI = 1
+
+_cache: dict = {}
+
+
+def _load():
+    if "lib" in _cache:
+        return _cache["lib"], _cache["why"]
+    lib, why = None, ""
+    try:
+        from coopsim._native import _kernels
+    except ImportError as exc:
+        why = f"compiled kernels not built ({exc}); reinstall with a C compiler"
+    else:
+        try:
+            cand = ctypes.CDLL(_kernels.__file__)
+            cand.coopsim_native_abi.restype = ctypes.c_int
+            abi = cand.coopsim_native_abi()
+        except (OSError, AttributeError) as exc:
+            why = f"compiled kernels unusable ({exc})"
+        else:
+            if abi == ABI:
+                lib = cand
+            else:
+                why = (f"compiled kernels are stale (ABI {abi}, expected {ABI}); "
+                       "reinstall coopsim")
+    _cache["lib"], _cache["why"] = lib, why
+    return lib, why
+
+
+def library():
+    """The loaded kernel library, or ``None`` (not built, stale, or switched off)."""
+    if os.environ.get(ENV_SWITCH, "1") == "0":
+        return None
+    return _load()[0]
+
+
+def available() -> bool:
+    """True if the compiled kernels are built and usable (whatever the switch says)."""
+    return _load()[0] is not None
+
+
+def status() -> str:
+    """One line: which kernels run, and why."""
+    lib, why = _load()
+    if lib is None:
+        return f"numpy kernels ({why})"
+    if os.environ.get(ENV_SWITCH, "1") == "0":
+        return f"numpy kernels ({ENV_SWITCH}=0; compiled kernels available)"
+    return "compiled kernels (C, vectorised; " + os.path.basename(lib._name) + ")"
+
+
+def declare(name: str, argtypes, restype=ctypes.c_int):
+    """The library's function ``name`` with its ctypes signature set (``None`` if no
+    library is loaded)."""
+    lib = _load()[0]
+    if lib is None:
+        return None
+    fn = getattr(lib, name)
+    fn.argtypes = argtypes
+    fn.restype = restype
+    return fn
+
+
+#: ctypes type of an array argument: pass :func:`ptr` of a C-contiguous array.
+PTR = ctypes.c_void_p
+
+
+def ptr(a: np.ndarray):
+    """Address of a C-contiguous array's data (the caller keeps ``a`` alive)."""
+    if not a.flags.c_contiguous:
+        raise ValueError("native kernels need C-contiguous arrays")
+    return a.ctypes.data

@@ -1,0 +1,19 @@
+/* The compiled kernels of coopsim as one shared library.
+ *
+ * The kernels are plain C functions on arrays (see fk.c, rhino_ik.c) called through
+ * ctypes from coopsim._native; this file only makes the library importable as a
+ * Python extension module, so that setuptools builds and installs it with the package.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+/* Version of the kernels' calling conventions; coopsim._native refuses a library whose
+ * number differs from its own (a stale build). Raise it when a signature changes. */
+int coopsim_native_abi(void) { return 1; }
+
+static struct PyModuleDef kernels_module = {
+    PyModuleDef_HEAD_INIT, "_kernels",
+    "coopsim's compiled kernels (called through ctypes, see coopsim._native).", -1, NULL,
+};
+
+PyMODINIT_FUNC PyInit__kernels(void) { return PyModule_Create(&kernels_module); }
