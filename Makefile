@@ -3,6 +3,8 @@ PYTHON ?= python3
 VENV   ?= .venv
 PY      = $(VENV)/bin/python
 STAMP   = $(VENV)/.installed
+# the compiled kernels are rebuilt (pip install -e .) when their sources change
+NATIVE_SRC = setup.py $(wildcard src/coopsim/_native/*.c src/coopsim/_native/*.h)
 
 BENCH_VENV ?= .venv-bench
 BPY         = $(BENCH_VENV)/bin/python
@@ -10,7 +12,7 @@ BSTAMP      = $(BENCH_VENV)/.installed
 
 .PHONY: demo test bench viewer clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml $(NATIVE_SRC)
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[test]'
@@ -22,7 +24,7 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest -q
 
-$(BSTAMP): pyproject.toml benchmarks/requirements.txt
+$(BSTAMP): pyproject.toml benchmarks/requirements.txt $(NATIVE_SRC)
 	$(PYTHON) -m venv $(BENCH_VENV)
 	$(BPY) -m pip install --quiet --upgrade pip
 	$(BPY) -m pip install --quiet -e '.[test]' -r benchmarks/requirements.txt
@@ -39,4 +41,4 @@ viewer:
 	cd viewer && npm ci && npm run build
 
 clean:
-	rm -rf $(VENV) $(BENCH_VENV) coopsim-demo
+	rm -rf $(VENV) $(BENCH_VENV) coopsim-demo build src/coopsim/_native/*.so

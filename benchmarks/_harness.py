@@ -153,8 +153,10 @@ def versions() -> dict[str, str]:
     import scipy
 
     import coopsim
+    from coopsim._native import kind
     out = {"python": platform.python_version(), "numpy": np.__version__,
-           "scipy": scipy.__version__, "coopsim": coopsim.__version__}
+           "scipy": scipy.__version__,
+           "coopsim": f"{coopsim.__version__} ({kind()} kernels)"}
     for label, mod in (("roboticstoolbox-python", "roboticstoolbox"),
                        ("spatialmath-python", "spatialmath"), ("pinocchio (pin)", "pinocchio")):
         m = optional_import(mod)

@@ -108,36 +108,50 @@ def example1_setup(api):
     return task, task.workcell, path, q0
 
 
-def ring_setup(api, n_robots: int, radius_base=0.44, radius_grasp=0.10, height=0.04,
-               lift=0.17):
-    """``n_robots`` Rhino arms evenly around a disc they lift by ``lift`` in 3 s.
+#: Spacing (m) of neighbouring robots along each side of the plate in the robot-scaling
+#: runs: the Rhino XR-3's arms (about 0.47 m reach) then work side by side without
+#: touching, as a real cell would be laid out.
+ROW_SPACING = 0.40
 
-    Each base faces the disc's centre (so q1 is near 0); each tool points radially
-    inward, horizontally, as in Example 1 (tool x axis down): within the 5-DOF arm's
-    reachable plane all along a vertical lift.
+
+def row_setup(api, n_robots: int, spacing=ROW_SPACING, base_offset=0.44,
+              grasp_offset=0.10, height=0.12, lift=0.17):
+    """``n_robots`` Rhino arms along both long sides of a plate they lift by ``lift`` in 3 s.
+
+    Half the robots stand on each side, ``spacing`` apart, ``base_offset`` from the
+    plate's centre line, each facing it (q1 near 0), tool pointing horizontally toward
+    the plate and grasping its edge at ``grasp_offset`` (tool x axis down, as in
+    Example 1). The plate grows with the number of robots, so each robot has the same
+    neighbours' clearance whatever their number: the cost of a plan should grow
+    linearly with the robots (with the same small plate for all, every pair of arms
+    would meet and the close pairs would grow quadratically).
     """
     from coopsim.planning.workcell import ObjectSpec, RobotPlacement, Workcell
     model = load_model("rhino_xr3")
     centre = np.array([0.0, 0.0, height])
+    per_side = [(n_robots + 1) // 2, n_robots // 2]
     robots = []
-    for k in range(n_robots):
-        phi = 2 * np.pi * k / n_robots
-        u = np.array([np.cos(phi), np.sin(phi), 0.0])       # centre -> robot
-        X_RB = np.eye(4)
-        X_RB[:3, 0] = -u                                     # base x toward the centre
-        X_RB[:3, 1] = np.cross([0.0, 0.0, 1.0], -u)
-        X_RB[:3, 3] = centre + radius_base * u - [0, 0, height - 0.02]
-        X_PT = np.eye(4)
-        z_t, x_t = -u, np.array([0.0, 0.0, -1.0])
-        X_PT[:3, 0], X_PT[:3, 1], X_PT[:3, 2] = x_t, np.cross(z_t, x_t), z_t
-        X_PT[:3, 3] = radius_grasp * u
-        q_home = np.array([0.0, -1.0, 1.0, 0.0, 0.0])
-        robots.append(RobotPlacement(f"robot{k + 1}", model, X_RB, X_PT, q_home,
-                                     q_home.copy()))
+    for side, count in zip((1.0, -1.0), per_side):
+        for k in range(count):
+            x = (k - (count - 1) / 2.0) * spacing
+            u = np.array([0.0, side, 0.0])                   # centre line -> robot
+            X_RB = np.eye(4)
+            X_RB[:3, 0] = -u                                 # base x toward the plate
+            X_RB[:3, 1] = np.cross([0.0, 0.0, 1.0], -u)
+            X_RB[:3, 3] = centre + [x, 0.0, 0.0] + base_offset * u - [0, 0, height - 0.02]
+            X_PT = np.eye(4)
+            z_t, x_t = -u, np.array([0.0, 0.0, -1.0])
+            X_PT[:3, 0], X_PT[:3, 1], X_PT[:3, 2] = x_t, np.cross(z_t, x_t), z_t
+            X_PT[:3, 3] = [x, side * grasp_offset, 0.0]
+            q_home = np.array([0.0, -1.0, 1.0, 0.0, 0.0])
+            robots.append(RobotPlacement(f"robot{len(robots) + 1}", model, X_RB, X_PT,
+                                         q_home, q_home.copy()))
     X0 = np.eye(4)
     X0[:3, 3] = centre
-    obj = ObjectSpec("disc", 1.0, np.eye(3) * 1e-3, "cylinder", np.array([0.08, 0.03]), X0)
-    wc = Workcell(f"ring of {n_robots}", robots, obj)
+    length = max(per_side[0] - 1, 0) * spacing + 0.2
+    obj = ObjectSpec("plate", 1.0 * n_robots, np.eye(3) * 1e-3, "plate",
+                     np.array([length, 2 * (grasp_offset - 0.02), 0.03]), X0)
+    wc = Workcell(f"{n_robots} robots along a plate", robots, obj)
     X1 = X0.copy()
     X1[2, 3] += lift
     path = api["CartesianPath"](X0, [api["ViaPoint"](X1, timing=api["Timing"](0.75, 2.25, 3.0))])
@@ -441,7 +455,7 @@ def scaling_samples(api, wc, path, q0, sizes, budget_mib=MEMORY_BUDGET_MIB):
 def scaling_robots(api, counts, n_samples):
     rows = []
     for k in counts:
-        wc, path, q0 = ring_setup(api, k)
+        wc, path, q0 = row_setup(api, k)
         t = np.linspace(0.0, path.duration, n_samples)
         branches = coopsim_pipeline(api, wc, path, t[:20], q0)[4]
         secs, peak = _measure(api, wc, path, t, q0, branches)
@@ -450,7 +464,7 @@ def scaling_robots(api, counts, n_samples):
                                timer=lambda s, v: steps.__setitem__(s, v))[5]
         inter = steps.get("interference distances", 0.0)
         share = inter / sum(steps.values())       # both from the same (step-timed) run
-        rows.append(Row("scaling", f"robots around one disc ({n_samples:,} samples)", A,
+        rows.append(Row("scaling", f"robots along a plate ({n_samples:,} samples)", A,
                         n_samples, secs / n_samples,
                         note=f"{k} robots: {secs:.3g} s, {secs / n_samples / k * 1e6:.3g} us "
                              f"per sample per robot, interference {share:.0%} of it; "

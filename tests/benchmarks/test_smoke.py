@@ -171,22 +171,28 @@ def test_pipeline_runs_on_tiny_inputs_without_rtb_and_pinocchio():
     assert [r.group for r in sec.rows].count("scaling") == 2
 
 
-def test_ring_workcell_targets_are_reachable_by_a_5dof_arm():
+@pytest.mark.parametrize("n_robots", [2, 5, 8])
+def test_row_workcell_is_reachable_and_clear(n_robots):
     api = _api_or_skip()
-    wc, path, q0 = bp.ring_setup(api, 5)
+    wc, path, q0 = bp.row_setup(api, n_robots)
+    assert len(wc.robots) == n_robots
     t = np.linspace(0.0, path.duration, 7)
-    qs, _, targets, plan, _, oks = bp.coopsim_pipeline(api, wc, path, t, q0,
-                                                       interference=False)
+    qs, _, targets, plan, _, oks = bp.coopsim_pipeline(api, wc, path, t, q0)
     for rp, q, (X_BT, _), ok in zip(wc.robots, qs, targets, oks):
         p, r3 = X_BT[:, :3, 3], X_BT[:, :3, 2]
-        # grasp 0.10 m from the disc centre, base 0.44 m away: 0.34 m horizontally
-        assert np.allclose(np.hypot(p[:, 0], p[:, 1]), 0.34, atol=1e-12)
+        # grasp 0.10 m from the plate's centre line, base 0.44 m from it: 0.34 m ahead
+        assert np.allclose(p[:, 0], 0.34, atol=1e-12) and np.allclose(p[:, 1], 0, atol=1e-12)
         # data sheet: reachable only if the approach lies in the vertical plane through
         # the base axis and the tool point: -S1 r3_x + C1 r3_y = 0 with q1 = atan2(py, px)
         q1 = np.arctan2(p[:, 1], p[:, 0])
         assert np.allclose(-np.sin(q1) * r3[:, 0] + np.cos(q1) * r3[:, 1], 0, atol=1e-12)
         assert np.all(ok)
         assert np.allclose(forward_kinematics(rp.model, q), X_BT, atol=1e-9)
+    # neighbours side by side do not touch: the layout is a sensible cell
+    assert plan.interference.collision_free
+    bases = np.array([rp.X_RB[:3, 3] for rp in wc.robots])
+    gaps = np.linalg.norm(bases[:, None] - bases[None], axis=-1) + np.eye(n_robots) * 9
+    assert gaps.min() >= min(bp.ROW_SPACING, 0.88) - 1e-12
 
 
 def test_rtb_object_path_matches_coopsim_path():

@@ -263,7 +263,9 @@ def test_demo_writes_the_files(tmp_path):
 def test_version():
     rc, out, err = run_cli(["--version"])
     assert rc == 0
-    assert out.strip() == f"coopsim {coopsim.__version__}"
+    from coopsim._native import kind
+    assert out.strip() == f"coopsim {coopsim.__version__} ({kind()} kernels)"
+    assert kind() in ("compiled", "numpy")
 
 
 @pytest.mark.parametrize("args", [["frobnicate"], [], ["run"], ["check", "a.yaml", "--bogus"]])

@@ -254,3 +254,20 @@ def test_report_phase_summaries_match_the_arrays(planned):
             assert s["min_limit_margin"] == pytest.approx(margin)
             assert s["min_manipulability"] == pytest.approx(r.manipulability[mk].min())
             assert s["reachable"]
+
+
+def test_joint_rates_long_batch_matches_per_sample_least_squares():
+    # longer than one block of samples, with per-sample damping: every sample equals its
+    # own least-squares (or damped) solution computed independently
+    from coopsim.planning.planner import joint_rates
+    from coopsim.spatial import SAMPLE_BLOCK
+    rng = np.random.default_rng(7)
+    N = SAMPLE_BLOCK + 5
+    J = rng.normal(size=(N, 6, 5))
+    V = rng.normal(size=(N, 6))
+    lam = np.where(np.arange(N) % 3 == 0, 0.05, 0.0)
+    qd = joint_rates(J, V, damping=lam)
+    for k in (0, 1, SAMPLE_BLOCK - 1, SAMPLE_BLOCK, N - 1):
+        A = np.vstack([J[k], lam[k] * np.eye(5)])
+        b = np.concatenate([V[k], np.zeros(5)])
+        np.testing.assert_allclose(qd[k], np.linalg.lstsq(A, b, rcond=None)[0], atol=1e-12)

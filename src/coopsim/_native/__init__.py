@@ -71,7 +71,12 @@ def status() -> str:
         return f"numpy kernels ({why})"
     if os.environ.get(ENV_SWITCH, "1") == "0":
         return f"numpy kernels ({ENV_SWITCH}=0; compiled kernels available)"
-    return "compiled kernels (C, vectorised; " + os.path.basename(lib._name) + ")"
+    return "compiled kernels (C, vectorised: " + os.path.basename(lib._name) + ")"
+
+
+def kind() -> str:
+    """``"compiled"`` or ``"numpy"``: which kernels run now."""
+    return "numpy" if library() is None else "compiled"
 
 
 def declare(name: str, argtypes, restype=ctypes.c_int):

@@ -85,7 +85,8 @@ def _parser() -> argparse.ArgumentParser:
 
 def _version() -> str:
     from coopsim import __version__
-    return f"coopsim {__version__}"
+    from coopsim._native import kind
+    return f"coopsim {__version__} ({kind()} kernels)"
 
 
 def _plan_with_progress(task, args, console):

@@ -37,6 +37,7 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     target is the achieved pose (no error). ``frames_B`` (joint frames in the base
     frame) and ``J`` (Jacobians) may be passed when the caller has them already.
     """
+    from coopsim.planning.cooperative import twists_in_base   # (cooperative imports this module)
     rp = workcell.robots[index]
     m = rp.model
     q = np.asarray(q, dtype=float)
@@ -48,19 +49,31 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     frames_R = np.empty((N, n + 1, 4, 4))
     w = np.empty(N)
     V = None if V_BT_target is not None else np.empty((N, 6))
+    # Without frames from the caller the chain is walked from the robot's base pose in R
+    # (X_RB X_base), so the frames come out in R with no per-sample product; the
+    # Jacobian is then in R too (same manipulability: a rotation does not change it).
+    dh_R = dict(m.dh_args(), X_base=rp.X_RB @ m.X_base)
+    X_BR = invert_transforms(rp.X_RB)
     # blocks of samples: the per-sample matrices of a block stay in cache, so the cost
     # per sample does not grow with the length of the plan
     for k0 in range(0, N, ASSEMBLY_BLOCK):
         sl = slice(k0, min(N, k0 + ASSEMBLY_BLOCK))
         if frames_B is None or J is None:
-            _, Jb, fB = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **m.dh_args())
+            X_RT, Jb, fR = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **dh_R)
+            frames_R[sl] = fR
+            X_BT[sl] = X_BR @ X_RT
+            in_R = True
         else:
             Jb, fB = J[sl], frames_B[sl]
-        X_BT[sl] = fB[:, -1] @ m.X_tool
-        frames_R[sl] = rp.X_RB @ fB
+            X_BT[sl] = fB[:, -1] @ m.X_tool
+            frames_R[sl] = rp.X_RB @ fB
+            in_R = False
         w[sl] = manipulability(Jb)
         if V is not None:
-            V[sl] = np.einsum("nij,nj->ni", Jb, qd[sl])
+            Vb = np.einsum("nij,nj->ni", Jb, qd[sl])
+            if in_R:        # [v; w] in R -> in B, equation (5)
+                Vb = twists_in_base(rp.X_RB, Vb)
+            V[sl] = Vb
     if given_target:
         X_BT_target = np.asarray(X_BT_target)
         pos_err, rot_err = pose_errors(X_BT, X_BT_target)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.planning.assemble import tool_targets_from_object  # equation (1)
-from coopsim.spatial import rotation_angle_between
+from coopsim.spatial import blockwise, rotation_angle_between
 
 __all__ = ["tool_targets_from_object", "tool_motion_from_object", "twists_in_base",
            "constraint_residuals"]
@@ -39,6 +39,12 @@ def tool_motion_from_object(X_RP, V_RP, A_RP, X_PT):
     X_RP = np.asarray(X_RP, dtype=float)
     V_RP = np.asarray(V_RP, dtype=float)
     A_RP = np.asarray(A_RP, dtype=float)
+    X_PT = np.asarray(X_PT, dtype=float)
+    return blockwise(lambda X, V, A: _tool_motion(X, V, A, X_PT), len(X_RP), X_RP, V_RP, A_RP)
+
+
+def _tool_motion(X_RP, V_RP, A_RP, X_PT):
+    """:func:`tool_motion_from_object` on one block of samples."""
     X_RT = X_RP @ X_PT
     p = X_RP[:, :3, :3] @ np.asarray(X_PT)[:3, 3]
     v, w = V_RP[:, :3], V_RP[:, 3:]
@@ -54,7 +60,10 @@ def twists_in_base(X_RB, V_R) -> np.ndarray:
     ``R_i = blockdiag(R_RB, R_RB)``: a twist or acceleration in R expressed in base B."""
     R = np.asarray(X_RB)[:3, :3]
     V_R = np.asarray(V_R, dtype=float)
-    return np.concatenate([V_R[:, :3] @ R, V_R[:, 3:] @ R], axis=1)
+    out = np.empty_like(V_R)
+    np.matmul(V_R[:, :3], R, out=out[:, :3])
+    np.matmul(V_R[:, 3:], R, out=out[:, 3:])
+    return out
 
 
 def constraint_residuals(X_RB, X_RP, X_PT, X_BT):

@@ -36,7 +36,7 @@ from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics
 from coopsim.robots.ik_rhino import BRANCHES
 from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
-from coopsim.spatial import invert_transforms, transforms_from
+from coopsim.spatial import blockwise, invert_transforms, transforms_from
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, ViaPoint
 from coopsim.trajectory.timelaw import Timing
@@ -445,8 +445,15 @@ def joint_rates(J, V, damping=0.0) -> np.ndarray:
     """
     J = np.asarray(J, dtype=float)
     V = np.asarray(V, dtype=float)
-    n = J.shape[-1]
     lam2 = np.broadcast_to(np.asarray(damping, dtype=float) ** 2, J.shape[:-2])
+    if J.ndim != 3:
+        return _joint_rates_block(J, V, lam2)
+    return blockwise(_joint_rates_block, len(J), J, V, lam2)
+
+
+def _joint_rates_block(J, V, lam2):
+    """:func:`joint_rates` on one block of samples (``lam2`` the squared damping)."""
+    n = J.shape[-1]
     if J.shape[-2] == n and not np.any(lam2):
         A, b = J, V
     else:

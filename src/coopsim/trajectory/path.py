@@ -42,7 +42,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from coopsim.errors import InputError
-from coopsim.spatial import DEFAULT_EULER, check_finite, check_transform, transforms_from
+from coopsim.spatial import (DEFAULT_EULER, blockwise, check_finite, check_transform,
+                             transforms_from)
 from coopsim.trajectory.cartesian import (axis_parameters, check_convention,
                                           check_rotation_option, euler_kinematics,
                                           euler_parameters, rotation_chain_kinematics)
@@ -375,6 +376,13 @@ class CartesianPath:
         if t.ndim > 1:
             raise InputError(f"expected a 1-D array of times, got shape {t.shape}", "t")
         t = np.atleast_1d(t)
+        X, V, A, seg, x = blockwise(self._evaluate_block, len(t), t)
+        return PathSamples(t=t, X=X, V=V, A=A, segment=seg,
+                           x=x if self.rotation == "euler" else None)
+
+    def _evaluate_block(self, t):
+        """:meth:`evaluate` on one block of times: ``(X, V, A, segment, x)`` (``x`` holds
+        zeros for the equivalent-axis rotation)."""
         sg = self._seg
         m = len(self.timings)
         ib = np.clip(np.searchsorted(sg.start[1:], t, side="right"), 1, m)
@@ -397,5 +405,5 @@ class CartesianPath:
             X = transforms_from(Rm, x[:, :3])
             V = np.concatenate([xd[:, :3], omega], axis=1)
             A = np.concatenate([xdd[:, :3], alpha], axis=1)
-            x_out = None
-        return PathSamples(t=t, X=X, V=V, A=A, segment=(ib - 1).astype(int), x=x_out)
+            x_out = np.zeros((len(t), 0))
+        return X, V, A, (ib - 1).astype(int), x_out

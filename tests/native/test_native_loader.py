@@ -1,0 +1,47 @@
+"""The compiled-kernel loader: built under CI, switchable, and honest about what runs."""
+
+import os
+
+import pytest
+
+from coopsim import _native
+
+
+def test_built_under_ci():
+    # .ci/run installs a compiler and make test builds the extension: under CI a
+    # missing or stale library is a failure, not a silent fall back to numpy.
+    if os.environ.get("CI") and not _native.available():
+        pytest.fail("compiled kernels missing under CI: " + _native.status())
+    if not _native.available():
+        pytest.skip(_native.status())
+    assert _native.status().startswith("compiled kernels")
+
+
+def test_switch_turns_them_off(monkeypatch):
+    monkeypatch.setenv(_native.ENV_SWITCH, "0")
+    assert _native.library() is None
+    assert _native.status().startswith("numpy kernels")
+    assert _native.ENV_SWITCH + "=0" in _native.status() or not _native.available()
+    assert _native.kind() == "numpy"
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+    assert _native.kind() == ("compiled" if _native.available() else "numpy")
+
+
+def test_library_reports_expected_abi():
+    if not _native.available():
+        pytest.skip(_native.status())
+    lib = _native.library()
+    assert lib.coopsim_native_abi() == _native.ABI
+
+
+def test_declare_and_ptr_contract():
+    import numpy as np
+    if not _native.available():
+        assert _native.declare("coopsim_native_abi", []) is None
+        return
+    fn = _native.declare("coopsim_native_abi", [])
+    assert fn() == _native.ABI
+    a = np.zeros((3, 4))
+    assert _native.ptr(a) == a.ctypes.data
+    with pytest.raises(ValueError, match="C-contiguous"):
+        _native.ptr(a[:, ::2])
