@@ -7,7 +7,8 @@ import pytest
 from coopsim import _native
 
 
-def test_built_under_ci():
+def test_built_under_ci(monkeypatch):
+    monkeypatch.delenv(_native.ENV_SWITCH, raising=False)
     # .ci/run installs a compiler and make test builds the extension: under CI a
     # missing or stale library is a failure, not a silent fall back to numpy.
     if os.environ.get("CI") and not _native.available():
@@ -27,7 +28,8 @@ def test_switch_turns_them_off(monkeypatch):
     assert _native.kind() == ("compiled" if _native.available() else "numpy")
 
 
-def test_library_reports_expected_abi():
+def test_library_reports_expected_abi(monkeypatch):
+    monkeypatch.delenv(_native.ENV_SWITCH, raising=False)
     if not _native.available():
         pytest.skip(_native.status())
     lib = _native.library()

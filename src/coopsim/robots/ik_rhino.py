@@ -31,16 +31,26 @@ projected orientation (the nearest one the arm can reach).
 Singular waist: when the target point lies on the base axis (``p_x = p_y = 0``), the
 position does not fix theta1. It is then taken from the approach vector (the plane
 must contain it) and, when that is vertical too, from the seed's q1 (0 without seed).
+
+Compiled path: when coopsim's compiled kernels are built (``coopsim._native``),
+:func:`rhino_ik` runs the whole solve per sample in C (``_native/rhino_ik.c``):
+validation, the four branches, the choice, the 2*pi shifts and the FK check, the same
+formulas in the same order as the numpy code below. Samples it leaves out (invalid
+targets, targets on the base axis, non-finite results) are redone by the numpy code;
+with ``COOPSIM_NATIVE=0`` the numpy code runs for every sample.
 """
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
+from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.robots.ik import IKResult, seed_vectors, target_poses
 from coopsim.robots.kinematics import fk
-from coopsim.spatial import check_shape, invert_transforms, pose_errors
+from coopsim.spatial import ORTHONORMAL_TOL, check_shape, invert_transforms, pose_errors
 
 #: Branch names, in the order of the kernel's branch axis: waist facing the target
 #: ("front", theta1 = atan2(p_y, p_x)) or turned by pi ("back"), elbow up (q3 > 0 with
@@ -224,7 +234,10 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
     """Closed-form IK of a Rhino-like arm for tool poses ``X_BT`` (all samples at once).
 
     Solves for the last DH frame ``inv(X_base) @ X_BT @ inv(X_tool)``, computes the four
-    branches with :func:`rhino_ik_kernel` and picks one per sample.
+    branches with :func:`rhino_ik_kernel` and picks one per sample. With the compiled
+    kernels built (``coopsim._native.library()`` not None) all of it runs in C, several
+    times faster, with the same results (to rounding); the numpy code then only redoes
+    the samples the C kernel leaves to it (module docstring).
 
     Parameters
     ----------
@@ -248,7 +261,8 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
         See :func:`rhino_ik_kernel`.
     validate : bool
         Check that every target is a proper rigid transform (about a third of the
-        run time); a caller passing poses it computed itself may switch it off.
+        numpy path's run time, little of the compiled one's); a caller passing poses it
+        computed itself may switch it off.
 
     Returns
     -------
@@ -271,10 +285,29 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
                within_limits=np.empty(N, bool), pos_error=np.empty(N),
                rot_error=np.empty(N), branch=np.empty(N, np.int64),
                converged=np.empty(N, bool))
+    native = N and X.ndim == 3 and _native.library() is not None
+    kernel = _native_kernel() if native else None
+    if kernel is not None:
+        flag = _rhino_native(kernel, model, X, seeds, b_fixed, out, plane_tol, accept_tol,
+                             waist_tol, reach_tol)
+        redo = np.flatnonzero(flag)
+        if len(redo) and validate and np.any(flag[redo] & _FLAG_INVALID):
+            target_poses(X)  # raises the error the numpy path raises
+        if (len(redo) and seeds is not None and b_fixed is None
+                and (np.any(flag[redo] & _FLAG_NONFINITE) or not np.isfinite(X[redo]).all())):
+            # unvalidated NaN: its NaN seed cost takes part in the numpy choice of its
+            # whole block (_rhino_block's big), so the numpy code redoes all samples
+            redo = None
+    else:
+        redo = None
     # Blocks of BLOCK samples keep numpy's temporaries in the CPU cache (about three
     # times faster than one pass over 100,000 samples); the loop is over blocks.
-    for i in range(0, N, BLOCK):
-        sl = slice(i, min(i + BLOCK, N))
+    todo = range(0, N, BLOCK) if redo is None else range(0, len(redo), BLOCK)
+    for i in todo:
+        if redo is None:
+            sl = slice(i, min(i + BLOCK, N))
+        else:
+            sl = redo[i:i + BLOCK]
         Xb = X[sl]
         if validate:
             try:
@@ -340,3 +373,85 @@ def _rhino_block(model, X, seeds, b_fixed, plane_tol, accept_tol, waist_tol, rea
     return dict(q=q, ok=ok, reachable=reachable, reach_excess=excess[rows, b],
                 orientation_off=off, within_limits=within_b, pos_error=pos_err,
                 rot_error=rot_err, branch=b, converged=exact)
+
+
+# --- the compiled path -----------------------------------------------------------------
+
+#: Bits of the C kernel's per-sample flag (``_native/rhino_ik.c``): the sample is redone
+#: by the numpy code.
+_FLAG_INVALID, _FLAG_AXIS, _FLAG_NONFINITE = 1, 2, 4
+#: Bits of the per-joint decisions passed to the C kernel (JF_* in rhino_ik.c).
+_JF_SUB, _JF_WRAP, _JF_UP, _JF_DOWN, _JF_CHECK, _JF_SEED = 1, 2, 4, 8, 16, 32
+#: rhino_ik_kernel's default joint-limit tolerance (rad), which rhino_ik uses.
+_LIMIT_TOL = 1e-9
+
+_kernel_cache: dict = {}
+
+
+def _native_kernel():
+    """The C function ``coopsim_rhino_ik`` with its signature, or None if not built."""
+    if "fn" not in _kernel_cache:
+        P, L = _native.PTR, ctypes.c_long
+        _kernel_cache["fn"] = _native.declare(
+            "coopsim_rhino_ik", [L, P, P, L, P, P] + [P] * 11, ctypes.c_long)
+    return _kernel_cache["fn"]
+
+
+def _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
+    """The model's constants as the C kernel reads them (``P_*`` offsets, ``JF_*`` bits):
+    the same matrices and per-joint decisions as :func:`_rhino_block`,
+    :func:`rhino_ik_kernel` and :func:`coopsim.robots.kinematics.fk`."""
+    tail = _dh_tail(model.alpha[4], model.a[4]) @ model.X_tool
+    alpha = np.asarray(model.alpha, dtype=float)
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    # the exact zeros and ones kinematics._chain uses for the twists
+    ca = np.where(np.abs(ca) < 1e-15, 0.0, ca)
+    sa = np.where(np.abs(sa) < 1e-15, 0.0, sa)
+    ca = np.where(np.abs(np.abs(ca) - 1) < 1e-15, np.sign(ca), ca)
+    sa = np.where(np.abs(np.abs(sa) - 1) < 1e-15, np.sign(sa), sa)
+    theta = np.asarray(model.theta, dtype=float)
+    q_min = np.asarray(model.q_min, dtype=float)
+    q_max = np.asarray(model.q_max, dtype=float)
+    P = np.concatenate([
+        invert_transforms(model.X_base).ravel(), invert_transforms(tail).ravel(),
+        np.asarray(model.X_base, dtype=float).ravel(),
+        np.asarray(model.X_tool, dtype=float).ravel(),
+        np.asarray(model.a, dtype=float), ca, sa, np.asarray(model.d, dtype=float), theta,
+        q_min, q_max,
+        [waist_tol, reach_tol, _LIMIT_TOL, plane_tol, accept_tol, ORTHONORMAL_TOL]])
+    jf = np.zeros(5, dtype=np.int32)
+    for j in range(5):
+        lo, hi = q_min[j], q_max[j]
+        f = 0
+        if theta[j] != 0.0:
+            f |= _JF_SUB
+        if j in (0, 3) or theta[j] != 0.0:
+            f |= _JF_WRAP
+        if hi >= np.pi and lo > -np.pi:
+            f |= _JF_UP
+        if lo <= -np.pi and hi < np.pi:
+            f |= _JF_DOWN
+        if not (lo <= -np.pi - _LIMIT_TOL and hi >= np.pi + _LIMIT_TOL):
+            f |= _JF_CHECK
+        if hi - lo >= 2.0 * np.pi:
+            f |= _JF_SEED
+        jf[j] = f
+    return np.ascontiguousarray(P, dtype=float), jf
+
+
+def _rhino_native(kernel, model, X, seeds, b_fixed, out, plane_tol, accept_tol, waist_tol,
+                  reach_tol):
+    """:func:`rhino_ik` on all samples in C, into ``out``; returns the per-sample flags
+    (nonzero: left to the numpy code)."""
+    N = len(X)
+    Xc = np.ascontiguousarray(X, dtype=float)
+    sc = None if seeds is None else np.ascontiguousarray(seeds, dtype=float)
+    P, jf = _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol)
+    flag = np.empty(N, dtype=np.uint8)
+    ptr = _native.ptr
+    kernel(N, ptr(Xc), None if sc is None else ptr(sc), -1 if b_fixed is None else b_fixed,
+           ptr(P), ptr(jf), ptr(out["q"]), ptr(out["ok"]), ptr(out["reachable"]),
+           ptr(out["reach_excess"]), ptr(out["orientation_off"]), ptr(out["within_limits"]),
+           ptr(out["pos_error"]), ptr(out["rot_error"]), ptr(out["branch"]),
+           ptr(out["converged"]), ptr(flag))
+    return flag
