@@ -7,6 +7,7 @@ and comparisons are reported as ratios measured side by side in one process.
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import importlib
 import os
@@ -147,6 +148,21 @@ def blas_info() -> list[str]:
                      f"{info.get('architecture', '?')}, {info.get('num_threads')} threads "
                      f"({os.path.basename(info.get('filepath', ''))})")
     return lines or ["no BLAS library reported"]
+
+
+@contextlib.contextmanager
+def numpy_kernels():
+    """Run coopsim's numpy kernels inside the block, even when the compiled ones exist."""
+    from coopsim._native import ENV_SWITCH
+    old = os.environ.get(ENV_SWITCH)
+    os.environ[ENV_SWITCH] = "0"
+    try:
+        yield
+    finally:
+        if old is None:
+            os.environ.pop(ENV_SWITCH, None)
+        else:
+            os.environ[ENV_SWITCH] = old
 
 
 def versions() -> dict[str, str]:

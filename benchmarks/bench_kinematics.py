@@ -25,13 +25,15 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from _harness import (Row, Section, median_time, optional_import, max_abs_diff,  # noqa: E402
-                      pending, skipped)
+                      numpy_kernels, pending, skipped)
 
+from coopsim import _native  # noqa: E402
 from coopsim.robots import forward_kinematics, geometric_jacobian, load_model  # noqa: E402
 
 GROUP = "kinematics"
 FK, JAC, IK = "FK tool pose", "Jacobian (6 x n)", "IK (5-DOF: position + approach)"
 COOPSIM = "coopsim batch"
+COOPSIM_NUMPY = "coopsim batch, numpy kernels"
 CLOSED, NUMERIC = "coopsim closed form", "coopsim numerical (DLS)"
 RTB_MASK_5DOF = [1, 1, 1, 1, 1, 0]   # vx vy vz wx wy (base frame); wz left free
 #: ikine_LM stops when E = 1/2 e^T W e < tol. Its default 1e-6 leaves errors of about
@@ -161,23 +163,6 @@ def find_ik():
 
 # --- the benchmark ------------------------------------------------------------------
 
-def _kernel_call(model, X):
-    """A call of the bare closed-form kernel on ``X`` (blocked as rhino_ik does), or None."""
-    try:
-        from coopsim.robots.ik_rhino import BLOCK, rhino_ik_kernel
-    except ImportError:
-        return None
-    a, d = model.a, model.d
-    q1 = np.zeros(len(X))
-
-    def call():
-        for i in range(0, len(X), BLOCK):
-            Xb = X[i:i + BLOCK]
-            rhino_ik_kernel(Xb[:, :3, :3], Xb[:, :3, 3], d[0], a[1], a[2], a[3], d[4],
-                            model.theta, model.q_min, model.q_max, q1[i:i + BLOCK])
-    return call
-
-
 def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: int = 10_000,
         n_ik_rtb: int = 1_000, repeats: int = 5, seed: int = 0, model_name: str = "rhino_xr3",
         use_rtb: bool = True, use_pin: bool = True, sweep=(1_000, 10_000)) -> Section:
@@ -203,6 +188,17 @@ def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: 
     rows.append(Row(GROUP, FK, COOPSIM, n, t / n))
     t = median_time(lambda: geometric_jacobian(model, q), repeats)
     rows.append(Row(GROUP, JAC, COOPSIM, n, t / n))
+    # the same calls on the numpy kernels (what runs where no C compiler was at install)
+    if _native.available():
+        with numpy_kernels():
+            d_fk = max_abs_diff(forward_kinematics(model, q), X)
+            d_j = max_abs_diff(geometric_jacobian(model, q), J)
+            t = median_time(lambda: forward_kinematics(model, q), repeats)
+            rows.append(Row(GROUP, FK, COOPSIM_NUMPY, n, t / n, COOPSIM, d_fk,
+                            "(pose entries, m)", note="COOPSIM_NATIVE=0"))
+            t = median_time(lambda: geometric_jacobian(model, q), repeats)
+            rows.append(Row(GROUP, JAC, COOPSIM_NUMPY, n, t / n, COOPSIM, d_j, "(m/rad, 1)",
+                            note="COOPSIM_NATIVE=0"))
 
     # the same batch calls at smaller N: does the time per configuration stay flat?
     for m_ in sweep:
@@ -279,13 +275,16 @@ def run(n: int = 100_000, n_loop: int = 2_000, n_slow: int = 200, n_ik_numeric: 
         rows.append(Row(GROUP, IK, CLOSED, n, t / n, None, err, "(m, axis)",
                         note=f"ok {np.mean(res.ok):.1%}; |q - q_true| max "
                              f"{max_abs_diff(_wrap(res.q - q), 0 * q):.1e} rad (seed = q_true); "
-                             "validation, 4 branches, choice, FK check of every answer"))
-        kern = _kernel_call(model, X)
-        if kern is not None:
-            t = median_time(kern, repeats)
-            rows.append(Row(GROUP, IK, CLOSED + " kernel", n, t / n, None, None, "",
-                            note="rhino_ik_kernel alone: all 4 branches, no validation, no "
-                                 "choice, no FK check (blocks of 4096)"))
+                             "validation, 4 branches, choice, FK check of every answer; "
+                             f"{_native.kind()} kernels"))
+        if _native.available():
+            with numpy_kernels():
+                res_np = closed(model, X, seed=q)
+                t = median_time(lambda: closed(model, X, seed=q), repeats)
+            rows.append(Row(GROUP, IK, CLOSED + ", numpy kernels", n, t / n, CLOSED,
+                            max_abs_diff(res_np.q, res.q), "rad (q)",
+                            note=f"COOPSIM_NATIVE=0; same ok flags: "
+                                 f"{bool(np.array_equal(res_np.ok, res.ok))}"))
     if numeric is None:
         rows.append(pending(GROUP, IK, NUMERIC,
                             "coopsim.robots.ik_numeric.ik_dls not there yet"))

@@ -8,12 +8,20 @@ Why not ``(N, 4, 4) @ (N, 4, 4)`` per joint: numpy's batched matmul on 4x4 block
 costs several times more than updating the three frame axes and the origin as
 ``(3, N)`` arrays with the DH structure written out (zeros and ones skipped); the
 component-major layout keeps every numpy loop long and contiguous.
+
+When the compiled kernels are built (``coopsim._native``), :func:`fk`, :func:`fk_frames`
+and :func:`fk_jacobian` run the C twin of this chain walk (``_native/fk.c``: the same
+operations in the same order, vectorised over samples); otherwise, or with
+``COOPSIM_NATIVE=0``, the numpy code below. Both give the same results.
 """
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
+from coopsim import _native
 from coopsim.spatial import check_joint_vectors
 
 
@@ -26,6 +34,17 @@ def _as_q(q, n):
     return q
 
 
+def _twist_cos_sin(alpha):
+    """cos and sin of the DH twists, with exact zeros and ones for the common twists
+    (cos(pi/2) is 6e-17, not 0)."""
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    ca = np.where(np.abs(ca) < 1e-15, 0.0, ca)
+    sa = np.where(np.abs(sa) < 1e-15, 0.0, sa)
+    ca = np.where(np.abs(np.abs(ca) - 1) < 1e-15, np.sign(ca), ca)
+    sa = np.where(np.abs(np.abs(sa) - 1) < 1e-15, np.sign(sa), sa)
+    return ca, sa
+
+
 def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
     """Walk the DH chain; return frames as (x, y, z, p), each ``(3, N)`` (component-major,
     so every update is a long contiguous loop over samples)."""
@@ -36,12 +55,7 @@ def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
     z = np.repeat(R0[:3, 2:3], N, axis=1)
     p = np.repeat(R0[:3, 3:4], N, axis=1)
     frames = [(x, y, z, p)] if keep else None
-    ca, sa = np.cos(alpha), np.sin(alpha)
-    # exact zeros and ones for the common twists (cos(pi/2) is 6e-17, not 0)
-    ca = np.where(np.abs(ca) < 1e-15, 0.0, ca)
-    sa = np.where(np.abs(sa) < 1e-15, 0.0, sa)
-    ca = np.where(np.abs(np.abs(ca) - 1) < 1e-15, np.sign(ca), ca)
-    sa = np.where(np.abs(np.abs(sa) - 1) < 1e-15, np.sign(sa), sa)
+    ca, sa = _twist_cos_sin(alpha)
     qT = q.T
     for i in range(n):
         if is_revolute[i]:
@@ -85,6 +99,82 @@ def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
     return frames if keep else (x, y, z, p)
 
 
+# --- the compiled kernels (coopsim._native, src/coopsim/_native/fk.c) --------------
+
+#: Most joints the compiled kernels take (longer chains run the numpy kernels).
+NATIVE_MAX_JOINTS = 32
+
+_I64, _I32, _P = ctypes.c_int64, ctypes.c_int32, _native.PTR
+_SIGNATURES = {
+    # N, n, q (N, n), DH table (8, n), X_base, modified, X_tool or NULL, X (N, 4, 4)
+    "coopsim_fk": [_I64, _I32, _P, _P, _P, _I32, _P, _P],
+    # N, n, q, DH table, X_base, modified, F (N, n+1, 4, 4)
+    "coopsim_fk_frames": [_I64, _I32, _P, _P, _P, _I32, _P],
+    # N, n, q, DH table, X_base, modified, X_tool, rotate tool, X, J (N, 6, n), F or NULL
+    "coopsim_fk_jacobian": [_I64, _I32, _P, _P, _P, _I32, _P, _I32, _P, _P, _P],
+}
+_native_fns: dict = {}
+
+
+def _native_kernel(name):
+    """The compiled kernel ``name`` (ctypes function), or None when the compiled kernels
+    are not built or switched off (``COOPSIM_NATIVE=0``)."""
+    if _native.library() is None:
+        return None
+    fn = _native_fns.get(name)
+    if fn is None:
+        fn = _native_fns[name] = _native.declare(name, _SIGNATURES[name])
+    return fn
+
+
+_tables: dict = {}
+
+
+def _native_table(n, a, alpha, d, theta, is_revolute, X_base):
+    """The DH table as the compiled kernels take it, or None if this arm runs the numpy
+    kernels (no joints, too many, a table whose lengths do not match, a base that is not
+    4 x 4).
+
+    Returns ``(table (8, n), X_base (4, 4))``, float64 and C-contiguous. The table's rows:
+    theta, d, a, cos(alpha), sin(alpha) (exact zeros and ones as in :func:`_chain`),
+    cos(theta), sin(theta) (as :func:`_chain` computes them, for prismatic joints),
+    revolute (1.0 / 0.0). Tables are kept by value (a few arms are used again and again).
+    """
+    if not 1 <= n <= NATIVE_MAX_JOINTS:
+        return None
+    try:
+        cols = [np.asarray(v, dtype=np.float64) for v in (theta, d, a, alpha, X_base)]
+        rev = np.asarray(is_revolute, dtype=bool)
+    except (TypeError, ValueError):
+        return None
+    if cols[4].shape != (4, 4) or rev.shape != (n,) \
+            or any(c.shape != (n,) for c in cols[:4]):
+        return None
+    key = b"".join(c.tobytes() for c in cols) + rev.tobytes()
+    hit = _tables.get(key)
+    if hit is not None:
+        return hit
+    tab = np.empty((8, n))
+    tab[0], tab[1], tab[2] = cols[0], cols[1], cols[2]
+    tab[3], tab[4] = _twist_cos_sin(cols[3])
+    for i in range(n):
+        tab[5, i] = 1.0 if rev[i] else np.cos(cols[0][i])
+        tab[6, i] = 0.0 if rev[i] else np.sin(cols[0][i])
+    tab[7] = rev
+    if len(_tables) >= 64:
+        _tables.clear()
+    hit = _tables[key] = (tab, np.ascontiguousarray(cols[4]))
+    return hit
+
+
+def _native_call(fn, *args):
+    err = fn(*args)
+    if err == -1:
+        raise MemoryError("coopsim native FK kernel: out of memory")
+    if err != 0:
+        raise RuntimeError(f"coopsim native FK kernel failed (code {err})")
+
+
 #: Samples per block in :func:`fk`: the working arrays of a block stay in cache, which
 #: is several times faster than one pass over a large batch (memory-bound).
 BLOCK = 8192
@@ -97,6 +187,19 @@ def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None) 
     """
     q = _as_q(q, len(a))
     N = len(q)
+    fn = _native_kernel("coopsim_fk")
+    nat = fn and _native_table(q.shape[1], a, alpha, d, theta, is_revolute, X_base)
+    if nat:
+        tool = None
+        if X_tool is not None and not np.array_equal(X_tool, np.eye(4)):
+            tool = np.ascontiguousarray(X_tool, dtype=np.float64)
+        if tool is None or tool.shape == (4, 4):
+            q = np.ascontiguousarray(q, dtype=np.float64)
+            out = np.empty((N, 4, 4))
+            _native_call(fn, N, q.shape[1], _native.ptr(q), _native.ptr(nat[0]),
+                         _native.ptr(nat[1]), int(bool(modified)),
+                         None if tool is None else _native.ptr(tool), _native.ptr(out))
+            return out
     out = np.empty((N, 4, 4))
     out[:, 3, :3] = 0.0
     out[:, 3, 3] = 1.0
@@ -120,6 +223,14 @@ def fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified=False) -> np.
     """
     q = _as_q(q, len(a))
     N, n = q.shape
+    fn = _native_kernel("coopsim_fk_frames")
+    nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    if nat:
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        out = np.empty((N, n + 1, 4, 4))
+        _native_call(fn, N, n, _native.ptr(q), _native.ptr(nat[0]), _native.ptr(nat[1]),
+                     int(bool(modified)), _native.ptr(out))
+        return out
     frames = _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep=True)
     out = np.empty((N, n + 1, 4, 4))
     for k, (x, y, z, p) in enumerate(frames):
@@ -162,6 +273,20 @@ def fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_to
     q = _as_q(q, len(a))
     N, n = q.shape
     X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
+    fn = _native_kernel("coopsim_fk_jacobian")
+    nat = fn and X_tool.shape == (4, 4) and \
+        _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    if nat:
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        tool = np.ascontiguousarray(X_tool)
+        X = np.empty((N, 4, 4))
+        J = np.empty((N, 6, n))
+        F = np.empty((N, n + 1, 4, 4)) if return_frames else None
+        _native_call(fn, N, n, _native.ptr(q), _native.ptr(nat[0]), _native.ptr(nat[1]),
+                     int(bool(modified)), _native.ptr(tool),
+                     int(not np.array_equal(X_tool[:3, :3], np.eye(3))), _native.ptr(X),
+                     _native.ptr(J), None if F is None else _native.ptr(F))
+        return (X, J, F) if return_frames else (X, J)
     t = X_tool[:3, 3]
     rev = np.asarray(is_revolute, dtype=bool)
     X = np.empty((N, 4, 4))

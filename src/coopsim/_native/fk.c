@@ -1,0 +1,473 @@
+/* Batched forward kinematics, joint frames and FK + geometric Jacobian of a DH arm.
+ *
+ * The compiled twin of coopsim.robots.kinematics (`_chain`, `fk`, `fk_frames`,
+ * `fk_jacobian`): the same chain walk with the same floating-point operations in the same
+ * order, so both agree to the last bits of cos/sin (about 1e-15).
+ *
+ * Samples are processed in blocks of FK_BLOCK. Inside a block a frame (axes x, y, z and
+ * origin p: 12 components) is held structure-of-arrays; the joint loop is outside and
+ * every arithmetic loop over the block's samples is `#pragma omp simd` and branch-free, so
+ * cos/sin of q + theta run through libmvec's vector variants (on whole blocks, so that
+ * a sample's result does not depend on its place in the batch). The per-joint choices of
+ * the numpy kernel (terms skipped for d = 0, a = 0, exact twists alpha = 0, +-90 deg) are
+ * made once per joint, outside the sample loops, by dispatching to specialised loops. At
+ * the end of a block the results are transposed (8 x 8 tiles in registers) straight into
+ * the row-major (N, 4, 4), (N, 6, n) and (N, n+1, 4, 4) outputs.
+ *
+ * The DH table comes as one (FK_ROWS, n) array, rows FK_THETA .. FK_REV below; cos and
+ * sin of alpha are the numpy kernel's (exact 0 and +-1 for the common twists) and cos/sin
+ * of theta (used by prismatic joints) are computed by numpy as well.
+ */
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "simd_math.h"
+
+#ifndef FK_BLOCK
+#define FK_BLOCK 64
+#endif
+#define FK_MAX_JOINTS 32
+
+enum { FK_THETA, FK_D, FK_A, FK_CA, FK_SA, FK_CT, FK_ST, FK_REV, FK_ROWS };
+
+enum { FK_OK = 0, FK_ENOMEM = -1, FK_EBADN = -2 };
+
+/* how the twist Rx(alpha) acts on (y, z) in standard DH: the numpy kernel's four cases */
+enum { TW_NONE, TW_PLUS90, TW_MINUS90, TW_GENERAL };
+
+/* A block's frame: component c * 3 + r is row r of x (c = 0), y, z, p (c = 3). */
+typedef struct {
+    double v[12][FK_BLOCK];
+} frame_t;
+
+#define AL __attribute__((aligned(64)))
+#define INLINE static inline __attribute__((always_inline))
+
+/* ---- transposition into the row-major outputs ----------------------------------- */
+
+typedef double v8d __attribute__((vector_size(64)));
+typedef int64_t v8i __attribute__((vector_size(64)));
+#define SHUF __builtin_shuffle   /* two-vector shuffle by an index vector */
+
+/* unaligned 8-double load / store (macros: functions passing vectors warn under -Wpsabi) */
+#define LOAD8(v, p) memcpy(&(v), (p), sizeof(v8d))
+#define STORE8(p, v)                                                                     \
+    do {                                                                                 \
+        const v8d w_ = (v);                                                              \
+        memcpy((p), &w_, sizeof(v8d));                                                   \
+    } while (0)
+
+/* out[k * stride + e] = src[e][k] for k < m, e < E: E rows of the block become the first
+ * E entries of each sample's output row. Tiles of 8 samples x 8 entries are transposed
+ * in registers; the last tile of each direction is moved back to overlap the one before
+ * (it rewrites equal values) so no scalar remainder is needed unless m or E < 8. */
+INLINE void put_rows(double *restrict out, ptrdiff_t stride, const double *const *src,
+                     int E, int m)
+{
+    if (m < 8 || E < 8) {
+        for (int k = 0; k < m; ++k)
+            for (int e = 0; e < E; ++e) out[k * stride + e] = src[e][k];
+        return;
+    }
+    const v8i lo2 = {0, 8, 2, 10, 4, 12, 6, 14}, hi2 = {1, 9, 3, 11, 5, 13, 7, 15};
+    const v8i lo4 = {0, 1, 8, 9, 4, 5, 12, 13}, hi4 = {2, 3, 10, 11, 6, 7, 14, 15};
+    const v8i lo8 = {0, 1, 2, 3, 8, 9, 10, 11}, hi8 = {4, 5, 6, 7, 12, 13, 14, 15};
+    for (int k0 = 0; k0 < m; k0 += 8) {         /* output rows in order */
+        const int k = k0 + 8 <= m ? k0 : m - 8;
+        for (int e0 = 0; e0 < E; e0 += 8) {
+            const int e = e0 + 8 <= E ? e0 : E - 8;
+            const double *s0 = src[e], *s1 = src[e + 1], *s2 = src[e + 2];
+            const double *s3 = src[e + 3], *s4 = src[e + 4], *s5 = src[e + 5];
+            const double *s6 = src[e + 6], *s7 = src[e + 7];
+            v8d r0, r1, r2, r3, r4, r5, r6, r7;
+            LOAD8(r0, s0 + k), LOAD8(r1, s1 + k), LOAD8(r2, s2 + k), LOAD8(r3, s3 + k);
+            LOAD8(r4, s4 + k), LOAD8(r5, s5 + k), LOAD8(r6, s6 + k), LOAD8(r7, s7 + k);
+            const v8d t0 = SHUF(r0, r1, lo2), t1 = SHUF(r0, r1, hi2);
+            const v8d t2 = SHUF(r2, r3, lo2), t3 = SHUF(r2, r3, hi2);
+            const v8d t4 = SHUF(r4, r5, lo2), t5 = SHUF(r4, r5, hi2);
+            const v8d t6 = SHUF(r6, r7, lo2), t7 = SHUF(r6, r7, hi2);
+            const v8d u0 = SHUF(t0, t2, lo4), u2 = SHUF(t0, t2, hi4);
+            const v8d u1 = SHUF(t1, t3, lo4), u3 = SHUF(t1, t3, hi4);
+            const v8d u4 = SHUF(t4, t6, lo4), u6 = SHUF(t4, t6, hi4);
+            const v8d u5 = SHUF(t5, t7, lo4), u7 = SHUF(t5, t7, hi4);
+            double *o = out + k * stride + e;
+            STORE8(o, SHUF(u0, u4, lo8));
+            STORE8(o + stride, SHUF(u1, u5, lo8));
+            STORE8(o + 2 * stride, SHUF(u2, u6, lo8));
+            STORE8(o + 3 * stride, SHUF(u3, u7, lo8));
+            STORE8(o + 4 * stride, SHUF(u0, u4, hi8));
+            STORE8(o + 5 * stride, SHUF(u1, u5, hi8));
+            STORE8(o + 6 * stride, SHUF(u2, u6, hi8));
+            STORE8(o + 7 * stride, SHUF(u3, u7, hi8));
+        }
+    }
+}
+
+/* the 16 source rows of a frame as a row-major 4 x 4 pose; `last` the bottom row */
+INLINE void pose_rows(const double **src, const frame_t *f, const double *const last[4])
+{
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) src[r * 4 + c] = f->v[c * 3 + r];
+    for (int c = 0; c < 4; ++c) src[12 + c] = last[c];
+}
+
+/* ---- the chain walk ------------------------------------------------------------ */
+
+INLINE void frame_init(frame_t *f, const double *Xb, int m)
+{
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) {
+            const double v = Xb[r * 4 + c];
+            double *dst = f->v[c * 3 + r];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) dst[k] = v;
+        }
+}
+
+/* cos/sin of the joint angle and (prismatic) the joint offset d of joint i for the
+ * block's samples; dq is scratch for a revolute joint */
+INLINE void joint_values(const double *q, ptrdiff_t n, int i, const double *dh, int m,
+                         double *restrict cq, double *restrict sq, double *restrict dq)
+{
+    cq = __builtin_assume_aligned(cq, 64);
+    sq = __builtin_assume_aligned(sq, 64);
+    dq = __builtin_assume_aligned(dq, 64);
+    const double *qi = q + i;
+    if (dh[FK_REV * n + i] != 0.0) {
+        const double th0 = dh[FK_THETA * n + i];
+        /* cos and sin over the whole block (a partial block padded with zeros): every
+         * sample goes through the same vector variant, so a sample's result does not
+         * depend on its place in the batch (a scalar remainder loop would call libm's
+         * scalar cos, which can differ in the last bit). Separate loops: in one, GCC
+         * fuses cos and sin into a scalar sincos call. */
+        double *restrict th = dq;
+#pragma omp simd
+        for (int k = 0; k < m; ++k) th[k] = qi[k * n] + th0;
+        for (int k = m; k < FK_BLOCK; ++k) th[k] = 0.0;
+#pragma omp simd
+        for (int k = 0; k < FK_BLOCK; ++k) cq[k] = cos(th[k]);
+#pragma omp simd
+        for (int k = 0; k < FK_BLOCK; ++k) sq[k] = sin(th[k]);
+    } else {
+        const double ct = dh[FK_CT * n + i], st = dh[FK_ST * n + i], d0 = dh[FK_D * n + i];
+#pragma omp simd
+        for (int k = 0; k < m; ++k) {
+            cq[k] = ct;
+            sq[k] = st;
+            dq[k] = qi[k * n] + d0;
+        }
+    }
+}
+
+/* Standard DH: out <- in Rz(theta) Tz(d) Tx(a) Rx(alpha). DMODE 0: no d term (revolute,
+ * d = 0), 1: constant d, 2: d per sample (prismatic). `in` may be `out` (each sample's
+ * components are all read before any is written). */
+INLINE void std_step(const frame_t *in, frame_t *out, const double *restrict cq,
+                     const double *restrict sq, const double *restrict dq, double d0,
+                     double a, double ca, double sa, const int DMODE, const int HAS_A,
+                     const int TW, int m)
+{
+#pragma omp simd
+    for (int k = 0; k < m; ++k) {
+        const double c = cq[k], s = sq[k];
+        const double xo0 = in->v[0][k], xo1 = in->v[1][k], xo2 = in->v[2][k];
+        const double yo0 = in->v[3][k], yo1 = in->v[4][k], yo2 = in->v[5][k];
+        const double zo0 = in->v[6][k], zo1 = in->v[7][k], zo2 = in->v[8][k];
+        double q0 = in->v[9][k], q1 = in->v[10][k], q2 = in->v[11][k];
+        const double xn0 = c * xo0 + s * yo0;
+        const double xn1 = c * xo1 + s * yo1;
+        const double xn2 = c * xo2 + s * yo2;
+        const double yr0 = c * yo0 - s * xo0;
+        const double yr1 = c * yo1 - s * xo1;
+        const double yr2 = c * yo2 - s * xo2;
+        if (DMODE) {
+            const double di = DMODE == 2 ? dq[k] : d0;
+            q0 = q0 + di * zo0;
+            q1 = q1 + di * zo1;
+            q2 = q2 + di * zo2;
+        }
+        if (HAS_A) {
+            q0 = q0 + a * xn0;
+            q1 = q1 + a * xn1;
+            q2 = q2 + a * xn2;
+        }
+        double yn0, yn1, yn2, zn0, zn1, zn2;
+        if (TW == TW_NONE) {
+            yn0 = yr0, yn1 = yr1, yn2 = yr2;
+            zn0 = zo0, zn1 = zo1, zn2 = zo2;
+        } else if (TW == TW_PLUS90) {
+            yn0 = zo0, yn1 = zo1, yn2 = zo2;
+            zn0 = -yr0, zn1 = -yr1, zn2 = -yr2;
+        } else if (TW == TW_MINUS90) {
+            yn0 = -zo0, yn1 = -zo1, yn2 = -zo2;
+            zn0 = yr0, zn1 = yr1, zn2 = yr2;
+        } else {
+            yn0 = ca * yr0 + sa * zo0;
+            yn1 = ca * yr1 + sa * zo1;
+            yn2 = ca * yr2 + sa * zo2;
+            zn0 = ca * zo0 - sa * yr0;
+            zn1 = ca * zo1 - sa * yr1;
+            zn2 = ca * zo2 - sa * yr2;
+        }
+        out->v[0][k] = xn0, out->v[1][k] = xn1, out->v[2][k] = xn2;
+        out->v[3][k] = yn0, out->v[4][k] = yn1, out->v[5][k] = yn2;
+        out->v[6][k] = zn0, out->v[7][k] = zn1, out->v[8][k] = zn2;
+        out->v[9][k] = q0, out->v[10][k] = q1, out->v[11][k] = q2;
+    }
+}
+
+/* Modified DH: out <- in Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i); every term is
+ * kept, as in the numpy kernel. `in` may be `out`. */
+INLINE void mod_step(const frame_t *in, frame_t *out, const double *restrict cq,
+                     const double *restrict sq, const double *restrict dq, double d0,
+                     double a, double ca, double sa, const int PRISMATIC, int m)
+{
+#pragma omp simd
+    for (int k = 0; k < m; ++k) {
+        const double c = cq[k], s = sq[k];
+        const double di = PRISMATIC ? dq[k] : d0;
+        const double xo0 = in->v[0][k], xo1 = in->v[1][k], xo2 = in->v[2][k];
+        const double yo0 = in->v[3][k], yo1 = in->v[4][k], yo2 = in->v[5][k];
+        const double zo0 = in->v[6][k], zo1 = in->v[7][k], zo2 = in->v[8][k];
+        const double q0 = in->v[9][k] + a * xo0, q1 = in->v[10][k] + a * xo1;
+        const double q2 = in->v[11][k] + a * xo2;
+        const double ya0 = ca * yo0 + sa * zo0;
+        const double ya1 = ca * yo1 + sa * zo1;
+        const double ya2 = ca * yo2 + sa * zo2;
+        const double zn0 = ca * zo0 - sa * yo0;
+        const double zn1 = ca * zo1 - sa * yo1;
+        const double zn2 = ca * zo2 - sa * yo2;
+        out->v[0][k] = c * xo0 + s * ya0;
+        out->v[1][k] = c * xo1 + s * ya1;
+        out->v[2][k] = c * xo2 + s * ya2;
+        out->v[3][k] = c * ya0 - s * xo0;
+        out->v[4][k] = c * ya1 - s * xo1;
+        out->v[5][k] = c * ya2 - s * xo2;
+        out->v[6][k] = zn0, out->v[7][k] = zn1, out->v[8][k] = zn2;
+        out->v[9][k] = q0 + di * zn0;
+        out->v[10][k] = q1 + di * zn1;
+        out->v[11][k] = q2 + di * zn2;
+    }
+}
+
+/* joint i's step, the numpy kernel's per-joint cases dispatched to specialised loops */
+INLINE void joint_step(const frame_t *in, frame_t *out, const double *q, ptrdiff_t n,
+                       int i, const double *dh, int modified, int m, double *restrict cq,
+                       double *restrict sq, double *restrict dq)
+{
+    joint_values(q, n, i, dh, m, cq, sq, dq);
+    const int rev = dh[FK_REV * n + i] != 0.0;
+    const double d0 = dh[FK_D * n + i], a = dh[FK_A * n + i];
+    const double ca = dh[FK_CA * n + i], sa = dh[FK_SA * n + i];
+    if (modified) {
+        if (rev)
+            mod_step(in, out, cq, sq, dq, d0, a, ca, sa, 0, m);
+        else
+            mod_step(in, out, cq, sq, dq, d0, a, ca, sa, 1, m);
+        return;
+    }
+    const int dmode = !rev ? 2 : (d0 == 0.0 ? 0 : 1);
+    const int has_a = a != 0.0;
+    const int tw = (sa == 0.0 && ca == 1.0) ? TW_NONE
+                   : ca == 0.0 ? (sa > 0.0 ? TW_PLUS90 : TW_MINUS90)
+                               : TW_GENERAL;
+#define FK_STEP(D, A, T) std_step(in, out, cq, sq, dq, d0, a, ca, sa, D, A, T, m)
+#define FK_TW(D, A)                                                                      \
+    switch (tw) {                                                                        \
+    case TW_NONE: FK_STEP(D, A, TW_NONE); break;                                         \
+    case TW_PLUS90: FK_STEP(D, A, TW_PLUS90); break;                                     \
+    case TW_MINUS90: FK_STEP(D, A, TW_MINUS90); break;                                   \
+    default: FK_STEP(D, A, TW_GENERAL); break;                                           \
+    }
+    switch (dmode * 2 + has_a) {
+    case 0: FK_TW(0, 0); break;
+    case 1: FK_TW(0, 1); break;
+    case 2: FK_TW(1, 0); break;
+    case 3: FK_TW(1, 1); break;
+    case 4: FK_TW(2, 0); break;
+    default: FK_TW(2, 1); break;
+    }
+#undef FK_TW
+#undef FK_STEP
+}
+
+/* ---- the tool frame ---------------------------------------------------------------- */
+
+/* fk's tool, X <- X @ T for a full 4 x 4 T (in place): column c = x T0c + y T1c + z T2c
+ * + p T3c; the bottom row (0 0 0 1) @ T goes to last[c] */
+INLINE void tool_full(frame_t *f, const double *T, double last[4], int m)
+{
+    for (int c = 0; c < 4; ++c)
+        last[c] = ((0.0 * T[c] + 0.0 * T[4 + c]) + 0.0 * T[8 + c]) + 1.0 * T[12 + c];
+    const double t00 = T[0], t01 = T[1], t02 = T[2], t03 = T[3];
+    const double t10 = T[4], t11 = T[5], t12 = T[6], t13 = T[7];
+    const double t20 = T[8], t21 = T[9], t22 = T[10], t23 = T[11];
+    const double t30 = T[12], t31 = T[13], t32 = T[14], t33 = T[15];
+    for (int r = 0; r < 3; ++r) {
+        double *restrict x = f->v[r], *restrict y = f->v[3 + r];
+        double *restrict z = f->v[6 + r], *restrict p = f->v[9 + r];
+#pragma omp simd
+        for (int k = 0; k < m; ++k) {
+            const double xk = x[k], yk = y[k], zk = z[k], pk = p[k];
+            x[k] = ((xk * t00 + yk * t10) + zk * t20) + pk * t30;
+            y[k] = ((xk * t01 + yk * t11) + zk * t21) + pk * t31;
+            z[k] = ((xk * t02 + yk * t12) + zk * t22) + pk * t32;
+            p[k] = ((xk * t03 + yk * t13) + zk * t23) + pk * t33;
+        }
+    }
+}
+
+/* fk_jacobian's tool, out <- in with p + x t0 + y t1 + z t2 (t = T[:3, 3]) and, with
+ * `rot`, axes R @ T[:3, :3] (else the axes of `in`, which the caller reads from there) */
+INLINE void tool_split(const frame_t *restrict in, frame_t *restrict out, const double *T,
+                       int rot, int m)
+{
+    const double t0 = T[3], t1 = T[7], t2 = T[11];
+    const double t00 = T[0], t01 = T[1], t02 = T[2];
+    const double t10 = T[4], t11 = T[5], t12 = T[6];
+    const double t20 = T[8], t21 = T[9], t22 = T[10];
+    for (int r = 0; r < 3; ++r) {
+        const double *restrict x = in->v[r], *restrict y = in->v[3 + r];
+        const double *restrict z = in->v[6 + r], *restrict p = in->v[9 + r];
+        double *restrict po = out->v[9 + r];
+        if (rot) {
+            double *restrict xo = out->v[r], *restrict yo = out->v[3 + r];
+            double *restrict zo = out->v[6 + r];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) {
+                const double xk = x[k], yk = y[k], zk = z[k];
+                po[k] = ((p[k] + xk * t0) + yk * t1) + zk * t2;
+                xo[k] = (xk * t00 + yk * t10) + zk * t20;
+                yo[k] = (xk * t01 + yk * t11) + zk * t21;
+                zo[k] = (xk * t02 + yk * t12) + zk * t22;
+            }
+        } else {
+#pragma omp simd
+            for (int k = 0; k < m; ++k) po[k] = ((p[k] + x[k] * t0) + y[k] * t1) + z[k] * t2;
+        }
+    }
+}
+
+INLINE void fill(double *dst, double v, int m)
+{
+    for (int k = 0; k < m; ++k) dst[k] = v;
+}
+
+/* ---- exported kernels ---------------------------------------------------------------- */
+
+/* Tool poses X (N, 4, 4) = X_base A_1 ... A_n [@ X_tool]; X_tool NULL: none. */
+COOPSIM_KERNEL int coopsim_fk(int64_t N, int32_t n, const double *q, const double *dh,
+                              const double *X_base, int32_t modified,
+                              const double *X_tool, double *X)
+{
+    if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
+    frame_t f AL;
+    double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL, bottom[4][FK_BLOCK] AL;
+    double last[4] = {0.0, 0.0, 0.0, 1.0};
+    if (X_tool) tool_full(&f, X_tool, last, 0);
+    for (int c = 0; c < 4; ++c) fill(bottom[c], last[c], FK_BLOCK);
+    const double *const lastrow[4] = {bottom[0], bottom[1], bottom[2], bottom[3]};
+    const double *src[16];
+    pose_rows(src, &f, lastrow);
+    for (int64_t k0 = 0; k0 < N; k0 += FK_BLOCK) {
+        const int m = (int)(N - k0 < FK_BLOCK ? N - k0 : FK_BLOCK);
+        const double *qb = q + k0 * n;
+        frame_init(&f, X_base, m);
+        for (int i = 0; i < n; ++i) joint_step(&f, &f, qb, n, i, dh, modified, m, cq, sq, dq);
+        if (X_tool) tool_full(&f, X_tool, last, m);
+        put_rows(X + k0 * 16, 16, src, 16, m);
+    }
+    return FK_OK;
+}
+
+/* All joint frames F (N, n+1, 4, 4) (frame 0 = X_base, ..., frame n) and, when J is not
+ * NULL, tool poses X (N, 4, 4) and geometric Jacobians J (N, 6, n) [v; omega] in the base
+ * frame; F may then be NULL. The tool point is p + R t (t = X_tool[:3, 3]); with
+ * rot_tool the tool axes are R @ X_tool[:3, :3]. */
+INLINE int frames_jacobian(int64_t N, int32_t n, const double *q, const double *dh,
+                           const double *X_base, int32_t modified, const double *X_tool,
+                           int32_t rot_tool, double *X, double *J, double *F)
+{
+    if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
+    /* the block's frames 0..n, the tool frame, the Jacobian's linear rows (3 per joint),
+     * and rows of zeros and ones */
+    const size_t nw = (size_t)(n + 2) * sizeof(frame_t) + (size_t)(3 * n + 2) * FK_BLOCK
+                      * sizeof(double);
+    char *work = aligned_alloc(64, nw);
+    if (!work) return FK_ENOMEM;
+    frame_t *hist = (frame_t *)work, *tool = hist + n + 1;
+    double *jv = (double *)(tool + 1);      /* jv[(3 i + r) FK_BLOCK + k] */
+    double *zeros = jv + (size_t)3 * n * FK_BLOCK, *ones = zeros + FK_BLOCK;
+    fill(zeros, 0.0, FK_BLOCK);
+    fill(ones, 1.0, FK_BLOCK);
+    double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL;
+    const double *const lastrow[4] = {zeros, zeros, zeros, ones};
+
+    /* source rows of each sample's output: F[k] (16 (n+1)), X[k] (16), J[k] (6 n) */
+    const double *fsrc[16 * (FK_MAX_JOINTS + 1)], *xsrc[16], *jsrc[6 * FK_MAX_JOINTS];
+    for (int j = 0; j <= n; ++j) pose_rows(fsrc + 16 * j, hist + j, lastrow);
+    pose_rows(xsrc, tool, lastrow);
+    if (!rot_tool)                          /* tool axes are frame n's */
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) xsrc[r * 4 + c] = hist[n].v[c * 3 + r];
+    for (int i = 0; i < n; ++i) {
+        const frame_t *axis = hist + (modified ? i + 1 : i);   /* joint i's axis: z */
+        const int rev = dh[FK_REV * n + i] != 0.0;
+        for (int r = 0; r < 3; ++r) {
+            jsrc[r * n + i] = rev ? jv + (size_t)(3 * i + r) * FK_BLOCK : axis->v[6 + r];
+            jsrc[(3 + r) * n + i] = rev ? axis->v[6 + r] : zeros;
+        }
+    }
+
+    const ptrdiff_t fstride = (ptrdiff_t)(n + 1) * 16, jstride = (ptrdiff_t)6 * n;
+    for (int64_t k0 = 0; k0 < N; k0 += FK_BLOCK) {
+        const int m = (int)(N - k0 < FK_BLOCK ? N - k0 : FK_BLOCK);
+        const double *qb = q + k0 * n;
+        frame_init(hist, X_base, m);
+        for (int i = 0; i < n; ++i)
+            joint_step(hist + i, hist + i + 1, qb, n, i, dh, modified, m, cq, sq, dq);
+        if (F) put_rows(F + k0 * fstride, fstride, fsrc, (int)fstride, m);
+        if (!J) continue;
+        tool_split(hist + n, tool, X_tool, rot_tool, m);
+        /* column i: [z x (p_tool - o); z] (revolute) or [z; 0] (prismatic) */
+        const double *pt0 = tool->v[9], *pt1 = tool->v[10], *pt2 = tool->v[11];
+        for (int i = 0; i < n; ++i) {
+            if (dh[FK_REV * n + i] == 0.0) continue;
+            const frame_t *axis = hist + (modified ? i + 1 : i);
+            const double *z0 = axis->v[6], *z1 = axis->v[7], *z2 = axis->v[8];
+            const double *o0 = axis->v[9], *o1 = axis->v[10], *o2 = axis->v[11];
+            double *restrict v0 = jv + (size_t)3 * i * FK_BLOCK;
+            double *restrict v1 = v0 + FK_BLOCK, *restrict v2 = v1 + FK_BLOCK;
+#pragma omp simd
+            for (int k = 0; k < m; ++k) {
+                const double r0 = pt0[k] - o0[k], r1 = pt1[k] - o1[k], r2 = pt2[k] - o2[k];
+                v0[k] = z1[k] * r2 - z2[k] * r1;
+                v1[k] = z2[k] * r0 - z0[k] * r2;
+                v2[k] = z0[k] * r1 - z1[k] * r0;
+            }
+        }
+        put_rows(J + k0 * jstride, jstride, jsrc, (int)jstride, m);
+        put_rows(X + k0 * 16, 16, xsrc, 16, m);
+    }
+    free(work);
+    return FK_OK;
+}
+
+/* All joint frames F (N, n+1, 4, 4): frame 0 = X_base, ..., frame n. */
+COOPSIM_KERNEL int coopsim_fk_frames(int64_t N, int32_t n, const double *q, const double *dh,
+                                     const double *X_base, int32_t modified, double *F)
+{
+    return frames_jacobian(N, n, q, dh, X_base, modified, NULL, 0, NULL, NULL, F);
+}
+
+/* Tool poses X (N, 4, 4) and geometric Jacobians J (N, 6, n), and the joint frames F
+ * (N, n+1, 4, 4) unless F is NULL (see frames_jacobian). */
+COOPSIM_KERNEL int coopsim_fk_jacobian(int64_t N, int32_t n, const double *q,
+                                       const double *dh, const double *X_base,
+                                       int32_t modified, const double *X_tool,
+                                       int32_t rot_tool, double *X, double *J, double *F)
+{
+    return frames_jacobian(N, n, q, dh, X_base, modified, X_tool, rot_tool, X, J, F);
+}
