@@ -403,26 +403,66 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
                          f"plan assembly and interference, which (b) lacks: {x:.3g}x")
 
     if scale_samples:
-        sec.rows += scaling_samples(api, wc, path, q0, scale_samples)
+        rows = scaling_samples(api, wc, path, q0, scale_samples)
+        sec.rows += rows
+        sec.targets.append(growth_target(
+            "linear growth in samples (per sample at the most samples <= "
+            f"{GROWTH_TOLERANCE:g}x the cheapest size's)",
+            [(r.n, r.per_item) for r in rows if r.per_item is not None], "samples"))
     if scale_robots:
-        sec.rows += scaling_robots(api, scale_robots, n_scale_robots)
+        rows = scaling_robots(api, scale_robots, n_scale_robots)
+        sec.rows += rows
+        sec.targets.append(growth_target(
+            "linear growth in robots (per sample and robot at the most robots <= "
+            f"{GROWTH_TOLERANCE:g}x the cheapest count's)",
+            [(r.extra["robots"], r.per_item / r.extra["robots"]) for r in rows
+             if r.per_item is not None], "robots"))
     sec.notes.append("x faster on a pipeline row = that tool's time per sample / coopsim's for "
                      "the same step; rtb's IK + rates are per sample of a warm-started block.")
     return sec
 
 
+#: Linear growth allows this much more cost per unit at the largest size than at the
+#: cheapest one (the machine's run-to-run noise; fixed costs only make small sizes dearer).
+GROWTH_TOLERANCE = 1.3
+
+
+def growth_target(text, points, unit):
+    """A :class:`Target`: is the cost per unit at the largest size within
+    :data:`GROWTH_TOLERANCE` of the cheapest per-unit cost measured?"""
+    from _harness import Target
+    if len(points) < 2:
+        return Target(text, "not measured", None)
+    points = sorted(points)
+    cheapest = min(c for _, c in points)
+    x = points[-1][1] / cheapest
+    per = ", ".join(f"{n:,} {unit}: {c * 1e6:.3g} us" for n, c in points)
+    return Target(text, f"{x:.2f}x ({per})", x <= GROWTH_TOLERANCE)
+
+
 def _measure(api, wc, path, t, q0, branches):
-    """(seconds, peak traced MiB) of one pipeline run: timed first, traced second."""
-    gc_t0 = time.perf_counter()
+    """(first-run seconds, repeat-run seconds, peak traced MiB) of the pipeline.
+
+    The first run pays for memory this process has not used before; on a virtual
+    machine that first touch is costly (measured here: about 3 ms per MiB the VM had
+    never touched, 0.2 ms per MiB once it had), so it grows with the plan's peak memory
+    on top of the computation. The repeat run (memory already mapped, as in a process
+    that plans again and again) shows the computation's own growth. Peak memory is
+    traced in a third run (tracemalloc, to which numpy reports its buffers).
+    """
+    t0 = time.perf_counter()
     coopsim_pipeline(api, wc, path, t, q0, branches)
-    secs = time.perf_counter() - gc_t0
+    first = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    coopsim_pipeline(api, wc, path, t, q0, branches)
+    repeat = time.perf_counter() - t0
     tracemalloc.start()
     try:
         coopsim_pipeline(api, wc, path, t, q0, branches)
         peak = tracemalloc.get_traced_memory()[1] / 2**20
     finally:
         tracemalloc.stop()
-    return secs, peak
+    return first, repeat, peak
 
 
 #: Largest peak memory (MiB) a scaling run may be predicted to need before it is skipped
@@ -443,11 +483,12 @@ def scaling_samples(api, wc, path, q0, sizes, budget_mib=MEMORY_BUDGET_MIB):
             rows[-1].n = n
             continue
         t = np.linspace(0.0, path.duration, n)
-        secs, peak = _measure(api, wc, path, t, q0, branches)
+        first, secs, peak = _measure(api, wc, path, t, q0, branches)
         rows.append(Row("scaling", "samples (Example 1, 2 robots)", A, n, secs / n,
-                        note=f"total {secs:.3g} s; peak {peak:.0f} MiB "
+                        note=f"repeat run {secs:.3g} s; first run {first / n * 1e6:.3g} us "
+                             f"per sample; peak {peak:.0f} MiB "
                              f"({peak * 2**20 / n / 1024:.2f} KiB/sample)",
-                        extra={"seconds": secs, "peak_mib": peak}))
+                        extra={"seconds": secs, "first_seconds": first, "peak_mib": peak}))
         per_sample_mib = peak / n
     return rows
 
@@ -458,7 +499,7 @@ def scaling_robots(api, counts, n_samples):
         wc, path, q0 = row_setup(api, k)
         t = np.linspace(0.0, path.duration, n_samples)
         branches = coopsim_pipeline(api, wc, path, t[:20], q0)[4]
-        secs, peak = _measure(api, wc, path, t, q0, branches)
+        first, secs, peak = _measure(api, wc, path, t, q0, branches)
         steps = {}
         oks = coopsim_pipeline(api, wc, path, t, q0, branches,
                                timer=lambda s, v: steps.__setitem__(s, v))[5]
@@ -467,10 +508,12 @@ def scaling_robots(api, counts, n_samples):
         rows.append(Row("scaling", f"robots along a plate ({n_samples:,} samples)", A,
                         n_samples, secs / n_samples,
                         note=f"{k} robots: {secs:.3g} s, {secs / n_samples / k * 1e6:.3g} us "
-                             f"per sample per robot, interference {share:.0%} of it; "
+                             f"per sample per robot (first run "
+                             f"{first / n_samples / k * 1e6:.3g}), interference {share:.0%}; "
                              f"peak {peak:.0f} MiB; IK ok "
                              f"{min(float(np.mean(o)) for o in oks):.0%}",
-                        extra={"robots": k, "seconds": secs, "peak_mib": peak,
+                        extra={"robots": k, "seconds": secs, "first_seconds": first,
+                               "peak_mib": peak,
                                "interference_s": inter}))
     return rows
 

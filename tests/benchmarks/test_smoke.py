@@ -232,3 +232,11 @@ def test_planning_and_other_scripts_run_quick(capsys):
     # the steps are parts of the whole
     assert med["kinematics_s"] + med["interference_s"] + med["dynamics_s"] <= med["total_s"] * 1.2
     assert "bench_planning" in run_all.OTHER_SCRIPTS
+
+
+def test_growth_target_flags_superlinear_cost():
+    flat = bp.growth_target("t", [(1000, 2e-5), (10_000, 1.4e-5), (100_000, 1.5e-5)], "s")
+    assert flat.met is True and flat.measured.startswith("1.07x")
+    steep = bp.growth_target("t", [(1000, 1e-5), (1_000_000, 2e-5)], "s")
+    assert steep.met is False and steep.measured.startswith("2.00x")
+    assert bp.growth_target("t", [(5, 1e-6)], "s").met is None
