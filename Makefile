@@ -32,10 +32,15 @@ $(BSTAMP): pyproject.toml benchmarks/requirements.txt $(NATIVE_SRC)
 
 # OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE (set on some machines for old OpenBLAS builds)
 # slow a current numpy: unset them for the benchmark command only (run_all.py reports
-# the BLAS kernel in use). BENCH_ARGS e.g. --quick or --write-md BENCHMARKS.md
+# the BLAS kernel in use). The MALLOC_ settings keep freed memory in the process instead
+# of returning it to the system: on a virtual machine, memory returned and touched again
+# costs up to ~3 ms per MiB, which would be timed as computation (BENCHMARKS.md shows
+# first runs, which pay it, beside repeat runs). BENCH_ARGS e.g. --quick or
+# --write-md BENCHMARKS.md
 BENCH_ARGS ?=
+BENCH_MALLOC = MALLOC_MMAP_THRESHOLD_=4294967296 MALLOC_TRIM_THRESHOLD_=17179869184
 bench: $(BSTAMP)
-	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(BPY) benchmarks/run_all.py $(BENCH_ARGS)
+	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(BENCH_MALLOC) $(BPY) benchmarks/run_all.py $(BENCH_ARGS)
 
 viewer:
 	cd viewer && npm ci && npm run build

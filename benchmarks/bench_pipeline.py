@@ -296,6 +296,7 @@ def _timed_pipeline(api, wc, path, t, q0, branches, repeats, interference=True):
     out = None
     for _ in range(max(1, repeats)):
         steps = {}
+        out = None      # the last run's arrays are freed first, so their memory is reused
         out = coopsim_pipeline(api, wc, path, t, q0, branches, interference,
                                timer=lambda k, s: steps.__setitem__(k, s))
         runs.append(steps)
@@ -406,15 +407,15 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
         rows = scaling_samples(api, wc, path, q0, scale_samples)
         sec.rows += rows
         sec.targets.append(growth_target(
-            "linear growth in samples (per sample at the most samples <= "
-            f"{GROWTH_TOLERANCE:g}x the cheapest size's)",
+            "linear growth in samples (cost per added sample, last step / step before "
+            f"<= {GROWTH_TOLERANCE:g})",
             [(r.n, r.per_item) for r in rows if r.per_item is not None], "samples"))
     if scale_robots:
         rows = scaling_robots(api, scale_robots, n_scale_robots)
         sec.rows += rows
         sec.targets.append(growth_target(
-            "linear growth in robots (per sample and robot at the most robots <= "
-            f"{GROWTH_TOLERANCE:g}x the cheapest count's)",
+            "linear growth in robots (cost per added robot, last step / step before "
+            f"<= {GROWTH_TOLERANCE:g})",
             [(r.extra["robots"], r.per_item / r.extra["robots"]) for r in rows
              if r.per_item is not None], "robots"))
     sec.notes.append("x faster on a pipeline row = that tool's time per sample / coopsim's for "
@@ -422,22 +423,33 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
     return sec
 
 
-#: Linear growth allows this much more cost per unit at the largest size than at the
-#: cheapest one (the machine's run-to-run noise; fixed costs only make small sizes dearer).
+#: Linear growth: the cost of each added unit (sample, robot) over the last step of sizes
+#: may exceed that over the step before by at most this factor (the machine's
+#: run-to-run noise). Fixed costs make small sizes dearer per unit without making the
+#: growth any less linear, so the marginal cost is compared, not the cost per unit.
 GROWTH_TOLERANCE = 1.3
 
 
 def growth_target(text, points, unit):
-    """A :class:`Target`: is the cost per unit at the largest size within
-    :data:`GROWTH_TOLERANCE` of the cheapest per-unit cost measured?"""
+    """A :class:`Target`: does the total cost grow linearly at the largest sizes?
+
+    ``points`` are ``(size, cost per unit)``. The marginal cost of the last step,
+    ``(T(n_k) - T(n_{k-1})) / (n_k - n_{k-1})`` with ``T = size * cost per unit``, must be
+    at most :data:`GROWTH_TOLERANCE` times that of the step before (a cost growing like
+    ``n^2`` doubles its marginal cost with every doubling of ``n``).
+    """
     from _harness import Target
-    if len(points) < 2:
-        return Target(text, "not measured", None)
     points = sorted(points)
-    cheapest = min(c for _, c in points)
-    x = points[-1][1] / cheapest
-    per = ", ".join(f"{n:,} {unit}: {c * 1e6:.3g} us" for n, c in points)
-    return Target(text, f"{x:.2f}x ({per})", x <= GROWTH_TOLERANCE)
+    if len(points) < 3:
+        return Target(text, "not measured", None)
+    T = [(n, n * c) for n, c in points]
+    marg = [(T[k][1] - T[k - 1][1]) / (T[k][0] - T[k - 1][0]) for k in range(1, len(T))]
+    x = marg[-1] / marg[-2]
+    per = ", ".join(f"{n:,}: {c * 1e6:.3g} us" for n, c in points)
+    steps = ", ".join(f"{T[k][0]:,}->{T[k + 1][0]:,}: {m * 1e6:.3g} us"
+                      for k, m in enumerate(marg))
+    return Target(text, f"{x:.2f}x; per {unit[:-1]} {per}; per added {unit[:-1]} {steps}",
+                  x <= GROWTH_TOLERANCE)
 
 
 def _measure(api, wc, path, t, q0, branches):

@@ -235,8 +235,13 @@ def test_planning_and_other_scripts_run_quick(capsys):
 
 
 def test_growth_target_flags_superlinear_cost():
-    flat = bp.growth_target("t", [(1000, 2e-5), (10_000, 1.4e-5), (100_000, 1.5e-5)], "s")
-    assert flat.met is True and flat.measured.startswith("1.07x")
-    steep = bp.growth_target("t", [(1000, 1e-5), (1_000_000, 2e-5)], "s")
+    # T = 5e-3 + 1e-5 n: linear with a fixed cost, dearer per sample when small
+    lin = [(n, (5e-3 + 1e-5 * n) / n) for n in (1_000, 10_000, 100_000, 1_000_000)]
+    flat = bp.growth_target("t", lin, "samples")
+    assert flat.met is True and flat.measured.startswith("1.00x")
+    # T = 1e-6 n^2: each doubling doubles the cost of an added unit
+    quad = [(n, 1e-6 * n) for n in (2, 4, 8, 16)]
+    steep = bp.growth_target("t", quad, "robots")
     assert steep.met is False and steep.measured.startswith("2.00x")
-    assert bp.growth_target("t", [(5, 1e-6)], "s").met is None
+    assert "per added robot 2->4" in steep.measured
+    assert bp.growth_target("t", lin[:2], "samples").met is None

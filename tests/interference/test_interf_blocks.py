@@ -287,3 +287,25 @@ def test_peak_memory_grows_only_with_the_outputs(monkeypatch):
     outputs = 8 + 8 + 2 * (8 + 1 + 6)
     print(f"peak {small} B at 256 samples, {large} B at 2048: {per_sample:.0f} B per sample")
     assert per_sample < 3 * outputs + 64
+
+
+def test_close_robot_pairs_run_in_bounded_chunks(monkeypatch):
+    # many capsule pairs left after the bounds are evaluated in chunks of about
+    # PAIR_BLOCK entries (memory stays bounded when robots crowd together), with the
+    # same result as the dense reference
+    plan = _random_plan("box", N=120, seed=5)
+    ref = _reference(plan, 0.01, 0.0, True)
+    sizes, per_pair = [], [0]
+    culled = check_mod._cc_culled
+
+    def spy(st, g, A, Dv, Mid, ext, k, loc):
+        if g.kind == "robots":
+            sizes.append(len(k))
+            per_pair[0] = int(g.extra["count"].max())   # capsule pairs of one robot pair
+        return culled(st, g, A, Dv, Mid, ext, k, loc)
+
+    monkeypatch.setattr(check_mod, "_cc_culled", spy)
+    monkeypatch.setattr(check_mod, "PAIR_BLOCK", 60)
+    _assert_same(check_interference(plan, 0.01), ref, 0.01)
+    # a chunk ends at the robot pair that crosses the budget
+    assert len(sizes) > 1 and max(sizes) <= 60 + per_pair[0]

@@ -85,7 +85,9 @@ FLOOR = "floor"
 SAMPLE_BLOCK = 4096
 
 #: Pair-samples per block at most: with many pairs (many robots) a block has fewer
-#: samples, ``min(SAMPLE_BLOCK, PAIR_BLOCK // pairs)``.
+#: samples, ``min(SAMPLE_BLOCK, PAIR_BLOCK // pairs)``, counting the pairs a block holds
+#: densely (all but the robot-robot capsule pairs, plus one bound per pair of robots);
+#: the robot-robot capsule pairs left after the bounds run in chunks of this many.
 PAIR_BLOCK = 1 << 18
 
 #: A pair is skipped only when its lower bound exceeds what it is compared with by more
@@ -377,6 +379,9 @@ class _Table:
                     obst[k][1].append(add(g, other_name=f"obstacle:{ob.name}"))
         self.col_names = names
         self.P = len(names)
+        # robot-robot capsule pairs are evaluated sparsely (bounds first); what a block
+        # holds densely is every other column plus one bound per pair of robots
+        self.P_dense = self.P - len(rr_cols) + len(rp)
         self.col_ra, self.col_la = np.array(ra, dtype=int), np.array(la, dtype=int)
         self.col_rb, self.col_lb = np.array(rb, dtype=int), np.array(lb, dtype=int)
         # link-level pair names (a link with two capsules gives one name)
@@ -664,12 +669,21 @@ def _robot_pairs(st, g, P, Q, A, Dv, Mid, ext):
     need = (lbs < st.thr) | (lbs <= st.rmin[ri].T) | (lbs <= st.rmin[rj].T)
 
     def run(sel):
-        k, q = np.unravel_index(sel, lb.shape)        # (sample, robot pair) left
-        cnt = count[q]
-        E = int(cnt.sum())
-        first = np.cumsum(cnt) - cnt
-        loc = np.arange(E) + np.repeat(start[q] - first, cnt)
-        _cc_culled(st, g, A, Dv, Mid, ext, np.repeat(k, cnt), loc)
+        # in chunks of at most PAIR_BLOCK capsule pairs, so that a block of samples in
+        # which many robots are close together still needs bounded memory (the order of
+        # evaluation changes no result: ties are broken by sample and column)
+        cum = np.cumsum(count[np.unravel_index(sel, lb.shape)[1]])
+        cuts = np.searchsorted(cum, np.arange(PAIR_BLOCK, int(cum[-1]), PAIR_BLOCK),
+                               side="right") if len(cum) else []
+        for part in np.split(sel, cuts):
+            if not len(part):
+                continue
+            k, q = np.unravel_index(part, lb.shape)   # (sample, robot pair) left
+            cnt = count[q]
+            E = int(cnt.sum())
+            first = np.cumsum(cnt) - cnt
+            loc = np.arange(E) + np.repeat(start[q] - first, cnt)
+            _cc_culled(st, g, A, Dv, Mid, ext, np.repeat(k, cnt), loc)
 
     st.two_passes(lb.reshape(-1), need.reshape(-1), run, c)
 
@@ -808,7 +822,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     collision_links = [np.zeros((N, lay.n_links), dtype=bool) for lay in layouts]
     cat = _CategoryMinima(tab.P)
     if tab.P:
-        step = max(1, min(SAMPLE_BLOCK, PAIR_BLOCK // tab.P))
+        step = max(1, min(SAMPLE_BLOCK, PAIR_BLOCK // max(1, tab.P_dense)))
         for lo in range(0, N, step):
             hi = min(lo + step, N)
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat)
