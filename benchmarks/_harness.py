@@ -10,6 +10,7 @@ from __future__ import annotations
 import contextlib
 import gc
 import importlib
+import math
 import os
 import platform
 import statistics
@@ -28,22 +29,36 @@ def optional_import(name: str):
         return None
 
 
-def median_time(fn, repeats: int = 5, warmup: int = 1) -> float:
-    """Median wall time (s) of ``fn()`` over ``repeats`` calls after ``warmup`` calls.
+#: A timed repeat lasts at least this long (s): short calls are repeated inside it (as
+#: ``timeit`` does), so that the state a repeat starts from (caches cold after the
+#: garbage collection before it) is a small part of what is timed.
+MIN_REPEAT_S = 0.02
 
-    The garbage collector is paused during each call so that a collection started by
-    an unrelated allocation does not land in one repeat only.
+
+def median_time(fn, repeats: int = 5, warmup: int = 1) -> float:
+    """Median wall time (s) of one ``fn()`` call over ``repeats`` timed repeats, after
+    ``warmup`` calls.
+
+    The garbage collector runs before and is paused during each repeat, so that a
+    collection started by an unrelated allocation does not land in one repeat only. A
+    call shorter than :data:`MIN_REPEAT_S` (timed in the last warm-up call) is made
+    several times per repeat and the time divided by that count.
     """
-    for _ in range(warmup):
+    inner = 1
+    for k in range(warmup):
+        t0 = time.perf_counter()
         fn()
+        if k == warmup - 1:
+            inner = max(1, math.ceil(MIN_REPEAT_S / max(time.perf_counter() - t0, 1e-9)))
     times = []
     for _ in range(max(1, repeats)):
         gc.collect()
         gc.disable()
         try:
             t0 = time.perf_counter()
-            fn()
-            times.append(time.perf_counter() - t0)
+            for _ in range(inner):
+                fn()
+            times.append((time.perf_counter() - t0) / inner)
         finally:
             gc.enable()
     return statistics.median(times)

@@ -31,13 +31,24 @@ TINY_PIPE = dict(rates=(100,), n_block=5, repeats=1, scale_samples=(200,),
 # --- harness ---------------------------------------------------------------------------
 
 def test_median_time_is_the_median_of_the_repeats(monkeypatch):
-    # fake clock read around each timed call: durations 5, 1, 3 s -> median 3
-    # (the warm-up call is not timed)
-    ticks = iter([10, 15, 20, 21, 30, 33])
+    # fake clock: the warm-up call takes 1 s (long: one call per repeat), then the
+    # repeats 5, 1, 3 s -> median 3
+    ticks = iter([0, 1, 10, 15, 20, 21, 30, 33])
     monkeypatch.setattr(h.time, "perf_counter", lambda: next(ticks))
     calls = []
     assert h.median_time(lambda: calls.append(1), repeats=3, warmup=1) == 3
     assert len(calls) == 4
+
+
+def test_median_time_repeats_short_calls_inside_a_repeat(monkeypatch):
+    # a warm-up call of 1 ms: each repeat makes MIN_REPEAT_S / 1 ms calls and reports
+    # the time per call
+    inner = round(h.MIN_REPEAT_S / 1e-3)
+    ticks = iter([0.0, 1e-3] + [v for k in range(3) for v in (k, k + inner * 2e-3)])
+    monkeypatch.setattr(h.time, "perf_counter", lambda: next(ticks))
+    calls = []
+    assert h.median_time(lambda: calls.append(1), repeats=3, warmup=1) == pytest.approx(2e-3)
+    assert len(calls) == 1 + 3 * inner
 
 
 def test_ratio_is_baseline_tool_time_over_coopsim_time():
