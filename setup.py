@@ -4,11 +4,20 @@ The extension is optional: without a C compiler the install still succeeds and c
 runs its numpy kernels (``coopsim._native.available()`` says which are in use).
 """
 
+import platform
+import sys
 from pathlib import Path
 
 from setuptools import Extension, setup
 
 NATIVE = Path("src/coopsim/_native")
+
+# glibc's vector maths (libmvec) exists on x86-64 Linux; elsewhere the loops call the
+# scalar libm (simd_math.h announces the vector variants on x86-64 only).
+LIBS = ["m"]
+if sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64") \
+        and platform.libc_ver()[0] == "glibc":
+    LIBS.insert(0, "mvec")
 
 setup(
     ext_modules=[
@@ -20,7 +29,7 @@ setup(
             # simd_math.h); no -ffast-math: NaN, Inf and the order of sums are kept.
             extra_compile_args=["-O3", "-std=c11", "-fno-math-errno", "-fopenmp-simd",
                                 "-Wall", "-Wno-unknown-pragmas"],
-            libraries=["mvec", "m"],
+            libraries=LIBS,
             optional=True,
         )
     ],

@@ -47,3 +47,16 @@ def test_declare_and_ptr_contract():
     assert _native.ptr(a) == a.ctypes.data
     with pytest.raises(ValueError, match="C-contiguous"):
         _native.ptr(a[:, ::2])
+
+
+def test_library_missing_a_kernel_is_not_used(monkeypatch):
+    # a library built from older sources (a kernel missing) must not be loaded: the
+    # callers would fail on the missing symbol instead of running numpy
+    if not _native.available():
+        pytest.skip(_native.status())
+    monkeypatch.delenv(_native.ENV_SWITCH, raising=False)
+    monkeypatch.setattr(_native, "KERNELS", _native.KERNELS + ("coopsim_not_there",))
+    monkeypatch.setattr(_native, "_cache", {})
+    assert _native.library() is None
+    assert "missing coopsim_not_there" in _native.status()
+    monkeypatch.setattr(_native, "_cache", {})   # the real library again for later tests

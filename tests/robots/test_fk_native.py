@@ -407,3 +407,17 @@ def test_jacobian_against_finite_differences_of_native_fk(used, modified):
         np.testing.assert_allclose(J[:, 3:, j], w, atol=1e-8)
     np.testing.assert_allclose(X, K.fk(q, X_tool=X_tool, **arm), rtol=0, atol=2e-15)
     assert set(used) == {"coopsim_fk", "coopsim_fk_jacobian"}
+
+
+def test_base_changed_in_place_after_a_call(monkeypatch, used):
+    # the prepared-table cache must not keep the caller's X_base array: changing it in
+    # place after a call must not change what a later call with the old value gets
+    dh = dict(a=np.array([1.0, 1.0]), alpha=np.zeros(2), d=np.zeros(2), theta=np.zeros(2),
+              is_revolute=np.array([True, True]))
+    q = np.zeros((3, 2))
+    Xb = np.eye(4)
+    K.fk(q, X_base=Xb, **dh)
+    Xb[0, 3] = 5.0
+    nat, ref = run_both(monkeypatch, K.fk, q, X_base=np.eye(4), **dh)
+    assert used and np.allclose(nat[:, 0, 3], 2.0)
+    np.testing.assert_array_equal(nat, ref)

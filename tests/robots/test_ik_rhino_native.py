@@ -332,3 +332,35 @@ def test_tolerances_are_passed_through(monkeypatch, rhino):
     assert nat.converged.all()
     nat, ref = solve_both(monkeypatch, rhino, moved(X, rng, 2e-3, 4e-3), reach_tol=1e-2)
     assert_same(nat, ref)
+
+
+def test_signed_zero_roll_matches_numpy(monkeypatch, rhino):
+    # at q = 0 the roll comes from atan2(+-0, x < 0): an identity base or tool factor must
+    # be skipped as numpy skips it, or -0.0 becomes +0.0 and q5 flips between -pi and pi
+    grid = np.array(np.meshgrid(*[np.linspace(-np.pi / 2, np.pi / 2, 3)] * 5)).reshape(5, -1).T
+    X = forward_kinematics(rhino, np.vstack([np.zeros((1, 5)), grid]))
+    for b in range(4):
+        nat, ref = solve_both(monkeypatch, rhino, X, branch=b)
+        assert_same(nat, ref)
+
+
+def test_result_does_not_depend_on_the_place_in_the_batch(monkeypatch, rhino):
+    # a stretched elbow (q3 = 0): the same target in a full block and in the last,
+    # partial one must give the same answer (the partial block is padded, not run through
+    # scalar libm). Here the two elbow branches are the same pose: acos near 1 turns the
+    # last bit of its argument into q3 = +-2e-8 rad, so which one a kernel picks is
+    # rounding (numpy's and libmvec's acos may differ); both must be right.
+    q0 = np.array([0.0, 1.0, 0.0, -np.pi, 0.0])
+    X = np.repeat(forward_kinematics(rhino, q0[None]), 130, axis=0)
+    nat, ref = solve_both(monkeypatch, rhino, X, seed=q0)
+    assert np.all(nat.branch == nat.branch[0]) and np.all(ref.branch == ref.branch[0])
+    np.testing.assert_array_equal(nat.q, np.repeat(nat.q[:1], 130, axis=0))
+    assert np.all(nat.ok) and np.all(ref.ok)
+    np.testing.assert_allclose(nat.q, ref.q, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(forward_kinematics(rhino, nat.q), X, rtol=0, atol=1e-9)
+    # away from the stretched elbow the two agree exactly, wherever the sample sits
+    q1 = np.array([0.0, 1.0, 0.5, -np.pi, 0.0])
+    X1 = np.repeat(forward_kinematics(rhino, q1[None]), 130, axis=0)
+    nat, ref = solve_both(monkeypatch, rhino, X1, seed=q1)
+    np.testing.assert_array_equal(nat.q, np.repeat(nat.q[:1], 130, axis=0))
+    assert_same(nat, ref)

@@ -22,7 +22,10 @@ ENV_SWITCH = "COOPSIM_NATIVE"
 
 #: Calling-convention version this Python side expects (``coopsim_native_abi()`` in
 #: ``module.c``); a library built from other sources is not used.
-ABI = 1
+ABI = 2
+
+#: Functions the library must export (a library built from older sources lacks some).
+KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rhino_ik")
 
 _cache: dict = {}
 
@@ -43,11 +46,13 @@ def _load():
         except (OSError, AttributeError) as exc:
             why = f"compiled kernels unusable ({exc})"
         else:
-            if abi == ABI:
+            missing = [k for k in KERNELS if not hasattr(cand, k)]
+            if abi == ABI and not missing:
                 lib = cand
             else:
-                why = (f"compiled kernels are stale (ABI {abi}, expected {ABI}); "
-                       "reinstall coopsim")
+                what = f"ABI {abi}, expected {ABI}" if abi != ABI else \
+                    "missing " + ", ".join(missing)
+                why = f"compiled kernels are stale ({what}); reinstall coopsim"
     _cache["lib"], _cache["why"] = lib, why
     return lib, why
 

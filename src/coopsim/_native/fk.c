@@ -47,9 +47,11 @@ typedef struct {
 
 /* ---- transposition into the row-major outputs ----------------------------------- */
 
+#if defined(__GNUC__) && !defined(__clang__)
 typedef double v8d __attribute__((vector_size(64)));
 typedef int64_t v8i __attribute__((vector_size(64)));
 #define SHUF __builtin_shuffle   /* two-vector shuffle by an index vector */
+#endif
 
 /* unaligned 8-double load / store (macros: functions passing vectors warn under -Wpsabi) */
 #define LOAD8(v, p) memcpy(&(v), (p), sizeof(v8d))
@@ -66,11 +68,17 @@ typedef int64_t v8i __attribute__((vector_size(64)));
 INLINE void put_rows(double *restrict out, ptrdiff_t stride, const double *const *src,
                      int E, int m)
 {
-    if (m < 8 || E < 8) {
+#if defined(__GNUC__) && !defined(__clang__)
+    const int scalar = m < 8 || E < 8;
+#else
+    const int scalar = 1;   /* the register transpose uses GCC's __builtin_shuffle */
+#endif
+    if (scalar) {
         for (int k = 0; k < m; ++k)
             for (int e = 0; e < E; ++e) out[k * stride + e] = src[e][k];
         return;
     }
+#if defined(__GNUC__) && !defined(__clang__)
     const v8i lo2 = {0, 8, 2, 10, 4, 12, 6, 14}, hi2 = {1, 9, 3, 11, 5, 13, 7, 15};
     const v8i lo4 = {0, 1, 8, 9, 4, 5, 12, 13}, hi4 = {2, 3, 10, 11, 6, 7, 14, 15};
     const v8i lo8 = {0, 1, 2, 3, 8, 9, 10, 11}, hi8 = {4, 5, 6, 7, 12, 13, 14, 15};
@@ -103,6 +111,7 @@ INLINE void put_rows(double *restrict out, ptrdiff_t stride, const double *const
             STORE8(o + 7 * stride, SHUF(u3, u7, hi8));
         }
     }
+#endif
 }
 
 /* the 16 source rows of a frame as a row-major 4 x 4 pose; `last` the bottom row */

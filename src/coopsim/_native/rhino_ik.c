@@ -24,6 +24,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "simd_math.h"
 
@@ -126,9 +127,15 @@ INLINE void stage_target(long nb, const double *restrict X, const consts_t *rest
 {
     const double otol = K->orth_tol, wtol = K->waist_tol;
     double wb[16], wt[16];
+    /* an identity factor is skipped, as the numpy code skips it: x * 1 + y * 0 would
+     * turn -0.0 into +0.0 and flip atan2(+-0, x < 0) by 2 pi */
+    int64_t wb_id = 1, wt_id = 1;
     for (int k = 0; k < 16; k++) {
         wb[k] = K->wb[k];
         wt[k] = K->wt[k];
+        const double e = (k % 5 == 0) ? 1.0 : 0.0;
+        wb_id &= wb[k] == e;
+        wt_id &= wt[k] == e;
     }
 #pragma omp simd
     for (long s = 0; s < nb; s++) {
@@ -163,14 +170,16 @@ INLINE void stage_target(long nb, const double *restrict X, const consts_t *rest
         for (int r = 0; r < 3; r++)
 #pragma GCC unroll 4
             for (int c = 0; c < 4; c++)
-                W1[4 * r + c] = T[4 * r] * wt[c] + T[4 * r + 1] * wt[4 + c]
-                                + T[4 * r + 2] * wt[8 + c] + T[4 * r + 3] * wt[12 + c];
+                W1[4 * r + c] = wt_id ? T[4 * r + c]
+                                      : T[4 * r] * wt[c] + T[4 * r + 1] * wt[4 + c]
+                                        + T[4 * r + 2] * wt[8 + c] + T[4 * r + 3] * wt[12 + c];
 #pragma GCC unroll 3
         for (int r = 0; r < 3; r++)
 #pragma GCC unroll 4
             for (int c = 0; c < 4; c++)
-                W[4 * r + c] = wb[4 * r] * W1[c] + wb[4 * r + 1] * W1[4 + c]
-                               + wb[4 * r + 2] * W1[8 + c] + wb[4 * r + 3] * wt[12 + c];
+                W[4 * r + c] = wb_id ? W1[4 * r + c]
+                                     : wb[4 * r] * W1[c] + wb[4 * r + 1] * W1[4 + c]
+                                       + wb[4 * r + 2] * W1[8 + c] + wb[4 * r + 3] * wt[12 + c];
 
         /* rhino_ik_kernel, the part before the waist branches */
         double px = W[3], py = W[7], pz = W[11];
@@ -492,6 +501,27 @@ INLINE long stage_output(long nb, const work_t *restrict w, double *restrict q_o
     return nflag;
 }
 
+/* One block of nb samples through every stage; returns its number of flagged samples. */
+INLINE long run_block(long nb, const double *restrict Xb, const double *restrict sb,
+                      long branch, const consts_t *restrict K, work_t *restrict w,
+                      double *restrict q, uint8_t *restrict ok, uint8_t *restrict reachable,
+                      double *restrict excess, double *restrict off,
+                      uint8_t *restrict within, double *restrict pos_err,
+                      double *restrict rot_err, int64_t *restrict br,
+                      uint8_t *restrict converged, uint8_t *restrict flag)
+{
+    stage_target(nb, Xb, K, w);
+    stage_waist(nb, 0, K, w);
+    stage_waist(nb, 1, K, w);
+    for (int b = 0; b < 4; b++)
+        for (int j = 0; j < 5; j++)
+            stage_joint(nb, b, j, sb, K, w);
+    stage_choice(nb, branch, K, w);
+    stage_sincos(nb, w);
+    stage_check(nb, Xb, K, w, pos_err, rot_err);
+    return stage_output(nb, w, q, ok, reachable, excess, off, within, br, converged, flag);
+}
+
 /* rhino_ik on n targets. seed (n, 5) or NULL; branch >= 0 forces that branch for every
  * sample. Returns the number of flagged samples (flag[i] != 0), which the caller redoes
  * with the numpy code. */
@@ -530,21 +560,42 @@ long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict s
 
     work_t w;
     long nflag = 0;
-    for (long i0 = 0; i0 < n; i0 += BLK) {
-        long nb = n - i0 < BLK ? n - i0 : BLK;
-        const double *Xb = X + 16 * i0;
-        const double *sb = seed ? seed + 5 * i0 : NULL;
-        stage_target(nb, Xb, &K, &w);
-        stage_waist(nb, 0, &K, &w);
-        stage_waist(nb, 1, &K, &w);
-        for (int b = 0; b < 4; b++)
-            for (int j = 0; j < 5; j++)
-                stage_joint(nb, b, j, sb, &K, &w);
-        stage_choice(nb, branch, &K, &w);
-        stage_sincos(nb, &w);
-        stage_check(nb, Xb, &K, &w, pos_err + i0, rot_err + i0);
-        nflag += stage_output(nb, &w, q + 5 * i0, ok + i0, reachable + i0, excess + i0,
-                              off + i0, within + i0, br + i0, converged + i0, flag + i0);
+    long full = n - n % BLK;
+    for (long i0 = 0; i0 < full; i0 += BLK)
+        nflag += run_block(BLK, X + 16 * i0, seed ? seed + 5 * i0 : NULL, branch, &K, &w,
+                           q + 5 * i0, ok + i0, reachable + i0, excess + i0, off + i0,
+                           within + i0, pos_err + i0, rot_err + i0, br + i0,
+                           converged + i0, flag + i0);
+    if (full < n) {
+        /* The last, partial block runs padded to BLK samples (copies of its last
+         * target): every sample then takes the same vector code, so its result does
+         * not depend on its place in the batch (a remainder loop would call libm's
+         * scalar functions, which can differ in the last bit and flip a branch). */
+        long nb = n - full;
+        double Xp[16 * BLK], sp[5 * BLK], qp[5 * BLK], ex[BLK], of[BLK], pe[BLK], re[BLK];
+        uint8_t okp[BLK], rp[BLK], wp[BLK], cp[BLK], fp[BLK];
+        int64_t bp[BLK];
+        for (long i = 0; i < BLK; i++) {
+            long src = full + (i < nb ? i : nb - 1);
+            memcpy(Xp + 16 * i, X + 16 * src, 16 * sizeof(double));
+            if (seed)
+                memcpy(sp + 5 * i, seed + 5 * src, 5 * sizeof(double));
+        }
+        run_block(BLK, Xp, seed ? sp : NULL, branch, &K, &w, qp, okp, rp, ex, of, wp, pe, re,
+                  bp, cp, fp);
+        memcpy(q + 5 * full, qp, 5 * nb * sizeof(double));
+        memcpy(ok + full, okp, nb);
+        memcpy(reachable + full, rp, nb);
+        memcpy(excess + full, ex, nb * sizeof(double));
+        memcpy(off + full, of, nb * sizeof(double));
+        memcpy(within + full, wp, nb);
+        memcpy(pos_err + full, pe, nb * sizeof(double));
+        memcpy(rot_err + full, re, nb * sizeof(double));
+        memcpy(br + full, bp, nb * sizeof(int64_t));
+        memcpy(converged + full, cp, nb);
+        memcpy(flag + full, fp, nb);
+        for (long i = 0; i < nb; i++)
+            nflag += fp[i] != 0;
     }
     return nflag;
 }

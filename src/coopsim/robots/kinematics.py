@@ -163,7 +163,8 @@ def _native_table(n, a, alpha, d, theta, is_revolute, X_base):
     tab[7] = rev
     if len(_tables) >= 64:
         _tables.clear()
-    hit = _tables[key] = (tab, np.ascontiguousarray(cols[4]))
+    # a copy: the caller may change its X_base in place after this call
+    hit = _tables[key] = (tab, np.array(cols[4], order="C", copy=True))
     return hit
 
 
