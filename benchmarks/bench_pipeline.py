@@ -453,7 +453,7 @@ def growth_target(text, points, unit):
 
 
 def _measure(api, wc, path, t, q0, branches):
-    """(first-run seconds, repeat-run seconds, peak traced MiB) of the pipeline.
+    """(first-run seconds, repeat-run seconds (median of 3), peak traced MiB) of the pipeline.
 
     The first run pays for memory this process has not used before; on a virtual
     machine that first touch is costly (measured here: about 3 ms per MiB the VM had
@@ -465,9 +465,13 @@ def _measure(api, wc, path, t, q0, branches):
     t0 = time.perf_counter()
     coopsim_pipeline(api, wc, path, t, q0, branches)
     first = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    coopsim_pipeline(api, wc, path, t, q0, branches)
-    repeat = time.perf_counter() - t0
+    # the median of three repeats (one when a run takes more than a few seconds)
+    runs = []
+    for _ in range(3 if first < 3.0 else 1):
+        t0 = time.perf_counter()
+        coopsim_pipeline(api, wc, path, t, q0, branches)
+        runs.append(time.perf_counter() - t0)
+    repeat = float(np.median(runs))
     tracemalloc.start()
     try:
         coopsim_pipeline(api, wc, path, t, q0, branches)

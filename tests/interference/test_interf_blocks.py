@@ -260,6 +260,7 @@ def test_result_does_not_depend_on_the_block_size(monkeypatch):
     # the pair budget shrinks the block when there are many pairs
     monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 4096)
     monkeypatch.setattr(check_mod, "PAIR_BLOCK", 500)
+    monkeypatch.setattr(check_mod, "MIN_BLOCK", 1)
     _assert_same(check_interference(plan, 0.01), ref, 0.01)
 
 

@@ -90,6 +90,11 @@ SAMPLE_BLOCK = 4096
 #: the robot-robot capsule pairs left after the bounds run in chunks of this many.
 PAIR_BLOCK = 1 << 18
 
+#: Samples per block at least (unless SAMPLE_BLOCK is smaller): a block costs a few
+#: numpy calls per robot whatever its length, so blocks that shrank with the number of
+#: pairs would make that overhead grow with the square of the robots.
+MIN_BLOCK = 512
+
 #: A pair is skipped only when its lower bound exceeds what it is compared with by more
 #: than this (m): far above the rounding of the bounds and of the exact kernels.
 CULL_SLACK = 1e-9
@@ -822,7 +827,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     collision_links = [np.zeros((N, lay.n_links), dtype=bool) for lay in layouts]
     cat = _CategoryMinima(tab.P)
     if tab.P:
-        step = max(1, min(SAMPLE_BLOCK, PAIR_BLOCK // max(1, tab.P_dense)))
+        step = max(1, min(SAMPLE_BLOCK, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
         for lo in range(0, N, step):
             hi = min(lo + step, N)
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat)
