@@ -509,28 +509,53 @@ def scaling_samples(api, wc, path, q0, sizes, budget_mib=MEMORY_BUDGET_MIB):
     return rows
 
 
-def scaling_robots(api, counts, n_samples):
-    rows = []
+#: Interleaved rounds of the robot-scaling runs (see :func:`scaling_robots`).
+ROBOT_ROUNDS = 5
+
+
+def scaling_robots(api, counts, n_samples, rounds=ROBOT_ROUNDS):
+    """The pipeline for each robot count in ``counts``: first run, then ``rounds``
+    repeat runs taken in turns over all counts (one run of each count per round, so that
+    a slow spell of the shared machine slows every count alike rather than one), their
+    median reported; peak memory from a traced run."""
+    setups = []
     for k in counts:
         wc, path, q0 = row_setup(api, k)
         t = np.linspace(0.0, path.duration, n_samples)
         branches = coopsim_pipeline(api, wc, path, t[:20], q0)[4]
-        first, secs, peak = _measure(api, wc, path, t, q0, branches)
+        t0 = time.perf_counter()
+        coopsim_pipeline(api, wc, path, t, q0, branches)
+        setups.append((k, wc, path, t, q0, branches, time.perf_counter() - t0))
+    times = {k: [] for k in counts}
+    for _ in range(max(1, rounds)):
+        for k, wc, path, t, q0, branches, _ in setups:
+            t0 = time.perf_counter()
+            coopsim_pipeline(api, wc, path, t, q0, branches)
+            times[k].append(time.perf_counter() - t0)
+    rows = []
+    for k, wc, path, t, q0, branches, first in setups:
+        secs = float(np.median(times[k]))
+        tracemalloc.start()
+        try:
+            coopsim_pipeline(api, wc, path, t, q0, branches)
+            peak = tracemalloc.get_traced_memory()[1] / 2**20
+        finally:
+            tracemalloc.stop()
         steps = {}
         oks = coopsim_pipeline(api, wc, path, t, q0, branches,
                                timer=lambda s, v: steps.__setitem__(s, v))[5]
         inter = steps.get("interference distances", 0.0)
         share = inter / sum(steps.values())       # both from the same (step-timed) run
+        spread = f"{min(times[k]) / n_samples / k * 1e6:.3g}-{max(times[k]) / n_samples / k * 1e6:.3g}"
         rows.append(Row("scaling", f"robots along a plate ({n_samples:,} samples)", A,
                         n_samples, secs / n_samples,
                         note=f"{k} robots: {secs:.3g} s, {secs / n_samples / k * 1e6:.3g} us "
-                             f"per sample per robot (first run "
+                             f"per sample per robot (rounds {spread}, first run "
                              f"{first / n_samples / k * 1e6:.3g}), interference {share:.0%}; "
                              f"peak {peak:.0f} MiB; IK ok "
                              f"{min(float(np.mean(o)) for o in oks):.0%}",
                         extra={"robots": k, "seconds": secs, "first_seconds": first,
-                               "peak_mib": peak,
-                               "interference_s": inter}))
+                               "peak_mib": peak, "interference_s": inter}))
     return rows
 
 
