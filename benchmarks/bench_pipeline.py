@@ -472,13 +472,18 @@ def _measure(api, wc, path, t, q0, branches):
         coopsim_pipeline(api, wc, path, t, q0, branches)
         runs.append(time.perf_counter() - t0)
     repeat = float(np.median(runs))
+    return first, repeat, _traced_peak(api, wc, path, t, q0, branches)
+
+
+def _traced_peak(api, wc, path, t, q0, branches):
+    """Peak traced memory (MiB) of one pipeline run (tracemalloc, to which numpy reports
+    its buffers)."""
     tracemalloc.start()
     try:
         coopsim_pipeline(api, wc, path, t, q0, branches)
-        peak = tracemalloc.get_traced_memory()[1] / 2**20
+        return tracemalloc.get_traced_memory()[1] / 2**20
     finally:
         tracemalloc.stop()
-    return first, repeat, peak
 
 
 #: Largest peak memory (MiB) a scaling run may be predicted to need before it is skipped
@@ -535,12 +540,7 @@ def scaling_robots(api, counts, n_samples, rounds=ROBOT_ROUNDS):
     rows = []
     for k, wc, path, t, q0, branches, first in setups:
         secs = float(np.median(times[k]))
-        tracemalloc.start()
-        try:
-            coopsim_pipeline(api, wc, path, t, q0, branches)
-            peak = tracemalloc.get_traced_memory()[1] / 2**20
-        finally:
-            tracemalloc.stop()
+        peak = _traced_peak(api, wc, path, t, q0, branches)
         steps = {}
         oks = coopsim_pipeline(api, wc, path, t, q0, branches,
                                timer=lambda s, v: steps.__setitem__(s, v))[5]
@@ -561,8 +561,8 @@ def scaling_robots(api, counts, n_samples, rounds=ROBOT_ROUNDS):
 
 def main(quick: bool = False) -> Section:
     from _harness import print_section
-    kw = dict(rates=(200,), n_block=20, repeats=1, scale_samples=(500, 1_000),
-              scale_robots=(2, 3), n_scale_robots=300) if quick else {}
+    kw = dict(rates=(200,), n_block=20, repeats=1, scale_samples=(300, 600, 1_000),
+              scale_robots=(2, 3, 4), n_scale_robots=300) if quick else {}
     sec = run(**kw)
     print_section(sec)
     return sec

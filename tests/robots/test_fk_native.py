@@ -10,6 +10,7 @@ import pytest
 from coopsim import _native
 from coopsim.robots import kinematics as K
 from coopsim.robots import load_model
+from robots_helpers import rot_x, rot_z, tx, tz
 
 #: batch sizes around the kernel's tiles (8 samples) and blocks (a power of two <= 256)
 SIZES = (0, 1, 2, 7, 8, 9, 15, 17, 63, 64, 65, 127, 128, 129, 255, 256, 257, 1000)
@@ -57,22 +58,6 @@ def run_both(monkeypatch, fn, *args, **kw):
 
 # --- the reference: one configuration, textbook 4 x 4 products ------------------------
 
-def _rz(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
-
-
-def _rx(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[1.0, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
-
-
-def _tr(x, y, z):
-    T = np.eye(4)
-    T[:3, 3] = (x, y, z)
-    return T
-
-
 def ref_frames(q, arm):
     """Frames 0..n of one configuration ``q`` (n,) by matrix products."""
     X = np.array(arm["X_base"], dtype=float)
@@ -82,9 +67,9 @@ def ref_frames(q, arm):
         th = arm["theta"][i] + (q[i] if rev else 0.0)
         di = arm["d"][i] + (0.0 if rev else q[i])
         if arm["modified"]:
-            A = _rx(arm["alpha"][i]) @ _tr(arm["a"][i], 0, 0) @ _rz(th) @ _tr(0, 0, di)
+            A = rot_x(arm["alpha"][i]) @ tx(arm["a"][i]) @ rot_z(th) @ tz(di)
         else:
-            A = _rz(th) @ _tr(0, 0, di) @ _tr(arm["a"][i], 0, 0) @ _rx(arm["alpha"][i])
+            A = rot_z(th) @ tz(di) @ tx(arm["a"][i]) @ rot_x(arm["alpha"][i])
         X = X @ A
         out.append(X)
     return np.array(out)
@@ -261,7 +246,8 @@ def test_tools_and_bases(monkeypatch, used):
     rng = np.random.default_rng(21)
     arm, T = random_arm(rng, 5, False, trivial_ends=True)
     q = random_q(rng, arm, 100)
-    trans = _tr(0.1, -0.2, 0.3)
+    trans = np.eye(4)
+    trans[:3, 3] = (0.1, -0.2, 0.3)
     rot = np.eye(4)
     rot[:3, :3] = T[:3, :3] if not np.allclose(T, np.eye(4)) else rigid(rng)[:3, :3]
     for tool in (None, np.eye(4), trans, rot, rigid(rng)):
