@@ -409,7 +409,8 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
         sec.targets.append(growth_target(
             "linear growth in samples (cost per added sample, last step / step before "
             f"<= {GROWTH_TOLERANCE:g})",
-            [(r.n, r.per_item) for r in rows if r.per_item is not None], "samples"))
+            [(r.n, r.per_item) for r in rows if r.per_item is not None], "samples",
+            min_total=GROWTH_MIN_SECONDS))
     if scale_robots:
         rows = scaling_robots(api, scale_robots, n_scale_robots)
         sec.rows += rows
@@ -417,7 +418,7 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
             "linear growth in robots (cost per added robot, last step / step before "
             f"<= {GROWTH_TOLERANCE:g})",
             [(r.extra["robots"], r.per_item / r.extra["robots"]) for r in rows
-             if r.per_item is not None], "robots"))
+             if r.per_item is not None], "robots", min_total=GROWTH_MIN_SECONDS))
     sec.notes.append("x faster on a pipeline row = that tool's time per sample / coopsim's for "
                      "the same step; rtb's IK + rates are per sample of a warm-started block.")
     return sec
@@ -429,8 +430,11 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
 #: growth any less linear, so the marginal cost is compared, not the cost per unit.
 GROWTH_TOLERANCE = 1.3
 
+#: The growth targets are judged only when the largest run takes at least this long (s).
+GROWTH_MIN_SECONDS = 0.5
 
-def growth_target(text, points, unit):
+
+def growth_target(text, points, unit, min_total=None):
     """A :class:`Target`: does the total cost grow linearly at the largest sizes?
 
     ``points`` are ``(size, cost per unit)``. The marginal cost of the last step,
@@ -442,6 +446,10 @@ def growth_target(text, points, unit):
     points = sorted(points)
     if len(points) < 3:
         return Target(text, "not measured", None)
+    if min_total is not None and points[-1][0] * points[-1][1] < min_total:
+        return Target(text, f"not judged: the largest run took under {min_total:g} s "
+                            "(a quick run's sizes are too small to tell growth from noise)",
+                      None)
     T = [(n, n * c) for n, c in points]
     marg = [(T[k][1] - T[k - 1][1]) / (T[k][0] - T[k - 1][0]) for k in range(1, len(T))]
     x = marg[-1] / marg[-2]

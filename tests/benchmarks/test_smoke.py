@@ -256,3 +256,6 @@ def test_growth_target_flags_superlinear_cost():
     assert steep.met is False and steep.measured.startswith("2.00x")
     assert "per added robot 2->4" in steep.measured
     assert bp.growth_target("t", lin[:2], "samples").met is None
+    # too short a largest run (a quick run) is not judged
+    short = bp.growth_target("t", lin, "samples", min_total=100.0)
+    assert short.met is None and "not judged" in short.measured
