@@ -165,6 +165,31 @@ def blas_info() -> list[str]:
     return lines or ["no BLAS library reported"]
 
 
+# --- elementary transforms, for building the other tools' models from a DH table ----
+
+def rot_z(t):
+    """Rotation about z by ``t`` (rad) as a 4 x 4 transform."""
+    c, s = np.cos(t), np.sin(t)
+    X = np.eye(4)
+    X[:2, :2] = [[c, -s], [s, c]]
+    return X
+
+
+def rot_x(t):
+    """Rotation about x by ``t`` (rad) as a 4 x 4 transform."""
+    c, s = np.cos(t), np.sin(t)
+    X = np.eye(4)
+    X[1:3, 1:3] = [[c, -s], [s, c]]
+    return X
+
+
+def trans(x=0.0, y=0.0, z=0.0):
+    """Translation as a 4 x 4 transform."""
+    X = np.eye(4)
+    X[:3, 3] = (x, y, z)
+    return X
+
+
 @contextlib.contextmanager
 def numpy_kernels():
     """Run coopsim's numpy kernels inside the block, even when the compiled ones exist."""

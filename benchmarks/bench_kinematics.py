@@ -25,7 +25,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from _harness import (Row, Section, median_time, optional_import, max_abs_diff,  # noqa: E402
-                      numpy_kernels, pending, skipped)
+                      numpy_kernels, pending, rot_x, rot_z, skipped, trans)
 
 from coopsim import _native  # noqa: E402
 from coopsim.robots import forward_kinematics, geometric_jacobian, load_model  # noqa: E402
@@ -42,22 +42,6 @@ RTB_TOL = 1e-20
 
 
 # --- the same arm in the other tools ----------------------------------------------
-
-def _rz(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
-
-
-def _rx(t):
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[1.0, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
-
-
-def _tr(x, y, z):
-    T = np.eye(4)
-    T[:3, 3] = (x, y, z)
-    return T
-
 
 def rtb_robot(model, rtb=None):
     """``model`` as a roboticstoolbox ``DHRobot`` (same DH table, base and tool)."""
@@ -91,8 +75,8 @@ def pin_model(model, pin=None):
     for i in range(model.n):
         rev = model.is_revolute[i]
         if model.modified:
-            placement = placement @ _rx(model.alpha[i]) @ _tr(model.a[i], 0, 0) \
-                @ _rz(model.theta[i]) @ _tr(0, 0, model.d[i])
+            placement = placement @ rot_x(model.alpha[i]) @ trans(x=model.a[i]) \
+                @ rot_z(model.theta[i]) @ trans(z=model.d[i])
         jtype = pin.JointModelRZ() if rev else pin.JointModelPZ()
         jid = pm.addJoint(parent, jtype, pin.SE3(placement), f"joint{i + 1}")
         pm.appendBodyToJoint(jid, pin.Inertia.Zero(), pin.SE3.Identity())
@@ -100,8 +84,8 @@ def pin_model(model, pin=None):
         if model.modified:
             placement = np.eye(4)
         else:
-            placement = _rz(model.theta[i]) @ _tr(0, 0, model.d[i]) \
-                @ _tr(model.a[i], 0, 0) @ _rx(model.alpha[i])
+            placement = rot_z(model.theta[i]) @ trans(z=model.d[i]) \
+                @ trans(x=model.a[i]) @ rot_x(model.alpha[i])
     fid = pm.addFrame(pin.Frame("tool", parent, 0, pin.SE3(placement @ model.X_tool),
                                 pin.FrameType.OP_FRAME))
     return pm, fid

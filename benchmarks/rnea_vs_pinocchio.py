@@ -19,7 +19,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from _harness import Row, Section, median_time, optional_import, skipped  # noqa: E402
+from _harness import (Row, Section, median_time, optional_import, rot_x, rot_z,  # noqa: E402
+                      skipped, trans)
 
 from coopsim.dynamics.rnea import inverse_dynamics  # noqa: E402
 from coopsim.fileio.model_file import load_model  # noqa: E402
@@ -29,32 +30,6 @@ from coopsim.robots.model import MODIFIED, PRISMATIC, REVOLUTE, STANDARD, RobotM
 def _se3(pin, X):
     X = np.asarray(X, dtype=float)
     return pin.SE3(X[:3, :3].copy(), X[:3, 3].copy())
-
-
-def _rz(t):
-    c, s = np.cos(t), np.sin(t)
-    X = np.eye(4)
-    X[:2, :2] = [[c, -s], [s, c]]
-    return X
-
-
-def _rx(t):
-    c, s = np.cos(t), np.sin(t)
-    X = np.eye(4)
-    X[1:3, 1:3] = [[c, -s], [s, c]]
-    return X
-
-
-def _tz(v):
-    X = np.eye(4)
-    X[2, 3] = v
-    return X
-
-
-def _tx(v):
-    X = np.eye(4)
-    X[0, 3] = v
-    return X
 
 
 def pinocchio_model(pin, model: RobotModel, motor_inertia: bool = True):
@@ -70,11 +45,12 @@ def pinocchio_model(pin, model: RobotModel, motor_inertia: bool = True):
     S_prev = np.asarray(model.X_base, dtype=float)
     for i in range(model.n):
         if model.modified:
-            P = _rx(model.alpha[i]) @ _tx(model.a[i]) @ _rz(model.theta[i]) @ _tz(model.d[i])
+            P = rot_x(model.alpha[i]) @ trans(x=model.a[i]) @ rot_z(model.theta[i]) \
+                @ trans(z=model.d[i])
             S = np.eye(4)
         else:
-            P = _rz(model.theta[i])
-            S = _tz(model.d[i]) @ _tx(model.a[i]) @ _rx(model.alpha[i])
+            P = rot_z(model.theta[i])
+            S = trans(z=model.d[i]) @ trans(x=model.a[i]) @ rot_x(model.alpha[i])
         if model.joint_types[i] == PRISMATIC:
             # standard DH: the offset d_i is in S_i; the joint adds q along z.
             jm = pin.JointModelPZ()

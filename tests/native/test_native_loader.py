@@ -60,3 +60,15 @@ def test_library_missing_a_kernel_is_not_used(monkeypatch):
     assert _native.library() is None
     assert "missing coopsim_not_there" in _native.status()
     monkeypatch.setattr(_native, "_cache", {})   # the real library again for later tests
+
+
+def test_kernel_is_declared_once_and_follows_the_switch(monkeypatch):
+    monkeypatch.delenv(_native.ENV_SWITCH, raising=False)
+    if not _native.available():
+        assert _native.kernel("coopsim_native_abi", []) is None
+        return
+    fn = _native.kernel("coopsim_native_abi", [])
+    assert fn() == _native.ABI
+    assert _native.kernel("coopsim_native_abi", []) is fn
+    monkeypatch.setenv(_native.ENV_SWITCH, "0")
+    assert _native.kernel("coopsim_native_abi", []) is None

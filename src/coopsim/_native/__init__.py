@@ -96,6 +96,18 @@ def declare(name: str, argtypes, restype=ctypes.c_int):
     return fn
 
 
+def kernel(name: str, argtypes, restype=ctypes.c_int):
+    """The compiled kernel ``name``, declared once (see :func:`declare`), or ``None`` when
+    the compiled kernels are not built or switched off (``COOPSIM_NATIVE=0``): what the
+    kernels' modules ask before each batch."""
+    if library() is None:
+        return None
+    fns = _cache.setdefault("fns", {})
+    if name not in fns:
+        fns[name] = declare(name, argtypes, restype)
+    return fns[name]
+
+
 #: ctypes type of an array argument: pass :func:`ptr` of a C-contiguous array.
 PTR = ctypes.c_void_p
 

@@ -76,6 +76,30 @@ def _workspace(m):
     return (np.empty((3, m)),) + tuple(np.empty(m) for _ in range(10)) + (np.empty(m, bool),)
 
 
+def _closest_params(b, c, e, f, den, ok, inv_a, inv_e, s, t, tmp):
+    """Parameters ``s``, ``t`` of the closest points of two segments, in place.
+
+    ``s`` on the infinite lines, ``(b f - c e) / den`` (0 where ``ok`` is False: parallel
+    or degenerate), clamped to [0, 1]; then the best ``t`` for that ``s``, clamped; then
+    the best ``s`` for that ``t``, clamped (Ericson, Real-Time Collision Detection, 5.1.9).
+    ``den`` may be the same array as ``t`` (it is read before ``t`` is written).
+    """
+    np.multiply(b, f, out=s)
+    np.multiply(c, e, out=tmp)
+    s -= tmp
+    np.divide(s, den, out=s, where=ok)
+    s *= ok
+    np.clip(s, 0.0, 1.0, out=s)
+    np.multiply(b, s, out=t)
+    t += f
+    t *= inv_e
+    np.clip(t, 0.0, 1.0, out=t)
+    np.multiply(b, t, out=s)
+    s -= c
+    s *= inv_a
+    np.clip(s, 0.0, 1.0, out=s)
+
+
 def _block_sq(p1, d1, p2, d2, out, ws, s_out=None, t_out=None):
     """Squared distance of one block: inputs ``(3, m)``, ``out`` ``(m,)``, scratch ``ws``."""
     m = out.shape[0]
@@ -96,21 +120,7 @@ def _block_sq(p1, d1, p2, d2, out, ws, s_out=None, t_out=None):
     np.subtract(tmp, t, out=t)                    # t <- denominator
     tmp *= PARALLEL_TOL
     np.greater(t, tmp, out=ok)
-    np.multiply(b, f, out=s)
-    np.multiply(c, e, out=tmp)
-    s -= tmp
-    np.divide(s, t, out=s, where=ok)
-    s *= ok
-    np.clip(s, 0.0, 1.0, out=s)
-    # best t for that s, clamped; then best s for that t, clamped (Ericson 5.1.9)
-    np.multiply(b, s, out=t)
-    t += f
-    t *= inv_e
-    np.clip(t, 0.0, 1.0, out=t)
-    np.multiply(b, t, out=s)
-    s -= c
-    s *= inv_a
-    np.clip(s, 0.0, 1.0, out=s)
+    _closest_params(b, c, e, f, t, ok, inv_a, inv_e, s, t, tmp)
     # |r + s d1 - t d2|^2
     for k in range(3):
         np.multiply(s, d1[k], out=tmp)
@@ -476,20 +486,7 @@ def _segment_aabb_block(p, q, h, out):
             np.subtract(p[k], -h[k], out=r[k])
             _dot3(d, r, c, tmp)
             np.multiply(r[k], L, out=f)
-            np.multiply(b, f, out=s)
-            np.multiply(c, e, out=tmp)
-            s -= tmp
-            np.divide(s, den, out=s, where=okp)
-            s *= okp
-            np.clip(s, 0.0, 1.0, out=s)
-            np.multiply(b, s, out=t)
-            t += f
-            t *= inv_e
-            np.clip(t, 0.0, 1.0, out=t)
-            np.multiply(b, t, out=s)
-            s -= c
-            s *= inv_a
-            np.clip(s, 0.0, 1.0, out=s)
+            _closest_params(b, c, e, f, den, okp, inv_a, inv_e, s, t, tmp)
             for x in range(3):
                 np.multiply(s, d[x], out=tmp)
                 r[x] += tmp

@@ -285,8 +285,7 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
                within_limits=np.empty(N, bool), pos_error=np.empty(N),
                rot_error=np.empty(N), branch=np.empty(N, np.int64),
                converged=np.empty(N, bool))
-    native = N and X.ndim == 3 and _native.library() is not None
-    kernel = _native_kernel() if native else None
+    kernel = _native_kernel() if N and X.ndim == 3 else None
     if kernel is not None:
         flag = _rhino_native(kernel, model, X, seeds, b_fixed, out, plane_tol, accept_tol,
                              waist_tol, reach_tol)
@@ -385,16 +384,11 @@ _JF_SUB, _JF_WRAP, _JF_UP, _JF_DOWN, _JF_CHECK, _JF_SEED = 1, 2, 4, 8, 16, 32
 #: rhino_ik_kernel's default joint-limit tolerance (rad), which rhino_ik uses.
 _LIMIT_TOL = 1e-9
 
-_kernel_cache: dict = {}
-
-
 def _native_kernel():
-    """The C function ``coopsim_rhino_ik`` with its signature, or None if not built."""
-    if "fn" not in _kernel_cache:
-        P, L = _native.PTR, ctypes.c_long
-        _kernel_cache["fn"] = _native.declare(
-            "coopsim_rhino_ik", [L, P, P, L, P, P] + [P] * 11, ctypes.c_long)
-    return _kernel_cache["fn"]
+    """The C function ``coopsim_rhino_ik`` with its signature, or None if not built or
+    switched off."""
+    P, L = _native.PTR, ctypes.c_long
+    return _native.kernel("coopsim_rhino_ik", [L, P, P, L, P, P] + [P] * 11, ctypes.c_long)
 
 
 def _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):

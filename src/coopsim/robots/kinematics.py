@@ -113,18 +113,12 @@ _SIGNATURES = {
     # N, n, q, DH table, X_base, modified, X_tool, rotate tool, X, J (N, 6, n), F or NULL
     "coopsim_fk_jacobian": [_I64, _I32, _P, _P, _P, _I32, _P, _I32, _P, _P, _P],
 }
-_native_fns: dict = {}
 
 
 def _native_kernel(name):
     """The compiled kernel ``name`` (ctypes function), or None when the compiled kernels
     are not built or switched off (``COOPSIM_NATIVE=0``)."""
-    if _native.library() is None:
-        return None
-    fn = _native_fns.get(name)
-    if fn is None:
-        fn = _native_fns[name] = _native.declare(name, _SIGNATURES[name])
-    return fn
+    return _native.kernel(name, _SIGNATURES[name])
 
 
 _tables: dict = {}
