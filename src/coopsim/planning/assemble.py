@@ -12,11 +12,8 @@ import numpy as np
 from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
 from coopsim.planning.workcell import Workcell
 from coopsim.robots.kinematics import fk_jacobian, manipulability
-from coopsim.spatial import invert_transforms, pose_errors
+from coopsim.spatial import SAMPLE_BLOCK, invert_transforms, pose_errors
 
-
-#: Samples per block when assembling a robot's trajectory.
-ASSEMBLY_BLOCK = 8192
 
 
 def finite_difference(y, t) -> np.ndarray:
@@ -56,8 +53,8 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     X_BR = invert_transforms(rp.X_RB)
     # blocks of samples: the per-sample matrices of a block stay in cache, so the cost
     # per sample does not grow with the length of the plan
-    for k0 in range(0, N, ASSEMBLY_BLOCK):
-        sl = slice(k0, min(N, k0 + ASSEMBLY_BLOCK))
+    for k0 in range(0, N, SAMPLE_BLOCK):
+        sl = slice(k0, min(N, k0 + SAMPLE_BLOCK))
         if frames_B is None or J is None:
             X_RT, Jb, fR = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **dh_R)
             frames_R[sl] = fR

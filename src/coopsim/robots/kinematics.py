@@ -22,7 +22,7 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.spatial import check_joint_vectors
+from coopsim.spatial import SAMPLE_BLOCK, check_joint_vectors
 
 
 def _as_q(q, n):
@@ -170,9 +170,9 @@ def _native_call(fn, *args):
         raise RuntimeError(f"coopsim native FK kernel failed (code {err})")
 
 
-#: Samples per block in :func:`fk`: the working arrays of a block stay in cache, which
-#: is several times faster than one pass over a large batch (memory-bound).
-BLOCK = 8192
+#: Samples per block in the numpy kernels: the working arrays of a block stay in cache,
+#: which is several times faster than one pass over a large batch (memory-bound).
+BLOCK = SAMPLE_BLOCK
 
 
 def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None) -> np.ndarray:
