@@ -19,7 +19,11 @@ from coopsim.fileio.model_file import load_model
 from coopsim.interference import check_interference
 from coopsim.interference.distance import (capsule_box_distance, capsule_capsule_distance,
                                            capsule_plane_distance)
-from coopsim.interference.geometry import capsule_layout, robot_capsules, tool_offset
+from coopsim.interference.geometry import (capsule_layout, pedestal_length, robot_capsules,
+                                           tool_offset)
+from coopsim.interference.solids import (box_box_distance, box_plane_distance, coal_shape,
+                                         cylinder_plane_distance, segment_cylinder_distance,
+                                         segment_pose, signed_distance_coal)
 from coopsim.planning.assemble import plan_from_joint_motion
 from coopsim.planning.workcell import ObjectSpec, Obstacle, RobotPlacement, Workcell
 
@@ -80,12 +84,16 @@ def _reference(plan, clearance, margin, self_collision):
     wc = plan.workcell
     thr = clearance + margin
     N = len(plan.t)
-    lays = [capsule_layout(rp.model) for rp in wc.robots]
+    lays = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, wc.floor_z))
+            for rp in wc.robots]
     caps = [robot_capsules(rp.model, tr.frames, lay)
             for rp, tr, lay in zip(wc.robots, plan.robots, lays)]
 
     def name(i, c):
-        return f"{wc.robots[i].name}.{lays[i].link_names[lays[i].link[c]]}"
+        return f"{wc.robots[i].name}.{lays[i].capsule_name(c)}"
+
+    def shared(i):
+        return [c for c in range(lays[i].n_capsules) if not lays[i].self_only[c]]
 
     def own(i, c):
         return (i, int(lays[i].link[c]))
@@ -95,20 +103,23 @@ def _reference(plan, clearance, margin, self_collision):
         (pi, qi), ri = caps[i], lays[i].radius
         for j in range(i + 1, len(lays)):
             (pj, qj), rj = caps[j], lays[j].radius
-            for a in range(lays[i].n_capsules):
-                for b in range(lays[j].n_capsules):
+            for a in shared(i):
+                for b in shared(j):
                     d = capsule_capsule_distance(pi[:, a], qi[:, a], ri[a], pj[:, b], qj[:, b],
                                                  rj[b])
                     cols.append((d, (name(i, a), name(j, b)), (own(i, a), own(j, b))))
         if self_collision:
             links = _self_link_pairs(lays[i])
-            for a in range(lays[i].n_capsules):
-                for b in range(a + 1, lays[i].n_capsules):
-                    la, lb = sorted((lays[i].link[a], lays[i].link[b]))
-                    if (la, lb) in links:
-                        d = capsule_capsule_distance(pi[:, a], qi[:, a], ri[a], pi[:, b],
-                                                     qi[:, b], ri[b])
-                        cols.append((d, (name(i, a), name(i, b)), (own(i, a), own(i, b))))
+            lay = lays[i]
+            plain = [c for c in shared(i) if lay.kind[c] != "base"]
+            pairs = [(a, b) for a in plain for b in plain if a < b
+                     and tuple(sorted((lay.link[a], lay.link[b]))) in links]
+            pairs += [(min(a, f), max(a, f)) for f in np.flatnonzero(lay.self_only)
+                      for a in plain if lay.link[a] == lay.partner[f]]
+            for a, b in sorted(pairs):
+                d = capsule_capsule_distance(pi[:, a], qi[:, a], ri[a], pi[:, b],
+                                             qi[:, b], ri[b])
+                cols.append((d, (name(i, a), name(i, b)), (own(i, a), own(i, b))))
     X_RP = plan.X_RP
     size = np.asarray(wc.object.size, dtype=float)
     for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
@@ -117,28 +128,54 @@ def _reference(plan, clearance, margin, self_collision):
         grasp = (X_RP @ rp.X_PT)[:, :3, 3]
         near = np.linalg.norm(tip - grasp, axis=1) < lay.link_length[n - 1] + tool_offset(
             rp.model)
-        for c in range(lay.n_capsules):
+        for c in shared(i):
             if wc.object.shape == "box":
                 d = capsule_box_distance(p[:, c], q[:, c], lay.radius[c], X_RP, size / 2)
             else:
-                half = np.array([0.0, 0.0, size[1] / 2])
-                a = X_RP[:, :3, :3] @ -half + X_RP[:, :3, 3]
-                b = X_RP[:, :3, :3] @ half + X_RP[:, :3, 3]
-                d = capsule_capsule_distance(p[:, c], q[:, c], lay.radius[c], a, b, size[0])
+                d = _capsule_cylinder(p[:, c], q[:, c], lay.radius[c], X_RP, size[0],
+                                      size[1])
             if lay.link[c] >= n - 1:
                 d = np.where(tr.grasped | near, np.inf, d)
             cols.append((d, (name(i, c), "object"), (own(i, c), None)))
     for i in range(len(lays)):
         (p, q), lay = caps[i], lays[i]
-        for c in np.flatnonzero(lay.link >= 1):
+        for c in shared(i):
+            if lay.link[c] < 1 or lay.kind[c] == "base":
+                continue
             d = capsule_plane_distance(p[:, c], q[:, c], lay.radius[c], [0.0, 0.0, 1.0],
                                        wc.floor_z)
             cols.append((d, (name(i, c), "floor"), (own(i, c), None)))
         for ob in wc.obstacles:
-            for c in np.flatnonzero(lay.link >= 1):
+            for c in shared(i):
                 d = capsule_box_distance(p[:, c], q[:, c], lay.radius[c], ob.X_RO,
                                          ob.half_extents)
                 cols.append((d, (name(i, c), f"obstacle:{ob.name}"), (own(i, c), None)))
+    everyone = [(r, None) for r in range(len(lays))]
+    # the object rests at its first and last pose: only penetration counts there
+    rest = np.zeros(N, dtype=bool)
+    rest[[0, -1]] = True
+
+    def resting(d):
+        return np.where(rest & (d >= 0), np.inf, d)
+
+    R, o = X_RP[:, :3, :3], X_RP[:, :3, 3]
+    if wc.object.shape == "box":
+        d = box_plane_distance(R, o, size / 2, wc.floor_z)
+    else:
+        d = cylinder_plane_distance(R, o, size[0], size[1] / 2, wc.floor_z)
+    cols.append((resting(d), ("object", "floor"), everyone))
+    for ob in wc.obstacles:
+        Rb, ob_o = ob.X_RO[:3, :3], ob.X_RO[:3, 3]
+        Rrel = Rb.T @ R
+        crel = (o - ob_o) @ Rb
+        if wc.object.shape == "box":
+            d = box_box_distance(Rrel, crel, size / 2, ob.half_extents)
+        else:
+            X = np.tile(np.eye(4), (N, 1, 1))
+            X[:, :3, :3], X[:, :3, 3] = Rrel, crel
+            d = signed_distance_coal(coal_shape("cylinder", radius=size[0], length=size[1]), X,
+                                     coal_shape("box", half_extents=ob.half_extents), np.eye(4))
+        cols.append((resting(d), ("object", f"obstacle:{ob.name}"), everyone))
     D = np.stack([c[0] for c in cols], axis=1)                     # (N, P)
     names = list(dict.fromkeys(c[1] for c in cols))
     col_name = np.array([names.index(c[1]) for c in cols])
@@ -150,7 +187,8 @@ def _reference(plan, clearance, margin, self_collision):
         for o in owners:
             if o is not None:
                 per_robot[o[0]] = np.minimum(per_robot[o[0]], d)
-                links[o[0]][:, o[1]] |= d < thr
+                if o[1] is not None:
+                    links[o[0]][:, o[1]] |= d < thr
     categories = {}
     for cat in ("robot-robot", "robot-object", "environment", "self"):
         sel = np.array([_category(c[1], c[2]) == cat for c in cols])
@@ -169,10 +207,27 @@ def _reference(plan, clearance, margin, self_collision):
                 categories=categories)
 
 
+def _capsule_cylinder(p, q, r, X, radius, length):
+    """Capsules (world ``(N, 3)``) to the cylinder at ``X`` ``(N, 4, 4)``: the public
+    kernels, golden section apart and coal for the capsules that enter it."""
+    R, o = X[:, :3, :3], X[:, :3, 3]
+    pl = np.einsum("nji,nj->ni", R, p - o)
+    ql = np.einsum("nji,nj->ni", R, q - o)
+    d = segment_cylinder_distance(pl.T, ql.T, radius, length / 2) - r
+    for k in np.flatnonzero(d < 0):
+        Xc, L = segment_pose(p[k:k + 1], q[k:k + 1])
+        d[k] = signed_distance_coal(coal_shape("capsule", radius=r, length=L[0]), Xc,
+                                    coal_shape("cylinder", radius=radius, length=length),
+                                    X[k:k + 1])[0]
+    return d
+
+
 def _category(names, owners):
     """Category of a reference column from its names and owners."""
     if names[1] == "object":
         return "robot-object"
+    if names[0] == "object":
+        return "environment"
     if names[1] == "floor" or names[1].startswith("obstacle:"):
         return "environment"
     return "self" if owners[0][0] == owners[1][0] else "robot-robot"

@@ -56,10 +56,21 @@ def _sample(seg):
     return seg[0] + s * (seg[1] - seg[0])
 
 
-def _brute_pairs(seg_a, seg_b, pairs):
-    """{(i, j): brute-force capsule distance} for link pairs of one configuration."""
+# The forearm (elbow) and hand (tool_roll) meet across the 0.95 cm wrist: what is
+# checked against the forearm is the hand beyond 2 (3.5 + 2.5) = 12 cm from the wrist.
+FAR = {(2, 4): 0.12 / 0.1683}
+
+
+def _brute_pairs(seg_a, seg_b, pairs, own=False):
+    """{(i, j): brute-force capsule distance} for link pairs of one configuration
+    (``own``: of one arm, whose folded-wrist pairs use the far part of the hand)."""
     r = RHINO.link_radius
-    return {(i, j): cdist(_sample(seg_a[i]), _sample(seg_b[j])).min() - r[i] - r[j]
+
+    def part(i, j):
+        f = FAR.get((i, j), 0.0) if own else 0.0
+        return np.stack([seg_b[j][0] + f * (seg_b[j][1] - seg_b[j][0]), seg_b[j][1]])
+
+    return {(i, j): cdist(_sample(seg_a[i]), _sample(part(i, j))).min() - r[i] - r[j]
             for i, j in pairs}
 
 
@@ -148,7 +159,8 @@ def test_per_sample_distances_match_brute_force_and_status_bits():
     step = 0.2286 / (POINTS - 1)                 # brute force is at most this much high
     for k in range(0, len(t), 4):
         d = _brute_pairs(s1[k], s2[k], ALL_PAIRS)
-        d.update({("self",) + ij: v for ij, v in _brute_pairs(s1[k], s1[k], RHINO_SELF).items()})
+        own = _brute_pairs(s1[k], s1[k], RHINO_SELF, own=True)
+        d.update({("self",) + ij: v for ij, v in own.items()})
         rr = min(d.values())
         # robot1's smallest distance: robot pairs and its own (the object is far away)
         assert res.per_robot_min[0, k] <= rr + 1e-9
@@ -219,9 +231,10 @@ def test_clear_motion_reports_min_clearance_and_no_collision():
 
 # --- self collision -----------------------------------------------------------------
 
-# Links checked against each other on the Rhino: non-adjacent ones, except elbow and
-# tool_roll, joined through the 0.95 cm tool_pitch link (shorter than 3.5 + 2.5 cm).
-RHINO_SELF = [(0, 2), (0, 3), (0, 4), (1, 3), (1, 4)]
+# Links checked against each other on the Rhino: non-adjacent ones; elbow and tool_roll,
+# joined through the 0.95 cm tool_pitch link (shorter than 3.5 + 2.5 cm), through the
+# far part of the hand (FAR).
+RHINO_SELF = [(0, 2), (0, 3), (0, 4), (1, 3), (1, 4), (2, 4)]
 
 
 def test_folding_the_arm_is_a_self_collision():
@@ -237,8 +250,8 @@ def test_folding_the_arm_is_a_self_collision():
     assert fc is not None and fc.pair in names
     seg = _segments(np.eye(4), q)
     k = fc.sample
-    d_k = _brute_pairs(seg[k], seg[k], RHINO_SELF)
-    d_prev = _brute_pairs(seg[k - 1], seg[k - 1], RHINO_SELF)
+    d_k = _brute_pairs(seg[k], seg[k], RHINO_SELF, own=True)
+    d_prev = _brute_pairs(seg[k - 1], seg[k - 1], RHINO_SELF, own=True)
     assert min(d_k.values()) < 0.0 <= min(d_prev.values()) + 0.2286 / (POINTS - 1)
     i, j = min(d_k, key=d_k.get)
     assert fc.pair == (f"robot1.{LINKS[i]}", f"robot1.{LINKS[j]}")
@@ -252,7 +265,7 @@ def test_adjacent_links_never_reported():
     seg = _segments(np.eye(4), q)
     adj = _brute_pairs(seg[0], seg[0], [(1, 2), (2, 3), (3, 4)])
     assert all(v < 0 for v in adj.values())
-    assert min(_brute_pairs(seg[0], seg[0], RHINO_SELF).values()) > 0.02
+    assert min(_brute_pairs(seg[0], seg[0], RHINO_SELF, own=True).values()) > 0.02
     plan = plan_from_joint_motion(wc, np.array([0.0, 1.0]), [q])
     res = check_interference(plan)
     assert res.first_collision is None
@@ -307,7 +320,8 @@ def test_floor_and_obstacle_collisions():
     # obstacle beside the arm, 0.6 m away along -y: distance from the waist is excluded,
     # the shoulder segment (along x at z = 0.2604) passes at 0.5 - 0.04 m from it
     assert ("robot1.shoulder", "obstacle:crate") in res.pair_names
-    assert ("robot1.waist", "obstacle:crate") not in res.pair_names
+    # the waist is checked against obstacles (not against the floor it stands on)
+    assert ("robot1.waist", "obstacle:crate") in res.pair_names
 
 
 def test_bad_thresholds_and_frames_are_rejected():

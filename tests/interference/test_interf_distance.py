@@ -198,8 +198,13 @@ BOX_CASES = [
     ([2, -5, 4], [2, 5, 4], SQ2),
     # towards a corner, ending short of it: (2, 3, 4) to the corner (1, 2, 3)
     ([3, 4, 5], [2, 3, 4], np.sqrt(3.0)),
-    # crossing the box: meets it
-    ([0, 0, -10], [0, 0, 10], 0.0),
+    # crossing the box along z through its centre: the shortest way out is 1 along x
+    # (penetration depth 1, the half extent across the segment)
+    ([0, 0, -10], [0, 0, 10], -1.0),
+    # crossing it diagonally in the plane z = 0 through (0.5, 0, 0): out along the
+    # normal of the plane spanned by the segment and z, (1, 1, 0) / sqrt 2: the box
+    # reaches (1 + 2) / sqrt 2 that way, the segment lies at 0.5 / sqrt 2
+    ([-4.5, -5, 0], [5.5, 5, 0], -2.5 / SQ2),
     # the line x + y = 3 touches the vertical edge x = 1, y = 2
     ([2, 1, 0], [0, 3, 0], 0.0),
     # end point inside, 0.5 below the top face (depth 0.5 from the nearest face)

@@ -1,20 +1,33 @@
 """Interference check along a whole plan, batched over all samples.
 
-What is checked at every sample (capsule geometry from
-:mod:`coopsim.interference.geometry`):
+What is checked at every sample (geometry from :mod:`coopsim.interference.geometry`:
+links and tools as capsules, the base pedestal, the object as a box or an exact
+cylinder, obstacles as boxes, the floor as a plane):
 
-* every robot against every other robot, all link (and tool) pairs;
+* every robot against every other robot, all link (and tool, and pedestal) pairs;
 * every robot against the carried object, except the gripper (the last link and
   the tool capsule) while the robot holds the object (``grasped``) and while it
   approaches or leaves its grasp: when the tool point is closer to the grasp point
   (origin of ``X_RP @ X_PT``) than the gripper's length (last link plus tool
   capsule), the fingers are expected to touch the object;
-* every robot against the floor plane and the static obstacles, except its first
-  link (it stands on the floor / its base);
+* every robot against the static obstacles, all its links from the first (waist)
+  on and its pedestal; against the floor plane all links but the first and the
+  pedestal (they stand on it);
+* the carried object against the floor and every obstacle. While the object rests
+  at its start or its end pose (its pose equal to the plan's first or last one)
+  those pairs count only when they penetrate (distance < 0): that is the object on
+  its table or fixture before it is picked up and after it is put down. A hit of
+  the object counts for every robot (they all carry it);
 * every robot against itself: pairs of non-adjacent links only, and only when the
-  links between them are longer than the two radii (links joined through a
-  shorter chain, e.g. across a compact wrist, touch by construction and are
-  treated as adjacent).
+  links between them are longer than the two radii; links joined through a shorter
+  chain (a compact wrist) touch at the joint by construction, and the far part of
+  the outer one is checked instead (folded wrists, see the geometry module).
+
+Distances are exact signed distances (negative: minus the penetration depth, the
+shortest translation that separates the two bodies): capsule pairs and capsule -
+plane in closed form, capsule - box by the separating axis theorem when they
+overlap (:func:`~coopsim.interference.distance.segment_aabb_depth`), the object's
+solids by :mod:`coopsim.interference.solids`.
 
 Collision rule: ``clearance`` is the required minimum gap between surfaces and
 ``margin`` an extra safety allowance on top of it; a sample is in COLLISION for the
@@ -30,15 +43,17 @@ of a block are gathered once into component-major ``(3, samples x capsules)``
 arrays and each kind of pair is evaluated for the whole block in one vectorised
 call, in this order: floor (all pairs, exact), self pairs (all, exact), the
 carried object when it is a cylinder, robot against robot, the object when it is
-a box, obstacles. Only the block's reductions are kept, so the memory used does
-not grow with the plan beyond the result arrays.
+a box, obstacles, then the object against the floor and each obstacle. Only the
+block's reductions are kept, so the memory used does not grow with the plan beyond
+the result arrays.
 
 Bound-first culling: before the exact distance of a pair is computed at a sample,
 a cheap lower bound ``lb`` of it is formed: for robot pairs the distance between
 the two robots' bounding spheres, then for each capsule pair the distance between
 the capsules' bounding spheres (midpoint, half length plus radius); for a box the
 distance from the capsule segment's bounding box (in the box frame) to the box,
-minus the radius. The exact distance is computed unless
+minus the radius; for the cylinder object the same bounds with the capsule that
+encloses it. The exact distance is computed unless
 
     lb > (smallest exact distance found so far for each robot of the pair) and
     lb > (smallest exact distance found so far in the pair's category over the plan) and
@@ -55,7 +70,7 @@ result does not hold them.
 
 Categories (:data:`CATEGORIES`): ``"robot-robot"`` links of two different robots,
 ``"robot-object"`` a robot against the carried object, ``"environment"`` the floor
-and the obstacles, ``"self"`` two links of one robot. So that the category term
+and the obstacles (against robots or the object), ``"self"`` two links of one robot. So that the category term
 culls from the first block on, each culled kind is evaluated in two passes: first
 the entries the other terms (and the running category minimum) keep, plus the entry
 of smallest bound; then the remaining entries whose bound is not above the category
@@ -71,10 +86,14 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.interference.distance import (points_to_box_frame_components,
+                                           segment_aabb_distance,
                                            segment_aabb_distance_components,
                                            segment_distance_sq_components)
-from coopsim.interference.geometry import (capsule_layout, object_geometry, robot_capsules,
-                                           tool_offset)
+from coopsim.interference.solids import (box_box_distance, box_plane_distance,
+                                         capsule_cylinder_penetration,
+                                         cylinder_plane_distance, segment_cylinder_distance)
+from coopsim.interference.geometry import (capsule_layout, object_geometry, pedestal_length,
+                                           robot_capsules, tool_offset)
 from coopsim.planning.status import Status
 
 OBJECT = "object"
@@ -103,7 +122,7 @@ CULL_SLACK = 1e-9
 CATEGORIES = ("robot-robot", "robot-object", "environment", "self")
 
 # category index of each kind of pair group
-_KIND_CATEGORY = {"robots": 0, "object": 1, "plane": 2, "box": 2, "self": 3}
+_KIND_CATEGORY = {"robots": 0, "object": 1, "plane": 2, "box": 2, "self": 3, "objenv": 2}
 
 
 @dataclass(frozen=True)
@@ -271,13 +290,27 @@ def _self_pairs(layout):
         for j in range(i + 2, L):
             between = float(np.sum(layout.link_length[i + 1:j]))
             checked[i, j] = between > layout.link_radius(i) + layout.link_radius(j)
+    kind = layout.kind
+    own = [c for c in range(layout.n_capsules) if kind[c] not in ("far", "base")]
     pairs = []
-    for a in range(layout.n_capsules):
-        for b in range(a + 1, layout.n_capsules):
+    for x, a in enumerate(own):
+        for b in own[x + 1:]:
             la, lb = layout.link[a], layout.link[b]
             if checked[min(la, lb), max(la, lb)]:
                 pairs.append((a, b))
-    return pairs
+    # the far parts of folded-wrist links against their partner link
+    for f in np.flatnonzero(layout.self_only):
+        for a in own:
+            if layout.link[a] == layout.partner[f]:
+                pairs.append((min(a, f), max(a, f)))
+    # the pedestal against links j >= 1 farther along the chain than the two radii
+    for b in np.flatnonzero([k == "base" for k in kind]):
+        for a in own:
+            j = layout.link[a]
+            if j >= 1 and (float(np.sum(layout.link_length[:j]))
+                           > layout.radius[b] + layout.link_radius(j)):
+                pairs.append((min(a, b), max(a, b)))
+    return sorted(pairs)
 
 
 # --- the pair table: what is checked, built once per plan ----------------------------
@@ -319,7 +352,7 @@ class _Table:
         self.offsets = np.cumsum([0] + [lay.n_capsules for lay in layouts]).astype(int)
         self.K = int(self.offsets[-1])
         self.obj = obj
-        self.object_capsule = obj.kind == "capsule"
+        self.object_capsule = obj.kind == "cylinder"
         # the cylinder's capsule comes after the robots' capsules
         radius = [lay.radius for lay in layouts]
         self.robot_of = np.concatenate([np.full(lay.n_capsules, i) for i, lay in
@@ -333,7 +366,12 @@ class _Table:
 
         def cname(g):
             r = self.robot_of[g]
-            return f"{self.names[r]}.{layouts[r].link_names[self.link_of[g]]}"
+            return f"{self.names[r]}.{layouts[r].capsule_name(g - self.offsets[r])}"
+
+        def shared(i):
+            """Capsules of robot i checked against other bodies (not the self-only)."""
+            return [off[i] + c for c in range(layouts[i].n_capsules)
+                    if not layouts[i].self_only[c]]
 
         def add(g, other=None, other_name=None):
             names.append((cname(g), cname(other) if other_name is None else other_name))
@@ -349,8 +387,8 @@ class _Table:
         for i in range(n_r):
             for j in range(i + 1, n_r):
                 start = len(rr_I)
-                for a in range(off[i], off[i + 1]):
-                    for b in range(off[j], off[j + 1]):
+                for a in shared(i):
+                    for b in shared(j):
                         rr_I.append(a)
                         rr_J.append(b)
                         rr_cols.append(add(a, b))
@@ -364,24 +402,37 @@ class _Table:
         ob_caps, ob_cols, ob_grip = [], [], []
         for i, (rp_, lay) in enumerate(zip(wc.robots, layouts)):
             n = rp_.model.n
-            for c in range(lay.n_capsules):
-                ob_caps.append(off[i] + c)
-                ob_cols.append(add(off[i] + c, other_name=OBJECT))
-                ob_grip.append(i if lay.link[c] >= n - 1 else -1)
+            for g in shared(i):
+                c = g - off[i]
+                ob_caps.append(g)
+                ob_cols.append(add(g, other_name=OBJECT))
+                ob_grip.append(i if lay.link[c] >= n - 1 and lay.kind[c] != "base" else -1)
         pl_caps, pl_cols = [], []
         obst = [([], []) for _ in wc.obstacles]
         for i, lay in enumerate(layouts):
-            sel = off[i] + np.flatnonzero(lay.link >= 1)
-            if not len(sel):
-                continue
+            # the first link and the pedestal stand on the floor: not checked against
+            # it, but against everything else
+            sel = shared(i)
             if wc.floor_z is not None:
                 for g in sel:
-                    pl_caps.append(g)
-                    pl_cols.append(add(g, other_name=FLOOR))
+                    if lay.link[g - off[i]] >= 1 and lay.kind[g - off[i]] != "base":
+                        pl_caps.append(g)
+                        pl_cols.append(add(g, other_name=FLOOR))
             for k, ob in enumerate(wc.obstacles):
                 for g in sel:
                     obst[k][0].append(g)
                     obst[k][1].append(add(g, other_name=f"obstacle:{ob.name}"))
+        # the carried object against the floor and every obstacle (no robot's link;
+        # a hit counts for every robot: they all carry it)
+        env_cols = []
+        if wc.floor_z is not None:
+            names.append((OBJECT, FLOOR))
+            ra.append(-1), la.append(-1), rb.append(-1), lb.append(-1)
+            env_cols.append((len(names) - 1, None))
+        for ob in wc.obstacles:
+            names.append((OBJECT, f"obstacle:{ob.name}"))
+            ra.append(-1), la.append(-1), rb.append(-1), lb.append(-1)
+            env_cols.append((len(names) - 1, ob))
         self.col_names = names
         self.P = len(names)
         # robot-robot capsule pairs are evaluated sparsely (bounds first); what a block
@@ -403,6 +454,8 @@ class _Table:
                        None if other is None else np.array(other, dtype=int), **kw)
             for r in range(n_r):
                 own = (self.col_ra[g.cols] == r) | (self.col_rb[g.cols] == r)
+                if kind == "objenv":
+                    own[:] = True
                 if np.any(own):
                     g.owners.append((r, np.flatnonzero(own)))
             return g
@@ -434,6 +487,13 @@ class _Table:
                 X = np.asarray(ob.X_RO, dtype=float)
                 self.groups.append(group("box", caps, cols, box=(
                     X[:3, :3], X[:3, 3], np.asarray(ob.half_extents, dtype=float))))
+        # last: the object's own columns, culled against the robots' minima found above
+        for col, ob in env_cols:
+            box = None
+            if ob is not None:
+                X = np.asarray(ob.X_RO, dtype=float)
+                box = (X[:3, :3], X[:3, 3], np.asarray(ob.half_extents, dtype=float))
+            self.groups.append(group("objenv", [], [col], box=box))
 
     def grasp_skip(self, i, frames, X_RP, grasped):
         """``(b,)`` bool: robot ``i``'s gripper is not checked against the object.
@@ -600,10 +660,77 @@ def _cc_culled(st, g, A, Dv, Mid, ext, k, loc):
     need = st.needed(lb, tab.col_ra[cols], rb, k)
 
     def run(sel):
-        st.sparse(k[sel], cols[sel], _cc_exact(A, Dv, tab.radius, fi[sel], fj[sel], I[sel],
-                                               J[sel]), c)
+        if g.kind == "object":
+            d = _cylinder_exact(st, A, Dv, fi[sel], I[sel], k[sel])
+        else:
+            d = _cc_exact(A, Dv, tab.radius, fi[sel], fj[sel], I[sel], J[sel])
+        st.sparse(k[sel], cols[sel], d, c)
 
     st.two_passes(lb, need, run, c)
+
+
+def _cylinder_exact(st, A, Dv, fi, ci, k):
+    """Signed distances of robot capsules (flat indices ``fi``, capsules ``ci``) to the
+    cylinder object at block samples ``k``: golden section while apart, coal where a
+    capsule enters it (:mod:`coopsim.interference.solids`)."""
+    tab = st.tab
+    X = st.X[k]
+    R, o = X[:, :3, :3], X[:, :3, 3]
+    p = _take(A, fi)
+    q = p + _take(Dv, fi)
+    Pp = points_to_box_frame_components(p, R, o)       # R^T (x - o): the object frame
+    Qp = points_to_box_frame_components(q, R, o)
+    radius, half = tab.obj.radius, float(tab.obj.q[2])
+    d = segment_cylinder_distance(Pp, Qp, radius, half) - tab.radius[ci]
+    bad = np.flatnonzero(d < 0.0)
+    if len(bad):
+        d[bad] = capsule_cylinder_penetration(p[:, bad].T, q[:, bad].T, tab.radius[ci[bad]],
+                                              X[bad], radius, 2.0 * half)
+    return d
+
+
+def _objenv(st, g, X):
+    """The object against the floor or one obstacle at every sample of the block."""
+    tab, obj = st.tab, st.tab.obj
+    R, o = X[:, :3, :3], X[:, :3, 3]
+    half = None if obj.kind == "box" else float(obj.q[2])
+    if g.box is None:                                            # the floor
+        if obj.kind == "box":
+            D = box_plane_distance(R, o, obj.half_extents, tab.floor_z)
+        else:
+            D = cylinder_plane_distance(R, o, obj.radius, half, tab.floor_z)
+        st.dense(g, _resting(st, D)[:, None])
+        return
+    Rb, ob, hb = g.box
+    Rrel = np.einsum("ji,njk->nik", Rb, R)                        # object in the box frame
+    crel = (o - ob) @ Rb
+    if obj.kind == "box":
+        st.dense(g, _resting(st, box_box_distance(Rrel, crel, obj.half_extents, hb))[:, None])
+        return
+    # cylinder: the enclosing capsule's exact distance bounds it from below; the exact
+    # value (coal) only where that bound leaves the outputs open
+    a = crel - half * Rrel[:, :, 2]
+    b = crel + half * Rrel[:, :, 2]
+    lb = segment_aabb_distance(a, b, hb) - obj.radius
+    c = _KIND_CATEGORY[g.kind]
+    limit = np.maximum(np.maximum(st.rmin.max(axis=0), st.thr), st.cat.value[c])
+    need = np.flatnonzero(lb - CULL_SLACK <= limit)
+    D = np.full(len(X), np.inf)
+    if len(need):
+        from coopsim.interference.solids import coal_shape, signed_distance_coal
+        Xo = np.zeros((len(need), 4, 4))
+        Xo[:, :3, :3], Xo[:, :3, 3], Xo[:, 3, 3] = Rrel[need], crel[need], 1.0
+        D[need] = signed_distance_coal(coal_shape("cylinder", radius=obj.radius,
+                                                  length=2.0 * half), Xo,
+                                       coal_shape("box", half_extents=hb), np.eye(4))
+    st.dense(g, _resting(st, D)[:, None])
+
+
+def _resting(st, D):
+    """``D`` without the samples where the object rests at its start or end pose and
+    does not penetrate (its supports: a part on a table, on a fixture); see the module
+    notes."""
+    return np.where(st.rest & (D >= 0.0), np.inf, D)
 
 
 def _box_culled(st, g, P, Q, R, o, skip):
@@ -693,7 +820,7 @@ def _robot_pairs(st, g, P, Q, A, Dv, Mid, ext):
     st.two_passes(lb.reshape(-1), need.reshape(-1), run, c)
 
 
-def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat):
+def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest):
     """Evaluate every group on samples ``lo:hi``; returns the block's state (the
     category minima ``cat`` updated in place)."""
     b = hi - lo
@@ -715,6 +842,8 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat):
         oq = X[:, None, :3, :3] @ tab.obj.q + X[:, None, :3, 3]
         P[:, :, -1], Q[:, :, -1], Dv[:, :, -1] = op[:, 0].T, oq[:, 0].T, (oq - op)[:, 0].T
     st = _BlockState(tab, b, thr, [c[lo:hi] for c in links], cat, lo)
+    st.X = X
+    st.rest = rest[lo:hi]
     A, Dvf = P.reshape(3, -1), Dv.reshape(3, -1)
     Mid = ext = None
     for g in tab.groups:
@@ -731,6 +860,8 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat):
             d2 = segment_distance_sq_components(_take(A, fi), _take(Dvf, fi), _take(A, fj),
                                                 _take(Dvf, fj))
             st.dense(g, np.sqrt(d2).reshape(b, p) - tab.radius[g.caps] - tab.radius[g.other])
+        elif g.kind == "objenv":
+            _objenv(st, g, X)
         else:
             skip = None
             if g.grip is not None:
@@ -810,7 +941,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         if fr.shape != (N, model.n + 1, 4, 4):
             raise InputError(f"expected joint frames of shape ({N}, {model.n + 1}, 4, 4), got "
                              f"shape {fr.shape}", f"plan.robots[{i}].frames")
-        layouts.append(capsule_layout(model))
+        layouts.append(capsule_layout(model, pedestal_length(model, rp.X_RB, wc.floor_z)))
         frames.append(fr)
     obj = object_geometry(wc.object)
     X_RP = np.asarray(plan.X_RP, dtype=float)
@@ -818,6 +949,11 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         raise InputError(f"expected object poses of shape ({N}, 4, 4), got shape {X_RP.shape}",
                          "plan.X_RP")
     grasped = [np.asarray(tr.grasped, dtype=bool) for tr in plan.robots]
+    # the object at rest: its pose is the first or the last one of the plan
+    rest = np.zeros(N, dtype=bool)
+    if N:
+        for X0 in (X_RP[0], X_RP[-1]):
+            rest |= np.all(np.abs(X_RP - X0) <= 1e-12, axis=(1, 2))
     tab = _Table(wc, layouts, obj, self_collision)
 
     n_r = len(layouts)
@@ -830,7 +966,8 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         step = max(1, min(SAMPLE_BLOCK, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
         for lo in range(0, N, step):
             hi = min(lo + step, N)
-            st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat)
+            st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat,
+                              rest)
             min_distance[lo:hi] = st.best
             pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)
             per_robot_min[:, lo:hi] = st.rmin

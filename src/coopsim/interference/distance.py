@@ -352,9 +352,8 @@ def segment_aabb_distance(p, q, h) -> np.ndarray:
     the box, or the segment and one of the 12 box edges (a closest pair with both
     points inside the segment and a face needs the segment parallel to the face,
     and then the same distance is reached at an end point or over an edge).
-    When the segment meets the box the result is ``min(0, signed distance of the
-    deeper end point)``: zero, or minus the depth of an end point inside (a bound
-    on the penetration, not its exact depth).
+    When the segment meets the box the result is minus the exact penetration depth:
+    the shortest translation that separates them (:func:`segment_aabb_depth`).
     """
     p, q = np.broadcast_arrays(p, q)
     h = np.broadcast_to(h, p.shape)
@@ -368,7 +367,11 @@ def segment_aabb_distance(p, q, h) -> np.ndarray:
     e1 = _EDGE_END * h[..., None, :]
     edge = segment_segment_distance(p[..., None, :], q[..., None, :], e0, e1).min(axis=-1)
     out = np.minimum(ends, edge).reshape(shape)
-    return np.where(meets, np.minimum(ends, 0.0), out)
+    if not np.any(meets):
+        return out
+    depth = segment_aabb_depth(np.moveaxis(p, -1, 0), np.moveaxis(q, -1, 0),
+                               np.moveaxis(h, -1, 0))
+    return np.where(meets.reshape(shape), -depth.reshape(shape), out)
 
 
 def segment_box_distance(p, q, X_WB, half_extents) -> np.ndarray:
@@ -496,8 +499,9 @@ def _segment_aabb_block(p, q, h, out):
             np.minimum(best, sq, out=best)
     np.sqrt(best, out=best)
     np.minimum(ends, best, out=out)
-    np.minimum(ends, 0.0, out=ends)
-    np.copyto(out, ends, where=meets)
+    if np.any(meets):
+        sel = np.flatnonzero(meets)
+        out[sel] = -segment_aabb_depth(p[:, sel], q[:, sel], h)
     return out
 
 
@@ -505,7 +509,7 @@ def segment_aabb_distance_components(p, q, h) -> np.ndarray:
     """Distance of segments to the box ``|x_k| <= h_k``, component-major (the hot kernel).
 
     The same value as :func:`segment_aabb_distance` (exact while apart; when the
-    segment meets the box, ``min(0, signed distance of the deeper end point)``), on
+    segment meets the box, minus the exact penetration depth), on
     ``(3, M)`` arrays in blocks of :data:`BLOCK`, with the 12 box-edge distances
     written out for axis-aligned edges.
 
@@ -528,3 +532,46 @@ def segment_aabb_distance_components(p, q, h) -> np.ndarray:
         sl = slice(lo, min(lo + BLOCK, M))
         _segment_aabb_block(p[:, sl], q[:, sl], h, out[sl])
     return out
+
+
+def segment_aabb_depth(p, q, h) -> np.ndarray:
+    """Penetration depth of segments that meet the box ``|x_k| <= h_k`` (m, >= 0).
+
+    The shortest translation that separates the segment from the box. By the
+    separating axis theorem for two convex polytopes it is the smallest overlap of
+    their projections over the face normals of their Minkowski difference: the box
+    axes ``e_k`` and the three ``d x e_k`` (``d`` the segment direction; a parallel
+    one adds nothing). On an axis ``u`` the overlap is ``h_B(u) - min u.x`` or
+    ``max u.x + h_B(u)`` over the segment, the smaller, with ``h_B(u) = sum h_k |u_k|``.
+    Exact; for a segment that does not meet the box the value is meaningless.
+
+    Parameters
+    ----------
+    p, q : (3, M) ndarray
+        Segment end points in the box frame (m), component-major.
+    h : (3,) or (3, M) ndarray
+        Half extents (m).
+    """
+    h = np.asarray(h, dtype=float)
+    p = np.asarray(p, dtype=float)
+    q = np.asarray(q, dtype=float)
+    d = q - p
+    depth = np.full(p.shape[1:], np.inf)
+    for k in range(3):
+        lo, hi = np.minimum(p[k], q[k]), np.maximum(p[k], q[k])
+        np.minimum(depth, np.minimum(h[k] - lo, hi + h[k]), out=depth)
+    dd = np.sqrt(np.einsum("i...,i...->...", d, d))
+    for k in range(3):
+        # u = d x e_k (unnormalised): components (0, d_z, -d_y) for k = 0, etc.
+        u = np.zeros_like(d)
+        i, j = (k + 1) % 3, (k + 2) % 3
+        u[i] = d[j]
+        u[j] = -d[i]
+        nu = np.sqrt(u[i] ** 2 + u[j] ** 2)
+        ok = nu > 1e-9 * dd
+        with np.errstate(divide="ignore", invalid="ignore"):
+            hb = (h[i] * np.abs(u[i]) + h[j] * np.abs(u[j])) / nu
+            up = np.abs(u[i] * p[i] + u[j] * p[j]) / nu
+            cand = np.where(ok, hb - up, np.inf)
+        np.minimum(depth, cand, out=depth)
+    return np.maximum(depth, 0.0)

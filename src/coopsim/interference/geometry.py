@@ -29,10 +29,29 @@ Object and environment
 ----------------------
 ``"box"`` and ``"plate"`` objects (size = full extents ``[lx, ly, lz]``) are oriented
 boxes centred at the object origin. A ``"cylinder"`` (size = ``[radius, length]``,
-axis = object z) is APPROXIMATED by the capsule with the same axis segment (full
-length) and radius: it contains the cylinder and adds at most one radius beyond
-each flat end, so the check is conservative there. The floor is the plane
+axis = object z) is the exact solid cylinder (its distances come from
+:mod:`coopsim.interference.solids`); the capsule on its axis segment, which encloses
+it, only serves as a cheap lower bound. The floor is the plane
 ``z = workcell.floor_z``; obstacles are oriented boxes.
+
+Base pedestal
+-------------
+A robot standing above the floor (base z axis up, base origin higher than its
+first link's radius) gets a pedestal: a capsule of the first link's radius from
+the base origin straight down to the floor (:func:`pedestal_length`), reported as
+``<robot>.base`` and counted as link 0 in the collision flags. It is checked
+against obstacles, the object, other robots and the robot's own links beyond the
+first; not against the floor it stands on.
+
+Folded wrists
+-------------
+Two links i and j > i + 1 joined through a chain shorter than their two radii
+(the Rhino's forearm and hand across its 0.95 cm wrist) overlap at the joint by
+construction, so the pair as a whole is never checked. Instead the part of link
+j beyond ``FOLD_START * (r_i + r_j)`` from its start (an extra, "self-only"
+capsule) is checked against link i: with the hand at a right angle to the
+forearm it is about ``r_i + r_j`` clear of it, and it meets the forearm when the
+wrist folds back onto it.
 """
 
 from __future__ import annotations
@@ -54,11 +73,19 @@ class CapsuleLayout:
     """Which capsules make up one robot model (independent of the configuration).
 
     link_names : ``n + 1`` names: the joint names for links 1..n, then ``"tool"``
-    link : ``(K,)`` index of the link each capsule belongs to (0..n-1 links, n tool)
-    kind : ``(K,)`` ``"d"``, ``"a"``, ``"joint"`` (sphere) or ``"tool"``
+    link : ``(K,)`` index of the link each capsule belongs to (0..n-1 links, n tool;
+        the base pedestal counts as link 0)
+    kind : ``(K,)`` ``"d"``, ``"a"``, ``"joint"`` (sphere), ``"tool"``, ``"base"`` (the
+        pedestal) or ``"far"`` (the far part of another capsule, see ``self_only``)
     radius : ``(K,)`` capsule radii (m)
     link_length : ``(n + 1,)`` straight distance between the ends of each link (m;
         the tool's at the model's zero configuration)
+    self_only : ``(K,)`` bool: a capsule used only against one other link of the same
+        robot (``partner``): the part of capsule ``parent`` from fraction ``frac`` of its
+        length on (module notes: folded wrists)
+    parent, partner : ``(K,)`` int, -1 where not self-only
+    frac : ``(K,)`` float, the start of the far part along the parent (0 elsewhere)
+    pedestal : length (m) of the base pedestal capsule (0: none)
     """
 
     link_names: tuple
@@ -66,6 +93,15 @@ class CapsuleLayout:
     kind: tuple
     radius: np.ndarray
     link_length: np.ndarray
+    self_only: np.ndarray = None
+    parent: np.ndarray = None
+    partner: np.ndarray = None
+    frac: np.ndarray = None
+    pedestal: float = 0.0
+
+    def capsule_name(self, c: int) -> str:
+        """Name of capsule ``c`` in reports: its link's, or ``"base"`` for the pedestal."""
+        return "base" if self.kind[c] == "base" else self.link_names[self.link[c]]
 
     @property
     def n_capsules(self) -> int:
@@ -86,8 +122,31 @@ def tool_offset(model) -> float:
     return float(np.linalg.norm(np.asarray(model.X_tool)[:3, 3]) + model.tool_length)
 
 
-def capsule_layout(model) -> CapsuleLayout:
-    """The capsules of ``model`` (see the module notes for the rules)."""
+#: A folded-wrist capsule starts this many times ``r_i + r_j`` from its link's start.
+FOLD_START = 2.0
+
+
+def pedestal_length(model, X_RB, floor_z) -> float:
+    """Length (m) of the base pedestal of a robot at ``X_RB`` over a floor at ``floor_z``.
+
+    A robot whose base frame's z axis points up (within 8 degrees) and whose base
+    origin stands higher above the floor than its first link's radius gets a
+    pedestal: a capsule of that radius straight down from the base origin, its
+    lower end one radius above the floor (so it reaches the floor). Otherwise 0.
+    """
+    if floor_z is None or model.n == 0:
+        return 0.0
+    X = np.asarray(X_RB, dtype=float)
+    r0 = float(np.asarray(model.link_radius, dtype=float)[0])
+    height = float(X[2, 3]) - float(floor_z)
+    if X[2, 2] < np.cos(np.deg2rad(8.0)) or height <= r0 + LENGTH_TOL:
+        return 0.0
+    return height - r0
+
+
+def capsule_layout(model, pedestal: float = 0.0) -> CapsuleLayout:
+    """The capsules of ``model`` (see the module notes for the rules); ``pedestal``
+    (m, from :func:`pedestal_length`) adds the base pedestal."""
     n = model.n
     radius = np.asarray(model.link_radius, dtype=float)
     if radius.shape != (n,) or np.any(radius < 0) or not np.all(np.isfinite(radius)):
@@ -113,9 +172,59 @@ def capsule_layout(model) -> CapsuleLayout:
         kinds.append(TOOL)
         radii.append(float(model.tool_radius))
     link_length = np.append(np.hypot(model.a, model.d), length_tool)
+    K0 = len(links)
+    parent, partner, frac = [-1] * K0, [-1] * K0, [0.0] * K0
+    # folded wrists: links i < j - 1 joined through a chain shorter than r_i + r_j
+    # touch at the joint by construction; the part of link j farther than
+    # FOLD_START (r_i + r_j) from its start is checked against link i
+    piece_len = []
+    for c in range(K0):
+        i, kind = links[c], kinds[c]
+        if kind == "d":
+            piece_len.append(abs(model.d[i]) if rev[i] else np.nan)
+        elif kind == "a":
+            piece_len.append(abs(model.a[i]))
+        elif kind == TOOL:
+            piece_len.append(length_tool)
+        else:
+            piece_len.append(0.0)
+    L = n + 1
+    rad_link = [max([radii[c] for c in range(K0) if links[c] == j], default=0.0)
+                for j in range(L)]
+    for i in range(L):
+        for j in range(i + 2, L):
+            between = float(np.sum(link_length[i + 1:j]))
+            if between > rad_link[i] + rad_link[j]:
+                continue                       # checked as a whole (not adjacent)
+            start = FOLD_START * (rad_link[i] + rad_link[j])
+            caps = [c for c in range(K0) if links[c] == j]
+            lens = [piece_len[c] for c in caps]
+            if not caps or not np.all(np.isfinite(lens)) or sum(lens) <= start + LENGTH_TOL:
+                continue
+            acc = 0.0
+            for c, ln in zip(caps, lens):
+                if acc + ln > start + LENGTH_TOL:
+                    links.append(j)
+                    kinds.append("far")
+                    radii.append(radii[c])
+                    parent.append(c)
+                    partner.append(i)
+                    frac.append(max(0.0, (start - acc) / ln))
+                acc += ln
+    if pedestal > LENGTH_TOL:
+        links.append(0)
+        kinds.append("base")
+        radii.append(float(radius[0]) if n else 0.0)
+        parent.append(-1)
+        partner.append(-1)
+        frac.append(0.0)
+    parent = np.array(parent, dtype=int)
     return CapsuleLayout(link_names=tuple(model.joint_names) + (TOOL,),
                          link=np.array(links, dtype=int), kind=tuple(kinds),
-                         radius=np.array(radii, dtype=float), link_length=link_length)
+                         radius=np.array(radii, dtype=float), link_length=link_length,
+                         self_only=parent >= 0, parent=parent,
+                         partner=np.array(partner, dtype=int), frac=np.array(frac),
+                         pedestal=float(pedestal) if pedestal > LENGTH_TOL else 0.0)
 
 
 def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
@@ -147,6 +256,12 @@ def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
     p = np.empty((N, K, 3))
     q = np.empty((N, K, 3))
     for k, (i, kind) in enumerate(zip(layout.link, layout.kind)):
+        if kind == "far":
+            continue                           # after their parents, below
+        if kind == "base":
+            p[:, k] = o[:, 0]
+            q[:, k] = o[:, 0] - layout.pedestal * frames[:, 0, :3, 2]
+            continue
         if kind == TOOL:
             X_nT = frames[:, n] @ model.X_tool
             p[:, k] = o[:, n]
@@ -165,6 +280,11 @@ def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
             p[:, k], q[:, k] = o[:, i], corner
         else:
             p[:, k], q[:, k] = corner, o[:, i + 1]
+    if layout.parent is not None:
+        for k in np.flatnonzero(layout.parent >= 0):
+            c, f = layout.parent[k], layout.frac[k]
+            p[:, k] = p[:, c] + f * (q[:, c] - p[:, c])
+            q[:, k] = q[:, c]
     return p, q
 
 
@@ -172,8 +292,9 @@ def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
 class ObjectGeometry:
     """The carried object's collision shape in the object frame P.
 
-    kind : ``"box"`` (``half_extents`` (3,)) or ``"capsule"`` (segment ``p``-``q``,
-        ``radius``; the cylinder approximation)
+    kind : ``"box"`` (``half_extents`` (3,)) or ``"cylinder"`` (axis segment ``p``-``q``
+        along the object z, ``radius``; the capsule on that segment encloses it and
+        gives the cheap bound, the distances are the cylinder's own)
     """
 
     kind: str
@@ -198,6 +319,6 @@ def object_geometry(obj) -> ObjectGeometry:
                              "object.size")
         r, length = size
         half = np.array([0.0, 0.0, length / 2.0])
-        return ObjectGeometry("capsule", p=-half, q=half, radius=float(r))
+        return ObjectGeometry("cylinder", p=-half, q=half, radius=float(r))
     raise InputError(f"unknown object shape {obj.shape!r}: use 'box', 'plate' or 'cylinder'",
                      "object.shape")

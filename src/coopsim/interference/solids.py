@@ -1,0 +1,236 @@
+"""Exact signed distances of the carried object's solids: boxes and cylinders.
+
+Signed distance of two solids: the distance between them while apart, minus the
+penetration depth (the shortest translation that separates them) while they
+overlap. Every function here is exact up to rounding, or to the stated tolerance
+of an iterative step; none returns a bound.
+
+* box - plane, cylinder - plane: closed form (the lowest point of the solid).
+* box - box: apart, the smallest of the 12 edge-to-box distances of each box
+  against the other and the 8 corner-to-box distances (the closest features of two
+  disjoint convex polytopes are one of those pairs); overlapping, the separating
+  axis theorem over the 15 axes (3 + 3 face normals, 9 edge cross products), whose
+  smallest overlap is the penetration depth of two polytopes.
+* segment - cylinder (capsule - cylinder): the signed distance to a convex solid is
+  a convex function along the segment, so its minimum over the segment is found by
+  golden-section search (:data:`GOLDEN_STEPS` steps leave the parameter within
+  ``0.618^64 ~ 4e-14`` of the minimiser). While that minimum is >= 0 it is the exact
+  distance; a segment that enters the cylinder is handed to :func:`penetration`.
+* penetration depth of a capsule or a box against a cylinder (and of any pair of
+  convex shapes, e.g. mesh hulls): ``coal`` (the maintained continuation of FCL),
+  whose GJK/EPA uses the cylinder's exact support function. It is called per pair,
+  so only for the few entries found overlapping (and for cylinder - box, after an
+  exact capsule bound): a collision is already known there; the call only measures
+  how deep.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from coopsim.interference.distance import (_EDGE_END, _EDGE_START, point_aabb_distance,
+                                           segment_aabb_distance)
+
+#: Golden-section steps of the segment - cylinder minimisation.
+GOLDEN_STEPS = 64
+
+#: GJK / EPA tolerances given to coal (m).
+COAL_TOLERANCE = 1e-12
+
+_GR = (np.sqrt(5.0) - 1.0) / 2.0
+_CORNERS = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)],
+                    dtype=float)
+
+
+# --- planes ---------------------------------------------------------------------------
+
+def box_plane_distance(R, o, h, floor_z):
+    """Signed distance of boxes (pose ``R`` ``(N, 3, 3)``, centre ``o`` ``(N, 3)``, half
+    extents ``h`` ``(3,)``) above the floor ``z = floor_z`` (m): the lowest corner's
+    height, ``o_z - sum_k h_k |R_zk|``."""
+    return o[:, 2] - np.abs(R[:, 2, :]) @ np.asarray(h, dtype=float) - floor_z
+
+
+def cylinder_plane_distance(R, o, radius, half_length, floor_z):
+    """Signed distance of cylinders (axis = the frame's z, pose ``R``, ``o``) above the
+    floor: ``o_z - H |a_z| - r sqrt(1 - a_z^2)`` with ``a = R e_z``."""
+    az = np.clip(R[:, 2, 2], -1.0, 1.0)
+    return o[:, 2] - half_length * np.abs(az) - radius * np.sqrt(1.0 - az * az) - floor_z
+
+
+# --- box - box ------------------------------------------------------------------------
+
+def box_box_distance(R, c, hA, hB):
+    """Signed distance between box A and box B, in B's frame.
+
+    Parameters
+    ----------
+    R : (N, 3, 3) ndarray
+        Orientation of A in B (columns: A's axes).
+    c : (N, 3) ndarray
+        Centre of A in B (m).
+    hA, hB : (3,) ndarray
+        Half extents (m).
+
+    Returns
+    -------
+    (N,) ndarray
+        Distance (m) apart, minus the penetration depth overlapping.
+    """
+    R = np.asarray(R, dtype=float)
+    c = np.asarray(c, dtype=float)
+    hA, hB = np.asarray(hA, dtype=float), np.asarray(hB, dtype=float)
+    N = len(c)
+    # separating axis theorem: overlap of the projections on the 15 axes
+    axes = [R[:, :, i] for i in range(3)] + [np.broadcast_to(np.eye(3)[k], (N, 3))
+                                             for k in range(3)]
+    for i in range(3):
+        for k in range(3):
+            axes.append(np.cross(R[:, :, i], np.eye(3)[k]))
+    overlap = np.full(N, np.inf)
+    for u in axes:
+        n = np.linalg.norm(u, axis=1)
+        ok = n > 1e-9
+        un = u / np.where(ok, n, 1.0)[:, None]
+        rA = np.abs(np.einsum("nij,ni->nj", R, un)) @ hA     # |u . a_i| h_i
+        rB = np.abs(un) @ hB
+        ov = rA + rB - np.abs(np.einsum("ni,ni->n", un, c))
+        overlap = np.where(ok, np.minimum(overlap, ov), overlap)
+    inside = overlap > 0.0
+    # apart: edges of A against B, corners of B against A (and A's corners are on
+    # A's edges), in each other's frames
+    e0 = np.einsum("nij,kj->nki", R, _EDGE_START * hA) + c[:, None]
+    e1 = np.einsum("nij,kj->nki", R, _EDGE_END * hA) + c[:, None]
+    dist = segment_aabb_distance(e0, e1, hB).min(axis=1)
+    corners = np.einsum("nji,nkj->nki", R, _CORNERS * hB - c[:, None])    # R^T (x - c)
+    np.minimum(dist, point_aabb_distance(corners, hA).min(axis=1), out=dist)
+    return np.where(inside, -overlap, np.maximum(dist, 0.0))
+
+
+# --- cylinders ------------------------------------------------------------------------
+
+def point_cylinder_distance(x, radius, half_length):
+    """Signed distance of points ``x`` ``(3, ...)`` (cylinder frame: axis z, centred) to
+    the solid cylinder of ``radius`` and half length (m); negative inside."""
+    rho = np.hypot(x[0], x[1]) - radius
+    dz = np.abs(x[2]) - half_length
+    out = np.hypot(np.maximum(rho, 0.0), np.maximum(dz, 0.0))
+    return out + np.minimum(np.maximum(rho, dz), 0.0)
+
+
+def segment_cylinder_distance(p, q, radius, half_length):
+    """Smallest signed point distance of segments ``[p, q]`` ``(3, M)`` (cylinder frame)
+    to a solid cylinder: the exact segment - cylinder distance when >= 0 (see the
+    module notes); negative when the segment enters the cylinder (then it is the
+    deepest point's depth, not the penetration depth)."""
+    p = np.asarray(p, dtype=float)
+    d = np.asarray(q, dtype=float) - p
+    M = p.shape[1]
+    a, b = np.zeros(M), np.ones(M)
+    x1 = b - _GR
+    x2 = a + _GR
+    f1 = point_cylinder_distance(p + x1 * d, radius, half_length)
+    f2 = point_cylinder_distance(p + x2 * d, radius, half_length)
+    for _ in range(GOLDEN_STEPS):
+        left = f1 <= f2                   # the minimum is in [a, x2]
+        b = np.where(left, x2, b)
+        a = np.where(left, a, x1)
+        nx = np.where(left, b - _GR * (b - a), a + _GR * (b - a))
+        fn = point_cylinder_distance(p + nx * d, radius, half_length)
+        x1, x2, f1, f2 = (np.where(left, nx, x2), np.where(left, x1, nx),
+                          np.where(left, fn, f2), np.where(left, f1, fn))
+    ends = np.minimum(point_cylinder_distance(p, radius, half_length),
+                      point_cylinder_distance(p + d, radius, half_length))
+    return np.minimum(np.minimum(f1, f2), ends)
+
+
+# --- penetration depth through coal ---------------------------------------------------
+
+def _coal():
+    import coal                            # a core dependency; imported where needed
+    return coal
+
+
+def _transform(coal, X):
+    T = coal.Transform3s()
+    T.setRotation(np.ascontiguousarray(X[:3, :3]))
+    T.setTranslation(np.ascontiguousarray(X[:3, 3]))
+    return T
+
+
+def coal_shape(kind, **size):
+    """A coal collision shape: ``"capsule"`` (radius, length), ``"cylinder"`` (radius,
+    length), ``"box"`` (half_extents), ``"convex"`` (vertices ``(V, 3)``, faces ``(F, 3)``)
+    or ``"sphere"`` (radius). Lengths are full lengths along the shape's z axis."""
+    coal = _coal()
+    if kind == "capsule":
+        return coal.Capsule(float(size["radius"]), float(size["length"]))
+    if kind == "cylinder":
+        return coal.Cylinder(float(size["radius"]), float(size["length"]))
+    if kind == "box":
+        return coal.Box(*(2.0 * np.asarray(size["half_extents"], dtype=float)))
+    if kind == "sphere":
+        return coal.Sphere(float(size["radius"]))
+    if kind == "convex":
+        hull = coal.Convex.convexHull(np.ascontiguousarray(size["vertices"], dtype=float),
+                                      False, None)
+        return hull
+    raise ValueError(f"unknown shape kind {kind!r}")
+
+
+def signed_distance_coal(shape_a, X_a, shape_b, X_b):
+    """Signed distances (m) of coal shapes at poses ``X_a``, ``X_b`` ``(E, 4, 4)`` (or one
+    ``(4, 4)`` pose broadcast): one GJK / EPA call per entry."""
+    coal = _coal()
+    X_a, X_b = np.asarray(X_a, dtype=float), np.asarray(X_b, dtype=float)
+    E = max(X_a.shape[0] if X_a.ndim == 3 else 1, X_b.shape[0] if X_b.ndim == 3 else 1)
+    X_a = np.broadcast_to(X_a, (E, 4, 4))
+    X_b = np.broadcast_to(X_b, (E, 4, 4))
+    req = coal.DistanceRequest()
+    req.enable_signed_distance = True
+    req.gjk_tolerance = COAL_TOLERANCE
+    req.epa_tolerance = COAL_TOLERANCE
+    req.gjk_max_iterations = 256
+    req.epa_max_iterations = 256
+    res = coal.DistanceResult()
+    out = np.empty(E)
+    for e in range(E):
+        res.clear()
+        out[e] = coal.distance(shape_a, _transform(coal, X_a[e]), shape_b,
+                               _transform(coal, X_b[e]), req, res)
+    return out
+
+
+def segment_pose(p, q):
+    """Poses ``(E, 4, 4)`` whose z axis runs along segments ``p -> q`` ``(E, 3)``, origin at
+    the midpoint (a coal capsule's frame), and the segments' lengths ``(E,)``."""
+    p, q = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
+    d = q - p
+    L = np.linalg.norm(d, axis=1)
+    z = np.where(L[:, None] > 1e-12, d / np.where(L > 1e-12, L, 1.0)[:, None], [0.0, 0.0, 1.0])
+    helper = np.where(np.abs(z[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+    x = np.cross(helper, z)
+    x /= np.linalg.norm(x, axis=1)[:, None]
+    y = np.cross(z, x)
+    X = np.zeros((len(p), 4, 4))
+    X[:, :3, 0], X[:, :3, 1], X[:, :3, 2] = x, y, z
+    X[:, :3, 3] = 0.5 * (p + q)
+    X[:, 3, 3] = 1.0
+    return X, L
+
+
+def capsule_cylinder_penetration(p, q, r, X_cyl, radius, length):
+    """Signed distances (m) of capsules ``([p, q], r)`` ``(E, 3)`` world to cylinders at
+    ``X_cyl`` ``(E, 4, 4)`` through coal (used where they overlap)."""
+    X_cap, L = segment_pose(p, q)
+    cyl = coal_shape("cylinder", radius=radius, length=length)
+    r = np.broadcast_to(np.asarray(r, dtype=float), (len(L),))
+    out = np.empty(len(L))
+    # one coal capsule per distinct (radius, length) pair
+    keys = np.round(np.stack([r, L], axis=1), 12)
+    uniq, inv = np.unique(keys, axis=0, return_inverse=True)
+    for u, (ru, Lu) in enumerate(uniq):
+        sel = np.flatnonzero(inv.ravel() == u)
+        shape = coal_shape("capsule", radius=ru, length=Lu)
+        out[sel] = signed_distance_coal(shape, X_cap[sel], cyl, X_cyl[sel])
+    return out
