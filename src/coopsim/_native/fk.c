@@ -1,4 +1,5 @@
-/* Batched forward kinematics, joint frames and FK + geometric Jacobian of a DH arm.
+/* Batched forward kinematics, joint frames and FK + geometric Jacobian of a DH arm or of
+ * a general chain (URDF: each joint placed by a fixed transform, turning about z).
  *
  * The compiled twin of coopsim.robots.kinematics (`_chain`, `fk`, `fk_frames`,
  * `fk_jacobian`): the same chain walk with the same floating-point operations in the same
@@ -302,6 +303,97 @@ INLINE void joint_step(const frame_t *in, frame_t *out, const double *q, ptrdiff
 #undef FK_STEP
 }
 
+/* ---- general chains (URDF): out <- in Rz(q_i) T_i or in Tz(q_i) T_i ---------------- */
+
+/* A general chain comes as a (n, CH_STRIDE) table: row i holds T_i[:3, :4] row-major
+ * (12 values), then 1.0 / 0.0 for revolute / prismatic. The fixed part is a full 3 x 4
+ * product (every term kept: adding the exact zeros of a sparse T_i changes no value, so
+ * this equals the numpy kernel, which skips them); then the joint's own motion. */
+#define CH_STRIDE 16
+#define CH_REV 12
+
+INLINE void chain_step(const frame_t *in, frame_t *out, const double *restrict cq,
+                       const double *restrict sq, const double *restrict dq,
+                       const double *t, const int REV, int m)
+{
+    const double t00 = t[0], t01 = t[1], t02 = t[2], t03 = t[3];
+    const double t10 = t[4], t11 = t[5], t12 = t[6], t13 = t[7];
+    const double t20 = t[8], t21 = t[9], t22 = t[10], t23 = t[11];
+#pragma omp simd
+    for (int k = 0; k < m; ++k) {
+        const double xo0 = in->v[0][k], xo1 = in->v[1][k], xo2 = in->v[2][k];
+        const double yo0 = in->v[3][k], yo1 = in->v[4][k], yo2 = in->v[5][k];
+        const double z0 = in->v[6][k], z1 = in->v[7][k], z2 = in->v[8][k];
+        double p0 = in->v[9][k], p1 = in->v[10][k], p2 = in->v[11][k];
+        double x0, x1, x2, y0, y1, y2;
+        if (REV) {          /* Rz(q): turn x and y */
+            const double c = cq[k], s = sq[k];
+            x0 = c * xo0 + s * yo0, x1 = c * xo1 + s * yo1, x2 = c * xo2 + s * yo2;
+            y0 = c * yo0 - s * xo0, y1 = c * yo1 - s * xo1, y2 = c * yo2 - s * xo2;
+        } else {            /* Tz(q): slide along z */
+            const double di = dq[k];
+            x0 = xo0, x1 = xo1, x2 = xo2, y0 = yo0, y1 = yo1, y2 = yo2;
+            p0 = p0 + di * z0, p1 = p1 + di * z1, p2 = p2 + di * z2;
+        }
+        out->v[0][k] = (t00 * x0 + t10 * y0) + t20 * z0;
+        out->v[1][k] = (t00 * x1 + t10 * y1) + t20 * z1;
+        out->v[2][k] = (t00 * x2 + t10 * y2) + t20 * z2;
+        out->v[3][k] = (t01 * x0 + t11 * y0) + t21 * z0;
+        out->v[4][k] = (t01 * x1 + t11 * y1) + t21 * z1;
+        out->v[5][k] = (t01 * x2 + t11 * y2) + t21 * z2;
+        out->v[6][k] = (t02 * x0 + t12 * y0) + t22 * z0;
+        out->v[7][k] = (t02 * x1 + t12 * y1) + t22 * z1;
+        out->v[8][k] = (t02 * x2 + t12 * y2) + t22 * z2;
+        out->v[9][k] = ((p0 + t03 * x0) + t13 * y0) + t23 * z0;
+        out->v[10][k] = ((p1 + t03 * x1) + t13 * y1) + t23 * z1;
+        out->v[11][k] = ((p2 + t03 * x2) + t13 * y2) + t23 * z2;
+    }
+}
+
+INLINE void chain_joint_step(const frame_t *in, frame_t *out, const double *q, ptrdiff_t n,
+                             int i, const double *ch, int m, double *restrict cq,
+                             double *restrict sq, double *restrict dq)
+{
+    cq = __builtin_assume_aligned(cq, 64);
+    sq = __builtin_assume_aligned(sq, 64);
+    dq = __builtin_assume_aligned(dq, 64);
+    const double *t = ch + (ptrdiff_t)i * CH_STRIDE;
+    const double *qi = q + i;
+    if (t[CH_REV] != 0.0) {
+        /* whole (padded) blocks through the vector cos / sin, as joint_values does */
+        double *restrict th = dq;
+#pragma omp simd
+        for (int k = 0; k < m; ++k) th[k] = qi[k * n];
+        for (int k = m; k < FK_BLOCK; ++k) th[k] = 0.0;
+#pragma omp simd
+        for (int k = 0; k < FK_BLOCK; ++k) cq[k] = cos(th[k]);
+#pragma omp simd
+        for (int k = 0; k < FK_BLOCK; ++k) sq[k] = sin(th[k]);
+        chain_step(in, out, cq, sq, dq, t, 1, m);
+    } else {
+#pragma omp simd
+        for (int k = 0; k < m; ++k) dq[k] = qi[k * n];
+        chain_step(in, out, cq, sq, dq, t, 0, m);
+    }
+}
+
+/* one joint of either kind of arm: a DH table (ch NULL) or a general chain */
+INLINE void any_joint_step(const frame_t *in, frame_t *out, const double *q, ptrdiff_t n,
+                           int i, const double *dh, const double *ch, int modified, int m,
+                           double *restrict cq, double *restrict sq, double *restrict dq)
+{
+    if (ch)
+        chain_joint_step(in, out, q, n, i, ch, m, cq, sq, dq);
+    else
+        joint_step(in, out, q, n, i, dh, modified, m, cq, sq, dq);
+}
+
+/* revolute flag of joint i */
+INLINE int joint_revolute(const double *dh, const double *ch, int n, int i)
+{
+    return ch ? ch[(ptrdiff_t)i * CH_STRIDE + CH_REV] != 0.0 : dh[FK_REV * n + i] != 0.0;
+}
+
 /* ---- the tool frame ---------------------------------------------------------------- */
 
 /* fk's tool, X <- X @ T for a full 4 x 4 T (in place): column c = x T0c + y T1c + z T2c
@@ -367,9 +459,8 @@ INLINE void fill(double *dst, double v, int m)
 /* ---- exported kernels ---------------------------------------------------------------- */
 
 /* Tool poses X (N, 4, 4) = X_base A_1 ... A_n [@ X_tool]; X_tool NULL: none. */
-COOPSIM_KERNEL int coopsim_fk(int64_t N, int32_t n, const double *q, const double *dh,
-                              const double *X_base, int32_t modified,
-                              const double *X_tool, double *X)
+INLINE int fk_any(int64_t N, int32_t n, const double *q, const double *dh, const double *ch,
+                  const double *X_base, int32_t modified, const double *X_tool, double *X)
 {
     if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
     frame_t f AL;
@@ -384,11 +475,19 @@ COOPSIM_KERNEL int coopsim_fk(int64_t N, int32_t n, const double *q, const doubl
         const int m = (int)(N - k0 < FK_BLOCK ? N - k0 : FK_BLOCK);
         const double *qb = q + k0 * n;
         frame_init(&f, X_base, m);
-        for (int i = 0; i < n; ++i) joint_step(&f, &f, qb, n, i, dh, modified, m, cq, sq, dq);
+        for (int i = 0; i < n; ++i)
+            any_joint_step(&f, &f, qb, n, i, dh, ch, modified, m, cq, sq, dq);
         if (X_tool) tool_full(&f, X_tool, last, m);
         put_rows(X + k0 * 16, 16, src, 16, m);
     }
     return FK_OK;
+}
+
+COOPSIM_KERNEL int coopsim_fk(int64_t N, int32_t n, const double *q, const double *dh,
+                              const double *X_base, int32_t modified,
+                              const double *X_tool, double *X)
+{
+    return fk_any(N, n, q, dh, NULL, X_base, modified, X_tool, X);
 }
 
 /* All joint frames F (N, n+1, 4, 4) (frame 0 = X_base, ..., frame n) and, when J is not
@@ -396,7 +495,7 @@ COOPSIM_KERNEL int coopsim_fk(int64_t N, int32_t n, const double *q, const doubl
  * frame; F may then be NULL. The tool point is p + R t (t = X_tool[:3, 3]); with
  * rot_tool the tool axes are R @ X_tool[:3, :3]. */
 INLINE int frames_jacobian(int64_t N, int32_t n, const double *q, const double *dh,
-                           const double *X_base, int32_t modified, const double *X_tool,
+                           const double *ch, const double *X_base, int32_t modified, const double *X_tool,
                            int32_t rot_tool, double *X, double *J, double *F)
 {
     if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
@@ -423,7 +522,7 @@ INLINE int frames_jacobian(int64_t N, int32_t n, const double *q, const double *
             for (int c = 0; c < 3; ++c) xsrc[r * 4 + c] = hist[n].v[c * 3 + r];
     for (int i = 0; i < n; ++i) {
         const frame_t *axis = hist + (modified ? i + 1 : i);   /* joint i's axis: z */
-        const int rev = dh[FK_REV * n + i] != 0.0;
+        const int rev = joint_revolute(dh, ch, n, i);
         for (int r = 0; r < 3; ++r) {
             jsrc[r * n + i] = rev ? jv + (size_t)(3 * i + r) * FK_BLOCK : axis->v[6 + r];
             jsrc[(3 + r) * n + i] = rev ? axis->v[6 + r] : zeros;
@@ -436,14 +535,14 @@ INLINE int frames_jacobian(int64_t N, int32_t n, const double *q, const double *
         const double *qb = q + k0 * n;
         frame_init(hist, X_base, m);
         for (int i = 0; i < n; ++i)
-            joint_step(hist + i, hist + i + 1, qb, n, i, dh, modified, m, cq, sq, dq);
+            any_joint_step(hist + i, hist + i + 1, qb, n, i, dh, ch, modified, m, cq, sq, dq);
         if (F) put_rows(F + k0 * fstride, fstride, fsrc, (int)fstride, m);
         if (!J) continue;
         tool_split(hist + n, tool, X_tool, rot_tool, m);
         /* column i: [z x (p_tool - o); z] (revolute) or [z; 0] (prismatic) */
         const double *pt0 = tool->v[9], *pt1 = tool->v[10], *pt2 = tool->v[11];
         for (int i = 0; i < n; ++i) {
-            if (dh[FK_REV * n + i] == 0.0) continue;
+            if (!joint_revolute(dh, ch, n, i)) continue;
             const frame_t *axis = hist + (modified ? i + 1 : i);
             const double *z0 = axis->v[6], *z1 = axis->v[7], *z2 = axis->v[8];
             const double *o0 = axis->v[9], *o1 = axis->v[10], *o2 = axis->v[11];
@@ -468,7 +567,7 @@ INLINE int frames_jacobian(int64_t N, int32_t n, const double *q, const double *
 COOPSIM_KERNEL int coopsim_fk_frames(int64_t N, int32_t n, const double *q, const double *dh,
                                      const double *X_base, int32_t modified, double *F)
 {
-    return frames_jacobian(N, n, q, dh, X_base, modified, NULL, 0, NULL, NULL, F);
+    return frames_jacobian(N, n, q, dh, NULL, X_base, modified, NULL, 0, NULL, NULL, F);
 }
 
 /* Tool poses X (N, 4, 4) and geometric Jacobians J (N, 6, n), and the joint frames F
@@ -478,5 +577,28 @@ COOPSIM_KERNEL int coopsim_fk_jacobian(int64_t N, int32_t n, const double *q,
                                        int32_t modified, const double *X_tool,
                                        int32_t rot_tool, double *X, double *J, double *F)
 {
-    return frames_jacobian(N, n, q, dh, X_base, modified, X_tool, rot_tool, X, J, F);
+    return frames_jacobian(N, n, q, dh, NULL, X_base, modified, X_tool, rot_tool, X, J, F);
+}
+
+/* ---- the same three kernels for a general chain (table ch (n, CH_STRIDE), see
+ * chain_step); joint i turns about z of frame i-1, as in standard DH ---------------- */
+
+COOPSIM_KERNEL int coopsim_chain_fk(int64_t N, int32_t n, const double *q, const double *ch,
+                                    const double *X_base, const double *X_tool, double *X)
+{
+    return fk_any(N, n, q, NULL, ch, X_base, 0, X_tool, X);
+}
+
+COOPSIM_KERNEL int coopsim_chain_fk_frames(int64_t N, int32_t n, const double *q,
+                                           const double *ch, const double *X_base, double *F)
+{
+    return frames_jacobian(N, n, q, NULL, ch, X_base, 0, NULL, 0, NULL, NULL, F);
+}
+
+COOPSIM_KERNEL int coopsim_chain_fk_jacobian(int64_t N, int32_t n, const double *q,
+                                             const double *ch, const double *X_base,
+                                             const double *X_tool, int32_t rot_tool,
+                                             double *X, double *J, double *F)
+{
+    return frames_jacobian(N, n, q, NULL, ch, X_base, 0, X_tool, rot_tool, X, J, F);
 }

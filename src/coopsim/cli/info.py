@@ -45,16 +45,19 @@ def model_tables(model) -> list:
     def joint_value(i, v):
         return v / (A if rev[i] else L)
 
-    dh = Table(title=f"{escape(model.name)}: Denavit-Hartenberg ({model.convention})")
-    for col in ("i", "joint", "type", f"theta ({au})", f"d ({lu})", f"a ({lu})",
-                f"alpha ({au})"):
-        dh.add_column(col, justify="right" if col != "joint" else "left")
-    for i in range(model.n):
-        var = "q" if rev[i] else ""
-        dh.add_row(str(i + 1), escape(model.joint_names[i]), model.joint_types[i],
-                   (f"{var}{i + 1} + " if rev[i] else "") + _fmt(model.theta[i] / A),
-                   _fmt(model.d[i] / L) + ("" if rev[i] else f" + q{i + 1}"),
-                   _fmt(model.a[i] / L), _fmt(model.alpha[i] / A))
+    if model.is_chain:
+        dh = chain_table(model)
+    else:
+        dh = Table(title=f"{escape(model.name)}: Denavit-Hartenberg ({model.convention})")
+        for col in ("i", "joint", "type", f"theta ({au})", f"d ({lu})", f"a ({lu})",
+                    f"alpha ({au})"):
+            dh.add_column(col, justify="right" if col != "joint" else "left")
+        for i in range(model.n):
+            var = "q" if rev[i] else ""
+            dh.add_row(str(i + 1), escape(model.joint_names[i]), model.joint_types[i],
+                       (f"{var}{i + 1} + " if rev[i] else "") + _fmt(model.theta[i] / A),
+                       _fmt(model.d[i] / L) + ("" if rev[i] else f" + q{i + 1}"),
+                       _fmt(model.a[i] / L), _fmt(model.alpha[i] / A))
 
     lim = Table(title="Joint limits")
     for col in ("joint", "min", "max", "max speed", "max torque/force"):
@@ -97,8 +100,10 @@ def model_tables(model) -> list:
     frames = Table(title=f"Base and tool frames ([R | p], p in {lu})")
     for col in ("frame", "row 1", "row 2", "row 3"):
         frames.add_column(col, justify="left" if col == "frame" else "right")
-    for label, X in (("DH frame 0 in the base", model.X_base),
-                     ("tool in the last DH frame", model.X_tool)):
+    tool_label = "tip link in the last joint frame" if model.is_chain else \
+        "tool in the last DH frame"
+    for label, X in (("DH frame 0 in the base" if not model.is_chain else
+                      "joint frame 0 in the base", model.X_base), (tool_label, model.X_tool)):
         rows = [" ".join(_fmt(v) for v in X[r, :3]) + f" | {_fmt(X[r, 3] / L)}" for r in range(3)]
         frames.add_row(label, *rows)
     if model.tool_length or model.tool_radius:
@@ -108,6 +113,35 @@ def model_tables(model) -> list:
     notes = model.notes or "(no notes)"
     source = f"\nsource: {model.source}" if model.source else ""
     return [dh, lim, links, drives, frames, Panel(notes + source, title="Notes")]
+
+
+def chain_table(model) -> Table:
+    """A general chain (URDF) as its joints: the placement of each moving joint in its
+    parent link (fixed joints folded in; xyz in the model's length unit, roll-pitch-yaw
+    in its angle unit) and the axis in the joint frame, as a URDF would write them."""
+    from coopsim.robots.chain import matrix_rpy
+    u = model.units
+    L, A = u.length_factor, u.angle_factor
+    tab = Table(title=f"{escape(model.name)}: kinematic chain "
+                      f"({escape(' -> '.join(model.link_names[:1] + model.link_names[-1:]))})")
+    for col in ("i", "joint", "type", "parent -> child link", f"xyz ({u.length})",
+                f"rpy ({u.angle})", "axis"):
+        tab.add_column(col, justify="left" if col in ("joint", "parent -> child link")
+                       else "right")
+    ex = model.extras
+    origins, axes = ex.get("origins"), ex.get("axes")
+    links = model.link_names if len(model.link_names) == model.n + 1 else ("?",) * (model.n + 1)
+    for i in range(model.n):
+        if origins is not None:
+            O, axis = origins[i], axes[i]
+        else:           # a chain without its URDF data: kernel frames, z axes
+            O, axis = (model.X_base if i == 0 else model.joint_T[i - 1]), np.array([0, 0, 1.0])
+        tab.add_row(str(i + 1), escape(model.joint_names[i]), model.joint_types[i],
+                    escape(f"{links[i]} -> {links[i + 1]}"),
+                    " ".join(_fmt(v / L + 0.0, 5) for v in O[:3, 3]),
+                    " ".join(_fmt(v / A + 0.0, 5) for v in matrix_rpy(O[:3, :3])),
+                    " ".join(_fmt(v + 0.0, 4) for v in axis))
+    return tab
 
 
 def print_model_info(model, console: Console | None = None) -> None:

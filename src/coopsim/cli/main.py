@@ -4,7 +4,7 @@
                                 (default DIR: ./<file stem>-out in the current folder)
     coopsim check FILE          validate and plan, report, no exports
     coopsim demo [-o DIR]       the paper's Example 1 into ./coopsim-demo/
-    coopsim info MODEL          a robot model's tables
+    coopsim info MODEL          a robot model's tables (a shipped name, YAML or URDF file)
     coopsim view PLAN.json      write a 3D viewer from a saved plan
 
 Exit status: 0 feasible, 1 planned but infeasible, 2 bad input (or an output that
@@ -75,7 +75,12 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("-o", "--out", default="coopsim-demo")
     s.add_argument("-q", "--quiet", action="store_true")
     s = sub.add_parser("info", help="print a robot model's tables")
-    s.add_argument("model", help="shipped model name (rhino_xr3, puma560) or a model file")
+    s.add_argument("model", help="shipped model name (rhino_xr3, puma560, ...), a YAML model "
+                   "file or a URDF / xacro file")
+    s.add_argument("--base-link", help="URDF: the chain's first link (default: the root)")
+    s.add_argument("--tip-link", help="URDF: the chain's last link (default: the single leaf)")
+    s.add_argument("--package-dir", action="append", dest="package_dirs", metavar="DIR",
+                   help="URDF: a folder holding package://NAME/... resources (repeatable)")
     s = sub.add_parser("view", help="write a 3D viewer from a saved plan.json")
     s.add_argument("plan", help="plan.json written by coopsim run")
     s.add_argument("-o", "--out", default=None, help="viewer file (default: viewer.html "
@@ -160,7 +165,8 @@ def cmd_info(args, console) -> int:
     from coopsim.cli.info import print_model_info
     from coopsim.fileio.model_file import load_model
 
-    print_model_info(load_model(args.model), console)
+    print_model_info(load_model(args.model, args.base_link, args.tip_link,
+                                args.package_dirs), console)
     return EXIT_OK
 
 

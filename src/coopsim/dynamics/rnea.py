@@ -63,7 +63,7 @@ def _joint_arrays(q, qd, qdd, n):
 
 
 def rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com, inertia,
-         gravity_base, X_base, f_ext_tool=None, X_tool=None) -> np.ndarray:
+         gravity_base, X_base, f_ext_tool=None, X_tool=None, T=None) -> np.ndarray:
     r"""Joint torques ``tau`` ``(N, n)`` of a rigid serial arm (recursive Newton-Euler).
 
     Forward pass (joint i about/along unit axis ``z`` through point ``o``; standard
@@ -112,6 +112,10 @@ def rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com, inert
         coordinates of B, moment about the tool point (N, N m).
     X_tool : (4, 4) array, optional
         Tool frame in the last DH frame (only its origin, the tool point, matters).
+    T : (n, 4, 4) array, optional
+        A general chain's fixed joint placements (URDF arms, see
+        :mod:`coopsim.robots.model`): the DH table is then not used and joint i turns
+        about z of frame i-1, with link i's inertial data in frame i, as for standard DH.
 
     Returns
     -------
@@ -128,7 +132,9 @@ def rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com, inert
     g = check_shape(check_finite(gravity_base, "gravity_base"), (3,), "gravity_base")
     rev = np.asarray(is_revolute, dtype=bool)
 
-    frames = fk_frames(q, a, alpha, d, theta, rev, X_base, modified)   # (N, n+1, 4, 4)
+    if T is not None:
+        modified = False
+    frames = fk_frames(q, a, alpha, d, theta, rev, X_base, modified, T=T)  # (N, n+1, 4, 4)
     Rf = frames[:, :, :3, :3]
     of = frames[:, :, :3, 3]
     # Joint i's axis and axis point (index into frames).

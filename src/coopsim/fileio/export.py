@@ -191,6 +191,8 @@ def plan_to_dict(plan: Plan) -> dict:
             "X_tool": _mat(m.X_tool, L).tolist(),
             "tool_length": m.tool_length / L, "tool_radius": m.tool_radius / L,
         })
+        if m.is_chain:     # a general chain (URDF): the joint placements, lengths in L
+            robots_wc[-1]["joint_T"] = [_mat(T, L).tolist() for T in m.joint_T]
     o = wc.object
     obj = {"name": o.name, "shape": o.shape, "size": (o.size / L).tolist(), "mass": o.mass,
            "com": (o.com / L).tolist(), "inertia": o.inertia.tolist(),
@@ -348,7 +350,9 @@ def load_plan_json(path) -> Plan:
                 gear_ratio=np.ones(n), encoder_counts=np.ones(n), motor_inertia=np.zeros(n),
                 viscous_friction=np.zeros(n), coulomb_friction=np.zeros(n),
                 X_base=mat(r["X_base"]), X_tool=mat(r["X_tool"]), convention=r["convention"],
-                units=u, tool_length=r["tool_length"] * L, tool_radius=r["tool_radius"] * L)
+                units=u, tool_length=r["tool_length"] * L, tool_radius=r["tool_radius"] * L,
+                joint_T=(np.array([mat(T) for T in r["joint_T"]]) if r.get("joint_T")
+                         is not None else None))
             placements.append(RobotPlacement(r["name"], model, mat(r["X_RB"]), mat(r["X_PT"]),
                                              np.array(r["q_home"], dtype=float) * pf,
                                              np.array(r["q_start"], dtype=float) * pf,

@@ -209,10 +209,16 @@ def builtin_models() -> dict[str, Path]:
     return {p.stem: p for p in sorted(MODELS_DIR.glob("*.yaml"))}
 
 
+def builtin_urdf_models() -> dict[str, Path]:
+    """Shipped URDF models by name (file stem), e.g. ``ur5e``."""
+    return {p.name[:-5]: p for p in sorted(MODELS_DIR.glob("*.urdf"))}
+
+
 def resolve_model_path(name_or_path, base_dir: Path | None = None) -> Path:
     """A model file path from a shipped name or a path (relative to ``base_dir``)."""
     s = str(name_or_path)
     shipped = builtin_models()
+    shipped.update(builtin_urdf_models())
     if s in shipped:
         return shipped[s]
     p = Path(s)
@@ -224,8 +230,22 @@ def resolve_model_path(name_or_path, base_dir: Path | None = None) -> Path:
                      f"({', '.join(shipped)})")
 
 
-def load_model(name_or_path, base_dir: Path | None = None) -> RobotModel:
-    """Load a robot model from a shipped name (``"rhino_xr3"``) or a YAML file path."""
+def load_model(name_or_path, base_link: str | None = None, tip_link: str | None = None,
+               package_dirs=None, base_dir: Path | None = None) -> RobotModel:
+    """Load a robot model from a shipped name (``"rhino_xr3"``), a YAML model file or a
+    URDF / xacro file (``.urdf``, ``.xacro``: one chain from ``base_link`` to
+    ``tip_link``, see :func:`coopsim.fileio.urdf.load_urdf`). Relative paths are
+    looked up in ``base_dir`` first (a task file's folder)."""
     path = resolve_model_path(name_or_path, base_dir)
+    from coopsim.fileio.urdf import is_urdf_path, load_urdf
+    if is_urdf_path(path):
+        if package_dirs is not None and base_dir is not None:
+            package_dirs = [p if Path(p).is_absolute() else Path(base_dir) / p
+                            for p in package_dirs]
+        return load_urdf(path, base_link=base_link, tip_link=tip_link,
+                         package_dirs=package_dirs)
+    if base_link is not None or tip_link is not None:
+        raise InputError("base_link and tip_link are only for URDF models", "base_link",
+                         str(path))
     data, src = load_yaml(path)
     return model_from_data(data, src)

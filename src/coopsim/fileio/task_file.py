@@ -38,6 +38,9 @@ class _S(BaseModel):
 class RobotEntry(_S):
     name: str
     model: str
+    base_link: str | None = None       # URDF models: the chain's ends
+    tip_link: str | None = None
+    package_dirs: list[str] | None = None
     base: object
     grasp: object
     home: list[Number]
@@ -68,6 +71,7 @@ class WorkcellEntry(_S):
     floor_z: Number | None = 0.0
     robots: list[RobotEntry]
     object: ObjectEntry
+    package_dirs: list[str] | None = None   # package:// folders of URDF models
     obstacles: list[ObstacleEntry] = []
 
 
@@ -280,7 +284,9 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell") 
             raise src.error(f"duplicate robot name {r.name!r}", join(p, "name"))
         names.add(r.name)
         try:
-            model = load_model(r.model, src.base_dir)
+            model = load_model(r.model, r.base_link, r.tip_link,
+                               r.package_dirs if r.package_dirs is not None else w.package_dirs,
+                               base_dir=src.base_dir)
         except InputError as exc:
             if exc.source is None:
                 raise src.error(exc.message, join(p, "model")) from None

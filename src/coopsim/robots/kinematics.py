@@ -99,6 +99,66 @@ def _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep):
     return frames if keep else (x, y, z, p)
 
 
+def _comb(p, c0, x, c1, y, c2, z):
+    """``p + c0 x + c1 y + c2 z`` (``p`` None: no start term), the terms added in this
+    order and the exact zero coefficients skipped, ones and minus ones not multiplied
+    (the compiled kernel keeps every term; adding its exact zeros changes no value)."""
+    out = p
+    for c, v in ((c0, x), (c1, y), (c2, z)):
+        if c == 0.0:
+            continue
+        if out is None:
+            out = v if c == 1.0 else (-v if c == -1.0 else c * v)
+        elif c == 1.0:
+            out = out + v
+        elif c == -1.0:
+            out = out - v
+        else:
+            out = out + c * v
+    return np.zeros_like(x) if out is None else out
+
+
+def _chain_general(q, T, is_revolute, X_base, keep):
+    """Walk a general chain ``F_i = F_{i-1} Rz(q_i) T_i`` (revolute) or ``F_{i-1} Tz(q_i)
+    T_i`` (prismatic); frames as in :func:`_chain` (``(3, N)`` components).
+
+    A URDF joint's fixed transform is often an axis permutation or the identity, so its
+    zero and unit entries are skipped (see :func:`_comb`)."""
+    N, n = q.shape
+    R0 = np.asarray(X_base, dtype=float)
+    x = np.repeat(R0[:3, 0:1], N, axis=1)
+    y = np.repeat(R0[:3, 1:2], N, axis=1)
+    z = np.repeat(R0[:3, 2:3], N, axis=1)
+    p = np.repeat(R0[:3, 3:4], N, axis=1)
+    frames = [(x, y, z, p)] if keep else None
+    T = np.asarray(T, dtype=float)
+    qT = q.T
+    for i in range(n):
+        t = T[i]
+        if is_revolute[i]:
+            c = np.cos(qT[i])
+            s = np.sin(qT[i])
+            x, y = c * x + s * y, c * y - s * x
+        else:
+            p = p + qT[i] * z
+        pn = _comb(p, t[0, 3], x, t[1, 3], y, t[2, 3], z)
+        if not np.array_equal(t[:3, :3], np.eye(3)):
+            x, y, z = (_comb(None, t[0, 0], x, t[1, 0], y, t[2, 0], z),
+                       _comb(None, t[0, 1], x, t[1, 1], y, t[2, 1], z),
+                       _comb(None, t[0, 2], x, t[1, 2], y, t[2, 2], z))
+        p = pn
+        if keep:
+            frames.append((x, y, z, p))
+    return frames if keep else (x, y, z, p)
+
+
+def _walk(q, a, alpha, d, theta, is_revolute, X_base, modified, keep, T=None):
+    """The chain walk of a DH table, or of a general chain when ``T`` is given."""
+    if T is not None:
+        return _chain_general(q, T, is_revolute, X_base, keep)
+    return _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep)
+
+
 # --- the compiled kernels (coopsim._native, src/coopsim/_native/fk.c) --------------
 
 #: Most joints the compiled kernels take (longer chains run the numpy kernels).
@@ -112,6 +172,10 @@ _SIGNATURES = {
     "coopsim_fk_frames": [_I64, _I32, _P, _P, _P, _I32, _P],
     # N, n, q, DH table, X_base, modified, X_tool, rotate tool, X, J (N, 6, n), F or NULL
     "coopsim_fk_jacobian": [_I64, _I32, _P, _P, _P, _I32, _P, _I32, _P, _P, _P],
+    # the same for a general chain: its table (n, 16) replaces the DH table and modified
+    "coopsim_chain_fk": [_I64, _I32, _P, _P, _P, _P, _P],
+    "coopsim_chain_fk_frames": [_I64, _I32, _P, _P, _P, _P],
+    "coopsim_chain_fk_jacobian": [_I64, _I32, _P, _P, _P, _P, _I32, _P, _P, _P],
 }
 
 
@@ -162,6 +226,34 @@ def _native_table(n, a, alpha, d, theta, is_revolute, X_base):
     return hit
 
 
+def _native_chain_table(n, T, is_revolute, X_base):
+    """A general chain as the compiled kernels take it, or None (numpy kernels): rows
+    ``T_i[:3, :4]`` (12 values) and 1.0 / 0.0 for revolute / prismatic, padded to 16.
+
+    Returns ``(table (n, 16), X_base (4, 4))``, float64 and C-contiguous, kept by value."""
+    if not 1 <= n <= NATIVE_MAX_JOINTS:
+        return None
+    try:
+        T = np.asarray(T, dtype=np.float64)
+        Xb = np.asarray(X_base, dtype=np.float64)
+        rev = np.asarray(is_revolute, dtype=bool)
+    except (TypeError, ValueError):
+        return None
+    if T.shape != (n, 4, 4) or Xb.shape != (4, 4) or rev.shape != (n,):
+        return None
+    key = b"chain" + T.tobytes() + Xb.tobytes() + rev.tobytes()
+    hit = _tables.get(key)
+    if hit is not None:
+        return hit
+    tab = np.zeros((n, 16))
+    tab[:, :12] = T[:, :3, :4].reshape(n, 12)
+    tab[:, 12] = rev
+    if len(_tables) >= 64:
+        _tables.clear()
+    hit = _tables[key] = (tab, np.array(Xb, order="C", copy=True))
+    return hit
+
+
 def _native_call(fn, *args):
     err = fn(*args)
     if err == -1:
@@ -175,15 +267,22 @@ def _native_call(fn, *args):
 BLOCK = SAMPLE_BLOCK
 
 
-def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None) -> np.ndarray:
+def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None,
+       T=None) -> np.ndarray:
     """Tool poses ``X_BT`` ``(N, 4, 4)`` for joint vectors ``q`` ``(N, n)``.
 
     ``X_BT = X_base @ A_1(q_1) ... A_n(q_n) @ X_tool`` in the robot's base frame B.
+    With ``T`` ``(n, 4, 4)`` (a general chain, see :mod:`coopsim.robots.model`) the
+    joints are ``A_i = Rz(q_i) T_i`` or ``Tz(q_i) T_i`` and the DH table is not used.
     """
     q = _as_q(q, len(a))
     N = len(q)
-    fn = _native_kernel("coopsim_fk")
-    nat = fn and _native_table(q.shape[1], a, alpha, d, theta, is_revolute, X_base)
+    if T is not None:
+        fn = _native_kernel("coopsim_chain_fk")
+        nat = fn and _native_chain_table(q.shape[1], T, is_revolute, X_base)
+    else:
+        fn = _native_kernel("coopsim_fk")
+        nat = fn and _native_table(q.shape[1], a, alpha, d, theta, is_revolute, X_base)
     if nat:
         tool = None
         if X_tool is not None and not np.array_equal(X_tool, np.eye(4)):
@@ -191,16 +290,20 @@ def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None) 
         if tool is None or tool.shape == (4, 4):
             q = np.ascontiguousarray(q, dtype=np.float64)
             out = np.empty((N, 4, 4))
-            _native_call(fn, N, q.shape[1], _native.ptr(q), _native.ptr(nat[0]),
-                         _native.ptr(nat[1]), int(bool(modified)),
-                         None if tool is None else _native.ptr(tool), _native.ptr(out))
+            tp = None if tool is None else _native.ptr(tool)
+            if T is not None:
+                _native_call(fn, N, q.shape[1], _native.ptr(q), _native.ptr(nat[0]),
+                             _native.ptr(nat[1]), tp, _native.ptr(out))
+            else:
+                _native_call(fn, N, q.shape[1], _native.ptr(q), _native.ptr(nat[0]),
+                             _native.ptr(nat[1]), int(bool(modified)), tp, _native.ptr(out))
             return out
     out = np.empty((N, 4, 4))
     out[:, 3, :3] = 0.0
     out[:, 3, 3] = 1.0
     for k0 in range(0, N, BLOCK):          # blocks of samples, not single samples
-        x, y, z, p = _chain(q[k0:k0 + BLOCK], a, alpha, d, theta, is_revolute, X_base,
-                            modified, keep=False)
+        x, y, z, p = _walk(q[k0:k0 + BLOCK], a, alpha, d, theta, is_revolute, X_base,
+                           modified, False, T)
         blk = out[k0:k0 + BLOCK]
         blk[:, :3, 0] = x.T
         blk[:, :3, 1] = y.T
@@ -211,22 +314,32 @@ def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None) 
     return out
 
 
-def fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified=False) -> np.ndarray:
+def fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified=False,
+              T=None) -> np.ndarray:
     """All joint frames ``(N, n+1, 4, 4)`` in the base frame: frame 0 (= ``X_base``) to n.
 
-    Frame n is the last DH frame; the tool frame is ``frames[:, n] @ X_tool``.
+    Frame n is the last DH frame; the tool frame is ``frames[:, n] @ X_tool``. ``T``: a
+    general chain (see :func:`fk`).
     """
     q = _as_q(q, len(a))
     N, n = q.shape
-    fn = _native_kernel("coopsim_fk_frames")
-    nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    if T is not None:
+        fn = _native_kernel("coopsim_chain_fk_frames")
+        nat = fn and _native_chain_table(n, T, is_revolute, X_base)
+    else:
+        fn = _native_kernel("coopsim_fk_frames")
+        nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
     if nat:
         q = np.ascontiguousarray(q, dtype=np.float64)
         out = np.empty((N, n + 1, 4, 4))
-        _native_call(fn, N, n, _native.ptr(q), _native.ptr(nat[0]), _native.ptr(nat[1]),
-                     int(bool(modified)), _native.ptr(out))
+        if T is not None:
+            _native_call(fn, N, n, _native.ptr(q), _native.ptr(nat[0]), _native.ptr(nat[1]),
+                         _native.ptr(out))
+        else:
+            _native_call(fn, N, n, _native.ptr(q), _native.ptr(nat[0]), _native.ptr(nat[1]),
+                         int(bool(modified)), _native.ptr(out))
         return out
-    frames = _chain(q, a, alpha, d, theta, is_revolute, X_base, modified, keep=True)
+    frames = _walk(q, a, alpha, d, theta, is_revolute, X_base, modified, True, T)
     out = np.empty((N, n + 1, 4, 4))
     for k, (x, y, z, p) in enumerate(frames):
         out[:, k, :3, 0] = x.T
@@ -257,30 +370,43 @@ def jacobian_from_frames(frames, X_tool, is_revolute, modified=False) -> np.ndar
 
 
 def fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None,
-                return_frames=False):
+                return_frames=False, T=None):
     """Tool poses ``X_BT`` ``(N, 4, 4)`` and geometric Jacobians ``(N, 6, n)`` in one pass.
 
     The same chain walk as :func:`fk`, keeping each joint axis ``z`` and origin ``o``
     (``(3, N)`` blocks, in cache): column i is ``[z x (p_tool - o); z]`` for a revolute
     joint and ``[z; 0]`` for a prismatic one, in the base frame. With ``return_frames``
     the joint frames ``(N, n+1, 4, 4)`` of :func:`fk_frames` are returned third.
+    ``T``: a general chain (see :func:`fk`; joint i's axis is z of frame i-1, as in
+    standard DH).
     """
     q = _as_q(q, len(a))
     N, n = q.shape
     X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
-    fn = _native_kernel("coopsim_fk_jacobian")
-    nat = fn and X_tool.shape == (4, 4) and \
-        _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    if T is not None:
+        modified = False
+        fn = _native_kernel("coopsim_chain_fk_jacobian")
+        nat = fn and X_tool.shape == (4, 4) and \
+            _native_chain_table(n, T, is_revolute, X_base)
+    else:
+        fn = _native_kernel("coopsim_fk_jacobian")
+        nat = fn and X_tool.shape == (4, 4) and \
+            _native_table(n, a, alpha, d, theta, is_revolute, X_base)
     if nat:
         q = np.ascontiguousarray(q, dtype=np.float64)
         tool = np.ascontiguousarray(X_tool)
         X = np.empty((N, 4, 4))
         J = np.empty((N, 6, n))
         F = np.empty((N, n + 1, 4, 4)) if return_frames else None
-        _native_call(fn, N, n, _native.ptr(q), _native.ptr(nat[0]), _native.ptr(nat[1]),
-                     int(bool(modified)), _native.ptr(tool),
-                     int(not np.array_equal(X_tool[:3, :3], np.eye(3))), _native.ptr(X),
-                     _native.ptr(J), None if F is None else _native.ptr(F))
+        rot = int(not np.array_equal(X_tool[:3, :3], np.eye(3)))
+        Fp = None if F is None else _native.ptr(F)
+        if T is not None:
+            _native_call(fn, N, n, _native.ptr(q), _native.ptr(nat[0]), _native.ptr(nat[1]),
+                         _native.ptr(tool), rot, _native.ptr(X), _native.ptr(J), Fp)
+        else:
+            _native_call(fn, N, n, _native.ptr(q), _native.ptr(nat[0]), _native.ptr(nat[1]),
+                         int(bool(modified)), _native.ptr(tool), rot, _native.ptr(X),
+                         _native.ptr(J), Fp)
         return (X, J, F) if return_frames else (X, J)
     t = X_tool[:3, 3]
     rev = np.asarray(is_revolute, dtype=bool)
@@ -295,7 +421,7 @@ def fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_to
         F[:, :, 3, 3] = 1.0
     for k0 in range(0, N, BLOCK):
         k1 = min(N, k0 + BLOCK)
-        frames = _chain(q[k0:k1], a, alpha, d, theta, is_revolute, X_base, modified, keep=True)
+        frames = _walk(q[k0:k1], a, alpha, d, theta, is_revolute, X_base, modified, True, T)
         if F is not None:
             # (n+1, 4 columns, 3 rows, B) component-major, then one transposing copy
             Fc = np.array(frames)
@@ -328,9 +454,11 @@ def fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_to
     return (X, J, F) if return_frames else (X, J)
 
 
-def jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None):
+def jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None,
+             T=None):
     """Geometric Jacobian ``(N, 6, n)`` in the base frame: ``[v; omega] = J @ qdot``."""
-    return fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool)[1]
+    return fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool,
+                       T=T)[1]
 
 
 def manipulability(J) -> np.ndarray:

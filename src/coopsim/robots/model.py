@@ -12,6 +12,20 @@ i turns about z of frame i. Row i of the table holds ``alpha_{i-1}, a_{i-1}``.
 
 For a revolute joint the table's ``theta`` is the joint's offset (the joint
 variable q is added to it); for a prismatic joint ``d`` is the offset.
+
+General chains
+--------------
+``chain`` (URDF arms, any joint placed by any fixed transform and moving about any
+axis): ``F_i = F_{i-1} @ Rz(q_i) @ T_i`` (revolute) or ``F_{i-1} @ Tz(q_i) @ T_i``
+(prismatic), with ``joint_T[i] = T_i`` a constant 4 x 4 transform. Joint i turns about
+z of frame i-1, as in standard DH (of which this is the generalisation: standard DH is
+``T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)``), so every consumer of joint frames
+(Jacobians, dynamics with link i's data in frame i, capsules from origin i-1 to origin
+i) treats both alike. Frame i sits on joint i+1's axis (z along it) and frame n is the
+tip link's frame; ``X_link[i]`` is the URDF link frame of joint i's child in frame i
+(see :mod:`coopsim.robots.chain`). For such models ``a``, ``alpha`` and ``theta`` are
+zeros and ``d`` holds the straight distance between consecutive frame origins (what
+link geometry and drawing use); the kinematics use ``joint_T`` only.
 """
 
 from __future__ import annotations
@@ -26,6 +40,7 @@ REVOLUTE = "revolute"
 PRISMATIC = "prismatic"
 STANDARD = "standard"
 MODIFIED = "modified"
+CHAIN = "chain"
 
 
 @dataclass(frozen=True, eq=False)
@@ -51,7 +66,13 @@ class RobotModel:
     viscous_friction, coulomb_friction : at the joint (N m s/rad, N m), 0 when not given
     X_base : ``(4, 4)`` DH frame 0 in the robot's base frame B
     X_tool : ``(4, 4)`` tool frame T in the last DH frame n
-    convention : ``"standard"`` or ``"modified"``
+    convention : ``"standard"``, ``"modified"`` or ``"chain"`` (general chain, URDF)
+    joint_T : ``(n, 4, 4)`` fixed joint placements of a ``chain`` model, else ``None``
+    X_link : ``(n, 4, 4)`` each joint's child link frame (URDF) in kernel frame i, or
+        ``None`` (DH models: the DH frames are the link frames)
+    link_names : names of the base link and of the n moving links (URDF), or ``()``
+    ik_solver : closed-form IK family chosen in the model file (``"opw"``, ``"ur"``,
+        ``"numeric"``) or ``""`` (detected from the chain's geometry)
     units : the model file's declared units (for reports)
     notes : free text about provenance (which values are assumed or estimated)
     tool_length : length of the tool/gripper drawn beyond the last frame (m)
@@ -86,6 +107,11 @@ class RobotModel:
     tool_length: float = 0.0
     tool_radius: float = 0.0
     source: str = ""
+    joint_T: np.ndarray | None = None
+    X_link: np.ndarray | None = None
+    link_names: tuple = ()
+    ik_solver: str = ""
+    extras: dict = field(default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -98,13 +124,25 @@ class RobotModel:
 
     @property
     def modified(self) -> bool:
+        """Joint i turns about z of frame i (modified DH), not of frame i-1 (standard DH
+        and general chains)."""
         return self.convention == MODIFIED
 
+    @property
+    def is_chain(self) -> bool:
+        """A general chain (``joint_T``), not a DH table."""
+        return self.joint_T is not None
+
     def dh_args(self) -> dict:
-        """Keyword arguments of the kinematics kernels (plain arrays, no model object)."""
-        return dict(a=self.a, alpha=self.alpha, d=self.d, theta=self.theta,
+        """Keyword arguments of the kinematics kernels (plain arrays, no model object);
+        a general chain adds ``T=joint_T``, which the kernels then use instead of the
+        DH table."""
+        args = dict(a=self.a, alpha=self.alpha, d=self.d, theta=self.theta,
                     is_revolute=self.is_revolute, X_base=self.X_base,
                     modified=self.modified)
+        if self.joint_T is not None:
+            args["T"] = self.joint_T
+        return args
 
     def within_limits(self, q, tol: float = 1e-9) -> np.ndarray:
         """``(N,)`` bool: all joints of each configuration inside their limits."""

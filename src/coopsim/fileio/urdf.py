@@ -1,0 +1,509 @@
+"""URDF (and xacro) robot descriptions -> :class:`coopsim.robots.model.RobotModel`.
+
+One serial chain of the URDF's link tree becomes a coopsim robot: from ``base_link``
+(default: the tree's root) to ``tip_link`` (default: the single leaf below the base; a
+tree that branches needs ``tip_link`` and says so). Revolute, continuous and prismatic
+joints move; fixed joints fold into the next joint's placement (or the tool); mimic,
+floating and planar joints on the chain are refused. ``<limit>`` gives the joint limits
+(position, ``velocity`` -> speed limit, ``effort`` -> torque/force limit), ``<inertial>``
+the link masses, centres of mass and inertias (moved into the kernels' frames, see
+:mod:`coopsim.robots.chain`; links fixed to a chain link are merged into it).
+
+Parsing: yourdfpy, chosen over urdf-parser-py because it is maintained, reads the same
+files without ROS, gives its own forward kinematics (the tests compare coopsim's against
+it) and loads meshes through trimesh (the viewer's link meshes). Its parser expects a
+well-formed file and raises bare exceptions on missing attributes, and it reads broken
+XML in a "recover" mode, so this module first checks the XML itself (lxml, with line
+numbers): every error is one :class:`InputError` naming the file, the line and the
+element (``link 'forearm'``, ``joint 'elbow'``).
+
+xacro files (``.xacro``, ``.urdf.xacro``) are expanded with xacrodoc (no ROS needed),
+an optional dependency: ``pip install 'coopsim[urdf]'``.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from coopsim.errors import InputError
+from coopsim.fileio.units import Units
+from coopsim.robots.chain import chain_transforms, combine_inertials, inertial_in_frame
+from coopsim.robots.model import CHAIN, PRISMATIC, REVOLUTE, RobotModel
+
+URDF_SUFFIXES = (".urdf", ".xacro")
+MOVING = {"revolute": REVOLUTE, "continuous": REVOLUTE, "prismatic": PRISMATIC}
+KNOWN_TYPES = set(MOVING) | {"fixed", "floating", "planar"}
+
+#: Limits given to a continuous joint (no limits in the file): a full turn each way, so
+#: that limit margins and the IK's choice of turn stay finite.
+CONTINUOUS_LIMIT = 2 * math.pi
+
+#: Capsule radius of a link whose URDF gives no collision or visual primitive (m).
+DEFAULT_LINK_RADIUS = 0.04
+
+#: Units of URDF models for reports: lengths in m, angles in degrees.
+URDF_UNITS = Units(length="m", angle="deg", mass="kg")
+
+
+def is_urdf_path(path) -> bool:
+    """True for a ``.urdf`` / ``.xacro`` file name."""
+    s = str(path).lower()
+    return s.endswith(URDF_SUFFIXES)
+
+
+class _Doc:
+    """The parsed XML with line numbers, for error messages."""
+
+    def __init__(self, name: str, root):
+        self.name = name
+        self.root = root
+
+    def error(self, message: str, element=None, what: str | None = None) -> InputError:
+        line = getattr(element, "sourceline", None) if element is not None else None
+        return InputError(message, what, self.name, line)
+
+
+def _label(el) -> str:
+    return f"{el.tag} {el.get('name')!r}" if el.get("name") is not None else el.tag
+
+
+def _numbers(doc, el, attr, count, owner, default=None):
+    raw = el.get(attr)
+    if raw is None:
+        if default is None:
+            raise doc.error(f"<{el.tag}> needs {attr}=\"...\"", el, _label(owner))
+        return np.asarray(default, dtype=float)
+    try:
+        vals = np.array([float(v) for v in raw.split()], dtype=float)
+    except ValueError:
+        raise doc.error(f"<{el.tag} {attr}=\"{raw}\">: not numbers", el, _label(owner)) from None
+    if vals.shape != (count,) or not np.all(np.isfinite(vals)):
+        raise doc.error(f"<{el.tag} {attr}=\"{raw}\">: expected {count} finite numbers", el,
+                        _label(owner))
+    return vals
+
+
+def _number(doc, el, attr, owner, default=None):
+    return float(_numbers(doc, el, attr, 1, owner, None if default is None else [default])[0])
+
+
+def _read_text(path: Path) -> str:
+    name = str(path)
+    if name.lower().endswith(".xacro"):
+        try:
+            from xacrodoc import XacroDoc
+        except ImportError:
+            raise InputError("a xacro file needs the xacrodoc package to expand it (no ROS "
+                             "needed): pip install 'coopsim[urdf]' or pip install xacrodoc; "
+                             "or expand it first with `xacro FILE > robot.urdf`",
+                             None, name) from None
+        try:
+            return XacroDoc.from_file(name).to_urdf_string()
+        except Exception as exc:  # xacrodoc raises many kinds; report the first line
+            msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise InputError(f"xacro expansion failed: {msg}", None, name) from None
+    try:
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the URDF file: {exc}", None, name) from None
+
+
+def _parse_xml(text: str, name: str):
+    from lxml import etree
+    parser = etree.XMLParser(remove_blank_text=True, resolve_entities=False, no_network=True,
+                             huge_tree=False)
+    try:
+        root = etree.parse(io.BytesIO(text.encode("utf-8")), parser).getroot()
+    except etree.XMLSyntaxError as exc:
+        line = exc.position[0] if getattr(exc, "position", None) else None
+        raise InputError(f"malformed XML: {exc.msg}", None, name, line) from None
+    if root.tag != "robot":
+        raise InputError(f"the root element is <{root.tag}>, not <robot>", None, name,
+                         root.sourceline)
+    return _Doc(name, root)
+
+
+def _check_elements(doc: _Doc):
+    """Every attribute the yourdfpy parser reads, checked with its line (see module)."""
+    links, joints = {}, {}
+    for el in doc.root.findall("link"):
+        nm = el.get("name")
+        if not nm:
+            raise doc.error("<link> without a name", el)
+        if nm in links:
+            raise doc.error(f"duplicate link name {nm!r} (first on line "
+                            f"{links[nm].sourceline})", el, _label(el))
+        links[nm] = el
+        for kind in ("visual", "collision"):
+            for g in el.findall(kind):
+                o = g.find("origin")
+                if o is not None:
+                    _numbers(doc, o, "xyz", 3, el, [0, 0, 0])
+                    _numbers(doc, o, "rpy", 3, el, [0, 0, 0])
+                geo = g.find("geometry")
+                if geo is None or len(geo) == 0:
+                    raise doc.error(f"<{kind}> without a <geometry> shape", g, _label(el))
+                shape = geo[0]
+                if shape.tag == "box":
+                    size = _numbers(doc, shape, "size", 3, el)
+                    if np.any(size < 0):
+                        raise doc.error("box size must be >= 0", shape, _label(el))
+                elif shape.tag in ("cylinder", "sphere"):
+                    if shape.tag == "cylinder" and _number(doc, shape, "length", el) < 0:
+                        raise doc.error("cylinder length must be >= 0", shape, _label(el))
+                    if _number(doc, shape, "radius", el) < 0:
+                        raise doc.error(f"{shape.tag} radius must be >= 0", shape, _label(el))
+                elif shape.tag == "mesh":
+                    if not shape.get("filename"):
+                        raise doc.error("<mesh> needs filename=\"...\"", shape, _label(el))
+                    if shape.get("scale") is not None:
+                        _numbers(doc, shape, "scale", 3, el)
+                else:
+                    raise doc.error(f"unknown geometry <{shape.tag}> (box, cylinder, sphere "
+                                    f"or mesh)", shape, _label(el))
+        inertial = el.find("inertial")
+        if inertial is not None:
+            o = inertial.find("origin")
+            if o is not None:
+                _numbers(doc, o, "xyz", 3, el, [0, 0, 0])
+                _numbers(doc, o, "rpy", 3, el, [0, 0, 0])
+            m = inertial.find("mass")
+            if m is None:
+                raise doc.error("<inertial> without <mass value=...>", inertial, _label(el))
+            mass = _number(doc, m, "value", el)
+            if mass < 0:
+                raise doc.error(f"negative mass {mass:g} kg", m, _label(el))
+            I = inertial.find("inertia")
+            if I is None:
+                raise doc.error("<inertial> without <inertia ixx= ... izz=>", inertial,
+                                _label(el))
+            vals = {k: _number(doc, I, k, el, 0.0 if k in ("ixy", "ixz", "iyz") else None)
+                    for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")}
+            M = np.array([[vals["ixx"], vals["ixy"], vals["ixz"]],
+                          [vals["ixy"], vals["iyy"], vals["iyz"]],
+                          [vals["ixz"], vals["iyz"], vals["izz"]]])
+            scale = max(1.0, float(np.abs(M).max()))
+            eig = np.linalg.eigvalsh(M)
+            if eig.min() < -1e-12 * scale:
+                raise doc.error(f"inertia is not positive semi-definite (eigenvalue "
+                                f"{eig.min():.3g})", I, _label(el))
+    for el in doc.root.findall("joint"):
+        nm = el.get("name")
+        if not nm:
+            raise doc.error("<joint> without a name", el)
+        if nm in joints:
+            raise doc.error(f"duplicate joint name {nm!r} (first on line "
+                            f"{joints[nm].sourceline})", el, _label(el))
+        joints[nm] = el
+        tp = el.get("type")
+        if tp not in KNOWN_TYPES:
+            raise doc.error(f"unknown joint type {tp!r} (revolute, continuous, prismatic, "
+                            f"fixed, floating or planar)", el, _label(el))
+        for end in ("parent", "child"):
+            e = el.find(end)
+            if e is None or not e.get("link"):
+                raise doc.error(f"<{end} link=\"...\"/> missing", el, _label(el))
+            if e.get("link") not in links:
+                raise doc.error(f"{end} link {e.get('link')!r} is not defined", e, _label(el))
+        o = el.find("origin")
+        if o is not None:
+            _numbers(doc, o, "xyz", 3, el, [0, 0, 0])
+            _numbers(doc, o, "rpy", 3, el, [0, 0, 0])
+        ax = el.find("axis")
+        if ax is not None:
+            v = _numbers(doc, ax, "xyz", 3, el, [1, 0, 0])
+            if np.linalg.norm(v) < 1e-9:
+                raise doc.error("joint axis is zero", ax, _label(el))
+        lim = el.find("limit")
+        if lim is not None:
+            for k in ("lower", "upper", "velocity", "effort"):
+                if lim.get(k) is not None:
+                    _number(doc, lim, k, el)
+            lo, hi = lim.get("lower"), lim.get("upper")
+            if tp in ("revolute", "prismatic") and lo is not None and hi is not None \
+                    and float(lo) >= float(hi):
+                raise doc.error(f"limits inverted or empty: lower {float(lo):g} >= upper "
+                                f"{float(hi):g}", lim, _label(el))
+            for k in ("velocity", "effort"):
+                if lim.get(k) is not None and float(lim.get(k)) < 0:
+                    raise doc.error(f"{k} limit {float(lim.get(k)):g} is negative", lim,
+                                    _label(el))
+        elif tp in ("revolute", "prismatic"):
+            raise doc.error(f"a {tp} joint needs <limit lower=\"...\" upper=\"...\" "
+                            f"velocity=\"...\" effort=\"...\"/>", el, _label(el))
+        mim = el.find("mimic")
+        if mim is not None:
+            if not mim.get("joint"):
+                raise doc.error("<mimic> needs joint=\"...\"", mim, _label(el))
+            for k in ("multiplier", "offset"):
+                if mim.get(k) is not None:
+                    _number(doc, mim, k, el)
+    if not links:
+        raise doc.error("the robot has no <link>", doc.root)
+    return links, joints
+
+
+def _tree(doc, links, joints):
+    """parent joint of each link, children of each link; loops and forests refused."""
+    parent_joint, children = {}, {nm: [] for nm in links}
+    for nm, el in joints.items():
+        child = el.find("child").get("link")
+        par = el.find("parent").get("link")
+        if child in parent_joint:
+            raise doc.error(f"link {child!r} has two parent joints ({parent_joint[child]!r} "
+                            f"and {nm!r}): a loop, which a URDF tree cannot have", el,
+                            _label(el))
+        if child == par:
+            raise doc.error(f"joint connects link {par!r} to itself (a loop)", el, _label(el))
+        parent_joint[child] = nm
+        children[par].append(nm)
+    roots = [nm for nm in links if nm not in parent_joint]
+    if not roots:
+        raise doc.error("every link has a parent joint: the joints form a loop", doc.root)
+    # a loop not reachable from the root: links never reached
+    seen, stack = set(), list(roots)
+    while stack:
+        ln = stack.pop()
+        seen.add(ln)
+        stack.extend(joints[j].find("child").get("link") for j in children[ln])
+    lost = [nm for nm in links if nm not in seen]
+    if lost:
+        raise doc.error(f"links {', '.join(map(repr, lost[:4]))} form a loop of joints "
+                        f"(not connected to the root {roots[0]!r})", links[lost[0]],
+                        _label(links[lost[0]]))
+    return parent_joint, children, roots
+
+
+def _child(joints, j):
+    return joints[j].find("child").get("link")
+
+
+def _pick_chain(doc, links, joints, parent_joint, children, roots, base_link, tip_link):
+    if base_link is None:
+        if len(roots) > 1:
+            raise doc.error(f"the file holds {len(roots)} separate trees (roots "
+                            f"{', '.join(map(repr, roots[:4]))}): give base_link", doc.root)
+        base_link = roots[0]
+    elif base_link not in links:
+        raise doc.error(f"base_link {base_link!r} is not a link of this robot (links: "
+                        f"{', '.join(list(links)[:8])}{' ...' if len(links) > 8 else ''})",
+                        doc.root)
+    if tip_link is None:
+        ln = base_link
+        while children[ln]:
+            if len(children[ln]) > 1:
+                leaves = []
+                stack = [base_link]
+                while stack:
+                    k = stack.pop()
+                    if not children[k]:
+                        leaves.append(k)
+                    stack.extend(_child(joints, j) for j in children[k])
+                raise doc.error(
+                    f"the robot branches at link {ln!r} (joints "
+                    f"{', '.join(map(repr, children[ln]))}): give tip_link, one of "
+                    f"{', '.join(map(repr, sorted(leaves)[:8]))} or a link before them",
+                    links[ln], _label(links[ln]))
+            ln = _child(joints, children[ln][0])
+        tip_link = ln
+    elif tip_link not in links:
+        raise doc.error(f"tip_link {tip_link!r} is not a link of this robot", doc.root)
+    path = []
+    ln = tip_link
+    while ln != base_link:
+        if ln not in parent_joint:
+            raise doc.error(f"tip_link {tip_link!r} is not below base_link {base_link!r}",
+                            links[tip_link], _label(links[tip_link]))
+        path.append(parent_joint[ln])
+        ln = joints[parent_joint[ln]].find("parent").get("link")
+    path.reverse()
+    return base_link, tip_link, path
+
+
+def _link_radius(link, X_FL=None) -> float | None:
+    """A capsule radius from a link's collision (or else visual) primitives."""
+    best = None
+    for kind in ("collision", "visual"):
+        for g in link.findall(kind):
+            shape = g.find("geometry")[0]
+            if shape.tag in ("cylinder", "sphere"):
+                r = float(shape.get("radius"))
+            elif shape.tag == "box":
+                s = sorted(float(v) for v in shape.get("size").split())
+                r = 0.5 * math.hypot(s[0], s[1])
+            else:
+                continue
+            best = r if best is None else max(best, r)
+        if best is not None:
+            return best
+    return None
+
+
+def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
+              package_dirs=None, name: str | None = None) -> RobotModel:
+    """A coopsim robot from one chain of a URDF (or xacro) file.
+
+    Parameters
+    ----------
+    path : str or Path
+    base_link, tip_link : str, optional
+        The chain's ends (defaults: the root link; the single leaf below the base).
+    package_dirs : list of paths, optional
+        Folders that hold ``package://NAME/...`` resources (meshes), kept with the model
+        for drawing (kinematics and dynamics never need meshes).
+    name : str, optional
+        The model's name (default: the URDF's robot name).
+
+    Returns
+    -------
+    RobotModel
+        ``convention="chain"``; ``joint_names`` are the chain's moving joints from base to
+        tip (the order of ``q``); ``forward_kinematics(model, q)`` is the tip link's frame
+        in the base link's frame.
+    """
+    path = Path(path)
+    src_name = str(path)
+    text = _read_text(path)
+    doc = _parse_xml(text, src_name)
+    links, joints = _check_elements(doc)
+    parent_joint, children, roots = _tree(doc, links, joints)
+    base_link, tip_link, path_joints = _pick_chain(doc, links, joints, parent_joint,
+                                                   children, roots, base_link, tip_link)
+    try:
+        import yourdfpy
+    except ImportError:  # pragma: no cover - a dependency of the package
+        raise InputError("reading URDF files needs the yourdfpy package: pip install yourdfpy",
+                         None, src_name) from None
+    try:
+        robot = yourdfpy.URDF.load(io.StringIO(text), build_scene_graph=False,
+                                   load_meshes=False).robot
+    except Exception as exc:  # checked above; anything left is the parser's own complaint
+        raise InputError(f"URDF parser: {exc}", None, src_name) from None
+    jmap = {j.name: j for j in robot.joints}
+    lmap = {ln.name: ln for ln in robot.links}
+
+    # --- moving joints, fixed ones folded in ---------------------------------------------
+    origins, axes, names, types, moving_links = [], [], [], [], []
+    q_min, q_max, qd_max, tau_max, damping, friction = [], [], [], [], [], []
+    pending = np.eye(4)
+    for jn in path_joints:
+        j = jmap[jn]
+        el = joints[jn]
+        O = np.eye(4) if j.origin is None else np.asarray(j.origin, dtype=float)
+        if j.type == "fixed":
+            pending = pending @ O
+            continue
+        if j.type in ("floating", "planar"):
+            raise doc.error(f"a {j.type} joint on the chain from {base_link!r} to "
+                            f"{tip_link!r}: coopsim arms have revolute, continuous, prismatic "
+                            f"and fixed joints only", el, _label(el))
+        if j.mimic is not None:
+            raise doc.error(f"mimic joint (follows {j.mimic.joint!r}) on the chain: coopsim "
+                            f"moves every chain joint on its own; make it a separate joint or "
+                            f"end the chain before it (tip_link)", el.find("mimic"), _label(el))
+        ax = np.array([1.0, 0.0, 0.0]) if j.axis is None else np.asarray(j.axis, dtype=float)
+        origins.append(pending @ O)
+        pending = np.eye(4)
+        axes.append(ax / np.linalg.norm(ax))
+        names.append(jn)
+        types.append(MOVING[j.type])
+        moving_links.append(j.child)
+        lim = j.limit
+        if j.type == "continuous":
+            lo, hi = -CONTINUOUS_LIMIT, CONTINUOUS_LIMIT
+        else:
+            lo = lim.lower if lim.lower is not None else 0.0
+            hi = lim.upper if lim.upper is not None else 0.0
+            if not lo < hi:
+                raise doc.error(f"limits inverted or empty: lower {lo:g} >= upper {hi:g}",
+                                el.find("limit"), _label(el))
+        q_min.append(lo)
+        q_max.append(hi)
+        v = None if lim is None else lim.velocity
+        e = None if lim is None else lim.effort
+        qd_max.append(v if v is not None and v > 0 else np.inf)
+        tau_max.append(e if e is not None and e > 0 else np.inf)
+        dyn = j.dynamics
+        damping.append(float(dyn.damping or 0.0) if dyn is not None else 0.0)
+        friction.append(float(dyn.friction or 0.0) if dyn is not None else 0.0)
+    n = len(names)
+    if n == 0:
+        raise doc.error(f"no moving joint between {base_link!r} and {tip_link!r}", doc.root)
+    joint_T, X_base, X_link = chain_transforms(np.array(origins), np.array(axes), pending)
+
+    # --- inertial data: each moving link with the links fixed to it --------------------
+    on_chain = set(path_joints)
+    skipped = []
+    mass, com, inertia, radius = np.zeros(n), np.zeros((n, 3)), np.zeros((n, 3, 3)), []
+
+    def rigid_links(start):
+        """(link name, its frame in the start link's frame) for links fixed to start."""
+        out, stack = [], [(start, np.eye(4))]
+        while stack:
+            ln, X = stack.pop()
+            out.append((ln, X))
+            for jn in children[ln]:
+                j = jmap[jn]
+                O = np.eye(4) if j.origin is None else np.asarray(j.origin, dtype=float)
+                if j.type == "fixed":
+                    stack.append((j.child, X @ O))
+                elif jn not in on_chain:
+                    skipped.append(j.child)
+        return out
+
+    for i, ln in enumerate(moving_links):
+        items = []
+        r_best = None
+        for lk, X_start_lk in rigid_links(ln):
+            link = lmap[lk]
+            r = _link_radius(links[lk])
+            if r is not None:
+                r_best = r if r_best is None else max(r_best, r)
+            if link.inertial is None or (not link.inertial.mass and not np.any(
+                    link.inertial.inertia)):
+                continue
+            X_LC = np.eye(4) if link.inertial.origin is None else link.inertial.origin
+            items.append(inertial_in_frame(X_link[i] @ X_start_lk, link.inertial.mass or 0.0,
+                                           X_LC, link.inertial.inertia))
+        if items:
+            mass[i], com[i], inertia[i] = combine_inertials(items)
+        radius.append(DEFAULT_LINK_RADIUS if r_best is None else r_best)
+    # link i's capsule runs from frame i-1 to frame i (joint i to joint i+1, the last to
+    # the tip)
+    seg = np.linalg.norm(joint_T[:, :3, 3], axis=1)
+    notes = [f"URDF {path.name}: chain {base_link} -> {tip_link} ({n} moving joints"
+             f"{', fixed joints folded in' if len(path_joints) > n else ''})."]
+    skipped = [s for s in skipped if s not in moving_links]
+    if skipped:
+        notes.append(f"Links off the chain, not in the dynamics: {', '.join(sorted(set(skipped)))}.")
+    extras = {"urdf_path": str(path.resolve()), "urdf_text": text,
+              "origins": np.array(origins), "axes": np.array(axes), "X_tip": pending,
+              "base_link": base_link, "tip_link": tip_link, "chain_joints": tuple(path_joints),
+              "package_dirs": tuple(str(p) for p in (package_dirs or ()))}
+    return RobotModel(
+        name=name or robot.name or path.stem, joint_names=tuple(names),
+        joint_types=tuple(types), a=np.zeros(n), alpha=np.zeros(n), d=seg,
+        theta=np.zeros(n), q_min=np.array(q_min, float), q_max=np.array(q_max, float),
+        qd_max=np.array(qd_max, float), tau_max=np.array(tau_max, float),
+        link_mass=mass, link_com=com, link_inertia=inertia,
+        link_radius=np.array(radius, float), gear_ratio=np.ones(n),
+        encoder_counts=np.ones(n), motor_inertia=np.zeros(n),
+        viscous_friction=np.array(damping, float), coulomb_friction=np.array(friction, float),
+        X_base=X_base, X_tool=np.eye(4), convention=CHAIN, units=URDF_UNITS,
+        notes=" ".join(notes), source=src_name, joint_T=joint_T, X_link=X_link,
+        link_names=(base_link, *moving_links), extras=extras)
+
+
+def package_search_dirs(urdf_path, package_dirs=None) -> list[Path]:
+    """Folders searched for ``package://NAME/...``: ``package_dirs``, then
+    ``ROS_PACKAGE_PATH``, then the URDF's parent folders."""
+    out = [Path(p) for p in (package_dirs or ())]
+    out += [Path(p) for p in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if p]
+    p = Path(urdf_path).resolve().parent
+    out += [p, *p.parents]
+    return out

@@ -1,0 +1,110 @@
+"""Writing URDF: a DH model as a URDF robot (same tool poses, same inertial data).
+
+:func:`model_urdf` turns a coopsim DH model (standard or modified) into URDF text whose
+tip link is the model's tool frame: ``forward_kinematics`` of the DH model and of the
+URDF loaded back give the same poses (the tests check this for the Rhino and the PUMA).
+Link i's URDF frame is DH frame i-1 turned by q_i (standard DH) or DH frame i without
+its ``Tz(d_i)`` (modified DH); see :func:`coopsim.robots.chain.dh_joint_origins`.
+"""
+
+from __future__ import annotations
+
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from coopsim.robots.chain import dh_joint_origins, matrix_rpy
+
+
+def _f(v) -> str:
+    """A number written so that it reads back to the same double."""
+    v = float(v)
+    return "0" if v == 0.0 else repr(v)
+
+
+def _vec(v) -> str:
+    return " ".join(_f(x) for x in v)
+
+
+def origin_xml(X, indent="    ") -> str:
+    """``<origin xyz rpy>`` of a 4 x 4 transform."""
+    X = np.asarray(X, dtype=float)
+    return f'{indent}<origin xyz="{_vec(X[:3, 3])}" rpy="{_vec(matrix_rpy(X[:3, :3]))}"/>\n'
+
+
+def inertial_xml(mass, X_LC, inertia, indent="    ") -> str:
+    I = np.asarray(inertia, dtype=float)
+    return (f"{indent}<inertial>\n" + origin_xml(X_LC, indent + "  ")
+            + f'{indent}  <mass value="{_f(mass)}"/>\n'
+            + f'{indent}  <inertia ixx="{_f(I[0, 0])}" ixy="{_f(I[0, 1])}" '
+              f'ixz="{_f(I[0, 2])}" iyy="{_f(I[1, 1])}" iyz="{_f(I[1, 2])}" '
+              f'izz="{_f(I[2, 2])}"/>\n'
+            + f"{indent}</inertial>\n")
+
+
+def _safe(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "_-" else "_" for c in name)
+
+
+def model_urdf(model, robot_name: str | None = None, prefix: str = "") -> str:
+    """URDF text of a DH ``model``: links ``base``, ``link1`` .. ``linkN``, ``tool``.
+
+    Joint names are the model's; limits (position, velocity, effort) and link inertial
+    data are written; each link gets a cylinder of its radius as visual and collision
+    geometry along the segment to the next joint.
+    """
+    if model.is_chain:
+        raise ValueError("model_urdf writes DH models; a URDF model is its own file")
+    origins, axes, X_tip, in_link = dh_joint_origins(model)
+    p = prefix
+    links = [f"{p}base"] + [f"{p}link{i + 1}" for i in range(model.n)] + [f"{p}tool"]
+    out = [f'<?xml version="1.0"?>\n<robot name={quoteattr(robot_name or _safe(model.name))}>\n']
+    for k, ln in enumerate(links):
+        body = ""
+        if 1 <= k <= model.n:
+            i = k - 1
+            X_LC = in_link[i].copy()
+            X_LC[:3, 3] = in_link[i][:3, :3] @ model.link_com[i] + in_link[i][:3, 3]
+            if model.link_mass[i] > 0 or np.any(model.link_inertia[i]):
+                body += inertial_xml(model.link_mass[i], X_LC, model.link_inertia[i])
+            # the segment to the next joint (or tool), a cylinder along it
+            nxt = origins[i + 1] if i + 1 < model.n else X_tip
+            seg = nxt[:3, 3]
+            L = float(np.linalg.norm(seg))
+            r = float(model.link_radius[i])
+            if L > 1e-9 and r > 0:
+                z = seg / L
+                ref = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+                x = np.cross(ref, z)
+                x /= np.linalg.norm(x)
+                X = np.eye(4)
+                X[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+                X[:3, 3] = seg / 2
+                geo = f'        <cylinder radius="{_f(r)}" length="{_f(L)}"/>\n'
+                for kind in ("visual", "collision"):
+                    body += (f"    <{kind}>\n" + origin_xml(X, "      ")
+                             + f"      <geometry>\n{geo}      </geometry>\n    </{kind}>\n")
+        out.append(f"  <link name={quoteattr(ln)}>\n{body}  </link>\n" if body
+                   else f"  <link name={quoteattr(ln)}/>\n")
+    rev = model.is_revolute
+    for i in range(model.n):
+        tp = "revolute" if rev[i] else "prismatic"
+        vel = model.qd_max[i] if np.isfinite(model.qd_max[i]) else 0.0
+        eff = model.tau_max[i] if np.isfinite(model.tau_max[i]) else 0.0
+        out.append(f"  <joint name={quoteattr(p + model.joint_names[i])} type=\"{tp}\">\n"
+                   f"    <parent link={quoteattr(links[i])}/>\n"
+                   f"    <child link={quoteattr(links[i + 1])}/>\n"
+                   + origin_xml(origins[i])
+                   + f'    <axis xyz="{_vec(axes[i])}"/>\n'
+                   f'    <limit lower="{_f(model.q_min[i])}" upper="{_f(model.q_max[i])}" '
+                   f'velocity="{_f(vel)}" effort="{_f(eff)}"/>\n'
+                   + (f'    <dynamics damping="{_f(model.viscous_friction[i])}" '
+                      f'friction="{_f(model.coulomb_friction[i])}"/>\n'
+                      if model.viscous_friction[i] or model.coulomb_friction[i] else "")
+                   + "  </joint>\n")
+    out.append(f"  <joint name={quoteattr(p + 'tool_joint')} type=\"fixed\">\n"
+               f"    <parent link={quoteattr(links[model.n])}/>\n"
+               f"    <child link={quoteattr(links[-1])}/>\n" + origin_xml(X_tip)
+               + "  </joint>\n")
+    out.append("</robot>\n")
+    return "".join(out)
