@@ -10,6 +10,7 @@ Layers (see docs/architecture.md):
 - :mod:`coopsim.dynamics` - object load sharing, inverse dynamics, drive signals
 - :mod:`coopsim.fileio` - units, YAML schemas, exports
 - :mod:`coopsim.viz` - 3D viewer and plots
+- :mod:`coopsim.layout` - layout search on Dask (``coopsim search``)
 - :mod:`coopsim.cli` - the ``coopsim`` command
 """
 
@@ -23,6 +24,9 @@ from coopsim.fileio.model_file import load_model  # noqa: E402,F401
 from coopsim.fileio.task_file import load_task, load_task_text  # noqa: E402,F401
 from coopsim.outputs import write_outputs  # noqa: E402,F401
 from coopsim.planning.planner import plan_task  # noqa: E402,F401
+from coopsim.layout.engine import search  # noqa: E402,F401
+from coopsim.layout.outputs import write_search_outputs  # noqa: E402,F401
 
 __all__ = ["CoopsimError", "InputError", "load_plan_json", "write_exports", "write_outputs", "load_model",
-           "load_task", "load_task_text", "plan_task", "__version__"]
+           "load_task", "load_task_text", "plan_task", "search", "write_search_outputs",
+           "__version__"]

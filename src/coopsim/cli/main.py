@@ -6,8 +6,10 @@
     coopsim demo [-o DIR]       the paper's Example 1 into ./coopsim-demo/
     coopsim info MODEL          a robot model's tables (a shipped name, YAML or URDF file)
     coopsim view PLAN.json      write a 3D viewer from a saved plan
+    coopsim search FILE --vary VAR=LO:HI[:STEP] ... [-o DIR]
+                                search layout offsets on Dask (docs/search.md)
 
-Exit status: 0 feasible, 1 planned but infeasible, 2 bad input (or an output that
+Exit status: 0 feasible (search: a feasible candidate found), 1 planned but infeasible, 2 bad input (or an output that
 cannot be written), 3 an internal error (a bug; COOPSIM_DEBUG=1 shows the traceback).
 """
 
@@ -71,6 +73,8 @@ def _parser() -> argparse.ArgumentParser:
         s.add_argument("--no-interference", action="store_true", help="skip interference")
         s.add_argument("--no-dynamics", action="store_true", help="skip dynamics")
         s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    from coopsim.cli.search import add_parser as add_search_parser
+    add_search_parser(sub, _non_negative)
     s = sub.add_parser("demo", help="the paper's Example 1, end to end")
     s.add_argument("-o", "--out", default="coopsim-demo")
     s.add_argument("-q", "--quiet", action="store_true")
@@ -205,6 +209,9 @@ def main(argv=None) -> int:
             return cmd_info(args, console)
         if args.cmd == "view":
             return cmd_view(args, console)
+        if args.cmd == "search":
+            from coopsim.cli.search import cmd_search
+            return cmd_search(args, console, err)
     except InputError as exc:
         err.print(f"coopsim: error: {exc}", markup=False, highlight=False, soft_wrap=True)
         return EXIT_BAD_INPUT

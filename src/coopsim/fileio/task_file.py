@@ -265,7 +265,22 @@ def _joint_vector(value, model, units, src, path) -> np.ndarray:
     return v * fac
 
 
-def workcell_from_data(data, src: Source, units: Units, path: str = "workcell") -> Workcell:
+def model_key(model: str, base_link=None, tip_link=None, package_dirs=None) -> tuple:
+    """What identifies a robot entry's model: the model as written, the URDF chain's
+    ends and package folders (see :func:`workcell_from_data`'s ``models``)."""
+    return (model, base_link, tip_link,
+            None if package_dirs is None else tuple(str(p) for p in package_dirs))
+
+
+def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
+                       models: dict | None = None) -> Workcell:
+    """The workcell of ``data`` (SI units).
+
+    ``models`` maps :func:`model_key` of a robot entry (its ``model`` as written, and
+    for URDF models the chain's ends and package folders) to an already loaded
+    :class:`~coopsim.robots.model.RobotModel`, used instead of loading it again (a
+    layout search rebuilds the same workcell thousands of times).
+    """
     if not isinstance(data, dict):
         raise src.error("expected a mapping with robots and object", path)
     try:
@@ -284,9 +299,11 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell") 
             raise src.error(f"duplicate robot name {r.name!r}", join(p, "name"))
         names.add(r.name)
         try:
-            model = load_model(r.model, r.base_link, r.tip_link,
-                               r.package_dirs if r.package_dirs is not None else w.package_dirs,
-                               base_dir=src.base_dir)
+            pkg = r.package_dirs if r.package_dirs is not None else w.package_dirs
+            key = model_key(r.model, r.base_link, r.tip_link, pkg)
+            model = (models[key] if models is not None and key in models
+                     else load_model(r.model, r.base_link, r.tip_link, pkg,
+                                     base_dir=src.base_dir))
         except InputError as exc:
             if exc.source is None:
                 raise src.error(exc.message, join(p, "model")) from None
@@ -527,7 +544,14 @@ def _check_sample_count(phases: list[Phase], path_duration: float, rate: float,
                         f"{n:.3g} samples, more than the limit of {MAX_SAMPLES}", "rate")
 
 
-def task_from_data(data, src: Source) -> Task:
+def task_from_data(data, src: Source, models: dict | None = None,
+                   workcell_doc: tuple | None = None) -> Task:
+    """The :class:`Task` of parsed task-file ``data`` (SI units).
+
+    ``models``: see :func:`workcell_from_data`. ``workcell_doc`` is ``(data, source,
+    path)`` of a separate workcell file already read (:func:`read_workcell_file`), used
+    instead of reading the file ``workcell:`` names.
+    """
     if not isinstance(data, dict):
         raise src.error("a task file must be a mapping with units, workcell and phases", "")
     try:
@@ -539,12 +563,9 @@ def task_from_data(data, src: Source) -> Task:
     wsrc = src
     wpath = "workcell"
     if isinstance(wdata, str):  # a separate workcell file
-        wpath_file = (src.base_dir / wdata) if src.base_dir else Path(wdata)
-        wdata, wsrc = load_yaml(wpath_file)
-        wpath = ""
-        if isinstance(wdata, dict) and "workcell" in wdata:
-            wdata, wpath = wdata["workcell"], "workcell"
-    wc = workcell_from_data(wdata, wsrc, units, wpath)
+        wdata, wsrc, wpath = (workcell_doc if workcell_doc is not None
+                              else read_workcell_file(wdata, src))
+    wc = workcell_from_data(wdata, wsrc, units, wpath, models)
     rate = _finite(t.rate, src, "rate", positive=True)
     if rate > MAX_RATE:
         raise src.error(f"rate {rate:g} samples/s is above the limit of {MAX_RATE:g}", "rate")
@@ -578,6 +599,16 @@ def task_from_data(data, src: Source) -> Task:
         raise src.error(f"speed_fraction must be within (0, 1], got {sf}", "speed_fraction")
     return Task(t.name or Path(src.name).stem, wc, phases, rate, leader, sf,
                 _finite(t.manipulability_min, src, "manipulability_min", nonneg=True), src.name)
+
+
+def read_workcell_file(name: str, src: Source) -> tuple:
+    """``(data, source, path)`` of the workcell file ``name`` given in the task file
+    ``src``: ``data`` is the workcell mapping, ``path`` its field path in that file
+    (``"workcell"`` when the file wraps it in a ``workcell:`` key, else ``""``)."""
+    wdata, wsrc = load_yaml((src.base_dir / name) if src.base_dir else Path(name))
+    if isinstance(wdata, dict) and "workcell" in wdata:
+        return wdata["workcell"], wsrc, "workcell"
+    return wdata, wsrc, ""
 
 
 def load_task(path) -> Task:
