@@ -259,3 +259,18 @@ def test_growth_target_flags_superlinear_cost():
     # too short a largest run (a quick run) is not judged
     short = bp.growth_target("t", lin, "samples", min_total=100.0)
     assert short.met is None and "not judged" in short.measured
+
+
+def test_search_benchmark_in_process_part_runs():
+    """The search benchmark's single-core part on two candidates (its Dask parts are the
+    search itself, tested in tests/layout)."""
+    import bench_search
+    from coopsim.layout.template import load_template
+    from coopsim.layout.variables import grid, parse_vary
+    t = load_template(bench_search.EXAMPLE)
+    vs = parse_vary(bench_search.QUICK_GRID, t.robot_names)
+    X = grid(vs)
+    assert len(X) == 4 * 4 * 3
+    rate, t_load, t_plan = bench_search.in_process(vs, t, X[:2], repeats=1)
+    assert rate > 0 and 0 < t_load and 0 < t_plan
+    assert "bench_search" in run_all.OTHER_SCRIPTS

@@ -1,0 +1,122 @@
+"""Benchmark: layout search throughput on the paper's Example 1 at the screening rate.
+
+Run: ``python benchmarks/bench_search.py [--quick]``. Measures candidates screened per
+second (10 samples/s, every check on: reach, limits, interference, torques):
+
+1. one core, in this process (``layout.evaluate.evaluate_batch``, no Dask), with the
+   time split into loading the candidate's task and planning it;
+2. a local Dask cluster of one worker process (``coopsim.search``), screening only;
+3. a local Dask cluster with one worker per core;
+4. the whole search of a 1,000-candidate grid on all cores, wall time from the call to
+   the result (cluster start, screening, the exact re-plan of the best at the file's
+   100 samples/s).
+
+Targets (issue 17): at least 20 candidates per second per core; the 1,000-candidate
+grid in under a minute on a 2-core machine.
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper_example1.yaml"
+#: a 10 x 10 x 10 grid around the file's layout (most candidates are infeasible, as in a
+#: real search: the feasible region of Example 1 is small)
+GRID = ["robot1.base.x=-4.5:4.5:1", "object.y=-4.5:4.5:1", "object.z=-0.9:0.9:0.2"]
+QUICK_GRID = ["robot1.base.x=-1.5:1.5:1", "object.y=-1.5:1.5:1", "object.z=-0.2:0.2:0.2"]
+SCREEN_RATE = 10.0
+
+
+def in_process(variables, template, X, repeats=3):
+    """Candidates per second on one core, no Dask: (rate, load s, plan s) per candidate."""
+    from coopsim.layout.evaluate import Settings, evaluate_batch
+    from coopsim.layout.template import candidate_task
+    from coopsim.planning.planner import plan_task
+
+    settings = Settings()
+    evaluate_batch(template, variables, X[:2], SCREEN_RATE, settings, 0, "grid")   # warm-up
+    rates = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        evaluate_batch(template, variables, X, SCREEN_RATE, settings, 0, "grid")
+        rates.append(len(X) / (time.perf_counter() - t0))
+    t_load, t_plan = [], []
+    for x in X[: min(len(X), 40)]:
+        t0 = time.perf_counter()
+        task = candidate_task(template, variables, x, SCREEN_RATE)
+        t1 = time.perf_counter()
+        plan_task(task)
+        t2 = time.perf_counter()
+        t_load.append(t1 - t0)
+        t_plan.append(t2 - t1)
+    return statistics.median(rates), statistics.median(t_load), statistics.median(t_plan)
+
+
+def on_dask(template, variables, workers):
+    """Screening throughput on a local cluster of ``workers`` processes (candidates/s
+    from the first to the last screened row) and the whole search's wall time."""
+    from coopsim.layout import search
+
+    stamps = []
+
+    def progress(done, total, feasible, best, stage):
+        if stage == "screen":
+            stamps.append((time.perf_counter(), done))
+    t0 = time.perf_counter()
+    res = search(template, variables, workers=workers, progress=progress, exact=1)
+    wall = time.perf_counter() - t0
+    (ta, na), (tb, nb) = stamps[0], stamps[-1]
+    # from the first batch back to its start: the first batch's rows took as long per
+    # row as the rest, on average
+    rate = (nb - na) / (tb - ta) if tb > ta else float("nan")
+    return rate, wall, res
+
+
+def main(quick: bool = False) -> dict:
+    from coopsim.layout.template import load_template
+    from coopsim.layout.variables import grid, parse_vary
+
+    template = load_template(EXAMPLE)
+    variables = parse_vary(QUICK_GRID if quick else GRID, template.robot_names)
+    X = grid(variables)
+    cores = os.cpu_count() or 1
+    out = {}
+    print(f"Example 1 ({template.task.rate:g} samples/s in the file), candidates screened at "
+          f"{SCREEN_RATE:g} samples/s with interference and dynamics; grid "
+          f"{' x '.join(str(v.grid_count()) for v in variables)} = {len(X)} candidates; "
+          f"{cores} cores")
+    sub = X[: 20 if quick else 100]
+    r1, tl, tp = in_process(variables, template, sub, repeats=1 if quick else 3)
+    out["one_core_in_process"] = r1
+    print(f"  one core, in process (no Dask)        {r1:7.1f} candidates/s "
+          f"(load {tl * 1e3:.1f} ms + plan {tp * 1e3:.1f} ms per candidate)")
+    r_one, wall_one, _ = on_dask(template, variables if quick else
+                                 parse_vary(QUICK_GRID, template.robot_names), 1)
+    out["one_worker"] = r_one
+    print(f"  Dask, 1 worker process                {r_one:7.1f} candidates/s")
+    r_all, wall_all, res = on_dask(template, variables, cores)
+    out["all_workers"] = r_all
+    out["grid_wall_s"] = wall_all
+    n_feas = sum(r["feasible"] for r in res.rows)
+    print(f"  Dask, {cores} worker processes             {r_all:7.1f} candidates/s "
+          f"({r_all / cores:.1f} per core)")
+    print(f"  whole search of {len(X)} candidates on {cores} workers: {wall_all:.1f} s "
+          f"(cluster start, screen, exact re-plan; {n_feas} feasible, best "
+          f"{np.round(res.best['values'], 3).tolist() if res.best else None})")
+    per_core = r_one
+    print(f"  target >= 20 candidates/s per core: {'met' if per_core >= 20 else 'NOT met'} "
+          f"({per_core:.1f} on one worker)")
+    if not quick:
+        print(f"  target 1,000-candidate grid < 60 s on this machine: "
+              f"{'met' if wall_all < 60 else 'NOT met'} ({wall_all:.1f} s)")
+    return out
+
+
+if __name__ == "__main__":
+    import sys
+    main(quick="--quick" in sys.argv)
