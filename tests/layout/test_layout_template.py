@@ -121,4 +121,5 @@ def test_rate_override_and_models_loaded_once():
     vs = parse_vary(["object.x=0:1:1"], t.robot_names)
     task = candidate_task(t, vs, [0.0], rate=10)
     assert task.rate == 10.0
-    assert task.workcell.robots[0].model is t.models["rhino_xr3"]
+    assert task.workcell.robots[0].model is t.models[("rhino_xr3", None, None, None)]
+    assert task.workcell.robots[0].model is task.workcell.robots[1].model
