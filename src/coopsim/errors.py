@@ -7,6 +7,25 @@ the field path and what was wrong, so that the CLI can print it as is and exit 2
 
 from __future__ import annotations
 
+#: Longest part (file name, field path, message) an error prints; longer ones are cut.
+MAX_PART = 240
+
+
+def printable(text, limit: int | None = MAX_PART) -> str:
+    """``text`` safe to print on a terminal, on one line.
+
+    Control characters (newlines, tabs, ANSI/OSC escape sequences, C1 controls, DEL) are
+    written as Python escapes (``\\n``, ``\\x1b``), so no input can move the cursor,
+    recolour the terminal or split a message; text longer than ``limit`` characters is
+    cut, saying how much was left out.
+    """
+    text = str(text)
+    if limit is not None and len(text) > limit:
+        text = f"{text[:limit]}... ({len(text) - limit} more characters)"
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
 
 class CoopsimError(Exception):
     """Base class of coopsim's own errors."""
@@ -38,10 +57,12 @@ class InputError(CoopsimError, ValueError):
     def _format(self) -> str:
         where = []
         if self.source:
-            where.append(f"{self.source}:{self.line}" if self.line else str(self.source))
+            src = printable(self.source)
+            where.append(f"{src}:{self.line}" if self.line else src)
         if self.field:
-            where.append(self.field)
-        text = " ".join(self.message.split())  # always one line
+            where.append(printable(self.field))
+        # always one line, and nothing a terminal would act on
+        text = printable(" ".join(str(self.message).split()), 4 * MAX_PART)
         return f"{': '.join(where)}: {text}" if where else text
 
     def with_context(self, field: str | None = None, source: str | None = None,

@@ -146,7 +146,8 @@ def test_names_with_rich_markup_are_printed_literally():
     from coopsim.planning.planner import plan_task
     ex = Path(__file__).resolve().parents[2] / "examples"
     src = (ex / "paper_example1.yaml").read_text().replace("rate: 100", "rate: 20")
-    src = src.replace("name: robot1", "name: '[red]arm[/red]'")
+    # robot names may not hold "[" (they prefix column names); a task name may
+    src = src.replace("name: Paper example 1", "name: Paper [red]arm[/red] example 1")
     plan = plan_task(load_task_text(src, "t.yaml", base_dir=ex), dynamics=False)
     buf = io.StringIO()
     print_report(plan, Console(file=buf, width=250))

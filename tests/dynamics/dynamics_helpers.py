@@ -27,7 +27,7 @@ joints:
   - name: shoulder
     dh: {theta: 0, d: 0, a: 0.8, alpha: 0}
     limits: {min: -3.2, max: 3.2}
-    link: {mass: 3.0, com: [-0.4, 0, 0], inertia: [0.01, 0.2, 0.16, 0, 0, 0]}
+    link: {mass: 3.0, com: [-0.4, 0, 0], inertia: [0.01, 0.16, 0.16, 0, 0, 0]}
   - name: elbow
     dh: {theta: 0, d: 0, a: 0.6, alpha: 0}
     limits: {min: -3.2, max: 3.2}

@@ -253,7 +253,7 @@ workcell:
     shape: box
     size: [0.03, 0.30, 0.03]
     mass: 0.5
-    inertia: [0.00379, 0.00379, 0.000075, 0.0001, 0, 0]
+    inertia: [0.00379, 0.00379, 0.0003, 0.0001, 0, 0]
     com: [0, 0.01, 0]
     pose: {position: [0.65, -0.06, 0.07]}
   obstacles:
@@ -287,7 +287,7 @@ workcell:
     shape: box
     size: [30, 300, 30]
     mass: 500
-    inertia: [3.79e6, 3.79e6, 75000, 100000, 0, 0]
+    inertia: [3.79e6, 3.79e6, 300000, 100000, 0, 0]
     com: [0, 10, 0]
     pose: {position: [650, -60, 70]}
   obstacles:
@@ -340,7 +340,7 @@ def test_si_values_by_hand():
     np.testing.assert_allclose(n["q_home"], np.pi / 180 * np.array([90, -60, 60, 0, 0]))
     np.testing.assert_array_equal(n["q_start"], n["q_home"])        # start defaults to home
     np.testing.assert_allclose(n["inertia"], [[0.00379, 0.0001, 0], [0.0001, 0.00379, 0],
-                                              [0, 0, 0.000075]])
+                                              [0, 0, 0.0003]])
     assert n["mass"] == pytest.approx(0.5)
     np.testing.assert_allclose(n["half"], [0.05, 0.1, 0.1])
     # translate is relative to the start pose; rotate turns about x through the origin

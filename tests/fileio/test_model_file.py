@@ -60,7 +60,7 @@ def test_small_file_converted(tmp_path):
     ("    limits: {min: -90, max: 90}\n", "",
      r"arm\.yaml:4: joints\[0\]\.limits: missing required field"),
     ("name: two link\n", "",
-     r"arm\.yaml: name: missing required field"),
+     r"arm\.yaml:1: name: missing required field"),
     ("limits: {min: -120, max: 120}", "limits: {min: 120, max: 120}",
      r"arm\.yaml:10: joints\[1\]\.limits: limits\.min \(120\.0\) must be below limits\.max"),
     ("mass: 500", "mass: -5",
@@ -68,9 +68,44 @@ def test_small_file_converted(tmp_path):
     ("inertia: [1, 2, 3, 0, 0, 0]", "inertia: [1, 1, 1, 5, 0, 0]",
      r"arm\.yaml:7: joints\[0\]\.link\.inertia: inertia tensor is not positive semi-definite"),
     ("units: {length: cm", "units: {length: furlong",
-     r"arm\.yaml: units\.length: unknown length unit 'furlong'"),
+     r"arm\.yaml:\d+: units\.length: unknown length unit 'furlong'"),
     ("max_speed: 45", "max_speed: -1",
      r"arm\.yaml:11: joints\[1\]\.max_speed: max_speed must be a positive number"),
+    # values accepted before and wrong: NaN torques, drives.csv full of nan, "Feasible"
+    ("    max_speed: 45\n", "    max_speed: 45\n    drive: {gear_ratio: .inf}\n",
+     r"arm\.yaml:12: joints\[1\]\.drive\.gear_ratio: non-finite number inf"),
+    ("    max_speed: 45\n", "    max_speed: 45\n    drive: {motor_inertia: .nan}\n",
+     r"arm\.yaml:12: joints\[1\]\.drive\.motor_inertia: non-finite number nan"),
+    ("    max_speed: 45\n", "    max_speed: 45\n    drive: {viscous_friction: -0.1}\n",
+     r"arm\.yaml:12: joints\[1\]\.drive\.viscous_friction: viscous_friction must not be "
+     r"negative"),
+    ("    max_speed: 45\n", "    max_speed: 45\n    drive: {coulomb_friction: -1}\n",
+     r"arm\.yaml:12: joints\[1\]\.drive\.coulomb_friction: coulomb_friction must not be"),
+    ("    max_speed: 45\n", "    max_speed: 45\n    drive: {motor_inertia: -1.0e-6}\n",
+     r"arm\.yaml:12: joints\[1\]\.drive\.motor_inertia: motor_inertia must not be"),
+    ("    max_speed: 45\n", "    max_speed: 45\n    drive: {gear_ratio: 0}\n",
+     r"arm\.yaml:12: joints\[1\]\.drive\.gear_ratio: gear_ratio must be positive"),
+    ("joints:\n", "tool: {length: .nan}\njoints:\n",
+     r"arm\.yaml:3: tool\.length: non-finite number nan"),
+    ("joints:\n", "tool: {length: -2}\njoints:\n",
+     r"arm\.yaml:3: tool\.length: length must not be negative"),
+    ("joints:\n", "tool:\n  radius: -1\njoints:\n",
+     r"arm\.yaml:4: tool\.radius: radius must not be negative"),
+    ("mass: 500", "mass: true",
+     r"arm\.yaml:7: joints\[0\]\.link\.mass: expected a number, got True \(a boolean\)"),
+    ("inertia: [1, 2, 3, 0, 0, 0]", "inertia: [1, 1, 100, 0, 0, 0]",
+     r"arm\.yaml:7: joints\[0\]\.link\.inertia: principal moments 1, 1, 100 violate the "
+     r"triangle inequality"),
+    ("inertia: [1, 2, 3, 0, 0, 0]", "inertia: [1, 2, .inf, 0, 0, 0]",
+     r"arm\.yaml:7: joints\[0\]\.link\.inertia: .*non-finite"),
+    ("dh: {a: 15}", "dh: {a: " + "9" * 400 + "}",
+     r"arm\.yaml:9: YAML error: integer of 400 characters is out of range"),
+    ("name: two link", "name: \"two\\e[31mlink\"",
+     r"arm\.yaml:1: name: a name must not contain control characters, got 'two\\x1b\[31mlink'"),
+    ("  - name: j2", "  - name: ''",
+     r"arm\.yaml:8: joints\[1\]\.name: a name must not be empty"),
+    ("units: {length: cm", "units: {length: [cm]",
+     r"arm\.yaml:2: units\.length: unknown length unit \['cm'\]"),
 ])
 def test_bad_model_files(tmp_path, old, new, pattern):
     assert old in GOOD
@@ -81,7 +116,7 @@ def test_bad_model_files(tmp_path, old, new, pattern):
 def test_yaml_syntax_error_has_line(tmp_path):
     bad = GOOD.replace("    dh: {a: 15}\n", "    dh: {a: 15\n")
     # the flow mapping opened on line 10 runs into line 11's "limits:"
-    with pytest.raises(InputError, match=r"arm\.yaml:1[01]: YAML syntax error: expected ','"):
+    with pytest.raises(InputError, match=r"arm\.yaml:1[01]: YAML syntax error: .*expected ','"):
         load_model(write(tmp_path, bad))
 
 

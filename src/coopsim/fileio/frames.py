@@ -16,8 +16,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from coopsim.errors import InputError
+from coopsim.errors import InputError, printable
 from coopsim.fileio.units import Units
+from coopsim.fileio.yamlsrc import check_number
 from coopsim.spatial import (DEFAULT_EULER, check_finite, check_transform,
                              matrices_from_axis_angle, matrices_from_euler,
                              matrices_from_quaternions, transforms_from)
@@ -25,11 +26,37 @@ from coopsim.spatial import (DEFAULT_EULER, check_finite, check_transform,
 _FRAME_KEYS = {"position", "euler", "convention", "axis_angle", "quaternion", "rotation"}
 
 
+def _checked(value):
+    """Nested lists with every number checked (:func:`check_number`: finite, bounded,
+    not a boolean); raises ``ValueError``."""
+    if isinstance(value, (list, tuple)):
+        return [_checked(v) for v in value]
+    if isinstance(value, float) and not np.isfinite(value):
+        return value          # reported with its index by check_finite
+    return check_number(value)
+
+
+def _array(value) -> np.ndarray:
+    """A float array of checked numbers; a number out of range or not finite is an
+    InputError saying so, anything not made of numbers raises ``ValueError``."""
+    try:
+        checked = _checked(value)
+    except ValueError as exc:
+        text = str(exc)
+        if text.startswith(("non-finite", "number")):
+            raise InputError(text) from None
+        raise
+    return np.array(checked, dtype=float)
+
+
 def _numbers(value, shape, what: str) -> np.ndarray:
     try:
-        arr = np.array(value, dtype=float)
+        arr = _array(value)
+    except InputError:
+        raise
     except (TypeError, ValueError):
-        raise InputError(f"{what} must be numbers of shape {shape}, got {value!r}") from None
+        raise InputError(f"{what} must be numbers of shape {shape}, got "
+                         f"{printable(repr(value), 80)}") from None
     if arr.shape != shape:
         raise InputError(f"{what} must have shape {shape}, got shape {arr.shape}")
     return check_finite(arr)
@@ -81,10 +108,12 @@ def frame_from_value(value, units: Units) -> np.ndarray:
             raise exc.with_context(given[0] if given else None, prefix_field=False) from None
         return check_transform(transforms_from(R, p))
     try:
-        arr = np.array(value, dtype=float)
+        arr = _array(value)
+    except InputError:
+        raise
     except (TypeError, ValueError):
         raise InputError(f"a frame must be 3x4 [R | p] rows, a 4x4 matrix or a mapping with "
-                         f"position and rotation, got {value!r}") from None
+                         f"position and rotation, got {printable(repr(value), 80)}") from None
     if arr.shape == (3, 4):
         arr = np.vstack([arr, [0.0, 0.0, 0.0, 1.0]])
     if arr.shape != (4, 4):

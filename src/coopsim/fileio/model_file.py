@@ -14,10 +14,11 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
-from coopsim.errors import InputError
+from coopsim.errors import InputError, printable
 from coopsim.fileio.frames import frame_from_value
 from coopsim.fileio.units import Units
-from coopsim.fileio.yamlsrc import Source, load_yaml, pydantic_to_input_error
+from coopsim.fileio.yamlsrc import (Number, Source, check_name, check_number, load_yaml,
+                                    pydantic_to_input_error)
 from coopsim.robots.model import MODIFIED, REVOLUTE, STANDARD, RobotModel
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "robots" / "models"
@@ -34,32 +35,32 @@ def _finite(v):
 
 
 class DHRow(_Strict):
-    a: float = 0.0
-    alpha: float = 0.0
-    d: float = 0.0
-    theta: float = 0.0
+    a: Number = 0.0
+    alpha: Number = 0.0
+    d: Number = 0.0
+    theta: Number = 0.0
     _fin = field_validator("a", "alpha", "d", "theta")(_finite)
 
 
 class Limits(_Strict):
-    min: float
-    max: float
+    min: Number
+    max: Number
     _fin = field_validator("min", "max")(_finite)
 
 
 class Drive(_Strict):
-    gear_ratio: float = 1.0
-    encoder_counts_per_motor_rev: float = 1.0
-    motor_inertia: float = 0.0         # kg m^2 at the motor (SI always)
-    viscous_friction: float = 0.0      # N m s/rad at the joint (SI always)
-    coulomb_friction: float = 0.0      # N m at the joint (SI always)
+    gear_ratio: Number = 1.0
+    encoder_counts_per_motor_rev: Number = 1.0
+    motor_inertia: Number = 0.0         # kg m^2 at the motor (SI always)
+    viscous_friction: Number = 0.0      # N m s/rad at the joint (SI always)
+    coulomb_friction: Number = 0.0      # N m at the joint (SI always)
 
 
 class LinkSpec(_Strict):
-    mass: float = 0.0
-    com: list[float] = [0.0, 0.0, 0.0]
-    inertia: list[list[float]] | list[float] | None = None   # 3x3 or [ixx, iyy, izz, ixy, iyz, ixz]
-    radius: float = 0.0
+    mass: Number = 0.0
+    com: list[Number] = [0.0, 0.0, 0.0]
+    inertia: object = None   # 3x3 or [ixx, iyy, izz, ixy, iyz, ixz], see inertia_from_value
+    radius: Number = 0.0
     _fin = field_validator("mass", "radius", "com")(_finite)
 
 
@@ -68,16 +69,16 @@ class JointSpec(_Strict):
     type: Literal["revolute", "prismatic"] = "revolute"
     dh: DHRow
     limits: Limits
-    max_speed: float | None = None
-    max_torque: float | None = None
+    max_speed: Number | None = None
+    max_torque: Number | None = None
     drive: Drive = Drive()
     link: LinkSpec = LinkSpec()
 
 
 class ToolSpec(_Strict):
     frame: object = None
-    length: float = 0.0
-    radius: float = 0.0
+    length: Number = 0.0
+    radius: Number = 0.0
 
 
 class ModelFile(_Strict):
@@ -90,17 +91,27 @@ class ModelFile(_Strict):
     joints: list[JointSpec]
 
 
+#: How far a link's principal moments may miss the triangle inequality I1 + I2 >= I3,
+#: as a fraction of I3: published tables are not always consistent (the PUMA 560's
+#: third link, as in Corke's model, misses it by 9 %); a task's object must meet it.
+LINK_TRIANGLE_SLACK = 0.10
+
+
 def inertia_from_value(value, units: Units, src: Source, path: str,
-                       definite: bool = False) -> np.ndarray:
+                       definite: bool = False, physical: bool = True,
+                       slack: float = 0.0) -> np.ndarray:
     """An inertia tensor from a file: ``[ixx, iyy, izz]``, ``[ixx, iyy, izz, ixy, iyz, ixz]``
     or 3x3, in the file's mass x length^2 unit; returned in kg m^2.
 
     It must be finite, symmetric and positive semi-definite (``definite``: positive
-    definite, as for a rigid object's inertia)."""
+    definite, as for a rigid object's inertia); ``physical``: its principal moments obey
+    the triangle inequality, as every rigid body's do, within ``slack`` (a fraction of
+    the largest moment; a massless link may instead carry an effective inertia about
+    its joint axis, as published for the PUMA 560's first link)."""
     try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise src.error(f"inertia must be numbers, got {value!r}", path) from None
+        arr = np.asarray(_numbers_of(value), dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise src.error(f"inertia must be numbers: {exc}", path) from None
     if arr.shape == (3,):
         arr = np.diag(arr)
     elif arr.shape == (6,):
@@ -117,10 +128,25 @@ def inertia_from_value(value, units: Units, src: Source, path: str,
     if definite and eig.min() <= 0:
         raise src.error(f"inertia tensor must be positive definite (smallest eigenvalue "
                         f"{eig.min():.3g})", path)
-    if eig.min() < -1e-12 * max(1.0, np.abs(arr).max()):
+    scale = max(1.0, np.abs(arr).max())
+    if eig.min() < -1e-12 * scale:
         raise src.error(f"inertia tensor is not positive semi-definite (eigenvalue "
                         f"{eig.min():.3g})", path)
+    # a rigid body's principal moments obey I1 + I2 >= I3 (each is a sum of two of the
+    # body's second moments of mass, which are >= 0)
+    if physical and eig[0] + eig[1] < eig[2] * (1.0 - slack) - 1e-9 * scale:
+        raise src.error(f"principal moments {eig[0]:.6g}, {eig[1]:.6g}, {eig[2]:.6g} violate "
+                        "the triangle inequality (I1 + I2 >= I3): no rigid body has them",
+                        path)
     return arr * units.inertia_factor
+
+
+def _numbers_of(value):
+    """Nested lists of numbers, each checked by :func:`check_number` (no booleans, no
+    overflowing integers); anything else raises ``ValueError``."""
+    if isinstance(value, (list, tuple)):
+        return [_numbers_of(v) for v in value]
+    return check_number(value)
 
 
 def model_from_data(data, src: Source) -> RobotModel:
@@ -131,10 +157,24 @@ def model_from_data(data, src: Source) -> RobotModel:
         spec = ModelFile.model_validate(data)
     except ValidationError as exc:
         raise pydantic_to_input_error(exc, src) from None
-    units = Units.from_mapping(spec.units, "units", src.name)
+    try:
+        units = Units.from_mapping(spec.units, "units", src.name)
+    except InputError as exc:
+        raise src.error(exc.message, exc.field or "units") from None
     L, A = units.length_factor, units.angle_factor
     if not spec.joints:
         raise src.error("a robot needs at least one joint", "joints")
+    named = [("name", spec.name)] + [(f"joints[{i}].name", j.name)
+                                     for i, j in enumerate(spec.joints) if j.name is not None]
+    for path, value in named:
+        try:
+            check_name(value, column=path != "name")
+        except ValueError as exc:
+            raise src.error(str(exc), path) from None
+    bad = next((c for c in spec.notes if not c.isprintable() and c not in "\n\t"), None)
+    if bad is not None:
+        raise src.error(f"notes must not contain control characters other than newlines, "
+                        f"got {bad!r}", "notes")
     names, types = [], []
     cols = {k: [] for k in ("a", "alpha", "d", "theta", "qmin", "qmax", "qd", "tau", "mass",
                             "com", "I", "r", "gear", "enc", "jm", "bv", "bc")}
@@ -169,18 +209,28 @@ def model_from_data(data, src: Source) -> RobotModel:
         cols["mass"].append(j.link.mass * units.mass_factor)
         cols["com"].append(np.asarray(j.link.com, dtype=float) * L)
         cols["I"].append(np.zeros((3, 3)) if j.link.inertia is None else
-                         inertia_from_value(j.link.inertia, units, src, f"{p}.link.inertia"))
+                         inertia_from_value(j.link.inertia, units, src, f"{p}.link.inertia",
+                                            physical=j.link.mass > 0,
+                                            slack=LINK_TRIANGLE_SLACK))
         cols["r"].append(j.link.radius * L)
         dr = j.drive
         for nm in ("gear_ratio", "encoder_counts_per_motor_rev"):
             if not getattr(dr, nm) > 0:
                 raise src.error(f"{nm} must be positive, got {getattr(dr, nm)}",
                                 f"{p}.drive.{nm}")
+        for nm in ("motor_inertia", "viscous_friction", "coulomb_friction"):
+            if getattr(dr, nm) < 0:
+                raise src.error(f"{nm} must not be negative, got {getattr(dr, nm)}",
+                                f"{p}.drive.{nm}")
         cols["gear"].append(dr.gear_ratio)
         cols["enc"].append(dr.encoder_counts_per_motor_rev)
         cols["jm"].append(dr.motor_inertia)
         cols["bv"].append(dr.viscous_friction)
         cols["bc"].append(dr.coulomb_friction)
+    for nm in ("length", "radius"):
+        if getattr(spec.tool, nm) < 0:
+            raise src.error(f"{nm} must not be negative, got {getattr(spec.tool, nm)}",
+                            f"tool.{nm}")
     try:
         X_base = frame_from_value(spec.base, units)
     except InputError as exc:
@@ -214,6 +264,15 @@ def builtin_urdf_models() -> dict[str, Path]:
     return {p.name[:-5]: p for p in sorted(MODELS_DIR.glob("*.urdf"))}
 
 
+def _exists(p: Path) -> bool:
+    """``p.exists()`` that is False, not an error, for names the system refuses (too
+    long, a NUL byte, no permission to look)."""
+    try:
+        return p.exists()
+    except (OSError, ValueError):
+        return False
+
+
 def resolve_model_path(name_or_path, base_dir: Path | None = None) -> Path:
     """A model file path from a shipped name or a path (relative to ``base_dir``)."""
     s = str(name_or_path)
@@ -221,13 +280,18 @@ def resolve_model_path(name_or_path, base_dir: Path | None = None) -> Path:
     shipped.update(builtin_urdf_models())
     if s in shipped:
         return shipped[s]
+    if not s.strip():
+        raise InputError(f"empty model name: give a shipped model ({', '.join(shipped)}) "
+                         "or a model file")
+    if "\0" in s:
+        raise InputError("the model name contains a NUL byte")
     p = Path(s)
-    if not p.is_absolute() and base_dir is not None and (base_dir / p).exists():
+    if not p.is_absolute() and base_dir is not None and _exists(base_dir / p):
         return base_dir / p
-    if p.exists():
+    if _exists(p):
         return p
-    raise InputError(f"unknown model {s!r}: not a file and not a shipped model "
-                     f"({', '.join(shipped)})")
+    raise InputError(f"unknown model {printable(repr(s), 120)}: not a file and not a shipped "
+                     f"model ({', '.join(shipped)})")
 
 
 def load_model(name_or_path, base_link: str | None = None, tip_link: str | None = None,

@@ -21,15 +21,14 @@ from coopsim.errors import InputError
 from coopsim.fileio.frames import frame_from_value
 from coopsim.fileio.model_file import inertia_from_value, load_model
 from coopsim.fileio.units import Units
-from coopsim.fileio.yamlsrc import Source, join, load_yaml, load_yaml_text, pydantic_to_input_error
+from coopsim.fileio.yamlsrc import (Number, Source, check_name, check_number, join, load_yaml,
+                                    load_yaml_text, pydantic_to_input_error)
 from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task, ViaSpec
+from coopsim.planning.task import MAX_SAMPLES as _MAX_SAMPLES
 from coopsim.planning.workcell import Obstacle, ObjectSpec, RobotPlacement, Workcell
 from coopsim.spatial import matrices_from_axis_angle
 from coopsim.trajectory.path import CartesianPath, ViaPoint
 from coopsim.trajectory.timelaw import Timing
-
-Number = float
-
 
 class _S(BaseModel):
     model_config = ConfigDict(extra="forbid", arbitrary_types_allowed=True)
@@ -53,7 +52,7 @@ class ObjectEntry(_S):
     shape: Literal["box", "plate", "cylinder"]
     size: list[Number]
     mass: Number
-    inertia: list[list[Number]] | list[Number] | None = None
+    inertia: object = None     # checked by inertia_from_value
     com: list[Number] = [0.0, 0.0, 0.0]
     pose: object = None
 
@@ -124,10 +123,12 @@ DEFAULT_RELEASE = 0.5
 DEFAULT_ACCEL_FRACTION = 0.25
 #: Highest accepted ``rate`` (samples per second).
 MAX_RATE = 100_000.0
-#: Most samples a task may ask for, counted from the durations the file gives (the
-#: automatic durations are only known when planning). A plan of two 5-joint robots
-#: holds about 4 kB per sample, so this is about 4 GB.
-MAX_SAMPLES = 1_000_000
+#: Lowest accepted ``rate`` (samples per second): phase durations are rounded up to
+#: whole samples, so a slower rate would stretch them past recognition.
+MIN_RATE = 1.0
+#: Most samples a task may ask for (:data:`coopsim.planning.task.MAX_SAMPLES`): the loader
+#: checks the durations the file gives, the planner the automatic ones too.
+MAX_SAMPLES = _MAX_SAMPLES
 #: A viewer colour.
 _COLOR = re.compile(r"#[0-9a-fA-F]{6}")
 #: Limits of a via point, as the trajectory layer names them (``vias[k].a_max``).
@@ -148,16 +149,24 @@ _PHASE_KEYS = {
 
 def _finite(value, src: Source, path: str, positive=False, nonneg=False) -> float:
     try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise src.error(f"expected a number, got {value!r}", path) from None
-    if not math.isfinite(v):
-        raise src.error(f"non-finite number {value!r}", path)
+        v = check_number(value)
+    except ValueError as exc:
+        raise src.error(str(exc), path) from None
     if positive and v <= 0:
         raise src.error(f"must be positive, got {value!r}", path)
     if nonneg and v < 0:
         raise src.error(f"must not be negative, got {value!r}", path)
     return v
+
+
+def _name(value, src: Source, path: str, column: bool = False):
+    """A name (:func:`check_name`), or None when not given."""
+    if value is None:
+        return None
+    try:
+        return check_name(value, column)
+    except ValueError as exc:
+        raise src.error(str(exc), path) from None
 
 
 def _units(value, src: Source, path: str) -> Units:
@@ -295,6 +304,7 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
     robots, names = [], set()
     for i, r in enumerate(w.robots):
         p = join(join(path, "robots"), i)
+        _name(r.name, src, join(p, "name"), column=True)
         if r.name in names:
             raise src.error(f"duplicate robot name {r.name!r}", join(p, "name"))
         names.add(r.name)
@@ -307,6 +317,9 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
         except InputError as exc:
             if exc.source is None:
                 raise src.error(exc.message, join(p, "model")) from None
+            if exc.line is None:    # the model file itself: missing, a directory, too big
+                raise src.error(f"model file {exc.source}: {exc.message}",
+                                join(p, "model")) from None
             raise
         X_RB = _frame(r.base, units, src, join(p, "base"))
         X_PT = _frame(r.grasp, units, src, join(p, "grasp"))
@@ -328,6 +341,8 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
         robots.append(RobotPlacement(r.name, model, X_RB, X_PT, q_home, q_start, r.color))
     o = w.object
     op = join(path, "object")
+    _name(o.name, src, join(op, "name"))
+    _name(w.name, src, join(path, "name"))
     mass = _finite(o.mass, src, join(op, "mass"))
     if mass <= 0:
         raise src.error(f"mass must be positive, got {o.mass}", join(op, "mass"))
@@ -346,6 +361,7 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
     obstacles = []
     for i, ob in enumerate(w.obstacles):
         p = join(join(path, "obstacles"), i)
+        _name(ob.name, src, join(p, "name"))
         sz = _vector(ob.size, 3, src, join(p, "size"), "sizes ([lx, ly, lz])")
         if np.any(sz <= 0):
             raise src.error(f"sizes must be positive, got {ob.size}", join(p, "size"))
@@ -365,6 +381,7 @@ def _via(entry, prev_X, units, src, path) -> ViaSpec:
         v = ViaEntry.model_validate(entry)
     except ValidationError as exc:
         raise pydantic_to_input_error(exc, src, path) from None
+    _name(v.name, src, join(path, "name"))
     if v.pose is not None and (v.translate is not None or v.rotate is not None):
         raise src.error("give either pose or translate/rotate, not both", path)
     if v.pose is not None:
@@ -559,6 +576,7 @@ def task_from_data(data, src: Source, models: dict | None = None,
     except ValidationError as exc:
         raise pydantic_to_input_error(exc, src) from None
     units = _units(t.units, src, "units")
+    _name(t.name, src, "name")
     wdata = t.workcell
     wsrc = src
     wpath = "workcell"
@@ -569,6 +587,9 @@ def task_from_data(data, src: Source, models: dict | None = None,
     rate = _finite(t.rate, src, "rate", positive=True)
     if rate > MAX_RATE:
         raise src.error(f"rate {rate:g} samples/s is above the limit of {MAX_RATE:g}", "rate")
+    if rate < MIN_RATE:
+        raise src.error(f"rate {rate:g} samples/s is below the lowest rate of {MIN_RATE:g}",
+                        "rate")
     leader = t.leader
     if leader is not None and leader not in wc.robot_names:
         raise src.error(f"unknown robot {leader!r}: the workcell has {', '.join(wc.robot_names)}",
@@ -598,14 +619,21 @@ def task_from_data(data, src: Source, models: dict | None = None,
     if sf > 1:
         raise src.error(f"speed_fraction must be within (0, 1], got {sf}", "speed_fraction")
     return Task(t.name or Path(src.name).stem, wc, phases, rate, leader, sf,
-                _finite(t.manipulability_min, src, "manipulability_min", nonneg=True), src.name)
+                _finite(t.manipulability_min, src, "manipulability_min", nonneg=True), src.name,
+                locate=src.line)
 
 
 def read_workcell_file(name: str, src: Source) -> tuple:
     """``(data, source, path)`` of the workcell file ``name`` given in the task file
     ``src``: ``data`` is the workcell mapping, ``path`` its field path in that file
     (``"workcell"`` when the file wraps it in a ``workcell:`` key, else ``""``)."""
-    wdata, wsrc = load_yaml((src.base_dir / name) if src.base_dir else Path(name))
+    try:
+        wdata, wsrc = load_yaml((src.base_dir / name) if src.base_dir else Path(name))
+    except InputError as exc:
+        if exc.line is not None:
+            raise
+        # the file itself (missing, a directory, too big): name the task file's line
+        raise src.error(f"workcell file {exc.source}: {exc.message}", "workcell") from None
     if isinstance(wdata, dict) and "workcell" in wdata:
         return wdata["workcell"], wsrc, "workcell"
     return wdata, wsrc, ""

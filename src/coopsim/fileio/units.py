@@ -37,10 +37,10 @@ class Units:
         known = {"length": LENGTH, "angle": ANGLE, "mass": MASS, "time": TIME}
         kw = {}
         for key, value in data.items():
-            if key not in known:
+            if not isinstance(key, str) or key not in known:
                 raise InputError(f"unknown unit kind {key!r}: use one of {sorted(known)}",
                                  f"{field}.{key}", source)
-            if value not in known[key]:
+            if not isinstance(value, str) or value not in known[key]:
                 raise InputError(f"unknown {key} unit {value!r}: use one of {sorted(known[key])}",
                                  f"{field}.{key}", source)
             kw[key] = value

@@ -32,7 +32,7 @@ from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import tool_motion_from_object, twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan
 from coopsim.planning.status import Status
-from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task
+from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics
 from coopsim.robots.ik_rhino import BRANCHES
 from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
@@ -106,7 +106,11 @@ def _line_auto_duration(distance: float) -> float:
 
 
 def _n_steps(duration: float, dt: float) -> int:
-    return int(math.ceil(duration / dt - 1e-9)) if duration > 0 else 0
+    """Whole sample steps covering ``duration``: a motion shorter than one step still
+    gets one (it is not skipped; the jump shows as DISCONTINUITY)."""
+    if not duration > 0:
+        return 0
+    return max(1, int(math.ceil(duration / dt - 1e-9)))
 
 
 class _Planner:
@@ -124,6 +128,8 @@ class _Planner:
         self.q_now = [r.q_start.copy() for r in self.wc.robots]
         self.X_RP_now = self.wc.object.X_RP0.copy()
         self.first = True
+        self.n_samples = 0
+        self.k_phase = 0
         # leader-follower: the object frame is the leader's tool frame
         self.X_PT = [r.X_PT for r in self.wc.robots]
         self.X_PL = np.eye(4)    # leader tool -> object correction (object in leader frame)
@@ -134,8 +140,20 @@ class _Planner:
 
     # --- sampling ------------------------------------------------------------------
     def _local_times(self, duration: float) -> np.ndarray:
+        """The phase's sample times; the plan's sample count is checked against
+        :data:`MAX_SAMPLES` first (automatic durations are only known here)."""
         m = _n_steps(duration, self.dt)
         j0 = 0 if self.first else 1
+        total = self.n_samples + m + 1 - j0
+        if total > MAX_SAMPLES:
+            k = self.k_phase
+            kind = self.task.phases[k].kind
+            raise self.task.error(
+                f"this {kind} phase lasts {duration:.6g} s (automatic timings included): at "
+                f"{self.task.rate:g} samples/s the plan would have {total:.3g} samples, more "
+                f"than the limit of {MAX_SAMPLES}; give shorter durations, a lower rate or a "
+                "higher speed_fraction", f"phases[{k}].{kind}")
+        self.n_samples = total
         return np.arange(j0, m + 1) * self.dt
 
     # --- per-robot motions -----------------------------------------------------------
@@ -263,7 +281,8 @@ class _Planner:
     def _append(self, kind: str, tau, segs, obj):
         for i, s in enumerate(segs):
             self.segs[i].append(s)
-            self.q_now[i] = s.q[-1].copy()
+            if len(s.q):       # a phase of no samples (a release of 0 s) changes nothing
+                self.q_now[i] = s.q[-1].copy()
         self.phase_codes.append(np.full(len(tau), PHASE_CODE[kind], dtype=np.int8))
         self.obj.append(obj)
         t0 = self.t_now
@@ -290,9 +309,9 @@ class _Planner:
         """A given zero duration cannot move robot ``i`` if it is not at ``target`` yet."""
         if move is None and np.abs(np.asarray(target) - self.q_now[i]).max() > 1e-12:
             k = self.task.phases.index(ph)
-            raise InputError(f"a duration of 0 cannot move {self.wc.robots[i].name} from where "
-                             "it is: give a positive duration or leave it out",
-                             f"phases[{k}].{kind}.duration", self.task.source or None)
+            raise self.task.error(f"a duration of 0 cannot move {self.wc.robots[i].name} from "
+                                  "where it is: give a positive duration or leave it out",
+                                  f"phases[{k}].{kind}.duration")
 
     def phase_single(self, ph: Phase):
         """Each robot: joint move home -> pre-grasp, then a straight line in to the grasp;
@@ -371,6 +390,7 @@ class _Planner:
     def run(self) -> Plan:
         approach = DEFAULT_APPROACH
         for k, ph in enumerate(self.task.phases):
+            self.k_phase = k
             if self.progress:
                 self.progress(k, len(self.task.phases), ph.kind)
             if ph.kind == "home":
@@ -467,7 +487,10 @@ def _joint_rates_block(J, V, lam2):
 
 
 def _concat(segs: list[_Seg]) -> _Seg:
-    segs = [s for s in segs if len(s.q)]
+    full = [s for s in segs if len(s.q)]
+    if not full:
+        return segs[0]
+    segs = full
     if len(segs) == 1:
         return segs[0]
     return _Seg(*[np.concatenate([getattr(s, f) for s in segs])

@@ -10,11 +10,19 @@ All values SI / radians.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from coopsim.planning.workcell import Workcell
+
+#: Most samples a plan may have (its phases' durations, automatic ones included, times
+#: the rate). The task loader checks the durations a file gives; the planner checks
+#: every phase's sample count, automatic timings included, before it allocates them.
+#: Memory: about 10 kB per sample for two 5-joint robots with interference and
+#: dynamics (measured: example 1 at 36,000 samples/s), so about 10 GB at the limit.
+MAX_SAMPLES = 1_000_000
 
 #: Back-off of the pre-grasp pose (and of the retreat) along the tool axis when none is
 #: given (m).
@@ -96,3 +104,13 @@ class Task:
     speed_fraction: float = 0.5
     manipulability_min: float = 1e-4
     source: str = ""
+    #: the line of a field path in the task file (``phases[2].retreat.duration``), when
+    #: loaded from one; the planner's errors name it
+    locate: Callable[[str], int | None] | None = field(default=None, repr=False,
+                                                      compare=False)
+
+    def error(self, message: str, path: str):
+        """An :class:`~coopsim.errors.InputError` at ``path`` of the task file."""
+        from coopsim.errors import InputError
+        line = self.locate(path) if self.locate is not None else None
+        return InputError(message, path, self.source or None, line)

@@ -72,6 +72,20 @@ def _evaluate(q, X_t, dh, X_tool, is_rev, modified, mask):
     return e, pos, rot, J
 
 
+def _solve(A, g):
+    """``A^-1 g`` for a batch of symmetric ``(m, n, n)`` systems; where one is singular
+    (a joint pinned at a limit, an arm with a degenerate DH row) the minimum-norm
+    least-squares step (pseudo-inverse), and no step where even that fails."""
+    try:
+        return np.linalg.solve(A, g[:, :, None])[:, :, 0]
+    except np.linalg.LinAlgError:
+        pass
+    try:
+        return np.einsum("mij,mj->mi", np.linalg.pinv(A, rcond=1e-12, hermitian=True), g)
+    except np.linalg.LinAlgError:
+        return np.zeros_like(g)
+
+
 def _solve_batch(model, X_t, q0, mask, tol, max_iter, damping, max_damping):
     """Levenberg-Marquardt on all samples at once; returns q, pos, rot, conv, iters."""
     N, n = q0.shape
@@ -91,7 +105,7 @@ def _solve_batch(model, X_t, q0, mask, tol, max_iter, damping, max_damping):
         Jt = np.swapaxes(Ja, 1, 2)
         A = Jt @ Ja + (la * la)[:, None, None] * eye
         g = np.einsum("mni,mi->mn", Jt, ea)
-        dq = np.linalg.solve(A, g[:, :, None])[:, :, 0]
+        dq = _solve(A, g)
         # Joints pinned at a limit by the step: take them out and solve again for the
         # others (one active-set pass), so the step is not spoilt by the clamping.
         qa = q[active]
@@ -103,7 +117,7 @@ def _solve_batch(model, X_t, q0, mask, tol, max_iter, damping, max_damping):
             Jrt = np.swapaxes(Jr, 1, 2)
             Ar = Jrt @ Jr + (la[redo] * la[redo])[:, None, None] * eye
             gr = np.einsum("mni,mi->mn", Jrt, ea[redo])
-            dq[redo] = np.linalg.solve(Ar, gr[:, :, None])[:, :, 0]
+            dq[redo] = _solve(Ar, gr)
         q_try = wrap_into_limits(qa + dq, model.q_min, model.q_max, rev)
         q_try = np.clip(q_try, model.q_min, model.q_max)
         e_t, pos_t, rot_t, J_t = _evaluate(q_try, X_t[active], dh, model.X_tool, rev,
