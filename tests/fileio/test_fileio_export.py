@@ -142,7 +142,7 @@ def test_load_plan_json_rejects_other_files(tmp_path):
         load_plan_json(p)
     assert ei.value.source == str(p)
     p.write_text("{not json")
-    with pytest.raises(InputError, match=r"not a readable JSON file"):
+    with pytest.raises(InputError, match="not valid JSON"):
         load_plan_json(p)
 
 

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from rich.console import Console
 
-from coopsim.errors import InputError
+from coopsim.errors import InputError, printable
 
 EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 EXAMPLES_DIR = Path(__file__).resolve().parent.parent / "examples"
@@ -32,8 +32,8 @@ EXAMPLES_DIR = Path(__file__).resolve().parent.parent / "examples"
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # usage errors are bad input: one line, exit 2
-        self.print_usage(sys.stderr)
-        sys.stderr.write(f"coopsim: error: {message}\n")
+        sys.stderr.write(f"coopsim: error: {printable(message, 400)} (see {self.prog} "
+                         "--help)\n")
         raise SystemExit(EXIT_BAD_INPUT)
 
 
@@ -181,7 +181,7 @@ def cmd_view(args, console) -> int:
     plan = load_plan_json(args.plan)
     out = Path(args.out) if args.out else Path(args.plan).with_name("viewer.html")
     with AtomicFileSet() as fs:     # an error names `out`, not a temporary file
-        write_viewer(plan, fs.path_for(out))
+        fs.write_with(out, lambda tmp: write_viewer(plan, tmp))
     console.print(f"Wrote {out}")
     return EXIT_OK
 
@@ -194,7 +194,19 @@ def cmd_demo(args, console) -> int:
     return cmd_plan(args, console, write=True)
 
 
+def _terminate(signum, frame):
+    """SIGTERM (``kill``, a CI timeout): unwind like Ctrl-C, so that half-written
+    outputs are removed (their temporaries are deleted on the way out)."""
+    raise KeyboardInterrupt
+
+
 def main(argv=None) -> int:
+    if argv is None:    # the command itself (not a call from Python code)
+        try:
+            import signal
+            signal.signal(signal.SIGTERM, _terminate)
+        except (ValueError, OSError):   # not the main thread
+            pass
     args = _parser().parse_args(argv)
     console = Console()
     if not console.is_terminal:   # piped or redirected: wide enough for the report tables
@@ -215,9 +227,9 @@ def main(argv=None) -> int:
     except InputError as exc:
         err.print(f"coopsim: error: {exc}", markup=False, highlight=False, soft_wrap=True)
         return EXIT_BAD_INPUT
-    except OSError as exc:   # e.g. an output folder that cannot be written
-        where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
-        err.print(f"coopsim: error: {where}{exc.strerror or exc}", markup=False,
+    except OSError as exc:   # e.g. an output folder that cannot be written, a full disk
+        where = f"{printable(exc.filename)}: " if getattr(exc, "filename", None) else ""
+        err.print(f"coopsim: error: {where}{printable(exc.strerror or exc)}", markup=False,
                   highlight=False, soft_wrap=True)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
@@ -226,9 +238,9 @@ def main(argv=None) -> int:
     except Exception as exc:  # noqa: BLE001 - a bug: one line, traceback only on request
         if os.environ.get("COOPSIM_DEBUG"):
             raise
-        err.print(f"coopsim: internal error: {type(exc).__name__}: {exc} (this is a bug in "
-                  "coopsim; set COOPSIM_DEBUG=1 for the traceback)", markup=False,
-                  highlight=False, soft_wrap=True)
+        err.print(f"coopsim: internal error: {type(exc).__name__}: {printable(exc, 400)} "
+                  "(this is a bug in coopsim; set COOPSIM_DEBUG=1 for the traceback)",
+                  markup=False, highlight=False, soft_wrap=True)
         return EXIT_INTERNAL
     return EXIT_BAD_INPUT
 

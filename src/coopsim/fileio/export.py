@@ -13,9 +13,11 @@ written to temporaries and renamed together (:class:`AtomicFileSet`).
 from __future__ import annotations
 
 import csv
+import errno
 import io
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 
@@ -37,8 +39,65 @@ NPZ_UNITS = ("SI: m, rad, s, kg, N, N m; joint values in rad (revolute) or m (pr
              "tau in N m (revolute) or N (prismatic)")
 
 
+#: Temporaries of a file being written: ``.<name>.<pid>.<random>.tmp<suffix>`` in the
+#: target's folder; the pid tells a dead writer's leftovers from a running one's.
+_TEMP = re.compile(r"^\.(?P<name>.+)\.(?P<pid>\d+)\.[A-Za-z0-9_]{6,}\.(tmp|bak)(\.[^.]*)?$")
+_cleaned: set[str] = set()
+
+
+def temp_prefix(target: Path) -> str:
+    """The name prefix of ``target``'s temporaries (see :data:`_TEMP`)."""
+    return f".{target.name}.{os.getpid()}."
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError, OSError):
+        return True     # someone else's process (or a pid we cannot test): leave it
+    return True
+
+
+def clean_stale_temporaries(folder) -> list[Path]:
+    """Remove coopsim's temporaries in ``folder`` left by a writer that no longer runs
+    (killed while writing: SIGKILL, a power cut); return what was removed. Files of
+    running writers and every other file are left alone."""
+    removed = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for e in entries:
+        m = _TEMP.match(e.name)
+        if m is None or _alive(int(m.group("pid"))):
+            continue
+        try:
+            if e.is_file(follow_symlinks=False):
+                os.unlink(e.path)
+                removed.append(Path(e.path))
+        except OSError:
+            pass
+    return removed
+
+
+def _renamed(exc: OSError, target) -> OSError:
+    """``exc`` naming ``target`` (not a temporary, which means nothing to the user)."""
+    new = OSError(exc.errno, exc.strerror or str(exc), str(target))
+    return new
+
+
 class AtomicFileSet:
-    """Collect files as temporaries in their target folders; rename all on commit."""
+    """Collect files as temporaries in their target folders; rename all on commit.
+
+    All or nothing: a target that cannot be replaced (a directory in its place) is found
+    before any file is renamed, and a rename that fails half-way restores the files
+    already replaced. Temporaries are removed on failure, and those of earlier writers
+    that were killed are removed when a folder is first written (they carry the
+    writer's pid)."""
 
     def __init__(self):
         self._pending: list[tuple[str, Path]] = []
@@ -55,12 +114,16 @@ class AtomicFileSet:
         target = Path(target)
         try:
             target.parent.mkdir(parents=True, exist_ok=True)
+            folder = str(target.parent.resolve())
+            if folder not in _cleaned:
+                clean_stale_temporaries(folder)
+                _cleaned.add(folder)
             # the temporary keeps the target's suffix: writers that pick the format from
             # the name (matplotlib's savefig) must see ".png", not ".tmp"
-            fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.",
+            fd, tmp = tempfile.mkstemp(prefix=temp_prefix(target),
                                        suffix=f".tmp{target.suffix}", dir=target.parent)
         except OSError as exc:
-            raise OSError(exc.errno, exc.strerror or str(exc), str(target)) from None
+            raise _renamed(exc, target) from None
         os.close(fd)
         # mkstemp makes the file private (0600); give it the mode a plain open() would
         mask = os.umask(0o022)
@@ -70,32 +133,95 @@ class AtomicFileSet:
         return tmp
 
     def write_bytes(self, target, data: bytes) -> None:
-        with open(self.path_for(target), "wb") as fh:
-            fh.write(data)
+        tmp = self.path_for(target)
+        try:
+            with open(tmp, "wb") as fh:
+                fh.write(data)
+        except OSError as exc:      # e.g. a full disk: name the file being written
+            raise _renamed(exc, target) from None
 
     def write_text(self, target, text: str) -> None:
         self.write_bytes(target, text.encode("utf-8"))
 
-    def commit(self) -> list[Path]:
-        done = []
-        mask = os.umask(0o022)
-        os.umask(mask)
+    def write_with(self, target, writer) -> None:
+        """``writer(temporary path)`` writes the file; its OSError names ``target``."""
+        tmp = self.path_for(target)
+        try:
+            writer(tmp)
+        except OSError as exc:
+            raise _renamed(exc, target) from None
+
+    def _check_targets(self) -> None:
+        """What would make a rename fail, checked before any file is replaced."""
         for tmp, target in self._pending:
-            # a writer may have replaced our temporary by one of its own (mode 0600)
-            try:
-                os.chmod(tmp, 0o666 & ~mask)
-                os.replace(tmp, target)
-            except OSError as exc:
-                raise OSError(exc.errno, exc.strerror or str(exc), str(target)) from None
-            done.append(target)
+            if target.is_dir() and not target.is_symlink():
+                raise IsADirectoryError(errno.EISDIR, "a directory is in the way of this "
+                                        "output file (nothing was written)", str(target))
+            if not os.path.lexists(tmp):
+                raise FileNotFoundError(errno.ENOENT, "its writer removed the temporary "
+                                        "file (nothing was written)", str(target))
+
+    def commit(self) -> list[Path]:
+        try:
+            self._check_targets()
+            mask = os.umask(0o022)
+            os.umask(mask)
+            for tmp, target in self._pending:
+                # a writer may have replaced our temporary by one of its own (mode 0600)
+                try:
+                    os.chmod(tmp, 0o666 & ~mask)
+                except OSError as exc:
+                    raise _renamed(exc, target) from None
+            done = self._replace_all()
+        except BaseException:
+            self.abort()
+            raise
         self._pending = []
         return done
+
+    def _replace_all(self) -> list[Path]:
+        """Rename every temporary over its target; if one fails, put back the files
+        already replaced (from hard-link backups) and raise naming the target."""
+        replaced: list[tuple[Path, str | None]] = []
+        try:
+            for tmp, target in self._pending:
+                backup = None
+                if os.path.lexists(target):
+                    backup = f"{tmp[:-len('.tmp' + target.suffix)]}.bak"
+                    try:
+                        os.link(target, backup, follow_symlinks=False)
+                    except OSError:      # no hard links here: no way back for this one
+                        backup = None
+                try:
+                    os.replace(tmp, target)
+                except OSError as exc:
+                    if backup is not None:
+                        os.unlink(backup)
+                    raise _renamed(exc, target) from None
+                replaced.append((target, backup))
+        except BaseException:
+            for target, backup in reversed(replaced):
+                try:
+                    if backup is not None:
+                        os.replace(backup, target)
+                    else:
+                        os.unlink(target)
+                except OSError:
+                    pass
+            raise
+        for _, backup in replaced:
+            if backup is not None:
+                try:
+                    os.unlink(backup)
+                except OSError:
+                    pass
+        return [t for t, _ in replaced]
 
     def abort(self) -> None:
         for tmp, _ in self._pending:
             try:
                 os.unlink(tmp)
-            except FileNotFoundError:
+            except OSError:
                 pass
         self._pending = []
 
@@ -294,7 +420,7 @@ def write_exports(plan: Plan, out_dir, extra=None) -> list[Path]:
         fs.write_text(out / "plan.json", plan_to_json(plan))
         fs.write_bytes(out / "joints.npz", joints_npz(plan))
         for name, writer in (extra or {}).items():
-            writer(fs.path_for(out / name))
+            fs.write_with(out / name, writer)
     except BaseException:
         fs.abort()
         raise
@@ -313,15 +439,11 @@ def load_plan_json(path) -> Plan:
     from coopsim.robots.model import RobotModel
     from coopsim.spatial import matrices_from_quaternions, transforms_from
 
-    p = Path(path)
-    try:
-        d = json.loads(p.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("file not found", None, str(path)) from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"not a readable JSON file: {exc}", None, str(path)) from None
-    if not isinstance(d, dict) or d.get("format") != FORMAT:
-        raise InputError(f"not a coopsim plan (expected format {FORMAT!r})", "format", str(path))
+    from coopsim.fileio.plan_check import read_plan_data
+
+    # a regular file of bounded size, strict JSON, every value checked (types, shapes,
+    # finite numbers, proper rotations, joint types, phases, status bits)
+    d = read_plan_data(path)
     try:
         u = Units.from_mapping(d["units"]["declared"], "units.declared", str(path))
         L = u.length_factor
@@ -378,7 +500,9 @@ def load_plan_json(path) -> Plan:
             if r.get("tau") is not None:
                 rt.tau = np.array(r["tau"])
             robots.append(rt)
-    except (KeyError, TypeError, ValueError, IndexError) as exc:
+    except InputError as exc:
+        raise InputError(exc.message, exc.field, str(path)) from None
+    except (KeyError, TypeError, ValueError, IndexError, np.linalg.LinAlgError) as exc:
         raise InputError(f"malformed plan file: {type(exc).__name__}: {exc}", None,
                          str(path)) from None
     N = len(t)

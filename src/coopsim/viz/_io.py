@@ -7,6 +7,8 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
+from coopsim.fileio.export import temp_prefix
+
 
 def _umask() -> int:
     mask = os.umask(0o022)   # the only portable way to read it is to set it
@@ -24,7 +26,9 @@ def atomic_path(path, suffix: str | None = None):
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
     folder.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=suffix or path.suffix,
+    # named like fileio.export's temporaries (with the pid), so that a killed run's
+    # leftovers are recognised and removed by the next run
+    fd, tmp = tempfile.mkstemp(prefix=temp_prefix(path), suffix=f".tmp{suffix or path.suffix}",
                                dir=folder)
     os.close(fd)
     try:

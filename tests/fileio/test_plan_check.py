@@ -1,0 +1,144 @@
+"""Hostile plan.json files for ``coopsim view``: each is refused with one line naming the
+file and the field (exit 2), never a crash or a wrong viewer."""
+
+import contextlib
+import copy
+import io
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from coopsim.cli.main import EXIT_BAD_INPUT, EXIT_OK, main
+from coopsim.errors import InputError
+from coopsim.fileio.export import load_plan_json, plan_to_json
+from coopsim.fileio.task_file import load_task_text
+from coopsim.planning.planner import plan_task
+
+DATA = Path(__file__).resolve().parent.parent / "data"
+
+
+@pytest.fixture(scope="module")
+def plan_text():
+    text = (DATA / "two_rhinos.yaml").read_text().replace("rate: 20", "rate: 2")
+    plan = plan_task(load_task_text(text, "t.yaml", DATA), interference=False)
+    return plan_to_json(plan)
+
+
+def view(tmp_path, text):
+    p = tmp_path / "plan.json"
+    p.write_text(text)
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = main(["view", str(p), "-o", str(tmp_path / "v.html")])
+    return rc, err.getvalue(), p
+
+
+def edited(plan_text, edit):
+    d = json.loads(plan_text)
+    edit(d)
+    return json.dumps(d)
+
+
+def set_path(d, path, value):
+    *head, last = path
+    for k in head:
+        d = d[k]
+    d[last] = value
+
+
+def reflect(d):
+    d["workcell"]["robots"][0]["X_RB"][2][2] *= -1
+
+
+CASES = {
+    "report-as-list": (["report"], [1, 2], "report: expected a mapping"),
+    "status-negative": (["robots", 0, "status", 3], -1, "robots[0].status[3]"),
+    "status-huge": (["robots", 0, "status", 3], 10 ** 30, "out of range"),
+    "status-bool": (["robots", 1, "status", 0], True, "robots[1].status[0]"),
+    "unknown-joint-type": (["workcell", "robots", 0, "joints", 2, "type"], "spherical",
+                           "workcell.robots[0].joints[2].type: unknown value 'spherical'"),
+    "joint-count": (["robots", 0, "q", 1], [0.0, 1.0], "robots[0].q: expected numbers in rows"),
+    "joint-count-all": (["robots", 0, "qd"], [[0.0]] * 5, "got (5, 1)"),
+    "times-as-text": (["t"], "0 1 2", "t: expected a list, got text"),
+    "phase-unknown": (["phase", 0], "dance", "phase[0]: unknown phase 'dance'"),
+    "quaternion-zero": (["object", "quaternion_xyzw", 0], [0, 0, 0, 0], "zero quaternion"),
+    "robot-count": (["robots"], [], "robots: expected 2 robots"),
+    "grasped-numbers": (["robots", 0, "grasped", 0], 1, "robots[0].grasped"),
+    "obstacles-mapping": (["workcell", "obstacles"], {"a": 1}, "workcell.obstacles"),
+    "name-newline": (["workcell", "robots", 0, "name"], "a\nb", "control characters"),
+    "mass-text": (["workcell", "object", "mass"], "heavy", "workcell.object.mass"),
+    "shape-unknown": (["workcell", "object", "shape"], "torus", "workcell.object.shape"),
+    "version": (["version"], 99, "unsupported version 99"),
+    "units-list": (["units", "declared"], ["cm"], "units.declared: expected a mapping"),
+    "tau-shape": (["robots", 0, "tau"], [[1.0]], "robots[0].tau"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_hostile_plan_fields_are_refused(tmp_path, plan_text, case):
+    path, value, part = CASES[case]
+    rc, err, p = view(tmp_path, edited(plan_text, lambda d: set_path(d, path, value)))
+    assert rc == EXIT_BAD_INPUT, err
+    lines = err.splitlines()
+    assert len(lines) == 1 and "Traceback" not in err, err
+    assert lines[0].startswith(f"coopsim: error: {p}: ")
+    assert part in lines[0]
+    assert not (tmp_path / "v.html").exists()
+
+
+def test_reflection_base_is_refused(tmp_path, plan_text):
+    rc, err, p = view(tmp_path, edited(plan_text, reflect))
+    assert rc == EXIT_BAD_INPUT
+    assert "workcell.robots[0].X_RB: determinant -1.000: a reflection" in err
+
+
+@pytest.mark.parametrize("text, part", [
+    ('{"format": "coopsim.plan", "t": [NaN]}', "NaN is not a JSON number"),
+    ('{"format": "coopsim.plan", "t": [Infinity]}', "Infinity is not a JSON number"),
+    ('{"format": "coopsim.plan", "t": [' + "9" * 400 + "]}", "400 digits is out of range"),
+    ("[" * 100_000 + "]" * 100_000, "nested more than"),
+    ('{"format": "coopsim.plan",\n "t": [1,,2]}', ":2: not valid JSON"),
+    ("[1, 2]", "expected a mapping"),
+    ('{"format": "other"}', "format: not a coopsim plan"),
+])
+def test_hostile_json_is_refused(tmp_path, text, part):
+    rc, err, _ = view(tmp_path, text)
+    assert rc == EXIT_BAD_INPUT and len(err.splitlines()) == 1, err
+    assert part in err
+
+
+def test_special_files_are_refused(tmp_path):
+    fifo = tmp_path / "plan.json"
+    os.mkfifo(fifo)
+    with pytest.raises(InputError, match="a FIFO"):
+        load_plan_json(fifo)
+    with pytest.raises(InputError, match="character device"):
+        load_plan_json("/dev/zero")
+
+
+def test_the_written_plan_still_views(tmp_path, plan_text):
+    rc, err, _ = view(tmp_path, plan_text)
+    assert rc == EXIT_OK, err
+    assert (tmp_path / "v.html").stat().st_size > 1000
+    plan = load_plan_json(tmp_path / "plan.json")
+    ref = json.loads(plan_text)
+    assert plan.n_samples == len(ref["t"])
+    assert [r.name for r in plan.robots] == [r["name"] for r in ref["robots"]]
+
+
+def test_every_mutation_of_one_field_is_refused_or_viewed(tmp_path, plan_text):
+    """Replace each top-level and workcell field by a value of another type: never a
+    crash (exit 3)."""
+    base = json.loads(plan_text)
+    targets = [[k] for k in base] + [["workcell", k] for k in base["workcell"]] + \
+        [["workcell", "robots", 0, k] for k in base["workcell"]["robots"][0]] + \
+        [["robots", 0, k] for k in base["robots"][0]]
+    for path in targets:
+        for value in (None, "x", 1, [], {}, [[1, 2]], True):
+            d = copy.deepcopy(base)
+            set_path(d, path, value)
+            rc, err, _ = view(tmp_path, json.dumps(d))
+            assert rc in (EXIT_OK, EXIT_BAD_INPUT), (path, value, err)
+            assert len(err.splitlines()) <= 1, (path, value, err)
