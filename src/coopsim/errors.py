@@ -79,3 +79,9 @@ class InputError(CoopsimError, ValueError):
 
     def __reduce__(self):
         return (InputError, (self.message, self.field, self.source, self.line))
+
+
+class InfeasibleError(CoopsimError):
+    """A motion no timing can make feasible (a pose out of reach, a singularity where
+    the joint speeds needed are unbounded, a static torque over its limit): the reason
+    as one line. The CLI prints it and exits 1 (infeasible), writing no plan."""

@@ -1,5 +1,6 @@
 """Dynamics over a plan: load sharing among grasping robots, torques, limits, report."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -145,7 +146,13 @@ def test_report_dict_and_lines():
 def test_free_arm_without_limits_has_none_in_dict():
     plan, wc, _ = _static_pair_plan()
     d = evaluate_dynamics(plan).to_dict()
-    assert d["robots"][0]["joints"][0]["limit"] is None   # Rhino: no published limits
+    # the shipped Rhino: motor torque (assumed 25 mN m) times the waist's 262:1 reduction
+    assert d["robots"][0]["joints"][0]["limit"] == pytest.approx(0.025 * 262)
+    rp = wc.robots[0]
+    wc.robots[0] = dataclasses.replace(rp, model=dataclasses.replace(
+        rp.model, tau_max=np.full(rp.model.n, np.inf)))
+    d = evaluate_dynamics(plan).to_dict()
+    assert d["robots"][0]["joints"][0]["limit"] is None   # a model without limits
     assert d["robots"][1]["peak_grasp_force"] == pytest.approx(G0)
 
 

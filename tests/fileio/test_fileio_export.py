@@ -2,6 +2,7 @@
 file's units), plan.json is strict JSON and round-trips, files are written all or nothing."""
 
 import csv
+import dataclasses
 import io
 import json
 import os
@@ -98,7 +99,8 @@ def test_plan_json_is_strict_and_complete(plan):
 
 
 def test_plan_json_without_speed_limits_is_still_strict_json():
-    # the PUMA 560 model has no joint speed limits: the report holds inf, written as null
+    # a model without joint speed limits (the PUMA 560's taken away): the report holds inf,
+    # written as null
     task = load_task_text("""
 units: {length: m, angle: deg}
 workcell:
@@ -108,13 +110,18 @@ workcell:
 phases:
   - cooperation: {vias: [{translate: [0, 0, 0.05], duration: 1}]}
 """)
+    rp = task.workcell.robots[0]
+    inf = np.full(6, np.inf)
+    task.workcell.robots[0] = dataclasses.replace(rp, model=dataclasses.replace(
+        rp.model, qd_max=inf, qdd_max=inf, tau_max=inf))
     t = np.linspace(0.0, 1.0, 11)
     p = plan_from_joint_motion(task.workcell, t, [np.outer(t, np.full(6, 0.1))])
     p.report = build_report(p)
     assert p.report["robots"][0]["phases"]["home"]["peak_speed_limit"] == np.inf
     d = _strict_json(plan_to_json(p))
     assert d["report"]["robots"][0]["phases"]["home"]["peak_speed_limit"] is None
-    assert all(j["qd_max"] is None for j in d["workcell"]["robots"][0]["joints"])
+    for key in ("qd_max", "qdd_max", "tau_max"):
+        assert all(j[key] is None for j in d["workcell"]["robots"][0]["joints"])
 
 
 def test_load_plan_json_round_trip(plan, tmp_path):

@@ -9,7 +9,9 @@
     coopsim search FILE --vary VAR=LO:HI[:STEP] ... [-o DIR]
                                 search layout offsets on Dask (docs/search.md)
 
-Exit status: 0 feasible (search: a feasible candidate found), 1 planned but infeasible, 2 bad input (or an output that
+Exit status: 0 feasible (search: a feasible candidate found), 1 planned but infeasible
+(or, with time_scaling, a motion no timing can make feasible: the reason, no plan), 2 bad
+input (or an output that
 cannot be written), 3 an internal error (a bug; COOPSIM_DEBUG=1 shows the traceback).
 """
 
@@ -24,7 +26,7 @@ from pathlib import Path
 
 from rich.console import Console
 
-from coopsim.errors import InputError, printable
+from coopsim.errors import InfeasibleError, InputError, printable
 
 EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 EXAMPLES_DIR = Path(__file__).resolve().parent.parent / "examples"
@@ -227,6 +229,10 @@ def main(argv=None) -> int:
     except InputError as exc:
         err.print(f"coopsim: error: {exc}", markup=False, highlight=False, soft_wrap=True)
         return EXIT_BAD_INPUT
+    except InfeasibleError as exc:   # no timing makes the motion feasible: no plan at all
+        err.print(f"coopsim: infeasible: {exc}", markup=False, highlight=False,
+                  soft_wrap=True)
+        return EXIT_INFEASIBLE
     except OSError as exc:   # e.g. an output folder that cannot be written, a full disk
         where = f"{printable(exc.filename)}: " if getattr(exc, "filename", None) else ""
         err.print(f"coopsim: error: {where}{printable(exc.strerror or exc)}", markup=False,

@@ -61,6 +61,43 @@ def value_text(status: str, value, plan: Plan, robot_index: int, joint=None) -> 
     return f"{value:.3g}"
 
 
+def time_scaling_lines(entries) -> list[str]:
+    """One line per automatically timed motion: its duration and what binds it."""
+    lines = []
+    for e in entries or []:
+        what = e["motion"]
+        if e.get("segment") is not None:
+            what += f" segment {e['segment']}" + (f" ({e['name']})" if e.get("name") else "")
+        who = "" if len(e["robots"]) != 1 else f" of {e['robots'][0]}"
+        head = (f"  {what}{who}: {e['method']} {e['duration']:.3f} s from "
+                f"{e['t_start']:.3f} s")
+        if e["method"] == "fit":
+            head += f" (accel fraction {e['accel_fraction']:.3f})"
+        parts = []
+        for b in e["binding"][:3]:
+            t0, t1 = b["t"]
+            s0, s1 = b["s"]
+            at = (f"at s = {s0:.2f} ({t0:.3f} s)" if abs(t1 - t0) < 1e-9 else
+                  f"s = {s0:.2f}..{s1:.2f} ({t0:.3f}..{t1:.3f} s)")
+            parts.append(f"{b['robot']} {b['joint']} {b['kind']} {at}")
+        if parts:
+            head += "; bound by " + ", ".join(parts)
+        pk = e.get("peak_ratio")
+        if pk:
+            head += ("; sampled peaks " + ", ".join(f"{k} {100 * v:.1f}%"
+                                                    for k, v in pk.items() if v > 0))
+        lines.append(head)
+    return lines
+
+
+def print_time_scaling(entries, console: Console) -> None:
+    if entries:
+        console.print("[bold]Time scaling[/bold] (the fastest timing within every robot's "
+                      "limits):", highlight=False)
+        for line in time_scaling_lines(entries):
+            console.print(line, markup=False, highlight=False)
+
+
 def print_report(plan: Plan, console: Console | None = None) -> None:
     console = console or Console()
     rep = plan.report
@@ -101,6 +138,7 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
     console.print(f"Worst residual of conditions (2) and (3) while holding the object: "
                   f"position {cr['position'] / u.length_factor:.3g} {u.length}, "
                   f"rotation {_ang(cr['rotation'], u):.3g} {u.angle}")
+    print_time_scaling(rep.get("time_scaling"), console)
     for key in ("interference", "dynamics"):
         res = getattr(plan, key, None)
         if res is not None and hasattr(res, "summary_lines"):

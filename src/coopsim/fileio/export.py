@@ -293,6 +293,15 @@ def _mat(X, L):
     return X
 
 
+def _limit_column(joints, key) -> np.ndarray:
+    """A limit of every joint from plan.json (null or absent: none)."""
+    return np.array([np.inf if j.get(key) is None else j[key] for j in joints], dtype=float)
+
+
+def _finite_or_none(v):
+    return float(v) if np.isfinite(v) else None
+
+
 def plan_to_dict(plan: Plan) -> dict:
     """Everything of the plan as JSON-able data (lengths in the file's unit, angles rad)."""
     wc = plan.workcell
@@ -308,11 +317,12 @@ def plan_to_dict(plan: Plan) -> dict:
             "q_home": (rp.q_home * pf).tolist(), "q_start": (rp.q_start * pf).tolist(),
             "joints": [{"name": nm, "type": tp, "a": a / L, "alpha": al, "d": d / L,
                         "theta": th, "q_min": lo, "q_max": hi,
-                        "qd_max": None if not np.isfinite(v) else v,
-                        "link_radius": r / L}
-                       for nm, tp, a, al, d, th, lo, hi, v, r in zip(
+                        "qd_max": _finite_or_none(v), "qdd_max": _finite_or_none(acc),
+                        "tau_max": _finite_or_none(tq), "link_radius": r / L}
+                       for nm, tp, a, al, d, th, lo, hi, v, acc, tq, r in zip(
                            m.joint_names, m.joint_types, m.a, m.alpha, m.d, m.theta,
-                           m.q_min * pf, m.q_max * pf, m.qd_max * pf, m.link_radius)],
+                           m.q_min * pf, m.q_max * pf, m.qd_max * pf, m.qdd_max * pf,
+                           m.tau_max, m.link_radius)],
             "convention": m.convention, "X_base": _mat(m.X_base, L).tolist(),
             "X_tool": _mat(m.X_tool, L).tolist(),
             "tool_length": m.tool_length / L, "tool_radius": m.tool_radius / L,
@@ -465,9 +475,9 @@ def load_plan_json(path) -> Plan:
                 name=r["model"], joint_names=tuple(j["name"] for j in js),
                 joint_types=tuple(j["type"] for j in js), a=f("a") * L, alpha=f("alpha"),
                 d=f("d") * L, theta=f("theta"), q_min=f("q_min") * pf, q_max=f("q_max") * pf,
-                qd_max=np.array([np.inf if j["qd_max"] is None else j["qd_max"]
-                                 for j in js], dtype=float) * pf,
-                tau_max=np.full(n, np.inf), link_mass=np.zeros(n), link_com=np.zeros((n, 3)),
+                qd_max=_limit_column(js, "qd_max") * pf,
+                qdd_max=_limit_column(js, "qdd_max") * pf,
+                tau_max=_limit_column(js, "tau_max"), link_mass=np.zeros(n), link_com=np.zeros((n, 3)),
                 link_inertia=np.zeros((n, 3, 3)), link_radius=f("link_radius") * L,
                 gear_ratio=np.ones(n), encoder_counts=np.ones(n), motor_inertia=np.zeros(n),
                 viscous_friction=np.zeros(n), coulomb_friction=np.zeros(n),

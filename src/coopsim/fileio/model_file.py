@@ -54,6 +54,8 @@ class Drive(_Strict):
     motor_inertia: Number = 0.0         # kg m^2 at the motor (SI always)
     viscous_friction: Number = 0.0      # N m s/rad at the joint (SI always)
     coulomb_friction: Number = 0.0      # N m at the joint (SI always)
+    motor_torque: Number | None = None  # N m at the motor (SI always): the joint's torque
+                                        # limit is motor_torque * gear_ratio
 
 
 class LinkSpec(_Strict):
@@ -70,6 +72,7 @@ class JointSpec(_Strict):
     dh: DHRow
     limits: Limits
     max_speed: Number | None = None
+    max_accel: Number | None = None
     max_torque: Number | None = None
     drive: Drive = Drive()
     link: LinkSpec = LinkSpec()
@@ -176,7 +179,7 @@ def model_from_data(data, src: Source) -> RobotModel:
         raise src.error(f"notes must not contain control characters other than newlines, "
                         f"got {bad!r}", "notes")
     names, types = [], []
-    cols = {k: [] for k in ("a", "alpha", "d", "theta", "qmin", "qmax", "qd", "tau", "mass",
+    cols = {k: [] for k in ("a", "alpha", "d", "theta", "qmin", "qmax", "qd", "qdd", "tau", "mass",
                             "com", "I", "r", "gear", "enc", "jm", "bv", "bc")}
     for i, j in enumerate(spec.joints):
         p = f"joints[{i}]"
@@ -194,8 +197,19 @@ def model_from_data(data, src: Source) -> RobotModel:
                             f"({j.limits.max})", f"{p}.limits")
         cols["qmin"].append(lo)
         cols["qmax"].append(hi)
+        tq, tq_name = j.max_torque, "max_torque"
+        if j.drive.motor_torque is not None:
+            if j.max_torque is not None:
+                raise src.error("give max_torque (at the joint) or drive.motor_torque (at the "
+                                "motor), not both", f"{p}.max_torque")
+            tq_name = "drive.motor_torque"
+            if not (np.isfinite(j.drive.motor_torque) and j.drive.motor_torque > 0):
+                raise src.error(f"motor_torque must be a positive number, got "
+                                f"{j.drive.motor_torque}", f"{p}.{tq_name}")
+            tq = j.drive.motor_torque * j.drive.gear_ratio
         for key, val, fac, nm in (("qd", j.max_speed, jf, "max_speed"),
-                                  ("tau", j.max_torque, 1.0, "max_torque")):
+                                  ("qdd", j.max_accel, jf, "max_accel"),
+                                  ("tau", tq, 1.0, tq_name)):
             if val is not None and not (np.isfinite(val) and val > 0):
                 raise src.error(f"{nm} must be a positive number, got {val}", f"{p}.{nm}")
             cols[key].append(np.inf if val is None else val * fac)
@@ -243,7 +257,8 @@ def model_from_data(data, src: Source) -> RobotModel:
     return RobotModel(
         name=spec.name, joint_names=tuple(names), joint_types=tuple(types),
         a=arr["a"], alpha=arr["alpha"], d=arr["d"], theta=arr["theta"],
-        q_min=arr["qmin"], q_max=arr["qmax"], qd_max=arr["qd"], tau_max=arr["tau"],
+        q_min=arr["qmin"], q_max=arr["qmax"], qd_max=arr["qd"], qdd_max=arr["qdd"],
+        tau_max=arr["tau"],
         link_mass=arr["mass"], link_com=arr["com"].reshape(-1, 3),
         link_inertia=arr["I"].reshape(-1, 3, 3), link_radius=arr["r"],
         gear_ratio=arr["gear"], encoder_counts=arr["enc"], motor_inertia=arr["jm"],

@@ -111,7 +111,8 @@ class TaskEntry(_S):
     units: dict | None = None
     rate: Number = 100.0
     leader: str | None = None
-    speed_fraction: Number = 0.5
+    speed_fraction: Number | None = None
+    torque_fraction: Number | None = None
     manipulability_min: Number = 1e-4
     workcell: object
     phases: list[dict]
@@ -137,14 +138,18 @@ _EXCLUSIVE_TIMING = "give either times (T1, T2, Tf) or duration, or limits, not 
 
 PHASE_KINDS = ("home", "single", "cooperation", "release", "retreat", "return")
 _PHASE_KEYS = {
-    "home": {"duration", "timing", "accel_fraction"},
+    "home": {"duration", "timing", "accel_fraction", "time_scaling"},
     "single": {"duration", "timing", "accel_fraction", "approach", "approach_duration",
-               "approach_timing"},
-    "cooperation": {"vias", "mode", "rotation", "convention", "blend_time"},
+               "approach_timing", "time_scaling", "approach_time_scaling"},
+    "cooperation": {"vias", "mode", "rotation", "convention", "blend_time", "time_scaling"},
     "release": {"duration"},
-    "retreat": {"distance", "duration", "timing", "accel_fraction"},
-    "return": {"duration", "timing", "accel_fraction"},
+    "retreat": {"distance", "duration", "timing", "accel_fraction", "time_scaling"},
+    "return": {"duration", "timing", "accel_fraction", "time_scaling"},
 }
+#: Values of ``time_scaling`` (see coopsim.planning.timescale).
+TIME_SCALING = ("fit", "optimal")
+#: Speed fraction of the automatic joint-move timing when the file gives none.
+DEFAULT_SPEED_FRACTION = 0.5
 
 
 def _finite(value, src: Source, path: str, positive=False, nonneg=False) -> float:
@@ -374,7 +379,23 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
                     src.name)
 
 
-def _via(entry, prev_X, units, src, path) -> ViaSpec:
+def _time_scaling(body: dict, key: str, timing_keys, src: Source, path: str) -> str | None:
+    """``time_scaling`` / ``approach_time_scaling``: fit or optimal, never with a timing
+    of the same motion."""
+    if key not in body:
+        return None
+    val = body[key]
+    if val not in TIME_SCALING:
+        raise src.error(f"{key} must be one of {', '.join(TIME_SCALING)}, got {val!r}",
+                        join(path, key))
+    for tk in timing_keys:
+        if tk in body:
+            raise src.error(f"{tk} and {key} both time this motion ({join(path, tk)} and "
+                            f"{join(path, key)}): give one of them", join(path, tk))
+    return val
+
+
+def _via(entry, prev_X, units, src, path, scaled: str | None = None) -> ViaSpec:
     if not isinstance(entry, dict):
         raise src.error("a via point must be a mapping (pose or translate/rotate, timing)", path)
     try:
@@ -406,6 +427,13 @@ def _via(entry, prev_X, units, src, path) -> ViaSpec:
             X[:3, 3] += _vector(v.translate, 3, src, join(path, "translate")) * units.length_factor
     tim = None
     lim = {}
+    if scaled is not None:
+        for key in ("timing", "duration"):
+            if getattr(v, key) is not None:
+                raise src.error(f"{key} and time_scaling both time this segment "
+                                f"({join(path, key)} and {scaled}): give one of them "
+                                "(time_scaling times every segment)", join(path, key))
+        return ViaSpec(X, None, name=v.name)
     if v.timing is not None and v.duration is not None:
         raise src.error("give either duration or timing, not both", path)
     if v.duration is not None:
@@ -464,6 +492,12 @@ def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
                             f"{', '.join(sorted(_PHASE_KEYS[kind]))})", join(p, key))
     ph = Phase(kind)
     L = units.length_factor
+    ph.time_scaling = _time_scaling(body, "time_scaling", ("duration", "timing",
+                                                          "accel_fraction"), src, p)
+    if kind == "single":
+        ph.approach_time_scaling = _time_scaling(body, "approach_time_scaling",
+                                                 ("approach_duration", "approach_timing"),
+                                                 src, p)
     if kind in ("home", "return", "retreat"):
         ph.timing = _timing(body, src, p, units)
     if kind == "release":
@@ -507,8 +541,9 @@ def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
         if not isinstance(vias, list) or not vias:
             raise src.error("missing or empty list of via points", join(p, "vias"))
         prev = X_start
+        scaled = join(p, "time_scaling") if ph.time_scaling else None
         for i, ve in enumerate(vias):
-            v = _via(ve, prev, units, src, join(join(p, "vias"), i))
+            v = _via(ve, prev, units, src, join(join(p, "vias"), i), scaled)
             ph.vias.append(v)
             prev = v.X
     return ph
@@ -523,10 +558,13 @@ def _check_path(ph: Phase, X_start: np.ndarray, src: Source, path: str) -> Carte
     frame at its grasp in leader-follower mode. Limits, which the trajectory layer names
     ``vias[k].a_max``, are reported where the file writes them: ``vias[k].timing.a_max``.
     """
-    vias = [ViaPoint(v.X, timing=None if v.timing is None else
-                     Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
-                     v_max=v.v_max, a_max=v.a_max, w_max=v.w_max, alpha_max=v.alpha_max,
-                     name=v.name) for v in ph.vias]
+    if ph.time_scaling:     # timed when planning: only the geometry can be checked now
+        vias = [ViaPoint(v.X, timing=(1.0, 1.0, 1.0), name=v.name) for v in ph.vias]
+    else:
+        vias = [ViaPoint(v.X, timing=None if v.timing is None else
+                         Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
+                         v_max=v.v_max, a_max=v.a_max, w_max=v.w_max, alpha_max=v.alpha_max,
+                         name=v.name) for v in ph.vias]
     kw = {} if ph.blend_time is None else {"blend_time": ph.blend_time}
     try:
         return CartesianPath(X_start, vias, mode=ph.mode, rotation=ph.rotation,
@@ -604,7 +642,7 @@ def task_from_data(data, src: Source, models: dict | None = None,
         ph = _phase(pe, units, src, join("phases", i), wc, X_start)
         if ph.kind == "cooperation":
             path = _check_path(ph, X_start, src, join(join("phases", i), "cooperation"))
-            path_duration += path.duration
+            path_duration += 0.0 if ph.time_scaling else path.duration
         if ph.kind in kinds:
             raise src.error(f"phase {ph.kind!r} appears twice", join("phases", i))
         if kinds and PHASE_KINDS.index(ph.kind) < PHASE_KINDS.index(kinds[-1]):
@@ -615,12 +653,19 @@ def task_from_data(data, src: Source, models: dict | None = None,
     if "cooperation" not in kinds:
         raise src.error("a task needs a cooperation phase", "phases")
     _check_sample_count(phases, path_duration, rate, src)
-    sf = _finite(t.speed_fraction, src, "speed_fraction", positive=True)
-    if sf > 1:
-        raise src.error(f"speed_fraction must be within (0, 1], got {sf}", "speed_fraction")
+    fr = {}
+    for key in ("speed_fraction", "torque_fraction"):
+        val = getattr(t, key)
+        if val is not None:
+            fr[key] = _finite(val, src, key, positive=True)
+            if fr[key] > 1:
+                raise src.error(f"{key} must be within (0, 1], got {fr[key]}", key)
+    sf = fr.get("speed_fraction", DEFAULT_SPEED_FRACTION)
     return Task(t.name or Path(src.name).stem, wc, phases, rate, leader, sf,
                 _finite(t.manipulability_min, src, "manipulability_min", nonneg=True), src.name,
-                locate=src.line)
+                locate=src.line,
+                scaling_speed_fraction=fr.get("speed_fraction", 1.0),
+                torque_fraction=fr.get("torque_fraction", 1.0))
 
 
 def read_workcell_file(name: str, src: Source) -> tuple:

@@ -65,6 +65,7 @@ class Plan:
     report : the feasibility report (built by :mod:`coopsim.planning.report`)
     interference : result of the interference check, or None
     dynamics : result of the dynamics evaluation, or None
+    time_scaling : the automatic time scaling's report entries (empty without it)
     """
 
     t: np.ndarray
@@ -79,6 +80,9 @@ class Plan:
     interference: object = None
     dynamics: object = None
     phase_spans: list = field(default_factory=list)   #: (kind, t_start, t_end) per phase
+    #: one entry per automatically timed motion (``time_scaling``): method, duration,
+    #: binding constraints (see :mod:`coopsim.planning.timescale`)
+    time_scaling: list = field(default_factory=list)
 
     @property
     def n_samples(self) -> int:

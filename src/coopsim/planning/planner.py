@@ -27,10 +27,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from coopsim.errors import InputError
+from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import tool_motion_from_object, twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan
+from coopsim.planning import timescale
 from coopsim.planning.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics
@@ -40,6 +41,7 @@ from coopsim.spatial import blockwise, invert_transforms, transforms_from
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, ViaPoint
 from coopsim.trajectory.timelaw import Timing
+from coopsim.trajectory.timemap import ChainedTimeMap, RetimedPath, TimedJointMove, TimeMap
 
 #: Straight-line approach/retreat speed used when no timing is given (m/s).
 DEFAULT_LINEAR_SPEED = 0.05
@@ -54,6 +56,12 @@ SINGULAR_DAMPING = 0.01
 #: A joint step between samples that differs from the integrated joint rates by more than
 #: this (rad or m) is a jump in the path: the DISCONTINUITY status bit.
 JUMP_TOL = 1e-3
+#: Gridpoints per path segment (and per joint move or line) of the automatic time scaling.
+SCALING_GRID = 400
+#: The reference timing of a segment's geometry: S(u) = u on [0, 1).
+_UNIT = Timing(0.0, 1.0, 1.0)
+#: A gridpoint at a segment's end is taken this far inside it (S(t) is right-continuous).
+_END = 1e-9
 
 
 @dataclass
@@ -130,6 +138,8 @@ class _Planner:
         self.first = True
         self.n_samples = 0
         self.k_phase = 0
+        self.time_scaling: list[dict] = []     # the report of each automatically timed motion
+        self.scaling_s = 0.0                   # time spent on it (s, wall clock)
         # leader-follower: the object frame is the leader's tool frame
         self.X_PT = [r.X_PT for r in self.wc.robots]
         self.X_PL = np.eye(4)    # leader tool -> object correction (object in leader frame)
@@ -259,23 +269,342 @@ class _Planner:
         X_R = [X_RT_g[None]]
         coop = [ph for ph in self.task.phases if ph.kind == "cooperation"]
         if coop:
-            path = self._object_path(coop[0])
+            path = self._object_path(coop[0], unit=bool(coop[0].time_scaling))
             s = path.evaluate(np.linspace(0.0, path.duration, n))
             X_R.append(s.X @ self.X_PT[i])
         return invert_transforms(rp.X_RB) @ np.concatenate(X_R)
 
-    def _object_path(self, ph: Phase, X_start=None):
+    def _object_path(self, ph: Phase, X_start=None, unit=False, timings=None, mode=None):
+        """The cooperation path; ``unit``: its geometry (stop mode, every moving segment
+        on S(u) = u over one unit of u, still ones of no duration); ``timings``: one
+        :class:`Timing` per segment instead of the file's."""
         if X_start is None:
             X_start = self.X_RP_now @ invert_transforms(self.X_PL)
-        vias = [ViaPoint(v.X, timing=None if v.timing is None else
-                         Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
-                         v_max=v.v_max, a_max=v.a_max, w_max=v.w_max, alpha_max=v.alpha_max,
-                         name=v.name) for v in ph.vias]
+        if unit:
+            probe = self._object_path(ph, X_start, timings=[_UNIT] * len(ph.vias), mode="stop")
+            timings = [Timing(0, 0, 0) if probe._still[k] else _UNIT
+                       for k in range(len(ph.vias))]
+            return self._object_path(ph, X_start, timings=timings, mode="stop")
+        if timings is not None:
+            vias = [ViaPoint(v.X, timing=timings[k], name=v.name)
+                    for k, v in enumerate(ph.vias)]
+        else:
+            vias = [ViaPoint(v.X, timing=None if v.timing is None else
+                             Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
+                             v_max=v.v_max, a_max=v.a_max, w_max=v.w_max,
+                             alpha_max=v.alpha_max, name=v.name) for v in ph.vias]
+        mode = mode or ph.mode
         kw = {}
-        if ph.mode == "blend" and ph.blend_time is not None:
+        if mode == "blend" and ph.blend_time is not None:
             kw["blend_time"] = ph.blend_time
-        return CartesianPath(X_start, vias, mode=ph.mode, rotation=ph.rotation,
+        return CartesianPath(X_start, vias, mode=mode, rotation=ph.rotation,
                              convention=ph.convention, **kw)
+
+
+    # --- automatic time scaling ------------------------------------------------------
+    def _limits(self, i):
+        """Robot ``i``'s speed, acceleration and torque limits for the time scaling (the
+        task's speed and torque fractions applied)."""
+        m = self.wc.robots[i].model
+        return (m.qd_max * self.task.scaling_speed_fraction, m.qdd_max,
+                m.tau_max * self.task.torque_fraction)
+
+    def _problem(self, robots, s, q, dq, ddq, X_RP, dX, ddX, grasped) -> timescale.PathProblem:
+        """The stacked :class:`~coopsim.planning.timescale.PathProblem` of ``robots``
+        (indices) on gridpoints ``s``, with their torque coefficients."""
+        from coopsim.dynamics.along_path import path_torque_coefficients
+        A, B, C, V = path_torque_coefficients(self.wc, X_RP, dX, ddX, q, dq, ddq, grasped,
+                                              robots)
+        parts = []
+        for j, i in enumerate(robots):
+            rp = self.wc.robots[i]
+            v, a, t = self._limits(i)
+            parts.append(timescale.PathProblem(
+                s, dq[j], ddq[j], v, a, t, (rp.name,) * rp.model.n, rp.model.joint_names,
+                A[j], B[j], C[j], V[j]))
+        return timescale.stack(parts)
+
+    def _peaks(self, robots, q, qd, qdd, tau) -> np.ndarray:
+        """Sampled peak ratios (speed, acceleration, torque) of ``robots`` over their
+        time-scaling limits."""
+        out = np.zeros(3)
+        for j, i in enumerate(robots):
+            for k, (val, lim) in enumerate(zip((qd[j], qdd[j], tau[j]), self._limits(i))):
+                if len(val):
+                    out[k] = max(out[k], float(timescale._over(np.abs(val), lim).max()))
+        return out
+
+    def _check_geometry(self, i, seg: _Seg, what: str, s) -> None:
+        """No timing helps a path robot ``i`` cannot reach or that runs through a
+        singularity: :class:`InfeasibleError` naming where."""
+        name = self.wc.robots[i].name
+        L = self.wc.units.length_factor
+        lu = self.wc.units.length
+        bad = np.asarray(seg.unreachable, bool)
+        if np.any(bad):
+            k = int(np.argmax(bad))
+            raise InfeasibleError(
+                f"{name} cannot follow {what}: at s = {s[k]:.3g} the tool pose is out of "
+                f"reach ({seg.reach_excess[k] / L:.3g} {lu} beyond): no timing can help")
+        off = seg.orientation_off > ORIENTATION_TOL
+        if np.any(off):
+            k = int(np.argmax(off))
+            raise InfeasibleError(
+                f"{name} cannot follow {what}: at s = {s[k]:.3g} the tool orientation is "
+                f"out of reach ({np.degrees(seg.orientation_off[k]):.3g} deg off the arm's "
+                "plane): no timing can help")
+        w = manipulability(seg.J)
+        sing = w < self.task.manipulability_min
+        if np.any(sing):
+            k = int(np.argmax(sing))
+            raise InfeasibleError(
+                f"{name} cannot follow {what}: at s = {s[k]:.3g} the arm is at a singularity "
+                f"(manipulability {w[k]:.3g} below {self.task.manipulability_min:.3g}): the "
+                "joint speeds needed grow without bound")
+
+    def _record(self, motion, method, res, t0, robots, peaks, segment=None, name=None,
+                extra=None):
+        b = [x.shifted(t0) if np.isfinite(x.t0) else x for x in res.binding]
+        if method == "fit":
+            # the S(t) fit binds where its worst sample is: time from the law itself
+            tim = res.timing
+            b = [timescale.Binding(x.robot, x.joint, x.kind, x.s0, x.s1,
+                                   t0 + _time_at_s(tim, x.s0), t0 + _time_at_s(tim, x.s1),
+                                   x.ratio) for x in res.binding]
+        entry = {"motion": motion, "method": method, "robots": [self.wc.robots[i].name
+                                                                for i in robots],
+                 "segment": segment, "name": name, "t_start": t0, "duration": res.duration,
+                 "binding": [x.to_dict() for x in b],
+                 "dominant": timescale.dominant(b) if method == "optimal" else
+                 (None if not b else {"robot": b[0].robot, "joint": b[0].joint,
+                                      "kind": b[0].kind, "time": 0.0}),
+                 "peak_ratio": {k: float(v) for k, v in zip(timescale.KINDS, peaks)}
+                 if peaks is not None else None}
+        if method == "fit":
+            entry["accel_fraction"] = res.accel_fraction
+        if extra:
+            entry.update(extra)
+        self.time_scaling.append(entry)
+
+    def _sample_times(self, D):
+        return np.arange(_n_steps(D, self.dt) + 1) * self.dt
+
+    def _scaled_joint_move(self, i, q0, q1, method, kind):
+        t_start = time.perf_counter()
+        try:
+            return self._scaled_joint_move_impl(i, q0, q1, method, kind)
+        finally:
+            self.scaling_s += time.perf_counter() - t_start
+
+    def _scaled_joint_move_impl(self, i, q0, q1, method, kind):
+        """Robot ``i``'s joint move ``q0 -> q1`` timed by ``method`` (fit / optimal)."""
+        q0 = np.asarray(q0, float)
+        q1 = np.asarray(q1, float)
+        if not np.any(np.abs(q1 - q0) > 1e-12):
+            return None
+        rp = self.wc.robots[i]
+        m = rp.model
+        G = SCALING_GRID
+        s = np.linspace(0.0, 1.0, G)
+        q = q0 + s[:, None] * (q1 - q0)
+        dq = np.broadcast_to(q1 - q0, q.shape).copy()
+        ddq = np.zeros_like(q)
+        X_RP = np.broadcast_to(self.X_RP_now, (G, 4, 4))
+        z6 = np.zeros((G, 6))
+        prob = self._problem([i], s, [q], [dq], [ddq], X_RP, z6, z6,
+                             np.zeros((G, len(self.wc.robots)), bool))
+        from coopsim.dynamics.rnea import inverse_dynamics
+        R_BR = np.asarray(rp.X_RB, float)[:3, :3].T
+        g_B = R_BR @ np.asarray(self.wc.gravity, float)
+
+        def make(res):
+            return (JointMove(q0, q1, timing=res.timing) if method == "fit"
+                    else TimedJointMove(q0, q1, res.timemap))
+
+        def check(res):
+            mv = make(res)
+            qq, qd, qdd = mv.evaluate(self._sample_times(mv.duration))
+            tau = inverse_dynamics(m, qq, qd, qdd, g_B)
+            return self._peaks([i], [qq], [qd], [qdd], [tau])
+
+        res, peaks = timescale.solve(prob, method, check)
+        self._record(f"{kind} joint move", method, res, self.t_now, [i], peaks)
+        return make(res)
+
+    def _scaled_line(self, i, X_RT0, X_RT1, seed, method, kind, t0):
+        t_start = time.perf_counter()
+        try:
+            return self._scaled_line_impl(i, X_RT0, X_RT1, seed, method, kind, t0)
+        finally:
+            self.scaling_s += time.perf_counter() - t_start
+
+    def _scaled_line_impl(self, i, X_RT0, X_RT1, seed, method, kind, t0):
+        """Robot ``i``'s straight tool line (approach or retreat, not holding the object)
+        timed by ``method``; returns a path with ``duration`` and ``evaluate``."""
+        rp = self.wc.robots[i]
+        m = rp.model
+        geom = CartesianPath(X_RT0, [ViaPoint(X_RT1, timing=_UNIT)], rotation="axis")
+        G = SCALING_GRID
+        s = np.linspace(0.0, 1.0, G)
+        g = geom.evaluate(np.minimum(s, 1.0 - _END))
+        seg = self._cartesian_seg(i, g.X, g.V, g.A, seed, grasped=False)
+        self._check_geometry(i, seg, f"the {kind} line", s)
+        X_RP = np.broadcast_to(self.X_RP_now, (G, 4, 4))
+        z6 = np.zeros((G, 6))
+        prob = self._problem([i], s, [seg.q], [seg.qd], [seg.qdd], X_RP, z6, z6,
+                             np.zeros((G, len(self.wc.robots)), bool))
+        from coopsim.dynamics.rnea import inverse_dynamics
+        R_BR = np.asarray(rp.X_RB, float)[:3, :3].T
+        g_B = R_BR @ np.asarray(self.wc.gravity, float)
+
+        def make(res):
+            if method == "fit":
+                return CartesianPath(X_RT0, [ViaPoint(X_RT1, timing=res.timing)],
+                                     rotation="axis")
+            return RetimedPath(geom, res.timemap)
+
+        def check(res):
+            p = make(res)
+            sp = p.evaluate(self._sample_times(p.duration))
+            sg = self._cartesian_seg(i, sp.X, sp.V, sp.A, seed, grasped=False)
+            tau = inverse_dynamics(m, sg.q, sg.qd, sg.qdd, g_B)
+            return self._peaks([i], [sg.q], [sg.qd], [sg.qdd], [tau])
+
+        res, peaks = timescale.solve(prob, method, check)
+        self._record(f"{kind} line", method, res, t0, [i], peaks)
+        return make(res)
+
+    def _scaled_object_path(self, ph: Phase):
+        t_start = time.perf_counter()
+        try:
+            return self._scaled_object_path_impl(ph)
+        finally:
+            self.scaling_s += time.perf_counter() - t_start
+
+    def _scaled_object_path_impl(self, ph: Phase):
+        """The cooperation path timed by ``ph.time_scaling`` for all robots at once:
+        ``fit`` gives each segment the S(t) with the shortest Tf, ``optimal`` the
+        time-optimal parameterisation (stop mode: each segment from rest to rest; blend
+        mode: the whole blended path)."""
+        method = ph.time_scaling
+        nR = len(self.wc.robots)
+        robots = list(range(nR))
+        geom = self._object_path(ph, unit=True)
+        m = len(geom.timings)
+        moving = [k for k in range(m) if not geom._still[k]]
+        G = SCALING_GRID
+        s = np.linspace(0.0, 1.0, G)
+        # geometry of every moving segment, IK along all of them in one pass
+        starts = geom.segment_times[:, 0]
+        u = np.concatenate([starts[k] + np.minimum(s, 1.0 - _END) for k in moving])
+        gs = geom.evaluate(u)
+        obj = tool_motion_from_object(gs.X, gs.V, gs.A, self.X_PL)
+        segs = []
+        for i in robots:
+            X_RT, V_RT, A_RT = tool_motion_from_object(gs.X, gs.V, gs.A, self.X_PT[i])
+            sg = self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True)
+            segs.append(sg)
+        grasped = np.ones((len(u), nR), bool)
+        problems = []
+        for j, k in enumerate(moving):
+            sl = slice(j * G, (j + 1) * G)
+            what = f"the cooperation path (segment {k}{_via_label(ph, k)})"
+            for i in robots:
+                sub = _Seg(*[getattr(segs[i], f)[sl] for f in _Seg.__dataclass_fields__])
+                self._check_geometry(i, sub, what, s)
+            problems.append(self._problem(
+                robots, s, [segs[i].q[sl] for i in robots], [segs[i].qd[sl] for i in robots],
+                [segs[i].qdd[sl] for i in robots], obj[0][sl], obj[1][sl], obj[2][sl],
+                grasped[sl]))
+
+        def check_path(path):
+            tau_t = self._sample_times(path.duration)
+            sp = path.evaluate(tau_t)
+            ob = tool_motion_from_object(sp.X, sp.V, sp.A, self.X_PL)
+            q, qd, qdd = [], [], []
+            for i in robots:
+                X_RT, V_RT, A_RT = tool_motion_from_object(sp.X, sp.V, sp.A, self.X_PT[i])
+                sg = self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True)
+                q.append(sg.q)
+                qd.append(sg.qd)
+                qdd.append(sg.qdd)
+            from coopsim.dynamics.along_path import joint_torques
+            tau = joint_torques(self.wc, ob[0], ob[1], ob[2], q, qd, qdd,
+                                np.ones((len(tau_t), nR), bool))
+            return self._peaks(robots, q, qd, qdd, tau)
+
+        t0 = self.t_now
+        if method == "fit" or ph.mode == "blend":
+            fits = [timescale.fit(p) for p in problems]
+            path = self._object_path(ph, timings=_per_segment(m, moving,
+                                                              [f.timing for f in fits]))
+            peaks = check_path(path)
+            for _ in range(timescale.MAX_REFINE):   # stretch until the samples keep the limits
+                if np.all(peaks <= 1.0) :
+                    break
+                f = max(peaks[0], np.sqrt(peaks[1]), np.sqrt(peaks[2])) * (1 + 1e-3)
+                fits = [timescale.FitResult(x.timing.scaled(f), x.accel_fraction, x.binding)
+                        for x in fits]
+                path = self._object_path(ph, timings=_per_segment(
+                    m, moving, [x.timing for x in fits]))
+                peaks = check_path(path)
+            if method == "fit":
+                for j, k in enumerate(moving):
+                    self._record("cooperation path", "fit", fits[j],
+                                 t0 + path.segment_times[k, 0] - path.t0, robots, peaks, k,
+                                 ph.vias[k].name)
+                return path
+            return self._scaled_blend(ph, path, robots, check_path)
+        # optimal, stop mode: each moving segment from rest to rest
+        maps, results = [], []
+        for j, k in enumerate(moving):
+            res = timescale.optimal(problems[j])
+            maps.append(res.timemap)
+            results.append(res)
+        scale = np.full(3, timescale.SAFETY)
+        for _ in range(timescale.MAX_REFINE + 1):
+            path = RetimedPath(geom, ChainedTimeMap(maps, [starts[k] for k in moving]))
+            peaks = check_path(path)
+            if np.all(peaks <= 1.0):
+                break
+            scale = np.where(peaks > 1.0, scale / peaks * (1 - 1e-3), scale)
+            results = [timescale.optimal(p, tuple(scale)) for p in problems]
+            maps = [r.timemap for r in results]
+        tstart = path.timemap.t_start
+        for j, k in enumerate(moving):
+            self._record("cooperation path", "optimal", results[j], t0 + tstart[j], robots,
+                         peaks, k, ph.vias[k].name)
+        return path
+
+    def _scaled_blend(self, ph, ref, robots, check_path):
+        """Time-optimal parameterisation of the whole blended path ``ref`` (its S(t)
+        fit timing defines the blends; its time is the path parameter)."""
+        nR = len(robots)
+        G = SCALING_GRID * len(ref.timings)
+        u = np.linspace(ref.t0, ref.t0 + ref.duration, G)
+        gs = ref.evaluate(np.minimum(u, ref.t0 + ref.duration * (1 - _END)))
+        obj = tool_motion_from_object(gs.X, gs.V, gs.A, self.X_PL)
+        q, dq, ddq = [], [], []
+        for i in robots:
+            X_RT, V_RT, A_RT = tool_motion_from_object(gs.X, gs.V, gs.A, self.X_PT[i])
+            sg = self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True)
+            self._check_geometry(i, sg, "the cooperation path", (u - ref.t0) / ref.duration)
+            q.append(sg.q)
+            dq.append(sg.qd)
+            ddq.append(sg.qdd)
+        prob = self._problem(robots, u, q, dq, ddq, obj[0], obj[1], obj[2],
+                             np.ones((G, nR), bool))
+
+        def check(res):
+            return check_path(RetimedPath(ref, res.timemap))
+
+        res, peaks = timescale.solve(prob, "optimal", check)
+        # report the blended path's parameter as the fraction of it
+        for b in res.binding:
+            b.s0 = (b.s0 - ref.t0) / ref.duration
+            b.s1 = (b.s1 - ref.t0) / ref.duration
+        self._record("cooperation path (blended)", "optimal", res, self.t_now, robots, peaks)
+        return RetimedPath(ref, res.timemap, t0=ref.t0)
 
     # --- phases ------------------------------------------------------------------------
     def _append(self, kind: str, tau, segs, obj):
@@ -296,8 +625,13 @@ class _Planner:
                 np.zeros((N, 6)))
 
     def phase_joint(self, ph: Phase, targets, kind: str, grasped=False):
-        moves = [_joint_move(rp.model, self.q_now[i], targets[i], ph.timing,
-                             self.task.speed_fraction) for i, rp in enumerate(self.wc.robots)]
+        if ph.time_scaling:
+            moves = [self._scaled_joint_move(i, self.q_now[i], targets[i], ph.time_scaling,
+                                             kind) for i in range(len(self.wc.robots))]
+        else:
+            moves = [_joint_move(rp.model, self.q_now[i], targets[i], ph.timing,
+                                 self.task.speed_fraction)
+                     for i, rp in enumerate(self.wc.robots)]
         for i, mv in enumerate(moves):
             self._check_move(ph, kind, i, mv, targets[i])
         D = max([mv.duration for mv in moves if mv is not None] + [0.0])
@@ -322,13 +656,25 @@ class _Planner:
             X_RT_pre = X_RT_g @ transforms_from(None, [0.0, 0.0, -ph.distance])
             look = self._lookahead(i, X_RT_g)
             q_pre, _ = self._ik_point(i, X_RT_pre, self.q_now[i], look)
-            move = _joint_move(rp.model, self.q_now[i], q_pre, ph.timing,
-                               self.task.speed_fraction)
+            if ph.time_scaling:
+                move = self._scaled_joint_move(i, self.q_now[i], q_pre, ph.time_scaling,
+                                               "single")
+            else:
+                move = _joint_move(rp.model, self.q_now[i], q_pre, ph.timing,
+                                   self.task.speed_fraction)
             self._check_move(ph, "single", i, move, q_pre)
-            atim = _timing(ph.approach_timing, _line_auto_duration(ph.distance))
-            path = (CartesianPath(X_RT_pre, [ViaPoint(X_RT_g, timing=atim)], rotation="axis")
-                    if atim.Tf > 0 else None)
-            plans.append((move, path, q_pre, X_RT_g))
+            plans.append([move, None, q_pre, X_RT_g, X_RT_pre])
+        for i, pl in enumerate(plans):
+            move, _, q_pre, X_RT_g, X_RT_pre = pl
+            if ph.approach_time_scaling and ph.distance > 0:
+                pl[1] = self._scaled_line(i, X_RT_pre, X_RT_g, q_pre, ph.approach_time_scaling,
+                                          "approach", self.t_now + (move.duration if move
+                                                                    else 0.0))
+            else:
+                atim = _timing(ph.approach_timing, _line_auto_duration(ph.distance))
+                pl[1] = (CartesianPath(X_RT_pre, [ViaPoint(X_RT_g, timing=atim)],
+                                       rotation="axis") if atim.Tf > 0 else None)
+        plans = [tuple(pl[:4]) for pl in plans]
         D = max((mv.duration if mv else 0.0) + (pa.duration if pa else 0.0)
                 for mv, pa, _, _ in plans)
         tau = self._local_times(D)
@@ -349,7 +695,7 @@ class _Planner:
         self._append("single", tau, segs, self._static_object(len(tau)))
 
     def phase_cooperation(self, ph: Phase):
-        path = self._object_path(ph)
+        path = self._scaled_object_path(ph) if ph.time_scaling else self._object_path(ph)
         tau = self._local_times(path.duration)
         s = path.evaluate(tau)
         segs = []
@@ -373,6 +719,10 @@ class _Planner:
             m = rp.model
             X_RT = rp.X_RB @ fk(self.q_now[i][None], X_tool=m.X_tool, **m.dh_args())[0]
             X_RT_back = X_RT @ transforms_from(None, [0.0, 0.0, -distance])
+            if ph.time_scaling and distance > 0:
+                paths.append(self._scaled_line(i, X_RT, X_RT_back, self.q_now[i],
+                                               ph.time_scaling, "retreat", self.t_now))
+                continue
             tim = _timing(ph.timing, _line_auto_duration(distance))
             paths.append(CartesianPath(X_RT, [ViaPoint(X_RT_back, timing=tim)], rotation="axis")
                          if tim.Tf > 0 else None)
@@ -426,10 +776,31 @@ class _Planner:
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                     robots=[r for r, _ in robots], workcell=self.wc, task_name=self.task.name)
         plan.phase_spans = self.phase_spans
+        plan.time_scaling = self.time_scaling
         for i, (rt, s) in enumerate(robots):
             set_kinematic_status(plan, i, s.unreachable, s.reach_excess,
                                  self.task.manipulability_min)
         return plan
+
+
+def _time_at_s(tim: Timing, s: float) -> float:
+    """Time (s from the segment's start) at which S(t) of ``tim`` reaches ``s``."""
+    t = np.linspace(0.0, tim.Tf, 4001)
+    S, _, _ = tim.profile(t)
+    return float(np.interp(s, S, t))
+
+
+def _per_segment(m: int, moving: list, timings: list) -> list:
+    """``m`` segment timings: the given ones for the moving segments, none otherwise."""
+    out = [Timing(0.0, 0.0, 0.0)] * m
+    for k, tm in zip(moving, timings):
+        out[k] = tm
+    return out
+
+
+def _via_label(ph: Phase, k: int) -> str:
+    name = ph.vias[k].name
+    return f", '{name}'" if name else ""
 
 
 def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: float) -> None:
@@ -531,8 +902,11 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     ``progress(k, n_phases, kind)`` is called before each phase.
     """
     t0 = time.perf_counter()
-    plan = _Planner(task, progress).run()
+    planner = _Planner(task, progress)
+    plan = planner.run()
     timings = {"kinematics_s": time.perf_counter() - t0}
+    if planner.time_scaling:
+        timings["time_scaling_s"] = planner.scaling_s     # part of kinematics_s
     if interference:
         t1 = time.perf_counter()
         from coopsim.interference.check import check_interference

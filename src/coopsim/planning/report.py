@@ -131,6 +131,17 @@ def summary_only(d: dict, kind: str) -> dict:
     return {k: d[k] for k in SUMMARY_KEYS[kind] if k in d}
 
 
+def _plain(v):
+    """Plain Python values (floats, lists, dicts) of a report entry."""
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_plain(x) for x in v]
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    return v
+
+
 def build_report(plan: Plan, task=None) -> dict:
     """The report as plain data (SI units: m, rad, s, kg, N, N m).
 
@@ -162,6 +173,8 @@ def build_report(plan: Plan, task=None) -> dict:
         "robots": robots, "violations": violations(plan),
         "constraint_residual": {"position": worst_pos, "rotation": worst_rot},
     }
+    if getattr(plan, "time_scaling", None):
+        rep["time_scaling"] = [_plain(e) for e in plan.time_scaling]
     if plan.interference is not None and hasattr(plan.interference, "to_dict"):
         d = plan.interference.to_dict()
         rep["interference"] = summary_only(d, "interference")

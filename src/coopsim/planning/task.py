@@ -73,6 +73,10 @@ class Phase:
     approach_timing : ``single``: timing of the straight line in to the grasp
     distance : ``single``/``retreat``: the back-off along the tool axis (m)
     vias, mode, rotation, convention, blend_time : ``cooperation`` path options
+    time_scaling : ``"fit"`` or ``"optimal"``: the phase's motion (the joint move of
+        ``single``, the path of ``cooperation``, the line of ``retreat``) is timed
+        automatically from the robots' limits (None: by its timing)
+    approach_time_scaling : ``single``: the same for the straight line in to the grasp
     """
 
     kind: str
@@ -84,6 +88,8 @@ class Phase:
     rotation: str = "euler"
     convention: str = "ZYX"
     blend_time: float | None = None
+    time_scaling: str | None = None
+    approach_time_scaling: str | None = None
 
 
 @dataclass
@@ -94,6 +100,9 @@ class Task:
     leader : name of the leading robot (leader-follower variant) or None (object path)
     speed_fraction : automatic joint-move timing uses this fraction of each speed limit
     manipulability_min : NEAR_SINGULAR threshold
+    scaling_speed_fraction, torque_fraction : the automatic time scaling keeps the joint
+        speeds within this fraction of their limits, the torques within that one
+        (1: the full limits)
     """
 
     name: str
@@ -108,6 +117,8 @@ class Task:
     #: loaded from one; the planner's errors name it
     locate: Callable[[str], int | None] | None = field(default=None, repr=False,
                                                       compare=False)
+    scaling_speed_fraction: float = 1.0
+    torque_fraction: float = 1.0
 
     def error(self, message: str, path: str):
         """An :class:`~coopsim.errors.InputError` at ``path`` of the task file."""

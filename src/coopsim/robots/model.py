@@ -55,7 +55,9 @@ class RobotModel:
     a, alpha, d, theta : DH parameters (m, rad); theta/d hold the joint offset
     q_min, q_max : joint limits (rad or m)
     qd_max : joint speed limits (rad/s or m/s), ``inf`` when not given
-    tau_max : joint torque/force limits (N m or N), ``inf`` when not given
+    tau_max : joint torque/force limits (N m or N), ``inf`` when not given; the drive's
+        limit at the joint (motor torque times gear ratio, where the file gives those)
+    qdd_max : joint acceleration limits (rad/s^2 or m/s^2), ``inf`` when not given
     link_mass : link masses (kg)
     link_com : ``(n, 3)`` centre of mass in link frame i (m)
     link_inertia : ``(n, 3, 3)`` inertia about the centre of mass, in link frame i (kg m^2)
@@ -112,6 +114,11 @@ class RobotModel:
     link_names: tuple = ()
     ik_solver: str = ""
     extras: dict = field(default_factory=dict)
+    qdd_max: np.ndarray | None = None
+
+    def __post_init__(self):
+        if self.qdd_max is None:
+            object.__setattr__(self, "qdd_max", np.full(len(self.joint_names), np.inf))
 
     @property
     def n(self) -> int:
