@@ -136,3 +136,30 @@ def test_reflection_as_base_is_rejected(tmp_path):
 def test_unknown_model_and_missing_file(tmp_path):
     with pytest.raises(InputError, match="unknown model 'nope': not a file and not a shipped"):
         load_model("nope")
+
+
+def test_acceleration_and_drive_torque_limits(tmp_path):
+    text = GOOD.replace("    max_speed: 45\n", "    max_speed: 45\n    max_accel: 90\n"
+                        "    drive: {gear_ratio: 100, motor_torque: 0.02}\n")
+    m = load_model(write(tmp_path, text))
+    assert m.qdd_max[1] == pytest.approx(np.radians(90)) and m.qdd_max[0] == np.inf
+    assert m.tau_max[1] == pytest.approx(2.0) and m.tau_max[0] == np.inf   # 0.02 N m x 100
+    both = text.replace("    max_accel: 90\n", "    max_accel: 90\n    max_torque: 3\n")
+    with pytest.raises(InputError, match=r"arm\.yaml:\d+: joints\[1\]\.max_torque: give "
+                                         r"max_torque .* or drive\.motor_torque .*not both"):
+        load_model(write(tmp_path, both))
+    for bad, field in (("max_accel: 90", "max_accel: 0"), ("motor_torque: 0.02",
+                                                           "motor_torque: -1")):
+        with pytest.raises(InputError, match=r"must be a positive number"):
+            load_model(write(tmp_path, text.replace(bad, field)))
+
+
+def test_shipped_models_carry_documented_limits():
+    rhino = load_model("rhino_xr3")
+    np.testing.assert_allclose(rhino.qdd_max, np.radians(180.0))
+    np.testing.assert_allclose(rhino.tau_max, 0.025 * np.array([262, 524, 524, 524, 384]))
+    assert "ASSUMED" in rhino.notes
+    puma = load_model("puma560")
+    np.testing.assert_allclose(puma.tau_max, [97.6, 186.4, 89.4, 24.2, 20.1, 21.3])
+    assert np.all(np.isfinite(puma.qd_max)) and np.all(np.isfinite(puma.qdd_max))
+    assert "assumed" in puma.notes.lower()

@@ -60,7 +60,7 @@ def model_tables(model) -> list:
                        _fmt(model.a[i] / L), _fmt(model.alpha[i] / A))
 
     lim = Table(title="Joint limits")
-    for col in ("joint", "min", "max", "max speed", "max torque/force"):
+    for col in ("joint", "min", "max", "max speed", "max accel", "max torque/force"):
         lim.add_column(col, justify="left" if col == "joint" else "right")
     for i in range(model.n):
         ju = joint_unit(i)
@@ -68,6 +68,8 @@ def model_tables(model) -> list:
                     f"{_fmt(joint_value(i, model.q_max[i]))} {ju}",
                     f"{_fmt(joint_value(i, model.qd_max[i]))} {ju}/s"
                     if np.isfinite(model.qd_max[i]) else "-",
+                    f"{_fmt(joint_value(i, model.qdd_max[i]))} {ju}/s^2"
+                    if np.isfinite(model.qdd_max[i]) else "-",
                     f"{_fmt(model.tau_max[i])} {'N m' if rev[i] else 'N'}"
                     if np.isfinite(model.tau_max[i]) else "-")
 

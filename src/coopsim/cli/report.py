@@ -74,7 +74,7 @@ def time_scaling_lines(entries) -> list[str]:
         if e["method"] == "fit":
             head += f" (accel fraction {e['accel_fraction']:.3f})"
         parts = []
-        for b in e["binding"][:3]:
+        for b in e["binding"][:2]:
             t0, t1 = b["t"]
             s0, s1 = b["s"]
             at = (f"at s = {s0:.2f} ({t0:.3f} s)" if abs(t1 - t0) < 1e-9 else

@@ -30,6 +30,8 @@ def tool_wrenches(wc, X_RP, W, grasped) -> list[np.ndarray]:
     the robots with ``grasped[:, i]`` share the object wrench ``W`` ``(N, 6)`` equally."""
     k = len(wc.robots)
     gw = np.asarray(grasped, dtype=float).reshape(len(X_RP), k)
+    if not np.any(gw):          # nobody holds the object: no load to share
+        return [np.zeros((len(X_RP), 6)) for _ in range(k)]
     W = np.where(gw.any(axis=1)[:, None], W, 0.0)
     load = share_load(W, X_RP, [rp.X_PT for rp in wc.robots], weights=gw)
     out = []

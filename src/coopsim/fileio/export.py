@@ -521,4 +521,5 @@ def load_plan_json(path) -> Plan:
                 report=d.get("report") or {})
     plan.phase_spans = [(s["phase"], s["start"], s["end"])
                         for s in (plan.report.get("phases") or [])]
+    plan.time_scaling = list(plan.report.get("time_scaling") or [])
     return plan

@@ -39,7 +39,7 @@ from coopsim.robots.ik_rhino import BRANCHES
 from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
 from coopsim.spatial import blockwise, invert_transforms, transforms_from
 from coopsim.trajectory.joint import JointMove
-from coopsim.trajectory.path import CartesianPath, ViaPoint
+from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
 from coopsim.trajectory.timelaw import Timing
 from coopsim.trajectory.timemap import ChainedTimeMap, RetimedPath, TimedJointMove, TimeMap
 
@@ -56,8 +56,15 @@ SINGULAR_DAMPING = 0.01
 #: A joint step between samples that differs from the integrated joint rates by more than
 #: this (rad or m) is a jump in the path: the DISCONTINUITY status bit.
 JUMP_TOL = 1e-3
-#: Gridpoints per path segment (and per joint move or line) of the automatic time scaling.
-SCALING_GRID = 400
+#: Gridpoints per path segment of the automatic time scaling (toppra's constraints hold
+#: at gridpoints; between them its piecewise-constant path acceleration leaves a little
+#: slack, which this many points keeps within about 1.5 % of the limits); lines, whose
+#: joint paths are smoother, get a quarter, and straight joint moves (constant derivatives:
+#: nothing happens between gridpoints) :data:`JOINT_GRID`.
+SCALING_GRID = 2000
+JOINT_GRID = 200
+#: The time scaling's torque coefficients are computed on every COEFF_STEP-th gridpoint.
+COEFF_STEP = 4
 #: The reference timing of a segment's geometry: S(u) = u on [0, 1).
 _UNIT = Timing(0.0, 1.0, 1.0)
 #: A gridpoint at a segment's end is taken this far inside it (S(t) is right-continuous).
@@ -140,6 +147,7 @@ class _Planner:
         self.k_phase = 0
         self.time_scaling: list[dict] = []     # the report of each automatically timed motion
         self.scaling_s = 0.0                   # time spent on it (s, wall clock)
+        self._last_check = None                # (path, samples, segs, s) of the last check
         # leader-follower: the object frame is the leader's tool frame
         self.X_PT = [r.X_PT for r in self.wc.robots]
         self.X_PL = np.eye(4)    # leader tool -> object correction (object in leader frame)
@@ -311,10 +319,21 @@ class _Planner:
 
     def _problem(self, robots, s, q, dq, ddq, X_RP, dX, ddX, grasped) -> timescale.PathProblem:
         """The stacked :class:`~coopsim.planning.timescale.PathProblem` of ``robots``
-        (indices) on gridpoints ``s``, with their torque coefficients."""
+        (indices) on gridpoints ``s``, with their torque coefficients.
+
+        The coefficients are smooth along the path: they are computed on every
+        :data:`COEFF_STEP`-th gridpoint and interpolated linearly in between (the sampled
+        check of the result uses the full dynamics at every sample)."""
         from coopsim.dynamics.along_path import path_torque_coefficients
-        A, B, C, V = path_torque_coefficients(self.wc, X_RP, dX, ddX, q, dq, ddq, grasped,
-                                              robots)
+        G = len(s)
+        idx = np.unique(np.r_[np.arange(0, G, COEFF_STEP), G - 1])
+        sub = lambda a: a[idx]          # noqa: E731
+        A, B, C, V = path_torque_coefficients(
+            self.wc, sub(X_RP), sub(dX), sub(ddX), [sub(x) for x in q], [sub(x) for x in dq],
+            [sub(x) for x in ddq], sub(grasped), robots)
+        if len(idx) < G:
+            up = lambda a: _interp_columns(s[idx], a, s)    # noqa: E731
+            A, B, C, V = ([up(a) for a in X] for X in (A, B, C, V))
         parts = []
         for j, i in enumerate(robots):
             rp = self.wc.robots[i]
@@ -340,27 +359,31 @@ class _Planner:
         name = self.wc.robots[i].name
         L = self.wc.units.length_factor
         lu = self.wc.units.length
+        N = len(s)
+        first = lambda m: int(np.argmax(m)) if np.any(m) else N      # noqa: E731
         bad = np.asarray(seg.unreachable, bool)
-        if np.any(bad):
-            k = int(np.argmax(bad))
-            raise InfeasibleError(
-                f"{name} cannot follow {what}: at s = {s[k]:.3g} the tool pose is out of "
-                f"reach ({seg.reach_excess[k] / L:.3g} {lu} beyond): no timing can help")
         off = seg.orientation_off > ORIENTATION_TOL
-        if np.any(off):
-            k = int(np.argmax(off))
-            raise InfeasibleError(
-                f"{name} cannot follow {what}: at s = {s[k]:.3g} the tool orientation is "
-                f"out of reach ({np.degrees(seg.orientation_off[k]):.3g} deg off the arm's "
-                "plane): no timing can help")
         w = manipulability(seg.J)
         sing = w < self.task.manipulability_min
-        if np.any(sing):
-            k = int(np.argmax(sing))
+        k_bad, k_off, k_sing = first(bad), first(off), first(sing)
+        k = min(k_bad, k_off, k_sing)
+        if k == N:
+            return
+        if k == k_sing and k < k_bad:   # a singularity first (e.g. the arm stretched)
+            later = ("" if k_bad == N else
+                     f"; from s = {s[k_bad]:.3g} the tool pose is out of reach")
             raise InfeasibleError(
                 f"{name} cannot follow {what}: at s = {s[k]:.3g} the arm is at a singularity "
                 f"(manipulability {w[k]:.3g} below {self.task.manipulability_min:.3g}): the "
-                "joint speeds needed grow without bound")
+                f"joint speeds needed grow without bound{later}")
+        if k == k_bad:
+            raise InfeasibleError(
+                f"{name} cannot follow {what}: at s = {s[k]:.3g} the tool pose is out of "
+                f"reach ({seg.reach_excess[k] / L:.3g} {lu} beyond): no timing can help")
+        raise InfeasibleError(
+            f"{name} cannot follow {what}: at s = {s[k]:.3g} the tool orientation is "
+            f"out of reach ({np.degrees(seg.orientation_off[k]):.3g} deg off the arm's "
+            "plane): no timing can help")
 
     def _record(self, motion, method, res, t0, robots, peaks, segment=None, name=None,
                 extra=None):
@@ -404,7 +427,7 @@ class _Planner:
             return None
         rp = self.wc.robots[i]
         m = rp.model
-        G = SCALING_GRID
+        G = JOINT_GRID
         s = np.linspace(0.0, 1.0, G)
         q = q0 + s[:, None] * (q1 - q0)
         dq = np.broadcast_to(q1 - q0, q.shape).copy()
@@ -444,7 +467,7 @@ class _Planner:
         rp = self.wc.robots[i]
         m = rp.model
         geom = CartesianPath(X_RT0, [ViaPoint(X_RT1, timing=_UNIT)], rotation="axis")
-        G = SCALING_GRID
+        G = SCALING_GRID // 4
         s = np.linspace(0.0, 1.0, G)
         g = geom.evaluate(np.minimum(s, 1.0 - _END))
         seg = self._cartesian_seg(i, g.X, g.V, g.A, seed, grasped=False)
@@ -479,7 +502,9 @@ class _Planner:
         try:
             return self._scaled_object_path_impl(ph)
         finally:
-            self.scaling_s += time.perf_counter() - t_start
+            # the last sampled check is the phase's own evaluation (reused): not scaling
+            reused = self._last_check[3] if getattr(self, "_last_check", None) else 0.0
+            self.scaling_s += time.perf_counter() - t_start - reused
 
     def _scaled_object_path_impl(self, ph: Phase):
         """The cooperation path timed by ``ph.time_scaling`` for all robots at once:
@@ -518,19 +543,23 @@ class _Planner:
                 grasped[sl]))
 
         def check_path(path):
+            t_check = time.perf_counter()
             tau_t = self._sample_times(path.duration)
             sp = path.evaluate(tau_t)
             ob = tool_motion_from_object(sp.X, sp.V, sp.A, self.X_PL)
-            q, qd, qdd = [], [], []
+            q, qd, qdd, segs_t = [], [], [], []
             for i in robots:
                 X_RT, V_RT, A_RT = tool_motion_from_object(sp.X, sp.V, sp.A, self.X_PT[i])
                 sg = self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True)
+                segs_t.append(sg)
                 q.append(sg.q)
                 qd.append(sg.qd)
                 qdd.append(sg.qdd)
             from coopsim.dynamics.along_path import joint_torques
             tau = joint_torques(self.wc, ob[0], ob[1], ob[2], q, qd, qdd,
                                 np.ones((len(tau_t), nR), bool))
+            # the accepted path's samples are the phase's own: phase_cooperation reuses them
+            self._last_check = (path, sp, segs_t, time.perf_counter() - t_check)
             return self._peaks(robots, q, qd, qdd, tau)
 
         t0 = self.t_now
@@ -599,10 +628,6 @@ class _Planner:
             return check_path(RetimedPath(ref, res.timemap))
 
         res, peaks = timescale.solve(prob, "optimal", check)
-        # report the blended path's parameter as the fraction of it
-        for b in res.binding:
-            b.s0 = (b.s0 - ref.t0) / ref.duration
-            b.s1 = (b.s1 - ref.t0) / ref.duration
         self._record("cooperation path (blended)", "optimal", res, self.t_now, robots, peaks)
         return RetimedPath(ref, res.timemap, t0=ref.t0)
 
@@ -695,13 +720,24 @@ class _Planner:
         self._append("single", tau, segs, self._static_object(len(tau)))
 
     def phase_cooperation(self, ph: Phase):
+        self._last_check = None
         path = self._scaled_object_path(ph) if ph.time_scaling else self._object_path(ph)
         tau = self._local_times(path.duration)
-        s = path.evaluate(tau)
-        segs = []
-        for i in range(len(self.wc.robots)):
-            X_RT, V_RT, A_RT = tool_motion_from_object(s.X, s.V, s.A, self.X_PT[i])
-            segs.append(self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True))
+        lc = self._last_check
+        if lc is not None and lc[0] is path:
+            # the time scaling's last check sampled exactly this path on this grid
+            j0 = len(lc[1].t) - len(tau)
+            s = PathSamples(t=tau, X=lc[1].X[j0:], V=lc[1].V[j0:], A=lc[1].A[j0:],
+                            segment=lc[1].segment[j0:])
+            segs = [_Seg(*[getattr(sg, f)[j0:] for f in _Seg.__dataclass_fields__])
+                    for sg in lc[2]]
+        else:
+            s = path.evaluate(tau)
+            segs = []
+            for i in range(len(self.wc.robots)):
+                X_RT, V_RT, A_RT = tool_motion_from_object(s.X, s.V, s.A, self.X_PT[i])
+                segs.append(self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i],
+                                                grasped=True))
         # the real object: path frame -> object frame (identity unless leader-follower)
         obj = tool_motion_from_object(s.X, s.V, s.A, self.X_PL)
         self._append("cooperation", tau, segs, obj)
@@ -781,6 +817,13 @@ class _Planner:
             set_kinematic_status(plan, i, s.unreachable, s.reach_excess,
                                  self.task.manipulability_min)
         return plan
+
+
+def _interp_columns(x, a, xq):
+    """Columns of ``a`` ``(len(x), n)`` linearly interpolated at ``xq``."""
+    i = np.clip(np.searchsorted(x, xq, side="right") - 1, 0, len(x) - 2)
+    w = ((xq - x[i]) / (x[i + 1] - x[i]))[:, None]
+    return a[i] * (1.0 - w) + a[i + 1] * w
 
 
 def _time_at_s(tim: Timing, s: float) -> float:

@@ -32,6 +32,7 @@ cannot cross (the caller checks reach and singularities before).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -55,9 +56,14 @@ METHODS = ("fit", "optimal")
 #: speed (per unit of the path parameter).
 _X_CAP = 1e10
 #: Accel fractions the S(t) fit tries before refining around the best.
-_FRACTIONS = np.linspace(0.02, 0.5, 25)
-#: Samples of the unit-duration S(t) on which the fit evaluates the limits.
-_FIT_SAMPLES = 2000
+_FRACTIONS = np.linspace(0.02, 0.5, 13)
+#: Samples of the unit-duration S(t) on which the fit evaluates the limits (the search
+#: for the accel fraction uses fewer, on at most _FIT_GRID gridpoints).
+_FIT_SAMPLES = 1500
+_FIT_SEARCH_SAMPLES = 300
+_FIT_GRID = 150
+#: Coefficients of a constraint row (per unit of its limit) below this are round-off.
+_TINY = 1e-10
 #: Re-solves after a sampled check found a limit exceeded.
 MAX_REFINE = 4
 
@@ -218,52 +224,85 @@ def _first_root(A, B, C):
     return np.minimum(r1, r2)
 
 
-def _fit_fraction(p: PathProblem, f: float, lim):
-    """Shortest Tf for accel fraction ``f``: ``(Tf, kind, sample s, column)``."""
+def _fit_fraction(p: PathProblem, f, lim, samples: int = _FIT_SAMPLES):
+    """Shortest Tf for accel fraction ``f`` (a number, or an array of them):
+    ``(Tf, kind, S where it binds, column)`` (a list of those for an array).
+
+    S(t) runs over the whole parameter range of ``p``: ``s = s0 + S (s1 - s0)``."""
+    fs = np.atleast_1d(np.asarray(f, dtype=float))
     v, a, tq = lim
-    u = np.linspace(0.0, 1.0, _FIT_SAMPLES)
-    u = np.unique(np.concatenate([u[:-1], [f, 1.0 - f, 1.0 - 1e-12]]))
-    S, Sd, Sdd = s_profile_kernel(u, f, 1.0 - f, 1.0)
-    dq = _interp_rows(p.s, p.dq, S)
-    ddq = _interp_rows(p.s, p.ddq, S)
-    cand = []
-    spd = _over(np.abs(dq * Sd[:, None]), v)                        # Tf >= spd
-    k = np.unravel_index(np.argmax(spd), spd.shape)
-    cand.append((spd[k], "speed", S[k[0]], k[1]))
-    acc = _over(np.abs(dq * Sdd[:, None] + ddq * (Sd ** 2)[:, None]), a)   # Tf^2 >= acc
-    k = np.unravel_index(np.argmax(acc), acc.shape)
-    cand.append((np.sqrt(acc[k]), "acceleration", S[k[0]], k[1]))
+    n = p.n
+    u = np.linspace(0.0, 1.0, samples)[:-1]
+    if fs.size == 1:            # one fraction: its switching instants sampled exactly
+        u = np.unique(np.concatenate([u, [fs[0], 1.0 - fs[0]]]))
+    u = np.concatenate([u, [1.0 - 1e-12]])
+    F, M = fs.size, u.size
+    S, Sd, Sdd = s_profile_kernel(u[None, :], fs[:, None], 1.0 - fs[:, None], 1.0)  # (F, M)
+    Ls = float(p.s[-1] - p.s[0])
+    x = p.s[0] + S.ravel() * Ls
+    arrs = [p.dq, p.ddq] + ([p.tau_a, p.tau_b, p.tau_c, p.tau_v] if p.has_torque else [])
+    allv = _interp_rows(p.s, np.concatenate(arrs, axis=1), x).reshape(F, M, -1)
+    dq = allv[..., :n] * Ls
+    ddq = allv[..., n:2 * n] * Ls ** 2
+    Sd3, Sdd3 = Sd[..., None], Sdd[..., None]
+    spd = _over(np.abs(dq * Sd3), v).reshape(F, -1)                       # Tf >= spd
+    acc = np.sqrt(_over(np.abs(dq * Sdd3 + ddq * Sd3 ** 2), a)).reshape(F, -1)   # Tf >= acc
+    kinds = [("speed", spd, np.arange(n)), ("acceleration", acc, np.arange(n))]
     if p.has_torque:
         fin = np.isfinite(tq)
-        e = (_interp_rows(p.s, p.tau_a, S) * Sdd[:, None]
-             + _interp_rows(p.s, p.tau_b, S) * (Sd ** 2)[:, None])[:, fin]
-        c = _interp_rows(p.s, p.tau_c, S)[:, fin]
-        g = (_interp_rows(p.s, p.tau_v, S) * Sd[:, None])[:, fin]
+        ta, tb, tc, tv = (allv[..., (2 + j) * n:(3 + j) * n][..., fin] for j in range(4))
+        e = ta * (Ls * Sdd3) + tb * (Ls ** 2 * Sd3 ** 2)
+        g = tv * (Ls * Sd3)
         T = tq[fin]
-        y = np.minimum(_first_root(e, g, c - T), _first_root(-e, -g, -c - T))   # y = 1/Tf
-        k = np.unravel_index(np.argmin(y), y.shape)
-        cols = np.nonzero(fin)[0]
-        cand.append((1.0 / y[k] if y[k] > 0 else np.inf, "torque", S[k[0]], cols[k[1]]))
-    return max(cand, key=lambda c: c[0])
+        y = np.minimum(_first_root(e, g, tc - T), _first_root(-e, -g, -tc - T))   # y = 1/Tf
+        with np.errstate(divide="ignore"):
+            kinds.append(("torque", np.where(y > 0, 1.0 / y, np.inf).reshape(F, -1),
+                          np.nonzero(fin)[0]))
+    out = []
+    for i in range(F):
+        best = None
+        for name, arr, cols in kinds:
+            k = int(np.argmax(arr[i]))
+            m_, c_ = divmod(k, len(cols))
+            cand = (float(arr[i, k]), name, float(S[i, m_]), int(cols[c_]))
+            if best is None or cand[0] > best[0]:
+                best = cand
+        out.append(best)
+    return out[0] if np.ndim(f) == 0 else out
 
 
-def fit(p: PathProblem, scale=(SAFETY, SAFETY, SAFETY)) -> FitResult:
+def _decimated(p: PathProblem, G: int) -> PathProblem:
+    """``p`` on at most ``G`` of its gridpoints (ends kept), for the fit's search."""
+    if len(p.s) <= G:
+        return p
+    idx = np.unique(np.round(np.linspace(0, len(p.s) - 1, G)).astype(int))
+    sub = lambda a: None if a is None else a[idx]   # noqa: E731
+    return PathProblem(p.s[idx], p.dq[idx], p.ddq[idx], p.qd_max, p.qdd_max, p.tau_max,
+                       p.robot, p.joint, sub(p.tau_a), sub(p.tau_b), sub(p.tau_c),
+                       sub(p.tau_v))
+
+
+def fit(p: PathProblem, scale=(SAFETY, SAFETY, SAFETY), quick: bool = False) -> FitResult:
     """The paper's S(t) with the shortest ``Tf`` (and its accel fraction) that keeps
-    every limit (times ``scale``) on the path ``p`` (parameter 0..1)."""
+    every limit (times ``scale``) on the path ``p``, S running over its whole parameter
+    range; the binding's ``s`` is the fraction of that range. ``quick``: the search's
+    estimate only (coarser grid), not evaluated on the full grid."""
     p.check_static()
     lim = p.limits(scale)
+    q = _decimated(p, _FIT_GRID)          # the search on a coarser grid ...
     best = None
-    for f in _FRACTIONS:
-        r = _fit_fraction(p, float(f), lim)
-        if best is None or r[0] < best[1][0]:
-            best = (float(f), r)
-    f0 = best[0]
+    fs = _FRACTIONS
     step = _FRACTIONS[1] - _FRACTIONS[0]
-    for f in np.linspace(max(f0 - step, 0.005), min(f0 + step, 0.5), 11):
-        r = _fit_fraction(p, float(f), lim)
-        if r[0] < best[1][0]:
-            best = (float(f), r)
-    f, (Tf, kind, s_at, col) = best
+    for _ in range(4):          # a coarse search, then 3 refinements 4 times finer each
+        for f, r in zip(fs, _fit_fraction(q, fs, lim, _FIT_SEARCH_SAMPLES)):
+            if best is None or r[0] < best[1][0]:
+                best = (float(f), r)
+        f0 = best[0]
+        fs = np.linspace(max(f0 - step, 0.005), min(f0 + step, 0.5), 9)
+        step /= 4.0
+    f = best[0]
+    Tf, kind, s_at, col = (best[1] if quick else
+                           _fit_fraction(p, f, lim))     # ... the result on the full one
     if not np.isfinite(Tf) or Tf <= 0:
         raise InputError("no finite speed, acceleration or torque limit bounds this motion: "
                          "give the models max_speed / max_accel / max_torque, or a timing",
@@ -293,7 +332,7 @@ def _constraints(p: PathProblem, lim, c_extra=None):
     """toppra constraint objects: path-speed bounds (joint speeds) and one canonical
     linear constraint holding the finite acceleration and torque limits, each row
     divided by its limit."""
-    ta = _toppra()
+    _toppra()
     from toppra.constraint import (DiscretizationType, LinearConstraint,
                                    canlinear_colloc_to_interpolate)
     v, a, tq = lim
@@ -327,9 +366,24 @@ def _constraints(p: PathProblem, lim, c_extra=None):
         A = np.concatenate(rows_a, axis=1)
         B = np.concatenate(rows_b, axis=1)
         C = np.concatenate(rows_c, axis=1)
+        # round-off coefficients (a joint the path does not load, 1e-20 of its limit) make
+        # the stage LPs degenerate: zero them, and drop rows that constrain nothing
+        A = np.where(np.abs(A) < _TINY, 0.0, A)
+        B = np.where(np.abs(B) < _TINY, 0.0, B)
+        keep = np.any(A != 0, axis=0) | np.any(B != 0, axis=0)
+        A, B, C = A[:, keep], B[:, keep], C[:, keep]
+        rows_a = [A] if A.shape[1] else []
+    if rows_a:
         m = A.shape[1]
         F = np.vstack([np.eye(m), -np.eye(m)])
         g = np.ones(2 * m)
+        # a box on sdd implied by the rows (|a u| <= 1 + |b| x_max + |c|): it cuts nothing
+        # feasible and keeps toppra's LP solver away from its numerically loose defaults
+        with np.errstate(divide="ignore"):
+            U = np.where(A != 0, (1.0 + np.abs(B) * xmax[:, None] + np.abs(C))
+                         / np.abs(A), np.inf).min(axis=1)
+        U = np.minimum(U, 1e12)
+        ubound = np.stack([-U, U], axis=1)
 
         class _Lin(LinearConstraint):
             def __init__(self):
@@ -338,10 +392,11 @@ def _constraints(p: PathProblem, lim, c_extra=None):
                 self.identical = True
 
             def compute_constraint_params(self, path, gridpoints, *args, **kwargs):
-                return canlinear_colloc_to_interpolate(A, B, C, F, g, None, None, gridpoints,
-                                                       identical=True)
+                out = canlinear_colloc_to_interpolate(A, B, C, F, g, None, None, gridpoints,
+                                                      identical=True)
+                return out[:5] + (ubound, None)
         out.append(_Lin())
-    return ta, out
+    return out
 
 
 class _GridPath:
@@ -361,14 +416,32 @@ class _GridPath:
         return float(self._s[-1] - self._s[0])
 
 
+def _rescaled(p: PathProblem, k: float) -> PathProblem:
+    """The same path in the parameter ``k s``: derivatives divided by ``k`` (``k^2``)."""
+    return PathProblem(p.s * k, p.dq / k, p.ddq / k ** 2, p.qd_max, p.qdd_max, p.tau_max,
+                       p.robot, p.joint,
+                       None if p.tau_a is None else p.tau_a / k,
+                       None if p.tau_b is None else p.tau_b / k ** 2, p.tau_c,
+                       None if p.tau_v is None else p.tau_v / k)
+
+
+#: Rescalings of the path parameter tried when toppra's LP solver fails on a stage (its
+#: 2-D LPs are sensitive to the scale of the path acceleration; the solution is the same).
+_RESCALE = (1.0, 0.1, 10.0, 0.03, 30.0)
+
+
 def _topp(p: PathProblem, lim, c_extra=None) -> np.ndarray:
-    ta, cons = _constraints(p, lim, c_extra)
+    """Path speeds ``(G,)`` at the gridpoints (rest to rest), time-optimal."""
+    _toppra()
     from toppra.algorithm import TOPPRA
-    inst = TOPPRA(cons, _GridPath(p.s), gridpoints=p.s, solver_wrapper="seidel")
-    sdd, sd, _ = inst.compute_parameterization(0.0, 0.0)
-    if sd is None or not np.all(np.isfinite(sd)):
-        raise InfeasibleError(_uncontrollable_reason(p, lim))
-    return np.maximum(np.asarray(sd, dtype=float), 0.0)
+    for k in _RESCALE:
+        q = _rescaled(p, k) if k != 1.0 else p
+        cons = _constraints(q, lim, c_extra)
+        inst = TOPPRA(cons, _GridPath(q.s), gridpoints=q.s, solver_wrapper="seidel")
+        sdd, sd, _ = inst.compute_parameterization(0.0, 0.0)
+        if sd is not None and np.all(np.isfinite(sd)):
+            return np.maximum(np.asarray(sd, dtype=float), 0.0) / k
+    raise InfeasibleError(_uncontrollable_reason(p, lim))
 
 
 def _uncontrollable_reason(p: PathProblem, lim) -> str:
@@ -397,14 +470,40 @@ def optimal(p: PathProblem, scale=(SAFETY, SAFETY, SAFETY)) -> OptimalResult:
         # check catches what the second pass's slightly different speeds change)
         sd = _topp(p, lim, c_extra=p.tau_v * sd[:, None])
     tm = TimeMap(p.s, sd)
+    # On a path where the S(t) law is itself optimal (a straight joint line under speed and
+    # acceleration limits), the gridpoint discretisation leaves the solver a hair slower:
+    # never return a time-optimal timing slower than the fit
+    try:
+        # speeds and accelerations alone bound the fit from below: skip it when even that
+        # bound is slower (the usual case on a Cartesian path)
+        kin = dataclasses.replace(p, tau_a=None, tau_b=None, tau_c=None, tau_v=None)
+        f = fit(kin, scale, quick=True)
+        f = fit(p, scale) if f.duration < tm.duration * (1 + 1e-3) else None
+    except (InputError, InfeasibleError):
+        f = None
+    if f is not None and f.duration < tm.duration:
+        tm = fit_timemap(p, f.timing)
     return OptimalResult(tm, binding_intervals(p, tm))
+
+
+def fit_timemap(p: PathProblem, tim: Timing) -> TimeMap:
+    """The S(t) law ``tim`` over ``p``'s parameter range as a :class:`TimeMap` (exact:
+    S(t) has piecewise-constant acceleration), gridpoints at its switching points."""
+    S = np.array([0.0, tim.profile(tim.T1)[0], tim.profile(tim.T2)[0], 1.0], dtype=float)
+    S = np.atleast_1d(S).astype(float)
+    sd = np.array([0.0, tim.K, tim.K, 0.0])
+    keep = np.concatenate([[True], np.diff(S) > 1e-15])
+    Ls = float(p.s[-1] - p.s[0])
+    return TimeMap(p.s[0] + S[keep] * Ls, sd[keep] * Ls)
 
 
 def binding_intervals(p: PathProblem, tm: TimeMap, max_items: int = 8) -> list:
     """Stretches of the path where the tightest constraint is within
     :data:`BINDING_TOL` of its limit, grouped by (robot, joint, kind), longest first."""
-    sdd = np.concatenate([tm.sdd, tm.sdd[-1:]])
-    r = p.ratios(tm.sd, sdd)                       # (G, n, 3)
+    tg = tm.time_at(p.s)
+    tg[-1] = np.nextafter(tm.duration, 0.0)         # the last interval's acceleration
+    _, sd, sdd = tm.evaluate(tg)
+    r = p.ratios(sd, sdd)                          # (G, n, 3)
     flat = r.reshape(len(p.s), -1)
     top = flat.argmax(axis=1)
     val = flat.max(axis=1)
@@ -420,9 +519,10 @@ def binding_intervals(p: PathProblem, tm: TimeMap, max_items: int = 8) -> list:
         while e + 1 < G and bind[e + 1] and top[e + 1] == top[k]:
             e += 1
         col, kind = divmod(int(top[k]), 3)
-        out.append(Binding(p.robot[col], p.joint[col], KINDS[kind], float(p.s[k]),
-                           float(p.s[e]), float(tm.t[k]), float(tm.t[e]),
-                           float(val[k:e + 1].max())))
+        Ls = p.s[-1] - p.s[0]
+        out.append(Binding(p.robot[col], p.joint[col], KINDS[kind],
+                           float((p.s[k] - p.s[0]) / Ls), float((p.s[e] - p.s[0]) / Ls),
+                           float(tg[k]), float(tg[e]), float(val[k:e + 1].max())))
         k = e + 1
     # merge the same constraint's neighbouring stretches for the summary
     out.sort(key=lambda b: -(b.t1 - b.t0))

@@ -96,7 +96,9 @@ def plot_joints(plan: Plan, path) -> Figure:
     -------
     matplotlib.figure.Figure
         The figure; limit lines have ``gid`` ``"limit:<robot>:<joint>:min|max"``,
-        ``"speed_limit:<robot>:<joint>:+|-"`` and ``"torque_limit:<robot>:<joint>:+|-"``.
+        ``"speed_limit:<robot>:<joint>:+|-"`` and ``"torque_limit:<robot>:<joint>:+|-"``;
+        where the automatic time scaling's constraints bind (``plan.time_scaling``) the
+        marks have ``gid`` ``"binding:<robot>:<joint>:<kind>:<k>"``.
     """
     wc = plan.workcell
     t = np.asarray(plan.t, dtype=float)
@@ -146,10 +148,40 @@ def plot_joints(plan: Plan, path) -> Figure:
         for ax in axes[:, c]:
             _shade_phases(ax, spans)
             ax.grid(True, lw=0.4, alpha=0.5)
+        _mark_bindings(plan, rp, m, colors, ax_v, axes[2, c] if has_tau else None)
         axes[-1, c].set_xlabel("time [s]")
     _phase_legend(fig, spans)
     _save(fig, path)
     return fig
+
+
+#: Short labels of the binding constraints marked in joints.png.
+_BIND_LABEL = {"speed": "v", "acceleration": "a", "torque": "τ"}
+
+
+def _mark_bindings(plan, rp, m, colors, ax_v, ax_t) -> None:
+    """Mark where the automatic time scaling's binding constraints of robot ``rp`` bind:
+    a band (a line for an S(t) fit, which binds at one instant) in the joint's colour on
+    the speed axes (speed and acceleration) or the torque axes, labelled ``v``, ``a``
+    or ``τ`` with the joint's name; gid ``"binding:<robot>:<joint>:<kind>:<k>"``."""
+    k = 0
+    for e in getattr(plan, "time_scaling", None) or []:
+        for b in e.get("binding", []):
+            if b["robot"] != rp.name or b["joint"] not in m.joint_names:
+                continue
+            ax = ax_t if (b["kind"] == "torque" and ax_t is not None) else ax_v
+            col = colors[m.joint_names.index(b["joint"])]
+            t0, t1 = b["t"]
+            gid = f"binding:{rp.name}:{b['joint']}:{b['kind']}:{k}"
+            if t1 - t0 > 1e-9:
+                ax.axvspan(t0, t1, color=col, alpha=0.12, lw=0, gid=gid)
+            else:
+                ax.axvline(t0, color=col, ls=":", lw=1.0, gid=gid)
+            ax.annotate(f"{_BIND_LABEL.get(b['kind'], b['kind'])} {b['joint']}",
+                        xy=((t0 + t1) / 2, 1.0), xycoords=("data", "axes fraction"),
+                        xytext=(0, -2), textcoords="offset points", rotation=90,
+                        ha="center", va="top", fontsize=5, color=col)
+            k += 1
 
 
 def plot_object(plan: Plan, path) -> Figure:
