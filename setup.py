@@ -4,11 +4,13 @@ The extension is optional: without a C compiler the install still succeeds and c
 runs its numpy kernels (``coopsim._native.available()`` says which are in use).
 """
 
+import os
 import platform
 import sys
 from pathlib import Path
 
 from setuptools import Extension, setup
+from setuptools.command.sdist import sdist
 
 NATIVE = Path("src/coopsim/_native")
 
@@ -19,7 +21,28 @@ if sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64"
         and platform.libc_ver()[0] == "glibc":
     LIBS.insert(0, "mvec")
 
+# Linux linkers strip the symbol tables (-s): the library is called through ctypes by
+# its exported names only, which stay; COOPSIM_NO_STRIP=1 keeps them for debugging.
+LINK_ARGS = ["-s"] if sys.platform.startswith("linux") and not os.environ.get(
+    "COOPSIM_NO_STRIP") else []
+
+
+
+
+class Sdist(sdist):
+    """sdist that keeps the repository's ``examples`` link (to ``src/coopsim/examples``, the
+    one copy of the example files) as a link instead of copying the files a second time."""
+
+    def make_release_tree(self, base_dir, files):
+        super().make_release_tree(base_dir, [f for f in files
+                                             if not f.replace(os.sep, "/").startswith("examples/")])
+        link = os.path.join(base_dir, "examples")
+        if os.path.islink("examples") and not os.path.lexists(link):
+            os.symlink(os.readlink("examples"), link)
+
+
 setup(
+    cmdclass={"sdist": Sdist},
     ext_modules=[
         Extension(
             "coopsim._native._kernels",
@@ -30,6 +53,7 @@ setup(
             extra_compile_args=["-O3", "-std=c11", "-fno-math-errno", "-fopenmp-simd",
                                 "-Wall", "-Wno-unknown-pragmas"],
             libraries=LIBS,
+            extra_link_args=LINK_ARGS,
             optional=True,
         )
     ],

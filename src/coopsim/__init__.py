@@ -18,15 +18,35 @@ __version__ = "0.1.0"
 
 from coopsim.errors import CoopsimError, InputError  # noqa: E402,F401
 
-# The Python API in one place (see README.md, "A short tour").
-from coopsim.fileio.export import load_plan_json, write_exports  # noqa: E402,F401
-from coopsim.fileio.model_file import load_model  # noqa: E402,F401
-from coopsim.fileio.task_file import load_task, load_task_text  # noqa: E402,F401
-from coopsim.outputs import write_outputs  # noqa: E402,F401
-from coopsim.planning.planner import plan_task  # noqa: E402,F401
-from coopsim.layout.engine import search  # noqa: E402,F401
-from coopsim.layout.outputs import write_search_outputs  # noqa: E402,F401
+# The Python API in one place (see README.md, "A short tour"), imported on first use
+# (PEP 562): ``import coopsim`` and ``coopsim --version`` do not pay for numpy, scipy,
+# pydantic and matplotlib until a function is called.
+_LAZY = {
+    "load_plan_json": "coopsim.fileio.export",
+    "write_exports": "coopsim.fileio.export",
+    "example_file": "coopsim.fileio.examples",
+    "load_model": "coopsim.fileio.model_file",
+    "load_task": "coopsim.fileio.task_file",
+    "load_task_text": "coopsim.fileio.task_file",
+    "write_outputs": "coopsim.outputs",
+    "plan_task": "coopsim.planning.planner",
+    "search": "coopsim.layout.engine",
+    "write_search_outputs": "coopsim.layout.outputs",
+}
 
-__all__ = ["CoopsimError", "InputError", "load_plan_json", "write_exports", "write_outputs", "load_model",
-           "load_task", "load_task_text", "plan_task", "search", "write_search_outputs",
-           "__version__"]
+__all__ = ["CoopsimError", "InputError", *_LAZY, "__version__"]
+
+
+def __getattr__(name):
+    mod = _LAZY.get(name)
+    if mod is None:
+        raise AttributeError(f"module 'coopsim' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(mod), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -7,13 +7,81 @@ drive signals, the 3D viewer and, on request, an animation.
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
-from coopsim.fileio.export import write_exports
-from coopsim.planning.plan import Plan
+
+#: Rough bytes per sample written by the default outputs, per robot joint and per
+#: sample (trajectory.csv ~16 B a joint, plan.json ~44, joints.npz ~32 before
+#: compression, drives.csv ~45), plus a fixed part per sample (time, phase, object pose
+#: in three files). An over-estimate: the check refuses only when the disk is clearly
+#: too small.
+_BYTES_PER_JOINT_SAMPLE = 140
+_BYTES_PER_SAMPLE = 600
+#: The viewer, the plots and an animation: bounded by their own display rates.
+_FIXED_BYTES = 4_000_000
+_ANIMATION_BYTES = 40_000_000
 
 
-def write_outputs(plan: Plan, out_dir, view: bool = True, plots: bool = True,
+def estimate_output_bytes(n_samples: int, n_joints: int, gif: bool = False,
+                          mp4: bool = False) -> int:
+    """Rough size (bytes) of ``coopsim run``'s files for ``n_samples`` samples of robots
+    with ``n_joints`` joints in all."""
+    return int(n_samples * (_BYTES_PER_SAMPLE + _BYTES_PER_JOINT_SAMPLE * n_joints)
+               + _FIXED_BYTES + (gif + mp4) * _ANIMATION_BYTES)
+
+
+def _known_duration(task) -> float:
+    """The task's duration as far as the file gives it (s): a lower bound, since
+    automatic timings are found only by planning."""
+    total = 0.0
+    for ph in task.phases:
+        for timing in (ph.timing, ph.approach_timing):
+            if timing is not None and timing.Tf is not None:
+                total += float(timing.Tf)
+        for v in ph.vias:
+            if v.timing is not None and v.timing.Tf is not None:
+                total += float(v.timing.Tf)
+    return total
+
+
+def check_outputs_possible(gif: bool = False, mp4: bool = False) -> None:
+    """Raise :class:`InputError` now for an output that would fail after planning: an
+    ``.mp4`` without ffmpeg."""
+    if mp4:
+        from coopsim.viz._ffmpeg import ffmpeg_exe
+        ffmpeg_exe()
+
+
+def check_disk_space(out_dir, task=None, plan=None, gif: bool = False,
+                     mp4: bool = False) -> int:
+    """Refuse (:class:`OSError` naming ``out_dir``) when its file system clearly lacks
+    the room for the outputs: the estimate (:func:`estimate_output_bytes`) of ``plan``'s
+    size, or, before planning, of ``task``'s (the durations the file gives, at its rate).
+
+    Returns the estimate (bytes).
+    """
+    if plan is not None:
+        n = plan.n_samples
+        joints = sum(r.q.shape[1] for r in plan.robots)
+    else:
+        n = int(_known_duration(task) * task.rate) + 1
+        joints = sum(rp.model.n for rp in task.workcell.robots)
+    need = estimate_output_bytes(n, joints, gif, mp4)
+    folder = Path(out_dir).absolute()
+    while not folder.exists() and folder != folder.parent:   # `out_dir` may not exist yet
+        folder = folder.parent
+    try:
+        free = shutil.disk_usage(folder).free
+    except OSError:      # the folder check that follows names the problem
+        return need
+    if need > free:
+        raise OSError(28, f"not enough disk space: the outputs need about {need / 1e6:.0f} MB, "
+                          f"{free / 1e6:.0f} MB free", str(out_dir))
+    return need
+
+
+def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
                   drives: bool = True, gif: bool = False, mp4: bool = False,
                   progress: bool = False) -> list[Path]:
     """Write all outputs of ``plan`` into ``out_dir``, every file whole or none at all.
@@ -49,6 +117,8 @@ def write_outputs(plan: Plan, out_dir, view: bool = True, plots: bool = True,
     InputError
         An animation cannot be made (e.g. ``mp4`` without ffmpeg); nothing is written.
     """
+    from coopsim.fileio.export import write_exports
+
     extra = {}
     if plots:
         try:

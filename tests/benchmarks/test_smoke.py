@@ -274,3 +274,10 @@ def test_search_benchmark_in_process_part_runs():
     rate, t_load, t_plan = bench_search.in_process(vs, t, X[:2], repeats=1)
     assert rate > 0 and 0 < t_load and 0 < t_plan
     assert "bench_search" in run_all.OTHER_SCRIPTS
+
+
+def test_cli_benchmark_runs_the_real_command():
+    import bench_cli
+    times = bench_cli.wall_times(["--version"], 1)
+    assert len(times) == 1 and times[0] > 0
+    assert bench_cli.import_seconds(["--version"]) > 0

@@ -152,3 +152,30 @@ def test_names_with_rich_markup_are_printed_literally():
     buf = io.StringIO()
     print_report(plan, Console(file=buf, width=250))
     assert "[red]arm[/red]" in buf.getvalue()
+
+
+@pytest.mark.parametrize("which", ["slider", "three_robots"])
+def test_report_fits_80_columns_without_cutting_anything(which):
+    """At 80 columns every line fits and no cell is cut short with an ellipsis (rich
+    wraps long cells instead); the values are all still there."""
+    from coopsim.fileio.examples import example_file
+    from coopsim.planning.planner import plan_task
+    if which == "slider":
+        plan = slider_plan()
+    else:
+        plan = plan_task(load_task(example_file("three_robots")))
+    console = Console(record=True, width=80, file=io.StringIO())
+    print_report(plan, console)
+    text = console.export_text()
+    lines = text.splitlines()
+    assert max(len(line) for line in lines) <= 80
+    assert "…" not in text
+    wide = report_text(plan)
+    for row in plan.report["violations"]:
+        assert row["status"] in text
+    for r in plan.robots:
+        assert r.name in text
+    # each phase's row and the violation values are the same at 80 as at 220 columns
+    squash = lambda s: "".join(s.split())   # noqa: E731
+    for token in ("10cmbeyond", "200%oflimit", "250%oflimit", "-10cm(elbow)"):
+        assert (token in squash(wide)) == (token in squash(text))

@@ -416,3 +416,25 @@ def test_unwritable_target_error_names_the_target(tmp_path):
     assert ei.value.filename == str(target)
     assert ".tmp" not in str(ei.value)
     assert _listing(tmp_path) == ["file"]
+
+
+def test_plan_json_holds_no_folder_of_this_machine(tmp_path):
+    """model_source and the workcell's source name files, never this machine's folders:
+    a shipped model as coopsim/robots/models/<file>, a user's file by its name."""
+    from coopsim.fileio.export import public_source
+    from coopsim.fileio.task_file import load_task
+    from coopsim.planning.planner import plan_task
+    src = (EXAMPLES / "paper_example1.yaml").read_text().replace("rate: 100", "rate: 10")
+    task_file = tmp_path / "deep" / "my_task.yaml"
+    task_file.parent.mkdir()
+    task_file.write_text(src)
+    plan = plan_task(load_task(task_file), interference=False, dynamics=False)
+    text = plan_to_json(plan)
+    for folder in (str(tmp_path), str(Path.home()), str(Path(coopsim.__file__).parent)):
+        assert folder not in text
+    d = json.loads(text)
+    assert d["workcell"]["source"] == "my_task.yaml"
+    assert {r["model_source"] for r in d["workcell"]["robots"]} == \
+        {"coopsim/robots/models/rhino_xr3.yaml"}
+    assert public_source("") == ""
+    assert public_source(str(tmp_path / "a" / "m.yaml")) == "m.yaml"

@@ -15,7 +15,7 @@ from __future__ import annotations
 import ctypes
 import os
 
-import numpy as np
+# no numpy import here: `coopsim --version` asks kind() and must stay fast
 
 #: Environment variable: ``0`` runs the numpy kernels even when the compiled ones exist.
 ENV_SWITCH = "COOPSIM_NATIVE"
@@ -113,7 +113,7 @@ def kernel(name: str, argtypes, restype=ctypes.c_int):
 PTR = ctypes.c_void_p
 
 
-def ptr(a: np.ndarray):
+def ptr(a):
     """Address of a C-contiguous array's data (the caller keeps ``a`` alive)."""
     if not a.flags.c_contiguous:
         raise ValueError("native kernels need C-contiguous arrays")

@@ -8,6 +8,10 @@
     coopsim view PLAN.json      write a 3D viewer from a saved plan
     coopsim search FILE --vary VAR=LO:HI[:STEP] ... [-o DIR]
                                 search layout offsets on Dask (docs/search.md)
+    coopsim examples [--copy DIR]   list (or copy) the shipped example task files
+
+FILE may name a shipped example (``paper_example1`` or ``paper_example1.yaml``) when no
+such file exists. Imports are lazy: ``coopsim --version`` loads neither numpy nor rich.
 
 Exit status: 0 feasible (search: a feasible candidate found), 1 planned but infeasible
 (or, with time_scaling, a motion no timing can make feasible: the reason, no plan), 2 bad
@@ -18,18 +22,12 @@ cannot be written), 3 an internal error (a bug; COOPSIM_DEBUG=1 shows the traceb
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
-import tempfile
-from pathlib import Path
-
-from rich.console import Console
 
 from coopsim.errors import InfeasibleError, InputError, printable
 
 EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
-EXAMPLES_DIR = Path(__file__).resolve().parent.parent / "examples"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -41,6 +39,8 @@ class _Parser(argparse.ArgumentParser):
 
 def _non_negative(text: str) -> float:
     """argparse type: a finite number >= 0."""
+    import math
+
     try:
         v = float(text)
     except ValueError:
@@ -53,19 +53,20 @@ def _non_negative(text: str) -> float:
 def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="coopsim", description="Plan and simulate cooperating robots carrying "
                                             "one rigid object.")
-    p.add_argument("--version", action="version", version=_version())
+    p.add_argument("--version", action=_VersionAction)
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
     for name, hlp in (("run", "plan, report, write exports and the 3D view"),
                       ("check", "validate and plan, report, no exports")):
         s = sub.add_parser(name, help=hlp)
-        s.add_argument("file", help="task file (YAML)")
+        s.add_argument("file", help="task file (YAML), or a shipped example's name "
+                                    "(coopsim examples)")
         if name == "run":
             s.add_argument("-o", "--out", default=None,
                            help="output folder (default: ./<file stem>-out in the current "
                                 "folder)")
             s.add_argument("--gif", action="store_true", help="also write animation.gif")
             s.add_argument("--mp4", action="store_true",
-                           help="also write animation.mp4 (needs ffmpeg)")
+                           help="also write animation.mp4 (ffmpeg from imageio-ffmpeg)")
             s.add_argument("--no-view", action="store_true", help="do not write viewer.html")
         s.add_argument("--clearance", type=_non_negative, default=0.0,
                        help="required clearance between bodies, in the file's length unit "
@@ -87,6 +88,11 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--tip-link", help="URDF: the chain's last link (default: the single leaf)")
     s.add_argument("--package-dir", action="append", dest="package_dirs", metavar="DIR",
                    help="URDF: a folder holding package://NAME/... resources (repeatable)")
+    s = sub.add_parser("examples", help="list the shipped example task files, or copy them")
+    s.add_argument("--copy", metavar="DIR", default=None,
+                   help="copy every example into DIR (created if missing)")
+    s.add_argument("--force", action="store_true",
+                   help="with --copy: overwrite files of the same name in DIR")
     s = sub.add_parser("view", help="write a 3D viewer from a saved plan.json")
     s.add_argument("plan", help="plan.json written by coopsim run")
     s.add_argument("-o", "--out", default=None, help="viewer file (default: viewer.html "
@@ -95,9 +101,22 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _version() -> str:
+    # coopsim/__init__ and coopsim._native import neither numpy nor the API modules
     from coopsim import __version__
     from coopsim._native import kind
     return f"coopsim {__version__} ({kind()} kernels)"
+
+
+class _VersionAction(argparse.Action):
+    """``--version``: the text is built only when asked (it loads the kernel library)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS,
+                 help="show the version and which kernels run, then exit"):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        sys.stdout.write(_version() + "\n")
+        parser.exit()
 
 
 def _plan_with_progress(task, args, console):
@@ -121,13 +140,15 @@ def _plan_with_progress(task, args, console):
     return plan
 
 
-def default_out_dir(task_file) -> Path:
+def default_out_dir(task_file) -> "Path":
     """``./<file stem>-out`` in the current folder (not next to the task file, which may
     be inside the installed package)."""
+    from pathlib import Path
+
     return Path.cwd() / f"{Path(task_file).stem}-out"
 
 
-def ensure_writable_dir(out: Path) -> None:
+def ensure_writable_dir(out: "Path") -> None:
     """Create ``out`` (and its parents) and check a file can be created in it.
 
     Raises
@@ -140,6 +161,8 @@ def ensure_writable_dir(out: Path) -> None:
         if not out.is_dir():
             raise NotADirectoryError(20, "not a folder", str(out))
         # os.access says nothing of read-only mounts: really create a file
+        import tempfile
+
         with tempfile.TemporaryFile(dir=out):
             pass
     except OSError as exc:
@@ -147,21 +170,36 @@ def ensure_writable_dir(out: Path) -> None:
 
 
 def cmd_plan(args, console, write: bool, out_default=None) -> int:
+    from pathlib import Path
+
+    from coopsim.fileio.examples import resolve_task_file
     from coopsim.cli.report import print_report
     from coopsim.fileio.task_file import load_task
-    from coopsim.outputs import write_outputs
 
-    task = load_task(args.file)
+    task_file = resolve_task_file(args.file)
+    try:
+        task = load_task(task_file)
+    except InputError as exc:
+        if not Path(task_file).exists() and str(exc).endswith("file not found"):
+            from coopsim.fileio.examples import not_found_hint
+            raise InputError(f"file not found ({not_found_hint()})", None,
+                             args.file) from None
+        raise
     out = None
-    if write:   # find an unwritable output folder before planning, not after
+    gif, mp4 = getattr(args, "gif", False), getattr(args, "mp4", False)
+    if write:   # what can fail after planning is checked before planning
+        from coopsim.outputs import check_disk_space, check_outputs_possible
         out = Path(args.out) if args.out else (out_default or default_out_dir(args.file))
+        check_outputs_possible(gif=gif, mp4=mp4)
+        check_disk_space(out, task=task, gif=gif, mp4=mp4)   # before creating `out`
         ensure_writable_dir(out)
     plan = _plan_with_progress(task, args, console)
     print_report(plan, console)
     if write:
+        from coopsim.outputs import check_disk_space, write_outputs
+        check_disk_space(out, plan=plan, gif=gif, mp4=mp4)
         files = write_outputs(plan, out, view=not getattr(args, "no_view", False),
-                              gif=getattr(args, "gif", False), mp4=getattr(args, "mp4", False),
-                              progress=not getattr(args, "quiet", False))
+                              gif=gif, mp4=mp4, progress=not getattr(args, "quiet", False))
         console.print(f"Wrote {len(files)} files to {out}/: "
                       + ", ".join(sorted(f.name for f in files)))
     return EXIT_OK if plan.feasible else EXIT_INFEASIBLE
@@ -176,7 +214,24 @@ def cmd_info(args, console) -> int:
     return EXIT_OK
 
 
+def cmd_examples(args, console) -> int:
+    from coopsim.fileio.examples import copy_examples, example_files, example_summary
+
+    if args.copy is None:
+        for p in example_files():
+            console.print(f"[bold]{p.name}[/bold]  {example_summary(p)}", highlight=False)
+        console.print(f"Run one by name (coopsim run {example_files()[0].stem}) or copy them "
+                      "to edit: coopsim examples --copy DIR", markup=False, highlight=False)
+        return EXIT_OK
+    done = copy_examples(args.copy, overwrite=args.force)
+    console.print(f"Copied {len(done)} examples to {args.copy}/: "
+                  + ", ".join(p.name for p in done), markup=False, highlight=False)
+    return EXIT_OK
+
+
 def cmd_view(args, console) -> int:
+    from pathlib import Path
+
     from coopsim.fileio.export import AtomicFileSet, load_plan_json
     from coopsim.viz import write_viewer
 
@@ -189,6 +244,8 @@ def cmd_view(args, console) -> int:
 
 
 def cmd_demo(args, console) -> int:
+    from coopsim.fileio.examples import EXAMPLES_DIR
+
     ex = EXAMPLES_DIR / "paper_example1.yaml"
     console.print(f"[bold]coopsim demo[/bold]: the paper's Example 1 ({ex.name}): two Rhino "
                   "XR-3 arms lift a 30 cm bar 17 cm, then turn it 90 degrees.")
@@ -203,6 +260,9 @@ def _terminate(signum, frame):
 
 
 def main(argv=None) -> int:
+    if (sys.argv[1:] if argv is None else list(argv)) == ["--version"]:
+        sys.stdout.write(_version() + "\n")   # the common case, without building the parser
+        return EXIT_OK
     if argv is None:    # the command itself (not a call from Python code)
         try:
             import signal
@@ -210,6 +270,8 @@ def main(argv=None) -> int:
         except (ValueError, OSError):   # not the main thread
             pass
     args = _parser().parse_args(argv)
+    from rich.console import Console   # after parsing: --version and usage errors skip it
+
     console = Console()
     if not console.is_terminal:   # piped or redirected: wide enough for the report tables
         console = Console(width=132)
@@ -226,6 +288,8 @@ def main(argv=None) -> int:
         if args.cmd == "search":
             from coopsim.cli.search import cmd_search
             return cmd_search(args, console, err)
+        if args.cmd == "examples":
+            return cmd_examples(args, console)
     except InputError as exc:
         err.print(f"coopsim: error: {exc}", markup=False, highlight=False, soft_wrap=True)
         return EXIT_BAD_INPUT

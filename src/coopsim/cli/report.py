@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from rich import box
 from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
@@ -14,6 +15,12 @@ from coopsim.robots.ik_rhino import is_rhino_like
 
 PHASE_LABEL = {"home": "home", "single": "single op.", "cooperation": "cooperation",
                "release": "release", "retreat": "retreat", "return": "return"}
+
+
+#: Smallest widths of the per-phase columns (by their first four letters): a joint value
+#: with its joint's name and a speed with its joint and time stay on one line at 80.
+TABLE_STYLE = dict(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False, padding=(0, 1, 0, 0))
+MIN_WIDTH = {"phas": 11}
 
 
 def _ang(v, u):
@@ -110,30 +117,40 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
     if rep.get("leader"):
         console.print(f"leader-follower: the cooperation path is {rep['leader']}'s tool frame; "
                       "the other robots follow it", markup=False, highlight=False)
-    tb = Table(title="Per robot and phase", show_lines=False)
-    for col in ("robot", "phase", "reachable", "min limit margin",
-                "peak speed / limit", "min manipulability",
-                f"max pose error ({u.length}, {u.angle})"):
-        tb.add_column(col, justify="left" if col in ("robot", "phase") else "right")
+    # compact tables (no vertical rules, short headers): the report fits 80 columns; a
+    # cell too wide wraps (overflow "fold"), it is never cut off with an ellipsis
+    tb = Table(title="Per robot and phase", **TABLE_STYLE)
+    for col in ("robot", "phase", "reach", "min limit margin", "peak speed: % of limit",
+                "min manip."):
+        tb.add_column(col, justify="left" if col in ("robot", "phase") else "right",
+                      overflow="fold", min_width=MIN_WIDTH.get(col[:4]))
+    errors = []
     for i, r in enumerate(rep["robots"]):
         m = plan.workcell.robots[i].model
+        first = True
+        pos_err = rot_err = 0.0
         for ph, s in r["phases"].items():
             if not s:
                 continue
             j = s["peak_speed_joint"]
             if math.isfinite(s["peak_speed_limit"]):
-                speed = (f"{100 * s['peak_speed_ratio']:.3g}% "
-                         f"({m.joint_names[j]} at {s['peak_speed_time']:.2f} s)")
+                speed = (f"{100 * s['peak_speed_ratio']:.3g}% {m.joint_names[j]} "
+                         f"{s['peak_speed_time']:.2f} s")
             else:
                 speed = f"{_joint_text(s['peak_speed'], m, j, u, rate=True)} (no limit)"
             jm = s["min_limit_margin_joint"]
             margin = f"{_joint_text(s['min_limit_margin'], m, jm, u)} ({m.joint_names[jm]})"
             reach = "[green]yes[/green]" if s["reachable"] else "[red]no[/red]"
-            err = (f"{s['max_pos_error'] / u.length_factor:.2g}, "
-                   f"{_ang(s['max_rot_error'], u):.2g}")
-            tb.add_row(escape(r["name"]), PHASE_LABEL.get(ph, ph), reach, margin, speed,
-                       _fmt(s["min_manipulability"]), err)
+            pos_err = max(pos_err, s["max_pos_error"])
+            rot_err = max(rot_err, s["max_rot_error"])
+            tb.add_row(escape(r["name"]) if first else "", PHASE_LABEL.get(ph, ph), reach,
+                       margin, speed, _fmt(s["min_manipulability"]))
+            first = False
+        errors.append(f"{r['name']} {pos_err / u.length_factor:.2g} {u.length}, "
+                      f"{_ang(rot_err, u):.2g} {u.angle}")
     console.print(tb)
+    console.print("Largest pose error |FK(q) - target| over all phases: " + "; ".join(errors),
+                  markup=False, highlight=False)
     cr = rep["constraint_residual"]
     console.print(f"Worst residual of conditions (2) and (3) while holding the object: "
                   f"position {cr['position'] / u.length_factor:.3g} {u.length}, "
@@ -149,18 +166,18 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
         console.print("[bold green]Feasible:[/bold green] no status bit set for any robot "
                       "at any sample.")
         return
-    tv = Table(title="Infeasible: first violation of each kind")
-    for col in ("robot", "status", "joint", "first at (s)", "phase", "samples", "worst",
-                "worst at (s)"):
-        tv.add_column(col)
+    # one line per violation (not a table): status names are long single words, and a
+    # line that does not fit 80 columns wraps between words instead of cutting cells
+    console.print("[bold]Infeasible: first violation of each kind[/bold]")
     names = [r.name for r in plan.robots]
     for row in v:
         i = names.index(row["robot"])
         j = row.get("worst_joint")
-        tv.add_row(escape(row["robot"]), row["status"],
-                   "-" if j is None else plan.workcell.robots[i].model.joint_names[j],
-                   f"{row['first_time']:.3f}", row["first_phase"], str(row["count"]),
-                   value_text(row["status"], row["worst_value"], plan, i, j),
-                   "-" if row["worst_time"] is None else f"{row['worst_time']:.3f}")
-    console.print(tv)
+        joint = "" if j is None else f"joint {plan.workcell.robots[i].model.joint_names[j]}  "
+        worst_at = "" if row["worst_time"] is None else f" at {row['worst_time']:.3f} s"
+        console.print(f"  {row['robot']}  {row['status']}  {joint}first at "
+                      f"{row['first_time']:.3f} s ({row['first_phase']}), {row['count']} "
+                      f"samples; worst "
+                      f"{value_text(row['status'], row['worst_value'], plan, i, j)}{worst_at}",
+                      markup=False, highlight=False)
     console.print("[bold red]Infeasible.[/bold red]")

@@ -46,7 +46,7 @@ def _positive(text: str) -> float:
 def add_parser(sub, non_negative) -> None:
     s = sub.add_parser("search", help="search base, object and grasp offsets (and timing) for "
                                       "the most feasible layout, on Dask")
-    s.add_argument("file", help="task file (YAML)")
+    s.add_argument("file", help="task file (YAML), or a shipped example's name")
     s.add_argument("--vary", action="append", metavar="VAR=LO:HI[:STEP]", default=[],
                    help="a variable and its range, in the file's units (repeat for more): "
                         "object.x|y|z|roll|pitch|yaw, ROBOT.base.x|y|z|yaw, "
@@ -163,8 +163,9 @@ def cmd_search(args, console, err) -> int:
     from coopsim.layout.outputs import PartialLog, write_search_outputs
     from coopsim.layout.template import load_template
     from coopsim.layout.variables import parse_vary
+    from coopsim.fileio.examples import resolve_task_file
 
-    template = load_template(args.file)
+    template = load_template(resolve_task_file(args.file))   # or a shipped example's name
     if not args.vary:
         raise InputError("give at least one --vary VAR=LO:HI[:STEP] (see coopsim search -h)")
     variables = parse_vary(args.vary, template.robot_names)

@@ -282,6 +282,22 @@ def trajectory_csv(plan: Plan) -> str:
     return buf.getvalue()
 
 
+_PACKAGE_DIR = Path(__file__).resolve().parent.parent
+
+
+def public_source(source) -> str:
+    """A file name for an output, without this machine's folders: a shipped file as
+    ``coopsim/<path in the package>`` (e.g. ``coopsim/robots/models/rhino_xr3.yaml``),
+    any other file by its name only."""
+    if not source:
+        return ""
+    p = Path(str(source))
+    try:
+        return "coopsim/" + p.resolve().relative_to(_PACKAGE_DIR).as_posix()
+    except (ValueError, OSError):
+        return p.name
+
+
 def _joint_factor(model, L) -> np.ndarray:
     """(n,) factor from SI joint values to the file's: 1 (rad) or 1 / L (prismatic)."""
     return np.where(model.is_revolute, 1.0, 1.0 / L)
@@ -312,7 +328,8 @@ def plan_to_dict(plan: Plan) -> dict:
         m = rp.model
         pf = _joint_factor(m, L)    # SI joint value -> file unit
         robots_wc.append({
-            "name": rp.name, "model": m.name, "model_source": m.source, "color": rp.color,
+            "name": rp.name, "model": m.name, "model_source": public_source(m.source),
+            "color": rp.color,
             "X_RB": _mat(rp.X_RB, L).tolist(), "X_PT": _mat(rp.X_PT, L).tolist(),
             "q_home": (rp.q_home * pf).tolist(), "q_start": (rp.q_start * pf).tolist(),
             "joints": [{"name": nm, "type": tp, "a": a / L, "alpha": al, "d": d / L,
@@ -342,7 +359,8 @@ def plan_to_dict(plan: Plan) -> dict:
                   "note": f"lengths in {u.length}, joint values (q, qd, qdd, limits, home, "
                           f"start) in rad or {u.length}, angles in rad; except 'report' "
                           "and 'tau', which are SI"},
-        "workcell": {"name": wc.name, "source": wc.source, "robots": robots_wc, "object": obj,
+        "workcell": {"name": wc.name, "source": public_source(wc.source), "robots": robots_wc,
+                     "object": obj,
                      "floor_z": None if wc.floor_z is None else wc.floor_z / L,
                      "gravity": (wc.gravity / L).tolist(),
                      "obstacles": [{"name": ob.name, "X_RO": _mat(ob.X_RO, L).tolist(),

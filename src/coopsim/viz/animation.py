@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib
 import numpy as np
 from matplotlib import animation
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -17,6 +18,7 @@ from coopsim.errors import InputError
 from coopsim.planning.plan import PHASES, Plan
 from coopsim.viz._data import (PALETTE, PHASE_LABELS, bin_starts, display_indices,
                               link_polylines, or_bins)
+from coopsim.viz._ffmpeg import ffmpeg_exe
 from coopsim.viz._io import atomic_path
 
 RED = "#e0162b"
@@ -51,16 +53,15 @@ def _writer(path: Path, fps: float):
     if ext == ".gif":
         return animation.PillowWriter(fps=fps)
     if ext == ".mp4":
-        if not animation.writers.is_available("ffmpeg"):
-            raise InputError("writing .mp4 needs the ffmpeg program, which was not found; "
-                             "install ffmpeg or write a .gif", field="path")
+        ffmpeg_exe()    # raises InputError naming what is missing
         return animation.FFMpegWriter(fps=fps, codec="h264", extra_args=["-pix_fmt", "yuv420p"])
     raise InputError(f"unknown animation format {path.suffix!r}: use .gif or .mp4", field="path")
 
 
 def write_animation(plan: Plan, path, fps: float = 15.0, progress: bool = True,
                     size=(6.4, 4.8), dpi: int = 80) -> Path:
-    """Write an animation of the plan (``.gif`` with Pillow, ``.mp4`` with ffmpeg).
+    """Write an animation of the plan (``.gif`` with Pillow, ``.mp4`` with imageio-ffmpeg's
+    ffmpeg).
 
     The plan is shown at ``fps`` frames per second of task time (subsampled with
     :func:`coopsim.viz.display_indices`, so at most ``fps`` samples per second), drawn
@@ -101,7 +102,8 @@ def write_animation(plan: Plan, path, fps: float = 15.0, progress: bool = True,
     writer = _writer(path, float(fps))
     fig, draw = _scene(plan, shown, size, dpi)
     anim = animation.FuncAnimation(fig, draw, frames=len(shown), blit=False)
-    with atomic_path(path) as tmp:
+    rc = {"animation.ffmpeg_path": ffmpeg_exe()} if path.suffix.lower() == ".mp4" else {}
+    with matplotlib.rc_context(rc), atomic_path(path) as tmp:
         if progress:
             from rich.progress import Progress
 

@@ -12,6 +12,13 @@
 # Torque limits: the peak joint torques 97.6, 186.4, 89.4, 24.2, 20.1, 21.3 N m commonly
 # quoted for the PUMA 560 in the time-optimal control literature; not checked against a
 # Unimation data sheet, so treat them as assumed too.
+#
+# Base frame: joint 1 has d1 = 0, as in Corke's 1996 table, so this model's base frame
+# (frame 0) lies at the shoulder, on the waist axis at the height of joint 2's axis,
+# not on the floor. roboticstoolbox-python's models.DH.Puma560 instead puts the shoulder
+# 0.6718 m above its base (d1 = 0.6718 m there). To stand this arm on the floor, place
+# its base frame (workcell.robots[*].base) 0.6718 m above the floor, or set this file's
+# `base:` (DH frame 0 in the base frame) to 0.6718 m along z; the two FKs then agree.
 name: PUMA 560
 units: {length: m, angle: deg, mass: kg}
 convention: standard
@@ -20,6 +27,8 @@ notes: >
   Corke's Puma560 model; encoder resolution assumed (1000 counts per motor turn);
   joint speed and acceleration limits ASSUMED; torque limits as commonly quoted in the
   literature, not checked against a data sheet (treat as assumed).
+  Base frame at the shoulder (d1 = 0); roboticstoolbox-python's Puma560 has
+  d1 = 0.6718 m, its base that far below the shoulder.
 tool:
   length: 0.0
   radius: 0.03
