@@ -6,7 +6,6 @@ import os
 
 import numpy as np
 import pytest
-from matplotlib import animation
 from matplotlib.image import imread
 from viz_plans import make_plan
 
@@ -116,12 +115,18 @@ def test_write_gif(rhino, tmp_path):
     assert sorted(os.listdir(tmp_path)) == ["anim.gif"]
 
 
-def test_animation_errors(plan2, tmp_path):
+def test_animation_errors(plan2, tmp_path, monkeypatch):
     with pytest.raises(InputError, match=r"path: unknown animation format '\.avi'"):
         write_animation(plan2, tmp_path / "a.avi")
     with pytest.raises(InputError, match=r"fps: expected a finite number"):
         write_animation(plan2, tmp_path / "a.gif", fps=0)
-    if not animation.writers.is_available("ffmpeg"):
-        with pytest.raises(InputError, match=r"path: writing \.mp4 needs the ffmpeg program"):
-            write_animation(plan2, tmp_path / "a.mp4")
+    # no ffmpeg anywhere (neither imageio-ffmpeg's nor one on the PATH): a one-line error
+    import imageio_ffmpeg
+
+    def no_binary():
+        raise RuntimeError("No ffmpeg exe could be found")
+    monkeypatch.setattr(imageio_ffmpeg, "get_ffmpeg_exe", no_binary)
+    monkeypatch.setenv("PATH", "/nonexistent")
+    with pytest.raises(InputError, match=r"mp4: writing \.mp4 needs ffmpeg"):
+        write_animation(plan2, tmp_path / "a.mp4")
     assert os.listdir(tmp_path) == []
