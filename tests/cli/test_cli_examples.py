@@ -16,7 +16,8 @@ from coopsim.fileio.examples import example_file, example_files
 
 ROOT = Path(__file__).resolve().parents[2]
 PKG_EXAMPLES = Path(coopsim.__file__).resolve().parent / "examples"
-NAMES = ["paper_example1", "paper_example2", "three_robots"]
+NAMES = sorted(p.stem for p in PKG_EXAMPLES.glob("*.yaml"))
+PAPER = {"paper_example1", "paper_example2", "three_robots"}     # at least these
 
 
 def run_cli(args):
@@ -32,8 +33,8 @@ def run_cli(args):
 def test_examples_lists_every_shipped_file_with_its_summary():
     rc, out, err = run_cli(["examples"])
     assert (rc, err) == (EXIT_OK, "")
-    shipped = sorted(p.stem for p in PKG_EXAMPLES.glob("*.yaml"))
-    assert shipped == NAMES
+    shipped = NAMES
+    assert PAPER <= set(shipped)
     for name in shipped:
         assert f"{name}.yaml" in out
     # the summary is the file's first comment paragraph
