@@ -7,8 +7,13 @@ Figures:
 
 * the bare segment-segment kernel (:func:`segment_distance_sq_components`) on random
   capsule pairs, in million pairs per second;
+* the exact solid kernels (box-box, capsule-box with overlap depths, capsule-cylinder,
+  and the coal call for a cylinder's overlap depth), distances per second;
+* the check on each shipped example as ``coopsim run`` does it, at the samples only
+  and with the motion between them (continuous, the default), per sample;
 * :func:`check_interference` on Example 1's cooperation phase (two Rhino XR-3 arms,
-  the plan assembled as in ``bench_pipeline.py``) at 1 kHz and 10 kHz, per sample;
+  the plan assembled as in ``bench_pipeline.py``) at 1 kHz and 10 kHz, per sample, at
+  the samples only and continuous;
 * the peak memory (tracemalloc, which numpy reports its buffers to) of the check alone
   at 100,000 samples, the plan being built before tracing starts.
 """
@@ -92,17 +97,21 @@ def bench_example1(repeats: int, rates=(1_000, 10_000), n_memory: int = 100_000)
     for rate in rates:
         t = np.arange(0.0, path.duration + 0.5 / rate, 1.0 / rate)
         plan = _plan(setup, t)
-        res = []
+        for continuous in (False, True):
+            res = []
 
-        def run(plan=plan, res=res):
-            res.append(check_interference(plan))
-        dt = _median(run, repeats)
-        r = res[-1]
-        print(f"example 1 at {rate / 1000:g} kHz: check_interference on {len(t)} samples, "
-              f"{r.n_pairs_checked} capsule pairs per sample: {dt * 1e3:.1f} ms = "
-              f"{dt / len(t) * 1e6:.2f} us per sample; min clearance "
-              f"{r.min_clearance.value:.5f} m")
-        out[f"{rate}Hz_s_per_sample"] = dt / len(t)
+            def run(plan=plan, res=res, continuous=continuous):
+                res.append(check_interference(plan, continuous=continuous))
+            dt = _median(run, repeats)
+            r = res[-1]
+            how = "samples and between" if continuous else "samples only"
+            print(f"example 1 at {rate / 1000:g} kHz ({how}): check_interference on "
+                  f"{len(t)} samples, {r.n_pairs_checked} pairs per sample: "
+                  f"{dt * 1e3:.1f} ms = {dt / len(t) * 1e6:.2f} us per sample; min clearance "
+                  f"{r.min_clearance.value:.5f} m; {r.n_between_evaluated} configurations "
+                  f"evaluated between samples")
+            key = "" if continuous else "_samples_only"
+            out[f"{rate}Hz_s_per_sample{key}"] = dt / len(t)
         del plan, res
     if n_memory:
         t = np.linspace(0.0, path.duration, n_memory)
@@ -122,12 +131,80 @@ def bench_example1(repeats: int, rates=(1_000, 10_000), n_memory: int = 100_000)
     return out
 
 
+def bench_shipped(repeats: int) -> dict:
+    """The check as ``coopsim run`` does it on each shipped example (its own rate), at the
+    samples only and with the motion between them."""
+    from coopsim.fileio.task_file import load_task
+    from coopsim.interference import check_interference
+    from coopsim.planning.planner import plan_task
+    out = {}
+    for name in ("paper_example1", "paper_example2", "three_robots"):
+        plan = plan_task(load_task(ROOT / "examples" / f"{name}.yaml"), interference=False,
+                         dynamics=False)
+        N = len(plan.t)
+        per = {}
+        for continuous in (False, True):
+            res = []
+
+            def run(plan=plan, res=res, continuous=continuous):
+                res.append(check_interference(plan, continuous=continuous))
+            per[continuous] = _median(run, repeats) / N
+        r = res[-1]
+        print(f"{name} ({N} samples): check {per[False] * 1e6:.2f} us per sample at the "
+              f"samples, {per[True] * 1e6:.2f} with the motion between them "
+              f"({per[True] / per[False]:.2f}x, {r.n_between_evaluated} configurations "
+              f"evaluated between samples)")
+        out[f"{name}_s_per_sample_samples_only"] = per[False]
+        out[f"{name}_s_per_sample"] = per[True]
+    return out
+
+
+def bench_solids(M: int, repeats: int) -> dict:
+    """Exact solid distances per second: box-box, capsule-box (half overlapping: the
+    separating-axis depth), capsule-cylinder apart (golden section), and the coal call
+    used for a cylinder's penetration depth."""
+    from scipy.spatial.transform import Rotation
+
+    from coopsim.interference.distance import segment_aabb_distance_components
+    from coopsim.interference.solids import (box_box_distance, capsule_cylinder_penetration,
+                                             segment_cylinder_distance)
+    rng = np.random.default_rng(1)
+    out = {}
+    R = Rotation.random(M, random_state=2).as_matrix()
+    c = rng.uniform(-0.4, 0.4, (M, 3))
+    hA, hB = np.array([0.1, 0.05, 0.2]), np.array([0.15, 0.1, 0.08])
+    p = rng.uniform(-0.3, 0.3, (3, M))
+    q = rng.uniform(-0.3, 0.3, (3, M))
+    cases = {
+        "box_box": lambda: box_box_distance(R, c, hA, hB),
+        "capsule_box": lambda: segment_aabb_distance_components(p, q, hB),
+        "capsule_cylinder": lambda: segment_cylinder_distance(p * 2, q * 2, 0.12, 0.15),
+    }
+    for name, fn in cases.items():
+        dt = _median(fn, repeats)
+        print(f"{name.replace('_', '-')} distances: {M} in {dt * 1e3:.1f} ms = "
+              f"{M / dt / 1e6:.2f} M/s")
+        out[f"{name}_per_s"] = M / dt
+    m = min(M, 2000)
+    X = np.tile(np.eye(4), (m, 1, 1))
+    u = rng.normal(size=(m, 3))
+    a = p[:, :m].T
+    b = a + 0.2 * u / np.linalg.norm(u, axis=1)[:, None]     # links: one length
+    dt = _median(lambda: capsule_cylinder_penetration(a, b, 0.02, X, 0.12, 0.3), repeats)
+    print(f"capsule-cylinder through coal (overlap depth): {m} in {dt * 1e3:.1f} ms = "
+          f"{m / dt / 1e3:.0f} k/s")
+    out["coal_capsule_cylinder_per_s"] = m / dt
+    return out
+
+
 def main(quick: bool = False) -> dict:
     repeats = 3 if quick else 7
     M = 200_000 if quick else 2_000_000
     rates = (100,) if quick else (1_000, 10_000)
     n_memory = 5_000 if quick else 100_000
     out = {"pairs_per_s": bench_kernel(M, repeats)}
+    out.update(bench_solids(M // 10, repeats))
+    out.update(bench_shipped(repeats))
     out.update(bench_example1(repeats, rates, n_memory))
     return out
 

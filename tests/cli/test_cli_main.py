@@ -368,3 +368,11 @@ def test_negative_clearance_or_margin_exits_2(option, value):
     assert rc == EXIT_BAD_INPUT
     assert out == ""
     assert f"argument {option}" in err.splitlines()[-1]
+
+
+def test_check_says_whether_the_motion_between_samples_was_checked():
+    task = str(EXAMPLES / "paper_example2.yaml")
+    rc, out, _ = run_cli(["check", task, "-q", "--no-dynamics"])
+    assert rc == EXIT_OK and "no collision, also between samples" in out
+    rc, out, _ = run_cli(["check", task, "-q", "--no-dynamics", "--samples-only"])
+    assert rc == EXIT_OK and "no collision at the samples (not checked between)" in out

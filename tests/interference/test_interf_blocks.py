@@ -1,6 +1,7 @@
 """The blocked, bound-culled interference check against a dense all-pairs reference.
 
-The reference below evaluates every pair column at every sample with the plain public
+The check runs on the samples only (``continuous=False``: the random joints jump between
+samples). The reference below evaluates every pair column at every sample with the plain public
 kernels (``capsule_capsule_distance``, ``capsule_box_distance``,
 ``capsule_plane_distance``) and reduces the full ``(N, P)`` matrix directly; the check
 must give the same per-sample minimum, pair, per-robot minima, collision flags,
@@ -275,7 +276,7 @@ def test_blocked_culled_check_equals_dense_reference(monkeypatch, shape, clearan
                for c, (nm, o) in enumerate(zip(ref["col_names"], ref["owners"]))
                if nm[1] == "object")
     monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 37)         # many blocks, a ragged last
-    res = check_interference(plan, clearance, margin, self_collision)
+    res = check_interference(plan, clearance, margin, self_collision, continuous=False)
     _assert_same(res, ref, thr)
 
 
@@ -300,7 +301,7 @@ def test_category_minima_survive_the_culling(monkeypatch):
 
     monkeypatch.setattr(check_mod, "_cc_exact", counting)
     monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 23)
-    res = check_interference(plan)
+    res = check_interference(plan, continuous=False)
     _assert_same(res, ref, 0.0)
     # and the culling still works: far fewer exact capsule pairs than the dense count
     assert sum(evaluated) < 0.2 * len(rr) * len(plan.t)
@@ -311,18 +312,18 @@ def test_result_does_not_depend_on_the_block_size(monkeypatch):
     ref = _reference(plan, 0.01, 0.0, True)
     for block in (1, 16, 4096):
         monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", block)
-        _assert_same(check_interference(plan, 0.01), ref, 0.01)
+        _assert_same(check_interference(plan, 0.01, continuous=False), ref, 0.01)
     # the pair budget shrinks the block when there are many pairs
     monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 4096)
     monkeypatch.setattr(check_mod, "PAIR_BLOCK", 500)
     monkeypatch.setattr(check_mod, "MIN_BLOCK", 1)
-    _assert_same(check_interference(plan, 0.01), ref, 0.01)
+    _assert_same(check_interference(plan, 0.01, continuous=False), ref, 0.01)
 
 
 def _traced_peak(plan):
     tracemalloc.start()
     try:
-        check_interference(plan)
+        check_interference(plan, continuous=False)
         return tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()
@@ -362,6 +363,6 @@ def test_close_robot_pairs_run_in_bounded_chunks(monkeypatch):
 
     monkeypatch.setattr(check_mod, "_cc_culled", spy)
     monkeypatch.setattr(check_mod, "PAIR_BLOCK", 60)
-    _assert_same(check_interference(plan, 0.01), ref, 0.01)
+    _assert_same(check_interference(plan, 0.01, continuous=False), ref, 0.01)
     # a chunk ends at the robot pair that crosses the budget
     assert len(sizes) > 1 and max(sizes) <= 60 + per_pair[0]

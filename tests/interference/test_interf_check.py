@@ -199,7 +199,7 @@ def test_clear_motion_reports_min_clearance_and_no_collision():
     assert lines[1] == "  collision when a distance < clearance + margin = 0 cm"
     assert f"  clearance robot-robot {gap * 100:.4g} cm at t = 0.00 s (robot1.tool_pitch / " \
            "robot2.tool_pitch)" in lines
-    assert "  no collision" in lines
+    assert "  no collision, also between samples" in lines
     assert not any("COLLISION" in ln or "clearance self" in ln for ln in lines)
     data = json.loads(json.dumps(res.to_dict(wc.units)))
     assert data["length_unit"] == "cm"

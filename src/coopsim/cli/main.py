@@ -74,6 +74,8 @@ def _parser() -> argparse.ArgumentParser:
         s.add_argument("--margin", type=_non_negative, default=0.0,
                        help="extra safety margin, in the file's length unit (>= 0)")
         s.add_argument("--no-interference", action="store_true", help="skip interference")
+        s.add_argument("--samples-only", action="store_true",
+                       help="check interference at the samples only, not between them")
         s.add_argument("--no-dynamics", action="store_true", help="skip dynamics")
         s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     from coopsim.cli.search import add_parser as add_search_parser
@@ -126,7 +128,8 @@ def _plan_with_progress(task, args, console):
     kw = dict(interference=not getattr(args, "no_interference", False),
               dynamics=not getattr(args, "no_dynamics", False),
               clearance=getattr(args, "clearance", 0.0) * L,
-              margin=getattr(args, "margin", 0.0) * L)
+              margin=getattr(args, "margin", 0.0) * L,
+              continuous=not getattr(args, "samples_only", False))
     if getattr(args, "quiet", False) or not console.is_terminal:
         return plan_task(task, **kw)
     from rich.progress import Progress

@@ -85,6 +85,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from coopsim.errors import InputError
+from coopsim.interference.continuous import (lever_arms, link_motion, object_motion,
+                                             refine)
 from coopsim.interference.distance import (points_to_box_frame_components,
                                            segment_aabb_distance,
                                            segment_aabb_distance_components,
@@ -133,10 +135,22 @@ class ClearanceEvent:
     time: float
     sample: int
     pair: tuple
+    #: found between samples ``sample`` and ``sample + 1``, at the interpolated ``time``
+    between: bool = False
 
     def to_dict(self, length_factor: float = 1.0) -> dict:
-        return {"value": _json_float(self.value / length_factor), "time": self.time,
-                "sample": self.sample, "pair": list(self.pair)}
+        d = {"value": _json_float(self.value / length_factor), "time": self.time,
+             "sample": self.sample, "pair": list(self.pair)}
+        if self.between:
+            d["between_samples"] = [self.sample, self.sample + 1]
+        return d
+
+    def where(self) -> str:
+        """``"t = 1.5 s"``, with ``" (between samples 1 and 2)"`` for a hit between them."""
+        text = f"t = {self.time:.4g} s"
+        if self.between:
+            text += f" (between samples {self.sample} and {self.sample + 1})"
+        return text
 
 
 @dataclass(eq=False)
@@ -161,6 +175,11 @@ class InterferenceResult:
         pair checked: the smallest distance of that category over the plan, its
         first sample and pair (lowest column on a tie)
     clearance, margin : the thresholds used (m)
+    continuous : whether the motion between samples was checked too
+    between : ``ClearanceEvent`` (``between=True``) of each collision found between
+        samples, at its interpolated time; the sample nearest to it carries the
+        COLLISION bit (and ``in_collision``, ``collision_links``) of the robots involved
+    n_between_evaluated : configurations evaluated between samples
     """
 
     t: np.ndarray
@@ -180,6 +199,9 @@ class InterferenceResult:
     notes: list = field(default_factory=list)
     worst_collision: ClearanceEvent | None = None
     categories: dict = field(default_factory=dict)
+    continuous: bool = False
+    between: list = field(default_factory=list)
+    n_between_evaluated: int = 0
 
     @property
     def threshold(self) -> float:
@@ -211,6 +233,9 @@ class InterferenceResult:
             "worst_collision": (None if self.worst_collision is None
                                 else self.worst_collision.to_dict(f)),
             "categories": {name: ev.to_dict(f) for name, ev in self.categories.items()},
+            "continuous": self.continuous,
+            "between_samples": [ev.to_dict(f) for ev in self.between],
+            "n_between_evaluated": self.n_between_evaluated,
             "pair_names": [list(p) for p in self.pair_names],
             "robot_names": list(self.robot_names),
             "link_names": [list(n) for n in self.link_names],
@@ -251,17 +276,21 @@ class InterferenceResult:
                 lines.append(f"  clearance {name} {length(ev.value)} at t = {ev.time:.2f} s "
                              f"({ev.pair[0]} / {ev.pair[1]})")
         if self.first_collision is None:
-            lines.append("  no collision")
+            lines.append("  no collision" + (", also between samples" if self.continuous
+                                             else " at the samples (not checked between)"))
         else:
             fc, wc = self.first_collision, self.worst_collision
             n_bad = int(np.count_nonzero(self.in_collision.any(axis=0)))
-            lines.append(f"  COLLISION first at t = {fc.time:.4g} s: {fc.pair[0]} / "
+            lines.append(f"  COLLISION first at {fc.where()}: {fc.pair[0]} / "
                          f"{fc.pair[1]}, distance {length(fc.value)}; "
                          f"{n_bad} of {len(self.t)} samples in collision")
             if wc is not None:
-                lines.append(f"  COLLISION worst at t = {wc.time:.4g} s: {wc.pair[0]} / "
+                lines.append(f"  COLLISION worst at {wc.where()}: {wc.pair[0]} / "
                              f"{wc.pair[1]}, distance {length(wc.value)} (penetration "
                              f"{length(self.threshold - wc.value)})")
+            if self.between:
+                lines.append(f"  {len(self.between)} collision(s) between samples, first "
+                             f"at {self.between[0].where()}")
         for name, row in zip(self.robot_names, self.per_robot_min):
             lines.append(f"  {name}: smallest distance {np.min(row, initial=np.inf) / f:.4g} {u}")
         return lines
@@ -487,13 +516,19 @@ class _Table:
                 X = np.asarray(ob.X_RO, dtype=float)
                 self.groups.append(group("box", caps, cols, box=(
                     X[:3, :3], X[:3, 3], np.asarray(ob.half_extents, dtype=float))))
-        # last: the object's own columns, culled against the robots' minima found above
+        # the object against the floor first (cheap, exact: its minimum counts for every
+        # robot and culls the rest), against obstacles last (culled against the robots'
+        # minima found before)
         for col, ob in env_cols:
             box = None
             if ob is not None:
                 X = np.asarray(ob.X_RO, dtype=float)
                 box = (X[:3, :3], X[:3, 3], np.asarray(ob.half_extents, dtype=float))
-            self.groups.append(group("objenv", [], [col], box=box))
+            g = group("objenv", [], [col], box=box)
+            if ob is None:
+                self.groups.insert(0, g)
+            else:
+                self.groups.append(g)
 
     def grasp_skip(self, i, frames, X_RP, grasped):
         """``(b,)`` bool: robot ``i``'s gripper is not checked against the object.
@@ -704,19 +739,24 @@ def _objenv(st, g, X):
     Rb, ob, hb = g.box
     Rrel = np.einsum("ji,njk->nik", Rb, R)                        # object in the box frame
     crel = (o - ob) @ Rb
+    # a lower bound first (box: the bounding spheres; cylinder: the exact distance of its
+    # enclosing capsule); the exact value only where it leaves an output open: below
+    # the threshold, a robot's minimum (the pair counts for every robot) or the
+    # category's minimum so far
     if obj.kind == "box":
-        st.dense(g, _resting(st, box_box_distance(Rrel, crel, obj.half_extents, hb))[:, None])
-        return
-    # cylinder: the enclosing capsule's exact distance bounds it from below; the exact
-    # value (coal) only where that bound leaves the outputs open
-    a = crel - half * Rrel[:, :, 2]
-    b = crel + half * Rrel[:, :, 2]
-    lb = segment_aabb_distance(a, b, hb) - obj.radius
+        lb = (np.linalg.norm(crel, axis=1) - np.linalg.norm(obj.half_extents)
+              - np.linalg.norm(hb))
+    else:
+        a = crel - half * Rrel[:, :, 2]
+        b = crel + half * Rrel[:, :, 2]
+        lb = segment_aabb_distance(a, b, hb) - obj.radius
     c = _KIND_CATEGORY[g.kind]
     limit = np.maximum(np.maximum(st.rmin.max(axis=0), st.thr), st.cat.value[c])
     need = np.flatnonzero(lb - CULL_SLACK <= limit)
     D = np.full(len(X), np.inf)
-    if len(need):
+    if len(need) and obj.kind == "box":
+        D[need] = box_box_distance(Rrel[need], crel[need], obj.half_extents, hb)
+    elif len(need):
         from coopsim.interference.solids import coal_shape, signed_distance_coal
         Xo = np.zeros((len(need), 4, 4))
         Xo[:, :3, :3], Xo[:, :3, 3], Xo[:, 3, 3] = Rrel[need], crel[need], 1.0
@@ -890,7 +930,8 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest):
 
 
 def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
-                       self_collision: bool = True) -> InterferenceResult:
+                       self_collision: bool = True,
+                       continuous: bool = True) -> InterferenceResult:
     """Check a plan for interference at all its samples and mark collisions.
 
     The samples are processed in blocks of at most :data:`SAMPLE_BLOCK` (fewer when
@@ -912,6 +953,10 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         Extra safety allowance added to ``clearance`` (m).
     self_collision : bool
         Also check each robot against itself.
+    continuous : bool
+        Also find collisions between samples (:mod:`coopsim.interference.continuous`):
+        joints linear in time between samples, the object along the line and the
+        shortest rotation between its poses.
 
     Returns
     -------
@@ -955,35 +1000,67 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         for X0 in (X_RP[0], X_RP[-1]):
             rest |= np.all(np.abs(X_RP - X0) <= 1e-12, axis=(1, 2))
     tab = _Table(wc, layouts, obj, self_collision)
-
-    n_r = len(layouts)
-    min_distance = np.full(N, np.inf)
-    pair = np.full(N, -1, dtype=int)
-    per_robot_min = np.full((n_r, N), np.inf)
-    collision_links = [np.zeros((N, lay.n_links), dtype=bool) for lay in layouts]
     cat = _CategoryMinima(tab.P)
+    min_distance, pair, per_robot_min, collision_links = _evaluate(
+        tab, frames, X_RP, grasped, rest, thr, cat)
+    hits, n_between = [], 0
+    if continuous and tab.P and N > 1:
+        qs = [np.asarray(tr.q, dtype=float) for tr in plan.robots]
+        rob = np.stack([link_motion(rp.model, lever_arms(rp.model, lay), q).max(axis=1)
+                        for rp, lay, q in zip(wc.robots, layouts, qs)])
+        motion = (rob, object_motion(X_RP, obj.extent))
+
+        def evaluate(fr, X, g, r):
+            d, p, m, lk = _evaluate(tab, fr, X, g, r, thr, _CategoryMinima(tab.P))
+            names = [tab.pair_names[i] if i >= 0 else None for i in p]
+            return d, names, m, lk
+
+        hits, n_between = refine(t, wc.robots, qs, X_RP, grasped, rest, thr, per_robot_min,
+                                 motion, evaluate)
+    return _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
+                   clearance, margin, thr, cat, hits, n_between, continuous)
+
+
+def _evaluate(tab, frames, X_RP, grasped, rest, thr, cat):
+    """Every pair at every sample of ``frames`` (per robot ``(M, n+1, 4, 4)``), in blocks:
+    ``(min_distance, pair, per_robot_min, collision_links)``; ``cat`` updated."""
+    M = len(X_RP)
+    n_r = len(tab.layouts)
+    min_distance = np.full(M, np.inf)
+    pair = np.full(M, -1, dtype=int)
+    per_robot_min = np.full((n_r, M), np.inf)
+    collision_links = [np.zeros((M, lay.n_links), dtype=bool) for lay in tab.layouts]
     if tab.P:
         step = max(1, min(SAMPLE_BLOCK, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
-        for lo in range(0, N, step):
-            hi = min(lo + step, N)
+        for lo in range(0, M, step):
+            hi = min(lo + step, M)
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat,
                               rest)
             min_distance[lo:hi] = st.best
             pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)
             per_robot_min[:, lo:hi] = st.rmin
-    return _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
-                   clearance, margin, thr, cat)
+    return min_distance, pair, per_robot_min, collision_links
 
 
 def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, clearance,
-            margin, thr, cat):
+            margin, thr, cat, hits=(), n_between=0, continuous=False):
     """Collision flags, status bits, events; the result (also stored on the plan)."""
     N = len(t)
     in_collision = per_robot_min < thr
+    value = np.where(in_collision, thr - per_robot_min, -np.inf)
+    between = []
+    for h in hits:
+        ks = h.k if h.frac < 0.5 else h.k + 1           # the sample nearest to the hit
+        for i in np.flatnonzero(h.robots):
+            in_collision[i, ks] = True
+            value[i, ks] = max(value[i, ks], thr - h.distance[i])
+            if h.links[i] is not None:
+                collision_links[i][ks] |= h.links[i]
+        between.append(ClearanceEvent(h.value, h.time, h.k, tuple(h.pair), between=True))
     for i in range(len(tab.layouts)):
         mask = in_collision[i]
         if np.any(mask):
-            plan.set_status(i, Status.COLLISION, mask, value=thr - per_robot_min[i])
+            plan.set_status(i, Status.COLLISION, mask, value=value[i])
     pair_names = tab.pair_names
 
     def event(k):
@@ -998,6 +1075,13 @@ def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, cl
     if np.any(any_hit):
         first_collision = event(int(np.argmax(any_hit)))
         worst_collision = min_clearance          # deepest penetration: smallest distance
+    if between:
+        b_first = between[0]
+        if first_collision is None or b_first.time < first_collision.time:
+            first_collision = b_first
+        b_worst = min(between, key=lambda e: e.value)
+        if worst_collision is None or b_worst.value < worst_collision.value:
+            worst_collision = b_worst
     categories = {}
     for c, name in enumerate(CATEGORIES):
         k = int(cat.sample[c])
@@ -1011,6 +1095,7 @@ def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, cl
         link_names=[list(lay.link_names) for lay in tab.layouts],
         min_clearance=min_clearance, first_collision=first_collision, clearance=clearance,
         margin=margin, n_pairs_checked=tab.P, worst_collision=worst_collision,
-        categories=categories)
+        categories=categories, continuous=bool(continuous), between=between,
+        n_between_evaluated=int(n_between))
     plan.interference = result
     return result

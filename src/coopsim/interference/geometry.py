@@ -303,6 +303,13 @@ class ObjectGeometry:
     q: np.ndarray | None = None
     radius: float = 0.0
 
+    @property
+    def extent(self) -> float:
+        """Largest distance (m) of a point of the solid from the object origin."""
+        if self.kind == "box":
+            return float(np.linalg.norm(self.half_extents))
+        return float(np.hypot(self.radius, np.linalg.norm(self.q)))
+
 
 def object_geometry(obj) -> ObjectGeometry:
     """Collision shape of an :class:`~coopsim.planning.workcell.ObjectSpec`."""

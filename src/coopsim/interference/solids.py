@@ -29,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.interference.distance import (_EDGE_END, _EDGE_START, point_aabb_distance,
-                                           segment_aabb_distance)
+                                           segment_aabb_distance_components)
 
 #: Golden-section steps of the segment - cylinder minimisation.
 GOLDEN_STEPS = 64
@@ -99,9 +99,10 @@ def box_box_distance(R, c, hA, hB):
     inside = overlap > 0.0
     # apart: edges of A against B, corners of B against A (and A's corners are on
     # A's edges), in each other's frames
-    e0 = np.einsum("nij,kj->nki", R, _EDGE_START * hA) + c[:, None]
-    e1 = np.einsum("nij,kj->nki", R, _EDGE_END * hA) + c[:, None]
-    dist = segment_aabb_distance(e0, e1, hB).min(axis=1)
+    e0 = np.einsum("nij,kj->ink", R, _EDGE_START * hA) + c.T[:, :, None]   # (3, N, 12)
+    e1 = np.einsum("nij,kj->ink", R, _EDGE_END * hA) + c.T[:, :, None]
+    dist = segment_aabb_distance_components(e0.reshape(3, -1), e1.reshape(3, -1),
+                                            hB).reshape(N, 12).min(axis=1)
     corners = np.einsum("nji,nkj->nki", R, _CORNERS * hB - c[:, None])    # R^T (x - c)
     np.minimum(dist, point_aabb_distance(corners, hA).min(axis=1), out=dist)
     return np.where(inside, -overlap, np.maximum(dist, 0.0))
@@ -112,10 +113,29 @@ def box_box_distance(R, c, hA, hB):
 def point_cylinder_distance(x, radius, half_length):
     """Signed distance of points ``x`` ``(3, ...)`` (cylinder frame: axis z, centred) to
     the solid cylinder of ``radius`` and half length (m); negative inside."""
-    rho = np.hypot(x[0], x[1]) - radius
+    rho = np.sqrt(x[0] * x[0] + x[1] * x[1]) - radius
     dz = np.abs(x[2]) - half_length
-    out = np.hypot(np.maximum(rho, 0.0), np.maximum(dz, 0.0))
+    out = np.sqrt(np.maximum(rho, 0.0) ** 2 + np.maximum(dz, 0.0) ** 2)
     return out + np.minimum(np.maximum(rho, dz), 0.0)
+
+
+def _along(p, d, s, radius, half_length):
+    """Signed cylinder distance of the points ``p + s d`` (components of ``(3, M)``)."""
+    x = p[0] + s * d[0]
+    y = p[1] + s * d[1]
+    z = np.abs(p[2] + s * d[2])
+    rho = np.sqrt(x * x + y * y)
+    rho -= radius
+    z -= half_length
+    inside = np.minimum(np.maximum(rho, z), 0.0)
+    np.maximum(rho, 0.0, out=rho)
+    np.maximum(z, 0.0, out=z)
+    rho *= rho
+    z *= z
+    rho += z
+    np.sqrt(rho, out=rho)
+    rho += inside
+    return rho
 
 
 def segment_cylinder_distance(p, q, radius, half_length):
@@ -124,23 +144,79 @@ def segment_cylinder_distance(p, q, radius, half_length):
     module notes); negative when the segment enters the cylinder (then it is the
     deepest point's depth, not the penetration depth)."""
     p = np.asarray(p, dtype=float)
-    d = np.asarray(q, dtype=float) - p
+    q = np.asarray(q, dtype=float)
+    out, rest = _segment_cylinder_closed_form(p, q, radius, half_length)
+    if len(rest):
+        out[rest] = _segment_cylinder_golden(p[:, rest], q[:, rest], radius, half_length)
+    return out
+
+
+def _segment_cylinder_closed_form(p, q, radius, half_length):
+    """The segments whose distance to the cylinder is reached on a flat face or on the
+    lateral surface, in closed form; ``(distances (M,), indices of the others)``.
+
+    The cylinder is the slab ``|z| <= H`` cut by the infinite cylinder ``rho <= R``, so
+    its distance is at least the larger of the distances to those two. It equals the
+    slab's when the segment's point nearest the slab (an end point, by convexity)
+    stands over the disc (``rho <= R``), and the infinite cylinder's when the segment's
+    point nearest the axis lies within the slab: then that point is that far from the
+    cylinder itself. The rest (nearest to a rim, or overlapping) are left open.
+    """
+    M = p.shape[1]
+    out = np.full(M, np.nan)
+    # flat faces: the end point of smaller |z| (the segment is off the slab)
+    zp, zq = np.abs(p[2]), np.abs(q[2])
+    same_side = p[2] * q[2] > 0.0
+    use_p = zp <= zq
+    zn = np.where(use_p, zp, zq)
+    rn = np.where(use_p, np.hypot(p[0], p[1]), np.hypot(q[0], q[1]))
+    face = same_side & (zn > half_length) & (rn <= radius)
+    out[face] = zn[face] - half_length
+    # lateral surface: the point nearest the axis
+    d = q - p
+    dd = d[0] * d[0] + d[1] * d[1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.clip(np.where(dd > 1e-24, -(p[0] * d[0] + p[1] * d[1]) / dd, 0.0), 0.0, 1.0)
+    # an axis-parallel segment: every point is as near the axis; take the one of least |z|
+    flat = dd <= 1e-24
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sz = np.clip(np.where(np.abs(d[2]) > 0.0, -p[2] / d[2], 0.0), 0.0, 1.0)
+    s = np.where(flat, sz, s)
+    x, y, z = p[0] + s * d[0], p[1] + s * d[1], p[2] + s * d[2]
+    rho = np.hypot(x, y)
+    side = ~face & (np.abs(z) <= half_length) & (rho > radius)
+    out[side] = rho[side] - radius
+    return out, np.flatnonzero(~(face | side))
+
+
+def _segment_cylinder_golden(p, q, radius, half_length):
+    """The golden-section minimum of the signed distance along segments (module notes)."""
+    d = q - p
     M = p.shape[1]
     a, b = np.zeros(M), np.ones(M)
-    x1 = b - _GR
-    x2 = a + _GR
-    f1 = point_cylinder_distance(p + x1 * d, radius, half_length)
-    f2 = point_cylinder_distance(p + x2 * d, radius, half_length)
+    x1 = np.full(M, 1.0 - _GR)
+    x2 = np.full(M, _GR)
+    f1 = _along(p, d, x1, radius, half_length)
+    f2 = _along(p, d, x2, radius, half_length)
     for _ in range(GOLDEN_STEPS):
-        left = f1 <= f2                   # the minimum is in [a, x2]
-        b = np.where(left, x2, b)
-        a = np.where(left, a, x1)
-        nx = np.where(left, b - _GR * (b - a), a + _GR * (b - a))
-        fn = point_cylinder_distance(p + nx * d, radius, half_length)
-        x1, x2, f1, f2 = (np.where(left, nx, x2), np.where(left, x1, nx),
-                          np.where(left, fn, f2), np.where(left, f1, fn))
-    ends = np.minimum(point_cylinder_distance(p, radius, half_length),
-                      point_cylinder_distance(p + d, radius, half_length))
+        left = f1 <= f2                   # the minimum is in [a, x2]: x1 becomes the new x2
+        np.copyto(b, x2, where=left)
+        np.copyto(a, x1, where=~left)
+        np.copyto(x2, x1, where=left)
+        np.copyto(f2, f1, where=left)
+        np.copyto(x1, x2, where=~left)
+        np.copyto(f1, f2, where=~left)
+        # the new point: a + (1 - gr)(b - a) on the left, a + gr (b - a) on the right
+        nx = b - a
+        nx *= np.where(left, 1.0 - _GR, _GR)
+        nx += a
+        fn = _along(p, d, nx, radius, half_length)
+        np.copyto(x1, nx, where=left)
+        np.copyto(f1, fn, where=left)
+        np.copyto(x2, nx, where=~left)
+        np.copyto(f2, fn, where=~left)
+    ends = np.minimum(_along(p, d, np.zeros(M), radius, half_length),
+                      _along(p, d, np.ones(M), radius, half_length))
     return np.minimum(np.minimum(f1, f2), ends)
 
 

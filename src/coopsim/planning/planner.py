@@ -937,12 +937,14 @@ def _unwrap_to_seed(q, seed, model, shift=True):
 
 
 def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
-              progress=None, clearance: float = 0.0, margin: float = 0.0) -> Plan:
+              progress=None, clearance: float = 0.0, margin: float = 0.0,
+              continuous: bool = True) -> Plan:
     """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
 
     ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
     inverse dynamics (torques, TORQUE_LIMIT bits), when those modules are available.
-    ``progress(k, n_phases, kind)`` is called before each phase.
+    ``progress(k, n_phases, kind)`` is called before each phase. ``continuous`` also
+    checks interference between the samples (``interference.continuous``).
     """
     t0 = time.perf_counter()
     planner = _Planner(task, progress)
@@ -953,7 +955,7 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     if interference:
         t1 = time.perf_counter()
         from coopsim.interference.check import check_interference
-        check_interference(plan, clearance=clearance, margin=margin)
+        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous)
         timings["interference_s"] = time.perf_counter() - t1
     if dynamics:
         t1 = time.perf_counter()

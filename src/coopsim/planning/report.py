@@ -121,7 +121,8 @@ def violations(plan: Plan) -> list[dict]:
 #: grow with the rate (they are in the results themselves, and joints.npz has the plan).
 SUMMARY_KEYS = {
     "interference": ("length_unit", "clearance", "margin", "collision_free", "min_clearance",
-                     "first_collision", "robot_names", "link_names", "collision_samples"),
+                     "first_collision", "robot_names", "link_names", "collision_samples",
+                     "continuous", "between_samples"),
     "dynamics": ("object", "robots"),
 }
 

@@ -1,0 +1,236 @@
+"""Continuous checking: collisions between two samples, found with a guarantee.
+
+Motion between samples
+----------------------
+Between samples ``k`` and ``k + 1`` every joint moves linearly in time (what a
+controller does with the streamed trajectory) and the object's pose moves along
+the straight line between its positions and the shortest rotation between its
+orientations.
+
+Motion bounds
+-------------
+Over a fraction ``w`` of an interval no point of a body moves farther than
+``w`` times its bound for the whole interval:
+
+* a point ``x`` of link ``j`` moves with ``|dx/dt| <= sum_i |dq_i/dt| |x - a_i|``
+  over the revolute joints ``i <= j`` (``a_i`` a point of joint i's axis), plus the
+  speeds of the prismatic ones; ``|x - a_i|`` is at most the path length along the
+  links from the start of link ``i`` (whose path holds a point of the axis, in
+  either DH convention) to the far end of link ``j``, plus its radius: the lever
+  arm ``L[i, j]``, fixed for the model. So link ``j`` moves at most
+  ``delta_j = sum_i |q_i(k+1) - q_i(k)| L[i, j]`` (a prismatic joint: its step);
+* a point of the object moves at most ``|dp| + theta rho``: its origin's step plus
+  the rotation angle times ``rho``, the largest distance of a point of the solid
+  from the object origin.
+
+Conservative advancement
+------------------------
+A pair at distance ``d_a`` and ``d_b`` at the ends of a (sub)interval, whose two
+bodies together move at most ``D`` over it, is nowhere in it closer than
+``(d_a + d_b - D) / 2`` (the distance changes no faster than the bodies move). The
+check does this per robot with the robot's smallest distance at each end (over all
+its pairs, the culled ones included: they are farther) and the largest ``D`` of its
+pairs (its fastest link plus the fastest other body: a link of any robot or the
+object). Intervals where that bound falls below ``clearance + margin`` for a robot
+that is clear at both ends are halved: the midpoints of all of them are evaluated
+together (one batched check of the interpolated configurations) and each half is
+tested again with half the motion, until the bound clears the threshold, a
+midpoint is in collision (a hit between samples, at that interpolated time) or
+:data:`MAX_DEPTH` halvings are done. An interval still open then is reported as a
+hit at its midpoint with the bound as its value (the distance cannot be shown to
+stay above the threshold there; this needs a pair grazing the threshold within
+``2^-MAX_DEPTH`` of the interval's motion).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from coopsim.interference.geometry import tool_offset
+from coopsim.robots.kinematics import fk_frames
+
+#: Halvings of an interval at most.
+MAX_DEPTH = 16
+
+#: Intervals whose midpoints are evaluated together at most (bounds the memory).
+CHUNK = 4096
+
+
+@dataclass(frozen=True)
+class BetweenHit:
+    """A collision found between samples ``k`` and ``k + 1`` at time ``time``.
+
+    robots : ``(n_robots,)`` bool, the robots in collision there
+    distance : ``(n_robots,)`` each robot's smallest distance there (m)
+    links : per robot ``(n + 1,)`` bool, its links in collision
+    value, pair : the smallest distance there and its pair
+    bound : True when the interval could not be resolved (``value`` is the bound)
+    """
+
+    k: int
+    frac: float
+    time: float
+    robots: np.ndarray
+    distance: np.ndarray
+    links: list
+    value: float
+    pair: tuple
+    bound: bool = False
+
+
+def lever_arms(model, layout) -> np.ndarray:
+    """``(n, n + 1)`` lever arms ``L[i, j]`` (m) of joint ``i`` on link ``j`` (the last
+    column: the tool), 0 for ``i > j``; see the module notes."""
+    n = model.n
+    a, d = np.abs(np.asarray(model.a, dtype=float)), np.abs(np.asarray(model.d, dtype=float))
+    path = a + d
+    rev = np.asarray(model.is_revolute, dtype=bool)
+    for i in np.flatnonzero(~rev):           # a prismatic d piece is q + d long
+        path[i] = a[i] + max(abs(model.q_min[i] + model.d[i]), abs(model.q_max[i] + model.d[i]))
+    path = np.append(path, tool_offset(model))
+    radius = np.array([layout.link_radius(j) for j in range(n + 1)])
+    L = np.zeros((n, n + 1))
+    for i in range(n):
+        for j in range(i, n + 1):
+            L[i, j] = path[i:j + 1].sum() + radius[j]
+    return L
+
+
+def link_motion(model, L, q) -> np.ndarray:
+    """``(N - 1, n + 1)``: how far any point of each link (and the tool) moves between
+    consecutive samples of ``q`` ``(N, n)`` at most (m)."""
+    dq = np.abs(np.diff(q, axis=0))
+    rev = np.asarray(model.is_revolute, dtype=bool)
+    out = dq[:, rev] @ L[rev]
+    if np.any(~rev):
+        steps = dq[:, ~rev]
+        idx = np.flatnonzero(~rev)
+        for c, i in enumerate(idx):          # a translation moves links i.. and the tool
+            out[:, i:] += steps[:, c:c + 1]
+    return out
+
+
+def object_motion(X_RP, rho) -> np.ndarray:
+    """``(N - 1,)``: how far any point of the object (within ``rho`` of its origin) moves
+    between consecutive poses ``X_RP`` ``(N, 4, 4)`` at most (m)."""
+    dp = np.linalg.norm(np.diff(X_RP[:, :3, 3], axis=0), axis=1)
+    R_rel = np.einsum("nji,njk->nik", X_RP[:-1, :3, :3], X_RP[1:, :3, :3])
+    cos = np.clip((np.trace(R_rel, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+    return dp + np.arccos(cos) * rho
+
+
+def _object_at(X_RP, k, frac):
+    """Object poses between samples ``k`` and ``k + 1`` at fractions ``frac``."""
+    X0, X1 = X_RP[k], X_RP[k + 1]
+    rel = Rotation.from_matrix(np.einsum("nji,njk->nik", X0[:, :3, :3], X1[:, :3, :3]))
+    step = Rotation.from_rotvec(rel.as_rotvec() * frac[:, None]).as_matrix()
+    X = np.zeros((len(k), 4, 4))
+    X[:, :3, :3] = X0[:, :3, :3] @ step
+    X[:, :3, 3] = X0[:, :3, 3] + frac[:, None] * (X1[:, :3, 3] - X0[:, :3, 3])
+    X[:, 3, 3] = 1.0
+    return X
+
+
+def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, evaluate):
+    """Hits between samples (:class:`BetweenHit`), by conservative advancement.
+
+    Parameters
+    ----------
+    t : (N,) sample times; placements : the workcell's robots; qs : per robot ``(N, n)``
+    X_RP : (N, 4, 4); grasped : per robot (N,) bool; rest : (N,) bool
+    thr : clearance + margin (m)
+    per_robot_min : (n_robots, N) each robot's smallest distance at the samples
+    motion : ``(robot_motion (n_robots, N - 1), object_motion (N - 1,))``: the largest
+        motion of any point of each robot's links, and of the object, per interval
+    evaluate : ``evaluate(frames, X_RP, grasped, rest)`` -> ``(min_distance, pair_names,
+        per_robot_min, collision_links)`` on a batch of configurations
+
+    Returns
+    -------
+    hits : list of BetweenHit, in time order; n_evaluated : configurations evaluated
+    """
+    N = len(t)
+    n_r = len(placements)
+    hits, n_eval = [], 0
+    if N < 2 or n_r == 0:
+        return hits, n_eval
+    rob, obj = motion
+    fastest = np.maximum(rob.max(axis=0), obj)
+    D = rob + fastest[None, :]                               # (n_r, N - 1)
+    k = np.arange(N - 1)
+    a, b = np.zeros(N - 1), np.ones(N - 1)
+    ma, mb = per_robot_min[:, :-1], per_robot_min[:, 1:]
+    dh = [dict(rp.model.dh_args(), X_base=rp.X_RB @ rp.model.X_base) for rp in placements]
+    first = {}                                   # interval -> fraction of its first hit
+    for depth in range(MAX_DEPTH + 1):
+        lb = 0.5 * (ma + mb - (b - a)[None, :] * D[:, k])
+        need = (lb < thr) & (ma >= thr) & (mb >= thr)
+        open_ = np.flatnonzero(need.any(axis=0))
+        if not len(open_):
+            break
+        k, a, b, ma, mb, need, lb = (k[open_], a[open_], b[open_], ma[:, open_],
+                                     mb[:, open_], need[:, open_], lb[:, open_])
+        mid = 0.5 * (a + b)
+        if depth == MAX_DEPTH:                   # unresolved: report the bound
+            for e in range(len(k)):
+                r = need[:, e]
+                hits.append(BetweenHit(int(k[e]), float(mid[e]), _time(t, k[e], mid[e]), r,
+                                       np.where(r, lb[:, e], np.inf), [None] * n_r,
+                                       float(lb[r, e].min()),
+                                       (placements[int(np.argmax(r))].name, "(bound)"), True))
+            break
+        dmin, pairs, mm, links = _midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid,
+                                            evaluate)
+        n_eval += len(k)
+        new = (mm < thr) & (ma >= thr) & (mb >= thr)         # a new collision in between
+        hit = new.any(axis=0)
+        for e in np.flatnonzero(hit):
+            r = new[:, e]
+            hits.append(BetweenHit(int(k[e]), float(mid[e]), _time(t, k[e], mid[e]), r,
+                                   np.where(r, mm[:, e], np.inf),
+                                   [lk[e] if r[i] else None for i, lk in enumerate(links)],
+                                   float(dmin[e]), pairs[e]))
+        for e in np.flatnonzero(hit):
+            first[k[e]] = min(first.get(k[e], 1.0), mid[e])
+        # go on only where an earlier hit in the same interval may still be found
+        go = np.flatnonzero(~hit & (a < np.array([first.get(x, 2.0) for x in k])))
+        k = np.concatenate([k[go], k[go]])
+        a, b = np.concatenate([a[go], mid[go]]), np.concatenate([mid[go], b[go]])
+        ma = np.concatenate([ma[:, go], mm[:, go]], axis=1)
+        mb = np.concatenate([mm[:, go], mb[:, go]], axis=1)
+    # one hit per interval: the earliest found (a bound only where no hit was found)
+    best = {}
+    for h in sorted(hits, key=lambda h: (h.bound, h.time)):
+        best.setdefault(h.k, h)
+    return sorted(best.values(), key=lambda h: h.time), n_eval
+
+
+def _midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate):
+    """``evaluate`` at fractions ``mid`` of intervals ``k``, :data:`CHUNK` at a time (the
+    joint frames of a chunk are all that is held)."""
+    n_r = len(placements)
+    M = len(k)
+    dmin, pairs = np.empty(M), [None] * M
+    mm = np.empty((n_r, M))
+    links = [np.empty((M, rp.model.n + 1), dtype=bool) for rp in placements]
+    for lo in range(0, M, CHUNK):
+        sl = slice(lo, min(M, lo + CHUNK))
+        kk, ff = k[sl], mid[sl]
+        frames = []
+        for i in range(n_r):
+            q = qs[i][kk] + ff[:, None] * (qs[i][kk + 1] - qs[i][kk])
+            frames.append(fk_frames(q, **dh[i]))
+        X = _object_at(X_RP, kk, ff)
+        g = [grasped[i][kk] | grasped[i][kk + 1] for i in range(n_r)]
+        d, p, m, lk = evaluate(frames, X, g, rest[kk] & rest[kk + 1])
+        dmin[sl], pairs[sl], mm[:, sl] = d, p, m
+        for i in range(n_r):
+            links[i][sl] = lk[i]
+    return dmin, pairs, mm, links
+
+
+def _time(t, k, frac):
+    return float(t[k] + frac * (t[k + 1] - t[k]))
