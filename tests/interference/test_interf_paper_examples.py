@@ -18,7 +18,7 @@ def _plan(name):
 
 
 @pytest.mark.parametrize("name", ["paper_example1.yaml", "paper_example2.yaml",
-                                  "three_robots.yaml"])
+                                  "three_robots.yaml", "mesh_fixture.yaml"])
 def test_paper_example_is_collision_free(name):
     plan = _plan(name)
     res = plan.interference

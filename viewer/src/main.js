@@ -58,6 +58,16 @@ function poseMatrix(a, o, out = new Matrix4()) {
   return out;
 }
 
+// a triangle mesh from the viewer data: flat vertices (m) and flat face indices
+function meshGeometry(m) {
+  const indexed = new BufferGeometry();
+  indexed.setAttribute("position", new Float32BufferAttribute(m.vertices, 3));
+  indexed.setIndex(m.faces);
+  const g = indexed.toNonIndexed();       // one normal per face: flat faces, sharp edges
+  g.computeVertexNormals();
+  return g;
+}
+
 function fmt(v, digits) {
   return Number.isFinite(v) ? v.toFixed(digits) : "-";
 }
@@ -262,7 +272,8 @@ class Viewer {
     // obstacles
     for (const ob of d.obstacles) {
       const h = ob.half_extents;
-      const m = new Mesh(new BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]),
+      const geom = ob.mesh ? meshGeometry(ob.mesh) : new BoxGeometry(2 * h[0], 2 * h[1], 2 * h[2]);
+      const m = new Mesh(geom,
         new MeshStandardMaterial({ color: "#7d8894", roughness: 0.8, transparent: true,
           opacity: 0.55 }));
       m.matrixAutoUpdate = false;
@@ -360,7 +371,9 @@ class Viewer {
     const o = this.data.object;
     const s = o.size;
     let geom;
-    if (o.shape === "cylinder") {
+    if (o.shape === "mesh" && o.mesh) {
+      geom = meshGeometry(o.mesh);
+    } else if (o.shape === "cylinder") {
       geom = new CylinderGeometry(s[0], s[0], s[1], 40, 1);
       geom.rotateX(Math.PI / 2);          // three's cylinder axis is y; the object's is z
     } else {

@@ -236,6 +236,20 @@ class AtomicFileSet:
         return False
 
 
+
+def _mesh_dict(mesh, L) -> dict:
+    """A mesh in plan.json: vertices in the file's length unit, faces, its source file."""
+    return {"vertices": (np.asarray(mesh.vertices) / L).tolist(),
+            "faces": np.asarray(mesh.faces).tolist(), "source": mesh.source}
+
+
+def _mesh_from(d, L):
+    if d is None:
+        return None
+    from coopsim.planning.workcell import MeshShape
+    return MeshShape(np.array(d["vertices"], dtype=float) * L,
+                     np.array(d["faces"], dtype=np.int64), d.get("source", ""))
+
 def atomic_write(target, data: bytes | str) -> Path:
     """Write one file completely or not at all."""
     with AtomicFileSet() as fs:
@@ -350,6 +364,8 @@ def plan_to_dict(plan: Plan) -> dict:
     obj = {"name": o.name, "shape": o.shape, "size": (o.size / L).tolist(), "mass": o.mass,
            "com": (o.com / L).tolist(), "inertia": o.inertia.tolist(),
            "X_RP0": _mat(o.X_RP0, L).tolist()}
+    if getattr(o, "mesh", None) is not None:
+        obj["mesh"] = _mesh_dict(o.mesh, L)
     d = {
         "format": FORMAT, "version": FORMAT_VERSION, "task": plan.task_name,
         "units": {"length": u.length, "angle": "rad", "time": "s", "mass": "kg",
@@ -363,8 +379,10 @@ def plan_to_dict(plan: Plan) -> dict:
                      "object": obj,
                      "floor_z": None if wc.floor_z is None else wc.floor_z / L,
                      "gravity": (wc.gravity / L).tolist(),
-                     "obstacles": [{"name": ob.name, "X_RO": _mat(ob.X_RO, L).tolist(),
-                                    "half_extents": (ob.half_extents / L).tolist()}
+                     "obstacles": [dict({"name": ob.name, "X_RO": _mat(ob.X_RO, L).tolist(),
+                                         "half_extents": (ob.half_extents / L).tolist()},
+                                        **({} if getattr(ob, "mesh", None) is None
+                                           else {"mesh": _mesh_dict(ob.mesh, L)}))
                                    for ob in wc.obstacles]},
         "phases": list(PHASES),
         "status_bits": {s.name: int(s) for s in Status},
@@ -509,8 +527,10 @@ def load_plan_json(path) -> Plan:
                                              r.get("color")))
         o = wd["object"]
         obj = ObjectSpec(o["name"], o["mass"], np.array(o["inertia"]), o["shape"],
-                         np.array(o["size"]) * L, mat(o["X_RP0"]), np.array(o["com"]) * L)
-        obs = [Obstacle(b["name"], mat(b["X_RO"]), np.array(b["half_extents"]) * L)
+                         np.array(o["size"]) * L, mat(o["X_RP0"]), np.array(o["com"]) * L,
+                         _mesh_from(o.get("mesh"), L))
+        obs = [Obstacle(b["name"], mat(b["X_RO"]), np.array(b["half_extents"]) * L,
+                        _mesh_from(b.get("mesh"), L))
                for b in wd.get("obstacles", [])]
         wc = Workcell(wd["name"], placements, obj, np.array(wd["gravity"]) * L,
                       None if wd["floor_z"] is None else wd["floor_z"] * L, obs, u,

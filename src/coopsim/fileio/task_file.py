@@ -49,18 +49,23 @@ class RobotEntry(_S):
 
 class ObjectEntry(_S):
     name: str = "object"
-    shape: Literal["box", "plate", "cylinder"]
-    size: list[Number]
-    mass: Number
+    shape: Literal["box", "plate", "cylinder", "mesh"]
+    size: list[Number] | None = None
+    mass: Number | None = None
     inertia: object = None     # checked by inertia_from_value
-    com: list[Number] = [0.0, 0.0, 0.0]
+    com: list[Number] | None = None
     pose: object = None
+    mesh: str | None = None              # shape: mesh: the file, relative to the task file
+    scale: Number | list[Number] | None = None
+    density: Number | None = None        # mass per volume, in the file's units
 
 
 class ObstacleEntry(_S):
     name: str
     pose: object = None
-    size: list[Number]
+    size: list[Number] | None = None
+    mesh: str | None = None
+    scale: Number | list[Number] | None = None
 
 
 class WorkcellEntry(_S):
@@ -272,6 +277,75 @@ def shape_inertia(shape: str, size, mass: float) -> np.ndarray:
     return np.diag([ixx, ixx, mass * r ** 2 / 2.0])
 
 
+def _mesh(file, scale, units, src, path):
+    """A mesh file of the object or an obstacle at ``path``: a closed solid (SI)."""
+    from coopsim.fileio.mesh_file import load_mesh
+    if scale is not None:
+        vals = scale if isinstance(scale, list) else [scale]
+        sc = _vector(vals, len(vals), src, join(path, "scale"), "scale factors")
+        if len(vals) not in (1, 3) or np.any(sc <= 0):
+            raise src.error(f"scale must be one positive number or three, got {scale}",
+                            join(path, "scale"))
+        scale = sc if len(vals) == 3 else float(sc[0])
+
+    def fail(message):
+        raise src.error(message, join(path, "mesh"))
+    return load_mesh(file, src.base_dir, units.length_factor, scale, fail)
+
+
+def _object(o, units, src, op) -> ObjectSpec:
+    """The object entry: a box, plate, cylinder (size) or a mesh file."""
+    L = units.length_factor
+    mass = None
+    if o.mass is not None:
+        mass = _finite(o.mass, src, join(op, "mass"))
+        if mass <= 0:
+            raise src.error(f"mass must be positive, got {o.mass}", join(op, "mass"))
+        mass *= units.mass_factor
+    X_RP0 = _frame(o.pose, units, src, join(op, "pose"), required=False)
+    if o.shape == "mesh":
+        if o.mesh is None:
+            raise src.error("a mesh object needs mesh: <file>", join(op, "mesh"))
+        if o.size is not None:
+            raise src.error("a mesh object takes its size from the mesh: remove size",
+                            join(op, "size"))
+        if (mass is None) == (o.density is None):
+            raise src.error("a mesh object needs mass or density (one of them)",
+                            join(op, "mass" if mass is not None else "density"))
+        solid = _mesh(o.mesh, o.scale, units, src, op)
+        if mass is None:
+            rho = _finite(o.density, src, join(op, "density"))
+            if rho <= 0:
+                raise src.error(f"density must be positive, got {o.density}",
+                                join(op, "density"))
+            mass = rho * units.mass_factor / L ** 3 * solid.volume
+        # a uniform solid of that mass: the mesh's inertia scaled by its density
+        inertia = (solid.inertia * (mass / solid.volume) if o.inertia is None else
+                   inertia_from_value(o.inertia, units, src, join(op, "inertia"),
+                                      definite=True))
+        com = solid.com if o.com is None else _vector(o.com, 3, src, join(op, "com")) * L
+        m = solid.shape
+        return ObjectSpec(o.name, mass, inertia, "mesh", m.upper - m.lower, X_RP0, com, m)
+    for key in ("mesh", "scale", "density"):
+        if getattr(o, key) is not None:
+            raise src.error(f"{key} applies to shape: mesh only", join(op, key))
+    if mass is None:
+        raise src.error("missing required field", join(op, "mass"))
+    if o.size is None:
+        raise src.error(f"missing required field (a {o.shape} needs its size)",
+                        join(op, "size"))
+    nsize = 2 if o.shape == "cylinder" else 3
+    size = _vector(o.size, nsize, src, join(op, "size"),
+                   "sizes ([radius, length])" if o.shape == "cylinder" else "sizes ([lx, ly, lz])")
+    if np.any(size <= 0):
+        raise src.error(f"sizes must be positive, got {o.size}", join(op, "size"))
+    size = size * L
+    inertia = (shape_inertia(o.shape, size, mass) if o.inertia is None else
+               inertia_from_value(o.inertia, units, src, join(op, "inertia"), definite=True))
+    com = np.zeros(3) if o.com is None else _vector(o.com, 3, src, join(op, "com")) * L
+    return ObjectSpec(o.name, mass, inertia, o.shape, size, X_RP0, com)
+
+
 def _joint_vector(value, model, units, src, path) -> np.ndarray:
     v = _vector(value, model.n, src, path, f"joint values (the model {model.name!r} has "
                 f"{model.n} joints)")
@@ -348,30 +422,26 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
     op = join(path, "object")
     _name(o.name, src, join(op, "name"))
     _name(w.name, src, join(path, "name"))
-    mass = _finite(o.mass, src, join(op, "mass"))
-    if mass <= 0:
-        raise src.error(f"mass must be positive, got {o.mass}", join(op, "mass"))
-    mass *= units.mass_factor
-    nsize = 2 if o.shape == "cylinder" else 3
-    size = _vector(o.size, nsize, src, join(op, "size"),
-                   "sizes ([radius, length])" if o.shape == "cylinder" else "sizes ([lx, ly, lz])")
-    if np.any(size <= 0):
-        raise src.error(f"sizes must be positive, got {o.size}", join(op, "size"))
-    size = size * L
-    inertia = (shape_inertia(o.shape, size, mass) if o.inertia is None else
-               inertia_from_value(o.inertia, units, src, join(op, "inertia"), definite=True))
-    com = _vector(o.com, 3, src, join(op, "com")) * L
-    X_RP0 = _frame(o.pose, units, src, join(op, "pose"), required=False)
-    obj = ObjectSpec(o.name, mass, inertia, o.shape, size, X_RP0, com)
+    obj = _object(o, units, src, op)
     obstacles = []
     for i, ob in enumerate(w.obstacles):
         p = join(join(path, "obstacles"), i)
         _name(ob.name, src, join(p, "name"))
+        X_RO = _frame(ob.pose, units, src, join(p, "pose"), False)
+        if (ob.mesh is None) == (ob.size is None):
+            raise src.error("give an obstacle either size (a box) or mesh (a mesh file)",
+                            join(p, "mesh" if ob.mesh is not None else "size"))
+        if ob.mesh is not None:
+            solid = _mesh(ob.mesh, ob.scale, units, src, p)
+            m = solid.shape
+            obstacles.append(Obstacle(ob.name, X_RO, (m.upper - m.lower) / 2.0, m))
+            continue
+        if ob.scale is not None:
+            raise src.error("scale applies to a mesh obstacle only", join(p, "scale"))
         sz = _vector(ob.size, 3, src, join(p, "size"), "sizes ([lx, ly, lz])")
         if np.any(sz <= 0):
             raise src.error(f"sizes must be positive, got {ob.size}", join(p, "size"))
-        obstacles.append(Obstacle(ob.name, _frame(ob.pose, units, src, join(p, "pose"), False),
-                                  sz * L / 2.0))
+        obstacles.append(Obstacle(ob.name, X_RO, sz * L / 2.0))
     g = (np.array([0.0, 0.0, -9.81]) if w.gravity is None else
          _vector(w.gravity, 3, src, join(path, "gravity")) * L / units.time_factor ** 2)
     floor = None if w.floor_z is None else _finite(w.floor_z, src, join(path, "floor_z")) * L

@@ -87,13 +87,14 @@ import numpy as np
 from coopsim.errors import InputError
 from coopsim.interference.continuous import (lever_arms, link_motion, object_motion,
                                              refine)
-from coopsim.interference.distance import (points_to_box_frame_components,
+from coopsim.interference.distance import (point_aabb_distance, points_to_box_frame_components,
                                            segment_aabb_distance,
                                            segment_aabb_distance_components,
                                            segment_distance_sq_components)
 from coopsim.interference.solids import (box_box_distance, box_plane_distance,
-                                         capsule_cylinder_penetration,
-                                         cylinder_plane_distance, segment_cylinder_distance)
+                                         capsule_cylinder_penetration, capsule_shape_distance,
+                                         coal_shape, cylinder_plane_distance,
+                                         segment_cylinder_distance, signed_distance_coal)
 from coopsim.interference.geometry import (capsule_layout, object_geometry, pedestal_length,
                                            robot_capsules, tool_offset)
 from coopsim.planning.status import Status
@@ -362,6 +363,25 @@ class _Group:
     extra: dict = field(default_factory=dict)
 
 
+def _obstacle_box(ob):
+    """``(R, o, h)``: the box of an obstacle, or the bounding box of a mesh obstacle (its
+    centre in the reference frame), in which the mesh is checked."""
+    X = np.asarray(ob.X_RO, dtype=float)
+    h = np.asarray(ob.half_extents, dtype=float)
+    if getattr(ob, "mesh", None) is None:
+        return X[:3, :3], X[:3, 3], h
+    c = 0.5 * (ob.mesh.lower + ob.mesh.upper)
+    return X[:3, :3], X[:3, :3] @ c + X[:3, 3], h
+
+
+def _obstacle_mesh(ob):
+    """A mesh obstacle's convex hull as a coal shape in its bounding box's frame, or None."""
+    if getattr(ob, "mesh", None) is None:
+        return None
+    c = 0.5 * (ob.mesh.lower + ob.mesh.upper)
+    return coal_shape("convex", vertices=ob.mesh.vertices - c)
+
+
 class _Table:
     """Capsules of all robots and every pair column checked (independent of the samples).
 
@@ -381,7 +401,8 @@ class _Table:
         self.offsets = np.cumsum([0] + [lay.n_capsules for lay in layouts]).astype(int)
         self.K = int(self.offsets[-1])
         self.obj = obj
-        self.object_capsule = obj.kind == "cylinder"
+        self.object_capsule = obj.kind in ("cylinder", "mesh")     # bounded by a capsule
+        self._coal_object = None
         # the cylinder's capsule comes after the robots' capsules
         radius = [lay.radius for lay in layouts]
         self.robot_of = np.concatenate([np.full(lay.n_capsules, i) for i, lay in
@@ -513,22 +534,33 @@ class _Table:
             self.groups.append(obj_group)
         for ob, (caps, cols) in zip(wc.obstacles, obst):
             if cols:
-                X = np.asarray(ob.X_RO, dtype=float)
-                self.groups.append(group("box", caps, cols, box=(
-                    X[:3, :3], X[:3, 3], np.asarray(ob.half_extents, dtype=float))))
+                g = group("box", caps, cols, box=_obstacle_box(ob))
+                g.extra["mesh"] = _obstacle_mesh(ob)
+                self.groups.append(g)
         # the object against the floor first (cheap, exact: its minimum counts for every
         # robot and culls the rest), against obstacles last (culled against the robots'
         # minima found before)
         for col, ob in env_cols:
-            box = None
+            g = group("objenv", [], [col], box=None if ob is None else _obstacle_box(ob))
             if ob is not None:
-                X = np.asarray(ob.X_RO, dtype=float)
-                box = (X[:3, :3], X[:3, 3], np.asarray(ob.half_extents, dtype=float))
-            g = group("objenv", [], [col], box=box)
+                g.extra["mesh"] = _obstacle_mesh(ob)
             if ob is None:
                 self.groups.insert(0, g)
             else:
                 self.groups.append(g)
+
+    def coal_object(self):
+        """The object as a coal shape (built once)."""
+        if self._coal_object is None:
+            o = self.obj
+            if o.kind == "box":
+                self._coal_object = coal_shape("box", half_extents=o.half_extents)
+            elif o.kind == "cylinder":
+                self._coal_object = coal_shape("cylinder", radius=o.radius,
+                                               length=2.0 * float(o.q[2]))
+            else:
+                self._coal_object = coal_shape("convex", vertices=o.vertices)
+        return self._coal_object
 
     def grasp_skip(self, i, frames, X_RP, grasped):
         """``(b,)`` bool: robot ``i``'s gripper is not checked against the object.
@@ -695,7 +727,9 @@ def _cc_culled(st, g, A, Dv, Mid, ext, k, loc):
     need = st.needed(lb, tab.col_ra[cols], rb, k)
 
     def run(sel):
-        if g.kind == "object":
+        if g.kind == "object" and tab.obj.kind == "mesh":
+            d = _mesh_exact(st, A, Dv, fi[sel], I[sel], k[sel])
+        elif g.kind == "object":
             d = _cylinder_exact(st, A, Dv, fi[sel], I[sel], k[sel])
         else:
             d = _cc_exact(A, Dv, tab.radius, fi[sel], fj[sel], I[sel], J[sel])
@@ -724,6 +758,14 @@ def _cylinder_exact(st, A, Dv, fi, ci, k):
     return d
 
 
+def _mesh_exact(st, A, Dv, fi, ci, k):
+    """Signed distances of robot capsules to the mesh object (its hull) through coal."""
+    tab = st.tab
+    p = _take(A, fi)
+    q = p + _take(Dv, fi)
+    return capsule_shape_distance(p.T, q.T, tab.radius[ci], tab.coal_object(), st.X[k])
+
+
 def _objenv(st, g, X):
     """The object against the floor or one obstacle at every sample of the block."""
     tab, obj = st.tab, st.tab.obj
@@ -732,6 +774,8 @@ def _objenv(st, g, X):
     if g.box is None:                                            # the floor
         if obj.kind == "box":
             D = box_plane_distance(R, o, obj.half_extents, tab.floor_z)
+        elif obj.kind == "mesh":                 # the lowest vertex (of the hull)
+            D = (R[:, 2, :] @ obj.vertices.T).min(axis=1) + o[:, 2] - tab.floor_z
         else:
             D = cylinder_plane_distance(R, o, obj.radius, half, tab.floor_z)
         st.dense(g, _resting(st, D)[:, None])
@@ -743,9 +787,13 @@ def _objenv(st, g, X):
     # enclosing capsule); the exact value only where it leaves an output open: below
     # the threshold, a robot's minimum (the pair counts for every robot) or the
     # category's minimum so far
+    mesh = g.extra.get("mesh")
     if obj.kind == "box":
         lb = (np.linalg.norm(crel, axis=1) - np.linalg.norm(obj.half_extents)
               - np.linalg.norm(hb))
+    elif obj.kind == "mesh":                     # the bounding sphere to the (bounding) box
+        cs = crel + Rrel @ obj.p
+        lb = point_aabb_distance(cs, hb) - obj.radius
     else:
         a = crel - half * Rrel[:, :, 2]
         b = crel + half * Rrel[:, :, 2]
@@ -754,15 +802,13 @@ def _objenv(st, g, X):
     limit = np.maximum(np.maximum(st.rmin.max(axis=0), st.thr), st.cat.value[c])
     need = np.flatnonzero(lb - CULL_SLACK <= limit)
     D = np.full(len(X), np.inf)
-    if len(need) and obj.kind == "box":
+    if len(need) and obj.kind == "box" and mesh is None:
         D[need] = box_box_distance(Rrel[need], crel[need], obj.half_extents, hb)
     elif len(need):
-        from coopsim.interference.solids import coal_shape, signed_distance_coal
         Xo = np.zeros((len(need), 4, 4))
         Xo[:, :3, :3], Xo[:, :3, 3], Xo[:, 3, 3] = Rrel[need], crel[need], 1.0
-        D[need] = signed_distance_coal(coal_shape("cylinder", radius=obj.radius,
-                                                  length=2.0 * half), Xo,
-                                       coal_shape("box", half_extents=hb), np.eye(4))
+        other = coal_shape("box", half_extents=hb) if mesh is None else mesh
+        D[need] = signed_distance_coal(tab.coal_object(), Xo, other, np.eye(4))
     st.dense(g, _resting(st, D)[:, None])
 
 
@@ -808,7 +854,14 @@ def _box_culled(st, g, P, Q, R, o, skip):
     c = _KIND_CATEGORY[g.kind]
     need = st.needed(lb, tab.col_ra[g.cols[loc]], None, k)
 
+    mesh = g.extra.get("mesh")
+
     def run(sel):
+        if mesh is not None:                 # a mesh obstacle: its hull, in this frame
+            d = capsule_shape_distance(_take(Pb, sel).T, _take(Qb, sel).T,
+                                       tab.radius[caps[loc[sel]]], mesh, np.eye(4))
+            st.sparse(k[sel], g.cols[loc[sel]], d, c)
+            return
         d = segment_aabb_distance_components(_take(Pb, sel), _take(Qb, sel), h)
         st.sparse(k[sel], g.cols[loc[sel]], d - tab.radius[caps[loc[sel]]], c)
 

@@ -31,8 +31,10 @@ Object and environment
 boxes centred at the object origin. A ``"cylinder"`` (size = ``[radius, length]``,
 axis = object z) is the exact solid cylinder (its distances come from
 :mod:`coopsim.interference.solids`); the capsule on its axis segment, which encloses
-it, only serves as a cheap lower bound. The floor is the plane
-``z = workcell.floor_z``; obstacles are oriented boxes.
+it, only serves as a cheap lower bound. A ``"mesh"`` is the convex hull of its
+vertices (conservative for a non-convex part: the hull contains it); its bounding
+sphere is the cheap bound. The floor is the plane ``z = workcell.floor_z``; obstacles
+are oriented boxes or meshes (their convex hulls, bounded by their bounding boxes).
 
 Base pedestal
 -------------
@@ -302,12 +304,15 @@ class ObjectGeometry:
     p: np.ndarray | None = None
     q: np.ndarray | None = None
     radius: float = 0.0
+    vertices: np.ndarray | None = None
 
     @property
     def extent(self) -> float:
         """Largest distance (m) of a point of the solid from the object origin."""
         if self.kind == "box":
             return float(np.linalg.norm(self.half_extents))
+        if self.kind == "mesh":
+            return float(np.linalg.norm(self.vertices, axis=1).max())
         return float(np.hypot(self.radius, np.linalg.norm(self.q)))
 
 
@@ -327,5 +332,11 @@ def object_geometry(obj) -> ObjectGeometry:
         r, length = size
         half = np.array([0.0, 0.0, length / 2.0])
         return ObjectGeometry("cylinder", p=-half, q=half, radius=float(r))
-    raise InputError(f"unknown object shape {obj.shape!r}: use 'box', 'plate' or 'cylinder'",
-                     "object.shape")
+    if shape == "mesh" and getattr(obj, "mesh", None) is not None:
+        V = np.asarray(obj.mesh.vertices, dtype=float)
+        c = 0.5 * (V.min(axis=0) + V.max(axis=0))
+        R = float(np.linalg.norm(V - c, axis=1).max())
+        # the bounding sphere is the "capsule" (p = q) that bounds it from below
+        return ObjectGeometry("mesh", p=c, q=c.copy(), radius=R, vertices=V)
+    raise InputError(f"unknown object shape {obj.shape!r}: use 'box', 'plate', 'cylinder' "
+                     "or 'mesh'", "object.shape")

@@ -16,12 +16,16 @@ of an iterative step; none returns a bound.
   golden-section search (:data:`GOLDEN_STEPS` steps leave the parameter within
   ``0.618^64 ~ 4e-14`` of the minimiser). While that minimum is >= 0 it is the exact
   distance; a segment that enters the cylinder is handed to :func:`penetration`.
-* penetration depth of a capsule or a box against a cylinder (and of any pair of
-  convex shapes, e.g. mesh hulls): ``coal`` (the maintained continuation of FCL),
+* penetration depth of a capsule or a box against a cylinder, and every distance to a
+  mesh (its convex hull): ``coal`` (the maintained continuation of FCL),
   whose GJK/EPA uses the cylinder's exact support function. It is called per pair,
   so only for the few entries found overlapping (and for cylinder - box, after an
   exact capsule bound): a collision is already known there; the call only measures
-  how deep.
+  how deep. For meshes it is the exact distance itself, called only where a cheap
+  bound (bounding sphere or box) leaves the result open: GJK on a convex polytope
+  ends exactly in a few iterations, where a batched numpy kernel would need every
+  hull triangle against every capsule (a hundred segment-triangle distances per pair,
+  more than one GJK call) and EPA for the depths anyway.
 """
 
 from __future__ import annotations
@@ -248,9 +252,10 @@ def coal_shape(kind, **size):
     if kind == "sphere":
         return coal.Sphere(float(size["radius"]))
     if kind == "convex":
-        hull = coal.Convex.convexHull(np.ascontiguousarray(size["vertices"], dtype=float),
-                                      False, None)
-        return hull
+        pts = coal.StdVec_Vec3s()
+        for v in np.asarray(size["vertices"], dtype=float):
+            pts.append(np.ascontiguousarray(v))
+        return coal.Convex.convexHull(pts, False, "")        # the convex hull (qhull)
     raise ValueError(f"unknown shape kind {kind!r}")
 
 
@@ -298,8 +303,16 @@ def segment_pose(p, q):
 def capsule_cylinder_penetration(p, q, r, X_cyl, radius, length):
     """Signed distances (m) of capsules ``([p, q], r)`` ``(E, 3)`` world to cylinders at
     ``X_cyl`` ``(E, 4, 4)`` through coal (used where they overlap)."""
+    return capsule_shape_distance(p, q, r, coal_shape("cylinder", radius=radius,
+                                                      length=length), X_cyl)
+
+
+def capsule_shape_distance(p, q, r, shape, X_shape):
+    """Signed distances (m) of capsules ``([p, q], r)`` ``(E, 3)`` to a coal ``shape`` at
+    ``X_shape`` ``(E, 4, 4)`` or ``(4, 4)``, one GJK / EPA call each."""
     X_cap, L = segment_pose(p, q)
-    cyl = coal_shape("cylinder", radius=radius, length=length)
+    cyl = shape
+    X_cyl = np.broadcast_to(np.asarray(X_shape, dtype=float), (len(L), 4, 4))
     r = np.broadcast_to(np.asarray(r, dtype=float), (len(L),))
     out = np.empty(len(L))
     # one coal capsule per distinct (radius, length) pair

@@ -38,11 +38,30 @@ class RobotPlacement:
 
 
 @dataclass(eq=False)
+class MeshShape:
+    """A closed triangle mesh in its own frame (SI): ``vertices`` ``(V, 3)`` (m), ``faces``
+    ``(F, 3)`` vertex indices, ``source`` the file it came from (for messages)."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    source: str = ""
+
+    @property
+    def lower(self) -> np.ndarray:
+        return self.vertices.min(axis=0)
+
+    @property
+    def upper(self) -> np.ndarray:
+        return self.vertices.max(axis=0)
+
+
+@dataclass(eq=False)
 class ObjectSpec:
     """The carried rigid object.
 
-    shape : ``"box"`` (size = [lx, ly, lz]), ``"plate"`` (size = [lx, ly, thickness]) or
-        ``"cylinder"`` (size = [radius, length], axis along the object's z)
+    shape : ``"box"`` (size = [lx, ly, lz]), ``"plate"`` (size = [lx, ly, thickness]),
+        ``"cylinder"`` (size = [radius, length], axis along the object's z) or ``"mesh"``
+        (``mesh``, in the object frame; size = the extents of its bounding box)
     com : ``(3,)`` centre of mass in the object frame
     inertia : ``(3, 3)`` about the centre of mass, in the object frame (kg m^2)
     X_RP0 : ``(4, 4)`` start pose in the reference frame
@@ -55,15 +74,19 @@ class ObjectSpec:
     size: np.ndarray
     X_RP0: np.ndarray
     com: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    mesh: MeshShape | None = None
 
 
 @dataclass(eq=False)
 class Obstacle:
-    """A static box obstacle: pose of its centre in the reference frame, half extents."""
+    """A static obstacle: a box (pose of its centre in the reference frame, half extents)
+    or a mesh (``mesh`` in the frame ``X_RO``; ``half_extents`` then those of its
+    bounding box, whose centre need not be the frame's origin)."""
 
     name: str
     X_RO: np.ndarray
     half_extents: np.ndarray
+    mesh: MeshShape | None = None
 
 
 @dataclass(eq=False)

@@ -87,6 +87,13 @@ def _r(a) -> list:
     return (np.round(np.asarray(a, dtype=float), DECIMALS) + 0.0).ravel().tolist()
 
 
+def _mesh_data(mesh) -> dict:
+    """A mesh for the viewer: ``vertices`` flat ``[x0, y0, z0, ...]`` (m, 0.1 mm), ``faces``
+    flat vertex indices, drawn as they are (the viewer computes the normals)."""
+    return {"vertices": _r(mesh.vertices),
+            "faces": np.asarray(mesh.faces, dtype=np.int64).ravel().tolist()}
+
+
 def _pose12(X) -> list:
     """``(..., 4, 4)`` transforms -> flat list of their ``[R | p]`` rows."""
     return _r(np.asarray(X)[..., :3, :4])
@@ -262,8 +269,14 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
     for ob in wc.obstacles:
         he = np.asarray(ob.half_extents, dtype=float)
         X = np.asarray(ob.X_RO, dtype=float)
-        obstacles.append({"name": str(ob.name), "pose": _pose12(X), "half_extents": _r(he)})
-        corners = np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).reshape(3, -1).T * he
+        entry = {"name": str(ob.name), "pose": _pose12(X), "half_extents": _r(he)}
+        mesh = getattr(ob, "mesh", None)
+        if mesh is not None:
+            entry["mesh"] = _mesh_data(mesh)
+            corners = np.asarray(mesh.vertices, dtype=float)
+        else:
+            corners = np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).reshape(3, -1).T * he
+        obstacles.append(entry)
         all_pts.append(corners @ X[:3, :3].T + X[:3, 3])
     P = np.concatenate(all_pts, axis=0)
     lo, hi = P.min(axis=0), P.max(axis=0)
@@ -289,7 +302,9 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         "status_bits": [{"name": s.name, "bit": int(s)} for s in Status],
         "floor_z": None if wc.floor_z is None else round(float(wc.floor_z), DECIMALS),
         "bounds": _r(np.concatenate([lo, hi])),
-        "object": {"name": str(obj.name), "shape": str(obj.shape), "size": _r(obj.size)},
+        "object": dict({"name": str(obj.name), "shape": str(obj.shape), "size": _r(obj.size)},
+                       **({} if getattr(obj, "mesh", None) is None
+                          else {"mesh": _mesh_data(obj.mesh)})),
         "obstacles": obstacles,
         "sample_index": shown.tolist(),
         "t": _r(t[shown]),
