@@ -88,8 +88,8 @@ def lever_arms(model, layout) -> np.ndarray:
     a, d = np.abs(np.asarray(model.a, dtype=float)), np.abs(np.asarray(model.d, dtype=float))
     path = a + d
     rev = np.asarray(model.is_revolute, dtype=bool)
-    for i in np.flatnonzero(~rev):           # a prismatic d piece is q + d long
-        path[i] = a[i] + max(abs(model.q_min[i] + model.d[i]), abs(model.q_max[i] + model.d[i]))
+    for i in np.flatnonzero(~rev):           # a prismatic piece grows by q at most
+        path[i] = a[i] + d[i] + max(abs(model.q_min[i]), abs(model.q_max[i]))
     path = np.append(path, tool_offset(model))
     radius = np.array([layout.link_radius(j) for j in range(n + 1)])
     L = np.zeros((n, n + 1))
