@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-import coopsim.interference.check as check_mod
+import coopsim.interference.blocks as check_mod
 from coopsim.fileio.model_file import load_model
 from coopsim.interference import check_interference
 from coopsim.interference.distance import (capsule_box_distance, capsule_capsule_distance,
