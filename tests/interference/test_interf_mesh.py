@@ -161,6 +161,15 @@ def test_viewer_data_and_plan_json_carry_the_meshes(tmp_path):
     np.testing.assert_allclose(m1.vertices, m0.vertices, atol=1e-12)
     np.testing.assert_array_equal(m1.faces, m0.faces)
     assert back.workcell.obstacles[0].mesh is not None
+    # a damaged mesh in plan.json is refused with one line naming the field
+    import json
+    from coopsim.errors import InputError
+    d = json.loads((tmp_path / "plan.json").read_text())
+    d["workcell"]["obstacles"][0]["mesh"]["faces"][0][0] = 10 ** 6
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps(d))
+    with pytest.raises(InputError, match=r"workcell.obstacles\[0\].mesh.faces: faces must be"):
+        load_plan_json(bad)
     res = check_interference(back)
     assert res.first_collision is None
     assert res.min_clearance.value == pytest.approx(plan.interference.min_clearance.value)

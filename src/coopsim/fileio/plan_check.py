@@ -27,7 +27,10 @@ MAX_INT_CHARS = 20
 STATUS_MASK = 0xFFFF
 JOINT_TYPES = ("revolute", "prismatic")
 CONVENTIONS = ("standard", "modified")
-SHAPES = ("box", "plate", "cylinder")
+SHAPES = ("box", "plate", "cylinder", "mesh")
+
+#: Triangles of one mesh in a plan.json at most (as mesh files, fileio.mesh_file).
+MAX_MESH_FACES = 200_000
 
 
 class _Bad(Exception):
@@ -181,6 +184,18 @@ def _name(d, key, path, column=False):
     return v
 
 
+def _mesh(d, path):
+    """A mesh entry: vertices ``(V, 3)``, faces ``(F, 3)`` indices into them."""
+    m = _dict(_key(d, "mesh", path), _j(path, "mesh"))
+    mp = _j(path, "mesh")
+    V = _array(_key(m, "vertices", mp), _j(mp, "vertices"), (None, 3))
+    F = _array(_key(m, "faces", mp), _j(mp, "faces"), (None, 3))
+    if len(F) == 0 or len(F) > MAX_MESH_FACES:
+        raise _Bad(f"expected 1 to {MAX_MESH_FACES} triangles, got {len(F)}", _j(mp, "faces"))
+    if np.any(F != np.round(F)) or np.any(F < 0) or np.any(F >= len(V)):
+        raise _Bad(f"faces must be indices of the {len(V)} vertices", _j(mp, "faces"))
+
+
 def check_plan_data(d) -> None:
     """Check the data of a ``plan.json`` (raises :class:`_Bad` with the field path)."""
     _dict(d, "")
@@ -235,6 +250,8 @@ def check_plan_data(d) -> None:
     _array(_key(o, "com", op), _j(op, "com"), (3,))
     _array(_key(o, "inertia", op), _j(op, "inertia"), (3, 3))
     _frame(o, "X_RP0", op)
+    if shape == "mesh" or "mesh" in o:
+        _mesh(o, op)
     for i, b in enumerate(_list(wc.get("obstacles", []), "workcell.obstacles")):
         bp = f"workcell.obstacles[{i}]"
         _dict(b, bp)
@@ -243,6 +260,8 @@ def check_plan_data(d) -> None:
         h = _array(_key(b, "half_extents", bp), _j(bp, "half_extents"), (3,))
         if np.any(h <= 0):
             raise _Bad("half extents must be positive", _j(bp, "half_extents"))
+        if "mesh" in b:
+            _mesh(b, bp)
     _num(wc, "floor_z", "workcell", optional=True)
     _array(_key(wc, "gravity", "workcell"), "workcell.gravity", (3,))
     _str(wc, "name", "workcell")
