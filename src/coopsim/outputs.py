@@ -24,11 +24,17 @@ _ANIMATION_BYTES = 40_000_000
 
 
 def estimate_output_bytes(n_samples: int, n_joints: int, gif: bool = False,
-                          mp4: bool = False) -> int:
+                          mp4: bool = False, outputs=None) -> int:
     """Rough size (bytes) of ``coopsim run``'s files for ``n_samples`` samples of robots
-    with ``n_joints`` joints in all."""
-    return int(n_samples * (_BYTES_PER_SAMPLE + _BYTES_PER_JOINT_SAMPLE * n_joints)
-               + _FIXED_BYTES + (gif + mp4) * _ANIMATION_BYTES)
+    with ``n_joints`` joints in all (``outputs``: names of :data:`OUTPUTS`; default:
+    :data:`DEFAULT_OUTPUTS` plus the animations asked for)."""
+    if outputs is None:
+        outputs = list(DEFAULT_OUTPUTS) + ["gif"] * gif + ["mp4"] * mp4
+    data = [k for k in outputs if k in ("csv", "npz", "json", "drives")]
+    share = max(len(data), 1) / 4 if data else 0.0      # of the per-sample bytes
+    anim = sum(k in outputs for k in ("gif", "mp4"))
+    return int(share * n_samples * (_BYTES_PER_SAMPLE + _BYTES_PER_JOINT_SAMPLE * n_joints)
+               + _FIXED_BYTES + anim * _ANIMATION_BYTES)
 
 
 def _known_duration(task) -> float:
@@ -54,7 +60,7 @@ def check_outputs_possible(gif: bool = False, mp4: bool = False) -> None:
 
 
 def check_disk_space(out_dir, task=None, plan=None, gif: bool = False,
-                     mp4: bool = False) -> int:
+                     mp4: bool = False, outputs=None) -> int:
     """Refuse (:class:`OSError` naming ``out_dir``) when its file system clearly lacks
     the room for the outputs: the estimate (:func:`estimate_output_bytes`) of ``plan``'s
     size, or, before planning, of ``task``'s (the durations the file gives, at its rate).
@@ -67,7 +73,7 @@ def check_disk_space(out_dir, task=None, plan=None, gif: bool = False,
     else:
         n = int(_known_duration(task) * task.rate) + 1
         joints = sum(rp.model.n for rp in task.workcell.robots)
-    need = estimate_output_bytes(n, joints, gif, mp4)
+    need = estimate_output_bytes(n, joints, gif, mp4, outputs)
     folder = Path(out_dir).absolute()
     while not folder.exists() and folder != folder.parent:   # `out_dir` may not exist yet
         folder = folder.parent
@@ -81,9 +87,40 @@ def check_disk_space(out_dir, task=None, plan=None, gif: bool = False,
     return need
 
 
+#: Every output ``coopsim run --outputs`` can select, with the files it writes.
+OUTPUTS = {
+    "csv": "trajectory.csv", "npz": "joints.npz", "json": "plan.json",
+    "drives": "drives.csv", "plots": "joints.png, object.png", "view": "viewer.html",
+    "gif": "animation.gif", "mp4": "animation.mp4",
+}
+#: What ``coopsim run`` writes without ``--outputs``.
+DEFAULT_OUTPUTS = ("csv", "npz", "json", "drives", "plots", "view")
+
+
+def parse_outputs(text: str) -> tuple[str, ...]:
+    """``--outputs`` text: names of :data:`OUTPUTS` separated by commas; ``default``
+    stands for :data:`DEFAULT_OUTPUTS`, ``all`` for every one. Raises ``ValueError``
+    naming an unknown one."""
+    chosen = []
+    for word in (w.strip().lower() for w in str(text).split(",")):
+        if not word:
+            continue
+        names = DEFAULT_OUTPUTS if word == "default" else tuple(OUTPUTS) if word == "all" \
+            else (word,)
+        for name in names:
+            if name not in OUTPUTS:
+                raise ValueError(f"unknown output {word!r}: use {', '.join(OUTPUTS)}, "
+                                 "default or all")
+            if name not in chosen:
+                chosen.append(name)
+    if not chosen:
+        raise ValueError("no output named (e.g. --outputs csv,json)")
+    return tuple(chosen)
+
+
 def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
                   drives: bool = True, gif: bool = False, mp4: bool = False,
-                  progress: bool = False) -> list[Path]:
+                  progress: bool = False, outputs=None, on_file=None) -> list[Path]:
     """Write all outputs of ``plan`` into ``out_dir``, every file whole or none at all.
 
     Parameters
@@ -103,6 +140,11 @@ def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
         Also write ``animation.gif`` / ``animation.mp4`` (the latter needs ffmpeg).
     progress : bool
         Show a progress bar while encoding an animation.
+    outputs : iterable of str, optional
+        Names of :data:`OUTPUTS` to write instead of the flags above (which then do not
+        count); e.g. ``("csv", "json")``.
+    on_file : callable, optional
+        ``on_file(name)`` is called before each file is written (progress display).
 
     Returns
     -------
@@ -119,6 +161,16 @@ def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
     """
     from coopsim.fileio.export import write_exports
 
+    if outputs is None:
+        outputs = ["csv", "npz", "json"] + [k for k, on in (
+            ("drives", drives), ("plots", plots), ("view", view), ("gif", gif),
+            ("mp4", mp4)) if on]
+    outputs = list(outputs)
+    unknown = [k for k in outputs if k not in OUTPUTS]
+    if unknown:
+        raise ValueError(f"unknown outputs {unknown}: use {', '.join(OUTPUTS)}")
+    plots, drives, view = ("plots" in outputs), ("drives" in outputs), ("view" in outputs)
+    gif, mp4 = ("gif" in outputs), ("mp4" in outputs)
     extra = {}
     if plots:
         try:
@@ -139,4 +191,5 @@ def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
             from coopsim.viz.animation import write_animation
             # the temporary keeps the suffix, which selects the format
             extra[name] = lambda p: write_animation(plan, p, progress=progress)
-    return write_exports(plan, Path(out_dir), extra)
+    data = [k for k in ("csv", "json", "npz") if k in outputs]
+    return write_exports(plan, Path(out_dir), extra, data=data, progress=on_file)

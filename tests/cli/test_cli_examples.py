@@ -186,3 +186,30 @@ def test_disk_estimate_grows_with_the_plan_and_covers_what_is_written(tmp_path):
     est = estimate_output_bytes(plan.n_samples, 10)
     assert written <= est <= 20 * written + 10_000_000
     assert estimate_output_bytes(2 * plan.n_samples, 10) > est
+
+
+# --- --outputs: what coopsim run writes ----------------------------------------------
+
+def test_outputs_selects_exactly_the_files_named(tmp_path):
+    rc, out, err = run_cli(["run", "paper_example1", "-o", str(tmp_path), "-q",
+                            "--outputs", "csv,json"])
+    assert (rc, err) == (EXIT_OK, ""), err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.json", "trajectory.csv"]
+    assert "Wrote 2 files" in out
+
+
+def test_outputs_default_plus_flags_and_no_view():
+    from coopsim.cli.main import _parser, selected_outputs
+    from coopsim.outputs import DEFAULT_OUTPUTS
+    p = _parser()
+    assert selected_outputs(p.parse_args(["run", "x.yaml"])) == list(DEFAULT_OUTPUTS)
+    a = p.parse_args(["run", "x.yaml", "--outputs", "default,npz", "--gif", "--no-view"])
+    assert selected_outputs(a) == [k for k in DEFAULT_OUTPUTS if k != "view"] + ["gif"]
+    assert selected_outputs(p.parse_args(["run", "x.yaml", "--outputs", "all"]))[-1] == "mp4"
+
+
+@pytest.mark.parametrize("bad", ["csv,pdf", ",", "VIEWER"])
+def test_unknown_outputs_are_a_one_line_usage_error(bad):
+    rc, out, err = run_cli(["run", "paper_example1", "--outputs", bad])
+    assert rc == EXIT_BAD_INPUT
+    assert err.splitlines()[-1].startswith("coopsim: error: argument --outputs")

@@ -38,9 +38,12 @@ def plan():
 
 
 def _strict_json(text):
+    """plan.json parsed as strict JSON, its base64 arrays (version 2) decoded."""
+    from coopsim.fileio.planjson import expand_arrays
+
     def bad(name):
         raise AssertionError(f"plan.json holds {name}, which is not JSON")
-    return json.loads(text, parse_constant=bad)
+    return expand_arrays(json.loads(text, parse_constant=bad))
 
 
 def _rows(plan):
@@ -201,7 +204,7 @@ def test_failure_midway_leaves_nothing_behind(plan, tmp_path, monkeypatch, fail)
     if fail == "npz":
         def boom(plan):
             raise RuntimeError("disk on fire")
-        monkeypatch.setattr(export, "joints_npz", boom)
+        monkeypatch.setattr(export, "npz_arrays", boom)
         extra = None
     else:
         def boom(path):
@@ -438,3 +441,55 @@ def test_plan_json_holds_no_folder_of_this_machine(tmp_path):
         {"coopsim/robots/models/rhino_xr3.yaml"}
     assert public_source("") == ""
     assert public_source(str(tmp_path / "a" / "m.yaml")) == "m.yaml"
+
+
+# --- plan.json version 2: compact arrays ---------------------------------------------
+
+def test_plan_json_v2_is_compact_exact_for_positions_and_keeps_collision_links(tmp_path):
+    """Version 2 stores arrays base64-encoded: at least 2.5x smaller than the list form
+    (version 1); q, t and object poses exact (float64), rates float32 (relative 6e-8);
+    the per-link collision data comes back for the viewer. Version 1 files still load."""
+    import base64
+
+    from coopsim.fileio.planjson import decode_array
+    from coopsim.fileio.task_file import load_task
+    from coopsim.planning.planner import plan_task
+    task = load_task(EXAMPLES / "paper_example1.yaml")
+    plan = plan_task(task)
+    v2, v1 = plan_to_json(plan), plan_to_json(plan, version=1)
+    assert len(v1) > 2.5 * len(v2)
+    d = json.loads(v2)
+    assert d["version"] == 2 and "tool_position" not in d["robots"][0]
+    q = d["robots"][0]["q"]
+    assert q["dtype"] == "<f8" and q["shape"] == list(plan.robots[0].q.shape)
+    raw = base64.b64decode(q["base64"])                 # independent decoding
+    np.testing.assert_array_equal(np.frombuffer(raw, "<f8").reshape(q["shape"]),
+                                  plan.robots[0].q)
+    qd = decode_array(d["robots"][0]["qd"])
+    np.testing.assert_allclose(qd, plan.robots[0].qd, rtol=1e-6, atol=1e-7)
+    for version, text in ((2, v2), (1, v1)):
+        back = load_plan_json(atomic_write(tmp_path / f"p{version}.json", text))
+        np.testing.assert_array_equal(back.t, plan.t)
+        for rb, r in zip(back.robots, plan.robots):
+            np.testing.assert_array_equal(rb.q, r.q)
+            np.testing.assert_array_equal(rb.status, r.status)
+    back = load_plan_json(tmp_path / "p2.json")
+    assert back.interference is not None
+    for got, want in zip(back.interference.collision_links, plan.interference.collision_links):
+        np.testing.assert_array_equal(got, want)
+
+
+def test_collision_links_survive_for_the_viewer(tmp_path):
+    """A plan with links in collision: coopsim view's data marks the same links as the
+    plan's own viewer data (not whole robots)."""
+    from coopsim.fileio.task_file import load_task
+    from coopsim.planning.planner import plan_task
+    from coopsim.viz import viewer_data
+    src = (DATA / "puma_slider_task.yaml")
+    plan = plan_task(load_task(src))
+    assert any(np.any(c) for c in plan.interference.collision_links)
+    back = load_plan_json(atomic_write(tmp_path / "plan.json", plan_to_json(plan)))
+    a, b = viewer_data(plan), viewer_data(back)
+    for ra, rb in zip(a["robots"], b["robots"]):
+        assert ra["collision"] is not None and ra["collision"] == rb["collision"]
+        assert any(ra["collision"]) and min(c for c in ra["collision"] if c) > 0

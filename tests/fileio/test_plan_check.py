@@ -20,10 +20,15 @@ DATA = Path(__file__).resolve().parent.parent / "data"
 
 
 @pytest.fixture(scope="module")
-def plan_text():
+def small_plan():
     text = (DATA / "two_rhinos.yaml").read_text().replace("rate: 20", "rate: 2")
-    plan = plan_task(load_task_text(text, "t.yaml", DATA), interference=False)
-    return plan_to_json(plan)
+    return plan_task(load_task_text(text, "t.yaml", DATA), interference=False)
+
+
+@pytest.fixture(scope="module")
+def plan_text(small_plan):
+    """plan.json version 1 (arrays as JSON lists: every element can be edited)."""
+    return plan_to_json(small_plan, version=1)
 
 
 def view(tmp_path, text):
@@ -118,13 +123,17 @@ def test_special_files_are_refused(tmp_path):
         load_plan_json("/dev/zero")
 
 
-def test_the_written_plan_still_views(tmp_path, plan_text):
+@pytest.mark.parametrize("version", [1, 2])
+def test_the_written_plan_still_views(tmp_path, small_plan, version):
+    plan_text = plan_to_json(small_plan, version=version)
     rc, err, _ = view(tmp_path, plan_text)
     assert rc == EXIT_OK, err
     assert (tmp_path / "v.html").stat().st_size > 1000
     plan = load_plan_json(tmp_path / "plan.json")
     ref = json.loads(plan_text)
-    assert plan.n_samples == len(ref["t"])
+    assert ref["version"] == version
+    assert plan.n_samples == small_plan.n_samples
+    assert plan.n_samples == (len(ref["t"]) if version == 1 else ref["t"]["shape"][0])
     assert [r.name for r in plan.robots] == [r["name"] for r in ref["robots"]]
 
 
@@ -142,3 +151,20 @@ def test_every_mutation_of_one_field_is_refused_or_viewed(tmp_path, plan_text):
             rc, err, _ = view(tmp_path, json.dumps(d))
             assert rc in (EXIT_OK, EXIT_BAD_INPUT), (path, value, err)
             assert len(err.splitlines()) <= 1, (path, value, err)
+
+
+@pytest.mark.parametrize("case", ["bad-base64", "short", "dtype", "shape"])
+def test_hostile_version_2_arrays_are_refused(tmp_path, small_plan, case):
+    d = json.loads(plan_to_json(small_plan))
+    q = d["robots"][0]["q"]
+    if case == "bad-base64":
+        q["base64"] = "@@@" + q["base64"]
+    elif case == "short":
+        q["base64"] = q["base64"][:-8]
+    elif case == "dtype":
+        q["dtype"] = "object"
+    else:
+        q["shape"] = [q["shape"][0], q["shape"][1] + 1]
+    rc, err, p = view(tmp_path, json.dumps(d))
+    assert rc == EXIT_BAD_INPUT
+    assert len(err.splitlines()) == 1 and str(p) in err

@@ -130,3 +130,25 @@ def test_animation_errors(plan2, tmp_path, monkeypatch):
     with pytest.raises(InputError, match=r"mp4: writing \.mp4 needs ffmpeg"):
         write_animation(plan2, tmp_path / "a.mp4")
     assert os.listdir(tmp_path) == []
+
+
+def test_envelope_keeps_every_extreme_and_short_curves_whole():
+    from coopsim.viz.plots import envelope
+    t = np.linspace(0.0, 10.0, 11)
+    assert envelope(t, t ** 2)[0] is t or np.array_equal(envelope(t, t ** 2)[0], t)
+    N = 275_001
+    t = np.linspace(0.0, 27.5, N)
+    y = np.sin(t)
+    y[123_457] = 5.0           # a one-sample spike
+    y[200_001] = -7.0
+    y[150_000] = np.nan
+    te, ye = envelope(t, y, bins=1000)
+    assert len(te) <= 2 * 1000 + N % 1000 + 2 and np.all(np.diff(te) > 0)
+    assert 5.0 in ye and -7.0 in ye
+    assert te[0] == t[0] and te[-1] == t[-1]
+    # within each run the drawn range is the data's range (no peak lost)
+    k = N // 1000
+    for b in (0, 123_457 // k, 999):
+        run = slice(b * k, (b + 1) * k)
+        sel = (te >= t[run][0]) & (te <= t[run][-1])
+        assert np.nanmax(ye[sel]) == np.nanmax(y[run]) and np.nanmin(ye[sel]) == np.nanmin(y[run])

@@ -50,6 +50,28 @@ def _non_negative(text: str) -> float:
     return v
 
 
+def _outputs_arg(text: str):
+    """argparse type of ``--outputs``."""
+    from coopsim.outputs import parse_outputs
+    try:
+        return parse_outputs(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def selected_outputs(args) -> list[str]:
+    """The outputs of ``coopsim run``: ``--outputs`` (or the default set), plus ``--gif``
+    / ``--mp4``, minus ``viewer.html`` with ``--no-view``."""
+    from coopsim.outputs import DEFAULT_OUTPUTS
+    chosen = list(getattr(args, "outputs", None) or DEFAULT_OUTPUTS)
+    for flag in ("gif", "mp4"):
+        if getattr(args, flag, False) and flag not in chosen:
+            chosen.append(flag)
+    if getattr(args, "no_view", False) and "view" in chosen:
+        chosen.remove("view")
+    return chosen
+
+
 def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="coopsim", description="Plan and simulate cooperating robots carrying "
                                             "one rigid object.")
@@ -68,6 +90,10 @@ def _parser() -> argparse.ArgumentParser:
             s.add_argument("--mp4", action="store_true",
                            help="also write animation.mp4 (ffmpeg from imageio-ffmpeg)")
             s.add_argument("--no-view", action="store_true", help="do not write viewer.html")
+            s.add_argument("--outputs", type=_outputs_arg, default=None, metavar="LIST",
+                           help="what to write, comma-separated from csv, npz, json, "
+                                "drives, plots, view, gif, mp4 ('default' = csv,npz,json,"
+                                "drives,plots,view; 'all'); --gif / --mp4 add to it")
         s.add_argument("--clearance", type=_non_negative, default=0.0,
                        help="required clearance between bodies, in the file's length unit "
                             "(>= 0)")
@@ -189,20 +215,20 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
                              args.file) from None
         raise
     out = None
-    gif, mp4 = getattr(args, "gif", False), getattr(args, "mp4", False)
+    outputs = selected_outputs(args) if write else []
     if write:   # what can fail after planning is checked before planning
         from coopsim.outputs import check_disk_space, check_outputs_possible
         out = Path(args.out) if args.out else (out_default or default_out_dir(args.file))
-        check_outputs_possible(gif=gif, mp4=mp4)
-        check_disk_space(out, task=task, gif=gif, mp4=mp4)   # before creating `out`
+        check_outputs_possible(gif="gif" in outputs, mp4="mp4" in outputs)
+        check_disk_space(out, task=task, outputs=outputs)   # before creating `out`
         ensure_writable_dir(out)
     plan = _plan_with_progress(task, args, console)
     print_report(plan, console)
     if write:
         from coopsim.outputs import check_disk_space, write_outputs
-        check_disk_space(out, plan=plan, gif=gif, mp4=mp4)
-        files = write_outputs(plan, out, view=not getattr(args, "no_view", False),
-                              gif=gif, mp4=mp4, progress=not getattr(args, "quiet", False))
+        check_disk_space(out, plan=plan, outputs=outputs)
+        files = write_outputs(plan, out, outputs=outputs,
+                              progress=not getattr(args, "quiet", False))
         console.print(f"Wrote {len(files)} files to {out}/: "
                       + ", ".join(sorted(f.name for f in files)))
     return EXIT_OK if plan.feasible else EXIT_INFEASIBLE

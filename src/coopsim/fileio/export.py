@@ -29,7 +29,7 @@ from coopsim.planning.status import Status
 from coopsim.spatial import quaternions_from_matrices
 
 FORMAT = "coopsim.plan"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 #: Units of ``plan.json``'s ``report`` block (:func:`coopsim.planning.report.build_report`).
 REPORT_UNITS = "SI: m, rad, s, kg, N, N m"
 #: Units of the joint torques ``tau`` (plan.json and joints.npz).
@@ -332,8 +332,20 @@ def _finite_or_none(v):
     return float(v) if np.isfinite(v) else None
 
 
-def plan_to_dict(plan: Plan) -> dict:
-    """Everything of the plan as JSON-able data (lengths in the file's unit, angles rad)."""
+def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
+    """Everything of the plan as JSON-able data (lengths in the file's unit, angles rad).
+
+    ``compact``: the per-sample arrays as :class:`coopsim.fileio.planjson.Deferred`
+    (written base64-encoded by :func:`write_plan_json`, version 2) instead of lists."""
+    from coopsim.fileio.planjson import Deferred
+
+    def arr(a, dtype):
+        if compact:
+            return Deferred(a, dtype)
+        a = np.asarray(a)
+        return a.astype(bool).tolist() if dtype == "|b1" else (
+            a.astype(int).tolist() if dtype in ("<u2", "<i4") else a.tolist())
+
     wc = plan.workcell
     u = wc.units
     L = u.length_factor
@@ -366,8 +378,9 @@ def plan_to_dict(plan: Plan) -> dict:
            "X_RP0": _mat(o.X_RP0, L).tolist()}
     if getattr(o, "mesh", None) is not None:
         obj["mesh"] = _mesh_dict(o.mesh, L)
+    rate = "<f4" if compact else "<f8"
     d = {
-        "format": FORMAT, "version": FORMAT_VERSION, "task": plan.task_name,
+        "format": FORMAT, "version": FORMAT_VERSION if compact else 1, "task": plan.task_name,
         "units": {"length": u.length, "angle": "rad", "time": "s", "mass": "kg",
                   "inertia": "kg m^2", "declared": u.as_dict(),
                   "joint": f"rad (revolute) or {u.length} (prismatic)",
@@ -386,35 +399,66 @@ def plan_to_dict(plan: Plan) -> dict:
                                    for ob in wc.obstacles]},
         "phases": list(PHASES),
         "status_bits": {s.name: int(s) for s in Status},
-        "t": plan.t.tolist(),
+        "t": arr(plan.t, "<f8"),
         "phase": [PHASES[c] for c in plan.phase],
-        "object": {"position": (plan.X_RP[:, :3, 3] / L).tolist(),
-                   "quaternion_xyzw": quaternions_from_matrices(plan.X_RP[:, :3, :3]).tolist()},
+        "object": {"position": arr(plan.X_RP[:, :3, 3] / L, "<f8"),
+                   "quaternion_xyzw": arr(quaternions_from_matrices(plan.X_RP[:, :3, :3]),
+                                          "<f8")},
         "robots": [],
         "report": plan.report,
     }
+    if compact:
+        from coopsim.fileio.planjson import PRECISION
+        d["arrays"] = {"encoding": "base64 of the array's bytes, C order, little-endian",
+                       "dtypes": dict(PRECISION),
+                       "note": "t, q, object poses exact (float64); qd, qdd, tau and "
+                               "distances float32 (about 7 significant digits)"}
     for i, r in enumerate(plan.robots):
         pf = _joint_factor(wc.robots[i].model, L)
-        d["robots"].append({
-            "name": r.name, "q": (r.q * pf).tolist(), "qd": (r.qd * pf).tolist(),
-            "qdd": (r.qdd * pf).tolist(), "status": r.status.astype(int).tolist(),
-            "grasped": r.grasped.astype(bool).tolist(),
-            "tool_position": (r.X_BT[:, :3, 3] / L).tolist(),
-            "tool_quaternion_xyzw": quaternions_from_matrices(r.X_BT[:, :3, :3]).tolist(),
-            "tau": None if r.tau is None else r.tau.tolist(),
-        })
+        rd = {"name": r.name, "q": arr(r.q * pf, "<f8"), "qd": arr(r.qd * pf, rate),
+              "qdd": arr(r.qdd * pf, rate), "status": arr(r.status, "<u2"),
+              "grasped": arr(r.grasped, "|b1"),
+              "tau": None if r.tau is None else arr(r.tau, rate)}
+        if not compact:       # version 1 also wrote the tool poses (FK of q)
+            rd["tool_position"] = (r.X_BT[:, :3, 3] / L).tolist()
+            rd["tool_quaternion_xyzw"] = quaternions_from_matrices(r.X_BT[:, :3, :3]).tolist()
+        d["robots"].append(rd)
+    inter = plan.interference
+    links = getattr(inter, "collision_links", None)
+    if compact and links is not None:
+        # what the viewer shows of the interference check: per robot and sample the links
+        # in collision (so coopsim view colours the links, not whole robots)
+        d["interference"] = {
+            "link_names": [list(n) for n in getattr(inter, "link_names", [])],
+            "collision_links": [arr(np.asarray(c, dtype=bool), "|b1") for c in links],
+            # NaN where no pair was checked (negative distances are penetrations)
+            "min_distance": arr(np.where(np.isfinite(inter.min_distance),
+                                         inter.min_distance / L, np.nan), "<f4"),
+        }
     return d
 
 
-def plan_to_json(plan: Plan) -> str:
-    """``plan.json`` text: strict JSON, a non-finite number (e.g. the speed limit of a
-    joint that has none, ``inf``) is written as ``null``."""
-    d = plan_to_dict(plan)
-    try:
+def write_plan_json(plan: Plan, fh) -> None:
+    """Write ``plan.json`` (version 2: per-sample arrays base64-encoded, see
+    :mod:`coopsim.fileio.planjson`) to the text stream ``fh``, the arrays block by block.
+    Strict JSON: a non-finite number outside the arrays (e.g. the speed limit of a joint
+    that has none, ``inf``) is written as ``null``."""
+    from coopsim.fileio.planjson import write_json_with_arrays
+    # inf / NaN outside the arrays (limits, report) -> null; the arrays are not walked
+    d = _finite_or_none(plan_to_dict(plan, compact=True))
+    write_json_with_arrays(d, fh, default=_json_default)
+
+
+def plan_to_json(plan: Plan, version: int = FORMAT_VERSION) -> str:
+    """``plan.json`` text (see :func:`write_plan_json`); ``version=1`` writes the older
+    form with every array as JSON lists (about three times larger), which
+    :func:`load_plan_json` reads as well."""
+    if version == 1:
+        d = _finite_or_none(plan_to_dict(plan, compact=False))
         return json.dumps(d, separators=(",", ":"), allow_nan=False, default=_json_default)
-    except ValueError:   # a NaN or an infinity somewhere: rare, so only then walk it all
-        return json.dumps(_finite_or_none(d), separators=(",", ":"), allow_nan=False,
-                          default=_json_default)
+    buf = io.StringIO()
+    write_plan_json(plan, buf)
+    return buf.getvalue()
 
 
 def _finite_or_none(o):
@@ -439,8 +483,24 @@ def _json_default(o):
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
-def joints_npz(plan: Plan) -> bytes:
-    """``joints.npz`` bytes: SI arrays (its ``units`` entry says so)."""
+def write_npz(target, arrays, compresslevel: int = 1) -> None:
+    """Write ``arrays`` ({name: array}) as an ``.npz`` (a zip of ``.npy`` files, what
+    ``numpy.load`` reads) to the path or binary stream ``target``, each array streamed
+    into the archive: no copy of the file is held in memory. Deflate level 1 is about
+    as small as numpy's default (level 6) for these arrays and several times faster."""
+    import zipfile
+
+    from numpy.lib import format as npformat
+
+    with zipfile.ZipFile(target, "w", compression=zipfile.ZIP_DEFLATED,
+                         compresslevel=compresslevel, allowZip64=True) as zf:
+        for name, a in arrays.items():
+            with zf.open(f"{name}.npy", "w", force_zip64=True) as fh:
+                npformat.write_array(fh, np.asanyarray(a), allow_pickle=False)
+
+
+def npz_arrays(plan: Plan) -> dict:
+    """The arrays of ``joints.npz`` by key (SI, see :data:`NPZ_UNITS`)."""
     arrays = {"units": np.array(NPZ_UNITS), "t": plan.t, "phase": plan.phase,
               "phase_names": np.array(PHASES), "X_RP": plan.X_RP}
     for r in plan.robots:
@@ -451,21 +511,54 @@ def joints_npz(plan: Plan) -> bytes:
         arrays[f"{r.name}.X_BT"] = r.X_BT
         if r.tau is not None:
             arrays[f"{r.name}.tau"] = r.tau
+    return arrays
+
+
+def joints_npz(plan: Plan) -> bytes:
+    """``joints.npz`` bytes: SI arrays (its ``units`` entry says so)."""
     buf = io.BytesIO()
-    np.savez_compressed(buf, **arrays)
+    write_npz(buf, npz_arrays(plan))
     return buf.getvalue()
 
 
-def write_exports(plan: Plan, out_dir, extra=None) -> list[Path]:
-    """Write trajectory.csv, plan.json, joints.npz (and ``extra``: {name: writer(path)})
-    into ``out_dir``, all or nothing."""
+def write_joints_npz(plan: Plan, path) -> None:
+    """Write ``joints.npz`` to ``path``, streamed (see :func:`write_npz`)."""
+    write_npz(path, npz_arrays(plan))
+
+
+def write_trajectory_csv(plan: Plan, path) -> None:
+    with open(path, "w", encoding="utf-8", newline="") as fh:
+        fh.write(trajectory_csv(plan))
+
+
+def write_plan_json_file(plan: Plan, path) -> None:
+    with open(path, "w", encoding="utf-8") as fh:
+        write_plan_json(plan, fh)
+
+
+#: The data exports by ``--outputs`` name: (file name, writer(plan, path)).
+DATA_EXPORTS = {"csv": ("trajectory.csv", write_trajectory_csv),
+                "json": ("plan.json", write_plan_json_file),
+                "npz": ("joints.npz", write_joints_npz)}
+
+
+def write_exports(plan: Plan, out_dir, extra=None, data=("csv", "json", "npz"),
+                  progress=None) -> list[Path]:
+    """Write trajectory.csv, plan.json, joints.npz (those of ``data``: names of
+    :data:`DATA_EXPORTS`) and ``extra`` ({name: writer(path)}) into ``out_dir``, all or
+    nothing; each file is written straight to its temporary, block by block.
+    ``progress(name)``, if given, is called before each file."""
     out = Path(out_dir)
     fs = AtomicFileSet()
     try:
-        fs.write_text(out / "trajectory.csv", trajectory_csv(plan))
-        fs.write_text(out / "plan.json", plan_to_json(plan))
-        fs.write_bytes(out / "joints.npz", joints_npz(plan))
+        for key in data:
+            name, writer = DATA_EXPORTS[key]
+            if progress:
+                progress(name)
+            fs.write_with(out / name, lambda p, w=writer: w(plan, p))
         for name, writer in (extra or {}).items():
+            if progress:
+                progress(name)
             fs.write_with(out / name, writer)
     except BaseException:
         fs.abort()
@@ -560,4 +653,42 @@ def load_plan_json(path) -> Plan:
     plan.phase_spans = [(s["phase"], s["start"], s["end"])
                         for s in (plan.report.get("phases") or [])]
     plan.time_scaling = list(plan.report.get("time_scaling") or [])
+    plan.interference = _saved_interference(d.get("interference"), plan, str(path))
     return plan
+
+
+class SavedInterference:
+    """What ``plan.json`` (version 2) keeps of the interference check: per robot and
+    sample the links in collision, and the smallest distance (m; inf where none)."""
+
+    def __init__(self, collision_links, link_names, min_distance):
+        self.collision_links = collision_links
+        self.link_names = link_names
+        self.min_distance = min_distance
+
+
+def _saved_interference(d, plan: Plan, source: str):
+    if not isinstance(d, dict) or d.get("collision_links") is None:
+        return None
+    N = plan.n_samples
+    links = []
+    try:
+        for i, (c, r) in enumerate(zip(d["collision_links"], plan.workcell.robots)):
+            m = np.asarray(c, dtype=bool)
+            if m.shape != (N, r.model.n + 1):
+                raise InputError(f"expected ({N}, {r.model.n + 1}) booleans, got shape "
+                                 f"{m.shape}", f"interference.collision_links[{i}]", source)
+            links.append(m)
+        if len(links) != len(plan.robots):
+            raise InputError(f"expected {len(plan.robots)} robots, got {len(links)}",
+                             "interference.collision_links", source)
+        md = d.get("min_distance")
+        md = None if md is None else np.asarray(md, dtype=float)
+        if md is not None and md.shape == (N,):
+            md = np.where(np.isnan(md), np.inf, md * plan.workcell.units.length_factor)
+        else:
+            md = None
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"malformed interference data: {exc}", "interference",
+                         source) from None
+    return SavedInterference(links, [list(n) for n in d.get("link_names") or []], md)

@@ -81,6 +81,11 @@ def read_plan_data(path) -> dict:
                          exc.lineno) from None
     except (ValueError, RecursionError) as exc:
         raise InputError(f"not a valid plan file: {exc}", None, name) from None
+    from coopsim.fileio.planjson import expand_arrays
+    try:
+        expand_arrays(data)           # version 2: base64 arrays (see fileio.planjson)
+    except (ValueError, KeyError, TypeError) as exc:
+        raise InputError(f"a malformed array: {exc}", None, name) from None
     try:
         check_plan_data(data)
     except _Bad as bad:
@@ -147,7 +152,7 @@ def _num(d, key, path, optional=False, nonneg=False, positive=False):
 
 def _array(v, path, shape, nonneg=False):
     """A finite float array of ``shape`` (``None`` entries: any length)."""
-    if not isinstance(v, list):
+    if not isinstance(v, (list, np.ndarray)):   # ndarray: a version-2 array, decoded
         raise _Bad(f"expected a list, got {_kind(v)}", path)
     try:
         arr = np.array(v, dtype=float)
@@ -204,9 +209,9 @@ def check_plan_data(d) -> None:
     if d.get("format") != FORMAT:
         raise _Bad(f"not a coopsim plan (expected format {FORMAT!r})", "format")
     version = d.get("version")
-    if version != FORMAT_VERSION or isinstance(version, bool):
+    if version not in (1, FORMAT_VERSION) or isinstance(version, bool):
         raise _Bad(f"unsupported version {printable(repr(version), 40)} (this coopsim reads "
-                   f"version {FORMAT_VERSION})", "version")
+                   f"versions 1 and {FORMAT_VERSION})", "version")
     units = _dict(_key(d, "units", ""), "units")
     _dict(_key(units, "declared", "units"), "units.declared")
     wc = _dict(_key(d, "workcell", ""), "workcell")

@@ -38,6 +38,36 @@ def _save(fig: Figure, path) -> None:
         fig.savefig(tmp, dpi=DPI)
 
 
+#: Curves longer than this many samples are drawn through their per-bin extremes.
+ENVELOPE_BINS = 2000
+
+
+def envelope(t, y, bins: int = ENVELOPE_BINS):
+    """``(t, y)`` reduced for drawing: for a long curve (more than ``4 * bins`` samples)
+    the smallest and the largest value of each of ``bins`` equal runs of samples, in
+    time order, with the first and the last sample; a shorter curve is returned whole.
+
+    A figure is at most a few thousand pixels wide, so the drawn curve is the same
+    (every peak and every spike is kept) while matplotlib draws thousands of points,
+    not the 275,000 of a 10 kHz plan (which took tens of seconds).
+    """
+    t = np.asarray(t)
+    y = np.asarray(y)
+    N = len(t)
+    if N <= 4 * bins:
+        return t, y
+    k = N // bins
+    M = k * bins
+    yb = y[:M].reshape(bins, k)
+    base = np.arange(bins) * k
+    with np.errstate(invalid="ignore"):
+        idx = np.concatenate([base + np.nanargmin(np.where(np.isnan(yb), np.inf, yb), axis=1),
+                              base + np.nanargmax(np.where(np.isnan(yb), -np.inf, yb), axis=1),
+                              np.arange(M, N), [0, N - 1]])
+    idx = np.unique(idx)
+    return t[idx], y[idx]
+
+
 def phase_spans(t, phase) -> list[tuple[float, float, int]]:
     """Runs of equal phase code: ``[(t_start, t_end, code), ...]`` (s).
 
@@ -117,12 +147,12 @@ def plot_joints(plan: Plan, path) -> Figure:
         for j in range(m.n):
             f, _ = _joint_unit(m, j, deg)
             name = m.joint_names[j]
-            ax_q.plot(t, tr.q[:, j] * f, color=colors[j], lw=1.4, label=name)
+            ax_q.plot(*envelope(t, tr.q[:, j] * f), color=colors[j], lw=1.4, label=name)
             for kind, lim in (("min", m.q_min[j]), ("max", m.q_max[j])):
                 if np.isfinite(lim):
                     ax_q.axhline(lim * f, color=colors[j], ls="--", lw=0.9, alpha=0.8,
                                  gid=f"limit:{rp.name}:{name}:{kind}")
-            ax_v.plot(t, tr.qd[:, j] * f, color=colors[j], lw=1.4, label=name)
+            ax_v.plot(*envelope(t, tr.qd[:, j] * f), color=colors[j], lw=1.4, label=name)
             if np.isfinite(m.qd_max[j]):
                 for sign in (1, -1):
                     ax_v.axhline(sign * m.qd_max[j] * f, color=colors[j], ls="--", lw=0.9,
@@ -130,7 +160,7 @@ def plot_joints(plan: Plan, path) -> Figure:
                                                 f"{'+' if sign > 0 else '-'}")
             if has_tau and tr.tau is not None:
                 ax_t = axes[2, c]
-                ax_t.plot(t, tr.tau[:, j], color=colors[j], lw=1.4, label=name)
+                ax_t.plot(*envelope(t, tr.tau[:, j]), color=colors[j], lw=1.4, label=name)
                 if np.isfinite(m.tau_max[j]):
                     for sign in (1, -1):
                         ax_t.axhline(sign * m.tau_max[j], color=colors[j], ls="--", lw=0.9,
@@ -212,11 +242,13 @@ def plot_object(plan: Plan, path) -> Figure:
     ax_p, ax_r = fig.subplots(2, 1, sharex=True)
     spans = phase_spans(t, plan.phase)
     for k, axis in enumerate("xyz"):
-        ax_p.plot(t, X_RP[:, k, 3] / L, color=f"C{k}", lw=1.5, label=axis, gid=f"position:{axis}")
+        ax_p.plot(*envelope(t, X_RP[:, k, 3] / L), color=f"C{k}", lw=1.5, label=axis,
+                  gid=f"position:{axis}")
     ypr = euler_from_matrices(X_RP[:, :3, :3], ORIENTATION_CONVENTION, continuous=True)
     ypr = np.degrees(ypr) if deg else ypr
     for k, name in ((2, "roll"), (1, "pitch"), (0, "yaw")):
-        ax_r.plot(t, ypr[:, k], color=f"C{k + 3}", lw=1.5, label=name, gid=f"orientation:{name}")
+        ax_r.plot(*envelope(t, ypr[:, k]), color=f"C{k + 3}", lw=1.5, label=name,
+                  gid=f"orientation:{name}")
     ax_p.set_ylabel(f"object position [{wc.units.length}]")
     ax_r.set_ylabel(f"object orientation [{'deg' if deg else 'rad'}]")
     ax_r.set_xlabel("time [s]")
