@@ -46,7 +46,10 @@ def test_examples_copy_copies_byte_for_byte_and_refuses_to_overwrite(tmp_path):
     dest = tmp_path / "new" / "ex"
     rc, out, err = run_cli(["examples", "--copy", str(dest)])
     assert (rc, err) == (EXIT_OK, "")
-    assert sorted(p.name for p in dest.iterdir()) == [f"{n}.yaml" for n in NAMES]
+    assert sorted(p.name for p in dest.glob("*.yaml")) == [f"{n}.yaml" for n in NAMES]
+    for sub in (p for p in PKG_EXAMPLES.iterdir() if p.is_dir() and p.name != "__pycache__"):
+        for f in sub.iterdir():                   # meshes the examples refer to
+            assert (dest / sub.name / f.name).read_bytes() == f.read_bytes()
     for p in PKG_EXAMPLES.glob("*.yaml"):
         assert (dest / p.name).read_bytes() == p.read_bytes()
     (dest / "three_robots.yaml").write_text("# mine\n")

@@ -92,8 +92,11 @@ def copy_examples(dest, overwrite: bool = False) -> list[Path]:
     """
     dest = Path(dest)
     files = example_files()
+    # folders the examples refer to (e.g. meshes/) are copied with them
+    folders = sorted(p for p in EXAMPLES_DIR.iterdir()
+                     if p.is_dir() and not p.name.startswith((".", "__")))
     if not overwrite:
-        there = [p.name for p in files if (dest / p.name).exists()]
+        there = [p.name for p in files + folders if (dest / p.name).exists()]
         if there:
             raise InputError(f"{', '.join(there)} already there; nothing copied (use "
                              "--force to overwrite)", None, str(dest))
@@ -109,4 +112,7 @@ def copy_examples(dest, overwrite: bool = False) -> list[Path]:
             continue
         shutil.copyfile(p, target)
         done.append(target)
+    for p in folders:
+        if (dest / p.name).resolve() != p.resolve():
+            shutil.copytree(p, dest / p.name, dirs_exist_ok=True)
     return done
