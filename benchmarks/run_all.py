@@ -38,7 +38,7 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 #: Scripts written alongside these, each with a ``main()`` (``quick=`` when supported)
 #: that prints its own figures; their output is captured into the report.
 OTHER_SCRIPTS = ("bench_planning", "bench_trajectory", "bench_interference",
-                 "rnea_vs_pinocchio", "bench_search", "bench_cli")
+                 "rnea_vs_pinocchio", "bench_search", "bench_cli", "bench_time_scaling")
 
 QUICK = {
     "kinematics": dict(n=2_000, n_loop=200, n_slow=50, n_ik_numeric=500, n_ik_rtb=50,

@@ -287,3 +287,12 @@ def test_cli_benchmark_runs_the_real_command():
     times = bench_cli.wall_times(["--version"], 1)
     assert len(times) == 1 and times[0] > 0
     assert bench_cli.import_seconds(["--version"]) > 0
+
+
+def test_time_scaling_benchmark_runs_and_splits_plan_task(capsys):
+    import bench_time_scaling as bts
+    med = bts.main(quick=True)
+    out = capsys.readouterr().out
+    assert "time-scaling step" in out and "quick run" in out
+    assert 0 < med["scaling_cpu"] < med["total_cpu"]
+    assert med["rest_cpu"] > 0

@@ -347,3 +347,31 @@ def test_singular_path_is_infeasible():
     task.workcell.robots[0] = dataclasses.replace(rp, q_home=q, q_start=q)
     with pytest.raises(InfeasibleError, match="singularity"):
         plan_task(task, interference=False)
+
+
+def test_models_without_limits_name_the_time_scaling_field(tmp_path):
+    import re
+    m = (Path(load_model("rhino_xr3").source)).read_text()
+    m = re.sub(r"\n\s*max_(speed|accel):[^\n]*", "", m)
+    m = re.sub(r",\s*motor_torque: 0\.025\}[^\n]*", "}", m)
+    (tmp_path / "arm.yaml").write_text(m)
+    assert np.all(np.isinf(load_model(tmp_path / "arm.yaml").tau_max))
+    f = tmp_path / "t.yaml"
+    f.write_text(FASTEST.read_text().replace("model: rhino_xr3", "model: arm.yaml"))
+    with pytest.raises(InputError, match=r"t\.yaml:\d+: phases\[0\]\.home\.time_scaling: no "
+                                         r"finite speed, acceleration or torque limit"):
+        plan_task(load_task(f), interference=False)
+
+
+def test_leader_follower_path_is_timed_too():
+    # the lift only: a translation moves the object the same in either frame
+    lift = "        - name: turned\n          rotate: {axis: [1, 0, 0], angle: 90}\n"
+    plans = []
+    for extra in ("leader: robot1\n", ""):
+        txt = FASTEST.read_text().replace(lift, "").replace("\nphases:\n",
+                                                            f"\n{extra}phases:\n", 1)
+        plans.append(plan_task(load_task_text(txt, "ex1.yaml", EX), interference=False))
+    lead, obj = plans
+    assert lead.feasible and np.all(fd_peak_ratios(lead) <= 1.0)
+    assert lead.t[-1] == pytest.approx(obj.t[-1], abs=0.02)
+    np.testing.assert_allclose(lead.X_RP[-1], obj.X_RP[-1], atol=1e-9)

@@ -409,6 +409,13 @@ class _Planner:
             entry.update(extra)
         self.time_scaling.append(entry)
 
+    def _scaling_error(self, exc: InputError, kind: str, key: str) -> InputError:
+        """An error of the time scaling (field ``time_scaling``) at the phase's field in
+        the task file, with its line; other errors unchanged."""
+        if exc.field != "time_scaling" or exc.source:
+            return exc
+        return self.task.error(exc.message, f"phases[{self.k_phase}].{kind}.{key}")
+
     def _sample_times(self, D):
         return np.arange(_n_steps(D, self.dt) + 1) * self.dt
 
@@ -416,6 +423,8 @@ class _Planner:
         t_start = time.perf_counter()
         try:
             return self._scaled_joint_move_impl(i, q0, q1, method, kind)
+        except InputError as exc:
+            raise self._scaling_error(exc, kind, "time_scaling") from None
         finally:
             self.scaling_s += time.perf_counter() - t_start
 
@@ -458,6 +467,10 @@ class _Planner:
         t_start = time.perf_counter()
         try:
             return self._scaled_line_impl(i, X_RT0, X_RT1, seed, method, kind, t0)
+        except InputError as exc:
+            raise (self._scaling_error(exc, "single", "approach_time_scaling")
+                   if kind == "approach" else
+                   self._scaling_error(exc, "retreat", "time_scaling")) from None
         finally:
             self.scaling_s += time.perf_counter() - t_start
 
@@ -501,6 +514,8 @@ class _Planner:
         t_start = time.perf_counter()
         try:
             return self._scaled_object_path_impl(ph)
+        except InputError as exc:
+            raise self._scaling_error(exc, "cooperation", "time_scaling") from None
         finally:
             # the last sampled check is the phase's own evaluation (reused): not scaling
             reused = self._last_check[3] if getattr(self, "_last_check", None) else 0.0
