@@ -1,4 +1,5 @@
-"""The dispatcher picks the closed form for Rhino-like arms, the numerical solver otherwise."""
+"""The dispatcher picks the closed form for Rhino-like arms and for OPW / UR-type 6R arms
+(the PUMA is an OPW arm), the numerical solver otherwise."""
 
 import numpy as np
 import pytest
@@ -8,7 +9,7 @@ from coopsim.robots import forward_kinematics, load_model
 from coopsim.robots.ik import default_mask, inverse_kinematics, wrap_into_limits
 
 
-def test_rhino_uses_closed_form_and_puma_numeric():
+def test_rhino_and_puma_use_closed_forms_others_numeric():
     rhino, puma = load_model("rhino_xr3"), load_model("puma560")
     qr = np.radians([[20, -40, 60, 10, 30]])
     r = inverse_kinematics(rhino, forward_kinematics(rhino, qr), seed=qr)
@@ -16,7 +17,18 @@ def test_rhino_uses_closed_form_and_puma_numeric():
     np.testing.assert_allclose(r.q, qr, atol=1e-9)
     qp = np.array([[0.2, 0.5, -0.7, 0.3, 0.8, 0.1]])
     p = inverse_kinematics(puma, forward_kinematics(puma, qp), seed=qp + 0.05)
+    assert p.method == "closed_form" and p.ok[0]
+    np.testing.assert_allclose(p.q, qp, atol=1e-9)
+    p = inverse_kinematics(puma, forward_kinematics(puma, qp), seed=qp + 0.05,
+                           method="numeric")
     assert p.method == "numeric" and p.mask == "full" and p.ok[0]
+    # a 6R arm of neither family (a twisted elbow): numerical
+    from robots_helpers import make_arm
+    odd = make_arm([0, 0.4, 0.3, 0, 0, 0], [np.pi / 2, 0.3, -np.pi / 2, np.pi / 2, -np.pi / 2, 0],
+                   [0.3, 0, 0.1, 0.3, 0, 0.1])
+    qo = np.array([[0.1, 0.4, -0.3, 0.2, 0.6, 0.1]])
+    o = inverse_kinematics(odd, forward_kinematics(odd, qo), seed=qo + 0.02)
+    assert o.method == "numeric" and o.ok[0]
     n = inverse_kinematics(rhino, forward_kinematics(rhino, qr), seed=qr + 0.05,
                            method="numeric")
     assert n.method == "numeric" and n.mask == "position+axis" and n.ok[0]
@@ -34,8 +46,11 @@ def test_default_masks():
 def test_errors():
     with pytest.raises(InputError, match="^method: unknown IK method 'fast'"):
         inverse_kinematics(load_model("puma560"), np.eye(4), method="fast")
-    with pytest.raises(InputError, match="no closed-form IK for 'PUMA 560'"):
-        inverse_kinematics(load_model("puma560"), np.eye(4), method="closed_form")
+    from robots_helpers import make_arm
+    odd = make_arm([0, 0.4, 0.3, 0, 0, 0], [np.pi / 2, 0.3, -np.pi / 2, np.pi / 2, -np.pi / 2, 0],
+                   [0.3, 0, 0.1, 0.3, 0, 0.1], name="odd")
+    with pytest.raises(InputError, match="no closed-form IK for 'odd'"):
+        inverse_kinematics(odd, np.eye(4), method="closed_form")
 
 
 def test_wrap_into_limits():

@@ -88,6 +88,7 @@ class ModelFile(_Strict):
     name: str
     units: dict | None = None
     convention: Literal["standard", "modified"] = "standard"
+    ik: Literal["auto", "opw", "ur", "numeric"] = "auto"     # closed-form IK family
     base: object = None
     tool: ToolSpec = ToolSpec()
     notes: str = ""
@@ -266,7 +267,8 @@ def model_from_data(data, src: Source) -> RobotModel:
         X_base=X_base, X_tool=X_tool,
         convention=MODIFIED if spec.convention == "modified" else STANDARD,
         units=units, notes=spec.notes.strip(), tool_length=spec.tool.length * L,
-        tool_radius=spec.tool.radius * L, source=src.name)
+        tool_radius=spec.tool.radius * L, source=src.name,
+        ik_solver="" if spec.ik == "auto" else spec.ik)
 
 
 def builtin_models() -> dict[str, Path]:

@@ -40,6 +40,7 @@ class RobotEntry(_S):
     base_link: str | None = None       # URDF models: the chain's ends
     tip_link: str | None = None
     package_dirs: list[str] | None = None
+    ik: Literal["auto", "opw", "ur", "numeric"] | None = None   # IK solver choice
     base: object
     grasp: object
     home: list[Number]
@@ -400,6 +401,17 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
                 raise src.error(f"model file {exc.source}: {exc.message}",
                                 join(p, "model")) from None
             raise
+        if r.ik is not None:
+            import dataclasses
+            model = dataclasses.replace(model, ik_solver="" if r.ik == "auto" else r.ik,
+                                        extras={k: v for k, v in model.extras.items()
+                                                if k != "_cache"})
+            if model.ik_solver in ("opw", "ur"):
+                from coopsim.robots.ik_6r import analytic_family
+                if analytic_family(model, model.ik_solver) is None:
+                    raise src.error(f"ik: {model.ik_solver}: the model {model.name!r} does "
+                                    f"not have that structure (use auto or numeric)",
+                                    join(p, "ik"))
         X_RB = _frame(r.base, units, src, join(p, "base"))
         X_PT = _frame(r.grasp, units, src, join(p, "grasp"))
         q_home = _joint_vector(r.home, model, units, src, join(p, "home"))

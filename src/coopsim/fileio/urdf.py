@@ -380,7 +380,7 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
         raise InputError("reading URDF files needs the yourdfpy package: pip install yourdfpy",
                          None, src_name) from None
     try:
-        robot = yourdfpy.URDF.load(io.StringIO(text), build_scene_graph=False,
+        robot = yourdfpy.URDF.load(io.BytesIO(text.encode("utf-8")), build_scene_graph=False,
                                    load_meshes=False).robot
     except Exception as exc:  # checked above; anything left is the parser's own complaint
         raise InputError(f"URDF parser: {exc}", None, src_name) from None

@@ -108,3 +108,81 @@ def model_urdf(model, robot_name: str | None = None, prefix: str = "") -> str:
                + "  </joint>\n")
     out.append("</robot>\n")
     return "".join(out)
+
+
+def opw_urdf(name: str, a1, a2, b, c1, c2, c3, c4, offsets=(0.0,) * 6, signs=(1,) * 6,
+             lower=None, upper=None, velocity=None, effort=None, masses=None, radii=None,
+             comment: str = "") -> str:
+    """URDF text of an OPW arm from its seven lengths, joint offsets and sign corrections
+    (the parameters of Brandstoetter et al. 2014, as ROS-Industrial's opw_kinematics
+    publishes them: ``q_i = (theta_i + offset_i) * sign_i``, theta the paper's angles).
+
+    Links ``base_link``, ``link_1`` .. ``link_6``, ``tool0`` (the flange, c4 beyond the
+    wrist centre). At theta = 0 the arm stands upright: joint 1 about z, joints 2, 3 and
+    5 about y, joints 4 and 6 about z. Each joint's offset is a fixed turn about its own
+    axis in its origin; its sign the direction of its axis. Inertial data (optional
+    ``masses``) are point-like estimates at the middle of each link; geometry cylinders
+    of ``radii``.
+    """
+    off, sg = np.asarray(offsets, float), np.asarray(signs, float)
+    axis = [(0, 0, 1), (0, 1, 0), (0, 1, 0), (0, 0, 1), (0, 1, 0), (0, 0, 1)]
+    xyz = [(0, 0, 0), (a1, b, c1), (0, 0, c2), (a2, 0, c3), (0, 0, 0), (0, 0, 0)]
+    seg = [(0, 0, c1), (0, 0, c2), (a2, 0, c3), (0, 0, 0), (0, 0, 0), (0, 0, c4)]
+
+    def rpy_of(k, t):
+        return (0.0, t, 0.0) if axis[k][1] else (0.0, 0.0, t)
+
+    lower = [-np.pi] * 6 if lower is None else lower
+    upper = [np.pi] * 6 if upper is None else upper
+    velocity = [0.0] * 6 if velocity is None else velocity
+    effort = [0.0] * 6 if effort is None else effort
+    masses = [0.0] * 6 if masses is None else masses
+    radii = [0.05] * 6 if radii is None else radii
+    out = ['<?xml version="1.0"?>\n']
+    if comment:
+        out.append(f"<!-- {comment} -->\n")
+    out.append(f"<robot name={quoteattr(name)}>\n  <link name=\"base_link\"/>\n")
+    for k in range(6):
+        body = ""
+        # the segment to the next joint, in this link's frame (for inertia and drawing);
+        # the next joint's fixed turn about its own axis does not move its origin
+        s = np.asarray(seg[k] if k != 0 else (a1, b, c1), float)
+        L = float(np.linalg.norm(s))
+        if masses[k] > 0:
+            m = float(masses[k])
+            r = float(radii[k])
+            I = m * (3 * r * r + L * L) / 12 + 1e-6
+            X = np.eye(4)
+            X[:3, 3] = s / 2
+            body += inertial_xml(m, X, np.diag([I, I, max(m * r * r / 2, 1e-6)]))
+        if L > 1e-9:
+            z = s / L
+            ref = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+            x = np.cross(ref, z)
+            x /= np.linalg.norm(x)
+            X = np.eye(4)
+            X[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+            X[:3, 3] = s / 2
+            geo = f'        <cylinder radius="{_f(radii[k])}" length="{_f(L)}"/>\n'
+            for kind in ("visual", "collision"):
+                body += (f"    <{kind}>\n" + origin_xml(X, "      ")
+                         + f"      <geometry>\n{geo}      </geometry>\n    </{kind}>\n")
+        out.append(f"  <link name=\"link_{k + 1}\">\n{body}  </link>\n")
+    for k in range(6):
+        parent = "base_link" if k == 0 else f"link_{k}"
+        X = np.eye(4)
+        X[:3, 3] = xyz[k]
+        from coopsim.robots.chain import rpy_matrix
+        X[:3, :3] = rpy_matrix(rpy_of(k, -off[k]))
+        ax = sg[k] * np.asarray(axis[k], float)
+        out.append(f"  <joint name=\"joint_{k + 1}\" type=\"revolute\">\n"
+                   f"    <parent link=\"{parent}\"/>\n    <child link=\"link_{k + 1}\"/>\n"
+                   + origin_xml(X) + f'    <axis xyz="{_vec(ax)}"/>\n'
+                   f'    <limit lower="{_f(lower[k])}" upper="{_f(upper[k])}" '
+                   f'velocity="{_f(velocity[k])}" effort="{_f(effort[k])}"/>\n  </joint>\n')
+    X = np.eye(4)
+    X[2, 3] = c4
+    out.append("  <link name=\"tool0\"/>\n  <joint name=\"joint_6-tool0\" type=\"fixed\">\n"
+               "    <parent link=\"link_6\"/>\n    <child link=\"tool0\"/>\n"
+               + origin_xml(X) + "  </joint>\n</robot>\n")
+    return "".join(out)

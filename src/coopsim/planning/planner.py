@@ -35,13 +35,19 @@ from coopsim.planning import timescale
 from coopsim.planning.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics
-from coopsim.robots.ik_rhino import BRANCHES
+from coopsim.robots.ik_6r import BRANCHES_6R
+from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
 from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
 from coopsim.spatial import blockwise, invert_transforms, transforms_from
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
 from coopsim.trajectory.timelaw import Timing
 from coopsim.trajectory.timemap import ChainedTimeMap, RetimedPath, TimedJointMove, TimeMap
+
+
+def _n_branches(model) -> int:
+    """Branches of the model's closed-form IK (Rhino-like: 4; OPW / UR 6R: 8)."""
+    return len(BRANCHES) if is_rhino_like(model) else len(BRANCHES_6R)
 
 #: Straight-line approach/retreat speed used when no timing is given (m/s).
 DEFAULT_LINEAR_SPEED = 0.05
@@ -241,7 +247,7 @@ class _Planner:
         if not free_start:
             # continuing: the branch whose start is nearest the current configuration
             d0 = []
-            for b in range(len(BRANCHES)):
+            for b in range(_n_branches(m)):
                 r0 = inverse_kinematics(m, X_BT[:1], seed=seed, branch=b, validate=False)
                 d0.append(float(np.sum((_unwrap_to_seed(r0.q, seed, m, shift=False)[0]
                                         - seed) ** 2)))
@@ -249,7 +255,7 @@ class _Planner:
             return r, _unwrap_to_seed(r.q, seed, m, shift=False)
         allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
         best = None
-        for b in range(len(BRANCHES)):
+        for b in range(_n_branches(m)):
             r = inverse_kinematics(m, allX, seed=seed, branch=b, validate=False)
             q = _unwrap_to_seed(r.q, seed, m, shift=free_start)
             d0 = float(np.sum((q[0] - seed) ** 2))

@@ -4,7 +4,10 @@ Two solvers produce an :class:`IKResult`:
 
 - :func:`coopsim.robots.ik_rhino.rhino_ik` - closed form for arms with the Rhino XR-3's
   structure (all four branches at once, exact, no iteration);
-- :func:`coopsim.robots.ik_numeric.ik_dls` - damped least squares for any DH arm.
+- :func:`coopsim.robots.ik_6r.ik_6r` - closed form for OPW arms (spherical wrist:
+  KUKA, ABB, Fanuc, the PUMA) and UR-type arms (three parallel axes), all 8 branches,
+  for DH and URDF models alike (the structure is read from the joint axes);
+- :func:`coopsim.robots.ik_numeric.ik_dls` - damped least squares for any arm.
 
 :func:`inverse_kinematics` picks one. All of them solve for tool poses ``X_BT`` (tool
 in the robot's base frame B, equation (1) of the paper gives them from the object
@@ -163,8 +166,10 @@ def inverse_kinematics(model, X_BT, seed=None, method: str = "auto", mask: str |
         Configurations to stay near (branch choice for the closed form, start of the
         iteration for the numerical solver).
     method : {"auto", "closed_form", "numeric"}
-        ``"auto"``: closed form when :func:`~coopsim.robots.ik_rhino.is_rhino_like`,
-        numerical otherwise.
+        ``"auto"``: the model's ``ik_solver`` when it names one (``"opw"``, ``"ur"``,
+        ``"numeric"``); else closed form when the arm is Rhino-like
+        (:func:`~coopsim.robots.ik_rhino.is_rhino_like`) or an OPW / UR-type 6R arm
+        (:func:`~coopsim.robots.ik_6r.analytic_family`), numerical otherwise.
     mask : {"full", "position+axis", "position"}, optional
         Numerical solver only; default from :func:`default_mask` (``"position+axis"``
         for 5 joints, ``"full"`` for 6 or more). The closed form always solves the
@@ -177,16 +182,25 @@ def inverse_kinematics(model, X_BT, seed=None, method: str = "auto", mask: str |
     -------
     IKResult
     """
+    from coopsim.robots.ik_6r import analytic_family, ik_6r
     from coopsim.robots.ik_numeric import ik_dls
     from coopsim.robots.ik_rhino import is_rhino_like, rhino_ik
 
     if method not in METHODS:
         raise InputError(f"unknown IK method {method!r}: use one of {', '.join(METHODS)}",
                          "method")
-    closed = is_rhino_like(model)
-    if method == "closed_form" and not closed:
-        raise InputError(f"no closed-form IK for {model.name!r}: it does not have the "
-                         "Rhino XR-3 structure; use method='numeric'", "method")
-    if method == "closed_form" or (method == "auto" and closed):
-        return rhino_ik(model, X_BT, seed=seed, **kw)
+    chosen = getattr(model, "ik_solver", "") or ""
+    if method == "auto" and chosen == "numeric":
+        method = "numeric"
+    if method != "numeric":
+        if is_rhino_like(model):
+            return rhino_ik(model, X_BT, seed=seed, **kw)
+        fam = chosen if chosen in ("opw", "ur") else None
+        if analytic_family(model, fam) is not None:
+            return ik_6r(model, X_BT, seed=seed, family=fam, **kw)
+        if method == "closed_form" or fam is not None:
+            raise InputError(f"no closed-form IK for {model.name!r}: it has neither the "
+                             "Rhino XR-3 structure nor that of an OPW or UR-type 6R arm"
+                             + (f" (ik: {fam} was asked for)" if fam else "")
+                             + "; use method='numeric'", "method")
     return ik_dls(model, X_BT, seed=seed, mask=mask or default_mask(model.n), **kw)
