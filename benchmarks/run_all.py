@@ -37,7 +37,7 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 
 #: Scripts written alongside these, each with a ``main()`` (``quick=`` when supported)
 #: that prints its own figures; their output is captured into the report.
-OTHER_SCRIPTS = ("bench_planning", "bench_trajectory", "bench_interference",
+OTHER_SCRIPTS = ("bench_planning", "bench_trajectory", "bench_interference", "bench_urdf",
                  "rnea_vs_pinocchio", "bench_search", "bench_cli", "bench_time_scaling")
 
 QUICK = {

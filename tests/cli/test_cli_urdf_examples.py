@@ -37,7 +37,9 @@ def test_urdf_example_plans_feasible(name, families):
     plan = plan_task(task)
     assert plan.feasible, plan.report["violations"]
     # the tools follow the object: FK of the planned joints is the grasp on the object
-    held = plan.phase == plan.phase[len(plan.t) // 2]
+    coop = next(ph for ph in plan.phase_spans if ph[0] == "cooperation")
+    held = (plan.t > coop[1]) & (plan.t < coop[2])
+    assert held.sum() > 10
     for rp, tr in zip(task.workcell.robots, plan.robots):
         X = rp.X_RB @ forward_kinematics(rp.model, tr.q[held])
         np.testing.assert_allclose(X, plan.X_RP[held] @ rp.X_PT, atol=1e-9)

@@ -125,7 +125,9 @@ def test_ur5_and_panda_plan_a_task(tmp_path):
     task = load_task(p)
     plan = plan_task(task)
     assert plan.feasible, plan.report["violations"]
-    held = plan.phase == plan.phase[len(plan.t) // 2]
+    coop = next(ph for ph in plan.phase_spans if ph[0] == "cooperation")
+    held = (plan.t > coop[1]) & (plan.t < coop[2])
+    assert held.sum() > 10
     for rp, tr in zip(task.workcell.robots, plan.robots):
         X = rp.X_RB @ forward_kinematics(rp.model, tr.q[held])
         np.testing.assert_allclose(X, plan.X_RP[held] @ rp.X_PT, atol=1e-7)

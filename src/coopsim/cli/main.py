@@ -6,6 +6,8 @@
     coopsim demo [-o DIR]       the paper's Example 1 into ./coopsim-demo/
     coopsim info MODEL          a robot model's tables (a shipped name, YAML or URDF file)
     coopsim view PLAN.json      write a 3D viewer from a saved plan
+    coopsim export-urdf FILE -o CELL.urdf
+                                the task's whole workcell as one URDF
     coopsim search FILE --vary VAR=LO:HI[:STEP] ... [-o DIR]
                                 search layout offsets on Dask (docs/search.md)
     coopsim examples [--copy DIR]   list (or copy) the shipped example task files
@@ -121,6 +123,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="copy every example into DIR (created if missing)")
     s.add_argument("--force", action="store_true",
                    help="with --copy: overwrite files of the same name in DIR")
+    s = sub.add_parser("export-urdf", help="write the task's workcell as one URDF")
+    s.add_argument("file", help="task file")
+    s.add_argument("-o", "--out", default="cell.urdf", help="URDF file (default cell.urdf)")
     s = sub.add_parser("view", help="write a 3D viewer from a saved plan.json")
     s.add_argument("plan", help="plan.json written by coopsim run")
     s.add_argument("-o", "--out", default=None, help="viewer file (default: viewer.html "
@@ -272,6 +277,24 @@ def cmd_view(args, console) -> int:
     return EXIT_OK
 
 
+def cmd_export_urdf(args, console) -> int:
+    from pathlib import Path
+
+    from coopsim.fileio.export import AtomicFileSet
+    from coopsim.fileio.task_file import load_task
+    from coopsim.fileio.urdf_write import cell_urdf
+
+    task = load_task(args.file)
+    text = cell_urdf(task.workcell, task.name)
+    out = Path(args.out)
+    with AtomicFileSet() as fs:
+        with open(fs.path_for(out), "w", encoding="utf-8") as fh:
+            fh.write(text)
+    console.print(f"Wrote {out}: {len(task.workcell.robots)} robots on their bases, "
+                  f"{task.workcell.object.name} at its start pose")
+    return EXIT_OK
+
+
 def cmd_demo(args, console) -> int:
     from coopsim.fileio.examples import EXAMPLES_DIR
 
@@ -314,6 +337,8 @@ def main(argv=None) -> int:
             return cmd_info(args, console)
         if args.cmd == "view":
             return cmd_view(args, console)
+        if args.cmd == "export-urdf":
+            return cmd_export_urdf(args, console)
         if args.cmd == "search":
             from coopsim.cli.search import cmd_search
             return cmd_search(args, console, err)

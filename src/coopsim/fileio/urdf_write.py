@@ -186,3 +186,92 @@ def opw_urdf(name: str, a1, a2, b, c1, c2, c3, c4, offsets=(0.0,) * 6, signs=(1,
                "    <parent link=\"link_6\"/>\n    <child link=\"tool0\"/>\n"
                + origin_xml(X) + "  </joint>\n</robot>\n")
     return "".join(out)
+
+
+def _prefixed_urdf_robot(model, prefix: str):
+    """The ``<link>`` / ``<joint>`` elements of a URDF model's file, below its chain's base
+    link, with every link and joint name prefixed; ``(elements, base link name)``."""
+    from lxml import etree
+    root = etree.fromstring(model.extras["urdf_text"].encode("utf-8"),
+                            etree.XMLParser(remove_blank_text=True, resolve_entities=False,
+                                            no_network=True))
+    base = model.extras.get("base_link") or model.link_names[0]
+    links = {el.get("name"): el for el in root.findall("link")}
+    joints = root.findall("joint")
+    children = {}
+    for j in joints:
+        children.setdefault(j.find("parent").get("link"), []).append(j)
+    keep_links, keep_joints, stack = [], [], [base]
+    while stack:
+        ln = stack.pop()
+        keep_links.append(links[ln])
+        for j in children.get(ln, []):
+            keep_joints.append(j)
+            stack.append(j.find("child").get("link"))
+    jnames = {j.get("name") for j in keep_joints}
+    for el in keep_links:
+        el.set("name", prefix + el.get("name"))
+    for j in keep_joints:
+        j.set("name", prefix + j.get("name"))
+        for end in ("parent", "child"):
+            e = j.find(end)
+            e.set("link", prefix + e.get("link"))
+        mim = j.find("mimic")
+        if mim is not None and mim.get("joint") in jnames:
+            mim.set("joint", prefix + mim.get("joint"))
+    text = "".join("  " + etree.tostring(el, encoding="unicode") + "\n"
+                   for el in keep_links + keep_joints)
+    return text, prefix + base
+
+
+def cell_urdf(workcell, name: str | None = None) -> str:
+    """The whole workcell as one URDF: a ``world`` link, every robot fixed on its base
+    (``X_RB``; link and joint names prefixed ``<robot>__``), the object fixed at its start
+    pose (its box or cylinder as geometry, its mass and inertia) and the obstacles as
+    fixed boxes. Lengths in m. URDF models keep their own links (meshes referenced as
+    in their files); DH models are written by :func:`model_urdf`."""
+    out = ['<?xml version="1.0"?>\n',
+           f"<robot name={quoteattr(_safe(name or workcell.name or 'cell'))}>\n",
+           '  <link name="world"/>\n']
+
+    def fixed(jname, child, X):
+        return (f"  <joint name={quoteattr(jname)} type=\"fixed\">\n"
+                f"    <parent link=\"world\"/>\n    <child link={quoteattr(child)}/>\n"
+                + origin_xml(X) + "  </joint>\n")
+
+    for rp in workcell.robots:
+        prefix = _safe(rp.name) + "__"
+        m = rp.model
+        if m.is_chain and "urdf_text" in m.extras:
+            body, base = _prefixed_urdf_robot(m, prefix)
+        else:
+            text = model_urdf(m, prefix=prefix)
+            body = text.split("\n", 2)[2].rsplit("</robot>", 1)[0]
+            base = prefix + "base"
+        out.append(body)
+        out.append(fixed(prefix + "mount", base, rp.X_RB))
+    o = workcell.object
+    size = np.asarray(o.size, dtype=float)
+    if o.shape == "cylinder":
+        geo = f'<cylinder radius="{_f(size[0])}" length="{_f(size[1])}"/>'
+    else:
+        geo = f'<box size="{_vec(size)}"/>'
+    X_c = np.eye(4)
+    X_c[:3, 3] = np.asarray(o.com, dtype=float)
+    oname = _safe(o.name)
+    out.append(f"  <link name={quoteattr(oname)}>\n"
+               + (inertial_xml(o.mass, X_c, o.inertia) if o.mass > 0 else "")
+               + "".join(f"    <{k}>\n      <geometry>{geo}</geometry>\n    </{k}>\n"
+                         for k in ("visual", "collision"))
+               + "  </link>\n")
+    out.append(fixed(oname + "__start", oname, o.X_RP0))
+    for ob in workcell.obstacles:
+        bname = "obstacle__" + _safe(ob.name)
+        geo = f'<box size="{_vec(2 * np.asarray(ob.half_extents, float))}"/>'
+        out.append(f"  <link name={quoteattr(bname)}>\n"
+                   + "".join(f"    <{k}>\n      <geometry>{geo}</geometry>\n    </{k}>\n"
+                             for k in ("visual", "collision"))
+                   + "  </link>\n")
+        out.append(fixed(bname + "__pose", bname, ob.X_RO))
+    out.append("</robot>\n")
+    return "".join(out)

@@ -237,7 +237,21 @@ def _check(model, p, trials: int = 16) -> bool:
 # --- the solvers: all 8 branches, batched -------------------------------------------------
 
 def _wrap(t):
-    return np.angle(np.exp(1j * t))
+    """Angles into [-pi, pi)."""
+    return (t + np.pi) % (2 * np.pi) - np.pi
+
+
+def _mt_m(A, B):
+    """``A^T @ B`` for stacks of 3 x 3 matrices, as sums of columns (numpy's batched
+    matmul costs several times more on 3 x 3 blocks)."""
+    return np.stack([np.stack([(A[:, :, i] * B[:, :, j]).sum(axis=1) for j in range(3)],
+                              axis=1) for i in range(3)], axis=1)
+
+
+def _m_mt(A, B):
+    """``A @ B^T`` for stacks of 3 x 3 matrices."""
+    return np.stack([np.stack([(A[:, i, :] * B[:, j, :]).sum(axis=1) for j in range(3)],
+                              axis=1) for i in range(3)], axis=1)
 
 
 def _opw_branches(p, R, pos):
@@ -278,7 +292,7 @@ def _opw_branches(p, R, pos):
             y3 = np.stack([s1, -c1, np.zeros(N)], axis=1)
             z3 = np.stack([-c1 * s23, -s1 * s23, -c23], axis=1)
             R03 = np.stack([x3, y3, z3], axis=2)
-            M = np.swapaxes(R03, 1, 2) @ R           # Rz(t4) Ry(-t5) Rz(t6)
+            M = _mt_m(R03, R)                         # Rz(t4) Ry(-t5) Rz(t6)
             sb = np.hypot(M[:, 0, 2], M[:, 1, 2])
             for fl in (0, 1):
                 b = sh * 4 + el * 2 + fl
@@ -343,13 +357,13 @@ def _ur_branches(p, R, pos):
             R56 = np.zeros((N, 3, 3))
             R56[:, 0, 0], R56[:, 0, 1], R56[:, 1, 0], R56[:, 1, 1] = c6, -s6, s6, c6
             R56[:, 2, 2] = 1.0
-            R46 = R45 @ R56
+            R46 = _m_mt(R45, np.swapaxes(R56, 1, 2))
             R01 = np.zeros((N, 3, 3))
             R01[:, 0, 0], R01[:, 1, 0] = c1, s1
             R01[:, 2, 1] = 1.0
             R01[:, 0, 2], R01[:, 1, 2] = s1, -c1
-            R04 = R @ np.swapaxes(R46, 1, 2)
-            R14 = np.swapaxes(R01, 1, 2) @ R04
+            R04 = _m_mt(R, R46)
+            R14 = _mt_m(R01, R04)
             # o4 = p - d6 z6 - d5 z4  (o5 = o4 + d5 z4, o6 = o5 + d6 z5)
             o4 = p5 - d5 * R04[:, :, 2]
             q14 = np.einsum("nji,nj->ni", R01, o4 - np.array([0.0, 0.0, d1]))
