@@ -26,7 +26,7 @@ MAX_INT_CHARS = 20
 #: Every status bit a plan may set (planning.status.Status) fits in this mask.
 STATUS_MASK = 0xFFFF
 JOINT_TYPES = ("revolute", "prismatic")
-CONVENTIONS = ("standard", "modified")
+CONVENTIONS = ("standard", "modified", "chain")
 SHAPES = ("box", "plate", "cylinder", "mesh")
 
 #: Triangles of one mesh in a plan.json at most (as mesh files, fileio.mesh_file).
@@ -240,6 +240,12 @@ def check_plan_data(d) -> None:
         joints_n.append(n)
         for key in ("X_RB", "X_PT", "X_base", "X_tool"):
             _frame(r, key, p)
+        if r.get("convention") == "chain":     # a general chain (URDF): joint placements
+            Ts = _list(_key(r, "joint_T", p), _j(p, "joint_T"), n)
+            if len(Ts) != n:
+                raise _Bad(f"expected {n} joint placements, got {len(Ts)}", _j(p, "joint_T"))
+            for k in range(n):
+                _frame({"T": Ts[k]}, "T", f"{p}.joint_T[{k}]")
         for key in ("q_home", "q_start"):
             _array(_key(r, key, p), _j(p, key), (n,))
         _num(r, "tool_length", p, nonneg=True)
