@@ -364,3 +364,17 @@ def test_result_does_not_depend_on_the_place_in_the_batch(monkeypatch, rhino):
     nat, ref = solve_both(monkeypatch, rhino, X1, seed=q1)
     np.testing.assert_array_equal(nat.q, np.repeat(nat.q[:1], 130, axis=0))
     assert_same(nat, ref)
+
+
+def test_model_constants_computed_once_per_model_and_read_only():
+    """The kernel's constants are cached per model: a changed copy of a model gets its
+    own, and the cached arrays cannot be changed in place."""
+    m = load_model("rhino_xr3")
+    P1, jf1 = ik_rhino._native_params(m, 1e-6, 1e-6, 1e-12, 1e-12)
+    P2, _ = ik_rhino._native_params(m, 1e-6, 1e-6, 1e-12, 1e-12)
+    assert P1 is P2 and not P1.flags.writeable and not jf1.flags.writeable
+    narrow = replace(m, q_max=m.q_max - 0.1)
+    P3, _ = ik_rhino._native_params(narrow, 1e-6, 1e-6, 1e-12, 1e-12)
+    assert P3 is not P1 and not np.array_equal(P3, P1)
+    np.testing.assert_array_equal(P1, ik_rhino._make_native_params(m, 1e-6, 1e-6, 1e-12, 1e-12)[0])
+    assert ik_rhino.is_rhino_like(m) and not ik_rhino.is_rhino_like(replace(m, a=m.a * 0))

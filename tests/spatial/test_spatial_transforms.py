@@ -79,3 +79,13 @@ def test_rotation_angle_and_pose_errors():
     Xb = transforms_from(rot_z(0.25), [3.0, 4.0, 0.0])
     dp, dr = pose_errors(Xa, Xb)
     assert dp == pytest.approx(5.0) and dr == pytest.approx(0.25)
+
+
+def test_cross3_is_np_cross_bit_for_bit():
+    from coopsim.spatial import cross3
+    rng = np.random.default_rng(7)
+    for sa, sb in [((50, 3), (50, 3)), ((7, 5, 3), (7, 5, 3)), ((7, 1, 3), (7, 5, 3)),
+                   ((3,), (9, 3)), ((3,), (3,))]:
+        a, b = rng.normal(size=sa), rng.normal(size=sb)
+        assert np.array_equal(cross3(a, b), np.cross(a, b))
+    assert np.array_equal(cross3([1, 0, 0], [0, 1, 0]), [0, 0, 1])

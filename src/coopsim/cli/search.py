@@ -203,7 +203,9 @@ def _summary(result, files, out, console) -> None:
     n = len(result.rows)
     n_feas = sum(1 for r in result.rows if r["feasible"])
     n_exact = sum(1 for r in result.rows if r["stage"] == "exact")
-    if result.screen_rate < result.exact_rate:
+    if result.interrupted and not n_exact:
+        how = f"screened at {result.screen_rate:g} samples/s, interrupted before the exact re-plan"
+    elif result.screen_rate < result.exact_rate:
         how = (f"screened at {result.screen_rate:g} samples/s; the best {n_exact} re-planned at "
                f"the file's {result.exact_rate:g} samples/s")
     else:
@@ -217,6 +219,9 @@ def _summary(result, files, out, console) -> None:
         console.print(f"[bold green]Best[/bold green] (candidate {b['index']}, feasible at "
                       f"{b['rate']:g} samples/s): {vals}; objective {b['objective']:.4f}. "
                       f"Run it: coopsim run {out / 'best.yaml'}")
+    elif result.interrupted:
+        console.print("[bold yellow]Interrupted[/bold yellow]: no candidate was confirmed at the "
+                      "file's rate, so no best.yaml.")
     else:
         console.print("[bold red]No candidate is feasible[/bold red] at the file's rate.")
     console.print(f"Wrote {len(files)} files to {out}/: "

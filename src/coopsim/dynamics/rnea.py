@@ -23,20 +23,13 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.robots.kinematics import fk_frames
-from coopsim.spatial import check_finite, check_joint_vectors, check_shape
+from coopsim.spatial import check_finite, check_joint_vectors, check_shape, cross3
 
 
 
 #: Joint speed (rad/s or m/s) below which a joint counts as standing still for Coulomb
 #: friction: far below any real motion, far above the round-off of a joint held still.
 COULOMB_DEADBAND = 1e-9
-
-def _cross(u, v):
-    """``u x v`` over the last axis (3); np.cross passed over: its axis handling costs
-    more than the product itself on these small trailing dimensions."""
-    u0, u1, u2 = u[..., 0], u[..., 1], u[..., 2]
-    v0, v1, v2 = v[..., 0], v[..., 1], v[..., 2]
-    return np.stack([u1 * v2 - u2 * v1, u2 * v0 - u0 * v2, u0 * v1 - u1 * v0], axis=-1)
 
 
 def _rot(R, v):
@@ -166,25 +159,25 @@ def rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com, inert
         z = z_ax[:, i]
         r = o_ax[:, i] - prev_o
         # Carry a_o to joint i's axis point through link i-1 (rigid, w/dw of link i-1).
-        a_o = a_o + _cross(dw, r) + _cross(w, _cross(w, r))
+        a_o = a_o + cross3(dw, r) + cross3(w, cross3(w, r))
         if rev[i]:
             wz = z * qd[:, i:i + 1]
-            dw = dw + z * qdd[:, i:i + 1] + _cross(w, wz)
+            dw = dw + z * qdd[:, i:i + 1] + cross3(w, wz)
             w = w + wz
         else:
             # The axis point slides with the joint: relative velocity z qd.
-            a_o = a_o + 2.0 * _cross(w, z * qd[:, i:i + 1]) + z * qdd[:, i:i + 1]
+            a_o = a_o + 2.0 * cross3(w, z * qd[:, i:i + 1]) + z * qdd[:, i:i + 1]
         prev_o = o_ax[:, i]
         W[:, i], DW[:, i], A_o[:, i] = w, dw, a_o
 
     # Newton-Euler of every link: force, and moment about its joint's axis point.
     # The Euler term is formed in link frame i, where the inertia is constant.
-    a_c = A_o + _cross(DW, rc) + _cross(W, _cross(W, rc))
+    a_c = A_o + cross3(DW, rc) + cross3(W, cross3(W, rc))
     F = mass[None, :, None] * a_c
     w_L = _rot_t(R_link, W)
     dw_L = _rot_t(R_link, DW)
-    euler_L = _rot(inertia[None], dw_L) + _cross(w_L, _rot(inertia[None], w_L))
-    Nm = _rot(R_link, euler_L) + _cross(rc, F)
+    euler_L = _rot(inertia[None], dw_L) + cross3(w_L, _rot(inertia[None], w_L))
+    Nm = _rot(R_link, euler_L) + cross3(rc, F)
 
     # Backward pass.
     if f_ext_tool is None:
@@ -198,7 +191,7 @@ def rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com, inert
     next_o = p_tool
     tau = np.empty((N, n))
     for i in range(n - 1, -1, -1):
-        m = m + _cross(next_o - o_ax[:, i], f) + Nm[:, i]
+        m = m + cross3(next_o - o_ax[:, i], f) + Nm[:, i]
         f = f + F[:, i]
         next_o = o_ax[:, i]
         tau[:, i] = np.sum(z_ax[:, i] * (m if rev[i] else f), axis=1)

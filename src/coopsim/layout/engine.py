@@ -24,6 +24,8 @@ import contextlib
 import logging
 import math
 import os
+import signal
+import threading
 import time
 from dataclasses import dataclass, field
 
@@ -107,8 +109,21 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     n = workers or os.cpu_count() or 1
     if n < 1:
         raise InputError(f"--workers must be at least 1, got {n}")
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address=None, silence_logs=logging.ERROR)
+    # The worker processes are started with SIGINT ignored (they inherit it, and Python
+    # then installs no KeyboardInterrupt handler of its own): a Ctrl-C in the terminal,
+    # sent to the whole process group, reaches only this process, which stops the
+    # search and closes the cluster cleanly instead of every worker dying with a
+    # traceback.
+    restore = None
+    if threading.current_thread() is threading.main_thread():
+        restore = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                               host="127.0.0.1", dashboard_address=None,
+                               silence_logs=logging.ERROR)
+    finally:
+        if restore is not None:
+            signal.signal(signal.SIGINT, restore)
     client = Client(cluster)
     try:
         yield client

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.planning.assemble import tool_targets_from_object  # equation (1)
-from coopsim.spatial import blockwise, rotation_angle_between
+from coopsim.spatial import blockwise, cross3, rotation_angle_between
 
 __all__ = ["tool_targets_from_object", "tool_motion_from_object", "twists_in_base",
            "constraint_residuals"]
@@ -49,9 +49,9 @@ def _tool_motion(X_RP, V_RP, A_RP, X_PT):
     p = X_RP[:, :3, :3] @ np.asarray(X_PT)[:3, 3]
     v, w = V_RP[:, :3], V_RP[:, 3:]
     a, al = A_RP[:, :3], A_RP[:, 3:]
-    V_RT = np.concatenate([v + np.cross(w, p), w], axis=1)
-    N_i = np.cross(w, np.cross(w, p))                      # the paper's N_i (linear part)
-    A_RT = np.concatenate([a + np.cross(al, p) + N_i, al], axis=1)
+    V_RT = np.concatenate([v + cross3(w, p), w], axis=1)
+    N_i = cross3(w, cross3(w, p))                      # the paper's N_i (linear part)
+    A_RT = np.concatenate([a + cross3(al, p) + N_i, al], axis=1)
     return X_RT, V_RT, A_RT
 
 

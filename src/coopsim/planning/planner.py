@@ -154,6 +154,7 @@ class _Planner:
         self.time_scaling: list[dict] = []     # the report of each automatically timed motion
         self.scaling_s = 0.0                   # time spent on it (s, wall clock)
         self._last_check = None                # (path, samples, segs, s) of the last check
+        self._coop_cache = None
         # leader-follower: the object frame is the leader's tool frame
         self.X_PT = [r.X_PT for r in self.wc.robots]
         self.X_PL = np.eye(4)    # leader tool -> object correction (object in leader frame)
@@ -281,12 +282,23 @@ class _Planner:
         cooperation path."""
         rp = self.wc.robots[i]
         X_R = [X_RT_g[None]]
-        coop = [ph for ph in self.task.phases if ph.kind == "cooperation"]
-        if coop:
-            path = self._object_path(coop[0], unit=bool(coop[0].time_scaling))
-            s = path.evaluate(np.linspace(0.0, path.duration, n))
-            X_R.append(s.X @ self.X_PT[i])
+        X_path = self._coop_samples(n)
+        if X_path is not None:
+            X_R.append(X_path @ self.X_PT[i])
         return invert_transforms(rp.X_RB) @ np.concatenate(X_R)
+
+    def _coop_samples(self, n):
+        """``n`` poses of the cooperation path from the object's current pose (None
+        without a cooperation phase); the same for every robot, so sampled once."""
+        key = (self.X_RP_now.tobytes(), n)
+        if self._coop_cache is None or self._coop_cache[0] != key:
+            coop = [ph for ph in self.task.phases if ph.kind == "cooperation"]
+            X = None
+            if coop:
+                path = self._object_path(coop[0], unit=bool(coop[0].time_scaling))
+                X = path.evaluate(np.linspace(0.0, path.duration, n)).X
+            self._coop_cache = (key, X)
+        return self._coop_cache[1]
 
     def _object_path(self, ph: Phase, X_start=None, unit=False, timings=None, mode=None):
         """The cooperation path; ``unit``: its geometry (stop mode, every moving segment

@@ -43,6 +43,7 @@ with ``COOPSIM_NATIVE=0`` the numpy code runs for every sample.
 from __future__ import annotations
 
 import ctypes
+import weakref
 
 import numpy as np
 
@@ -60,6 +61,22 @@ BRANCHES = ("front_up", "front_down", "back_up", "back_down")
 _RHINO_ALPHA = np.array([-np.pi / 2, 0.0, 0.0, -np.pi / 2])
 
 
+#: Per model (a frozen RobotModel, weakly held): facts the IK derives from its constant
+#: parameters on every call, kept so that a plan's many short IK calls (and a layout
+#: search's thousands of plans of the same models) compute them once.
+_MODEL_CACHE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _cached(model, key, make):
+    try:
+        per_model = _MODEL_CACHE.setdefault(model, {})
+    except TypeError:            # not weakly referenceable: no cache
+        return make()
+    if key not in per_model:
+        per_model[key] = make()
+    return per_model[key]
+
+
 def is_rhino_like(model, tol: float = 1e-12) -> bool:
     """True if ``model`` has the Rhino XR-3's kinematic structure (module docstring).
 
@@ -69,6 +86,10 @@ def is_rhino_like(model, tol: float = 1e-12) -> bool:
     tol : float
         Tolerance on the structural zeros (m) and on the twist angles (rad).
     """
+    return _cached(model, ("rhino_like", tol), lambda: _is_rhino_like(model, tol))
+
+
+def _is_rhino_like(model, tol):
     if model.n != 5 or model.modified or not np.all(model.is_revolute):
         return False
     if np.any(np.abs(np.asarray(model.alpha[:4]) - _RHINO_ALPHA) > tol):
@@ -394,7 +415,14 @@ def _native_kernel():
 def _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
     """The model's constants as the C kernel reads them (``P_*`` offsets, ``JF_*`` bits):
     the same matrices and per-joint decisions as :func:`_rhino_block`,
-    :func:`rhino_ik_kernel` and :func:`coopsim.robots.kinematics.fk`."""
+    :func:`rhino_ik_kernel` and :func:`coopsim.robots.kinematics.fk`. Computed once per
+    model and tolerances (the kernel only reads them)."""
+    return _cached(model, ("native", plane_tol, accept_tol, waist_tol, reach_tol),
+                   lambda: _make_native_params(model, plane_tol, accept_tol, waist_tol,
+                                               reach_tol))
+
+
+def _make_native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
     tail = _dh_tail(model.alpha[4], model.a[4]) @ model.X_tool
     alpha = np.asarray(model.alpha, dtype=float)
     ca, sa = np.cos(alpha), np.sin(alpha)
@@ -430,7 +458,10 @@ def _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
         if hi - lo >= 2.0 * np.pi:
             f |= _JF_SEED
         jf[j] = f
-    return np.ascontiguousarray(P, dtype=float), jf
+    P = np.ascontiguousarray(P, dtype=float)
+    P.flags.writeable = False
+    jf.flags.writeable = False
+    return P, jf
 
 
 def _rhino_native(kernel, model, X, seeds, b_fixed, out, plane_tol, accept_tol, waist_tol,

@@ -22,7 +22,7 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.spatial import SAMPLE_BLOCK, check_joint_vectors
+from coopsim.spatial import SAMPLE_BLOCK, check_joint_vectors, cross3
 
 
 def _as_q(q, n):
@@ -364,7 +364,7 @@ def jacobian_from_frames(frames, X_tool, is_revolute, modified=False) -> np.ndar
     z = frames[:, sel, :3, 2]            # (N, n, 3)
     o = frames[:, sel, :3, 3]
     rev = np.asarray(is_revolute, dtype=bool)
-    Jv = np.where(rev[None, :, None], np.cross(z, p_tool[:, None, :] - o), z)
+    Jv = np.where(rev[None, :, None], cross3(z, p_tool[:, None, :] - o), z)
     Jw = np.where(rev[None, :, None], z, 0.0)
     return np.concatenate([np.swapaxes(Jv, 1, 2), np.swapaxes(Jw, 1, 2)], axis=1)
 
@@ -509,19 +509,19 @@ def jacobian_dot_qd(frames, X_tool, is_revolute, qd, modified=False) -> np.ndarr
     out_v = np.zeros((N, 3))
     out_w = np.zeros((N, 3))
     # velocity of the tool point and of every axis origin (sum of the joints before it)
-    Jv = np.where(rev[None, :, None], np.cross(z, p[:, None, :] - o), z)
+    Jv = np.where(rev[None, :, None], cross3(z, p[:, None, :] - o), z)
     p_dot = np.einsum("nkj,nk->nj", Jv, qd)
     for k in range(n):
-        zdot = np.cross(w, z[:, k])
+        zdot = cross3(w, z[:, k])
         # origin velocity of axis k: contributions of joints j < k
         o_dot = np.zeros((N, 3))
         for j in range(k):
             if rev[j]:
-                o_dot += np.cross(z[:, j], o[:, k] - o[:, j]) * qd[:, j:j + 1]
+                o_dot += cross3(z[:, j], o[:, k] - o[:, j]) * qd[:, j:j + 1]
             else:
                 o_dot += z[:, j] * qd[:, j:j + 1]
         if rev[k]:
-            out_v += (np.cross(zdot, p - o[:, k]) + np.cross(z[:, k], p_dot - o_dot)) * qd[:, k:k + 1]
+            out_v += (cross3(zdot, p - o[:, k]) + cross3(z[:, k], p_dot - o_dot)) * qd[:, k:k + 1]
             out_w += zdot * qd[:, k:k + 1]
             w = w + z[:, k] * qd[:, k:k + 1]
         else:

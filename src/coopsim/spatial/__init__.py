@@ -12,7 +12,7 @@ from coopsim.spatial._rotations import (DEFAULT_EULER, axis_angle_from_matrices,
                                         matrices_from_axis_angle, matrices_from_euler,
                                         matrices_from_quaternions, quaternions_from_matrices,
                                         skew, unwrap_angles)
-from coopsim.spatial._transforms import (apply_transforms, compose, invert_transforms,
+from coopsim.spatial._transforms import (apply_transforms, compose, cross3, invert_transforms,
                                          pose_errors, rotation_angle_between,
                                          transforms_from, transforms_from_pos_rot)
 
@@ -22,6 +22,6 @@ __all__ = [
     "check_transform", "DEFAULT_EULER", "axis_angle_from_matrices", "euler_from_matrices",
     "euler_rate_matrices", "matrices_from_axis_angle", "matrices_from_euler",
     "matrices_from_quaternions", "quaternions_from_matrices", "skew", "unwrap_angles",
-    "apply_transforms", "compose", "invert_transforms", "pose_errors",
+    "apply_transforms", "compose", "cross3", "invert_transforms", "pose_errors",
     "rotation_angle_between", "transforms_from", "transforms_from_pos_rot",
 ]

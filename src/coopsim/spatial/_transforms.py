@@ -97,3 +97,16 @@ def pose_errors(X_a, X_b) -> tuple[np.ndarray, np.ndarray]:
     X_b = np.asarray(X_b, dtype=float)
     dp = np.linalg.norm(X_b[..., :3, 3] - X_a[..., :3, 3], axis=-1)
     return dp, rotation_angle_between(X_a[..., :3, :3], X_b[..., :3, :3])
+
+
+def cross3(u, v) -> np.ndarray:
+    """``u x v`` over the last axis (length 3), broadcast like ``np.cross``.
+
+    The same products and differences as ``np.cross`` (so the same bits), without its
+    axis handling, which costs more than the products themselves on the small arrays of
+    a short plan."""
+    u = np.asarray(u)
+    v = np.asarray(v)
+    u0, u1, u2 = u[..., 0], u[..., 1], u[..., 2]
+    v0, v1, v2 = v[..., 0], v[..., 1], v[..., 2]
+    return np.stack([u1 * v2 - u2 * v1, u2 * v0 - u0 * v2, u0 * v1 - u1 * v0], axis=-1)
