@@ -77,6 +77,13 @@ def on_dask(template, variables, workers):
     return rate, wall, res
 
 
+def _load() -> str:
+    try:
+        return " ".join(f"{x:.1f}" for x in os.getloadavg())
+    except OSError:
+        return "unknown"
+
+
 def main(quick: bool = False) -> dict:
     from coopsim.layout.template import load_template
     from coopsim.layout.variables import grid, parse_vary
@@ -89,7 +96,7 @@ def main(quick: bool = False) -> dict:
     print(f"Example 1 ({template.task.rate:g} samples/s in the file), candidates screened at "
           f"{SCREEN_RATE:g} samples/s with interference and dynamics; grid "
           f"{' x '.join(str(v.grid_count()) for v in variables)} = {len(X)} candidates; "
-          f"{cores} cores")
+          f"{cores} cores; load average at start {_load()}")
     sub = X[: 20 if quick else 100]
     r1, tl, tp = in_process(variables, template, sub, repeats=1 if quick else 3)
     out["one_core_in_process"] = r1
@@ -108,6 +115,8 @@ def main(quick: bool = False) -> dict:
     print(f"  whole search of {len(X)} candidates on {cores} workers: {wall_all:.1f} s "
           f"(cluster start, screen, exact re-plan; {n_feas} feasible, best "
           f"{np.round(res.best['values'], 3).tolist() if res.best else None})")
+    print(f"  load average at end {_load()} (other processes on the machine slow every "
+          "figure above; on a shared machine compare runs at similar load)")
     per_core = r_one
     print(f"  target >= 20 candidates/s per core: {'met' if per_core >= 20 else 'NOT met'} "
           f"({per_core:.1f} on one worker)")
