@@ -6,8 +6,6 @@ import argparse
 import math
 from pathlib import Path
 
-from rich.table import Table
-
 from coopsim.errors import InputError
 
 TOP = 10
@@ -97,8 +95,10 @@ def _fmt(v, digits=3) -> str:
     return str(v)
 
 
-def top_table(result, n: int = TOP) -> Table:
+def top_table(result, n: int = TOP):
     """The best ``n`` candidates (exact ones first) as a rich table."""
+    from rich.table import Table
+
     from coopsim.layout.evaluate import MARGINS
 
     tu = result.template.units.time
