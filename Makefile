@@ -10,7 +10,7 @@ BENCH_VENV ?= .venv-bench
 BPY         = $(BENCH_VENV)/bin/python
 BSTAMP      = $(BENCH_VENV)/.installed
 
-.PHONY: demo test bench viewer clean
+.PHONY: demo test fuzz bench viewer clean
 
 $(STAMP): pyproject.toml $(NATIVE_SRC)
 	$(PYTHON) -m venv $(VENV)
@@ -23,6 +23,13 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -q
+
+# Mutation fuzzing of task, model and plan.json files (docs/fuzzing.md). Reproducers of
+# any crash, hang or memory error go to fuzz/findings/. FUZZ_ARGS e.g. --seed 3 --workers 1
+FUZZ_CASES ?= 20000
+FUZZ_ARGS ?=
+fuzz: $(STAMP)
+	$(PY) fuzz/fuzz.py --cases $(FUZZ_CASES) $(FUZZ_ARGS)
 
 $(BSTAMP): pyproject.toml benchmarks/requirements.txt $(NATIVE_SRC)
 	$(PYTHON) -m venv $(BENCH_VENV)

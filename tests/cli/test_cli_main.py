@@ -194,6 +194,20 @@ def test_check_bad_task_exits_2_with_one_line(case, tmp_path):
     assert out == ""
     parts = [str(p), case["message"]] + ([case["field"]] if case["field"] else [])
     assert_one_line_error(err, *parts)
+    # file:line, then the field: "coopsim: error: bad.yaml:12: workcell.robots[0].base: ..."
+    text = BASE_TASK.replace(case["old"], case["new"])
+    lines = text.splitlines()
+    start = 0 if case.get("after") is None else next(
+        i for i, s in enumerate(lines) if case["after"] in s) + 1
+    line = next(i for i in range(start, len(lines)) if case["line"] in lines[i]) + 1
+    where = f"coopsim: error: {p}:{line}: " + (f"{case['field']}: " if case["field"] else "")
+    assert err.startswith(where), err
+
+
+def test_the_bad_input_catalogue_has_at_least_100_classes_with_a_field():
+    ids = [c["id"] for c in BAD_CASES]
+    assert len(set(ids)) == len(ids)
+    assert len({(c["field"], c["message"]) for c in BAD_CASES if c["field"]}) >= 100
 
 
 @pytest.mark.parametrize("what", ["missing", "directory"])

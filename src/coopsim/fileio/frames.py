@@ -19,7 +19,7 @@ import numpy as np
 from coopsim.errors import InputError, printable
 from coopsim.fileio.units import Units
 from coopsim.fileio.yamlsrc import check_number
-from coopsim.spatial import (DEFAULT_EULER, check_finite, check_transform,
+from coopsim.spatial import (DEFAULT_EULER, check_finite, check_rotation, check_transform,
                              matrices_from_axis_angle, matrices_from_euler,
                              matrices_from_quaternions, transforms_from)
 
@@ -81,7 +81,10 @@ def frame_from_value(value, units: Units) -> np.ndarray:
         if "convention" in value and given != ["euler"]:
             raise InputError("convention is only used with euler angles: add euler: [a, b, c] "
                              "or remove convention", "convention")
-        p = _numbers(value.get("position", [0, 0, 0]), (3,), "position") * L
+        try:
+            p = _numbers(value.get("position", [0, 0, 0]), (3,), "position") * L
+        except InputError as exc:
+            raise exc.with_context("position", prefix_field=False) from None
         try:
             if not given:
                 R = np.eye(3)
@@ -101,7 +104,7 @@ def frame_from_value(value, units: Units) -> np.ndarray:
             elif given[0] == "quaternion":
                 R = matrices_from_quaternions(_numbers(value["quaternion"], (4,), "quaternion"))
             else:
-                R = _numbers(value["rotation"], (3, 3), "rotation")
+                R = check_rotation(_numbers(value["rotation"], (3, 3), "rotation"))
         except InputError as exc:
             if exc.field == "convention":
                 raise

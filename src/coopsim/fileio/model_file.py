@@ -8,6 +8,7 @@ See docs/task-format.md, section "Robot model files".
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Literal
 
@@ -326,5 +327,27 @@ def load_model(name_or_path, base_link: str | None = None, tip_link: str | None 
     if base_link is not None or tip_link is not None:
         raise InputError("base_link and tip_link are only for URDF models", "base_link",
                          str(path))
+    return _load_yaml_model(path)
+
+
+#: Model files read by :func:`load_model`, by path and file identity: the robots of a
+#: workcell often share one model (read once), and a changed file is read again.
+_MODEL_CACHE: dict[tuple, RobotModel] = {}
+_MODEL_CACHE_SIZE = 32
+
+
+def _load_yaml_model(path: Path) -> RobotModel:
+    try:
+        st = os.stat(path)
+        key = (str(path), st.st_ino, st.st_size, st.st_mtime_ns)
+    except (OSError, ValueError):
+        key = None          # load_yaml names the problem
+    if key is not None and key in _MODEL_CACHE:
+        return _MODEL_CACHE[key]
     data, src = load_yaml(path)
-    return model_from_data(data, src)
+    model = model_from_data(data, src)
+    if key is not None:
+        if len(_MODEL_CACHE) >= _MODEL_CACHE_SIZE:
+            _MODEL_CACHE.pop(next(iter(_MODEL_CACHE)))
+        _MODEL_CACHE[key] = model
+    return model

@@ -38,8 +38,8 @@ class Source:
             if cut <= 0:
                 break
             path = path[:cut]
-        # a field missing at the top level: the document's first line
-        return self.lines.get(path, self.lines.get(""))
+        # a field missing at the top level: the document's first line (1 when empty)
+        return self.lines.get(path, self.lines.get("", 1))
 
     def error(self, message: str, path: str) -> InputError:
         return InputError(message, path, self.name, self.line(path))

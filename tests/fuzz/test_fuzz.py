@@ -1,0 +1,86 @@
+"""The fuzzer (fuzz/fuzz.py): its mutator, its worker limits and outcome classes, the
+minimised reproducers; and the bounded slice of the real fuzzing run that CI runs."""
+
+import json
+import os
+import random
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+FUZZ = ROOT / "fuzz" / "fuzz.py"
+sys.path.insert(0, str(FUZZ.parent))
+import fuzz  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+
+def test_mutator_is_reproducible_and_changes_the_seeds():
+    seeds = fuzz.load_seeds()
+    assert seeds["task"] and seeds["model"] and seeds["plan"]
+    a, b = fuzz.Mutator(seeds, 3), fuzz.Mutator(seeds, 3)
+    cases = [a.case(i) for i in range(300)]
+    assert cases == [b.case(i) for i in range(300)]
+    originals = {t for items in seeds.values() for _, t in items}
+    assert sum(text not in originals for _, text in cases) > 280
+    assert {k for k, _ in cases} == {"task", "model", "plan"}
+
+
+def test_structured_mutations_keep_most_cases_parseable():
+    rng = random.Random(5)
+    doc = yaml.safe_load((ROOT / "tests/data/two_rhinos.yaml").read_text())
+    for _ in range(200):
+        fuzz.dump("task", fuzz.mutate_data(doc, rng, []), rng)   # never raises
+
+
+def run_fuzz(tmp_path, *extra):
+    out = tmp_path / "findings"
+    js = tmp_path / "summary.json"
+    r = subprocess.run([sys.executable, str(FUZZ), "--out", str(out), "--json", str(js),
+                        "--quiet", *extra], capture_output=True, text=True, timeout=1200,
+                       env={**os.environ, "PYTHONPATH": str(Path(__file__).parent)})
+    return r, json.loads(js.read_text()), out
+
+
+def test_faults_are_classified_and_minimised(tmp_path):
+    corpus = tmp_path / "corpus"
+    corpus.mkdir()
+    # seeds whose mutations hit each fault; the fault word sits on one line among many
+    for word in ("boom", "spin", "eat", "fine"):
+        lines = [f"k{i}: {i}" for i in range(40)]
+        lines[17] = f"w: {word}"
+        (corpus / f"{word}.yaml").write_text("\n".join(lines) + "\n")
+    r, s, out = run_fuzz(tmp_path, "--target", "fuzz_targets:faulty", "--cases", "40",
+                         "--corpus", str(corpus), "--only-corpus", "--timeout", "1", "--memory-mb", "1500",
+                         "--workers", "2")
+    assert r.returncode == 1, r.stdout + r.stderr
+    o = s["outcomes"]
+    assert o["crash"] > 0 and o["hang"] > 0 and o["memory"] > 0
+    assert sum(o.values()) == s["cases"] == 40
+    names = sorted(p.name for p in out.glob("*.yaml"))
+    kinds = {n.split("-")[0] for n in names}
+    assert {"crash", "hang", "memory"} <= kinds
+    for p in out.glob("crash-*.yaml"):
+        assert "boom" in p.read_text()
+        assert len(p.read_text().splitlines()) <= 2            # minimised to its line
+        assert "ZeroDivisionError" in Path(f"{p}.txt").read_text()
+
+
+#: CI runs the slice the issue asks for (>= 20,000 cases, a few minutes on 2 cores);
+#: a developer's `make test` a smaller one. COOPSIM_FUZZ_CASES overrides both.
+SLICE = int(os.environ.get("COOPSIM_FUZZ_CASES") or (20_000 if os.environ.get("CI") else 3000))
+
+
+def test_fuzz_slice_finds_no_crash_hang_or_memory_error(tmp_path):
+    r, s, out = run_fuzz(tmp_path, "--cases", str(SLICE), "--seed", "12",
+                         "--plan-fraction", "0.03", "--workers", "2")
+    o = s["outcomes"]
+    found = "\n".join(Path(f"{p}.txt").read_text() for p in s["findings"])
+    assert r.returncode == 0, r.stdout[-3000:] + found
+    assert s["cases"] == SLICE
+    assert o["crash"] == o["hang"] == o["memory"] == o["message"] == 0
+    assert o["input_error"] > 0 and o["plan"] > 0 and s["planned"] > 0
