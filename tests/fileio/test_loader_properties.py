@@ -97,7 +97,8 @@ def test_a_mass_is_accepted_exactly_when_finite_positive_and_bounded(value):
         task = load_task_text(text, "h.yaml", DATA)
     except InputError as exc:
         assert not ok, exc
-        assert exc.field == "workcell.object.mass"
+        # an integer literal beyond int64 is refused by the YAML layer, at its line
+        assert exc.field == "workcell.object.mass" or "integer" in exc.message
         assert_one_line(exc, "h.yaml")
     else:
         assert ok
