@@ -146,4 +146,5 @@ def test_plan_loader_gives_a_plan_or_one_line(tmp_path, plan_doc, data, value):
     except InputError as exc:
         assert_one_line(exc, str(p), line=False)
     else:
-        assert plan.n_samples == len(plan_doc["t"])
+        t = plan_doc["t"]   # version 2 stores arrays as {dtype, shape, base64}
+        assert plan.n_samples == (t["shape"][0] if isinstance(t, dict) else len(t))

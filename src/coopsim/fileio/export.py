@@ -688,7 +688,13 @@ def _saved_interference(d, plan: Plan, source: str):
             md = np.where(np.isnan(md), np.inf, md * plan.workcell.units.length_factor)
         else:
             md = None
+        names = d.get("link_names") or []
+        if not isinstance(names, list) or not all(
+                isinstance(n, list) and all(isinstance(x, str) for x in n) for n in names):
+            raise InputError("expected a list of lists of link names",
+                             "interference.link_names", source)
+        names = [list(n) for n in names]
     except (TypeError, ValueError) as exc:
         raise InputError(f"malformed interference data: {exc}", "interference",
                          source) from None
-    return SavedInterference(links, [list(n) for n in d.get("link_names") or []], md)
+    return SavedInterference(links, names, md)
