@@ -20,9 +20,15 @@ def test_rhino_uses_closed_form_and_puma_numeric():
     n = inverse_kinematics(rhino, forward_kinematics(rhino, qr), seed=qr + 0.05,
                            method="numeric")
     assert n.method == "numeric" and n.mask == "position+axis" and n.ok[0]
-    np.testing.assert_allclose(n.q[:, :4], qr[:, :4], atol=1e-8)
-    # the roll does not move the tool axis, so it stays where the seed put it
-    assert n.q[0, 4] == pytest.approx(qr[0, 4] + 0.05)
+    # the default for 5 joints also meets the roll about the tool axis where it can
+    np.testing.assert_allclose(n.q, qr, atol=1e-8)
+    assert n.rot_error[0] < 1e-9
+    # position + axis alone: the roll does not move the tool axis, so it stays where the
+    # seed put it
+    a = inverse_kinematics(rhino, forward_kinematics(rhino, qr), seed=qr + 0.05,
+                           method="numeric", mask="position+axis")
+    np.testing.assert_allclose(a.q[:, :4], qr[:, :4], atol=1e-8)
+    assert a.q[0, 4] == pytest.approx(qr[0, 4] + 0.05)
 
 
 def test_default_masks():

@@ -127,3 +127,38 @@ def test_bad_parameters(puma):
         ik_dls(puma, np.eye(4), max_iter=0)
     with pytest.raises(InputError, match=r"^seed: expected shape \(N, 6\) joint vectors"):
         ik_dls(puma, np.eye(4), seed=np.zeros(5))
+
+
+def test_five_dof_default_meets_the_roll_and_flags_an_unreachable_one():
+    """Regression: the 5-DOF numeric solve left the roll about the tool axis off by pi.
+    A Rhino's reachable set is position + approach in its plane + roll (5 constraints):
+    the numeric default meets them like the closed form; an orientation off that set is
+    not reported as met."""
+    from coopsim.robots.ik import inverse_kinematics
+
+    rhino = load_model("rhino_xr3")
+    q = np.radians([[20, -40, 60, 10, 30], [-50, -70, 80, -30, 170], [90, -60, 60, 0, 0]])
+    X = forward_kinematics(rhino, q)
+    seed = q.copy()
+    seed[:, 4] += np.pi          # start the roll half a turn away
+    n = inverse_kinematics(rhino, X, seed=seed, method="numeric")
+    c = inverse_kinematics(rhino, X, seed=q)       # closed form
+    assert n.ok.all() and c.ok.all()
+    Xn = forward_kinematics(rhino, n.q)
+    np.testing.assert_allclose(Xn, X, atol=1e-9)   # FK o IK: full pose, roll included
+    d = np.angle(np.exp(1j * (n.q - c.q)))
+    np.testing.assert_allclose(d, 0.0, atol=1e-8)
+    # an orientation the arm cannot reach: the approach turned out of the arm's vertical
+    # plane (a turn about the horizontal radial axis through the tool point)
+    from scipy.spatial.transform import Rotation
+    p = X[0, :3, 3]
+    radial = np.array([p[0], p[1], 0.0]) / np.hypot(p[0], p[1])
+    Xb = X[:1].copy()
+    Xb[0, :3, :3] = Rotation.from_rotvec(0.4 * radial).as_matrix() @ X[0, :3, :3]
+    b = inverse_kinematics(rhino, Xb, seed=q[:1], method="numeric")
+    _, rot = pose_errors(forward_kinematics(rhino, b.q), Xb)
+    assert not b.ok[0] and rot[0] > 0.1      # the pose FK gives misses the orientation
+    # the tool axis could not be met: rot_error is the angle between the tool z axes
+    z, zb = forward_kinematics(rhino, b.q)[0, :3, 2], Xb[0, :3, 2]
+    assert b.rot_error[0] == pytest.approx(np.arccos(np.clip(z @ zb, -1, 1)), abs=1e-7)
+    assert b.rot_error[0] > 1e-3

@@ -43,7 +43,7 @@ def _joint_text(v, m, j, u, rate: bool = False) -> str:
 
 def value_text(status: str, value, plan: Plan, robot_index: int, joint=None) -> str:
     """A status kind's worst value in the file's units (``joint``: the index of the joint
-    it belongs to, for JOINT_LIMIT, JOINT_SPEED_LIMIT, TORQUE_LIMIT)."""
+    it belongs to, for JOINT_LIMIT, JOINT_SPEED_LIMIT, JOINT_ACCEL_LIMIT, TORQUE_LIMIT)."""
     if value is None:
         return "-"
     u = plan.workcell.units
@@ -57,7 +57,7 @@ def value_text(status: str, value, plan: Plan, robot_index: int, joint=None) -> 
         return f"{_ang(value, u):.3g} {u.angle} orientation error"
     if bit == Status.JOINT_LIMIT:
         return f"{_joint_text(value, m, joint, u)} beyond"
-    if bit in (Status.JOINT_SPEED_LIMIT, Status.TORQUE_LIMIT):
+    if bit in (Status.JOINT_SPEED_LIMIT, Status.JOINT_ACCEL_LIMIT, Status.TORQUE_LIMIT):
         return f"{100 * value:.3g}% of limit"
     if bit == Status.NEAR_SINGULAR:
         return f"manipulability {value:.3g}"

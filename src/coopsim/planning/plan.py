@@ -109,3 +109,20 @@ class Plan:
         r.status[mask] |= int(bit)
         if value is not None:
             r.values[bit] = np.where(mask, value, r.values.get(bit, np.full(len(mask), np.nan)))
+
+
+def joint_accel_ratio(t, qd, qdd, qdd_max) -> np.ndarray:
+    """``(N, n)`` joint accelerations as fractions of ``qdd_max`` (0 where no limit).
+
+    Each sample takes the larger of the sampled acceleration ``|qdd|`` and the mean
+    acceleration ``|qd[k] - qd[k-1]| / dt`` over the step that ends at it: the mean never
+    exceeds the peak within the step, so it only adds what the samples of ``qdd`` miss
+    (an acceleration phase shorter than a sample step, a step of the joint rate).
+    """
+    a = np.abs(np.asarray(qdd, dtype=float))
+    if len(t) > 1:
+        dt = np.diff(t)[:, None]
+        fd = np.abs(np.diff(qd, axis=0)) / dt
+        a = a.copy()
+        a[1:] = np.maximum(a[1:], fd)
+    return a / np.asarray(qdd_max, dtype=float)

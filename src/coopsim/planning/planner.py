@@ -30,7 +30,7 @@ import numpy as np
 from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import tool_motion_from_object, twists_in_base
-from coopsim.planning.plan import PHASE_CODE, Plan
+from coopsim.planning.plan import PHASE_CODE, Plan, joint_accel_ratio
 from coopsim.planning import timescale
 from coopsim.planning.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
@@ -49,6 +49,11 @@ DEFAULT_LINEAR_SPEED = 0.05
 MIN_MOTION_TIME = 0.5
 #: Orientation off the reachable plane tolerated as numerical noise (rad).
 ORIENTATION_TOL = 1e-6
+#: Largest position error (m) of FK(q) against the tool target accepted as reached.
+POSITION_TOL = 1e-6
+#: Relative margin above a joint's acceleration limit before JOINT_ACCEL_LIMIT is set
+#: (the time scaling meets the limit to its own tolerance).
+ACCEL_TOL = 1e-6
 #: Default accel/decel fraction of an automatic timing.
 ACCEL_FRACTION = 0.25
 #: Damping (m) of the joint-rate solve at samples that are out of reach or near singular.
@@ -847,17 +852,28 @@ def _via_label(ph: Phase, k: int) -> str:
 
 
 def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: float) -> None:
-    """Set UNREACHABLE, ORIENTATION_OUT_OF_REACH, JOINT_LIMIT, JOINT_SPEED_LIMIT and
-    NEAR_SINGULAR for robot ``i`` with their worst values per sample."""
+    """Set UNREACHABLE, ORIENTATION_OUT_OF_REACH, JOINT_LIMIT, JOINT_SPEED_LIMIT,
+    JOINT_ACCEL_LIMIT, NEAR_SINGULAR and DISCONTINUITY for robot ``i`` with their worst values per sample."""
     rt = plan.robots[i]
     m = plan.workcell.robots[i].model
+    # What the solver reported, and what FK of the accepted joints achieves against the
+    # target: a sample the solver took as met but whose pose is off (a numerical solve
+    # ending on the wrong roll, say) is flagged all the same, so the status agrees with
+    # the pose errors of the report.
+    unreachable = np.asarray(unreachable, bool) | (rt.pos_error > POSITION_TOL)
+    reach_excess = np.where(rt.pos_error > POSITION_TOL,
+                            np.maximum(np.asarray(reach_excess, float), rt.pos_error),
+                            reach_excess)
     plan.set_status(i, Status.UNREACHABLE, unreachable, reach_excess)
-    plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, rt.orientation_off > ORIENTATION_TOL,
-                    rt.orientation_off)
+    off = rt.orientation_off > ORIENTATION_TOL
+    plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, off | (rt.rot_error > ORIENTATION_TOL),
+                    np.where(off, rt.orientation_off, rt.rot_error))
     excess = np.maximum(m.q_min - rt.q, rt.q - m.q_max).max(axis=1)
     plan.set_status(i, Status.JOINT_LIMIT, excess > 1e-9, excess)
     ratio = (np.abs(rt.qd) / m.qd_max).max(axis=1)
     plan.set_status(i, Status.JOINT_SPEED_LIMIT, ratio > 1.0 + 1e-9, ratio)
+    acc = joint_accel_ratio(plan.t, rt.qd, rt.qdd, m.qdd_max).max(axis=1)
+    plan.set_status(i, Status.JOINT_ACCEL_LIMIT, acc > 1.0 + ACCEL_TOL, acc)
     plan.set_status(i, Status.NEAR_SINGULAR, rt.manipulability < w_min, rt.manipulability)
     if len(plan.t) > 1:
         # a step of q that the joint rates do not explain (trapezoidal rule) is a jump
@@ -929,7 +945,9 @@ def _unwrap_to_seed(q, seed, model, shift=True):
             sh = 2 * np.pi * m
             if lo + sh >= model.q_min[k] - 1e-9 and hi + sh <= model.q_max[k] + 1e-9:
                 cost = abs(q[0, k] + sh - seed[k])
-                if best is None or cost < best[0]:
+                # near-ties (a joint at pi from its seed, +pi or -pi up to rounding) go
+                # to the lower shift, as exact ties do, whichever solver found the angle
+                if best is None or cost < best[0] - 1e-9:
                     best = (cost, sh)
         if best is not None:
             q[:, k] += best[1]

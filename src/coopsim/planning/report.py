@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.planning.cooperative import constraint_residuals
-from coopsim.planning.plan import PHASES, Plan
+from coopsim.planning.plan import PHASES, Plan, joint_accel_ratio
 from coopsim.planning.status import Status
 
 
@@ -56,7 +56,7 @@ def phase_summary(plan: Plan, i: int, mask) -> dict:
 def _worst_joint(plan: Plan, i: int, bit: Status, k: int) -> int | None:
     """The joint (index) with the worst value of ``bit`` at sample ``k`` of robot ``i``:
     furthest beyond its limit (JOINT_LIMIT), with the largest ratio to its speed
-    (JOINT_SPEED_LIMIT) or torque (TORQUE_LIMIT) limit, or with the largest jump
+    (JOINT_SPEED_LIMIT), acceleration (JOINT_ACCEL_LIMIT) or torque (TORQUE_LIMIT) limit, or with the largest jump
     (DISCONTINUITY); None for the other kinds."""
     rt = plan.robots[i]
     m = plan.workcell.robots[i].model
@@ -66,6 +66,10 @@ def _worst_joint(plan: Plan, i: int, bit: Status, k: int) -> int | None:
         v = np.maximum(m.q_min - rt.q[k], rt.q[k] - m.q_max)
     elif bit == Status.JOINT_SPEED_LIMIT:
         v = np.abs(rt.qd[k]) / m.qd_max
+    elif bit == Status.JOINT_ACCEL_LIMIT:
+        lo = max(k - 1, 0)
+        v = joint_accel_ratio(plan.t[lo:k + 1], rt.qd[lo:k + 1], rt.qdd[lo:k + 1],
+                              m.qdd_max)[-1]
     elif bit == Status.TORQUE_LIMIT and rt.tau is not None:
         v = np.abs(np.asarray(rt.tau)[k]) / m.tau_max
     elif bit == Status.DISCONTINUITY and k > 0:

@@ -16,6 +16,7 @@ class Status(IntFlag):
     COLLISION = 32                 #: clearance below the configured minimum (interference)
     TORQUE_LIMIT = 64              #: a joint torque above its limit (dynamics)
     DISCONTINUITY = 128            #: the joint path jumps between two samples
+    JOINT_ACCEL_LIMIT = 256        #: a joint accelerating faster than its acceleration limit
 
 
 #: Units of the "worst value" reported for each status kind.
@@ -28,6 +29,7 @@ STATUS_VALUE_UNITS = {
     Status.COLLISION: "length",              # penetration below clearance
     Status.TORQUE_LIMIT: "ratio",            # |tau| / tau_max
     Status.DISCONTINUITY: "joint",           # size of the jump not explained by qd
+    Status.JOINT_ACCEL_LIMIT: "ratio",       # |qdd| / qdd_max
 }
 
 

@@ -167,7 +167,9 @@ def inverse_kinematics(model, X_BT, seed=None, method: str = "auto", mask: str |
         numerical otherwise.
     mask : {"full", "position+axis", "position"}, optional
         Numerical solver only; default from :func:`default_mask` (``"position+axis"``
-        for 5 joints, ``"full"`` for 6 or more). The closed form always solves the
+        for 5 joints, then also the roll about the tool axis where it can be met,
+        ``roll=True`` of :func:`~coopsim.robots.ik_numeric.ik_dls`; ``"full"`` for 6
+        or more). The closed form always solves the
         full pose and reports an unreachable approach vector in ``orientation_off``.
     **kw
         Passed to the solver (e.g. ``branch=``, ``plane_tol=`` for the closed form;
@@ -189,4 +191,8 @@ def inverse_kinematics(model, X_BT, seed=None, method: str = "auto", mask: str |
                          "Rhino XR-3 structure; use method='numeric'", "method")
     if method == "closed_form" or (method == "auto" and closed):
         return rhino_ik(model, X_BT, seed=seed, **kw)
-    return ik_dls(model, X_BT, seed=seed, mask=mask or default_mask(model.n), **kw)
+    if mask is None:
+        mask = default_mask(model.n)
+        # a 5-DOF arm: position, tool axis and, where the arm can reach it, the roll
+        kw.setdefault("roll", mask == "position+axis")
+    return ik_dls(model, X_BT, seed=seed, mask=mask, **kw)

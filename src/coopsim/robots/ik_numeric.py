@@ -141,7 +141,7 @@ def _solve_batch(model, X_t, q0, mask, tol, max_iter, damping, max_damping):
 def ik_dls(model, X_BT, seed=None, mask: str = "full", tol: float = 1e-12,
            max_iter: int = 100, damping: float = 0.1, max_damping: float = 1e8,
            path: bool = False, path_coarse: int = 16, reseed_rounds: int = 3,
-           restarts: int = 0, rng_seed: int = 0) -> IKResult:
+           restarts: int = 0, rng_seed: int = 0, roll: bool = False) -> IKResult:
     """Damped-least-squares IK of any DH arm for tool poses ``X_BT`` (batched).
 
     Parameters
@@ -180,6 +180,14 @@ def ik_dls(model, X_BT, seed=None, mask: str = "full", tol: float = 1e-12,
         configurations within the limits (drawn with ``rng_seed``, so repeatable).
     rng_seed : int
         Seed of the random restarts.
+    roll : bool
+        With ``mask="position+axis"``: then also meet the roll about the tool axis where
+        the arm can (a 5-DOF arm whose last joint turns the tool about its axis reaches
+        position, an approach vector on its reachable set and the roll): each sample
+        that met position and axis is solved again for the full pose from there, and
+        the full solution is kept where it converges. Where it does not, the
+        position + axis solution stays and its ``rot_error`` is the full rotation
+        error, so a caller sees the roll it misses.
 
     Returns
     -------
@@ -218,6 +226,8 @@ def ik_dls(model, X_BT, seed=None, mask: str = "full", tol: float = 1e-12,
     else:
         q, pos, rot, conv, iters = _solve_path(model, X, seeds[0], args, path_coarse,
                                                reseed_rounds)
+    if roll and mask == "position+axis":
+        q, pos, rot, conv, iters = _meet_roll(model, X, q, pos, rot, conv, iters, args)
     within = model.within_limits(q)
     reachable = conv | (pos <= tol)
     return IKResult(q=q, ok=conv & within, reachable=reachable,
@@ -279,3 +289,23 @@ def _solve_path(model, X, seed0, args, path_coarse, reseed_rounds):
                                                      res[2][better], res[3][better])
             iters[bad] += res[4]
     return q, pos, rot, conv, iters
+
+
+def _meet_roll(model, X, q, pos, rot, conv, iters, args):
+    """Full-pose refinement of the samples that met position and tool axis (``roll``
+    of :func:`ik_dls`); returns q, pos, rot (full rotation error where the roll is
+    not met), conv (True only where the full pose is met), iters."""
+    mask, tol = args[0], args[1]
+    q, pos, rot, conv, iters = q.copy(), pos.copy(), rot.copy(), conv.copy(), iters.copy()
+    frames = fk_frames(q, **model.dh_args())
+    _, pos_f, rot_f = _task_error(frames[:, -1] @ model.X_tool, X, "full")
+    todo = np.flatnonzero(conv & (rot_f > tol))
+    if todo.size:
+        res = _solve_batch(model, X[todo], q[todo], "full", *args[1:])
+        good = res[3]
+        sel = todo[good]
+        q[sel], pos_f[sel], rot_f[sel] = res[0][good], res[1][good], res[2][good]
+        iters[todo] += res[4]
+    met = conv & (rot_f <= tol)
+    # the roll missed: not met (the full rotation error stays visible)
+    return q, np.where(conv, pos_f, pos), np.where(conv, rot_f, rot), met, iters
