@@ -84,10 +84,9 @@ def test_urdf_rhino_example1_plans_as_the_dh_rhino(tmp_path):
         assert ru.pos_error.max() < 1e-6 and ru.rot_error.max() < 1e-6
     if ur.feasible:
         for rd, ru in zip(dh.robots, ur.robots):
-            # the same joints up to whole turns: the wrist roll at the pre-grasp is pi
-            # from the start's 0, where +pi and -pi are the same pose, equally near
-            d = np.angle(np.exp(1j * (ru.q - rd.q)))
-            np.testing.assert_allclose(d, 0.0, atol=1e-8)
+            # the same joints (the wrist roll at the pre-grasp is pi from the start's 0,
+            # where +pi and -pi are the same pose: both solvers must take the same one)
+            np.testing.assert_allclose(ru.q, rd.q, atol=1e-8)
             np.testing.assert_allclose(ru.X_BT, rd.X_BT, atol=1e-9)
     else:   # then the status has to say why
         assert any(np.any(r.status) for r in ur.robots)
