@@ -89,6 +89,7 @@ def test_huge_ratios_are_printed_short():
     p = slider_plan()
     assert value_text("JOINT_SPEED_LIMIT", 1e60, p, 0, 2) == "1e+62% of limit"
     assert value_text("TORQUE_LIMIT", 12.345, p, 0, 3) == "1.23e+03% of limit"
+    assert value_text("JOINT_ACCEL_LIMIT", 4.209, p, 0, 1) == "421% of limit"
     assert value_text("JOINT_LIMIT", np.radians(5.0), p, 0, 1) == "5 deg beyond"
 
 
