@@ -853,7 +853,8 @@ def _via_label(ph: Phase, k: int) -> str:
 
 def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: float) -> None:
     """Set UNREACHABLE, ORIENTATION_OUT_OF_REACH, JOINT_LIMIT, JOINT_SPEED_LIMIT,
-    JOINT_ACCEL_LIMIT, NEAR_SINGULAR and DISCONTINUITY for robot ``i`` with their worst values per sample."""
+    JOINT_ACCEL_LIMIT, NEAR_SINGULAR and DISCONTINUITY for robot ``i`` with their worst
+    values per sample."""
     rt = plan.robots[i]
     m = plan.workcell.robots[i].model
     # What the solver reported, and what FK of the accepted joints achieves against the

@@ -56,8 +56,8 @@ def phase_summary(plan: Plan, i: int, mask) -> dict:
 def _worst_joint(plan: Plan, i: int, bit: Status, k: int) -> int | None:
     """The joint (index) with the worst value of ``bit`` at sample ``k`` of robot ``i``:
     furthest beyond its limit (JOINT_LIMIT), with the largest ratio to its speed
-    (JOINT_SPEED_LIMIT), acceleration (JOINT_ACCEL_LIMIT) or torque (TORQUE_LIMIT) limit, or with the largest jump
-    (DISCONTINUITY); None for the other kinds."""
+    (JOINT_SPEED_LIMIT), acceleration (JOINT_ACCEL_LIMIT) or torque (TORQUE_LIMIT)
+    limit, or with the largest jump (DISCONTINUITY); None for the other kinds."""
     rt = plan.robots[i]
     m = plan.workcell.robots[i].model
     if m.n == 0:
