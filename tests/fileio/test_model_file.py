@@ -17,7 +17,7 @@ joints:
     limits: {min: -90, max: 90}
     link: {mass: 500, com: [1, 2, 3], inertia: [1, 2, 3, 0, 0, 0], radius: 2}
   - name: j2
-    dh: {a: 15}
+    dh: {a: 15, alpha: 0, d: 0, theta: 0}
     limits: {min: -120, max: 120}
     max_speed: 45
 """
@@ -85,6 +85,21 @@ def test_small_file_converted(tmp_path):
      r"arm\.yaml:12: joints\[1\]\.drive\.motor_inertia: motor_inertia must not be"),
     ("    max_speed: 45\n", "    max_speed: 45\n    drive: {gear_ratio: 0}\n",
      r"arm\.yaml:12: joints\[1\]\.drive\.gear_ratio: gear_ratio must be positive"),
+    # a zero gear ratio next to a motor torque: the gear ratio is the bad field (it was
+    # reported as motor_torque 0.0 on the motor_torque line)
+    ("    max_speed: 45\n", "    max_speed: 45\n    drive:\n      motor_torque: 0.02\n"
+     "      gear_ratio: 0\n",
+     r"/arm\.yaml:14: joints\[1\]\.drive\.gear_ratio: gear_ratio must be positive, got 0"),
+    # every DH field is required: a forgotten alpha is not 0
+    ("dh: {theta: 0, d: 10, a: 20, alpha: 90}", "dh: {theta: 0, d: 10, a: 20}",
+     r"arm\.yaml:5: joints\[0\]\.dh\.alpha: missing required field"),
+    ("dh: {a: 15, alpha: 0, d: 0, theta: 0}", "dh: {alpha: 0, d: 0, theta: 0}",
+     r"arm\.yaml:9: joints\[1\]\.dh\.a: missing required field"),
+    ("dh: {theta: 0, d: 10, a: 20, alpha: 90}", "dh:\n      a: 20\n      alpha: 90\n"
+     "      theta: 0",
+     r"arm\.yaml:5: joints\[0\]\.dh\.d: missing required field"),
+    ("dh: {a: 15, alpha: 0, d: 0, theta: 0}", "dh: {a: 15, alpha: 0, d: 0}",
+     r"arm\.yaml:9: joints\[1\]\.dh\.theta: missing required field"),
     ("joints:\n", "tool: {length: .nan}\njoints:\n",
      r"arm\.yaml:3: tool\.length: non-finite number nan"),
     ("joints:\n", "tool: {length: -2}\njoints:\n",
@@ -98,7 +113,7 @@ def test_small_file_converted(tmp_path):
      r"triangle inequality"),
     ("inertia: [1, 2, 3, 0, 0, 0]", "inertia: [1, 2, .inf, 0, 0, 0]",
      r"arm\.yaml:7: joints\[0\]\.link\.inertia: .*non-finite"),
-    ("dh: {a: 15}", "dh: {a: " + "9" * 400 + "}",
+    ("dh: {a: 15,", "dh: {a: " + "9" * 400 + ",",
      r"arm\.yaml:9: YAML error: integer of 400 characters is out of range"),
     ("name: two link", "name: \"two\\e[31mlink\"",
      r"arm\.yaml:1: name: a name must not contain control characters, got 'two\\x1b\[31mlink'"),
@@ -114,7 +129,8 @@ def test_bad_model_files(tmp_path, old, new, pattern):
 
 
 def test_yaml_syntax_error_has_line(tmp_path):
-    bad = GOOD.replace("    dh: {a: 15}\n", "    dh: {a: 15\n")
+    bad = GOOD.replace("    dh: {a: 15, alpha: 0, d: 0, theta: 0}\n",
+                       "    dh: {a: 15, alpha: 0, d: 0, theta: 0\n")
     # the flow mapping opened on line 10 runs into line 11's "limits:"
     with pytest.raises(InputError, match=r"arm\.yaml:1[01]: YAML syntax error: .*expected ','"):
         load_model(write(tmp_path, bad))
@@ -163,3 +179,36 @@ def test_shipped_models_carry_documented_limits():
     np.testing.assert_allclose(puma.tau_max, [97.6, 186.4, 89.4, 24.2, 20.1, 21.3])
     assert np.all(np.isfinite(puma.qd_max)) and np.all(np.isfinite(puma.qdd_max))
     assert "assumed" in puma.notes.lower()
+
+
+def test_time_unit_scales_speed_and_acceleration_limits(tmp_path):
+    """max_speed is per the file's time unit, max_accel per time unit squared: 45 deg/ms
+    is 45000 deg/s, 90 deg/ms^2 is 9e7 deg/s^2 (the same file in s gives 45 deg/s)."""
+    text = GOOD.replace("    max_speed: 45\n", "    max_speed: 45\n    max_accel: 90\n")
+    in_s = load_model(write(tmp_path, text, "s.yaml"))
+    in_ms = load_model(write(tmp_path, text.replace("mass: g}", "mass: g, time: ms}"),
+                             "ms.yaml"))
+    assert in_ms.units.time == "ms"
+    assert in_s.qd_max[1] == pytest.approx(np.radians(45))
+    assert in_ms.qd_max[1] == pytest.approx(np.radians(45) * 1e3)
+    assert in_ms.qdd_max[1] == pytest.approx(np.radians(90) * 1e6)
+    assert in_ms.qd_max[0] == np.inf and in_ms.qdd_max[0] == np.inf
+    # lengths, angles, masses and torques do not depend on the time unit
+    np.testing.assert_allclose(in_ms.a, in_s.a)
+    np.testing.assert_allclose(in_ms.q_max, in_s.q_max)
+    np.testing.assert_allclose(in_ms.link_inertia, in_s.link_inertia)
+
+
+def test_bad_model_file_on_the_command_line(tmp_path):
+    """`coopsim info` on a model with a missing DH field: one line, exit 2."""
+    import contextlib
+    import io
+
+    from coopsim.cli.main import EXIT_BAD_INPUT, main
+    p = write(tmp_path, GOOD.replace("a: 20, alpha: 90}", "a: 20}"))
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = main(["info", str(p)])
+    assert rc == EXIT_BAD_INPUT
+    lines = err.getvalue().strip().splitlines()
+    assert len(lines) == 1 and "arm.yaml:5" in lines[0] and "dh.alpha" in lines[0]

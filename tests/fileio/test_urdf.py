@@ -128,6 +128,22 @@ BAD = {
     "zero_axis": (ARM.replace('<axis xyz="0 1 0"/>', '<axis xyz="0 0 0"/>'), "axis is zero"),
     "not_psd": (ARM.replace('izz="0.06" ixy="0.001"', 'izz="-0.06"'), "positive semi-definite"),
     "not_robot": ('<?xml version="1.0"?>\n<model name="x"/>\n', "not <robot>"),
+    # numbers beyond the task files' bound (1e12) would overflow in the inertia moves
+    "huge_inertial_origin": (ARM.replace('<origin xyz="0.2 0 0"', '<origin xyz="1e300 0 0"'),
+                             "1e+300 out of range"),
+    "huge_joint_origin": (ARM.replace('<origin xyz="0 0 0.2"', '<origin xyz="0 0 1e200"'),
+                          "1e+200 out of range"),
+    "huge_axis": (ARM.replace('<axis xyz="0 1 0"/>', '<axis xyz="0 1e13 0"/>'),
+                  "out of range"),
+    "huge_limit": (ARM.replace('upper="2" velocity="3"', 'upper="2e15" velocity="3"'),
+                   "out of range"),
+    "huge_velocity": (ARM.replace('velocity="3"', 'velocity="1e20"'), "out of range"),
+    "huge_mass": (ARM.replace('<mass value="3"/>', '<mass value="1e13"/>'), "out of range"),
+    "huge_inertia": (ARM.replace('ixx="0.01" iyy="0.05"', 'ixx="1e250" iyy="0.05"'),
+                     "out of range"),
+    "huge_damping": (ARM.replace('<axis xyz="0 1 0"/>',
+                                 '<axis xyz="0 1 0"/><dynamics damping="1e300"/>'),
+                     "out of range"),
 }
 
 

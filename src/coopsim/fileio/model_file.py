@@ -35,10 +35,12 @@ def _finite(v):
 
 
 class DHRow(_Strict):
-    a: Number = 0.0
-    alpha: Number = 0.0
-    d: Number = 0.0
-    theta: Number = 0.0
+    # all four are required: a row that leaves one out (alpha: 90 forgotten) is a typo,
+    # not a zero
+    a: Number
+    alpha: Number
+    d: Number
+    theta: Number
     _fin = field_validator("a", "alpha", "d", "theta")(_finite)
 
 
@@ -165,6 +167,8 @@ def model_from_data(data, src: Source) -> RobotModel:
     except InputError as exc:
         raise src.error(exc.message, exc.field or "units") from None
     L, A = units.length_factor, units.angle_factor
+    # speed and acceleration limits are per the file's time unit (per time unit squared)
+    Tm = units.time_factor
     if not spec.joints:
         raise src.error("a robot needs at least one joint", "joints")
     named = [("name", spec.name)] + [(f"joints[{i}].name", j.name)
@@ -197,6 +201,16 @@ def model_from_data(data, src: Source) -> RobotModel:
                             f"({j.limits.max})", f"{p}.limits")
         cols["qmin"].append(lo)
         cols["qmax"].append(hi)
+        dr = j.drive
+        # the drive's own numbers first: motor_torque x gear_ratio below needs both
+        for nm in ("gear_ratio", "encoder_counts_per_motor_rev"):
+            if not getattr(dr, nm) > 0:
+                raise src.error(f"{nm} must be positive, got {getattr(dr, nm)}",
+                                f"{p}.drive.{nm}")
+        for nm in ("motor_inertia", "viscous_friction", "coulomb_friction"):
+            if getattr(dr, nm) < 0:
+                raise src.error(f"{nm} must not be negative, got {getattr(dr, nm)}",
+                                f"{p}.drive.{nm}")
         tq, tq_name = j.max_torque, "max_torque"
         if j.drive.motor_torque is not None:
             if j.max_torque is not None:
@@ -207,8 +221,8 @@ def model_from_data(data, src: Source) -> RobotModel:
                 raise src.error(f"motor_torque must be a positive number, got "
                                 f"{j.drive.motor_torque}", f"{p}.{tq_name}")
             tq = j.drive.motor_torque * j.drive.gear_ratio
-        for key, val, fac, nm in (("qd", j.max_speed, jf, "max_speed"),
-                                  ("qdd", j.max_accel, jf, "max_accel"),
+        for key, val, fac, nm in (("qd", j.max_speed, jf / Tm, "max_speed"),
+                                  ("qdd", j.max_accel, jf / Tm ** 2, "max_accel"),
                                   ("tau", tq, 1.0, tq_name)):
             if val is not None and not (np.isfinite(val) and val > 0):
                 raise src.error(f"{nm} must be a positive number, got {val}", f"{p}.{nm}")
@@ -227,15 +241,6 @@ def model_from_data(data, src: Source) -> RobotModel:
                                             physical=j.link.mass > 0,
                                             slack=LINK_TRIANGLE_SLACK))
         cols["r"].append(j.link.radius * L)
-        dr = j.drive
-        for nm in ("gear_ratio", "encoder_counts_per_motor_rev"):
-            if not getattr(dr, nm) > 0:
-                raise src.error(f"{nm} must be positive, got {getattr(dr, nm)}",
-                                f"{p}.drive.{nm}")
-        for nm in ("motor_inertia", "viscous_friction", "coulomb_friction"):
-            if getattr(dr, nm) < 0:
-                raise src.error(f"{nm} must not be negative, got {getattr(dr, nm)}",
-                                f"{p}.drive.{nm}")
         cols["gear"].append(dr.gear_ratio)
         cols["enc"].append(dr.encoder_counts_per_motor_rev)
         cols["jm"].append(dr.motor_inertia)

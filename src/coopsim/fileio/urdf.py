@@ -32,6 +32,7 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.fileio.units import Units
+from coopsim.fileio.yamlsrc import MAX_ABS
 from coopsim.robots.chain import chain_transforms, combine_inertials, inertial_in_frame
 from coopsim.robots.model import CHAIN, PRISMATIC, REVOLUTE, RobotModel
 
@@ -85,6 +86,12 @@ def _numbers(doc, el, attr, count, owner, default=None):
     if vals.shape != (count,) or not np.all(np.isfinite(vals)):
         raise doc.error(f"<{el.tag} {attr}=\"{raw}\">: expected {count} finite numbers", el,
                         _label(owner))
+    # the bound of task and model files: products of such numbers (inertias moved along
+    # origins, squared lengths) never overflow
+    if np.any(np.abs(vals) > MAX_ABS):
+        big = float(vals[np.argmax(np.abs(vals))])
+        raise doc.error(f"<{el.tag} {attr}=\"{raw}\">: number {big:g} out of range "
+                        f"(|x| <= {MAX_ABS:g})", el, _label(owner))
     return vals
 
 
@@ -236,6 +243,11 @@ def _check_elements(doc: _Doc):
         elif tp in ("revolute", "prismatic"):
             raise doc.error(f"a {tp} joint needs <limit lower=\"...\" upper=\"...\" "
                             f"velocity=\"...\" effort=\"...\"/>", el, _label(el))
+        dyn = el.find("dynamics")
+        if dyn is not None:
+            for k in ("damping", "friction"):
+                if dyn.get(k) is not None and _number(doc, dyn, k, el) < 0:
+                    raise doc.error(f"{k} {float(dyn.get(k)):g} is negative", dyn, _label(el))
         mim = el.find("mimic")
         if mim is not None:
             if not mim.get("joint"):
