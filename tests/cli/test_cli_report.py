@@ -179,3 +179,53 @@ def test_report_fits_80_columns_without_cutting_anything(which):
     squash = lambda s: "".join(s.split())   # noqa: E731
     for token in ("10cmbeyond", "200%oflimit", "250%oflimit", "-10cm(elbow)"):
         assert (token in squash(wide)) == (token in squash(text))
+
+
+def _check_output(name, monkeypatch, columns=None):
+    import contextlib
+
+    from coopsim.cli.main import main
+    from coopsim.fileio.examples import example_file
+    if columns is None:
+        monkeypatch.delenv("COLUMNS", raising=False)
+    else:
+        monkeypatch.setenv("COLUMNS", str(columns))
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        rc = main(["check", str(example_file(name))])
+    return rc, out.getvalue(), err.getvalue()
+
+
+def _shipped_examples():
+    from coopsim.fileio.examples import example_files
+    return [p.stem for p in example_files()]
+
+
+@pytest.mark.parametrize("name", _shipped_examples())
+def test_check_of_shipped_examples_fits_80_columns_when_piped(name, monkeypatch):
+    """`coopsim check EXAMPLE | less`: every line of the report (tables, time scaling,
+    interference, dynamics, violations) fits 80 columns."""
+    rc, out, err = _check_output(name, monkeypatch)
+    assert rc in (0, 1), err
+    lines = out.splitlines()
+    assert len(lines) > 5
+    too_long = [ln for ln in lines if len(ln) > 80]
+    assert not too_long, too_long
+    assert "…" not in out
+    assert ("Feasible:" in out) == (rc == 0) and ("Infeasible." in out) == (rc == 1)
+
+
+def test_check_fits_columns_80(monkeypatch):
+    """COLUMNS=80 (an 80-column terminal) gives the same fitting report."""
+    rc, out, err = _check_output("paper_example1", monkeypatch, columns=80)
+    assert max(len(ln) for ln in out.splitlines()) <= 80, out
+
+
+def test_wrap_line_hangs_the_continuation():
+    from coopsim.cli.report import wrap_line
+    line = "  robot1 segment 2: optimal 1.234 s from 0.500 s; bound by " + "x " * 40
+    parts = wrap_line(line, 40)
+    assert all(len(p) <= 40 for p in parts) and len(parts) > 2
+    assert parts[0].startswith("  robot1 ") and all(p.startswith("    ") for p in parts[1:])
+    assert " ".join(p.strip() for p in parts) == " ".join(line.split())
+    assert wrap_line("short", 80) == ["short"]

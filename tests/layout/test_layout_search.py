@@ -75,8 +75,9 @@ def test_infeasible_task_becomes_feasible_and_best_yaml_runs(dask_client, tmp_pa
                                "--scheduler", scheduler_of(dask_client), "-q"])
     assert rc == EXIT_OK, err
     assert sorted(p.name for p in out.iterdir()) == ["best.yaml", "results.csv", "search.png"]
-    assert "Top 9 of 9 candidates" in stdout and "Best (candidate 4" in stdout
-    assert "screened at 10 samples/s; the best 2 re-planned at the file's 20 samples/s" in stdout
+    flat = " ".join(stdout.split())   # piped: lines wrap at 80 columns
+    assert "Top 9 of 9 candidates" in flat and "Best (candidate 4" in flat
+    assert "screened at 10 samples/s; the best 2 re-planned at the file's 20 samples/s" in flat
     rows = list(csv.DictReader(open(out / "results.csv")))
     assert [float(r["robot1.base.y"]) for r in rows] == list(range(-8, 1))
     assert [r["feasible"] for r in rows].count("true") == 2
@@ -267,3 +268,53 @@ def test_samples_and_refinement(dask_client):
     again = search(SEARCH_TASK, ["robot1.base.y=-7:-2"], samples=4, seed=1, refine=1,
                    refine_evals=8, client=dask_client)
     assert_same_rows(res.rows, again.rows)
+
+
+def test_local_cluster_with_port_8787_taken_prints_no_warning(tmp_path):
+    """Another process holding the dashboard port 8787 (a running Dask cluster, Jupyter
+    proxies): the search's own local cluster starts on a free port, and stderr carries
+    no "Port 8787 is already in use" warning (distributed prints it in four lines)."""
+    import socket
+    import warnings
+    holder = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    try:
+        holder.bind(("127.0.0.1", 8787))
+        holder.listen(1)
+    except OSError:   # held by someone else already: taken all the same
+        pass
+    try:
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")   # a warning is shown even if seen before
+            rc, stdout, err = run_cli(["search", str(SEARCH_TASK), "--vary",
+                                       "robot1.base.y=-5:-4:1", "--exact", "1",
+                                       "--workers", "1", "-o", str(tmp_path / "s"), "-q",
+                                       "--no-plot"])
+    finally:
+        holder.close()
+    assert rc == EXIT_OK, err
+    assert "Best (candidate" in stdout
+    assert "8787" not in err and "warning" not in err.lower() and "Perhaps" not in err, err
+    assert err.strip() == "", err
+    # nor was one raised and passed on elsewhere
+    assert not [w for w in seen if "8787" in str(w.message)], [str(w.message) for w in seen]
+
+
+def test_cli_warnings_are_one_line(monkeypatch, tmp_path):
+    """A warning raised while a command runs is one line on stderr, not Python's
+    file:line / source / message block."""
+    import warnings
+
+    import coopsim.cli.main as cli
+
+    def noisy(args, console):
+        warnings.warn("Port 8787 is already in use.\nPerhaps you already have a cluster "
+                      "running?\nHosting the HTTP server on port 1234 instead", UserWarning)
+        return EXIT_OK
+    monkeypatch.setattr(cli, "cmd_examples", noisy)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")
+        rc, _, err = run_cli(["examples"])
+    assert rc == EXIT_OK
+    lines = err.strip().splitlines()
+    assert lines == ["coopsim: warning: Port 8787 is already in use. Perhaps you already "
+                     "have a cluster running? Hosting the HTTP server on port 1234 instead"]

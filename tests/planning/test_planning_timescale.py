@@ -277,7 +277,7 @@ def test_cli_prints_and_plots_the_binding_constraints(tmp_path, capsys):
     from coopsim.viz.plots import plot_joints
     rc = main(["run", str(FASTEST), "-o", str(tmp_path / "out"), "-q", "--no-view",
                "--no-interference"])
-    out = capsys.readouterr().out
+    out = " ".join(capsys.readouterr().out.split())   # piped: lines wrap at 80 columns
     assert rc == 0
     assert "Time scaling" in out and "cooperation path segment 1 (turned): optimal" in out
     assert "bound by robot1" in out

@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import warnings
 
 from coopsim.errors import InfeasibleError, InputError, printable
 
@@ -301,10 +302,26 @@ def main(argv=None) -> int:
     args = _parser().parse_args(argv)
     from rich.console import Console   # after parsing: --version and usage errors skip it
 
+    # the terminal's width (or COLUMNS); piped or redirected, rich's 80 columns, which
+    # the report fits (tables fold their cells, long lines wrap between words)
     console = Console()
-    if not console.is_terminal:   # piped or redirected: wide enough for the report tables
-        console = Console(width=132)
     err = Console(stderr=True)
+    # a library's warning (a dask port notice, a numpy edge case) is one line on stderr,
+    # not the file:line, source line and multi-line text Python prints by default
+    with warnings.catch_warnings():
+        warnings.showwarning = lambda message, category, *rest, **kw: err.print(
+            f"coopsim: warning: {_first_line(message)}", markup=False, highlight=False,
+            soft_wrap=True)
+        return _dispatch(args, console, err)
+
+
+def _first_line(message) -> str:
+    lines = [ln.strip() for ln in str(message).splitlines() if ln.strip()]
+    text = " ".join(lines) if lines else type(message).__name__
+    return printable(text, 300)
+
+
+def _dispatch(args, console, err) -> int:
     try:
         if args.cmd in ("run", "check"):
             return cmd_plan(args, console, write=args.cmd == "run")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import textwrap
 
 from rich import box
 from rich.console import Console
@@ -97,12 +98,30 @@ def time_scaling_lines(entries) -> list[str]:
     return lines
 
 
+def wrap_line(line: str, width: int) -> list[str]:
+    """``line`` wrapped between words to ``width`` columns, the continuation lines
+    indented two more than the line itself (so a wrapped entry still reads as one);
+    a word longer than the width (a long path) is split."""
+    if len(line) <= width:
+        return [line]
+    lead = line[:len(line) - len(line.lstrip(" "))]
+    indent = lead + "  " if len(lead) + 2 < width // 2 else lead
+    return textwrap.wrap(line, width=max(width, 20), subsequent_indent=indent,
+                         break_on_hyphens=False, break_long_words=True) or [line]
+
+
+def print_plain(console: Console, line: str) -> None:
+    """Print ``line`` (plain text, no markup) wrapped to the console's width."""
+    for part in wrap_line(line, console.width):
+        console.print(part, markup=False, highlight=False, soft_wrap=True)
+
+
 def print_time_scaling(entries, console: Console) -> None:
     if entries:
         console.print("[bold]Time scaling[/bold] (the fastest timing within every robot's "
                       "limits):", highlight=False)
         for line in time_scaling_lines(entries):
-            console.print(line, markup=False, highlight=False)
+            print_plain(console, line)
 
 
 def print_report(plan: Plan, console: Console | None = None) -> None:
@@ -149,18 +168,18 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
         errors.append(f"{r['name']} {pos_err / u.length_factor:.2g} {u.length}, "
                       f"{_ang(rot_err, u):.2g} {u.angle}")
     console.print(tb)
-    console.print("Largest pose error |FK(q) - target| over all phases: " + "; ".join(errors),
-                  markup=False, highlight=False)
+    print_plain(console, "Largest pose error |FK(q) - target| over all phases: "
+                + "; ".join(errors))
     cr = rep["constraint_residual"]
-    console.print(f"Worst residual of conditions (2) and (3) while holding the object: "
-                  f"position {cr['position'] / u.length_factor:.3g} {u.length}, "
-                  f"rotation {_ang(cr['rotation'], u):.3g} {u.angle}")
+    print_plain(console, f"Worst residual of conditions (2) and (3) while holding the "
+                f"object: position {cr['position'] / u.length_factor:.3g} {u.length}, "
+                f"rotation {_ang(cr['rotation'], u):.3g} {u.angle}")
     print_time_scaling(rep.get("time_scaling"), console)
     for key in ("interference", "dynamics"):
         res = getattr(plan, key, None)
         if res is not None and hasattr(res, "summary_lines"):
             for line in res.summary_lines(u):
-                console.print(line, markup=False, highlight=False)
+                print_plain(console, line)
     v = rep["violations"]
     if not v:
         console.print("[bold green]Feasible:[/bold green] no status bit set for any robot "
@@ -175,9 +194,8 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
         j = row.get("worst_joint")
         joint = "" if j is None else f"joint {plan.workcell.robots[i].model.joint_names[j]}  "
         worst_at = "" if row["worst_time"] is None else f" at {row['worst_time']:.3f} s"
-        console.print(f"  {row['robot']}  {row['status']}  {joint}first at "
-                      f"{row['first_time']:.3f} s ({row['first_phase']}), {row['count']} "
-                      f"samples; worst "
-                      f"{value_text(row['status'], row['worst_value'], plan, i, j)}{worst_at}",
-                      markup=False, highlight=False)
+        print_plain(console, f"  {row['robot']}  {row['status']}  {joint}first at "
+                    f"{row['first_time']:.3f} s ({row['first_phase']}), {row['count']} "
+                    f"samples; worst "
+                    f"{value_text(row['status'], row['worst_value'], plan, i, j)}{worst_at}")
     console.print("[bold red]Infeasible.[/bold red]")

@@ -107,8 +107,12 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     n = workers or os.cpu_count() or 1
     if n < 1:
         raise InputError(f"--workers must be at least 1, got {n}")
+    # no dashboard; the scheduler still serves its health and metrics routes over HTTP,
+    # which distributed puts on port 8787 unless told otherwise (and warns, in four
+    # lines, when another cluster holds that port): a free port instead
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address=None, silence_logs=logging.ERROR)
+                           dashboard_address=None, silence_logs=logging.ERROR,
+                           scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
     client = Client(cluster)
     try:
         yield client
