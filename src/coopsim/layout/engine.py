@@ -118,9 +118,13 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     if threading.current_thread() is threading.main_thread():
         restore = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
+        # no dashboard; the scheduler still serves its health and metrics routes over
+        # HTTP, which distributed puts on port 8787 unless told otherwise (and warns, in
+        # four lines, when another cluster holds that port): a free port instead
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                                host="127.0.0.1", dashboard_address=None,
-                               silence_logs=logging.ERROR)
+                               silence_logs=logging.ERROR,
+                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
     finally:
         if restore is not None:
             signal.signal(signal.SIGINT, restore)
