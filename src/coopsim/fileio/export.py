@@ -328,7 +328,8 @@ def _limit_column(joints, key) -> np.ndarray:
     return np.array([np.inf if j.get(key) is None else j[key] for j in joints], dtype=float)
 
 
-def _finite_or_none(v):
+def _limit_or_none(v):
+    """A joint limit as JSON: a float, or None where there is no limit (inf)."""
     return float(v) if np.isfinite(v) else None
 
 
@@ -360,8 +361,8 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
             "q_home": (rp.q_home * pf).tolist(), "q_start": (rp.q_start * pf).tolist(),
             "joints": [{"name": nm, "type": tp, "a": a / L, "alpha": al, "d": d / L,
                         "theta": th, "q_min": lo, "q_max": hi,
-                        "qd_max": _finite_or_none(v), "qdd_max": _finite_or_none(acc),
-                        "tau_max": _finite_or_none(tq), "link_radius": r / L}
+                        "qd_max": _limit_or_none(v), "qdd_max": _limit_or_none(acc),
+                        "tau_max": _limit_or_none(tq), "link_radius": r / L}
                        for nm, tp, a, al, d, th, lo, hi, v, acc, tq, r in zip(
                            m.joint_names, m.joint_types, m.a, m.alpha, m.d, m.theta,
                            m.q_min * pf, m.q_max * pf, m.qd_max * pf, m.qdd_max * pf,
