@@ -262,7 +262,7 @@ def test_plan_json_prismatic_joint_values_are_in_the_file_length_unit():
     j3 = wr["joints"][2]
     assert j3["type"] == "prismatic"
     assert (j3["q_min"], j3["q_max"]) == pytest.approx((0.0, 50.0))    # 0.5 m = 50 cm
-    assert j3["qd_max"] == pytest.approx(25.0)                          # 0.25 m/s, cm/s
+    assert j3["qd_max"] == pytest.approx(0.25)             # the rate limits SI: 0.25 m/s
     assert wr["q_home"][2] == pytest.approx(20.0) and wr["q_start"][2] == pytest.approx(10.0)
     q3 = np.array(rd["q"])[:, 2]
     np.testing.assert_allclose(q3, 10.0 + 20.0 * p.t, rtol=1e-12)      # 0.1 + 0.2 t m
@@ -459,7 +459,7 @@ def test_plan_json_v2_is_compact_exact_for_positions_and_keeps_collision_links(t
     v2, v1 = plan_to_json(plan), plan_to_json(plan, version=1)
     assert len(v1) > 2.5 * len(v2)
     d = json.loads(v2)
-    assert d["version"] == 2 and "tool_position" not in d["robots"][0]
+    assert d["version"] == 3 and "tool_position" not in d["robots"][0]   # v2 arrays, SI limits
     q = d["robots"][0]["q"]
     assert q["dtype"] == "<f8" and q["shape"] == list(plan.robots[0].q.shape)
     raw = base64.b64decode(q["base64"])                 # independent decoding

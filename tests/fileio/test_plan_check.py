@@ -123,7 +123,7 @@ def test_special_files_are_refused(tmp_path):
         load_plan_json("/dev/zero")
 
 
-@pytest.mark.parametrize("version", [1, 2])
+@pytest.mark.parametrize("version", [1, 2, 3])
 def test_the_written_plan_still_views(tmp_path, small_plan, version):
     plan_text = plan_to_json(small_plan, version=version)
     rc, err, _ = view(tmp_path, plan_text)

@@ -358,9 +358,17 @@ def test_models_without_limits_name_the_time_scaling_field(tmp_path):
     assert np.all(np.isinf(load_model(tmp_path / "arm.yaml").tau_max))
     f = tmp_path / "t.yaml"
     f.write_text(FASTEST.read_text().replace("model: rhino_xr3", "model: arm.yaml"))
-    with pytest.raises(InputError, match=r"t\.yaml:\d+: phases\[0\]\.home\.time_scaling: no "
-                                         r"finite speed, acceleration or torque limit"):
-        plan_task(load_task(f), interference=False)
+    # refused when loaded: the time scaling needs every joint's acceleration limit
+    with pytest.raises(InputError, match=r"t\.yaml:\d+: phases\[0\]\.home\.time_scaling: "
+                                         r"time_scaling needs an acceleration limit for every "
+                                         r"joint, and robot 'robot1'"):
+        load_task(f)
+    # the solvers themselves name the field when nothing bounds a path
+    p = _one_joint(1.0, np.inf, np.inf)
+    for solver in (fit, optimal):
+        with pytest.raises(InputError, match=r"^time_scaling: no finite speed, acceleration "
+                                             r"or torque limit"):
+            solver(p)
 
 
 def test_leader_follower_path_is_timed_too():

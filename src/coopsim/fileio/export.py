@@ -2,8 +2,11 @@
 
 Lengths are written in the task file's declared length unit, joint values in radians
 (revolute) or that length unit (prismatic), everywhere in ``trajectory.csv`` and
-``plan.json`` except ``plan.json``'s ``report`` block and torques, which are SI (m, rad,
-s, kg, N, N m); ``plan.json`` states this in its ``units``. ``joints.npz`` is SI
+``plan.json`` except ``plan.json``'s ``report`` block, torques and the joints' rate and
+torque limits (``qd_max``, ``qdd_max``, ``tau_max``), which are SI (m, rad, s, kg, N,
+N m); ``plan.json`` states this in its ``units``. (Versions 1 and 2 of ``plan.json``
+gave a prismatic joint's ``qd_max`` / ``qdd_max`` in the file's length unit; they are
+still read so.) ``joints.npz`` is SI
 throughout and says so in its ``units`` entry.
 Every file is written completely or not at all: to a temporary file in the same
 folder, then renamed over the target (:func:`atomic_write`); a set of files is first
@@ -29,7 +32,15 @@ from coopsim.planning.status import Status
 from coopsim.spatial import quaternions_from_matrices
 
 FORMAT = "coopsim.plan"
-FORMAT_VERSION = 2
+#: Version 3: as version 2 (base64 arrays), but the joints' ``qd_max`` / ``qdd_max`` are
+#: SI (m/s, m/s^2 for a prismatic joint) like ``tau_max``; versions 1 and 2 wrote them in
+#: the file's length unit for a prismatic joint (and are read so).
+FORMAT_VERSION = 3
+#: First version whose joint rate limits are SI.
+SI_LIMITS_VERSION = 3
+#: The ``units.joint_limits`` entry of plan.json (version 3).
+LIMIT_UNITS = ("SI: qd_max rad/s (revolute) or m/s (prismatic), qdd_max rad/s^2 or m/s^2, "
+               "tau_max N m or N; q_min, q_max as q")
 #: Units of ``plan.json``'s ``report`` block (:func:`coopsim.planning.report.build_report`).
 REPORT_UNITS = "SI: m, rad, s, kg, N, N m"
 #: Units of the joint torques ``tau`` (plan.json and joints.npz).
@@ -333,11 +344,20 @@ def _limit_or_none(v):
     return float(v) if np.isfinite(v) else None
 
 
-def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
-    """Everything of the plan as JSON-able data (lengths in the file's unit, angles rad).
+def plan_to_dict(plan: Plan, compact: bool = False, version: int | None = None) -> dict:
+    """Everything of the plan as JSON-able data (lengths in the file's unit, angles rad,
+    joint rate and torque limits SI).
 
     ``compact``: the per-sample arrays as :class:`coopsim.fileio.planjson.Deferred`
-    (written base64-encoded by :func:`write_plan_json`, version 2) instead of lists."""
+    (written base64-encoded by :func:`write_plan_json`, version 2 and later) instead of
+    lists (version 1). ``version``: the format version written (default: 1 for lists,
+    :data:`FORMAT_VERSION` when compact); before :data:`SI_LIMITS_VERSION` a prismatic
+    joint's ``qd_max`` / ``qdd_max`` are in the file's length unit, as those versions
+    wrote them."""
+    if version is None:
+        version = FORMAT_VERSION if compact else 1
+    if (version == 1) == compact or version not in (1, 2, FORMAT_VERSION):
+        raise ValueError(f"cannot write plan.json version {version} with compact={compact}")
     from coopsim.fileio.planjson import Deferred
 
     def arr(a, dtype):
@@ -354,6 +374,7 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
     for rp in wc.robots:
         m = rp.model
         pf = _joint_factor(m, L)    # SI joint value -> file unit
+        lf = 1.0 if version >= SI_LIMITS_VERSION else pf    # rate limits: SI (version 3)
         robots_wc.append({
             "name": rp.name, "model": m.name, "model_source": public_source(m.source),
             "color": rp.color,
@@ -365,7 +386,7 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
                         "tau_max": _limit_or_none(tq), "link_radius": r / L}
                        for nm, tp, a, al, d, th, lo, hi, v, acc, tq, r in zip(
                            m.joint_names, m.joint_types, m.a, m.alpha, m.d, m.theta,
-                           m.q_min * pf, m.q_max * pf, m.qd_max * pf, m.qdd_max * pf,
+                           m.q_min * pf, m.q_max * pf, m.qd_max * lf, m.qdd_max * lf,
                            m.tau_max, m.link_radius)],
             "convention": m.convention, "X_base": _mat(m.X_base, L).tolist(),
             "X_tool": _mat(m.X_tool, L).tolist(),
@@ -381,14 +402,19 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
         obj["mesh"] = _mesh_dict(o.mesh, L)
     rate = "<f4" if compact else "<f8"
     d = {
-        "format": FORMAT, "version": FORMAT_VERSION if compact else 1, "task": plan.task_name,
+        "format": FORMAT, "version": version, "task": plan.task_name,
         "units": {"length": u.length, "angle": "rad", "time": "s", "mass": "kg",
                   "inertia": "kg m^2", "declared": u.as_dict(),
                   "joint": f"rad (revolute) or {u.length} (prismatic)",
                   "tau": TAU_UNITS, "report": REPORT_UNITS,
-                  "note": f"lengths in {u.length}, joint values (q, qd, qdd, limits, home, "
-                          f"start) in rad or {u.length}, angles in rad; except 'report' "
-                          "and 'tau', which are SI"},
+                  **({"joint_limits": LIMIT_UNITS} if version >= SI_LIMITS_VERSION else {}),
+                  "note": (f"lengths in {u.length}, joint values (q, qd, qdd, q_min, q_max, "
+                           f"home, start) in rad or {u.length}, angles in rad; except "
+                           "'report', 'tau' and the joint limits qd_max, qdd_max, tau_max, "
+                           "which are SI" if version >= SI_LIMITS_VERSION else
+                           f"lengths in {u.length}, joint values (q, qd, qdd, limits, home, "
+                           f"start) in rad or {u.length}, angles in rad; except 'report' "
+                           "and 'tau', which are SI")},
         "workcell": {"name": wc.name, "source": public_source(wc.source), "robots": robots_wc,
                      "object": obj,
                      "floor_z": None if wc.floor_z is None else wc.floor_z / L,
@@ -439,26 +465,28 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
     return d
 
 
-def write_plan_json(plan: Plan, fh) -> None:
-    """Write ``plan.json`` (version 2: per-sample arrays base64-encoded, see
-    :mod:`coopsim.fileio.planjson`) to the text stream ``fh``, the arrays block by block.
-    Strict JSON: a non-finite number outside the arrays (e.g. the speed limit of a joint
-    that has none, ``inf``) is written as ``null``."""
+def write_plan_json(plan: Plan, fh, version: int = FORMAT_VERSION) -> None:
+    """Write ``plan.json`` (version 3: per-sample arrays base64-encoded, see
+    :mod:`coopsim.fileio.planjson`; joint rate limits SI) to the text stream ``fh``, the
+    arrays block by block. Strict JSON: a non-finite number outside the arrays (e.g. the
+    speed limit of a joint that has none, ``inf``) is written as ``null``. ``version=2``
+    writes the older form (a prismatic joint's rate limits in the file's length unit)."""
     from coopsim.fileio.planjson import write_json_with_arrays
     # inf / NaN outside the arrays (limits, report) -> null; the arrays are not walked
-    d = _finite_or_none(plan_to_dict(plan, compact=True))
+    d = _finite_or_none(plan_to_dict(plan, compact=True, version=version))
     write_json_with_arrays(d, fh, default=_json_default)
 
 
 def plan_to_json(plan: Plan, version: int = FORMAT_VERSION) -> str:
-    """``plan.json`` text (see :func:`write_plan_json`); ``version=1`` writes the older
-    form with every array as JSON lists (about three times larger), which
-    :func:`load_plan_json` reads as well."""
+    """``plan.json`` text (see :func:`write_plan_json`); ``version=1`` writes the oldest
+    form with every array as JSON lists (about three times larger), ``version=2`` base64
+    arrays with a prismatic joint's rate limits in the file's length unit; both are what
+    older coopsim versions wrote, and :func:`load_plan_json` reads them as well."""
     if version == 1:
         d = _finite_or_none(plan_to_dict(plan, compact=False))
         return json.dumps(d, separators=(",", ":"), allow_nan=False, default=_json_default)
     buf = io.StringIO()
-    write_plan_json(plan, buf)
+    write_plan_json(plan, buf, version)
     return buf.getvalue()
 
 
@@ -587,6 +615,7 @@ def load_plan_json(path) -> Plan:
     try:
         u = Units.from_mapping(d["units"]["declared"], "units.declared", str(path))
         L = u.length_factor
+        si_limits = d["version"] >= SI_LIMITS_VERSION
 
         def mat(X):
             X = np.array(X, dtype=float)
@@ -601,12 +630,14 @@ def load_plan_json(path) -> Plan:
             f = lambda k: np.array([j[k] for j in js], dtype=float)  # noqa: E731
             # joint values are in rad (revolute) or the file's length unit (prismatic)
             pf = np.where([j["type"] == "revolute" for j in js], 1.0, L)
+            # rate limits: SI from version 3 on, before as the joint values
+            lf = 1.0 if si_limits else pf
             model = RobotModel(
                 name=r["model"], joint_names=tuple(j["name"] for j in js),
                 joint_types=tuple(j["type"] for j in js), a=f("a") * L, alpha=f("alpha"),
                 d=f("d") * L, theta=f("theta"), q_min=f("q_min") * pf, q_max=f("q_max") * pf,
-                qd_max=_limit_column(js, "qd_max") * pf,
-                qdd_max=_limit_column(js, "qdd_max") * pf,
+                qd_max=_limit_column(js, "qd_max") * lf,
+                qdd_max=_limit_column(js, "qdd_max") * lf,
                 tau_max=_limit_column(js, "tau_max"), link_mass=np.zeros(n), link_com=np.zeros((n, 3)),
                 link_inertia=np.zeros((n, 3, 3)), link_radius=f("link_radius") * L,
                 gear_ratio=np.ones(n), encoder_counts=np.ones(n), motor_inertia=np.zeros(n),

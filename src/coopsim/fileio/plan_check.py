@@ -209,9 +209,9 @@ def check_plan_data(d) -> None:
     if d.get("format") != FORMAT:
         raise _Bad(f"not a coopsim plan (expected format {FORMAT!r})", "format")
     version = d.get("version")
-    if version not in (1, FORMAT_VERSION) or isinstance(version, bool):
+    if version not in range(1, FORMAT_VERSION + 1) or isinstance(version, bool):
         raise _Bad(f"unsupported version {printable(repr(version), 40)} (this coopsim reads "
-                   f"versions 1 and {FORMAT_VERSION})", "version")
+                   f"versions 1 to {FORMAT_VERSION})", "version")
     units = _dict(_key(d, "units", ""), "units")
     _dict(_key(units, "declared", "units"), "units.declared")
     wc = _dict(_key(d, "workcell", ""), "workcell")
@@ -234,7 +234,8 @@ def check_plan_data(d) -> None:
                 _num(jt, key, jp)
             if _num(jt, "q_min", jp) >= _num(jt, "q_max", jp):
                 raise _Bad("q_min must be below q_max", _j(jp, "q_min"))
-            _num(jt, "qd_max", jp, optional=True, positive=True)
+            for key in ("qd_max", "qdd_max", "tau_max"):
+                _num(jt, key, jp, optional=True, positive=True)
             _num(jt, "link_radius", jp, nonneg=True)
         n = len(js)
         joints_n.append(n)

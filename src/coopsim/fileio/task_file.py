@@ -46,6 +46,9 @@ class RobotEntry(_S):
     home: list[Number]
     start: list[Number] | None = None
     color: str | None = None
+    # acceleration limits replacing the model's (a URDF has none): one for every joint,
+    # or one per joint (null: the model's)
+    max_accel: Number | list[Number | None] | None = None
 
 
 class ObjectEntry(_S):
@@ -354,6 +357,53 @@ def _joint_vector(value, model, units, src, path) -> np.ndarray:
     return v * fac
 
 
+def _with_max_accel(model, value, units: Units, src: Source, path: str):
+    """``model`` with the acceleration limits of a robot entry's ``max_accel``: one number
+    for every joint or one per joint (``null``: the model's own), in the file's angle
+    (length, for a prismatic joint) unit per time unit squared."""
+    import dataclasses
+    vals = value if isinstance(value, list) else [value] * model.n
+    if isinstance(value, list) and len(value) != model.n:
+        raise src.error(f"expected one number or {model.n} values (the model "
+                        f"{model.name!r} has {model.n} joints), got {len(value)} values", path)
+    fac = (np.where(model.is_revolute, units.angle_factor, units.length_factor)
+           / units.time_factor ** 2)
+    qdd = np.array(model.qdd_max, dtype=float)
+    for k, v in enumerate(vals):
+        if v is not None:
+            qp = join(path, k) if isinstance(value, list) else path
+            qdd[k] = _finite(v, src, qp, positive=True) * fac[k]
+    return dataclasses.replace(model, qdd_max=qdd,
+                               extras={k: v for k, v in model.extras.items() if k != "_cache"})
+
+
+def _check_accel_limits(phases: list[Phase], wc: Workcell, src: Source, wpath: str,
+                        wsrc: Source) -> None:
+    """``time_scaling`` needs every joint's acceleration limit: without one the time
+    scaling would let a joint's speed jump (and the plan would show DISCONTINUITY). One
+    line naming the robot, its joints without ``max_accel`` and how to give them."""
+    scaled = [(i, key) for i, ph in enumerate(phases)
+              for key in ("time_scaling", "approach_time_scaling") if getattr(ph, key, None)]
+    if not scaled:
+        return
+    i, key = scaled[0]
+    u = wc.units
+    for k, rp in enumerate(wc.robots):
+        m = rp.model
+        missing = [nm for nm, a in zip(m.joint_names, m.qdd_max) if not np.isfinite(a)]
+        if not missing:
+            continue
+        entry = join(join(wpath, "robots"), k) if wpath else f"robots[{k}]"
+        where = "" if wsrc is src else f" of {Path(wsrc.name).name}"
+        urdf = " (a URDF gives no acceleration limits)" if m.is_chain else ""
+        raise src.error(
+            f"{key} needs an acceleration limit for every joint, and robot {rp.name!r} "
+            f"(model {m.name!r}) has none for {', '.join(missing)}{urdf}: give max_accel in "
+            f"{entry}{where} (one value for every joint, or a list, in {u.angle}/{u.time}^2; "
+            f"{u.length}/{u.time}^2 for a prismatic joint), or in the model file",
+            join(join("phases", i), join(phases[i].kind, key)))
+
+
 def model_key(model: str, base_link=None, tip_link=None, package_dirs=None) -> tuple:
     """What identifies a robot entry's model: the model as written, the URDF chain's
     ends and package folders (see :func:`workcell_from_data`'s ``models``)."""
@@ -412,6 +462,8 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
                     raise src.error(f"ik: {model.ik_solver}: the model {model.name!r} does "
                                     f"not have that structure (use auto or numeric)",
                                     join(p, "ik"))
+        if r.max_accel is not None:
+            model = _with_max_accel(model, r.max_accel, units, src, join(p, "max_accel"))
         X_RB = _frame(r.base, units, src, join(p, "base"))
         X_PT = _frame(r.grasp, units, src, join(p, "grasp"))
         q_home = _joint_vector(r.home, model, units, src, join(p, "home"))
@@ -735,6 +787,7 @@ def task_from_data(data, src: Source, models: dict | None = None,
     if "cooperation" not in kinds:
         raise src.error("a task needs a cooperation phase", "phases")
     _check_sample_count(phases, path_duration, rate, src)
+    _check_accel_limits(phases, wc, src, wpath, wsrc)
     fr = {}
     for key in ("speed_fraction", "torque_fraction"):
         val = getattr(t, key)

@@ -73,6 +73,9 @@ JUMP_TOL = 1e-3
 #: joint paths are smoother, get a quarter, and straight joint moves (constant derivatives:
 #: nothing happens between gridpoints) :data:`JOINT_GRID`.
 SCALING_GRID = 2000
+#: A joint whose path derivatives stay below this (rad or m per unit of the path
+#: parameter) does not move in a time-scaled motion (its limits do not matter).
+MOVE_TOL = 1e-6
 JOINT_GRID = 200
 #: The time scaling's torque coefficients are computed on every COEFF_STEP-th gridpoint.
 COEFF_STEP = 4
@@ -361,6 +364,17 @@ class _Planner:
         for j, i in enumerate(robots):
             rp = self.wc.robots[i]
             v, a, t = self._limits(i)
+            # a joint that moves without an acceleration limit would get speed jumps (the
+            # task loader refuses such tasks; this guards plans built in code)
+            moving = (np.abs(dq[j]).max(axis=0) > MOVE_TOL) | (np.abs(ddq[j]).max(axis=0)
+                                                                > MOVE_TOL)
+            free = moving & ~np.isfinite(a)
+            if np.any(free):
+                raise InputError(
+                    f"time_scaling needs an acceleration limit for every joint that moves, "
+                    f"and robot {rp.name!r} has none for "
+                    f"{', '.join(np.asarray(rp.model.joint_names)[free])}: give max_accel in "
+                    "the model or in the robot's entry of the task file", "time_scaling")
             parts.append(timescale.PathProblem(
                 s, dq[j], ddq[j], v, a, t, (rp.name,) * rp.model.n, rp.model.joint_names,
                 A[j], B[j], C[j], V[j]))
