@@ -126,7 +126,8 @@ EXTRA_KEYS = ["name", "duration", "timing", "T1", "T2", "Tf", "rate", "units", "
               "max_speed", "max_torque", "drive", "gear_ratio", "tool", "base", "grasp",
               "home", "start", "color", "convention", "rotation", "quaternion", "euler",
               "axis_angle", "position", "shape", "size", "bogus", "<<", "release",
-              "retreat", "return", "single", "cooperation", "vias", "workcell"]
+              "retreat", "return", "single", "cooperation", "vias", "workcell",
+              "max_accel", "orthonormalize", "time_scaling"]
 SNIPPETS = [
     "x: &a [*a]", "x: *undefined", "<<: {rate: 5}", "? [a]: 1", "? {a: 1}: 2",
     "x: !!set {a, b}", "x: !!binary 'AAAA'", "x: !!float abc", "x: !!int 0x",

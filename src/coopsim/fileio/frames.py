@@ -10,6 +10,13 @@ Accepted forms (lengths in the file's length unit, angles in its angle unit):
   ``axis_angle: [ax, ay, az, angle]``, ``quaternion: [x, y, z, w]``,
   ``rotation: [[3x3]]``
 - the string ``identity``
+
+A rotation matrix must be orthonormal to 1e-6 (``max |R^T R - I|``). Rotations written to
+few digits (``0.7071``) are off by about 1e-4: a task file's ``orthonormalize: true``
+replaces such a matrix by the nearest rotation (:func:`nearest_rotation`, through the
+SVD) with a warning naming the file, the line and the deviation, up to
+:data:`MAX_REPAIR`; without it the error says how far off the matrix is and names the
+option.
 """
 
 from __future__ import annotations
@@ -24,6 +31,50 @@ from coopsim.spatial import (DEFAULT_EULER, check_finite, check_rotation, check_
                              matrices_from_quaternions, transforms_from)
 
 _FRAME_KEYS = {"position", "euler", "convention", "axis_angle", "quaternion", "rotation"}
+#: Largest deviation ``max |R^T R - I|`` that ``orthonormalize`` repairs: a rotation written
+#: to 3 digits is within about 1e-3; a matrix further off is a mistake, not rounding.
+MAX_REPAIR = 1e-2
+
+
+class FrameWarning(UserWarning):
+    """A frame of a file was changed on load (re-orthonormalised)."""
+
+
+def orthonormality_error(R) -> float:
+    """``max |R^T R - I|`` of one 3x3 matrix."""
+    R = np.asarray(R, dtype=float)
+    return float(np.abs(R.T @ R - np.eye(3)).max())
+
+
+def nearest_rotation(R) -> np.ndarray:
+    """The rotation nearest to ``R`` (3x3) in the Frobenius norm: ``U V^T`` of its SVD
+    ``R = U S V^T`` (for ``det R > 0``)."""
+    U, _, Vt = np.linalg.svd(np.asarray(R, dtype=float))
+    return U @ Vt
+
+
+def _orthonormal(R, orthonormalize, repaired) -> np.ndarray:
+    """``R`` as read, or repaired (``orthonormalize`` True) when it is a little off; a
+    matrix off by more than the tolerance is an error (with how to repair it when the
+    caller offers the option: ``orthonormalize`` False, not None)."""
+    from coopsim.spatial._checks import ORTHONORMAL_TOL
+    err = orthonormality_error(R)
+    if err <= ORTHONORMAL_TOL or orthonormalize is None:
+        return R
+    det = float(np.linalg.det(R))
+    if det < 0:
+        raise InputError(f"determinant {det:.3f}: a reflection, not a rotation")
+    if not orthonormalize:
+        raise InputError(f"not orthonormal: |R^T R - I| = {err:.3g} (tolerance "
+                         f"{ORTHONORMAL_TOL:g}): write the rotation to more digits, or set "
+                         f"orthonormalize: true in the task file to use the nearest rotation "
+                         f"(up to {MAX_REPAIR:g})")
+    if err > MAX_REPAIR:
+        raise InputError(f"not orthonormal: |R^T R - I| = {err:.3g}, too far from a rotation "
+                         f"for orthonormalize (at most {MAX_REPAIR:g}): a mistyped entry?")
+    if repaired is not None:
+        repaired(err)
+    return nearest_rotation(R)
 
 
 def _checked(value):
@@ -62,8 +113,14 @@ def _numbers(value, shape, what: str) -> np.ndarray:
     return check_finite(arr)
 
 
-def frame_from_value(value, units: Units) -> np.ndarray:
+def frame_from_value(value, units: Units, orthonormalize: bool | None = None,
+                     repaired=None) -> np.ndarray:
     """Parse one frame; return a validated ``(4, 4)`` transform in SI units.
+
+    ``orthonormalize``: a rotation matrix (the ``rotation`` form or a matrix frame) a
+    little off orthonormal (up to :data:`MAX_REPAIR`) is replaced by the nearest rotation,
+    and ``repaired(deviation)`` called; ``False``: such a matrix is an error that names
+    the option; ``None`` (model files): an error without it.
 
     Raises :class:`InputError` whose field is relative to the frame (``.position``...).
     """
@@ -104,7 +161,8 @@ def frame_from_value(value, units: Units) -> np.ndarray:
             elif given[0] == "quaternion":
                 R = matrices_from_quaternions(_numbers(value["quaternion"], (4,), "quaternion"))
             else:
-                R = check_rotation(_numbers(value["rotation"], (3, 3), "rotation"))
+                R = check_rotation(_orthonormal(_numbers(value["rotation"], (3, 3), "rotation"),
+                                                orthonormalize, repaired))
         except InputError as exc:
             if exc.field == "convention":
                 raise
@@ -124,6 +182,7 @@ def frame_from_value(value, units: Units) -> np.ndarray:
     check_finite(arr)
     arr = arr.copy()
     arr[:3, 3] *= L
+    arr[:3, :3] = _orthonormal(arr[:3, :3], orthonormalize, repaired)
     return check_transform(arr)
 
 

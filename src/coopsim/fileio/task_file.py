@@ -11,11 +11,12 @@ from __future__ import annotations
 
 import math
 import re
+from contextvars import ContextVar
 from pathlib import Path
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError
 
 from coopsim.errors import InputError
 from coopsim.fileio.frames import frame_from_value
@@ -27,7 +28,7 @@ from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task, Vi
 from coopsim.planning.task import MAX_SAMPLES as _MAX_SAMPLES
 from coopsim.planning.workcell import Obstacle, ObjectSpec, RobotPlacement, Workcell
 from coopsim.spatial import matrices_from_axis_angle
-from coopsim.trajectory.path import CartesianPath, ViaPoint
+from coopsim.trajectory.path import MAX_TURN, CartesianPath, ViaPoint
 from coopsim.trajectory.timelaw import Timing
 
 class _S(BaseModel):
@@ -123,6 +124,7 @@ class TaskEntry(_S):
     speed_fraction: Number | None = None
     torque_fraction: Number | None = None
     manipulability_min: Number = 1e-4
+    orthonormalize: StrictBool = False     # rotation matrices a little off: the nearest rotation
     workcell: object
     phases: list[dict]
 
@@ -150,13 +152,17 @@ _PHASE_KEYS = {
     "home": {"duration", "timing", "accel_fraction", "time_scaling"},
     "single": {"duration", "timing", "accel_fraction", "approach", "approach_duration",
                "approach_timing", "time_scaling", "approach_time_scaling"},
-    "cooperation": {"vias", "mode", "rotation", "convention", "blend_time", "time_scaling"},
+    "cooperation": {"vias", "mode", "rotation", "convention", "blend_time", "time_scaling",
+                    "blend_radius"},
     "release": {"duration"},
     "retreat": {"distance", "duration", "timing", "accel_fraction", "time_scaling"},
     "return": {"duration", "timing", "accel_fraction", "time_scaling"},
 }
 #: Values of ``time_scaling`` (see coopsim.planning.timescale).
 TIME_SCALING = ("fit", "optimal")
+#: A relative ``rotate`` of this angle (rad) or more keeps its angle and direction (the
+#: path turns as written; below it, the shortest rotation is the same turn).
+HALF_TURN = math.pi - 1e-9
 #: Speed fraction of the automatic joint-move timing when the file gives none.
 DEFAULT_SPEED_FRACTION = 0.5
 
@@ -198,11 +204,22 @@ def _vector(value, n, src, path, what="values") -> np.ndarray:
     return np.array([_finite(v, src, join(path, i)) for i, v in enumerate(value)])
 
 
+#: The task file's ``orthonormalize`` while it is read (frames of its workcell file too).
+_ORTHONORMALIZE: ContextVar[bool] = ContextVar("orthonormalize", default=False)
+
+
 def _frame(value, units: Units, src: Source, path: str, required=True) -> np.ndarray:
     if value is None and required:
         raise src.error("missing required field", path)
+
+    def repaired(err):
+        import warnings
+        from coopsim.fileio.frames import FrameWarning
+        warnings.warn(f"{src.name}:{src.line(path)}: {path}: rotation not orthonormal "
+                      f"(|R^T R - I| = {err:.2g}): replaced by the nearest rotation "
+                      "(orthonormalize: true)", FrameWarning, stacklevel=2)
     try:
-        return frame_from_value(value, units)
+        return frame_from_value(value, units, _ORTHONORMALIZE.get(), repaired)
     except InputError as exc:
         raise src.wrap(exc, path) from None
 
@@ -541,11 +558,13 @@ def _via(entry, prev_X, units, src, path, scaled: str | None = None) -> ViaSpec:
         raise src.error("give either pose or translate/rotate, not both", path)
     if v.pose is not None:
         X = _frame(v.pose, units, src, join(path, "pose"))
+        turn = None
     else:
         if v.translate is None and v.rotate is None:
             raise src.error("missing pose (or translate/rotate relative to the previous point)",
                             path)
         X = prev_X.copy()
+        turn = None
         if v.rotate is not None:
             rp = join(path, "rotate")
             if set(v.rotate) - {"axis", "angle"} or "axis" not in v.rotate or "angle" not in v.rotate:
@@ -555,8 +574,13 @@ def _via(entry, prev_X, units, src, path, scaled: str | None = None) -> ViaSpec:
             if n < 1e-12:
                 raise src.error("rotation axis must not be zero", join(rp, "axis"))
             ang = _finite(v.rotate["angle"], src, join(rp, "angle")) * units.angle_factor
+            if abs(ang) > MAX_TURN * (1 + 1e-12):
+                raise src.error(f"angle {v.rotate['angle']:g} {units.angle} is more than ten "
+                                "full turns", join(rp, "angle"))
             # rotate about an axis through the frame's origin, axis given in the reference
             X[:3, :3] = matrices_from_axis_angle(axis / n * ang) @ X[:3, :3]
+            if abs(ang) >= HALF_TURN:   # the path turns as written, not the short way
+                turn = axis / n * ang
         if v.translate is not None:
             X[:3, 3] += _vector(v.translate, 3, src, join(path, "translate")) * units.length_factor
     tim = None
@@ -567,7 +591,7 @@ def _via(entry, prev_X, units, src, path, scaled: str | None = None) -> ViaSpec:
                 raise src.error(f"{key} and time_scaling both time this segment "
                                 f"({join(path, key)} and {scaled}): give one of them "
                                 "(time_scaling times every segment)", join(path, key))
-        return ViaSpec(X, None, name=v.name)
+        return ViaSpec(X, None, name=v.name, turn=turn)
     if v.timing is not None and v.duration is not None:
         raise src.error("give either duration or timing, not both", path)
     if v.duration is not None:
@@ -607,7 +631,7 @@ def _via(entry, prev_X, units, src, path, scaled: str | None = None) -> ViaSpec:
                                 "w_max, alpha_max)", tp)
     else:
         raise src.error("missing timing: give duration, timing {T1, T2, Tf} or limits", path)
-    return ViaSpec(X, tim, name=v.name, **lim)
+    return ViaSpec(X, tim, name=v.name, turn=turn, **lim)
 
 
 def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
@@ -671,6 +695,15 @@ def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
                                 join(p, "blend_time"))
             ph.blend_time = _finite(body["blend_time"], src, join(p, "blend_time"),
                                     positive=True) * units.time_factor
+        if "blend_radius" in body:
+            if ph.mode != "blend":
+                raise src.error(f"blend_radius needs mode: blend (mode is {ph.mode})",
+                                join(p, "blend_radius"))
+            if "blend_time" in body:
+                raise src.error("give blend_time or blend_radius, not both",
+                                join(p, "blend_radius"))
+            ph.blend_radius = _finite(body["blend_radius"], src, join(p, "blend_radius"),
+                                      nonneg=True) * L
         vias = body.get("vias")
         if not isinstance(vias, list) or not vias:
             raise src.error("missing or empty list of via points", join(p, "vias"))
@@ -683,7 +716,8 @@ def _phase(entry, units, src, path, wc: Workcell, X_start) -> Phase:
     return ph
 
 
-def _check_path(ph: Phase, X_start: np.ndarray, src: Source, path: str) -> CartesianPath:
+def _check_path(ph: Phase, X_start: np.ndarray, src: Source, path: str,
+                units: Units | None = None) -> CartesianPath:
     """Build the cooperation phase's :class:`CartesianPath` as the planner will, so that
     every check of the trajectory layer (a speed limit without its acceleration limit, a
     rotation with only position limits...) is reported now, with the file and line.
@@ -693,19 +727,44 @@ def _check_path(ph: Phase, X_start: np.ndarray, src: Source, path: str) -> Carte
     ``vias[k].a_max``, are reported where the file writes them: ``vias[k].timing.a_max``.
     """
     if ph.time_scaling:     # timed when planning: only the geometry can be checked now
-        vias = [ViaPoint(v.X, timing=(1.0, 1.0, 1.0), name=v.name) for v in ph.vias]
+        vias = [ViaPoint(v.X, timing=(1.0, 1.0, 1.0), name=v.name, turn=v.turn)
+                for v in ph.vias]
     else:
         vias = [ViaPoint(v.X, timing=None if v.timing is None else
                          Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
                          v_max=v.v_max, a_max=v.a_max, w_max=v.w_max, alpha_max=v.alpha_max,
-                         name=v.name) for v in ph.vias]
+                         name=v.name, turn=v.turn) for v in ph.vias]
     kw = {} if ph.blend_time is None else {"blend_time": ph.blend_time}
+    if ph.blend_radius is not None:
+        kw["blend_radius"] = ph.blend_radius
     try:
-        return CartesianPath(X_start, vias, mode=ph.mode, rotation=ph.rotation,
-                             convention=ph.convention, **kw)
+        cp = CartesianPath(X_start, vias, mode=ph.mode, rotation=ph.rotation,
+                           convention=ph.convention, **kw)
     except InputError as exc:
         field = _LIMIT_FIELD.sub(r"\1.timing.\2", exc.field or "")
         raise src.error(exc.message, join(path, field) if field else path) from None
+    if ph.blend_radius is not None:
+        _check_blend_radius(ph, cp, units or Units(), src, path)
+    return cp
+
+
+def _check_blend_radius(ph: Phase, cp: CartesianPath, units: Units, src: Source,
+                        path: str) -> None:
+    """``blend_radius`` at most half of each segment next to a blend (so that the two
+    blends of one segment do not overlap and each starts on its straight part)."""
+    L, lu = units.length_factor, units.length
+    lengths = np.linalg.norm(np.diff(cp.points[:, :3], axis=0), axis=1)
+    r = ph.blend_radius
+    for k in range(len(lengths) - 1):
+        for j in (k, k + 1):
+            if lengths[j] >= 1e-12 and not cp._still[k] and not cp._still[k + 1] \
+                    and r > lengths[j] / 2 * (1 + 1e-9):
+                name = ph.vias[j].name
+                label = f"segment {j}" + (f" ({name!r})" if name else "")
+                raise src.error(f"blend_radius {r / L:g} {lu} is more than half of {label}, "
+                                f"{lengths[j] / L:g} {lu} long, next to the blend at via {k}: "
+                                f"at most {lengths[j] / L / 2:g} {lu}",
+                                join(path, "blend_radius"))
 
 
 def given_duration(phases: list[Phase], path_duration: float = 0.0) -> float:
@@ -741,6 +800,17 @@ def task_from_data(data, src: Source, models: dict | None = None,
     path)`` of a separate workcell file already read (:func:`read_workcell_file`), used
     instead of reading the file ``workcell:`` names.
     """
+    orth = isinstance(data, dict) and data.get("orthonormalize") is True
+    token = _ORTHONORMALIZE.set(orth)
+    try:
+        return _task_from_data(data, src, models, workcell_doc)
+    finally:
+        _ORTHONORMALIZE.reset(token)
+
+
+def _task_from_data(data, src: Source, models: dict | None = None,
+                    workcell_doc: tuple | None = None) -> Task:
+    """:func:`task_from_data` with the frames' ``orthonormalize`` set."""
     if not isinstance(data, dict):
         raise src.error("a task file must be a mapping with units, workcell and phases", "")
     try:
@@ -775,7 +845,8 @@ def task_from_data(data, src: Source, models: dict | None = None,
     for i, pe in enumerate(t.phases):
         ph = _phase(pe, units, src, join("phases", i), wc, X_start)
         if ph.kind == "cooperation":
-            path = _check_path(ph, X_start, src, join(join("phases", i), "cooperation"))
+            path = _check_path(ph, X_start, src, join(join("phases", i), "cooperation"),
+                               units)
             path_duration += 0.0 if ph.time_scaling else path.duration
         if ph.kind in kinds:
             raise src.error(f"phase {ph.kind!r} appears twice", join("phases", i))

@@ -106,7 +106,9 @@ def template_from_text(text: str, name: str = "<task>", base_dir=None) -> TaskTe
 
 
 def _frame_si(value, units: Units) -> np.ndarray:
-    return frame_from_value(value, units)
+    # the task file was loaded (and its frames checked) first: a rotation a little off
+    # is there only with orthonormalize: true, so take its nearest rotation here too
+    return frame_from_value(value, units, orthonormalize=True)
 
 
 def _frame_file(X: np.ndarray, units: Units) -> list[list[float]]:

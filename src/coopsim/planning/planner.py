@@ -320,17 +320,20 @@ class _Planner:
                        for k in range(len(ph.vias))]
             return self._object_path(ph, X_start, timings=timings, mode="stop")
         if timings is not None:
-            vias = [ViaPoint(v.X, timing=timings[k], name=v.name)
+            vias = [ViaPoint(v.X, timing=timings[k], name=v.name, turn=v.turn)
                     for k, v in enumerate(ph.vias)]
         else:
             vias = [ViaPoint(v.X, timing=None if v.timing is None else
                              Timing(v.timing.T1, v.timing.T2, v.timing.Tf),
                              v_max=v.v_max, a_max=v.a_max, w_max=v.w_max,
-                             alpha_max=v.alpha_max, name=v.name) for v in ph.vias]
+                             alpha_max=v.alpha_max, name=v.name, turn=v.turn)
+                    for v in ph.vias]
         mode = mode or ph.mode
         kw = {}
         if mode == "blend" and ph.blend_time is not None:
             kw["blend_time"] = ph.blend_time
+        if mode == "blend" and getattr(ph, "blend_radius", None) is not None:
+            kw["blend_radius"] = ph.blend_radius
         return CartesianPath(X_start, vias, mode=mode, rotation=ph.rotation,
                              convention=ph.convention, **kw)
 

@@ -62,6 +62,9 @@ class ViaSpec:
     w_max: float | None = None
     alpha_max: float | None = None
     name: str | None = None
+    #: a relative ``rotate`` of pi or more: its rotation vector (rad, reference frame),
+    #: so that the path turns the way and the angle written (:class:`ViaPoint`'s ``turn``)
+    turn: np.ndarray | None = None
 
 
 @dataclass
@@ -73,6 +76,8 @@ class Phase:
     approach_timing : ``single``: timing of the straight line in to the grasp
     distance : ``single``/``retreat``: the back-off along the tool axis (m)
     vias, mode, rotation, convention, blend_time : ``cooperation`` path options
+    blend_radius : ``cooperation``, ``mode: blend``: blends sized by distance (m) instead
+        of ``blend_time`` (:class:`~coopsim.trajectory.path.CartesianPath`)
     time_scaling : ``"fit"`` or ``"optimal"``: the phase's motion (the joint move of
         ``single``, the path of ``cooperation``, the line of ``retreat``) is timed
         automatically from the robots' limits (None: by its timing)
@@ -89,6 +94,7 @@ class Phase:
     convention: str = "ZYX"
     blend_time: float | None = None
     time_scaling: str | None = None
+    blend_radius: float | None = None
     approach_time_scaling: str | None = None
 
 

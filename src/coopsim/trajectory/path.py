@@ -5,6 +5,11 @@ turn; segment ``k`` runs from the previous frame to ``vias[k].X`` along a straig
 line in ``[p; rotation parameters]`` (equation (7)) timed by its own S(t)
 (equation (8)).
 
+A segment turns the shortest way between its frames (at most pi), unless its via gives
+the turn itself (``ViaPoint.turn``, a rotation vector: what a relative ``rotate`` of
+pi or more in a task file becomes): then it turns that way by that angle, a full turn
+included.
+
 Both via modes are one formula: the parameter vector is a superposition of the
 segments' displacements, each weighted by its own clamped time law,
 
@@ -43,10 +48,12 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.spatial import (DEFAULT_EULER, blockwise, check_finite, check_transform,
-                             transforms_from)
-from coopsim.trajectory.cartesian import (axis_parameters, check_convention,
-                                          check_rotation_option, euler_kinematics,
-                                          euler_parameters, rotation_chain_kinematics)
+                             matrices_from_axis_angle, transforms_from)
+from coopsim.spatial import euler_from_matrices
+from coopsim.trajectory.cartesian import (_wrap_near, axis_parameters, check_convention,
+                                          check_rotation_option, euler_alternative,
+                                          euler_kinematics, euler_parameters,
+                                          rotation_chain_kinematics)
 from coopsim.trajectory.sampling import DEFAULT_RATE, time_grid
 from coopsim.trajectory.timelaw import Timing, s_profile_kernel, timing_from_limits
 
@@ -76,6 +83,11 @@ class ViaPoint:
         Limits on the rotation speed (rad/s) and acceleration (rad/s^2).
     name : str, optional
         Label for messages and plots.
+    turn : array_like, shape (3,), optional
+        The rotation vector (rad, in the reference frame) the segment turns through:
+        ``R_k = exp([turn]) R_{k-1}``. Without it a segment takes the shortest relative
+        rotation (at most pi); with it, a turn of pi or more (a half turn, a full turn
+        of 2 pi that ends where it started) goes the way and the angle written.
 
     Give either ``timing`` or limits. With limits, the segment gets the fastest
     symmetric time law within all of them (:func:`timing_from_limits`); a speed
@@ -90,6 +102,51 @@ class ViaPoint:
     w_max: float | None = None
     alpha_max: float | None = None
     name: str | None = None
+    turn: np.ndarray | None = None
+
+
+#: A via's ``turn`` must take the previous frame to the via's frame within this (rad).
+TURN_TOL = 1e-6
+#: Largest turn of one segment (rad): ten full turns.
+MAX_TURN = 20.0 * math.pi
+#: Largest step (rad) when following a turn's Euler angles continuously.
+_TURN_STEP = np.radians(2.0)
+
+
+def _turn_vector(via: ViaPoint, R_prev, R_next, k: int) -> np.ndarray | None:
+    """``via.turn`` checked against the frames it joins (None without one)."""
+    if via.turn is None:
+        return None
+    w = check_finite(np.asarray(via.turn, dtype=float), f"vias[{k}].turn")
+    if w.shape != (3,):
+        raise InputError(f"expected a rotation vector of 3 values, got shape {w.shape}",
+                         f"vias[{k}].turn")
+    if np.linalg.norm(w) > MAX_TURN * (1 + 1e-12):
+        raise InputError(f"a turn of {np.degrees(np.linalg.norm(w)):.6g} deg is more than "
+                         f"{np.degrees(MAX_TURN):.0f} deg (ten full turns)", f"vias[{k}].turn")
+    err = float(np.abs(matrices_from_axis_angle(w) @ R_prev - R_next).max())
+    if err > TURN_TOL:
+        raise InputError(f"the turn does not take the previous frame to this one (off by "
+                         f"{err:.3g})", f"vias[{k}].turn")
+    return w
+
+
+def _euler_along_turn(theta0, R_prev, w, convention: str) -> np.ndarray:
+    """Euler angles at the end of the turn ``exp(u [w]) R_prev`` (u from 0 to 1), followed
+    continuously from ``theta0``: a turn of more than pi winds the angles on (a full turn
+    about the reference's x axis adds 2 pi to the roll of ``ZYX``) instead of taking the
+    nearest angles of the end frame."""
+    n = max(2, int(np.ceil(np.linalg.norm(w) / _TURN_STEP)) + 1)
+    th = np.asarray(theta0, dtype=float)
+    Rs = matrices_from_axis_angle(np.linspace(0.0, 1.0, n)[1:, None] * w) @ R_prev
+    # both Euler triples of every step at once; then each step's nearest to the one before
+    # (what euler_parameters does with a reference, one step at a time)
+    one = euler_from_matrices(Rs, convention, continuous=False)
+    other = euler_alternative(one, convention)
+    for a, b in zip(one, other):
+        c1, c2 = _wrap_near(a, th), _wrap_near(b, th)
+        th = c2 if np.linalg.norm(c2 - th) < np.linalg.norm(c1 - th) - 1e-12 else c1
+    return th
 
 
 @dataclass(frozen=True)
@@ -204,7 +261,10 @@ class CartesianPath:
             raise InputError(f"only used with mode='blend', got mode={mode!r}",
                              "blend_time" if blend_time is not None else "blend_radius")
         self.blend_time = _positive_limit(blend_time, "blend_time")
-        self.blend_radius = _positive_limit(blend_radius, "blend_radius")
+        # a radius of 0 blends nothing: the path stops at each via as in "stop" mode
+        self.blend_radius = (None if blend_radius is None else
+                             0.0 if blend_radius == 0 else
+                             _positive_limit(blend_radius, "blend_radius"))
         try:
             self.t0 = float(t0)
         except (TypeError, ValueError):
@@ -238,15 +298,22 @@ class CartesianPath:
         # Parameter vectors at the path points.
         p = frames[:, :3, 3]
         R = frames[:, :3, :3]
+        turns = [_turn_vector(v, R[k], R[k + 1], k) for k, v in enumerate(vias)]
         if self.rotation == "euler":
             theta = [euler_parameters(R[0], self.convention)]
             for k in range(1, m + 1):
-                theta.append(euler_parameters(R[k], self.convention, reference=theta[-1]))
+                w = turns[k - 1]
+                theta.append(euler_parameters(R[k], self.convention, reference=theta[-1])
+                             if w is None else
+                             _euler_along_turn(theta[-1], R[k - 1], w, self.convention))
             theta = np.stack(theta)
             r = np.zeros((m, 3))
         else:
             theta = np.zeros((m + 1, 3))
             r = axis_parameters(R[:-1], R[1:])
+            for k, w in enumerate(turns):
+                if w is not None:      # the turn as written, in the previous frame
+                    r[k] = R[k].T @ w
         x_pts = np.concatenate([p, theta], axis=1)
         dx = np.diff(x_pts, axis=0)
         len_pos = np.linalg.norm(dx[:, :3], axis=1)
