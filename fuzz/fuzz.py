@@ -49,6 +49,7 @@ import sys  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
 import traceback  # noqa: E402
+from collections import deque  # noqa: E402
 from multiprocessing import get_context  # noqa: E402
 from multiprocessing.connection import wait  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -65,6 +66,12 @@ CASE_NAMES = {"task": "case.yaml", "model": "case_model.yaml", "plan": "case_pla
 #: so that every planned case stays well inside the memory limit; hitting it is an
 #: InputError, which is what the cap's check must give).
 PLAN_SAMPLE_CAP = 20_000
+#: Cases a worker holds at once: the one it runs and the next, already in its pipe, so
+#: that it never waits for the parent to make a case (only cases of at most
+#: PREFETCH_BYTES characters are sent ahead: a larger one could fill the pipe and block
+#: the parent until the worker reads it).
+QUEUE_DEPTH = 2
+PREFETCH_BYTES = 16_384
 
 
 # --- seeds ----------------------------------------------------------------------------
@@ -399,6 +406,31 @@ def _plan_and_write(task, workdir):
         write_drives_csv(plan, os.path.join(workdir, "drives.csv"))
 
 
+def _memoised_models():
+    """Robot models named by task cases are loaded once per worker: a task case changes
+    which file it names, never the file (the shipped models and URDFs, tests/data), and
+    loading is deterministic, so a model loaded before is the same model. Only loads
+    that succeed are kept (every failing one runs again); model files themselves are
+    fuzzed as ``model`` cases. Parsing the shipped URDFs was about 6 % of the time of a
+    run."""
+    import coopsim.fileio.task_file as tf
+    load = tf.load_model
+    cache: dict = {}
+
+    def cached(name, base_link=None, tip_link=None, package_dirs=None, base_dir=None):
+        try:
+            key = (name, base_link, tip_link,
+                   None if package_dirs is None else tuple(map(str, package_dirs)),
+                   None if base_dir is None else str(base_dir))
+            hash(key)
+        except TypeError:
+            return load(name, base_link, tip_link, package_dirs, base_dir=base_dir)
+        if key not in cache:
+            cache[key] = load(name, base_link, tip_link, package_dirs, base_dir=base_dir)
+        return cache[key]
+    tf.load_model = cached
+
+
 def worker(conn, mem_bytes: int, timeout: float, target: str | None):
     """The persistent worker: limits, then cases from ``conn`` until it closes."""
     if mem_bytes:
@@ -409,6 +441,7 @@ def worker(conn, mem_bytes: int, timeout: float, target: str | None):
     import coopsim.planning.planner as planner
     import coopsim.planning.task as task_mod
     planner.MAX_SAMPLES = task_mod.MAX_SAMPLES = PLAN_SAMPLE_CAP
+    _memoised_models()
     func = _import_target(target) if target else run_case
     workdir = tempfile.mkdtemp(prefix="coopsim-fuzz-")
     while True:
@@ -439,10 +472,11 @@ def _import_target(spec: str):
 class Pool:
     """Forked persistent workers; a worker that dies or overruns is restarted."""
 
-    def __init__(self, n, mem_bytes, timeout, target=None):
+    def __init__(self, n, mem_bytes, timeout, target=None, depth=QUEUE_DEPTH):
         self.ctx = get_context("fork")
         self.args = (mem_bytes, timeout, target)
         self.timeout = timeout
+        self.depth = max(1, int(depth))
         self.workers = [self._start() for _ in range(n)]
 
     def _start(self):
@@ -450,7 +484,8 @@ class Pool:
         p = self.ctx.Process(target=worker, args=(child, *self.args), daemon=True)
         p.start()
         child.close()
-        return {"proc": p, "conn": parent, "job": None, "deadline": None}
+        # queue: the jobs sent to this worker, oldest (the one it runs) first
+        return {"proc": p, "conn": parent, "queue": deque(), "deadline": None}
 
     def _restart(self, w):
         try:
@@ -463,31 +498,54 @@ class Pool:
 
     def run(self, jobs, on_result):
         """``jobs``: iterator of (key, kind, text, plan); ``on_result(key, job, outcome,
-        detail)`` for each."""
+        detail)`` for each. Each worker holds up to ``depth`` jobs (:data:`QUEUE_DEPTH`);
+        the jobs queued behind one that crashed, hung or ran out of memory are sent again
+        to the restarted worker (they never ran)."""
         jobs = iter(jobs)
-        busy = 0
+        again: deque = deque()          # jobs to send again after a restart
         exhausted = False
+
+        def next_job(idle: bool):
+            nonlocal exhausted
+            if again:
+                job = again.popleft()
+            elif exhausted:
+                return None
+            else:
+                try:
+                    job = next(jobs)
+                except StopIteration:
+                    exhausted = True
+                    return None
+            if not idle and len(job[2]) > PREFETCH_BYTES:
+                again.appendleft(job)    # a large case waits until a worker is idle
+                return None
+            return job
+
+        def requeue(w):
+            again.extendleft(reversed(w["queue"]))
+            w["queue"].clear()
+
         while True:
             for w in self.workers:
-                if w["job"] is None and not exhausted:
-                    try:
-                        job = next(jobs)
-                    except StopIteration:
-                        exhausted = True
+                while len(w["queue"]) < self.depth:
+                    idle = not w["queue"]
+                    job = next_job(idle)
+                    if job is None:
                         break
-                    w["job"] = job
-                    w["deadline"] = time.monotonic() + self.timeout + 5.0
+                    if idle:
+                        w["deadline"] = time.monotonic() + self.timeout + 5.0
+                    w["queue"].append(job)
                     w["conn"].send(job[1:])
-                    busy += 1
-            if busy == 0 and exhausted:
+            if exhausted and not again and not any(w["queue"] for w in self.workers):
                 return
-            ready = wait([w["conn"] for w in self.workers if w["job"] is not None], 0.5)
+            ready = wait([w["conn"] for w in self.workers if w["queue"]], 0.5)
             now = time.monotonic()
             for w in self.workers:
-                if w["job"] is None:
+                if not w["queue"]:
                     continue
                 if w["conn"] in ready:
-                    job = w["job"]
+                    job = w["queue"].popleft()
                     try:
                         outcome, detail = w["conn"].recv()
                     except (EOFError, OSError):
@@ -497,18 +555,21 @@ class Pool:
                         outcome = "crash"
                         detail = (f"worker killed by signal {signal.Signals(sig).name}"
                                   if sig else f"worker exited with status {code}")
+                        requeue(w)
                         self._restart(w)
                     else:
                         if outcome in ("memory", "hang"):
+                            requeue(w)
                             self._restart(w)      # its state cannot be trusted any more
+                        elif w["queue"]:          # the next one started just now
+                            w["deadline"] = now + self.timeout + 5.0
                 elif now > w["deadline"]:          # stuck where the timer cannot reach
-                    job = w["job"]
+                    job = w["queue"].popleft()
                     outcome, detail = "hang", "the worker did not answer: killed"
+                    requeue(w)
                     self._restart(w)
                 else:
                     continue
-                w["job"] = None
-                busy -= 1
                 on_result(job[0], job, outcome, detail)
 
     def close(self):
