@@ -1032,3 +1032,39 @@
   field: null
   message: cannot read the value
   line: 'mass: !!float'
+- id: max-accel-not-positive
+  old: "      home: [90, -60, 60, 0, 0]\n"
+  new: "      home: [90, -60, 60, 0, 0]\n      max_accel: [180, 180, 0, 180, 180]\n"
+  field: workcell.robots[0].max_accel[2]
+  message: "must be positive, got 0"
+  line: "max_accel:"
+- id: max-accel-wrong-count
+  old: "      home: [90, -60, 60, 0, 0]\n"
+  new: "      home: [90, -60, 60, 0, 0]\n      max_accel: [180, 180]\n"
+  field: workcell.robots[0].max_accel
+  message: "expected one number or 5 values (the model 'Rhino XR-3' has 5 joints), got 2 values"
+  line: "max_accel:"
+- id: blend-radius-stop-mode
+  old: "      mode: stop\n"
+  new: "      mode: stop\n      blend_radius: 1.0\n"
+  field: phases[2].cooperation.blend_radius
+  message: "blend_radius needs mode: blend (mode is stop)"
+  line: "blend_radius:"
+- id: blend-radius-too-large
+  old: "      mode: stop\n"
+  new: "      mode: blend\n      blend_radius: 15.0\n"
+  field: phases[2].cooperation.blend_radius
+  message: "blend_radius 15 cm is more than half of segment 0 ('lifted')"
+  line: "blend_radius:"
+- id: rotate-too-many-turns
+  old: "angle: 90"
+  new: "angle: 4000"
+  field: phases[2].cooperation.vias[1].rotate.angle
+  message: "more than ten full turns"
+  line: "angle: 4000"
+- id: orthonormalize-not-a-boolean
+  old: "rate: 20\n"
+  new: "rate: 20\northonormalize: maybe\n"
+  field: orthonormalize
+  message: "boolean"
+  line: "orthonormalize:"
