@@ -123,3 +123,18 @@ def test_rate_override_and_models_loaded_once():
     assert task.rate == 10.0
     assert task.workcell.robots[0].model is t.models[("rhino_xr3", None, None, None)]
     assert task.workcell.robots[0].model is task.workcell.robots[1].model
+
+
+def test_a_robot_entrys_max_accel_stays_its_own_in_every_candidate():
+    # both robots name the same model; only robot1's entry sets max_accel: the model
+    # the template keeps for candidates is the file's, so robot2 keeps the model's limits
+    home = next(ln for ln in TEXT.splitlines() if ln.strip().startswith("home:"))
+    text = TEXT.replace(home, home + "\n" + " " * (len(home) - len(home.lstrip()))
+                        + "max_accel: 90", 1)
+    t = template_from_text(text, "t.yaml", DATA)
+    vs = parse_vary(["robot1.base.x=-1000:1000:1"], t.robot_names)
+    task = candidate_task(t, vs, [1.0])
+    by = {rp.name: rp.model for rp in task.workcell.robots}
+    plain = load_task_text(TEXT, "hand.yaml", DATA).workcell.robots
+    np.testing.assert_allclose(by[plain[0].name].qdd_max, np.radians(90.0))
+    np.testing.assert_allclose(by[plain[1].name].qdd_max, plain[1].model.qdd_max)

@@ -100,8 +100,17 @@ def template_from_text(text: str, name: str = "<task>", base_dir=None) -> TaskTe
     models = {}
     for entry, rp in zip(wdata["robots"], task.workcell.robots):
         pkg = entry.get("package_dirs", wdata.get("package_dirs"))
-        models.setdefault(model_key(entry["model"], entry.get("base_link"),
-                                    entry.get("tip_link"), pkg), rp.model)
+        key = model_key(entry["model"], entry.get("base_link"), entry.get("tip_link"), pkg)
+        if key in models:
+            continue
+        if "ik" in entry or "max_accel" in entry:
+            # this entry changed the model it names (solver, acceleration limits): keep the
+            # model as its file gives it, for the other entries that name the same file
+            from coopsim.fileio.model_file import load_model
+            models[key] = load_model(entry["model"], entry.get("base_link"),
+                                     entry.get("tip_link"), pkg, base_dir=wsrc.base_dir)
+        else:
+            models[key] = rp.model
     return TaskTemplate(name, text, data, src, wdoc, wpath, wtext, models, task)
 
 
