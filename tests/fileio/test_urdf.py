@@ -65,7 +65,8 @@ def test_defaults_limits_and_inertial(tmp_path):
     # link 1 = upper + flange (fixed to it); the base's mass is not an arm link
     assert m.link_mass[0] == pytest.approx(3.5)
     assert m.link_mass[1] == 0 and m.link_mass[2] == 0
-    assert m.link_radius[0] == pytest.approx(0.06)
+    # the capsule fitted to its 6 cm cylinder (rims as circumscribed 180-gons: 0.015 % wider)
+    assert m.link_radius[0] == pytest.approx(0.06, rel=2e-4)
     # the merged com, by hand, in upper's frame: (3 * 0.2 + 0.5 * 0.4) / 3.5 along x
     com_upper = (m.X_link[0] @ np.array([0.8 / 3.5, 0, 0, 1]))[:3]    # in kernel frame 1
     np.testing.assert_allclose(m.link_com[0], com_upper, atol=1e-15)

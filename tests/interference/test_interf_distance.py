@@ -321,3 +321,17 @@ def test_points_to_box_frame_components_is_the_inverse_pose():
     got1 = points_to_box_frame_components(np.moveaxis(x, -1, 0), rot[0].as_matrix(), o[0])
     np.testing.assert_allclose(np.moveaxis(got1, 0, -1), rot[0].inv().apply(
         (x - o[0]).reshape(-1, 3)).reshape(x.shape), atol=1e-14)
+
+
+def test_segment_distance_of_one_segment_pair_leaves_its_inputs_alone():
+    # (1, 3) inputs: the kernel's (3, 1) copies used to be views of the caller's arrays,
+    # and its in-place subtraction changed them
+    from coopsim.interference.distance import segment_segment_distance
+    P = np.array([[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]]])
+    Q = np.array([[[1.0, 0.0, 0.0], [1.0, 2.0, 0.0]]])
+    keep = (P.copy(), Q.copy())
+    d1 = segment_segment_distance(P[:, 0], Q[:, 0], P[:, 1], Q[:, 1])
+    d2 = segment_segment_distance(P[:, 0], Q[:, 0], P[:, 1], Q[:, 1])
+    np.testing.assert_array_equal(P, keep[0])
+    np.testing.assert_array_equal(Q, keep[1])
+    assert d1[0] == d2[0] == 1.0

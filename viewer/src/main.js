@@ -7,10 +7,12 @@ import {
   AmbientLight,
   AxesHelper,
   BoxGeometry,
+  BufferAttribute,
   BufferGeometry,
   Color,
   CylinderGeometry,
   DirectionalLight,
+  DoubleSide,
   Float32BufferAttribute,
   GridHelper,
   Group,
@@ -64,6 +66,25 @@ function meshGeometry(m) {
   indexed.setAttribute("position", new Float32BufferAttribute(m.vertices, 3));
   indexed.setIndex(m.faces);
   const g = indexed.toNonIndexed();       // one normal per face: flat faces, sharp edges
+  g.computeVertexNormals();
+  return g;
+}
+
+// the bytes of a base64 string, in a fresh (aligned) buffer
+function b64Buffer(text) {
+  const bin = atob(text);
+  const u = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) u[i] = bin.charCodeAt(i);
+  return u.buffer;
+}
+
+// a robot link's visual mesh: base64 float32 vertices (m) and uint16/uint32 indices
+function packedGeometry(m) {
+  const g = new BufferGeometry();
+  g.setAttribute("position", new BufferAttribute(new Float32Array(b64Buffer(m.vertices)), 3));
+  const idx = m.index_bytes === 2 ? new Uint16Array(b64Buffer(m.faces))
+    : new Uint32Array(b64Buffer(m.faces));
+  g.setIndex(new BufferAttribute(idx, 1));
   g.computeVertexNormals();
   return g;
 }
@@ -301,6 +322,9 @@ class Viewer {
     const unitSphere = new SphereGeometry(1, 24, 16);
     const unitBox = new BoxGeometry(1, 1, 1);
     const axisLen = Math.max(0.03, this.radius * 0.12);
+    // visual meshes: one geometry per mesh set, shared by the robots of one URDF chain
+    const sets = (d.mesh_sets || []).map((set) => set.map((m) => packedGeometry(m)));
+    this.linkMeshCount = 0;
     this.robots = d.robots.map((r) => {
       const mat = new MeshStandardMaterial({ color: r.color, roughness: 0.45, metalness: 0.15 });
       const dark = new MeshStandardMaterial({ color: new Color(r.color).multiplyScalar(0.55),
@@ -322,6 +346,31 @@ class Viewer {
       const baseAxes = new AxesHelper(axisLen);
       base.add(baseAxes);
       group.add(base);
+
+      // link meshes, each in one joint frame (0: the base link); links with a mesh are not
+      // drawn as capsules
+      const meshLinks = new Set();
+      const linkMeshes = [];
+      let baseMesh = false;
+      if (r.meshes && r.meshes.set >= 0 && sets[r.meshes.set]) {
+        const meshMat = new MeshStandardMaterial({ color: r.color, roughness: 0.5,
+          metalness: 0.15, side: DoubleSide });
+        const meshRed = new MeshStandardMaterial({ color: RED, roughness: 0.4,
+          emissive: "#5a0008", side: DoubleSide });
+        r.meshes.frames.forEach((k, j) => {
+          const holder = new Group();
+          holder.matrixAutoUpdate = false;
+          const mesh = new Mesh(sets[r.meshes.set][j], meshMat);
+          mesh.userData.coopsimLinkMesh = true;
+          holder.add(mesh);
+          group.add(holder);
+          linkMeshes.push({ holder, mesh, slot: j, link: k - 1, mat: meshMat, red: meshRed });
+          if (k === 0) baseMesh = true;
+          else meshLinks.add(k - 1);
+          this.linkMeshCount += 1;
+        });
+      }
+      if (baseMesh) plate.visible = false;
 
       const segs = r.segment_radius.map(() => {
         const m = new Mesh(unitCyl, mat);
@@ -363,7 +412,7 @@ class Viewer {
       group.add(path);
 
       return { spec: r, mat, dark, red, segs, joints, tool, palm, fingers, baseAxes, toolAxes,
-        path, nPts: r.segment_radius.length + 1 };
+        path, nPts: r.segment_radius.length + 1, linkMeshes, meshLinks };
     });
   }
 
@@ -430,7 +479,10 @@ class Viewer {
       b.set(P[base + 3 * k + 3], P[base + 3 * k + 4], P[base + 3 * k + 5]);
       const len = a.distanceTo(b);
       const rad = s.segment_radius[k];
-      if (len < 1e-6 || rad <= 0) { m.visible = false; return; }
+      if (len < 1e-6 || rad <= 0 || r.meshLinks.has(s.segment_link[k])) {
+        m.visible = false;
+        return;
+      }
       m.visible = true;
       m.position.copy(a).add(b).multiplyScalar(0.5);
       this.tmpQ.setFromUnitVectors(Y_AXIS, b.sub(a).divideScalar(len));
@@ -444,10 +496,20 @@ class Viewer {
       const p = s.joint_points[k];
       m.position.set(P[base + 3 * p], P[base + 3 * p + 1], P[base + 3 * p + 2]);
       const rad = s.joint_radius[k];
-      m.visible = rad > 0;
+      // joint sphere k sits between links k - 1 and k: hidden where a mesh draws either
+      m.visible = rad > 0 && !r.meshLinks.has(k - 1) && !r.meshLinks.has(k);
       m.scale.setScalar(Math.max(rad, 1e-6));
       m.material = allRed ? r.red : r.dark;
     });
+    if (r.linkMeshes.length) {
+      const nf = s.meshes.frames.length;
+      for (const lm of r.linkMeshes) {
+        poseMatrix(s.meshes.poses, 12 * (i * nf + lm.slot), lm.holder.matrix);
+        lm.holder.matrixWorldNeedsUpdate = true;
+        const linkRed = lm.link >= 0 && coll !== 0 && ((coll >> lm.link) & 1) === 1;
+        lm.mesh.material = allRed || linkRed ? lm.red : lm.mat;
+      }
+    }
     poseMatrix(s.tool, 12 * i, r.tool.matrix);
     r.tool.matrixWorldNeedsUpdate = true;
     const toolRed = allRed || (coll !== 0 && ((coll >> s.tool_link) & 1) === 1);
@@ -566,6 +628,8 @@ function start() {
     const v = new Viewer(data, root);
     v.applyToggles();
     api.nFrames = v.M;
+    api.linkMeshCount = v.linkMeshCount;
+    document.body.dataset.linkMeshes = String(v.linkMeshCount);
     api.setFrame = (i) => {
       api.frame = v.setFrame(i);
       v.renderNow();

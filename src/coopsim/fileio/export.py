@@ -243,6 +243,22 @@ def _mesh_dict(mesh, L) -> dict:
             "faces": np.asarray(mesh.faces).tolist(), "source": mesh.source}
 
 
+def _small_array(a, dtype, compact):
+    """A fixed array of plan.json: base64 (version 2) or a list (version 1)."""
+    from coopsim.fileio.planjson import encode_array
+    if compact:
+        return encode_array(a, dtype)
+    a = np.asarray(a)
+    return a.astype(int).tolist() if dtype == "<i4" else a.astype(float).tolist()
+
+
+def _visual_from(items, L):
+    """A plan.json's visual meshes: ``[(frame, vertices (m), faces)]``."""
+    from coopsim.fileio.planjson import decode_array
+    return tuple((int(v["frame"]), decode_array(v["vertices"], float) * L,
+                  decode_array(v["faces"], np.int64)) for v in items)
+
+
 def _mesh_from(d, L):
     if d is None:
         return None
@@ -351,7 +367,9 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
     u = wc.units
     L = u.length_factor
     robots_wc = []
-    for rp in wc.robots:
+    from coopsim.fileio.urdf_geometry import robot_meshes
+    mesh_keys, mesh_sets = robot_meshes([rp.model for rp in wc.robots])
+    for i_rp, rp in enumerate(wc.robots):
         m = rp.model
         pf = _joint_factor(m, L)    # SI joint value -> file unit
         robots_wc.append({
@@ -373,6 +391,11 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
         })
         if m.is_chain:     # a general chain (URDF): the joint placements, lengths in L
             robots_wc[-1]["joint_T"] = [_mat(T, L).tolist() for T in m.joint_T]
+        if mesh_keys[i_rp] >= 0:   # visual meshes (URDF), as the viewer draws them
+            robots_wc[-1]["visual_meshes"] = [
+                {"frame": int(k), "vertices": _small_array(V / L, "<f4", compact),
+                 "faces": _small_array(Fc, "<i4", compact)}
+                for k, V, Fc in mesh_sets[mesh_keys[i_rp]]]
     o = wc.object
     obj = {"name": o.name, "shape": o.shape, "size": (o.size / L).tolist(), "mass": o.mass,
            "com": (o.com / L).tolist(), "inertia": o.inertia.tolist(),
@@ -614,7 +637,9 @@ def load_plan_json(path) -> Plan:
                 X_base=mat(r["X_base"]), X_tool=mat(r["X_tool"]), convention=r["convention"],
                 units=u, tool_length=r["tool_length"] * L, tool_radius=r["tool_radius"] * L,
                 joint_T=(np.array([mat(T) for T in r["joint_T"]]) if r.get("joint_T")
-                         is not None else None))
+                         is not None else None),
+                extras=({"visual_meshes": _visual_from(r["visual_meshes"], L)}
+                        if r.get("visual_meshes") else {}))
             placements.append(RobotPlacement(r["name"], model, mat(r["X_RB"]), mat(r["X_PT"]),
                                              np.array(r["q_home"], dtype=float) * pf,
                                              np.array(r["q_start"], dtype=float) * pf,

@@ -318,19 +318,27 @@ def resolve_model_path(name_or_path, base_dir: Path | None = None) -> Path:
 
 
 def load_model(name_or_path, base_link: str | None = None, tip_link: str | None = None,
-               package_dirs=None, base_dir: Path | None = None) -> RobotModel:
+               package_dirs=None, base_dir: Path | None = None, *,
+               geometry=None) -> RobotModel:
     """Load a robot model from a shipped name (``"rhino_xr3"``), a YAML model file or a
     URDF / xacro file (``.urdf``, ``.xacro``: one chain from ``base_link`` to
     ``tip_link``, see :func:`coopsim.fileio.urdf.load_urdf`). Relative paths are
-    looked up in ``base_dir`` first (a task file's folder)."""
+    looked up in ``base_dir`` first (a task file's folder); so are ``package_dirs``
+    (``package://`` folders) and ``geometry`` (a URDF's geometry side file, default
+    ``ROBOT.geometry.yaml`` next to it: see docs/urdf.md)."""
     path = resolve_model_path(name_or_path, base_dir)
     from coopsim.fileio.urdf import is_urdf_path, load_urdf
     if is_urdf_path(path):
         if package_dirs is not None and base_dir is not None:
             package_dirs = [p if Path(p).is_absolute() else Path(base_dir) / p
                             for p in package_dirs]
+        if geometry is not None and base_dir is not None and not Path(geometry).is_absolute():
+            geometry = Path(base_dir) / geometry
         return load_urdf(path, base_link=base_link, tip_link=tip_link,
-                         package_dirs=package_dirs)
+                         package_dirs=package_dirs, geometry=geometry)
+    if geometry is not None:
+        raise InputError("geometry (a side file of link capsules) is only for URDF models",
+                         "geometry", str(path))
     if base_link is not None or tip_link is not None:
         raise InputError("base_link and tip_link are only for URDF models", "base_link",
                          str(path))

@@ -201,6 +201,32 @@ def _mesh(d, path):
         raise _Bad(f"faces must be indices of the {len(V)} vertices", _j(mp, "faces"))
 
 
+def _visual_meshes(items, path, n):
+    """A robot's visual meshes: ``[{frame: 0..n, vertices, faces}]`` (arrays as lists or
+    base64 objects)."""
+    from coopsim.fileio.planjson import decode_array
+    for k, v in enumerate(_list(items, path)):
+        vp = _j(path, k)
+        _dict(v, vp)
+        fr = _key(v, "frame", vp)
+        if isinstance(fr, bool) or not isinstance(fr, int) or not 0 <= fr <= n:
+            raise _Bad(f"expected a joint frame index 0..{n}, got {printable(repr(fr), 40)}",
+                       _j(vp, "frame"))
+        try:
+            V = decode_array(_key(v, "vertices", vp), float)
+            F = decode_array(_key(v, "faces", vp), float)
+        except (ValueError, KeyError, TypeError) as exc:
+            raise _Bad(f"a malformed array: {exc}", vp) from None
+        if V.ndim != 2 or V.shape[1:] != (3,) or not np.all(np.isfinite(V)):
+            raise _Bad(f"expected (V, 3) finite vertices, got shape {V.shape}",
+                       _j(vp, "vertices"))
+        if F.ndim != 2 or F.shape[1:] != (3,) or len(F) > MAX_MESH_FACES:
+            raise _Bad(f"expected (F, 3) faces, at most {MAX_MESH_FACES}, got shape "
+                       f"{F.shape}", _j(vp, "faces"))
+        if np.any(F != np.round(F)) or np.any(F < 0) or np.any(F >= len(V)):
+            raise _Bad(f"faces must be indices of the {len(V)} vertices", _j(vp, "faces"))
+
+
 def check_plan_data(d) -> None:
     """Check the data of a ``plan.json`` (raises :class:`_Bad` with the field path)."""
     _dict(d, "")
@@ -246,6 +272,8 @@ def check_plan_data(d) -> None:
                 raise _Bad(f"expected {n} joint placements, got {len(Ts)}", _j(p, "joint_T"))
             for k in range(n):
                 _frame({"T": Ts[k]}, "T", f"{p}.joint_T[{k}]")
+        if r.get("visual_meshes") is not None:
+            _visual_meshes(r["visual_meshes"], _j(p, "visual_meshes"), n)
         for key in ("q_home", "q_start"):
             _array(_key(r, key, p), _j(p, key), (n,))
         _num(r, "tool_length", p, nonneg=True)

@@ -40,6 +40,7 @@ class RobotEntry(_S):
     base_link: str | None = None       # URDF models: the chain's ends
     tip_link: str | None = None
     package_dirs: list[str] | None = None
+    geometry: str | None = None        # URDF models: geometry side file (docs/urdf.md)
     ik: Literal["auto", "opw", "ur", "numeric"] | None = None   # IK solver choice
     base: object
     grasp: object
@@ -354,11 +355,13 @@ def _joint_vector(value, model, units, src, path) -> np.ndarray:
     return v * fac
 
 
-def model_key(model: str, base_link=None, tip_link=None, package_dirs=None) -> tuple:
+def model_key(model: str, base_link=None, tip_link=None, package_dirs=None,
+              geometry=None) -> tuple:
     """What identifies a robot entry's model: the model as written, the URDF chain's
-    ends and package folders (see :func:`workcell_from_data`'s ``models``)."""
+    ends, package folders and geometry side file (see :func:`workcell_from_data`'s
+    ``models``)."""
     return (model, base_link, tip_link,
-            None if package_dirs is None else tuple(str(p) for p in package_dirs))
+            None if package_dirs is None else tuple(str(p) for p in package_dirs), geometry)
 
 
 def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
@@ -390,10 +393,10 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
         names.add(r.name)
         try:
             pkg = r.package_dirs if r.package_dirs is not None else w.package_dirs
-            key = model_key(r.model, r.base_link, r.tip_link, pkg)
+            key = model_key(r.model, r.base_link, r.tip_link, pkg, r.geometry)
             model = (models[key] if models is not None and key in models
                      else load_model(r.model, r.base_link, r.tip_link, pkg,
-                                     base_dir=src.base_dir))
+                                     base_dir=src.base_dir, geometry=r.geometry))
         except InputError as exc:
             if exc.source is None:
                 raise src.error(exc.message, join(p, "model")) from None

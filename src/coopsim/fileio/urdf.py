@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import io
 import math
-import os
 from pathlib import Path
 
 import numpy as np
@@ -357,7 +356,7 @@ def _link_radius(link, X_FL=None) -> float | None:
 
 
 def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
-              package_dirs=None, name: str | None = None) -> RobotModel:
+              package_dirs=None, name: str | None = None, geometry=None) -> RobotModel:
     """A coopsim robot from one chain of a URDF (or xacro) file.
 
     Parameters
@@ -366,10 +365,16 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
     base_link, tip_link : str, optional
         The chain's ends (defaults: the root link; the single leaf below the base).
     package_dirs : list of paths, optional
-        Folders that hold ``package://NAME/...`` resources (meshes), kept with the model
-        for drawing (kinematics and dynamics never need meshes).
+        Folders that hold ``package://NAME/...`` resources (meshes); searched before
+        ``ROS_PACKAGE_PATH`` and the URDF's own folders
+        (:mod:`coopsim.fileio.urdf_geometry`). Collision meshes give the links' fitted
+        capsules; visual meshes are read when the viewer draws the robot. A mesh that
+        cannot be found warns once and its link keeps a capsule along its joints.
     name : str, optional
         The model's name (default: the URDF's robot name).
+    geometry : path, optional
+        A geometry side file that replaces named links' collision shapes by capsules
+        (default: ``ROBOT.geometry.yaml`` next to the URDF, when it exists).
 
     Returns
     -------
@@ -468,14 +473,40 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
                     skipped.append(j.child)
         return out
 
+    from coopsim.fileio.urdf_geometry import (MeshResolver, collision_capsule,
+                                              package_search_dirs, read_side_file,
+                                              side_file_for, visual_specs)
+    resolver = MeshResolver(path, package_search_dirs(path, package_dirs), src_name)
+    groups = [rigid_links(ln) for ln in moving_links]
+    side = Path(geometry) if geometry is not None else side_file_for(path)
+    overrides = {}
+    if side is not None:
+        overrides = read_side_file(side, {lk for g in groups for lk, _ in g})
+    # per moving link i: capsules (p, q, r) in kernel frame i + 1, and whether it keeps
+    # the capsule along its joints (no collision shape anywhere on it, or a mesh missing)
+    link_capsules, along_joints = [], []
     for i, ln in enumerate(moving_links):
         items = []
         r_best = None
-        for lk, X_start_lk in rigid_links(ln):
+        caps, fallback, any_shape = [], False, False
+        for lk, X_start_lk in groups[i]:
             link = lmap[lk]
             r = _link_radius(links[lk])
             if r is not None:
                 r_best = r if r_best is None else max(r_best, r)
+            X_F_lk = X_link[i] @ X_start_lk
+            if lk in overrides:
+                any_shape = True
+                for a, b, rc in overrides[lk]:
+                    caps.append((X_F_lk[:3, :3] @ a + X_F_lk[:3, 3],
+                                 X_F_lk[:3, :3] @ b + X_F_lk[:3, 3], float(rc)))
+            else:
+                c = collision_capsule(links[lk], X_F_lk, resolver)
+                if isinstance(c, str):          # a mesh is missing: fall back
+                    fallback = True
+                elif c is not None:
+                    any_shape = True
+                    caps.append(c)
             if link.inertial is None or (not link.inertial.mass and not np.any(
                     link.inertial.inertia)):
                 continue
@@ -484,7 +515,22 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
                                            X_LC, link.inertial.inertia))
         if items:
             mass[i], com[i], inertia[i] = combine_inertials(items)
-        radius.append(DEFAULT_LINK_RADIUS if r_best is None else r_best)
+        keep_joints = fallback or not any_shape
+        link_capsules.append(tuple((np.asarray(p, float), np.asarray(q, float), float(rc))
+                                   for p, q, rc in caps))
+        along_joints.append(keep_joints)
+        r_fit = max((c[2] for c in caps), default=None)
+        if keep_joints or r_fit is None:
+            radius.append(DEFAULT_LINK_RADIUS if r_best is None else r_best)
+        else:
+            radius.append(r_fit)
+    # visual shapes for drawing: the base link's (and links fixed to it) in joint frame 0,
+    # link i's in joint frame i + 1; read only when the viewer draws them
+    base_group = [(lk, X) for lk, X in rigid_links(base_link)]
+    X_0_base = np.linalg.inv(X_base)
+    visuals = visual_specs([(0, [(lk, X_0_base @ X) for lk, X in base_group])]
+                           + [(i + 1, [(lk, X_link[i] @ X) for lk, X in g])
+                              for i, g in enumerate(groups)], links)
     # link i's capsule runs from frame i-1 to frame i (joint i to joint i+1, the last to
     # the tip)
     seg = np.linalg.norm(joint_T[:, :3, 3], axis=1)
@@ -496,7 +542,11 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
     extras = {"urdf_path": str(path.resolve()), "urdf_text": text,
               "origins": np.array(origins), "axes": np.array(axes), "X_tip": pending,
               "base_link": base_link, "tip_link": tip_link, "chain_joints": tuple(path_joints),
-              "package_dirs": tuple(str(p) for p in (package_dirs or ()))}
+              "package_dirs": tuple(str(p) for p in (package_dirs or ())),
+              "link_capsules": tuple(link_capsules), "along_joints": tuple(along_joints),
+              "geometry_file": None if side is None else str(side),
+              "visual_specs": visuals,
+              "link_groups": tuple(tuple(lk for lk, _ in g) for g in groups)}
     return RobotModel(
         name=name or robot.name or path.stem, joint_names=tuple(names),
         joint_types=tuple(types), a=np.zeros(n), alpha=np.zeros(n), d=seg,
@@ -512,10 +562,7 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
 
 
 def package_search_dirs(urdf_path, package_dirs=None) -> list[Path]:
-    """Folders searched for ``package://NAME/...``: ``package_dirs``, then
-    ``ROS_PACKAGE_PATH``, then the URDF's parent folders."""
-    out = [Path(p) for p in (package_dirs or ())]
-    out += [Path(p) for p in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if p]
-    p = Path(urdf_path).resolve().parent
-    out += [p, *p.parents]
-    return out
+    """Folders searched for ``package://NAME/...`` (see
+    :func:`coopsim.fileio.urdf_geometry.package_search_dirs`)."""
+    from coopsim.fileio.urdf_geometry import package_search_dirs as _dirs
+    return _dirs(urdf_path, package_dirs)

@@ -92,6 +92,8 @@ def lever_arms(model, layout) -> np.ndarray:
         path[i] = a[i] + d[i] + max(abs(model.q_min[i]), abs(model.q_max[i]))
     path = np.append(path, tool_offset(model))
     radius = np.array([layout.link_radius(j) for j in range(n + 1)])
+    if layout.reach is not None:     # capsules of their own: the far end plus their reach
+        radius = np.maximum(radius, layout.reach)
     L = np.zeros((n, n + 1))
     for i in range(n):
         for j in range(i, n + 1):

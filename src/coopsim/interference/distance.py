@@ -172,10 +172,12 @@ def segment_distance_sq_components(p1, d1, p2, d2, s_out=None, t_out=None) -> np
 
 
 def _components(*arrays):
-    """Broadcast ``(..., 3)`` arrays and return their shape and ``(3, M)`` copies."""
+    """Broadcast ``(..., 3)`` arrays and return their shape and ``(3, M)`` copies (always
+    copies: the callers subtract in place, and for one point ``(1, 3) -> (3, 1)`` is
+    already contiguous, so ``ascontiguousarray`` would hand back the caller's array)."""
     b = np.broadcast_arrays(*arrays)
     shape = b[0].shape[:-1]
-    return shape, [np.ascontiguousarray(x.reshape(-1, 3).T) for x in b]
+    return shape, [np.array(x.reshape(-1, 3).T, order="C") for x in b]
 
 
 def segment_segment_distance(p1, q1, p2, q2) -> np.ndarray:

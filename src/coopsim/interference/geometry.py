@@ -16,6 +16,20 @@ A piece of zero length (revolute joint with ``d = 0`` or any ``a = 0``) is dropp
 a link with no piece left becomes a sphere (a zero-length capsule) at the origin of
 frame i. A prismatic joint's d piece is always kept (its length is ``q + d``).
 
+URDF links (general chains) run the same way from origin i-1 to origin i, unless the
+model gives the link its own capsules (``model.extras["link_capsules"][i]``: tuples
+``(p, q, r)`` with ``p``, ``q`` in joint frame i, the frame fixed to link i; fitted to
+the URDF's collision shapes or read from a geometry side file, see
+:mod:`coopsim.fileio.urdf_geometry`): those ``"fit"`` capsules replace the pieces,
+except where ``model.extras["along_joints"][i]`` keeps them too (a collision mesh that
+could not be read). A link with an empty capsule list and no pieces has no collision
+geometry. Two links of one such robot whose capsules overlap at the zero
+configuration (shapes drawn touching, as in most URDFs) are never checked against each
+other, like the "default" collision pairs a MoveIt setup disables; nor are two links
+joined through a chain shorter than :data:`FIT_SELF_FACTOR` times their two radii
+(a UR wrist's first and third links across the 9.5 cm second one: their capsules'
+rounded ends reach past the flat ends of the link shells they enclose).
+
 Tool and gripper
 ----------------
 Modelled as one capsule of radius ``model.tool_radius`` from the origin of the last
@@ -88,6 +102,11 @@ class CapsuleLayout:
     parent, partner : ``(K,)`` int, -1 where not self-only
     frac : ``(K,)`` float, the start of the far part along the parent (0 elsewhere)
     pedestal : length (m) of the base pedestal capsule (0: none)
+    local_p, local_q : ``(K, 3)`` ends of the ``"fit"`` capsules in joint frame
+        ``link + 1`` (NaN for other kinds), or None when there are none
+    reach : ``(n + 1,)`` farthest distance (m) of a point of each link's capsules from
+        the origin of its joint frame (the link's far end), or None: the radius
+    self_skip : link index pairs ``(i, j)``, ``i < j``, never checked for self collision
     """
 
     link_names: tuple
@@ -100,6 +119,10 @@ class CapsuleLayout:
     partner: np.ndarray = None
     frac: np.ndarray = None
     pedestal: float = 0.0
+    local_p: np.ndarray | None = None
+    local_q: np.ndarray | None = None
+    reach: np.ndarray | None = None
+    self_skip: frozenset = frozenset()
 
     def capsule_name(self, c: int) -> str:
         """Name of capsule ``c`` in reports: its link's, or ``"base"`` for the pedestal."""
@@ -126,6 +149,10 @@ def tool_offset(model) -> float:
 
 #: A folded-wrist capsule starts this many times ``r_i + r_j`` from its link's start.
 FOLD_START = 2.0
+
+#: Links with fitted capsules joined through a chain shorter than this many times their
+#: two radii are not checked for self collision (module notes).
+FIT_SELF_FACTOR = 1.5
 
 
 def pedestal_length(model, X_RB, floor_z) -> float:
@@ -159,15 +186,25 @@ def capsule_layout(model, pedestal: float = 0.0) -> CapsuleLayout:
                          "tool.radius", model.source or None)
     links, kinds, radii = [], [], []
     rev = model.is_revolute
+    fitted = model.extras.get("link_capsules") if model.extras else None
+    along = model.extras.get("along_joints") if fitted is not None else None
+    loc = {}
     for i in range(n):
-        d_piece = ("d", (not rev[i]) or abs(model.d[i]) > LENGTH_TOL)
-        a_piece = ("a", abs(model.a[i]) > LENGTH_TOL)
-        order = (a_piece, d_piece) if model.modified else (d_piece, a_piece)
-        pieces = [k for k, keep in order if keep] or ["joint"]
-        for k in pieces:
-            links.append(i)
-            kinds.append(k)
-            radii.append(radius[i])
+        if fitted is None or along[i]:
+            d_piece = ("d", (not rev[i]) or abs(model.d[i]) > LENGTH_TOL)
+            a_piece = ("a", abs(model.a[i]) > LENGTH_TOL)
+            order = (a_piece, d_piece) if model.modified else (d_piece, a_piece)
+            pieces = [k for k, keep in order if keep] or ["joint"]
+            for k in pieces:
+                links.append(i)
+                kinds.append(k)
+                radii.append(radius[i])
+        if fitted is not None:
+            for p_loc, q_loc, r_fit in fitted[i]:
+                loc[len(links)] = (p_loc, q_loc)
+                links.append(i)
+                kinds.append("fit")
+                radii.append(float(r_fit))
     length_tool = tool_offset(model)
     if length_tool > LENGTH_TOL or model.tool_radius > (radius[-1] if n else 0.0):
         links.append(n)
@@ -188,6 +225,8 @@ def capsule_layout(model, pedestal: float = 0.0) -> CapsuleLayout:
             piece_len.append(abs(model.a[i]))
         elif kind == TOOL:
             piece_len.append(length_tool)
+        elif kind == "fit":
+            piece_len.append(np.nan)             # no folded-wrist part
         else:
             piece_len.append(0.0)
     L = n + 1
@@ -221,12 +260,63 @@ def capsule_layout(model, pedestal: float = 0.0) -> CapsuleLayout:
         partner.append(-1)
         frac.append(0.0)
     parent = np.array(parent, dtype=int)
+    K = len(links)
+    local_p = local_q = reach = None
+    skip = frozenset()
+    if loc:
+        local_p, local_q = np.full((K, 3), np.nan), np.full((K, 3), np.nan)
+        for c, (a, b) in loc.items():
+            local_p[c], local_q[c] = a, b
+        reach = np.zeros(n + 1)
+        for j in range(n + 1):
+            own = [c for c in range(K) if links[c] == j]
+            r_j = max([radii[c] for c in own], default=0.0)
+            far = [max(np.linalg.norm(local_p[c]), np.linalg.norm(local_q[c])) + radii[c]
+                   for c in own if c in loc]
+            reach[j] = max([r_j] + far)
+        skip = set(_touching_at_zero(model, links, kinds, radii, local_p, local_q, parent))
+        # fitted capsules reach past their joints by up to their radius (rounded ends
+        # around flat-ended link shells): links joined through a chain shorter than
+        # FIT_SELF_FACTOR times their two radii are not checked against each other
+        rl = [max([radii[c] for c in range(K) if links[c] == j], default=0.0)
+              for j in range(n + 1)]
+        for i in range(n + 1):
+            for j in range(i + 2, n + 1):
+                if float(np.sum(link_length[i + 1:j])) <= FIT_SELF_FACTOR * (rl[i] + rl[j]):
+                    skip.add((i, j))
+        skip = frozenset(skip)
     return CapsuleLayout(link_names=tuple(model.joint_names) + (TOOL,),
                          link=np.array(links, dtype=int), kind=tuple(kinds),
                          radius=np.array(radii, dtype=float), link_length=link_length,
                          self_only=parent >= 0, parent=parent,
                          partner=np.array(partner, dtype=int), frac=np.array(frac),
-                         pedestal=float(pedestal) if pedestal > LENGTH_TOL else 0.0)
+                         pedestal=float(pedestal) if pedestal > LENGTH_TOL else 0.0,
+                         local_p=local_p, local_q=local_q, reach=reach, self_skip=skip)
+
+
+def _touching_at_zero(model, links, kinds, radii, local_p, local_q, parent):
+    """Link pairs whose capsules overlap at the zero configuration (see module notes)."""
+    from coopsim.interference.distance import segment_segment_distance
+    from coopsim.robots.kinematics import joint_frames
+    q0 = np.clip(np.zeros(model.n), model.q_min, model.q_max)
+    frames = joint_frames(model, q0[None])
+    lay = CapsuleLayout(link_names=tuple(model.joint_names) + (TOOL,),
+                        link=np.array(links, dtype=int), kind=tuple(kinds),
+                        radius=np.array(radii, dtype=float),
+                        link_length=np.zeros(model.n + 1), parent=parent,
+                        local_p=local_p, local_q=local_q)
+    p, q = robot_capsules(model, frames, lay)
+    out = set()
+    K = len(links)
+    for a in range(K):
+        for b in range(a + 1, K):
+            la, lb = links[a], links[b]
+            if la == lb or kinds[a] in ("far", "base") or kinds[b] in ("far", "base"):
+                continue
+            dist = float(segment_segment_distance(p[:, a], q[:, a], p[:, b], q[:, b])[0])
+            if dist < radii[a] + radii[b]:
+                out.add((min(la, lb), max(la, lb)))
+    return frozenset(out)
 
 
 def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
@@ -271,6 +361,11 @@ def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
             continue
         if kind == "joint":
             p[:, k] = q[:, k] = o[:, i + 1]
+            continue
+        if kind == "fit":
+            F = frames[:, i + 1]
+            p[:, k] = F[:, :3, :3] @ layout.local_p[k] + F[:, :3, 3]
+            q[:, k] = F[:, :3, :3] @ layout.local_q[k] + F[:, :3, 3]
             continue
         # the corner between the two pieces of link i
         if model.modified:

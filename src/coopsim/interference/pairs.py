@@ -24,7 +24,8 @@ def _self_pairs(layout):
     for i in range(L):
         for j in range(i + 2, L):
             between = float(np.sum(layout.link_length[i + 1:j]))
-            checked[i, j] = between > layout.link_radius(i) + layout.link_radius(j)
+            checked[i, j] = (between > layout.link_radius(i) + layout.link_radius(j)
+                             and (i, j) not in layout.self_skip)
     kind = layout.kind
     own = [c for c in range(layout.n_capsules) if kind[c] not in ("far", "base")]
     pairs = []

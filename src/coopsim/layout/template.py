@@ -101,7 +101,8 @@ def template_from_text(text: str, name: str = "<task>", base_dir=None) -> TaskTe
     for entry, rp in zip(wdata["robots"], task.workcell.robots):
         pkg = entry.get("package_dirs", wdata.get("package_dirs"))
         models.setdefault(model_key(entry["model"], entry.get("base_link"),
-                                    entry.get("tip_link"), pkg), rp.model)
+                                    entry.get("tip_link"), pkg, entry.get("geometry")),
+                        rp.model)
     return TaskTemplate(name, text, data, src, wdoc, wpath, wtext, models, task)
 
 

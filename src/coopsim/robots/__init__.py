@@ -11,11 +11,11 @@ from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like, rhino_ik
 
 
 def load_model(name_or_path, base_link=None, tip_link=None, package_dirs=None,
-               base_dir=None) -> RobotModel:
+               base_dir=None, *, geometry=None) -> RobotModel:
     """Load a robot model from a shipped name (``"rhino_xr3"``, ``"puma560"``), a YAML
     model file or a URDF / xacro file (one chain from ``base_link`` to ``tip_link``)."""
     from coopsim.fileio.model_file import load_model as _load  # file I/O layer, imported late
-    return _load(name_or_path, base_link, tip_link, package_dirs, base_dir)
+    return _load(name_or_path, base_link, tip_link, package_dirs, base_dir, geometry=geometry)
 
 
 def builtin_models() -> dict:

@@ -199,7 +199,10 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         Static data (robots, colours, radii, bases, object, floor, obstacles, names of
         phases and status bits) and per shown sample: ``t`` (M,), ``phase`` (M,),
         ``object_pose`` (M*12,), per robot ``points`` (M*(2n+2)*3,), ``tool`` (M*12,),
-        ``status`` (M,), ``collision`` (M,) or None.
+        ``status`` (M,), ``collision`` (M,) or None; robots with visual meshes (URDF)
+        ``meshes``: ``set`` (index into ``mesh_sets``), ``frames`` (the joint frame of
+        each mesh of the set), ``poses`` (M*len(frames)*12); ``mesh_sets``: lists of
+        packed meshes (:func:`coopsim.viz._meshes.encode_mesh`).
     """
     wc = plan.workcell
     t = np.asarray(plan.t, dtype=float)
@@ -215,6 +218,9 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
 
     robots = []
     all_pts = [X_RP[shown, :3, 3]]
+    from coopsim.fileio.urdf_geometry import robot_meshes
+    from coopsim.viz._meshes import encode_mesh
+    mesh_keys, mesh_sets = robot_meshes([rp.model for rp in wc.robots])
     for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
         m = rp.model
         n = m.n
@@ -262,6 +268,10 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
             "collision_bit": int(Status.COLLISION),
             "collision": None if coll is None else or_bins(coll, starts).tolist(),
         })
+        if mesh_keys[i] >= 0:       # visual meshes, each moved by one joint frame's pose
+            ks = [k for k, _, _ in mesh_sets[mesh_keys[i]]]
+            robots[-1]["meshes"] = {"set": mesh_keys[i], "frames": ks,
+                                    "poses": _pose12(F[:, ks])}
         all_pts.append(X_RB[None, :3, 3])
 
     obj = wc.object
@@ -311,4 +321,6 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         "phase": phase.tolist(),
         "object_pose": _pose12(X_RP[shown]),
         "robots": robots,
+        "mesh_sets": [[dict(encode_mesh(V, Fc), frame=int(k)) for k, V, Fc in st]
+                      for st in mesh_sets],
     }
