@@ -78,10 +78,14 @@ function b64Buffer(text) {
   return u.buffer;
 }
 
-// a robot link's visual mesh: base64 float32 vertices (m) and uint16/uint32 indices
+// a robot link's visual mesh: base64 uint16 vertices quantised in the mesh's box
+// (lo + value * step, m) and uint16/uint32 indices
 function packedGeometry(m) {
   const g = new BufferGeometry();
-  g.setAttribute("position", new BufferAttribute(new Float32Array(b64Buffer(m.vertices)), 3));
+  const qv = new Uint16Array(b64Buffer(m.vertices));
+  const pos = new Float32Array(qv.length);
+  for (let i = 0; i < qv.length; i++) pos[i] = m.lo[i % 3] + qv[i] * m.step[i % 3];
+  g.setAttribute("position", new BufferAttribute(pos, 3));
   const idx = m.index_bytes === 2 ? new Uint16Array(b64Buffer(m.faces))
     : new Uint32Array(b64Buffer(m.faces));
   g.setIndex(new BufferAttribute(idx, 1));
@@ -357,6 +361,7 @@ class Viewer {
           metalness: 0.15, side: DoubleSide });
         const meshRed = new MeshStandardMaterial({ color: RED, roughness: 0.4,
           emissive: "#5a0008", side: DoubleSide });
+        r.meshPoses = new Float32Array(b64Buffer(r.meshes.poses));
         r.meshes.frames.forEach((k, j) => {
           const holder = new Group();
           holder.matrixAutoUpdate = false;
@@ -504,7 +509,7 @@ class Viewer {
     if (r.linkMeshes.length) {
       const nf = s.meshes.frames.length;
       for (const lm of r.linkMeshes) {
-        poseMatrix(s.meshes.poses, 12 * (i * nf + lm.slot), lm.holder.matrix);
+        poseMatrix(s.meshPoses, 12 * (i * nf + lm.slot), lm.holder.matrix);
         lm.holder.matrixWorldNeedsUpdate = true;
         const linkRed = lm.link >= 0 && coll !== 0 && ((coll >> lm.link) & 1) === 1;
         lm.mesh.material = allRed || linkRed ? lm.red : lm.mat;

@@ -201,8 +201,8 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         ``object_pose`` (M*12,), per robot ``points`` (M*(2n+2)*3,), ``tool`` (M*12,),
         ``status`` (M,), ``collision`` (M,) or None; robots with visual meshes (URDF)
         ``meshes``: ``set`` (index into ``mesh_sets``), ``frames`` (the joint frame of
-        each mesh of the set), ``poses`` (M*len(frames)*12); ``mesh_sets``: lists of
-        packed meshes (:func:`coopsim.viz._meshes.encode_mesh`).
+        each mesh of the set), ``poses`` (M*len(frames)*12 float32, base64); ``mesh_sets``:
+        lists of packed meshes (:func:`coopsim.viz._meshes.encode_mesh`).
     """
     wc = plan.workcell
     t = np.asarray(plan.t, dtype=float)
@@ -219,7 +219,7 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
     robots = []
     all_pts = [X_RP[shown, :3, 3]]
     from coopsim.fileio.urdf_geometry import robot_meshes
-    from coopsim.viz._meshes import encode_mesh
+    from coopsim.viz._meshes import encode_mesh, encode_poses
     mesh_keys, mesh_sets = robot_meshes([rp.model for rp in wc.robots])
     for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
         m = rp.model
@@ -271,7 +271,7 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         if mesh_keys[i] >= 0:       # visual meshes, each moved by one joint frame's pose
             ks = [k for k, _, _ in mesh_sets[mesh_keys[i]]]
             robots[-1]["meshes"] = {"set": mesh_keys[i], "frames": ks,
-                                    "poses": _pose12(F[:, ks])}
+                                    "poses": encode_poses(F[:, ks])}
         all_pts.append(X_RB[None, :3, 3])
 
     obj = wc.object
