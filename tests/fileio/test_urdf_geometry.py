@@ -4,6 +4,7 @@ missing-mesh warning and fallback, the geometry side file and its errors, and th
 interference check with URDF geometry against capsules along the joints."""
 
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -304,3 +305,41 @@ def test_load_model_geometry_and_package_dirs_relative_to_base_dir(tmp_path):
                    geometry="geo.yaml")
     assert m.extras["along_joints"] == (False, False)
     assert len(m.extras["link_capsules"][1]) == 0
+
+
+def test_task_file_geometry_entry_relative_to_the_task_file(tmp_path):
+    import shutil
+
+    from coopsim.fileio.model_file import resolve_model_path
+    from coopsim.fileio.task_file import load_task
+    root = Path(__file__).resolve().parents[2]
+    urdf = resolve_model_path("ur5e")
+    (tmp_path / "robots").mkdir()
+    shutil.copy(urdf, tmp_path / "robots" / "ur5e.urdf")
+    (tmp_path / "geo").mkdir()
+    (tmp_path / "geo" / "thin.yaml").write_text(
+        "links:\n  link3: {from: [0, 0, 0], to: [0, 0, 0.1], radius: 0.01}\n  link6: none\n")
+    text = (root / "examples" / "two_ur5e_tray.yaml").read_text()
+    text = text.replace("      model: ur5e\n", "      model: robots/ur5e.urdf\n"
+                        "      geometry: geo/thin.yaml\n", 1)
+    (tmp_path / "task.yaml").write_text(text)
+    task = load_task(tmp_path / "task.yaml")
+    left, right = (rp.model for rp in task.workcell.robots)
+    assert left.extras["geometry_file"].endswith("thin.yaml")
+    assert right.extras["geometry_file"] is None
+    assert left.extras["link_capsules"][2][0][2] == pytest.approx(0.01)
+    assert left.extras["link_capsules"][5] == ()
+    # a side file that is not there: one line naming the task file's field
+    (tmp_path / "task.yaml").write_text(text.replace("geo/thin.yaml", "geo/none.yaml"))
+    with pytest.raises(InputError) as exc:
+        load_task(tmp_path / "task.yaml")
+    assert "workcell.robots[0].geometry: geometry file" in str(exc.value)
+    assert "none.yaml" in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_unreadable_collision_mesh_warns_and_falls_back(tmp_path):
+    (tmp_path / "bad.stl").write_bytes(b"solid x\nthis is not an stl\n")
+    path = write(tmp_path, arm_urdf(collision('<mesh filename="bad.stl"/>')))
+    with pytest.warns(GeometryWarning, match="bad.stl"):
+        m = load_urdf(path)
+    assert m.extras["along_joints"][0] is True

@@ -212,3 +212,35 @@ def test_browser_draws_the_link_meshes(tmp_path):
     # the meshes change the picture (they are not hidden behind the capsules)
     assert np.abs(a - b).max(axis=2).__gt__(0.1).sum() > 2000
     assert len(d["robots"]) == 2
+
+
+def test_plan_json_stores_shared_meshes_once_and_checks_them(tmp_path):
+    import json
+
+    from coopsim.errors import InputError
+    m, _ = _arm_with_visuals(tmp_path)
+    plan = _two_arm_plan(m, duration=1.0, rate=20.0)
+    write_plan_json_file(plan, tmp_path / "plan.json")
+    d = json.loads((tmp_path / "plan.json").read_text())
+    r0, r1 = d["workcell"]["robots"]
+    assert [v["frame"] for v in r0["visual_meshes"]] == [0, 2]
+    assert r1["visual_meshes_of"] == 0 and "visual_meshes" not in r1
+    back = load_plan_json(tmp_path / "plan.json")
+    a, b = (viewer_data(back)["robots"][i]["meshes"]["set"] for i in (0, 1))
+    assert a == b == 0
+    for bad, field in ((5, "visual_meshes_of"), (True, "visual_meshes_of")):
+        r1["visual_meshes_of"] = bad
+        (tmp_path / "bad.json").write_text(json.dumps(d))
+        with pytest.raises(InputError, match=rf"robots\[1\]\.{field}"):
+            load_plan_json(tmp_path / "bad.json")
+    r1["visual_meshes_of"] = 0
+    r0["visual_meshes"][0]["frame"] = 9
+    (tmp_path / "bad.json").write_text(json.dumps(d))
+    with pytest.raises(InputError, match=r"visual_meshes\[0\]\.frame"):
+        load_plan_json(tmp_path / "bad.json")
+    r0["visual_meshes"][0]["frame"] = 0
+    r0["visual_meshes"][0]["faces"] = {"dtype": "<i4", "shape": [1, 3],
+                                       "base64": "AAAAAAEAAAD/AAAA"}
+    (tmp_path / "bad.json").write_text(json.dumps(d))
+    with pytest.raises(InputError, match="faces must be indices"):
+        load_plan_json(tmp_path / "bad.json")

@@ -369,6 +369,7 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
     robots_wc = []
     from coopsim.fileio.urdf_geometry import robot_meshes
     mesh_keys, mesh_sets = robot_meshes([rp.model for rp in wc.robots])
+    first_of = {}
     for i_rp, rp in enumerate(wc.robots):
         m = rp.model
         pf = _joint_factor(m, L)    # SI joint value -> file unit
@@ -391,7 +392,10 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
         })
         if m.is_chain:     # a general chain (URDF): the joint placements, lengths in L
             robots_wc[-1]["joint_T"] = [_mat(T, L).tolist() for T in m.joint_T]
-        if mesh_keys[i_rp] >= 0:   # visual meshes (URDF), as the viewer draws them
+        if mesh_keys[i_rp] >= 0 and mesh_keys[i_rp] in first_of:   # the same URDF chain
+            robots_wc[-1]["visual_meshes_of"] = first_of[mesh_keys[i_rp]]
+        elif mesh_keys[i_rp] >= 0:   # visual meshes (URDF), as the viewer draws them
+            first_of[mesh_keys[i_rp]] = i_rp
             robots_wc[-1]["visual_meshes"] = [
                 {"frame": int(k), "vertices": _small_array(V / L, "<f4", compact),
                  "faces": _small_array(Fc, "<i4", compact)}
@@ -624,6 +628,8 @@ def load_plan_json(path) -> Plan:
             f = lambda k: np.array([j[k] for j in js], dtype=float)  # noqa: E731
             # joint values are in rad (revolute) or the file's length unit (prismatic)
             pf = np.where([j["type"] == "revolute" for j in js], 1.0, L)
+            vis = (wd["robots"][r["visual_meshes_of"]].get("visual_meshes")
+                   if r.get("visual_meshes_of") is not None else r.get("visual_meshes"))
             model = RobotModel(
                 name=r["model"], joint_names=tuple(j["name"] for j in js),
                 joint_types=tuple(j["type"] for j in js), a=f("a") * L, alpha=f("alpha"),
@@ -638,8 +644,7 @@ def load_plan_json(path) -> Plan:
                 units=u, tool_length=r["tool_length"] * L, tool_radius=r["tool_radius"] * L,
                 joint_T=(np.array([mat(T) for T in r["joint_T"]]) if r.get("joint_T")
                          is not None else None),
-                extras=({"visual_meshes": _visual_from(r["visual_meshes"], L)}
-                        if r.get("visual_meshes") else {}))
+                extras=({"visual_meshes": _visual_from(vis, L)} if vis else {}))
             placements.append(RobotPlacement(r["name"], model, mat(r["X_RB"]), mat(r["X_PT"]),
                                              np.array(r["q_home"], dtype=float) * pf,
                                              np.array(r["q_start"], dtype=float) * pf,

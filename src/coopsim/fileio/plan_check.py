@@ -274,6 +274,14 @@ def check_plan_data(d) -> None:
                 _frame({"T": Ts[k]}, "T", f"{p}.joint_T[{k}]")
         if r.get("visual_meshes") is not None:
             _visual_meshes(r["visual_meshes"], _j(p, "visual_meshes"), n)
+        if r.get("visual_meshes_of") is not None:   # the meshes of an earlier robot
+            j = r["visual_meshes_of"]
+            if (isinstance(j, bool) or not isinstance(j, int) or not 0 <= j < i
+                    or not isinstance(robots_wc[j], dict)
+                    or robots_wc[j].get("visual_meshes") is None
+                    or len(robots_wc[j].get("joints") or ()) != n):
+                raise _Bad(f"expected the index of an earlier robot with visual_meshes and "
+                           f"{n} joints, got {printable(repr(j), 40)}", _j(p, "visual_meshes_of"))
         for key in ("q_home", "q_start"):
             _array(_key(r, key, p), _j(p, key), (n,))
         _num(r, "tool_length", p, nonneg=True)

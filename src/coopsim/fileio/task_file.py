@@ -393,6 +393,12 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
         names.add(r.name)
         try:
             pkg = r.package_dirs if r.package_dirs is not None else w.package_dirs
+            if r.geometry is not None:      # the side file of a URDF's link capsules
+                g = Path(r.geometry)
+                g = g if g.is_absolute() or src.base_dir is None else Path(src.base_dir) / g
+                if not g.is_file():
+                    raise src.error(f"geometry file {str(g)!r} not found",
+                                    join(p, "geometry"))
             key = model_key(r.model, r.base_link, r.tip_link, pkg, r.geometry)
             model = (models[key] if models is not None and key in models
                      else load_model(r.model, r.base_link, r.tip_link, pkg,

@@ -536,6 +536,13 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
     seg = np.linalg.norm(joint_T[:, :3, 3], axis=1)
     notes = [f"URDF {path.name}: chain {base_link} -> {tip_link} ({n} moving joints"
              f"{', fixed joints folded in' if len(path_joints) > n else ''})."]
+    fitted = [ln for ln, a in zip(moving_links, along_joints) if not a]
+    joints_only = [ln for ln, a in zip(moving_links, along_joints) if a]
+    notes.append("Collision capsules: "
+                 + (f"fitted to the collision shapes of {', '.join(fitted)}" if fitted else "")
+                 + ("; " if fitted and joints_only else "")
+                 + (f"along the joints for {', '.join(joints_only)}" if joints_only else "")
+                 + (f" (side file {Path(side).name})" if side is not None else "") + ".")
     skipped = [s for s in skipped if s not in moving_links]
     if skipped:
         notes.append(f"Links off the chain, not in the dynamics: {', '.join(sorted(set(skipped)))}.")

@@ -230,6 +230,10 @@ def _rewrite_model_paths(ed, root, wpath, wdata, src, out_dir):
         rnode = robots.value[k]
         if isinstance(entry.get("package_dirs"), list):
             rel_dirs(_child(rnode, "package_dirs"), entry["package_dirs"])
+        geo = entry.get("geometry")           # a URDF's geometry side file
+        if isinstance(geo, str) and not Path(geo).is_absolute() and src.base_dir is not None:
+            ed.replace(_child(rnode, "geometry"),
+                       json.dumps(_rel(Path(src.base_dir) / geo, out_dir)))
         name = entry["model"]
         if name in shipped:
             continue
