@@ -17,7 +17,9 @@ Over a fraction ``w`` of an interval no point of a body moves farther than
   speeds of the prismatic ones; ``|x - a_i|`` is at most the path length along the
   links from the start of link ``i`` (whose path holds a point of the axis, in
   either DH convention) to the far end of link ``j``, plus its radius: the lever
-  arm ``L[i, j]``, fixed for the model. So link ``j`` moves at most
+  arm ``L[i, j]``, fixed for the model (a link with capsules of its own, fitted to a
+  URDF's shapes, adds the farthest reach of its capsules from its joint frame's
+  origin instead of its radius). So link ``j`` moves at most
   ``delta_j = sum_i |q_i(k+1) - q_i(k)| L[i, j]`` (a prismatic joint: its step);
 * a point of the object moves at most ``|dp| + theta rho``: its origin's step plus
   the rotation angle times ``rho``, the largest distance of a point of the solid
