@@ -19,7 +19,8 @@ Over a fraction ``w`` of an interval no point of a body moves farther than
   either DH convention) to the far end of link ``j``, plus its radius: the lever
   arm ``L[i, j]``, fixed for the model (a link with capsules of its own, fitted to a
   URDF's shapes, adds the farthest reach of its capsules from its joint frame's
-  origin instead of its radius). So link ``j`` moves at most
+  origin instead of its radius, or the path to its start plus their reach from there,
+  whichever is less). So link ``j`` moves at most
   ``delta_j = sum_i |q_i(k+1) - q_i(k)| L[i, j]`` (a prismatic joint: its step);
 * a point of the object moves at most ``|dp| + theta rho``: its origin's step plus
   the rotation angle times ``rho``, the largest distance of a point of the solid
@@ -94,12 +95,14 @@ def lever_arms(model, layout) -> np.ndarray:
         path[i] = a[i] + d[i] + max(abs(model.q_min[i]), abs(model.q_max[i]))
     path = np.append(path, tool_offset(model))
     radius = np.array([layout.link_radius(j) for j in range(n + 1)])
-    if layout.reach is not None:     # capsules of their own: the far end plus their reach
-        radius = np.maximum(radius, layout.reach)
+    start = np.full(n + 1, np.inf)
+    if layout.reach is not None:     # capsules of their own: the far end plus their reach,
+        radius = np.maximum(radius, layout.reach)       # or the start plus theirs from it
+        start = layout.reach_start
     L = np.zeros((n, n + 1))
     for i in range(n):
         for j in range(i, n + 1):
-            L[i, j] = path[i:j + 1].sum() + radius[j]
+            L[i, j] = min(path[i:j + 1].sum() + radius[j], path[i:j].sum() + start[j])
     return L
 
 

@@ -106,6 +106,8 @@ class CapsuleLayout:
         ``link + 1`` (NaN for other kinds), or None when there are none
     reach : ``(n + 1,)`` farthest distance (m) of a point of each link's capsules from
         the origin of its joint frame (the link's far end), or None: the radius
+    reach_start : ``(n + 1,)`` the same from the link's start (origin of joint frame
+        ``link``, on its own joint's axis), inf where not known (prismatic joints)
     self_skip : link index pairs ``(i, j)``, ``i < j``, never checked for self collision
     """
 
@@ -122,6 +124,7 @@ class CapsuleLayout:
     local_p: np.ndarray | None = None
     local_q: np.ndarray | None = None
     reach: np.ndarray | None = None
+    reach_start: np.ndarray | None = None
     self_skip: frozenset = frozenset()
 
     def capsule_name(self, c: int) -> str:
@@ -261,19 +264,28 @@ def capsule_layout(model, pedestal: float = 0.0) -> CapsuleLayout:
         frac.append(0.0)
     parent = np.array(parent, dtype=int)
     K = len(links)
-    local_p = local_q = reach = None
+    local_p = local_q = reach = reach_start = None
     skip = frozenset()
     if loc:
         local_p, local_q = np.full((K, 3), np.nan), np.full((K, 3), np.nan)
         for c, (a, b) in loc.items():
             local_p[c], local_q[c] = a, b
         reach = np.zeros(n + 1)
+        reach_start = np.full(n + 1, np.inf)
         for j in range(n + 1):
             own = [c for c in range(K) if links[c] == j]
             r_j = max([radii[c] for c in own], default=0.0)
             far = [max(np.linalg.norm(local_p[c]), np.linalg.norm(local_q[c])) + radii[c]
                    for c in own if c in loc]
             reach[j] = max([r_j] + far)
+            if j < n and rev[j] and getattr(model, "joint_T", None) is not None:
+                # origin j (on the link's own joint axis) in joint frame j + 1: fixed
+                T = np.asarray(model.joint_T[j], dtype=float)
+                o = -T[:3, :3].T @ T[:3, 3]
+                ends = [max(np.linalg.norm(local_p[c] - o), np.linalg.norm(local_q[c] - o))
+                        + radii[c] for c in own if c in loc]
+                pieces = [float(np.linalg.norm(o)) + radii[c] for c in own if c not in loc]
+                reach_start[j] = max([r_j] + ends + pieces)
         skip = set(_touching_at_zero(model, links, kinds, radii, local_p, local_q, parent))
         # fitted capsules reach past their joints by up to their radius (rounded ends
         # around flat-ended link shells): links joined through a chain shorter than
@@ -291,7 +303,8 @@ def capsule_layout(model, pedestal: float = 0.0) -> CapsuleLayout:
                          self_only=parent >= 0, parent=parent,
                          partner=np.array(partner, dtype=int), frac=np.array(frac),
                          pedestal=float(pedestal) if pedestal > LENGTH_TOL else 0.0,
-                         local_p=local_p, local_q=local_q, reach=reach, self_skip=skip)
+                         local_p=local_p, local_q=local_q, reach=reach,
+                         reach_start=reach_start, self_skip=skip)
 
 
 def _touching_at_zero(model, links, kinds, radii, local_p, local_q, parent):
