@@ -36,8 +36,8 @@ def capsule_volume(p, q, r) -> float:
 
 
 def _circle2(a, b):
-    c = 0.5 * (a + b)
-    return c, float(np.linalg.norm(a - c))
+    cx, cy = 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])
+    return cx, cy, math.hypot(a[0] - cx, a[1] - cy)
 
 
 def _circle3(a, b, c):
@@ -46,14 +46,12 @@ def _circle3(a, b, c):
     cx, cy = c
     d = 2.0 * (ax * (by - cy) + bx * (cy - ay) + cx * (ay - by))
     if abs(d) < 1e-300:                      # collinear: the widest pair
-        pairs = [(a, b), (a, c), (b, c)]
-        return max((_circle2(*pr) for pr in pairs), key=lambda cr: cr[1])
+        return max((_circle2(a, b), _circle2(a, c), _circle2(b, c)), key=lambda cr: cr[2])
     ux = ((ax * ax + ay * ay) * (by - cy) + (bx * bx + by * by) * (cy - ay)
           + (cx * cx + cy * cy) * (ay - by)) / d
     uy = ((ax * ax + ay * ay) * (cx - bx) + (bx * bx + by * by) * (ax - cx)
           + (cx * cx + cy * cy) * (bx - ax)) / d
-    o = np.array([ux, uy])
-    return o, float(np.linalg.norm(a - o))
+    return ux, uy, math.hypot(ax - ux, ay - uy)
 
 
 def smallest_circle(P) -> tuple[np.ndarray, float]:
@@ -71,20 +69,24 @@ def smallest_circle(P) -> tuple[np.ndarray, float]:
             pass
     P = P[np.random.default_rng(0).permutation(len(P))]
     tol = 1e-12 * (1.0 + float(np.abs(P).max()))
-    c, r = P[0].copy(), 0.0
-    for i in range(1, len(P)):
-        if np.linalg.norm(P[i] - c) <= r + tol:
+    pts = [(float(x), float(y)) for x, y in P]
+
+    def out(p, c):
+        return math.hypot(p[0] - c[0], p[1] - c[1]) > c[2] + tol
+
+    c = (pts[0][0], pts[0][1], 0.0)
+    for i in range(1, len(pts)):
+        if not out(pts[i], c):
             continue
-        c, r = P[i].copy(), 0.0
+        c = (pts[i][0], pts[i][1], 0.0)
         for j in range(i):
-            if np.linalg.norm(P[j] - c) <= r + tol:
+            if not out(pts[j], c):
                 continue
-            c, r = _circle2(P[i], P[j])
+            c = _circle2(pts[i], pts[j])
             for k in range(j):
-                if np.linalg.norm(P[k] - c) <= r + tol:
-                    continue
-                c, r = _circle3(P[i], P[j], P[k])
-    return c, r
+                if out(pts[k], c):
+                    c = _circle3(pts[i], pts[j], pts[k])
+    return np.array([c[0], c[1]]), float(c[2])
 
 
 def _basis(u):
