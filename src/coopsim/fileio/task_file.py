@@ -360,8 +360,9 @@ def model_key(model: str, base_link=None, tip_link=None, package_dirs=None,
     """What identifies a robot entry's model: the model as written, the URDF chain's
     ends, package folders and geometry side file (see :func:`workcell_from_data`'s
     ``models``)."""
-    return (model, base_link, tip_link,
-            None if package_dirs is None else tuple(str(p) for p in package_dirs), geometry)
+    key = (model, base_link, tip_link,
+           None if package_dirs is None else tuple(str(p) for p in package_dirs))
+    return key if geometry is None else (*key, str(geometry))
 
 
 def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
