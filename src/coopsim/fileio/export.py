@@ -254,6 +254,22 @@ def _mesh_dict(mesh, L) -> dict:
             "faces": np.asarray(mesh.faces).tolist(), "source": mesh.source}
 
 
+def _small_array(a, dtype, compact):
+    """A fixed array of plan.json: base64 (version 2) or a list (version 1)."""
+    from coopsim.fileio.planjson import encode_array
+    if compact:
+        return encode_array(a, dtype)
+    a = np.asarray(a)
+    return a.astype(int).tolist() if dtype == "<i4" else a.astype(float).tolist()
+
+
+def _visual_from(items, L):
+    """A plan.json's visual meshes: ``[(frame, vertices (m), faces)]``."""
+    from coopsim.fileio.planjson import decode_array
+    return tuple((int(v["frame"]), decode_array(v["vertices"], float) * L,
+                  decode_array(v["faces"], np.int64)) for v in items)
+
+
 def _mesh_from(d, L):
     if d is None:
         return None
@@ -371,7 +387,10 @@ def plan_to_dict(plan: Plan, compact: bool = False, version: int | None = None) 
     u = wc.units
     L = u.length_factor
     robots_wc = []
-    for rp in wc.robots:
+    from coopsim.fileio.urdf_geometry import robot_meshes
+    mesh_keys, mesh_sets = robot_meshes([rp.model for rp in wc.robots])
+    first_of = {}
+    for i_rp, rp in enumerate(wc.robots):
         m = rp.model
         pf = _joint_factor(m, L)    # SI joint value -> file unit
         lf = 1.0 if version >= SI_LIMITS_VERSION else pf    # rate limits: SI (version 3)
@@ -394,6 +413,14 @@ def plan_to_dict(plan: Plan, compact: bool = False, version: int | None = None) 
         })
         if m.is_chain:     # a general chain (URDF): the joint placements, lengths in L
             robots_wc[-1]["joint_T"] = [_mat(T, L).tolist() for T in m.joint_T]
+        if mesh_keys[i_rp] >= 0 and mesh_keys[i_rp] in first_of:   # the same URDF chain
+            robots_wc[-1]["visual_meshes_of"] = first_of[mesh_keys[i_rp]]
+        elif mesh_keys[i_rp] >= 0:   # visual meshes (URDF), as the viewer draws them
+            first_of[mesh_keys[i_rp]] = i_rp
+            robots_wc[-1]["visual_meshes"] = [
+                {"frame": int(k), "vertices": _small_array(V / L, "<f4", compact),
+                 "faces": _small_array(Fc, "<i4", compact)}
+                for k, V, Fc in mesh_sets[mesh_keys[i_rp]]]
     o = wc.object
     obj = {"name": o.name, "shape": o.shape, "size": (o.size / L).tolist(), "mass": o.mass,
            "com": (o.com / L).tolist(), "inertia": o.inertia.tolist(),
@@ -632,6 +659,8 @@ def load_plan_json(path) -> Plan:
             pf = np.where([j["type"] == "revolute" for j in js], 1.0, L)
             # rate limits: SI from version 3 on, before as the joint values
             lf = 1.0 if si_limits else pf
+            vis = (wd["robots"][r["visual_meshes_of"]].get("visual_meshes")
+                   if r.get("visual_meshes_of") is not None else r.get("visual_meshes"))
             model = RobotModel(
                 name=r["model"], joint_names=tuple(j["name"] for j in js),
                 joint_types=tuple(j["type"] for j in js), a=f("a") * L, alpha=f("alpha"),
@@ -645,7 +674,8 @@ def load_plan_json(path) -> Plan:
                 X_base=mat(r["X_base"]), X_tool=mat(r["X_tool"]), convention=r["convention"],
                 units=u, tool_length=r["tool_length"] * L, tool_radius=r["tool_radius"] * L,
                 joint_T=(np.array([mat(T) for T in r["joint_T"]]) if r.get("joint_T")
-                         is not None else None))
+                         is not None else None),
+                extras=({"visual_meshes": _visual_from(vis, L)} if vis else {}))
             placements.append(RobotPlacement(r["name"], model, mat(r["X_RB"]), mat(r["X_PT"]),
                                              np.array(r["q_home"], dtype=float) * pf,
                                              np.array(r["q_start"], dtype=float) * pf,
