@@ -30,7 +30,7 @@ def estimate_output_bytes(n_samples: int, n_joints: int, gif: bool = False,
     :data:`DEFAULT_OUTPUTS` plus the animations asked for)."""
     if outputs is None:
         outputs = list(DEFAULT_OUTPUTS) + ["gif"] * gif + ["mp4"] * mp4
-    data = [k for k in outputs if k in ("csv", "npz", "json", "drives")]
+    data = [k for k in outputs if k in ("csv", "npz", "json", "drives", "ros")]
     share = max(len(data), 1) / 4 if data else 0.0      # of the per-sample bytes
     anim = sum(k in outputs for k in ("gif", "mp4"))
     return int(share * n_samples * (_BYTES_PER_SAMPLE + _BYTES_PER_JOINT_SAMPLE * n_joints)
@@ -51,12 +51,15 @@ def _known_duration(task) -> float:
     return total
 
 
-def check_outputs_possible(gif: bool = False, mp4: bool = False) -> None:
+def check_outputs_possible(gif: bool = False, mp4: bool = False, ros: bool = False) -> None:
     """Raise :class:`InputError` now for an output that would fail after planning: an
-    ``.mp4`` without ffmpeg."""
+    ``.mp4`` without ffmpeg, ROS exports without the rosbags library."""
     if mp4:
         from coopsim.viz._ffmpeg import ffmpeg_exe
         ffmpeg_exe()
+    if ros:
+        from coopsim.fileio.ros import check_ros_possible
+        check_ros_possible()
 
 
 def check_disk_space(out_dir, task=None, plan=None, gif: bool = False,
@@ -92,6 +95,7 @@ OUTPUTS = {
     "csv": "trajectory.csv", "npz": "joints.npz", "json": "plan.json",
     "drives": "drives.csv", "plots": "joints.png, object.png", "view": "viewer.html",
     "gif": "animation.gif", "mp4": "animation.mp4",
+    "ros": "ros/: <robot>_joint_trajectory.yaml, <robot>_joints.csv, bag/ (rosbag2)",
 }
 #: What ``coopsim run`` writes without ``--outputs``.
 DEFAULT_OUTPUTS = ("csv", "npz", "json", "drives", "plots", "view")
@@ -118,9 +122,20 @@ def parse_outputs(text: str) -> tuple[str, ...]:
     return tuple(chosen)
 
 
+#: Outputs written from the plan resampled at ``rate_out`` (the others keep the plan's
+#: own samples: plan.json is the plan itself, plots and viewer are bounded displays).
+RESAMPLED_OUTPUTS = ("csv", "npz", "drives", "ros")
+
+
+def _call(progress, stage, done, total):
+    if progress is not None and callable(progress):
+        progress(stage, done, total)
+
+
 def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
                   drives: bool = True, gif: bool = False, mp4: bool = False,
-                  progress: bool = False, outputs=None, on_file=None) -> list[Path]:
+                  progress=False, outputs=None, on_file=None,
+                  rate_out: float | None = None) -> list[Path]:
     """Write all outputs of ``plan`` into ``out_dir``, every file whole or none at all.
 
     Parameters
@@ -138,13 +153,22 @@ def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
         plan has dynamics.
     gif, mp4 : bool
         Also write ``animation.gif`` / ``animation.mp4`` (the latter needs ffmpeg).
-    progress : bool
-        Show a progress bar while encoding an animation.
+    progress : bool or callable
+        ``True``: show a progress bar while encoding an animation. A callable is called
+        as ``progress(stage, done, total)``: ``stage`` the file about to be written
+        (``"trajectory.csv"``, ...; ``"done"`` at the end), ``done`` the files written so
+        far, ``total`` their number.
     outputs : iterable of str, optional
         Names of :data:`OUTPUTS` to write instead of the flags above (which then do not
         count); e.g. ``("csv", "json")``.
     on_file : callable, optional
         ``on_file(name)`` is called before each file is written (progress display).
+    rate_out : float, optional
+        Samples per second of the exports for controllers (:data:`RESAMPLED_OUTPUTS`:
+        trajectory.csv, joints.npz, drives.csv, ros/), resampled from the plan by
+        :func:`coopsim.planning.resample.resample_plan` (quintic Hermite from ``q``,
+        ``qd``, ``qdd``; the plan's values at every shared time). ``None``: the plan's
+        own samples.
 
     Returns
     -------
@@ -157,9 +181,10 @@ def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
     OSError
         ``out_dir`` cannot be created or written (the error names the file).
     InputError
-        An animation cannot be made (e.g. ``mp4`` without ffmpeg); nothing is written.
+        An animation cannot be made (e.g. ``mp4`` without ffmpeg), or ROS exports without
+        the rosbags library; nothing is written.
     """
-    from coopsim.fileio.export import write_exports
+    from coopsim.fileio.export import DATA_EXPORTS, write_exports
 
     if outputs is None:
         outputs = ["csv", "npz", "json"] + [k for k, on in (
@@ -170,26 +195,60 @@ def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
     if unknown:
         raise ValueError(f"unknown outputs {unknown}: use {', '.join(OUTPUTS)}")
     plots, drives, view = ("plots" in outputs), ("drives" in outputs), ("view" in outputs)
-    gif, mp4 = ("gif" in outputs), ("mp4" in outputs)
-    extra = {}
+    gif, mp4, ros = ("gif" in outputs), ("mp4" in outputs), ("ros" in outputs)
+    if ros:
+        from coopsim.fileio.ros import check_ros_possible
+        check_ros_possible()
+    ctl = plan       # what the controller exports are written from
+    if rate_out is not None and any(k in outputs for k in RESAMPLED_OUTPUTS):
+        from coopsim.planning.resample import resample_plan
+        _call(progress, "resampling", 0, 1)
+        ctl = resample_plan(plan, rate_out)
+    files = {}       # name in out_dir -> writer(temporary path), in writing order
+    for key in ("csv", "json", "npz"):
+        if key in outputs:
+            name, writer = DATA_EXPORTS[key]
+            src = plan if key == "json" else ctl
+            files[name] = lambda p, w=writer, src=src: w(src, p)
     if plots:
         try:
             from coopsim.viz.plots import plot_joints, plot_object
         except ImportError:   # matplotlib is a runtime dependency; a broken install only
             pass
         else:
-            extra["joints.png"] = lambda p: plot_joints(plan, p)
-            extra["object.png"] = lambda p: plot_object(plan, p)
+            files["joints.png"] = lambda p: plot_joints(plan, p)
+            files["object.png"] = lambda p: plot_object(plan, p)
     if drives and plan.dynamics is not None:
         from coopsim.dynamics.drives import write_drives_csv
-        extra["drives.csv"] = lambda p: write_drives_csv(plan, p)
+        files["drives.csv"] = lambda p: write_drives_csv(ctl, p)
     if view:
         from coopsim.viz import write_viewer
-        extra["viewer.html"] = lambda p: write_viewer(plan, p)
+        files["viewer.html"] = lambda p: write_viewer(plan, p)
     for flag, name in ((gif, "animation.gif"), (mp4, "animation.mp4")):
         if flag:
             from coopsim.viz.animation import write_animation
             # the temporary keeps the suffix, which selects the format
-            extra[name] = lambda p: write_animation(plan, p, progress=progress)
-    data = [k for k in ("csv", "json", "npz") if k in outputs]
-    return write_exports(plan, Path(out_dir), extra, data=data, progress=on_file)
+            files[name] = lambda p: write_animation(plan, p, progress=progress is True)
+    bag = None
+    if ros:
+        from coopsim.fileio.ros import BAG_FILES, ROS_DIR, BagFiles, ros_writers
+        for target, writer in ros_writers(ctl, Path(out_dir)).items():
+            files[f"{ROS_DIR}/{target.name}"] = writer
+        bag = BagFiles(ctl, Path(out_dir))
+        for name in BAG_FILES:
+            files[f"{ROS_DIR}/bag/{name}"] = bag.mover(name)
+    total = len(files)
+    count = [0]
+
+    def on_each(name):
+        if on_file:
+            on_file(name)
+        _call(progress, name, count[0], total)
+        count[0] += 1
+    try:
+        done = write_exports(plan, Path(out_dir), files, data=(), progress=on_each)
+    finally:
+        if bag is not None:
+            bag.cleanup()
+    _call(progress, "done", total, total)
+    return done

@@ -208,7 +208,8 @@ def test_outputs_default_plus_flags_and_no_view():
     assert selected_outputs(p.parse_args(["run", "x.yaml"])) == list(DEFAULT_OUTPUTS)
     a = p.parse_args(["run", "x.yaml", "--outputs", "default,npz", "--gif", "--no-view"])
     assert selected_outputs(a) == [k for k in DEFAULT_OUTPUTS if k != "view"] + ["gif"]
-    assert selected_outputs(p.parse_args(["run", "x.yaml", "--outputs", "all"]))[-1] == "mp4"
+    assert {"mp4", "ros"} <= set(selected_outputs(p.parse_args(["run", "x.yaml",
+                                                                "--outputs", "all"])))
 
 
 @pytest.mark.parametrize("bad", ["csv,pdf", ",", "VIEWER"])

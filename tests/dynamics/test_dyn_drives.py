@@ -107,3 +107,23 @@ def test_unknown_controller():
     plan, _ = _moving_plan(n=5)
     with pytest.raises(InputError, match=r"controller: unknown controller 'mark5'"):
         drive_signals(plan, controller="mark5")
+
+
+def test_drives_csv_in_blocks_equals_the_signals(tmp_path, monkeypatch):
+    """Written in blocks of 5 rows: every value is that of drive_signals."""
+    from coopsim.dynamics import drives
+    plan, wc = _moving_plan(n=23)
+    evaluate_dynamics(plan)
+    monkeypatch.setattr(drives, "CSV_BLOCK_ROWS", 5)
+    path = write_drives_csv(plan, tmp_path / "drives.csv")
+    with path.open() as fh:
+        rows = list(csv.reader(fh))
+    sig = drive_signals(plan)
+    assert rows[0] == ["t"] + [k for k in sig if k != "t" and k.rsplit(".", 1)[1] in
+                               drives.CSV_FIELDS]
+    data = np.array(rows[1:], dtype=float)
+    assert data.shape[0] == 23
+    for j, name in enumerate(rows[0]):
+        np.testing.assert_allclose(data[:, j], sig[name], rtol=1e-11, atol=1e-300)
+        if name.endswith(".counts"):
+            assert all(r[j].lstrip("-").isdigit() for r in rows[1:])

@@ -493,3 +493,15 @@ def test_collision_links_survive_for_the_viewer(tmp_path):
     for ra, rb in zip(a["robots"], b["robots"]):
         assert ra["collision"] is not None and ra["collision"] == rb["collision"]
         assert any(ra["collision"]) and min(c for c in ra["collision"] if c) > 0
+
+
+def test_trajectory_csv_in_many_blocks_equals_the_row_by_row_writer(plan, monkeypatch):
+    """Blocks of 7 rows: the same text, and no quaternion sign flip between blocks."""
+    from coopsim.fileio import csvblock
+    monkeypatch.setattr(csvblock, "BLOCK_ROWS", 7)
+    monkeypatch.setattr(csvblock.write_blocks, "__defaults__", (None, 7))
+    text = trajectory_csv(plan)
+    assert text == _trajectory_csv_by_rows(plan)
+    rows = list(csv.reader(io.StringIO(text)))[1:]
+    quat = np.array([r[5:9] for r in rows], dtype=float)
+    assert np.all(np.einsum("ij,ij->i", quat[1:], quat[:-1]) > 0)

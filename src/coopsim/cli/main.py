@@ -53,6 +53,22 @@ def _non_negative(text: str) -> float:
     return v
 
 
+def _rate_arg(text: str) -> float:
+    """argparse type of ``--rate`` / ``--rate-out``: samples per second, within the
+    bounds a task file's ``rate`` has."""
+    import math
+
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    lo, hi = 1.0, 100_000.0      # coopsim.fileio.task_file.MIN_RATE / MAX_RATE
+    if not math.isfinite(v) or not lo <= v <= hi:
+        raise argparse.ArgumentTypeError(f"must be a rate within [{lo:g}, {hi:g}] samples "
+                                         f"per second, got {text}")
+    return v
+
+
 def _outputs_arg(text: str):
     """argparse type of ``--outputs``."""
     from coopsim.outputs import parse_outputs
@@ -95,8 +111,15 @@ def _parser() -> argparse.ArgumentParser:
             s.add_argument("--no-view", action="store_true", help="do not write viewer.html")
             s.add_argument("--outputs", type=_outputs_arg, default=None, metavar="LIST",
                            help="what to write, comma-separated from csv, npz, json, "
-                                "drives, plots, view, gif, mp4 ('default' = csv,npz,json,"
-                                "drives,plots,view; 'all'); --gif / --mp4 add to it")
+                                "drives, plots, view, gif, mp4, ros ('default' = csv,npz,"
+                                "json,drives,plots,view; 'all'); --gif / --mp4 add to it")
+            s.add_argument("--rate-out", type=_rate_arg, default=None, metavar="HZ",
+                           help="samples per second of trajectory.csv, joints.npz, "
+                                "drives.csv and ros/ (quintic Hermite resampling from "
+                                "q, qd, qdd; default: the plan's rate)")
+        s.add_argument("--rate", type=_rate_arg, default=None, metavar="HZ",
+                       help="plan at this many samples per second instead of the task "
+                            "file's rate")
         s.add_argument("--clearance", type=_non_negative, default=0.0,
                        help="required clearance between bodies, in the file's length unit "
                             "(>= 0)")
@@ -220,12 +243,16 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
             raise InputError(f"file not found ({not_found_hint()})", None,
                              args.file) from None
         raise
+    if getattr(args, "rate", None) is not None:
+        import dataclasses
+        task = dataclasses.replace(task, rate=float(args.rate))
     out = None
     outputs = selected_outputs(args) if write else []
     if write:   # what can fail after planning is checked before planning
         from coopsim.outputs import check_disk_space, check_outputs_possible
         out = Path(args.out) if args.out else (out_default or default_out_dir(args.file))
-        check_outputs_possible(gif="gif" in outputs, mp4="mp4" in outputs)
+        check_outputs_possible(gif="gif" in outputs, mp4="mp4" in outputs,
+                               ros="ros" in outputs)
         check_disk_space(out, task=task, outputs=outputs)   # before creating `out`
         ensure_writable_dir(out)
     plan = _plan_with_progress(task, args, console)
@@ -234,10 +261,20 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
         from coopsim.outputs import check_disk_space, write_outputs
         check_disk_space(out, plan=plan, outputs=outputs)
         files = write_outputs(plan, out, outputs=outputs,
-                              progress=not getattr(args, "quiet", False))
+                              progress=not getattr(args, "quiet", False),
+                              rate_out=getattr(args, "rate_out", None))
         console.print(f"Wrote {len(files)} files to {out}/: "
-                      + ", ".join(sorted(f.name for f in files)))
+                      + ", ".join(sorted(_relative(f, out) for f in files)))
     return EXIT_OK if plan.feasible else EXIT_INFEASIBLE
+
+
+def _relative(path, folder) -> str:
+    """``path`` inside ``folder`` as ``ros/bag/metadata.yaml`` (else its name)."""
+    from pathlib import Path
+    try:
+        return Path(path).relative_to(folder).as_posix()
+    except ValueError:
+        return Path(path).name
 
 
 def cmd_info(args, console) -> int:

@@ -102,10 +102,27 @@ def drive_signals(plan, controller: str = "mark4") -> dict:
 CSV_FIELDS = ("counts", "motor_rpm", "motor_torque")
 
 
+#: Rows of drives.csv formatted per block (memory holds one block).
+CSV_BLOCK_ROWS = 8192
+
+
+def drives_csv_columns(plan) -> list[str]:
+    """The columns of drives.csv: ``t``, then per robot and joint
+    ``<robot>.<joint>.counts``, ``.motor_rpm``, ``.motor_torque``."""
+    names = ["t"]
+    for rt, rp in zip(plan.robots, plan.workcell.robots):
+        for jn in rp.model.joint_names:
+            names += [f"{rt.name}.{jn}.{key}" for key in CSV_FIELDS]
+    return names
+
+
 def write_drives_csv(plan, path, controller: str = "mark4") -> Path:
     """Write the drive signals as CSV: ``t``, then per robot and joint
-    ``<robot>.<joint>.counts``, ``.motor_rpm``, ``.motor_torque``.
+    ``<robot>.<joint>.counts``, ``.motor_rpm``, ``.motor_torque``
+    (:func:`drives_csv_columns`), counts as integers, the rest ``%.12g``.
 
+    Streamed: the signals of a block of :data:`CSV_BLOCK_ROWS` samples are computed and
+    formatted (one %-operation per block), so memory stays bounded for any plan length.
     Written atomically (a temporary file in the same folder, then ``os.replace``),
     so a reader never sees a half-written file.
 
@@ -114,15 +131,32 @@ def write_drives_csv(plan, path, controller: str = "mark4") -> Path:
     Path
         The written file.
     """
-    sig = drive_signals(plan, controller)
-    names = ["t"] + [k for k in sig if k != "t" and k.rsplit(".", 1)[1] in CSV_FIELDS]
-    cols = np.column_stack([np.asarray(sig[k], dtype=float) for k in names])
-    fmt = ["%.12g"] + ["%d" if k.endswith(".counts") else "%.12g" for k in names[1:]]
+    _factor(controller)
+    if any(r.tau is None for r in plan.robots):
+        from coopsim.dynamics.evaluate import evaluate_dynamics
+        evaluate_dynamics(plan)
+    names = drives_csv_columns(plan)
+    fmt = ["%.12g"]
+    for rp in plan.workcell.robots:
+        fmt += ["%d", "%.12g", "%.12g"] * rp.model.n
+    row = ",".join(fmt) + "\n"
+    N = len(plan.t)
     path = Path(path)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "w", newline="") as fh:
-            np.savetxt(fh, cols, fmt=fmt, delimiter=",", header=",".join(names), comments="")
+            fh.write(",".join(names) + "\n")
+            for k0 in range(0, N, CSV_BLOCK_ROWS):
+                sl = slice(k0, min(N, k0 + CSV_BLOCK_ROWS))
+                cols = [np.asarray(plan.t[sl], dtype=float)[:, None]]
+                for rt, rp in zip(plan.robots, plan.workcell.robots):
+                    sig = joint_drive_signals(rp.model, rt.q[sl], rt.qd[sl], rt.tau[sl],
+                                              controller)
+                    # per joint: counts, rpm, torque side by side
+                    cols.append(np.stack([sig[k].astype(float) for k in CSV_FIELDS],
+                                         axis=2).reshape(len(cols[0]), -1))
+                table = np.concatenate(cols, axis=1)
+                fh.write((row * table.shape[0]) % tuple(table.ravel().tolist()))
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)

@@ -12,7 +12,6 @@ written to temporaries and renamed together (:class:`AtomicFileSet`).
 
 from __future__ import annotations
 
-import csv
 import errno
 import io
 import json
@@ -268,31 +267,43 @@ def trajectory_columns(plan: Plan) -> list[str]:
     return cols
 
 
-def trajectory_csv(plan: Plan) -> str:
-    """``trajectory.csv`` text: one row per sample.
+def write_trajectory_csv_to(plan: Plan, fh) -> None:
+    """``trajectory.csv`` to the text stream ``fh``, one row per sample, written in blocks
+    of rows (:func:`coopsim.fileio.csvblock.write_blocks`: bounded memory).
 
     Columns (:func:`trajectory_columns`): time (s, ``%.6f``), phase name, object position
     (file length unit) and quaternion xyzw (``%.10g``), the joints of every robot (rad or
     the file's length unit, ``%.12g``) and its status bits (integer).
     """
+    from coopsim.fileio.csvblock import write_blocks
+
     L = plan.workcell.units.length_factor
-    N = plan.n_samples
-    quat = quaternions_from_matrices(plan.X_RP[:, :3, :3])
-    # one object table (N, ncols) formatted by a single %-operation on a repeated row
-    # format: no per-sample Python loop (np.savetxt formats row by row in Python)
-    cols = [plan.t, np.array(PHASES, dtype=object)[plan.phase]]
-    cols += list((plan.X_RP[:, :3, 3] / L).T) + list(quat.T)
     fmt = ["%.6f", "%s"] + ["%.10g"] * 7
+    factors = []
     for r, rp in zip(plan.robots, plan.workcell.robots):
-        pf = _joint_factor(rp.model, L)
-        cols += list((r.q * pf).T) + [r.status.astype(np.int64)]
+        factors.append(_joint_factor(rp.model, L))
         fmt += ["%.12g"] * r.q.shape[1] + ["%d"]
-    table = np.empty((N, len(cols)), dtype=object)
-    for k, c in enumerate(cols):
-        table[:, k] = c.tolist() if isinstance(c, np.ndarray) and c.dtype != object else c
+
+    last = []      # the previous block's last quaternion: no sign flip between blocks
+
+    def block(sl):
+        quat = quaternions_from_matrices(plan.X_RP[sl, :3, :3])
+        if last and len(quat) and float(np.dot(quat[0], last[0])) < 0:
+            quat = -quat
+        last[:] = [quat[-1]] if len(quat) else last
+        cols = [np.asarray(plan.t[sl], dtype=float)[:, None], plan.X_RP[sl, :3, 3] / L, quat]
+        for r, pf in zip(plan.robots, factors):
+            cols += [r.q[sl] * pf, r.status[sl, None].astype(float)]
+        return np.concatenate(cols, axis=1)
+
+    write_blocks(fh, trajectory_columns(plan), plan.n_samples, block, fmt,
+                 text_columns={1: (PHASES, lambda sl: np.asarray(plan.phase[sl]))})
+
+
+def trajectory_csv(plan: Plan) -> str:
+    """``trajectory.csv`` text (see :func:`write_trajectory_csv_to`)."""
     buf = io.StringIO()
-    csv.writer(buf, lineterminator="\n").writerow(trajectory_columns(plan))
-    buf.write((",".join(fmt) + "\n") * N % tuple(table.ravel().tolist()))
+    write_trajectory_csv_to(plan, buf)
     return buf.getvalue()
 
 
@@ -529,7 +540,7 @@ def write_joints_npz(plan: Plan, path) -> None:
 
 def write_trajectory_csv(plan: Plan, path) -> None:
     with open(path, "w", encoding="utf-8", newline="") as fh:
-        fh.write(trajectory_csv(plan))
+        write_trajectory_csv_to(plan, fh)
 
 
 def write_plan_json_file(plan: Plan, path) -> None:

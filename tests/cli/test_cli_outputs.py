@@ -1,0 +1,86 @@
+"""``coopsim run --outputs ros``, ``--rate-out`` and ``--rate`` through the command."""
+
+import contextlib
+import csv
+import io
+
+import numpy as np
+import pytest
+
+from coopsim.cli.main import EXIT_BAD_INPUT, EXIT_OK, main
+
+
+def run_cli(args):
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = main(args)
+        except SystemExit as exc:
+            rc = exc.code
+    return rc, out.getvalue(), err.getvalue()
+
+
+FAST = ["--no-interference", "--no-dynamics", "-q"]
+
+
+def _times(path):
+    with open(path, newline="") as fh:
+        return np.array([float(r[0]) for r in list(csv.reader(fh))[1:]])
+
+
+def test_run_writes_the_ros_folder_at_the_output_rate(tmp_path):
+    pytest.importorskip("rosbags")
+    from rosbags.rosbag2 import Reader
+    from rosbags.typesys import Stores, get_typestore
+    rc, out, err = run_cli(["run", "paper_example1", "-o", str(tmp_path), "--rate", "20",
+                            "--outputs", "csv,ros", "--rate-out", "50", *FAST])
+    assert (rc, err) == (EXIT_OK, ""), err
+    assert "ros/bag/metadata.yaml" in out and "ros/robot1_joint_trajectory.yaml" in out
+    t = _times(tmp_path / "trajectory.csv")
+    assert np.allclose(np.diff(t[:-1]), 0.02, atol=2e-6)       # 50 Hz, not the plan's 20
+    ts = get_typestore(Stores.ROS2_HUMBLE)
+    with Reader(tmp_path / "ros" / "bag") as reader:
+        msgs = {c.topic: ts.deserialize_cdr(raw, c.msgtype)
+                for c, _, raw in reader.messages()}
+    assert set(msgs) == {"/robot1/joint_trajectory", "/robot2/joint_trajectory"}
+    m = msgs["/robot1/joint_trajectory"]
+    assert len(m.points) == len(t)
+    tfs = np.array([p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec
+                    for p in m.points])
+    assert np.allclose(tfs, t - t[0], atol=2e-6)
+    from coopsim.robots import load_model
+    assert list(m.joint_names) == list(load_model("rhino_xr3").joint_names)
+    ctl = _times(tmp_path / "ros" / "robot1_joints.csv")
+    assert np.allclose(ctl, t - t[0], atol=2e-6)
+
+
+def test_rate_overrides_the_task_files_rate(tmp_path):
+    rc, _, err = run_cli(["run", "paper_example1", "-o", str(tmp_path), "--rate", "10",
+                          "--outputs", "csv", *FAST])
+    assert rc == EXIT_OK, err
+    t = _times(tmp_path / "trajectory.csv")
+    assert np.allclose(np.diff(t), 0.1, atol=2e-6)
+
+
+@pytest.mark.parametrize("flag,value", [("--rate-out", "0"), ("--rate-out", "nan"),
+                                        ("--rate", "1e6"), ("--rate", "x")])
+def test_bad_rates_are_one_line_usage_errors(flag, value, tmp_path):
+    rc, _, err = run_cli(["run", "paper_example1", "-o", str(tmp_path), flag, value])
+    assert rc == EXIT_BAD_INPUT
+    assert len(err.splitlines()) == 1 and f"argument {flag}" in err
+
+
+def test_ros_without_rosbags_fails_before_planning(tmp_path, monkeypatch):
+    from coopsim.errors import InputError
+    from coopsim.fileio import ros
+    import coopsim.planning.planner as planner
+
+    def missing():
+        raise InputError("the ROS exports need the rosbags library: pip install "
+                         "'coopsim[ros]'", "outputs")
+    monkeypatch.setattr(ros, "_rosbags", missing)
+    monkeypatch.setattr(planner, "plan_task", lambda *a, **k: pytest.fail("planned"))
+    out = tmp_path / "out"
+    rc, _, err = run_cli(["run", "paper_example1", "-o", str(out), "--outputs", "ros", "-q"])
+    assert rc == EXIT_BAD_INPUT and "coopsim[ros]" in err and len(err.splitlines()) == 1
+    assert not out.exists()

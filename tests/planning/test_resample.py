@@ -1,0 +1,165 @@
+"""Resampling a plan for controllers (--rate-out): the plan's values at every shared
+time, a quintic Hermite in between (checked against a known motion and against its own
+finite differences), limits and status bits kept, and the exports written at the new
+rate."""
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import coopsim
+from coopsim.fileio.task_file import load_task_text
+from coopsim.outputs import write_outputs
+from coopsim.planning.plan import PHASES
+from coopsim.planning.planner import plan_task
+from coopsim.planning.resample import Interval, hermite5, resample_plan, resample_times
+
+EXAMPLES = Path(coopsim.__file__).resolve().parent / "examples"
+
+
+@pytest.fixture(scope="module")
+def plan():
+    """The paper's Example 1 at 25 samples/s (feasible: limits respected)."""
+    text = (EXAMPLES / "paper_example1.yaml").read_text()
+    task = load_task_text(text.replace("\nrate: 100", "\nrate: 25"), "ex1.yaml", EXAMPLES)
+    p = plan_task(task, interference=False)
+    assert p.feasible
+    return p
+
+
+def test_time_grid():
+    t = np.linspace(0.0, 1.03, 104)
+    g = resample_times(t, 10.0)
+    assert np.allclose(g[:-1], np.arange(11) / 10.0) and g[-1] == pytest.approx(1.03)
+    g = resample_times(np.linspace(0, 2, 21), 5.0)
+    assert len(g) == 11 and g[-1] == 2.0
+    with pytest.raises(ValueError, match="positive"):
+        resample_times(t, 0.0)
+    with pytest.raises(ValueError, match="limit"):
+        resample_times(np.array([0.0, 1e6]), 100.0)
+
+
+def test_quintic_hermite_reproduces_a_quintic_exactly():
+    """A polynomial of degree 5 is its own quintic Hermite interpolant."""
+    c = np.array([0.3, -1.2, 0.7, 2.0, -0.4, 0.15])
+    t = np.linspace(0, 2, 9)
+    f = lambda x, d=0: np.polyval(np.polyder(c[::-1], d) if d else c[::-1], x)  # noqa: E731
+    tn = np.linspace(0, 2, 97)
+    val, vel, acc = hermite5(Interval(t, tn), f(t)[:, None], f(t, 1)[:, None],
+                             f(t, 2)[:, None])
+    assert np.allclose(val[:, 0], f(tn), atol=1e-12)
+    assert np.allclose(vel[:, 0], f(tn, 1), atol=1e-11)
+    assert np.allclose(acc[:, 0], f(tn, 2), atol=1e-10)
+
+
+def test_hermite_error_of_a_sine_shrinks_as_h_to_the_sixth():
+    errs = []
+    for n in (11, 21, 41):
+        t = np.linspace(0, 2 * np.pi, n)
+        tn = np.linspace(0, 2 * np.pi, 1001)
+        val, _, _ = hermite5(Interval(t, tn), np.sin(t)[:, None], np.cos(t)[:, None],
+                             -np.sin(t)[:, None])
+        errs.append(np.max(np.abs(val[:, 0] - np.sin(tn))))
+    assert errs[0] / errs[1] > 40 and errs[1] / errs[2] > 40      # 2^6 = 64
+
+
+def test_shared_times_give_the_plans_values(plan):
+    rate = 1.0 / float(plan.t[1] - plan.t[0])
+    up = resample_plan(plan, 4 * rate)
+    assert len(up.t) == 4 * (plan.n_samples - 1) + 1
+    shared = slice(0, None, 4)
+    assert np.allclose(up.t[shared], plan.t, rtol=0, atol=1e-12)
+    for a, b in zip(up.robots, plan.robots):
+        for key in ("q", "qd", "qdd", "tau"):
+            assert np.allclose(getattr(a, key)[shared], getattr(b, key), rtol=1e-12,
+                               atol=1e-12), key
+        assert np.array_equal(a.status[shared], b.status)
+        assert np.array_equal(a.grasped[shared], b.grasped)
+    assert np.array_equal(up.phase[shared], plan.phase)
+    assert np.allclose(up.X_RP[shared], plan.X_RP, atol=1e-12)
+
+
+def test_velocities_and_accelerations_are_derivatives_of_the_positions(plan):
+    up = resample_plan(plan, 2000.0)
+    dt = up.t[1] - up.t[0]
+    for r in up.robots:
+        fd = np.gradient(r.q, up.t, axis=0)
+        inner = slice(2, -2)
+        assert np.allclose(fd[inner], r.qd[inner], atol=50 * dt * np.abs(r.qdd).max() + 1e-9)
+        fd2 = np.gradient(r.qd, up.t, axis=0)
+        scale = np.abs(r.qdd).max()
+        assert np.max(np.abs(fd2[inner] - r.qdd[inner])) < 0.05 * scale + 1e-9
+
+
+def test_limits_stay_respected_and_follow_the_plan_closely(plan):
+    up = resample_plan(plan, 1000.0)
+    for r, ro, rp in zip(up.robots, plan.robots, plan.workcell.robots):
+        m = rp.model
+        assert np.all(r.q >= m.q_min) and np.all(r.q <= m.q_max)
+        assert np.all(np.abs(r.qd) <= m.qd_max)
+        # between samples, no overshoot beyond the plan's own range of values
+        span = ro.q.max(0) - ro.q.min(0)
+        assert np.all(r.q.max(0) <= ro.q.max(0) + 1e-3 * span + 1e-12)
+        assert np.all(r.q.min(0) >= ro.q.min(0) - 1e-3 * span - 1e-12)
+        vmax = np.abs(ro.qd).max(0)
+        assert np.all(np.abs(r.qd).max(0) <= vmax * 1.01 + 1e-12)
+
+
+def test_a_status_bit_is_never_lost(plan):
+    import dataclasses
+    r = plan.robots[0]
+    status = r.status.copy()
+    status[7] = 4                 # one flagged sample
+    p2 = dataclasses.replace(plan, robots=[dataclasses.replace(r, status=status)]
+                             + plan.robots[1:])
+    for rate in (10.0, 60.0, 1000.0):
+        down = resample_plan(p2, rate)
+        hit = down.robots[0].status != 0
+        assert hit.any(), rate
+        # flagged: exactly the new samples within the steps next to sample 7
+        near = (down.t > plan.t[6] + 1e-12) & (down.t < plan.t[8] - 1e-12)
+        assert np.array_equal(hit, near), rate
+
+
+def test_downsampling_keeps_the_endpoints(plan):
+    down = resample_plan(plan, 10.0)
+    assert down.t[0] == plan.t[0] and down.t[-1] == pytest.approx(plan.t[-1])
+    assert np.allclose(np.diff(down.t[:-1]), 0.1)
+    for a, b in zip(down.robots, plan.robots):
+        assert np.allclose(a.q[0], b.q[0]) and np.allclose(a.q[-1], b.q[-1])
+
+
+def test_same_rate_returns_the_plan(plan):
+    rate = 1.0 / float(plan.t[1] - plan.t[0])
+    assert resample_plan(plan, rate) is plan
+
+
+def test_tool_poses_are_forward_kinematics_of_the_new_joints(plan):
+    from coopsim.robots.kinematics import forward_kinematics
+    up = resample_plan(plan, 300.0)
+    for r, rp in zip(up.robots, plan.workcell.robots):
+        assert np.allclose(r.X_BT, forward_kinematics(rp.model, r.q), atol=1e-12)
+
+
+def test_exports_are_written_at_the_output_rate(plan, tmp_path):
+    files = write_outputs(plan, tmp_path, outputs=["csv", "npz", "json", "drives"],
+                          rate_out=200.0)
+    assert {p.name for p in files} == {"trajectory.csv", "joints.npz", "plan.json",
+                                       "drives.csv"}
+    n = int(round((plan.t[-1] - plan.t[0]) * 200)) + 1
+    rows = list(csv.reader((tmp_path / "trajectory.csv").open()))[1:]
+    assert len(rows) == n
+    t = np.array([float(r[0]) for r in rows])
+    assert np.allclose(np.diff(t), 0.005, atol=2e-6)
+    assert {r[1] for r in rows} <= set(PHASES)
+    z = np.load(tmp_path / "joints.npz")
+    assert len(z["t"]) == n
+    up = resample_plan(plan, 200.0)
+    assert np.allclose(z["robot1.q"], up.robots[0].q)
+    drows = list(csv.reader((tmp_path / "drives.csv").open()))
+    assert len(drows) == n + 1
+    # plan.json keeps the plan's own samples
+    from coopsim.fileio.export import load_plan_json
+    assert load_plan_json(tmp_path / "plan.json").n_samples == plan.n_samples
