@@ -129,7 +129,12 @@ def _parser() -> argparse.ArgumentParser:
         s.add_argument("--samples-only", action="store_true",
                        help="check interference at the samples only, not between them")
         s.add_argument("--no-dynamics", action="store_true", help="skip dynamics")
-        s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+        s.add_argument("-q", "--quiet", action="store_true",
+                       help="no progress display and no log lines (errors and the "
+                            "report are still printed)")
+        s.add_argument("-v", "--verbose", action="store_true",
+                       help="more detail: each stage's duration, the planner's timings, "
+                            "every file written with its size")
     from coopsim.cli.search import add_parser as add_search_parser
     add_search_parser(sub, _non_negative)
     s = sub.add_parser("demo", help="the paper's Example 1, end to end")
@@ -176,7 +181,7 @@ class _VersionAction(argparse.Action):
         parser.exit()
 
 
-def _plan_with_progress(task, args, console):
+def _plan_with_progress(task, args, console, stages=None):
     from coopsim.planning.planner import plan_task
 
     L = task.workcell.units.length_factor
@@ -185,16 +190,16 @@ def _plan_with_progress(task, args, console):
               clearance=getattr(args, "clearance", 0.0) * L,
               margin=getattr(args, "margin", 0.0) * L,
               continuous=not getattr(args, "samples_only", False))
-    if getattr(args, "quiet", False) or not console.is_terminal:
+    if stages is None or stages.mode == "quiet":
         return plan_task(task, **kw)
-    from rich.progress import Progress
-    with Progress(console=console, transient=True) as prog:
-        bar = prog.add_task("planning", total=len(task.phases) + 2)
-
-        def cb(k, n, kind):
-            prog.update(bar, completed=k, description=f"planning: {kind}")
-        plan = plan_task(task, progress=cb, **kw)
-        prog.update(bar, completed=len(task.phases) + 2)
+    stages.info(f"{task.name}: {len(task.workcell.robots)} robots, {len(task.phases)} "
+                f"phases, {task.rate:g} samples/s")
+    plan = plan_task(task, progress=stages.planning, **kw)
+    stages.pause()
+    timings = (plan.report or {}).get("timings") or {}
+    if timings:
+        stages.info("planned " + f"{plan.n_samples} samples; " + ", ".join(
+            f"{k.removesuffix('_s')} {v:.2f} s" for k, v in timings.items()))
     return plan
 
 
@@ -230,6 +235,8 @@ def ensure_writable_dir(out: "Path") -> None:
 def cmd_plan(args, console, write: bool, out_default=None) -> int:
     from pathlib import Path
 
+    from rich.console import Console
+
     from coopsim.fileio.examples import resolve_task_file
     from coopsim.cli.report import print_report
     from coopsim.fileio.task_file import load_task
@@ -255,14 +262,21 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
                                ros="ros" in outputs)
         check_disk_space(out, task=task, outputs=outputs)   # before creating `out`
         ensure_writable_dir(out)
-    plan = _plan_with_progress(task, args, console)
-    print_report(plan, console)
+    from coopsim.cli.progress import StageProgress
+    stages = StageProgress.for_args(args, Console(stderr=True))
+    try:
+        plan = _plan_with_progress(task, args, console, stages)
+        print_report(plan, console)
+        if write:
+            from coopsim.outputs import check_disk_space, write_outputs
+            check_disk_space(out, plan=plan, outputs=outputs)
+            files = write_outputs(plan, out, outputs=outputs, progress=stages.files,
+                                  rate_out=getattr(args, "rate_out", None))
+            stages.pause()
+            stages.written(files)
+    finally:
+        stages.close()
     if write:
-        from coopsim.outputs import check_disk_space, write_outputs
-        check_disk_space(out, plan=plan, outputs=outputs)
-        files = write_outputs(plan, out, outputs=outputs,
-                              progress=not getattr(args, "quiet", False),
-                              rate_out=getattr(args, "rate_out", None))
         console.print(f"Wrote {len(files)} files to {out}/: "
                       + ", ".join(sorted(_relative(f, out) for f in files)))
     return EXIT_OK if plan.feasible else EXIT_INFEASIBLE

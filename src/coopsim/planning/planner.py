@@ -995,8 +995,10 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
 
     ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
     inverse dynamics (torques, TORQUE_LIMIT bits), when those modules are available.
-    ``progress(k, n_phases, kind)`` is called before each phase. ``continuous`` also
-    checks interference between the samples (``interference.continuous``).
+    ``progress(k, n_phases, kind)`` is called before each phase, then as
+    ``progress(n_phases, n_phases, stage)`` before each later stage (``"interference"``,
+    ``"dynamics"``, ``"report"``). ``continuous`` also checks interference between the
+    samples (``interference.continuous``).
     """
     t0 = time.perf_counter()
     planner = _Planner(task, progress)
@@ -1004,17 +1006,24 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     timings = {"kinematics_s": time.perf_counter() - t0}
     if planner.time_scaling:
         timings["time_scaling_s"] = planner.scaling_s     # part of kinematics_s
+    n_ph = len(task.phases)
     if interference:
+        if progress:
+            progress(n_ph, n_ph, "interference")
         t1 = time.perf_counter()
         from coopsim.interference.check import check_interference
         check_interference(plan, clearance=clearance, margin=margin, continuous=continuous)
         timings["interference_s"] = time.perf_counter() - t1
     if dynamics:
+        if progress:
+            progress(n_ph, n_ph, "dynamics")
         t1 = time.perf_counter()
         from coopsim.dynamics.evaluate import evaluate_dynamics
         evaluate_dynamics(plan)
         timings["dynamics_s"] = time.perf_counter() - t1
     from coopsim.planning.report import build_report
+    if progress:
+        progress(n_ph, n_ph, "report")
     plan.report = build_report(plan, task)
     plan.report["timings"] = timings
     return plan
