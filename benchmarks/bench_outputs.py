@@ -6,7 +6,8 @@ joints.npz, drives.csv, joints.png, object.png, viewer.html) written in <= 10 s 
 <= 1 GB peak memory. Reported: the time of each file, the total, the peak resident
 memory while writing (the kernel's high-water mark, reset after planning through
 ``/proc/self/clear_refs``) and how much of it the plan itself holds. Planning time is
-printed too, but is not part of the target.
+printed too, but is not part of the target. The CPU time of the writing is printed
+beside the wall time: on a loaded machine the wall time includes the waits for a core.
 
     python benchmarks/bench_outputs.py [--quick] [--rate HZ] [--repeats K] [--plan FILE]
 
@@ -77,12 +78,14 @@ def write_once(plan, outputs=None) -> dict:
         rss0 = _status_kib("VmRSS") * 1024
         reset_ok = reset_peak()
         t0 = time.perf_counter()
+        c0 = time.process_time()
         files = write_outputs(plan, out, outputs=list(outputs or DEFAULT_OUTPUTS),
                               progress=progress)
         total = time.perf_counter() - t0
+        cpu = time.process_time() - c0
         peak = _status_kib("VmHWM") * 1024 if reset_ok else -1
         sizes = {Path(f).name: Path(f).stat().st_size for f in files}
-    return {"times": times, "total": total, "peak": peak, "rss_before": rss0,
+    return {"times": times, "total": total, "cpu": cpu, "peak": peak, "rss_before": rss0,
             "sizes": sizes}
 
 
@@ -118,6 +121,9 @@ def main(quick: bool = False, rate: float | None = None, repeats: int | None = N
     print(f"  total           {min(tot):6.2f}-{max(tot):6.2f} s (median "
           f"{statistics.median(tot):.2f}); target <= {TARGET_S:g} s: "
           f"{'met' if statistics.median(tot) <= TARGET_S else 'NOT met'}")
+    cpus = [r["cpu"] for r in runs]
+    print(f"  CPU time        {min(cpus):6.2f}-{max(cpus):6.2f} s (this process; on a "
+          f"shared machine the wall time above also holds the waits for a core)")
     if min(peaks) > 0:
         held = runs[0]["rss_before"]
         print(f"  peak memory while writing {max(peaks) / 2**30:.2f} GiB (the plan and "

@@ -38,7 +38,8 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 #: Scripts written alongside these, each with a ``main()`` (``quick=`` when supported)
 #: that prints its own figures; their output is captured into the report.
 OTHER_SCRIPTS = ("bench_planning", "bench_trajectory", "bench_interference", "bench_urdf",
-                 "rnea_vs_pinocchio", "bench_search", "bench_cli", "bench_time_scaling")
+                 "rnea_vs_pinocchio", "bench_search", "bench_cli", "bench_time_scaling",
+                 "bench_outputs")
 
 QUICK = {
     "kinematics": dict(n=2_000, n_loop=200, n_slow=50, n_ik_numeric=500, n_ik_rtb=50,

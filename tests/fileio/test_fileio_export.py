@@ -505,3 +505,18 @@ def test_trajectory_csv_in_many_blocks_equals_the_row_by_row_writer(plan, monkey
     rows = list(csv.reader(io.StringIO(text)))[1:]
     quat = np.array([r[5:9] for r in rows], dtype=float)
     assert np.all(np.einsum("ij,ij->i", quat[1:], quat[:-1]) > 0)
+
+
+def test_large_npz_is_stored_uncompressed_and_reads_back(tmp_path, monkeypatch):
+    import zipfile
+    arrays = {"t": np.arange(5000.0), "q": np.random.default_rng(0).normal(size=(5000, 5))}
+    monkeypatch.setattr(export, "NPZ_COMPRESS_MAX_BYTES", 10_000)
+    export.write_npz(tmp_path / "big.npz", arrays)
+    monkeypatch.setattr(export, "NPZ_COMPRESS_MAX_BYTES", 10_000_000)
+    export.write_npz(tmp_path / "small.npz", arrays)
+    kinds = {p: {i.compress_type for i in zipfile.ZipFile(tmp_path / p).infolist()}
+             for p in ("big.npz", "small.npz")}
+    assert kinds == {"big.npz": {zipfile.ZIP_STORED}, "small.npz": {zipfile.ZIP_DEFLATED}}
+    for p in ("big.npz", "small.npz"):
+        z = np.load(tmp_path / p)
+        assert np.array_equal(z["q"], arrays["q"]) and np.array_equal(z["t"], arrays["t"])

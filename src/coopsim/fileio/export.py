@@ -495,17 +495,30 @@ def _json_default(o):
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
-def write_npz(target, arrays, compresslevel: int = 1) -> None:
+#: joints.npz is compressed (deflate level 1) up to this many bytes of arrays, stored
+#: uncompressed above (as ``numpy.savez`` does): deflate runs at 20-50 MB/s, so a 10 kHz
+#: plan's ~200 MB took 5-10 s to shrink to ~85 MB, while storing takes a fraction of a
+#: second.
+NPZ_COMPRESS_MAX_BYTES = 64_000_000
+
+
+def write_npz(target, arrays, compresslevel: int = 1, compress: bool | None = None) -> None:
     """Write ``arrays`` ({name: array}) as an ``.npz`` (a zip of ``.npy`` files, what
     ``numpy.load`` reads) to the path or binary stream ``target``, each array streamed
     into the archive: no copy of the file is held in memory. Deflate level 1 is about
-    as small as numpy's default (level 6) for these arrays and several times faster."""
+    as small as numpy's default (level 6) for these arrays and several times faster.
+    ``compress``: deflate the arrays; by default only when they hold at most
+    :data:`NPZ_COMPRESS_MAX_BYTES` bytes."""
     import zipfile
 
     from numpy.lib import format as npformat
 
-    with zipfile.ZipFile(target, "w", compression=zipfile.ZIP_DEFLATED,
-                         compresslevel=compresslevel, allowZip64=True) as zf:
+    if compress is None:
+        compress = sum(np.asanyarray(a).nbytes for a in arrays.values()) \
+            <= NPZ_COMPRESS_MAX_BYTES
+    kw = dict(compression=zipfile.ZIP_DEFLATED, compresslevel=compresslevel) if compress \
+        else dict(compression=zipfile.ZIP_STORED)
+    with zipfile.ZipFile(target, "w", allowZip64=True, **kw) as zf:
         for name, a in arrays.items():
             with zf.open(f"{name}.npy", "w", force_zip64=True) as fh:
                 npformat.write_array(fh, np.asanyarray(a), allow_pickle=False)
