@@ -215,3 +215,17 @@ def test_without_rosbags_the_error_says_how_to_install(monkeypatch, plan, tmp_pa
     with pytest.raises(InputError, match=r"coopsim\[ros\]"):
         write_outputs(plan, tmp_path / "o", outputs=["csv", "ros"])
     assert not (tmp_path / "o").exists() or not any((tmp_path / "o").iterdir())
+
+
+def test_a_killed_writers_bag_folder_is_removed(plan, tmp_path):
+    import subprocess
+    import sys
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True).stdout.strip()
+    stale = tmp_path / "ros" / f".bag.{dead}.abc123" / "bag"
+    stale.mkdir(parents=True)
+    (stale / "bag.db3").write_bytes(b"half")
+    mine = tmp_path / "ros" / f".bag.{__import__('os').getpid()}.keep"
+    mine.mkdir()
+    write_outputs(plan, tmp_path, outputs=["ros"])
+    assert not stale.parent.exists() and mine.exists()

@@ -322,6 +322,27 @@ def ros_writers(plan, out_dir) -> dict:
     return writers
 
 
+_BAG_TMP = re.compile(r"^\.bag\.(\d+)\.")
+
+
+def clean_stale_bag_folders(folder) -> list[Path]:
+    """Remove the temporary bag folders (``.bag.<pid>.*``) that a writer which no
+    longer runs left in ``folder`` (killed while writing); return what was removed."""
+    from coopsim.fileio.export import _alive
+
+    removed = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for e in entries:
+        m = _BAG_TMP.match(e.name)
+        if m and e.is_dir(follow_symlinks=False) and not _alive(int(m.group(1))):
+            shutil.rmtree(e.path, ignore_errors=True)
+            removed.append(Path(e.path))
+    return removed
+
+
 #: The files of ``ros/bag/`` (what rosbags writes for a bag folder named ``bag``).
 BAG_FILES = ("bag.db3", "metadata.yaml")
 
@@ -340,6 +361,7 @@ class BagFiles:
         """Write the bag (once); return its file names."""
         if self.files is None:
             self.out.mkdir(parents=True, exist_ok=True)
+            clean_stale_bag_folders(self.out)
             self.tmp = Path(tempfile.mkdtemp(prefix=f".bag.{os.getpid()}.", dir=self.out))
             self.files = [p.name for p in write_bag(self.plan, self.tmp / "bag")]
             if sorted(self.files) != sorted(BAG_FILES):
