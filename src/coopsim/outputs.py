@@ -24,17 +24,20 @@ _ANIMATION_BYTES = 40_000_000
 
 
 def estimate_output_bytes(n_samples: int, n_joints: int, gif: bool = False,
-                          mp4: bool = False, outputs=None) -> int:
+                          mp4: bool = False, outputs=None, n_out: int | None = None) -> int:
     """Rough size (bytes) of ``coopsim run``'s files for ``n_samples`` samples of robots
     with ``n_joints`` joints in all (``outputs``: names of :data:`OUTPUTS`; default:
-    :data:`DEFAULT_OUTPUTS` plus the animations asked for)."""
+    :data:`DEFAULT_OUTPUTS` plus the animations asked for); ``n_out``: the samples of
+    the exports resampled by ``--rate-out`` (:data:`RESAMPLED_OUTPUTS`)."""
     if outputs is None:
         outputs = list(DEFAULT_OUTPUTS) + ["gif"] * gif + ["mp4"] * mp4
     data = [k for k in outputs if k in ("csv", "npz", "json", "drives", "ros")]
-    share = max(len(data), 1) / 4 if data else 0.0      # of the per-sample bytes
+    per_sample = _BYTES_PER_SAMPLE + _BYTES_PER_JOINT_SAMPLE * n_joints
+    n_out = n_samples if n_out is None else n_out
+    # each data output about a quarter of the per-sample bytes
+    samples = sum(n_out if k in RESAMPLED_OUTPUTS else n_samples for k in data)
     anim = sum(k in outputs for k in ("gif", "mp4"))
-    return int(share * n_samples * (_BYTES_PER_SAMPLE + _BYTES_PER_JOINT_SAMPLE * n_joints)
-               + _FIXED_BYTES + anim * _ANIMATION_BYTES)
+    return int(samples / 4 * per_sample + _FIXED_BYTES + anim * _ANIMATION_BYTES)
 
 
 def _known_duration(task) -> float:
@@ -62,11 +65,26 @@ def check_outputs_possible(gif: bool = False, mp4: bool = False, ros: bool = Fal
         check_ros_possible()
 
 
+def check_rate_out(task, rate_out) -> None:
+    """Raise :class:`InputError` before planning when ``--rate-out`` over the durations
+    the task file gives already makes more samples than a resampled plan may have."""
+    if rate_out is None:
+        return
+    from coopsim.errors import InputError
+    from coopsim.planning.resample import MAX_RESAMPLED
+    n = int(_known_duration(task) * float(rate_out)) + 1
+    if n > MAX_RESAMPLED:
+        raise InputError(f"{float(rate_out):g} samples/s over the {_known_duration(task):g} s "
+                         f"the task file gives makes {n} samples, more than the limit of "
+                         f"{MAX_RESAMPLED}", "--rate-out")
+
+
 def check_disk_space(out_dir, task=None, plan=None, gif: bool = False,
-                     mp4: bool = False, outputs=None) -> int:
+                     mp4: bool = False, outputs=None, rate_out: float | None = None) -> int:
     """Refuse (:class:`OSError` naming ``out_dir``) when its file system clearly lacks
     the room for the outputs: the estimate (:func:`estimate_output_bytes`) of ``plan``'s
-    size, or, before planning, of ``task``'s (the durations the file gives, at its rate).
+    size, or, before planning, of ``task``'s (the durations the file gives, at its rate);
+    ``rate_out``: the rate of the resampled exports (``--rate-out``).
 
     Returns the estimate (bytes).
     """
@@ -76,7 +94,14 @@ def check_disk_space(out_dir, task=None, plan=None, gif: bool = False,
     else:
         n = int(_known_duration(task) * task.rate) + 1
         joints = sum(rp.model.n for rp in task.workcell.robots)
-    need = estimate_output_bytes(n, joints, gif, mp4, outputs)
+    n_out = None
+    if rate_out is not None:
+        if plan is not None:
+            span = float(plan.t[-1] - plan.t[0]) if n > 1 else 0.0
+        else:
+            span = _known_duration(task)
+        n_out = int(span * float(rate_out)) + 2
+    need = estimate_output_bytes(n, joints, gif, mp4, outputs, n_out)
     folder = Path(out_dir).absolute()
     while not folder.exists() and folder != folder.parent:   # `out_dir` may not exist yet
         folder = folder.parent

@@ -84,3 +84,30 @@ def test_ros_without_rosbags_fails_before_planning(tmp_path, monkeypatch):
     rc, _, err = run_cli(["run", "paper_example1", "-o", str(out), "--outputs", "ros", "-q"])
     assert rc == EXIT_BAD_INPUT and "coopsim[ros]" in err and len(err.splitlines()) == 1
     assert not out.exists()
+
+
+def test_too_many_resampled_samples_fail_before_planning(tmp_path, monkeypatch):
+    import coopsim.planning.planner as planner
+    monkeypatch.setattr(planner, "plan_task", lambda *a, **k: pytest.fail("planned"))
+    out = tmp_path / "out"
+    rc, _, err = run_cli(["run", "paper_example1", "-o", str(out), "--rate-out", "100000",
+                          "-q"])
+    assert rc == EXIT_BAD_INPUT and len(err.splitlines()) == 1
+    assert "--rate-out" in err and "more than the limit" in err
+    assert not out.exists()
+
+
+def test_too_many_resampled_samples_after_planning_is_bad_input(tmp_path):
+    from coopsim.errors import InputError
+    from coopsim.planning.resample import resample_times
+    with pytest.raises(InputError, match="--rate-out"):
+        resample_times(np.array([0.0, 20.0]), 100_000.0)
+
+
+def test_disk_estimate_counts_the_output_rate():
+    from coopsim.outputs import estimate_output_bytes
+    base = estimate_output_bytes(1_000_000, 10)
+    assert estimate_output_bytes(1_000_000, 10, n_out=1_000_000) == base
+    more = estimate_output_bytes(1_000_000, 10, n_out=10_000_000)
+    # csv, npz, drives grow tenfold, plan.json does not
+    assert 7 * base < more < 8 * base

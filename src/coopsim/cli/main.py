@@ -260,7 +260,10 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
         out = Path(args.out) if args.out else (out_default or default_out_dir(args.file))
         check_outputs_possible(gif="gif" in outputs, mp4="mp4" in outputs,
                                ros="ros" in outputs)
-        check_disk_space(out, task=task, outputs=outputs)   # before creating `out`
+        from coopsim.outputs import check_rate_out
+        check_rate_out(task, getattr(args, "rate_out", None))
+        check_disk_space(out, task=task, outputs=outputs,   # before creating `out`
+                         rate_out=getattr(args, "rate_out", None))
         ensure_writable_dir(out)
     from coopsim.cli.progress import StageProgress
     stages = StageProgress.for_args(args, Console(stderr=True))
@@ -269,7 +272,8 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
         print_report(plan, console)
         if write:
             from coopsim.outputs import check_disk_space, write_outputs
-            check_disk_space(out, plan=plan, outputs=outputs)
+            check_disk_space(out, plan=plan, outputs=outputs,
+                             rate_out=getattr(args, "rate_out", None))
             files = write_outputs(plan, out, outputs=outputs, progress=stages.files,
                                   rate_out=getattr(args, "rate_out", None))
             stages.pause()

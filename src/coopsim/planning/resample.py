@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from coopsim.errors import InputError
 from coopsim.planning.plan import Plan, RobotTrajectory
 from coopsim.planning.task import MAX_SAMPLES
 from coopsim.robots.kinematics import forward_kinematics
@@ -43,8 +44,8 @@ def resample_times(t, rate: float) -> np.ndarray:
     span = float(t[-1] - t[0])
     n = int(np.floor(span * rate + 1e-9)) + 1
     if n > MAX_RESAMPLED:
-        raise ValueError(f"{rate:g} samples/s over {span:g} s makes {n} samples, more than "
-                         f"the limit of {MAX_RESAMPLED}")
+        raise InputError(f"{rate:g} samples/s over the plan's {span:g} s makes {n} samples, "
+                         f"more than the limit of {MAX_RESAMPLED}", "--rate-out")
     grid = t[0] + np.arange(n) / rate
     if t[-1] - grid[-1] > 1e-9 / rate:
         grid = np.append(grid, t[-1])
