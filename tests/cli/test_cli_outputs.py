@@ -111,3 +111,16 @@ def test_disk_estimate_counts_the_output_rate():
     more = estimate_output_bytes(1_000_000, 10, n_out=10_000_000)
     # csv, npz, drives grow tenfold, plan.json does not
     assert 7 * base < more < 8 * base
+
+
+def test_a_yaml_too_long_for_one_argument_is_noted(tmp_path):
+    pytest.importorskip("rosbags")
+    rc, _, err = run_cli(["run", "paper_example1", "-o", str(tmp_path / "a"), "--outputs",
+                          "ros", "--no-interference", "--no-dynamics"])
+    assert rc == EXIT_OK
+    assert "longer than one command-line argument" in err and "--rate-out" in err
+    # at 2 points per second the YAML fits: no note
+    rc, _, err = run_cli(["run", "paper_example1", "-o", str(tmp_path / "b"), "--outputs",
+                          "ros", "--rate-out", "2", "--no-interference", "--no-dynamics"])
+    assert rc == EXIT_OK and "command-line argument" not in err
+    assert (tmp_path / "b" / "ros" / "robot1_joint_trajectory.yaml").stat().st_size < 131072

@@ -278,12 +278,29 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
                                   rate_out=getattr(args, "rate_out", None))
             stages.pause()
             stages.written(files)
+            _note_long_yaml(files, stages)
     finally:
         stages.close()
     if write:
         console.print(f"Wrote {len(files)} files to {out}/: "
                       + ", ".join(sorted(_relative(f, out) for f in files)))
     return EXIT_OK if plan.feasible else EXIT_INFEASIBLE
+
+
+def _note_long_yaml(files, stages) -> None:
+    """Say when a JointTrajectory YAML is too long for ``ros2 topic pub "$(cat FILE)"``
+    (one command-line argument holds at most 128 KiB on Linux)."""
+    from coopsim.fileio.ros import ARG_MAX_BYTES
+    long = [f for f in files if f.name.endswith("_joint_trajectory.yaml")
+            and f.stat().st_size > ARG_MAX_BYTES]
+    if long:
+        stages.note(f"{long[0].name} and the other trajectory YAML files are longer than "
+                    "one command-line argument may be (128 KiB): send them with ros2 bag "
+                    "play ros/bag, or write fewer points with --rate-out (docs/outputs.md)"
+                    if len(long) > 1 else
+                    f"{long[0].name} is longer than one command-line argument may be "
+                    "(128 KiB): send it with ros2 bag play ros/bag, or write fewer points "
+                    "with --rate-out (docs/outputs.md)")
 
 
 def _relative(path, folder) -> str:

@@ -94,6 +94,11 @@ class StageProgress:
                 self._task = self._rich.add_task(label, total=total)
             self._rich.update(self._task, description=label, completed=done, total=total)
 
+    def note(self, text: str) -> None:
+        """A line worth seeing without ``-v`` (not with ``-q``)."""
+        if self.mode != "quiet":
+            self._line(text)
+
     def info(self, text: str) -> None:
         """A detail line, shown with ``-v`` only."""
         if self.verbose:
