@@ -163,3 +163,17 @@ def test_exports_are_written_at_the_output_rate(plan, tmp_path):
     # plan.json keeps the plan's own samples
     from coopsim.fileio.export import load_plan_json
     assert load_plan_json(tmp_path / "plan.json").n_samples == plan.n_samples
+
+
+def test_object_orientation_is_slerp_between_samples(plan):
+    from scipy.spatial.transform import Rotation
+    rate = 1.0 / float(plan.t[1] - plan.t[0])
+    up = resample_plan(plan, 2 * rate)
+    R0 = Rotation.from_matrix(plan.X_RP[:-1, :3, :3])
+    R1 = Rotation.from_matrix(plan.X_RP[1:, :3, :3])
+    Rm = Rotation.from_matrix(up.X_RP[1::2, :3, :3])
+    step = (R0.inv() * R1).magnitude()
+    assert step.max() > 1e-3                         # the object does turn
+    assert np.allclose((R0.inv() * Rm).magnitude(), step / 2, atol=1e-9)
+    assert np.allclose((Rm.inv() * R1).magnitude(), step / 2, atol=1e-9)
+    assert np.allclose(np.linalg.det(up.X_RP[:, :3, :3]), 1.0)

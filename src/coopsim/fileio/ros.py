@@ -303,9 +303,9 @@ def write_bag(plan, folder) -> list[Path]:
 
 
 def ros_writers(plan, out_dir) -> dict:
-    """``{target path: writer(temporary path)}`` of every ROS file (for an
-    :class:`~coopsim.fileio.export.AtomicFileSet`); the bag is written into a temporary
-    folder first and its files are moved into the temporaries."""
+    """``{target path: writer(temporary path)}`` of the YAML and CSV files (for an
+    :class:`~coopsim.fileio.export.AtomicFileSet`); the bag's files come from
+    :class:`BagFiles`."""
     out = Path(out_dir) / ROS_DIR
     names = ros_names([r.name for r in plan.robots])
     writers = {}

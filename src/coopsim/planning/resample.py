@@ -198,10 +198,8 @@ def resample_plan(plan: Plan, rate: float) -> Plan:
             pos_error=np.zeros(M), rot_error=np.zeros(M),
             orientation_off=np.zeros(M), twist_residual=np.zeros(M),
             tau=None if r.tau is None else _linear(iv, r.tau)))
-    out = Plan(t=tn, phase=np.asarray(plan.phase)[idx], X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
+    return Plan(t=tn, phase=np.asarray(plan.phase)[idx], X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                robots=robots, workcell=plan.workcell, task_name=plan.task_name,
                report=plan.report, interference=None, dynamics=plan.dynamics,
                phase_spans=plan.phase_spans, time_scaling=plan.time_scaling)
-    out.resampled_from = float(len(t) - 1) / float(t[-1] - t[0]) if len(t) > 1 else None
-    return out
 
