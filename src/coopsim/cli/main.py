@@ -53,6 +53,22 @@ def _non_negative(text: str) -> float:
     return v
 
 
+def _rate_arg(text: str) -> float:
+    """argparse type of ``--rate`` / ``--rate-out``: samples per second, within the
+    bounds a task file's ``rate`` has."""
+    import math
+
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    lo, hi = 1.0, 100_000.0      # coopsim.fileio.task_file.MIN_RATE / MAX_RATE
+    if not math.isfinite(v) or not lo <= v <= hi:
+        raise argparse.ArgumentTypeError(f"must be a rate within [{lo:g}, {hi:g}] samples "
+                                         f"per second, got {text}")
+    return v
+
+
 def _outputs_arg(text: str):
     """argparse type of ``--outputs``."""
     from coopsim.outputs import parse_outputs
@@ -95,8 +111,15 @@ def _parser() -> argparse.ArgumentParser:
             s.add_argument("--no-view", action="store_true", help="do not write viewer.html")
             s.add_argument("--outputs", type=_outputs_arg, default=None, metavar="LIST",
                            help="what to write, comma-separated from csv, npz, json, "
-                                "drives, plots, view, gif, mp4 ('default' = csv,npz,json,"
-                                "drives,plots,view; 'all'); --gif / --mp4 add to it")
+                                "drives, plots, view, gif, mp4, ros ('default' = csv,npz,"
+                                "json,drives,plots,view; 'all'); --gif / --mp4 add to it")
+            s.add_argument("--rate-out", type=_rate_arg, default=None, metavar="HZ",
+                           help="samples per second of trajectory.csv, joints.npz, "
+                                "drives.csv and ros/ (quintic Hermite resampling from "
+                                "q, qd, qdd; default: the plan's rate)")
+        s.add_argument("--rate", type=_rate_arg, default=None, metavar="HZ",
+                       help="plan at this many samples per second instead of the task "
+                            "file's rate")
         s.add_argument("--clearance", type=_non_negative, default=0.0,
                        help="required clearance between bodies, in the file's length unit "
                             "(>= 0)")
@@ -106,7 +129,12 @@ def _parser() -> argparse.ArgumentParser:
         s.add_argument("--samples-only", action="store_true",
                        help="check interference at the samples only, not between them")
         s.add_argument("--no-dynamics", action="store_true", help="skip dynamics")
-        s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+        s.add_argument("-q", "--quiet", action="store_true",
+                       help="no progress display and no log lines (errors and the "
+                            "report are still printed)")
+        s.add_argument("-v", "--verbose", action="store_true",
+                       help="more detail: each stage's duration, the planner's timings, "
+                            "every file written with its size")
     from coopsim.cli.search import add_parser as add_search_parser
     add_search_parser(sub, _non_negative)
     s = sub.add_parser("demo", help="the paper's Example 1, end to end")
@@ -153,7 +181,7 @@ class _VersionAction(argparse.Action):
         parser.exit()
 
 
-def _plan_with_progress(task, args, console):
+def _plan_with_progress(task, args, console, stages=None):
     from coopsim.planning.planner import plan_task
 
     L = task.workcell.units.length_factor
@@ -162,16 +190,16 @@ def _plan_with_progress(task, args, console):
               clearance=getattr(args, "clearance", 0.0) * L,
               margin=getattr(args, "margin", 0.0) * L,
               continuous=not getattr(args, "samples_only", False))
-    if getattr(args, "quiet", False) or not console.is_terminal:
+    if stages is None or stages.mode == "quiet":
         return plan_task(task, **kw)
-    from rich.progress import Progress
-    with Progress(console=console, transient=True) as prog:
-        bar = prog.add_task("planning", total=len(task.phases) + 2)
-
-        def cb(k, n, kind):
-            prog.update(bar, completed=k, description=f"planning: {kind}")
-        plan = plan_task(task, progress=cb, **kw)
-        prog.update(bar, completed=len(task.phases) + 2)
+    stages.info(f"{task.name}: {len(task.workcell.robots)} robots, {len(task.phases)} "
+                f"phases, {task.rate:g} samples/s")
+    plan = plan_task(task, progress=stages.planning, **kw)
+    stages.pause()
+    timings = (plan.report or {}).get("timings") or {}
+    if timings:
+        stages.info("planned " + f"{plan.n_samples} samples; " + ", ".join(
+            f"{k.removesuffix('_s')} {v:.2f} s" for k, v in timings.items()))
     return plan
 
 
@@ -207,6 +235,8 @@ def ensure_writable_dir(out: "Path") -> None:
 def cmd_plan(args, console, write: bool, out_default=None) -> int:
     from pathlib import Path
 
+    from rich.console import Console
+
     from coopsim.fileio.examples import resolve_task_file
     from coopsim.cli.report import print_report
     from coopsim.fileio.task_file import load_task
@@ -220,24 +250,66 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
             raise InputError(f"file not found ({not_found_hint()})", None,
                              args.file) from None
         raise
+    if getattr(args, "rate", None) is not None:
+        import dataclasses
+        task = dataclasses.replace(task, rate=float(args.rate))
     out = None
     outputs = selected_outputs(args) if write else []
     if write:   # what can fail after planning is checked before planning
         from coopsim.outputs import check_disk_space, check_outputs_possible
         out = Path(args.out) if args.out else (out_default or default_out_dir(args.file))
-        check_outputs_possible(gif="gif" in outputs, mp4="mp4" in outputs)
-        check_disk_space(out, task=task, outputs=outputs)   # before creating `out`
+        check_outputs_possible(gif="gif" in outputs, mp4="mp4" in outputs,
+                               ros="ros" in outputs)
+        from coopsim.outputs import check_rate_out
+        check_rate_out(task, getattr(args, "rate_out", None))
+        check_disk_space(out, task=task, outputs=outputs,   # before creating `out`
+                         rate_out=getattr(args, "rate_out", None))
         ensure_writable_dir(out)
-    plan = _plan_with_progress(task, args, console)
-    print_report(plan, console)
+    from coopsim.cli.progress import StageProgress
+    stages = StageProgress.for_args(args, Console(stderr=True))
+    try:
+        plan = _plan_with_progress(task, args, console, stages)
+        print_report(plan, console)
+        if write:
+            from coopsim.outputs import check_disk_space, write_outputs
+            check_disk_space(out, plan=plan, outputs=outputs,
+                             rate_out=getattr(args, "rate_out", None))
+            files = write_outputs(plan, out, outputs=outputs, progress=stages.files,
+                                  rate_out=getattr(args, "rate_out", None))
+            stages.pause()
+            stages.written(files)
+            _note_long_yaml(files, stages)
+    finally:
+        stages.close()
     if write:
-        from coopsim.outputs import check_disk_space, write_outputs
-        check_disk_space(out, plan=plan, outputs=outputs)
-        files = write_outputs(plan, out, outputs=outputs,
-                              progress=not getattr(args, "quiet", False))
         console.print(f"Wrote {len(files)} files to {out}/: "
-                      + ", ".join(sorted(f.name for f in files)))
+                      + ", ".join(sorted(_relative(f, out) for f in files)))
     return EXIT_OK if plan.feasible else EXIT_INFEASIBLE
+
+
+def _note_long_yaml(files, stages) -> None:
+    """Say when a JointTrajectory YAML is too long for ``ros2 topic pub "$(cat FILE)"``
+    (one command-line argument holds at most 128 KiB on Linux)."""
+    from coopsim.fileio.ros import ARG_MAX_BYTES
+    long = [f for f in files if f.name.endswith("_joint_trajectory.yaml")
+            and f.stat().st_size > ARG_MAX_BYTES]
+    if long:
+        stages.note(f"{long[0].name} and the other trajectory YAML files are longer than "
+                    "one command-line argument may be (128 KiB): send them with ros2 bag "
+                    "play ros/bag, or write fewer points with --rate-out (docs/outputs.md)"
+                    if len(long) > 1 else
+                    f"{long[0].name} is longer than one command-line argument may be "
+                    "(128 KiB): send it with ros2 bag play ros/bag, or write fewer points "
+                    "with --rate-out (docs/outputs.md)")
+
+
+def _relative(path, folder) -> str:
+    """``path`` inside ``folder`` as ``ros/bag/metadata.yaml`` (else its name)."""
+    from pathlib import Path
+    try:
+        return Path(path).relative_to(folder).as_posix()
+    except ValueError:
+        return Path(path).name
 
 
 def cmd_info(args, console) -> int:
