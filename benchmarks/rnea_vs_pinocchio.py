@@ -11,7 +11,9 @@ Run alone: ``.venv-bench/bin/python benchmarks/rnea_vs_pinocchio.py [--quick]``
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
+import os
 import sys
 from pathlib import Path
 
@@ -22,9 +24,23 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _harness import (Row, Section, median_time, optional_import, rot_x, rot_z,  # noqa: E402
                       skipped, trans)
 
+from coopsim import _native  # noqa: E402
 from coopsim.dynamics.rnea import inverse_dynamics  # noqa: E402
 from coopsim.fileio.model_file import load_model  # noqa: E402
 from coopsim.robots.model import MODIFIED, PRISMATIC, REVOLUTE, STANDARD, RobotModel  # noqa: E402
+
+
+@contextlib.contextmanager
+def _numpy_kernels():
+    old = os.environ.get(_native.ENV_SWITCH)
+    os.environ[_native.ENV_SWITCH] = "0"
+    try:
+        yield
+    finally:
+        if old is None:
+            del os.environ[_native.ENV_SWITCH]
+        else:
+            os.environ[_native.ENV_SWITCH] = old
 
 
 def _se3(pin, X):
@@ -161,7 +177,16 @@ def run(n: int = 2000, n_loop: int = 500, repeats: int = 5, seed: int = 0,
         tau = ours()
         sec.rows.append(Row("dynamics", case, "coopsim batch", n=n,
                             per_item=median_time(ours, repeats) / n,
-                            note=f"{model.n} joints, {model.convention} DH"))
+                            note=f"{model.n} joints, {model.convention} DH, "
+                                 f"{_native.kind()} kernels"))
+        if _native.kind() == "compiled":        # the numpy twin, side by side
+            with _numpy_kernels():
+                tau_np = ours()
+                t_np = median_time(ours, repeats) / n
+            sec.rows.append(Row("dynamics", case, "coopsim numpy", n=n, per_item=t_np,
+                                baseline="coopsim batch",
+                                max_diff=float(np.abs(tau - tau_np).max()), diff_unit="N m",
+                                note="COOPSIM_NATIVE=0 (numpy RNEA on numpy frames)"))
         if pin is None:
             sec.rows.append(skipped("dynamics", case, "pinocchio loop",
                                     "pinocchio (PyPI: pin) not importable"))

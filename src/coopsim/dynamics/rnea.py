@@ -21,10 +21,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from coopsim.errors import InputError
-from coopsim.robots.kinematics import fk_frames
-from coopsim.spatial import check_finite, check_joint_vectors, check_shape, cross3
+import ctypes
 
+from coopsim import _native
+from coopsim.errors import InputError
+from coopsim.robots.kinematics import (_native_chain_table, _native_table, fk_frames,
+                                       NATIVE_MAX_JOINTS)
+from coopsim.spatial import check_finite, check_joint_vectors, check_shape, cross3
 
 
 #: Joint speed (rad/s or m/s) below which a joint counts as standing still for Coulomb
@@ -43,6 +46,91 @@ def _rot_t(R, v):
     """``R^T @ v`` for stacks of 3x3 matrices and vectors (sum of rows)."""
     return (R[..., 0, :] * v[..., 0:1] + R[..., 1, :] * v[..., 1:2]
             + R[..., 2, :] * v[..., 2:3])
+
+
+_I64, _I32, _P, _D = ctypes.c_int64, ctypes.c_int32, _native.PTR, ctypes.c_double
+#: N, n, q, qd, qdd, DH table or NULL, chain table or NULL, X_base, modified, link table
+#: (n, 13), gravity, tool point or NULL, f_ext or NULL, its stride, drive table (3, n) or
+#: NULL, flags, Coulomb dead band, tau (N, n) (see _native/rnea.c)
+_RNEA_SIGNATURE = [_I64, _I32, _P, _P, _P, _P, _P, _P, _I32, _P, _P, _P, _P, _I64, _P, _I32,
+                   _D, _P]
+
+
+def _rnea_kernel():
+    """The compiled RNEA (``_native/rnea.c``), or None: not built, switched off
+    (``COOPSIM_NATIVE=0``) or a library built before it existed."""
+    try:
+        return _native.kernel("coopsim_rnea", _RNEA_SIGNATURE)
+    except AttributeError:
+        return None
+
+
+def _f64(a):
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+def _native_rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com,
+                 inertia, g, X_base, f_ext_tool=None, X_tool=None, T=None, drive=None):
+    """:func:`rnea` (plus the drive terms of :func:`drive_torques` when ``drive`` is
+    ``(gear_ratio, motor_inertia, viscous, coulomb, friction, motor_inertia_term)``) by
+    the compiled kernel; None when it does not run (the caller then runs the numpy code).
+    Inputs are already checked: q, qd, qdd ``(N, n)``, mass, com, inertia, g shaped."""
+    fn = _rnea_kernel()
+    if fn is None:
+        return None
+    N, n = q.shape
+    if not 1 <= n <= NATIVE_MAX_JOINTS:
+        return None
+    if T is not None:
+        tab = _native_chain_table(n, T, is_revolute, X_base)
+        if not tab:
+            return None
+        dh_p, ch_p, modified = None, _native.ptr(tab[0]), False
+    else:
+        tab = _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+        if not tab:
+            return None
+        dh_p, ch_p = _native.ptr(tab[0]), None
+    link = np.empty((n, 13))
+    link[:, 0] = mass
+    link[:, 1:4] = com
+    link[:, 4:] = inertia.reshape(n, 9)
+    g = _f64(g)
+    tool = None
+    if X_tool is not None:
+        Xt = np.asarray(X_tool, dtype=float)
+        if Xt.shape != (4, 4):
+            return None
+        tool = _f64(Xt[:3, 3])
+    fe, fstride = None, 0
+    if f_ext_tool is not None:
+        fe = _f64(check_shape(check_finite(f_ext_tool, "f_ext_tool"), (6,), "f_ext_tool"))
+        if fe.ndim == 1:
+            fstride = 0
+        elif fe.ndim == 2 and len(fe) in (1, N):
+            fstride = 6 if len(fe) == N else 0
+        else:
+            return None
+    drv, flags = None, 0
+    if drive is not None:
+        gear, jm, visc, coul, friction, motor = drive
+        flags = (1 if friction else 0) | (2 if motor else 0)
+        if flags:
+            drv = np.empty((3, n))
+            drv[0] = np.asarray(gear) ** 2 * np.asarray(jm)
+            drv[1] = visc
+            drv[2] = coul
+    q, qd, qdd = _f64(q), _f64(qd), _f64(qdd)
+    tau = np.empty((N, n))
+    P = _native.ptr
+    err = fn(N, n, P(q), P(qd), P(qdd), dh_p, ch_p, P(tab[1]), int(bool(modified)),
+             P(link), P(g), None if tool is None else P(tool), None if fe is None else P(fe),
+             fstride, None if drv is None else P(drv), flags, COULOMB_DEADBAND, P(tau))
+    if err == -1:
+        raise MemoryError("coopsim native RNEA kernel: out of memory")
+    if err != 0:
+        raise RuntimeError(f"coopsim native RNEA kernel failed (code {err})")
+    return tau
 
 
 def _joint_arrays(q, qd, qdd, n):
@@ -118,7 +206,6 @@ def rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com, inert
     a = np.asarray(a, dtype=float)
     n = len(a)
     q, qd, qdd = _joint_arrays(q, qd, qdd, n)
-    N = len(q)
     mass = check_shape(check_finite(mass, "mass"), (n,), "mass")
     com = check_shape(check_finite(com, "com"), (n, 3), "com")
     inertia = check_shape(check_finite(inertia, "inertia"), (n, 3, 3), "inertia")
@@ -127,6 +214,19 @@ def rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, com, inert
 
     if T is not None:
         modified = False
+    tau = _native_rnea(q, qd, qdd, a, alpha, d, theta, rev, modified, mass, com, inertia,
+                       g, X_base, f_ext_tool=f_ext_tool, X_tool=X_tool, T=T)
+    if tau is not None:
+        return tau
+    return _rnea_numpy(q, qd, qdd, a, rev, modified, mass, com, inertia, g, X_base,
+                       f_ext_tool, X_tool, T, alpha=alpha, d=d, theta=theta)
+
+
+def _rnea_numpy(q, qd, qdd, a, rev, modified, mass, com, inertia, g, X_base, f_ext_tool,
+                X_tool, T, alpha, d, theta):
+    """The numpy kernel of :func:`rnea` (the reference the compiled one is tested
+    against, and the fallback); inputs already checked."""
+    N, n = q.shape
     frames = fk_frames(q, a, alpha, d, theta, rev, X_base, modified, T=T)  # (N, n+1, 4, 4)
     Rf = frames[:, :, :3, :3]
     of = frames[:, :, :3, 3]
@@ -245,6 +345,23 @@ def inverse_dynamics(model, q, qd, qdd, gravity_base=(0.0, 0.0, -9.81), f_tool=N
         Joint torques (N m) or forces (N).
     """
     q, qd, qdd = _joint_arrays(q, qd, qdd, model.n)
+    tau = None
+    if model.n:
+        args = model.dh_args()
+        mass = check_shape(check_finite(model.link_mass, "mass"), (model.n,), "mass")
+        com = check_shape(check_finite(model.link_com, "com"), (model.n, 3), "com")
+        inertia = check_shape(check_finite(model.link_inertia, "inertia"),
+                              (model.n, 3, 3), "inertia")
+        g = check_shape(check_finite(gravity_base, "gravity_base"), (3,), "gravity_base")
+        tau = _native_rnea(q, qd, qdd, args["a"], args["alpha"], args["d"], args["theta"],
+                           np.asarray(args["is_revolute"], dtype=bool), args["modified"],
+                           mass, com, inertia, g, args["X_base"], f_ext_tool=f_tool,
+                           X_tool=model.X_tool, T=args.get("T"),
+                           drive=(model.gear_ratio, model.motor_inertia,
+                                  model.viscous_friction, model.coulomb_friction,
+                                  friction, motor_inertia))
+    if tau is not None:
+        return tau
     tau = rnea(q, qd, qdd, mass=model.link_mass, com=model.link_com,
                inertia=model.link_inertia, gravity_base=gravity_base, f_ext_tool=f_tool,
                X_tool=model.X_tool, **model.dh_args())
