@@ -221,3 +221,43 @@ def test_bad_input_messages():
         share_load(z, X, [np.eye(4), np.diag([1.0, 1.0, -1.0, 1.0])])
     with pytest.raises(InputError, match=r"p: expected shape \(N, k, 3\)"):
         grasp_matrix(np.zeros((2, 3)))
+
+
+# --- the per-grasp-set solution equals the per-sample pseudo-inverse ---------------
+
+def _random_poses(rng, N):
+    X = np.tile(np.eye(4), (N, 1, 1))
+    X[:, :3, :3] = Rotation.random(N, random_state=rng).as_matrix()
+    X[:, :3, 3] = rng.uniform(-2.0, 2.0, (N, 3))
+    return X
+
+
+@pytest.mark.parametrize("k", [1, 2, 3, 4])
+@pytest.mark.parametrize("weights", ["none", "row", "sets", "per_sample"])
+def test_per_grasp_set_solution_equals_per_sample_pseudo_inverse(k, weights):
+    from coopsim.dynamics.load import share_load_per_sample
+    rng = np.random.default_rng(10 * k + len(weights))
+    N = 500
+    X = _random_poses(rng, N)
+    W = rng.normal(scale=50.0, size=(N, 6))
+    X_PT = _grasps(rng, k)
+    if weights == "none":
+        wts = None
+    elif weights == "row":
+        wts = rng.uniform(0.2, 3.0, k)
+    elif weights == "sets":           # phases: who holds the object, runs of samples
+        opts = np.array([rng.uniform(0.5, 2.0, k), np.zeros(k), np.ones(k),
+                         (np.arange(k) == 0).astype(float)])
+        wts = opts[np.repeat(rng.integers(0, 4, 20), N // 20)]
+    else:                             # a different weight row at every sample
+        wts = rng.uniform(0.0, 2.0, (N, k))
+    internal = rng.normal(size=6 * k) if weights == "row" else None
+    a = share_load(W, X, X_PT, weights=wts, internal=internal)
+    b = share_load_per_sample(W, X, X_PT, weights=wts, internal=internal)
+    for name in ("wrench_R", "wrench_T", "internal", "residual", "G"):
+        x, y = getattr(a, name), getattr(b, name)
+        assert x.shape == y.shape
+        scale = max(1.0, np.abs(y).max())
+        np.testing.assert_allclose(x, y, rtol=0, atol=1e-10 * scale, err_msg=name)
+    if weights == "sets":
+        assert np.any(a.residual > 1.0)      # samples where nobody carries the load

@@ -132,22 +132,86 @@ class LoadShare:
     internal : (N, k, 6)
         The internal (squeezing) part of ``wrench_R``: it lies in the null space of
         ``G`` and adds nothing to the object wrench. Zero unless asked for.
-    G : (N, 6, 6k)
-        The grasp matrix.
     residual : (N,)
         ``|G w - W|``; non-zero only where no robot carries load (all weights 0).
+    grasp_points : (N, k, 3)
+        Vectors from the object-frame origin to each tool point, in R (m).
+    G : (N, 6, 6k)
+        The grasp matrix (:func:`grasp_matrix` of ``grasp_points``; formed when asked
+        for, the solution does not need it per sample).
     """
 
     wrench_R: np.ndarray
     wrench_T: np.ndarray
     internal: np.ndarray
-    G: np.ndarray
     residual: np.ndarray
+    grasp_points: np.ndarray
+
+    @property
+    def G(self) -> np.ndarray:
+        return grasp_matrix(self.grasp_points)
 
     @property
     def flange_wrench_R(self) -> np.ndarray:
         """``(N, k, 6)`` what each robot feels at its flange: ``-wrench_R``."""
         return -self.wrench_R
+
+
+def _share_inputs(W, X_RP, X_PT, weights):
+    """Checked inputs of the load sharing: W (N, 6), X_RP (N, 4, 4), X_PT (k, 4, 4),
+    weights (N, k) (a broadcast view) or None (all 1)."""
+    W = _vec(W, (6,), "W").reshape(-1, 6)
+    X_RP = check_transform(X_RP, "X_RP").reshape(-1, 4, 4)
+    N = len(X_RP)
+    if len(W) != N:
+        raise InputError(f"expected {N} samples like X_RP, got {len(W)}", "W")
+    X_PT = [check_transform(X, f"X_PT[{i}]").reshape(4, 4) for i, X in enumerate(X_PT)]
+    k = len(X_PT)
+    if k == 0:
+        raise InputError("needs at least one grasp", "X_PT")
+    X_PT = np.stack(X_PT)                                   # (k, 4, 4)
+    wts = None
+    if weights is not None:
+        wts = check_finite(weights, "weights")
+        if wts.shape not in ((k,), (N, k)):
+            raise InputError(f"expected shape ({k},) or ({N}, {k}), got shape {wts.shape}",
+                             "weights")
+        if np.any(wts < 0):
+            raise InputError(f"weights must not be negative, got {wts.min():g}", "weights")
+        wts = np.broadcast_to(wts, (N, k))
+    return W, X_RP, X_PT, wts
+
+
+def _rot(R, v):
+    """``R @ v`` for ``(N, 3, 3)`` and ``(N, ..., 3)`` (sum of columns, as in rnea.py)."""
+    if v.ndim == 3:
+        R = R[:, None]
+    return R[..., 0] * v[..., 0:1] + R[..., 1] * v[..., 1:2] + R[..., 2] * v[..., 2:3]
+
+
+def _rot_t(R, v):
+    """``R^T @ v`` for ``(N, 3, 3)`` and ``(N, ..., 3)`` (sum of rows)."""
+    if v.ndim == 3:
+        R = R[:, None]
+    return (R[..., 0, :] * v[..., 0:1] + R[..., 1, :] * v[..., 1:2]
+            + R[..., 2, :] * v[..., 2:3])
+
+
+def _grasp_sets(wts, N, k):
+    """The distinct rows of the weights and, per sample, which one it has.
+
+    Returns ``(sets (S, k), index (N,))``; consecutive equal rows (a grasp held over a
+    phase) are found first, so the cost is one pass over the samples plus a sort of
+    the few runs."""
+    if wts is None:
+        return np.ones((1, k)), np.zeros(N, dtype=np.intp)
+    if N == 0:
+        return np.ones((1, k)), np.zeros(0, dtype=np.intp)
+    change = np.any(wts[1:] != wts[:-1], axis=1)
+    starts = np.flatnonzero(np.concatenate(([True], change)))
+    sets, inv = np.unique(np.asarray(wts[starts]), axis=0, return_inverse=True)
+    run = np.cumsum(np.concatenate(([0], change.astype(np.intp))))
+    return sets, inv.reshape(-1)[run]
 
 
 def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
@@ -166,6 +230,15 @@ def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
     internal (squeezing) force. Forces (N) and moments (N m) enter one norm, so the
     split of a moment between a force couple and grasp moments depends on the
     length unit; SI is used.
+
+    A fixed grasp's matrix is constant in the object frame P: with ``R = R_RP``,
+    ``G_R = Q_6 G_P Q_{6k}^T`` (``Q`` block-diagonal copies of ``R``, since
+    ``skew(R p) = R skew(p) R^T``), and ``D`` commutes with ``Q_{6k}``, so
+    ``w_R = Q_{6k} S_P Q_6^T W`` with the constant ``S_P = D G_P^T (G_P D G_P^T)^+``.
+    ``S_P`` is computed once per distinct row of weights (a grasp set: who holds the
+    object), and each sample only rotates ``W`` into P and the result back;
+    :func:`share_load_per_sample` is the same solution with one pseudo-inverse per
+    sample, the reference the tests compare with.
 
     Parameters
     ----------
@@ -186,29 +259,64 @@ def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
     -------
     LoadShare
     """
-    W = _vec(W, (6,), "W").reshape(-1, 6)
-    X_RP = check_transform(X_RP, "X_RP").reshape(-1, 4, 4)
-    N = len(X_RP)
-    if len(W) != N:
-        raise InputError(f"expected {N} samples like X_RP, got {len(W)}", "W")
-    X_PT = [check_transform(X, f"X_PT[{i}]").reshape(4, 4) for i, X in enumerate(X_PT)]
-    k = len(X_PT)
-    if k == 0:
-        raise InputError("needs at least one grasp", "X_PT")
-    X_PT = np.stack(X_PT)                                   # (k, 4, 4)
+    W, X_RP, X_PT, wts = _share_inputs(W, X_RP, X_PT, weights)
+    N, k = len(X_RP), len(X_PT)
+    R = X_RP[:, :3, :3]
+    p_P = X_PT[:, :3, 3]                                    # (k, 3) grasp points in P
+    G_P = grasp_matrix(p_P[None])[0]                        # (6, 6k), constant
+    sets, which = _grasp_sets(wts, N, k)
+    D = np.repeat(sets, 6, axis=1)                          # (S, 6k) diagonals
+    GD = G_P[None] * D[:, None, :]                          # (S, 6, 6k)
+    M = GD @ G_P.T                                          # (S, 6, 6)
+    S_P = np.swapaxes(GD, 1, 2) @ np.linalg.pinv(M, hermitian=True)   # (S, 6k, 6)
+    # the object wrench in P, then each grasp set's constant map
+    W_P = np.empty((N, 2, 3))
+    W_P[:, 0] = _rot_t(R, W[:, :3])
+    W_P[:, 1] = _rot_t(R, W[:, 3:])
+    W_P = W_P.reshape(N, 6)
+    if len(sets) == 1:
+        w_P = W_P @ S_P[0].T
+    elif len(sets) <= 64:
+        w_P = np.empty((N, 6 * k))
+        for s in range(len(sets)):
+            sel = np.flatnonzero(which == s)
+            w_P[sel] = W_P[sel] @ S_P[s].T
+    else:                                                   # weights varying per sample
+        w_P = np.einsum("nij,nj->ni", S_P[which], W_P)
+    w_int_P = None
+    if internal is not None:
+        z = _vec(internal, (6 * k,), "internal")
+        z = np.broadcast_to(z.reshape(-1, 6 * k), (N, 6 * k)).reshape(N, 2 * k, 3)
+        z_P = _rot_t(R, z).reshape(N, 6 * k)
+        # null-space projector I - G^+ G, constant in P (G has rank 6)
+        Gp = G_P.T @ np.linalg.inv(G_P @ G_P.T)
+        w_int_P = z_P - z_P @ (Gp @ G_P).T
+        w_P = w_P + w_int_P
+    residual = np.linalg.norm(w_P @ G_P.T - W_P, axis=1)
+    w_Pv = w_P.reshape(N, 2 * k, 3)
+    w = _rot(R, w_Pv).reshape(N, k, 6)
+    # in T_i: R_RT^T = R_PT^T R^T, so the tool-frame wrench is R_PT^T w_P (constant)
+    R_PT = X_PT[:, :3, :3]                                  # (k, 3, 3)
+    w_T = np.einsum("nkcj,kji->nkci", w_Pv.reshape(N, k, 2, 3), R_PT).reshape(N, k, 6)
+    if w_int_P is None:
+        w_int = np.zeros((N, k, 6))
+    else:
+        w_int = _rot(R, w_int_P.reshape(N, 2 * k, 3)).reshape(N, k, 6)
+    return LoadShare(wrench_R=w, wrench_T=w_T, internal=w_int, residual=residual,
+                     grasp_points=_rot(R, np.broadcast_to(p_P, (N, k, 3))))
+
+
+def share_load_per_sample(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
+    """:func:`share_load` solved directly in R, one pseudo-inverse of ``G D G^T`` per
+    sample: the formula as written, kept as the reference the tests compare the
+    per-grasp-set solution with (and slower: an SVD per sample)."""
+    W, X_RP, X_PT, wts = _share_inputs(W, X_RP, X_PT, weights)
+    N, k = len(X_RP), len(X_PT)
     X_RT = np.einsum("nij,kjl->nkil", X_RP, X_PT)             # (N, k, 4, 4)
     p = X_RT[:, :, :3, 3] - X_RP[:, None, :3, 3]              # (N, k, 3)
     G = grasp_matrix(p)
-    if weights is None:
+    if wts is None:
         wts = np.ones((N, k))
-    else:
-        wts = check_finite(weights, "weights")
-        if wts.shape not in ((k,), (N, k)):
-            raise InputError(f"expected shape ({k},) or ({N}, {k}), got shape {wts.shape}",
-                             "weights")
-        if np.any(wts < 0):
-            raise InputError(f"weights must not be negative, got {wts.min():g}", "weights")
-        wts = np.broadcast_to(wts, (N, k))
     D = np.repeat(wts, 6, axis=1)                              # (N, 6k) diagonal
     GD = G * D[:, None, :]
     M = GD @ np.swapaxes(G, 1, 2)                              # (N, 6, 6)
@@ -228,5 +336,5 @@ def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
     RtT = np.swapaxes(R_RT, -1, -2)
     w_T = np.concatenate([np.einsum("nkij,nkj->nki", RtT, w[..., :3]),
                           np.einsum("nkij,nkj->nki", RtT, w[..., 3:])], axis=-1)
-    return LoadShare(wrench_R=w, wrench_T=w_T, internal=w_int.reshape(N, k, 6), G=G,
-                     residual=residual)
+    return LoadShare(wrench_R=w, wrench_T=w_T, internal=w_int.reshape(N, k, 6),
+                     residual=residual, grasp_points=p)
