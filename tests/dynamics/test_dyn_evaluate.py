@@ -160,3 +160,36 @@ def test_bad_weights():
     plan, _, _ = _static_pair_plan()
     with pytest.raises(InputError, match=r"weights: expected 2 non-negative finite weights"):
         evaluate_dynamics(plan, weights=[1.0, -1.0])
+
+
+def test_blocks_give_the_unblocked_result(monkeypatch):
+    """The stage runs block by block: with blocks of 7 samples the torques, wrenches and
+    status bits equal one unblocked computation by other code (along_path.joint_torques:
+    object wrench, load sharing and RNEA on all samples at once)."""
+    import coopsim.dynamics.evaluate as ev
+    from coopsim.dynamics.along_path import joint_torques
+    mass, n = 1.5, 40
+    g = np.ones((n, 2), bool)
+    g[10:17, 1] = False                       # one robot lets go for a while
+    g[25:31] = False                          # nobody holds it
+    plan, wc, Q = _static_pair_plan(mass=mass, n=n, grasped=g)
+    rng = np.random.default_rng(4)
+    plan.V_RP = rng.normal(size=(n, 6))
+    plan.A_RP = rng.normal(scale=3.0, size=(n, 6))
+    for rt in plan.robots:
+        rt.qd = rng.normal(size=rt.q.shape)
+        rt.qdd = rng.normal(size=rt.q.shape)
+    monkeypatch.setattr(ev, "BLOCK", 7)
+    res = evaluate_dynamics(plan)
+    expected = joint_torques(wc, plan.X_RP, plan.V_RP, plan.A_RP,
+                             [rt.q for rt in plan.robots], [rt.qd for rt in plan.robots],
+                             [rt.qdd for rt in plan.robots], g)
+    for rt, tau in zip(plan.robots, expected):
+        np.testing.assert_allclose(rt.tau, tau, rtol=1e-12, atol=1e-12)
+    assert np.all(res.load.wrench_R[25:31] == 0.0)
+    np.testing.assert_allclose(res.load.wrench_R[10:17, 1], 0.0, atol=1e-12)
+    assert np.abs(res.load.wrench_R[10:17, 0]).max() > 1.0   # the other carries it all
+    obj = wc.object
+    W = object_wrench(obj.mass, obj.com, obj.inertia, plan.X_RP, plan.V_RP, plan.A_RP,
+                      wc.gravity)
+    np.testing.assert_allclose(res.object_wrench[:25], W[:25], rtol=1e-12, atol=1e-12)

@@ -15,6 +15,11 @@ from coopsim.dynamics.load import LoadShare, object_wrench, share_load
 from coopsim.dynamics.rnea import inverse_dynamics
 from coopsim.errors import InputError
 from coopsim.fileio.units import SI, Units
+from coopsim.spatial import SAMPLE_BLOCK, blockwise
+
+#: Samples per block of :func:`evaluate_dynamics` (its working arrays stay in cache, and
+#: the results are written into arrays allocated once for the whole plan).
+BLOCK = SAMPLE_BLOCK
 
 
 @dataclass(frozen=True)
@@ -149,27 +154,46 @@ def evaluate_dynamics(plan, weights=None) -> DynamicsResult:
     N = plan.n_samples
     k = len(plan.robots)
     gw = _grasp_weights(plan, weights)
-    W = object_wrench(obj.mass, obj.com, obj.inertia, plan.X_RP, plan.V_RP, plan.A_RP,
-                      wc.gravity)
-    W = np.where(gw.any(axis=1)[:, None], W, 0.0)
-    load = share_load(W, plan.X_RP, [rp.X_PT for rp in wc.robots[:k]], weights=gw)
     g_R = np.asarray(wc.gravity, dtype=float)
+    X_PT = [rp.X_PT for rp in wc.robots[:k]]
+    robots = list(zip(plan.robots, wc.robots))
+    R_BR = [np.asarray(rp.X_RB, dtype=float)[:3, :3].T for _, rp in robots]
+    joints = [a for rt, _ in robots for a in (rt.q, rt.qd, rt.qdd)]
+
+    def block(X_RP, V_RP, A_RP, gw_b, *qs):
+        """Object wrench, its sharing and every robot's torques for a block of samples
+        (the whole stage runs block by block, so its working arrays stay in cache)."""
+        W = object_wrench(obj.mass, obj.com, obj.inertia, X_RP, V_RP, A_RP, wc.gravity)
+        W = np.where(gw_b.any(axis=1)[:, None], W, 0.0)
+        ld = share_load(W, X_RP, X_PT, weights=gw_b)
+        taus = []
+        for i, (rt, rp) in enumerate(robots):
+            w_R = ld.wrench_R[:, i]                             # tool on object, in R
+            f_tool = np.empty((len(W), 6))
+            f_tool[:, :3] = w_R[:, :3] @ -R_BR[i].T             # what the arm feels, in B
+            f_tool[:, 3:] = w_R[:, 3:] @ -R_BR[i].T
+            taus.append(inverse_dynamics(rp.model, *qs[3 * i:3 * i + 3], R_BR[i] @ g_R,
+                                         f_tool=f_tool))
+        return (W, ld.wrench_R, ld.wrench_T, ld.internal, ld.residual, ld.grasp_points,
+                *taus)
+
+    out = blockwise(block, N, plan.X_RP, plan.V_RP, plan.A_RP, gw, *joints, block=BLOCK)
+    W = out[0]
+    load = LoadShare(wrench_R=out[1], wrench_T=out[2], internal=out[3], residual=out[4],
+                     grasp_points=out[5])
     taus, peaks, over = [], [], []
-    for i, (rt, rp) in enumerate(zip(plan.robots, wc.robots)):
+    for i, (rt, rp) in enumerate(robots):
         m = rp.model
-        R_BR = np.asarray(rp.X_RB, dtype=float)[:3, :3].T
-        w_R = load.wrench_R[:, i]                               # tool on object, in R
-        f_tool = -np.concatenate([w_R[:, :3] @ R_BR.T, w_R[:, 3:] @ R_BR.T], axis=1)
-        tau = inverse_dynamics(m, rt.q, rt.qd, rt.qdd, R_BR @ g_R, f_tool=f_tool)
+        tau = out[6 + i]
         rt.tau = tau
         taus.append(tau)
-        ratio = np.abs(tau) / m.tau_max                         # 0 where the limit is inf
+        absT = np.abs(tau)
+        ratio = absT / m.tau_max                                # 0 where the limit is inf
         worst = ratio.max(axis=1) if m.n else np.zeros(N)
         mask = worst > 1.0
         if np.any(mask):
             plan.set_status(i, Status.TORQUE_LIMIT, mask, value=worst)
         over.append(int(mask.sum()))
-        absT = np.abs(tau)
         idx = absT.argmax(axis=0) if N else np.zeros(m.n, int)
         peaks.append([JointPeak(rt.name, m.joint_names[j],
                                 float(absT[idx[j], j]) if N else 0.0,
