@@ -198,20 +198,18 @@ def _rot_t(R, v):
 
 
 def _grasp_sets(wts, N, k):
-    """The distinct rows of the weights and, per sample, which one it has.
+    """The distinct rows of the weights, and the runs of samples that have each.
 
-    Returns ``(sets (S, k), index (N,))``; consecutive equal rows (a grasp held over a
-    phase) are found first, so the cost is one pass over the samples plus a sort of
-    the few runs."""
-    if wts is None:
-        return np.ones((1, k)), np.zeros(N, dtype=np.intp)
-    if N == 0:
-        return np.ones((1, k)), np.zeros(0, dtype=np.intp)
+    Returns ``(sets (S, k), starts (r,), run_set (r,))``: run j covers samples
+    ``starts[j]`` up to the next start and has weights ``sets[run_set[j]]``. Consecutive
+    equal rows (a grasp held over a phase) are found first, so the cost is one pass over
+    the samples plus a sort of the few runs."""
+    if wts is None or N == 0:
+        return np.ones((1, k)), np.zeros(1, dtype=np.intp), np.zeros(1, dtype=np.intp)
     change = np.any(wts[1:] != wts[:-1], axis=1)
     starts = np.flatnonzero(np.concatenate(([True], change)))
     sets, inv = np.unique(np.asarray(wts[starts]), axis=0, return_inverse=True)
-    run = np.cumsum(np.concatenate(([0], change.astype(np.intp))))
-    return sets, inv.reshape(-1)[run]
+    return sets, starts, inv.reshape(-1)
 
 
 def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
@@ -264,7 +262,7 @@ def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
     R = X_RP[:, :3, :3]
     p_P = X_PT[:, :3, 3]                                    # (k, 3) grasp points in P
     G_P = grasp_matrix(p_P[None])[0]                        # (6, 6k), constant
-    sets, which = _grasp_sets(wts, N, k)
+    sets, starts, run_set = _grasp_sets(wts, N, k)
     D = np.repeat(sets, 6, axis=1)                          # (S, 6k) diagonals
     GD = G_P[None] * D[:, None, :]                          # (S, 6, 6k)
     M = GD @ G_P.T                                          # (S, 6, 6)
@@ -276,12 +274,13 @@ def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
     W_P = W_P.reshape(N, 6)
     if len(sets) == 1:
         w_P = W_P @ S_P[0].T
-    elif len(sets) <= 64:
+    elif len(starts) <= 256:                                # runs: contiguous slices
         w_P = np.empty((N, 6 * k))
-        for s in range(len(sets)):
-            sel = np.flatnonzero(which == s)
-            w_P[sel] = W_P[sel] @ S_P[s].T
+        ends = np.append(starts[1:], N)
+        for a, b, s_ in zip(starts, ends, run_set):
+            np.matmul(W_P[a:b], S_P[s_].T, out=w_P[a:b])
     else:                                                   # weights varying per sample
+        which = np.repeat(run_set, np.diff(np.append(starts, N)))
         w_P = np.einsum("nij,nj->ni", S_P[which], W_P)
     w_int_P = None
     if internal is not None:
@@ -296,8 +295,11 @@ def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
     w_Pv = w_P.reshape(N, 2 * k, 3)
     w = _rot(R, w_Pv).reshape(N, k, 6)
     # in T_i: R_RT^T = R_PT^T R^T, so the tool-frame wrench is R_PT^T w_P (constant)
-    R_PT = X_PT[:, :3, :3]                                  # (k, 3, 3)
-    w_T = np.einsum("nkcj,kji->nkci", w_Pv.reshape(N, k, 2, 3), R_PT).reshape(N, k, 6)
+    # (as rows: v^T R_PT, one constant block-diagonal matrix for all grasps)
+    BD = np.zeros((6 * k, 6 * k))
+    for i in range(2 * k):
+        BD[3 * i:3 * i + 3, 3 * i:3 * i + 3] = X_PT[i // 2, :3, :3]
+    w_T = (w_P @ BD).reshape(N, k, 6)
     if w_int_P is None:
         w_int = np.zeros((N, k, 6))
     else:
