@@ -39,6 +39,7 @@ START, END = "<!-- results:start -->", "<!-- results:end -->"
 #: that prints its own figures; their output is captured into the report.
 OTHER_SCRIPTS = ("bench_planning", "bench_trajectory", "bench_interference", "bench_urdf",
                  "rnea_vs_pinocchio", "bench_search", "bench_cli", "bench_time_scaling")
+OTHER_SCRIPTS += ("bench_dynamics",)     # issue 15: the dynamics stage of plan_task
 
 QUICK = {
     "kinematics": dict(n=2_000, n_loop=200, n_slow=50, n_ik_numeric=500, n_ik_rtb=50,
