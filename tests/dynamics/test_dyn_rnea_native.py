@@ -34,7 +34,8 @@ MODELS_DIR = Path(__file__).resolve().parents[2] / "src" / "coopsim" / "robots" 
 
 @pytest.fixture
 def need_native():
-    if not _native.available() or R._rnea_kernel() is None:
+    lib = _native._load()[0]           # built and current, whatever COOPSIM_NATIVE says
+    if lib is None or not hasattr(lib, "coopsim_rnea"):
         if os.environ.get("CI"):
             pytest.fail("compiled RNEA missing under CI: " + _native.status())
         pytest.skip(_native.status())
