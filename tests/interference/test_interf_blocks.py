@@ -332,7 +332,8 @@ def _traced_peak(plan):
 def test_peak_memory_grows_only_with_the_outputs(monkeypatch):
     # with blocks of 64 samples the intermediates stay the same size; what grows with N
     # is the result: min_distance, pair (8 + 8 B), per robot its minimum (8 B), flags
-    # and link flags (1 + n + 1 B), a few (N,) temporaries of the final reduction.
+    # and link flags (1 + n + 1 B), the closest pair's column and witness points
+    # (8 + 48 B), a few (N,) temporaries of the final reduction.
     # The dense computation it replaced held ~12 KB per sample for two robots.
     monkeypatch.setattr(check_mod, "SAMPLE_BLOCK", 64)
     plans = [_random_plan("box", N=n, seed=6) for n in (256, 2048)]
@@ -341,7 +342,7 @@ def test_peak_memory_grows_only_with_the_outputs(monkeypatch):
         p.robots = p.robots[:2]
     small, large = (_traced_peak(p) for p in plans)
     per_sample = (large - small) / (2048 - 256)
-    outputs = 8 + 8 + 2 * (8 + 1 + 6)
+    outputs = 8 + 8 + 2 * (8 + 1 + 6) + 8 + 48
     print(f"peak {small} B at 256 samples, {large} B at 2048: {per_sample:.0f} B per sample")
     assert per_sample < 3 * outputs + 64
 

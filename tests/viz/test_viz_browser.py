@@ -189,3 +189,117 @@ def test_time_in_the_url_selects_the_nearest_displayed_sample(rhino, tmp_path):
     body = re.search(r"<body[^>]*>", dom).group(0)
     assert 'data-ready="1"' in body and f'data-frame="{k}"' in body
     assert f"t = {t_shown[k]:.2f} s" in dom
+
+
+# --- lanes, labels, fitted presets, the closest pair -----------------------------------------
+
+RESULT_HOOK = """<script>(function poll(){const v=window.coopsimViewer;
+if(!v||!v.ready){setTimeout(poll,20);return;}
+const out={views:{}};
+for(const p of ["front","side","top","iso"]){v.setView(p);out.views[p]=v.camera();}
+v.setView("%(view)s");
+out.frame=v.setFrame(%(frame)d);out.closest=v.closest();out.labels=v.axisLabels();
+const lab=document.querySelector("#closest-label .dist");out.label=lab?lab.textContent:null;
+const pre=document.createElement("pre");pre.id="result";pre.textContent=JSON.stringify(out);
+document.body.appendChild(pre);})();</script>"""
+
+
+def _cell_box(plan):
+    """The cell's bounding box from the plan itself: every joint frame origin and tool
+    point, the object's box corners along its path, the bases (m)."""
+    pts = [r.frames[:, :, :3, 3].reshape(-1, 3) for r in plan.robots]
+    pts += [(r.frames[:, -1] @ rp.model.X_tool)[:, :3, 3]
+            for r, rp in zip(plan.robots, plan.workcell.robots)]
+    h = np.asarray(plan.workcell.object.size, float) / 2
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * h
+    pts.append((np.einsum("nij,kj->nki", plan.X_RP[:, :3, :3], corners)
+                + plan.X_RP[:, None, :3, 3]).reshape(-1, 3))
+    pts += [rp.X_RB[None, :3, 3] for rp in plan.workcell.robots]
+    P = np.concatenate(pts)
+    return P.min(axis=0), P.max(axis=0)
+
+
+def _project(cam, pts):
+    V = np.array(cam["view"]).reshape(4, 4).T            # three.js: column-major
+    Pm = np.array(cam["projection"]).reshape(4, 4).T
+    h = np.c_[pts, np.ones(len(pts))] @ (Pm @ V).T
+    ndc = h[:, :3] / h[:, 3:]
+    x = (ndc[:, 0] + 1) / 2 * cam["width"]
+    y = (1 - ndc[:, 1]) / 2 * cam["height"]
+    return x, y, h[:, 3]
+
+
+def test_lanes_labels_presets_and_the_closest_pair(rhino, tmp_path):
+    import html as html_mod
+    import json
+
+    from coopsim.interference import check_interference
+
+    plan = make_plan(rhino, 3, duration=4.0, rate=50.0)
+    inter = check_interference(plan, continuous=False)
+    plan.set_status(0, Status.JOINT_LIMIT, (plan.t > 1.0) & (plan.t < 1.6))
+    plan.set_status(1, Status.JOINT_SPEED_LIMIT, (plan.t > 2.0) & (plan.t < 2.4))
+    page = write_viewer(plan, tmp_path / "viewer.html")
+    d = viewer_data(plan)
+    shown = np.asarray(d["sample_index"])
+    k = int(np.argmin(inter.min_distance[shown]))          # the closest displayed sample
+    hooked = tmp_path / "hooked.html"
+    hooked.write_text(page.read_text(encoding="utf-8").replace(
+        "</body>", RESULT_HOOK % {"view": "iso", "frame": k} + "</body>"), encoding="utf-8")
+    shot = tmp_path / "iso.png"
+    dom, dom_top = run_chromium([(f"{hooked.as_uri()}#view=iso", shot),
+                                 (f"{page.as_uri()}#frame={k}&view=top", None)])
+    assert re.search(r'<body[^>]*data-view="top"', dom_top), "#view=top not applied"
+    assert re.search(rf'<body[^>]*data-frame="{k}"', dom_top)
+    res = json.loads(html_mod.unescape(re.search(r'<pre id="result">(.*?)</pre>', dom,
+                                                 re.S).group(1)))
+
+    # one lane per robot, labelled with its name; phase names on the timeline
+    lanes = re.findall(r'class="lane-row robot-lane" data-robot="(\d)">.*?'
+                       r'class="lane-name">([^<]*)</span>', dom)
+    assert lanes == [(str(i), f"robot{i + 1}") for i in range(3)]
+    assert 'id="cell-lane"' in dom
+    phases = re.findall(r'class="phase-seg" data-phase="([a-z]+)"[^>]*>([^<]*)</div>', dom)
+    assert [p for p, _ in phases] == ["home", "single", "cooperation", "release"]
+    assert [t for _, t in phases] == ["home", "single operation", "cooperation", "release"]
+    # the legend names the kinds that occur, each with its colour
+    kinds = dict((s["name"], s["color"]) for s in d["status_bits"])
+    for name in ("JOINT_LIMIT", "JOINT_SPEED_LIMIT"):
+        m = re.search(rf'data-kind="{name}"><span class="swatch" style="background:\s*'
+                      r'(#[0-9a-f]{6}|rgb\([^)]*\))', dom)
+        assert m, name
+        c = m.group(1)
+        if c.startswith("rgb"):
+            c = "#" + "".join(f"{int(v):02x}" for v in re.findall(r"\d+", c))
+        assert c == kinds[name]
+    assert 'data-kind="TORQUE_LIMIT"' not in dom          # only what occurs
+    # labelled axes: the reference frame and the object frame
+    assert [lb["text"] for lb in res["labels"]] == ["x", "y", "z", "x\u2032", "y\u2032",
+                                                    "z\u2032"]
+    ref = np.array([lb["position"] for lb in res["labels"][:3]])
+    L = np.linalg.norm(ref, axis=1)
+    np.testing.assert_allclose(ref / L[:, None], np.eye(3), atol=1e-9)
+
+    # every preset fits the cell's bounding box: its corners on screen, above the controls
+    lo, hi = _cell_box(plan)
+    b = np.array(d["bounds"])
+    assert np.all(b[:3] <= lo + 1e-4) and np.all(b[3:] >= hi - 1e-4)
+    corners = np.array([[x, y, z] for x in b[[0, 3]] for y in b[[1, 4]] for z in b[[2, 5]]])
+    for name, cam in res["views"].items():
+        x, y, w = _project(cam, corners)
+        assert np.all(w > 0), name
+        assert np.all((x >= 0) & (x <= cam["width"])), (name, x)
+        assert np.all((y >= 0) & (y <= cam["panelTop"])), (name, y, cam["panelTop"])
+        assert max(np.ptp(x) / cam["width"], np.ptp(y) / cam["panelTop"]) > 0.5, name
+
+    # the closest pair's line runs between the witness points; its label is the distance
+    cl = res["closest"]
+    W = inter.witness[shown[k]]
+    np.testing.assert_allclose(cl["a"], W[0], atol=2e-6)
+    np.testing.assert_allclose(cl["b"], W[1], atol=2e-6)
+    want = f"{inter.min_distance[shown[k]] * 100:.2f} cm"
+    assert res["label"] == want == cl["text"]
+    assert list(cl["pair"]) == list(inter.pair_names[inter.pair[shown[k]]])
+    # and it is drawn: the line's colour near the projection of its middle
+    hsv = _hsv(_rgb(shot))
+    assert hue_mask(hsv, "#c2008a", tol_deg=8).sum() > 10

@@ -27,7 +27,7 @@ def test_ffmpeg_comes_from_imageio_ffmpeg_not_the_path(monkeypatch):
 def test_mp4_is_written_and_decodes_to_every_shown_frame(rhino, tmp_path, monkeypatch):
     monkeypatch.setenv("PATH", "/nonexistent")        # no system ffmpeg to fall back on
     plan = make_plan(rhino, 2, duration=0.6, rate=50.0)
-    out = write_animation(plan, tmp_path / "a.mp4", fps=10.0, progress=False, dpi=40)
+    out = write_animation(plan, tmp_path / "a.mp4", fps=10.0, progress=False, size=(320, 240))
     data = out.read_bytes()
     assert data[4:8] == b"ftyp"                       # an ISO media file
     reader = imageio_ffmpeg.read_frames(str(out))

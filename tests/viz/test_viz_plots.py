@@ -108,7 +108,7 @@ def test_write_gif(rhino, tmp_path):
 
     plan = make_plan(rhino, 2, duration=1.0, rate=50.0)
     plan.robots[0].status[10:20] = 4
-    out = write_animation(plan, tmp_path / "anim.gif", fps=5, progress=True, dpi=40)
+    out = write_animation(plan, tmp_path / "anim.gif", fps=5, progress=True, size=(320, 240))
     assert out.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
     with Image.open(out) as im:
         assert im.n_frames == 6                                      # 1 s at 5 frames/s, + 1

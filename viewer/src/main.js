@@ -5,10 +5,11 @@
 // Every name or text that comes from a task file goes into the DOM with textContent.
 import {
   AmbientLight,
-  AxesHelper,
   BoxGeometry,
   BufferGeometry,
+  CanvasTexture,
   Color,
+  ConeGeometry,
   CylinderGeometry,
   DirectionalLight,
   Float32BufferAttribute,
@@ -25,6 +26,8 @@ import {
   Quaternion,
   Scene,
   SphereGeometry,
+  Sprite,
+  SpriteMaterial,
   SRGBColorSpace,
   Vector3,
   WebGLRenderer,
@@ -35,6 +38,16 @@ const RED = "#e0162b";
 const OBJECT_COLOR = "#c9a063";
 const PHASE_COLORS = ["#9aa5b1", "#5b8def", "#2fb380", "#e6a23c", "#b07cd8", "#7f8c8d"];
 const Y_AXIS = new Vector3(0, 1, 0);
+const MARK_COLOR = "#3b2a14";               // orientation marks on the object
+const CLOSEST_COLOR = "#c2008a";            // the closest pair's line and label
+const AXIS_COLORS = ["#d7301f", "#1a9850", "#2b59c3"];
+// camera presets: direction from the target to the camera (z up)
+const PRESETS = {
+  front: { dir: [-1, 0, 0], tip: "looking along +x" },
+  side: { dir: [0, -1, 0], tip: "looking along +y" },
+  top: { dir: [0, -1e-3, 1], tip: "looking down -z (+y up the picture)" },
+  iso: { dir: [-1, -1, 0.8], tip: "isometric, from -x -y above" },
+};
 
 // ---------------------------------------------------------------------------------------
 // small DOM helpers (text only, never innerHTML)
@@ -68,6 +81,60 @@ function meshGeometry(m) {
   return g;
 }
 
+// a text label that always faces the camera (a sprite with a canvas texture)
+function textSprite(text, color, height) {
+  const c = document.createElement("canvas");
+  const px = 64;
+  const g = c.getContext("2d");
+  g.font = `bold ${px}px system-ui, sans-serif`;
+  const w = Math.ceil(g.measureText(text).width) + 16;
+  c.width = w;
+  c.height = px + 16;
+  g.font = `bold ${px}px system-ui, sans-serif`;
+  g.textAlign = "center";
+  g.textBaseline = "middle";
+  g.lineWidth = 10;
+  g.strokeStyle = "rgba(255,255,255,0.9)";
+  g.strokeText(text, w / 2, c.height / 2);
+  g.fillStyle = color;
+  g.fillText(text, w / 2, c.height / 2);
+  const tex = new CanvasTexture(c);
+  tex.colorSpace = SRGBColorSpace;
+  const s = new Sprite(new SpriteMaterial({ map: tex, depthTest: false, transparent: true }));
+  s.scale.set((height * w) / c.height, height, 1);
+  s.renderOrder = 10;
+  s.userData.text = text;
+  return s;
+}
+
+// x, y, z axes as shaded arrows (radius a few % of their length), optionally labelled
+function labelledAxes(len, labels, suffix = "") {
+  const group = new Group();
+  const r = len * 0.025;
+  const shaft = new CylinderGeometry(r, r, len * 0.82, 12, 1);
+  const tip = new ConeGeometry(r * 2.4, len * 0.18, 16, 1);
+  const dirs = [new Vector3(1, 0, 0), new Vector3(0, 1, 0), new Vector3(0, 0, 1)];
+  group.userData.labels = [];
+  dirs.forEach((dir, k) => {
+    const mat = new MeshStandardMaterial({ color: AXIS_COLORS[k], roughness: 0.5 });
+    const q = new Quaternion().setFromUnitVectors(Y_AXIS, dir);
+    const a = new Mesh(shaft, mat);
+    a.quaternion.copy(q);
+    a.position.copy(dir).multiplyScalar(len * 0.41);
+    const b = new Mesh(tip, mat);
+    b.quaternion.copy(q);
+    b.position.copy(dir).multiplyScalar(len * 0.91);
+    group.add(a, b);
+    if (labels) {
+      const s = textSprite("xyz"[k] + suffix, AXIS_COLORS[k], len * 0.2);
+      s.position.copy(dir).multiplyScalar(len * 1.14);
+      group.add(s);
+      group.userData.labels.push(s);
+    }
+  });
+  return group;
+}
+
 function fmt(v, digits) {
   return Number.isFinite(v) ? v.toFixed(digits) : "-";
 }
@@ -95,9 +162,11 @@ class Viewer {
     this.buildScene();
     this.buildRobots();
     this.buildObject();
+    this.buildClosest();
     this.buildTimelineStrip();
     this.setPreset("front");
   }
+
 
   // --- DOM ------------------------------------------------------------------------------
   buildDom() {
@@ -135,15 +204,31 @@ class Viewer {
     legend.appendChild(objRow);
     const badRow = el("div", { class: "legend-row" });
     badRow.appendChild(el("span", { class: "swatch", style: `background:${RED}` }));
-    badRow.appendChild(el("span", {}, "status flag / collision"));
+    badRow.appendChild(el("span", {}, "in 3D: flagged link / robot"));
     legend.appendChild(badRow);
+    // the kinds of violation the timeline lanes show, those that occur in this plan
+    legend.appendChild(el("div", { class: "head" }, "Timeline"));
+    const present = d.status_bits.filter((s) => d.robots.some((r) => r.status.some((b) => b & s.bit)));
+    for (const s of present) {
+      const row = el("div", { class: "legend-row kind-row", "data-kind": s.name });
+      row.appendChild(el("span", { class: "swatch", style: `background:${s.color}` }));
+      row.appendChild(el("span", {}, s.name.toLowerCase().replace(/_/g, " ")));
+      legend.appendChild(row);
+    }
+    if (!present.length) legend.appendChild(el("div", { class: "legend-row sub" }, "no violation"));
+    if (d.interference) {
+      const row = el("div", { class: "legend-row kind-row", "data-kind": "clearance" });
+      row.appendChild(el("span", { class: "swatch", style: `background:${CLOSEST_COLOR}` }));
+      row.appendChild(el("span", {}, "closest pair / clearance"));
+      legend.appendChild(row);
+    }
 
     legend.appendChild(el("div", { class: "head" }, "Show"));
     this.toggles = {};
     for (const [key, label, on] of [["refFrame", "reference frame", true],
       ["baseFrames", "base frames", false], ["objectFrame", "object frame", true],
       ["toolFrames", "tool frames", false], ["paths", "tool paths", true],
-      ["grid", "floor grid", true]]) {
+      ["closest", "closest pair", true], ["grid", "floor grid", true]]) {
       const lab = el("label", { class: "toggle" });
       const box = el("input", { type: "checkbox", id: `show-${key}` });
       box.checked = on;
@@ -171,17 +256,21 @@ class Viewer {
       this.pause();
       this.setFrame(Number(this.slider.value));
     });
-    this.strip = el("canvas", { id: "strip", height: "14" });
-    tl.append(this.slider, this.strip);
+    const sliderRow = el("div", { class: "lane-row" });
+    sliderRow.append(el("span", { class: "lane-label" }, ""), this.slider);
+    tl.append(sliderRow);
+    this.buildLanesDom(tl);
     const cams = el("div", { id: "cams" });
-    for (const [p, label, tip] of [["front", "front", "looking along +x"],
-      ["side", "side", "looking along +y"], ["top", "top", "looking down -z"]]) {
-      const b = el("button", { "data-preset": p, title: tip }, label);
+    for (const [p, spec] of Object.entries(PRESETS)) {
+      const b = el("button", { "data-preset": p, title: spec.tip }, p);
       b.addEventListener("click", () => this.setPreset(p));
       cams.appendChild(b);
     }
     bar.append(this.playBtn, speedSel, tl, cams);
     root.appendChild(bar);
+    this.controlsPanel = bar;
+    this.closestLabel = el("div", { id: "closest-label" });
+    root.appendChild(this.closestLabel);
 
     window.addEventListener("keydown", (ev) => {
       if (ev.target && ev.target.tagName === "INPUT" && ev.target.type !== "range") return;
@@ -191,28 +280,129 @@ class Viewer {
     });
   }
 
+  // the timeline under the slider: phase names, one lane per robot (its violations by
+  // kind), one for the cell (the smallest clearance, red where below the threshold)
+  buildLanesDom(tl) {
+    const d = this.data;
+    const M = this.M;
+    const pct = (i) => (M > 1 ? (100 * i) / (M - 1) : 0);
+    const phaseRow = el("div", { class: "lane-row", id: "phase-lane" });
+    const track = el("div", { class: "phase-track" });
+    let a = 0;
+    for (let i = 1; i <= M; i++) {
+      if (i < M && d.phase[i] === d.phase[a]) continue;
+      // a run of one phase from sample a to sample i - 1 (its bar reaches the next one)
+      const name = d.phases[d.phase[a]];
+      const label = d.phase_labels[name] || name;
+      const left = pct(a);
+      const right = i < M ? pct(i) : 100;
+      const seg = el("div", { class: "phase-seg", "data-phase": name,
+        title: `${label}: t = ${fmt(d.t[a], 2)} to ${fmt(d.t[Math.min(i, M - 1)], 2)} s`,
+        style: `left:${left}%;width:${Math.max(right - left, 0.2)}%;` +
+          `background:${PHASE_COLORS[d.phase[a] % PHASE_COLORS.length]}` }, label);
+      track.appendChild(seg);
+      a = i;
+    }
+    phaseRow.append(el("span", { class: "lane-label" }, "phase"), track);
+    tl.appendChild(phaseRow);
+    this.lanes = [];
+    d.robots.forEach((r, k) => {
+      const row = el("div", { class: "lane-row robot-lane", "data-robot": String(k) });
+      const lab = el("span", { class: "lane-label", title: r.name });
+      lab.appendChild(el("span", { class: "swatch small", style: `background:${r.color}` }));
+      lab.appendChild(el("span", { class: "lane-name" }, r.name));
+      const c = el("canvas", { class: "lane", height: "10" });
+      row.append(lab, c);
+      tl.appendChild(row);
+      this.lanes.push({ canvas: c, robot: r });
+    });
+    if (d.interference) {
+      const row = el("div", { class: "lane-row", id: "cell-lane" });
+      const c = el("canvas", { class: "lane", height: "14" });
+      row.append(el("span", { class: "lane-label", title: "the smallest distance between any two bodies" },
+        "clearance"), c);
+      tl.appendChild(row);
+      this.cellLane = c;
+    }
+    this.cursor = el("div", { id: "cursor" });
+    tl.appendChild(this.cursor);
+  }
+
   buildTimelineStrip() {
     const d = this.data;
+    const M = this.M;
     const draw = () => {
-      const w = Math.max(50, this.slider.clientWidth || 600);
-      this.strip.width = w;
-      const g = this.strip.getContext("2d");
-      g.clearRect(0, 0, w, 14);
-      const M = this.M;
-      const x = (i) => (M > 1 ? (i / (M - 1)) * (w - 1) : 0);
-      const dx = M > 1 ? Math.max(1, w / (M - 1)) : w;
-      for (let i = 0; i < M; i++) {           // phases: top band
-        g.fillStyle = PHASE_COLORS[d.phase[i] % PHASE_COLORS.length];
-        g.fillRect(x(i) - dx / 2, 0, dx + 0.5, 6);
+      for (const lane of this.lanes) {
+        const c = lane.canvas;
+        const w = Math.max(50, c.clientWidth || 600);
+        const h = c.height;
+        c.width = w;
+        const g = c.getContext("2d");
+        g.fillStyle = "#e6e9ee";
+        g.fillRect(0, 0, w, h);
+        const x = (i) => (M > 1 ? (i / (M - 1)) * (w - 1) : 0);
+        const dx = M > 1 ? Math.max(1, w / (M - 1)) : w;
+        const st = lane.robot.status;
+        for (let i = 0; i < M; i++) {
+          const bits = st[i];
+          if (!bits) continue;
+          // every kind present at this sample gets an equal share of the lane's height
+          const kinds = d.status_bits.filter((s) => bits & s.bit);
+          const hk = h / kinds.length;
+          kinds.forEach((s, j) => {
+            g.fillStyle = s.color;
+            g.fillRect(x(i) - dx / 2, j * hk, dx + 0.5, hk + 0.5);
+          });
+        }
       }
-      g.fillStyle = RED;                      // any robot's status bit: bottom band
-      for (let i = 0; i < M; i++) {
-        if (d.robots.some((r) => r.status[i] !== 0)) g.fillRect(x(i) - dx / 2, 7, dx + 0.5, 7);
+      if (this.cellLane) {
+        const c = this.cellLane;
+        const w = Math.max(50, c.clientWidth || 600);
+        const h = c.height;
+        c.width = w;
+        const g = c.getContext("2d");
+        g.fillStyle = "#e6e9ee";
+        g.fillRect(0, 0, w, h);
+        const it = d.interference;
+        const x = (i) => (M > 1 ? (i / (M - 1)) * (w - 1) : 0);
+        const dx = M > 1 ? Math.max(1, w / (M - 1)) : w;
+        const ds = it.min_distance.filter((v) => v !== null);
+        const top = Math.max(it.threshold * 2, ...ds.map((v) => Math.max(v, 0)), 1e-9);
+        const yOf = (v) => h - 1 - (Math.min(Math.max(v, 0), top) / top) * (h - 2);
+        for (let i = 0; i < M; i++) {
+          if (it.below[i]) {
+            g.fillStyle = d.status_bits.find((s) => s.name === "COLLISION")?.color || RED;
+            g.fillRect(x(i) - dx / 2, 0, dx + 0.5, h);
+          }
+        }
+        g.strokeStyle = CLOSEST_COLOR;
+        g.lineWidth = 1.2;
+        g.beginPath();
+        let pen = false;
+        for (let i = 0; i < M; i++) {
+          const v = it.min_distance[i];
+          if (v === null) { pen = false; continue; }
+          if (pen) g.lineTo(x(i), yOf(v)); else g.moveTo(x(i), yOf(v));
+          pen = true;
+        }
+        g.stroke();
       }
+      this.placeCursor();
     };
     this.drawStrip = draw;
     draw();
     window.addEventListener("resize", draw);
+  }
+
+  placeCursor() {
+    const track = this.slider;
+    if (!this.cursor || !track) return;
+    const tb = track.getBoundingClientRect();
+    const pb = this.cursor.parentElement.getBoundingClientRect();
+    const f = this.M > 1 ? this.frame / (this.M - 1) : 0;
+    // the range input's thumb travels its width less the thumb itself (about 16 px)
+    const x = tb.left - pb.left + 8 + f * Math.max(tb.width - 16, 0);
+    this.cursor.style.left = `${x}px`;
   }
 
   // --- scene ----------------------------------------------------------------------------
@@ -266,7 +456,7 @@ class Viewer {
     }
 
     const axisLen = Math.max(0.05, this.radius * 0.25);
-    this.refAxes = new AxesHelper(axisLen);
+    this.refAxes = labelledAxes(axisLen, true);
     scene.add(this.refAxes);
 
     // obstacles
@@ -319,7 +509,7 @@ class Viewer {
       plate.rotation.x = Math.PI / 2;
       plate.position.z = -r.base_height / 2;
       base.add(plate);
-      const baseAxes = new AxesHelper(axisLen);
+      const baseAxes = labelledAxes(axisLen, false);
       base.add(baseAxes);
       group.add(base);
 
@@ -349,7 +539,7 @@ class Viewer {
         tool.add(f);
         return f;
       });
-      const toolAxes = new AxesHelper(axisLen);
+      const toolAxes = labelledAxes(axisLen, false);
       tool.add(toolAxes);
       group.add(tool);
 
@@ -383,16 +573,57 @@ class Viewer {
     const group = new Group();
     group.matrixAutoUpdate = false;
     group.add(mesh);
-    this.objAxes = new AxesHelper(Math.max(0.03, this.radius * 0.15));
+    // orientation marks, so that a turn of a symmetric solid shows: a dark stripe down
+    // the cylinder's side at +x and a tick from the centre to +x on its top face (a box:
+    // the tick on its top face)
+    const markMat = new MeshStandardMaterial({ color: MARK_COLOR, roughness: 0.7 });
+    this.objectMarks = [];
+    if (o.shape === "cylinder") {
+      const r = s[0];
+      const L = s[1];
+      const w = Math.max(r * 0.22, 1e-4);
+      const stripe = new Mesh(new BoxGeometry(w * 0.5, w, L * 1.004), markMat);
+      stripe.position.set(r, 0, 0);
+      const tick = new Mesh(new BoxGeometry(r, w, w * 0.5), markMat);
+      tick.position.set(r / 2, 0, L / 2);
+      group.add(stripe, tick);
+      this.objectMarks.push(stripe, tick);
+    } else if (o.shape !== "mesh") {
+      const w = Math.max(Math.min(s[0], s[1]) * 0.12, 1e-4);
+      const tick = new Mesh(new BoxGeometry(s[0] / 2, w, w * 0.5), markMat);
+      tick.position.set(s[0] / 4, 0, s[2] / 2);
+      group.add(tick);
+      this.objectMarks.push(tick);
+    }
+    this.objAxes = labelledAxes(Math.max(0.03, this.radius * 0.15), true, "\u2032");
     group.add(this.objAxes);
     this.scene.add(group);
     this.object = group;
+  }
+
+  // the closest pair at the selected sample: a line between its witness points, end
+  // dots and a label with the distance (file unit) and the pair's names
+  buildClosest() {
+    const it = this.data.interference;
+    this.closest = null;
+    if (!it || !it.witness) return;
+    const mat = new MeshStandardMaterial({ color: CLOSEST_COLOR, roughness: 0.4,
+      emissive: "#40002c" });
+    const r = Math.max(this.radius * 0.003, 1e-4);
+    const line = new Mesh(new CylinderGeometry(r, r, 1, 8, 1), mat);
+    const dots = [0, 1].map(() => new Mesh(new SphereGeometry(r * 2.2, 12, 8), mat));
+    const group = new Group();
+    group.add(line, ...dots);
+    this.scene.add(group);
+    this.closest = { group, line, dots, a: new Vector3(), b: new Vector3(), text: "" };
   }
 
   applyToggles() {
     const t = this.toggles;
     this.refAxes.visible = t.refFrame.checked;
     this.objAxes.visible = t.objectFrame.checked;
+    if (this.closest) this.closest.group.visible = t.closest.checked;
+    this.closestLabel.style.display = this.closest && t.closest.checked ? "" : "none";
     this.grid.visible = t.grid.checked;
     for (const r of this.robots) {
       r.baseAxes.visible = t.baseFrames.checked;
@@ -401,16 +632,67 @@ class Viewer {
     }
   }
 
+  // the 8 corners of the cell's bounding box (robots over their motion, the object along
+  // its path, obstacles, the floor under them)
+  boundsCorners() {
+    const b = this.data.bounds;
+    const out = [];
+    for (const x of [b[0], b[3]]) for (const y of [b[1], b[4]]) for (const z of [b[2], b[5]]) {
+      out.push(new Vector3(x, y, z));
+    }
+    return out;
+  }
+
+  // put the camera on the preset's direction at the distance where every corner of the
+  // bounding box is inside the picture, above the controls panel and below the top edge
   setPreset(name) {
+    const spec = PRESETS[name] || PRESETS.front;
+    this.preset = PRESETS[name] ? name : "front";
     const c = this.center;
-    const dist = this.radius * 2.6;
-    const dir = { front: [-1, 0, 0.35], side: [0, -1, 0.35], top: [0, -1e-3, 1] }[name] ||
-      [-1, 0, 0.35];
-    const v = new Vector3(...dir).normalize().multiplyScalar(dist);
-    this.camera.position.copy(c).add(v);
+    const back = new Vector3(...spec.dir).normalize();          // target -> camera
+    const up = new Vector3(0, 0, 1);            // the camera's up (OrbitControls keep it)
+    const right = new Vector3().crossVectors(back, up).negate().normalize();
+    const upv = new Vector3().crossVectors(right, back).negate().normalize();
+    const cam = this.camera;
+    const H = this.view.clientHeight || window.innerHeight;
+    const panel = this.controlsPanel ? this.controlsPanel.getBoundingClientRect().height + 20 : 0;
+    // the free band of the picture in normalised device coordinates
+    const yTop = 0.92;
+    const yBottom = Math.min(-1 + (2 * panel) / Math.max(H, 1) + 0.06, -0.2);
+    const xLim = 0.92;
+    const tv = Math.tan((cam.fov * Math.PI) / 360);
+    const th = tv * cam.aspect;
+    let dist = 1e-3;
+    const rel = new Vector3();
+    for (const p of this.boundsCorners()) {
+      rel.copy(p).sub(c);
+      const x = rel.dot(right);
+      const y = rel.dot(upv);
+      const z = rel.dot(back);                  // towards the camera
+      dist = Math.max(dist, z + Math.abs(x) / (xLim * th));
+      dist = Math.max(dist, z + (y >= 0 ? y / (yTop * tv) : -y / (-yBottom * tv)));
+    }
+    dist *= 1.02;
+    cam.position.copy(c).addScaledVector(back, dist);
+    cam.near = Math.max(dist / 1000, 1e-4);
+    cam.far = dist + this.radius * 20;
+    cam.updateProjectionMatrix();
     this.controls.target.copy(c);
     this.controls.update();
+    document.body.dataset.view = this.preset;
     this.requestRender();
+  }
+
+  // the camera as plain numbers (for tests and scripts)
+  cameraState() {
+    const cam = this.camera;
+    cam.updateMatrixWorld();
+    const r = this.renderer.domElement.getBoundingClientRect();
+    return { position: cam.position.toArray(), target: this.controls.target.toArray(),
+      up: cam.up.toArray(), fov: cam.fov, aspect: cam.aspect, width: r.width, height: r.height,
+      view: cam.matrixWorldInverse.toArray(), projection: cam.projectionMatrix.toArray(),
+      panelTop: this.controlsPanel.getBoundingClientRect().top - r.top,
+      bounds: this.data.bounds.slice() };
   }
 
   // --- per-frame update -------------------------------------------------------------------
@@ -464,11 +746,59 @@ class Viewer {
     for (const r of this.robots) this.updateRobot(r, i);
     poseMatrix(d.object_pose, 12 * i, this.object.matrix);
     this.object.matrixWorldNeedsUpdate = true;
+    this.updateClosest(i);
     this.slider.value = String(i);
+    this.placeCursor();
     this.updateHud(i);
     document.body.dataset.frame = String(i);
     this.requestRender();
     return i;
+  }
+
+  updateClosest(i) {
+    const cl = this.closest;
+    const it = this.data.interference;
+    if (!cl) return;
+    const w = it.witness;
+    const ok = it.has_witness ? it.has_witness[i] : it.min_distance[i] !== null;
+    cl.group.visible = ok && this.toggles.closest.checked;
+    cl.ok = ok;
+    if (!ok) { cl.text = ""; this.closestLabel.textContent = ""; return; }
+    cl.a.set(w[6 * i], w[6 * i + 1], w[6 * i + 2]);
+    cl.b.set(w[6 * i + 3], w[6 * i + 4], w[6 * i + 5]);
+    cl.dots[0].position.copy(cl.a);
+    cl.dots[1].position.copy(cl.b);
+    const len = cl.a.distanceTo(cl.b);
+    cl.line.visible = len > 1e-9;
+    if (len > 1e-9) {
+      cl.line.position.copy(cl.a).add(cl.b).multiplyScalar(0.5);
+      this.tmpA.copy(cl.b).sub(cl.a).divideScalar(len);
+      cl.line.quaternion.setFromUnitVectors(Y_AXIS, this.tmpA);
+      cl.line.scale.set(1, len, 1);
+    }
+    const dm = it.min_distance[i];
+    const pair = it.pair[i] >= 0 ? it.pair_names[it.pair[i]] : null;
+    cl.text = `${dm < 0 ? "overlap " : ""}${this.fmtLength(Math.abs(dm))}`;
+    cl.pair = pair;
+    this.closestLabel.replaceChildren(el("span", { class: "dist" }, cl.text));
+    if (pair) this.closestLabel.appendChild(el("span", { class: "pair" }, ` ${pair[0]} / ${pair[1]}`));
+  }
+
+  fmtLength(v) {
+    const dg = this.lengthUnit === "mm" ? 1 : this.lengthUnit === "m" ? 4 : 2;
+    return `${fmt(v / this.lengthFactor, dg)} ${this.lengthUnit}`;
+  }
+
+  // the closest pair's label follows the middle of its line on the screen
+  placeClosestLabel() {
+    const cl = this.closest;
+    if (!cl || !cl.ok) return;
+    const r = this.renderer.domElement.getBoundingClientRect();
+    this.tmpB.copy(cl.a).add(cl.b).multiplyScalar(0.5).project(this.camera);
+    const x = ((this.tmpB.x + 1) / 2) * r.width;
+    const y = ((1 - this.tmpB.y) / 2) * r.height;
+    this.closestLabel.style.left = `${Math.round(x + 8)}px`;
+    this.closestLabel.style.top = `${Math.round(y - 8)}px`;
   }
 
   updateHud(i) {
@@ -498,12 +828,13 @@ class Viewer {
     this.renderQueued = true;
     requestAnimationFrame(() => {
       this.renderQueued = false;
-      this.renderer.render(this.scene, this.camera);
+      this.renderNow();
     });
   }
 
   renderNow() {
     this.renderer.render(this.scene, this.camera);
+    this.placeClosestLabel();
   }
 
   togglePlay() {
@@ -546,6 +877,11 @@ function frameFromHash(times) {
   return mt ? frameAtTime(times, Number(mt[1])) : null;
 }
 
+function viewFromHash() {
+  const m = /(?:^|[#&])view=(front|side|top|iso)\b/.exec(window.location.hash);
+  return m ? m[1] : null;
+}
+
 function frameAtTime(times, t) {
   let best = 0;
   for (let i = 1; i < times.length; i++) {
@@ -575,14 +911,26 @@ function start() {
     api.pause = () => v.pause();
     api.viewer = v;
     api.setTime = (t) => api.setFrame(frameAtTime(data.t, t));
+    api.setView = (name) => { v.setPreset(name); v.renderNow(); return v.preset; };
+    api.camera = () => v.cameraState();
+    api.closest = () => (v.closest && v.closest.ok ? {
+      a: v.closest.dots[0].position.toArray(), b: v.closest.dots[1].position.toArray(),
+      text: v.closest.text, pair: v.closest.pair, visible: v.closest.group.visible } : null);
+    api.axisLabels = () => v.refAxes.userData.labels.concat(v.objAxes.userData.labels)
+      .map((sp) => { sp.updateMatrixWorld(); return { text: sp.userData.text,
+        position: new Vector3().setFromMatrixPosition(sp.matrixWorld).toArray() }; });
     const initial = frameFromHash(data.t);
     api.setFrame(initial === null ? 0 : initial);
     window.addEventListener("hashchange", () => {
       const f = frameFromHash(data.t);
       if (f !== null) { v.pause(); api.setFrame(f); }
+      const vw = viewFromHash();
+      if (vw) api.setView(vw);
     });
     requestAnimationFrame(() => {
       v.drawStrip();
+      // the fit needs the laid-out controls panel: choose the view after the first layout
+      v.setPreset(viewFromHash() || "front");
       v.renderNow();
       api.ready = true;
       document.body.dataset.nFrames = String(v.M);

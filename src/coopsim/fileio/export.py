@@ -436,7 +436,24 @@ def plan_to_dict(plan: Plan, compact: bool = False) -> dict:
             "min_distance": arr(np.where(np.isfinite(inter.min_distance),
                                          inter.min_distance / L, np.nan), "<f4"),
         }
+        _add_closest_pair(d["interference"], inter, L, arr)
     return d
+
+
+def _add_closest_pair(d: dict, inter, L: float, arr) -> None:
+    """The closest pair per sample (index into ``pair_names``, -1: none), its witness
+    points ``(N, 2, 3)`` (the file's length unit, NaN where none) and the collision
+    threshold (file unit): what the viewer's clearance lane and closest-pair line show."""
+    pair, names = getattr(inter, "pair", None), getattr(inter, "pair_names", None)
+    if pair is not None and names is not None:
+        d["pair_names"] = [[str(a), str(b)] for a, b in names]
+        d["pair"] = arr(np.asarray(pair, dtype=np.int32), "<i4")
+    thr = getattr(inter, "threshold", None)
+    if thr is not None:
+        d["threshold"] = float(thr) / L
+    W = getattr(inter, "witness", None)
+    if W is not None:
+        d["witness"] = arr(np.asarray(W, dtype=float) / L, "<f4")
 
 
 def write_plan_json(plan: Plan, fh) -> None:
@@ -662,10 +679,15 @@ class SavedInterference:
     """What ``plan.json`` (version 2) keeps of the interference check: per robot and
     sample the links in collision, and the smallest distance (m; inf where none)."""
 
-    def __init__(self, collision_links, link_names, min_distance):
+    def __init__(self, collision_links, link_names, min_distance, pair=None,
+                 pair_names=None, witness=None, threshold=0.0):
         self.collision_links = collision_links
         self.link_names = link_names
         self.min_distance = min_distance
+        self.pair = pair                    # (N,) index into pair_names, -1: none
+        self.pair_names = pair_names
+        self.witness = witness              # (N, 2, 3) m, NaN where none
+        self.threshold = threshold          # m
 
 
 def _saved_interference(d, plan: Plan, source: str):
@@ -695,7 +717,41 @@ def _saved_interference(d, plan: Plan, source: str):
             raise InputError("expected a list of lists of link names",
                              "interference.link_names", source)
         names = [list(n) for n in names]
+        extra = _saved_closest_pair(d, N, plan.workcell.units.length_factor, source)
     except (TypeError, ValueError) as exc:
         raise InputError(f"malformed interference data: {exc}", "interference",
                          source) from None
-    return SavedInterference(links, names, md)
+    return SavedInterference(links, names, md, **extra)
+
+
+def _saved_closest_pair(d: dict, N: int, f: float, source: str) -> dict:
+    """The closest pair, its witness points and the threshold of a saved plan (SI), each
+    left out when the file does not have it."""
+    out = {}
+    pn, pair = d.get("pair_names"), d.get("pair")
+    if pn is not None and pair is not None:
+        if not isinstance(pn, list) or not all(
+                isinstance(p, list) and len(p) == 2 and all(isinstance(x, str) for x in p)
+                for p in pn):
+            raise InputError("expected a list of [name, name] pairs",
+                             "interference.pair_names", source)
+        pair = np.asarray(pair, dtype=np.int64).reshape(-1)
+        if pair.shape != (N,) or np.any((pair < -1) | (pair >= len(pn))):
+            raise InputError(f"expected {N} pair indices in -1..{len(pn) - 1}",
+                             "interference.pair", source)
+        out["pair"], out["pair_names"] = pair, [tuple(p) for p in pn]
+    W = d.get("witness")
+    if W is not None:
+        W = np.asarray(W, dtype=float)
+        if W.shape != (N, 2, 3):
+            raise InputError(f"expected ({N}, 2, 3) witness points, got shape {W.shape}",
+                             "interference.witness", source)
+        out["witness"] = W * f
+    thr = d.get("threshold")
+    if thr is not None:
+        thr = float(thr)
+        if not np.isfinite(thr) or thr < 0:
+            raise InputError(f"expected a length >= 0, got {thr!r}",
+                             "interference.threshold", source)
+        out["threshold"] = thr * f
+    return out

@@ -105,6 +105,7 @@ ARRAY_FIELDS = (
     (("robots", "*", "status"), "int"), (("robots", "*", "grasped"), "bool"),
     (("interference", "min_distance"), "float"),
     (("interference", "collision_links", "*"), "bool"),
+    (("interference", "pair"), "int"), (("interference", "witness"), "float"),
 )
 
 

@@ -441,9 +441,11 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest):
     return st
 
 
-def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat):
+def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None):
     """Every pair at every sample of ``frames`` (per robot ``(M, n+1, 4, 4)``), in blocks:
-    ``(min_distance, pair, per_robot_min, collision_links)``; ``cat`` updated."""
+    ``(min_distance, pair, per_robot_min, collision_links)``; ``cat`` updated. When given,
+    ``best_col`` ``(M,)`` int receives each sample's closest column (``tab.P``: none),
+    which :func:`coopsim.interference.witness.witness_points` takes."""
     M = len(X_RP)
     n_r = len(tab.layouts)
     min_distance = np.full(M, np.inf)
@@ -459,4 +461,8 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat):
             min_distance[lo:hi] = st.best
             pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)
             per_robot_min[:, lo:hi] = st.rmin
+            if best_col is not None:
+                best_col[lo:hi] = np.where(np.isfinite(st.best), st.best_col, tab.P)
+    elif best_col is not None:
+        best_col[:] = tab.P
     return min_distance, pair, per_robot_min, collision_links

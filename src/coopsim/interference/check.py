@@ -91,6 +91,7 @@ from coopsim.interference.continuous import (lever_arms, link_motion, object_mot
 from coopsim.interference.geometry import capsule_layout, object_geometry, pedestal_length
 from coopsim.interference.pairs import PairTable
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
+from coopsim.interference.witness import witness_points
 from coopsim.planning.status import Status
 
 __all__ = ["CATEGORIES", "ClearanceEvent", "InterferenceResult", "check_interference", "blocks"]
@@ -178,8 +179,10 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
             rest |= np.all(np.abs(X_RP - X0) <= 1e-12, axis=(1, 2))
     tab = PairTable(wc, layouts, obj, self_collision)
     cat = CategoryMinima(tab.P)
+    best_col = np.full(N, tab.P, dtype=int)
     min_distance, pair, per_robot_min, collision_links = evaluate_samples(
-        tab, frames, X_RP, grasped, rest, thr, cat)
+        tab, frames, X_RP, grasped, rest, thr, cat, best_col)
+    witness = witness_points(tab, frames, X_RP, best_col)
     hits, n_between = [], 0
     if continuous and tab.P and N > 1:
         qs = [np.asarray(tr.q, dtype=float) for tr in plan.robots]
@@ -194,8 +197,10 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
 
         hits, n_between = refine(t, wc.robots, qs, X_RP, grasped, rest, thr, per_robot_min,
                                  motion, evaluate)
-    return _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
-                   clearance, margin, thr, cat, hits, n_between, continuous)
+    result = _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
+                     clearance, margin, thr, cat, hits, n_between, continuous)
+    result.witness = witness
+    return result
 
 
 def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, clearance,

@@ -64,6 +64,9 @@ class InterferenceResult:
         samples, at its interpolated time; the sample nearest to it carries the
         COLLISION bit (and ``in_collision``, ``collision_links``) of the robots involved
     n_between_evaluated : configurations evaluated between samples
+    witness : ``(N, 2, 3)`` per sample the closest point on each body of the closest pair
+        (``pair_names[pair]`` order), reference frame (m), NaN where none; their distance
+        is ``|min_distance|`` (:mod:`coopsim.interference.witness`)
     """
 
     t: np.ndarray
@@ -86,6 +89,7 @@ class InterferenceResult:
     continuous: bool = False
     between: list = field(default_factory=list)
     n_between_evaluated: int = 0
+    witness: np.ndarray | None = None
 
     @property
     def threshold(self) -> float:

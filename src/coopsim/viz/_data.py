@@ -29,6 +29,14 @@ PALETTE = ("#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e
 PHASE_LABELS = {"home": "home", "single": "single operation", "cooperation": "cooperation",
                 "release": "release", "retreat": "retreat", "return": "return"}
 
+#: Timeline colour of each kind of violation (status bit name); the 3D view keeps red
+#: for whatever is flagged.
+STATUS_COLORS = {"UNREACHABLE": "#1d2430", "ORIENTATION_OUT_OF_REACH": "#7f7f7f",
+                 "JOINT_LIMIT": "#ff7f0e", "JOINT_SPEED_LIMIT": "#d4b400",
+                 "NEAR_SINGULAR": "#17becf", "COLLISION": "#e0162b",
+                 "TORQUE_LIMIT": "#9467bd", "DISCONTINUITY": "#e377c2",
+                 "JOINT_ACCEL_LIMIT": "#8c564b"}
+
 _COLOR_RE = re.compile(r"^#[0-9a-fA-F]{6}$")
 
 
@@ -175,6 +183,61 @@ def _collision_masks(plan: Plan, index: int, N: int, n: int):
     return (m.astype(np.int64) << np.arange(m.shape[1], dtype=np.int64)).sum(axis=1)
 
 
+def _object_corners(obj) -> np.ndarray:
+    """Corners ``(8, 3)`` of the object's bounding box in its own frame (m)."""
+    size = np.asarray(obj.size, dtype=float).ravel()
+    mesh = getattr(obj, "mesh", None)
+    if obj.shape == "mesh" and mesh is not None:
+        V = np.asarray(mesh.vertices, dtype=float)
+        lo, hi = V.min(axis=0), V.max(axis=0)
+    elif obj.shape == "cylinder":
+        hi = np.array([size[0], size[0], size[1] / 2])
+        lo = -hi
+    else:
+        hi = size[:3] / 2
+        lo = -hi
+    g = np.array(np.meshgrid([0, 1], [0, 1], [0, 1])).reshape(3, -1).T
+    return lo + g * (hi - lo)
+
+
+def _interference_data(plan: Plan, shown: np.ndarray, starts: np.ndarray):
+    """The interference check at the shown samples: the smallest distance (m, None where
+    nothing was checked), its pair and the pair's witness points; per shown sample
+    whether any sample it stands for is below the threshold. None without a check."""
+    inter = plan.interference
+    md = getattr(inter, "min_distance", None) if inter is not None else None
+    if md is None:
+        return None
+    md = np.asarray(md, dtype=float)
+    N = len(plan.t)
+    if md.shape != (N,):
+        return None
+    thr = float(getattr(inter, "threshold", 0.0) or 0.0)
+    pair = getattr(inter, "pair", None)
+    names = getattr(inter, "pair_names", None)
+    W = getattr(inter, "witness", None)
+    pair = (np.full(N, -1) if pair is None or names is None
+            else np.asarray(pair, dtype=np.int64).reshape(-1))
+    if pair.shape != (N,):
+        pair = np.full(N, -1)
+    d = md[shown]
+    fin = np.isfinite(d)
+    below = or_bins((md < thr).astype(np.int64), starts)
+    out = {"threshold": round(thr, 6),
+           "min_distance": [round(float(v), 6) if f else None for v, f in zip(d, fin)],
+           "below": below.tolist(),
+           "pair_names": [] if names is None else [[str(a), str(b)] for a, b in names],
+           "pair": np.where(fin, pair[shown], -1).tolist(),
+           "witness": None}
+    if W is not None:
+        W = np.asarray(W, dtype=float)
+        if W.shape == (N, 2, 3):
+            w = np.where(fin[:, None, None] & np.isfinite(W[shown]), W[shown], 0.0)
+            out["witness"] = (np.round(w, 6) + 0.0).ravel().tolist()
+            out["has_witness"] = (fin & np.all(np.isfinite(W[shown]), axis=(1, 2))).tolist()
+    return out
+
+
 def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) -> dict:
     """The display data of ``plan`` for the 3D viewer (a JSON-able dict).
 
@@ -265,6 +328,10 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         all_pts.append(X_RB[None, :3, 3])
 
     obj = wc.object
+    # the object along its path: its bounding box's corners at every shown sample
+    oc = _object_corners(obj)
+    all_pts.append((np.einsum("nij,kj->nki", X_RP[shown, :3, :3], oc)
+                    + X_RP[shown, None, :3, 3]).reshape(-1, 3))
     obstacles = []
     for ob in wc.obstacles:
         he = np.asarray(ob.half_extents, dtype=float)
@@ -280,6 +347,14 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         all_pts.append(corners @ X[:3, :3].T + X[:3, 3])
     P = np.concatenate(all_pts, axis=0)
     lo, hi = P.min(axis=0), P.max(axis=0)
+    # the links' and base plates' thickness around the robots' axes
+    pad = max([2.0 * float(np.max(rp.model.link_radius, initial=0.0)) for rp in wc.robots],
+              default=0.0)
+    R = np.concatenate([np.asarray(r["points"]).reshape(-1, 3) for r in robots]
+                       + [np.zeros((0, 3))])
+    if len(R):
+        lo = np.minimum(lo, R.min(axis=0) - pad)
+        hi = np.maximum(hi, R.max(axis=0) + pad)
     if wc.floor_z is not None:
         lo[2] = min(lo[2], wc.floor_z)
 
@@ -299,7 +374,9 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
         "duration": round(float(t[-1] - t[0]), DECIMALS),
         "phases": list(PHASES),
         "phase_labels": dict(PHASE_LABELS),
-        "status_bits": [{"name": s.name, "bit": int(s)} for s in Status],
+        "status_bits": [{"name": s.name, "bit": int(s),
+                         "color": STATUS_COLORS.get(s.name, "#e0162b")} for s in Status],
+        "interference": _interference_data(plan, shown, starts),
         "floor_z": None if wc.floor_z is None else round(float(wc.floor_z), DECIMALS),
         "bounds": _r(np.concatenate([lo, hi])),
         "object": dict({"name": str(obj.name), "shape": str(obj.shape), "size": _r(obj.size)},

@@ -1,0 +1,76 @@
+"""Witness points of the closest pair: at the reported distance, and on the two bodies.
+
+Checked against independent point-to-body distances (point to segment for capsules,
+point to box, point to cylinder, the floor's height): each witness point is on the
+surface of its body (signed distance 0), and the two are ``|min_distance|`` apart, on
+random configurations of the blocked check's test cell (every kind of pair occurs).
+"""
+
+import numpy as np
+import pytest
+from test_interf_blocks import _random_plan
+
+from coopsim.interference import check_interference
+from coopsim.interference.distance import point_box_distance
+from coopsim.interference.geometry import capsule_layout, pedestal_length, robot_capsules
+from coopsim.interference.solids import point_cylinder_distance
+
+
+def _point_segment(x, p, q):
+    d = q - p
+    s = np.clip(np.einsum("...i,...i", x - p, d) / np.maximum(np.einsum("...i,...i", d, d),
+                                                              1e-300), 0.0, 1.0)
+    return np.linalg.norm(x - (p + s[..., None] * d), axis=-1)
+
+
+def _body_distance(plan, name, k, x):
+    """Signed distance of point ``x`` to the body ``name`` at sample ``k`` (independent)."""
+    wc = plan.workcell
+    if name == "floor":
+        return x[2] - wc.floor_z
+    if name.startswith("obstacle:"):
+        ob = next(o for o in wc.obstacles if o.name == name.split(":", 1)[1])
+        return float(point_box_distance(x, ob.X_RO, ob.half_extents))
+    X = plan.X_RP[k]
+    if name == "object":
+        o = wc.object
+        if o.shape == "box":
+            return float(point_box_distance(x, X, np.asarray(o.size) / 2))
+        y = X[:3, :3].T @ (x - X[:3, 3])
+        return float(point_cylinder_distance(y, o.size[0], o.size[1] / 2))
+    robot, link = name.split(".", 1)
+    i = [r.name for r in wc.robots].index(robot)
+    rp = wc.robots[i]
+    lay = capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, wc.floor_z))
+    p, q = robot_capsules(rp.model, plan.robots[i].frames[k:k + 1], lay)
+    caps = [c for c in range(lay.n_capsules) if lay.capsule_name(c) == link]
+    assert caps, name
+    # on the surface of one of the link's capsules (a folded wrist's link is checked
+    # against its partner by its far part only, inside the whole link's capsule)
+    return min((_point_segment(x, p[0, c], q[0, c]) - lay.radius[c] for c in caps), key=abs)
+
+
+@pytest.mark.parametrize("shape,floor_z", [("box", -1.0), ("cylinder", -1.0), ("box", 0.02)])
+def test_witness_points_are_on_both_bodies_at_the_distance(shape, floor_z):
+    """With the floor far below, the closest pairs are self, robot - robot, robot -
+    object, robot - obstacle and object - obstacle pairs; with it at 2 cm, the third
+    robot's links in the floor (penetrating)."""
+    plan = _random_plan(shape, N=120, seed=7)
+    plan.workcell.floor_z = floor_z
+    res = check_interference(plan, continuous=False)
+    W, d = res.witness, res.min_distance
+    assert W.shape == (len(plan.t), 2, 3)
+    ok = np.isfinite(d)
+    assert ok.all()
+    np.testing.assert_allclose(np.linalg.norm(W[:, 0] - W[:, 1], axis=1), np.abs(d),
+                               atol=1e-7)
+    kinds = set()
+    for k in range(len(d)):
+        a, b = res.pair_name_at(k)
+        kinds.add((a.split(".")[0], b.split(":")[0].split(".")[0]))
+        for name, x in ((a, W[k, 0]), (b, W[k, 1])):
+            assert abs(_body_distance(plan, name, k, x)) < 1e-6, (k, name, d[k])
+    if floor_z < 0:
+        assert {("r1", "r2"), ("r1", "r1"), ("r1", "object"), ("r2", "obstacle"),
+                ("object", "obstacle"), ("r3", "floor")} <= kinds, kinds
+
