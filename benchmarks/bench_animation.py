@@ -10,6 +10,7 @@ each run's wall time, the frame count and the time per frame.
 from __future__ import annotations
 
 import argparse
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -29,16 +30,20 @@ def main() -> None:
     print(f"three_robots: {plan.t[-1]:.2f} s, {n} frames at 15 frames/s")
     with tempfile.TemporaryDirectory() as tmp:
         for ext in ("gif", "mp4"):
-            times = []
+            times, cpu = [], []
             for _ in range(args.repeats):
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), os.times()
                 out = write_animation(plan, Path(tmp) / f"animation.{ext}", progress=False)
+                c1 = os.times()
                 times.append(time.perf_counter() - t0)
+                # this process and the ffmpeg it ran (a loaded machine stretches the wall)
+                cpu.append(sum(c1[:4]) - sum(c0[:4]))
             size = out.stat().st_size / 1e6
             ok = "ok" if max(times) <= TARGET_S else "OVER"
             print(f"{ext}: {', '.join(f'{x:.2f}' for x in times)} s "
                   f"({min(times) / n * 1e3:.1f}-{max(times) / n * 1e3:.1f} ms/frame, "
-                  f"{size:.1f} MB) target {TARGET_S:.0f} s: {ok}")
+                  f"{size:.1f} MB; CPU {', '.join(f'{x:.2f}' for x in cpu)} s) "
+                  f"target {TARGET_S:.0f} s: {ok}")
 
 
 if __name__ == "__main__":

@@ -281,11 +281,12 @@ def cmd_view(args, console) -> int:
 def cmd_export_urdf(args, console) -> int:
     from pathlib import Path
 
+    from coopsim.fileio.examples import resolve_task_file
     from coopsim.fileio.export import AtomicFileSet
     from coopsim.fileio.task_file import load_task
     from coopsim.fileio.urdf_write import cell_urdf
 
-    task = load_task(args.file)
+    task = load_task(resolve_task_file(args.file))      # or a shipped example's name
     text = cell_urdf(task.workcell, task.name)
     out = Path(args.out)
     with AtomicFileSet() as fs:
