@@ -99,3 +99,27 @@ def test_the_camera_fits_the_cells_bounding_box(rhino, view):
     assert np.all((y >= 0) & (y <= (H - r.strip_h) * S))
     # and fills it: the box spans at least half the picture's width or height
     assert max(np.ptp(x) / (W * S), np.ptp(y) / ((H - r.strip_h) * S)) > 0.5
+
+
+def test_a_symmetric_discs_turn_shows(rhino):
+    """A cylinder turning about its own axis, nothing else moving: only the orientation
+    marks (stripe, top tick) change the picture, so the turn is visible."""
+    plan = make_plan(rhino, 2, duration=1.0, rate=10.0, shape="cylinder")
+    for r in plan.robots:                                # the arms stand still
+        r.frames[:] = r.frames[0]
+    a = np.linspace(0, np.pi / 2, len(plan.t))
+    c, s = np.cos(a), np.sin(a)
+    X = plan.X_RP
+    X[:, :3, :3] = np.eye(3)
+    X[:, 0, 0], X[:, 0, 1], X[:, 1, 0], X[:, 1, 1] = c, -s, s, c
+    X[:, :3, 3] = X[0, :3, 3]
+    plan.interference = None
+    r = _Renderer(plan, 10.0, (800, 600), "top")
+    first, last = np.asarray(r.frame(0), int), np.asarray(r.frame(10), int)
+    H = first.shape[0] - r.strip_h
+    scene = np.abs(first[40:H] - last[40:H]).max(axis=-1) > 30     # below the caption
+    assert scene.sum() > 40
+    # and without the marks the two pictures would be the same: the change is on the disc
+    ys, xs = np.nonzero(scene)
+    centre = r.cam.project(X[0, :3, 3])
+    assert np.hypot(xs.mean() - centre[0] / r.S, ys.mean() + 40 - centre[1] / r.S) < 40
