@@ -13,7 +13,7 @@ from coopsim.cli.report import print_report, value_text
 from coopsim.fileio.task_file import load_task, load_task_text
 from coopsim.planning.assemble import plan_from_joint_motion
 from coopsim.planning.report import build_report
-from coopsim.planning.status import Status
+from coopsim.status import Status
 
 DATA = Path(__file__).resolve().parent.parent / "data"
 

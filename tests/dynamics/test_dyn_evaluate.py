@@ -10,9 +10,9 @@ from coopsim.dynamics.evaluate import evaluate_dynamics
 from coopsim.dynamics.load import object_wrench
 from coopsim.dynamics.rnea import inverse_dynamics
 from coopsim.errors import InputError
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.planning.assemble import plan_from_joint_motion
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.robots.kinematics import geometric_jacobian
 from dynamics_helpers import G0, LC1, LC2, L1, M1, M2, planar_in_vertical_plane, symmetric_pair
 

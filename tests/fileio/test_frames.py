@@ -5,7 +5,7 @@ import pytest
 
 from coopsim.errors import InputError
 from coopsim.fileio.frames import frame_from_value, frame_to_rows
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 
 CM_DEG = Units(length="cm", angle="deg")
 # 90 deg about z, at (10, 20, 30) cm

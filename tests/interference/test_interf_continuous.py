@@ -14,7 +14,7 @@ from coopsim.interference import check_interference
 from coopsim.interference.continuous import lever_arms, link_motion, object_motion
 from coopsim.interference.geometry import capsule_layout, robot_capsules
 from coopsim.planning.assemble import plan_from_joint_motion
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.planning.workcell import ObjectSpec, Obstacle, RobotPlacement, Workcell
 from coopsim.robots.kinematics import joint_frames
 

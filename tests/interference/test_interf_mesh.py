@@ -11,7 +11,7 @@ from coopsim.fileio.model_file import load_model
 from coopsim.fileio.task_file import load_task
 from coopsim.interference import check_interference
 from coopsim.planning.assemble import plan_from_joint_motion
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.planning.workcell import MeshShape, ObjectSpec, Obstacle, RobotPlacement, Workcell
 
 RHINO = load_model("rhino_xr3")

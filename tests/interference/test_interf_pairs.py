@@ -12,7 +12,7 @@ from scipy.spatial.distance import cdist
 from coopsim.fileio.model_file import load_model
 from coopsim.interference import check_interference
 from coopsim.planning.assemble import plan_from_joint_motion
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.planning.workcell import ObjectSpec, Obstacle, RobotPlacement, Workcell
 from coopsim.robots.kinematics import joint_frames
 

@@ -9,7 +9,7 @@ import coopsim
 from coopsim.fileio.task_file import load_task_text
 from coopsim.fileio.urdf_write import model_urdf
 from coopsim.planning.planner import plan_task
-from coopsim.planning.status import Status
+from coopsim.status import Status
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 

@@ -9,7 +9,7 @@ import pytest
 from coopsim.errors import InputError
 from coopsim.fileio.task_file import load_task_text
 from coopsim.planning.planner import plan_task
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.planning.task import MAX_SAMPLES
 from coopsim.robots.kinematics import fk
 

@@ -8,7 +8,7 @@ import pytest
 from coopsim.fileio.task_file import load_task_text
 from coopsim.planning.plan import PHASE_CODE, PHASES
 from coopsim.planning.planner import plan_task
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.robots.kinematics import forward_kinematics
 from coopsim.spatial import axis_angle_from_matrices, invert_transforms
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from viz_plans import BASES, make_plan
 
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.viz.animation import _scene
 
 

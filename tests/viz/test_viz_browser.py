@@ -19,7 +19,7 @@ from matplotlib.colors import hex2color, rgb_to_hsv
 from matplotlib.image import imread
 from viz_plans import make_plan
 
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.viz import viewer_data, write_viewer
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -11,7 +11,7 @@ import pytest
 from viz_plans import make_plan
 
 from coopsim.errors import InputError
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.robots.kinematics import fk_frames
 from coopsim.spatial import transforms_from
 from coopsim.viz import display_indices, link_polylines, viewer_data

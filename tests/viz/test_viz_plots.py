@@ -10,7 +10,7 @@ from matplotlib.image import imread
 from viz_plans import make_plan
 
 from coopsim.errors import InputError
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.viz import phase_spans, plot_joints, plot_object, write_animation
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.planning import PHASE_CODE, ObjectSpec, RobotPlacement, Workcell
 from coopsim.planning.assemble import plan_from_joint_motion
 from coopsim.spatial import transforms_from

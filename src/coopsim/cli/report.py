@@ -11,7 +11,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from coopsim.planning.plan import Plan
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.robots.ik_rhino import is_rhino_like
 
 PHASE_LABEL = {"home": "home", "single": "single op.", "cooperation": "cooperation",

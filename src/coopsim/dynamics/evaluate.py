@@ -14,7 +14,7 @@ import numpy as np
 from coopsim.dynamics.load import LoadShare, object_wrench, share_load
 from coopsim.dynamics.rnea import inverse_dynamics
 from coopsim.errors import InputError
-from coopsim.fileio.units import SI, Units
+from coopsim.units import SI, Units
 
 
 @dataclass(frozen=True)
@@ -142,7 +142,7 @@ def evaluate_dynamics(plan, weights=None) -> DynamicsResult:
     DynamicsResult
     """
     # Imported here: coopsim.planning (its planner) may import this module.
-    from coopsim.planning.status import Status
+    from coopsim.status import Status
 
     wc = plan.workcell
     obj = wc.object

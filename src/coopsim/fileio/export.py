@@ -25,7 +25,7 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.planning.plan import PHASE_CODE, PHASES, Plan
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.spatial import quaternions_from_matrices
 
 FORMAT = "coopsim.plan"
@@ -573,7 +573,7 @@ def load_plan_json(path) -> Plan:
     The robot models are rebuilt from the DH data stored in the file; joint frames
     and tool poses are recomputed by forward kinematics.
     """
-    from coopsim.fileio.units import Units
+    from coopsim.units import Units
     from coopsim.planning.assemble import robot_trajectory
     from coopsim.planning.workcell import Obstacle, ObjectSpec, RobotPlacement, Workcell
     from coopsim.robots.model import RobotModel

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.errors import InputError, printable
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.fileio.yamlsrc import check_number
 from coopsim.spatial import (DEFAULT_EULER, check_finite, check_rotation, check_transform,
                              matrices_from_axis_angle, matrices_from_euler,

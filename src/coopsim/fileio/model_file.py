@@ -17,7 +17,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
 from coopsim.errors import InputError, printable
 from coopsim.fileio.frames import frame_from_value
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.fileio.yamlsrc import (Number, Source, check_name, check_number, load_yaml,
                                     pydantic_to_input_error)
 from coopsim.robots.model import MODIFIED, REVOLUTE, STANDARD, RobotModel

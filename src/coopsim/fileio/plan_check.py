@@ -23,7 +23,7 @@ from coopsim.spatial import check_transform
 MAX_PLAN_BYTES = 4 * 1024 ** 3
 #: Longest integer literal accepted in plan.json (characters).
 MAX_INT_CHARS = 20
-#: Every status bit a plan may set (planning.status.Status) fits in this mask.
+#: Every status bit a plan may set (coopsim.status.Status) fits in this mask.
 STATUS_MASK = 0xFFFF
 JOINT_TYPES = ("revolute", "prismatic")
 CONVENTIONS = ("standard", "modified", "chain")

@@ -20,7 +20,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 from coopsim.errors import InputError
 from coopsim.fileio.frames import frame_from_value
 from coopsim.fileio.model_file import inertia_from_value, load_model
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.fileio.yamlsrc import (Number, Source, check_name, check_number, join, load_yaml,
                                     load_yaml_text, pydantic_to_input_error)
 from coopsim.planning.task import DEFAULT_APPROACH, Phase, PhaseTiming, Task, ViaSpec

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from coopsim.errors import InputError
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.fileio.yamlsrc import MAX_ABS
 from coopsim.robots.chain import chain_transforms, combine_inertials, inertial_in_frame
 from coopsim.robots.model import CHAIN, PRISMATIC, REVOLUTE, RobotModel

@@ -91,7 +91,7 @@ from coopsim.interference.continuous import (lever_arms, link_motion, object_mot
 from coopsim.interference.geometry import capsule_layout, object_geometry, pedestal_length
 from coopsim.interference.pairs import PairTable
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
-from coopsim.planning.status import Status
+from coopsim.status import Status
 
 __all__ = ["CATEGORIES", "ClearanceEvent", "InterferenceResult", "check_interference", "blocks"]
 

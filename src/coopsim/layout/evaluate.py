@@ -34,7 +34,7 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.planning.planner import plan_task
-from coopsim.planning.status import Status
+from coopsim.status import Status
 
 MARGINS = ("limit", "clearance", "manipulability", "speed", "torque")
 MARGIN_COLUMNS = tuple(f"{m}_margin" for m in MARGINS)

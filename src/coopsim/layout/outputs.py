@@ -41,7 +41,7 @@ def header(variables) -> list[str]:
 
 def row_cells(row: dict, variables, units) -> list[str]:
     """One results.csv line: the row's values in the file's units (``units``: the
-    task's and the workcell's :class:`~coopsim.fileio.units.Units`, for times and
+    task's and the workcell's :class:`~coopsim.units.Units`, for times and
     lengths)."""
     T, L = units[0].time_factor, units[1].length_factor
     vals = {

@@ -20,7 +20,7 @@ import numpy as np
 from coopsim.errors import InputError
 from coopsim.fileio.frames import frame_from_value
 from coopsim.fileio.task_file import model_key, read_workcell_file, task_from_data
-from coopsim.fileio.units import Units
+from coopsim.units import Units
 from coopsim.fileio.yamlsrc import Source, load_yaml_text
 from coopsim.planning.task import Task
 from coopsim.spatial import matrices_from_euler

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.planning.workcell import Workcell
 
 #: Phase codes stored per sample in :attr:`Plan.phase`.

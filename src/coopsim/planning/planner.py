@@ -32,7 +32,7 @@ from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import tool_motion_from_object, twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan, joint_accel_ratio
 from coopsim.planning import timescale
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics
 from coopsim.robots.ik_6r import BRANCHES_6R

@@ -10,7 +10,7 @@ import numpy as np
 
 from coopsim.planning.cooperative import constraint_residuals
 from coopsim.planning.plan import PHASES, Plan, joint_accel_ratio
-from coopsim.planning.status import Status
+from coopsim.status import Status
 
 
 def _argext(values, fn):
@@ -86,7 +86,7 @@ def violations(plan: Plan) -> list[dict]:
 
     Each entry: ``robot``, ``status`` (the bit's name), ``count`` (samples),
     ``first_time`` (s), ``first_phase``, ``worst_value`` (SI: m, rad, a ratio or a
-    manipulability, see :data:`coopsim.planning.status.STATUS_VALUE_UNITS`),
+    manipulability, see :data:`coopsim.status.STATUS_VALUE_UNITS`),
     ``worst_time`` (s), and for joint kinds ``worst_joint`` / ``worst_joint_name``: the
     joint with the worst value at the worst sample (else None).
     """

@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from coopsim.fileio.units import SI, Units
+from coopsim.units import SI, Units
 
 REVOLUTE = "revolute"
 PRISMATIC = "prismatic"

@@ -14,7 +14,7 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.planning.plan import PHASES, Plan
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.spatial import check_shape
 
 #: Decimal places kept for lengths (m) and rotation entries: 0.1 mm.
