@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from coopsim.planning.cooperative import twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
 from coopsim.planning.workcell import Workcell
 from coopsim.robots.kinematics import fk_jacobian, manipulability
@@ -34,7 +35,6 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     target is the achieved pose (no error). ``frames_B`` (joint frames in the base
     frame) and ``J`` (Jacobians) may be passed when the caller has them already.
     """
-    from coopsim.planning.cooperative import twists_in_base   # (cooperative imports this module)
     rp = workcell.robots[index]
     m = rp.model
     q = np.asarray(q, dtype=float)
@@ -131,8 +131,3 @@ def angular_velocity(X, t) -> np.ndarray:
     w[0] = rel(R[1:2], R[0:1])[0] / (t[1] - t[0])
     w[-1] = rel(R[-1:], R[-2:-1])[0] / (t[-1] - t[-2])
     return w
-
-
-def tool_targets_from_object(X_RB, X_RP, X_PT) -> np.ndarray:
-    """Equation (1): ``X_BT(t) = inv(X_RB) @ X_RP(t) @ X_PT`` ``(N, 4, 4)``."""
-    return invert_transforms(X_RB) @ np.asarray(X_RP) @ X_PT

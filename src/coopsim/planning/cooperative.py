@@ -9,11 +9,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from coopsim.planning.assemble import tool_targets_from_object  # equation (1)
-from coopsim.spatial import blockwise, cross3, rotation_angle_between
+from coopsim.spatial import blockwise, cross3, invert_transforms, rotation_angle_between
 
 __all__ = ["tool_targets_from_object", "tool_motion_from_object", "twists_in_base",
            "constraint_residuals"]
+
+
+def tool_targets_from_object(X_RB, X_RP, X_PT) -> np.ndarray:
+    """Equation (1): ``X_BT(t) = inv(X_RB) @ X_RP(t) @ X_PT`` ``(N, 4, 4)``."""
+    return invert_transforms(X_RB) @ np.asarray(X_RP) @ X_PT
 
 
 def tool_motion_from_object(X_RP, V_RP, A_RP, X_PT):
