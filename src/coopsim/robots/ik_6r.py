@@ -41,7 +41,7 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.errors import InputError
-from coopsim.robots.ik import IKResult, seed_vectors, target_poses
+from coopsim.robots.ik_common import IKResult, seed_vectors, target_poses
 from coopsim.spatial import invert_transforms, pose_errors
 
 #: Branch index bits: 4 = shoulder back (second t1), 2 = elbow down (second t3 for OPW,
@@ -407,7 +407,7 @@ def ik_6r(model, X_BT, seed=None, family: str | None = None, branch: int | None 
     validate : bool
         Check that the targets are rigid transforms (the planner's computed poses are).
     """
-    from coopsim.robots.ik import wrap_into_limits
+    from coopsim.robots.ik_common import wrap_into_limits
     from coopsim.robots.kinematics import forward_kinematics
     p = analytic_family(model, family)
     if p is None:

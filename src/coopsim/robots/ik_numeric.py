@@ -21,7 +21,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from coopsim.errors import InputError
-from coopsim.robots.ik import MASKS, IKResult, seed_vectors, target_poses, wrap_into_limits
+from coopsim.robots.ik_common import MASKS, IKResult, seed_vectors, target_poses, wrap_into_limits
 from coopsim.robots.kinematics import fk_frames, jacobian_from_frames
 
 

@@ -49,7 +49,7 @@ import numpy as np
 
 from coopsim import _native
 from coopsim.errors import InputError
-from coopsim.robots.ik import IKResult, seed_vectors, target_poses
+from coopsim.robots.ik_common import IKResult, seed_vectors, target_poses
 from coopsim.robots.kinematics import fk
 from coopsim.spatial import ORTHONORMAL_TOL, check_shape, invert_transforms, pose_errors
 
