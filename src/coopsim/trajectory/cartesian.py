@@ -1,4 +1,6 @@
-"""Cartesian straight-line interpolation of frames, equation (7), with its kinematics.
+"""Cartesian straight-line interpolation of frames, equation (7), with its kinematics
+(the lines are evaluated by :mod:`coopsim.trajectory.path`; one line alone is
+:func:`coopsim.trajectory.path.cartesian_line`).
 
 A frame is reduced to the 6-vector ``x = [p; rotation parameters]`` and interpolated
 ``x(t) = x1 (1 - S(t)) + x2 S(t)`` (equation (7)). Two rotation options:
@@ -26,10 +28,9 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.errors import InputError
-from coopsim.spatial import (DEFAULT_EULER, axis_angle_from_matrices, check_transform,
+from coopsim.spatial import (DEFAULT_EULER, axis_angle_from_matrices,
                              euler_from_matrices, euler_rate_matrices,
                              matrices_from_axis_angle, matrices_from_euler, transforms_from)
-from coopsim.trajectory.timelaw import Timing
 
 __all__ = ["ROTATION_OPTIONS", "euler_rate_matrices_dot", "euler_alternative",
            "euler_parameters", "euler_chain", "euler_kinematics", "rotation_chain_kinematics",
@@ -250,45 +251,6 @@ def rotation_chain_kinematics(R0, axes, s, sd, sdd):
         omega = omega + rate
         P = P @ matrices_from_axis_angle(axes[:, j] * s[:, j:j + 1])
     return P, omega, alpha
-
-
-def cartesian_line(X1, X2, t, timing: Timing, rotation: str = "euler",
-                   convention: str = DEFAULT_EULER):
-    """Straight line from frame ``X1`` to ``X2`` under the time law, equation (7).
-
-    ``x(t) = x1 (1 - S(t)) + x2 S(t)`` on ``[p; Euler angles]`` (``rotation="euler"``,
-    the second frame's angles chosen nearest to the first's), or the position part
-    so and ``R(t) = R1 exp(S(t) log(R1^T R2))`` (``rotation="axis"``). ``S`` is
-    equation (8) with ``timing``.
-
-    Parameters
-    ----------
-    X1, X2 : array_like, shape (4, 4)
-        Start and end poses in the reference frame (m).
-    t : array_like, shape (N,)
-        Times (s) from the start of the line; clamped to the ends outside ``[0, Tf]``.
-    timing : Timing
-    rotation : {"euler", "axis"}
-    convention : str
-        Euler convention (``rotation="euler"`` only).
-
-    Returns
-    -------
-    X : ndarray, shape (N, 4, 4)
-    V : ndarray, shape (N, 6)
-        Twists ``[v; omega]`` in the reference frame (m/s, rad/s).
-    A : ndarray, shape (N, 6)
-        Accelerations ``[a; alpha]`` (m/s^2, rad/s^2).
-    """
-    from coopsim.trajectory.path import CartesianPath, ViaPoint
-
-    X1 = check_transform(X1, "X1")
-    if X1.shape != (4, 4):
-        raise InputError(f"expected one pose of shape (4, 4), got {X1.shape}", "X1")
-    path = CartesianPath(X1, [ViaPoint(X2, timing=timing)], mode="stop", rotation=rotation,
-                         convention=convention)
-    s = path.evaluate(t)
-    return s.X, s.V, s.A
 
 
 def axis_parameters(R1, R2) -> np.ndarray:

@@ -407,3 +407,40 @@ class CartesianPath:
             A = np.concatenate([xdd[:, :3], alpha], axis=1)
             x_out = np.zeros((len(t), 0))
         return X, V, A, (ib - 1).astype(int), x_out
+
+
+def cartesian_line(X1, X2, t, timing: Timing, rotation: str = "euler",
+                   convention: str = DEFAULT_EULER):
+    """Straight line from frame ``X1`` to ``X2`` under the time law, equation (7).
+
+    ``x(t) = x1 (1 - S(t)) + x2 S(t)`` on ``[p; Euler angles]`` (``rotation="euler"``,
+    the second frame's angles chosen nearest to the first's), or the position part
+    so and ``R(t) = R1 exp(S(t) log(R1^T R2))`` (``rotation="axis"``). ``S`` is
+    equation (8) with ``timing``.
+
+    Parameters
+    ----------
+    X1, X2 : array_like, shape (4, 4)
+        Start and end poses in the reference frame (m).
+    t : array_like, shape (N,)
+        Times (s) from the start of the line; clamped to the ends outside ``[0, Tf]``.
+    timing : Timing
+    rotation : {"euler", "axis"}
+    convention : str
+        Euler convention (``rotation="euler"`` only).
+
+    Returns
+    -------
+    X : ndarray, shape (N, 4, 4)
+    V : ndarray, shape (N, 6)
+        Twists ``[v; omega]`` in the reference frame (m/s, rad/s).
+    A : ndarray, shape (N, 6)
+        Accelerations ``[a; alpha]`` (m/s^2, rad/s^2).
+    """
+    X1 = check_transform(X1, "X1")
+    if X1.shape != (4, 4):
+        raise InputError(f"expected one pose of shape (4, 4), got {X1.shape}", "X1")
+    path = CartesianPath(X1, [ViaPoint(X2, timing=timing)], mode="stop", rotation=rotation,
+                         convention=convention)
+    s = path.evaluate(t)
+    return s.X, s.V, s.A
