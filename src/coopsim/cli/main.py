@@ -30,7 +30,8 @@ import warnings
 
 from coopsim.errors import InfeasibleError, InputError, printable
 
-EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+from coopsim.cli.common import (EXIT_BAD_INPUT, EXIT_INFEASIBLE, EXIT_INTERNAL,  # noqa: F401
+                                EXIT_OK, ensure_writable_dir)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -154,7 +155,7 @@ class _VersionAction(argparse.Action):
 
 
 def _plan_with_progress(task, args, console):
-    from coopsim.planning.planner import plan_task
+    from coopsim.pipeline import plan_task
 
     L = task.workcell.units.length_factor
     kw = dict(interference=not getattr(args, "no_interference", False),
@@ -181,27 +182,6 @@ def default_out_dir(task_file) -> "Path":
     from pathlib import Path
 
     return Path.cwd() / f"{Path(task_file).stem}-out"
-
-
-def ensure_writable_dir(out: "Path") -> None:
-    """Create ``out`` (and its parents) and check a file can be created in it.
-
-    Raises
-    ------
-    OSError
-        Naming ``out``: it cannot be created, is not a folder, or is not writable.
-    """
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        if not out.is_dir():
-            raise NotADirectoryError(20, "not a folder", str(out))
-        # os.access says nothing of read-only mounts: really create a file
-        import tempfile
-
-        with tempfile.TemporaryFile(dir=out):
-            pass
-    except OSError as exc:
-        raise OSError(exc.errno, exc.strerror or str(exc), str(out)) from None
 
 
 def cmd_plan(args, console, write: bool, out_default=None) -> int:

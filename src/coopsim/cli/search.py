@@ -155,7 +155,7 @@ class _Bar:
 
 
 def cmd_search(args, console, err) -> int:
-    from coopsim.cli.main import EXIT_INFEASIBLE, EXIT_OK, ensure_writable_dir
+    from coopsim.cli.common import EXIT_INFEASIBLE, EXIT_OK, ensure_writable_dir
     from coopsim.layout.engine import search
     from coopsim.layout.outputs import PartialLog, write_search_outputs
     from coopsim.layout.template import load_template

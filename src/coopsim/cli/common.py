@@ -1,0 +1,33 @@
+"""What every command shares: the exit status codes and the output-folder check
+(``main.py`` and ``search.py`` both import this module; it imports neither)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # pathlib is imported only when a command needs it
+    from pathlib import Path
+
+#: Exit status: 0 feasible, 1 planned but infeasible, 2 bad input, 3 internal error.
+EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+def ensure_writable_dir(out: Path) -> None:
+    """Create ``out`` (and its parents) and check a file can be created in it.
+
+    Raises
+    ------
+    OSError
+        Naming ``out``: it cannot be created, is not a folder, or is not writable.
+    """
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        if not out.is_dir():
+            raise NotADirectoryError(20, "not a folder", str(out))
+        # os.access says nothing of read-only mounts: really create a file
+        import tempfile
+
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror or str(exc), str(out)) from None
