@@ -28,8 +28,7 @@ from coopsim.planning.plan import PHASE_CODE, PHASES, Plan
 from coopsim.status import Status
 from coopsim.spatial import quaternions_from_matrices
 
-FORMAT = "coopsim.plan"
-FORMAT_VERSION = 2
+from coopsim.fileio.planjson import FORMAT, FORMAT_VERSION  # noqa: E402,F401 (re-exported)
 #: Units of ``plan.json``'s ``report`` block (:func:`coopsim.planning.report.build_report`).
 REPORT_UNITS = "SI: m, rad, s, kg, N, N m"
 #: Units of the joint torques ``tau`` (plan.json and joints.npz).

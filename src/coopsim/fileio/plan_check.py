@@ -204,7 +204,7 @@ def _mesh(d, path):
 def check_plan_data(d) -> None:
     """Check the data of a ``plan.json`` (raises :class:`_Bad` with the field path)."""
     _dict(d, "")
-    from coopsim.fileio.export import FORMAT, FORMAT_VERSION
+    from coopsim.fileio.planjson import FORMAT, FORMAT_VERSION
     from coopsim.planning.plan import PHASES
     if d.get("format") != FORMAT:
         raise _Bad(f"not a coopsim plan (expected format {FORMAT!r})", "format")

@@ -24,6 +24,10 @@ import json
 
 import numpy as np
 
+#: The ``format`` and newest ``version`` fields of a plan.json.
+FORMAT = "coopsim.plan"
+FORMAT_VERSION = 2
+
 #: dtypes used in plan.json, with what their values keep.
 PRECISION = {
     "<f8": "float64, exact",
