@@ -29,7 +29,7 @@ _LAZY = {
     "load_task": "coopsim.fileio.task_file",
     "load_task_text": "coopsim.fileio.task_file",
     "write_outputs": "coopsim.outputs",
-    "plan_task": "coopsim.planning.planner",
+    "plan_task": "coopsim.pipeline",
     "search": "coopsim.layout.engine",
     "write_search_outputs": "coopsim.layout.outputs",
 }

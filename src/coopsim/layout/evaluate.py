@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from coopsim.errors import InputError
-from coopsim.planning.planner import plan_task
+from coopsim.pipeline import plan_task
 from coopsim.status import Status
 
 MARGINS = ("limit", "clearance", "manipulability", "speed", "torque")

@@ -1,7 +1,8 @@
 """The cooperative task planner (sections II and V of the paper).
 
-:func:`plan_task` turns a :class:`~coopsim.planning.task.Task` into a
-:class:`~coopsim.planning.plan.Plan` on one common time base:
+:func:`plan_phases` turns a :class:`~coopsim.planning.task.Task` into a
+:class:`~coopsim.planning.plan.Plan` on one common time base (the first stage of
+:func:`coopsim.pipeline.plan_task`):
 
 1. every phase is sampled on the global grid ``t_k = k / rate`` (phase durations are
    rounded up to whole samples; a motion that ends earlier holds its end state);
@@ -12,8 +13,8 @@
    robot's base (equation (5)); inverse kinematics runs along the whole path at once
    (one branch, chosen at the path's start), joint rates follow through the Jacobian
    (least squares for 5-DOF arms, with the residual of what the arm cannot follow);
-4. the status bits are set per robot and sample; interference and dynamics, when
-   asked for, add theirs; the report summarises.
+4. the kinematic status bits are set per robot and sample (the pipeline's later
+   stages, interference and dynamics, add theirs; the report summarises).
 
 Everything is batched over samples: the only Python loops run over phases, robots
 and joints.
@@ -988,33 +989,26 @@ def _unwrap_to_seed(q, seed, model, shift=True):
     return q
 
 
-def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
-              progress=None, clearance: float = 0.0, margin: float = 0.0,
-              continuous: bool = True) -> Plan:
-    """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
+def plan_phases(task: Task, progress=None, timings: dict | None = None) -> Plan:
+    """Plan ``task``'s phases: all robots on one time base, kinematic status bits set.
 
-    ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
-    inverse dynamics (torques, TORQUE_LIMIT bits), when those modules are available.
-    ``progress(k, n_phases, kind)`` is called before each phase. ``continuous`` also
-    checks interference between the samples (``interference.continuous``).
+    The first stage of :func:`coopsim.pipeline.plan_task`, which then runs the
+    interference check, the dynamics and the report. ``progress(k, n_phases, kind)`` is
+    called before each phase; ``timings`` (a dict), when given, receives
+    ``time_scaling_s`` if the time scaling ran.
     """
-    t0 = time.perf_counter()
     planner = _Planner(task, progress)
     plan = planner.run()
-    timings = {"kinematics_s": time.perf_counter() - t0}
-    if planner.time_scaling:
-        timings["time_scaling_s"] = planner.scaling_s     # part of kinematics_s
-    if interference:
-        t1 = time.perf_counter()
-        from coopsim.interference.check import check_interference
-        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous)
-        timings["interference_s"] = time.perf_counter() - t1
-    if dynamics:
-        t1 = time.perf_counter()
-        from coopsim.dynamics.evaluate import evaluate_dynamics
-        evaluate_dynamics(plan)
-        timings["dynamics_s"] = time.perf_counter() - t1
-    from coopsim.planning.report import build_report
-    plan.report = build_report(plan, task)
-    plan.report["timings"] = timings
+    if timings is not None and planner.time_scaling:
+        timings["time_scaling_s"] = planner.scaling_s
     return plan
+
+
+def __getattr__(name):
+    # ``coopsim.planning.planner.plan_task``, where earlier versions had it: the whole
+    # pipeline (phases, interference, dynamics, report) is one layer up, in
+    # coopsim.pipeline, imported on first use (docs/architecture.md, "Exceptions").
+    if name == "plan_task":
+        from coopsim.pipeline import plan_task
+        return plan_task
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

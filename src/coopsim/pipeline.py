@@ -1,0 +1,59 @@
+"""The pipeline of ``coopsim run``: the stages over one plan, in order.
+
+1. :func:`coopsim.planning.planner.plan_phases` - every phase on one time base:
+   trajectories, equations (1)-(6), inverse kinematics, joint rates, kinematic status
+   bits; the time scaling of ``timing: fit`` / ``optimal`` phases runs inside it (it
+   needs torques along the path, from :mod:`coopsim.dynamics.along_path`);
+2. :func:`coopsim.interference.check.check_interference` - clearances and COLLISION
+   bits;
+3. :func:`coopsim.dynamics.evaluate.evaluate_dynamics` - object load, load sharing,
+   joint torques and TORQUE_LIMIT bits;
+4. :func:`coopsim.planning.report.build_report` - the feasibility report.
+
+This is the one module that runs planning, interference and dynamics together: it sits
+a layer above all three (docs/architecture.md), so none of them imports another's
+stage.
+"""
+
+from __future__ import annotations
+
+import time
+
+from coopsim.planning.plan import Plan
+from coopsim.planning.planner import plan_phases
+from coopsim.planning.report import build_report
+from coopsim.planning.task import Task
+
+__all__ = ["plan_task"]
+
+
+def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
+              progress=None, clearance: float = 0.0, margin: float = 0.0,
+              continuous: bool = True) -> Plan:
+    """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
+
+    ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
+    inverse dynamics (torques, TORQUE_LIMIT bits). ``progress(k, n_phases, kind)`` is
+    called before each phase. ``continuous`` also checks interference between the
+    samples (``interference.continuous``). ``plan.report["timings"]`` holds each
+    stage's wall time (s).
+    """
+    t0 = time.perf_counter()
+    scaling: dict = {}
+    plan = plan_phases(task, progress, scaling)
+    timings = {"kinematics_s": time.perf_counter() - t0, **scaling}  # scaling is part of it
+    if interference:
+        from coopsim.interference.check import check_interference
+
+        t1 = time.perf_counter()
+        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous)
+        timings["interference_s"] = time.perf_counter() - t1
+    if dynamics:
+        from coopsim.dynamics.evaluate import evaluate_dynamics
+
+        t1 = time.perf_counter()
+        evaluate_dynamics(plan)
+        timings["dynamics_s"] = time.perf_counter() - t1
+    plan.report = build_report(plan, task)
+    plan.report["timings"] = timings
+    return plan
