@@ -498,6 +498,23 @@ def jacobian_dot_qd(frames, X_tool, is_revolute, qd, modified=False) -> np.ndarr
     """
     frames = np.asarray(frames)
     qd = np.asarray(qd, dtype=float)
+    N = len(qd)
+    if N <= _BIAS_BLOCK:
+        return _jacobian_dot_qd_block(frames, X_tool, is_revolute, qd, modified)
+    out = np.empty((N, 6))
+    for k0 in range(0, N, _BIAS_BLOCK):     # blocks of samples: same values, in cache
+        sl = slice(k0, k0 + _BIAS_BLOCK)
+        out[sl] = _jacobian_dot_qd_block(frames[sl], X_tool, is_revolute, qd[sl], modified)
+    return out
+
+
+#: Samples per block of :func:`jacobian_dot_qd`: its ~20 temporaries of (block, 3) stay
+#: in the L2 cache (3-5x faster than one pass over 30,000 samples; 8,192 is already
+#: slower than 1,024-2,048).
+_BIAS_BLOCK = 2048
+
+
+def _jacobian_dot_qd_block(frames, X_tool, is_revolute, qd, modified):
     n = frames.shape[1] - 1
     sel = slice(1, n + 1) if modified else slice(0, n)
     z = frames[:, sel, :3, 2]
