@@ -22,6 +22,7 @@ and joints.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -97,8 +98,11 @@ class _Seg:
     twist_residual: np.ndarray
     unreachable: np.ndarray
     reach_excess: np.ndarray
-    frames_B: np.ndarray      # (N, n+1, 4, 4) joint frames in the base frame
-    J: np.ndarray             # (N, 6, n) Jacobians
+    # joint frames in the base frame (N, n+1, 4, 4) and Jacobians (N, 6, n), kept while a
+    # phase is planned (geometry checks, dJ/dt qd) and dropped when it is appended: the
+    # plan's frames are derived once, in blocks, from q (planning.assemble)
+    frames_B: np.ndarray | None
+    J: np.ndarray | None
 
 
 def _timing(pt: PhaseTiming | None, auto_duration: float) -> Timing:
@@ -673,7 +677,7 @@ class _Planner:
     # --- phases ------------------------------------------------------------------------
     def _append(self, kind: str, tau, segs, obj):
         for i, s in enumerate(segs):
-            self.segs[i].append(s)
+            self.segs[i].append(_without_frames(s))
             if len(s.q):       # a phase of no samples (a release of 0 s) changes nothing
                 self.q_now[i] = s.q[-1].copy()
         self.phase_codes.append(np.full(len(tau), PHASE_CODE[kind], dtype=np.int8))
@@ -846,7 +850,7 @@ class _Planner:
             rt = robot_trajectory(self.wc, i, t, s.q, s.qd, s.qdd, X_BT_target=s.X_BT_target,
                                   V_BT_target=s.V_BT, grasped=s.grasped,
                                   orientation_off=s.orientation_off,
-                                  twist_residual=s.twist_residual, frames_B=s.frames_B, J=s.J)
+                                  twist_residual=s.twist_residual)
             robots.append((rt, s))
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                     robots=[r for r, _ in robots], workcell=self.wc, task_name=self.task.name)
@@ -951,14 +955,20 @@ def _joint_rates_block(J, V, lam2):
         return np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
 
 
+def _without_frames(s: _Seg) -> _Seg:
+    return dataclasses.replace(s, frames_B=None, J=None)
+
+
 def _concat(segs: list[_Seg]) -> _Seg:
+    """The segments one after the other (without their frames and Jacobians)."""
     full = [s for s in segs if len(s.q)]
     if not full:
-        return segs[0]
+        return _without_frames(segs[0])
     segs = full
     if len(segs) == 1:
-        return segs[0]
-    return _Seg(*[np.concatenate([getattr(s, f) for s in segs])
+        return _without_frames(segs[0])
+    return _Seg(*[None if f in ("frames_B", "J")
+                  else np.concatenate([getattr(s, f) for s in segs])
                   for f in _Seg.__dataclass_fields__])
 
 
