@@ -132,6 +132,25 @@ class InterferenceResult:
             "collision_links": [c.tolist() for c in self.collision_links],
         }
 
+    def summary_dict(self, units=None) -> dict:
+        """The summary entries of :meth:`to_dict` (those a report keeps,
+        ``planning.report.SUMMARY_KEYS``) without converting the per-sample arrays."""
+        f = 1.0 if units is None else units.length_factor
+        return {
+            "length_unit": "m" if units is None else units.length,
+            "clearance": self.clearance / f,
+            "margin": self.margin / f,
+            "collision_free": self.collision_free,
+            "min_clearance": None if self.min_clearance is None else self.min_clearance.to_dict(f),
+            "first_collision": (None if self.first_collision is None
+                                else self.first_collision.to_dict(f)),
+            "robot_names": list(self.robot_names),
+            "link_names": [list(n) for n in self.link_names],
+            "collision_samples": [int(np.count_nonzero(c)) for c in self.in_collision],
+            "continuous": self.continuous,
+            "between_samples": [ev.to_dict(f) for ev in self.between],
+        }
+
     def summary_lines(self, units=None) -> list[str]:
         """Report lines, lengths in ``units.length`` (metres when None).
 

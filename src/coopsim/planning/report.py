@@ -181,7 +181,10 @@ def build_report(plan: Plan, task=None) -> dict:
     if getattr(plan, "time_scaling", None):
         rep["time_scaling"] = [_plain(e) for e in plan.time_scaling]
     if plan.interference is not None and hasattr(plan.interference, "to_dict"):
-        d = plan.interference.to_dict()
+        # the summary alone: converting the per-sample arrays to lists only to drop them
+        # cost a tenth of a whole plan's time
+        d = (plan.interference.summary_dict() if hasattr(plan.interference, "summary_dict")
+             else plan.interference.to_dict())
         rep["interference"] = summary_only(d, "interference")
     if plan.dynamics is not None and hasattr(plan.dynamics, "to_dict"):
         d = plan.dynamics.to_dict()
