@@ -319,5 +319,40 @@ def main(quick: bool = False) -> Section:
     return sec
 
 
+def one_configuration(rounds: int = 7, calls: int = 20_000) -> None:
+    """A single-configuration FK call, ``forward_kinematics(model, q)`` with ``q`` of
+    shape ``(n,)`` (the fast path), beside the general batched path on a batch of one
+    and, when installed, pinocchio's ``forwardKinematics`` + ``updateFramePlacement``;
+    interleaved rounds in one process, the best and worst round per call (us)."""
+    import timeit
+
+    from coopsim.robots.kinematics import fk
+    pin = optional_import("pinocchio")
+    for name in ("rhino_xr3", "puma560", "ur5e"):
+        m = load_model(name)
+        q = np.full(m.n, 0.3)
+        args = m.dh_args()
+        q1 = q[None]
+        calls_by = {"fast path forward_kinematics(model, q)": lambda: forward_kinematics(m, q),
+                    "general path fk(q[None], ...)": lambda: fk(q1, X_tool=m.X_tool, **args)}
+        if pin is not None:
+            pm, fid = pin_model(m, pin)
+            data = pm.createData()
+
+            def pin_one():
+                pin.forwardKinematics(pm, data, q)
+                return pin.updateFramePlacement(pm, data, fid)
+            calls_by["pinocchio forwardKinematics + updateFramePlacement"] = pin_one
+        times = {k: [] for k in calls_by}
+        for _ in range(rounds):
+            for k, f in calls_by.items():
+                times[k].append(timeit.timeit(f, number=calls) / calls * 1e6)
+        for k, ts in times.items():
+            print(f"{name:10s} {k:52s} {min(ts):6.2f}-{max(ts):6.2f} us")
+
+
 if __name__ == "__main__":
-    main(quick="--quick" in sys.argv)
+    if "--one" in sys.argv:
+        one_configuration()
+    else:
+        main(quick="--quick" in sys.argv)

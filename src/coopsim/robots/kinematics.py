@@ -18,6 +18,7 @@ operations in the same order, vectorised over samples); otherwise, or with
 from __future__ import annotations
 
 import ctypes
+import weakref
 
 import numpy as np
 
@@ -471,8 +472,71 @@ def manipulability(J) -> np.ndarray:
 # --- model-level conveniences -----------------------------------------------------
 
 def forward_kinematics(model, q) -> np.ndarray:
-    """Tool poses ``X_BT`` ``(N, 4, 4)`` of ``model`` at joint vectors ``q`` ``(N, n)``."""
+    """Tool poses ``X_BT`` ``(N, 4, 4)`` of ``model`` at joint vectors ``q`` ``(N, n)``.
+
+    One configuration ``q`` ``(n,)`` (float64) takes a fast path when the compiled
+    kernels run: the model's table and pointers are prepared once per model (its
+    kinematic arrays are read-only), so the call is one kernel call (same result as
+    :func:`fk`, shape ``(1, 4, 4)``).
+    """
+    if type(q) is np.ndarray and q.ndim == 1 and q.dtype == np.float64:
+        out = _one_fk(model, q)
+        if out is not None:
+            return out
     return fk(q, X_tool=model.X_tool, **model.dh_args())
+
+
+#: Per model, while it lives: what :func:`_one_fk` passes to the kernel (kept beside
+#: the model, not in it, so that ``model.__dict__`` stays the model's fields).
+_one: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _one_prepare(model):
+    """What the one-configuration fast path passes to the kernel for ``model``, or
+    None (the general path then runs)."""
+    arrays = (model.a, model.alpha, model.d, model.theta, model.X_base, model.X_tool,
+              model.joint_T)
+    if any(v is not None and (type(v) is not np.ndarray or v.flags.writeable)
+           for v in arrays):
+        return None         # not a RobotModel's read-only arrays: nothing kept
+    n = model.n
+    rev = model.is_revolute
+    if model.joint_T is not None:
+        name = "coopsim_chain_fk"
+        nat = _native_chain_table(n, model.joint_T, rev, model.X_base)
+    else:
+        name = "coopsim_fk"
+        nat = _native_table(n, model.a, model.alpha, model.d, model.theta, rev,
+                            model.X_base)
+    fn = _native_kernel(name)
+    if not nat or fn is None:
+        return None
+    tool = None
+    if not np.array_equal(model.X_tool, np.eye(4)):
+        tool = np.ascontiguousarray(model.X_tool, dtype=np.float64)
+        if tool.shape != (4, 4):
+            return None
+    head = (_native.ptr(nat[0]), _native.ptr(nat[1]))
+    if name == "coopsim_fk":
+        head = head + (int(bool(model.modified)),)
+    # nat and tool stay referenced: the kernel is given their addresses
+    return (fn, n, head, None if tool is None else _native.ptr(tool), nat, tool)
+
+
+def _one_fk(model, q):
+    if _native.library() is None:      # not built, or COOPSIM_NATIVE=0 now
+        return None
+    try:
+        entry = _one.get(model, False)
+    except TypeError:           # not weak-referenceable: the general path
+        return None
+    if entry is False:
+        entry = _one[model] = _one_prepare(model)
+    if entry is None or q.shape[0] != entry[1] or not q.flags.c_contiguous:
+        return None
+    out = np.empty((1, 4, 4))
+    _native_call(entry[0], 1, entry[1], q.ctypes.data, *entry[2], entry[3], out.ctypes.data)
+    return out
 
 
 def joint_frames(model, q) -> np.ndarray:

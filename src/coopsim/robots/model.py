@@ -43,6 +43,10 @@ MODIFIED = "modified"
 CHAIN = "chain"
 
 
+#: The arrays the kinematics kernels read (read-only in a model).
+_KINEMATIC_ARRAYS = ("a", "alpha", "d", "theta", "X_base", "X_tool", "joint_T")
+
+
 @dataclass(frozen=True, eq=False)
 class RobotModel:
     """A serial arm described by its DH table, limits, dynamics and drives.
@@ -119,6 +123,15 @@ class RobotModel:
     def __post_init__(self):
         if self.qdd_max is None:
             object.__setattr__(self, "qdd_max", np.full(len(self.joint_names), np.inf))
+        # The kinematic arrays as read-only copies (the caller's arrays are not touched):
+        # the model is frozen, and the kernels may keep what they derive from a model
+        # (robots.kinematics' one-configuration fast path) for as long as it lives.
+        for name in _KINEMATIC_ARRAYS:
+            v = getattr(self, name)
+            if v is not None:
+                v = np.array(v, dtype=float)
+                v.setflags(write=False)
+                object.__setattr__(self, name, v)
 
     @property
     def n(self) -> int:
