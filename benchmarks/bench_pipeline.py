@@ -21,6 +21,12 @@ reports its buffers to) as samples grow 1k -> 1M and as robots grow 2 -> 16 arou
 object.
 
 Run alone: ``python benchmarks/bench_pipeline.py [--quick]``.
+
+``--plan-task [--runs R] [--sizes 10000,100000,1000000]``: the whole ``plan_task`` of
+Example 1 (all phases, interference and dynamics on, as ``coopsim run``), its rate set
+so the plan has 10k, 100k and 995k samples, each run in a fresh process: time per sample
+and peak RSS growth per sample (``ru_maxrss`` after the run minus before it, in a
+process already warmed up on a small plan).
 """
 
 from __future__ import annotations
@@ -576,5 +582,92 @@ def main(quick: bool = False) -> Section:
     return sec
 
 
+# --- the whole plan_task, as `coopsim run` does it, at growing sample counts -----------
+
+#: Sample counts of the whole-pipeline scaling (``--plan-task``); the largest stays just
+#: under the planner's limit (planning.task.MAX_SAMPLES, 1,000,000: phases are rounded
+#: up to whole samples, so asking for exactly 1M gives a few more).
+PLAN_TASK_SIZES = (10_000, 100_000, 995_000)
+
+
+def _example1_at(n_samples: int):
+    """Example 1's task with its rate set so that the whole plan has ``n_samples``."""
+    import dataclasses
+
+    from coopsim.fileio.task_file import load_task
+    task = load_task(EXAMPLE1)
+    probe = _plan_task(dataclasses.replace(task, rate=task.rate), False, False)
+    duration = float(probe.t[-1])
+    return dataclasses.replace(task, rate=(n_samples - 1) / duration)
+
+
+def _plan_task(task, interference=True, dynamics=True):
+    from coopsim import plan_task
+    return plan_task(task, interference=interference, dynamics=dynamics)
+
+
+def _child(n_samples: int) -> None:
+    """One measurement in a fresh process: warm up at a small size, then time the whole
+    plan_task (interference and dynamics on) at ``n_samples`` and print one line:
+    samples, seconds, peak RSS growth over the warmed-up process (bytes), stage times."""
+    import json
+    import resource
+
+    _plan_task(_example1_at(2_000))                     # imports, caches, first touches
+    task = _example1_at(n_samples)
+    rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    t0 = time.perf_counter()
+    plan = _plan_task(task)
+    secs = time.perf_counter() - t0
+    rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    print(json.dumps({"n": len(plan.t), "seconds": secs, "peak_rss_growth": rss1 - rss0,
+                      "peak_rss": rss1, "timings": plan.report["timings"]}))
+
+
+def plan_task_scaling(sizes=PLAN_TASK_SIZES, runs: int = 3) -> list[dict]:
+    """Each size ``runs`` times, each run in its own process (peak RSS is per process);
+    sizes interleaved so that a change of machine load hits all of them alike."""
+    import json
+    import os
+    import subprocess
+
+    out = []
+    for r in range(runs):
+        for n in sizes:
+            load = os.getloadavg()[0]
+            res = subprocess.run([sys.executable, __file__, "--child", str(n)],
+                                 capture_output=True, text=True)
+            if res.returncode:
+                raise RuntimeError(f"{n:,} samples failed: {res.stderr[-2000:]}")
+            row = json.loads(res.stdout.strip().splitlines()[-1])
+            row["load"] = load
+            row["run"] = r
+            out.append(row)
+            print(f"run {r}: {row['n']:>9,} samples  {row['seconds']:8.2f} s  "
+                  f"{row['seconds'] / row['n'] * 1e6:6.1f} us/sample  peak RSS +"
+                  f"{row['peak_rss_growth'] / row['n']:7.0f} B/sample  (load {load:.1f})  "
+                  + "  ".join(f"{k} {v:.2f}" for k, v in row["timings"].items()),
+                  flush=True)
+    print("\nper size: us/sample (min-max), peak RSS growth B/sample (min-max)")
+    base = None
+    for n in sizes:
+        rows = [r for r in out if abs(r["n"] - n) <= 2]
+        us = [r["seconds"] / r["n"] * 1e6 for r in rows]
+        mem = [r["peak_rss_growth"] / r["n"] for r in rows]
+        base = base or min(us)
+        print(f"{n:>9,}: {min(us):6.1f}-{max(us):6.1f} us/sample "
+              f"(x{min(us) / base:.2f} of the smallest size's best), "
+              f"{min(mem):6.0f}-{max(mem):6.0f} B/sample")
+    return out
+
+
 if __name__ == "__main__":
-    main(quick="--quick" in sys.argv)
+    if "--child" in sys.argv:
+        _child(int(sys.argv[sys.argv.index("--child") + 1]))
+    elif "--plan-task" in sys.argv:
+        runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 3
+        sizes = (tuple(int(v) for v in sys.argv[sys.argv.index("--sizes") + 1].split(","))
+                 if "--sizes" in sys.argv else PLAN_TASK_SIZES)
+        plan_task_scaling(sizes, runs)
+    else:
+        main(quick="--quick" in sys.argv)
