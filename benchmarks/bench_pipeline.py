@@ -641,6 +641,7 @@ def plan_task_scaling(sizes=PLAN_TASK_SIZES, runs: int = 3) -> list[dict]:
                 raise RuntimeError(f"{n:,} samples failed: {res.stderr[-2000:]}")
             row = json.loads(res.stdout.strip().splitlines()[-1])
             row["load"] = load
+            row["asked"] = n
             row["run"] = r
             out.append(row)
             print(f"run {r}: {row['n']:>9,} samples  {row['seconds']:8.2f} s  "
@@ -651,7 +652,7 @@ def plan_task_scaling(sizes=PLAN_TASK_SIZES, runs: int = 3) -> list[dict]:
     print("\nper size: us/sample (min-max), peak RSS growth B/sample (min-max)")
     base = None
     for n in sizes:
-        rows = [r for r in out if abs(r["n"] - n) <= 2]
+        rows = [r for r in out if r["asked"] == n]
         us = [r["seconds"] / r["n"] * 1e6 for r in rows]
         mem = [r["peak_rss_growth"] / r["n"] for r in rows]
         base = base or min(us)
