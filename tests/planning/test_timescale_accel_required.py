@@ -18,7 +18,7 @@ from coopsim.fileio.model_file import load_model
 from coopsim.fileio.task_file import load_task, load_task_text
 from coopsim.fileio.urdf_write import model_urdf
 from coopsim.planning.planner import plan_task
-from coopsim.planning.status import Status
+from coopsim.status import Status
 
 from timescale_helpers import fd_peak_ratios, fd_rates
 

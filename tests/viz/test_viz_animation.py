@@ -7,7 +7,7 @@ import pytest
 from matplotlib.colors import rgb_to_hsv
 from viz_plans import make_plan
 
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.viz._data import viewer_data
 from coopsim.viz.animation import _Renderer, frame_times, gif_delays_ms, write_animation
 

@@ -9,7 +9,7 @@ from viz_plans import make_plan
 
 from coopsim.fileio.export import load_plan_json, write_plan_json_file
 from coopsim.interference import check_interference
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.viz import viewer_data
 
 

@@ -27,14 +27,10 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.planning.plan import PHASE_CODE, PHASES, Plan
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.spatial import quaternions_from_matrices
 
-FORMAT = "coopsim.plan"
-#: Version 3: as version 2 (base64 arrays), but the joints' ``qd_max`` / ``qdd_max`` are
-#: SI (m/s, m/s^2 for a prismatic joint) like ``tau_max``; versions 1 and 2 wrote them in
-#: the file's length unit for a prismatic joint (and are read so).
-FORMAT_VERSION = 3
+from coopsim.fileio.planjson import FORMAT, FORMAT_VERSION  # noqa: E402,F401 (re-exported)
 #: First version whose joint rate limits are SI.
 SI_LIMITS_VERSION = 3
 #: The ``units.joint_limits`` entry of plan.json (version 3).
@@ -669,7 +665,7 @@ def load_plan_json(path) -> Plan:
     The robot models are rebuilt from the DH data stored in the file; joint frames
     and tool poses are recomputed by forward kinematics.
     """
-    from coopsim.fileio.units import Units
+    from coopsim.units import Units
     from coopsim.planning.assemble import robot_trajectory
     from coopsim.planning.workcell import Obstacle, ObjectSpec, RobotPlacement, Workcell
     from coopsim.robots.model import RobotModel

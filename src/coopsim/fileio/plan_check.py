@@ -23,7 +23,7 @@ from coopsim.spatial import check_transform
 MAX_PLAN_BYTES = 4 * 1024 ** 3
 #: Longest integer literal accepted in plan.json (characters).
 MAX_INT_CHARS = 20
-#: Every status bit a plan may set (planning.status.Status) fits in this mask.
+#: Every status bit a plan may set (coopsim.status.Status) fits in this mask.
 STATUS_MASK = 0xFFFF
 JOINT_TYPES = ("revolute", "prismatic")
 CONVENTIONS = ("standard", "modified", "chain")
@@ -230,7 +230,7 @@ def _visual_meshes(items, path, n):
 def check_plan_data(d) -> None:
     """Check the data of a ``plan.json`` (raises :class:`_Bad` with the field path)."""
     _dict(d, "")
-    from coopsim.fileio.export import FORMAT, FORMAT_VERSION
+    from coopsim.fileio.planjson import FORMAT, FORMAT_VERSION
     from coopsim.planning.plan import PHASES
     if d.get("format") != FORMAT:
         raise _Bad(f"not a coopsim plan (expected format {FORMAT!r})", "format")

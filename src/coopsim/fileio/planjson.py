@@ -24,6 +24,13 @@ import json
 
 import numpy as np
 
+#: The ``format`` and newest ``version`` fields of a plan.json.
+FORMAT = "coopsim.plan"
+#: Version 3: as version 2 (base64 arrays), but the joints' ``qd_max`` / ``qdd_max`` are
+#: SI (m/s, m/s^2 for a prismatic joint) like ``tau_max``; versions 1 and 2 wrote them in
+#: the file's length unit for a prismatic joint (and are read so).
+FORMAT_VERSION = 3
+
 #: dtypes used in plan.json, with what their values keep.
 PRECISION = {
     "<f8": "float64, exact",

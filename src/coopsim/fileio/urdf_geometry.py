@@ -235,7 +235,7 @@ def read_side_file(path, link_names) -> dict:
     """``{link name: [(p, q, r), ...]}`` (points in the URDF link's frame, m; an empty
     list for ``none``) from a geometry side file; ``link_names``: the links it may name.
     Errors are one line naming the file, the line and the field."""
-    from coopsim.fileio.units import Units
+    from coopsim.units import Units
     from coopsim.fileio.yamlsrc import check_number, load_yaml
     data, src = load_yaml(path)
     if not isinstance(data, dict):

@@ -92,7 +92,7 @@ from coopsim.interference.geometry import capsule_layout, object_geometry, pedes
 from coopsim.interference.pairs import PairTable
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
 from coopsim.interference.witness import witness_points
-from coopsim.planning.status import Status
+from coopsim.status import Status
 
 __all__ = ["CATEGORIES", "ClearanceEvent", "InterferenceResult", "check_interference", "blocks"]
 

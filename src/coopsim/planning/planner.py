@@ -1,7 +1,8 @@
 """The cooperative task planner (sections II and V of the paper).
 
-:func:`plan_task` turns a :class:`~coopsim.planning.task.Task` into a
-:class:`~coopsim.planning.plan.Plan` on one common time base:
+:func:`plan_phases` turns a :class:`~coopsim.planning.task.Task` into a
+:class:`~coopsim.planning.plan.Plan` on one common time base (the first stage of
+:func:`coopsim.pipeline.plan_task`):
 
 1. every phase is sampled on the global grid ``t_k = k / rate`` (phase durations are
    rounded up to whole samples; a motion that ends earlier holds its end state);
@@ -12,8 +13,8 @@
    robot's base (equation (5)); inverse kinematics runs along the whole path at once
    (one branch, chosen at the path's start), joint rates follow through the Jacobian
    (least squares for 5-DOF arms, with the residual of what the arm cannot follow);
-4. the status bits are set per robot and sample; interference and dynamics, when
-   asked for, add theirs; the report summarises.
+4. the kinematic status bits are set per robot and sample (the pipeline's later
+   stages, interference and dynamics, add theirs; the report summarises).
 
 Everything is batched over samples: the only Python loops run over phases, robots
 and joints.
@@ -21,6 +22,7 @@ and joints.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -32,7 +34,7 @@ from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import tool_motion_from_object, twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan, joint_accel_ratio
 from coopsim.planning import timescale
-from coopsim.planning.status import Status
+from coopsim.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics
 from coopsim.robots.ik_6r import BRANCHES_6R
@@ -99,8 +101,11 @@ class _Seg:
     twist_residual: np.ndarray
     unreachable: np.ndarray
     reach_excess: np.ndarray
-    frames_B: np.ndarray      # (N, n+1, 4, 4) joint frames in the base frame
-    J: np.ndarray             # (N, 6, n) Jacobians
+    # joint frames in the base frame (N, n+1, 4, 4) and Jacobians (N, 6, n), kept while a
+    # phase is planned (geometry checks, dJ/dt qd) and dropped when it is appended: the
+    # plan's frames are derived once, in blocks, from q (planning.assemble)
+    frames_B: np.ndarray | None
+    J: np.ndarray | None
 
 
 def _timing(pt: PhaseTiming | None, auto_duration: float) -> Timing:
@@ -689,7 +694,7 @@ class _Planner:
     # --- phases ------------------------------------------------------------------------
     def _append(self, kind: str, tau, segs, obj):
         for i, s in enumerate(segs):
-            self.segs[i].append(s)
+            self.segs[i].append(_without_frames(s))
             if len(s.q):       # a phase of no samples (a release of 0 s) changes nothing
                 self.q_now[i] = s.q[-1].copy()
         self.phase_codes.append(np.full(len(tau), PHASE_CODE[kind], dtype=np.int8))
@@ -862,7 +867,7 @@ class _Planner:
             rt = robot_trajectory(self.wc, i, t, s.q, s.qd, s.qdd, X_BT_target=s.X_BT_target,
                                   V_BT_target=s.V_BT, grasped=s.grasped,
                                   orientation_off=s.orientation_off,
-                                  twist_residual=s.twist_residual, frames_B=s.frames_B, J=s.J)
+                                  twist_residual=s.twist_residual)
             robots.append((rt, s))
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                     robots=[r for r, _ in robots], workcell=self.wc, task_name=self.task.name)
@@ -967,14 +972,20 @@ def _joint_rates_block(J, V, lam2):
         return np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
 
 
+def _without_frames(s: _Seg) -> _Seg:
+    return dataclasses.replace(s, frames_B=None, J=None)
+
+
 def _concat(segs: list[_Seg]) -> _Seg:
+    """The segments one after the other (without their frames and Jacobians)."""
     full = [s for s in segs if len(s.q)]
     if not full:
-        return segs[0]
+        return _without_frames(segs[0])
     segs = full
     if len(segs) == 1:
-        return segs[0]
-    return _Seg(*[np.concatenate([getattr(s, f) for s in segs])
+        return _without_frames(segs[0])
+    return _Seg(*[None if f in ("frames_B", "J")
+                  else np.concatenate([getattr(s, f) for s in segs])
                   for f in _Seg.__dataclass_fields__])
 
 
@@ -1005,42 +1016,26 @@ def _unwrap_to_seed(q, seed, model, shift=True):
     return q
 
 
-def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
-              progress=None, clearance: float = 0.0, margin: float = 0.0,
-              continuous: bool = True) -> Plan:
-    """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
+def plan_phases(task: Task, progress=None, timings: dict | None = None) -> Plan:
+    """Plan ``task``'s phases: all robots on one time base, kinematic status bits set.
 
-    ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
-    inverse dynamics (torques, TORQUE_LIMIT bits), when those modules are available.
-    ``progress(k, n_phases, kind)`` is called before each phase, then as
-    ``progress(n_phases, n_phases, stage)`` before each later stage (``"interference"``,
-    ``"dynamics"``, ``"report"``). ``continuous`` also checks interference between the
-    samples (``interference.continuous``).
+    The first stage of :func:`coopsim.pipeline.plan_task`, which then runs the
+    interference check, the dynamics and the report. ``progress(k, n_phases, kind)`` is
+    called before each phase; ``timings`` (a dict), when given, receives
+    ``time_scaling_s`` if the time scaling ran.
     """
-    t0 = time.perf_counter()
     planner = _Planner(task, progress)
     plan = planner.run()
-    timings = {"kinematics_s": time.perf_counter() - t0}
-    if planner.time_scaling:
-        timings["time_scaling_s"] = planner.scaling_s     # part of kinematics_s
-    n_ph = len(task.phases)
-    if interference:
-        if progress:
-            progress(n_ph, n_ph, "interference")
-        t1 = time.perf_counter()
-        from coopsim.interference.check import check_interference
-        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous)
-        timings["interference_s"] = time.perf_counter() - t1
-    if dynamics:
-        if progress:
-            progress(n_ph, n_ph, "dynamics")
-        t1 = time.perf_counter()
-        from coopsim.dynamics.evaluate import evaluate_dynamics
-        evaluate_dynamics(plan)
-        timings["dynamics_s"] = time.perf_counter() - t1
-    from coopsim.planning.report import build_report
-    if progress:
-        progress(n_ph, n_ph, "report")
-    plan.report = build_report(plan, task)
-    plan.report["timings"] = timings
+    if timings is not None and planner.time_scaling:
+        timings["time_scaling_s"] = planner.scaling_s
     return plan
+
+
+def __getattr__(name):
+    # ``coopsim.planning.planner.plan_task``, where earlier versions had it: the whole
+    # pipeline (phases, interference, dynamics, report) is one layer up, in
+    # coopsim.pipeline, imported on first use (docs/architecture.md, "Exceptions").
+    if name == "plan_task":
+        from coopsim.pipeline import plan_task
+        return plan_task
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
