@@ -318,3 +318,64 @@ def test_cli_warnings_are_one_line(monkeypatch, tmp_path):
     lines = err.strip().splitlines()
     assert lines == ["coopsim: warning: Port 8787 is already in use. Perhaps you already "
                      "have a cluster running? Hosting the HTTP server on port 1234 instead"]
+
+
+FASTEST = Path(__file__).resolve().parents[2] / "examples" / "paper_example1_fastest.yaml"
+
+
+def test_duration_objective_with_time_scaling_takes_the_shortest_plan(dask_client, tmp_path):
+    """Example 1 timed by coopsim (time_scaling: optimal in every moving phase), the bar
+    started 2 cm lower, where it is, or 2 cm higher: the durations come from the time
+    scaling, so they differ per candidate; 2 cm higher, robot1 cannot reach the end of
+    its retreat line at all (no timing). The search with the duration objective keeps
+    the shortest plan, which equals the plan of the file edited by hand, and best.yaml
+    runs."""
+    from coopsim.errors import InfeasibleError
+    from coopsim.layout import engine
+
+    text = FASTEST.read_text()
+    pose = "pose: {position: [65, -6, 7]}"
+    assert pose in text
+    # by hand: each candidate's own file planned at the file's rate (100 samples/s)
+    by_hand = {}
+    for dz in (-2, 0, 2):
+        t = load_task_text(text.replace(pose, f"pose: {{position: [65, -6, {7 + dz}]}}"),
+                           "by-hand.yaml", FASTEST.parent)
+        try:
+            plan = plan_task(t)
+        except InfeasibleError as exc:
+            by_hand[dz] = str(exc)
+            continue
+        assert plan.time_scaling                    # timed by the time scaling
+        by_hand[dz] = (plan.feasible, float(plan.t[-1]))
+    assert isinstance(by_hand[2], str) and by_hand[2].startswith("robot1 ")
+    assert by_hand[-2][0] and by_hand[0][0]
+    assert by_hand[-2][1] < by_hand[0][1]           # the lower start is faster
+
+    out = tmp_path / "fast"
+    rc, stdout, err = run_cli(["search", str(FASTEST), "--vary", "object.z=-2:2:2",
+                               "--objective", "duration", "-o", str(out),
+                               "--scheduler", scheduler_of(dask_client), "-q"])
+    assert rc == EXIT_OK, err
+    rows = list(csv.DictReader(open(out / "results.csv")))
+    assert [float(r["object.z"]) for r in rows] == [-2.0, 0.0, 2.0]
+    # screened at the time-scaling rate, where Example 1's fast motions are not flagged
+    assert {float(r["rate"]) for r in rows if r["stage"] == "screen"} <= {
+        engine.TIME_SCALING_SCREEN_RATE}
+    high = rows[2]
+    assert (high["feasible"], high["violation"], high["violation_robot"]) == (
+        "false", "NO_TIMING", "robot1")
+    assert high["message"] == by_hand[2]
+    exact = {float(r["object.z"]): r for r in rows if r["stage"] == "exact"}
+    assert -2.0 in exact
+    for dz, r in exact.items():
+        assert r["feasible"] == "true"
+        assert float(r["duration"]) == pytest.approx(by_hand[int(dz)][1], abs=1e-9)   # s
+    assert "Best (candidate 0" in " ".join(stdout.split())
+    best = out / "best.yaml"
+    assert "pose: {position: [65, -6, 5]}" in best.read_text() or \
+        "[65, -6, 5" in best.read_text()
+    rc, _, err = run_cli(["run", str(best), "-o", str(tmp_path / "run"), "-q", "--no-view"])
+    assert rc == EXIT_OK, err
+    plan = plan_task(load_task(best))
+    assert plan.feasible and float(plan.t[-1]) == pytest.approx(by_hand[-2][1], abs=1e-9)

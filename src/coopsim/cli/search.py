@@ -61,8 +61,8 @@ def add_parser(sub, non_negative) -> None:
                    help="margin: the largest smallest margin (default); duration: the "
                         "shortest feasible plan")
     s.add_argument("--screen-rate", type=_positive, default=None, metavar="HZ",
-                   help="samples per second of the screening plans (default 10, at most "
-                        "the file's rate)")
+                   help="samples per second of the screening plans (default 10, 50 with "
+                        "time scaling; at most the file's rate)")
     s.add_argument("--exact", type=_positive_int, default=5, metavar="N",
                    help="best candidates re-planned at the file's rate per round (default 5)")
     s.add_argument("--clearance", type=non_negative, default=0.0,

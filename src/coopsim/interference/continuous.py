@@ -58,6 +58,10 @@ MAX_DEPTH = 16
 #: Intervals whose midpoints are evaluated together at most (bounds the memory).
 CHUNK = 4096
 
+#: Open intervals at most for which the next halving's midpoints are evaluated ahead,
+#: in the same batched check (:func:`_cached_midpoints`).
+AHEAD_MAX = 128
+
 
 @dataclass(frozen=True)
 class BetweenHit:
@@ -165,6 +169,7 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
     ma, mb = per_robot_min[:, :-1], per_robot_min[:, 1:]
     dh = [dict(rp.model.dh_args(), X_base=rp.X_RB @ rp.model.X_base) for rp in placements]
     first = {}                                   # interval -> fraction of its first hit
+    memo = {}                                    # (interval, fraction) -> evaluated values
     for depth in range(MAX_DEPTH + 1):
         lb = 0.5 * (ma + mb - (b - a)[None, :] * D[:, k])
         need = (lb < thr) & (ma >= thr) & (mb >= thr)
@@ -182,8 +187,9 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
                                        float(lb[r, e].min()),
                                        (placements[int(np.argmax(r))].name, "(bound)"), True))
             break
-        dmin, pairs, mm, links = _midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid,
-                                            evaluate)
+        dmin, pairs, mm, links = _cached_midpoints(placements, dh, qs, X_RP, grasped, rest,
+                                                   k, mid, evaluate, memo,
+                                                   depth < MAX_DEPTH - 1, a, b)
         n_eval += len(k)
         new = (mm < thr) & (ma >= thr) & (mb >= thr)         # a new collision in between
         hit = new.any(axis=0)
@@ -206,6 +212,38 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
     for h in sorted(hits, key=lambda h: (h.bound, h.time)):
         best.setdefault(h.k, h)
     return sorted(best.values(), key=lambda h: h.time), n_eval
+
+
+def _cached_midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate, memo,
+                      ahead, a, b):
+    """:func:`_midpoints` at fractions ``mid`` of intervals ``k``, taken from ``memo``
+    where evaluated before. When few are missing (at most :data:`AHEAD_MAX`) and
+    ``ahead``, the midpoints of both halves of each missing one are evaluated in the same
+    call and kept in ``memo``, for the next halving: a batched check costs mostly its
+    fixed overhead at such sizes, and a configuration's values do not depend on what else
+    is in its batch, so the result is that of evaluating each halving on its own."""
+    n_r = len(placements)
+    M = len(k)
+    keys = list(zip(k.tolist(), mid.tolist()))
+    todo = [e for e, key in enumerate(keys) if key not in memo]
+    if todo:
+        kk, ff = k[todo], mid[todo]
+        if ahead and len(todo) <= AHEAD_MAX:
+            aa, bb = a[todo], b[todo]
+            kk = np.concatenate([kk, kk, kk])
+            ff = np.concatenate([ff, 0.5 * (aa + ff), 0.5 * (ff + bb)])
+        d, p, m, lk = _midpoints(placements, dh, qs, X_RP, grasped, rest, kk, ff, evaluate)
+        for e, key in enumerate(zip(kk.tolist(), ff.tolist())):
+            memo[key] = (d[e], p[e], m[:, e].copy(), [x[e].copy() for x in lk])
+    dmin, pairs = np.empty(M), [None] * M
+    mm = np.empty((n_r, M))
+    links = [np.empty((M, rp.model.n + 1), dtype=bool) for rp in placements]
+    for e, key in enumerate(keys):
+        d, p, m, lk = memo.pop(key)
+        dmin[e], pairs[e], mm[:, e] = d, p, m
+        for i in range(n_r):
+            links[i][e] = lk[i]
+    return dmin, pairs, mm, links
 
 
 def _midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate):

@@ -39,6 +39,12 @@ from coopsim.layout.variables import MAX_CANDIDATES, Variable, grid, parse_vary,
 
 #: Screening rate when none is given (samples/s), or the file's rate when lower.
 DEFAULT_SCREEN_RATE = 10.0
+#: Screening rate of a task with automatic time scaling when none is given: its
+#: time-optimal motions switch between acceleration limits, and at 10 samples/s the
+#: DISCONTINUITY check (joint steps against the integrated joint rates) flags steps that
+#: finer samples show to be smooth (Example 1 timed by coopsim: every candidate at 10 and
+#: 25 samples/s, none at 50).
+TIME_SCALING_SCREEN_RATE = 50.0
 #: Candidates planned at the file's rate per round of the exact stage, and most rounds.
 DEFAULT_EXACT = 5
 EXACT_ROUNDS = 4
@@ -134,6 +140,14 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     finally:
         client.close()
         cluster.close()
+
+
+def default_screen_rate(task) -> float:
+    """:data:`DEFAULT_SCREEN_RATE`, or :data:`TIME_SCALING_SCREEN_RATE` when a phase of
+    ``task`` is timed automatically (before the cap at the file's rate)."""
+    timed = any(ph.time_scaling or getattr(ph, "approach_time_scaling", None)
+                for ph in task.phases)
+    return TIME_SCALING_SCREEN_RATE if timed else DEFAULT_SCREEN_RATE
 
 
 def _worker_versions():
@@ -249,7 +263,8 @@ def search(task, vary, *, samples: int | None = None, sampler: str = "lhs", seed
         most ``refine_evals`` evaluations each
     objective : ``"margin"`` (the largest smallest margin) or ``"duration"`` (the
         shortest feasible plan)
-    screen_rate : samples/s of the screening plans (default 10, at most the file's rate)
+    screen_rate : samples/s of the screening plans (default 10, or 50 for a task with
+        automatic time scaling; at most the file's rate)
     exact : candidates re-planned at the file's rate per round (best first)
     clearance, margin, clearance_scale : as ``coopsim run --clearance/--margin``, in the
         file's length unit; ``clearance_scale`` (default 5 cm) is the clearance above the
@@ -285,7 +300,7 @@ def search(task, vary, *, samples: int | None = None, sampler: str = "lhs", seed
         raise InputError(f"--clearance-scale must be positive, got {clearance_scale}")
     exact_rate = float(template.task.rate)
     if screen_rate is None:
-        screen_rate = min(DEFAULT_SCREEN_RATE, exact_rate)
+        screen_rate = min(default_screen_rate(template.task), exact_rate)
     if not (math.isfinite(screen_rate) and screen_rate > 0):
         raise InputError(f"--screen-rate must be positive, got {screen_rate}")
     screen_rate = min(float(screen_rate), exact_rate)

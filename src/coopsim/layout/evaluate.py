@@ -32,8 +32,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from coopsim.errors import InputError
+from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.planner import plan_task
+from coopsim.planning.report import violations
 from coopsim.planning.status import Status
 
 MARGINS = ("limit", "clearance", "manipulability", "speed", "torque")
@@ -157,19 +158,24 @@ def evaluate(template, variables, values, rate: float | None, settings: Settings
     from coopsim.layout.template import candidate_task
 
     row = {"values": [float(x) for x in values], "worker": worker_name()}
+    # the rate planned at (a row without a plan says it too: its stage follows from it)
+    at = float(template.task.rate) if rate is None else float(rate)
     try:
         task = candidate_task(template, variables, values, rate)
+        # no report: its summaries are not used here, only the violations (the same
+        # function the report calls)
         plan = plan_task(task, interference=settings.interference, dynamics=settings.dynamics,
-                         clearance=settings.clearance, margin=settings.margin)
+                         clearance=settings.clearance, margin=settings.margin, report=False)
     except InputError as exc:
         # a candidate the file's checks refuse (e.g. too many samples at this scale)
-        row.update({c: math.nan for c in MARGIN_COLUMNS}, feasible=False, min_clearance=math.nan,
-                   duration_s=math.nan, violation="INPUT_ERROR", violation_robot="",
-                   violation_time_s=math.nan, rate=rate, message=str(exc), _penalty=1e3)
-        row["objective"] = -1e3 if settings.objective == "margin" else -math.inf
-        return row
+        return _failed_row(row, "INPUT_ERROR", "", exc, at, 1e3, settings)
+    except InfeasibleError as exc:
+        # the automatic time scaling found no timing (a path out of reach, through a
+        # singularity...): no plan, as `coopsim run` exits 1 then
+        robot = next((n for n in template.robot_names if str(exc).startswith(n + " ")), "")
+        return _failed_row(row, "NO_TIMING", robot, exc, at, NO_TIMING_PENALTY, settings)
     row.update(plan_margins(plan, task, settings))
-    viol = plan.report["violations"]
+    viol = violations(plan)
     first = viol[0] if viol else None
     row.update(feasible=bool(plan.feasible), duration_s=float(plan.t[-1]) if len(plan.t) else 0.0,
                violation=first["status"] if first else "",
@@ -177,6 +183,21 @@ def evaluate(template, variables, values, rate: float | None, settings: Settings
                violation_time_s=first["first_time"] if first else math.nan,
                rate=float(task.rate), message="", _penalty=_penalty(viol, settings))
     row["objective"] = OBJECTIVES[settings.objective](row)
+    return row
+
+
+#: The margin objective of a candidate for which no timing exists (minus this): below
+#: every planned candidate's in practice, above a candidate the file's checks refuse.
+NO_TIMING_PENALTY = 1e2
+
+
+def _failed_row(row, kind, robot, exc, rate, penalty, settings: Settings) -> dict:
+    """``row`` of a candidate that has no plan: ``violation`` ``kind``, the error's text
+    in ``message``, no margins or duration."""
+    row.update({c: math.nan for c in MARGIN_COLUMNS}, feasible=False, min_clearance=math.nan,
+               duration_s=math.nan, violation=kind, violation_robot=robot,
+               violation_time_s=math.nan, rate=rate, message=str(exc), _penalty=penalty)
+    row["objective"] = -penalty if settings.objective == "margin" else -math.inf
     return row
 
 

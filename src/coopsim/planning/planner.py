@@ -34,7 +34,7 @@ from coopsim.planning.plan import PHASE_CODE, Plan, joint_accel_ratio
 from coopsim.planning import timescale
 from coopsim.planning.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
-from coopsim.robots.ik import inverse_kinematics
+from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
 from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
 from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
@@ -244,8 +244,7 @@ class _Planner:
         closed form skips re-validating them.
         """
         m = self.wc.robots[i].model
-        probe = inverse_kinematics(m, X_BT[:1], seed=seed)
-        if probe.method != "closed_form":
+        if solver_for(m) == "numeric":
             allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
             res = inverse_kinematics(m, allX, seed=seed, path=True)
             q = _unwrap_to_seed(res.q, seed, m, shift=free_start)
@@ -298,12 +297,22 @@ class _Planner:
         key = (self.X_RP_now.tobytes(), n)
         if self._coop_cache is None or self._coop_cache[0] != key:
             coop = [ph for ph in self.task.phases if ph.kind == "cooperation"]
-            X = None
+            X = path = None
             if coop:
                 path = self._object_path(coop[0], unit=bool(coop[0].time_scaling))
                 X = path.evaluate(np.linspace(0.0, path.duration, n)).X
-            self._coop_cache = (key, X)
+            self._coop_cache = (key, X, coop[0] if coop else None, path)
         return self._coop_cache[1]
+
+    def _timed_object_path(self, ph: Phase):
+        """:meth:`_object_path` of ``ph`` as the file times it; the path
+        :meth:`_coop_samples` built when it is the same (same phase, the object where it
+        was then, no time scaling)."""
+        c = self._coop_cache
+        if (c is not None and c[2] is ph and not ph.time_scaling
+                and c[0][0] == self.X_RP_now.tobytes()):
+            return c[3]
+        return self._object_path(ph)
 
     def _object_path(self, ph: Phase, X_start=None, unit=False, timings=None, mode=None):
         """The cooperation path; ``unit``: its geometry (stop mode, every moving segment
@@ -313,6 +322,8 @@ class _Planner:
             X_start = self.X_RP_now @ invert_transforms(self.X_PL)
         if unit:
             probe = self._object_path(ph, X_start, timings=[_UNIT] * len(ph.vias), mode="stop")
+            if not np.any(probe._still):
+                return probe        # every segment moves: the probe is the geometry
             timings = [Timing(0, 0, 0) if probe._still[k] else _UNIT
                        for k in range(len(ph.vias))]
             return self._object_path(ph, X_start, timings=timings, mode="stop")
@@ -759,7 +770,7 @@ class _Planner:
 
     def phase_cooperation(self, ph: Phase):
         self._last_check = None
-        path = self._scaled_object_path(ph) if ph.time_scaling else self._object_path(ph)
+        path = self._scaled_object_path(ph) if ph.time_scaling else self._timed_object_path(ph)
         tau = self._local_times(path.duration)
         lc = self._last_check
         if lc is not None and lc[0] is path:
@@ -990,13 +1001,15 @@ def _unwrap_to_seed(q, seed, model, shift=True):
 
 def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
               progress=None, clearance: float = 0.0, margin: float = 0.0,
-              continuous: bool = True) -> Plan:
+              continuous: bool = True, report: bool = True) -> Plan:
     """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
 
     ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
     inverse dynamics (torques, TORQUE_LIMIT bits), when those modules are available.
     ``progress(k, n_phases, kind)`` is called before each phase. ``continuous`` also
     checks interference between the samples (``interference.continuous``).
+    ``report=False`` leaves ``plan.report`` empty (a caller that needs only the
+    violations, :func:`coopsim.planning.report.violations`, skips the summaries).
     """
     t0 = time.perf_counter()
     planner = _Planner(task, progress)
@@ -1014,6 +1027,8 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
         from coopsim.dynamics.evaluate import evaluate_dynamics
         evaluate_dynamics(plan)
         timings["dynamics_s"] = time.perf_counter() - t1
+    if not report:
+        return plan
     from coopsim.planning.report import build_report
     plan.report = build_report(plan, task)
     plan.report["timings"] = timings

@@ -184,9 +184,34 @@ def inverse_kinematics(model, X_BT, seed=None, method: str = "auto", mask: str |
     -------
     IKResult
     """
-    from coopsim.robots.ik_6r import analytic_family, ik_6r
+    from coopsim.robots.ik_6r import ik_6r
     from coopsim.robots.ik_numeric import ik_dls
-    from coopsim.robots.ik_rhino import is_rhino_like, rhino_ik
+    from coopsim.robots.ik_rhino import rhino_ik
+
+    solver = solver_for(model, method)
+    if solver == "rhino":
+        return rhino_ik(model, X_BT, seed=seed, **kw)
+    if solver == "6r":
+        return ik_6r(model, X_BT, seed=seed, family=_family(model), **kw)
+    if mask is None:
+        mask = default_mask(model.n)
+        # a 5-DOF arm: position, tool axis and, where the arm can reach it, the roll
+        kw.setdefault("roll", mask == "position+axis")
+    return ik_dls(model, X_BT, seed=seed, mask=mask, **kw)
+
+
+def _family(model):
+    chosen = getattr(model, "ik_solver", "") or ""
+    return chosen if chosen in ("opw", "ur") else None
+
+
+def solver_for(model, method: str = "auto") -> str:
+    """The solver :func:`inverse_kinematics` runs for ``model`` and ``method``, without
+    solving anything: ``"rhino"`` or ``"6r"`` (closed form, ``IKResult.method ==
+    "closed_form"``) or ``"numeric"``. Raises the dispatcher's :class:`InputError` for an
+    unknown method or a closed form the model does not have."""
+    from coopsim.robots.ik_6r import analytic_family
+    from coopsim.robots.ik_rhino import is_rhino_like
 
     if method not in METHODS:
         raise InputError(f"unknown IK method {method!r}: use one of {', '.join(METHODS)}",
@@ -196,17 +221,13 @@ def inverse_kinematics(model, X_BT, seed=None, method: str = "auto", mask: str |
         method = "numeric"
     if method != "numeric":
         if is_rhino_like(model):
-            return rhino_ik(model, X_BT, seed=seed, **kw)
-        fam = chosen if chosen in ("opw", "ur") else None
+            return "rhino"
+        fam = _family(model)
         if analytic_family(model, fam) is not None:
-            return ik_6r(model, X_BT, seed=seed, family=fam, **kw)
+            return "6r"
         if method == "closed_form" or fam is not None:
             raise InputError(f"no closed-form IK for {model.name!r}: it has neither the "
                              "Rhino XR-3 structure nor that of an OPW or UR-type 6R arm"
                              + (f" (ik: {fam} was asked for)" if fam else "")
                              + "; use method='numeric'", "method")
-    if mask is None:
-        mask = default_mask(model.n)
-        # a 5-DOF arm: position, tool axis and, where the arm can reach it, the roll
-        kw.setdefault("roll", mask == "position+axis")
-    return ik_dls(model, X_BT, seed=seed, mask=mask, **kw)
+    return "numeric"

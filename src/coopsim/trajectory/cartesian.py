@@ -128,6 +128,14 @@ def euler_parameters(R, convention: str = DEFAULT_EULER, reference=None) -> np.n
     theta = euler_from_matrices(R, convention, continuous=False)
     if reference is None:
         return theta
+    return nearest_euler_branch(theta, reference, convention)
+
+
+def nearest_euler_branch(theta, reference, convention: str = DEFAULT_EULER) -> np.ndarray:
+    """The Euler triple ``(..., 3)`` equivalent to principal angles ``theta`` nearest to
+    ``reference`` (the second half of :func:`euler_parameters`, for callers that convert
+    many matrices in one call first)."""
+    theta = np.asarray(theta, dtype=float)
     ref = np.broadcast_to(np.asarray(reference, dtype=float), theta.shape)
     c1 = _wrap_near(theta, ref)
     c2 = _wrap_near(euler_alternative(theta, convention), ref)

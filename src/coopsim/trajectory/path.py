@@ -43,10 +43,10 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.spatial import (DEFAULT_EULER, blockwise, check_finite, check_transform,
-                             transforms_from)
+                             euler_from_matrices, transforms_from)
 from coopsim.trajectory.cartesian import (axis_parameters, check_convention,
                                           check_rotation_option, euler_kinematics,
-                                          euler_parameters, rotation_chain_kinematics)
+                                          nearest_euler_branch, rotation_chain_kinematics)
 from coopsim.trajectory.sampling import DEFAULT_RATE, time_grid
 from coopsim.trajectory.timelaw import Timing, s_profile_kernel, timing_from_limits
 
@@ -239,9 +239,12 @@ class CartesianPath:
         p = frames[:, :3, 3]
         R = frames[:, :3, :3]
         if self.rotation == "euler":
-            theta = [euler_parameters(R[0], self.convention)]
+            # every via's principal angles in one conversion, then each made nearest the
+            # previous one (as euler_parameters with a reference)
+            raw = euler_from_matrices(R, self.convention, continuous=False)
+            theta = [raw[0]]
             for k in range(1, m + 1):
-                theta.append(euler_parameters(R[k], self.convention, reference=theta[-1]))
+                theta.append(nearest_euler_branch(raw[k], theta[-1], self.convention))
             theta = np.stack(theta)
             r = np.zeros((m, 3))
         else:
