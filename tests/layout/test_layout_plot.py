@@ -81,6 +81,12 @@ def test_two_variables_heat_map_outlines_the_feasible_cells(template):
     assert len(outline) == 1 and len(outline[0].get_segments()) == 8
     assert "feasible region" in legend_texts(ax)
     assert any(t.startswith("best") for t in legend_texts(ax))
+    # equal feasible objectives: still a colour bar of readable values, no offset
+    bar = fig.axes[1]
+    lo, hi = bar.get_ylim()
+    assert hi == pytest.approx(0.05) and hi - lo >= 0.05
+    fig.canvas.draw()
+    assert bar.yaxis.get_offset_text().get_text() == ""
 
 
 def test_parallel_coordinates_label_every_axis_with_its_values(template):

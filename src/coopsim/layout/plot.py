@@ -24,8 +24,8 @@ def _objective_range(obj, feas):
     fo = obj[feas & np.isfinite(obj)]
     lo = float(np.percentile(good, 5))
     if len(fo):
-        lo = max(lo, float(fo.min()) - (hi - float(fo.min()) + 1e-6))
-    if hi - lo < 1e-9:
+        lo = max(lo, float(fo.min()) - max(hi - float(fo.min()), 0.05))
+    if hi - lo < 0.05:          # a readable colour bar, not an offset of 1e-6
         lo = hi - 1.0
     return lo, hi
 
@@ -160,9 +160,16 @@ def _two(fig, ax, X, obj, feas, variables, lo, hi, label, is_grid):
                           vmax=hi, s=30, marker="o")
         ax.scatter(X[feas, 0], X[feas, 1], facecolors="none", edgecolors="red", s=60, lw=1.5,
                    label="feasible")
-    fig.colorbar(mesh, ax=ax, label=label)
+    _no_offset(fig.colorbar(mesh, ax=ax, label=label))
     ax.set_xlabel(variables[0])
     ax.set_ylabel(variables[1])
+
+
+def _no_offset(cb):
+    """Colour bar ticks as plain values (no '1e-6+5e-2' offset above the bar)."""
+    fmt = cb.ax.yaxis.get_major_formatter()
+    if hasattr(fmt, "set_useOffset"):
+        fmt.set_useOffset(False)
 
 
 def _edges(v):
@@ -233,7 +240,7 @@ def _parallel(fig, ax, X, obj, feas, variables, names, lo, hi, label, best):
                 label="best (planned at the file's rate): " + ", ".join(
                     f"{x:g}" for x in best["values"]))
     sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(lo, hi))
-    fig.colorbar(sm, ax=ax, label=label + ", feasible")
+    _no_offset(fig.colorbar(sm, ax=ax, label=label + ", feasible"))
     ax.set_xticks(xs)
     ax.set_xticklabels([n.replace(" (", "\n(") for n in names], fontsize=8)
     ax.set_yticks([])
