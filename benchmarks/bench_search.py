@@ -40,11 +40,12 @@ def in_process(variables, template, X, repeats=3):
 
     settings = Settings()
     evaluate_batch(template, variables, X[:2], SCREEN_RATE, settings, 0, "grid")   # warm-up
-    rates = []
+    rates, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         evaluate_batch(template, variables, X, SCREEN_RATE, settings, 0, "grid")
         rates.append(len(X) / (time.perf_counter() - t0))
+        cpu.append((time.process_time() - c0) / len(X))
     t_load, t_plan = [], []
     for x in X[: min(len(X), 40)]:
         t0 = time.perf_counter()
@@ -54,6 +55,7 @@ def in_process(variables, template, X, repeats=3):
         t2 = time.perf_counter()
         t_load.append(t1 - t0)
         t_plan.append(t2 - t1)
+    in_process.cpu_s = min(cpu)      # CPU time per candidate (less sensitive to load)
     return statistics.median(rates), statistics.median(t_load), statistics.median(t_plan)
 
 
@@ -101,7 +103,9 @@ def main(quick: bool = False) -> dict:
     r1, tl, tp = in_process(variables, template, sub, repeats=1 if quick else 3)
     out["one_core_in_process"] = r1
     print(f"  one core, in process (no Dask)        {r1:7.1f} candidates/s "
-          f"(load {tl * 1e3:.1f} ms + plan {tp * 1e3:.1f} ms per candidate)")
+          f"(load {tl * 1e3:.1f} ms + plan {tp * 1e3:.1f} ms per candidate; "
+          f"{in_process.cpu_s * 1e3:.1f} ms CPU time each, {1 / in_process.cpu_s:.1f}/s)")
+    out["one_core_cpu_rate"] = 1 / in_process.cpu_s
     r_one, wall_one, _ = on_dask(template, variables if quick else
                                  parse_vary(QUICK_GRID, template.robot_names), 1)
     out["one_worker"] = r_one

@@ -92,33 +92,63 @@ def _fmt(v, digits=3) -> str:
     return str(v)
 
 
-def top_table(result, n: int = TOP):
-    """The best ``n`` candidates (exact ones first) as a rich table."""
+#: Console width from which the top-10 table shows every margin in its own column.
+WIDE = 120
+
+
+def _smallest(row, margins) -> list[str]:
+    vals = [(row[f"{m}_margin"], m) for m in margins
+            if not math.isnan(row[f"{m}_margin"])]
+    if not vals:
+        return ["-"]
+    v, m = min(vals)
+    return [f"{_SHORT.get(m, m)} {_fmt(v)}"]
+
+
+#: Margin column headings of the top-10 table.
+_SHORT = {"clearance": "clear", "manipulability": "manip"}
+
+
+def top_table(result, n: int = TOP, width: int | None = None):
+    """The best ``n`` candidates (exact ones first) as a rich table. Narrower than
+    :data:`WIDE` columns (``width``, e.g. a piped report's 80) the five margins are one
+    column, the smallest of them and its name; results.csv has them all."""
     from rich.table import Table
 
     from coopsim.layout.evaluate import MARGINS
 
+    from rich import box
+
     tu = result.template.units.time
+    # light borders and short margin headings, so that the table of a one- or two-variable
+    # search fits 80 columns (a piped report's width); results.csv has the full names
     t = Table(title=f"Top {min(n, len(result.rows))} of {len(result.rows)} candidates "
-                    f"(objective: {result.settings.objective})", title_justify="left")
+                    f"(objective: {result.settings.objective})", title_justify="left",
+              box=box.SIMPLE_HEAD, pad_edge=False, padding=(0, 1))
     t.add_column("#", justify="right")
     for v in result.variables:
-        t.add_column(v.name, justify="right")
-    t.add_column("feasible")
-    for m in MARGINS:
-        t.add_column(m, justify="right")
+        t.add_column(v.name, justify="right", overflow="fold")
+    t.add_column("ok")
+    compact = width is not None and width < WIDE
+    if compact:
+        t.add_column("smallest margin", justify="right")
+    else:
+        for m in MARGINS:
+            t.add_column(_SHORT.get(m, m), justify="right")
     t.add_column("objective", justify="right")
-    t.add_column("first violation")
+    t.add_column("first violation", overflow="fold")
     t.add_column("planned at")
     for r in result.ranked()[:n]:
-        viol = "-" if not r["violation"] else (
-            f"{r['violation']} {r['violation_robot']} at "
-            f"{r['violation_time_s'] / result.template.units.time_factor:.2f} {tu}")
-        stage = f"{r['rate']:g}/s ({r['stage']})"
+        viol = "-" if not r["violation"] else " ".join(
+            x for x in (r["violation"], r["violation_robot"]) if x)
+        if r["violation"] and math.isfinite(r["violation_time_s"]):
+            viol += f" at {r['violation_time_s'] / result.template.units.time_factor:.2f} {tu}"
+        stage = f"{r['rate']:g}/s {r['stage']}"
         style = "bold green" if r is result.best else None
         t.add_row(str(r["index"]), *[_fmt(x, 4) for x in r["values"]],
                   "[green]yes[/green]" if r["feasible"] else "[red]no[/red]",
-                  *[_fmt(r[f"{m}_margin"]) for m in MARGINS], _fmt(r["objective"], 4), viol,
+                  *(_smallest(r, MARGINS) if compact else
+                    [_fmt(r[f"{m}_margin"]) for m in MARGINS]), _fmt(r["objective"], 4), viol,
                   stage, style=style)
     return t
 
@@ -187,7 +217,7 @@ def cmd_search(args, console, err) -> int:
         ok = True
     finally:
         log.close(remove=ok)
-    console.print(top_table(result))
+    console.print(top_table(result, width=console.width))
     _summary(result, files, out, console)
     if result.interrupted:
         err.print(f"coopsim: interrupted: {len(result.rows)} of {result.n_planned} candidates "

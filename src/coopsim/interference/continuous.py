@@ -154,7 +154,8 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
 
     Returns
     -------
-    hits : list of BetweenHit, in time order; n_evaluated : configurations evaluated
+    hits : list of BetweenHit, in time order; n_evaluated : midpoints the halvings
+        needed (those evaluated ahead and then not needed are not counted)
     """
     N = len(t)
     n_r = len(placements)

@@ -63,7 +63,7 @@ class InterferenceResult:
     between : ``ClearanceEvent`` (``between=True``) of each collision found between
         samples, at its interpolated time; the sample nearest to it carries the
         COLLISION bit (and ``in_collision``, ``collision_links``) of the robots involved
-    n_between_evaluated : configurations evaluated between samples
+    n_between_evaluated : configurations between samples the halvings needed
     """
 
     t: np.ndarray
