@@ -29,15 +29,17 @@ __all__ = ["plan_task"]
 
 def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
               progress=None, clearance: float = 0.0, margin: float = 0.0,
-              continuous: bool = True) -> Plan:
+              continuous: bool = True, report: bool = True) -> Plan:
     """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
 
     ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
     inverse dynamics (torques, TORQUE_LIMIT bits). ``progress(k, n_phases, kind)`` is
     called before each phase, then as ``progress(n_phases, n_phases, stage)`` before each
-    later stage (``"interference"``, ``"dynamics"``, ``"report"``). ``continuous`` also checks interference between the
-    samples (``interference.continuous``). ``plan.report["timings"]`` holds each
-    stage's wall time (s).
+    later stage (``"interference"``, ``"dynamics"``, ``"report"``). ``continuous`` also
+    checks interference between the samples (``interference.continuous``).
+    ``plan.report["timings"]`` holds each stage's wall time (s). ``report=False`` leaves
+    ``plan.report`` empty (a caller that needs only the violations,
+    :func:`coopsim.planning.report.violations`, skips the summaries).
     """
     t0 = time.perf_counter()
     scaling: dict = {}
@@ -60,6 +62,8 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
         t1 = time.perf_counter()
         evaluate_dynamics(plan)
         timings["dynamics_s"] = time.perf_counter() - t1
+    if not report:
+        return plan
     if progress:
         progress(n_ph, n_ph, "report")
     plan.report = build_report(plan, task)

@@ -63,7 +63,7 @@ class InterferenceResult:
     between : ``ClearanceEvent`` (``between=True``) of each collision found between
         samples, at its interpolated time; the sample nearest to it carries the
         COLLISION bit (and ``in_collision``, ``collision_links``) of the robots involved
-    n_between_evaluated : configurations evaluated between samples
+    n_between_evaluated : configurations between samples the halvings needed
     witness : ``(N, 2, 3)`` per sample the closest point on each body of the closest pair
         (``pair_names[pair]`` order), reference frame (m), NaN where none; their distance
         is ``|min_distance|`` (:mod:`coopsim.interference.witness`)

@@ -48,11 +48,10 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.spatial import (DEFAULT_EULER, blockwise, check_finite, check_transform,
-                             matrices_from_axis_angle, transforms_from)
-from coopsim.spatial import euler_from_matrices
+                             euler_from_matrices, matrices_from_axis_angle, transforms_from)
 from coopsim.trajectory.cartesian import (_wrap_near, axis_parameters, check_convention,
                                           check_rotation_option, euler_alternative,
-                                          euler_kinematics, euler_parameters,
+                                          euler_kinematics, nearest_euler_branch,
                                           rotation_chain_kinematics)
 from coopsim.trajectory.sampling import DEFAULT_RATE, time_grid
 from coopsim.trajectory.timelaw import Timing, s_profile_kernel, timing_from_limits
@@ -300,10 +299,13 @@ class CartesianPath:
         R = frames[:, :3, :3]
         turns = [_turn_vector(v, R[k], R[k + 1], k) for k, v in enumerate(vias)]
         if self.rotation == "euler":
-            theta = [euler_parameters(R[0], self.convention)]
+            # every via's principal angles in one conversion, then each made nearest the
+            # previous one (as euler_parameters with a reference)
+            raw = euler_from_matrices(R, self.convention, continuous=False)
+            theta = [raw[0]]
             for k in range(1, m + 1):
                 w = turns[k - 1]
-                theta.append(euler_parameters(R[k], self.convention, reference=theta[-1])
+                theta.append(nearest_euler_branch(raw[k], theta[-1], self.convention)
                              if w is None else
                              _euler_along_turn(theta[-1], R[k - 1], w, self.convention))
             theta = np.stack(theta)
