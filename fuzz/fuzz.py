@@ -417,16 +417,20 @@ def _memoised_models():
     load = tf.load_model
     cache: dict = {}
 
-    def cached(name, base_link=None, tip_link=None, package_dirs=None, base_dir=None):
+    def cached(name, base_link=None, tip_link=None, package_dirs=None, base_dir=None,
+               **kw):
+        # kw: keyword-only options of load_model (e.g. ``geometry``, a side file's path)
         try:
             key = (name, base_link, tip_link,
                    None if package_dirs is None else tuple(map(str, package_dirs)),
-                   None if base_dir is None else str(base_dir))
+                   None if base_dir is None else str(base_dir),
+                   tuple(sorted((k, str(v)) for k, v in kw.items())))
             hash(key)
         except TypeError:
-            return load(name, base_link, tip_link, package_dirs, base_dir=base_dir)
+            return load(name, base_link, tip_link, package_dirs, base_dir=base_dir, **kw)
         if key not in cache:
-            cache[key] = load(name, base_link, tip_link, package_dirs, base_dir=base_dir)
+            cache[key] = load(name, base_link, tip_link, package_dirs, base_dir=base_dir,
+                              **kw)
         return cache[key]
     tf.load_model = cached
 
