@@ -107,7 +107,7 @@ def run(n: int = 100_000, n_ik: int = 5_000, n_rtb: int = 1_000, repeats: int = 
         pe, re = pose_errors(forward_kinematics(m, res.q), X)
         rows.append(Row(GROUP, IKC, f"coopsim {name}", n, t / n, None, float(max(pe.max(),
                         re.max())), "(m, rad)", note=f"ok {np.mean(res.ok):.2%}; 8 branches, "
-                        "choice nearest the seed, FK check; numpy"))
+                        f"choice nearest the seed, FK check; {_native.kind()} kernels"))
 
     # numerical IK: the same poses and seeds for coopsim and rtb
     m_ = min(n, n_ik)

@@ -38,8 +38,11 @@ the planar 2R problem of joints 2-3 (two t3) and t4 = t234 - t2 - t3.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
+from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.robots.ik import IKResult, seed_vectors, target_poses
 from coopsim.spatial import invert_transforms, pose_errors
@@ -391,6 +394,12 @@ def ik_6r(model, X_BT, seed=None, family: str | None = None, branch: int | None 
           accept_tol: float = 1e-9, all_branches: bool = False, validate: bool = True):
     """Closed-form IK of an OPW or UR-type 6R arm (see the module notes).
 
+    With the compiled kernels built (``coopsim._native``) the whole call runs per sample
+    in C (``_native/ik_6r.c``: validation, all 8 branches, the wrap into the limits, the
+    choice nearest the seed, the FK check), with the results of the numpy code below to
+    rounding; samples it leaves out (invalid or non-finite targets) are redone by the
+    numpy code, which runs for every sample with ``COOPSIM_NATIVE=0``.
+
     Parameters
     ----------
     model : RobotModel
@@ -407,23 +416,65 @@ def ik_6r(model, X_BT, seed=None, family: str | None = None, branch: int | None 
     validate : bool
         Check that the targets are rigid transforms (the planner's computed poses are).
     """
-    from coopsim.robots.ik import wrap_into_limits
-    from coopsim.robots.kinematics import forward_kinematics
+    from coopsim.spatial import check_shape
     p = analytic_family(model, family)
     if p is None:
         raise InputError(f"no closed-form IK for {model.name!r}: it is neither an OPW arm "
                          "(spherical wrist, axes 2 and 3 parallel) nor a UR-type arm (axes "
                          "2-4 parallel); use method='numeric'", "method")
-    X = target_poses(X_BT) if validate else np.asarray(X_BT, dtype=float).reshape(-1, 4, 4)
+    if branch is not None and not (isinstance(branch, (int, np.integer))
+                                   and 0 <= int(branch) < 8):
+        raise InputError(f"branch must be an index 0-7 into BRANCHES_6R, got {branch!r}",
+                         "branch")
+    X = check_shape(X_BT, (4, 4), "X_BT")
+    if X.ndim == 2:
+        X = X[None]
+    if X.ndim != 3:
+        X = target_poses(X)          # raises the shape error
     N = len(X)
     seeds = seed_vectors(seed, N, 6)
+    kernel = _native_kernel() if N else None
+    if kernel is None:
+        if validate:
+            X = target_poses(X)
+        return _ik_6r_numpy(model, p, X, seeds, branch, accept_tol, all_branches)
+    out, flag = _ik_6r_native(kernel, model, p, X, seeds, branch, accept_tol, all_branches)
+    redo = np.flatnonzero(flag)
+    if len(redo):
+        if validate and np.any(flag[redo] & _FLAG_INVALID):
+            target_poses(X)          # raises the error the numpy path raises
+        part = _ik_6r_numpy(model, p, X[redo], None if seeds is None else seeds[redo],
+                            branch, accept_tol, all_branches)
+        if all_branches:
+            out["q_all"][redo], out["valid"][redo] = part
+        else:
+            for key in out:
+                if key not in ("q_all", "valid"):
+                    out[key][redo] = getattr(part, key)
+    if all_branches:
+        return out["q_all"], out["valid"]
+    return IKResult(q=out["q"], ok=out["ok"], reachable=out["reachable"],
+                    reach_excess=out["reach_excess"], orientation_off=np.zeros(N),
+                    within_limits=out["within_limits"], pos_error=out["pos_error"],
+                    rot_error=out["rot_error"], branch=out["branch"],
+                    converged=out["reachable"].copy(),
+                    iterations=np.zeros(N, dtype=np.int64), method="closed_form",
+                    mask="full")
+
+
+def _ik_6r_numpy(model, p, X, seeds, branch, accept_tol, all_branches):
+    """:func:`ik_6r` in numpy on validated targets ``X`` (N, 4, 4)."""
+    from coopsim.robots.ik import wrap_into_limits
+    from coopsim.robots.kinematics import forward_kinematics
+    N = len(X)
     W = p["X_base_inv"] @ X @ p["X_tool_inv"]
     fn = _opw_branches if p["family"] == "opw" else _ur_branches
     th, reach, excess = fn(p, W[:, :3, :3], W[:, :3, 3])
     q_all = _wrap((th - p["theta0"]) * p["sign"])
     ref = None if seeds is None else np.broadcast_to(seeds[:, None, :], q_all.shape)
     q_all = wrap_into_limits(q_all, model.q_min, model.q_max, model.is_revolute, ref=ref)
-    within = np.all((q_all >= model.q_min - 1e-9) & (q_all <= model.q_max + 1e-9), axis=2)
+    within = np.all((q_all >= model.q_min - _LIMIT_TOL) & (q_all <= model.q_max + _LIMIT_TOL),
+                    axis=2)
     if all_branches:
         return q_all, reach & within
     rows = np.arange(N)
@@ -432,7 +483,10 @@ def ik_6r(model, X_BT, seed=None, family: str | None = None, branch: int | None 
     else:
         cost = np.sum((q_all - seeds[:, None, :]) ** 2, axis=2) if seeds is not None \
             else np.broadcast_to(np.arange(8.0), (N, 8))
-        big = 1e6 + cost.max(initial=0.0)
+        # invalid branches only when nothing better exists, unreachable ones last; big
+        # from the sample's own costs (the compiled kernel's choice, and one sample's
+        # NaN does not change another's)
+        big = 1e6 + cost.max(axis=1, initial=0.0)[:, None]
         cost = cost + np.where(reach & within, 0.0, big) + np.where(reach, 0.0, big)
         b = np.argmin(cost, axis=1)
     q = q_all[rows, b]
@@ -446,3 +500,95 @@ def ik_6r(model, X_BT, seed=None, family: str | None = None, branch: int | None 
                     rot_error=rot_err, branch=b, converged=reachable,
                     iterations=np.zeros(N, dtype=np.int64), method="closed_form",
                     mask="full")
+
+
+# --- the compiled path (_native/ik_6r.c) ---------------------------------------------------
+
+#: Tolerance (rad) on the joint limits of a branch.
+_LIMIT_TOL = 1e-9
+#: Bits of the C kernel's per-sample flag: the sample is redone by the numpy code.
+_FLAG_INVALID, _FLAG_NONFINITE = 1, 4
+
+
+def _native_kernel():
+    """The C function ``coopsim_ik_6r`` with its signature, or None if not built or
+    switched off."""
+    P, L = _native.PTR, ctypes.c_long
+    return _native.kernel("coopsim_ik_6r", [L, P, P, L, P] + [P] * 11, ctypes.c_long)
+
+
+def fk_check_chain(model):
+    """The model's FK as ``X_base, [(offset_i, T_i)], X_tool`` with joint i =
+    ``Rz(q_i + offset_i) T_i`` (a DH table written as a general chain; the same poses as
+    :func:`coopsim.robots.kinematics.forward_kinematics` to rounding)."""
+    from coopsim.robots.kinematics import _twist_cos_sin
+    n = model.n
+    Xb = np.asarray(model.X_base, dtype=float).copy()
+    Xt = np.asarray(model.X_tool, dtype=float).copy()
+    if model.is_chain:
+        return Xb, np.zeros(n), np.asarray(model.joint_T, dtype=float).copy(), Xt
+    a, d = np.asarray(model.a, float), np.asarray(model.d, float)
+    ca, sa = _twist_cos_sin(np.asarray(model.alpha, float))
+
+    def txrx(i):
+        M = np.eye(4)
+        M[1, 1], M[1, 2], M[2, 1], M[2, 2] = ca[i], -sa[i], sa[i], ca[i]
+        M[0, 3] = a[i]
+        return M
+
+    T = np.zeros((n, 4, 4))
+    for i in range(n):
+        Tz = np.eye(4)
+        Tz[2, 3] = d[i]
+        if not model.modified:            # Rz(q + theta) Tz(d) Tx(a) Rx(alpha)
+            T[i] = Tz @ txrx(i)
+        else:                             # Tx(a) Rx(alpha) Rz(q + theta) Tz(d)
+            T[i] = Tz @ txrx(i + 1) if i + 1 < n else Tz
+    if model.modified:
+        Xb = Xb @ txrx(0)
+    return Xb, np.asarray(model.theta, float).copy(), T, Xt
+
+
+def _native_params(model, p, accept_tol):
+    cache = model.extras.setdefault("_cache", {}) if isinstance(model.extras, dict) else {}
+    key = ("ik_6r_native", p["family"], id(p), float(accept_tol))
+    hit = cache.get(key)
+    if hit is not None:
+        return hit
+    from coopsim.spatial import ORTHONORMAL_TOL
+    Xb, off, T, Xt = fk_check_chain(model)
+    a, d = p["a"], p["d"]
+    P = np.concatenate([
+        np.asarray(p["X_base_inv"], float).ravel(), np.asarray(p["X_tool_inv"], float).ravel(),
+        Xb.ravel(), Xt.ravel(), T[:, :3, :4].ravel(), off, a, d, p["theta0"], p["sign"],
+        np.asarray(model.q_min, float), np.asarray(model.q_max, float),
+        [np.hypot(a[2], d[3]), np.arctan2(d[3], a[2]), 0.0 if p["family"] == "opw" else 1.0,
+         accept_tol, ORTHONORMAL_TOL, _LIMIT_TOL]])
+    assert P.shape == (184,)
+    P = np.ascontiguousarray(P, dtype=float)
+    P.flags.writeable = False
+    cache[key] = P
+    return P
+
+
+def _ik_6r_native(kernel, model, p, X, seeds, branch, accept_tol, all_branches):
+    """:func:`ik_6r` on all samples in C; returns the outputs and the per-sample flags
+    (nonzero: left to the numpy code)."""
+    N = len(X)
+    Xc = np.ascontiguousarray(X, dtype=float)
+    sc = None if seeds is None else np.ascontiguousarray(seeds, dtype=float)
+    P = _native_params(model, p, accept_tol)
+    out = dict(q=np.empty((N, 6)), ok=np.empty(N, bool), reachable=np.empty(N, bool),
+               reach_excess=np.empty(N), within_limits=np.empty(N, bool),
+               pos_error=np.empty(N), rot_error=np.empty(N), branch=np.empty(N, np.int64))
+    if all_branches:
+        out["q_all"], out["valid"] = np.empty((N, 8, 6)), np.empty((N, 8), bool)
+    flag = np.empty(N, dtype=np.uint8)
+    ptr = _native.ptr
+    kernel(N, ptr(Xc), None if sc is None else ptr(sc), -1 if branch is None else int(branch),
+           ptr(P), ptr(out["q"]), ptr(out["ok"]), ptr(out["reachable"]),
+           ptr(out["reach_excess"]), ptr(out["within_limits"]), ptr(out["pos_error"]),
+           ptr(out["rot_error"]), ptr(out["branch"]), ptr(flag),
+           ptr(out["q_all"]) if all_branches else None,
+           ptr(out["valid"]) if all_branches else None)
+    return out, flag
