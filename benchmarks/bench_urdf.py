@@ -66,7 +66,10 @@ def rtb_ik_lm(ets, X, seeds):
     for k in range(len(seeds)):
         sol = ets.ik_LM(X[k], q0=seeds[k], ilimit=100, slimit=1, tol=TOL ** 2 / 2,
                         joint_limits=False)
-        q[k], ok[k] = sol[0], bool(sol[1])
+        if hasattr(sol, "success"):           # rtb >= 1.1: an IKSolution
+            q[k], ok[k] = sol.q, bool(sol.success)
+        else:
+            q[k], ok[k] = sol[0], bool(sol[1])
     return q, ok
 
 
