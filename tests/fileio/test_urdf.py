@@ -222,3 +222,17 @@ def test_task_file_with_a_urdf_model_plans(tmp_path, task, model):
         np.testing.assert_allclose(ru.X_BT[:, :3, 3], rd.X_BT[:, :3, 3], atol=1e-6)
         if model == "puma560":
             np.testing.assert_allclose(ru.q, rd.q, atol=1e-7)
+
+
+def test_written_urdf_keeps_every_link_radius(tmp_path):
+    """The DH -> URDF writer gives a zero-length link (PUMA: joints 1-2 and 4-6 meet) a
+    sphere of its radius, so the collision radii read back equal the model's."""
+    from coopsim.fileio.urdf import load_urdf as _load
+    from coopsim.fileio.urdf_write import model_urdf as _write
+    from coopsim.robots import load_model as _model
+    for name in ("puma560", "rhino_xr3"):
+        m = _model(name)
+        p = tmp_path / f"{name}.urdf"
+        p.write_text(_write(m))
+        assert "<sphere" in p.read_text() or name == "rhino_xr3"
+        np.testing.assert_allclose(_load(p).link_radius, m.link_radius, atol=1e-12)

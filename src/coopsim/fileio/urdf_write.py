@@ -72,7 +72,14 @@ def model_urdf(model, robot_name: str | None = None, prefix: str = "") -> str:
             seg = nxt[:3, 3]
             L = float(np.linalg.norm(seg))
             r = float(model.link_radius[i])
-            if L > 1e-9 and r > 0:
+            if r > 0 and L <= 1e-9:
+                # a zero-length link (joints meeting in one point): a sphere keeps its
+                # radius for the collision capsules read back from the file
+                geo = f'        <sphere radius="{_f(r)}"/>\n'
+                for kind in ("visual", "collision"):
+                    body += (f"    <{kind}>\n      <geometry>\n{geo}      </geometry>\n"
+                             f"    </{kind}>\n")
+            elif L > 1e-9 and r > 0:
                 z = seg / L
                 ref = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
                 x = np.cross(ref, z)
