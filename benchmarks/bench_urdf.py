@@ -66,7 +66,10 @@ def rtb_ik_lm(ets, X, seeds):
     for k in range(len(seeds)):
         sol = ets.ik_LM(X[k], q0=seeds[k], ilimit=100, slimit=1, tol=TOL ** 2 / 2,
                         joint_limits=False)
-        q[k], ok[k] = sol[0], bool(sol[1])
+        if hasattr(sol, "success"):           # rtb >= 1.1: an IKSolution
+            q[k], ok[k] = sol.q, bool(sol.success)
+        else:
+            q[k], ok[k] = sol[0], bool(sol[1])
     return q, ok
 
 
@@ -107,7 +110,7 @@ def run(n: int = 100_000, n_ik: int = 5_000, n_rtb: int = 1_000, repeats: int = 
         pe, re = pose_errors(forward_kinematics(m, res.q), X)
         rows.append(Row(GROUP, IKC, f"coopsim {name}", n, t / n, None, float(max(pe.max(),
                         re.max())), "(m, rad)", note=f"ok {np.mean(res.ok):.2%}; 8 branches, "
-                        "choice nearest the seed, FK check; numpy"))
+                        f"choice nearest the seed, FK check; {_native.kind()} kernels"))
 
     # numerical IK: the same poses and seeds for coopsim and rtb
     m_ = min(n, n_ik)
