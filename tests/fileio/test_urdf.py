@@ -236,4 +236,16 @@ def test_written_urdf_keeps_every_link_radius(tmp_path):
         p = tmp_path / f"{name}.urdf"
         p.write_text(_write(m))
         assert "<sphere" in p.read_text() or name == "rhino_xr3"
-        np.testing.assert_allclose(_load(p).link_radius, m.link_radius, atol=1e-12)
+        back = _load(p).link_radius
+        # links read back get the least-volume capsule around their written shape: a
+        # sphere or a long cylinder gives the model's radius exactly; a short fat
+        # cylinder (the Rhino's 9.5 mm link 4 of radius 30 mm) is enclosed more tightly
+        # by a ball whose radius is the cylinder's half diagonal (its rim polygons are
+        # circumscribed: 1 / cos(pi / CYLINDER_SIDES) wider)
+        from coopsim.interference.fit import CYLINDER_SIDES
+        L = np.hypot(m.a, m.d)
+        half_diag = np.hypot(m.link_radius, 0.5 * L) / np.cos(np.pi / CYLINDER_SIDES)
+        disc = L < m.link_radius
+        np.testing.assert_allclose(back[~disc], m.link_radius[~disc], atol=1e-12)
+        assert np.all((back[disc] >= m.link_radius[disc] - 1e-12)
+                      & (back[disc] <= half_diag[disc] + 1e-12))

@@ -174,7 +174,9 @@ def collision_capsule(link_el, X_F_L, resolver: MeshResolver):
     the link frame in F); ``None`` when it has none; ``"missing"`` when a mesh could not
     be read (the caller falls back)."""
     from coopsim.interference.fit import fit_capsule, primitive_balls
+    from coopsim.interference.fit import capsule_volume
     P, R, axes = [], [], []
+    P2, R2 = [], []            # cylinders as balls at their ends (exact along their axis)
     shapes = link_el.findall("collision")
     if not shapes:
         return None
@@ -189,6 +191,8 @@ def collision_capsule(link_el, X_F_L, resolver: MeshResolver):
         elif tag == "cylinder":
             b = primitive_balls("cylinder", X, radius=float(shape.get("radius")),
                                 length=float(shape.get("length")))
+            b2 = primitive_balls("cylinder_ends", X, radius=float(shape.get("radius")),
+                                 length=float(shape.get("length")))
         else:
             mesh = resolver.load(shape.get("filename"), _scale(shape), shape.sourceline,
                                  link_el.get("name"),
@@ -199,7 +203,15 @@ def collision_capsule(link_el, X_F_L, resolver: MeshResolver):
         P.append(b[0])
         R.append(b[1])
         axes += b[2]
+        b2 = b if tag != "cylinder" else b2
+        P2.append(b2[0])
+        R2.append(b2[1])
     p, q, r = fit_capsule(np.concatenate(P), np.concatenate(R), axes)
+    if any(g.find("geometry")[0].tag == "cylinder" for g in shapes):
+        # both forms enclose every shape: keep the smaller capsule
+        p2, q2, r2 = fit_capsule(np.concatenate(P2), np.concatenate(R2), axes)
+        if capsule_volume(p2, q2, r2) <= capsule_volume(p, q, r):
+            p, q, r = p2, q2, r2
     return p, q, float(r)
 
 

@@ -17,6 +17,10 @@ Primitive shapes become such sets exactly enclosing them: a box its 8 corners, a
 sphere one ball, a cylinder the vertices of the two rim polygons *circumscribed* about
 its end circles (so the polygons' hull contains the cylinder; 180 sides, 0.015 % wider),
 a mesh its vertices (the capsule, being convex, then encloses the mesh's convex hull).
+A cylinder is also two balls of its radius at its end centres (``"cylinder_ends"``):
+their hull is the capsule along the cylinder's own axis, so that form gives the exact
+radius along that axis, while the rim polygons fit better along other axes; callers
+fit both and keep the smaller capsule.
 """
 
 from __future__ import annotations
@@ -151,7 +155,8 @@ def fit_capsule(points, radii=None, axes=()) -> tuple[np.ndarray, np.ndarray, fl
 def primitive_balls(kind: str, X=None, *, size=None, radius=None, length=None, vertices=None):
     """Balls ``(centres (m, 3), radii (m,), axes)`` exactly enclosing one shape placed by
     ``X`` (4 x 4, default identity): ``"box"`` (full ``size``), ``"sphere"`` (``radius``),
-    ``"cylinder"`` (``radius``, ``length``, axis z), ``"mesh"`` (``vertices``).
+    ``"cylinder"`` (``radius``, ``length``, axis z; its rim polygons), ``"cylinder_ends"``
+    (the same cylinder as two balls at its end centres), ``"mesh"`` (``vertices``).
     ``axes`` are the shape's own axis directions to try (in the frame of ``X``)."""
     X = np.eye(4) if X is None else np.asarray(X, dtype=float)
     axes = []
@@ -170,6 +175,11 @@ def primitive_balls(kind: str, X=None, *, size=None, radius=None, length=None, v
         h = 0.5 * float(length)
         P = np.concatenate([ring + [0, 0, -h], ring + [0, 0, h]])
         R = np.zeros(len(P))
+        axes = [X[:3, 2]]
+    elif kind == "cylinder_ends":
+        h = 0.5 * float(length)
+        P = np.array([[0.0, 0.0, -h], [0.0, 0.0, h]])
+        R = np.full(2, float(radius))
         axes = [X[:3, 2]]
     elif kind == "mesh":
         P = np.asarray(vertices, dtype=float).reshape(-1, 3)
