@@ -4,7 +4,8 @@
 Two solvers produce an :class:`IKResult`:
 
 - :func:`coopsim.robots.ik_rhino.rhino_ik` - closed form for arms with the Rhino XR-3's
-  structure (all four branches at once, exact, no iteration);
+  structure (all four branches at once, exact, no iteration), DH tables and URDF chains
+  whose joint axes give that structure (:func:`~coopsim.robots.ik_rhino.rhino_equivalent`);
 - :func:`coopsim.robots.ik_6r.ik_6r` - closed form for OPW arms (spherical wrist:
   KUKA, ABB, Fanuc, the PUMA) and UR-type arms (three parallel axes), all 8 branches,
   for DH and URDF models alike (the structure is read from the joint axes);

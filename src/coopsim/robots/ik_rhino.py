@@ -32,6 +32,11 @@ Singular waist: when the target point lies on the base axis (``p_x = p_y = 0``),
 position does not fix theta1. It is then taken from the approach vector (the plane
 must contain it) and, when that is vertical too, from the seed's q1 (0 without seed).
 
+General chains (URDF): a chain whose joint axes read as a DH table of this structure
+(:func:`rhino_equivalent`, to :data:`CHAIN_TOL`) is solved on that equivalent DH model,
+built once per model; its joint values are the chain's own, and the errors and ``ok``
+come from the chain's FK. Any other chain is not Rhino-like.
+
 Compiled path: when coopsim's compiled kernels are built (``coopsim._native``),
 :func:`rhino_ik` runs the whole solve per sample in C (``_native/rhino_ik.c``):
 validation, the four branches, the choice, the 2*pi shifts and the FK check, the same
@@ -80,13 +85,96 @@ def _cached(model, key, make):
 def is_rhino_like(model, tol: float = 1e-12) -> bool:
     """True if ``model`` has the Rhino XR-3's kinematic structure (module docstring).
 
+    A general chain (URDF) is Rhino-like when its equivalent DH table is
+    (:func:`rhino_equivalent`, tolerance :data:`CHAIN_TOL`; ``tol`` is not used then).
+
     Parameters
     ----------
     model : RobotModel
     tol : float
         Tolerance on the structural zeros (m) and on the twist angles (rad).
     """
+    if model.is_chain:
+        return rhino_equivalent(model) is not None
     return _cached(model, ("rhino_like", tol), lambda: _is_rhino_like(model, tol))
+
+
+#: Tolerance on a general chain's equivalent DH table (:func:`rhino_equivalent`): on the
+#: twists (rad), on the structural zeros (m, times the arm's size when above 1 m) and on
+#: the check of the table's FK against the chain's own.
+CHAIN_TOL = 1e-10
+
+
+def rhino_equivalent(model):
+    """A standard-DH :class:`RobotModel` with the same kinematics and joint values as
+    the general chain (URDF) ``model``, when that has the Rhino XR-3's structure; else
+    None (also for DH models). Built once per model (cached).
+
+    The chain's joint axes at q = 0 are read as a DH table
+    (:func:`coopsim.robots.ik_6r.dh_from_axes`: z along each joint's own axis, so
+    ``theta_i = q_i + offset_i``); where it picks x_i with the opposite twist of the
+    Rhino's (-90 deg), x_i is turned by pi about z_i (``A_i Rz(pi) = Rz(theta_i + pi)
+    Tz(d_i) Tx(-a_i) Rx(-alpha_i)`` and ``theta_{i+1}`` gains pi), which keeps the joints'
+    senses. Frame 0 in the base frame and the tool in the last DH frame carry the
+    chain's base and tool offsets. The structure is then checked to :data:`CHAIN_TOL`,
+    its zeros and twists are made exact, and the table's FK is compared with the chain's
+    on random configurations; a chain that fails any of it is not Rhino-like (the
+    dispatcher then uses the numerical IK).
+    """
+    if not model.is_chain:
+        return None
+    return _cached(model, "rhino_equivalent", lambda: _make_equivalent(model))
+
+
+def _rot_z(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, -s, 0.0, 0.0], [s, c, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0],
+                     [0.0, 0.0, 0.0, 1.0]])
+
+
+def _make_equivalent(model, tol=CHAIN_TOL):
+    import dataclasses
+
+    from coopsim.robots.ik_6r import axis_lines, dh_from_axes
+    from coopsim.robots.kinematics import forward_kinematics
+    from coopsim.robots.model import STANDARD
+
+    if model.n != 5 or not np.all(model.is_revolute):
+        return None
+    pts, dirs, X_tip = axis_lines(model)
+    dh = dh_from_axes(pts, dirs, X_tip)
+    th, d, a, al = (np.array(dh[k], dtype=float) for k in ("theta", "d", "a", "alpha"))
+    for i in range(4):
+        if _RHINO_ALPHA[i] != 0.0 and abs(al[i] + _RHINO_ALPHA[i]) <= tol:
+            th[i] += np.pi
+            th[i + 1] += np.pi
+            a[i], al[i] = -a[i], -al[i]
+    scale = max(1.0, float(np.abs(np.r_[a, d]).max()))
+    if (np.any(np.abs(np.angle(np.exp(1j * (al[:4] - _RHINO_ALPHA)))) > tol)
+            or abs(a[0]) > tol * scale or np.any(np.abs(d[1:4]) > tol * scale)
+            or abs(a[1]) <= tol * scale or abs(a[2]) <= tol * scale):
+        return None
+    al[:4], a[0], d[1:4] = _RHINO_ALPHA, 0.0, 0.0
+    # Frame 0 turned by theta_1 (so theta_1 = 0: "front" is where q1 = 0 points) and the
+    # tool's offset along axis 5 as d5 (the wrist point of the closed form), as a DH
+    # table written from the arm would have them.
+    X_base = dh["X_base"] @ _rot_z(th[0])
+    th[0] = 0.0
+    X_tool = np.array(dh["X_tool"], dtype=float)
+    d[4], X_tool[2, 3] = X_tool[2, 3], 0.0
+    th = th - 2.0 * np.pi * np.floor((th + np.pi) / (2.0 * np.pi))     # [-pi, pi)
+    th[np.abs(th) < 1e-15] = 0.0
+    eq = dataclasses.replace(model, a=a, alpha=al, d=d, theta=th, X_base=X_base,
+                             X_tool=X_tool, convention=STANDARD, joint_T=None,
+                             X_link=None, extras={})
+    if not _is_rhino_like(eq, 1e-12):
+        return None
+    q = np.random.default_rng(0).uniform(-np.pi, np.pi, (16, 5))
+    X, Xe = forward_kinematics(model, q), forward_kinematics(eq, q)
+    size = max(1.0, float(np.abs(X[:, :3, 3]).max()))
+    if not np.abs(X - Xe).max() <= tol * size:
+        return None
+    return eq
 
 
 def _is_rhino_like(model, tol):
@@ -295,6 +383,9 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
         raise InputError(f"model {model.name!r} does not have the Rhino XR-3 structure "
                          "(5 revolute joints, alpha = [-90, 0, 0, -90, *] deg, a1 = 0, "
                          "d2 = d3 = d4 = 0)", "model")
+    if model.is_chain:
+        return _rhino_ik_chain(model, X_BT, seed, branch, plane_tol, accept_tol, waist_tol,
+                               reach_tol, validate)
     X = check_shape(X_BT, (4, 4), "X_BT")
     if X.ndim == 2:
         X = X[None]
@@ -341,6 +432,25 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
             out[key][sl] = val
     return IKResult(**out, iterations=np.zeros(N, dtype=np.int64), method="closed_form",
                     mask="full")
+
+
+def _rhino_ik_chain(model, X_BT, seed, branch, plane_tol, accept_tol, waist_tol,
+                   reach_tol, validate):
+    """:func:`rhino_ik` of a general chain: solved on its equivalent DH model (same joint
+    values), the errors and ``ok`` then from the chain's own FK."""
+    import dataclasses
+
+    from coopsim.robots.kinematics import forward_kinematics
+
+    res = rhino_ik(rhino_equivalent(model), X_BT, seed=seed, branch=branch,
+                   plane_tol=plane_tol, accept_tol=accept_tol, waist_tol=waist_tol,
+                   reach_tol=reach_tol, validate=validate)
+    X = np.asarray(X_BT, dtype=float)
+    X = X[None] if X.ndim == 2 else X
+    pos_err, rot_err = pose_errors(forward_kinematics(model, res.q), X)
+    ok = (res.converged & res.within_limits & (pos_err <= accept_tol)
+          & (rot_err <= accept_tol))
+    return dataclasses.replace(res, ok=ok, pos_error=pos_err, rot_error=rot_err)
 
 
 #: Samples per block in :func:`rhino_ik`.
