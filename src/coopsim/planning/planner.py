@@ -473,6 +473,17 @@ class _Planner:
         return self.task.error(exc.message, f"phases[{self.k_phase}].{kind}.{key}")
 
     def _sample_times(self, D):
+        """Sample times of a timed motion of ``D`` s, checked against
+        :data:`MAX_SAMPLES` before anything is allocated: the time scaling samples a
+        candidate timing at the plan rate, and limits far too low for the motion (e.g.
+        ``max_accel: 1e-9``) give timings of millions of samples."""
+        steps = D / self.dt if D > 0 else 0.0
+        if not steps <= MAX_SAMPLES - self.n_samples:      # NaN and inf included
+            raise InputError(
+                f"the timing found lasts {D:.6g} s: at {self.task.rate:g} samples/s the "
+                f"plan would have {self.n_samples + steps:.3g} samples, more than the "
+                f"limit of {MAX_SAMPLES}; check the robots' max_speed / max_accel / "
+                "max_torque (too low for this motion?) or lower the rate", "time_scaling")
         return np.arange(_n_steps(D, self.dt) + 1) * self.dt
 
     def _scaled_joint_move(self, i, q0, q1, method, kind):
