@@ -62,3 +62,30 @@ def test_the_same_task_with_sensible_limits_plans(tmp_path):
         "SINGLE", "{approach: 0.08, time_scaling: fit}"))
     plan = plan_task(load_task(p), interference=False, dynamics=False)
     assert plan.n_samples < 1000
+
+
+def test_a_time_optimal_plan_with_high_acceleration_limits_is_not_a_discontinuity(tmp_path):
+    """At 100 samples/s a time-optimal plan switches its accelerations between samples;
+    the step the joint rates do not explain stays within A dt^2 / 4, which is no jump
+    (a tester's max_accel: 5000 deg/s^2 plan was flagged DISCONTINUITY with every
+    sampled speed and acceleration within 99.5 % of its limit)."""
+    import numpy as np
+
+    from coopsim.status import Status
+
+    p = tmp_path / "t.yaml"
+    p.write_text(TASK.replace("ACCEL", "5000").replace("rate: 20", "rate: 100").replace(
+        "SINGLE", "{approach: 0.08, time_scaling: fit, approach_time_scaling: optimal}"))
+    task = load_task(p)
+    plan = plan_task(task, interference=False, dynamics=False)
+    for r, rp in zip(plan.robots, task.workcell.robots):
+        model = rp.model
+        assert not np.any(r.status & int(Status.DISCONTINUITY))
+        # the plan really is within its limits: finite differences of the sampled rates
+        qdd = np.diff(r.qd, axis=0) / np.diff(plan.t)[:, None]
+        assert np.max(np.abs(qdd) / model.qdd_max) < 1.05
+    # and the allowance is what makes the difference: the largest gap exceeds JUMP_TOL
+    from coopsim.planning.planner import JUMP_TOL
+    gaps = [np.max(np.abs(np.diff(r.q, axis=0) - np.diff(plan.t)[:, None]
+                          * (r.qd[1:] + r.qd[:-1]) / 2)) for r in plan.robots]
+    assert max(gaps) > JUMP_TOL

@@ -954,11 +954,22 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     plan.set_status(i, Status.JOINT_ACCEL_LIMIT, acc > 1.0 + ACCEL_TOL, acc)
     plan.set_status(i, Status.NEAR_SINGULAR, rt.manipulability < w_min, rt.manipulability)
     if len(plan.t) > 1:
-        # a step of q that the joint rates do not explain (trapezoidal rule) is a jump
+        # a step of q that the joint rates do not explain (trapezoidal rule) is a jump.
+        # A joint within its limits can still leave a gap: the trapezoidal rule's error
+        # for a rate whose slope is at most A is at most A dt^2 / 4 (and for a rate of at
+        # most V, 2 V dt), e.g. an acceleration that switches sign between two samples
+        # of a time-optimal plan; that much is allowed on top of JUMP_TOL for a joint
+        # with an acceleration limit (none without: a URDF's joints keep JUMP_TOL).
         dt = np.diff(plan.t)[:, None]
-        gap = np.abs(np.diff(rt.q, axis=0) - dt * (rt.qd[1:] + rt.qd[:-1]) / 2).max(axis=1)
-        jump = np.concatenate([[0.0], gap])
-        plan.set_status(i, Status.DISCONTINUITY, jump > JUMP_TOL, jump)
+        gap = np.abs(np.diff(rt.q, axis=0) - dt * (rt.qd[1:] + rt.qd[:-1]) / 2)
+        A = np.asarray(m.qdd_max, float)
+        V = np.asarray(m.qd_max, float)
+        with np.errstate(invalid="ignore"):
+            slack = np.minimum(A * dt ** 2 / 4, 2 * V * dt)
+        tol = JUMP_TOL + np.where(np.isfinite(A) & np.isfinite(slack), 1.02 * slack, 0.0)
+        jump = np.concatenate([[0.0], gap.max(axis=1)])
+        bad = np.concatenate([[False], (gap > tol).any(axis=1)])
+        plan.set_status(i, Status.DISCONTINUITY, bad, jump)
 
 
 def joint_rates(J, V, damping=0.0) -> np.ndarray:
