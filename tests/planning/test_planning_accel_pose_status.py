@@ -122,7 +122,9 @@ def test_urdf_rhino_with_an_unreachable_roll_is_flagged(tmp_path):
     text = text[:j] + '<limit lower="-0.3" upper="0.3" velocity="1.5707963267948966" ' \
         'effort="9.6"' + text[k:]
     (tmp_path / "rhino.urdf").write_text(text)
-    src = _example().replace("model: rhino_xr3", "model: rhino.urdf")
+    # the numerical solve (a URDF of the Rhino's structure gets the closed form by default,
+    # which meets the pose on another branch and flags JOINT_LIMIT instead)
+    src = _example().replace("model: rhino_xr3", "model: rhino.urdf\n      ik: numeric")
     p = tmp_path / "ex1.yaml"
     p.write_text(src)
     plan = plan_task(load_task_text(src, str(p), base_dir=tmp_path),
