@@ -160,7 +160,7 @@ def _call(progress, stage, done, total):
 def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
                   drives: bool = True, gif: bool = False, mp4: bool = False,
                   progress=False, outputs=None, on_file=None,
-                  rate_out: float | None = None) -> list[Path]:
+                  rate_out: float | None = None, notes: list | None = None) -> list[Path]:
     """Write all outputs of ``plan`` into ``out_dir``, every file whole or none at all.
 
     Parameters
@@ -194,6 +194,9 @@ def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
         :func:`coopsim.planning.resample.resample_plan` (quintic Hermite from ``q``,
         ``qd``, ``qdd``; the plan's values at every shared time). ``None``: the plan's
         own samples.
+    notes : list, optional
+        Lines worth telling the user are appended to it: a resampled joint beyond its
+        speed or acceleration limit (:func:`coopsim.planning.resample.limit_excess`).
 
     Returns
     -------
@@ -229,6 +232,9 @@ def write_outputs(plan, out_dir, view: bool = True, plots: bool = True,
         from coopsim.planning.resample import resample_plan
         _call(progress, "resampling", 0, 1)
         ctl = resample_plan(plan, rate_out)
+        if notes is not None and ctl is not plan:
+            from coopsim.planning.resample import limit_excess
+            notes.extend(limit_excess(ctl))
     files = {}       # name in out_dir -> writer(temporary path), in writing order
     for key in ("csv", "json", "npz"):
         if key in outputs:

@@ -124,3 +124,20 @@ def test_a_yaml_too_long_for_one_argument_is_noted(tmp_path):
                           "ros", "--rate-out", "2", "--no-interference", "--no-dynamics"])
     assert rc == EXIT_OK and "command-line argument" not in err
     assert (tmp_path / "b" / "ros" / "robot1_joint_trajectory.yaml").stat().st_size < 131072
+
+
+def test_run_warns_once_and_flags_the_status_when_resampling_overshoots(tmp_path):
+    from pathlib import Path
+    task = Path(__file__).resolve().parents[1] / "data" / "two_ur5e_bang_bang.yaml"
+    out = tmp_path / "out"
+    rc, _, err = run_cli(["run", str(task), "-o", str(out), "--outputs", "csv",
+                          "--rate-out", "1000", "--no-interference", "--no-dynamics"])
+    assert rc == EXIT_OK, err
+    warn = [line for line in err.splitlines() if "warning: resampled" in line]
+    assert len(warn) == 1, err
+    assert "acceleration" in warn[0] and "% of its limit at t =" in warn[0]
+    with open(out / "trajectory.csv", newline="") as fh:
+        rows = list(csv.reader(fh))
+    col = rows[0].index("left.status")
+    status = np.array([int(float(r[col])) for r in rows[1:]])
+    assert np.any(status & 256)             # JOINT_ACCEL_LIMIT in the resampled status

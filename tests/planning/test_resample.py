@@ -177,3 +177,56 @@ def test_object_orientation_is_slerp_between_samples(plan):
     assert np.allclose((R0.inv() * Rm).magnitude(), step / 2, atol=1e-9)
     assert np.allclose((Rm.inv() * R1).magnitude(), step / 2, atol=1e-9)
     assert np.allclose(np.linalg.det(up.X_RP[:, :3, :3]), 1.0)
+
+
+#: Two UR5e with every motion time-scaled at 20 samples/s: the optimal scalings switch
+#: their acceleration between samples, where the quintic between the samples overshoots.
+BANG_BANG = Path(__file__).resolve().parents[1] / "data" / "two_ur5e_bang_bang.yaml"
+
+
+def test_an_acceleration_beyond_the_limit_between_samples_is_flagged(tmp_path):
+    from coopsim.planning.resample import LIMIT_TOL, limit_excess
+    from coopsim.status import Status
+
+    task = load_task_text(BANG_BANG.read_text(), str(BANG_BANG), tmp_path)
+    plan = plan_task(task, interference=False)
+    for r in plan.robots:      # the plan itself is within its acceleration limits
+        assert not np.any(r.status & int(Status.JOINT_ACCEL_LIMIT))
+    up = resample_plan(plan, 1000.0)
+    worst = 0.0
+    for r, rp in zip(up.robots, up.workcell.robots):
+        qdd_max = rp.model.qdd_max
+        # independent evidence: second differences of the written positions
+        dt = np.diff(up.t)
+        fd = 2 * (np.diff(r.q, axis=0)[1:] / dt[1:, None] - np.diff(r.q, axis=0)[:-1]
+                  / dt[:-1, None]) / (dt[1:, None] + dt[:-1, None])
+        ratio = (np.abs(fd) / qdd_max).max(axis=1)
+        worst = max(worst, ratio.max())
+        over = np.flatnonzero(ratio > 1.0 + LIMIT_TOL + 1e-3) + 1    # sample index
+        flagged = (r.status & int(Status.JOINT_ACCEL_LIMIT)) != 0
+        # every sample whose finite-difference acceleration is beyond the limit is
+        # flagged, or one of its neighbours is
+        near = flagged[over] | flagged[over - 1] | flagged[np.minimum(over + 1, len(up.t) - 1)]
+        assert near.all(), up.t[over[~near]]
+        # and no sample is flagged whose neighbourhood stays within the limit
+        fl = np.flatnonzero(flagged)
+        fl = fl[(fl > 1) & (fl < len(up.t) - 2)]
+        around = np.maximum.reduce([ratio[np.clip(fl - 1 + d, 0, len(ratio) - 1)]
+                                    for d in (-2, -1, 0, 1)])
+        assert np.all(around > 1.0 + LIMIT_TOL - 1e-3)
+    assert worst > 1.2          # the case this guards: an overshoot of a fifth or more
+    lines = limit_excess(up)
+    assert lines and "acceleration" in lines[0] and "%" in lines[0]
+    assert lines[0].startswith("resampled left joint") or lines[0].startswith(
+        "resampled right joint")
+    import re
+    shown = max(float(x) for x in re.findall(r"(\d+)% of its limit", " ".join(lines)))
+    assert shown == pytest.approx(100 * worst, abs=1.0)
+
+
+def test_a_plan_within_its_limits_resampled_within_them_is_not_flagged(plan):
+    from coopsim.planning.resample import limit_excess
+    up = resample_plan(plan, 1000.0)
+    assert limit_excess(up) == []
+    for r, ro in zip(up.robots, plan.robots):
+        assert not np.any(r.status & ~np.bitwise_or.reduce(ro.status))

@@ -254,10 +254,14 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
             from coopsim.outputs import check_disk_space, write_outputs
             check_disk_space(out, plan=plan, outputs=outputs,
                              rate_out=getattr(args, "rate_out", None))
+            notes = []
             files = write_outputs(plan, out, outputs=outputs, progress=stages.files,
-                                  rate_out=getattr(args, "rate_out", None))
+                                  rate_out=getattr(args, "rate_out", None), notes=notes)
             stages.pause()
             stages.written(files)
+            if notes:   # one line, the worst; the others are in the status bits
+                stages.note("warning: " + notes[0] + (
+                    f" (and {len(notes) - 1} more)" if len(notes) > 1 else ""))
             _note_long_yaml(files, stages)
     finally:
         stages.close()

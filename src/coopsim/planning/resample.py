@@ -12,6 +12,12 @@ consistent with each other and equal the plan's values at every shared time.
 - Joint torques: linear between the two samples.
 - Status bits: the OR of both neighbouring samples (a violation is never lost); the
   phase and the grasp flag: those of the sample at or before the time.
+- Limits: the quintic can overshoot the plan's accelerations between samples (by half
+  again or more where the plan's acceleration switches between two samples, as
+  time-optimal scalings do). Every resampled joint's ``qd`` and ``qdd`` (and the mean
+  acceleration over each new step) is checked against ``qd_max`` / ``qdd_max``; beyond
+  them by more than :data:`LIMIT_TOL`, JOINT_SPEED_LIMIT / JOINT_ACCEL_LIMIT is set in the
+  resampled status and :func:`limit_excess` names the worst joint.
 
 The new time grid is ``t[0] + k / rate`` up to ``t[-1]``, and ends with ``t[-1]`` itself
 when that is not on the grid.
@@ -22,15 +28,18 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.errors import InputError
-from coopsim.planning.plan import Plan, RobotTrajectory
+from coopsim.planning.plan import Plan, RobotTrajectory, joint_accel_ratio
 from coopsim.planning.task import MAX_SAMPLES
 from coopsim.robots.kinematics import forward_kinematics
 from coopsim.spatial import SAMPLE_BLOCK
+from coopsim.status import Status
 
 #: Highest ``--rate-out`` accepted (samples per second), as for a task's ``rate``.
 MAX_RATE_OUT = 100_000.0
 #: Most samples a resampled plan may have (as many as a plan may have).
 MAX_RESAMPLED = MAX_SAMPLES
+#: Relative margin above ``qd_max`` / ``qdd_max`` before a resampled joint is flagged.
+LIMIT_TOL = 0.01
 
 
 def resample_times(t, rate: float) -> np.ndarray:
@@ -190,10 +199,14 @@ def resample_plan(plan: Plan, rate: float) -> Plan:
         for k0 in range(0, M, SAMPLE_BLOCK):
             sl = slice(k0, min(M, k0 + SAMPLE_BLOCK))
             X_BT[sl] = forward_kinematics(rp.model, q[sl])
+        status = _status_or(iv, r.status).astype(r.status.dtype)
+        speed, accel = _limit_ratios(tn, qd, qdd, rp.model)
+        status[speed.max(axis=1) > 1.0 + LIMIT_TOL] |= int(Status.JOINT_SPEED_LIMIT)
+        status[accel.max(axis=1) > 1.0 + LIMIT_TOL] |= int(Status.JOINT_ACCEL_LIMIT)
         robots.append(RobotTrajectory(
             name=r.name, q=q, qd=qd, qdd=qdd, X_BT=X_BT, X_BT_target=X_BT,
             V_BT_target=np.zeros((M, 6)), frames=np.zeros((M, 0, 4, 4)),
-            status=_status_or(iv, r.status).astype(r.status.dtype),
+            status=status,
             manipulability=np.full(M, np.nan), grasped=np.asarray(r.grasped)[idx],
             pos_error=np.zeros(M), rot_error=np.zeros(M),
             orientation_off=np.zeros(M), twist_residual=np.zeros(M),
@@ -203,3 +216,35 @@ def resample_plan(plan: Plan, rate: float) -> Plan:
                report=plan.report, interference=None, dynamics=plan.dynamics,
                phase_spans=plan.phase_spans, time_scaling=plan.time_scaling)
 
+
+
+def _limit_ratios(t, qd, qdd, model):
+    """``(M, n)`` speed and acceleration ratios to ``model``'s limits (0 where none); the
+    acceleration is the larger of ``|qdd|`` and the mean over the step before the sample
+    (:func:`coopsim.planning.plan.joint_accel_ratio`), so finite differences of the
+    written ``qd`` are covered too."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        speed = np.nan_to_num(np.abs(qd) / np.asarray(model.qd_max, dtype=float))
+        accel = np.nan_to_num(joint_accel_ratio(t, qd, qdd, model.qdd_max))
+    return speed, accel
+
+
+def limit_excess(plan: Plan, tol: float = LIMIT_TOL) -> list[str]:
+    """One line per robot whose joints in ``plan`` (a resampled plan) exceed their speed
+    or acceleration limits by more than ``tol``: the robot, the quantity, the worst joint,
+    its ratio to the limit and the time; the worst first. Empty when all stay within."""
+    lines = []
+    for r, rp in zip(plan.robots, plan.workcell.robots):
+        if r.qd.size == 0:
+            continue
+        speed, accel = _limit_ratios(plan.t, r.qd, r.qdd, rp.model)
+        for what, ratio in (("speed", speed), ("acceleration", accel)):
+            k, j = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
+            if ratio[k, j] > 1.0 + tol:
+                lines.append((-ratio[k, j], f"resampled {r.name} joint "
+                             f"{rp.model.joint_names[j]}: {what} "
+                             f"{100 * ratio[k, j]:.0f}% of its limit at t = "
+                             f"{plan.t[k]:.3f} s, interpolated between the plan's samples "
+                             f"(JOINT_{'SPEED' if what == 'speed' else 'ACCEL'}_LIMIT set "
+                             "in the resampled status)"))
+    return [line for _, line in sorted(lines, key=lambda x: x[0])]
