@@ -65,6 +65,24 @@ def check_outputs_possible(gif: bool = False, mp4: bool = False, ros: bool = Fal
         check_ros_possible()
 
 
+def output_folders(out_dir, outputs) -> list:
+    """The folders inside ``out_dir`` that the writers of ``outputs`` create."""
+    if "ros" not in (outputs or ()):
+        return []
+    from coopsim.fileio.ros import ROS_DIR
+    ros = Path(out_dir) / ROS_DIR
+    return [ros, ros / "bag"]
+
+
+def check_output_folders(out_dir, outputs) -> None:
+    """Refuse (:class:`NotADirectoryError` naming it) before planning when a file stands
+    where a writer of ``outputs`` makes a folder (``ros/``, ``ros/bag/``)."""
+    for folder in output_folders(out_dir, outputs):
+        if folder.exists() and not folder.is_dir():
+            raise NotADirectoryError(20, "a file is in the way of a folder the outputs are "
+                                     "written into", str(folder))
+
+
 def check_rate_out(task, rate_out) -> None:
     """Raise :class:`InputError` before planning when ``--rate-out`` over the durations
     the task file gives already makes more samples than a resampled plan may have."""

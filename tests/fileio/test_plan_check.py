@@ -78,6 +78,9 @@ CASES = {
     "version": (["version"], 99, "unsupported version 99"),
     "units-list": (["units", "declared"], ["cm"], "units.declared: expected a mapping"),
     "tau-shape": (["robots", 0, "tau"], [[1.0]], "robots[0].tau"),
+    "color-not-a-colour": (["workcell", "robots", 0, "color"], "blue",
+                           "workcell.robots[0].color: expected a colour like '#1f77b4'"),
+    "color-short": (["workcell", "robots", 1, "color"], "#fff", "workcell.robots[1].color"),
 }
 
 

@@ -20,6 +20,15 @@ def ensure_writable_dir(out: Path) -> None:
     OSError
         Naming ``out``: it cannot be created, is not a folder, or is not writable.
     """
+    from pathlib import Path
+
+    for folder in (Path(out), *Path(out).parents):   # the first that exists
+        if folder.exists() or folder.is_symlink():
+            break
+    if folder.exists() and not folder.is_dir():
+        raise NotADirectoryError(20, "the output folder is a file" if folder == Path(out)
+                                 else f"a file is in the way of the output folder {out}",
+                                 str(folder))
     try:
         out.mkdir(parents=True, exist_ok=True)
         if not out.is_dir():

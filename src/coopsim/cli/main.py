@@ -19,6 +19,8 @@ Exit status: 0 feasible (search: a feasible candidate found), 1 planned but infe
 (or, with time_scaling, a motion no timing can make feasible: the reason, no plan), 2 bad
 input (or an output that
 cannot be written), 3 an internal error (a bug; COOPSIM_DEBUG=1 shows the traceback).
+A closed standard output (``| head -1``) drops the rest of the report only: the files
+are written and the status stays the plan's.
 """
 
 from __future__ import annotations
@@ -245,6 +247,8 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
         check_disk_space(out, task=task, outputs=outputs,   # before creating `out`
                          rate_out=getattr(args, "rate_out", None))
         ensure_writable_dir(out)
+        from coopsim.outputs import check_output_folders
+        check_output_folders(out, outputs)
     from coopsim.cli.progress import StageProgress
     stages = StageProgress.for_args(args, Console(stderr=True))
     try:
@@ -380,7 +384,7 @@ def main(argv=None) -> int:
 
     # the terminal's width (or COLUMNS); piped or redirected, rich's 80 columns, which
     # the report fits (tables fold their cells, long lines wrap between words)
-    console = Console()
+    console = _report_console(Console)
     err = Console(stderr=True)
     # a library's warning (a dask port notice, a numpy edge case) is one line on stderr,
     # not the file:line, source line and multi-line text Python prints by default
@@ -389,6 +393,69 @@ def main(argv=None) -> int:
             f"coopsim: warning: {_first_line(message)}", markup=False, highlight=False,
             soft_wrap=True)
         return _dispatch(args, console, err)
+
+
+#: What a failed write to the standard output is called in an error message.
+STDOUT_NAME = "the standard output (the report)"
+
+
+class _ReportStream:
+    """The standard output (looked up at each write, as rich does), with an error that
+    is not a broken pipe (a full disk: ``> /dev/full``) naming it."""
+
+    def _stream(self):
+        return sys.stdout
+
+    def write(self, text):
+        try:
+            return self._stream().write(text)
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            raise _stdout_error(exc) from None
+
+    def flush(self):
+        try:
+            self._stream().flush()
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            raise _stdout_error(exc) from None
+
+    def __getattr__(self, name):     # isatty, fileno, encoding, ... of the real stream
+        return getattr(self._stream(), name)
+
+
+def _stdout_error(exc: OSError) -> OSError:
+    _silence_stdout()    # what is still buffered must not fail again at exit
+    return OSError(exc.errno, exc.strerror or str(exc), STDOUT_NAME)
+
+
+def _silence_stdout() -> None:
+    """Point the standard output's descriptor at /dev/null (the Python documentation's
+    pattern for a closed pipe, see the note on SIGPIPE in the signal module's page)."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):   # no descriptor (a StringIO): no-op
+        pass
+
+
+def _report_console(Console):
+    """The console of the report on the standard output.
+
+    A reader that stops early (``coopsim run ... | head -1``, quitting ``less``) closes
+    the pipe: the rest of the report is dropped, but the command goes on (the output
+    files are still written) and exits with the plan's own status. rich's default would
+    exit with status 1, which means "infeasible" here."""
+
+    class ReportConsole(Console):
+        def on_broken_pipe(self) -> None:
+            self.quiet = True      # nothing more is printed
+            _silence_stdout()
+
+    return ReportConsole(file=_ReportStream())
 
 
 def _first_line(message) -> str:

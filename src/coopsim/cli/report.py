@@ -131,7 +131,7 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
     console.print(f"[bold]{escape(rep.get('task') or plan.task_name)}[/bold]: "
                   f"{rep['n_samples']} samples"
                   f" over {rep['duration']:.3f} s"
-                  + (f" at {rep['rate']:.0f} Hz" if rep.get("rate") else ""),
+                  + (f" at {rep['rate']:g} Hz" if rep.get("rate") else ""),
                   markup=True, highlight=False)
     if rep.get("leader"):
         console.print(f"leader-follower: the cooperation path is {rep['leader']}'s tool frame; "

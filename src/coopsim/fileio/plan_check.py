@@ -33,6 +33,10 @@ SHAPES = ("box", "plate", "cylinder", "mesh")
 MAX_MESH_FACES = 200_000
 
 
+#: A robot's colour: ``#rrggbb`` (the same rule as task files and the viewer's data).
+_COLOR_RE = re.compile(r"#[0-9a-fA-F]{6}")
+
+
 class _Bad(Exception):
     """A problem at a field path (turned into an InputError with the file name)."""
 
@@ -248,7 +252,10 @@ def check_plan_data(d) -> None:
         _dict(r, p)
         _name(r, "name", p, column=True)
         _str(r, "model", p)
-        _str(r, "color", p, optional=True)
+        color = _str(r, "color", p, optional=True)
+        if color is not None and not _COLOR_RE.fullmatch(color):
+            raise _Bad(f"expected a colour like '#1f77b4' (# and 6 hex digits), got "
+                       f"{printable(repr(color), 40)}", _j(p, "color"))
         _str(r, "convention", p, CONVENTIONS)
         js = _list(_key(r, "joints", p), _j(p, "joints"), 1)
         for k, jt in enumerate(js):
