@@ -12,9 +12,9 @@ import pytest
 
 from coopsim.cli.main import EXIT_BAD_INPUT, EXIT_INFEASIBLE, EXIT_OK, main
 
-#: paper_example1 at 10 samples/s plans feasible in about a second; at 5 samples/s a
-#: joint jumps between samples, so the plan is infeasible.
-FEASIBLE, INFEASIBLE = ["--rate", "10"], ["--rate", "5"]
+#: paper_example1 at 10 samples/s plans feasible in about a second; with a required
+#: clearance of 50 cm between every pair of bodies it is infeasible.
+FEASIBLE, INFEASIBLE = ["--rate", "10"], ["--rate", "10", "--clearance", "50"]
 
 
 def run_closed_pipe(args, read_first_line=False):
@@ -64,8 +64,7 @@ def test_run_piped_into_head_keeps_the_files(tmp_path):
 @pytest.mark.parametrize("rate, status", [(FEASIBLE, EXIT_OK),
                                           (INFEASIBLE, EXIT_INFEASIBLE)])
 def test_check_into_a_closed_pipe_exits_with_the_plans_status(rate, status):
-    rc, _, err = run_closed_pipe(["check", "-q", "paper_example1", *rate,
-                                  "--no-interference", "--no-dynamics"])
+    rc, _, err = run_closed_pipe(["check", "-q", "paper_example1", *rate, "--no-dynamics"])
     assert (rc, err) == (status, "")
 
 
