@@ -279,7 +279,28 @@ def signed_distance_coal(shape_a, X_a, shape_b, X_b):
         res.clear()
         out[e] = coal.distance(shape_a, _transform(coal, X_a[e]), shape_b,
                                _transform(coal, X_b[e]), req, res)
+    # EPA can fail on degenerate contacts and return a non-physical depth (once seen:
+    # -1.8e308): no two shapes overlap deeper than the smaller one's bounding diameter.
+    # Such entries are solved again with the second shape moved by 1 nm (what a
+    # degenerate contact needs), and if that fails too, given that bound (a collision,
+    # reported no shallower than it can be).
+    bad = ~np.isfinite(out)
+    if np.any(out < -1.0) or np.any(bad):
+        deepest = 2.0 * min(_bounding_radius(shape_a), _bounding_radius(shape_b))
+        for e in np.flatnonzero(bad | (out < -deepest)):
+            X = np.array(X_b[e])
+            X[:3, 3] += 1e-9
+            res.clear()
+            d = coal.distance(shape_a, _transform(coal, X_a[e]), shape_b,
+                              _transform(coal, X), req, res)
+            out[e] = d if np.isfinite(d) and d >= -deepest else -deepest
     return out
+
+
+def _bounding_radius(shape) -> float:
+    """Radius of a coal shape's bounding sphere about its frame's origin (m)."""
+    shape.computeLocalAABB()
+    return float(shape.aabb_radius)
 
 
 def segment_pose(p, q):
