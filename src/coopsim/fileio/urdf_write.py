@@ -42,6 +42,24 @@ def inertial_xml(mass, X_LC, inertia, indent="    ") -> str:
             + f"{indent}</inertial>\n")
 
 
+def _cylinder_xml(seg, r) -> str:
+    """``<visual>`` and ``<collision>`` of a cylinder of radius ``r`` from the link frame's
+    origin to the point ``seg`` (3,), its z axis along the segment."""
+    seg = np.asarray(seg, dtype=float)
+    L = float(np.linalg.norm(seg))
+    z = seg / L
+    ref = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = np.cross(ref, z)
+    x /= np.linalg.norm(x)
+    X = np.eye(4)
+    X[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+    X[:3, 3] = seg / 2
+    geo = f'        <cylinder radius="{_f(r)}" length="{_f(L)}"/>\n'
+    return "".join(f"    <{kind}>\n" + origin_xml(X, "      ")
+                   + f"      <geometry>\n{geo}      </geometry>\n    </{kind}>\n"
+                   for kind in ("visual", "collision"))
+
+
 def _safe(name: str) -> str:
     return "".join(c if c.isalnum() or c in "_-" else "_" for c in name)
 
@@ -80,17 +98,7 @@ def model_urdf(model, robot_name: str | None = None, prefix: str = "") -> str:
                     body += (f"    <{kind}>\n      <geometry>\n{geo}      </geometry>\n"
                              f"    </{kind}>\n")
             elif L > 1e-9 and r > 0:
-                z = seg / L
-                ref = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-                x = np.cross(ref, z)
-                x /= np.linalg.norm(x)
-                X = np.eye(4)
-                X[:3, :3] = np.column_stack([x, np.cross(z, x), z])
-                X[:3, 3] = seg / 2
-                geo = f'        <cylinder radius="{_f(r)}" length="{_f(L)}"/>\n'
-                for kind in ("visual", "collision"):
-                    body += (f"    <{kind}>\n" + origin_xml(X, "      ")
-                             + f"      <geometry>\n{geo}      </geometry>\n    </{kind}>\n")
+                body += _cylinder_xml(seg, r)
         out.append(f"  <link name={quoteattr(ln)}>\n{body}  </link>\n" if body
                    else f"  <link name={quoteattr(ln)}/>\n")
     rev = model.is_revolute
@@ -163,17 +171,7 @@ def opw_urdf(name: str, a1, a2, b, c1, c2, c3, c4, offsets=(0.0,) * 6, signs=(1,
             X[:3, 3] = s / 2
             body += inertial_xml(m, X, np.diag([I, I, max(m * r * r / 2, 1e-6)]))
         if L > 1e-9:
-            z = s / L
-            ref = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-            x = np.cross(ref, z)
-            x /= np.linalg.norm(x)
-            X = np.eye(4)
-            X[:3, :3] = np.column_stack([x, np.cross(z, x), z])
-            X[:3, 3] = s / 2
-            geo = f'        <cylinder radius="{_f(radii[k])}" length="{_f(L)}"/>\n'
-            for kind in ("visual", "collision"):
-                body += (f"    <{kind}>\n" + origin_xml(X, "      ")
-                         + f"      <geometry>\n{geo}      </geometry>\n    </{kind}>\n")
+            body += _cylinder_xml(s, radii[k])
         out.append(f"  <link name=\"link_{k + 1}\">\n{body}  </link>\n")
     for k in range(6):
         parent = "base_link" if k == 0 else f"link_{k}"

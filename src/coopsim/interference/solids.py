@@ -259,20 +259,33 @@ def coal_shape(kind, **size):
     raise ValueError(f"unknown shape kind {kind!r}")
 
 
-def signed_distance_coal(shape_a, X_a, shape_b, X_b):
-    """Signed distances (m) of coal shapes at poses ``X_a``, ``X_b`` ``(E, 4, 4)`` (or one
-    ``(4, 4)`` pose broadcast): one GJK / EPA call per entry."""
-    coal = _coal()
+def broadcast_poses(X_a, X_b):
+    """Poses ``(E, 4, 4)`` of two shapes, one ``(4, 4)`` pose broadcast to the other's
+    count."""
     X_a, X_b = np.asarray(X_a, dtype=float), np.asarray(X_b, dtype=float)
     E = max(X_a.shape[0] if X_a.ndim == 3 else 1, X_b.shape[0] if X_b.ndim == 3 else 1)
-    X_a = np.broadcast_to(X_a, (E, 4, 4))
-    X_b = np.broadcast_to(X_b, (E, 4, 4))
+    return np.broadcast_to(X_a, (E, 4, 4)), np.broadcast_to(X_b, (E, 4, 4))
+
+
+def distance_request(coal):
+    """coal's request for signed distances at :data:`COAL_TOLERANCE` (GJK, then EPA for
+    penetrations), as every coal call of the interference check makes it."""
     req = coal.DistanceRequest()
     req.enable_signed_distance = True
     req.gjk_tolerance = COAL_TOLERANCE
     req.epa_tolerance = COAL_TOLERANCE
     req.gjk_max_iterations = 256
     req.epa_max_iterations = 256
+    return req
+
+
+def signed_distance_coal(shape_a, X_a, shape_b, X_b):
+    """Signed distances (m) of coal shapes at poses ``X_a``, ``X_b`` ``(E, 4, 4)`` (or one
+    ``(4, 4)`` pose broadcast): one GJK / EPA call per entry."""
+    coal = _coal()
+    X_a, X_b = broadcast_poses(X_a, X_b)
+    E = len(X_a)
+    req = distance_request(coal)
     res = coal.DistanceResult()
     out = np.empty(E)
     for e in range(E):

@@ -25,22 +25,16 @@ import numpy as np
 
 from coopsim.interference.distance import closest_points_segment_segment
 from coopsim.interference.geometry import robot_capsules
-from coopsim.interference.solids import COAL_TOLERANCE, _coal, _transform, coal_shape, segment_pose
+from coopsim.interference.solids import (_coal, _transform, broadcast_poses, coal_shape,
+                                         distance_request, segment_pose)
 
 def nearest_points_coal(shape_a, X_a, shape_b, X_b):
     """Signed distance and nearest points of coal shapes at poses ``(E, 4, 4)`` (or one
     ``(4, 4)`` broadcast): ``(d (E,), a (E, 3), b (E, 3))`` in the poses' frame (m)."""
     coal = _coal()
-    X_a, X_b = np.asarray(X_a, dtype=float), np.asarray(X_b, dtype=float)
-    E = max(X_a.shape[0] if X_a.ndim == 3 else 1, X_b.shape[0] if X_b.ndim == 3 else 1)
-    X_a = np.broadcast_to(X_a, (E, 4, 4))
-    X_b = np.broadcast_to(X_b, (E, 4, 4))
-    req = coal.DistanceRequest()
-    req.enable_signed_distance = True
-    req.gjk_tolerance = COAL_TOLERANCE
-    req.epa_tolerance = COAL_TOLERANCE
-    req.gjk_max_iterations = 256
-    req.epa_max_iterations = 256
+    X_a, X_b = broadcast_poses(X_a, X_b)
+    E = len(X_a)
+    req = distance_request(coal)
     res = coal.DistanceResult()
     d = np.empty(E)
     a = np.empty((E, 3))
