@@ -92,6 +92,16 @@ class Plan:
     def phase_names(self) -> list[str]:
         return [PHASES[i] for i in self.phase]
 
+    def joint_frames(self, robot_index: int, lo: int = 0, hi: int | None = None) -> np.ndarray:
+        """Joint frames 0..n of robot ``robot_index`` at samples ``lo:hi``, in the
+        reference frame: ``(hi - lo, n+1, 4, 4)``.
+
+        The one way the later stages (interference, dynamics, the writers) read joint
+        frames, block by block, so that how a plan keeps them (stored, or computed from
+        ``q`` on demand) stays a matter of this class.
+        """
+        return self.robots[robot_index].frames[lo:hi]
+
     def robot(self, name: str) -> RobotTrajectory:
         for r in self.robots:
             if r.name == name:
