@@ -27,9 +27,17 @@ from coopsim.planning.task import Task
 __all__ = ["plan_task"]
 
 
+def within(stage_progress, stage: str):
+    """``progress(done, total)`` for one stage, forwarded to ``stage_progress`` (or None)."""
+    if stage_progress is None:
+        return None
+    return lambda done, total: stage_progress(stage, done, total)
+
+
 def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
               progress=None, clearance: float = 0.0, margin: float = 0.0,
-              continuous: bool = True, report: bool = True) -> Plan:
+              continuous: bool = True, report: bool = True,
+              stage_progress=None) -> Plan:
     """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
 
     ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
@@ -40,6 +48,9 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     ``plan.report["timings"]`` holds each stage's wall time (s). ``report=False`` leaves
     ``plan.report`` empty (a caller that needs only the violations,
     :func:`coopsim.planning.report.violations`, skips the summaries).
+    ``stage_progress(stage, done, total)``, if given, is called by the interference and
+    dynamics stages as their blocks of samples are done (``stage`` as above), so that a
+    display can show the time left within a stage.
     """
     t0 = time.perf_counter()
     scaling: dict = {}
