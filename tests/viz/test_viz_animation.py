@@ -106,7 +106,7 @@ def test_a_symmetric_discs_turn_shows(rhino):
     marks (stripe, top tick) change the picture, so the turn is visible."""
     plan = make_plan(rhino, 2, duration=1.0, rate=10.0, shape="cylinder")
     for r in plan.robots:                                # the arms stand still
-        r.frames[:] = r.frames[0]
+        r.q[:] = r.q[0]
     a = np.linspace(0, np.pi / 2, len(plan.t))
     c, s = np.cos(a), np.sin(a)
     X = plan.X_RP

@@ -164,10 +164,10 @@ def test_bad_colour_names_the_field(rhino):
         viewer_data(plan)
 
 
-def test_wrong_frames_shape_is_input_error(rhino):
+def test_wrong_joint_count_is_input_error(rhino):
     plan = make_plan(rhino, 2, duration=1.0, rate=20.0)
-    plan.robots[1].frames = plan.robots[1].frames[:, :-1]
-    with pytest.raises(InputError, match=r"robots\[1\]\.frames: expected shape \(\.\.\., 6, 4, 4\)"):
+    plan.robots[1].q = plan.robots[1].q[:, :-1]
+    with pytest.raises(InputError, match=r"robots\[1\]\.q: expected shape \(\.\.\., 5\)"):
         viewer_data(plan)
 
 

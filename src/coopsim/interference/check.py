@@ -122,7 +122,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     Parameters
     ----------
     plan : Plan
-        Uses ``plan.robots[i].frames`` ``(N, n+1, 4, 4)`` (reference frame),
+        Uses the joint frames (``plan.joint_frames``, reference frame, per block),
         ``plan.robots[i].grasped`` ``(N,)``, ``plan.X_RP`` ``(N, 4, 4)`` and the
         workcell's models, object, floor and obstacles.
     clearance : float
@@ -160,7 +160,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     layouts, frames = [], []
     for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
         model = rp.model
-        fr = np.asarray(tr.frames, dtype=float)
+        fr = plan.joint_frames_view(i)      # computed from q block by block, not stored
         if fr.shape != (N, model.n + 1, 4, 4):
             raise InputError(f"expected joint frames of shape ({N}, {model.n + 1}, 4, 4), got "
                              f"shape {fr.shape}", f"plan.robots[{i}].frames")

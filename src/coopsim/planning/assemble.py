@@ -12,7 +12,7 @@ import numpy as np
 from coopsim.planning.cooperative import twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
 from coopsim.planning.workcell import Workcell
-from coopsim.robots.kinematics import fk_jacobian, manipulability
+from coopsim.robots.kinematics import fk, fk_jacobian, manipulability
 from coopsim.spatial import SAMPLE_BLOCK, invert_transforms, pose_errors
 
 
@@ -28,12 +28,16 @@ def finite_difference(y, t) -> np.ndarray:
 def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
                      X_BT_target=None, V_BT_target=None, grasped=None,
                      orientation_off=None, twist_residual=None, frames_B=None,
-                     J=None) -> RobotTrajectory:
+                     J=None, manipulability_=None) -> RobotTrajectory:
     """A :class:`RobotTrajectory` from joint positions ``q`` ``(N, n)``.
 
     Missing velocities/accelerations are finite differences of ``q``; a missing
-    target is the achieved pose (no error). ``frames_B`` (joint frames in the base
-    frame) and ``J`` (Jacobians) may be passed when the caller has them already.
+    target is the achieved pose (no error). ``J`` (Jacobians in the base frame) may be
+    passed when the caller has them already, or ``manipulability_`` ``(N,)`` with
+    ``V_BT_target``: then only the tool poses are computed (forward kinematics, no
+    Jacobian). ``frames_B`` is not used any more (the joint frames are not stored, see
+    :meth:`Plan.joint_frames`) and kept for callers that pass it.
+    Everything is computed in blocks of samples into arrays allocated once.
     """
     rp = workcell.robots[index]
     m = rp.model
@@ -43,27 +47,33 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     qdd = finite_difference(qd, t) if qdd is None else np.asarray(qdd, dtype=float)
     given_target = X_BT_target is not None
     X_BT = np.empty((N, 4, 4))
-    frames_R = np.empty((N, n + 1, 4, 4))
-    w = np.empty(N)
     V = None if V_BT_target is not None else np.empty((N, 6))
-    # Without frames from the caller the chain is walked from the robot's base pose in R
-    # (X_RB X_base), so the frames come out in R with no per-sample product; the
-    # Jacobian is then in R too (same manipulability: a rotation does not change it).
-    dh_R = dict(m.dh_args(), X_base=rp.X_RB @ m.X_base)
+    if manipulability_ is not None and V is None:
+        w = np.asarray(manipulability_, dtype=float)
+        need_J = False
+    else:
+        w = np.empty(N)
+        need_J = True
+    # The chain is walked from the robot's base pose in R (X_RB X_base) when the
+    # Jacobian is needed (same manipulability: a rotation does not change it), so the
+    # twist comes out in R and is turned into B by equation (5).
+    dh = m.dh_args()
+    dh_R = dict(dh, X_base=rp.X_RB @ m.X_base)
     X_BR = invert_transforms(rp.X_RB)
     # blocks of samples: the per-sample matrices of a block stay in cache, so the cost
     # per sample does not grow with the length of the plan
     for k0 in range(0, N, SAMPLE_BLOCK):
         sl = slice(k0, min(N, k0 + SAMPLE_BLOCK))
-        if frames_B is None or J is None:
-            X_RT, Jb, fR = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **dh_R)
-            frames_R[sl] = fR
+        if not need_J:
+            X_BT[sl] = fk(q[sl], X_tool=m.X_tool, **dh)
+            continue
+        if J is None:
+            X_RT, Jb = fk_jacobian(q[sl], X_tool=m.X_tool, **dh_R)
             X_BT[sl] = X_BR @ X_RT
             in_R = True
         else:
-            Jb, fB = J[sl], frames_B[sl]
-            X_BT[sl] = fB[:, -1] @ m.X_tool
-            frames_R[sl] = rp.X_RB @ fB
+            Jb = J[sl]
+            X_BT[sl] = fk(q[sl], X_tool=m.X_tool, **dh)
             in_R = False
         w[sl] = manipulability(Jb)
         if V is not None:
@@ -73,19 +83,23 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
             V[sl] = Vb
     if given_target:
         X_BT_target = np.asarray(X_BT_target)
-        pos_err, rot_err = pose_errors(X_BT, X_BT_target)
+        pos_err, rot_err = np.empty(N), np.empty(N)
+        for k0 in range(0, N, SAMPLE_BLOCK):
+            sl = slice(k0, min(N, k0 + SAMPLE_BLOCK))
+            pos_err[sl], rot_err[sl] = pose_errors(X_BT[sl], X_BT_target[sl])
     else:
         X_BT_target = X_BT.copy()
         pos_err, rot_err = np.zeros(N), np.zeros(N)
     V_BT_target = V if V is not None else V_BT_target
     return RobotTrajectory(
         name=rp.name, q=q, qd=qd, qdd=qdd, X_BT=X_BT, X_BT_target=np.asarray(X_BT_target),
-        V_BT_target=np.asarray(V_BT_target), frames=frames_R,
+        V_BT_target=np.asarray(V_BT_target),
         status=np.zeros(N, dtype=np.uint16), manipulability=w,
         grasped=np.zeros(N, bool) if grasped is None else np.asarray(grasped, bool),
         pos_error=pos_err, rot_error=rot_err,
         orientation_off=np.zeros(N) if orientation_off is None else orientation_off,
-        twist_residual=np.zeros(N) if twist_residual is None else twist_residual)
+        twist_residual=np.zeros(N) if twist_residual is None else twist_residual,
+        placement=rp)
 
 
 def plan_from_joint_motion(workcell: Workcell, t, q_per_robot, phase="home", X_RP=None,

@@ -6,8 +6,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from coopsim.robots.kinematics import fk_frames
+from coopsim.spatial import SAMPLE_BLOCK
 from coopsim.status import Status
-from coopsim.planning.workcell import Workcell
+from coopsim.planning.workcell import RobotPlacement, Workcell
 
 #: Phase codes stored per sample in :attr:`Plan.phase`.
 PHASES = ("home", "single", "cooperation", "release", "retreat", "return")
@@ -22,7 +24,6 @@ class RobotTrajectory:
     X_BT : ``(N, 4, 4)`` tool pose from FK of ``q`` (what the robot does)
     X_BT_target : ``(N, 4, 4)`` tool pose the task asks for (equation (1) when grasped)
     V_BT_target : ``(N, 6)`` asked tool twist ``[v; omega]`` in the base frame (eq. (5))
-    frames : ``(N, n+1, 4, 4)`` joint frames in the reference frame (drawing, interference)
     status : ``(N,)`` :class:`Status` bits
     manipulability : ``(N,)``
     grasped : ``(N,)`` bool, the robot holds the object at that sample
@@ -30,7 +31,15 @@ class RobotTrajectory:
     orientation_off : ``(N,)`` 5-DOF arms: angle of the asked approach off the plane
     twist_residual : ``(N,)`` norm of the part of the asked twist the arm cannot follow
     tau : ``(N, n)`` joint torques (filled by dynamics), or None
-    values : worst value per status kind per sample, ``{Status: (N,)}``
+    values : worst value per status kind per sample, ``{Status: (N,)}``, only for the
+        kinds that are set somewhere (NaN at the samples where that bit is not set)
+    placement : the robot's :class:`~coopsim.planning.workcell.RobotPlacement` (model
+        and base pose), from which the joint frames are computed
+
+    The joint frames are not stored (``(n+1) * 128`` bytes per sample, 768 for a 5-joint
+    arm, more than everything else of the robot's trajectory together): they are
+    computed from ``q`` by forward kinematics where they are needed, a block of samples
+    at a time, through :meth:`Plan.joint_frames`. :attr:`frames` computes all of them.
     """
 
     name: str
@@ -40,7 +49,6 @@ class RobotTrajectory:
     X_BT: np.ndarray
     X_BT_target: np.ndarray
     V_BT_target: np.ndarray
-    frames: np.ndarray
     status: np.ndarray
     manipulability: np.ndarray
     grasped: np.ndarray
@@ -50,6 +58,20 @@ class RobotTrajectory:
     twist_residual: np.ndarray
     tau: np.ndarray | None = None
     values: dict = field(default_factory=dict)
+    placement: RobotPlacement | None = field(default=None, repr=False)
+
+    @property
+    def frames(self) -> np.ndarray:
+        """All joint frames 0..n ``(N, n+1, 4, 4)`` in the reference frame.
+
+        Costly: computed from ``q`` by forward kinematics on every read and allocated
+        whole (``(n+1) * 128`` bytes per sample); read a block with
+        :meth:`Plan.joint_frames` instead, or keep the result.
+        """
+        if self.placement is None:
+            raise AttributeError(f"robot {self.name!r}: no placement to compute its joint "
+                                 "frames from")
+        return joint_frames_in_reference(self.placement, self.q)
 
 
 @dataclass(eq=False)
@@ -97,10 +119,26 @@ class Plan:
         reference frame: ``(hi - lo, n+1, 4, 4)``.
 
         The one way the later stages (interference, dynamics, the writers) read joint
-        frames, block by block, so that how a plan keeps them (stored, or computed from
-        ``q`` on demand) stays a matter of this class.
+        frames, block by block: the plan does not store them, they are computed here
+        from ``q`` by forward kinematics (the compiled kernel when it is built), walking
+        the chain from the robot's base pose in the reference frame.
         """
-        return self.robots[robot_index].frames[lo:hi]
+        return joint_frames_in_reference(self.workcell.robots[robot_index],
+                                         self.robots[robot_index].q[lo:hi])
+
+    def joint_frames_at(self, robot_index: int, index) -> np.ndarray:
+        """Joint frames of robot ``robot_index`` at the samples ``index`` (an index
+        array, e.g. the samples a display shows): ``(len(index), n+1, 4, 4)`` in the
+        reference frame (see :meth:`joint_frames`)."""
+        return joint_frames_in_reference(self.workcell.robots[robot_index],
+                                         self.robots[robot_index].q[np.asarray(index)])
+
+    def joint_frames_view(self, robot_index: int) -> "JointFramesView":
+        """A read-only stand-in for robot ``robot_index``'s ``(N, n+1, 4, 4)`` joint
+        frames that computes what is sliced from it (``view[lo:hi]``, ``view[k]``,
+        ``view[index_array]``) through :meth:`joint_frames`: for code written against
+        a stored frames array that reads it a block at a time."""
+        return JointFramesView(self, robot_index)
 
     def robot(self, name: str) -> RobotTrajectory:
         for r in self.robots:
@@ -116,9 +154,65 @@ class Plan:
         """OR ``bit`` into robot ``robot_index``'s status where ``mask``; keep worst values."""
         r = self.robots[robot_index]
         mask = np.asarray(mask, dtype=bool)
+        if not mask.any():      # nothing to set: no status change, no value array kept
+            return
         r.status[mask] |= int(bit)
         if value is not None:
             r.values[bit] = np.where(mask, value, r.values.get(bit, np.full(len(mask), np.nan)))
+
+
+class JointFramesView:
+    """Robot ``robot_index``'s joint frames in the reference frame, computed from ``q``
+    when a part is read (:meth:`Plan.joint_frames_view`); ``np.asarray(view)`` computes
+    all of them."""
+
+    ndim = 4
+    dtype = np.dtype(float)
+
+    def __init__(self, plan: "Plan", robot_index: int):
+        self._plan = plan
+        self._i = robot_index
+        q = plan.robots[robot_index].q
+        n = plan.workcell.robots[robot_index].model.n
+        self.shape = (len(q), n + 1, 4, 4) if np.ndim(q) == 2 and q.shape[1] == n \
+            else (len(q),) + tuple(np.shape(q)[1:]) + (4, 4)
+
+    def __len__(self) -> int:
+        return self.shape[0]
+
+    def __getitem__(self, key):
+        if isinstance(key, slice) and key.step in (None, 1):
+            lo, hi, _ = key.indices(len(self))
+            return self._plan.joint_frames(self._i, lo, max(lo, hi))
+        if isinstance(key, tuple):
+            return self[key[0]][(slice(None),) + key[1:]]
+        idx = np.arange(len(self))[key]
+        if np.ndim(idx) == 0:
+            return self._plan.joint_frames_at(self._i, [int(idx)])[0]
+        return self._plan.joint_frames_at(self._i, idx)
+
+    def __array__(self, dtype=None, copy=None):
+        a = self._plan.joint_frames(self._i)
+        return a if dtype is None else a.astype(dtype, copy=False)
+
+
+def joint_frames_in_reference(placement: RobotPlacement, q, out=None) -> np.ndarray:
+    """Joint frames 0..n ``(N, n+1, 4, 4)`` of ``placement``'s robot at joint vectors ``q``
+    ``(N, n)``, in the reference frame: the chain walked from ``X_RB @ X_base`` (no
+    per-sample product), in blocks of :data:`~coopsim.spatial.SAMPLE_BLOCK` samples,
+    into ``out`` when given."""
+    m = placement.model
+    q = np.asarray(q, dtype=float)
+    N = len(q)
+    args = dict(m.dh_args(), X_base=np.asarray(placement.X_RB, dtype=float) @ m.X_base)
+    if out is None:
+        if N <= SAMPLE_BLOCK:
+            return fk_frames(q, **args)
+        out = np.empty((N, m.n + 1, 4, 4))
+    for k0 in range(0, N, SAMPLE_BLOCK):
+        sl = slice(k0, min(N, k0 + SAMPLE_BLOCK))
+        out[sl] = fk_frames(q[sl], **args)
+    return out
 
 
 def joint_accel_ratio(t, qd, qdd, qdd_max) -> np.ndarray:

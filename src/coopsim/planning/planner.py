@@ -22,7 +22,6 @@ and joints.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -40,7 +39,7 @@ from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
 from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
 from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
-from coopsim.spatial import blockwise, invert_transforms, transforms_from
+from coopsim.spatial import SAMPLE_BLOCK, blockwise, invert_transforms, transforms_from
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
 from coopsim.trajectory.timelaw import Timing
@@ -101,11 +100,9 @@ class _Seg:
     twist_residual: np.ndarray
     unreachable: np.ndarray
     reach_excess: np.ndarray
-    # joint frames in the base frame (N, n+1, 4, 4) and Jacobians (N, 6, n), kept while a
-    # phase is planned (geometry checks, dJ/dt qd) and dropped when it is appended: the
-    # plan's frames are derived once, in blocks, from q (planning.assemble)
-    frames_B: np.ndarray | None
-    J: np.ndarray | None
+    # manipulability (N,): the geometry checks of the time scaling and the plan's
+    # NEAR_SINGULAR bits (joint frames and Jacobians are per block, never kept)
+    manip: np.ndarray
 
 
 def _timing(pt: PhaseTiming | None, auto_duration: float) -> Timing:
@@ -208,34 +205,48 @@ class _Planner:
 
     def _seg_from_joint(self, i, q, qd, qdd, grasped=False) -> _Seg:
         m = self.wc.robots[i].model
-        N = len(q)
-        X, J, frames = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
-        return _Seg(q, qd, qdd, X, np.einsum("nij,nj->ni", J, qd), np.full(N, grasped),
-                    np.zeros(N), np.zeros(N), np.zeros(N, bool), np.zeros(N), frames, J)
+        N, n = q.shape
+        X, V, w = np.empty((N, 4, 4)), np.empty((N, 6)), np.empty(N)
+        dh = m.dh_args()
+        for sl in _blocks(N):
+            X[sl], J = fk_jacobian(q[sl], X_tool=m.X_tool, **dh)
+            V[sl] = np.einsum("nij,nj->ni", J, qd[sl])
+            w[sl] = manipulability(J)
+        return _Seg(q, qd, qdd, X, V, np.full(N, grasped), np.zeros(N), np.zeros(N),
+                    np.zeros(N, bool), np.zeros(N), w)
 
     def _cartesian_seg(self, i, X_RT, V_RT, A_RT, seed, grasped) -> _Seg:
-        """IK along a tool path given in R, joint rates through the Jacobian."""
+        """IK along a tool path given in R, joint rates through the Jacobian.
+
+        IK runs along the whole path (one branch, continuous); the rest (FK, Jacobian,
+        joint rates, dJ/dt qd) in blocks of samples into arrays allocated once: a
+        block's joint frames and Jacobians stay in cache and are not kept."""
         rp = self.wc.robots[i]
         m = rp.model
         X_BT = invert_transforms(rp.X_RB) @ X_RT
         V_B = twists_in_base(rp.X_RB, V_RT)                    # equation (5)
         A_B = twists_in_base(rp.X_RB, A_RT)                    # equation (6), base frame
         res, q = self._ik_path(i, X_BT, seed)
-        _, J, frames = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
+        N, n = q.shape
         unreach = ~np.asarray(res.reachable, dtype=bool)
-        # where the arm is (near) singular or out of reach, the exact least-squares rates
-        # grow without bound: damp them there (those samples are flagged anyway)
-        lam = np.where(unreach | (manipulability(J) < self.task.manipulability_min),
-                       SINGULAR_DAMPING, 0.0)
-        qd = joint_rates(J, V_B, lam)
-        resid = np.linalg.norm(np.einsum("nij,nj->ni", J, qd) - V_B, axis=-1)
-        bias = jacobian_dot_qd(frames, m.X_tool, m.is_revolute, qd, m.modified)
-        qdd = joint_rates(J, A_B - bias, lam)
+        qd, qdd = np.empty((N, n)), np.empty((N, n))
+        resid, w = np.empty(N), np.empty(N)
+        dh = m.dh_args()
+        for sl in _blocks(N):
+            _, J, frames = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **dh)
+            w[sl] = wb = manipulability(J)
+            # where the arm is (near) singular or out of reach, the exact least-squares
+            # rates grow without bound: damp them there (those samples are flagged anyway)
+            lam = np.where(unreach[sl] | (wb < self.task.manipulability_min),
+                           SINGULAR_DAMPING, 0.0)
+            qd[sl] = qdb = _joint_rates_block(J, V_B[sl], lam ** 2)
+            resid[sl] = np.linalg.norm(np.einsum("nij,nj->ni", J, qdb) - V_B[sl], axis=-1)
+            bias = jacobian_dot_qd(frames, m.X_tool, m.is_revolute, qdb, m.modified)
+            qdd[sl] = _joint_rates_block(J, A_B[sl] - bias, lam ** 2)
         off = np.asarray(res.orientation_off, dtype=float)
-        excess = np.asarray(getattr(res, "reach_excess", np.zeros(len(q))), dtype=float)
-        N = len(q)
+        excess = np.asarray(getattr(res, "reach_excess", np.zeros(N)), dtype=float)
         return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess,
-                    frames, J)
+                    w)
 
     def _ik_path(self, i, X_BT, seed, lookahead=None, free_start=False):
         """IK along a path of tool poses in the base frame, on one branch throughout.
@@ -419,7 +430,7 @@ class _Planner:
         first = lambda m: int(np.argmax(m)) if np.any(m) else N      # noqa: E731
         bad = np.asarray(seg.unreachable, bool)
         off = seg.orientation_off > ORIENTATION_TOL
-        w = manipulability(seg.J)
+        w = seg.manip
         sing = w < self.task.manipulability_min
         k_bad, k_off, k_sing = first(bad), first(off), first(sing)
         k = min(k_bad, k_off, k_sing)
@@ -716,7 +727,7 @@ class _Planner:
     # --- phases ------------------------------------------------------------------------
     def _append(self, kind: str, tau, segs, obj):
         for i, s in enumerate(segs):
-            self.segs[i].append(_without_frames(s))
+            self.segs[i].append(s)
             if len(s.q):       # a phase of no samples (a release of 0 s) changes nothing
                 self.q_now[i] = s.q[-1].copy()
         self.phase_codes.append(np.full(len(tau), PHASE_CODE[kind], dtype=np.int8))
@@ -877,28 +888,53 @@ class _Planner:
         return self._assemble()
 
     def _assemble(self) -> Plan:
-        phase = np.concatenate(self.phase_codes)
-        N = len(phase)
+        """The phases one after the other into the plan's arrays, allocated once; each
+        phase's own arrays are let go as soon as they are copied."""
+        lengths = [len(c) for c in self.phase_codes]
+        N = sum(lengths)
         t = np.arange(N) * self.dt
-        X_RP = np.concatenate([o[0] for o in self.obj])
-        V_RP = np.concatenate([o[1] for o in self.obj])
-        A_RP = np.concatenate([o[2] for o in self.obj])
+        phase = _gather(self.phase_codes, N)
+        X_RP = _gather([o[0] for o in self.obj], N)
+        V_RP = _gather([o[1] for o in self.obj], N)
+        A_RP = _gather([o[2] for o in self.obj], N)
+        self.obj = []
+        self.phase_codes = []
+        self._last_check = self._coop_cache = None    # may hold views of phase arrays
         robots = []
-        for i, segs in enumerate(self.segs):
-            s = _concat(segs)
-            rt = robot_trajectory(self.wc, i, t, s.q, s.qd, s.qdd, X_BT_target=s.X_BT_target,
-                                  V_BT_target=s.V_BT, grasped=s.grasped,
-                                  orientation_off=s.orientation_off,
-                                  twist_residual=s.twist_residual)
-            robots.append((rt, s))
+        for i in range(len(self.segs)):
+            segs, self.segs[i] = self.segs[i], []
+            cols = {}
+            for f in _Seg.__dataclass_fields__:
+                cols[f] = _gather([getattr(sg, f) for sg in segs], N)
+                for sg in segs:                # release this field of every phase
+                    setattr(sg, f, None)
+            rt = robot_trajectory(self.wc, i, t, cols["q"], cols["qd"], cols["qdd"],
+                                  X_BT_target=cols["X_BT_target"], V_BT_target=cols["V_BT"],
+                                  grasped=cols["grasped"],
+                                  orientation_off=cols["orientation_off"],
+                                  twist_residual=cols["twist_residual"],
+                                  manipulability_=cols["manip"])
+            robots.append((rt, cols["unreachable"], cols["reach_excess"]))
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
-                    robots=[r for r, _ in robots], workcell=self.wc, task_name=self.task.name)
+                    robots=[r for r, _, _ in robots], workcell=self.wc,
+                    task_name=self.task.name)
         plan.phase_spans = self.phase_spans
         plan.time_scaling = self.time_scaling
-        for i, (rt, s) in enumerate(robots):
-            set_kinematic_status(plan, i, s.unreachable, s.reach_excess,
-                                 self.task.manipulability_min)
+        for i, (rt, unreach, excess) in enumerate(robots):
+            set_kinematic_status(plan, i, unreach, excess, self.task.manipulability_min)
         return plan
+
+
+def _gather(parts, N: int) -> np.ndarray:
+    """Arrays of consecutive samples ``parts`` copied into one array of ``N`` samples."""
+    parts = [np.asarray(p) for p in parts if p is not None]
+    first = next((p for p in parts if len(p)), parts[0])
+    out = np.empty((N,) + first.shape[1:], dtype=first.dtype)
+    k = 0
+    for p in parts:
+        out[k:k + len(p)] = p
+        k += len(p)
+    return out
 
 
 def _interp_columns(x, a, xq):
@@ -946,29 +982,43 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     off = rt.orientation_off > ORIENTATION_TOL
     plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, off | (rt.rot_error > ORIENTATION_TOL),
                     np.where(off, rt.orientation_off, rt.rot_error))
-    excess = np.maximum(m.q_min - rt.q, rt.q - m.q_max).max(axis=1)
+    # the per-joint tables (N, n) of the checks below in blocks of samples (a block's
+    # temporaries stay in cache); per sample only the worst value is kept
+    N = len(plan.t)
+    excess, ratio, acc, jump = np.empty(N), np.empty(N), np.empty(N), np.zeros(N)
+    bad = np.zeros(N, bool)
+    A = np.asarray(m.qdd_max, float)
+    V = np.asarray(m.qd_max, float)
+    for sl in _blocks(N):
+        q, qd = rt.q[sl], rt.qd[sl]
+        excess[sl] = np.maximum(m.q_min - q, q - m.q_max).max(axis=1)
+        ratio[sl] = (np.abs(qd) / m.qd_max).max(axis=1)
+        # one sample before the block: the finite differences at its first sample
+        lo = max(sl.start - 1, 0)
+        p = slice(lo, sl.stop)
+        acc_b = joint_accel_ratio(plan.t[p], rt.qd[p], rt.qdd[p], m.qdd_max).max(axis=1)
+        acc[sl] = acc_b[sl.start - lo:]
+        if sl.stop - lo > 1:
+            # a step of q that the joint rates do not explain (trapezoidal rule) is a
+            # jump. A joint within its limits can still leave a gap: the trapezoidal
+            # rule's error for a rate whose slope is at most A is at most A dt^2 / 4
+            # (and for a rate of at most V, 2 V dt), e.g. an acceleration that switches
+            # sign between two samples of a time-optimal plan; that much is allowed on
+            # top of JUMP_TOL for a joint with an acceleration limit (none without: a
+            # URDF's joints keep JUMP_TOL).
+            qp, qdp = rt.q[p], rt.qd[p]
+            dt = np.diff(plan.t[p])[:, None]
+            gap = np.abs(np.diff(qp, axis=0) - dt * (qdp[1:] + qdp[:-1]) / 2)
+            with np.errstate(invalid="ignore"):
+                slack = np.minimum(A * dt ** 2 / 4, 2 * V * dt)
+            tol = JUMP_TOL + np.where(np.isfinite(A) & np.isfinite(slack), 1.02 * slack, 0.0)
+            jump[lo + 1:sl.stop] = gap.max(axis=1)
+            bad[lo + 1:sl.stop] = (gap > tol).any(axis=1)
     plan.set_status(i, Status.JOINT_LIMIT, excess > 1e-9, excess)
-    ratio = (np.abs(rt.qd) / m.qd_max).max(axis=1)
     plan.set_status(i, Status.JOINT_SPEED_LIMIT, ratio > 1.0 + 1e-9, ratio)
-    acc = joint_accel_ratio(plan.t, rt.qd, rt.qdd, m.qdd_max).max(axis=1)
     plan.set_status(i, Status.JOINT_ACCEL_LIMIT, acc > 1.0 + ACCEL_TOL, acc)
     plan.set_status(i, Status.NEAR_SINGULAR, rt.manipulability < w_min, rt.manipulability)
-    if len(plan.t) > 1:
-        # a step of q that the joint rates do not explain (trapezoidal rule) is a jump.
-        # A joint within its limits can still leave a gap: the trapezoidal rule's error
-        # for a rate whose slope is at most A is at most A dt^2 / 4 (and for a rate of at
-        # most V, 2 V dt), e.g. an acceleration that switches sign between two samples
-        # of a time-optimal plan; that much is allowed on top of JUMP_TOL for a joint
-        # with an acceleration limit (none without: a URDF's joints keep JUMP_TOL).
-        dt = np.diff(plan.t)[:, None]
-        gap = np.abs(np.diff(rt.q, axis=0) - dt * (rt.qd[1:] + rt.qd[:-1]) / 2)
-        A = np.asarray(m.qdd_max, float)
-        V = np.asarray(m.qd_max, float)
-        with np.errstate(invalid="ignore"):
-            slack = np.minimum(A * dt ** 2 / 4, 2 * V * dt)
-        tol = JUMP_TOL + np.where(np.isfinite(A) & np.isfinite(slack), 1.02 * slack, 0.0)
-        jump = np.concatenate([[0.0], gap.max(axis=1)])
-        bad = np.concatenate([[False], (gap > tol).any(axis=1)])
+    if N > 1:
         plan.set_status(i, Status.DISCONTINUITY, bad, jump)
 
 
@@ -1005,20 +1055,19 @@ def _joint_rates_block(J, V, lam2):
         return np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
 
 
-def _without_frames(s: _Seg) -> _Seg:
-    return dataclasses.replace(s, frames_B=None, J=None)
+def _blocks(N: int, block: int = SAMPLE_BLOCK):
+    """Consecutive slices of at most ``block`` of ``N`` samples."""
+    return [slice(k0, min(N, k0 + block)) for k0 in range(0, N, block)]
 
 
 def _concat(segs: list[_Seg]) -> _Seg:
-    """The segments one after the other (without their frames and Jacobians)."""
+    """The segments one after the other."""
     full = [s for s in segs if len(s.q)]
     if not full:
-        return _without_frames(segs[0])
-    segs = full
-    if len(segs) == 1:
-        return _without_frames(segs[0])
-    return _Seg(*[None if f in ("frames_B", "J")
-                  else np.concatenate([getattr(s, f) for s in segs])
+        return segs[0]
+    if len(full) == 1:
+        return full[0]
+    return _Seg(*[np.concatenate([getattr(s, f) for s in full])
                   for f in _Seg.__dataclass_fields__])
 
 

@@ -205,8 +205,7 @@ def resample_plan(plan: Plan, rate: float) -> Plan:
         status[accel.max(axis=1) > 1.0 + LIMIT_TOL] |= int(Status.JOINT_ACCEL_LIMIT)
         robots.append(RobotTrajectory(
             name=r.name, q=q, qd=qd, qdd=qdd, X_BT=X_BT, X_BT_target=X_BT,
-            V_BT_target=np.zeros((M, 6)), frames=np.zeros((M, 0, 4, 4)),
-            status=status,
+            V_BT_target=np.zeros((M, 6)), status=status, placement=rp,
             manipulability=np.full(M, np.nan), grasped=np.asarray(r.grasped)[idx],
             pos_error=np.zeros(M), rot_error=np.zeros(M),
             orientation_off=np.zeros(M), twist_residual=np.zeros(M),

@@ -249,8 +249,8 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
     Parameters
     ----------
     plan : Plan
-        The planned task; ``plan.robots[i].frames`` ``(N, n+1, 4, 4)`` in the reference
-        frame.
+        The planned task; the joint frames of the shown samples are computed from ``q``
+        (:meth:`Plan.joint_frames_at`), never all of them.
     max_rate : float
         Most samples per second to show (1/s).
     title : str, optional
@@ -287,11 +287,11 @@ def viewer_data(plan: Plan, max_rate: float = 30.0, title: str | None = None) ->
     for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
         m = rp.model
         n = m.n
-        frames = check_shape(tr.frames, (n + 1, 4, 4), f"robots[{i}].frames")
-        if frames.shape[0] != N:
-            raise InputError(f"expected {N} samples, got {frames.shape[0]}",
-                             field=f"robots[{i}].frames")
-        F = frames[shown]
+        q = check_shape(tr.q, (n,), f"robots[{i}].q")
+        if q.shape[0] != N:
+            raise InputError(f"expected {N} samples, got {q.shape[0]}",
+                             field=f"robots[{i}].q")
+        F = plan.joint_frames_at(i, shown)
         pts = link_polylines(F, m.a, m.modified, m.X_tool, m.tool_length)
         X_RT = F[:, n] @ m.X_tool
         all_pts.append(pts.reshape(-1, 3))
