@@ -520,3 +520,27 @@ def test_large_npz_is_stored_uncompressed_and_reads_back(tmp_path, monkeypatch):
     for p in ("big.npz", "small.npz"):
         z = np.load(tmp_path / p)
         assert np.array_equal(z["q"], arrays["q"]) and np.array_equal(z["t"], arrays["t"])
+
+
+def test_plan_json_arrays_written_in_blocks_equal_one_block(plan, monkeypatch):
+    """plan.json's arrays are computed (scaled to the file's units, converted) and
+    base64-encoded a block of rows at a time: with blocks of 7 rows (block ends that
+    cut base64 groups of 3 bytes, and the quaternions' sign carried across blocks) the
+    file is byte for byte the one written in a single block, and its arrays decode to
+    the plan's values (independently scaled here)."""
+    from coopsim.fileio import planjson
+    from coopsim.spatial import matrices_from_quaternions
+
+    one = plan_to_json(plan)
+    monkeypatch.setattr(planjson, "ROW_BLOCK", 7)
+    assert plan.n_samples > 7 * 20
+    assert plan_to_json(plan) == one
+    d = _strict_json(one)
+    np.testing.assert_allclose(np.asarray(d["object"]["position"]) * CM, plan.X_RP[:, :3, 3],
+                               rtol=1e-15, atol=1e-16)
+    Q = np.asarray(d["object"]["quaternion_xyzw"])
+    assert np.all(np.sum(Q[1:] * Q[:-1], axis=1) >= 0)          # no sign flip anywhere
+    np.testing.assert_allclose(matrices_from_quaternions(Q), plan.X_RP[:, :3, :3], atol=1e-12)
+    for rd, r in zip(d["robots"], plan.robots):
+        np.testing.assert_array_equal(np.asarray(rd["q"]), r.q)        # Rhino: all revolute
+        np.testing.assert_allclose(np.asarray(rd["qd"]), r.qd, rtol=1e-6, atol=1e-7)

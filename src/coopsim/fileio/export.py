@@ -390,6 +390,11 @@ def plan_to_dict(plan: Plan, compact: bool = False, version: int | None = None) 
         return a.astype(bool).tolist() if dtype == "|b1" else (
             a.astype(int).tolist() if dtype in ("<u2", "<i4") else a.tolist())
 
+    def rows(fn, shape, dtype):
+        """An array given by its rows ``fn(lo, hi)``: computed block by block as it is
+        written (compact), so no whole-plan copy of it is made."""
+        return Deferred(fn, dtype, shape) if compact else arr(fn(0, shape[0]), dtype)
+
     wc = plan.workcell
     u = wc.units
     L = u.length_factor
@@ -462,9 +467,10 @@ def plan_to_dict(plan: Plan, compact: bool = False, version: int | None = None) 
         "status_bits": {s.name: int(s) for s in Status},
         "t": arr(plan.t, "<f8"),
         "phase": [PHASES[c] for c in plan.phase],
-        "object": {"position": arr(plan.X_RP[:, :3, 3] / L, "<f8"),
-                   "quaternion_xyzw": arr(quaternions_from_matrices(plan.X_RP[:, :3, :3]),
-                                          "<f8")},
+        "object": {"position": rows(lambda lo, hi: plan.X_RP[lo:hi, :3, 3] / L,
+                                    (plan.n_samples, 3), "<f8"),
+                   "quaternion_xyzw": rows(_quaternion_rows(plan.X_RP),
+                                           (plan.n_samples, 4), "<f8")},
         "robots": [],
         "report": plan.report,
     }
@@ -476,8 +482,11 @@ def plan_to_dict(plan: Plan, compact: bool = False, version: int | None = None) 
                                "distances float32 (about 7 significant digits)"}
     for i, r in enumerate(plan.robots):
         pf = _joint_factor(wc.robots[i].model, L)
-        rd = {"name": r.name, "q": arr(r.q * pf, "<f8"), "qd": arr(r.qd * pf, rate),
-              "qdd": arr(r.qdd * pf, rate), "status": arr(r.status, "<u2"),
+        rd = {"name": r.name,
+              **{k: rows(lambda lo, hi, a=getattr(r, k), pf=pf: a[lo:hi] * pf,
+                         getattr(r, k).shape, dt)
+                 for k, dt in (("q", "<f8"), ("qd", rate), ("qdd", rate))},
+              "status": arr(r.status, "<u2"),
               "grasped": arr(r.grasped, "|b1"),
               "tau": None if r.tau is None else arr(r.tau, rate)}
         if not compact:       # version 1 also wrote the tool poses (FK of q)
@@ -493,14 +502,29 @@ def plan_to_dict(plan: Plan, compact: bool = False, version: int | None = None) 
             "link_names": [list(n) for n in getattr(inter, "link_names", [])],
             "collision_links": [arr(np.asarray(c, dtype=bool), "|b1") for c in links],
             # NaN where no pair was checked (negative distances are penetrations)
-            "min_distance": arr(np.where(np.isfinite(inter.min_distance),
-                                         inter.min_distance / L, np.nan), "<f4"),
+            "min_distance": rows(lambda lo, hi, md=np.asarray(inter.min_distance):
+                                 np.where(np.isfinite(md[lo:hi]), md[lo:hi] / L, np.nan),
+                                 np.shape(inter.min_distance), "<f4"),
         }
-        _add_closest_pair(d["interference"], inter, L, arr)
+        _add_closest_pair(d["interference"], inter, L, arr, rows)
     return d
 
 
-def _add_closest_pair(d: dict, inter, L: float, arr) -> None:
+def _quaternion_rows(X_RP):
+    """``rows(lo, hi)``: the quaternions xyzw of ``X_RP[lo:hi]``, continuous (no sign
+    flip) within and across blocks read in order."""
+    last = []
+
+    def fn(lo, hi):
+        quat = quaternions_from_matrices(X_RP[lo:hi, :3, :3])
+        if lo > 0 and last and len(quat) and float(np.dot(quat[0], last[0])) < 0:
+            quat = -quat
+        last[:] = [quat[-1]] if len(quat) else last
+        return quat
+    return fn
+
+
+def _add_closest_pair(d: dict, inter, L: float, arr, rows=None) -> None:
     """The closest pair per sample (index into ``pair_names``, -1: none), its witness
     points ``(N, 2, 3)`` (the file's length unit, NaN where none) and the collision
     threshold (file unit): what the viewer's clearance lane and closest-pair line show."""
@@ -513,7 +537,9 @@ def _add_closest_pair(d: dict, inter, L: float, arr) -> None:
         d["threshold"] = float(thr) / L
     W = getattr(inter, "witness", None)
     if W is not None:
-        d["witness"] = arr(np.asarray(W, dtype=float) / L, "<f4")
+        W = np.asarray(W, dtype=float)
+        d["witness"] = (arr(W / L, "<f4") if rows is None else
+                        rows(lambda lo, hi: W[lo:hi] / L, W.shape, "<f4"))
 
 
 def write_plan_json(plan: Plan, fh, version: int = FORMAT_VERSION) -> None:

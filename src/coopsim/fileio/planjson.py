@@ -41,15 +41,52 @@ PRECISION = {
 _CHUNK = 3 * (1 << 18)       # bytes per base64 piece: a multiple of 3 (no padding inside)
 
 
+#: Rows of an array encoded at a time by :func:`write_json_with_arrays`.
+ROW_BLOCK = 65536
+
+
 class Deferred:
-    """An array to be encoded as ``dtype`` when the document is written."""
+    """An array to be encoded as ``dtype`` when the document is written.
 
-    __slots__ = ("array", "dtype", "index")
+    ``array`` is an array, or a function ``block(lo, hi)`` that returns rows ``lo:hi``
+    of an array of ``shape`` (then ``shape`` is required): rows are computed, converted
+    and encoded a block at a time, so no whole-plan copy is made (e.g. joint values
+    scaled to the file's units)."""
 
-    def __init__(self, array, dtype: str):
+    __slots__ = ("array", "dtype", "index", "shape")
+
+    def __init__(self, array, dtype: str, shape=None):
         self.array = array
         self.dtype = dtype
         self.index = -1
+        if callable(array):
+            if shape is None:
+                raise ValueError("a Deferred block function needs the array's shape")
+            self.shape = tuple(int(v) for v in shape)
+        else:
+            self.shape = tuple(np.shape(array))
+
+    def rows(self, lo: int, hi: int) -> np.ndarray:
+        """Rows ``lo:hi`` as a C-contiguous array of the file's dtype."""
+        a = self.array(lo, hi) if callable(self.array) else np.asarray(self.array)[lo:hi]
+        return np.ascontiguousarray(a, dtype=np.dtype(self.dtype))
+
+    def byte_blocks(self, rows: int | None = None):
+        """The array's bytes as written (C order; booleans packed), block by block of
+        ``rows`` rows (default :data:`ROW_BLOCK`)."""
+        rows = rows or ROW_BLOCK
+        if self.dtype == "|b1" or len(self.shape) == 0:
+            flat, _ = _prepare(self.rows(0, self.shape[0]) if self.shape else
+                               self.array, self.dtype)
+            yield memoryview(flat.view(np.uint8).reshape(-1))
+            return
+        N = self.shape[0]
+        for lo in range(0, N, rows):
+            blk = self.rows(lo, min(N, lo + rows))
+            if blk.shape[1:] != self.shape[1:]:
+                raise ValueError(f"block of shape {blk.shape} for an array of shape "
+                                 f"{self.shape}")
+            yield memoryview(blk.view(np.uint8).reshape(-1))
 
 
 def _prepare(a, dtype: str):
@@ -172,11 +209,19 @@ def write_json_with_arrays(doc, fh, default=None) -> None:
         token = json.dumps(marker.format(dfr.index))     # the marker as JSON wrote it
         k = text.index(token, pos)
         fh.write(text[pos:k])
-        flat, shape = _prepare(dfr.array, dfr.dtype)
-        fh.write(_array_head(dfr, shape))
-        raw = memoryview(flat.view(np.uint8).reshape(-1))
-        for a in range(0, len(raw), _CHUNK):
-            fh.write(base64.b64encode(raw[a:a + _CHUNK]).decode("ascii"))
+        fh.write(_array_head(dfr, list(dfr.shape)))
+        carry = b""
+        for raw in dfr.byte_blocks():
+            # base64 in pieces of a multiple of 3 bytes (no padding inside); the rest
+            # of a block is carried into the next one
+            if carry:
+                raw = memoryview(carry + bytes(raw))
+            cut = len(raw) - len(raw) % 3
+            for a in range(0, cut, _CHUNK):
+                fh.write(base64.b64encode(raw[a:min(a + _CHUNK, cut)]).decode("ascii"))
+            carry = bytes(raw[cut:])
+        if carry:
+            fh.write(base64.b64encode(carry).decode("ascii"))
         fh.write('"}')
         pos = k + len(token)
     fh.write(text[pos:])
