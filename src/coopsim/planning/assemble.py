@@ -13,7 +13,7 @@ from coopsim.planning.cooperative import twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
 from coopsim.planning.workcell import Workcell
 from coopsim.robots.kinematics import fk, fk_jacobian, manipulability
-from coopsim.spatial import SAMPLE_BLOCK, invert_transforms, pose_errors
+from coopsim.spatial import for_each_block, invert_transforms, pose_errors
 
 
 
@@ -61,12 +61,12 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     dh_R = dict(dh, X_base=rp.X_RB @ m.X_base)
     X_BR = invert_transforms(rp.X_RB)
     # blocks of samples: the per-sample matrices of a block stay in cache, so the cost
-    # per sample does not grow with the length of the plan
-    for k0 in range(0, N, SAMPLE_BLOCK):
-        sl = slice(k0, min(N, k0 + SAMPLE_BLOCK))
+    # per sample does not grow with the length of the plan; blocks run on both cores
+    # (spatial.for_each_block)
+    def block(sl):
         if not need_J:
             X_BT[sl] = fk(q[sl], X_tool=m.X_tool, **dh)
-            continue
+            return
         if J is None:
             X_RT, Jb = fk_jacobian(q[sl], X_tool=m.X_tool, **dh_R)
             X_BT[sl] = X_BR @ X_RT
@@ -81,12 +81,14 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
             if in_R:        # [v; w] in R -> in B, equation (5)
                 Vb = twists_in_base(rp.X_RB, Vb)
             V[sl] = Vb
+    for_each_block(block, N)
     if given_target:
         X_BT_target = np.asarray(X_BT_target)
         pos_err, rot_err = np.empty(N), np.empty(N)
-        for k0 in range(0, N, SAMPLE_BLOCK):
-            sl = slice(k0, min(N, k0 + SAMPLE_BLOCK))
+
+        def errors(sl):
             pos_err[sl], rot_err[sl] = pose_errors(X_BT[sl], X_BT_target[sl])
+        for_each_block(errors, N)
     else:
         X_BT_target = X_BT.copy()
         pos_err, rot_err = np.zeros(N), np.zeros(N)

@@ -39,7 +39,8 @@ from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
 from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
 from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
-from coopsim.spatial import SAMPLE_BLOCK, blockwise, invert_transforms, transforms_from
+from coopsim.spatial import (SAMPLE_BLOCK, blockwise, for_each_block, invert_transforms,
+                             transforms_from)
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
 from coopsim.trajectory.timelaw import Timing
@@ -208,10 +209,12 @@ class _Planner:
         N, n = q.shape
         X, V, w = np.empty((N, 4, 4)), np.empty((N, 6)), np.empty(N)
         dh = m.dh_args()
-        for sl in _blocks(N):
+
+        def block(sl):
             X[sl], J = fk_jacobian(q[sl], X_tool=m.X_tool, **dh)
             V[sl] = np.einsum("nij,nj->ni", J, qd[sl])
             w[sl] = manipulability(J)
+        for_each_block(block, N)
         return _Seg(q, qd, qdd, X, V, np.full(N, grasped), np.zeros(N), np.zeros(N),
                     np.zeros(N, bool), np.zeros(N), w)
 
@@ -232,7 +235,8 @@ class _Planner:
         qd, qdd = np.empty((N, n)), np.empty((N, n))
         resid, w = np.empty(N), np.empty(N)
         dh = m.dh_args()
-        for sl in _blocks(N):
+
+        def block(sl):
             _, J, frames = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **dh)
             w[sl] = wb = manipulability(J)
             # where the arm is (near) singular or out of reach, the exact least-squares
@@ -243,6 +247,8 @@ class _Planner:
             resid[sl] = np.linalg.norm(np.einsum("nij,nj->ni", J, qdb) - V_B[sl], axis=-1)
             bias = jacobian_dot_qd(frames, m.X_tool, m.is_revolute, qdb, m.modified)
             qdd[sl] = _joint_rates_block(J, A_B[sl] - bias, lam ** 2)
+        # blocks on both cores (the kernels release the GIL; COOPSIM_THREADS=1: one)
+        for_each_block(block, N)
         off = np.asarray(res.orientation_off, dtype=float)
         excess = np.asarray(getattr(res, "reach_excess", np.zeros(N)), dtype=float)
         return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess,

@@ -8,6 +8,8 @@ batch grows (measured in BENCHMARKS.md). This is the loop over blocks, not over 
 
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 
 #: Samples per block: 8,192 samples of a (4, 4) pose are 1 MiB, a few such temporaries
@@ -37,3 +39,53 @@ def blockwise(fn, n: int, *arrays, block: int = SAMPLE_BLOCK):
         for o, p in zip(outs, (res,) if single else res):
             o[sl] = p
     return outs[0] if single else outs
+
+
+#: Environment variable: how many threads run blocks of samples at once (default: 2, or
+#: 1 on a single-core machine). The compiled kernels are called through ctypes, which
+#: releases the GIL for the call, and numpy releases it inside its array loops, so two
+#: blocks do run at the same time on two cores.
+THREADS_ENV = "COOPSIM_THREADS"
+
+_pool: dict = {}
+_inside = threading.local()
+
+
+def threads() -> int:
+    """Threads used by :func:`for_each_block` (``COOPSIM_THREADS``, default
+    ``min(2, cores)``; at least 1)."""
+    import os
+
+    v = os.environ.get(THREADS_ENV, "")
+    try:
+        n = int(v) if v.strip() else min(2, os.cpu_count() or 1)
+    except ValueError:
+        n = 1
+    return max(1, n)
+
+
+def for_each_block(fn, n: int, block: int = SAMPLE_BLOCK) -> None:
+    """``fn(sl)`` for the consecutive blocks ``sl`` of ``n`` samples, on :func:`threads`
+    threads when there is more than one block (``fn`` writes its block's results into
+    arrays allocated by the caller; blocks must not depend on each other). An
+    exception in any block is raised here, after the running blocks end."""
+    slices = [slice(k0, min(n, k0 + block)) for k0 in range(0, n, block)]
+    k = threads()
+    if k == 1 or len(slices) < 2 or getattr(_inside, "pool", False):
+        for sl in slices:         # (inside a pool thread: inline, never a nested wait)
+            fn(sl)
+        return
+    from concurrent.futures import ThreadPoolExecutor, wait
+
+    ex = _pool.get(k)
+    if ex is None:
+        ex = _pool[k] = ThreadPoolExecutor(max_workers=k, thread_name_prefix="coopsim-block",
+                                           initializer=_mark_pool_thread)
+    futures = [ex.submit(fn, sl) for sl in slices]
+    wait(futures)
+    for f in futures:
+        f.result()
+
+
+def _mark_pool_thread() -> None:
+    _inside.pool = True
