@@ -617,10 +617,13 @@ def _child(n_samples: int) -> None:
     task = _example1_at(n_samples)
     rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
     t0 = time.perf_counter()
+    c0 = time.process_time()
     plan = _plan_task(task)
     secs = time.perf_counter() - t0
+    cpu = time.process_time() - c0        # all threads of the process
     rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-    print(json.dumps({"n": len(plan.t), "seconds": secs, "peak_rss_growth": rss1 - rss0,
+    print(json.dumps({"n": len(plan.t), "seconds": secs, "cpu_seconds": cpu,
+                      "peak_rss_growth": rss1 - rss0,
                       "peak_rss": rss1, "timings": plan.report["timings"]}))
 
 
@@ -645,19 +648,24 @@ def plan_task_scaling(sizes=PLAN_TASK_SIZES, runs: int = 3) -> list[dict]:
             row["run"] = r
             out.append(row)
             print(f"run {r}: {row['n']:>9,} samples  {row['seconds']:8.2f} s  "
-                  f"{row['seconds'] / row['n'] * 1e6:6.1f} us/sample  peak RSS +"
+                  f"{row['seconds'] / row['n'] * 1e6:6.1f} us/sample wall, "
+                  f"{row['cpu_seconds'] / row['n'] * 1e6:6.1f} CPU  peak RSS +"
                   f"{row['peak_rss_growth'] / row['n']:7.0f} B/sample  (load {load:.1f})  "
                   + "  ".join(f"{k} {v:.2f}" for k, v in row["timings"].items()),
                   flush=True)
-    print("\nper size: us/sample (min-max), peak RSS growth B/sample (min-max)")
-    base = None
+    print("\nper size: us/sample wall and CPU (min-max; CPU is all threads, the measure "
+          "that a loaded machine's waits do not change), peak RSS growth B/sample (min-max)")
+    base = cbase = None
     for n in sizes:
         rows = [r for r in out if r["asked"] == n]
         us = [r["seconds"] / r["n"] * 1e6 for r in rows]
+        cus = [r["cpu_seconds"] / r["n"] * 1e6 for r in rows]
         mem = [r["peak_rss_growth"] / r["n"] for r in rows]
         base = base or min(us)
-        print(f"{n:>9,}: {min(us):6.1f}-{max(us):6.1f} us/sample "
-              f"(x{min(us) / base:.2f} of the smallest size's best), "
+        cbase = cbase or min(cus)
+        print(f"{n:>9,}: wall {min(us):6.1f}-{max(us):6.1f} us/sample "
+              f"(x{min(us) / base:.2f} of the smallest size's best), CPU "
+              f"{min(cus):6.1f}-{max(cus):6.1f} (x{min(cus) / cbase:.2f}), "
               f"{min(mem):6.0f}-{max(mem):6.0f} B/sample")
     return out
 
