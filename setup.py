@@ -51,7 +51,10 @@ setup(
             # -fno-math-errno lets loops call libmvec's vector sin/cos/atan2 (see
             # simd_math.h); no -ffast-math: NaN, Inf and the order of sums are kept.
             extra_compile_args=["-O3", "-std=c11", "-fno-math-errno", "-fopenmp-simd",
-                                "-Wall", "-Wno-unknown-pragmas"],
+                                "-Wall", "-Wno-unknown-pragmas",
+                                # no fused multiply-adds where the C would round twice:
+                                # interf.c gives numpy's bits (its tests compare them)
+                                "-ffp-contract=off"],
             libraries=LIBS,
             extra_link_args=LINK_ARGS,
             optional=True,

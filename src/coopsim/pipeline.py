@@ -63,7 +63,8 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
         if progress:
             progress(n_ph, n_ph, "interference")
         t1 = time.perf_counter()
-        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous)
+        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous,
+                           progress=within(stage_progress, "interference"))
         timings["interference_s"] = time.perf_counter() - t1
     if dynamics:
         from coopsim.dynamics.evaluate import evaluate_dynamics

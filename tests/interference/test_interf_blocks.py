@@ -261,11 +261,17 @@ def _assert_same(res, ref, thr):
         assert res.worst_collision is None
 
 
+# "1": the compiled kernel for the primitive pairs (where built), "0": numpy only
+NATIVE = pytest.mark.parametrize("native", ["1", "0"])
+
+
+@NATIVE
 @pytest.mark.parametrize("shape", ["box", "cylinder"])
 @pytest.mark.parametrize("clearance,margin,self_collision",
                          [(0.0, 0.0, True), (0.03, 0.01, True), (0.0, 0.0, False)])
 def test_blocked_culled_check_equals_dense_reference(monkeypatch, shape, clearance, margin,
-                                                     self_collision):
+                                                     self_collision, native):
+    monkeypatch.setenv("COOPSIM_NATIVE", native)
     plan = _random_plan(shape, seed=3 if shape == "box" else 4)
     ref = _reference(plan, clearance, margin, self_collision)
     thr = clearance + margin
@@ -281,6 +287,7 @@ def test_blocked_culled_check_equals_dense_reference(monkeypatch, shape, clearan
 
 
 def test_category_minima_survive_the_culling(monkeypatch):
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")       # counts the numpy kernel's pairs
     # robots 1.1 m and more apart: at every sample each robot's nearest is the floor,
     # its own links or the object, so the per-sample rule alone would skip most
     # robot-robot pairs (here also the one of the smallest distance over the plan);
@@ -307,7 +314,9 @@ def test_category_minima_survive_the_culling(monkeypatch):
     assert sum(evaluated) < 0.2 * len(rr) * len(plan.t)
 
 
-def test_result_does_not_depend_on_the_block_size(monkeypatch):
+@NATIVE
+def test_result_does_not_depend_on_the_block_size(monkeypatch, native):
+    monkeypatch.setenv("COOPSIM_NATIVE", native)
     plan = _random_plan("box", N=120, seed=5)
     ref = _reference(plan, 0.01, 0.0, True)
     for block in (1, 16, 4096):
@@ -348,6 +357,7 @@ def test_peak_memory_grows_only_with_the_outputs(monkeypatch):
 
 
 def test_close_robot_pairs_run_in_bounded_chunks(monkeypatch):
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")       # the numpy code's chunks
     # many capsule pairs left after the bounds are evaluated in chunks of about
     # PAIR_BLOCK entries (memory stays bounded when robots crowd together), with the
     # same result as the dense reference

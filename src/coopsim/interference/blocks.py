@@ -12,7 +12,10 @@ from coopsim.interference.distance import (point_aabb_distance, points_to_box_fr
                                            segment_aabb_distance,
                                            segment_aabb_distance_components,
                                            segment_distance_sq_components)
-from coopsim.interference.geometry import robot_capsules
+from coopsim import _native as _native_lib
+from coopsim.errors import InputError
+from coopsim.interference import native
+from coopsim.interference.geometry import _affine, robot_capsules
 from coopsim.interference.pairs import KIND_CATEGORY
 from coopsim.interference.result import CATEGORIES
 from coopsim.interference.solids import (box_box_distance, box_plane_distance,
@@ -372,33 +375,74 @@ def _robot_pairs(st, g, P, Q, A, Dv, Mid, ext):
     st.two_passes(lb.reshape(-1), need.reshape(-1), run, c)
 
 
-def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest):
+def _grasp_skips(tab, groups, fr, X, grasped, lo, hi):
+    """Per robot whose gripper a group skips: ``(b,)`` bool, not checked against the
+    object at block samples ``lo:hi`` (:meth:`PairTable.grasp_skip`)."""
+    out = {}
+    for g in groups:
+        if g.grip is None:
+            continue
+        for i in np.unique(g.grip[g.grip >= 0]):
+            if int(i) not in out:
+                out[int(i)] = tab.grasp_skip(i, fr[i], X, grasped[i][lo:hi])
+    return out
+
+
+def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, native=None):
     """Evaluate every group on samples ``lo:hi``; returns the block's state (the
-    category minima ``cat`` updated in place)."""
+    category minima ``cat`` updated in place). ``frames(i, lo, hi)`` gives robot ``i``'s
+    joint frames; ``native`` the compiled kernel's tables
+    (:class:`~coopsim.interference.native.NativePlan`) or None."""
     b = hi - lo
     Kc = tab.Kc
-    P = np.empty((3, b, Kc))
-    Q = np.empty((3, b, Kc))
-    Dv = np.empty((3, b, Kc))
-    for i, lay in enumerate(tab.layouts):
-        if not lay.n_capsules:
-            continue
-        sl = slice(tab.offsets[i], tab.offsets[i + 1])
-        p, q = robot_capsules(tab.models[i], frames[i][lo:hi], lay)
-        P[:, :, sl] = p.transpose(2, 0, 1)
-        Q[:, :, sl] = q.transpose(2, 0, 1)
-        Dv[:, :, sl] = (q - p).transpose(2, 0, 1)
+    fr = [_frames_block(frames, i, lo, hi, tab.models[i].n) for i in range(len(tab.layouts))]
     X = X_RP[lo:hi]
-    if tab.object_capsule:
-        op = X[:, None, :3, :3] @ tab.obj.p + X[:, None, :3, 3]
-        oq = X[:, None, :3, :3] @ tab.obj.q + X[:, None, :3, 3]
-        P[:, :, -1], Q[:, :, -1], Dv[:, :, -1] = op[:, 0].T, oq[:, 0].T, (oq - op)[:, 0].T
     st = _BlockState(tab, b, thr, [c[lo:hi] for c in links], cat, lo)
     st.X = X
     st.rest = rest[lo:hi]
-    A, Dvf = P.reshape(3, -1), Dv.reshape(3, -1)
+    skips = _grasp_skips(tab, tab.groups, fr, X, grasped, lo, hi)
+    groups = tab.groups
+    if native is not None:
+        # the object on the floor first (exact, one column: its minimum counts for every
+        # robot), then every group of primitive pairs in one compiled pass, then the rest
+        # in numpy (the order changes speed only, never the result)
+        done = {id(g) for g in native.groups}
+        rest_groups = [g for g in groups if id(g) not in done]
+        for g in rest_groups:
+            if g.kind == "objenv" and g.box is None:
+                _objenv(st, g, X)
+        rest_groups = [g for g in rest_groups if not (g.kind == "objenv" and g.box is None)]
+        skip = np.zeros((max(1, len(tab.layouts)), b), dtype=np.uint8)
+        for i, m in skips.items():
+            skip[i] = m
+        want = any(g.kind != "objenv" for g in rest_groups)
+        P = np.empty((3, b, Kc)) if want else None
+        Q = np.empty((3, b, Kc)) if want else None
+        native.run(st, fr, X, skip, CULL_SLACK, P, Q)
+        if not rest_groups:
+            return st
+        groups = rest_groups
+        Dv = Q - P if want else None
+    else:
+        P = np.empty((3, b, Kc))
+        Q = np.empty((3, b, Kc))
+        Dv = np.empty((3, b, Kc))
+        for i, lay in enumerate(tab.layouts):
+            if not lay.n_capsules:
+                continue
+            sl = slice(tab.offsets[i], tab.offsets[i + 1])
+            p, q = robot_capsules(tab.models[i], fr[i], lay)
+            P[:, :, sl] = p.transpose(2, 0, 1)
+            Q[:, :, sl] = q.transpose(2, 0, 1)
+            Dv[:, :, sl] = (q - p).transpose(2, 0, 1)
+        if tab.object_capsule:
+            op = _affine(X, tab.obj.p)
+            oq = _affine(X, tab.obj.q)
+            P[:, :, -1], Q[:, :, -1], Dv[:, :, -1] = op.T, oq.T, (oq - op).T
+    if P is not None:
+        A, Dvf = P.reshape(3, -1), Dv.reshape(3, -1)
     Mid = ext = None
-    for g in tab.groups:
+    for g in groups:
         if g.kind == "plane":
             D = (np.minimum(np.take(P[2], g.caps, axis=1), np.take(Q[2], g.caps, axis=1))
                  - tab.floor_z
@@ -419,8 +463,7 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest):
             if g.grip is not None:
                 skip = np.zeros((b, len(g.cols)), dtype=bool)
                 for i in np.unique(g.grip[g.grip >= 0]):
-                    skip[:, g.grip == i] = tab.grasp_skip(i, frames[i][lo:hi], X,
-                                                          grasped[i][lo:hi])[:, None]
+                    skip[:, g.grip == i] = skips[int(i)][:, None]
             if g.kind in ("object", "robots") and Mid is None and g.other is not None:
                 Mid = (P + 0.5 * Dv).reshape(3, -1)
                 ext = (0.5 * np.sqrt(np.einsum("ijk,ijk->jk", Dv, Dv))
@@ -441,11 +484,35 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest):
     return st
 
 
-def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None):
-    """Every pair at every sample of ``frames`` (per robot ``(M, n+1, 4, 4)``), in blocks:
+def _frames_block(frames, i, lo, hi, n):
+    """Robot ``i``'s joint frames at samples ``lo:hi`` from ``frames(i, lo, hi)``, checked."""
+    fr = np.asarray(frames(i, lo, hi), dtype=float)
+    if fr.shape != (hi - lo, n + 1, 4, 4):
+        raise InputError(f"expected joint frames of shape ({hi - lo}, {n + 1}, 4, 4), got "
+                         f"shape {fr.shape}", f"plan.robots[{i}].frames")
+    return fr
+
+
+def frame_source(frames):
+    """``frames(i, lo, hi)``: a callable as it is, or per robot arrays ``(M, n+1, 4, 4)``."""
+    if callable(frames):
+        return frames
+    return lambda i, lo, hi: frames[i][lo:hi]
+
+
+def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
+                     progress=None, native="auto"):
+    """Every pair at every sample of ``frames`` (per robot ``(M, n+1, 4, 4)``, or a callable
+    ``frames(i, lo, hi)`` giving robot ``i``'s frames at samples ``lo:hi``), in blocks:
     ``(min_distance, pair, per_robot_min, collision_links)``; ``cat`` updated. When given,
     ``best_col`` ``(M,)`` int receives each sample's closest column (``tab.P``: none),
-    which :func:`coopsim.interference.witness.witness_points` takes."""
+    which :func:`coopsim.interference.witness.witness_points` takes; ``progress(done,
+    total)`` is called after each block with the samples done. ``native``: the compiled
+    kernel's tables (``"auto"``: :func:`coopsim.interference.native.plan_for`, None when the
+    compiled kernels are off; ``None``: numpy only)."""
+    frames = frame_source(frames)
+    if isinstance(native, str):
+        native = native_plan(tab) if native == "auto" else None
     M = len(X_RP)
     n_r = len(tab.layouts)
     min_distance = np.full(M, np.inf)
@@ -457,12 +524,26 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None):
         for lo in range(0, M, step):
             hi = min(lo + step, M)
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat,
-                              rest)
+                              rest, native)
             min_distance[lo:hi] = st.best
             pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)
             per_robot_min[:, lo:hi] = st.rmin
             if best_col is not None:
                 best_col[lo:hi] = np.where(np.isfinite(st.best), st.best_col, tab.P)
+            if progress is not None:
+                progress(hi, M)
     elif best_col is not None:
         best_col[:] = tab.P
+    if progress is not None and (not tab.P or not M):
+        progress(M, M)
     return min_distance, pair, per_robot_min, collision_links
+
+
+def native_plan(tab):
+    """The compiled kernel's tables for ``tab`` (built once per table), or None when the
+    compiled kernels are not built or are off (``COOPSIM_NATIVE=0``, read at each call)."""
+    if _native_lib.library() is None:
+        return None
+    if not hasattr(tab, "_native_plan"):
+        tab._native_plan = native.plan_for(tab)
+    return tab._native_plan

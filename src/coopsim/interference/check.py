@@ -109,7 +109,7 @@ def _check_threshold(value, name):
 
 def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                        self_collision: bool = True,
-                       continuous: bool = True) -> InterferenceResult:
+                       continuous: bool = True, progress=None) -> InterferenceResult:
     """Check a plan for interference at all its samples and mark collisions.
 
     The samples are processed in blocks of at most :data:`~coopsim.interference.blocks.SAMPLE_BLOCK` (fewer when
@@ -119,10 +119,15 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     are not evaluated exactly; every reported value is still exact (see the module
     notes).
 
+    Where the compiled kernels are built (and ``COOPSIM_NATIVE`` is not ``0``), the
+    primitive pairs (capsules against capsules, the floor, boxes) run in one compiled
+    pass per block (:mod:`coopsim.interference.native`) with the same results.
+
     Parameters
     ----------
     plan : Plan
-        Uses ``plan.robots[i].frames`` ``(N, n+1, 4, 4)`` (reference frame),
+        Uses ``plan.joint_frames(i, lo, hi)`` ``(hi - lo, n+1, 4, 4)`` (reference frame),
+        read block by block,
         ``plan.robots[i].grasped`` ``(N,)``, ``plan.X_RP`` ``(N, 4, 4)`` and the
         workcell's models, object, floor and obstacles.
     clearance : float
@@ -135,6 +140,10 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         Also find collisions between samples (:mod:`coopsim.interference.continuous`):
         joints linear in time between samples, the object along the line and the
         shortest rotation between its poses.
+    progress : callable, optional
+        ``progress(done, total)``: called after each block of samples with the samples
+        checked so far and the plan's number of samples (the last call has
+        ``done == total``; the check between samples, when on, follows it).
 
     Returns
     -------
@@ -157,15 +166,12 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     if len(plan.robots) != len(wc.robots):
         raise InputError(f"plan has {len(plan.robots)} robot trajectories, workcell has "
                          f"{len(wc.robots)} robots", "plan.robots")
-    layouts, frames = [], []
-    for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
-        model = rp.model
-        fr = np.asarray(tr.frames, dtype=float)
-        if fr.shape != (N, model.n + 1, 4, 4):
-            raise InputError(f"expected joint frames of shape ({N}, {model.n + 1}, 4, 4), got "
-                             f"shape {fr.shape}", f"plan.robots[{i}].frames")
-        layouts.append(capsule_layout(model, pedestal_length(model, rp.X_RB, wc.floor_z)))
-        frames.append(fr)
+    layouts = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, wc.floor_z))
+               for rp in wc.robots]
+    # joint frames block by block (checked per block by blocks._frames_block)
+    frames = getattr(plan, "joint_frames", None)
+    if frames is None:
+        frames = blocks.frame_source([tr.frames for tr in plan.robots])
     obj = object_geometry(wc.object)
     X_RP = np.asarray(plan.X_RP, dtype=float)
     if X_RP.shape != (N, 4, 4):
@@ -181,7 +187,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     cat = CategoryMinima(tab.P)
     best_col = np.full(N, tab.P, dtype=int)
     min_distance, pair, per_robot_min, collision_links = evaluate_samples(
-        tab, frames, X_RP, grasped, rest, thr, cat, best_col)
+        tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress)
     witness = witness_points(tab, frames, X_RP, best_col)
     hits, n_between = [], 0
     if continuous and tab.P and N > 1:

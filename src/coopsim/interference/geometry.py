@@ -332,6 +332,61 @@ def _touching_at_zero(model, links, kinds, radii, local_p, local_q, parent):
     return frozenset(out)
 
 
+def _affine(F, v):
+    """Frames ``F`` ``(..., 4, 4)`` applied to the local point ``v`` ``(3,)``:
+    ``((R_0 v_0 + R_1 v_1) + R_2 v_2) + o`` with ``R_k`` the frames' columns, written out
+    in this order so that the compiled kernel (``_native/interf.c``) gives the same bits."""
+    return ((F[..., :3, 0] * v[0] + F[..., :3, 1] * v[1]) + F[..., :3, 2] * v[2]) + F[..., :3, 3]
+
+
+def _tool_point(model):
+    """The tool capsule's far end in the last joint frame: the tool point plus
+    ``tool_length`` along the tool's z axis."""
+    T = np.asarray(model.X_tool, dtype=float)
+    return T[:3, 3] + model.tool_length * T[:3, 2]
+
+
+def capsule_ends(model, layout: CapsuleLayout):
+    """Each capsule's two ends as joint frames applied to fixed local points: what
+    :func:`robot_capsules` computes, as the table the compiled kernel takes.
+
+    Returns ``(fp, lp, fq, lq)``: ``fp``, ``fq`` ``(K,)`` int frame indices (0..n) and
+    ``lp``, ``lq`` ``(K, 3)`` local points, so that ``p_k = F[fp_k] (lp_k)`` (see
+    :func:`_affine`); a ``"far"`` capsule (``layout.parent >= 0``) is its parent's part
+    from ``layout.frac`` on and has zeros here. Each product with a zero component is an
+    exact zero, so the values equal :func:`robot_capsules` bit for bit.
+    """
+    n = model.n
+    K = layout.n_capsules
+    fp, fq = np.zeros(K, dtype=np.int32), np.zeros(K, dtype=np.int32)
+    lp, lq = np.zeros((K, 3)), np.zeros((K, 3))
+    for k, (i, kind) in enumerate(zip(layout.link, layout.kind)):
+        i = int(i)
+        if kind == "far":
+            continue
+        if kind == "base":
+            lq[k] = (0.0, 0.0, -layout.pedestal)
+        elif kind == TOOL:
+            fp[k] = fq[k] = n
+            lq[k] = _tool_point(model)
+        elif kind == "joint":
+            fp[k] = fq[k] = i + 1
+        elif kind == "fit":
+            fp[k] = fq[k] = i + 1
+            lp[k], lq[k] = layout.local_p[k], layout.local_q[k]
+        else:
+            if model.modified:
+                fc, corner = i, (float(model.a[i]), 0.0, 0.0)
+            else:
+                fc, corner = i + 1, (-float(model.a[i]), 0.0, 0.0)
+            first = (kind == "a") if model.modified else (kind == "d")
+            if first:
+                fp[k], fq[k], lq[k] = i, fc, corner
+            else:
+                fp[k], lp[k], fq[k] = fc, corner, i + 1
+    return fp, lp, fq, lq
+
+
 def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
     """Capsule end points of one robot at every sample.
 
@@ -368,17 +423,16 @@ def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
             q[:, k] = o[:, 0] - layout.pedestal * frames[:, 0, :3, 2]
             continue
         if kind == TOOL:
-            X_nT = frames[:, n] @ model.X_tool
             p[:, k] = o[:, n]
-            q[:, k] = X_nT[:, :3, 3] + model.tool_length * X_nT[:, :3, 2]
+            q[:, k] = _affine(frames[:, n], _tool_point(model))
             continue
         if kind == "joint":
             p[:, k] = q[:, k] = o[:, i + 1]
             continue
         if kind == "fit":
             F = frames[:, i + 1]
-            p[:, k] = F[:, :3, :3] @ layout.local_p[k] + F[:, :3, 3]
-            q[:, k] = F[:, :3, :3] @ layout.local_q[k] + F[:, :3, 3]
+            p[:, k] = _affine(F, layout.local_p[k])
+            q[:, k] = _affine(F, layout.local_q[k])
             continue
         # the corner between the two pieces of link i
         if model.modified:

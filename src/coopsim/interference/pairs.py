@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from coopsim.interference.geometry import tool_offset
+from coopsim.interference.geometry import _affine, tool_offset
 from coopsim.interference.solids import coal_shape
 
 OBJECT = "object"
@@ -278,8 +278,8 @@ class PairTable:
         rp, lay = self.robots[i], self.layouts[i]
         model = rp.model
         n = model.n
-        X_RT = frames[:, n] @ model.X_tool
-        p_grasp = (X_RP @ rp.X_PT)[:, :3, 3]
+        p_tool = _affine(frames[:, n], np.asarray(model.X_tool, dtype=float)[:3, 3])
+        p_grasp = _affine(X_RP, np.asarray(rp.X_PT, dtype=float)[:3, 3])
         reach = lay.link_length[n - 1] + tool_offset(model)
-        near = np.linalg.norm(X_RT[:, :3, 3] - p_grasp, axis=-1) < reach
+        near = np.linalg.norm(p_tool - p_grasp, axis=-1) < reach
         return grasped | near

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from coopsim.interference.distance import closest_points_segment_segment
-from coopsim.interference.geometry import robot_capsules
+from coopsim.interference.geometry import _affine, robot_capsules
 from coopsim.interference.solids import (_coal, _transform, broadcast_poses, coal_shape,
                                          distance_request, segment_pose)
 
@@ -124,8 +124,9 @@ def witness_points(tab, frames, X_RP, col) -> np.ndarray:
     ----------
     tab : PairTable
         The check's pair table.
-    frames : list of (N, n+1, 4, 4) ndarray
-        Per robot its joint frames (reference frame).
+    frames : list of (N, n+1, 4, 4) ndarray, or callable
+        Per robot its joint frames (reference frame), or ``frames(i, lo, hi)`` giving
+        robot ``i``'s at samples ``lo:hi``.
     X_RP : (N, 4, 4) ndarray
         Object poses.
     col : (N,) int ndarray
@@ -143,13 +144,15 @@ def witness_points(tab, frames, X_RP, col) -> np.ndarray:
     col = np.asarray(col, dtype=int)
     from coopsim.interference import blocks     # its block size (tests shrink it)
 
+    source = blocks.frame_source(frames)
     step = max(1, int(blocks.SAMPLE_BLOCK))
     for lo in range(0, N, step):
         hi = min(lo + step, N)
         c = col[lo:hi]
         if not np.any(c < tab.P):
             continue
-        _block(tab, [f[lo:hi] for f in frames], X_RP[lo:hi], c, out[lo:hi])
+        _block(tab, [np.asarray(source(i, lo, hi), dtype=float)
+                     for i in range(len(tab.layouts))], X_RP[lo:hi], c, out[lo:hi])
     return out
 
 
@@ -163,8 +166,8 @@ def _block(tab, frames, X, col, out):
             P[:, sl], Q[:, sl] = robot_capsules(tab.models[i], frames[i], lay)
     obj = tab.obj
     if tab.object_capsule:
-        P[:, -1] = X[:, :3, :3] @ obj.p + X[:, :3, 3]
-        Q[:, -1] = X[:, :3, :3] @ obj.q + X[:, :3, 3]
+        P[:, -1] = _affine(X, obj.p)
+        Q[:, -1] = _affine(X, obj.q)
     for g in tab.groups:
         loc = np.searchsorted(g.cols, col)
         loc = np.minimum(loc, len(g.cols) - 1)

@@ -1,0 +1,437 @@
+/* The interference check's primitive pairs over a block of samples: the compiled twin of
+ * coopsim.interference.blocks (the numpy kernels of coopsim.interference.distance).
+ *
+ * What it does, per sample of the block (see coopsim.interference.check for the rules):
+ *   1. the capsules' end points from the joint frames (and the object pose, for the
+ *      capsule that bounds a cylinder or mesh object): each end is one joint frame
+ *      applied to a fixed local point, ((R0 l0 + R1 l1) + R2 l2) + o with R_k the frame's
+ *      columns, as geometry.robot_capsules computes it; a "far" capsule (folded wrist) is
+ *      the part of its parent from a fraction on;
+ *   2. every column of the kinds below, in the order given (the pair table's group
+ *      order), with the same bound-first culling as the numpy code: the exact distance
+ *      is computed unless a lower bound of it exceeds, by more than CULL_SLACK, the
+ *      smallest distance found so far at this sample for each robot of the pair, the
+ *      smallest so far in the pair's category over the plan, and is not below the
+ *      threshold. A skipped pair changes no output (check.py's module notes).
+ *      Kinds: 0 capsule - floor, 1 self capsule pair, 2 robot - robot capsule pair,
+ *      3 capsule - the box object (pose per sample), 4 capsule - a static box.
+ *   3. the running minima: the sample's smallest distance and its lowest column, each
+ *      robot's smallest, the links below the threshold, the per-category minimum over
+ *      the plan (value, first sample, lowest column), all updated in place.
+ * The exact distances are those of distance.py with the same operations in the same
+ * order (segment_distance_sq_components, segment_aabb_distance_components,
+ * segment_aabb_depth), so both agree bit for bit when built without floating-point
+ * contraction (setup.py passes -ffp-contract=off).
+ *
+ * Inputs (float64 / int32 / uint8, C order):
+ *   b                 samples in the block; lo its first plan sample
+ *   frames[r]         per robot the address of its (b, nf[r], 4, 4) joint frames
+ *   X                 (b, 4, 4) object poses
+ *   Kc; cap_robot     (Kc,) robot of each capsule, -1: the object's capsule (frame X)
+ *   cap_fp, cap_fq    (Kc,) frame index of each end; cap_lp, cap_lq (Kc, 3) local points
+ *   cap_parent        (Kc,) parent capsule of a far capsule, else -1; cap_frac (Kc,)
+ *   radius            (Kc,)
+ *   C; col_*          per column: kind, capsule i, capsule j (kind 1, 2) or box (kind 4),
+ *                     global column id, category, robots ra / rb (-1 none) and their
+ *                     links la / lb, grip robot (kind 3: the robot whose grasp mask skips
+ *                     it, or -1), robot pair run (kind 2: index into rp_*, else -1)
+ *   rp_i, rp_j        robots of each robot pair (for its bounding-sphere bound)
+ *   skip              (n_r, b) uint8: robot r's gripper not checked against the object
+ *   box               (n_box, 15): R (9, row-major), o (3), h (3) of each static box;
+ *   objh              (3,) the box object's half extents
+ *   floor_z, thr, slack
+ * In/out:
+ *   best (b,), best_col (b,) int64, rmin (n_r, b), links[r] address of (b, nl[r]) uint8,
+ *   cat_value (4,), cat_sample (4,) int64 (-1 none), cat_col (4,) int64
+ *   P, Q              (3, b, Kc) capsule ends out, or NULL
+ *   counts            (2,) int64 += pairs evaluated exactly, pairs skipped
+ */
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define INLINE static inline __attribute__((always_inline))
+
+#define PARALLEL_TOL 1e-12
+#define DEGENERATE_SQ 1e-24
+
+enum { IF_OK = 0, IF_ENOMEM = -1, IF_EBAD = -2 };
+enum { K_PLANE = 0, K_SELF = 1, K_ROBOTS = 2, K_OBJBOX = 3, K_BOX = 4 };
+
+/* min / max of two values, inlined (libm's fmin / fmax are calls); numpy's minimum and
+ * maximum give the same value for numbers (NaN does not arise from finite frames) */
+INLINE double mn2(double a, double b) { return b < a ? b : a; }
+INLINE double mx2(double a, double b) { return b > a ? b : a; }
+
+INLINE double clip01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+INLINE double dot3(const double *u, const double *v)
+{
+    return (u[0] * v[0] + u[1] * v[1]) + u[2] * v[2];
+}
+
+/* distance.py _closest_params on scalars */
+INLINE void closest_params(double b, double c, double e, double f, double den, int ok,
+                           double inv_a, double inv_e, double *s_out, double *t_out)
+{
+    double s = b * f;
+    s -= c * e;
+    if (ok) s = s / den;
+    s *= (double)ok;
+    s = clip01(s);
+    double t = b * s;
+    t += f;
+    t *= inv_e;
+    t = clip01(t);
+    s = b * t;
+    s -= c;
+    s *= inv_a;
+    s = clip01(s);
+    *s_out = s, *t_out = t;
+}
+
+/* distance.py _block_sq: squared distance of segments p1 + s d1, p2 + t d2 */
+INLINE double seg_seg_sq(const double *p1, const double *d1, const double *p2,
+                         const double *d2)
+{
+    double r[3] = {p1[0] - p2[0], p1[1] - p2[1], p1[2] - p2[2]};
+    const double a = dot3(d1, d1), e = dot3(d2, d2), b = dot3(d1, d2);
+    const double c = dot3(d1, r), f = dot3(d2, r);
+    const double inv_a = a > DEGENERATE_SQ ? 1.0 / a : 0.0;
+    const double inv_e = e > DEGENERATE_SQ ? 1.0 / e : 0.0;
+    double tmp = a * e;
+    const double den = tmp - b * b;
+    tmp *= PARALLEL_TOL;
+    const int ok = den > tmp;
+    double s, t;
+    closest_params(b, c, e, f, den, ok, inv_a, inv_e, &s, &t);
+    for (int k = 0; k < 3; ++k) {
+        r[k] += s * d1[k];
+        r[k] -= t * d2[k];
+    }
+    return dot3(r, r);
+}
+
+/* distance.py _point_aabb_block on one point */
+INLINE double point_aabb(const double *x, const double *h)
+{
+    double out = 0.0, inside = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        double tmp = fabs(x[k]) - h[k];
+        inside = k == 0 ? tmp : mx2(inside, tmp);
+        tmp = mx2(tmp, 0.0);
+        tmp *= tmp;
+        out += tmp;
+    }
+    out = sqrt(out);
+    inside = mn2(inside, 0.0);
+    return out + inside;
+}
+
+/* distance.py segment_aabb_depth on one segment */
+static double segment_aabb_depth(const double *p, const double *q, const double *h)
+{
+    const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    double depth = INFINITY;
+    for (int k = 0; k < 3; ++k) {
+        const double lo = mn2(p[k], q[k]), hi = mx2(p[k], q[k]);
+        depth = mn2(depth, mn2(h[k] - lo, hi + h[k]));
+    }
+    const double dd = sqrt(dot3(d, d));
+    for (int k = 0; k < 3; ++k) {
+        const int i = (k + 1) % 3, j = (k + 2) % 3;
+        const double ui = d[j], uj = -d[i];
+        const double nu = sqrt(ui * ui + uj * uj);
+        if (nu > 1e-9 * dd) {
+            const double hb = (h[i] * fabs(ui) + h[j] * fabs(uj)) / nu;
+            const double up = fabs(ui * p[i] + uj * p[j]) / nu;
+            depth = mn2(depth, hb - up);
+        }
+    }
+    return mx2(depth, 0.0);
+}
+
+static const double SIGNS[4][2] = {{-1.0, -1.0}, {-1.0, 1.0}, {1.0, -1.0}, {1.0, 1.0}};
+
+/* distance.py _segment_aabb_block on one segment [p, q] in the box frame */
+static double segment_aabb(const double *p, const double *q, const double *h)
+{
+    const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    double lo = 0.0, hi = 1.0;
+    int ok = 1;
+    for (int k = 0; k < 3; ++k) {
+        const double pk = p[k], dk = d[k], hk = h[k];
+        const int flat = fabs(dk) <= 1e-300;
+        if (flat) {
+            ok &= fabs(pk) <= hk;
+        } else {
+            const double t1 = (-hk - pk) / dk, t2 = (hk - pk) / dk;
+            lo = mx2(lo, mn2(t1, t2));
+            hi = mn2(hi, mx2(t1, t2));
+        }
+    }
+    if (ok && lo <= hi) return -segment_aabb_depth(p, q, h);
+    const double ends = mn2(point_aabb(p, h), point_aabb(q, h));
+    const double a = dot3(d, d);
+    const double inv_a = a > DEGENERATE_SQ ? 1.0 / a : 0.0;
+    double best = INFINITY;
+    for (int k = 0; k < 3; ++k) {
+        const int i = k == 0 ? 1 : 0, j = k == 2 ? 1 : 2;
+        const double L = 2.0 * h[k];
+        const double e = L * L;
+        const double inv_e = e > DEGENERATE_SQ ? 1.0 / e : 0.0;
+        const double b = d[k] * L;
+        double tmp = a * e;
+        const double den = tmp - b * b;
+        tmp *= PARALLEL_TOL;
+        const int okp = den > tmp;
+        for (int sg = 0; sg < 4; ++sg) {
+            double r[3];
+            r[i] = p[i] - SIGNS[sg][0] * h[i];
+            r[j] = p[j] - SIGNS[sg][1] * h[j];
+            r[k] = p[k] - (-h[k]);
+            const double c = dot3(d, r);
+            const double f = r[k] * L;
+            double s, t;
+            closest_params(b, c, e, f, den, okp, inv_a, inv_e, &s, &t);
+            for (int x = 0; x < 3; ++x) r[x] += s * d[x];
+            r[k] -= t * L;
+            best = mn2(best, dot3(r, r));
+        }
+    }
+    return mn2(ends, sqrt(best));
+}
+
+/* points_to_box_frame_components: R^T (x - o), R row-major 3x3 at stride rs */
+INLINE void to_box(const double *x, const double *R, int rs, const double *o, double *out)
+{
+    const double v0 = x[0] - o[0], v1 = x[1] - o[1], v2 = x[2] - o[2];
+    for (int i = 0; i < 3; ++i) {
+        double w = R[i] * v0;
+        w += R[rs + i] * v1;
+        w += R[2 * rs + i] * v2;
+        out[i] = w;
+    }
+}
+
+/* a frame (4x4 row-major) applied to a local point: ((R0 l0 + R1 l1) + R2 l2) + o */
+INLINE void affine(const double *F, const double *l, double *out)
+{
+    for (int j = 0; j < 3; ++j)
+        out[j] = ((F[4 * j] * l[0] + F[4 * j + 1] * l[1]) + F[4 * j + 2] * l[2]) + F[4 * j + 3];
+}
+
+/* the lower bound of a box pair: the segment's bounding box (box frame) to the box */
+INLINE double box_gap(const double *pb, const double *qb, const double *h)
+{
+    double gap = 0.0;
+    for (int ax = 0; ax < 3; ++ax) {
+        double lo = mn2(pb[ax], qb[ax]) - h[ax];
+        const double hi = -h[ax] - mx2(pb[ax], qb[ax]);
+        lo = mx2(mx2(lo, hi), 0.0);
+        gap += lo * lo;
+    }
+    gap = sqrt(gap);
+    return gap > 0.0 ? gap : -INFINITY;
+}
+
+/* is the lower bound lb of a pair (robots ra, rb; -1 none; category c) at block sample
+ * k needed: not above the threshold, a robot's minimum at k or the category's minimum,
+ * by more than the slack (check.py's module notes) */
+INLINE int needed(double lb, int32_t ra, int32_t rb, int32_t c, int64_t k, int64_t b,
+                  double thr, double slack, const double *rmin, const double *cat_value)
+{
+    const double lbs = lb - slack;
+    if (lbs < thr) return 1;
+    if (ra >= 0 && lbs <= rmin[ra * b + k]) return 1;
+    if (rb >= 0 && lbs <= rmin[rb * b + k]) return 1;
+    return lbs <= cat_value[c];
+}
+
+int coopsim_interf_block(
+    int64_t b, int64_t lo, int32_t n_r, const int64_t *frames, const int32_t *nf,
+    const double *X, int32_t Kc, const int32_t *cap_robot, const int32_t *cap_fp,
+    const int32_t *cap_fq, const double *cap_lp, const double *cap_lq,
+    const int32_t *cap_parent, const double *cap_frac, const double *radius, int32_t C,
+    const int32_t *col_kind, const int32_t *col_i, const int32_t *col_j,
+    const int64_t *col_id, const int32_t *col_cat, const int32_t *col_ra,
+    const int32_t *col_la, const int32_t *col_rb, const int32_t *col_lb,
+    const int32_t *col_grip, const int32_t *col_rp, const int32_t *rp_i,
+    const int32_t *rp_j, const uint8_t *skip, const double *box, const double *objh,
+    double floor_z, double thr, double slack, double *best, int64_t *best_col,
+    double *rmin, const int64_t *links, const int32_t *nl, double *cat_value,
+    int64_t *cat_sample, int64_t *cat_col, double *P_out, double *Q_out, int64_t *counts)
+{
+    if (b < 0 || n_r < 0 || Kc < 0 || C < 0) return IF_EBAD;
+    if (b == 0 || Kc == 0) return IF_OK;
+    double *cap = malloc(sizeof(double) * (size_t)Kc * 12);   /* P, Q, D, mid per capsule */
+    double *ext = malloc(sizeof(double) * (size_t)Kc);
+    double *sph = malloc(sizeof(double) * (size_t)(n_r > 0 ? n_r : 1) * 4);
+    if (!cap || !ext || !sph) {
+        free(cap), free(ext), free(sph);
+        return IF_ENOMEM;
+    }
+    int need_spheres = 0;
+    for (int32_t c = 0; c < C; ++c) need_spheres |= col_kind[c] == K_ROBOTS;
+    int64_t n_exact = 0, n_skip = 0;
+    for (int64_t k = 0; k < b; ++k) {
+        /* 1. capsule end points */
+        for (int32_t g = 0; g < Kc; ++g) {
+            double *pp = cap + 12 * g, *qq = pp + 3;
+            if (cap_parent[g] >= 0) continue;
+            const int32_t r = cap_robot[g];
+            const double *Fp, *Fq;
+            if (r < 0) {
+                Fp = Fq = X + 16 * k;
+            } else {
+                const double *F = (const double *)(intptr_t)frames[r] + 16 * (int64_t)nf[r] * k;
+                Fp = F + 16 * cap_fp[g];
+                Fq = F + 16 * cap_fq[g];
+            }
+            affine(Fp, cap_lp + 3 * g, pp);
+            affine(Fq, cap_lq + 3 * g, qq);
+        }
+        for (int32_t g = 0; g < Kc; ++g) {
+            const int32_t c = cap_parent[g];
+            if (c < 0) continue;
+            double *pp = cap + 12 * g, *qq = pp + 3;
+            const double *pc = cap + 12 * c, *qc = pc + 3;
+            const double f = cap_frac[g];
+            for (int j = 0; j < 3; ++j) pp[j] = pc[j] + f * (qc[j] - pc[j]), qq[j] = qc[j];
+        }
+        for (int32_t g = 0; g < Kc; ++g) {
+            double *pp = cap + 12 * g, *qq = pp + 3, *dd = pp + 6, *mm = pp + 9;
+            for (int j = 0; j < 3; ++j) dd[j] = qq[j] - pp[j], mm[j] = pp[j] + 0.5 * dd[j];
+            ext[g] = 0.5 * sqrt(dot3(dd, dd)) + radius[g];
+            if (P_out) {
+                for (int j = 0; j < 3; ++j) {
+                    P_out[(j * b + k) * Kc + g] = pp[j];
+                    Q_out[(j * b + k) * Kc + g] = qq[j];
+                }
+            }
+        }
+        /* each robot's bounding sphere (centre of its capsules' end points' box) */
+        if (need_spheres) {
+            for (int32_t r = 0; r < n_r; ++r) {
+                double mn[3] = {INFINITY, INFINITY, INFINITY};
+                double mx[3] = {-INFINITY, -INFINITY, -INFINITY};
+                double rad = -INFINITY;
+                int any = 0;
+                for (int32_t g = 0; g < Kc; ++g) {
+                    if (cap_robot[g] != r) continue;
+                    any = 1;
+                    const double *pp = cap + 12 * g;
+                    for (int e = 0; e < 2; ++e)
+                        for (int j = 0; j < 3; ++j) {
+                            mn[j] = mn2(mn[j], pp[3 * e + j]);
+                            mx[j] = mx2(mx[j], pp[3 * e + j]);
+                        }
+                    rad = mx2(rad, radius[g]);
+                }
+                double *s = sph + 4 * r;
+                if (!any) {
+                    s[0] = s[1] = s[2] = 0.0, s[3] = -INFINITY;
+                    continue;
+                }
+                for (int j = 0; j < 3; ++j) s[j] = 0.5 * (mn[j] + mx[j]);
+                double far = 0.0;
+                for (int32_t g = 0; g < Kc; ++g) {
+                    if (cap_robot[g] != r) continue;
+                    const double *pp = cap + 12 * g;
+                    for (int e = 0; e < 2; ++e) {
+                        const double v[3] = {pp[3 * e] - s[0], pp[3 * e + 1] - s[1],
+                                             pp[3 * e + 2] - s[2]};
+                        far = mx2(far, dot3(v, v));
+                    }
+                }
+                s[3] = sqrt(far) + rad;
+            }
+        }
+        /* 2. the columns */
+        int32_t run_rp = -1, run_on = 0;
+        for (int32_t c = 0; c < C; ++c) {
+            const int32_t kind = col_kind[c], cat = col_cat[c];
+            const int32_t ra = col_ra[c], rb = col_rb[c];
+            const int32_t i = col_i[c];
+            const double *pi = cap + 12 * i, *qi = pi + 3, *di = pi + 6, *mi = pi + 9;
+            double d = INFINITY;
+            if (kind == K_PLANE) {
+                d = (mn2(pi[2], qi[2]) - floor_z) - radius[i];
+            } else if (kind == K_SELF || kind == K_ROBOTS) {
+                const int32_t j = col_j[c];
+                const double *pj = cap + 12 * j, *dj = pj + 6, *mj = pj + 9;
+                if (kind == K_ROBOTS) {
+                    if (col_rp[c] != run_rp) {     /* a new pair of robots: its bound */
+                        run_rp = col_rp[c];
+                        const double *si = sph + 4 * rp_i[run_rp], *sj = sph + 4 * rp_j[run_rp];
+                        const double v[3] = {si[0] - sj[0], si[1] - sj[1], si[2] - sj[2]};
+                        const double lbr = sqrt(dot3(v, v)) - si[3] - sj[3];
+                        run_on = needed(lbr, rp_i[run_rp], rp_j[run_rp], cat, k, b, thr, slack,
+                                        rmin, cat_value);
+                    }
+                    if (!run_on) {
+                        ++n_skip;
+                        continue;
+                    }
+                }
+                const double v[3] = {mi[0] - mj[0], mi[1] - mj[1], mi[2] - mj[2]};
+                const double lbc = sqrt(dot3(v, v)) - ext[i] - ext[j];
+                if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                    ++n_skip;
+                    continue;
+                }
+                d = (sqrt(seg_seg_sq(pi, di, pj, dj)) - radius[i]) - radius[j];
+            } else if (kind == K_OBJBOX || kind == K_BOX) {
+                if (kind == K_OBJBOX && col_grip[c] >= 0 && skip[col_grip[c] * b + k])
+                    continue;                       /* the gripper at its grasp */
+                const double *R, *o, *h;
+                int rs;
+                if (kind == K_OBJBOX) {
+                    R = X + 16 * k, rs = 4, o = NULL, h = objh;
+                } else {
+                    const double *bx = box + 15 * col_j[c];
+                    R = bx, rs = 3, o = bx + 9, h = bx + 12;
+                }
+                double oo[3];
+                if (!o) {
+                    oo[0] = R[3], oo[1] = R[7], oo[2] = R[11];
+                    o = oo;
+                }
+                double pb[3], qb[3];
+                to_box(pi, R, rs, o, pb);
+                to_box(qi, R, rs, o, qb);
+                const double lbb = box_gap(pb, qb, h) - radius[i];
+                if (!needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                    ++n_skip;
+                    continue;
+                }
+                d = segment_aabb(pb, qb, h) - radius[i];
+            } else {
+                continue;
+            }
+            ++n_exact;
+            /* 3. the running minima */
+            const int64_t col = col_id[c];
+            if (d < best[k] || (d == best[k] && col < best_col[k]))
+                best[k] = d, best_col[k] = col;
+            const int64_t ks = lo + k;
+            const double cv = cat_value[cat];
+            if (d < cv || (d == cv && (cat_sample[cat] < 0 || ks < cat_sample[cat] ||
+                                       (ks == cat_sample[cat] && col < cat_col[cat]))))
+                cat_value[cat] = d, cat_sample[cat] = ks, cat_col[cat] = col;
+            if (ra >= 0 && d < rmin[ra * b + k]) rmin[ra * b + k] = d;
+            if (rb >= 0 && d < rmin[rb * b + k]) rmin[rb * b + k] = d;
+            if (d < thr) {
+                if (ra >= 0 && col_la[c] >= 0)
+                    ((uint8_t *)(intptr_t)links[ra])[k * nl[ra] + col_la[c]] = 1;
+                if (rb >= 0 && col_lb[c] >= 0)
+                    ((uint8_t *)(intptr_t)links[rb])[k * nl[rb] + col_lb[c]] = 1;
+            }
+        }
+    }
+    counts[0] += n_exact;
+    counts[1] += n_skip;
+    free(cap), free(ext), free(sph);
+    return IF_OK;
+}

@@ -1,0 +1,196 @@
+"""The compiled twin of the block evaluation (``_native/interf.c``) for the primitive pairs.
+
+The kernel takes, once per plan, the capsules as joint frames applied to fixed local
+points (:func:`~coopsim.interference.geometry.capsule_ends`) and the columns of the pair
+groups it handles, in the pair table's group order: capsule - floor, self pairs, robot -
+robot pairs, capsule - box object, capsule - static box obstacle. Per block it computes
+the capsules from the joint frames and every such column with the same bound-first
+culling and the same exact kernels as :mod:`coopsim.interference.blocks` (the same
+operations in the same order, so the same bits), updating the block's running minima
+in place. What stays in numpy: the object against the floor and the obstacles, the
+cylinder and mesh objects, mesh obstacles (coal); those groups read the capsules the
+kernel wrote.
+
+:func:`plan_for` returns ``None`` when the compiled kernels are not built or are off
+(``COOPSIM_NATIVE=0``): the numpy code then runs as before.
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+
+from coopsim import _native
+from coopsim.interference.geometry import capsule_ends
+from coopsim.interference.pairs import KIND_CATEGORY
+
+#: Version of ``coopsim_interf_block``'s arguments this module passes (``coopsim_interf_abi``
+#: in ``_native/module.c``).
+INTERF_ABI = 1
+
+_P = _native.PTR
+_I64, _I32, _F = ctypes.c_int64, ctypes.c_int32, ctypes.c_double
+_ARGS = [_I64, _I64, _I32, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P, _I32,
+         _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
+         _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
+
+KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4}
+
+
+def _kernel():
+    lib = _native.library()
+    if lib is None or not hasattr(lib, "coopsim_interf_block") \
+            or not hasattr(lib, "coopsim_interf_abi"):
+        return None
+    abi = _native.kernel("coopsim_interf_abi", [], ctypes.c_int)
+    if abi() != INTERF_ABI:
+        return None
+    return _native.kernel("coopsim_interf_block", _ARGS)
+
+
+def handles(tab, g) -> bool:
+    """True if group ``g`` runs in the compiled kernel."""
+    if g.kind in ("plane", "self", "robots"):
+        return True
+    if g.kind == "object":                    # the box object (not a cylinder, a mesh)
+        return g.other is None and tab.obj.kind == "box"
+    if g.kind == "box":
+        return g.extra.get("mesh") is None
+    return False
+
+
+class NativePlan:
+    """The kernel's tables for one pair table (built once per plan)."""
+
+    def __init__(self, tab, fn):
+        self.fn = fn
+        n_r = len(tab.layouts)
+        K = tab.Kc
+        self.cap_robot = np.full(K, -1, dtype=np.int32)
+        self.cap_fp = np.zeros(K, dtype=np.int32)
+        self.cap_fq = np.zeros(K, dtype=np.int32)
+        self.cap_lp = np.zeros((K, 3))
+        self.cap_lq = np.zeros((K, 3))
+        self.cap_parent = np.full(K, -1, dtype=np.int32)
+        self.cap_frac = np.zeros(K)
+        for i, (model, lay) in enumerate(zip(tab.models, tab.layouts)):
+            sl = slice(int(tab.offsets[i]), int(tab.offsets[i + 1]))
+            if sl.start == sl.stop:
+                continue
+            fp, lp, fq, lq = capsule_ends(model, lay)
+            self.cap_robot[sl] = i
+            self.cap_fp[sl], self.cap_fq[sl] = fp, fq
+            self.cap_lp[sl], self.cap_lq[sl] = lp, lq
+            if lay.parent is not None:
+                par = np.asarray(lay.parent)
+                self.cap_parent[sl] = np.where(par >= 0, par + sl.start, -1)
+                self.cap_frac[sl] = np.where(par >= 0, lay.frac, 0.0)
+        if tab.object_capsule:                    # its capsule: the object pose applied
+            self.cap_lp[-1], self.cap_lq[-1] = tab.obj.p, tab.obj.q
+        self.radius = np.ascontiguousarray(tab.radius, dtype=float)
+        self.nf = np.array([m.n + 1 for m in tab.models], dtype=np.int32)
+        self.nl = np.array([lay.n_links for lay in tab.layouts], dtype=np.int32)
+        kind, ci, cj, cid, cat, grip, rp = [], [], [], [], [], [], []
+        boxes, rp_i, rp_j = [], [], []
+        self.groups = []                 # the groups the kernel handles, in order
+        for g in tab.groups:
+            if not handles(tab, g):
+                continue
+            self.groups.append(g)
+            p = len(g.cols)
+            code = KIND_CODE[g.kind]
+            kind.append(np.full(p, code))
+            ci.append(g.caps)
+            cid.append(g.cols)
+            cat.append(np.full(p, KIND_CATEGORY[g.kind]))
+            grip.append(g.grip if g.grip is not None else np.full(p, -1))
+            if g.kind in ("self", "robots"):
+                cj.append(g.other)
+            elif g.kind == "box":
+                R, o, h = g.box
+                cj.append(np.full(p, len(boxes)))
+                boxes.append(np.concatenate([np.asarray(R, float).ravel(),
+                                             np.asarray(o, float), np.asarray(h, float)]))
+            else:
+                cj.append(np.full(p, -1))
+            run = np.full(p, -1)
+            if g.kind == "robots":
+                ex = g.extra
+                for q, (a, b, start, count) in enumerate(zip(ex["ri"], ex["rj"], ex["start"],
+                                                             ex["count"])):
+                    run[start:start + count] = len(rp_i)
+                    rp_i.append(a)
+                    rp_j.append(b)
+            rp.append(run)
+
+        def cat32(parts):
+            return np.ascontiguousarray(np.concatenate(parts + [np.zeros(0)]), dtype=np.int32)
+
+        self.C = int(sum(len(x) for x in kind))
+        self.col_kind, self.col_i, self.col_j = cat32(kind), cat32(ci), cat32(cj)
+        self.col_id = np.ascontiguousarray(np.concatenate(cid + [np.zeros(0)]), dtype=np.int64)
+        self.col_cat, self.col_grip, self.col_rp = cat32(cat), cat32(grip), cat32(rp)
+        self.col_ra = np.ascontiguousarray(tab.col_ra[self.col_id], dtype=np.int32)
+        self.col_la = np.ascontiguousarray(tab.col_la[self.col_id], dtype=np.int32)
+        self.col_rb = np.ascontiguousarray(tab.col_rb[self.col_id], dtype=np.int32)
+        self.col_lb = np.ascontiguousarray(tab.col_lb[self.col_id], dtype=np.int32)
+        self.rp_i = np.array(rp_i + [0], dtype=np.int32)
+        self.rp_j = np.array(rp_j + [0], dtype=np.int32)
+        self.box = np.ascontiguousarray(np.array(boxes).reshape(-1, 15) if boxes
+                                        else np.zeros((1, 15)))
+        self.objh = np.ascontiguousarray(tab.obj.half_extents if tab.obj.kind == "box"
+                                         else np.zeros(3), dtype=float)
+        self.floor_z = 0.0 if tab.floor_z is None else float(tab.floor_z)
+        self.n_r = n_r
+        self.counts = np.zeros(2, dtype=np.int64)   # pairs evaluated exactly, skipped
+
+    def run(self, st, frames, X, skip, slack, P=None, Q=None):
+        """Evaluate the kernel's columns on one block (state ``st`` updated in place).
+
+        ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot ``(b, n+1, 4, 4)``, ``X`` ``(b, 4, 4)``, ``skip`` ``(n_r, b)``
+        uint8; ``P``, ``Q`` ``(3, b, Kc)`` receive the capsule ends when given.
+        """
+        b = st.b
+        fr = [np.ascontiguousarray(f, dtype=float) for f in frames]
+        X = np.ascontiguousarray(X, dtype=float)
+        faddr = np.array([f.ctypes.data for f in fr] + [0], dtype=np.int64)
+        links = [np.ascontiguousarray(lk) for lk in st.links]
+        laddr = np.array([lk.ctypes.data for lk in links] + [0], dtype=np.int64)
+        # the state's arrays, in the kernel's types (copied back below where converted)
+        best_col = st.best_col.astype(np.int64, copy=False)
+        cat = st.cat
+        cat_sample = cat.sample.astype(np.int64, copy=False)
+        cat_col = cat.col.astype(np.int64, copy=False)
+        ptr = _native.ptr
+        rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf), ptr(X), len(self.radius),
+                     ptr(self.cap_robot), ptr(self.cap_fp), ptr(self.cap_fq),
+                     ptr(self.cap_lp), ptr(self.cap_lq), ptr(self.cap_parent),
+                     ptr(self.cap_frac), ptr(self.radius), self.C, ptr(self.col_kind),
+                     ptr(self.col_i), ptr(self.col_j), ptr(self.col_id), ptr(self.col_cat),
+                     ptr(self.col_ra), ptr(self.col_la), ptr(self.col_rb), ptr(self.col_lb),
+                     ptr(self.col_grip), ptr(self.col_rp), ptr(self.rp_i), ptr(self.rp_j),
+                     ptr(skip), ptr(self.box), ptr(self.objh), self.floor_z, st.thr,
+                     slack, ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
+                     ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
+                     None if P is None else ptr(P), None if Q is None else ptr(Q),
+                     ptr(self.counts))
+        if rc != 0:
+            raise MemoryError(f"interference kernel failed ({rc})")
+        if best_col is not st.best_col:
+            st.best_col[:] = best_col
+        if cat_sample is not cat.sample:
+            cat.sample[:] = cat_sample
+            cat.col[:] = cat_col
+        for lk, dst in zip(links, st.links):
+            if lk is not dst:
+                dst[...] = lk
+
+
+def plan_for(tab):
+    """The kernel's tables for pair table ``tab``, or None (no compiled kernels)."""
+    fn = _kernel()
+    if fn is None or not tab.P:
+        return None
+    return NativePlan(tab, fn)
+

@@ -1,0 +1,215 @@
+"""The compiled interference kernel (``_native/interf.c``) against its numpy twin.
+
+The numpy code of :mod:`coopsim.interference.blocks` is itself checked against a dense
+all-pairs reference (test_interf_blocks.py, run there with and without the kernel);
+here the two are compared directly, bit for bit: the capsule end points from the joint
+frames, and every output of the check (per-sample minimum, pair, per-robot minima,
+collision links, category minima, witness points, the collisions between samples) on
+random plans of the blocked check's test cell, on the shipped examples and on colliding
+scenes, for several thresholds and block sizes.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from test_interf_blocks import _random_plan
+
+import coopsim.interference.blocks as blocks
+from coopsim import _native
+from coopsim.fileio.model_file import load_model
+from coopsim.fileio.task_file import load_task
+from coopsim.interference import check_interference, native
+from coopsim.interference.geometry import (capsule_layout, object_geometry, pedestal_length,
+                                           robot_capsules)
+from coopsim.interference.pairs import PairTable
+from coopsim.pipeline import plan_task
+from coopsim.planning.assemble import plan_from_joint_motion
+from coopsim.planning.workcell import ObjectSpec, Obstacle, RobotPlacement, Workcell
+from coopsim.robots import joint_frames
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "src" / "coopsim" / "examples"
+
+needs_kernel = pytest.mark.skipif(native._kernel() is None,
+                                  reason="compiled interference kernel not built")
+
+
+def _check(plan, monkeypatch, mode, **kw):
+    monkeypatch.setenv("COOPSIM_NATIVE", mode)
+    return check_interference(plan, **kw)
+
+
+def _assert_identical(a, b, exact=True):
+    """Every output of two checks equal (``exact``: bit for bit, else within 1e-12 m)."""
+    cmp = np.testing.assert_array_equal if exact else (
+        lambda x, y: np.testing.assert_allclose(x, y, rtol=0, atol=1e-12))
+    cmp(a.min_distance, b.min_distance)
+    np.testing.assert_array_equal(a.pair, b.pair)
+    cmp(a.per_robot_min, b.per_robot_min)
+    np.testing.assert_array_equal(a.in_collision, b.in_collision)
+    for x, y in zip(a.collision_links, b.collision_links):
+        np.testing.assert_array_equal(x, y)
+    assert a.pair_names == b.pair_names
+    assert set(a.categories) == set(b.categories)
+    for name, ev in a.categories.items():
+        other = b.categories[name]
+        assert (ev.sample, ev.pair, ev.time) == (other.sample, other.pair, other.time), name
+        assert ev.value == pytest.approx(other.value, rel=0, abs=0 if exact else 1e-12)
+    assert a.min_clearance == b.min_clearance
+    assert a.first_collision == b.first_collision
+    assert a.worst_collision == b.worst_collision
+    np.testing.assert_allclose(a.witness, b.witness, rtol=0, atol=1e-12, equal_nan=True)
+    assert a.between == b.between
+    assert a.n_between_evaluated == b.n_between_evaluated
+
+
+def _kernel_counts(monkeypatch):
+    """Counts of the pairs the kernel evaluated (all plans), for asserting that it ran."""
+    made = []
+    orig = native.NativePlan.__init__
+
+    def init(self, *a):
+        orig(self, *a)
+        made.append(self)
+
+    monkeypatch.setattr(native.NativePlan, "__init__", init)
+    return lambda: sum(int(n.counts[0]) for n in made)
+
+
+@needs_kernel
+@pytest.mark.parametrize("model_name", ["rhino_xr3", "puma560", "ur5e", "kr6_r700"])
+def test_capsule_ends_from_the_kernel_equal_robot_capsules_bit_for_bit(model_name):
+    # DH (standard), folded wrists ("far" capsules), a pedestal, a tool; URDF arms with
+    # capsules fitted to their collision shapes
+    m = load_model(model_name)
+    rng = np.random.default_rng(1)
+    X_RB = np.eye(4)
+    X_RB[:3, 3] = (0.1, -0.2, 0.4)
+    rp = RobotPlacement("r", m, X_RB, np.eye(4), np.zeros(m.n), np.zeros(m.n))
+    obj = ObjectSpec("part", 1.0, np.eye(3) * 1e-3, "cylinder", np.array([0.03, 0.2]),
+                     np.eye(4))
+    wc = Workcell("one", [rp], obj, floor_z=0.0)
+    lay = capsule_layout(m, pedestal_length(m, X_RB, 0.0))
+    tab = PairTable(wc, [lay], object_geometry(obj), True)
+    nat = native.plan_for(tab)
+    b = 257
+    q = rng.uniform(m.q_min, m.q_max, size=(b, m.n))
+    fr = X_RB @ joint_frames(m, q)
+    X = np.stack([np.eye(4)] * b)
+    X[:, :3, 3] = rng.normal(size=(b, 3))
+    st = blocks._BlockState(tab, b, 0.0, [np.zeros((b, lay.n_links), bool)],
+                            blocks.CategoryMinima(tab.P), 0)
+    P, Q = np.empty((3, b, tab.Kc)), np.empty((3, b, tab.Kc))
+    nat.run(st, [fr], X, np.zeros((1, b), np.uint8), blocks.CULL_SLACK, P, Q)
+    p, q_ = robot_capsules(m, fr, lay)
+    assert {"far", "base", "tool"} & set(lay.kind)
+    np.testing.assert_array_equal(P[:, :, :lay.n_capsules], p.transpose(2, 0, 1))
+    np.testing.assert_array_equal(Q[:, :, :lay.n_capsules], q_.transpose(2, 0, 1))
+    # the object's capsule (the cylinder's axis) from the object pose
+    np.testing.assert_array_equal(P[:, :, -1].T, X[:, :3, 2] * -0.1 + X[:, :3, 3])
+    np.testing.assert_array_equal(Q[:, :, -1].T, X[:, :3, 2] * 0.1 + X[:, :3, 3])
+
+
+@needs_kernel
+@pytest.mark.parametrize("shape", ["box", "cylinder"])
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+@pytest.mark.parametrize("thr", [0.0, 0.04])
+def test_random_plans_compiled_equal_numpy(monkeypatch, shape, seed, thr):
+    plan = _random_plan(shape, N=200, seed=seed, spread=1.0 if seed < 3 else 2.0)
+    ran = _kernel_counts(monkeypatch)
+    monkeypatch.setattr(blocks, "SAMPLE_BLOCK", 61)
+    a = _check(plan, monkeypatch, "1", clearance=thr, continuous=False)
+    assert ran() > 0
+    b = _check(plan, monkeypatch, "0", clearance=thr, continuous=False)
+    _assert_identical(a, b)
+    assert a.in_collision.any() or thr == 0.0
+
+
+@needs_kernel
+def test_obstacle_boxes_and_no_self_check(monkeypatch):
+    # three boxes around the robots (one tilted), self collision off
+    plan = _random_plan("box", N=150, seed=9)
+    wc = plan.workcell
+    rng = np.random.default_rng(2)
+    for k in range(2):
+        X = np.eye(4)
+        X[:3, 3] = rng.uniform(-0.4, 0.6, 3)
+        wc.obstacles.append(Obstacle(f"box{k}", X, np.array([0.05, 0.2, 0.1])))
+    for thr in (0.0, 0.05):
+        a = _check(plan, monkeypatch, "1", clearance=thr, self_collision=False,
+                   continuous=False)
+        b = _check(plan, monkeypatch, "0", clearance=thr, self_collision=False,
+                   continuous=False)
+        _assert_identical(a, b)
+    assert any(n.startswith("obstacle:box") for pair in a.pair_names for n in pair)
+
+
+@needs_kernel
+@pytest.mark.parametrize("name", ["paper_example1", "three_robots", "mixed_cell"])
+def test_shipped_examples_compiled_equal_numpy_with_the_continuous_check(monkeypatch, name):
+    plan = plan_task(load_task(EXAMPLES / f"{name}.yaml"), interference=False, dynamics=False)
+    clearance = 0.0
+    for _ in range(2):     # then 5 mm above the smallest: collisions at and between samples
+        ran = _kernel_counts(monkeypatch)
+        a = _check(plan, monkeypatch, "1", clearance=clearance)
+        assert ran() > 0
+        b = _check(plan, monkeypatch, "0", clearance=clearance)
+        _assert_identical(a, b)
+        clearance = a.min_clearance.value + 0.005
+    assert a.in_collision.any()
+
+
+@needs_kernel
+def test_colliding_scene_robots_through_each_other(monkeypatch):
+    # two Rhinos whose bases stand 20 cm apart: their arms pass through each other; the
+    # object (a box) is carried through the second robot's links
+    m = load_model("rhino_xr3")
+    N = 120
+    rng = np.random.default_rng(5)
+    bases = []
+    for i, y in enumerate((0.0, 0.2)):
+        X = np.eye(4)
+        X[:3, 3] = (0.0, y, 0.02)
+        bases.append(X)
+    robots = [RobotPlacement(f"r{i}", m, X, np.eye(4), np.zeros(m.n), np.zeros(m.n))
+              for i, X in enumerate(bases)]
+    obj = ObjectSpec("bar", 1.0, np.eye(3) * 1e-3, "box", np.array([0.03, 0.3, 0.03]),
+                     np.eye(4))
+    wc = Workcell("crowd", robots, obj, floor_z=0.0)
+    t = np.arange(N) * 0.01
+    q = [np.linspace(m.q_min * 0.5, m.q_max * 0.5, N) + 0.01 * rng.normal(size=(N, m.n))
+         for _ in robots]
+    X_RP = np.stack([np.eye(4)] * N)
+    X_RP[:, :3, 3] = np.column_stack([np.full(N, 0.15), np.linspace(-0.2, 0.4, N),
+                                      np.full(N, 0.2)])
+    plan = plan_from_joint_motion(wc, t, q, X_RP=X_RP,
+                                  grasped=np.zeros((N, 2), dtype=bool))
+    a = _check(plan, monkeypatch, "1", clearance=0.01)
+    b = _check(plan, monkeypatch, "0", clearance=0.01)
+    _assert_identical(a, b)
+    assert a.min_clearance.value < 0 and a.in_collision.all(axis=0).any()
+    assert "robot-robot" in a.categories and a.categories["robot-robot"].value < 0
+
+
+def test_switched_off_runs_numpy(monkeypatch):
+    plan = _random_plan("box", N=40, seed=1)
+    ran = _kernel_counts(monkeypatch)
+    _check(plan, monkeypatch, "0", continuous=False)
+    assert ran() == 0
+    assert blocks.native_plan(PairTable(plan.workcell, [
+        capsule_layout(rp.model) for rp in plan.workcell.robots],
+        object_geometry(plan.workcell.object), True)) is None
+
+
+@pytest.mark.parametrize("mode", ["1", "0"])
+def test_progress_counts_samples_up_to_the_total(monkeypatch, mode):
+    plan = _random_plan("box", N=300, seed=2)
+    monkeypatch.setattr(blocks, "SAMPLE_BLOCK", 64)
+    seen = []
+    monkeypatch.setenv("COOPSIM_NATIVE", mode)
+    res = check_interference(plan, progress=lambda done, total: seen.append((done, total)))
+    done = [d for d, _ in seen]
+    assert {tot for _, tot in seen} == {300}
+    assert done == sorted(done) and len(set(done)) == len(done) and done[-1] == 300
+    assert len(done) >= 300 // 64
+    assert res.min_clearance is not None
