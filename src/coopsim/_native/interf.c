@@ -44,6 +44,11 @@
  *   best (b,), best_col (b,) int64, rmin (n_r, b), links[r] address of (b, nl[r]) uint8,
  *   cat_value (4,), cat_sample (4,) int64 (-1 none), cat_col (4,) int64
  *   P, Q              (3, b, Kc) capsule ends out, or NULL
+ *   W, wcol           (b, 2, 3) witness points and (b,) the column they belong to, or
+ *                     NULL: at each new closest pair of a sample found here, the witness
+ *                     points of witness.py (capsule pairs: the closest points moved by
+ *                     the radii; the floor: the lower end) and its column, or -1 for a
+ *                     box pair (its witness points come from coal, in numpy)
  *   counts            (2,) int64 += pairs evaluated exactly, pairs skipped
  */
 #include <math.h>
@@ -93,7 +98,7 @@ INLINE void closest_params(double b, double c, double e, double f, double den, i
 
 /* distance.py _block_sq: squared distance of segments p1 + s d1, p2 + t d2 */
 INLINE double seg_seg_sq(const double *p1, const double *d1, const double *p2,
-                         const double *d2)
+                         const double *d2, double *s_out, double *t_out)
 {
     double r[3] = {p1[0] - p2[0], p1[1] - p2[1], p1[2] - p2[2]};
     const double a = dot3(d1, d1), e = dot3(d2, d2), b = dot3(d1, d2);
@@ -110,7 +115,39 @@ INLINE double seg_seg_sq(const double *p1, const double *d1, const double *p2,
         r[k] += s * d1[k];
         r[k] -= t * d2[k];
     }
+    *s_out = s, *t_out = t;
     return dot3(r, r);
+}
+
+INLINE double norm3(const double *v) { return sqrt(dot3(v, v)); }
+INLINE void cross3(const double *u, const double *v, double *out)
+{
+    out[0] = u[1] * v[2] - u[2] * v[1];
+    out[1] = u[2] * v[0] - u[0] * v[2];
+    out[2] = u[0] * v[1] - u[1] * v[0];
+}
+
+/* witness.py _across: the unit vector from segment 1's closest point to segment 2's
+ * (gap = c2 - c1); where the axes meet, across both, or across the first when parallel */
+static void across(const double *gap, const double *d1, const double *d2, double *u)
+{
+    const double n = norm3(gap);
+    const double n1 = norm3(d1);
+    for (int j = 0; j < 3; ++j) u[j] = n > 0.0 ? gap[j] / n : gap[j];
+    if (!(n <= 1e-12 * mx2(1.0, n1))) return;
+    double c[3], pp[3];
+    cross3(d1, d2, c);
+    const double nc = norm3(c);
+    if (nc > 0.0)
+        for (int j = 0; j < 3; ++j) c[j] /= nc;
+    const double *a = n1 > 0.0 ? d1 : d2;
+    const double helper_x[3] = {1.0, 0.0, 0.0}, helper_y[3] = {0.0, 1.0, 0.0};
+    cross3(a, fabs(a[0]) < 0.9 * norm3(a) ? helper_x : helper_y, pp);
+    const double npn = norm3(pp);
+    if (npn > 0.0)
+        for (int j = 0; j < 3; ++j) pp[j] /= npn;
+    for (int j = 0; j < 3; ++j) u[j] = nc > 1e-12 ? c[j] : pp[j];
+    if (!(mx2(nc, npn) > 0.0)) u[0] = 0.0, u[1] = 0.0, u[2] = 1.0;
 }
 
 /* distance.py _point_aabb_block on one point */
@@ -261,7 +298,8 @@ int coopsim_interf_block(
     const int32_t *rp_j, const uint8_t *skip, const double *box, const double *objh,
     double floor_z, double thr, double slack, double *best, int64_t *best_col,
     double *rmin, const int64_t *links, const int32_t *nl, double *cat_value,
-    int64_t *cat_sample, int64_t *cat_col, double *P_out, double *Q_out, int64_t *counts)
+    int64_t *cat_sample, int64_t *cat_col, double *P_out, double *Q_out, double *W,
+    int64_t *wcol, int64_t *counts)
 {
     if (b < 0 || n_r < 0 || Kc < 0 || C < 0) return IF_EBAD;
     if (b == 0 || Kc == 0) return IF_OK;
@@ -358,6 +396,12 @@ int coopsim_interf_block(
             double d = INFINITY;
             if (kind == K_PLANE) {
                 d = (mn2(pi[2], qi[2]) - floor_z) - radius[i];
+                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
+                    const double *e = pi[2] <= qi[2] ? pi : qi;    /* the lower end */
+                    W[6 * k] = e[0], W[6 * k + 1] = e[1], W[6 * k + 2] = e[2] - radius[i];
+                    W[6 * k + 3] = e[0], W[6 * k + 4] = e[1], W[6 * k + 5] = floor_z;
+                    wcol[k] = col_id[c];
+                }
             } else if (kind == K_SELF || kind == K_ROBOTS) {
                 const int32_t j = col_j[c];
                 const double *pj = cap + 12 * j, *dj = pj + 6, *mj = pj + 9;
@@ -381,7 +425,23 @@ int coopsim_interf_block(
                     ++n_skip;
                     continue;
                 }
-                d = (sqrt(seg_seg_sq(pi, di, pj, dj)) - radius[i]) - radius[j];
+                double sp, tp;
+                d = (sqrt(seg_seg_sq(pi, di, pj, dj, &sp, &tp)) - radius[i]) - radius[j];
+                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
+                    /* the sample's closest pair so far: its witness points */
+                    double c1[3], c2[3], gap[3], u[3];
+                    for (int x = 0; x < 3; ++x) {
+                        c1[x] = pi[x] + sp * di[x];
+                        c2[x] = pj[x] + tp * dj[x];
+                        gap[x] = c2[x] - c1[x];
+                    }
+                    across(gap, di, dj, u);
+                    for (int x = 0; x < 3; ++x) {
+                        W[6 * k + x] = c1[x] + radius[i] * u[x];
+                        W[6 * k + 3 + x] = c2[x] - radius[j] * u[x];
+                    }
+                    wcol[k] = col_id[c];
+                }
             } else if (kind == K_OBJBOX || kind == K_BOX) {
                 if (kind == K_OBJBOX && col_grip[c] >= 0 && skip[col_grip[c] * b + k])
                     continue;                       /* the gripper at its grasp */
@@ -407,6 +467,8 @@ int coopsim_interf_block(
                     continue;
                 }
                 d = segment_aabb(pb, qb, h) - radius[i];
+                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
+                    wcol[k] = -1;                  /* coal's nearest points (numpy) */
             } else {
                 continue;
             }

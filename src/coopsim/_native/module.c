@@ -22,4 +22,4 @@ PyMODINIT_FUNC PyInit__kernels(void) { return PyModule_Create(&kernels_module); 
  * The interference kernel's own argument version: coopsim.interference.native uses
  * coopsim_interf_block only when this equals its INTERF_ABI (the library's other kernels
  * stay usable with an older or newer interference kernel). */
-int coopsim_interf_abi(void) { return 1; }
+int coopsim_interf_abi(void) { return 2; }

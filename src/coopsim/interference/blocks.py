@@ -74,6 +74,7 @@ class _BlockState:
         self.best_col = np.full(b, tab.P, dtype=int)
         self.rmin = np.full((len(tab.layouts), b), np.inf)
         self.links = links                   # per robot (b, n + 1) bool views
+        self.witness = self.wcol = None      # from the compiled kernel (_check_block)
 
     def merge(self, gm, gc):
         """Fold a group's per-sample minimum ``gm`` at column ``gc`` into the best."""
@@ -388,11 +389,14 @@ def _grasp_skips(tab, groups, fr, X, grasped, lo, hi):
     return out
 
 
-def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, native=None):
+def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, native=None,
+                 witness=False):
     """Evaluate every group on samples ``lo:hi``; returns the block's state (the
     category minima ``cat`` updated in place). ``frames(i, lo, hi)`` gives robot ``i``'s
     joint frames; ``native`` the compiled kernel's tables
-    (:class:`~coopsim.interference.native.NativePlan`) or None."""
+    (:class:`~coopsim.interference.native.NativePlan`) or None; with it and ``witness``,
+    ``st.witness`` ``(b, 2, 3)`` holds the witness points of the samples ``st.witnessed``
+    whose closest pair the kernel found (capsule pairs and the floor)."""
     b = hi - lo
     Kc = tab.Kc
     fr = [_frames_block(frames, i, lo, hi, tab.models[i].n) for i in range(len(tab.layouts))]
@@ -418,7 +422,10 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
         want = any(g.kind != "objenv" for g in rest_groups)
         P = np.empty((3, b, Kc)) if want else None
         Q = np.empty((3, b, Kc)) if want else None
-        native.run(st, fr, X, skip, CULL_SLACK, P, Q)
+        W = np.full((b, 2, 3), np.nan) if witness else None
+        wcol = np.full(b, -1, dtype=np.int64) if witness else None
+        native.run(st, fr, X, skip, CULL_SLACK, P, Q, W, wcol)
+        st.witness, st.wcol = W, wcol
         if not rest_groups:
             return st
         groups = rest_groups
@@ -501,7 +508,7 @@ def frame_source(frames):
 
 
 def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
-                     progress=None, native="auto"):
+                     progress=None, native="auto", witness=None, witnessed=None):
     """Every pair at every sample of ``frames`` (per robot ``(M, n+1, 4, 4)``, or a callable
     ``frames(i, lo, hi)`` giving robot ``i``'s frames at samples ``lo:hi``), in blocks:
     ``(min_distance, pair, per_robot_min, collision_links)``; ``cat`` updated. When given,
@@ -509,7 +516,10 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     which :func:`coopsim.interference.witness.witness_points` takes; ``progress(done,
     total)`` is called after each block with the samples done. ``native``: the compiled
     kernel's tables (``"auto"``: :func:`coopsim.interference.native.plan_for`, None when the
-    compiled kernels are off; ``None``: numpy only)."""
+    compiled kernels are off; ``None``: numpy only). With the kernel, ``witness``
+    ``(M, 2, 3)`` and ``witnessed`` ``(M,)`` bool, when given, receive the witness points
+    of the samples whose closest pair the kernel found (the rest are left to
+    :func:`~coopsim.interference.witness.witness_points`)."""
     frames = frame_source(frames)
     if isinstance(native, str):
         native = native_plan(tab) if native == "auto" else None
@@ -524,7 +534,11 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
         for lo in range(0, M, step):
             hi = min(lo + step, M)
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat,
-                              rest, native)
+                              rest, native, witness is not None)
+            if witness is not None and getattr(st, "wcol", None) is not None:
+                ok = (st.wcol == st.best_col) & np.isfinite(st.best)
+                witness[lo:hi][ok] = st.witness[ok]
+                witnessed[lo:hi] = ok
             min_distance[lo:hi] = st.best
             pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)
             per_robot_min[:, lo:hi] = st.rmin

@@ -186,9 +186,12 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     tab = PairTable(wc, layouts, obj, self_collision)
     cat = CategoryMinima(tab.P)
     best_col = np.full(N, tab.P, dtype=int)
+    witness = np.full((N, 2, 3), np.nan)
+    witnessed = np.zeros(N, dtype=bool)         # by the compiled kernel, where it ran
     min_distance, pair, per_robot_min, collision_links = evaluate_samples(
-        tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress)
-    witness = witness_points(tab, frames, X_RP, best_col)
+        tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress,
+        witness=witness, witnessed=witnessed)
+    witness_points(tab, frames, X_RP, np.where(witnessed, tab.P, best_col), out=witness)
     hits, n_between = [], 0
     if continuous and tab.P and N > 1:
         qs = [np.asarray(tr.q, dtype=float) for tr in plan.robots]

@@ -27,13 +27,13 @@ from coopsim.interference.pairs import KIND_CATEGORY
 
 #: Version of ``coopsim_interf_block``'s arguments this module passes (``coopsim_interf_abi``
 #: in ``_native/module.c``).
-INTERF_ABI = 1
+INTERF_ABI = 2
 
 _P = _native.PTR
 _I64, _I32, _F = ctypes.c_int64, ctypes.c_int32, ctypes.c_double
 _ARGS = [_I64, _I64, _I32, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P, _I32,
          _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
-         _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
+         _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
 
 KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4}
 
@@ -145,11 +145,13 @@ class NativePlan:
         self.n_r = n_r
         self.counts = np.zeros(2, dtype=np.int64)   # pairs evaluated exactly, skipped
 
-    def run(self, st, frames, X, skip, slack, P=None, Q=None):
+    def run(self, st, frames, X, skip, slack, P=None, Q=None, W=None, wcol=None):
         """Evaluate the kernel's columns on one block (state ``st`` updated in place).
 
         ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot ``(b, n+1, 4, 4)``, ``X`` ``(b, 4, 4)``, ``skip`` ``(n_r, b)``
-        uint8; ``P``, ``Q`` ``(3, b, Kc)`` receive the capsule ends when given.
+        uint8; ``P``, ``Q`` ``(3, b, Kc)`` receive the capsule ends when given; ``W``
+        ``(b, 2, 3)`` and ``wcol`` ``(b,)`` int64 (-1 on entry) the witness points of each
+        sample's closest pair found here and its column (-1: a box pair, not given).
         """
         b = st.b
         fr = [np.ascontiguousarray(f, dtype=float) for f in frames]
@@ -174,6 +176,7 @@ class NativePlan:
                      slack, ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
                      ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
                      None if P is None else ptr(P), None if Q is None else ptr(Q),
+                     None if W is None else ptr(W), None if wcol is None else ptr(wcol),
                      ptr(self.counts))
         if rc != 0:
             raise MemoryError(f"interference kernel failed ({rc})")

@@ -117,7 +117,7 @@ def _object_lowest(obj, X):
     return c + obj.radius * u
 
 
-def witness_points(tab, frames, X_RP, col) -> np.ndarray:
+def witness_points(tab, frames, X_RP, col, out=None) -> np.ndarray:
     """Per sample the two witness points of its closest pair.
 
     Parameters
@@ -131,6 +131,9 @@ def witness_points(tab, frames, X_RP, col) -> np.ndarray:
         Object poses.
     col : (N,) int ndarray
         Column of each sample's closest pair (``tab.P``: none).
+    out : (N, 2, 3) ndarray, optional
+        Written in place at the samples with a column (the others are left as they are);
+        without it a new array, NaN where no pair was checked.
 
     Returns
     -------
@@ -140,7 +143,8 @@ def witness_points(tab, frames, X_RP, col) -> np.ndarray:
         sample's ``|min_distance|``.
     """
     N = len(X_RP)
-    out = np.full((N, 2, 3), np.nan)
+    if out is None:
+        out = np.full((N, 2, 3), np.nan)
     col = np.asarray(col, dtype=int)
     from coopsim.interference import blocks     # its block size (tests shrink it)
 
@@ -149,10 +153,14 @@ def witness_points(tab, frames, X_RP, col) -> np.ndarray:
     for lo in range(0, N, step):
         hi = min(lo + step, N)
         c = col[lo:hi]
-        if not np.any(c < tab.P):
+        ks = np.flatnonzero(c < tab.P)
+        if not len(ks):
             continue
-        _block(tab, [np.asarray(source(i, lo, hi), dtype=float)
-                     for i in range(len(tab.layouts))], X_RP[lo:hi], c, out[lo:hi])
+        # only the samples asked for (with the compiled kernel most have theirs already)
+        sub = np.full((len(ks), 2, 3), np.nan)
+        _block(tab, [np.asarray(source(i, lo, hi), dtype=float)[ks]
+                     for i in range(len(tab.layouts))], X_RP[lo:hi][ks], c[ks], sub)
+        out[lo + ks] = sub
     return out
 
 
