@@ -16,6 +16,11 @@ Figures:
   the samples only and continuous;
 * the peak memory (tracemalloc, which numpy reports its buffers to) of the check alone
   at 100,000 samples, the plan being built before tracing starts.
+
+``--stage [--sizes 200,27000,275000] [--repeats 3]``: the interference stage as ``coopsim
+run`` runs it on Example 1's whole plan at those sizes, the compiled kernel and the numpy
+twin interleaved in one process, CPU and wall time (:func:`bench_stage`); at 200 samples
+the whole call (the fixed cost a layout-search candidate pays).
 """
 
 from __future__ import annotations
@@ -197,6 +202,62 @@ def bench_solids(M: int, repeats: int) -> dict:
     return out
 
 
+def _task_at(n_samples: int):
+    """Example 1's whole task (every phase) with its rate set so that the plan has
+    ``n_samples``, planned without interference and dynamics: ``(plan, seconds)``."""
+    import dataclasses
+
+    from coopsim.fileio.task_file import load_task
+    from coopsim.planning.planner import plan_task
+    task = load_task(EXAMPLE1)
+    probe = plan_task(task, interference=False, dynamics=False)
+    task = dataclasses.replace(task, rate=(n_samples - 1) / float(probe.t[-1]))
+    return plan_task(task, interference=False, dynamics=False)
+
+
+def bench_stage(sizes=(200, 27_000, 275_000), repeats: int = 3) -> dict:
+    """The interference stage as ``coopsim run`` runs it (``check_interference`` with the
+    check between samples) on Example 1's whole plan at each size, the compiled kernel
+    and its numpy twin side by side in this process (``COOPSIM_NATIVE`` switched per
+    call, interleaved): CPU time (``time.process_time``) and wall time per sample, the
+    median and range of ``repeats``; at 200 samples the whole call (its fixed cost)."""
+    import os
+
+    from coopsim import _native
+    from coopsim.interference import check_interference
+    out = {}
+    for n in sizes:
+        plan = _task_at(n)
+        N = len(plan.t)
+        rows = {"1": [], "0": []}
+        reps = repeats if N > 1000 else max(repeats, 21)
+        check_interference(plan)                                  # first touches
+        for _ in range(reps):
+            for mode in ("1", "0"):
+                os.environ["COOPSIM_NATIVE"] = mode
+                c0, w0 = time.process_time(), time.perf_counter()
+                check_interference(plan)
+                rows[mode].append((time.process_time() - c0, time.perf_counter() - w0))
+        os.environ.pop("COOPSIM_NATIVE", None)
+        load = os.getloadavg()[0]
+        for mode, name in (("1", _native.kind()), ("0", "numpy")):
+            cpu = sorted(r[0] for r in rows[mode])
+            wall = sorted(r[1] for r in rows[mode])
+            unit, scale = ("ms per call", 1e3) if N <= 1000 else ("us per sample", 1e6 / N)
+            print(f"stage, example 1 at {N} samples ({name if mode == '1' else 'numpy'}): "
+                  f"CPU {statistics.median(cpu) * scale:.2f} ({cpu[0] * scale:.2f}-"
+                  f"{cpu[-1] * scale:.2f}) {unit}, wall {statistics.median(wall) * scale:.2f} "
+                  f"({wall[0] * scale:.2f}-{wall[-1] * scale:.2f}), load {load:.1f}",
+                  flush=True)
+            out[f"stage_{N}_{'native' if mode == '1' else 'numpy'}_cpu_s"] = \
+                statistics.median(cpu)
+        c1 = statistics.median(r[0] for r in rows["1"])
+        c0 = statistics.median(r[0] for r in rows["0"])
+        print(f"  compiled / numpy CPU time at {N} samples: {c0 / c1:.2f}x faster")
+        del plan
+    return out
+
+
 def main(quick: bool = False) -> dict:
     repeats = 3 if quick else 7
     M = 200_000 if quick else 2_000_000
@@ -210,4 +271,12 @@ def main(quick: bool = False) -> dict:
 
 
 if __name__ == "__main__":
-    main(quick="--quick" in sys.argv[1:])
+    if "--stage" in sys.argv[1:]:
+        # python bench_interference.py --stage [--sizes 200,27000,275000] [--repeats 3]
+        args = sys.argv[1:]
+        sizes = (tuple(int(v) for v in args[args.index("--sizes") + 1].split(","))
+                 if "--sizes" in args else (200, 27_000, 275_000))
+        reps = int(args[args.index("--repeats") + 1]) if "--repeats" in args else 3
+        bench_stage(sizes, reps)
+    else:
+        main(quick="--quick" in sys.argv[1:])
