@@ -199,10 +199,13 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                         for rp, lay, q in zip(wc.robots, layouts, qs)])
         motion = (rob, object_motion(X_RP, obj.extent))
 
+        names = np.empty(len(tab.pair_names) + 1, dtype=object)   # the last: no pair
+        for c, nm in enumerate(tab.pair_names):         # tuples: one element each
+            names[c] = nm
+
         def evaluate(fr, X, g, r):
             d, p, m, lk = evaluate_samples(tab, fr, X, g, r, thr, CategoryMinima(tab.P))
-            names = [tab.pair_names[i] if i >= 0 else None for i in p]
-            return d, names, m, lk
+            return d, names[p], m, lk
 
         hits, n_between = refine(t, wc.robots, qs, X_RP, grasped, rest, thr, per_robot_min,
                                  motion, evaluate)

@@ -222,6 +222,13 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
     return sorted(best.values(), key=lambda h: h.time), n_eval
 
 
+def _keys(k, frac):
+    """An exact int64 key of each (interval, fraction): the fractions are multiples of
+    2^-(MAX_DEPTH + 2) (midpoints of halvings, and those of the next halving)."""
+    return (np.asarray(k, dtype=np.int64) << 21) + np.rint(
+        np.asarray(frac) * float(1 << 20)).astype(np.int64)
+
+
 def _cached_midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate, memo,
                       ahead, a, b):
     """:func:`_midpoints` at fractions ``mid`` of intervals ``k``, taken from ``memo``
@@ -229,28 +236,45 @@ def _cached_midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate,
     ``ahead``, the midpoints of both halves of each missing one are evaluated in the same
     call and kept in ``memo``, for the next halving: a batched check costs mostly its
     fixed overhead at such sizes, and a configuration's values do not depend on what else
-    is in its batch, so the result is that of evaluating each halving on its own."""
+    is in its batch, so the result is that of evaluating each halving on its own.
+
+    ``memo`` holds the entries evaluated ahead by the previous call, as arrays sorted by
+    :func:`_keys` (an entry not taken by the next halving is never asked for again)."""
     n_r = len(placements)
     M = len(k)
-    keys = list(zip(k.tolist(), mid.tolist()))
-    todo = [e for e, key in enumerate(keys) if key not in memo]
-    if todo:
+    q = _keys(k, mid)
+    dmin, pairs = np.empty(M), np.empty(M, dtype=object)
+    mm = np.empty((n_r, M))
+    links = [np.empty((M, rp.model.n + 1), dtype=bool) for rp in placements]
+    found = np.zeros(M, dtype=bool)
+    have = memo.get("keys")
+    if have is not None and len(have):
+        pos = np.minimum(np.searchsorted(have, q), len(have) - 1)
+        found = have[pos] == q
+        src = pos[found]
+        dmin[found], pairs[found], mm[:, found] = (memo["d"][src], memo["p"][src],
+                                                   memo["m"][:, src])
+        for i in range(n_r):
+            links[i][found] = memo["lk"][i][src]
+    memo.clear()
+    todo = np.flatnonzero(~found)
+    if len(todo):
         kk, ff = k[todo], mid[todo]
-        if ahead and len(todo) <= AHEAD_MAX:
+        n_todo = len(todo)
+        if ahead and n_todo <= AHEAD_MAX:
             aa, bb = a[todo], b[todo]
             kk = np.concatenate([kk, kk, kk])
             ff = np.concatenate([ff, 0.5 * (aa + ff), 0.5 * (ff + bb)])
         d, p, m, lk = _midpoints(placements, dh, qs, X_RP, grasped, rest, kk, ff, evaluate)
-        for e, key in enumerate(zip(kk.tolist(), ff.tolist())):
-            memo[key] = (d[e], p[e], m[:, e].copy(), [x[e].copy() for x in lk])
-    dmin, pairs = np.empty(M), [None] * M
-    mm = np.empty((n_r, M))
-    links = [np.empty((M, rp.model.n + 1), dtype=bool) for rp in placements]
-    for e, key in enumerate(keys):
-        d, p, m, lk = memo.pop(key)
-        dmin[e], pairs[e], mm[:, e] = d, p, m
+        dmin[todo], pairs[todo], mm[:, todo] = d[:n_todo], p[:n_todo], m[:, :n_todo]
         for i in range(n_r):
-            links[i][e] = lk[i]
+            links[i][todo] = lk[i][:n_todo]
+        if len(kk) > n_todo:                      # the next halving's, sorted by key
+            keys = _keys(kk[n_todo:], ff[n_todo:])
+            order = np.argsort(keys)
+            sel = n_todo + order
+            memo.update(keys=keys[order], d=d[sel], p=p[sel], m=m[:, sel],
+                        lk=[x[sel] for x in lk])
     return dmin, pairs, mm, links
 
 
@@ -259,7 +283,7 @@ def _midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate):
     joint frames of a chunk are all that is held)."""
     n_r = len(placements)
     M = len(k)
-    dmin, pairs = np.empty(M), [None] * M
+    dmin, pairs = np.empty(M), np.empty(M, dtype=object)
     mm = np.empty((n_r, M))
     links = [np.empty((M, rp.model.n + 1), dtype=bool) for rp in placements]
     for lo in range(0, M, CHUNK):
@@ -272,10 +296,20 @@ def _midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate):
         X = _object_at(X_RP, kk, ff)
         g = [grasped[i][kk] | grasped[i][kk + 1] for i in range(n_r)]
         d, p, m, lk = evaluate(frames, X, g, rest[kk] & rest[kk + 1])
-        dmin[sl], pairs[sl], mm[:, sl] = d, p, m
+        dmin[sl], pairs[sl], mm[:, sl] = d, _objects(p), m
         for i in range(n_r):
             links[i][sl] = lk[i]
     return dmin, pairs, mm, links
+
+
+def _objects(seq):
+    """``seq`` (pair names: tuples, or None) as a 1-d object array, one element each."""
+    if isinstance(seq, np.ndarray) and seq.ndim == 1 and seq.dtype == object:
+        return seq
+    out = np.empty(len(seq), dtype=object)
+    for e, x in enumerate(seq):
+        out[e] = x
+    return out
 
 
 def _time(t, k, frac):

@@ -144,6 +144,16 @@ class NativePlan:
         self.floor_z = 0.0 if tab.floor_z is None else float(tab.floor_z)
         self.n_r = n_r
         self.counts = np.zeros(2, dtype=np.int64)   # pairs evaluated exactly, skipped
+        ptr = _native.ptr
+        # the fixed tables' addresses, once (the arrays live as long as this object)
+        self._caps = (len(self.radius), ptr(self.cap_robot), ptr(self.cap_fp),
+                      ptr(self.cap_fq), ptr(self.cap_lp), ptr(self.cap_lq),
+                      ptr(self.cap_parent), ptr(self.cap_frac), ptr(self.radius), self.C,
+                      ptr(self.col_kind), ptr(self.col_i), ptr(self.col_j), ptr(self.col_id),
+                      ptr(self.col_cat), ptr(self.col_ra), ptr(self.col_la), ptr(self.col_rb),
+                      ptr(self.col_lb), ptr(self.col_grip), ptr(self.col_rp), ptr(self.rp_i),
+                      ptr(self.rp_j))
+        self._tables = (ptr(self.box), ptr(self.objh), self.floor_z)
 
     def run(self, st, frames, X, skip, slack, P=None, Q=None, W=None, wcol=None):
         """Evaluate the kernel's columns on one block (state ``st`` updated in place).
@@ -165,15 +175,8 @@ class NativePlan:
         cat_sample = cat.sample.astype(np.int64, copy=False)
         cat_col = cat.col.astype(np.int64, copy=False)
         ptr = _native.ptr
-        rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf), ptr(X), len(self.radius),
-                     ptr(self.cap_robot), ptr(self.cap_fp), ptr(self.cap_fq),
-                     ptr(self.cap_lp), ptr(self.cap_lq), ptr(self.cap_parent),
-                     ptr(self.cap_frac), ptr(self.radius), self.C, ptr(self.col_kind),
-                     ptr(self.col_i), ptr(self.col_j), ptr(self.col_id), ptr(self.col_cat),
-                     ptr(self.col_ra), ptr(self.col_la), ptr(self.col_rb), ptr(self.col_lb),
-                     ptr(self.col_grip), ptr(self.col_rp), ptr(self.rp_i), ptr(self.rp_j),
-                     ptr(skip), ptr(self.box), ptr(self.objh), self.floor_z, st.thr,
-                     slack, ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
+        rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf), ptr(X), *self._caps,
+                     ptr(skip), *self._tables, st.thr, slack, ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
                      ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
                      None if P is None else ptr(P), None if Q is None else ptr(Q),
                      None if W is None else ptr(W), None if wcol is None else ptr(wcol),
