@@ -192,3 +192,22 @@ def test_no_false_negative_against_dense_resampling(seed):
             continue
         j = int(np.argmin(np.abs(tf - ev.time)))
         assert dense.min_distance[max(0, j - 1):j + 2].min() < 0.01
+
+
+def test_partial_rotation_equals_scipy_rotation_vectors():
+    # the object's rotation between samples: exp(frac log R), against scipy's rotation
+    # vectors, on random rotations and near the identity and near half turns
+    from coopsim.interference.continuous import _partial_rotation
+    rng = np.random.default_rng(0)
+    axes = rng.normal(size=(300, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    R = Rotation.concatenate([
+        Rotation.random(3000, random_state=1),
+        Rotation.from_rotvec(axes * 1e-9), Rotation.from_rotvec(axes * (np.pi - 1e-7)),
+        Rotation.from_rotvec(np.zeros((2, 3))), Rotation.from_rotvec(0.5 * np.pi * np.eye(3))])
+    frac = rng.uniform(0.0, 1.0, len(R))
+    frac[:5], frac[5:10] = 0.0, 1.0
+    want = Rotation.from_rotvec(R.as_rotvec() * frac[:, None]).as_matrix()
+    got = _partial_rotation(R.as_matrix(), frac)
+    np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(got[5:10], R.as_matrix()[5:10], rtol=0, atol=1e-12)

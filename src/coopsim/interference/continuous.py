@@ -50,7 +50,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from coopsim.interference.geometry import tool_offset
 from coopsim.robots.kinematics import fk_frames
@@ -136,13 +135,58 @@ def object_motion(X_RP, rho) -> np.ndarray:
 def _object_at(X_RP, k, frac):
     """Object poses between samples ``k`` and ``k + 1`` at fractions ``frac``."""
     X0, X1 = X_RP[k], X_RP[k + 1]
-    rel = Rotation.from_matrix(np.einsum("nji,njk->nik", X0[:, :3, :3], X1[:, :3, :3]))
-    step = Rotation.from_rotvec(rel.as_rotvec() * frac[:, None]).as_matrix()
+    step = _partial_rotation(np.einsum("nji,njk->nik", X0[:, :3, :3], X1[:, :3, :3]), frac)
     X = np.zeros((len(k), 4, 4))
     X[:, :3, :3] = X0[:, :3, :3] @ step
     X[:, :3, 3] = X0[:, :3, 3] + frac[:, None] * (X1[:, :3, 3] - X0[:, :3, 3])
     X[:, 3, 3] = 1.0
     return X
+
+
+def _partial_rotation(R, frac):
+    """Rotations by fractions ``frac`` ``(n,)`` of the rotations ``R`` ``(n, 3, 3)``, about
+    their own axes (the shortest way: angle in [0, pi]): ``exp(frac log R)``.
+
+    The unit quaternion of ``R`` (from its largest component, Shepperd's method), its
+    angle ``2 atan2(|v|, w)`` with ``w >= 0``, then Rodrigues' formula for the fraction
+    of it. (What ``scipy.spatial.transform.Rotation`` gives through rotation vectors,
+    without its per-call overhead; tests compare the two.)
+    """
+    R = np.asarray(R, dtype=float)
+    tr = np.trace(R, axis1=1, axis2=2)
+    d = np.stack([tr, R[:, 0, 0], R[:, 1, 1], R[:, 2, 2]], axis=1)
+    c = np.argmax(d, axis=1)
+    q = np.empty((len(R), 4))                       # (w, x, y, z)
+    for case in range(4):
+        m = c == case
+        if not np.any(m):
+            continue
+        Rm = R[m]
+        if case == 0:
+            s = 2.0 * np.sqrt(1.0 + d[m, 0])
+            q[m] = np.stack([0.25 * s, (Rm[:, 2, 1] - Rm[:, 1, 2]) / s,
+                             (Rm[:, 0, 2] - Rm[:, 2, 0]) / s,
+                             (Rm[:, 1, 0] - Rm[:, 0, 1]) / s], axis=1)
+        else:
+            i = case - 1
+            j, k = (i + 1) % 3, (i + 2) % 3
+            s = 2.0 * np.sqrt(np.maximum(1.0 + 2.0 * d[m, case] - tr[m], 0.0))
+            v = np.empty((int(m.sum()), 4))
+            v[:, 0] = (Rm[:, k, j] - Rm[:, j, k]) / s
+            v[:, 1 + i] = 0.25 * s
+            v[:, 1 + j] = (Rm[:, j, i] + Rm[:, i, j]) / s
+            v[:, 1 + k] = (Rm[:, k, i] + Rm[:, i, k]) / s
+            q[m] = v
+    q *= np.where(q[:, :1] < 0.0, -1.0, 1.0)         # w >= 0: the shortest rotation
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    sv = np.linalg.norm(q[:, 1:], axis=1)
+    angle = 2.0 * np.arctan2(sv, q[:, 0]) * np.asarray(frac, dtype=float)
+    u = q[:, 1:] / np.where(sv > 0.0, sv, 1.0)[:, None]
+    sn, cs = np.sin(angle), np.cos(angle)
+    K = np.zeros((len(R), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -u[:, 2], u[:, 1], -u[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = u[:, 2], -u[:, 1], u[:, 0]
+    return np.eye(3) + sn[:, None, None] * K + (1.0 - cs)[:, None, None] * (K @ K)
 
 
 def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, evaluate):

@@ -157,6 +157,10 @@ def witness_points(tab, frames, X_RP, col, out=None) -> np.ndarray:
         if not len(ks):
             continue
         # only the samples asked for (with the compiled kernel most have theirs already)
+        if len(ks) == hi - lo:                   # every sample: the block as it is
+            _block(tab, [np.asarray(source(i, lo, hi), dtype=float)
+                         for i in range(len(tab.layouts))], X_RP[lo:hi], c, out[lo:hi])
+            continue
         sub = np.full((len(ks), 2, 3), np.nan)
         _block(tab, [np.asarray(source(i, lo, hi), dtype=float)[ks]
                      for i in range(len(tab.layouts))], X_RP[lo:hi][ks], c[ks], sub)
