@@ -213,3 +213,15 @@ def test_progress_counts_samples_up_to_the_total(monkeypatch, mode):
     assert done == sorted(done) and len(set(done)) == len(done) and done[-1] == 300
     assert len(done) >= 300 // 64
     assert res.min_clearance is not None
+
+
+def test_plan_task_passes_the_interference_progress_on(monkeypatch):
+    monkeypatch.setattr(blocks, "SAMPLE_BLOCK", 500)
+    seen = []
+    plan = plan_task(load_task(EXAMPLES / "paper_example1.yaml"), dynamics=False,
+                     stage_progress=lambda stage, done, total: seen.append((stage, done, total)))
+    mine = [(d, t) for s, d, t in seen if s == "interference"]
+    N = len(plan.t)
+    assert len(mine) == -(-N // 500)                 # one call per block
+    assert [d for d, _ in mine] == sorted({d for d, _ in mine}) and mine[-1] == (N, N)
+    assert {t for _, t in mine} == {N}
