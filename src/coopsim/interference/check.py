@@ -109,7 +109,7 @@ def _check_threshold(value, name):
 
 def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                        self_collision: bool = True,
-                       continuous: bool = True) -> InterferenceResult:
+                       continuous: bool = True, progress=None) -> InterferenceResult:
     """Check a plan for interference at all its samples and mark collisions.
 
     The samples are processed in blocks of at most :data:`~coopsim.interference.blocks.SAMPLE_BLOCK` (fewer when
@@ -119,10 +119,15 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     are not evaluated exactly; every reported value is still exact (see the module
     notes).
 
+    Where the compiled kernels are built (and ``COOPSIM_NATIVE`` is not ``0``), the
+    primitive pairs (capsules against capsules, the floor, boxes) run in one compiled
+    pass per block (:mod:`coopsim.interference.native`) with the same results.
+
     Parameters
     ----------
     plan : Plan
-        Uses the joint frames (``plan.joint_frames``, reference frame, per block),
+        Uses ``plan.joint_frames(i, lo, hi)`` ``(hi - lo, n+1, 4, 4)`` (reference frame),
+        read block by block,
         ``plan.robots[i].grasped`` ``(N,)``, ``plan.X_RP`` ``(N, 4, 4)`` and the
         workcell's models, object, floor and obstacles.
     clearance : float
@@ -135,6 +140,10 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         Also find collisions between samples (:mod:`coopsim.interference.continuous`):
         joints linear in time between samples, the object along the line and the
         shortest rotation between its poses.
+    progress : callable, optional
+        ``progress(done, total)``: called after each block of samples with the samples
+        checked so far and the plan's number of samples (the last call has
+        ``done == total``; the check between samples, when on, follows it).
 
     Returns
     -------
@@ -157,15 +166,12 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     if len(plan.robots) != len(wc.robots):
         raise InputError(f"plan has {len(plan.robots)} robot trajectories, workcell has "
                          f"{len(wc.robots)} robots", "plan.robots")
-    layouts, frames = [], []
-    for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
-        model = rp.model
-        fr = plan.joint_frames_view(i)      # computed from q block by block, not stored
-        if fr.shape != (N, model.n + 1, 4, 4):
-            raise InputError(f"expected joint frames of shape ({N}, {model.n + 1}, 4, 4), got "
-                             f"shape {fr.shape}", f"plan.robots[{i}].frames")
-        layouts.append(capsule_layout(model, pedestal_length(model, rp.X_RB, wc.floor_z)))
-        frames.append(fr)
+    layouts = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, wc.floor_z))
+               for rp in wc.robots]
+    # joint frames block by block (checked per block by blocks._frames_block)
+    frames = getattr(plan, "joint_frames", None)
+    if frames is None:
+        frames = blocks.frame_source([tr.frames for tr in plan.robots])
     obj = object_geometry(wc.object)
     X_RP = np.asarray(plan.X_RP, dtype=float)
     if X_RP.shape != (N, 4, 4):
@@ -180,9 +186,12 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     tab = PairTable(wc, layouts, obj, self_collision)
     cat = CategoryMinima(tab.P)
     best_col = np.full(N, tab.P, dtype=int)
+    witness = np.full((N, 2, 3), np.nan)
+    witnessed = np.zeros(N, dtype=bool)         # by the compiled kernel, where it ran
     min_distance, pair, per_robot_min, collision_links = evaluate_samples(
-        tab, frames, X_RP, grasped, rest, thr, cat, best_col)
-    witness = witness_points(tab, frames, X_RP, best_col)
+        tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress,
+        witness=witness, witnessed=witnessed)
+    witness_points(tab, frames, X_RP, np.where(witnessed, tab.P, best_col), out=witness)
     hits, n_between = [], 0
     if continuous and tab.P and N > 1:
         qs = [np.asarray(tr.q, dtype=float) for tr in plan.robots]
@@ -190,10 +199,13 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                         for rp, lay, q in zip(wc.robots, layouts, qs)])
         motion = (rob, object_motion(X_RP, obj.extent))
 
+        names = np.empty(len(tab.pair_names) + 1, dtype=object)   # the last: no pair
+        for c, nm in enumerate(tab.pair_names):         # tuples: one element each
+            names[c] = nm
+
         def evaluate(fr, X, g, r):
             d, p, m, lk = evaluate_samples(tab, fr, X, g, r, thr, CategoryMinima(tab.P))
-            names = [tab.pair_names[i] if i >= 0 else None for i in p]
-            return d, names, m, lk
+            return d, names[p], m, lk
 
         hits, n_between = refine(t, wc.robots, qs, X_RP, grasped, rest, thr, per_robot_min,
                                  motion, evaluate)

@@ -50,7 +50,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from coopsim.interference.geometry import tool_offset
 from coopsim.robots.kinematics import fk_frames
@@ -136,13 +135,58 @@ def object_motion(X_RP, rho) -> np.ndarray:
 def _object_at(X_RP, k, frac):
     """Object poses between samples ``k`` and ``k + 1`` at fractions ``frac``."""
     X0, X1 = X_RP[k], X_RP[k + 1]
-    rel = Rotation.from_matrix(np.einsum("nji,njk->nik", X0[:, :3, :3], X1[:, :3, :3]))
-    step = Rotation.from_rotvec(rel.as_rotvec() * frac[:, None]).as_matrix()
+    step = _partial_rotation(np.einsum("nji,njk->nik", X0[:, :3, :3], X1[:, :3, :3]), frac)
     X = np.zeros((len(k), 4, 4))
     X[:, :3, :3] = X0[:, :3, :3] @ step
     X[:, :3, 3] = X0[:, :3, 3] + frac[:, None] * (X1[:, :3, 3] - X0[:, :3, 3])
     X[:, 3, 3] = 1.0
     return X
+
+
+def _partial_rotation(R, frac):
+    """Rotations by fractions ``frac`` ``(n,)`` of the rotations ``R`` ``(n, 3, 3)``, about
+    their own axes (the shortest way: angle in [0, pi]): ``exp(frac log R)``.
+
+    The unit quaternion of ``R`` (from its largest component, Shepperd's method), its
+    angle ``2 atan2(|v|, w)`` with ``w >= 0``, then Rodrigues' formula for the fraction
+    of it. (What ``scipy.spatial.transform.Rotation`` gives through rotation vectors,
+    without its per-call overhead; tests compare the two.)
+    """
+    R = np.asarray(R, dtype=float)
+    tr = np.trace(R, axis1=1, axis2=2)
+    d = np.stack([tr, R[:, 0, 0], R[:, 1, 1], R[:, 2, 2]], axis=1)
+    c = np.argmax(d, axis=1)
+    q = np.empty((len(R), 4))                       # (w, x, y, z)
+    for case in range(4):
+        m = c == case
+        if not np.any(m):
+            continue
+        Rm = R[m]
+        if case == 0:
+            s = 2.0 * np.sqrt(1.0 + d[m, 0])
+            q[m] = np.stack([0.25 * s, (Rm[:, 2, 1] - Rm[:, 1, 2]) / s,
+                             (Rm[:, 0, 2] - Rm[:, 2, 0]) / s,
+                             (Rm[:, 1, 0] - Rm[:, 0, 1]) / s], axis=1)
+        else:
+            i = case - 1
+            j, k = (i + 1) % 3, (i + 2) % 3
+            s = 2.0 * np.sqrt(np.maximum(1.0 + 2.0 * d[m, case] - tr[m], 0.0))
+            v = np.empty((int(m.sum()), 4))
+            v[:, 0] = (Rm[:, k, j] - Rm[:, j, k]) / s
+            v[:, 1 + i] = 0.25 * s
+            v[:, 1 + j] = (Rm[:, j, i] + Rm[:, i, j]) / s
+            v[:, 1 + k] = (Rm[:, k, i] + Rm[:, i, k]) / s
+            q[m] = v
+    q *= np.where(q[:, :1] < 0.0, -1.0, 1.0)         # w >= 0: the shortest rotation
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    sv = np.linalg.norm(q[:, 1:], axis=1)
+    angle = 2.0 * np.arctan2(sv, q[:, 0]) * np.asarray(frac, dtype=float)
+    u = q[:, 1:] / np.where(sv > 0.0, sv, 1.0)[:, None]
+    sn, cs = np.sin(angle), np.cos(angle)
+    K = np.zeros((len(R), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -u[:, 2], u[:, 1], -u[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = u[:, 2], -u[:, 1], u[:, 0]
+    return np.eye(3) + sn[:, None, None] * K + (1.0 - cs)[:, None, None] * (K @ K)
 
 
 def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, evaluate):
@@ -222,6 +266,13 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
     return sorted(best.values(), key=lambda h: h.time), n_eval
 
 
+def _keys(k, frac):
+    """An exact int64 key of each (interval, fraction): the fractions are multiples of
+    2^-(MAX_DEPTH + 2) (midpoints of halvings, and those of the next halving)."""
+    return (np.asarray(k, dtype=np.int64) << 21) + np.rint(
+        np.asarray(frac) * float(1 << 20)).astype(np.int64)
+
+
 def _cached_midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate, memo,
                       ahead, a, b):
     """:func:`_midpoints` at fractions ``mid`` of intervals ``k``, taken from ``memo``
@@ -229,28 +280,45 @@ def _cached_midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate,
     ``ahead``, the midpoints of both halves of each missing one are evaluated in the same
     call and kept in ``memo``, for the next halving: a batched check costs mostly its
     fixed overhead at such sizes, and a configuration's values do not depend on what else
-    is in its batch, so the result is that of evaluating each halving on its own."""
+    is in its batch, so the result is that of evaluating each halving on its own.
+
+    ``memo`` holds the entries evaluated ahead by the previous call, as arrays sorted by
+    :func:`_keys` (an entry not taken by the next halving is never asked for again)."""
     n_r = len(placements)
     M = len(k)
-    keys = list(zip(k.tolist(), mid.tolist()))
-    todo = [e for e, key in enumerate(keys) if key not in memo]
-    if todo:
+    q = _keys(k, mid)
+    dmin, pairs = np.empty(M), np.empty(M, dtype=object)
+    mm = np.empty((n_r, M))
+    links = [np.empty((M, rp.model.n + 1), dtype=bool) for rp in placements]
+    found = np.zeros(M, dtype=bool)
+    have = memo.get("keys")
+    if have is not None and len(have):
+        pos = np.minimum(np.searchsorted(have, q), len(have) - 1)
+        found = have[pos] == q
+        src = pos[found]
+        dmin[found], pairs[found], mm[:, found] = (memo["d"][src], memo["p"][src],
+                                                   memo["m"][:, src])
+        for i in range(n_r):
+            links[i][found] = memo["lk"][i][src]
+    memo.clear()
+    todo = np.flatnonzero(~found)
+    if len(todo):
         kk, ff = k[todo], mid[todo]
-        if ahead and len(todo) <= AHEAD_MAX:
+        n_todo = len(todo)
+        if ahead and n_todo <= AHEAD_MAX:
             aa, bb = a[todo], b[todo]
             kk = np.concatenate([kk, kk, kk])
             ff = np.concatenate([ff, 0.5 * (aa + ff), 0.5 * (ff + bb)])
         d, p, m, lk = _midpoints(placements, dh, qs, X_RP, grasped, rest, kk, ff, evaluate)
-        for e, key in enumerate(zip(kk.tolist(), ff.tolist())):
-            memo[key] = (d[e], p[e], m[:, e].copy(), [x[e].copy() for x in lk])
-    dmin, pairs = np.empty(M), [None] * M
-    mm = np.empty((n_r, M))
-    links = [np.empty((M, rp.model.n + 1), dtype=bool) for rp in placements]
-    for e, key in enumerate(keys):
-        d, p, m, lk = memo.pop(key)
-        dmin[e], pairs[e], mm[:, e] = d, p, m
+        dmin[todo], pairs[todo], mm[:, todo] = d[:n_todo], p[:n_todo], m[:, :n_todo]
         for i in range(n_r):
-            links[i][e] = lk[i]
+            links[i][todo] = lk[i][:n_todo]
+        if len(kk) > n_todo:                      # the next halving's, sorted by key
+            keys = _keys(kk[n_todo:], ff[n_todo:])
+            order = np.argsort(keys)
+            sel = n_todo + order
+            memo.update(keys=keys[order], d=d[sel], p=p[sel], m=m[:, sel],
+                        lk=[x[sel] for x in lk])
     return dmin, pairs, mm, links
 
 
@@ -259,7 +327,7 @@ def _midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate):
     joint frames of a chunk are all that is held)."""
     n_r = len(placements)
     M = len(k)
-    dmin, pairs = np.empty(M), [None] * M
+    dmin, pairs = np.empty(M), np.empty(M, dtype=object)
     mm = np.empty((n_r, M))
     links = [np.empty((M, rp.model.n + 1), dtype=bool) for rp in placements]
     for lo in range(0, M, CHUNK):
@@ -272,10 +340,20 @@ def _midpoints(placements, dh, qs, X_RP, grasped, rest, k, mid, evaluate):
         X = _object_at(X_RP, kk, ff)
         g = [grasped[i][kk] | grasped[i][kk + 1] for i in range(n_r)]
         d, p, m, lk = evaluate(frames, X, g, rest[kk] & rest[kk + 1])
-        dmin[sl], pairs[sl], mm[:, sl] = d, p, m
+        dmin[sl], pairs[sl], mm[:, sl] = d, _objects(p), m
         for i in range(n_r):
             links[i][sl] = lk[i]
     return dmin, pairs, mm, links
+
+
+def _objects(seq):
+    """``seq`` (pair names: tuples, or None) as a 1-d object array, one element each."""
+    if isinstance(seq, np.ndarray) and seq.ndim == 1 and seq.dtype == object:
+        return seq
+    out = np.empty(len(seq), dtype=object)
+    for e, x in enumerate(seq):
+        out[e] = x
+    return out
 
 
 def _time(t, k, frac):
