@@ -71,7 +71,7 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
         if progress:
             progress(n_ph, n_ph, "dynamics")
         t1 = time.perf_counter()
-        evaluate_dynamics(plan)
+        evaluate_dynamics(plan, progress=within(stage_progress, "dynamics"))
         timings["dynamics_s"] = time.perf_counter() - t1
     if not report:
         return plan

@@ -11,15 +11,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from coopsim.dynamics.load import LoadShare, object_wrench, share_load
-from coopsim.dynamics.rnea import inverse_dynamics
+import ctypes
+
+from coopsim import _native
+from coopsim.dynamics.load import (GraspMaps, LoadShare, _object_wrench, _vec, object_wrench,
+                                   share_block)
+from coopsim.dynamics.rnea import BlockDynamics
 from coopsim.errors import InputError
 from coopsim.units import SI, Units
-from coopsim.spatial import SAMPLE_BLOCK, blockwise
 
-#: Samples per block of :func:`evaluate_dynamics` (its working arrays stay in cache, and
-#: the results are written into arrays allocated once for the whole plan).
-BLOCK = SAMPLE_BLOCK
+__all__ = ["evaluate_dynamics", "DynamicsResult", "JointPeak", "object_wrench"]
+
+#: Samples per block of :func:`evaluate_dynamics`: the whole stage (object load, its
+#: sharing, RNEA, drive terms, torque limits) runs block by block, its working arrays
+#: stay in cache, and the results are written into arrays allocated once for the plan.
+BLOCK = 4096
 
 
 @dataclass(frozen=True)
@@ -107,31 +113,92 @@ class DynamicsResult:
         return lines
 
 
-def _grasp_weights(plan, weights) -> np.ndarray:
-    N, k = plan.n_samples, len(plan.robots)
-    grasped = np.stack([np.asarray(r.grasped, dtype=bool).reshape(N) for r in plan.robots],
-                       axis=1) if k else np.zeros((N, 0), bool)
+def _check_weights(weights, N, k):
+    """None (all 1), or the weights as a ``(k,)`` or ``(N, k)`` float array."""
     if weights is None:
-        w = np.ones((N, k))
+        return None
+    w = np.asarray(weights, dtype=float)
+    if w.shape not in ((k,), (N, k)) or not np.all(np.isfinite(w)) or np.any(w < 0):
+        raise InputError(f"expected {k} non-negative finite weights (shape ({k},) or "
+                         f"({N}, {k})), got shape {w.shape}", "weights")
+    return w
+
+
+def _block_sets(grasped, wts, lo, hi, maps):
+    """The grasp sets of samples ``lo:hi``: ``(which (B,) int64, S_tab (S, 6k, 6))``, each
+    sample's load-sharing map in ``S_tab`` or -1 where nobody holds the object. The runs
+    of equal rows (a grasp held over a phase) are found first, then their distinct rows;
+    each row's map is computed once per plan (:class:`GraspMaps`)."""
+    B, k = hi - lo, len(grasped)
+    g = np.empty((B, k), dtype=bool)
+    for i, gi in enumerate(grasped):
+        g[:, i] = gi[lo:hi]
+    if wts is None:
+        gw = g.astype(float)
     else:
-        w = np.asarray(weights, dtype=float)
-        if w.shape not in ((k,), (N, k)) or not np.all(np.isfinite(w)) or np.any(w < 0):
-            raise InputError(f"expected {k} non-negative finite weights (shape ({k},) or "
-                             f"({N}, {k})), got shape {w.shape}", "weights")
-        w = np.broadcast_to(w, (N, k))
-    return np.where(grasped, w, 0.0)
+        gw = np.where(g, wts if wts.ndim == 1 else wts[lo:hi], 0.0)
+    change = np.flatnonzero(np.any(gw[1:] != gw[:-1], axis=1)) + 1
+    if not len(change):                                  # one grasp set over the block
+        rows, run_row = gw[:1], np.zeros(1, dtype=np.int64)
+        lengths = np.array([B])
+    else:
+        starts = np.concatenate(([0], change))
+        rows, run_row = np.unique(gw[starts], axis=0, return_inverse=True)
+        run_row = run_row.reshape(-1).astype(np.int64)
+        lengths = np.diff(np.append(starts, B))
+    held = rows.any(axis=1)
+    run_row = np.where(held[run_row], run_row, -1)
+    which = run_row.repeat(lengths) if len(run_row) > 1 else np.full(B, run_row[0])
+    return np.ascontiguousarray(which, dtype=np.int64), maps.table(rows)
 
 
-def evaluate_dynamics(plan, weights=None) -> DynamicsResult:
+_I64, _I32, _P = ctypes.c_int64, ctypes.c_int32, _native.PTR
+#: B, k, X_RP, V_RP, A_RP, object (13), gravity, S_tab, which, p_P, R_PT, R_BR, then the
+#: outputs W, wrench_R, wrench_T, residual, grasp_points, f_tool and its rows per robot
+#: (see _native/load_share.c)
+_LOAD_SIGNATURE = [_I64, _I32] + [_P] * 16 + [_I64]
+
+
+def _load_kernel():
+    """The compiled object load and load sharing of a block (``_native/load_share.c``),
+    or None: not built, switched off (``COOPSIM_NATIVE=0``) or an older library."""
+    try:
+        return _native.kernel("coopsim_object_load", _LOAD_SIGNATURE)
+    except AttributeError:
+        return None
+
+
+def _f64(a):
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+def _bad_sample(name, a, lo):
+    """InputError naming the first sample of the block ``a`` (samples from ``lo``) with a
+    non-finite value."""
+    a = np.asarray(a, dtype=float).reshape(len(a), -1)
+    bad = np.flatnonzero(~np.all(np.isfinite(a), axis=1))
+    if len(bad):
+        raise InputError(f"non-finite value at sample {lo + int(bad[0])}", name)
+
+
+def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
     """Object load, load sharing and every robot's joint torques over ``plan``.
 
     The object's required wrench (:func:`object_wrench`, from ``plan.X_RP``,
     ``plan.V_RP``, ``plan.A_RP``, the workcell's object and gravity) is shared at
-    each sample among the robots that hold it (``plan.robots[i].grasped``) by
-    :func:`share_load` (no internal force); where nobody holds it the object load is
-    zero. Each robot's torques are :func:`inverse_dynamics` with gravity in its base
-    frame and minus its grasp wrench at the tool, including the model's drive
+    each sample among the robots that hold it (``plan.robots[i].grasped``) as
+    :func:`~coopsim.dynamics.load.share_load` does (no internal force; the map of each
+    grasp set computed once); where nobody holds it the object load is zero. Each
+    robot's torques are :func:`~coopsim.dynamics.rnea.inverse_dynamics` with gravity in
+    its base frame and minus its grasp wrench at the tool, including the model's drive
     terms (friction, rotor inertia) when it has them.
+
+    The plan runs in blocks of :data:`BLOCK` samples, each block end to end (object
+    load, sharing, RNEA with drive terms, torque limits), written into the result arrays
+    allocated once: no other array of the plan's length is made. The object load and
+    its sharing run in one compiled call per block (``_native/load_share.c``) and the
+    RNEA in one per robot per block (``_native/rnea.c``); with ``COOPSIM_NATIVE=0`` or
+    without the compiled kernels their numpy twins give the same values.
 
     Side effects: sets ``plan.robots[i].tau``, ORs :attr:`Status.TORQUE_LIMIT` where
     ``|tau| > tau_max`` (worst value ``|tau| / tau_max``) and sets ``plan.dynamics``.
@@ -141,6 +208,8 @@ def evaluate_dynamics(plan, weights=None) -> DynamicsResult:
     plan : Plan
     weights : (k,) or (N, k) array, optional
         Share weights per robot (default equal); a robot not grasping gets 0.
+    progress : callable, optional
+        ``progress(done, total)`` after each block: samples done, samples in all.
 
     Returns
     -------
@@ -153,55 +222,120 @@ def evaluate_dynamics(plan, weights=None) -> DynamicsResult:
     obj = wc.object
     N = plan.n_samples
     k = len(plan.robots)
-    gw = _grasp_weights(plan, weights)
-    g_R = np.asarray(wc.gravity, dtype=float)
-    X_PT = [rp.X_PT for rp in wc.robots[:k]]
-    robots = list(zip(plan.robots, wc.robots))
-    R_BR = [np.asarray(rp.X_RB, dtype=float)[:3, :3].T for _, rp in robots]
-    joints = [a for rt, _ in robots for a in (rt.q, rt.qd, rt.qdd)]
+    wts = _check_weights(weights, N, k)
+    mass = float(obj.mass)
+    if not np.isfinite(mass) or mass < 0:
+        raise InputError(f"must be a non-negative number, got {mass}", "object.mass")
+    com = _vec(obj.com, (3,), "object.com").reshape(3)
+    inertia = _vec(obj.inertia, (3, 3), "object.inertia").reshape(3, 3)
+    g_R = _vec(wc.gravity, (3,), "gravity").reshape(3)
+    robots = list(zip(plan.robots, wc.robots[:k]))
+    maps = GraspMaps([rp.X_PT for _, rp in robots])
+    R_BR = np.ascontiguousarray(np.stack(
+        [np.asarray(rp.X_RB, dtype=float)[:3, :3].T for _, rp in robots])
+        if k else np.zeros((0, 3, 3)))
+    dyn = [BlockDynamics(rp.model, R_BR[i] @ g_R) for i, (_, rp) in enumerate(robots)]
+    grasped = [np.asarray(rt.grasped, dtype=bool).reshape(N) for rt, _ in robots]
+    for i, (rt, rp) in enumerate(robots):
+        for name in ("q", "qd", "qdd"):
+            a = getattr(rt, name)
+            if np.shape(a) != (N, rp.model.n):
+                raise InputError(f"expected shape ({N}, {rp.model.n}) joint vectors, got "
+                                 f"shape {np.shape(a)}", f"robots[{i}].{name}")
+    X_RP, V_RP, A_RP = (np.asarray(a, dtype=float) for a in (plan.X_RP, plan.V_RP, plan.A_RP))
 
-    def block(X_RP, V_RP, A_RP, gw_b, *qs):
-        """Object wrench, its sharing and every robot's torques for a block of samples
-        (the whole stage runs block by block, so its working arrays stay in cache)."""
-        W = object_wrench(obj.mass, obj.com, obj.inertia, X_RP, V_RP, A_RP, wc.gravity)
-        W = np.where(gw_b.any(axis=1)[:, None], W, 0.0)
-        ld = share_load(W, X_RP, X_PT, weights=gw_b)
-        taus = []
+    # the results, allocated once (internal stays zero: np.zeros pages are not touched)
+    W = np.empty((N, 6))
+    wR, wT = np.empty((N, k, 6)), np.empty((N, k, 6))
+    internal = np.zeros((N, k, 6))
+    residual, gp = np.empty(N), np.empty((N, k, 3))
+    taus = [np.empty((N, rp.model.n)) for _, rp in robots]
+    f_tool = np.empty((k, min(N, BLOCK), 6))
+    peak = [np.full(rp.model.n, -1.0) for _, rp in robots]
+    peak_at = [np.zeros(rp.model.n, dtype=np.int64) for _, rp in robots]
+    over = [[] for _ in robots]                      # (samples, worst) over the limit
+    tau_max = [np.asarray(rp.model.tau_max, dtype=float) for _, rp in robots]
+    limited = [bool(np.any(np.isfinite(tm))) for tm in tau_max]     # else the ratio is 0
+    objv = np.concatenate(([mass], com, inertia.ravel()))
+    kern = _load_kernel() if 1 <= k <= 64 else None       # LOAD_MAX_GRASPS
+    P = _native.ptr
+    for lo in range(0, N, BLOCK):
+        hi = min(N, lo + BLOCK)
+        B = hi - lo
+        which, S_tab = _block_sets(grasped, wts, lo, hi, maps)
+        out = (W[lo:hi], wR[lo:hi], wT[lo:hi], residual[lo:hi], gp[lo:hi], f_tool[:, :B])
+        Xb, Vb, Ab = _f64(X_RP[lo:hi]), _f64(V_RP[lo:hi]), _f64(A_RP[lo:hi])
+        if kern is not None:
+            S_c = _f64(S_tab)
+            err = kern(B, k, P(Xb), P(Vb), P(Ab), P(objv), P(g_R), P(S_c), P(which),
+                       P(maps.p_P), P(maps.R_PT), P(R_BR), *(P(o) for o in out[:5]),
+                       P(f_tool), f_tool.shape[1])
+            if err:
+                raise RuntimeError(f"coopsim native load kernel failed (code {err})")
+        elif k:
+            Rb = Xb[:, :3, :3]
+            with np.errstate(invalid="ignore", over="ignore"):   # non-finite: see below
+                share_block(_object_wrench(mass, com, inertia, Rb, Vb, Ab, g_R), Rb, S_tab,
+                            which, maps, R_BR, out)
+        else:
+            W[lo:hi] = 0.0
+        if not np.all(np.isfinite(W[lo:hi])):
+            _bad_sample("X_RP", Xb[:, :3, :3], lo)
+            _bad_sample("V_RP", Vb, lo)
+            _bad_sample("A_RP", Ab, lo)
         for i, (rt, rp) in enumerate(robots):
-            w_R = ld.wrench_R[:, i]                             # tool on object, in R
-            f_tool = np.empty((len(W), 6))
-            f_tool[:, :3] = w_R[:, :3] @ -R_BR[i].T             # what the arm feels, in B
-            f_tool[:, 3:] = w_R[:, 3:] @ -R_BR[i].T
-            taus.append(inverse_dynamics(rp.model, *qs[3 * i:3 * i + 3], R_BR[i] @ g_R,
-                                         f_tool=f_tool))
-        return (W, ld.wrench_R, ld.wrench_T, ld.internal, ld.residual, ld.grasp_points,
-                *taus)
+            n = rp.model.n
+            tb = taus[i][lo:hi]
+            if not n:
+                continue
+            qs = (rt.q[lo:hi], rt.qd[lo:hi], rt.qdd[lo:hi])
+            try:
+                dyn[i](*qs, f_tool[i, :B], out=tb)
+                absT = np.abs(tb)
+                finite = bool(np.all(np.isfinite(absT)))
+            except InputError:                  # the numpy kernels check their inputs
+                finite = False
+            if not finite:
+                for name, a in zip(("q", "qd", "qdd"), qs):
+                    _bad_sample(f"robots[{i}].{name}", a, lo)
+                raise InputError(f"non-finite torque in samples {lo}..{hi - 1}",
+                                 f"robots[{i}].tau")
+            if limited[i]:
+                worst = (absT / tau_max[i]).max(axis=1)      # 0 where the limit is inf
+                bad = np.flatnonzero(worst > 1.0)
+                if len(bad):
+                    over[i].append((bad + lo, worst[bad]))
+            at = absT.argmax(axis=0)
+            val = absT[at, np.arange(n)]
+            up = val > peak[i]                               # the first peak is kept
+            peak[i][up] = val[up]
+            peak_at[i][up] = at[up] + lo
+        if progress is not None:
+            progress(hi, N)
 
-    out = blockwise(block, N, plan.X_RP, plan.V_RP, plan.A_RP, gw, *joints, block=BLOCK)
-    W = out[0]
-    load = LoadShare(wrench_R=out[1], wrench_T=out[2], internal=out[3], residual=out[4],
-                     grasp_points=out[5])
-    taus, peaks, over = [], [], []
+    load = LoadShare(wrench_R=wR, wrench_T=wT, internal=internal, residual=residual,
+                     grasp_points=gp)
+    t = np.asarray(plan.t)
+    peaks, counts = [], []
     for i, (rt, rp) in enumerate(robots):
         m = rp.model
-        tau = out[6 + i]
-        rt.tau = tau
-        taus.append(tau)
-        absT = np.abs(tau)
-        ratio = absT / m.tau_max                                # 0 where the limit is inf
-        worst = ratio.max(axis=1) if m.n else np.zeros(N)
-        mask = worst > 1.0
-        if np.any(mask):
-            plan.set_status(i, Status.TORQUE_LIMIT, mask, value=worst)
-        over.append(int(mask.sum()))
-        idx = absT.argmax(axis=0) if N else np.zeros(m.n, int)
+        rt.tau = taus[i]
+        n_over = sum(len(s_) for s_, _ in over[i])
+        if n_over:
+            mask = np.zeros(N, dtype=bool)
+            value = np.zeros(N)
+            for s_, v in over[i]:
+                mask[s_] = True
+                value[s_] = v
+            plan.set_status(i, Status.TORQUE_LIMIT, mask, value=value)
+        counts.append(n_over)
         peaks.append([JointPeak(rt.name, m.joint_names[j],
-                                float(absT[idx[j], j]) if N else 0.0,
-                                float(plan.t[idx[j]]) if N else 0.0,
+                                float(peak[i][j]) if N else 0.0,
+                                float(t[peak_at[i][j]]) if N else 0.0,
                                 float(m.tau_max[j])) for j in range(m.n)])
-    result = DynamicsResult(t=np.asarray(plan.t), object_wrench=W, load=load, tau=taus,
+    result = DynamicsResult(t=t, object_wrench=W, load=load, tau=taus,
                             robot_names=[r.name for r in plan.robots],
-                            joint_names=[list(rp.model.joint_names) for rp in wc.robots[:k]],
-                            peaks=peaks, limit_samples=over)
+                            joint_names=[list(rp.model.joint_names) for _, rp in robots],
+                            peaks=peaks, limit_samples=counts)
     plan.dynamics = result
     return result

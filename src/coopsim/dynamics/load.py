@@ -80,7 +80,12 @@ def object_wrench(mass, com, inertia, X_RP, V_RP, A_RP, gravity) -> np.ndarray:
         raise InputError(f"expected {N} samples like X_RP, got V_RP {len(V)} and A_RP {len(A)}",
                          "V_RP")
     g = _vec(gravity, (3,), "gravity").reshape(3)
-    R = X_RP[:, :3, :3]
+    return _object_wrench(mass, com, inertia, X_RP[:, :3, :3], V, A, g)
+
+
+def _object_wrench(mass, com, inertia, R, V, A, g) -> np.ndarray:
+    """:func:`object_wrench` on checked inputs: ``R`` ``(N, 3, 3)`` the object's
+    orientation, ``V``, ``A`` ``(N, 6)``, ``g`` ``(3,)``."""
     w, a, alpha = V[:, 3:], A[:, :3], A[:, 3:]
     c = R @ com                                           # (N, 3)
     I_R = R @ inertia @ np.swapaxes(R, 1, 2)               # (N, 3, 3)
@@ -212,6 +217,99 @@ def _grasp_sets(wts, N, k):
     return sets, starts, inv.reshape(-1)
 
 
+def grasp_set_maps(G_P, sets) -> np.ndarray:
+    """``S_P = D G_P^T (G_P D G_P^T)^+`` ``(S, 6k, 6)`` for each row of weights in
+    ``sets`` ``(S, k)`` (``D`` their diagonal, each weight repeated 6 times): the map
+    from the object wrench in P to the grasp wrenches in P (see :func:`share_load`).
+    A row of zeros (nobody holds the object) maps everything to zero."""
+    D = np.repeat(np.asarray(sets, dtype=float), 6, axis=1)   # (S, 6k) diagonals
+    GD = G_P[None] * D[:, None, :]                          # (S, 6, 6k)
+    M = GD @ G_P.T                                          # (S, 6, 6)
+    return np.swapaxes(GD, 1, 2) @ np.linalg.pinv(M, hermitian=True)
+
+
+class GraspMaps:
+    """The fixed grasps ``X_PT`` of k robots and the load-sharing map of each grasp set
+    (row of share weights), each computed once and kept: what the dynamics stage
+    applies block by block (:func:`share_block`).
+
+    Attributes: ``k``; ``p_P`` ``(k, 3)`` grasp points in P; ``R_PT`` ``(k, 3, 3)``;
+    ``G_P`` ``(6, 6k)`` the grasp matrix in P (constant for fixed grasps).
+    """
+
+    #: Grasp sets kept; beyond this (weights that change at nearly every sample) the
+    #: maps of a block are computed for that block only.
+    MAX_KEPT = 4096
+
+    def __init__(self, X_PT):
+        X = np.stack([check_transform(x, f"X_PT[{i}]").reshape(4, 4)
+                      for i, x in enumerate(X_PT)]) if len(X_PT) else np.zeros((0, 4, 4))
+        self.k = len(X)
+        self.p_P = np.ascontiguousarray(X[:, :3, 3])
+        self.R_PT = np.ascontiguousarray(X[:, :3, :3])
+        self.G_P = grasp_matrix(self.p_P[None])[0] if self.k else np.zeros((6, 0))
+        self._kept: dict = {}
+
+    def table(self, rows) -> np.ndarray:
+        """``(S, 6k, 6)`` maps of the weight rows ``rows`` ``(S, k)``, in their order."""
+        rows = np.asarray(rows, dtype=float)
+        keys = [r.tobytes() for r in rows]
+        missing = [i for i, key in enumerate(keys) if key not in self._kept]
+        new = grasp_set_maps(self.G_P, rows[missing]) if missing else None
+        if not missing or len(self._kept) + len(missing) <= self.MAX_KEPT:
+            for j, i in enumerate(missing):
+                self._kept[keys[i]] = new[j]
+            return np.stack([self._kept[key] for key in keys]) if keys else \
+                np.zeros((0, 6 * self.k, 6))
+        out = np.empty((len(rows), 6 * self.k, 6))
+        out[missing] = new
+        for i, key in enumerate(keys):
+            if key in self._kept:
+                out[i] = self._kept[key]
+        return out
+
+
+def share_block(W, R, S_tab, which, maps: GraspMaps, R_BR, out):
+    """The load sharing of one block of samples, written into ``out`` (the numpy twin of
+    ``coopsim_share_block`` in ``_native/load_share.c``).
+
+    ``W`` ``(B, 6)`` object wrench in R (set to zero where ``which < 0``: nobody holds
+    the object), ``R`` ``(B, 3, 3)`` the object's orientation, ``S_tab`` ``(S, 6k, 6)``
+    maps (:meth:`GraspMaps.table`), ``which`` ``(B,)`` each sample's map (-1: none),
+    ``R_BR`` ``(k, 3, 3)`` rotations from R to each robot's base. ``out`` is the tuple
+    ``(W, wrench_R (B, k, 6), wrench_T (B, k, 6), residual (B,), grasp_points (B, k, 3),
+    f_tool (k, B, 6))``; ``f_tool[i]`` is what robot i feels at its tool, in its base
+    frame (minus its grasp wrench), the RNEA's external tip wrench.
+    """
+    W_out, wR_out, wT_out, res_out, gp_out, ft_out = out
+    B, k = len(W), maps.k
+    held = which >= 0
+    W = np.where(held[:, None], W, 0.0)
+    W_out[:] = W
+    W_P = np.empty((B, 2, 3))
+    W_P[:, 0] = _rot_t(R, W[:, :3])
+    W_P[:, 1] = _rot_t(R, W[:, 3:])
+    W_P = W_P.reshape(B, 6)
+    w_P = np.zeros((B, 6 * k))
+    if len(S_tab) <= 8:                     # a few grasp sets: one product each
+        for s_ in range(len(S_tab)):
+            sel = which == s_
+            w_P[sel] = W_P[sel] @ S_tab[s_].T
+    else:                                   # weights varying per sample
+        w_P[held] = np.einsum("nij,nj->ni", S_tab[which[held]], W_P[held])
+    res_out[:] = np.linalg.norm(w_P @ maps.G_P.T - W_P, axis=1)
+    w_Pv = w_P.reshape(B, 2 * k, 3)
+    wR = _rot(R, w_Pv).reshape(B, k, 6)
+    wR_out[:] = wR
+    for i in range(k):
+        # in T_i: R_RT^T = R_PT^T R^T, so the tool-frame wrench is R_PT^T w_P
+        wT_out[:, i, :3] = w_Pv[:, 2 * i] @ maps.R_PT[i]
+        wT_out[:, i, 3:] = w_Pv[:, 2 * i + 1] @ maps.R_PT[i]
+        ft_out[i, :, :3] = wR[:, i, :3] @ -R_BR[i].T
+        ft_out[i, :, 3:] = wR[:, i, 3:] @ -R_BR[i].T
+    gp_out[:] = _rot(R, np.broadcast_to(maps.p_P, (B, k, 3)))
+
+
 def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
     r"""Share the object wrench ``W`` among k grasps: weighted minimum-norm solution.
 
@@ -263,10 +361,7 @@ def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
     p_P = X_PT[:, :3, 3]                                    # (k, 3) grasp points in P
     G_P = grasp_matrix(p_P[None])[0]                        # (6, 6k), constant
     sets, starts, run_set = _grasp_sets(wts, N, k)
-    D = np.repeat(sets, 6, axis=1)                          # (S, 6k) diagonals
-    GD = G_P[None] * D[:, None, :]                          # (S, 6, 6k)
-    M = GD @ G_P.T                                          # (S, 6, 6)
-    S_P = np.swapaxes(GD, 1, 2) @ np.linalg.pinv(M, hermitian=True)   # (S, 6k, 6)
+    S_P = grasp_set_maps(G_P, sets)                         # (S, 6k, 6)
     # the object wrench in P, then each grasp set's constant map
     W_P = np.empty((N, 2, 3))
     W_P[:, 0] = _rot_t(R, W[:, :3])

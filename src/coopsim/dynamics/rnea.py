@@ -133,6 +133,98 @@ def _native_rnea(q, qd, qdd, a, alpha, d, theta, is_revolute, modified, mass, co
     return tau
 
 
+class BlockDynamics:
+    """:func:`inverse_dynamics` of one model prepared once for many blocks of samples:
+    the checks of the model's data and the compiled kernel's tables are done here, and
+    :meth:`__call__` writes each block's torques into the caller's array (the dynamics
+    stage runs a plan block by block into arrays allocated once).
+
+    Without the compiled kernel (not built, or ``COOPSIM_NATIVE=0``) each call runs
+    :func:`inverse_dynamics`'s numpy code: the same torques.
+    """
+
+    def __init__(self, model, gravity_base, friction=True, motor_inertia=True):
+        self.model = model
+        self.n = model.n
+        self.friction, self.motor_inertia = friction, motor_inertia
+        self.g = _f64(check_shape(check_finite(gravity_base, "gravity_base"), (3,),
+                                  "gravity_base"))
+        self._native = None
+        if model.n and _rnea_kernel() is not None and model.n <= NATIVE_MAX_JOINTS:
+            self._native = self._prepare()
+
+    def _prepare(self):
+        m, n = self.model, self.model.n
+        args = m.dh_args()
+        mass = check_shape(check_finite(m.link_mass, "mass"), (n,), "mass")
+        com = check_shape(check_finite(m.link_com, "com"), (n, 3), "com")
+        inertia = check_shape(check_finite(m.link_inertia, "inertia"), (n, 3, 3), "inertia")
+        rev = np.asarray(args["is_revolute"], dtype=bool)
+        T = args.get("T")
+        if T is not None:
+            tab = _native_chain_table(n, T, rev, args["X_base"])
+            modified = False
+        else:
+            tab = _native_table(n, args["a"], args["alpha"], args["d"], args["theta"], rev,
+                                args["X_base"])
+            modified = bool(args["modified"])
+        if not tab:
+            return None
+        link = np.empty((n, 13))
+        link[:, 0] = mass
+        link[:, 1:4] = com
+        link[:, 4:] = inertia.reshape(n, 9)
+        tool = None
+        if m.X_tool is not None:
+            Xt = np.asarray(m.X_tool, dtype=float)
+            if Xt.shape != (4, 4):
+                return None
+            tool = _f64(Xt[:3, 3])
+        flags = (1 if self.friction else 0) | (2 if self.motor_inertia else 0)
+        drv = None
+        if flags:
+            drv = np.empty((3, n))
+            drv[0] = np.asarray(m.gear_ratio) ** 2 * np.asarray(m.motor_inertia)
+            drv[1] = m.viscous_friction
+            drv[2] = m.coulomb_friction
+        # kept alive with the pointers
+        self._keep = (tab, link, tool, drv)
+        P = _native.ptr
+        return (P(tab[0]) if T is None else None, P(tab[0]) if T is not None else None,
+                P(tab[1]), int(modified), P(link), P(self.g),
+                None if tool is None else P(tool), None if drv is None else P(drv), flags)
+
+    @property
+    def compiled(self) -> bool:
+        return self._native is not None
+
+    def __call__(self, q, qd, qdd, f_tool, out):
+        """Torques of one block into ``out`` ``(B, n)`` (C-contiguous float64): ``q``,
+        ``qd``, ``qdd`` ``(B, n)``, ``f_tool`` ``(B, 6)`` (C-contiguous) or None, as for
+        :func:`inverse_dynamics`."""
+        B = len(out)
+        if not self.n or not B:
+            return out
+        if self._native is None or _rnea_kernel() is None:
+            out[:] = inverse_dynamics(self.model, q, qd, qdd, self.g, f_tool=f_tool,
+                                      friction=self.friction,
+                                      motor_inertia=self.motor_inertia)
+            return out
+        dh_p, ch_p, X_p, modified, link_p, g_p, tool_p, drv_p, flags = self._native
+        q, qd, qdd = _f64(q), _f64(qd), _f64(qdd)
+        P = _native.ptr
+        fe = None if f_tool is None else _f64(f_tool)
+        err = _rnea_kernel()(B, self.n, P(q), P(qd), P(qdd), dh_p, ch_p, X_p, modified,
+                             link_p, g_p, tool_p, None if fe is None else P(fe),
+                             6 if fe is not None and fe.ndim == 2 else 0, drv_p, flags,
+                             COULOMB_DEADBAND, P(out))
+        if err == -1:
+            raise MemoryError("coopsim native RNEA kernel: out of memory")
+        if err != 0:
+            raise RuntimeError(f"coopsim native RNEA kernel failed (code {err})")
+        return out
+
+
 def _joint_arrays(q, qd, qdd, n):
     q = check_joint_vectors(q, n, "q")
     qd = check_joint_vectors(qd, n, "qd")
