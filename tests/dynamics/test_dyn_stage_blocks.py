@@ -93,7 +93,7 @@ def test_compiled_load_kernel_equals_numpy_twin(need_native):
     share_block(object_wrench(mass, com, inertia, X, V, A, g), X[:, :3, :3], S_tab, which,
                 maps, R_BR, ref)
     got = outs(B + 5)                       # f_tool rows of a larger block
-    kern = ev._load_kernel()
+    kern = _native.declare("coopsim_object_load", ev._LOAD_SIGNATURE)   # whatever the switch
     P = _native.ptr
     objv = np.concatenate(([mass], com, inertia.ravel()))
     err = kern(B, k, P(X), P(V), P(A), P(objv), P(g), P(np.ascontiguousarray(S_tab)),

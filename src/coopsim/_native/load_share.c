@@ -20,7 +20,8 @@
  *                 (then its wrench and every share are 0)
  *   p_P           (k, 3) grasp points in P;  R_PT (k, 3, 3) tool orientations in P
  *   R_BR          (k, 3, 3) rotation from R to each robot's base frame
- * Outputs:
+ * Outputs (wT, res, gp may be NULL: not wanted; the dynamics stage derives them from wR
+ * only when they are read):
  *   W (B, 6), wR (B, k, 6) shares on the object in R, wT (B, k, 6) the same in each
  *   tool frame, res (B,) |G w - W|, gp (B, k, 3) grasp points in R,
  *   ft (k, ft_rows, 6) what each robot feels at its tool in its base frame (-share)
@@ -71,14 +72,17 @@ int coopsim_object_load(int64_t B, int32_t k, const double *X_RP, const double *
         const double *R = X_RP + 16 * s;                      /* row stride 4 */
         const double *v = V_RP + 6 * s, *a = A_RP + 6 * s;
         const double *w = v + 3, *alpha = a + 3;
-        double *Ws = W + 6 * s, *wRs = wR + (int64_t)m6 * s, *wTs = wT + (int64_t)m6 * s;
-        double *gps = gp + (int64_t)3 * k * s;
-        for (int i = 0; i < k; ++i) rot(R, 4, p_P + 3 * i, gps + 3 * i);
+        double *Ws = W + 6 * s, *wRs = wR + (int64_t)m6 * s;
+        double *wTs = wT ? wT + (int64_t)m6 * s : NULL;
+        if (gp)
+            for (int i = 0; i < k; ++i) rot(R, 4, p_P + 3 * i, gp + (int64_t)3 * k * s + 3 * i);
         const int64_t j = which[s];
         if (j < 0) {                                          /* nobody holds it */
             for (int c = 0; c < 6; ++c) Ws[c] = 0.0;
-            for (int c = 0; c < m6; ++c) wRs[c] = 0.0, wTs[c] = 0.0;
-            res[s] = 0.0;
+            for (int c = 0; c < m6; ++c) wRs[c] = 0.0;
+            if (wTs)
+                for (int c = 0; c < m6; ++c) wTs[c] = 0.0;
+            if (res) res[s] = 0.0;
             for (int i = 0; i < k; ++i)
                 for (int c = 0; c < 6; ++c) ft[((int64_t)i * ft_rows + s) * 6 + c] = 0.0;
             continue;
@@ -111,27 +115,31 @@ int coopsim_object_load(int64_t B, int32_t k, const double *X_RP, const double *
             wP[r] = row[0] * WP[0] + row[1] * WP[1] + row[2] * WP[2] + row[3] * WP[3]
                     + row[4] * WP[4] + row[5] * WP[5];
         }
-        /* residual |G_P w_P - W_P|: sum of forces, sum of (p_i x f_i + n_i) */
-        double F[3] = {0.0, 0.0, 0.0}, M[3] = {0.0, 0.0, 0.0};
+        if (res) {
+            /* residual |G_P w_P - W_P|: sum of forces, sum of (p_i x f_i + n_i) */
+            double F[3] = {0.0, 0.0, 0.0}, M[3] = {0.0, 0.0, 0.0};
+            for (int i = 0; i < k; ++i) {
+                const double *fi = wP + 6 * i, *ni = fi + 3;
+                double pf[3];
+                cross(p_P + 3 * i, fi, pf);
+                for (int r = 0; r < 3; ++r) F[r] += fi[r], M[r] += pf[r] + ni[r];
+            }
+            double e = 0.0;
+            for (int r = 0; r < 3; ++r) {
+                const double d0 = F[r] - WP[r], d1 = M[r] - WP[3 + r];
+                e += d0 * d0 + d1 * d1;
+            }
+            res[s] = sqrt(e);
+        }
         for (int i = 0; i < k; ++i) {
             const double *fi = wP + 6 * i, *ni = fi + 3;
-            double pf[3];
-            cross(p_P + 3 * i, fi, pf);
-            for (int r = 0; r < 3; ++r) F[r] += fi[r], M[r] += pf[r] + ni[r];
-        }
-        double e = 0.0;
-        for (int r = 0; r < 3; ++r) {
-            const double d0 = F[r] - WP[r], d1 = M[r] - WP[3 + r];
-            e += d0 * d0 + d1 * d1;
-        }
-        res[s] = sqrt(e);
-        for (int i = 0; i < k; ++i) {
-            const double *fi = wP + 6 * i, *ni = fi + 3;
-            double *oR = wRs + 6 * i, *oT = wTs + 6 * i;
+            double *oR = wRs + 6 * i;
             rot(R, 4, fi, oR);
             rot(R, 4, ni, oR + 3);
-            rot_t(R_PT + 9 * i, 3, fi, oT);
-            rot_t(R_PT + 9 * i, 3, ni, oT + 3);
+            if (wTs) {
+                rot_t(R_PT + 9 * i, 3, fi, wTs + 6 * i);
+                rot_t(R_PT + 9 * i, 3, ni, wTs + 6 * i + 3);
+            }
             double fb[3], nb[3];
             rot(R_BR + 9 * i, 3, oR, fb);
             rot(R_BR + 9 * i, 3, oR + 3, nb);

@@ -14,8 +14,8 @@ import numpy as np
 import ctypes
 
 from coopsim import _native
-from coopsim.dynamics.load import (GraspMaps, LoadShare, _object_wrench, _vec, object_wrench,
-                                   share_block)
+from coopsim.dynamics.load import (GraspMaps, LoadShare, _object_wrench, _vec, derive_share,
+                                   object_wrench, share_block)
 from coopsim.dynamics.rnea import BlockDynamics
 from coopsim.errors import InputError
 from coopsim.units import SI, Units
@@ -244,11 +244,10 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
                                  f"shape {np.shape(a)}", f"robots[{i}].{name}")
     X_RP, V_RP, A_RP = (np.asarray(a, dtype=float) for a in (plan.X_RP, plan.V_RP, plan.A_RP))
 
-    # the results, allocated once (internal stays zero: np.zeros pages are not touched)
+    # the results, allocated once: the object wrench, the shares in R, the torques (the
+    # load's other arrays follow from the shares when read, see derive_share)
     W = np.empty((N, 6))
-    wR, wT = np.empty((N, k, 6)), np.empty((N, k, 6))
-    internal = np.zeros((N, k, 6))
-    residual, gp = np.empty(N), np.empty((N, k, 3))
+    wR = np.empty((N, k, 6))
     taus = [np.empty((N, rp.model.n)) for _, rp in robots]
     f_tool = np.empty((k, min(N, BLOCK), 6))
     peak = [np.full(rp.model.n, -1.0) for _, rp in robots]
@@ -263,13 +262,13 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
         hi = min(N, lo + BLOCK)
         B = hi - lo
         which, S_tab = _block_sets(grasped, wts, lo, hi, maps)
-        out = (W[lo:hi], wR[lo:hi], wT[lo:hi], residual[lo:hi], gp[lo:hi], f_tool[:, :B])
+        out = (W[lo:hi], wR[lo:hi], None, None, None, f_tool[:, :B])
         Xb, Vb, Ab = _f64(X_RP[lo:hi]), _f64(V_RP[lo:hi]), _f64(A_RP[lo:hi])
         if kern is not None:
             S_c = _f64(S_tab)
             err = kern(B, k, P(Xb), P(Vb), P(Ab), P(objv), P(g_R), P(S_c), P(which),
-                       P(maps.p_P), P(maps.R_PT), P(R_BR), *(P(o) for o in out[:5]),
-                       P(f_tool), f_tool.shape[1])
+                       P(maps.p_P), P(maps.R_PT), P(R_BR), P(out[0]), P(out[1]), None,
+                       None, None, P(f_tool), f_tool.shape[1])
             if err:
                 raise RuntimeError(f"coopsim native load kernel failed (code {err})")
         elif k:
@@ -313,8 +312,16 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
         if progress is not None:
             progress(hi, N)
 
-    load = LoadShare(wrench_R=wR, wrench_T=wT, internal=internal, residual=residual,
-                     grasp_points=gp)
+    def derive(name):
+        """A load array left out, from the shares, block by block."""
+        first = derive_share(name, X_RP[:0, :3, :3], W[:0], wR[:0], maps)
+        out = np.empty((N,) + first.shape[1:])
+        for lo in range(0, N, BLOCK):
+            hi = min(N, lo + BLOCK)
+            out[lo:hi] = derive_share(name, X_RP[lo:hi, :3, :3], W[lo:hi], wR[lo:hi], maps)
+        return out
+
+    load = LoadShare(wrench_R=wR, derive=derive)
     t = np.asarray(plan.t)
     peaks, counts = [], []
     for i, (rt, rp) in enumerate(robots):

@@ -16,8 +16,6 @@ the object-frame origin, in R) so that the object follows its path under gravity
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from coopsim.errors import InputError
@@ -126,7 +124,6 @@ def grasp_matrix(p) -> np.ndarray:
     return G
 
 
-@dataclass(eq=False)
 class LoadShare:
     """How the grasps share an object wrench (see the module's sign convention).
 
@@ -144,13 +141,37 @@ class LoadShare:
     G : (N, 6, 6k)
         The grasp matrix (:func:`grasp_matrix` of ``grasp_points``; formed when asked
         for, the solution does not need it per sample).
+
+    Every array but ``wrench_R`` may be left out (None) with ``derive(name)`` given to
+    compute it when first read: the dynamics stage keeps only ``wrench_R`` for a whole
+    plan, the rest follows from it and the object's poses.
     """
 
-    wrench_R: np.ndarray
-    wrench_T: np.ndarray
-    internal: np.ndarray
-    residual: np.ndarray
-    grasp_points: np.ndarray
+    _DERIVED = ("wrench_T", "internal", "residual", "grasp_points")
+
+    def __init__(self, wrench_R, wrench_T=None, internal=None, residual=None,
+                 grasp_points=None, derive=None):
+        self.wrench_R = wrench_R
+        self._arrays = {"wrench_T": wrench_T, "internal": internal, "residual": residual,
+                        "grasp_points": grasp_points}
+        self._derive = derive
+
+    def _get(self, name):
+        a = self._arrays[name]
+        if a is None:
+            if self._derive is None:
+                raise AttributeError(f"LoadShare has no {name}")
+            a = self._arrays[name] = self._derive(name)
+        return a
+
+    def _set(self, name, value):
+        self._arrays[name] = value
+
+    wrench_T = property(lambda s: s._get("wrench_T"), lambda s, v: s._set("wrench_T", v))
+    internal = property(lambda s: s._get("internal"), lambda s, v: s._set("internal", v))
+    residual = property(lambda s: s._get("residual"), lambda s, v: s._set("residual", v))
+    grasp_points = property(lambda s: s._get("grasp_points"),
+                            lambda s, v: s._set("grasp_points", v))
 
     @property
     def G(self) -> np.ndarray:
@@ -278,10 +299,11 @@ def share_block(W, R, S_tab, which, maps: GraspMaps, R_BR, out):
     maps (:meth:`GraspMaps.table`), ``which`` ``(B,)`` each sample's map (-1: none),
     ``R_BR`` ``(k, 3, 3)`` rotations from R to each robot's base. ``out`` is the tuple
     ``(W, wrench_R (B, k, 6), wrench_T (B, k, 6), residual (B,), grasp_points (B, k, 3),
-    f_tool (k, B, 6))``; ``f_tool[i]`` is what robot i feels at its tool, in its base
-    frame (minus its grasp wrench), the RNEA's external tip wrench.
+    f_tool (k, B, 6))``, wrench_T, residual and grasp_points None when not wanted;
+    ``f_tool[i]`` is what robot i feels at its tool, in its base frame (minus its grasp
+    wrench), the RNEA's external tip wrench.
     """
-    W_out, wR_out, wT_out, res_out, gp_out, ft_out = out
+    W_out, wR_out, wT_out, res_out, gp_out, ft_out = out     # wT, res, gp may be None
     B, k = len(W), maps.k
     held = which >= 0
     W = np.where(held[:, None], W, 0.0)
@@ -297,17 +319,45 @@ def share_block(W, R, S_tab, which, maps: GraspMaps, R_BR, out):
             w_P[sel] = W_P[sel] @ S_tab[s_].T
     else:                                   # weights varying per sample
         w_P[held] = np.einsum("nij,nj->ni", S_tab[which[held]], W_P[held])
-    res_out[:] = np.linalg.norm(w_P @ maps.G_P.T - W_P, axis=1)
+    if res_out is not None:
+        res_out[:] = np.linalg.norm(w_P @ maps.G_P.T - W_P, axis=1)
     w_Pv = w_P.reshape(B, 2 * k, 3)
     wR = _rot(R, w_Pv).reshape(B, k, 6)
     wR_out[:] = wR
     for i in range(k):
-        # in T_i: R_RT^T = R_PT^T R^T, so the tool-frame wrench is R_PT^T w_P
-        wT_out[:, i, :3] = w_Pv[:, 2 * i] @ maps.R_PT[i]
-        wT_out[:, i, 3:] = w_Pv[:, 2 * i + 1] @ maps.R_PT[i]
+        if wT_out is not None:
+            # in T_i: R_RT^T = R_PT^T R^T, so the tool-frame wrench is R_PT^T w_P
+            wT_out[:, i, :3] = w_Pv[:, 2 * i] @ maps.R_PT[i]
+            wT_out[:, i, 3:] = w_Pv[:, 2 * i + 1] @ maps.R_PT[i]
         ft_out[i, :, :3] = wR[:, i, :3] @ -R_BR[i].T
         ft_out[i, :, 3:] = wR[:, i, 3:] @ -R_BR[i].T
-    gp_out[:] = _rot(R, np.broadcast_to(maps.p_P, (B, k, 3)))
+    if gp_out is not None:
+        gp_out[:] = _rot(R, np.broadcast_to(maps.p_P, (B, k, 3)))
+
+
+def derive_share(name, R, W, wR, maps: GraspMaps) -> np.ndarray:
+    """One of the arrays of a :class:`LoadShare` left out, from ``wrench_R``: ``"wrench_T"``,
+    ``"grasp_points"``, ``"residual"`` (``|G w - W|``, in R) or ``"internal"`` (zero),
+    for samples with object orientations ``R`` ``(B, 3, 3)``, object wrench ``W``."""
+    B, k = len(wR), maps.k
+    if name == "internal":
+        return np.zeros((B, k, 6))
+    gp = _rot(R, np.broadcast_to(maps.p_P, (B, k, 3)))
+    if name == "grasp_points":
+        return gp
+    if name == "wrench_T":
+        # R_RT^T = R_PT^T R^T: into P, then into each tool frame
+        w_P = _rot_t(R, np.ascontiguousarray(wR).reshape(B, 2 * k, 3))
+        out = np.empty((B, k, 6))
+        for i in range(k):
+            out[:, i, :3] = w_P[:, 2 * i] @ maps.R_PT[i]
+            out[:, i, 3:] = w_P[:, 2 * i + 1] @ maps.R_PT[i]
+        return out
+    if name == "residual":
+        F = wR[..., :3].sum(axis=1) - W[:, :3]
+        M = (wR[..., 3:] + np.cross(gp, wR[..., :3])).sum(axis=1) - W[:, 3:]
+        return np.sqrt(np.sum(F * F, axis=1) + np.sum(M * M, axis=1))
+    raise KeyError(name)
 
 
 def share_load(W, X_RP, X_PT, weights=None, internal=None) -> LoadShare:
