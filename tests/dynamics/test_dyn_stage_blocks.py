@@ -258,3 +258,26 @@ def test_empty_plan_and_wrong_joint_shape():
     plan.robots[0].qd = plan.robots[0].qd[:, :4]
     with pytest.raises(InputError, match=r"robots\[0\]\.qd: expected shape \(3, 5\)"):
         ev.evaluate_dynamics(plan)
+
+
+@pytest.mark.parametrize("native", ["1", "0"])
+def test_torque_stats_against_direct_values(native, monkeypatch):
+    """worst ratio per sample, running peaks with their first sample, non-finite count:
+    compiled and numpy against values computed here directly."""
+    from coopsim.dynamics.rnea import torque_stats
+    if native == "1" and not hasattr(_native._load()[0] or object(), "coopsim_torque_stats"):
+        pytest.skip("compiled kernels not built: " + _native.status())
+    monkeypatch.setenv(_native.ENV_SWITCH, native)
+    rng = np.random.default_rng(8)
+    tau = np.round(rng.normal(scale=5.0, size=(200, 4)), 1)   # ties of |tau| are common
+    lim = np.array([4.0, np.inf, 7.5, 2.0])
+    worst, peak, at = np.full(256, np.nan), np.full(4, -1.0), np.zeros(4, np.int64)
+    assert torque_stats(tau[:120], lim, worst, peak, at, 0) == 0
+    assert torque_stats(tau[120:], lim, worst[120:], peak, at, 120) == 0
+    a = np.abs(tau)
+    np.testing.assert_array_equal(worst[:200], (a / lim).max(axis=1))
+    np.testing.assert_array_equal(peak, a.max(axis=0))
+    np.testing.assert_array_equal(at, a.argmax(axis=0))       # the first of equal peaks
+    bad = tau[:10].copy()
+    bad[3, 2], bad[7, 0] = np.nan, -np.inf
+    assert torque_stats(bad, lim, worst, peak, at, 0) == 2

@@ -222,3 +222,30 @@ int coopsim_rnea(int64_t N, int32_t n, const double *q, const double *qd, const 
     free(F);
     return RNEA_OK;
 }
+
+/* Torque statistics of a block of RNEA results (the dynamics stage's limit check):
+ *   worst[s]   max over joints of |tau[s, i]| / tau_max[i] (0 where tau_max is inf)
+ *   peak[i], peak_at[i]  the running largest |tau[., i]| and its sample (offset + s);
+ *              a later equal value does not replace the first
+ * Returns the number of non-finite torques (the caller then names the bad input). */
+int64_t coopsim_torque_stats(int64_t B, int32_t n, const double *tau, const double *tau_max,
+                             double *worst, double *peak, int64_t *peak_at, int64_t offset)
+{
+    int64_t bad = 0;
+    for (int64_t s = 0; s < B; ++s) {
+        const double *t = tau + s * n;
+        double w = 0.0;
+        for (int i = 0; i < n; ++i) {
+            const double a = fabs(t[i]);
+            if (!isfinite(a)) {
+                ++bad;
+                continue;
+            }
+            const double r = a / tau_max[i];
+            if (r > w) w = r;
+            if (a > peak[i]) peak[i] = a, peak_at[i] = offset + s;
+        }
+        worst[s] = w;
+    }
+    return bad;
+}

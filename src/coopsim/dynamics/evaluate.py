@@ -16,7 +16,7 @@ import ctypes
 from coopsim import _native
 from coopsim.dynamics.load import (GraspMaps, LoadShare, _object_wrench, _vec, derive_share,
                                    object_wrench, share_block)
-from coopsim.dynamics.rnea import BlockDynamics
+from coopsim.dynamics.rnea import BlockDynamics, torque_stats
 from coopsim.errors import InputError
 from coopsim.units import SI, Units
 
@@ -253,7 +253,8 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
     peak = [np.full(rp.model.n, -1.0) for _, rp in robots]
     peak_at = [np.zeros(rp.model.n, dtype=np.int64) for _, rp in robots]
     over = [[] for _ in robots]                      # (samples, worst) over the limit
-    tau_max = [np.asarray(rp.model.tau_max, dtype=float) for _, rp in robots]
+    tau_max = [np.ascontiguousarray(rp.model.tau_max, dtype=float) for _, rp in robots]
+    worst = np.empty(min(N, BLOCK))
     limited = [bool(np.any(np.isfinite(tm))) for tm in tau_max]     # else the ratio is 0
     objv = np.concatenate(([mass], com, inertia.ravel()))
     kern = _load_kernel() if 1 <= k <= 64 else None       # LOAD_MAX_GRASPS
@@ -290,25 +291,19 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
             qs = (rt.q[lo:hi], rt.qd[lo:hi], rt.qdd[lo:hi])
             try:
                 dyn[i](*qs, f_tool[i, :B], out=tb)
-                absT = np.abs(tb)
-                finite = bool(np.all(np.isfinite(absT)))
+                # |tau| / tau_max per sample, and each joint's peak so far
+                n_bad = torque_stats(tb, tau_max[i], worst, peak[i], peak_at[i], lo)
             except InputError:                  # the numpy kernels check their inputs
-                finite = False
-            if not finite:
+                n_bad = 1
+            if n_bad:
                 for name, a in zip(("q", "qd", "qdd"), qs):
                     _bad_sample(f"robots[{i}].{name}", a, lo)
                 raise InputError(f"non-finite torque in samples {lo}..{hi - 1}",
                                  f"robots[{i}].tau")
             if limited[i]:
-                worst = (absT / tau_max[i]).max(axis=1)      # 0 where the limit is inf
-                bad = np.flatnonzero(worst > 1.0)
+                bad = np.flatnonzero(worst[:B] > 1.0)
                 if len(bad):
                     over[i].append((bad + lo, worst[bad]))
-            at = absT.argmax(axis=0)
-            val = absT[at, np.arange(n)]
-            up = val > peak[i]                               # the first peak is kept
-            peak[i][up] = val[up]
-            peak_at[i][up] = at[up] + lo
         if progress is not None:
             progress(hi, N)
 

@@ -462,3 +462,42 @@ def inverse_dynamics(model, q, qd, qdd, gravity_base=(0.0, 0.0, -9.81), f_tool=N
                                   model.viscous_friction, model.coulomb_friction,
                                   friction=friction, motor_inertia_term=motor_inertia)
     return tau
+
+
+#: B, n, tau, tau_max, worst, peak, peak_at, offset (see _native/rnea.c)
+_STATS_SIGNATURE = [_I64, _I32, _P, _P, _P, _P, _P, _I64]
+
+
+def torque_stats(tau, tau_max, worst, peak, peak_at, offset=0) -> int:
+    """Limit check and peaks of a block of torques ``tau`` ``(B, n)``, in place.
+
+    ``worst[:B]`` gets each sample's largest ``|tau| / tau_max`` (0 where the limit is
+    inf); ``peak`` ``(n,)`` and ``peak_at`` ``(n,)`` int64 are the running largest
+    ``|tau|`` of each joint and its sample (``offset`` + index; the first of equal
+    values is kept; start with ``peak = -1``). Returns the number of non-finite torques
+    (they enter neither). Compiled (``coopsim_torque_stats``) with this numpy twin.
+    """
+    B, n = tau.shape
+    fn = None
+    try:
+        fn = _native.kernel("coopsim_torque_stats", _STATS_SIGNATURE, ctypes.c_int64)
+    except AttributeError:
+        pass
+    if fn is not None and tau.flags.c_contiguous and tau.dtype == np.float64:
+        P = _native.ptr
+        return int(fn(B, n, P(tau), P(tau_max), P(worst), P(peak), P(peak_at), offset))
+    absT = np.abs(tau)
+    finite = np.isfinite(absT)
+    bad = int(B * n - np.count_nonzero(finite))
+    absT = np.where(finite, absT, -np.inf)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratio = absT / tau_max
+    ratio = np.where(finite & ~np.isnan(ratio), ratio, 0.0)
+    worst[:B] = ratio.max(axis=1, initial=0.0)
+    if B:
+        at = absT.argmax(axis=0)
+        val = absT[at, np.arange(n)]
+        up = val > peak
+        peak[up] = val[up]
+        peak_at[up] = at[up] + offset
+    return bad
