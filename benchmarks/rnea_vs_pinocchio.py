@@ -25,7 +25,7 @@ from _harness import (Row, Section, median_time, optional_import, rot_x, rot_z, 
                       skipped, trans)
 
 from coopsim import _native  # noqa: E402
-from coopsim.dynamics.rnea import inverse_dynamics  # noqa: E402
+from coopsim.dynamics.rnea import BlockDynamics, inverse_dynamics  # noqa: E402
 from coopsim.fileio.model_file import load_model  # noqa: E402
 from coopsim.robots.model import MODIFIED, PRISMATIC, REVOLUTE, STANDARD, RobotModel  # noqa: E402
 
@@ -179,6 +179,22 @@ def run(n: int = 2000, n_loop: int = 500, repeats: int = 5, seed: int = 0,
                             per_item=median_time(ours, repeats) / n,
                             note=f"{model.n} joints, {model.convention} DH, "
                                  f"{_native.kind()} kernels"))
+        # as the dynamics stage runs it: prepared once per model, blocks into one array
+        prepared = BlockDynamics(model, g, friction=False)
+        out = np.empty_like(q)
+
+        def blocks(q=q, qd=qd, qdd=qdd, f=f, prepared=prepared, out=out):
+            for lo in range(0, len(q), 4096):
+                sl = slice(lo, lo + 4096)
+                prepared(q[sl], qd[sl], qdd[sl], f[sl], out=out[sl])
+            return out
+
+        tau_b = blocks().copy()
+        sec.rows.append(Row("dynamics", case, "coopsim blocks", n=n,
+                            per_item=median_time(blocks, repeats) / n,
+                            baseline="coopsim batch",
+                            max_diff=float(np.abs(tau - tau_b).max()), diff_unit="N m",
+                            note="rnea.BlockDynamics, as evaluate_dynamics calls it"))
         if _native.kind() == "compiled":        # the numpy twin, side by side
             with _numpy_kernels():
                 tau_np = ours()
