@@ -281,3 +281,18 @@ def test_torque_stats_against_direct_values(native, monkeypatch):
     bad = tau[:10].copy()
     bad[3, 2], bad[7, 0] = np.nan, -np.inf
     assert torque_stats(bad, lim, worst, peak, at, 0) == 2
+
+
+def test_result_pickles_with_its_derived_arrays():
+    """A plan's dynamics result goes through pickle (a pool of worker processes sends
+    results back) and derives the left-out load arrays after it as before."""
+    import pickle
+    n = 50
+    plan, wc = _moving_pair_plan(n, _grasp_runs(n), seed=6)
+    res = ev.evaluate_dynamics(plan)
+    back = pickle.loads(pickle.dumps(res))
+    for name in ("wrench_T", "grasp_points", "residual", "internal"):
+        np.testing.assert_array_equal(getattr(back.load, name), getattr(res.load, name))
+    # grasp points: the object's rotation applied to the grasp in P, directly
+    p = np.stack([plan.X_RP[:, :3, :3] @ rp.X_PT[:3, 3] for rp in wc.robots], axis=1)
+    np.testing.assert_allclose(back.load.grasp_points, p, atol=1e-15)

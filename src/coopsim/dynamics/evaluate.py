@@ -113,6 +113,25 @@ class DynamicsResult:
         return lines
 
 
+class _FromShares:
+    """A plan's load arrays left out, derived from its shares block by block when first
+    read (:func:`~coopsim.dynamics.load.derive_share`); a plain object, so that a
+    result pickles (a closure would not)."""
+
+    def __init__(self, X_RP, W, wR, maps):
+        self.X_RP, self.W, self.wR, self.maps = X_RP, W, wR, maps
+
+    def __call__(self, name):
+        X, W, wR, maps = self.X_RP, self.W, self.wR, self.maps
+        N = len(wR)
+        first = derive_share(name, X[:0, :3, :3], W[:0], wR[:0], maps)
+        out = np.empty((N,) + first.shape[1:])
+        for lo in range(0, N, BLOCK):
+            hi = min(N, lo + BLOCK)
+            out[lo:hi] = derive_share(name, X[lo:hi, :3, :3], W[lo:hi], wR[lo:hi], maps)
+        return out
+
+
 def _check_weights(weights, N, k):
     """None (all 1), or the weights as a ``(k,)`` or ``(N, k)`` float array."""
     if weights is None:
@@ -307,16 +326,7 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
         if progress is not None:
             progress(hi, N)
 
-    def derive(name):
-        """A load array left out, from the shares, block by block."""
-        first = derive_share(name, X_RP[:0, :3, :3], W[:0], wR[:0], maps)
-        out = np.empty((N,) + first.shape[1:])
-        for lo in range(0, N, BLOCK):
-            hi = min(N, lo + BLOCK)
-            out[lo:hi] = derive_share(name, X_RP[lo:hi, :3, :3], W[lo:hi], wR[lo:hi], maps)
-        return out
-
-    load = LoadShare(wrench_R=wR, derive=derive)
+    load = LoadShare(wrench_R=wR, derive=_FromShares(X_RP, W, wR, maps))
     t = np.asarray(plan.t)
     peaks, counts = [], []
     for i, (rt, rp) in enumerate(robots):
