@@ -5,9 +5,16 @@ from coopsim.robots.kinematics import (fk, fk_frames, fk_jacobian, forward_kinem
                                        manipulability)
 from coopsim.robots.model import PRISMATIC, REVOLUTE, RobotModel
 from coopsim.robots.ik import IKResult, inverse_kinematics
-from coopsim.robots.ik_numeric import ik_dls
 from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like, rhino_ik
 
+
+def __getattr__(name):
+    # the numerical IK is imported on first use (PEP 562): it is the one IK that needs
+    # scipy, and a task of closed-form arms should not pay for importing it
+    if name == "ik_dls":
+        from coopsim.robots.ik_numeric import ik_dls
+        return ik_dls
+    raise AttributeError(f"module 'coopsim.robots' has no attribute {name!r}")
 
 
 def load_model(name_or_path, base_link=None, tip_link=None, package_dirs=None,

@@ -66,7 +66,6 @@ def inverse_kinematics(model, X_BT, seed=None, method: str = "auto", mask: str |
     IKResult
     """
     from coopsim.robots.ik_6r import ik_6r
-    from coopsim.robots.ik_numeric import ik_dls
     from coopsim.robots.ik_rhino import rhino_ik
 
     solver = solver_for(model, method)
@@ -78,6 +77,7 @@ def inverse_kinematics(model, X_BT, seed=None, method: str = "auto", mask: str |
         mask = default_mask(model.n)
         # a 5-DOF arm: position, tool axis and, where the arm can reach it, the roll
         kw.setdefault("roll", mask == "position+axis")
+    from coopsim.robots.ik_numeric import ik_dls   # here: only the numerical IK needs scipy
     return ik_dls(model, X_BT, seed=seed, mask=mask, **kw)
 
 
