@@ -1,15 +1,18 @@
 """Start-up and whole-process times of the ``coopsim`` command (what a user waits for).
 
 Each command runs as a separate process, repeated, and the median wall time is printed
-(the first run is a warm-up: it fills the file cache). Targets: ``coopsim --version``
-<= 100 ms; ``coopsim check paper_example1`` is reported with its import share
-(``-X importtime``), which lazy imports keep to what the check really uses.
+(the first run is a warm-up: it fills the file cache) with the load average beside it.
+Targets (issue 15): ``coopsim --version`` <= 100 ms and ``coopsim check
+examples/paper_example1.yaml`` <= 0.6 s. The check is reported with its import share
+(``-X importtime``), the largest imports, and the planner's own stage times from one
+run in this process, so that what is left to cut can be read off.
 
     python benchmarks/bench_cli.py [--quick]
 """
 
 from __future__ import annotations
 
+import os
 import shutil
 import statistics
 import subprocess
@@ -18,6 +21,7 @@ import time
 from pathlib import Path
 
 VERSION_TARGET_S = 0.100
+CHECK_TARGET_S = 0.6
 
 
 def _coopsim() -> list[str]:
@@ -41,32 +45,72 @@ def wall_times(args, repeats: int) -> list[float]:
     return times
 
 
-def import_seconds(args) -> float:
-    """Seconds spent importing modules in one run (sum of the top-level -X importtime)."""
+def import_times(args) -> tuple[float, list[tuple[float, str]]]:
+    """Seconds spent importing modules in one run (sum of the top-level ``-X importtime``
+    entries) and the eight packages whose own modules took longest (each module's self
+    time, summed per top-level package: scipy's share, not numpy's under it)."""
     cmd = [sys.executable, "-X", "importtime", "-m", "coopsim.cli.main", *args]
     err = subprocess.run(cmd, capture_output=True, text=True).stderr
     total = 0
+    by_package: dict[str, int] = {}
     for line in err.splitlines():
         if line.startswith("import time:") and "|" in line:
-            parts = line.split("|")
-            name = parts[2]
-            if not name.startswith("  ") and parts[1].strip().isdigit():
-                total += int(parts[1])
-    return total / 1e6
+            self_us, cum_us, name = line.removeprefix("import time:").split("|")
+            if not cum_us.strip().isdigit():
+                continue                        # the header line
+            if not name.startswith("  "):
+                total += int(cum_us)
+            top = name.strip().split(".")[0]
+            by_package[top] = by_package.get(top, 0) + int(self_us)
+    biggest = sorted(((v / 1e6, k) for k, v in by_package.items()), reverse=True)[:8]
+    return total / 1e6, biggest
+
+
+def import_seconds(args) -> float:
+    """Seconds spent importing modules in one run (sum of the top-level -X importtime)."""
+    return import_times(args)[0]
+
+
+def stage_times() -> dict:
+    """The planner's stage times (s) of ``check paper_example1`` in this process (after
+    one warm-up plan, so imports are not in them)."""
+    import time as _time
+
+    from coopsim import load_task, plan_task
+    from coopsim.fileio.examples import resolve_task_file
+    task = load_task(resolve_task_file("paper_example1"))
+    plan_task(task)
+    t0 = _time.perf_counter()
+    task = load_task(resolve_task_file("paper_example1"))
+    t_load = _time.perf_counter() - t0
+    plan = plan_task(task)
+    return {"load_task_s": t_load, **plan.report["timings"]}
+
+
+def _load() -> str:
+    return f"load {os.getloadavg()[0]:.1f}"
 
 
 def main(quick: bool = False) -> None:
     n = 5 if quick else 21
+    load0 = _load()
     v = wall_times(["--version"], n)
     med = statistics.median(v)
     print(f"coopsim --version: median {1e3 * med:.0f} ms over {n} runs "
-          f"(min {1e3 * min(v):.0f}, max {1e3 * max(v):.0f}); target <= "
+          f"(min {1e3 * min(v):.0f}, max {1e3 * max(v):.0f}; {load0}); target <= "
           f"{1e3 * VERSION_TARGET_S:.0f} ms: {'met' if med <= VERSION_TARGET_S else 'NOT met'}")
     m = 3 if quick else 7
+    load0 = _load()
     c = wall_times(["check", "paper_example1", "-q"], m)
-    print(f"coopsim check paper_example1 -q: median {statistics.median(c):.2f} s over {m} "
-          f"runs, of which imports {import_seconds(['check', 'paper_example1', '-q']):.2f} s")
-
+    med = statistics.median(c)
+    imp, biggest = import_times(["check", "paper_example1", "-q"])
+    print(f"coopsim check paper_example1 -q: median {med:.2f} s over {m} runs (min "
+          f"{min(c):.2f}, max {max(c):.2f}; {load0}); target <= {CHECK_TARGET_S:g} s: "
+          f"{'met' if med <= CHECK_TARGET_S else 'NOT met'}")
+    print(f"  imports (one -X importtime run) {imp:.2f} s, largest: "
+          + ", ".join(f"{k} {s:.2f}" for s, k in biggest))
+    print("  planner stages (this process, after a warm-up): " + ", ".join(
+        f"{k.removesuffix('_s')} {v:.3f} s" for k, v in stage_times().items()))
 
 if __name__ == "__main__":
     main(quick="--quick" in sys.argv)

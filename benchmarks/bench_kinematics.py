@@ -319,37 +319,68 @@ def main(quick: bool = False) -> Section:
     return sec
 
 
-def one_configuration(rounds: int = 7, calls: int = 20_000) -> None:
-    """A single-configuration FK call, ``forward_kinematics(model, q)`` with ``q`` of
-    shape ``(n,)`` (the fast path), beside the general batched path on a batch of one
-    and, when installed, pinocchio's ``forwardKinematics`` + ``updateFramePlacement``;
-    interleaved rounds in one process, the best and worst round per call (us)."""
+def one_configuration(rounds: int = 7, calls: int = 20_000) -> dict:
+    """A single-configuration call, ``forward_kinematics(model, q)`` and
+    ``geometric_jacobian(model, q)`` with ``q`` of shape ``(n,)`` (the direct path into
+    the compiled kernel), beside the general batched path on a batch of one and, when
+    installed, pinocchio's ``forwardKinematics`` + ``updateFramePlacement`` and
+    ``computeFrameJacobian``; interleaved rounds in one process. Prints the best and
+    worst round per call (us) and, per round, coopsim's time over pinocchio's; returns
+    ``{(model, call): [us per round]}``."""
+    import os
     import timeit
 
-    from coopsim.robots.kinematics import fk
+    from coopsim.robots.kinematics import fk, geometric_jacobian
     pin = optional_import("pinocchio")
+    out = {}
+    print(f"load {os.getloadavg()[0]:.1f} at the start")
     for name in ("rhino_xr3", "puma560", "ur5e"):
         m = load_model(name)
         q = np.full(m.n, 0.3)
         args = m.dh_args()
         q1 = q[None]
-        calls_by = {"fast path forward_kinematics(model, q)": lambda: forward_kinematics(m, q),
-                    "general path fk(q[None], ...)": lambda: fk(q1, X_tool=m.X_tool, **args)}
-        if pin is not None:
+        calls_by = {"FK: direct path forward_kinematics(model, q)":
+                    lambda: forward_kinematics(m, q),
+                    "FK: general path fk(q[None], ...)":
+                    lambda: fk(q1, X_tool=m.X_tool, **args),
+                    "Jacobian: direct path geometric_jacobian(model, q)":
+                    lambda: geometric_jacobian(m, q)}
+        if pin is not None and not m.is_chain:    # pin_model builds from a DH table
             pm, fid = pin_model(m, pin)
             data = pm.createData()
+            frame = pin.LOCAL_WORLD_ALIGNED
 
             def pin_one():
                 pin.forwardKinematics(pm, data, q)
                 return pin.updateFramePlacement(pm, data, fid)
-            calls_by["pinocchio forwardKinematics + updateFramePlacement"] = pin_one
+
+            def pin_jac():
+                return pin.computeFrameJacobian(pm, data, q, fid, frame)
+            calls_by["FK: pinocchio forwardKinematics + updateFramePlacement"] = pin_one
+            calls_by["Jacobian: pinocchio computeFrameJacobian"] = pin_jac
+            # the same values (else the comparison is void)
+            X_pin = pin_one().homogeneous
+            assert np.allclose(X_pin, forward_kinematics(m, q)[0], atol=1e-9), name
+            J_pin = pin_jac()
+            assert np.allclose(J_pin, geometric_jacobian(m, q)[0], atol=1e-9), name
         times = {k: [] for k in calls_by}
         for _ in range(rounds):
             for k, f in calls_by.items():
                 times[k].append(timeit.timeit(f, number=calls) / calls * 1e6)
         for k, ts in times.items():
-            print(f"{name:10s} {k:52s} {min(ts):6.2f}-{max(ts):6.2f} us")
-
+            out[(name, k)] = ts
+            print(f"{name:10s} {k:58s} {min(ts):6.2f}-{max(ts):6.2f} us")
+        if pin is not None and not m.is_chain:
+            for what, ours, theirs in (
+                    ("FK", "FK: direct path forward_kinematics(model, q)",
+                     "FK: pinocchio forwardKinematics + updateFramePlacement"),
+                    ("Jacobian", "Jacobian: direct path geometric_jacobian(model, q)",
+                     "Jacobian: pinocchio computeFrameJacobian")):
+                r = [a / b for a, b in zip(times[ours], times[theirs])]
+                print(f"{name:10s} {what}: coopsim / pinocchio per round "
+                      f"{min(r):.2f}-{max(r):.2f}")
+    print(f"load {os.getloadavg()[0]:.1f} at the end")
+    return out
 
 if __name__ == "__main__":
     if "--one" in sys.argv:

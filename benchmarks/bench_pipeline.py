@@ -22,6 +22,12 @@ object.
 
 Run alone: ``python benchmarks/bench_pipeline.py [--quick]``.
 
+``--anchors [--rounds R] [--rate HZ]``: issue 15's comparisons with the anchor tools'
+fastest paths, interleaved rounds in one process: the cooperation phase against
+roboticstoolbox's C++ ``ETS.ik_LM`` + ``ETS.jacob0`` (warm-started per sample), and the
+whole ``plan_task`` against pinocchio's FK + Jacobian + RNEA per-sample loop on the
+plan's own trajectories (:func:`anchors`; also part of :func:`run`).
+
 ``--plan-task [--runs R] [--sizes 10000,100000,1000000]``: the whole ``plan_task`` of
 Example 1 (all phases, interference and dynamics on, as ``coopsim run``), its rate set
 so the plan has 10k, 100k and 995k samples, each run in a fresh process: time per sample
@@ -311,7 +317,8 @@ def _timed_pipeline(api, wc, path, t, q0, branches, repeats, interference=True):
 
 def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
         scale_samples=(1_000, 10_000, 100_000, 1_000_000), scale_robots=(2, 4, 8, 16),
-        n_scale_robots: int = 10_000, use_rtb: bool = True, use_pin: bool = True) -> Section:
+        n_scale_robots: int = 10_000, use_rtb: bool = True, use_pin: bool = True,
+        anchor_rounds: int = 3) -> Section:
     """Example 1's cooperation phase through (a), (b), (c), then the scaling runs."""
     sec = Section("Example 1 cooperation phase, per sample (all robots)")
     api, missing = _api()
@@ -409,6 +416,13 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
         sec.notes.append(f"{pre}: rtb (b) per sample / whole coopsim pipeline (a) including "
                          f"plan assembly and interference, which (b) lacks: {x:.3g}x")
 
+    if anchor_rounds and (rtb is not None or pin is not None):
+        # issue 15: the anchor tools' fastest paths (rtb's C++ ETS, pinocchio's loop)
+        anc = anchors(rates[0], anchor_rounds, use_rtb=rtb is not None,
+                      use_pin=pin is not None, out=lambda line: None)
+        sec.rows += anc.rows
+        sec.targets += anc.targets
+        sec.notes += [f"anchors at {rates[0]:g} Hz: " + x for x in anc.notes]
     if scale_samples:
         rows = scaling_samples(api, wc, path, q0, scale_samples)
         sec.rows += rows
@@ -576,7 +590,7 @@ def scaling_robots(api, counts, n_samples, rounds=ROBOT_ROUNDS):
 def main(quick: bool = False) -> Section:
     from _harness import print_section
     kw = dict(rates=(200,), n_block=20, repeats=1, scale_samples=(300, 600, 1_000),
-              scale_robots=(2, 3, 4), n_scale_robots=300) if quick else {}
+              scale_robots=(2, 3, 4), n_scale_robots=300, anchor_rounds=1) if quick else {}
     sec = run(**kw)
     print_section(sec)
     return sec
@@ -662,9 +676,162 @@ def plan_task_scaling(sizes=PLAN_TASK_SIZES, runs: int = 3) -> list[dict]:
     return out
 
 
+# --- the anchor tools' fastest paths (issue 15), side by side in one process ----------
+
+def rtb_fast_phase(robot, X_BT, V_B, q_seed):
+    """roboticstoolbox's fastest path for the cooperation phase of one robot: the C++
+    ``ETS.ik_LM`` (5-DOF mask, ``RTB_TOL``) warm-started from the previous sample, the
+    C++ ``ETS.jacob0`` per sample, the joint rates ``J^+ V`` as one batched numpy
+    pseudo-inverse. Returns ``(q (N, n), qd (N, n), success (N,))``."""
+    ets = robot.ets()
+    mask = np.asarray(RTB_MASK_5DOF, dtype=float)
+    N, n = len(X_BT), len(q_seed)
+    q = np.empty((N, n))
+    J = np.empty((N, 6, n))
+    ok = np.empty(N, dtype=bool)
+    prev = np.asarray(q_seed, dtype=float)
+    ik, jac = ets.ik_LM, ets.jacob0
+    for k in range(N):
+        sol = ik(X_BT[k], q0=prev, mask=mask, tol=RTB_TOL)
+        q[k], ok[k] = sol.q, sol.success     # an IKSolution (rtb >= 1.5)
+        prev = q[k]
+        J[k] = jac(prev)
+    qd = np.einsum("nij,nj->ni", np.linalg.pinv(J), V_B)
+    return q, qd, ok
+
+
+def pin_plan_loop(pin, setups, plan):
+    """pinocchio's per-sample loop on a plan's joint trajectories, every robot:
+    ``forwardKinematics`` + ``computeJointJacobians`` + ``rnea`` (the issue's anchor)."""
+    fk, jj, rnea = pin.forwardKinematics, pin.computeJointJacobians, pin.rnea
+    for (pm, data, _), r in zip(setups, plan.robots):
+        q, qd, qdd = r.q, r.qd, r.qdd
+        for k in range(len(q)):
+            fk(pm, data, q[k])
+            jj(pm, data, q[k])
+            rnea(pm, data, q[k], qd[k], qdd[k])
+
+
+def anchors(rate: float = 1_000.0, rounds: int = 3, use_rtb: bool = True,
+            use_pin: bool = True, out=print) -> Section:
+    """The two anchor comparisons of issue 15, interleaved in ``rounds`` rounds:
+
+    1. Example 1's cooperation phase at ``rate``: coopsim (a) whole (path, tool poses,
+       closed-form IK, FK + Jacobian, rates, plan assembly, interference) against
+       roboticstoolbox's fastest path (:func:`rtb_fast_phase`) on every sample; target
+       coopsim >= 50x faster per sample.
+    2. The whole ``plan_task`` of Example 1 (all phases, interference and dynamics, as
+       ``coopsim run``) at ``rate`` against pinocchio's FK + Jacobian + RNEA loop on the
+       plan's own joint trajectories; target coopsim >= 2x faster per sample.
+
+    Each round prints one line per comparison (both times and the ratio) with the load.
+    """
+    import dataclasses
+    import os
+
+    from rnea_vs_pinocchio import pinocchio_model
+
+    sec = Section(f"Anchor tools' fastest paths, Example 1 at {rate:g} Hz")
+    api, missing = _api()
+    if api is None:
+        sec.rows.append(pending(GROUP, "anchors", A, f"{missing} not there yet"))
+        return sec
+    rtb = optional_import("roboticstoolbox") if use_rtb else None
+    pin = optional_import("pinocchio") if use_pin else None
+    task, wc, path, q0 = example1_setup(api)
+    t = np.arange(0.0, path.duration + 0.5 / rate, 1.0 / rate)
+    n = len(t)
+    branches = coopsim_pipeline(api, wc, path, t[:50], q0)[4]
+    qs, qds, targets = coopsim_pipeline(api, wc, path, t, q0, branches)[:3]
+    task_r = dataclasses.replace(task, rate=rate)
+    plan = api["plan_task"](task_r)
+    N = len(plan.t)
+    robots = [rtb_robot(rp.model, rtb) for rp in wc.robots] if rtb else []
+    setups = []
+    if pin:
+        for rp in wc.robots:
+            pm, X_JT = pinocchio_model(pin, rp.model)
+            setups.append((pm, pm.createData(), X_JT))
+    times = {k: [] for k in ("coop coopsim", "coop rtb", "plan coopsim", "plan pin")}
+    loads = []
+    diff_q = diff_qd = diff_x = float("nan")
+    ok_rtb = float("nan")
+    for r in range(rounds):
+        loads.append(os.getloadavg()[0])
+        times["coop coopsim"].append(median_time(
+            lambda: coopsim_pipeline(api, wc, path, t, q0, branches), 1, warmup=0) / n)
+        if rtb:
+            res = []
+            t0 = time.perf_counter()
+            for rb, (X_BT, V_B), q_start in zip(robots, targets, q0):
+                res.append(rtb_fast_phase(rb, X_BT, V_B, q_start))
+            times["coop rtb"].append((time.perf_counter() - t0) / n)
+            diff_q = max(float(np.max(np.abs(_wrap(qb - q)))) for (qb, _, _), q
+                         in zip(res, qs))
+            diff_qd = max(float(np.max(np.abs(qdb - qd))) for (_, qdb, _), qd
+                          in zip(res, qds))
+            ok_rtb = min(float(np.mean(okb)) for (_, _, okb) in res)
+        times["plan coopsim"].append(median_time(lambda: api["plan_task"](task_r), 1,
+                                                 warmup=0) / N)
+        if pin:
+            times["plan pin"].append(median_time(lambda: pin_plan_loop(pin, setups, plan), 1,
+                                                 warmup=0) / N)
+        line = f"round {r + 1}/{rounds} (load {loads[-1]:.1f}): cooperation phase " \
+               f"coopsim {times['coop coopsim'][-1] * 1e6:.2f} us/sample"
+        if rtb:
+            line += (f", rtb ik_LM + jacob0 {times['coop rtb'][-1] * 1e6:.1f} us/sample "
+                     f"({times['coop rtb'][-1] / times['coop coopsim'][-1]:.1f}x)")
+        line += f"; plan_task {times['plan coopsim'][-1] * 1e6:.2f} us/sample"
+        if pin:
+            line += (f", pinocchio FK + J + RNEA loop {times['plan pin'][-1] * 1e6:.2f} "
+                     f"us/sample ({times['plan pin'][-1] / times['plan coopsim'][-1]:.2f}x)")
+        out(line)
+    if pin:     # the same trajectories: pinocchio's tool poses against the plan's
+        pm, data, X_JT = setups[0]
+        r0 = plan.robots[0]
+        ks = np.linspace(0, N - 1, 200).astype(int)
+        X_pin = []
+        for k in ks:
+            pin.forwardKinematics(pm, data, r0.q[k])
+            X_pin.append(data.oMi[pm.njoints - 1].homogeneous @ X_JT)
+        diff_x = float(np.max(np.abs(np.array(X_pin) - r0.X_BT[ks])))
+    med = {k: float(np.median(v)) if v else None for k, v in times.items()}
+    sec.rows.append(Row(GROUP, "cooperation phase", A, n, med["coop coopsim"],
+                        note="path, poses, IK, FK + J, rates, assembly, interference"))
+    if rtb:
+        sec.rows.append(Row(GROUP, "cooperation phase", "rtb ETS.ik_LM + jacob0", n,
+                            med["coop rtb"], A, diff_q, "rad (q)",
+                            note=f"warm-started per sample, C++; rates {diff_qd:.1e} rad/s; "
+                                 f"success {ok_rtb:.0%}"))
+        sec.target_ratio("cooperation phase >= 50x faster than rtb's fastest path",
+                         "cooperation phase", "rtb ETS.ik_LM + jacob0", A, 50)
+    sec.rows.append(Row(GROUP, "whole plan_task", A, N, med["plan coopsim"],
+                        note="all phases, interference, dynamics"))
+    if pin:
+        sec.rows.append(Row(GROUP, "whole plan_task", "pinocchio FK + J + RNEA loop", N,
+                            med["plan pin"], A, diff_x, "(pose entries, m)",
+                            note="the plan's q, qd, qdd"))
+        sec.target_ratio("whole plan_task >= 2x faster than the pinocchio loop",
+                         "whole plan_task", "pinocchio FK + J + RNEA loop", A, 2)
+    sec.notes.append(f"{rounds} interleaved rounds, load {min(loads):.1f}-{max(loads):.1f}; "
+                     "ratio ranges: " + ", ".join(
+                         f"{a}/{b} {min(x / y for x, y in zip(times[a], times[b])):.2f}-"
+                         f"{max(x / y for x, y in zip(times[a], times[b])):.2f}x"
+                         for a, b in (("coop rtb", "coop coopsim"), ("plan pin", "plan coopsim"))
+                         if times[a]))
+    return sec
+
+
 if __name__ == "__main__":
     if "--child" in sys.argv:
         _child(int(sys.argv[sys.argv.index("--child") + 1]))
+    elif "--anchors" in sys.argv:
+        from _harness import print_section
+        rounds = int(sys.argv[sys.argv.index("--rounds") + 1]) if "--rounds" in sys.argv \
+            else 3
+        rate = float(sys.argv[sys.argv.index("--rate") + 1]) if "--rate" in sys.argv \
+            else 1_000.0
+        print_section(anchors(rate, rounds))
     elif "--plan-task" in sys.argv:
         runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 3
         sizes = (tuple(int(v) for v in sys.argv[sys.argv.index("--sizes") + 1].split(","))

@@ -76,3 +76,163 @@ def test_other_inputs_take_the_general_path():
                                   forward_kinematics(m, np.array(q)))
     with pytest.raises(Exception):
         forward_kinematics(m, np.zeros(m.n + 1))        # wrong length: still refused
+
+
+# --- the one-configuration Jacobian, input checks, threads, the per-model entries -----
+
+from coopsim.errors import InputError                    # noqa: E402
+from coopsim.robots.kinematics import geometric_jacobian, jacobian   # noqa: E402
+
+
+def _with_switch(value, fn):
+    import os
+    old = os.environ.get(_native.ENV_SWITCH)
+    os.environ[_native.ENV_SWITCH] = value
+    try:
+        return fn()
+    finally:
+        if old is None:
+            del os.environ[_native.ENV_SWITCH]
+        else:
+            os.environ[_native.ENV_SWITCH] = old
+
+
+def _tooled(name):
+    m = load_model(name)
+    tool = np.eye(4)
+    tool[:3, :3] = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    tool[:3, 3] = [0.01, -0.02, 0.15]
+    return dataclasses.replace(m, X_tool=tool)
+
+
+@pytest.mark.parametrize("name", MODELS)
+@pytest.mark.parametrize("tooled", [False, True])
+def test_one_configuration_jacobian_equals_the_batched_kernels(name, tooled):
+    m = _tooled(name) if tooled else load_model(name)
+    rng = np.random.default_rng(4)
+    for _ in range(5):
+        q = rng.uniform(m.q_min, m.q_max)
+        J = geometric_jacobian(m, q)
+        assert J.shape == (1, 6, m.n)
+        np.testing.assert_array_equal(J, jacobian(q[None], X_tool=m.X_tool, **m.dh_args()))
+        np.testing.assert_array_equal(forward_kinematics(m, q), _batched(m, q))
+        # independent evidence: central differences of the tool position, and of the
+        # orientation (R' R^T = [omega]x), along each joint
+        h = 1e-6
+        for k in range(m.n):
+            dq = np.zeros(m.n)
+            dq[k] = h
+            Xp, Xm = forward_kinematics(m, q + dq)[0], forward_kinematics(m, q - dq)[0]
+            np.testing.assert_allclose(J[0, :3, k], (Xp[:3, 3] - Xm[:3, 3]) / (2 * h),
+                                       atol=1e-7)
+            W = (Xp[:3, :3] - Xm[:3, :3]) / (2 * h) @ forward_kinematics(m, q)[0, :3, :3].T
+            np.testing.assert_allclose(J[0, 3:, k], [W[2, 1], W[0, 2], W[1, 0]], atol=1e-7)
+        # and the numpy kernels
+        np.testing.assert_allclose(_with_switch("0", lambda: geometric_jacobian(m, q)), J,
+                                   atol=1e-12)
+
+
+@pytest.mark.parametrize("switch", ["1", "0"])
+@pytest.mark.parametrize("fn", [forward_kinematics, geometric_jacobian])
+def test_one_configuration_refuses_bad_joint_vectors(switch, fn):
+    m = load_model("puma560")
+    for bad in (np.nan, np.inf, -np.inf):
+        q = np.full(m.n, 0.1)
+        q[2] = bad
+        with pytest.raises(InputError, match=r"q.*non-finite"):
+            _with_switch(switch, lambda: fn(m, q))
+    with pytest.raises(InputError, match="shape"):
+        _with_switch(switch, lambda: fn(m, np.zeros(m.n - 1)))
+    with pytest.raises(InputError, match="shape"):
+        _with_switch(switch, lambda: fn(m, np.zeros((2, m.n + 1))))
+    # every position, and huge but finite values (accepted, as the batched path does)
+    for k in range(m.n):
+        q = np.full(m.n, 0.1)
+        q[k] = np.inf if k % 2 else np.nan
+        with pytest.raises(InputError, match=rf"q.*non-finite.*\({k},\)"):
+            _with_switch(switch, lambda: fn(m, q))
+    huge = np.full(m.n, 1e300)
+    np.testing.assert_array_equal(_with_switch(switch, lambda: fn(m, huge)),
+                                  (fk if fn is forward_kinematics else jacobian)(
+                                      huge[None], X_tool=m.X_tool, **m.dh_args()))
+    # integer and read-only vectors are fine (the general path for the integers)
+    qi = np.arange(m.n) % 2
+    np.testing.assert_allclose(_with_switch(switch, lambda: fn(m, qi)),
+                               _with_switch(switch, lambda: fn(m, qi.astype(float))),
+                               atol=0)
+    ro = np.full(m.n, 0.25)
+    ro.setflags(write=False)
+    np.testing.assert_array_equal(fn(m, ro), fn(m, ro.copy()))
+
+
+def test_one_configuration_results_are_fresh_arrays():
+    m = load_model("rhino_xr3")
+    a = forward_kinematics(m, np.zeros(m.n))
+    b = forward_kinematics(m, np.full(m.n, 0.5))
+    assert not np.shares_memory(a, b)
+    np.testing.assert_array_equal(a, _batched(m, np.zeros(m.n)))
+    a[0, 0, 0] = 7.0                                      # the caller owns it
+    np.testing.assert_array_equal(forward_kinematics(m, np.zeros(m.n)),
+                                  _batched(m, np.zeros(m.n)))
+
+
+def test_one_configuration_from_threads():
+    from concurrent.futures import ThreadPoolExecutor
+
+    m = load_model("ur5e")
+    rng = np.random.default_rng(5)
+    qs = rng.uniform(m.q_min, m.q_max, (400, m.n))
+    want_X = fk(qs, X_tool=m.X_tool, **m.dh_args())
+    want_J = jacobian(qs, X_tool=m.X_tool, **m.dh_args())
+
+    def work(k):
+        ok = True
+        for _ in range(20):
+            ok &= np.array_equal(forward_kinematics(m, qs[k])[0], want_X[k])
+            ok &= np.array_equal(geometric_jacobian(m, qs[k])[0], want_J[k])
+        return ok
+
+    with ThreadPoolExecutor(4) as pool:
+        assert all(pool.map(work, range(len(qs))))
+
+
+def test_per_model_entries_follow_the_models_lifetime():
+    import gc
+
+    from coopsim.robots import kinematics
+
+    base = load_model("puma560")
+    q = np.full(base.n, 0.3)
+    before = len(kinematics._one)
+    for k in range(8):           # ids of dead models are reused: each result is its own
+        tool = np.eye(4)
+        tool[2, 3] = 0.01 * k
+        m = dataclasses.replace(base, X_tool=tool)
+        np.testing.assert_array_equal(forward_kinematics(m, q), _batched(m, q))
+        np.testing.assert_array_equal(geometric_jacobian(m, q),
+                                      jacobian(q[None], X_tool=tool, **m.dh_args()))
+        del m
+    gc.collect()
+    assert len(kinematics._one) <= before + 1
+
+
+def test_a_model_first_used_with_the_switch_off_still_takes_the_compiled_path():
+    m = dataclasses.replace(load_model("rhino_xr3"))
+    q = np.full(m.n, -0.4)
+    X0 = _with_switch("0", lambda: forward_kinematics(m, q))
+    X1 = forward_kinematics(m, q)
+    np.testing.assert_allclose(X0, X1, atol=1e-12)
+    np.testing.assert_array_equal(X1, _batched(m, q))
+
+
+@pytest.mark.parametrize("value", [None, "0", "1", "", "00"])
+def test_the_switch_is_read_as_the_loader_reads_it(monkeypatch, value):
+    from coopsim.robots import kinematics
+
+    if value is None:
+        monkeypatch.delenv(_native.ENV_SWITCH, raising=False)
+    else:
+        monkeypatch.setenv(_native.ENV_SWITCH, value)
+    assert kinematics._switched_off() == (value == "0")
+    if _native.available():
+        assert kinematics._switched_off() == (_native.library() is None)

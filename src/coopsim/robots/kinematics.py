@@ -18,12 +18,16 @@ operations in the same order, vectorised over samples); otherwise, or with
 from __future__ import annotations
 
 import ctypes
+import math
+import os
+import threading
 import weakref
 
 import numpy as np
 
 from coopsim import _native
-from coopsim.spatial import SAMPLE_BLOCK, check_joint_vectors, cross3
+from coopsim.errors import InputError
+from coopsim.spatial import SAMPLE_BLOCK, check_finite, check_joint_vectors, cross3
 
 
 def _as_q(q, n):
@@ -257,10 +261,14 @@ def _native_chain_table(n, T, is_revolute, X_base):
 
 def _native_call(fn, *args):
     err = fn(*args)
+    if err != 0:
+        _kernel_failed(err)
+
+
+def _kernel_failed(err):
     if err == -1:
         raise MemoryError("coopsim native FK kernel: out of memory")
-    if err != 0:
-        raise RuntimeError(f"coopsim native FK kernel failed (code {err})")
+    raise RuntimeError(f"coopsim native FK kernel failed (code {err})")
 
 
 #: Samples per block in the numpy kernels: the working arrays of a block stay in cache,
@@ -474,79 +482,170 @@ def manipulability(J) -> np.ndarray:
 def forward_kinematics(model, q) -> np.ndarray:
     """Tool poses ``X_BT`` ``(N, 4, 4)`` of ``model`` at joint vectors ``q`` ``(N, n)``.
 
-    One configuration ``q`` ``(n,)`` (float64) takes a fast path when the compiled
-    kernels run: the model's table and pointers are prepared once per model (its
-    kinematic arrays are read-only), so the call is one kernel call (same result as
-    :func:`fk`, shape ``(1, 4, 4)``).
+    One configuration, ``q`` a numpy array of shape ``(n,)``, gives shape ``(1, 4, 4)``
+    and is checked whole (length, every value finite: else :class:`InputError`). With
+    the compiled kernels it takes a direct path: what the kernel needs is prepared once
+    per model (its kinematic arrays are read-only) and each call is one kernel call on
+    that configuration (same values as :func:`fk`, bit for bit).
     """
-    if type(q) is np.ndarray and q.ndim == 1 and q.dtype == np.float64:
-        out = _one_fk(model, q)
-        if out is not None:
-            return out
+    if type(q) is np.ndarray and q.ndim == 1:
+        entry = _one.get(id(model))
+        if entry is None or entry[0]() is not model:
+            entry = _one_entry(model)
+        if entry[1] is not None and q.shape == entry[3] and q.dtype is _F64 \
+                and not _switched_off():
+            return entry[1](q)
+        check_joint_vectors(q, model.n)     # the general path's check does not ask finite
     return fk(q, X_tool=model.X_tool, **model.dh_args())
 
 
-#: Per model, while it lives: what :func:`_one_fk` passes to the kernel (kept beside
-#: the model, not in it, so that ``model.__dict__`` stays the model's fields).
-_one: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+def geometric_jacobian(model, q) -> np.ndarray:
+    """Geometric Jacobian ``(N, 6, n)`` of ``model``'s tool point in its base frame.
+
+    One configuration ``q`` ``(n,)`` gives ``(1, 6, n)``, checked and computed as in
+    :func:`forward_kinematics` (one kernel call, the same values as :func:`jacobian`).
+    """
+    if type(q) is np.ndarray and q.ndim == 1:
+        entry = _one.get(id(model))
+        if entry is None or entry[0]() is not model:
+            entry = _one_entry(model)
+        if entry[2] is not None and q.shape == entry[3] and q.dtype is _F64 \
+                and not _switched_off():
+            return entry[2](q)
+        check_joint_vectors(q, model.n)
+    return jacobian(q, X_tool=model.X_tool, **model.dh_args())
 
 
-def _one_prepare(model):
-    """What the one-configuration fast path passes to the kernel for ``model``, or
-    None (the general path then runs)."""
+#: The one-configuration paths, per model while it lives: ``id(model) -> (weak
+#: reference to the model, fk(q) or None, jacobian(q) or None, (n,))``. Kept beside the
+#: model, not in it: ``model.__dict__`` stays its fields (and a model pickles to a dask
+#: worker without ctypes objects). The weak reference tells a reused id from its model.
+_one: dict = {}
+_F64 = np.dtype(np.float64)
+
+# COOPSIM_NATIVE is read at every call, as coopsim._native.library() does, but from
+# os.environ's own dict of encoded names: os.environ.get(name) of an absent name raises
+# and catches a KeyError inside, which costs more than the kernel call here.
+try:
+    _ENV_KEY, _ENV_OFF = os.environ.encodekey(_native.ENV_SWITCH), os.environ.encodevalue("0")
+except AttributeError:          # not CPython's os.environ
+    _ENV_KEY = _ENV_OFF = None
+
+
+def _switched_off() -> bool:
+    """``COOPSIM_NATIVE=0`` now (the numpy kernels are asked for)."""
+    try:
+        return os.environ._data.get(_ENV_KEY) == _ENV_OFF
+    except AttributeError:
+        return os.environ.get(_native.ENV_SWITCH) == "0"
+
+
+def _one_entry(model):
+    """Prepare (once per model) and keep the one-configuration kernel calls of
+    ``model``; ``(ref, None, None, (n,))`` when they cannot run (numpy kernels, a model
+    whose arrays are not a RobotModel's read-only ones, an unusual table)."""
+    try:
+        ref = weakref.ref(model, lambda _r, key=id(model): _one.pop(key, None))
+    except TypeError:                     # not weak-referenceable: never kept
+        return (lambda: model, None, None, None)
+    fk1 = jac1 = None
+    if _native.available():     # built (whether COOPSIM_NATIVE switches it off now or not)
+        fk1, jac1 = _one_calls(model)
+    entry = _one[id(model)] = (ref, fk1, jac1, (model.n,))
+    return entry
+
+
+def _one_calls(model):
+    """``(fk(q), jacobian(q))`` for one configuration of ``model``, each one kernel
+    call, or ``(None, None)``.
+
+    Each has its own buffers (``q`` is copied in, the result copied out) whose
+    addresses, like the model's table's, are ctypes arguments built here once: taking
+    an array's address costs more than the kernel on one configuration. A lock per
+    model keeps threads from sharing the buffers; finiteness is checked on the copy
+    as a sum of Python floats (NaN and infinity propagate, with no floating-point
+    warning; a sum beyond 1e308 of finite values is refused as too large).
+    """
     arrays = (model.a, model.alpha, model.d, model.theta, model.X_base, model.X_tool,
               model.joint_T)
     if any(v is not None and (type(v) is not np.ndarray or v.flags.writeable)
            for v in arrays):
-        return None         # not a RobotModel's read-only arrays: nothing kept
+        return None, None       # not a RobotModel's read-only arrays: nothing kept
     n = model.n
     rev = model.is_revolute
-    if model.joint_T is not None:
-        name = "coopsim_chain_fk"
+    chain = model.joint_T is not None
+    if chain:
         nat = _native_chain_table(n, model.joint_T, rev, model.X_base)
     else:
-        name = "coopsim_fk"
         nat = _native_table(n, model.a, model.alpha, model.d, model.theta, rev,
                             model.X_base)
-    fn = _native_kernel(name)
-    if not nat or fn is None:
-        return None
-    tool = None
-    if not np.array_equal(model.X_tool, np.eye(4)):
-        tool = np.ascontiguousarray(model.X_tool, dtype=np.float64)
-        if tool.shape != (4, 4):
-            return None
-    head = (_native.ptr(nat[0]), _native.ptr(nat[1]))
-    if name == "coopsim_fk":
-        head = head + (int(bool(model.modified)),)
-    # nat and tool stay referenced: the kernel is given their addresses
-    return (fn, n, head, None if tool is None else _native.ptr(tool), nat, tool)
+    X_tool = np.ascontiguousarray(model.X_tool, dtype=np.float64)
+    if not nat or X_tool.shape != (4, 4):
+        return None, None
+    lib = _native._load()[0]          # the library, whatever the switch says now
+    vp, i32, i64 = ctypes.c_void_p, ctypes.c_int32, ctypes.c_int64
+
+    def kernel(name):
+        # a function object of its own (CDLL[name] is not the shared, declared one),
+        # called with ready ctypes arguments: no per-call conversion
+        f = lib[name]
+        f.restype = ctypes.c_int
+        f.argtypes = None
+        return f
+
+    table = (vp(_native.ptr(nat[0])), vp(_native.ptr(nat[1])))
+    mod = () if chain else (i32(int(bool(model.modified))),)
+    tool_is_eye = np.array_equal(X_tool, np.eye(4))
+    lock = threading.Lock()
+    isfinite = math.isfinite
+    keep = (nat, X_tool)             # the kernels are given these arrays' addresses
+
+    q_fk = np.zeros(n)
+    X = np.empty((1, 4, 4))
+    args_fk = (i64(1), i32(n), vp(_native.ptr(q_fk))) + table + mod + (
+        None if tool_is_eye else vp(_native.ptr(X_tool)), vp(_native.ptr(X)))
+    call_fk = kernel("coopsim_chain_fk" if chain else "coopsim_fk")
+
+    def fk_one(q):
+        with lock:
+            q_fk[:] = q
+            if not isfinite(sum(q_fk.tolist())):
+                _not_finite(q)
+            err = call_fk(*args_fk)
+            if err:
+                _kernel_failed(err)
+            return X.copy()
+
+    q_j = np.zeros(n)
+    XJ = np.empty((1, 4, 4))
+    J = np.empty((1, 6, n))
+    rot = i32(int(not np.array_equal(X_tool[:3, :3], np.eye(3))))
+    args_j = (i64(1), i32(n), vp(_native.ptr(q_j))) + table + mod + (
+        vp(_native.ptr(X_tool)), rot, vp(_native.ptr(XJ)), vp(_native.ptr(J)), None)
+    call_j = kernel("coopsim_chain_fk_jacobian" if chain else "coopsim_fk_jacobian")
+
+    def jac_one(q):
+        with lock:
+            q_j[:] = q
+            if not isfinite(sum(q_j.tolist())):
+                _not_finite(q)
+            err = call_j(*args_j)
+            if err:
+                _kernel_failed(err)
+            return J.copy()
+
+    fk_one.keep = jac_one.keep = keep
+    return fk_one, jac_one
 
 
-def _one_fk(model, q):
-    if _native.library() is None:      # not built, or COOPSIM_NATIVE=0 now
-        return None
-    try:
-        entry = _one.get(model, False)
-    except TypeError:           # not weak-referenceable: the general path
-        return None
-    if entry is False:
-        entry = _one[model] = _one_prepare(model)
-    if entry is None or q.shape[0] != entry[1] or not q.flags.c_contiguous:
-        return None
-    out = np.empty((1, 4, 4))
-    _native_call(entry[0], 1, entry[1], q.ctypes.data, *entry[2], entry[3], out.ctypes.data)
-    return out
+def _not_finite(q):
+    check_finite(q, "q")                  # names the first NaN or infinite entry
+    raise InputError("joint values too large: their sum exceeds 1e308", "q")
 
 
 def joint_frames(model, q) -> np.ndarray:
     """All joint frames ``(N, n+1, 4, 4)`` of ``model`` (see :func:`fk_frames`)."""
     return fk_frames(q, **model.dh_args())
-
-
-def geometric_jacobian(model, q) -> np.ndarray:
-    """Geometric Jacobian ``(N, 6, n)`` of ``model``'s tool point in its base frame."""
-    return jacobian(q, X_tool=model.X_tool, **model.dh_args())
 
 
 def jacobian_dot_qd(frames, X_tool, is_revolute, qd, modified=False) -> np.ndarray:
