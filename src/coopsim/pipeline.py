@@ -17,7 +17,10 @@ stage.
 
 from __future__ import annotations
 
+import math
 import time
+
+import numpy as np
 
 from coopsim.planning.plan import Plan
 from coopsim.planning.planner import plan_phases
@@ -37,7 +40,7 @@ def within(stage_progress, stage: str):
 def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
               progress=None, clearance: float = 0.0, margin: float = 0.0,
               continuous: bool = True, report: bool = True,
-              stage_progress=None) -> Plan:
+              stage_progress=None, first_violation_only: bool = False) -> Plan:
     """Plan ``task``: all phases, all robots, one time base; returns the :class:`Plan`.
 
     ``interference`` runs the interference check (COLLISION bits), ``dynamics`` the
@@ -51,6 +54,11 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     ``stage_progress(stage, done, total)``, if given, is called by the interference and
     dynamics stages as their blocks of samples are done (``stage`` as above), so that a
     display can show the time left within a stage.
+    ``first_violation_only`` (a layout search's candidates): the continuous check looks
+    between samples only up to the first violation already known (the planner's, or a
+    sample in collision), so a between-sample hit after it may be missed; the plan's
+    feasibility, its first violation and every value at the samples are those of the
+    full check.
     """
     t0 = time.perf_counter()
     scaling: dict = {}
@@ -63,7 +71,13 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
         if progress:
             progress(n_ph, n_ph, "interference")
         t1 = time.perf_counter()
-        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous)
+        until = None
+        if first_violation_only:
+            bad = [np.flatnonzero(rt.status) for rt in plan.robots]
+            ks = [int(b[0]) for b in bad if len(b)]
+            until = float(plan.t[min(ks)]) if ks else math.inf
+        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous,
+                           continuous_until=until)
         timings["interference_s"] = time.perf_counter() - t1
     if dynamics:
         from coopsim.dynamics.evaluate import evaluate_dynamics

@@ -109,7 +109,8 @@ def _check_threshold(value, name):
 
 def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                        self_collision: bool = True,
-                       continuous: bool = True) -> InterferenceResult:
+                       continuous: bool = True,
+                       continuous_until: float | None = None) -> InterferenceResult:
     """Check a plan for interference at all its samples and mark collisions.
 
     The samples are processed in blocks of at most :data:`~coopsim.interference.blocks.SAMPLE_BLOCK` (fewer when
@@ -135,6 +136,14 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         Also find collisions between samples (:mod:`coopsim.interference.continuous`):
         joints linear in time between samples, the object along the line and the
         shortest rotation between its poses.
+    continuous_until : float, optional
+        Check between samples only the intervals that start at or before this time (s),
+        or before the first sample in collision if that is earlier: for a caller that
+        needs only the plan's first violation, known to be at that time (a layout
+        search screening candidates). The intervals checked get the same hits as in a
+        full check (each interval is refined on its own); hits after them are not
+        looked for, so ``between`` and the COLLISION bits after that time may miss
+        some. None (default): every interval.
 
     Returns
     -------
@@ -184,19 +193,28 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         tab, frames, X_RP, grasped, rest, thr, cat, best_col)
     witness = witness_points(tab, frames, X_RP, best_col)
     hits, n_between = [], 0
-    if continuous and tab.P and N > 1:
-        qs = [np.asarray(tr.q, dtype=float) for tr in plan.robots]
+    n_c = N                                  # samples whose intervals are refined
+    if continuous_until is not None and N:
+        hit_k = np.flatnonzero(np.any(per_robot_min < thr, axis=0))
+        until = float(continuous_until)
+        if len(hit_k):
+            until = min(until, float(t[hit_k[0]]))
+        # intervals k with t[k] <= until: samples 0 .. (their count)
+        n_c = min(N, int(np.count_nonzero(t[:-1] <= until)) + 1)
+    if continuous and tab.P and n_c > 1:
+        qs = [np.asarray(tr.q, dtype=float)[:n_c] for tr in plan.robots]
         rob = np.stack([link_motion(rp.model, lever_arms(rp.model, lay), q).max(axis=1)
                         for rp, lay, q in zip(wc.robots, layouts, qs)])
-        motion = (rob, object_motion(X_RP, obj.extent))
+        motion = (rob, object_motion(X_RP[:n_c], obj.extent))
 
         def evaluate(fr, X, g, r):
             d, p, m, lk = evaluate_samples(tab, fr, X, g, r, thr, CategoryMinima(tab.P))
             names = [tab.pair_names[i] if i >= 0 else None for i in p]
             return d, names, m, lk
 
-        hits, n_between = refine(t, wc.robots, qs, X_RP, grasped, rest, thr, per_robot_min,
-                                 motion, evaluate)
+        hits, n_between = refine(t[:n_c], wc.robots, qs, X_RP[:n_c],
+                                 [g[:n_c] for g in grasped], rest[:n_c], thr,
+                                 per_robot_min[:, :n_c], motion, evaluate)
     result = _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
                      clearance, margin, thr, cat, hits, n_between, continuous)
     result.witness = witness

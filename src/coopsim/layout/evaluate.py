@@ -37,6 +37,10 @@ from coopsim.pipeline import plan_task
 from coopsim.planning.report import violations
 from coopsim.status import Status
 
+#: Plan candidates with ``plan_task(..., first_violation_only=True)`` (False: the full
+#: continuous check, for comparisons; the rows are the same).
+FIRST_VIOLATION_ONLY = True
+
 MARGINS = ("limit", "clearance", "manipulability", "speed", "torque")
 MARGIN_COLUMNS = tuple(f"{m}_margin" for m in MARGINS)
 #: Normalisation of the violations that have no margin (SI: m, rad).
@@ -163,9 +167,11 @@ def evaluate(template, variables, values, rate: float | None, settings: Settings
     try:
         task = candidate_task(template, variables, values, rate)
         # no report: its summaries are not used here, only the violations (the same
-        # function the report calls)
+        # function the report calls); a row holds only the first violation, so the
+        # continuous check stops at the first one known (the row is that of the full plan)
         plan = plan_task(task, interference=settings.interference, dynamics=settings.dynamics,
-                         clearance=settings.clearance, margin=settings.margin, report=False)
+                         clearance=settings.clearance, margin=settings.margin, report=False,
+                         first_violation_only=FIRST_VIOLATION_ONLY)
     except InputError as exc:
         # a candidate the file's checks refuse (e.g. too many samples at this scale)
         return _failed_row(row, "INPUT_ERROR", "", exc, at, 1e3, settings)
