@@ -11,6 +11,17 @@ second (10 samples/s, every check on: reach, limits, interference, torques):
    the result (cluster start, screening, the exact re-plan of the best at the file's
    100 samples/s).
 
+Side by side in one run (alternating, best of 3 each; ``--compare`` runs only these):
+
+5. the screen's shortcut: CPU time per candidate with the continuous check stopped at
+   the first violation known (``plan_task(..., first_violation_only=True)``, the
+   default) and with the full continuous check (the rows are compared: identical);
+6. a local cluster of one worker per core started, its workers ready to plan (coopsim
+   imported), and closed: workers forked from a preloaded forkserver (the default)
+   and spawned as distributed does by default, each in a fresh process;
+7. the whole 1,000-candidate search (4. above) before and after both changes, each in
+   a fresh process (not with ``--quick``).
+
 Targets (issue 17): at least 20 candidates per second per core; the 1,000-candidate
 grid in under a minute on a 2-core machine.
 """
@@ -59,6 +70,101 @@ def in_process(variables, template, X, repeats=3):
     return statistics.median(rates), statistics.median(t_load), statistics.median(t_plan)
 
 
+def shortcut_side_by_side(variables, template, X, repeats=3):
+    """CPU ms per candidate with and without the screen's shortcut (alternating), and
+    whether the rows are identical."""
+    import math
+
+    from coopsim.layout import evaluate as ev
+
+    settings = ev.Settings()
+    cpu = {True: [], False: []}
+    rows = {}
+    for _ in range(repeats):
+        for flag in (False, True):
+            ev.FIRST_VIOLATION_ONLY = flag
+            c0 = time.process_time()
+            rows[flag] = ev.evaluate_batch(template, variables, X, SCREEN_RATE, settings, 0,
+                                           "grid")
+            cpu[flag].append((time.process_time() - c0) / len(X) * 1e3)
+    ev.FIRST_VIOLATION_ONLY = True
+
+    def same(a, b):
+        return a == b or (isinstance(a, float) and math.isnan(a) and math.isnan(b))
+    ident = all(same(a[k], b[k]) for a, b in zip(rows[False], rows[True]) for k in a
+                if k != "worker")
+    return cpu, ident
+
+
+def _cluster_once(fork: bool) -> tuple[float, float]:
+    """(start + workers ready, close) wall seconds of a local cluster, in this process."""
+    from coopsim.layout import engine
+
+    engine.FORK_WORKERS = fork
+
+    def ready():
+        import coopsim.layout.evaluate  # noqa: F401 - what a batch imports first
+        import coopsim.pipeline  # noqa: F401
+        return os.getpid()
+    t0 = time.perf_counter()
+    with engine.dask_client(None, os.cpu_count() or 1) as client:
+        engine._check_workers(client)
+        client.run(ready)
+        t1 = time.perf_counter()
+    return t1 - t0, time.perf_counter() - t1
+
+
+def cluster_side_by_side(repeats=3):
+    """Cluster start and close, forked vs spawned workers, alternating fresh processes."""
+    import subprocess
+    import sys
+    out = {True: [], False: []}
+    for _ in range(repeats):
+        for fork in (False, True):
+            res = subprocess.run([sys.executable, __file__, "--cluster-once", str(int(fork))],
+                                 capture_output=True, text=True, check=True)
+            start, close = map(float, res.stdout.split()[-2:])
+            out[fork].append((start, close))
+    return out
+
+
+def _set_shortcut(flag: bool):
+    from coopsim.layout import evaluate as ev
+    ev.FIRST_VIOLATION_ONLY = flag
+
+
+def _grid_once(new: bool) -> float:
+    """Wall seconds of the whole 1,000-candidate search on all cores, cluster start and
+    close included: with this round's two changes (``new``) or without both (workers
+    spawned, the full continuous check), in this process."""
+    from coopsim.layout import engine, search
+    from coopsim.layout.template import load_template
+
+    template = load_template(EXAMPLE)
+    engine.FORK_WORKERS = new
+    t0 = time.perf_counter()
+    with engine.dask_client(None, os.cpu_count() or 1) as client:
+        client.run(_set_shortcut, new)
+        res = search(template, GRID, client=client, exact=1)
+    wall = time.perf_counter() - t0
+    assert len(res.rows) >= 1000
+    return wall
+
+
+def grid_side_by_side(repeats=2):
+    """The whole grid search, before / after this round's changes, alternating fresh
+    processes."""
+    import subprocess
+    import sys
+    out = {True: [], False: []}
+    for _ in range(repeats):
+        for new in (False, True):
+            res = subprocess.run([sys.executable, __file__, "--grid-once", str(int(new))],
+                                 capture_output=True, text=True, check=True)
+            out[new].append(float(res.stdout.split()[-1]))
+    return out
+
+
 def on_dask(template, variables, workers):
     """Screening throughput on a local cluster of ``workers`` processes (candidates/s
     from the first to the last screened row) and the whole search's wall time."""
@@ -84,6 +190,40 @@ def _load() -> str:
         return " ".join(f"{x:.1f}" for x in os.getloadavg())
     except OSError:
         return "unknown"
+
+
+def compare(quick: bool = False) -> dict:
+    """The side-by-side figures (5 and 6 of the module notes)."""
+    from coopsim.layout.template import load_template
+    from coopsim.layout.variables import grid, parse_vary
+
+    template = load_template(EXAMPLE)
+    variables = parse_vary(GRID, template.robot_names)
+    X = grid(variables)
+    X = X[np.random.default_rng(1).choice(len(X), 20 if quick else 60, replace=False)]
+    print(f"side by side; load average at start {_load()}")
+    n_rep = 1 if quick else 3
+    cpu, ident = shortcut_side_by_side(variables, template, X, n_rep)
+    print(f"  CPU ms per candidate ({len(X)} grid candidates, {n_rep} passes each, "
+          "alternating): "
+          f"full continuous check {min(cpu[False]):.1f} (runs "
+          f"{', '.join(f'{c:.1f}' for c in cpu[False])}), stopped at the first violation "
+          f"{min(cpu[True]):.1f} (runs {', '.join(f'{c:.1f}' for c in cpu[True])}); "
+          f"rows identical: {ident}")
+    cl = cluster_side_by_side(n_rep)
+    for fork in (False, True):
+        print(f"  local cluster of {os.cpu_count()} workers, {'forked' if fork else 'spawned'}: "
+              "start to ready " + ", ".join(f"{a:.2f}" for a, _ in cl[fork]) + " s; close "
+              + ", ".join(f"{b:.2f}" for _, b in cl[fork]) + " s")
+    grid_s = None
+    if not quick:
+        grid_s = grid_side_by_side()
+        print("  whole 1,000-candidate search, 2 cores, cluster start and close included: "
+              "before (spawned workers, full continuous check) "
+              + ", ".join(f"{w:.1f}" for w in grid_s[False]) + " s; after "
+              + ", ".join(f"{w:.1f}" for w in grid_s[True]) + " s")
+    print(f"  load average at end {_load()}")
+    return {"cpu_ms": cpu, "rows_identical": ident, "cluster_s": cl, "grid_s": grid_s}
 
 
 def main(quick: bool = False) -> dict:
@@ -132,4 +272,13 @@ def main(quick: bool = False) -> dict:
 
 if __name__ == "__main__":
     import sys
-    main(quick="--quick" in sys.argv)
+    if "--grid-once" in sys.argv:
+        print(_grid_once(sys.argv[sys.argv.index("--grid-once") + 1] == "1"))
+    elif "--cluster-once" in sys.argv:
+        fork = sys.argv[sys.argv.index("--cluster-once") + 1] == "1"
+        print(*_cluster_once(fork))
+    elif "--compare" in sys.argv:
+        compare(quick="--quick" in sys.argv)
+    else:
+        main(quick="--quick" in sys.argv)
+        compare(quick="--quick" in sys.argv)

@@ -92,6 +92,52 @@ class SearchResult:
                       + rank_key(r), reverse=True)
 
 
+#: What the local cluster's worker processes start with. They are forked from one server
+#: process that imported these once (multiprocessing's "forkserver" start method),
+#: instead of each starting a new interpreter that imports distributed, numpy, scipy and
+#: coopsim again (distributed's default, "spawn"): the workers are ready sooner and the
+#: cluster closes in a fraction of a second instead of seconds (BENCHMARKS.md, issue 17).
+#: The server inherits this process's SIGINT disposition when it starts (ignored, see
+#: dask_client), and so do the workers forked from it.
+WORKER_PRELOAD = ("distributed", "numpy", "scipy.optimize", "scipy.spatial.transform",
+                  "coopsim.layout.engine", "coopsim.pipeline", "coopsim.interference.check",
+                  "coopsim.dynamics.evaluate")
+#: False: start the local cluster's workers as distributed does by default (for
+#: comparisons).
+FORK_WORKERS = True
+#: One thread per BLAS / OpenMP pool in the worker processes (as distributed sets for the
+#: processes it spawns): the server they fork from imports numpy first.
+_ONE_THREAD = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@contextlib.contextmanager
+def _forked_workers():
+    """Within: distributed starts its worker processes from a forkserver that preloads
+    :data:`WORKER_PRELOAD` (where the platform has one; else as distributed does)."""
+    import multiprocessing
+
+    if not FORK_WORKERS or "forkserver" not in multiprocessing.get_all_start_methods():
+        yield
+        return
+    import dask
+    from distributed.utils import get_mp_context
+
+    saved = {k: os.environ.get(k) for k in _ONE_THREAD}
+    try:
+        with dask.config.set({"distributed.worker.multiprocessing-method": "forkserver"}):
+            # distributed sets its own preload list on first use: ours replaces it (it
+            # takes effect when the server starts, i.e. with the first cluster)
+            get_mp_context().set_forkserver_preload(list(WORKER_PRELOAD))
+            os.environ.update({k: "1" for k in _ONE_THREAD})
+            yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
 @contextlib.contextmanager
 def dask_client(scheduler: str | None = None, workers: int | None = None):
     """A ``dask.distributed`` client: of the running scheduler at ``scheduler``, or of a
@@ -127,10 +173,11 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
         # no dashboard; the scheduler still serves its health and metrics routes over
         # HTTP, which distributed puts on port 8787 unless told otherwise (and warns, in
         # four lines, when another cluster holds that port): a free port instead
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               host="127.0.0.1", dashboard_address=None,
-                               silence_logs=logging.ERROR,
-                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
+        with _forked_workers():
+            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                   host="127.0.0.1", dashboard_address=None,
+                                   silence_logs=logging.ERROR,
+                                   scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
     finally:
         if restore is not None:
             signal.signal(signal.SIGINT, restore)
