@@ -58,7 +58,7 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     between samples only up to the first violation already known (the planner's, or a
     sample in collision), so a between-sample hit after it may be missed; the plan's
     feasibility, its first violation and every value at the samples are those of the
-    full check.
+    full check. Such a plan has no witness points (``plan.interference.witness`` None).
     """
     t0 = time.perf_counter()
     scaling: dict = {}
@@ -77,7 +77,7 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
             ks = [int(b[0]) for b in bad if len(b)]
             until = float(plan.t[min(ks)]) if ks else math.inf
         check_interference(plan, clearance=clearance, margin=margin, continuous=continuous,
-                           continuous_until=until)
+                           continuous_until=until, witnesses=not first_violation_only)
         timings["interference_s"] = time.perf_counter() - t1
     if dynamics:
         from coopsim.dynamics.evaluate import evaluate_dynamics

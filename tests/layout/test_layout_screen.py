@@ -1,5 +1,6 @@
 """Screening shortcuts give the rows of the full plan: the continuous check stopped at
-the first violation known (``plan_task(..., first_violation_only=True)``)."""
+the first violation known and no witness points (``plan_task(...,
+first_violation_only=True)``)."""
 
 import math
 from pathlib import Path
@@ -58,6 +59,8 @@ def test_the_screen_skips_work_only_after_a_violation():
         a = plan_task(task, report=False)
         b = plan_task(task, report=False, first_violation_only=True)
         na, nb = a.interference.n_between_evaluated, b.interference.n_between_evaluated
+        # no witness points for a screened plan; the plan's own are those of a full check
+        assert b.interference.witness is None and a.interference.witness.shape[1:] == (2, 3)
         if a.feasible:                       # nothing known to stop at: the full check
             assert na == nb and b.feasible
         else:

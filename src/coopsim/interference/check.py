@@ -110,7 +110,8 @@ def _check_threshold(value, name):
 def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                        self_collision: bool = True,
                        continuous: bool = True,
-                       continuous_until: float | None = None) -> InterferenceResult:
+                       continuous_until: float | None = None,
+                       witnesses: bool = True) -> InterferenceResult:
     """Check a plan for interference at all its samples and mark collisions.
 
     The samples are processed in blocks of at most :data:`~coopsim.interference.blocks.SAMPLE_BLOCK` (fewer when
@@ -144,6 +145,9 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         full check (each interval is refined on its own); hits after them are not
         looked for, so ``between`` and the COLLISION bits after that time may miss
         some. None (default): every interval.
+    witnesses : bool
+        Also find each sample's witness points (``result.witness``, for the viewer and
+        plan.json); False leaves it None.
 
     Returns
     -------
@@ -191,7 +195,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     best_col = np.full(N, tab.P, dtype=int)
     min_distance, pair, per_robot_min, collision_links = evaluate_samples(
         tab, frames, X_RP, grasped, rest, thr, cat, best_col)
-    witness = witness_points(tab, frames, X_RP, best_col)
+    witness = witness_points(tab, frames, X_RP, best_col) if witnesses else None
     hits, n_between = [], 0
     n_c = N                                  # samples whose intervals are refined
     if continuous_until is not None and N:
