@@ -4,6 +4,7 @@
 import contextlib
 import hashlib
 import io
+import re
 import os
 import subprocess
 from pathlib import Path
@@ -28,6 +29,13 @@ def run_cli(args):
         except SystemExit as exc:
             rc = exc.code
     return rc, out.getvalue(), err.getvalue()
+
+
+def only_progress(err: str) -> bool:
+    """stderr holds progress lines only (``HH:MM:SS coopsim: ...``): no error, no
+    warning (``-q`` would print nothing, not even the report)."""
+    return all(re.match(r"^\d\d:\d\d:\d\d coopsim: (?!warning)", ln)
+               for ln in err.splitlines())
 
 
 def test_examples_lists_every_shipped_file_with_its_summary():
@@ -66,8 +74,8 @@ def test_examples_copy_copies_byte_for_byte_and_refuses_to_overwrite(tmp_path):
 @pytest.mark.parametrize("arg", ["paper_example2", "paper_example2.yaml"])
 def test_check_takes_a_shipped_examples_name_from_any_folder(tmp_path, monkeypatch, arg):
     monkeypatch.chdir(tmp_path)
-    rc, out, err = run_cli(["check", arg, "-q"])
-    assert (rc, err) == (EXIT_OK, ""), err
+    rc, out, err = run_cli(["check", arg])
+    assert rc == EXIT_OK and only_progress(err), err
     assert "Feasible" in out
 
 
@@ -194,9 +202,9 @@ def test_disk_estimate_grows_with_the_plan_and_covers_what_is_written(tmp_path):
 # --- --outputs: what coopsim run writes ----------------------------------------------
 
 def test_outputs_selects_exactly_the_files_named(tmp_path):
-    rc, out, err = run_cli(["run", "paper_example1", "-o", str(tmp_path), "-q",
+    rc, out, err = run_cli(["run", "paper_example1", "-o", str(tmp_path),
                             "--outputs", "csv,json"])
-    assert (rc, err) == (EXIT_OK, ""), err
+    assert rc == EXIT_OK and only_progress(err), err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["plan.json", "trajectory.csv"]
     assert "Wrote 2 files" in out
 

@@ -2,6 +2,7 @@
 ``view``, ``info``, ``demo``; in-process for speed, and as a real subprocess."""
 
 import contextlib
+import re
 import csv
 import io
 import json
@@ -39,6 +40,13 @@ def run_cli(args):
     return rc, out.getvalue(), err.getvalue()
 
 
+def only_progress(err: str) -> bool:
+    """stderr holds progress lines only (``HH:MM:SS coopsim: ...``): no error, no
+    warning (``-q`` would print nothing, not even the report)."""
+    return all(re.match(r"^\d\d:\d\d:\d\d coopsim: (?!warning)", ln)
+               for ln in err.splitlines())
+
+
 def assert_one_line_error(err: str, *parts: str):
     assert "Traceback" not in err
     lines = err.splitlines()
@@ -62,8 +70,7 @@ def shipped_runs(tmp_path_factory):
     runs = {}
     for name in ("paper_example1", "paper_example2"):
         out = tmp_path_factory.mktemp(name)
-        rc, stdout, stderr = run_cli(["run", str(EXAMPLES / f"{name}.yaml"), "-o", str(out),
-                                      "-q"])
+        rc, stdout, stderr = run_cli(["run", str(EXAMPLES / f"{name}.yaml"), "-o", str(out)])
         runs[name] = {"rc": rc, "out": out, "stdout": stdout, "stderr": stderr}
     return runs
 
@@ -72,7 +79,7 @@ def shipped_runs(tmp_path_factory):
 def test_run_shipped_example_is_feasible_and_writes_every_file(shipped_runs, name):
     r = shipped_runs[name]
     assert r["rc"] == EXIT_OK, r["stdout"][-2000:] + r["stderr"]
-    assert r["stderr"] == ""
+    assert only_progress(r["stderr"]), r["stderr"]
     assert sorted(p.name for p in r["out"].iterdir()) == RUN_FILES     # and no temporaries
     assert "Feasible" in r["stdout"]
     assert f"Wrote {len(RUN_FILES)} files to {r['out']}" in r["stdout"]
@@ -83,8 +90,8 @@ def test_run_shipped_example_is_feasible_and_writes_every_file(shipped_runs, nam
 
 
 def test_check_three_robots_is_feasible():
-    rc, out, err = run_cli(["check", str(EXAMPLES / "three_robots.yaml"), "-q"])
-    assert (rc, err) == (EXIT_OK, "")
+    rc, out, err = run_cli(["check", str(EXAMPLES / "three_robots.yaml")])
+    assert rc == EXIT_OK and only_progress(err), err
     assert "Feasible" in out
 
 
@@ -164,9 +171,9 @@ def infeasible_task(tmp_path) -> Path:
 def test_run_infeasible_exits_1_reports_first_violation_and_writes_files(tmp_path):
     task = infeasible_task(tmp_path)
     out = tmp_path / "out"
-    rc, stdout, err = run_cli(["run", str(task), "-o", str(out), "-q", "--no-view"])
+    rc, stdout, err = run_cli(["run", str(task), "-o", str(out), "--no-view"])
     assert rc == EXIT_INFEASIBLE, stdout[-2000:] + err
-    assert err == ""
+    assert only_progress(err), err
     assert sorted(p.name for p in out.iterdir()) == [f for f in RUN_FILES
                                                      if f != "viewer.html"]
     assert "Infeasible" in stdout
@@ -241,10 +248,10 @@ def test_as_a_subprocess_bad_input_exits_2_without_traceback(tmp_path):
 
 def test_as_a_subprocess_infeasible_exits_1(tmp_path):
     res = subprocess.run([sys.executable, "-m", "coopsim.cli.main", "check",
-                          str(infeasible_task(tmp_path)), "-q", "--no-dynamics"],
+                          str(infeasible_task(tmp_path)), "--no-dynamics"],
                          capture_output=True, text=True, timeout=120)
     assert res.returncode == 1, res.stderr
-    assert res.stderr == ""
+    assert only_progress(res.stderr), res.stderr
     assert "Infeasible" in res.stdout
 
 
@@ -386,7 +393,7 @@ def test_negative_clearance_or_margin_exits_2(option, value):
 
 def test_check_says_whether_the_motion_between_samples_was_checked():
     task = str(EXAMPLES / "paper_example2.yaml")
-    rc, out, _ = run_cli(["check", task, "-q", "--no-dynamics"])
+    rc, out, _ = run_cli(["check", task, "--no-dynamics"])
     assert rc == EXIT_OK and "no collision, also between samples" in out
-    rc, out, _ = run_cli(["check", task, "-q", "--no-dynamics", "--samples-only"])
+    rc, out, _ = run_cli(["check", task, "--no-dynamics", "--samples-only"])
     assert rc == EXIT_OK and "no collision at the samples (not checked between)" in out

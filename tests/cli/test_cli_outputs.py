@@ -20,7 +20,7 @@ def run_cli(args):
     return rc, out.getvalue(), err.getvalue()
 
 
-FAST = ["--no-interference", "--no-dynamics", "-q"]
+FAST = ["--no-interference", "--no-dynamics"]
 
 
 def _times(path):
@@ -34,7 +34,7 @@ def test_run_writes_the_ros_folder_at_the_output_rate(tmp_path):
     from rosbags.typesys import Stores, get_typestore
     rc, out, err = run_cli(["run", "paper_example1", "-o", str(tmp_path), "--rate", "20",
                             "--outputs", "csv,ros", "--rate-out", "50", *FAST])
-    assert (rc, err) == (EXIT_OK, ""), err
+    assert rc == EXIT_OK and "error" not in err and "warning" not in err, err
     assert "ros/bag/metadata.yaml" in out and "ros/robot1_joint_trajectory.yaml" in out
     t = _times(tmp_path / "trajectory.csv")
     assert np.allclose(np.diff(t[:-1]), 0.02, atol=2e-6)       # 50 Hz, not the plan's 20
@@ -136,6 +136,12 @@ def test_run_warns_once_and_flags_the_status_when_resampling_overshoots(tmp_path
     warn = [line for line in err.splitlines() if "warning: resampled" in line]
     assert len(warn) == 1, err
     assert "acceleration" in warn[0] and "% of its limit at t =" in warn[0]
+    # a warning that matters: also with -q, as the only line
+    rc, stdout, err_q = run_cli(["run", str(task), "-o", str(tmp_path / "q"), "--outputs",
+                                 "csv", "--rate-out", "1000", "--no-interference",
+                                 "--no-dynamics", "-q"])
+    assert rc == EXIT_OK and stdout == ""
+    assert err_q.splitlines() == ["coopsim: warning: " + warn[0].split("warning: ", 1)[1]]
     with open(out / "trajectory.csv", newline="") as fh:
         rows = list(csv.reader(fh))
     col = rows[0].index("left.status")

@@ -50,7 +50,7 @@ def test_off_a_terminal_every_stage_is_one_timestamped_line(runs):
 
 def test_quiet_prints_no_progress_or_log_line(runs):
     rc, out, err = runs["quiet"]
-    assert rc == EXIT_OK and err == ""
+    assert rc == EXIT_OK and err == "" and out == ""     # not the report either
 
 
 def test_verbose_prints_more(runs):
@@ -104,3 +104,127 @@ def test_plain_lines_use_the_clock():
     lines = buf.getvalue().splitlines()
     assert lines == ["05:01:01 coopsim: planning phase 1/1: home",
                      "05:01:02 coopsim: planning phase 1/1: home: 1.50 s"]
+
+
+# --- time remaining within a stage: stage_progress(stage, done, total) -----------------
+
+class FakeClock:
+    def __init__(self, t=1_700_000_000.0):
+        self.t = t
+
+    def __call__(self):
+        return self.t
+
+
+def test_plain_lines_within_a_stage_come_at_a_bounded_rate_with_the_time_left():
+    buf = io.StringIO()
+    clock = FakeClock()
+    sp = StageProgress(Console(file=buf, width=200), "plain", clock=clock)
+    sp.planning(1, 1, "interference")
+    # 1,000 blocks of 100 samples, one every 0.05 s: 50 s of stage
+    for k in range(1, 1001):
+        clock.t += 0.05
+        sp.stage("interference", 100 * k, 100_000)
+    sp.planning(1, 1, "dynamics")
+    text = [STAMP.sub("", ln) for ln in buf.getvalue().splitlines()]
+    assert text[0] == "interference check" and text[-1] == "dynamics"
+    inner = text[1:-1]
+    # one line per 10 s of the 50 s stage, none for the last block
+    assert len(inner) == 4, inner
+    got = [re.fullmatch(r"interference check: (\d+)%, about (\d+) s left", ln) for ln in inner]
+    assert all(got), inner
+    pct = [int(g.group(1)) for g in got]
+    left = [int(g.group(2)) for g in got]
+    assert pct == [20, 40, 60, 80]
+    assert all(abs(l - e) <= 1 for l, e in zip(left, [40, 30, 20, 10])), left
+
+
+def test_a_short_stage_prints_no_progress_line():
+    buf = io.StringIO()
+    clock = FakeClock()
+    sp = StageProgress(Console(file=buf, width=200), "plain", clock=clock)
+    sp.planning(1, 1, "dynamics")
+    for k in range(1, 11):
+        clock.t += 0.5
+        sp.stage("dynamics", k, 10)
+    sp.close()
+    assert [STAMP.sub("", ln) for ln in buf.getvalue().splitlines()] == ["dynamics"]
+
+
+def test_quiet_stage_progress_prints_nothing():
+    buf = io.StringIO()
+    clock = FakeClock()
+    sp = StageProgress(Console(file=buf, width=200), "quiet", clock=clock)
+    sp.planning(0, 1, "interference")
+    for k in range(100):
+        clock.t += 5
+        sp.stage("interference", k, 100)
+    sp.close()
+    assert buf.getvalue() == ""
+
+
+def test_terminal_shows_a_bar_within_the_stage_and_removes_it_after():
+    buf = io.StringIO()
+    con = Console(file=buf, force_terminal=True, width=120)
+    sp = StageProgress(con, "rich")
+    sp.planning(0, 1, "single")
+    sp.planning(1, 1, "interference")
+    sp.stage("interference", 0, 5000)
+    sp.stage("interference", 2500, 5000)
+    tasks = sp._rich.tasks
+    assert len(tasks) == 2
+    assert tasks[1].description.strip() == "interference check"
+    assert (tasks[1].completed, tasks[1].total) == (2500, 5000)
+    assert tasks[0].completed == 1          # the whole run's bar stays where it was
+    sp.planning(1, 1, "dynamics")
+    assert len(sp._rich.tasks) == 1 and sp._rich.tasks[0].description == "dynamics"
+    sp.stage("dynamics", 1, 4)
+    assert sp._rich.tasks[1].description.strip() == "dynamics"
+    sp.close()
+    assert sp._rich is None
+
+
+def test_bad_hook_values_are_ignored():
+    buf = io.StringIO()
+    sp = StageProgress(Console(file=buf, width=200), "plain", clock=FakeClock())
+    for done, total in ((1, 0), (float("nan"), 10), ("x", 10), (5, -1)):
+        sp.stage("interference", done, total)
+    assert buf.getvalue() == ""
+
+
+@pytest.fixture
+def fake_stage(monkeypatch):
+    """The interference stage reports 4 blocks of samples through the pipeline's hook
+    (as the stages do once they call it), 4 s apart on the display's clock."""
+    import coopsim.interference.check as check
+    import coopsim.pipeline as pipeline
+    real_check, real_plan = check.check_interference, pipeline.plan_task
+    seen = {}
+    monkeypatch.setattr(StageProgress, "plain_interval", 0.0)
+
+    def plan_task(task, *a, stage_progress=None, **kw):
+        seen["hook"] = stage_progress
+
+        def fake_check(plan, *args, **kws):
+            out = real_check(plan, *args, **kws)
+            for k in range(1, 5 if stage_progress else 1):
+                stage_progress("interference", k * plan.n_samples // 4, plan.n_samples)
+            return out
+        monkeypatch.setattr(check, "check_interference", fake_check)
+        return real_plan(task, *a, stage_progress=stage_progress, **kw)
+    monkeypatch.setattr(pipeline, "plan_task", plan_task)
+    return seen
+
+
+def test_the_cli_hands_the_stage_hook_to_plan_task(fake_stage, tmp_path):
+    rc, out, err = run_cli(["check", "paper_example1", "--rate", "10", "--samples-only",
+                            "--no-dynamics"])
+    assert rc == EXIT_OK and callable(fake_stage["hook"])
+    text = [STAMP.sub("", ln) for ln in err.splitlines()]
+    i = text.index("interference check")
+    inner = text[i + 1:text.index("report")]
+    assert [ln.split(":")[0] for ln in inner] == ["interference check"] * 3, text
+    assert [ln.split(": ")[1].split("%")[0] for ln in inner] == ["25", "50", "75"]
+    rc, out, err = run_cli(["check", "-q", "paper_example1", "--rate", "10",
+                            "--samples-only", "--no-dynamics"])
+    assert (rc, out, err) == (EXIT_OK, "", "")

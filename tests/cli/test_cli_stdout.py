@@ -3,6 +3,7 @@ failing (``> /dev/full``), and output folders that a file stands in the way of."
 
 import contextlib
 import io
+import re
 import os
 import subprocess
 import sys
@@ -37,22 +38,29 @@ def run_closed_pipe(args, read_first_line=False):
     return res.returncode, "", res.stderr.decode()
 
 
+def only_progress(err: str) -> bool:
+    """stderr holds progress lines only (``HH:MM:SS coopsim: ...``): no error, no
+    warning (``-q`` would print nothing, not even the report)."""
+    return all(re.match(r"^\d\d:\d\d:\d\d coopsim: (?!warning)", ln)
+               for ln in err.splitlines())
+
+
 @pytest.mark.parametrize("rate, status", [(FEASIBLE, EXIT_OK),
                                           (INFEASIBLE, EXIT_INFEASIBLE)])
 def test_run_into_a_closed_pipe_writes_the_files_and_exits_with_the_plans_status(
         tmp_path, rate, status):
     out = tmp_path / "out"
-    rc, _, err = run_closed_pipe(["run", "-q", "paper_example1", *rate, "-o", str(out),
+    rc, _, err = run_closed_pipe(["run", "paper_example1", *rate, "-o", str(out),
                                   "--outputs", "npz,csv"])
     assert rc == status, err
-    assert err == ""
+    assert only_progress(err), err
     assert sorted(p.name for p in out.iterdir()) == ["joints.npz", "trajectory.csv"]
     assert (out / "trajectory.csv").stat().st_size > 0
 
 
 def test_run_piped_into_head_keeps_the_files(tmp_path):
     out = tmp_path / "out"
-    rc, first, err = run_closed_pipe(["run", "-q", "paper_example1", *FEASIBLE, "-o",
+    rc, first, err = run_closed_pipe(["run", "paper_example1", *FEASIBLE, "-o",
                                       str(out), "--outputs", "npz,csv"],
                                      read_first_line=True)
     assert rc == EXIT_OK, err
@@ -64,21 +72,21 @@ def test_run_piped_into_head_keeps_the_files(tmp_path):
 @pytest.mark.parametrize("rate, status", [(FEASIBLE, EXIT_OK),
                                           (INFEASIBLE, EXIT_INFEASIBLE)])
 def test_check_into_a_closed_pipe_exits_with_the_plans_status(rate, status):
-    rc, _, err = run_closed_pipe(["check", "-q", "paper_example1", *rate, "--no-dynamics"])
-    assert (rc, err) == (status, "")
+    rc, _, err = run_closed_pipe(["check", "paper_example1", *rate, "--no-dynamics"])
+    assert rc == status and only_progress(err), err
 
 
 @pytest.mark.skipif(not os.path.exists("/dev/full"), reason="no /dev/full")
 def test_a_full_standard_output_is_named(tmp_path):
     with open("/dev/full", "w") as full:
-        res = subprocess.run([sys.executable, "-m", "coopsim.cli.main", "run", "-q",
+        res = subprocess.run([sys.executable, "-m", "coopsim.cli.main", "run",
                               "paper_example1", *FEASIBLE, "-o", str(tmp_path / "x"),
                               "--outputs", "csv", "--no-interference", "--no-dynamics"],
                              stdout=full, stderr=subprocess.PIPE, timeout=120)
     err = res.stderr.decode()
     assert res.returncode == EXIT_BAD_INPUT, err
-    assert err.splitlines() == ["coopsim: error: the standard output (the report): No "
-                                "space left on device"]
+    assert [ln for ln in err.splitlines() if not only_progress(ln)] == [
+        "coopsim: error: the standard output (the report): No space left on device"]
 
 
 def run_cli(args):
@@ -127,7 +135,7 @@ def test_a_file_where_the_ros_folders_go_is_refused_before_planning(tmp_path, no
 
 
 def test_a_fractional_rate_is_printed_as_given():
-    rc, out, err = run_cli(["check", "-q", "paper_example1", "--rate", "12.5",
+    rc, out, err = run_cli(["check", "paper_example1", "--rate", "12.5",
                             "--no-interference", "--no-dynamics"])
     assert rc == EXIT_OK, err
     assert " at 12.5 Hz" in " ".join(out.split())

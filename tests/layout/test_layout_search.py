@@ -72,7 +72,7 @@ def test_infeasible_task_becomes_feasible_and_best_yaml_runs(dask_client, tmp_pa
     assert not plan_task(load_task(SEARCH_TASK)).feasible          # as given
     out = tmp_path / "search"
     rc, stdout, err = run_cli(["search", str(SEARCH_TASK), "--vary", VARY_Y, "-o", str(out),
-                               "--scheduler", scheduler_of(dask_client), "-q"])
+                               "--scheduler", scheduler_of(dask_client)])
     assert rc == EXIT_OK, err
     assert sorted(p.name for p in out.iterdir()) == ["best.yaml", "results.csv", "search.png"]
     flat = " ".join(stdout.split())   # piped: lines wrap at 80 columns
@@ -211,7 +211,7 @@ def test_partial_file_while_running(dask_client, tmp_path):
 def test_no_feasible_candidate_exit_1(dask_client, tmp_path):
     out = tmp_path / "none"
     rc, stdout, err = run_cli(["search", str(SEARCH_TASK), "--vary", "robot1.base.y=6:8:2",
-                               "-o", str(out), "--scheduler", scheduler_of(dask_client), "-q",
+                               "-o", str(out), "--scheduler", scheduler_of(dask_client),
                                "--no-plot"])
     assert rc == EXIT_INFEASIBLE, err
     assert "No candidate is feasible" in stdout

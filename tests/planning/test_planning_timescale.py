@@ -275,7 +275,7 @@ def test_report_names_the_binding_constraints(plans, tmp_path):
 
 def test_cli_prints_and_plots_the_binding_constraints(tmp_path, capsys):
     from coopsim.viz.plots import plot_joints
-    rc = main(["run", str(FASTEST), "-o", str(tmp_path / "out"), "-q", "--no-view",
+    rc = main(["run", str(FASTEST), "-o", str(tmp_path / "out"), "--no-view",
                "--no-interference"])
     out = " ".join(capsys.readouterr().out.split())   # piped: lines wrap at 80 columns
     assert rc == 0

@@ -20,7 +20,9 @@ Exit status: 0 feasible (search: a feasible candidate found), 1 planned but infe
 input (or an output that
 cannot be written), 3 an internal error (a bug; COOPSIM_DEBUG=1 shows the traceback).
 A closed standard output (``| head -1``) drops the rest of the report only: the files
-are written and the status stays the plan's.
+are written and the status stays the plan's. A closed standard error (the progress
+display's pipe) likewise drops the progress and log lines only. ``-q`` prints nothing
+on either stream except errors and the warnings that matter (see :func:`_matters`).
 """
 
 from __future__ import annotations
@@ -133,8 +135,10 @@ def _parser() -> argparse.ArgumentParser:
                        help="check interference at the samples only, not between them")
         s.add_argument("--no-dynamics", action="store_true", help="skip dynamics")
         s.add_argument("-q", "--quiet", action="store_true",
-                       help="no progress display and no log lines (errors and the "
-                            "report are still printed)")
+                       help="print nothing but errors and the warnings that matter "
+                            "(a missing mesh, a repaired rotation, exports beyond a "
+                            "limit); the exit status still says feasible (0), "
+                            "infeasible (1), bad input (2)")
         s.add_argument("-v", "--verbose", action="store_true",
                        help="more detail: each stage's duration, the planner's timings, "
                             "every file written with its size")
@@ -197,7 +201,7 @@ def _plan_with_progress(task, args, console, stages=None):
         return plan_task(task, **kw)
     stages.info(f"{task.name}: {len(task.workcell.robots)} robots, {len(task.phases)} "
                 f"phases, {task.rate:g} samples/s")
-    plan = plan_task(task, progress=stages.planning, **kw)
+    plan = plan_task(task, progress=stages.planning, stage_progress=stages.stage, **kw)
     stages.pause()
     timings = (plan.report or {}).get("timings") or {}
     if timings:
@@ -250,7 +254,7 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
         from coopsim.outputs import check_output_folders
         check_output_folders(out, outputs)
     from coopsim.cli.progress import StageProgress
-    stages = StageProgress.for_args(args, Console(stderr=True))
+    stages = StageProgress.for_args(args, error_console(Console))
     try:
         plan = _plan_with_progress(task, args, console, stages)
         print_report(plan, console)
@@ -264,7 +268,7 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
             stages.pause()
             stages.written(files)
             if notes:   # one line, the worst; the others are in the status bits
-                stages.note("warning: " + notes[0] + (
+                stages.warn(notes[0] + (
                     f" (and {len(notes) - 1} more)" if len(notes) > 1 else ""))
             _note_long_yaml(files, stages)
     finally:
@@ -389,14 +393,47 @@ def main(argv=None) -> int:
     # the terminal's width (or COLUMNS); piped or redirected, rich's 80 columns, which
     # the report fits (tables fold their cells, long lines wrap between words)
     console = _report_console(Console)
-    err = Console(stderr=True)
+    quiet = bool(getattr(args, "quiet", False))
+    if quiet:       # -q: no report, no summary lines (errors go to `err`)
+        console.quiet = True
+    err = error_console(Console)
+
     # a library's warning (a dask port notice, a numpy edge case) is one line on stderr,
     # not the file:line, source line and multi-line text Python prints by default
+    def show(message, category, *rest, **kw):
+        if not quiet or _matters(category):
+            err.print(f"coopsim: warning: {_first_line(message)}", markup=False,
+                      highlight=False, soft_wrap=True)
+
     with warnings.catch_warnings():
-        warnings.showwarning = lambda message, category, *rest, **kw: err.print(
-            f"coopsim: warning: {_first_line(message)}", markup=False, highlight=False,
-            soft_wrap=True)
+        warnings.showwarning = show
         return _dispatch(args, console, err)
+
+
+def _matters(category) -> bool:
+    """Whether a warning is printed also with ``-q``: coopsim's own warnings (a mesh
+    that cannot be found, so a link falls back to capsules: ``GeometryWarning``; a
+    rotation of the task file replaced by the nearest one: ``FrameWarning``) change
+    what is planned from what the files say. Other libraries' warnings (numpy edge
+    cases, a Dask port notice) do not, and are left out. (The exports beyond a joint
+    limit after ``--rate-out`` are printed too, by ``StageProgress.warn``.)"""
+    return isinstance(category, type) and category.__module__.startswith("coopsim.")
+
+
+def error_console(Console):
+    """The console on the standard error (errors, warnings, the progress display).
+
+    When its reader goes away (``coopsim run ... 2>&1 >/dev/null | head -1``, a log
+    viewer closed), the progress and log lines are dropped and the run goes on: the
+    files are written and the exit status is the plan's, as for a closed standard
+    output. rich's default would exit with status 1 ("infeasible" here)."""
+
+    class ErrorConsole(Console):
+        def on_broken_pipe(self) -> None:
+            self.quiet = True
+            _silence(sys.stderr)
+
+    return ErrorConsole(stderr=True)
 
 
 #: What a failed write to the standard output is called in an error message.
@@ -438,9 +475,15 @@ def _stdout_error(exc: OSError) -> OSError:
 def _silence_stdout() -> None:
     """Point the standard output's descriptor at /dev/null (the Python documentation's
     pattern for a closed pipe, see the note on SIGPIPE in the signal module's page)."""
+    _silence(sys.stdout)
+
+
+def _silence(stream) -> None:
+    """Point ``stream``'s descriptor at /dev/null, so that what is still buffered does
+    not fail again (Python would exit 120 when flushing it at exit)."""
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
+        os.dup2(devnull, stream.fileno())
         os.close(devnull)
     except (OSError, ValueError, AttributeError):   # no descriptor (a StringIO): no-op
         pass

@@ -9,11 +9,19 @@ report):
 - not a terminal (a pipe, a log file, CI): one plain line per stage,
   ``HH:MM:SS coopsim: <stage>``; with ``-v`` also each stage's duration and the sizes
   of the files written;
-- ``-q``: nothing (errors are still printed).
+- ``-q``: nothing (errors and the warnings of :meth:`StageProgress.warn` are still
+  printed).
+
+Within a long stage (the interference check, the dynamics) the stage reports its blocks
+of samples through ``plan_task(..., stage_progress=)`` (:meth:`StageProgress.stage`):
+on a terminal a second bar under the first, with the time remaining of that stage;
+off a terminal a line ``HH:MM:SS coopsim: interference check: 41%, about 14 s left``
+at most every :attr:`StageProgress.plain_interval` seconds (none for a stage that ends
+sooner).
 
 The planner and the writers only call ``callback(...)`` functions
-(:meth:`StageProgress.planning`, :meth:`StageProgress.files`), so they know nothing
-of the display.
+(:meth:`StageProgress.planning`, :meth:`StageProgress.stage`,
+:meth:`StageProgress.files`), so they know nothing of the display.
 """
 
 from __future__ import annotations
@@ -35,8 +43,20 @@ def _size(n: int) -> str:
     return f"{n} B"
 
 
+def _eta(seconds: float) -> str:
+    seconds = max(0.0, seconds)
+    if seconds < 60:
+        return f"{seconds:.0f} s"
+    if seconds < 3600:
+        return f"{seconds // 60:.0f} min {seconds % 60:02.0f} s"
+    return f"{seconds // 3600:.0f} h {seconds % 3600 // 60:02.0f} min"
+
+
 class StageProgress:
     """The display; ``mode`` is ``"rich"``, ``"plain"`` or ``"quiet"``."""
+
+    #: Off a terminal, the least time (s) between two lines of progress within a stage.
+    plain_interval = 10.0
 
     def __init__(self, err_console, mode: str, verbose: bool = False, clock=time.time):
         self.err = err_console
@@ -49,6 +69,11 @@ class StageProgress:
         self._t_stage = None
         self._t_start = clock()
         self._n_phases = None
+        self._sub = None          # the rich task of the bar within a stage
+        self._sub_stage = None    # the stage it (or the plain lines) belongs to
+        self._t_sub = None        # when that stage's first block was reported
+        self._t_line = None       # when its last plain line was printed
+        self._done0 = 0.0         # how much was done at that first report
 
     @classmethod
     def for_args(cls, args, err_console) -> "StageProgress":
@@ -72,6 +97,7 @@ class StageProgress:
                            soft_wrap=True)
 
     def _finish_stage(self) -> None:
+        self._end_sub()
         if self._stage is not None and self.verbose:
             self._line(f"{self._stage}: {self.clock() - self._t_stage:.2f} s")
         self._stage = None
@@ -94,10 +120,27 @@ class StageProgress:
                 self._task = self._rich.add_task(label, total=total)
             self._rich.update(self._task, description=label, completed=done, total=total)
 
+    def _end_sub(self) -> None:
+        if self._sub is not None and self._rich is not None:
+            self._rich.remove_task(self._sub)
+        self._sub = self._sub_stage = self._t_sub = self._t_line = None
+
     def note(self, text: str) -> None:
         """A line worth seeing without ``-v`` (not with ``-q``)."""
         if self.mode != "quiet":
             self._line(text)
+
+    def warn(self, text: str) -> None:
+        """A warning that matters (an export beyond a limit): printed also with ``-q``,
+        as one line ``coopsim: warning: ...``."""
+        if self.mode == "quiet":
+            self.err.print(f"coopsim: warning: {text}", markup=False, highlight=False,
+                           soft_wrap=True)
+        elif self.mode == "rich" and self._rich is not None:
+            self._rich.console.print(f"coopsim: warning: {text}", markup=False,
+                                     highlight=False, soft_wrap=True)
+        else:
+            self._line(f"warning: {text}")
 
     def info(self, text: str) -> None:
         """A detail line, shown with ``-v`` only."""
@@ -120,6 +163,43 @@ class StageProgress:
             done = k
             label = f"planning phase {k + 1}/{n}: {kind}"
         self._start(label, done, total)
+
+    def stage(self, stage: str, done: float, total: float) -> None:
+        """``plan_task``'s ``stage_progress(stage, done, total)``: ``done`` of ``total``
+        (samples, blocks: any unit) of ``stage`` are done."""
+        if self.mode == "quiet":
+            return
+        try:
+            done, total = float(done), float(total)
+        except (TypeError, ValueError):
+            return
+        if not total > 0 or done != done:
+            return
+        done = min(max(done, 0.0), total)
+        now = self.clock()
+        if self._sub_stage != stage:
+            self._end_sub()
+            self._sub_stage, self._t_sub, self._t_line = stage, now, now
+            self._done0 = done
+            if self._t_stage is not None and self._stage is not None:
+                self._t_line = self._t_stage    # the stage's own line was the last one
+        label = _LABELS.get(stage, stage)
+        if self.mode == "rich":
+            if self._rich is None:
+                return
+            if self._sub is None:
+                self._sub = self._rich.add_task(f"  {label}", total=total)
+            self._rich.update(self._sub, completed=done, total=total)
+            return
+        # plain: a line at most every plain_interval seconds, never for the last block
+        if done >= total or now - self._t_line < self.plain_interval:
+            return
+        self._t_line = now
+        text = f"{label}: {100 * done / total:.0f}%"
+        if done > self._done0 and now > self._t_sub:   # the rate since the first block
+            rate = (done - self._done0) / (now - self._t_sub)
+            text += f", about {_eta((total - done) / rate)} left"
+        self._line(text)
 
     def files(self, stage: str, done: int, total: int) -> None:
         """``write_outputs``' ``progress(stage, done, total)``."""

@@ -79,7 +79,8 @@ def add_parser(sub, non_negative) -> None:
     s.add_argument("--workers", type=_positive_int, default=None,
                    help="local cluster: worker processes (default: one per core)")
     s.add_argument("--no-plot", action="store_true", help="do not write search.png")
-    s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    s.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors and the "
+                   "warnings that matter, as for run (the files are still written)")
 
 
 def _fmt(v, digits=3) -> str:
