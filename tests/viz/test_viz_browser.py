@@ -303,3 +303,65 @@ def test_lanes_labels_presets_and_the_closest_pair(rhino, tmp_path):
     # and it is drawn: the line's colour near the projection of its middle
     hsv = _hsv(_rgb(shot))
     assert hue_mask(hsv, "#c2008a", tol_deg=8).sum() > 10
+
+
+OBJECT_HOOK = """<script>(function poll(){const v=window.coopsimViewer;
+if(!v||!v.ready){setTimeout(poll,20);return;}
+const out={px:[]};const c=document.querySelector("#object-lane canvas");
+const g=c.getContext("2d");const M=v.nFrames;const w=c.width;out.width=w;
+for(let i=0;i<M;i++){const x=Math.round(M>1?i/(M-1)*(w-1):0);
+const d=g.getImageData(x,Math.floor(c.height/2),1,1).data;out.px.push([d[0],d[1],d[2]]);}
+v.setFrame(%(frame)d);const s=document.getElementById("hud-object-status");
+out.hud=s?s.textContent:null;
+const pre=document.createElement("pre");pre.id="result";pre.textContent=JSON.stringify(out);
+document.body.appendChild(pre);})();</script>"""
+
+
+def test_the_objects_lane_shows_what_it_touches_by_kind(rhino, tmp_path):
+    """The bar touches the floor, then an obstacle, then robot1 (object_plans.py): its
+    lane is coloured by kind at those times and background elsewhere, the legend names
+    the three kinds in their colours, and the HUD says what it touches."""
+    import html as html_mod
+    import json
+
+    from object_plans import SPANS, object_plan
+
+    from coopsim.interference import check_interference
+
+    plan = object_plan(rhino)
+    check_interference(plan, continuous=False)
+    page = write_viewer(plan, tmp_path / "viewer.html")
+    d = viewer_data(plan)
+    t = np.asarray(d["t"])
+    k_floor = int(np.argmin(np.abs(t - 0.6)))
+    hooked = tmp_path / "hooked.html"
+    hooked.write_text(page.read_text(encoding="utf-8").replace(
+        "</body>", OBJECT_HOOK % {"frame": k_floor} + "</body>"), encoding="utf-8")
+    (dom,) = run_chromium([(hooked.as_uri(), None)])
+    res = json.loads(html_mod.unescape(re.search(r'<pre id="result">(.*?)</pre>', dom,
+                                                 re.S).group(1)))
+    assert re.search(r'id="object-lane">.*?class="lane-name">bar</span>', dom)
+    colours = {"floor": "#2f9e44", "obstacle": "#1f77b4", "robot": "#8f0030"}
+    for kind, c in colours.items():
+        m = re.search(rf'data-kind="object-{kind}"><span class="swatch" style="background:'
+                      r'\s*(#[0-9a-f]{6}|rgb\([^)]*\))', dom)
+        assert m, kind
+        got = m.group(1)
+        if got.startswith("rgb"):
+            got = "#" + "".join(f"{int(v):02x}" for v in re.findall(r"\d+", got))
+        assert got == c
+    px = np.array(res["px"])
+    assert len(px) == len(t)
+
+    def rgb(hexc):
+        return np.array([int(hexc[i:i + 2], 16) for i in (1, 3, 5)])
+    dt = t[1] - t[0]
+    for kind, (lo, hi) in SPANS.items():
+        inside = (t > lo + 2 * dt) & (t < hi - 2 * dt)
+        assert inside.sum() >= 5
+        assert np.all(np.abs(px[inside] - rgb(colours[kind])).max(axis=1) <= 2), kind
+    outside = np.ones(len(t), bool)
+    for lo, hi in SPANS.values():
+        outside &= (t < lo - 2 * dt) | (t > hi + 2 * dt)
+    assert np.all(np.abs(px[outside] - rgb("#e6e9ee")).max(axis=1) <= 2)
+    assert res["hud"] == "bar: touches floor"

@@ -62,7 +62,11 @@ def embedded_data(page: str) -> dict:
 def test_page_embeds_the_viewer_data(plan2, tmp_path):
     out = write_viewer(plan2, tmp_path / "viewer.html")
     page = out.read_text(encoding="utf-8")
-    assert embedded_data(page) == viewer_data(plan2)
+    from coopsim.viz._object_lane import object_lane_data
+    want = viewer_data(plan2)
+    want["object_lane"] = object_lane_data(plan2, want["sample_index"])   # None: no check
+    assert want["object_lane"] is None
+    assert embedded_data(page) == want
     scripts = parse(page).scripts
     assert len(scripts) == 2                                  # the data and the bundle
     assert scripts[1][1] == viewer_bundle()                   # the bundle, unchanged

@@ -240,7 +240,19 @@ class Viewer {
       row.appendChild(el("span", {}, s.name.toLowerCase().replace(/_/g, " ")));
       legend.appendChild(row);
     }
-    if (!present.length) legend.appendChild(el("div", { class: "legend-row sub" }, "no violation"));
+    // the object's own collisions (its lane), by what it touches
+    const ol = d.object_lane;
+    const objKinds = ol ? ol.kinds.filter((k) => ol.bits.some((b) => b & k.bit)) : [];
+    for (const k of objKinds) {
+      const row = el("div", { class: "legend-row kind-row", "data-kind": `object-${k.name}` });
+      row.appendChild(el("span", { class: "swatch", style: `background:${k.color}` }));
+      row.appendChild(el("span", {}, `object – ${k.name}` +
+        (ol.first[k.name] !== undefined ? ` (from ${fmt(ol.first[k.name], 2)} s)` : "")));
+      legend.appendChild(row);
+    }
+    if (!present.length && !objKinds.length) {
+      legend.appendChild(el("div", { class: "legend-row sub" }, "no violation"));
+    }
     if (d.interference) {
       const row = el("div", { class: "legend-row kind-row", "data-kind": "clearance" });
       row.appendChild(el("span", { class: "swatch", style: `background:${CLOSEST_COLOR}` }));
@@ -341,6 +353,19 @@ class Viewer {
       tl.appendChild(row);
       this.lanes.push({ canvas: c, robot: r });
     });
+    if (d.object_lane) {
+      // the object's lane: its collisions with the floor, obstacles and robots by kind
+      const row = el("div", { class: "lane-row", id: "object-lane" });
+      const name = d.object.name || "object";
+      const lab = el("span", { class: "lane-label",
+        title: `${name}: in collision with the floor, an obstacle or a robot` });
+      lab.appendChild(el("span", { class: "swatch small", style: `background:${OBJECT_COLOR}` }));
+      lab.appendChild(el("span", { class: "lane-name" }, name));
+      const c = el("canvas", { class: "lane", height: "10" });
+      row.append(lab, c);
+      tl.appendChild(row);
+      this.objectLane = c;
+    }
     if (d.interference) {
       const row = el("div", { class: "lane-row", id: "cell-lane" });
       const c = el("canvas", { class: "lane", height: "14" });
@@ -376,6 +401,28 @@ class Viewer {
           const hk = h / kinds.length;
           kinds.forEach((s, j) => {
             g.fillStyle = s.color;
+            g.fillRect(x(i) - dx / 2, j * hk, dx + 0.5, hk + 0.5);
+          });
+        }
+      }
+      if (this.objectLane) {
+        const c = this.objectLane;
+        const w = Math.max(50, c.clientWidth || 600);
+        const h = c.height;
+        c.width = w;
+        const g = c.getContext("2d");
+        g.fillStyle = "#e6e9ee";
+        g.fillRect(0, 0, w, h);
+        const x = (i) => (M > 1 ? (i / (M - 1)) * (w - 1) : 0);
+        const dx = M > 1 ? Math.max(1, w / (M - 1)) : w;
+        const ol = d.object_lane;
+        for (let i = 0; i < M; i++) {
+          const bits = ol.bits[i];
+          if (!bits) continue;
+          const kinds = ol.kinds.filter((k) => bits & k.bit);
+          const hk = h / kinds.length;
+          kinds.forEach((k, j) => {
+            g.fillStyle = k.color;
             g.fillRect(x(i) - dx / 2, j * hk, dx + 0.5, hk + 0.5);
           });
         }
@@ -886,6 +933,12 @@ class Viewer {
       if (!bits) continue;
       const names = d.status_bits.filter((s) => bits & s.bit).map((s) => s.name);
       this.hudStatus.appendChild(el("div", { class: "bad" }, `${r.name}: ${names.join(", ")}`));
+    }
+    const ol = d.object_lane;
+    if (ol && ol.bits[i]) {
+      const kinds = ol.kinds.filter((k) => ol.bits[i] & k.bit).map((k) => k.name);
+      this.hudStatus.appendChild(el("div", { class: "bad", id: "hud-object-status" },
+        `${d.object.name || "object"}: touches ${kinds.join(", ")}`));
     }
   }
 

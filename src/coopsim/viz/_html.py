@@ -18,6 +18,7 @@ from pathlib import Path
 from coopsim.planning.plan import Plan
 from coopsim.viz._data import viewer_data
 from coopsim.viz._io import write_text_atomic
+from coopsim.viz._object_lane import object_lane_data
 
 PACKAGE = "coopsim.viz"
 BUNDLE_NAME = "viewer.bundle.js"
@@ -59,6 +60,8 @@ def viewer_bundle() -> str:
 def viewer_html(plan: Plan, max_rate: float = 30.0, title: str | None = None) -> str:
     """The viewer page of ``plan`` as one HTML string (see :func:`write_viewer`)."""
     data = viewer_data(plan, max_rate=max_rate, title=title)
+    # the object's own lane: its collisions with the floor, obstacles, robots per kind
+    data["object_lane"] = object_lane_data(plan, data["sample_index"])
     title_html = html.escape(data["title"], quote=True).replace("\u2028", "&#8232;") \
         .replace("\u2029", "&#8233;")
     slots = {"TITLE": title_html, "DATA": embed_json(data),
