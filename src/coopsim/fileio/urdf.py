@@ -478,10 +478,11 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
                                               side_file_for, visual_specs)
     resolver = MeshResolver(path, package_search_dirs(path, package_dirs), src_name)
     groups = [rigid_links(ln) for ln in moving_links]
+    base_group = [(lk, X) for lk, X in rigid_links(base_link)]
     side = Path(geometry) if geometry is not None else side_file_for(path)
     overrides = {}
     if side is not None:
-        overrides = read_side_file(side, {lk for g in groups for lk, _ in g})
+        overrides = read_side_file(side, {lk for g in groups + [base_group] for lk, _ in g})
     # per moving link i: capsules (p, q, r) in kernel frame i + 1, and whether it keeps
     # the capsule along its joints (no collision shape anywhere on it, or a mesh missing)
     link_capsules, along_joints = [], []
@@ -526,8 +527,9 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
             radius.append(r_fit)
     # visual shapes for drawing: the base link's (and links fixed to it) in joint frame 0,
     # link i's in joint frame i + 1; read only when the viewer draws them
-    base_group = [(lk, X) for lk, X in rigid_links(base_link)]
     X_0_base = np.linalg.inv(X_base)
+    from coopsim.fileio.urdf_geometry import base_capsules
+    base_caps = base_capsules(base_group, X_0_base, links, overrides, resolver)
     visuals = visual_specs([(0, [(lk, X_0_base @ X) for lk, X in base_group])]
                            + [(i + 1, [(lk, X_link[i] @ X) for lk, X in g])
                               for i, g in enumerate(groups)], links)
@@ -551,6 +553,7 @@ def load_urdf(path, base_link: str | None = None, tip_link: str | None = None,
               "base_link": base_link, "tip_link": tip_link, "chain_joints": tuple(path_joints),
               "package_dirs": tuple(str(p) for p in (package_dirs or ())),
               "link_capsules": tuple(link_capsules), "along_joints": tuple(along_joints),
+              "base_capsules": base_caps,
               "geometry_file": None if side is None else str(side),
               "visual_specs": visuals,
               "link_groups": tuple(tuple(lk for lk, _ in g) for g in groups)}

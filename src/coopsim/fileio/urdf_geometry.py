@@ -10,6 +10,9 @@ in the kernel frame of the moving link it is fixed to (link ``i`` of the model, 
 add their own capsules). A moving link none of whose links has a collision shape
 keeps the capsule along its joints (from joint ``i`` to joint ``i + 1``) with the
 radius of its visual primitives or :data:`coopsim.fileio.urdf.DEFAULT_LINK_RADIUS`.
+The chain's base link (and the links fixed to it) gets capsules fitted the same way,
+in joint frame 0 (:func:`base_capsules`); the interference check treats them as the
+base pedestal (never against the first link or the floor).
 
 A collision mesh that cannot be found or read gives one warning naming it, and its
 link falls back to that capsule along its joints: kinematics and dynamics never need
@@ -169,7 +172,8 @@ def _scale(shape):
     return None if s is None else np.array([float(v) for v in s.split()])
 
 
-def collision_capsule(link_el, X_F_L, resolver: MeshResolver):
+def collision_capsule(link_el, X_F_L, resolver: MeshResolver,
+                      why: str = "the link falls back to a capsule along its joints"):
     """One capsule ``(p, q, r)`` in frame F around the link's collision shapes (``X_F_L``:
     the link frame in F); ``None`` when it has none; ``"missing"`` when a mesh could not
     be read (the caller falls back)."""
@@ -195,8 +199,7 @@ def collision_capsule(link_el, X_F_L, resolver: MeshResolver):
                                  length=float(shape.get("length")))
         else:
             mesh = resolver.load(shape.get("filename"), _scale(shape), shape.sourceline,
-                                 link_el.get("name"),
-                                 "the link falls back to a capsule along its joints")
+                                 link_el.get("name"), why)
             if mesh is None:
                 return "missing"
             b = primitive_balls("mesh", X, vertices=mesh[0])
@@ -213,6 +216,26 @@ def collision_capsule(link_el, X_F_L, resolver: MeshResolver):
         if capsule_volume(p2, q2, r2) <= capsule_volume(p, q, r):
             p, q, r = p2, q2, r2
     return p, q, float(r)
+
+
+def base_capsules(base_group, X_0_base, links_el, overrides, resolver) -> tuple:
+    """The capsules ``(p, q, r)`` in joint frame 0 of the chain's base link and the links
+    fixed to it (``base_group``: ``(link name, its frame in the base link's frame)``):
+    one fitted around each link's collision shapes, or the side file's. A link without
+    shapes, or whose mesh cannot be read (one warning), adds none."""
+    out = []
+    for lk, X in base_group:
+        X_0_lk = X_0_base @ X
+        if lk in overrides:
+            for a, b, rc in overrides[lk]:
+                out.append((X_0_lk[:3, :3] @ a + X_0_lk[:3, 3],
+                            X_0_lk[:3, :3] @ b + X_0_lk[:3, 3], float(rc)))
+            continue
+        c = collision_capsule(links_el[lk], X_0_lk, resolver, "the base link is not "
+                              "checked for collisions")
+        if c is not None and not isinstance(c, str):
+            out.append(c)
+    return tuple((np.asarray(p, float), np.asarray(q, float), float(r)) for p, q, r in out)
 
 
 # --- the side file ---------------------------------------------------------------------

@@ -57,7 +57,10 @@ first link's radius) gets a pedestal: a capsule of the first link's radius from
 the base origin straight down to the floor (:func:`pedestal_length`), reported as
 ``<robot>.base`` and counted as link 0 in the collision flags. It is checked
 against obstacles, the object, other robots and the robot's own links beyond the
-first; not against the floor it stands on.
+first; not against the floor it stands on. A URDF base link's collision shapes (and
+those of links fixed to it) give capsules of kind ``"base"`` too
+(``model.extras["base_capsules"]``, fixed in joint frame 0), checked by the same
+rules.
 
 Folded wrists
 -------------
@@ -103,7 +106,8 @@ class CapsuleLayout:
     frac : ``(K,)`` float, the start of the far part along the parent (0 elsewhere)
     pedestal : length (m) of the base pedestal capsule (0: none)
     local_p, local_q : ``(K, 3)`` ends of the ``"fit"`` capsules in joint frame
-        ``link + 1`` (NaN for other kinds), or None when there are none
+        ``link + 1`` and of a URDF base link's ``"base"`` capsules in joint frame 0 (NaN
+        for other kinds), or None when there are none
     reach : ``(n + 1,)`` farthest distance (m) of a point of each link's capsules from
         the origin of its joint frame (the link's far end), or None: the radius
     reach_start : ``(n + 1,)`` the same from the link's start (origin of joint frame
@@ -262,18 +266,29 @@ def capsule_layout(model, pedestal: float = 0.0) -> CapsuleLayout:
         parent.append(-1)
         partner.append(-1)
         frac.append(0.0)
+    # the URDF base link's own capsules (fixed in joint frame 0): checked like the
+    # pedestal (module notes), so never against the first link or the floor
+    base_loc = {}
+    for p_loc, q_loc, r_fit in ((model.extras or {}).get("base_capsules") or ()):
+        base_loc[len(links)] = (p_loc, q_loc)
+        links.append(0)
+        kinds.append("base")
+        radii.append(float(r_fit))
+        parent.append(-1)
+        partner.append(-1)
+        frac.append(0.0)
     parent = np.array(parent, dtype=int)
     K = len(links)
     local_p = local_q = reach = reach_start = None
     skip = frozenset()
-    if loc:
+    if loc or base_loc:
         local_p, local_q = np.full((K, 3), np.nan), np.full((K, 3), np.nan)
-        for c, (a, b) in loc.items():
+        for c, (a, b) in (loc | base_loc).items():
             local_p[c], local_q[c] = a, b
         reach = np.zeros(n + 1)
         reach_start = np.full(n + 1, np.inf)
         for j in range(n + 1):
-            own = [c for c in range(K) if links[c] == j]
+            own = [c for c in range(K) if links[c] == j and c not in base_loc]  # fixed
             r_j = max([radii[c] for c in own], default=0.0)
             far = [max(np.linalg.norm(local_p[c]), np.linalg.norm(local_q[c])) + radii[c]
                    for c in own if c in loc]
@@ -363,6 +378,11 @@ def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
     for k, (i, kind) in enumerate(zip(layout.link, layout.kind)):
         if kind == "far":
             continue                           # after their parents, below
+        if kind == "base" and layout.local_p is not None and np.isfinite(layout.local_p[k, 0]):
+            F = frames[:, 0]                   # a URDF base link's capsule
+            p[:, k] = F[:, :3, :3] @ layout.local_p[k] + F[:, :3, 3]
+            q[:, k] = F[:, :3, :3] @ layout.local_q[k] + F[:, :3, 3]
+            continue
         if kind == "base":
             p[:, k] = o[:, 0]
             q[:, k] = o[:, 0] - layout.pedestal * frames[:, 0, :3, 2]
