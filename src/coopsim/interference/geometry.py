@@ -379,7 +379,9 @@ def capsule_ends(model, layout: CapsuleLayout):
         i = int(i)
         if kind == "far":
             continue
-        if kind == "base":
+        if kind == "base" and layout.local_p is not None and np.isfinite(layout.local_p[k, 0]):
+            lp[k], lq[k] = layout.local_p[k], layout.local_q[k]     # a URDF base link's
+        elif kind == "base":
             lq[k] = (0.0, 0.0, -layout.pedestal)
         elif kind == TOOL:
             fp[k] = fq[k] = n
@@ -435,8 +437,8 @@ def robot_capsules(model, frames, layout: CapsuleLayout | None = None):
             continue                           # after their parents, below
         if kind == "base" and layout.local_p is not None and np.isfinite(layout.local_p[k, 0]):
             F = frames[:, 0]                   # a URDF base link's capsule
-            p[:, k] = F[:, :3, :3] @ layout.local_p[k] + F[:, :3, 3]
-            q[:, k] = F[:, :3, :3] @ layout.local_q[k] + F[:, :3, 3]
+            p[:, k] = _affine(F, layout.local_p[k])
+            q[:, k] = _affine(F, layout.local_q[k])
             continue
         if kind == "base":
             p[:, k] = o[:, 0]
