@@ -416,11 +416,68 @@ def _read_visuals(model, specs):
 
 
 def decimate(V, F, max_faces: int):
+    """At most ``max_faces`` triangles of a mesh.
+
+    With the ``fast-simplification`` package (the ``mesh`` extra) by quadric error
+    decimation (:func:`decimate_quadric`) when it reaches ``max_faces`` (within 5 %,
+    the rest by clustering); otherwise, and without the package, by vertex clustering
+    (:func:`decimate_clustering`). Quadric decimation stalls on meshes with open borders
+    and seams (most DAE exports: the UR5's of example-robot-data stop at about a quarter
+    of their triangles), and where it stalls its result is no better than clustering's,
+    sometimes worse; where it reaches the count it keeps the shape better (a sphere of
+    20,480 triangles at 2,048: 0.30 mm largest deviation against 0.75 mm).
+    """
+    V = np.asarray(V, dtype=float)
+    F = np.asarray(F, dtype=np.int64)
+    if len(F) <= max_faces:
+        return V, F
+    got = decimate_quadric(V, F, max_faces)
+    if got is not None and len(got[1]) <= 1.05 * max_faces:
+        return decimate_clustering(*got, max_faces)
+    return decimate_clustering(V, F, max_faces)
+
+
+def _weld(V, F):
+    """Vertices closer than 1e-9 of the mesh's size merged (seams of DAE files)."""
+    span = float(np.ptp(V, axis=0).max()) or 1.0
+    key = np.round(V / (span * 1e-9)).astype(np.int64)
+    _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    G = inv.ravel()[F]
+    ok = (G[:, 0] != G[:, 1]) & (G[:, 1] != G[:, 2]) & (G[:, 0] != G[:, 2])
+    return V[first], G[ok]
+
+
+def decimate_quadric(V, F, max_faces: int):
+    """Quadric error decimation (Garland-Heckbert, through ``fast_simplification``, the
+    library trimesh's ``simplify_quadric_decimation`` calls: used directly, its
+    signature is stable across trimesh versions) toward ``max_faces`` triangles, after
+    welding duplicate vertices; it may stop above ``max_faces``. Aggressiveness 3, not
+    the default 7, which moved the UR5's upper arm shell by 4 cm at a quarter of its
+    triangles. None when the package is missing or fails."""
+    try:
+        import fast_simplification
+    except ImportError:
+        return None
+    V, F = _weld(np.asarray(V, dtype=np.float64), np.asarray(F, dtype=np.int64))
+    if len(F) <= max_faces:
+        return V, F
+    try:
+        W, G = fast_simplification.simplify(np.ascontiguousarray(V), np.ascontiguousarray(
+            F, dtype=np.int32), min(1.0 - max_faces / len(F), 0.999), agg=3)
+    except Exception:                  # noqa: BLE001 - a mesh it cannot take: cluster
+        return None
+    W = np.asarray(W, dtype=float)
+    G = np.asarray(G, dtype=np.int64).reshape(-1, 3)
+    if len(G) == 0 or not np.all(np.isfinite(W)) or len(G) >= len(F):
+        return None
+    return W, G
+
+
+def decimate_clustering(V, F, max_faces: int):
     """At most ``max_faces`` triangles of a mesh, by vertex clustering: vertices are
     snapped to a grid and merged (each cell's mean), faces that collapse are dropped;
     the coarsest grid that keeps the most faces under the limit is found by bisection
-    on the cell size. Enough for drawing (trimesh's quadric decimation needs the extra
-    fast-simplification package, which this does not)."""
+    on the cell size. Enough for drawing without the extra package."""
     V = np.asarray(V, dtype=float)
     F = np.asarray(F, dtype=np.int64)
     if len(F) <= max_faces:
