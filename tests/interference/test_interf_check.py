@@ -331,6 +331,6 @@ def test_bad_thresholds_and_frames_are_rejected():
     with pytest.raises(InputError, match=r"margin: must be a finite length"):
         check_interference(plan, margin=float("nan"))
     plan.robots[1].q = plan.robots[1].q[:, :3]       # frames are computed from q
-    with pytest.raises(InputError, match=r"plan.robots\[1\].frames: expected joint frames of "
-                                         r"shape \(5, 6, 4, 4\)"):
+    with pytest.raises(InputError, match=r"plan.robots\[1\].q: expected joint values of "
+                                         r"shape \(5, 5\), got shape \(5, 3\)"):
         check_interference(plan)

@@ -34,8 +34,16 @@ needs_kernel = pytest.mark.skipif(native._kernel() is None,
                                   reason="compiled interference kernel not built")
 
 
+_NATIVE_PLAN = blocks.native_plan
+
+
 def _check(plan, monkeypatch, mode, **kw):
-    monkeypatch.setenv("COOPSIM_NATIVE", mode)
+    """The check with the compiled interference kernel (``mode`` "1") or its numpy twin
+    ("0"). Only the interference kernel is switched: the joint frames the plan computes
+    from ``q`` (compiled forward kinematics, whose last bits may differ from its numpy
+    twin's) are the same for both."""
+    monkeypatch.setattr(blocks, "native_plan",
+                        _NATIVE_PLAN if mode == "1" else (lambda tab: None))
     return check_interference(plan, **kw)
 
 
@@ -194,7 +202,8 @@ def test_colliding_scene_robots_through_each_other(monkeypatch):
 def test_switched_off_runs_numpy(monkeypatch):
     plan = _random_plan("box", N=40, seed=1)
     ran = _kernel_counts(monkeypatch)
-    _check(plan, monkeypatch, "0", continuous=False)
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    check_interference(plan, continuous=False)
     assert ran() == 0
     assert blocks.native_plan(PairTable(plan.workcell, [
         capsule_layout(rp.model) for rp in plan.workcell.robots],

@@ -179,6 +179,11 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     if len(plan.robots) != len(wc.robots):
         raise InputError(f"plan has {len(plan.robots)} robot trajectories, workcell has "
                          f"{len(wc.robots)} robots", "plan.robots")
+    for i, (rp, tr) in enumerate(zip(wc.robots, plan.robots)):
+        shape = np.shape(tr.q)                   # the joint frames are computed from q
+        if shape != (N, rp.model.n):
+            raise InputError(f"expected joint values of shape ({N}, {rp.model.n}), got "
+                             f"shape {shape}", f"plan.robots[{i}].q")
     layouts = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, wc.floor_z))
                for rp in wc.robots]
     # joint frames block by block (checked per block by blocks._frames_block)
