@@ -53,21 +53,29 @@ def _sub_plan(plan, idx, robots, away=False, **workcell_changes):
     trs = []
     for i in robots:
         tr = plan.robots[i]
-        fr = np.asarray(tr.frames)[idx]
-        if away:
-            fr = fr.copy()
-            fr[..., 2, 3] += AWAY
         trs.append(dataclasses.replace(
-            tr, q=np.asarray(tr.q)[idx], frames=fr,
+            tr, q=np.asarray(tr.q)[idx],
             grasped=np.asarray(tr.grasped, dtype=bool)[idx],
             status=np.zeros(len(idx), dtype=np.asarray(tr.status).dtype),
             values={}))
     wc = dataclasses.replace(plan.workcell, robots=[plan.workcell.robots[i] for i in robots],
                              **workcell_changes)
-    return Plan(t=np.asarray(plan.t, dtype=float)[idx], phase=np.asarray(plan.phase)[idx],
-                X_RP=np.asarray(plan.X_RP)[idx], V_RP=_rows(plan.V_RP, idx, len(plan.t)),
-                A_RP=_rows(plan.A_RP, idx, len(plan.t)), robots=trs, workcell=wc,
-                task_name=plan.task_name)
+    sub = Plan(t=np.asarray(plan.t, dtype=float)[idx], phase=np.asarray(plan.phase)[idx],
+               X_RP=np.asarray(plan.X_RP)[idx], V_RP=_rows(plan.V_RP, idx, len(plan.t)),
+               A_RP=_rows(plan.A_RP, idx, len(plan.t)), robots=trs, workcell=wc,
+               task_name=plan.task_name)
+    if away:
+        # the joint frames (computed from q) lifted, not the base: a lifted base would
+        # give the robot a pedestal down to the floor through the cell
+        computed = sub.joint_frames
+
+        def lifted(i, lo=0, hi=None):
+            fr = np.array(computed(i, lo, hi), dtype=float)
+            fr[..., 2, 3] += AWAY
+            return fr
+
+        sub.joint_frames = lifted
+    return sub
 
 
 def object_violations(plan) -> np.ndarray | None:
