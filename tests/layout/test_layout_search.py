@@ -292,7 +292,8 @@ def test_local_cluster_with_port_8787_taken_prints_no_warning(tmp_path):
     finally:
         holder.close()
     assert rc == EXIT_OK, err
-    assert "Best (candidate" in stdout
+    assert stdout.strip() == "", stdout            # -q: the result is in the files
+    assert (tmp_path / "s" / "best.yaml").is_file()
     assert "8787" not in err and "warning" not in err.lower() and "Perhaps" not in err, err
     assert err.strip() == "", err
     # nor was one raised and passed on elsewhere
@@ -371,7 +372,7 @@ def test_duration_objective_with_time_scaling_takes_the_shortest_plan(dask_clien
     for dz, r in exact.items():
         assert r["feasible"] == "true"
         assert float(r["duration"]) == pytest.approx(by_hand[int(dz)][1], abs=1e-9)   # s
-    assert "Best (candidate 0" in " ".join(stdout.split())
+    assert stdout.strip() == "", stdout            # -q: the result is in the files
     best = out / "best.yaml"
     assert "pose: {position: [65, -6, 5]}" in best.read_text() or \
         "[65, -6, 5" in best.read_text()
