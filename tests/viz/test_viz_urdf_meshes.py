@@ -188,7 +188,10 @@ def test_page_budget_decimates_large_meshes():
     for (k, V, _), (k2, V2, _) in zip(sets[0], full):
         assert k == k2
         lo, hi = V2.min(axis=0), V2.max(axis=0)
-        assert np.all(V >= lo - 1e-9) and np.all(V <= hi + 1e-9)   # inside the original's box
+        # inside the original's box (quadric decimation places merged vertices at the
+        # quadric's optimum, which may stand a little outside: 1 % of the mesh's size)
+        tol = 0.01 * float(np.max(hi - lo))
+        assert np.all(V >= lo - tol) and np.all(V <= hi + tol)
 
 
 def test_browser_draws_the_link_meshes(tmp_path):
