@@ -28,6 +28,7 @@ ABI = 4
 KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rhino_ik",
            "coopsim_chain_fk", "coopsim_chain_fk_frames", "coopsim_chain_fk_jacobian",
            "coopsim_ik_6r")
+KERNELS += ("coopsim_ik_dls",)   # _native/ik_dls.c: damped-least-squares IK
 
 _cache: dict = {}
 

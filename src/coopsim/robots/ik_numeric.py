@@ -17,12 +17,16 @@ axis; the roll about it is free, for 5-DOF arms), ``"position"``.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.robots.ik_common import MASKS, IKResult, seed_vectors, target_poses, wrap_into_limits
-from coopsim.robots.kinematics import fk_frames, jacobian_from_frames
+from coopsim.robots.kinematics import (_native_chain_table, _native_table, fk_frames,
+                                       jacobian_from_frames)
 
 
 def _task_error(X, X_t, mask):
@@ -87,7 +91,62 @@ def _solve(A, g):
 
 
 def _solve_batch(model, X_t, q0, mask, tol, max_iter, damping, max_damping):
-    """Levenberg-Marquardt on all samples at once; returns q, pos, rot, conv, iters."""
+    """Levenberg-Marquardt on all samples; returns q, pos, rot, conv, iters.
+
+    The compiled kernel (``_native/ik_dls.c``, the whole iteration of each sample in C)
+    when it is built and not switched off, else :func:`_solve_batch_numpy`, its readable
+    twin (the tests compare the two)."""
+    out = _solve_batch_native(model, X_t, q0, mask, tol, max_iter, damping, max_damping)
+    if out is not None:
+        return out
+    return _solve_batch_numpy(model, X_t, q0, mask, tol, max_iter, damping, max_damping)
+
+
+_I64, _I32, _P, _D = ctypes.c_int64, ctypes.c_int32, _native.PTR, ctypes.c_double
+#: N, n, X_t, q0, DH table or NULL, chain table or NULL, modified, X_base, X_tool, q_min,
+#: q_max, mask, tol, max_iter, damping, max_damping, q, pos, rot, conv (uint8), iters
+_DLS_SIGNATURE = [_I64, _I32, _P, _P, _P, _P, _I32, _P, _P, _P, _P, _I32, _D, _I64, _D, _D,
+                  _P, _P, _P, _P, _P]
+
+
+def _solve_batch_native(model, X_t, q0, mask, tol, max_iter, damping, max_damping):
+    """:func:`_solve_batch` through the compiled kernel, or None where it cannot run (not
+    built or switched off, an arm the FK kernels do not take)."""
+    fn = _native.kernel("coopsim_ik_dls", _DLS_SIGNATURE)
+    if fn is None:
+        return None
+    n = model.n
+    if model.is_chain:
+        nat = _native_chain_table(n, model.joint_T, model.is_revolute, model.X_base)
+    else:
+        nat = _native_table(n, model.a, model.alpha, model.d, model.theta, model.is_revolute,
+                            model.X_base)
+    if nat is None:
+        return None
+    N = len(X_t)
+    X_t = np.ascontiguousarray(X_t, dtype=np.float64)
+    q0 = np.ascontiguousarray(q0, dtype=np.float64)
+    tool = np.ascontiguousarray(model.X_tool, dtype=np.float64)
+    lo = np.ascontiguousarray(model.q_min, dtype=np.float64)
+    hi = np.ascontiguousarray(model.q_max, dtype=np.float64)
+    q = np.empty((N, n))
+    pos, rot = np.empty(N), np.empty(N)
+    conv = np.empty(N, dtype=np.uint8)
+    iters = np.empty(N, dtype=np.int64)
+    tab = _native.ptr(nat[0])
+    err = fn(N, n, _native.ptr(X_t), _native.ptr(q0), None if model.is_chain else tab,
+             tab if model.is_chain else None, int(bool(model.modified)), _native.ptr(nat[1]),
+             _native.ptr(tool), _native.ptr(lo), _native.ptr(hi), MASKS.index(mask),
+             float(tol), int(max_iter), float(damping), float(max_damping), _native.ptr(q),
+             _native.ptr(pos), _native.ptr(rot), _native.ptr(conv), _native.ptr(iters))
+    if err != 0:
+        raise RuntimeError(f"coopsim native IK kernel failed (code {err})")
+    return q, pos, rot, conv.astype(bool), iters
+
+
+def _solve_batch_numpy(model, X_t, q0, mask, tol, max_iter, damping, max_damping):
+    """Levenberg-Marquardt on all samples at once, in numpy (the twin of
+    ``_native/ik_dls.c``); returns q, pos, rot, conv, iters."""
     N, n = q0.shape
     dh = model.dh_args()
     rev = model.is_revolute
