@@ -7,7 +7,9 @@ the same poses (checked, largest difference reported). Closed-form IK: the UR-ty
 solver on the UR5e and the OPW solver on the shipped ``kr6_r700.urdf``, all 8 branches,
 the branch nearest the seed, FK check of every answer. Numerical IK: coopsim's
 damped least squares and ``ETS.ik_LM`` (rtb's compiled Levenberg-Marquardt) on the same
-poses from the same seeds, both to |e| < 1e-10.
+poses from the same seeds, both to |e| < 1e-10, on the UR5e and the PUMA 560: coopsim's
+compiled kernel (``_native/ik_dls.c``) in one batched call, beside its numpy twin
+(``COOPSIM_NATIVE=0``) and one ``ik_dls`` call per pose (the Python cost of a call).
 
 Run alone: ``python benchmarks/bench_urdf.py [--quick]``.
 """
@@ -34,6 +36,7 @@ from coopsim.spatial import pose_errors  # noqa: E402
 GROUP = "urdf"
 FK, JAC = "FK tool pose (UR5e)", "Jacobian 6 x 6 (UR5e)"
 IKC, IKN = "closed-form IK, 6R", "numerical IK, full pose (UR5e)"
+IKN_PUMA = "numerical IK, full pose (PUMA 560)"
 DH_ROW, CHAIN_ROW = "coopsim DH table", "coopsim URDF chain"
 TOL = 1e-10
 
@@ -54,10 +57,64 @@ def ur5e_dh() -> RobotModel:
         coulomb_friction=z.copy())
 
 
-def rtb_ets(rtb):
-    links = [rtb.RevoluteDH(d=UR5E["d"][i], a=UR5E["a"][i], alpha=UR5E["alpha"][i])
-             for i in range(6)]
-    return rtb.DHRobot(links, name="UR5e").ets()
+def rtb_dh_ets(rtb, model):
+    """rtb's ETS of a coopsim DH model (standard DH, revolute joints), base and tool
+    included."""
+    from spatialmath import SE3
+    links = [rtb.RevoluteDH(d=model.d[i], a=model.a[i], alpha=model.alpha[i],
+                            offset=model.theta[i]) for i in range(model.n)]
+    return rtb.DHRobot(links, name=model.name, base=SE3(model.X_base, check=False),
+                       tool=SE3(model.X_tool, check=False)).ets()
+
+
+def _numeric_ik_rows(rows, case, model, X, seeds, dh_model, rtb, repeats, n_rtb):
+    """coopsim ik_dls (compiled, batched; numpy twin; one pose per call) and rtb's
+    ik_LM on the same poses X from the same seeds, to |e| < TOL."""
+    m_ = len(X)
+    k = min(m_, n_rtb)
+
+    def check(qq, ok, Xr):
+        pe, re = pose_errors(forward_kinematics(model, qq[ok]), Xr[ok])
+        return float(max(pe.max(initial=0), re.max(initial=0)))
+
+    res = ik_dls(model, X, seeds, mask="full", tol=TOL)
+    t = median_time(lambda: ik_dls(model, X, seeds, mask="full", tol=TOL), repeats)
+    conv = np.asarray(res.converged, bool)
+    rows.append(Row(GROUP, case, "coopsim ik_dls", m_, t / m_, None, check(res.q, conv, X),
+                    "(m, rad)", note=f"{_native.kind()} kernels, one batched call; not "
+                    f"converged {np.sum(~conv)} of {m_}; mean {res.iterations.mean():.2f} "
+                    "iterations; seed = q + N(0, 0.1 rad)"))
+    if _native.available():
+        with numpy_kernels():
+            r0 = ik_dls(model, X[:k], seeds[:k], mask="full", tol=TOL)
+            t = median_time(lambda: ik_dls(model, X[:k], seeds[:k], mask="full", tol=TOL),
+                            1, warmup=0)
+        same = np.mean(r0.converged == res.converged[:k])
+        rows.append(Row(GROUP, case, "coopsim ik_dls, numpy twin", k, t / k,
+                        "coopsim ik_dls", check(r0.q, r0.converged, X[:k]), "(m, rad)",
+                        note=f"COOPSIM_NATIVE=0; same convergence flag as compiled for "
+                             f"{same:.1%}"))
+
+    def one_by_one():
+        for j in range(k):
+            ik_dls(model, X[j], seeds[j], mask="full", tol=TOL)
+    t = median_time(one_by_one, 1, warmup=0)
+    rows.append(Row(GROUP, case, "coopsim ik_dls, one pose per call", k, t / k,
+                    "coopsim ik_dls", note="Python call and result per pose"))
+    if rtb is None:
+        rows.append(skipped(GROUP, case, "rtb ETS.ik_LM (C++)",
+                            "roboticstoolbox-python not importable"))
+        return
+    ets = rtb_dh_ets(rtb, dh_model)
+    X_r = forward_kinematics(dh_model, res.q[:1])      # rtb's model is coopsim's: check
+    qr, ok = rtb_ik_lm(ets, X[:k], seeds[:k])
+    t = median_time(lambda: rtb_ik_lm(ets, X[:k], seeds[:k]), 3, warmup=0)
+    same_fk = max_abs_diff(np.asarray(ets.fkine(res.q[0]).A), X_r[0])
+    rows.append(Row(GROUP, case, "rtb ETS.ik_LM (C++)", k, t / k, "coopsim ik_dls",
+                    check(qr, ok, X[:k]), "(m, rad)",
+                    note=f"failed {np.sum(~ok)} of {k}; same poses and seeds; per-pose "
+                         f"calls (its API takes one pose); its FK = coopsim's to "
+                         f"{same_fk:.1e}"))
 
 
 def rtb_ik_lm(ets, X, seeds):
@@ -112,31 +169,19 @@ def run(n: int = 100_000, n_ik: int = 5_000, n_rtb: int = 1_000, repeats: int = 
                         re.max())), "(m, rad)", note=f"ok {np.mean(res.ok):.2%}; 8 branches, "
                         f"choice nearest the seed, FK check; {_native.kind()} kernels"))
 
-    # numerical IK: the same poses and seeds for coopsim and rtb
-    m_ = min(n, n_ik)
-    seeds = q[:m_] + rng.normal(0.0, 0.1, (m_, 6))
-    res = ik_dls(chain, X_ch[:m_], seeds, mask="full", tol=TOL)
-    t = median_time(lambda: ik_dls(chain, X_ch[:m_], seeds, mask="full", tol=TOL),
-                    max(1, min(repeats, 3)))
-    conv = np.asarray(res.converged, bool)
-    pe, re = pose_errors(forward_kinematics(chain, res.q[conv]), X_ch[:m_][conv])
-    rows.append(Row(GROUP, IKN, "coopsim ik_dls", m_, t / m_, None,
-                    float(max(pe.max(initial=0), re.max(initial=0))), "(m, rad)",
-                    note=f"not converged {np.sum(~conv)} of {m_}; seed = q + N(0, 0.1 rad)"))
+    # numerical IK: the same poses and seeds for coopsim and rtb, UR5e (URDF chain; rtb
+    # from the DH table, same poses to 1e-15) and PUMA 560 (DH table, both)
     rtb = optional_import("roboticstoolbox") if use_rtb else None
-    if rtb is None:
-        rows.append(skipped(GROUP, IKN, "rtb ETS.ik_LM (C++)",
-                            "roboticstoolbox-python not importable"))
-    else:
-        ets = rtb_ets(rtb)
-        k = min(m_, n_rtb)
-        qr, ok = rtb_ik_lm(ets, X_dh[:k], seeds[:k])
-        t = median_time(lambda: rtb_ik_lm(ets, X_dh[:k], seeds[:k]), 1, warmup=0)
-        pe, re = pose_errors(forward_kinematics(dh, qr[ok]), X_dh[:k][ok])
-        rows.append(Row(GROUP, IKN, "rtb ETS.ik_LM (C++)", k, t / k, "coopsim ik_dls",
-                        float(max(pe.max(initial=0), re.max(initial=0))), "(m, rad)",
-                        note=f"failed {np.sum(~ok)} of {k}; same poses and seeds; per-pose "
-                             "calls (its API takes one pose)"))
+    m_ = min(n, n_ik)
+    puma = load_model("puma560")
+    qp = rng.uniform(puma.q_min, puma.q_max, (m_, 6))
+    cases = ((IKN, chain, q[:m_], X_ch[:m_], dh),
+             (IKN_PUMA, puma, qp, forward_kinematics(puma, qp), puma))
+    for case, model, qs, X, dh_model in cases:
+        seeds = qs + rng.normal(0.0, 0.1, qs.shape)
+        _numeric_ik_rows(rows, case, model, X, seeds, dh_model, rtb, repeats, n_rtb)
+    sec.target_ratio("numerical IK >= 2x faster than rtb ETS.ik_LM (PUMA 560)", IKN_PUMA,
+                     "rtb ETS.ik_LM (C++)", "coopsim ik_dls", 2)
 
     sec.target_ratio("URDF chain FK within 1.5x of the DH kernel", FK, DH_ROW, CHAIN_ROW,
                      1 / 1.5)
@@ -146,10 +191,11 @@ def run(n: int = 100_000, n_ik: int = 5_000, n_rtb: int = 1_000, repeats: int = 
                        300e-9)
     sec.target_at_most("closed-form IK <= 300 ns per pose (KR 6)", IKC, "coopsim kr6_r700",
                        300e-9)
-    sec.target_ratio("numerical IK >= 2x faster than rtb ETS.ik_LM", IKN,
+    sec.target_ratio("numerical IK >= 2x faster than rtb ETS.ik_LM (UR5e)", IKN,
                      "rtb ETS.ik_LM (C++)", "coopsim ik_dls", 2)
-    sec.notes.append(f"batch calls at N = {n:,}; numerical IK at {m_:,}; ik_LM at "
-                     f"{min(m_, n_rtb):,} (one timed run); median of {repeats} repeats.")
+    sec.notes.append(f"batch calls at N = {n:,}; numerical IK at {m_:,} (numpy twin and "
+                     f"one call per pose at {min(m_, n_rtb):,}); ik_LM at {min(m_, n_rtb):,} "
+                     f"(median of 3 runs); median of {repeats} repeats.")
     return sec
 
 
