@@ -11,8 +11,10 @@
  * (-std=c11 implies -ffp-contract=off). Samples left to the numpy code are flagged:
  * invalid targets (FLAG_INVALID) and non-finite results (FLAG_NONFINITE).
  *
- * Samples are processed in blocks of BLK, structure-of-arrays on the stack; every loop
- * over the samples of a block is `omp simd` and branch-free, so atan2, acos, asin, sin
+ * Samples are processed in blocks of BLK, structure-of-arrays on the stack (the block's
+ * targets too: they are transposed first, see ik_closed_form.h, the helpers this file
+ * shares with rhino_ik.c); every loop over the samples of a block is `omp simd` and
+ * branch-free, so atan2, acos, asin, sin
  * and cos run through libmvec's vector variants (see simd_math.h). Integers next to
  * doubles in those loops are 64-bit, so both use the same number of vector lanes.
  *
@@ -30,7 +32,7 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "simd_math.h"
+#include "ik_closed_form.h"
 
 /* Offsets into P. */
 #define P_WB 0       /* inv(X_base) of the solver's DH frame 0, 4x4 row-major */
@@ -58,34 +60,6 @@
 
 #define BLK 64
 
-#define INLINE static inline __attribute__((always_inline))
-
-static const double PI = 3.141592653589793;
-static const double TWO_PI = 2.0 * 3.141592653589793;
-static const double TWO52 = 4503599627370496.0;
-
-INLINE double nmax(double a, double b)
-{
-    double m = a >= b ? a : b;
-    return a != a ? a : m;
-}
-INLINE double nmin(double a, double b)
-{
-    double m = a <= b ? a : b;
-    return a != a ? a : m;
-}
-INLINE int64_t finite(double x) { return (x - x) == 0.0; }
-INLINE double nround(double x)
-{
-    double s = x < 0.0 ? -TWO52 : TWO52;
-    double r = (x + s) - s;
-    return fabs(x) < TWO52 ? r : x;
-}
-INLINE double nfloor(double x)
-{
-    double r = nround(x);
-    return r - (r > x ? 1.0 : 0.0);
-}
 /* sin of an angle whose cos the same loop takes: GCC would merge the two calls into one
  * sincos call, which does not vectorise; t + 0.0 is another value for the compiler and
  * the same angle (only -0.0 becomes +0.0) */
@@ -111,6 +85,7 @@ typedef struct {
     double ex[8][BLK], cost[8][BLK];
     int64_t reach[8][BLK], within[8][BLK];
     double qs[6][BLK], cq[6][BLK], sq[6][BLK], exs[BLK], b[BLK];
+    double X[16][BLK];                 /* the block's targets, X[k][s] = X_s[k / 4][k % 4] */
     int64_t reachs[BLK], withins[BLK], ok[BLK], flag[BLK];
 } work_t;
 
@@ -124,48 +99,31 @@ INLINE void stage_target(long nb, const double *restrict X, const consts_t *rest
         wb[k] = K->wb[k];
         wt[k] = K->wt[k];
     }
+    load_targets(nb, X, w->X[0], BLK);
+    const double *restrict Xr = w->X[0];
 #pragma omp simd
     for (long s = 0; s < nb; s++) {
-        const double *x = X + 16 * s;
-        double T[16];
-#pragma GCC unroll 16
-        for (int k = 0; k < 16; k++)
-            T[k] = x[k];
-        int64_t fin = 1;
-#pragma GCC unroll 16
-        for (int k = 0; k < 16; k++)
-            fin &= finite(T[k]);
-        double bottom = nmax(nmax(fabs(T[12]), fabs(T[13])),
-                             nmax(fabs(T[14]), fabs(T[15] - 1.0)));
-        double d00 = T[0] * T[0] + T[4] * T[4] + T[8] * T[8];
-        double d01 = T[0] * T[1] + T[4] * T[5] + T[8] * T[9];
-        double d02 = T[0] * T[2] + T[4] * T[6] + T[8] * T[10];
-        double d11 = T[1] * T[1] + T[5] * T[5] + T[9] * T[9];
-        double d12 = T[1] * T[2] + T[5] * T[6] + T[9] * T[10];
-        double d22 = T[2] * T[2] + T[6] * T[6] + T[10] * T[10];
-        double orth = nmax(nmax(nmax(fabs(d00 - 1.0), fabs(d01)),
-                                nmax(fabs(d02), fabs(d11 - 1.0))),
-                           nmax(fabs(d12), fabs(d22 - 1.0)));
-        double det = T[0] * (T[5] * T[10] - T[6] * T[9]) - T[1] * (T[4] * T[10] - T[6] * T[8])
-                     + T[2] * (T[4] * T[9] - T[5] * T[8]);
-        int64_t valid = fin & (bottom <= otol) & (orth <= otol) & (det >= 0.0);
+        int64_t valid = valid_transform(Xr, BLK, s, otol);
         /* rows 0-2 of X inv(X_tool), then inv(X_base) times that (row 3 of X: 0 0 0 1) */
-        double W1[12];
-#pragma GCC unroll 3
-        for (int r = 0; r < 3; r++)
-#pragma GCC unroll 4
-            for (int c = 0; c < 4; c++)
-                W1[4 * r + c] = T[4 * r] * wt[c] + T[4 * r + 1] * wt[4 + c]
-                                + T[4 * r + 2] * wt[8 + c] + T[4 * r + 3] * wt[12 + c];
+        double W00 = times_tool(Xr, BLK, s, wt, 0, 0), W01 = times_tool(Xr, BLK, s, wt, 0, 1);
+        double W02 = times_tool(Xr, BLK, s, wt, 0, 2), W03 = times_tool(Xr, BLK, s, wt, 0, 3);
+        double W10 = times_tool(Xr, BLK, s, wt, 1, 0), W11 = times_tool(Xr, BLK, s, wt, 1, 1);
+        double W12 = times_tool(Xr, BLK, s, wt, 1, 2), W13 = times_tool(Xr, BLK, s, wt, 1, 3);
+        double W20 = times_tool(Xr, BLK, s, wt, 2, 0), W21 = times_tool(Xr, BLK, s, wt, 2, 1);
+        double W22 = times_tool(Xr, BLK, s, wt, 2, 2), W23 = times_tool(Xr, BLK, s, wt, 2, 3);
+#define W1_(k) ((k) == 0 ? W00 : (k) == 1 ? W01 : (k) == 2 ? W02 : (k) == 3 ? W03          \
+                : (k) == 4 ? W10 : (k) == 5 ? W11 : (k) == 6 ? W12 : (k) == 7 ? W13      \
+                : (k) == 8 ? W20 : (k) == 9 ? W21 : (k) == 10 ? W22 : W23)
 #pragma GCC unroll 3
         for (int r = 0; r < 3; r++) {
 #pragma GCC unroll 3
             for (int c = 0; c < 3; c++)
-                w->R[3 * r + c][s] = wb[4 * r] * W1[c] + wb[4 * r + 1] * W1[4 + c]
-                                     + wb[4 * r + 2] * W1[8 + c];
-            w->p[r][s] = wb[4 * r] * W1[3] + wb[4 * r + 1] * W1[7] + wb[4 * r + 2] * W1[11]
+                w->R[3 * r + c][s] = wb[4 * r] * W1_(c) + wb[4 * r + 1] * W1_(4 + c)
+                                     + wb[4 * r + 2] * W1_(8 + c);
+            w->p[r][s] = wb[4 * r] * W1_(3) + wb[4 * r + 1] * W1_(7) + wb[4 * r + 2] * W1_(11)
                          + wb[4 * r + 3];
         }
+#undef W1_
         w->flag[s] = valid ? 0 : FLAG_INVALID;
     }
 }
@@ -448,28 +406,9 @@ INLINE void stage_choice(long nb, long branch, const consts_t *restrict K,
     }
 }
 
-/* cos and sin in separate loops (a merged sincos call does not vectorise). */
-INLINE void stage_sincos(long nb, work_t *restrict w)
-{
-    for (int j = 0; j < 6; j++) {
-        const double *restrict t = w->cq[j];
-        double *restrict sn = w->sq[j];
-#pragma omp simd
-        for (long s = 0; s < nb; s++)
-            sn[s] = sin(t[s]);
-    }
-    for (int j = 0; j < 6; j++) {
-        double *restrict t = w->cq[j];
-#pragma omp simd
-        for (long s = 0; s < nb; s++)
-            t[s] = cos(t[s]);
-    }
-}
-
 /* FK of the chosen q (base, Rz(q_i + off_i) T_i, tool), pose errors, the ok bits. */
-INLINE void stage_check(long nb, const double *restrict X, const consts_t *restrict K,
-                        work_t *restrict w, double *restrict pos_out,
-                        double *restrict rot_out)
+INLINE void stage_check(long nb, const consts_t *restrict K, work_t *restrict w,
+                        double *restrict pos_out, double *restrict rot_out)
 {
     double base[16], tool[16], T[6][12];
     for (int k = 0; k < 16; k++) {
@@ -507,37 +446,9 @@ INLINE void stage_check(long nb, const double *restrict X, const consts_t *restr
             fx0 = nx0, fx1 = nx1, fx2 = nx2;
             fy0 = ny0, fy1 = ny1, fy2 = ny2;
         }
-        double R00 = fx0 * tool[0] + fy0 * tool[4] + fz0 * tool[8];
-        double R01 = fx0 * tool[1] + fy0 * tool[5] + fz0 * tool[9];
-        double R02 = fx0 * tool[2] + fy0 * tool[6] + fz0 * tool[10];
-        double R10 = fx1 * tool[0] + fy1 * tool[4] + fz1 * tool[8];
-        double R11 = fx1 * tool[1] + fy1 * tool[5] + fz1 * tool[9];
-        double R12 = fx1 * tool[2] + fy1 * tool[6] + fz1 * tool[10];
-        double R20 = fx2 * tool[0] + fy2 * tool[4] + fz2 * tool[8];
-        double R21 = fx2 * tool[1] + fy2 * tool[5] + fz2 * tool[9];
-        double R22 = fx2 * tool[2] + fy2 * tool[6] + fz2 * tool[10];
-        double p0 = fx0 * tool[3] + fy0 * tool[7] + fz0 * tool[11] + fp0;
-        double p1 = fx1 * tool[3] + fy1 * tool[7] + fz1 * tool[11] + fp1;
-        double p2 = fx2 * tool[3] + fy2 * tool[7] + fz2 * tool[11] + fp2;
-        /* spatial.pose_errors(X_fk, X) */
-        const double *x = X + 16 * s;
-        double T00 = x[0], T01 = x[1], T02 = x[2], T03 = x[3];
-        double T10 = x[4], T11 = x[5], T12 = x[6], T13 = x[7];
-        double T20 = x[8], T21 = x[9], T22 = x[10], T23 = x[11];
-        double dx = T03 - p0, dy = T13 - p1, dz = T23 - p2;
-        double pos = sqrt(dx * dx + dy * dy + dz * dz);
-        double tr = R00 * T00 + R01 * T01 + R02 * T02 + R10 * T10 + R11 * T11 + R12 * T12
-                    + R20 * T20 + R21 * T21 + R22 * T22;
-        double cth = nmin(nmax((tr - 1.0) / 2.0, -1.0), 1.0);
-        double rel01 = R00 * T01 + R10 * T11 + R20 * T21;
-        double rel02 = R00 * T02 + R10 * T12 + R20 * T22;
-        double rel10 = R01 * T00 + R11 * T10 + R21 * T20;
-        double rel12 = R01 * T02 + R11 * T12 + R21 * T22;
-        double rel20 = R02 * T00 + R12 * T10 + R22 * T20;
-        double rel21 = R02 * T01 + R12 * T11 + R22 * T21;
-        double e1 = rel21 - rel12, e2 = rel02 - rel20, e3 = rel10 - rel01;
-        double sth = 0.5 * sqrt(e1 * e1 + e2 * e2 + e3 * e3);
-        double rot = atan2(sth, cth);
+        pose_err_t e = tool_pose_errors(fx0, fx1, fx2, fy0, fy1, fy2, fz0, fz1, fz2, fp0, fp1,
+                                        fp2, tool, w->X[0], BLK, s);
+        const double pos = e.pos, rot = e.rot;
         pos_out[s] = pos;
         rot_out[s] = rot;
         w->ok[s] = w->reachs[s] & w->withins[s] & (pos <= atol) & (rot <= atol);
@@ -595,8 +506,8 @@ INLINE long run_block(long nb, const double *restrict Xb, const double *restrict
         for (int j = 0; j < 6; j++)
             stage_joint(nb, b, j, sb, K, w);
     stage_choice(nb, branch, K, w);
-    stage_sincos(nb, w);
-    stage_check(nb, Xb, K, w, pos_err, rot_err);
+    sincos_rows(nb, 6, w->cq[0], w->sq[0], BLK);
+    stage_check(nb, K, w, pos_err, rot_err);
     return stage_output(nb, w, q, ok, reachable, excess, within, br, flag, q_all, valid);
 }
 

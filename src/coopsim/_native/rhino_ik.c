@@ -8,8 +8,9 @@
  * targets (FLAG_INVALID), targets on the base axis (FLAG_AXIS) and non-finite results
  * (FLAG_NONFINITE).
  *
- * Samples are processed in blocks of BLK, structure-of-arrays on the stack; every loop
- * over the samples of a block is `omp simd` and branch-free. Integers that live next to
+ * Samples are processed in blocks of BLK, structure-of-arrays on the stack (the block's
+ * targets too); every loop over the samples of a block is `omp simd` and branch-free.
+ * The helpers shared with ik_6r.c are in ik_closed_form.h. Integers that live next to
  * doubles in those loops are 64-bit, so both use the same number of vector lanes.
  *
  * Layout: targets X (n, 4, 4) row-major, seeds (n, 5) or NULL; outputs q (n, 5) and one
@@ -26,7 +27,7 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "simd_math.h"
+#include "ik_closed_form.h"
 
 /* Offsets into P. */
 #define P_WB 0     /* inv(X_base), 4x4 row-major */
@@ -62,40 +63,6 @@
 
 #define BLK 128
 
-#define INLINE static inline __attribute__((always_inline))
-
-static const double PI = 3.141592653589793;
-static const double TWO_PI = 2.0 * 3.141592653589793;
-static const double TWO52 = 4503599627370496.0;
-
-/* np.maximum / np.minimum: NaN in either argument gives NaN (fmax would drop it, and
- * does not vectorise). */
-INLINE double nmax(double a, double b)
-{
-    double m = a >= b ? a : b;
-    return a != a ? a : m;
-}
-INLINE double nmin(double a, double b)
-{
-    double m = a <= b ? a : b;
-    return a != a ? a : m;
-}
-INLINE int64_t finite(double x) { return (x - x) == 0.0; }
-
-/* rint(x) in round-to-nearest-even and floor(x) (up to the sign of a zero result), by
- * adding and removing 2^52: libm's floor does not vectorise here. */
-INLINE double nround(double x)
-{
-    double s = x < 0.0 ? -TWO52 : TWO52;
-    double r = (x + s) - s;
-    return fabs(x) < TWO52 ? r : x;
-}
-INLINE double nfloor(double x)
-{
-    double r = nround(x);
-    return r - (r > x ? 1.0 : 0.0);
-}
-
 typedef struct {
     double wb[16], wt[16], base[16], tool[16];
     double a[5], ca[5], sa[5], d[5], th[5], qmin[5], qmax[5];
@@ -119,6 +86,7 @@ typedef struct {
     double qs[5][BLK], cq[5][BLK], sq[5][BLK], exs[BLK];
     double b[BLK];   /* branch index, as a double to share the lanes of the doubles */
     int64_t reachs[BLK], withins[BLK], exact[BLK], ok[BLK];
+    double X[16][BLK];   /* the block's targets, X[k][s] = X_s[k / 4][k % 4] */
 } work_t;
 
 /* Validation, wrist target and the quantities both waist branches share. */
@@ -137,32 +105,11 @@ INLINE void stage_target(long nb, const double *restrict X, const consts_t *rest
         wb_id &= wb[k] == e;
         wt_id &= wt[k] == e;
     }
+    load_targets(nb, X, w->X[0], BLK);
+    const double *restrict Xr = w->X[0];
 #pragma omp simd
     for (long s = 0; s < nb; s++) {
-        const double *x = X + 16 * s;
-        double T[16];
-#pragma GCC unroll 16
-        for (int k = 0; k < 16; k++)
-            T[k] = x[k];
-        /* spatial.check_transform */
-        int64_t fin = 1;
-#pragma GCC unroll 16
-        for (int k = 0; k < 16; k++)
-            fin &= finite(T[k]);
-        double bottom = nmax(nmax(fabs(T[12]), fabs(T[13])),
-                             nmax(fabs(T[14]), fabs(T[15] - 1.0)));
-        double d00 = T[0] * T[0] + T[4] * T[4] + T[8] * T[8];
-        double d01 = T[0] * T[1] + T[4] * T[5] + T[8] * T[9];
-        double d02 = T[0] * T[2] + T[4] * T[6] + T[8] * T[10];
-        double d11 = T[1] * T[1] + T[5] * T[5] + T[9] * T[9];
-        double d12 = T[1] * T[2] + T[5] * T[6] + T[9] * T[10];
-        double d22 = T[2] * T[2] + T[6] * T[6] + T[10] * T[10];
-        double orth = nmax(nmax(nmax(fabs(d00 - 1.0), fabs(d01)),
-                                nmax(fabs(d02), fabs(d11 - 1.0))),
-                           nmax(fabs(d12), fabs(d22 - 1.0)));
-        double det = T[0] * (T[5] * T[10] - T[6] * T[9]) - T[1] * (T[4] * T[10] - T[6] * T[8])
-                     + T[2] * (T[4] * T[9] - T[5] * T[8]);
-        int64_t valid = fin & (bottom <= otol) & (orth <= otol) & (det >= 0.0);
+        int64_t valid = valid_transform(Xr, BLK, s, otol);     /* spatial.check_transform */
 
         /* W = inv(X_base) X inv(tail), rows 0-2 (row 3 of X is 0 0 0 1) */
         double W1[12], W[12];
@@ -170,9 +117,8 @@ INLINE void stage_target(long nb, const double *restrict X, const consts_t *rest
         for (int r = 0; r < 3; r++)
 #pragma GCC unroll 4
             for (int c = 0; c < 4; c++)
-                W1[4 * r + c] = wt_id ? T[4 * r + c]
-                                      : T[4 * r] * wt[c] + T[4 * r + 1] * wt[4 + c]
-                                        + T[4 * r + 2] * wt[8 + c] + T[4 * r + 3] * wt[12 + c];
+                W1[4 * r + c] = wt_id ? TGT(Xr, BLK, s, 4 * r + c)
+                                      : times_tool(Xr, BLK, s, wt, r, c);
 #pragma GCC unroll 3
         for (int r = 0; r < 3; r++)
 #pragma GCC unroll 4
@@ -368,29 +314,9 @@ INLINE void stage_choice(long nb, long branch, const consts_t *restrict K,
     }
 }
 
-/* cos and sin of the FK's joint angles, in separate loops: the compiler would merge
- * them into a sincos call, which does not vectorise. */
-INLINE void stage_sincos(long nb, work_t *restrict w)
-{
-    for (int j = 0; j < 5; j++) {
-        const double *restrict t = w->cq[j];
-        double *restrict sn = w->sq[j];
-#pragma omp simd
-        for (long s = 0; s < nb; s++)
-            sn[s] = sin(t[s]);
-    }
-    for (int j = 0; j < 5; j++) {
-        double *restrict t = w->cq[j];
-#pragma omp simd
-        for (long s = 0; s < nb; s++)
-            t[s] = cos(t[s]);
-    }
-}
-
 /* FK of the chosen q, pose errors against the target, the ok bits. */
-INLINE void stage_check(long nb, const double *restrict X, const consts_t *restrict K,
-                        work_t *restrict w, double *restrict pos_out,
-                        double *restrict rot_out)
+INLINE void stage_check(long nb, const consts_t *restrict K, work_t *restrict w,
+                        double *restrict pos_out, double *restrict rot_out)
 {
     double base[16], tool[16], a[5], ca[5], sa[5], d[5];
     for (int k = 0; k < 16; k++) {
@@ -432,39 +358,10 @@ INLINE void stage_check(long nb, const double *restrict X, const consts_t *restr
             fx0 = xn0, fx1 = xn1, fx2 = xn2;
             fy0 = yn0, fy1 = yn1, fy2 = yn2;
         }
-        /* @ X_tool */
-        double R00 = fx0 * tool[0] + fy0 * tool[4] + fz0 * tool[8];
-        double R01 = fx0 * tool[1] + fy0 * tool[5] + fz0 * tool[9];
-        double R02 = fx0 * tool[2] + fy0 * tool[6] + fz0 * tool[10];
-        double R10 = fx1 * tool[0] + fy1 * tool[4] + fz1 * tool[8];
-        double R11 = fx1 * tool[1] + fy1 * tool[5] + fz1 * tool[9];
-        double R12 = fx1 * tool[2] + fy1 * tool[6] + fz1 * tool[10];
-        double R20 = fx2 * tool[0] + fy2 * tool[4] + fz2 * tool[8];
-        double R21 = fx2 * tool[1] + fy2 * tool[5] + fz2 * tool[9];
-        double R22 = fx2 * tool[2] + fy2 * tool[6] + fz2 * tool[10];
-        double p0 = fx0 * tool[3] + fy0 * tool[7] + fz0 * tool[11] + fp0;
-        double p1 = fx1 * tool[3] + fy1 * tool[7] + fz1 * tool[11] + fp1;
-        double p2 = fx2 * tool[3] + fy2 * tool[7] + fz2 * tool[11] + fp2;
-        /* spatial.pose_errors(X_fk, X) */
-        const double *x = X + 16 * s;
-        double T00 = x[0], T01 = x[1], T02 = x[2], T03 = x[3];
-        double T10 = x[4], T11 = x[5], T12 = x[6], T13 = x[7];
-        double T20 = x[8], T21 = x[9], T22 = x[10], T23 = x[11];
-        double dx = T03 - p0, dy = T13 - p1, dz = T23 - p2;
-        double pos = sqrt(dx * dx + dy * dy + dz * dz);
-        double tr = R00 * T00 + R01 * T01 + R02 * T02 + R10 * T10 + R11 * T11 + R12 * T12
-                    + R20 * T20 + R21 * T21 + R22 * T22;
-        double cth = nmin(nmax((tr - 1.0) / 2.0, -1.0), 1.0);
-        /* rel = R_fk^T R_target; its skew part */
-        double rel01 = R00 * T01 + R10 * T11 + R20 * T21;
-        double rel02 = R00 * T02 + R10 * T12 + R20 * T22;
-        double rel10 = R01 * T00 + R11 * T10 + R21 * T20;
-        double rel12 = R01 * T02 + R11 * T12 + R21 * T22;
-        double rel20 = R02 * T00 + R12 * T10 + R22 * T20;
-        double rel21 = R02 * T01 + R12 * T11 + R22 * T21;
-        double e1 = rel21 - rel12, e2 = rel02 - rel20, e3 = rel10 - rel01;
-        double sth = 0.5 * sqrt(e1 * e1 + e2 * e2 + e3 * e3);
-        double rot = atan2(sth, cth);
+        /* @ X_tool, spatial.pose_errors(X_fk, X) */
+        pose_err_t e = tool_pose_errors(fx0, fx1, fx2, fy0, fy1, fy2, fz0, fz1, fz2, fp0, fp1,
+                                        fp2, tool, w->X[0], BLK, s);
+        const double pos = e.pos, rot = e.rot;
         pos_out[s] = pos;
         rot_out[s] = rot;
 
@@ -517,8 +414,8 @@ INLINE long run_block(long nb, const double *restrict Xb, const double *restrict
         for (int j = 0; j < 5; j++)
             stage_joint(nb, b, j, sb, K, w);
     stage_choice(nb, branch, K, w);
-    stage_sincos(nb, w);
-    stage_check(nb, Xb, K, w, pos_err, rot_err);
+    sincos_rows(nb, 5, w->cq[0], w->sq[0], BLK);
+    stage_check(nb, K, w, pos_err, rot_err);
     return stage_output(nb, w, q, ok, reachable, excess, off, within, br, converged, flag);
 }
 
