@@ -26,7 +26,8 @@ ARGS = dict(tol=1e-10, max_iter=100, damping=0.1, max_damping=1e8)
 
 
 @pytest.fixture(autouse=True)
-def need_native():
+def need_native(monkeypatch):
+    monkeypatch.delenv(_native.ENV_SWITCH, raising=False)   # these tests are of the C path
     if not _native.available():
         if os.environ.get("CI"):
             pytest.fail("compiled kernels missing under CI: " + _native.status())
