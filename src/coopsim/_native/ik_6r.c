@@ -354,6 +354,52 @@ INLINE void stage_joint(long nb, int b, int j, const double *restrict seed,
     }
 }
 
+/* stage_joint for a joint whose angle branch b shares with branch src < b (the same
+ * value, written by the same statement of stage_opw / stage_ur): its wrapped value is
+ * copied, only the limit check and the seed cost are done again. The result is the
+ * one stage_joint gives, without its two divisions per sample. */
+INLINE void stage_joint_same(long nb, int b, int src, int j, const double *restrict seed,
+                             const consts_t *restrict K, work_t *restrict w)
+{
+    const double lo_t = K->qmin[j] - K->limit_tol, hi_t = K->qmax[j] + K->limit_tol;
+    const int64_t first = j == 0;
+    const double *restrict S = w->q[src][j];
+    double *restrict Q = w->q[b][j];
+    int64_t *restrict IN = w->within[b];
+    double *restrict C = w->cost[b];
+    if (seed) {
+#pragma omp simd
+        for (long s = 0; s < nb; s++) {
+            double o = S[s];
+            Q[s] = o;
+            int64_t in = (o >= lo_t) & (o <= hi_t);
+            IN[s] = (first | IN[s]) & in;
+            double dq = o - seed[6 * s + j];
+            double c = first ? 0.0 : C[s];
+            C[s] = first ? dq * dq : c + dq * dq;
+        }
+    } else {
+#pragma omp simd
+        for (long s = 0; s < nb; s++) {
+            double o = S[s];
+            Q[s] = o;
+            int64_t in = (o >= lo_t) & (o <= hi_t);
+            IN[s] = (first | IN[s]) & in;
+            C[s] = (double)b;
+        }
+    }
+}
+
+/* The branch whose joint j angle branch b takes over (b itself if none): joint 1 is the
+ * same for the four branches of a shoulder; OPW: joints 2 and 3 for the two wrists of
+ * an elbow; UR: joints 5 and 6 for the two elbows of a wrist. */
+INLINE int joint_source(int family, int b, int j)
+{
+    if (j == 0) return b & ~3;
+    if (family == 0 ? (j == 1 || j == 2) : (j == 4 || j == 5)) return b & ~1;
+    return b;
+}
+
 /* The branch choice (or the forced branch) and the chosen joint values. */
 INLINE void stage_choice(long nb, long branch, const consts_t *restrict K,
                          work_t *restrict w)
@@ -503,8 +549,13 @@ INLINE long run_block(long nb, const double *restrict Xb, const double *restrict
         stage_ur(nb, 1, K, w);
     }
     for (int b = 0; b < 8; b++)
-        for (int j = 0; j < 6; j++)
-            stage_joint(nb, b, j, sb, K, w);
+        for (int j = 0; j < 6; j++) {
+            const int src = joint_source(K->family, b, j);
+            if (src == b)
+                stage_joint(nb, b, j, sb, K, w);
+            else
+                stage_joint_same(nb, b, src, j, sb, K, w);
+        }
     stage_choice(nb, branch, K, w);
     sincos_rows(nb, 6, w->cq[0], w->sq[0], BLK);
     stage_check(nb, K, w, pos_err, rot_err);
