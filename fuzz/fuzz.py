@@ -44,6 +44,7 @@ import pickle  # noqa: E402
 import platform  # noqa: E402
 import random  # noqa: E402
 import resource  # noqa: E402
+import shutil  # noqa: E402
 import signal  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
@@ -435,8 +436,9 @@ def _memoised_models():
     tf.load_model = cached
 
 
-def worker(conn, mem_bytes: int, timeout: float, target: str | None):
-    """The persistent worker: limits, then cases from ``conn`` until it closes."""
+def worker(conn, mem_bytes: int, timeout: float, target: str | None, workdir: str):
+    """The persistent worker: limits, then cases from ``conn`` until it closes. Files a
+    case writes go to ``workdir`` (the pool's, removed by it)."""
     if mem_bytes:
         resource.setrlimit(resource.RLIMIT_AS, (mem_bytes, mem_bytes))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
@@ -447,7 +449,6 @@ def worker(conn, mem_bytes: int, timeout: float, target: str | None):
     planner.MAX_SAMPLES = task_mod.MAX_SAMPLES = PLAN_SAMPLE_CAP
     _memoised_models()
     func = _import_target(target) if target else run_case
-    workdir = tempfile.mkdtemp(prefix="coopsim-fuzz-")
     while True:
         try:
             msg = conn.recv()
@@ -478,6 +479,12 @@ class Pool:
 
     def __init__(self, n, mem_bytes, timeout, target=None, depth=QUEUE_DEPTH):
         self.ctx = get_context("fork")
+        # the files the cases write (plan.json cases, planned cases): in memory (tmpfs)
+        # when the machine has it; on a disk, writing a file again waits for its data
+        # (ext4 flushes a file truncated and rewritten when it is closed: ~6 ms a case)
+        shm = "/dev/shm"
+        self.tmp = tempfile.mkdtemp(prefix="coopsim-fuzz-", dir=shm if os.path.isdir(shm)
+                                    and os.access(shm, os.W_OK) else None)
         self.args = (mem_bytes, timeout, target)
         self.timeout = timeout
         self.depth = max(1, int(depth))
@@ -485,11 +492,12 @@ class Pool:
 
     def _start(self):
         parent, child = self.ctx.Pipe()
-        p = self.ctx.Process(target=worker, args=(child, *self.args), daemon=True)
+        wd = tempfile.mkdtemp(dir=self.tmp)
+        p = self.ctx.Process(target=worker, args=(child, *self.args, wd), daemon=True)
         p.start()
         child.close()
         # queue: the jobs sent to this worker, oldest (the one it runs) first
-        return {"proc": p, "conn": parent, "queue": deque(), "deadline": None}
+        return {"proc": p, "conn": parent, "queue": deque(), "deadline": None, "dir": wd}
 
     def _restart(self, w):
         try:
@@ -498,6 +506,7 @@ class Pool:
             pass
         w["proc"].join(5)
         w["conn"].close()
+        shutil.rmtree(w["dir"], ignore_errors=True)
         w.update(self._start())
 
     def run(self, jobs, on_result):
@@ -582,6 +591,8 @@ class Pool:
             w["proc"].join(2)
             if w["proc"].is_alive():
                 w["proc"].kill()
+                w["proc"].join(5)
+        shutil.rmtree(self.tmp, ignore_errors=True)
 
 
 # --- findings -----------------------------------------------------------------------

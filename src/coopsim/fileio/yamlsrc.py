@@ -11,7 +11,6 @@ import math
 import os
 import re
 import stat
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated
 
@@ -21,25 +20,60 @@ from pydantic import AfterValidator, BeforeValidator
 from coopsim.errors import InputError, printable
 
 
-@dataclass
 class Source:
-    """Where a loaded document came from and the line of each field path."""
+    """Where a loaded document came from and the line of each field path.
 
-    name: str
-    lines: dict[str, int] = field(default_factory=dict)
-    base_dir: Path | None = None
+    The table of lines (:attr:`lines`) is built from the document's node tree the first
+    time a line is asked for (an error or a warning): a file that loads cleanly never
+    pays for it."""
+
+    __slots__ = ("name", "_lines", "base_dir", "_root")
+
+    def __init__(self, name: str, lines: dict[str, int] | None = None,
+                 base_dir: Path | None = None, root=None):
+        self.name = name
+        self._lines = lines
+        self.base_dir = base_dir
+        self._root = root          # the composed node tree, until the table is built
+
+    @property
+    def lines(self) -> dict[str, int]:
+        if self._lines is None:
+            lines: dict[str, int] = {}
+            if self._root is not None:
+                _walk(self._root, "", lines)
+            self._lines, self._root = lines, None
+        return self._lines
+
+    def __getstate__(self):        # pickled (a task sent to a worker): the table, not nodes
+        return {"name": self.name, "_lines": self.lines, "base_dir": self.base_dir,
+                "_root": None}
+
+    def __setstate__(self, state):
+        for k, v in state.items():
+            setattr(self, k, v)
+
+    def __repr__(self):
+        return f"Source(name={self.name!r}, base_dir={self.base_dir!r})"
+
+    def __eq__(self, other):
+        return (isinstance(other, Source) and (self.name, self.lines, self.base_dir) ==
+                (other.name, other.lines, other.base_dir))
+
+    __hash__ = None
 
     def line(self, path: str) -> int | None:
         """Line of ``path``, of its nearest written parent, or of the document."""
+        lines = self.lines
         while path:
-            if path in self.lines:
-                return self.lines[path]
+            if path in lines:
+                return lines[path]
             cut = max(path.rfind("."), path.rfind("["))
             if cut <= 0:
                 break
             path = path[:cut]
         # a field missing at the top level: the document's first line (1 when empty)
-        return self.lines.get(path, self.lines.get("", 1))
+        return lines.get(path, lines.get("", 1))
 
     def error(self, message: str, path: str) -> InputError:
         return InputError(message, path, self.name, self.line(path))
@@ -236,11 +270,15 @@ def read_text_file(path, max_bytes: int | None = None, what: str = "file") -> st
                          None, os.fspath(path), line) from None
 
 
-def _check_events(text: str, Loader) -> None:
+def _check_events(text: str, Loader) -> bool:
     """Nesting depth and value count from the parser's event stream, before any tree is
-    built (composing is recursive: a deep document would exhaust the stack)."""
+    built (composing is recursive: a deep document would exhaust the stack). Returns
+    whether the document has an alias."""
     depth = count = 0
+    aliases = False
     for ev in yaml.parse(text, Loader=Loader):
+        if ev.__class__ is yaml.AliasEvent:
+            aliases = True
         if isinstance(ev, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
             depth += 1
             if depth > MAX_DEPTH:
@@ -254,6 +292,7 @@ def _check_events(text: str, Loader) -> None:
                 raise _LimitError(
                     None, None, f"more than {MAX_NODES} values in one document",
                     ev.start_mark)
+    return aliases
 
 
 def _check_graph(root) -> None:
@@ -318,7 +357,11 @@ class _SafeLoader(_BaseLoader):
                 node.start_mark) from None
 
     def construct_yaml_int(self, node):
-        text = str(node.value)
+        text = node.value
+        if (text.__class__ is str and 0 < len(text) <= 18 and text.isdigit() and text.isascii()
+                and (text[0] != "0" or len(text) == 1)):
+            return int(text)        # plain decimal (a leading 0 is octal in YAML 1.1)
+        text = str(text)
         if len(text.replace("_", "")) > MAX_INT_CHARS:
             raise _LimitError(
                 None, None, f"integer of {len(text)} characters is out of range "
@@ -351,7 +394,22 @@ class _SafeLoader(_BaseLoader):
         return super().construct_mapping(node, deep=deep)
 
 
+    def resolve(self, kind, value, implicit):
+        # The tag of a plain scalar depends on its text only (the safe loader has no path
+        # resolvers): remembered for the short texts a file repeats (keys, units, 0, 1)
+        if kind is yaml.ScalarNode and implicit[0] and len(value) <= 64:
+            tag = _RESOLVED.get(value)
+            if tag is None:
+                tag = super().resolve(kind, value, implicit)
+                if len(_RESOLVED) < 50_000:
+                    _RESOLVED[value] = tag
+            return tag
+        return super().resolve(kind, value, implicit)
+
+
 _SafeLoader.add_constructor("tag:yaml.org,2002:int", _SafeLoader.construct_yaml_int)
+assert not _SafeLoader.yaml_path_resolvers      # resolve() above relies on it
+_RESOLVED: dict[str, str] = {}
 
 
 def parse_yaml(text: str, name: str):
@@ -361,15 +419,125 @@ def parse_yaml(text: str, name: str):
     expanded) are checked before the document is built; recursive aliases, non-text or
     duplicate keys and out-of-range integers are refused. Every problem is an
     :class:`InputError` naming ``name`` and the line.
+
+    Most documents (no alias, at most :data:`FAST_CHARS` characters, the plain tags)
+    are read in one pass (:func:`_parse_fast`); any other document, and every document
+    with a problem, goes through the checked passes (:func:`_parse_checked`), which give
+    the messages and lines.
     """
+    if len(text) <= FAST_CHARS and "*" not in text and (
+            _LIBYAML_NESTING_LIMIT or sum(map(text.count, "[{-:?")) <= FAST_CHARS_DEPTH):
+        try:
+            return _parse_fast(text)
+        except _NotFast:
+            pass
+    return _parse_checked(text, name)
+
+
+#: Longest text read in one pass (composing it in libyaml is bounded work: a few
+#: hundred thousand nodes at most); its depth and value count are checked as it is built.
+FAST_CHARS = 65_536
+#: Without libyaml's own nesting limit, the one pass is taken only when the structure
+#: characters bound the nesting (each level opens with one of ``[{-:?``) to this depth:
+#: the composer in libyaml's binding recurses once per level.
+FAST_CHARS_DEPTH = 1000
+
+
+def _libyaml_limits_nesting() -> bool:
+    """Whether the composer of the libyaml binding stops at a nesting limit of its own
+    (libyaml 0.2.5+ refuses more than 1000 levels), tried once on a 1,001-deep list."""
+    if _BaseLoader is yaml.SafeLoader:
+        return False          # pure Python: RecursionError, caught
+    loader = _BaseLoader("[" * 1001 + "]" * 1001)
     try:
-        _check_events(text, _SafeLoader)
+        loader.get_single_node()
+    except yaml.YAMLError:
+        return True
+    finally:
+        loader.dispose()
+    return False
+
+
+_LIBYAML_NESTING_LIMIT = _libyaml_limits_nesting()
+
+
+class _NotFast(Exception):
+    """The document needs the checked passes (an alias, a rare tag, any problem)."""
+
+
+_STR, _INT, _FLOAT, _BOOL, _NULL = (f"tag:yaml.org,2002:{t}" for t in
+                                    ("str", "int", "float", "bool", "null"))
+_SEQ, _MAP = "tag:yaml.org,2002:seq", "tag:yaml.org,2002:map"
+
+
+def _parse_fast(text: str):
+    """One composition (libyaml) and a direct construction of the plain tags, with the
+    checks of :func:`_parse_checked`: nesting depth, text keys, no duplicate key,
+    bounded integers. Raises :class:`_NotFast` for anything else (the caller then
+    reads the document the checked way, which names the problem): a syntax error, an
+    alias, a merge key, another tag, a limit."""
+    loader = _SafeLoader(text)
+    try:
+        try:
+            node = loader.get_single_node()
+        except (yaml.YAMLError, RecursionError):
+            raise _NotFast() from None
+        if node is None:
+            return None, None
+        scalar = {_STR: None, _INT: loader.construct_yaml_int,
+                  _FLOAT: loader.construct_yaml_float, _BOOL: loader.construct_yaml_bool,
+                  _NULL: None}
+        Scalar, Seq, Map = yaml.ScalarNode, yaml.SequenceNode, yaml.MappingNode
+        count = [1]
+
+        def build(n, depth):
+            cls = n.__class__
+            if cls is Scalar:
+                tag = n.tag
+                if tag == _STR:
+                    return n.value
+                if tag not in scalar:
+                    raise _NotFast()
+                f = scalar[tag]
+                return None if f is None else f(n)
+            if depth >= MAX_DEPTH:
+                raise _NotFast()
+            count[0] += len(n.value) * (2 if cls is Map else 1)
+            if count[0] > MAX_NODES:
+                raise _NotFast()
+            if cls is Seq and n.tag == _SEQ:
+                return [build(c, depth + 1) for c in n.value]
+            if cls is not Map or n.tag != _MAP:
+                raise _NotFast()
+            out = {}
+            for k, v in n.value:
+                if k.__class__ is not Scalar or k.tag != _STR or k.value in out:
+                    raise _NotFast()        # merge keys and non-text keys are tagged
+                out[k.value] = build(v, depth + 1)
+            return out
+
+        try:
+            return build(node, 0), node
+        except (yaml.YAMLError, ValueError, TypeError, AttributeError, OverflowError,
+                KeyError, IndexError, RecursionError):
+            raise _NotFast() from None
+    finally:
+        loader.dispose()
+
+
+def _parse_checked(text: str, name: str):
+    """:func:`parse_yaml` in three passes: the event pass for depth and size, the
+    composition with the alias-graph check, the construction. Every problem is an
+    :class:`InputError` naming ``name`` and the line."""
+    try:
+        aliases = _check_events(text, _SafeLoader)
         loader = _SafeLoader(text)
         try:
             node = loader.get_single_node()
             if node is None:
                 return None, None
-            _check_graph(node)
+            if aliases:         # without one the nodes form a tree the events measured
+                _check_graph(node)
             data = loader.construct_document(node)
         finally:
             loader.dispose()
@@ -401,10 +569,7 @@ def load_yaml_text(text: str, name: str, base_dir: Path | None = None):
         raise InputError(f"the text is {len(text)} characters, more than the limit of "
                          f"{MAX_FILE_BYTES}", None, name)
     data, node = parse_yaml(text, name)
-    lines: dict[str, int] = {}
-    if node is not None:
-        _walk(node, "", lines)
-    return data, Source(name=name, lines=lines, base_dir=base_dir)
+    return data, Source(name=name, base_dir=base_dir, root=node)
 
 
 def load_yaml(path) -> tuple[object, Source]:
