@@ -43,6 +43,7 @@ import math  # noqa: E402
 import pickle  # noqa: E402
 import platform  # noqa: E402
 import random  # noqa: E402
+import re  # noqa: E402
 import resource  # noqa: E402
 import shutil  # noqa: E402
 import signal  # noqa: E402
@@ -50,6 +51,7 @@ import sys  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
 import traceback  # noqa: E402
+import warnings  # noqa: E402
 from collections import deque  # noqa: E402
 from multiprocessing import get_context  # noqa: E402
 from multiprocessing.connection import wait  # noqa: E402
@@ -62,7 +64,11 @@ CORPUS = Path(__file__).resolve().parent / "corpus"
 OUTCOMES = ("input_error", "plan", "crash", "hang", "memory", "message")
 FINDINGS = ("crash", "hang", "memory", "message")
 #: The names a case is loaded under (errors must name them with a line).
-CASE_NAMES = {"task": "case.yaml", "model": "case_model.yaml", "plan": "case_plan.json"}
+CASE_NAMES = {"task": "case.yaml", "model": "case_model.yaml", "plan": "case_plan.json",
+              "urdf": "case.urdf", "mesh": "case_mesh_task.yaml"}
+#: The share of each kind of case (``--kinds`` picks some; the first three alone give the
+#: cases of the fuzzer before URDF and mesh cases were added, for the same seed).
+WEIGHTS = {"task": 0.7, "model": 0.15, "plan": 0.15, "urdf": 0.03, "mesh": 0.03}
 #: Samples a planned case may have in the worker (the planner's cap is lowered to this
 #: so that every planned case stays well inside the memory limit; hitting it is an
 #: InputError, which is what the cap's check must give).
@@ -79,29 +85,69 @@ PREFETCH_BYTES = 16_384
 
 def load_seeds(corpus_dirs=(), defaults: bool = True) -> dict[str, list[tuple[str, str]]]:
     """``{kind: [(name, text)]}``: the shipped examples and models, the test data, a
-    small plan.json and every file of the corpus folders (``*.yaml`` with a
-    ``joints:`` key are model files, ``*.json`` plans, other ``*.yaml`` tasks)."""
-    seeds = {"task": [], "model": [], "plan": []}
+    small plan.json, generated meshes and every file of the corpus folders (``*.yaml``
+    with a ``joints:`` key are model files, ``*.json`` plans, ``*.urdf`` URDF files,
+    ``*.stl`` / ``*.obj`` meshes (binary files as latin-1 text), other ``*.yaml``
+    tasks)."""
+    seeds = {"task": [], "model": [], "plan": [], "urdf": [], "mesh": []}
     files = sorted((ROOT / "examples").glob("*.yaml")) + [ROOT / "tests/data/two_rhinos.yaml",
                                                           ROOT / "tests/data/puma_slider_task.yaml"]
     files += sorted((ROOT / "src/coopsim/robots/models").glob("*.yaml"))
+    files += sorted((ROOT / "src/coopsim/robots/models").glob("*.urdf"))
+    files += sorted((ROOT / "src/coopsim/examples/meshes").glob("*.stl"))
     if not defaults:
         files = []
     for d in ([CORPUS] if defaults else []) + list(map(Path, corpus_dirs)):
-        files += sorted(p for p in Path(d).glob("*") if p.suffix in (".yaml", ".json"))
+        files += sorted(p for p in Path(d).glob("*")
+                        if p.suffix in (".yaml", ".json", ".urdf", ".stl", ".obj"))
     for p in files:
         if not p.is_file():
+            continue
+        if p.suffix in (".stl", ".obj"):
+            seeds["mesh"].append((p.name, p.read_bytes().decode("latin-1")))
             continue
         text = p.read_text(encoding="utf-8", errors="replace")
         if p.suffix == ".json":
             seeds["plan"].append((p.name, text))
+        elif p.suffix == ".urdf":
+            seeds["urdf"].append((p.name, text))
         elif "\njoints:" in "\n" + text:
             seeds["model"].append((p.name, text))
         else:
             seeds["task"].append((p.name, text))
-    if not seeds["plan"] and defaults:
-        seeds["plan"].append(("generated_plan.json", small_plan_json()))
+    if defaults:
+        if not seeds["plan"]:
+            seeds["plan"].append(("generated_plan.json", small_plan_json()))
+        seeds["mesh"] += [("cube.stl", CUBE_STL), ("cube.obj", CUBE_OBJ)]
     return seeds
+
+
+def _cube():
+    V = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+    # two outward-wound triangles per face, vertex k = 4x + 2y + z
+    F = [(0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3), (0, 4, 5), (0, 5, 1), (2, 3, 7),
+         (2, 7, 6), (0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5)]
+    return V, F
+
+
+def _cube_stl() -> str:
+    V, F = _cube()
+    out = ["solid cube"]
+    for f in F:
+        out += ["facet normal 0 0 0", " outer loop"]
+        out += [f"  vertex {V[k][0]} {V[k][1]} {V[k][2]}" for k in f]
+        out += [" endloop", "endfacet"]
+    return "\n".join(out + ["endsolid cube", ""])
+
+
+def _cube_obj() -> str:
+    V, F = _cube()
+    return "\n".join([f"v {x} {y} {z}" for x, y, z in V] +
+                     [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in F] + [""])
+
+
+CUBE_STL = _cube_stl()
+CUBE_OBJ = _cube_obj()
 
 
 def small_plan_json() -> str:
@@ -274,6 +320,127 @@ def mutate_text(text: str, rng: random.Random) -> str:
     return "\n".join(lines)
 
 
+# --- URDF and mesh cases ----------------------------------------------------------------
+
+#: Files each worker keeps in its folder, which URDF cases name as meshes (relative to
+#: the case file): a closed cube, a FIFO, /dev/zero, an empty file, a folder.
+FIXTURES = ("cube.stl", "cube.obj", "fifo.stl", "zero.stl", "empty.stl", "folder.stl")
+URDF_VALUES = ["nan", "NaN", "inf", "-inf", "1e308", "-1e308", "1e400", "0", "-1", "1e-12",
+               "", " ", "1 2", "1 2 3 4", "1,2,3", "abc", "0x10", "1e12 0 0", "nan 0 0",
+               "0 0 0", "9" * 400, "\u202e", "&amp;", "revolute", "continuous", "prismatic",
+               "fixed", "floating", "planar", "base_link", "tool", "l1", "link1",
+               "/dev/zero", "/dev/urandom", "/", "fifo.stl", "zero.stl", "empty.stl",
+               "folder.stl", "cube.obj", "cube.stl", "missing.stl", "package://p/cube.stl",
+               "package://", "file:///dev/zero", "file://" + "/x" * 300, "x" * 5000]
+URDF_ATTRS = ["name", "type", "xyz", "rpy", "value", "ixx", "iyy", "izz", "ixy", "size",
+              "radius", "length", "filename", "scale", "lower", "upper", "velocity",
+              "effort", "damping", "friction", "link", "joint", "multiplier", "offset"]
+URDF_SNIPPETS = [
+    '<!DOCTYPE robot [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;">'
+    '<!ENTITY c "&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;"><!ENTITY d "&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;">'
+    '<!ENTITY e "&d;&d;&d;&d;&d;&d;&d;&d;&d;&d;"><!ENTITY f "&e;&e;&e;&e;&e;&e;&e;&e;&e;&e;">'
+    '<!ENTITY g "&f;&f;&f;&f;&f;&f;&f;&f;&f;&f;"><!ENTITY h "&g;&g;&g;&g;&g;&g;&g;&g;&g;&g;">]>',
+    '<!DOCTYPE robot [<!ENTITY x SYSTEM "file:///dev/zero">]>',
+    '<!DOCTYPE robot [<!ENTITY x SYSTEM "file:///etc/passwd">]>',
+    '<!DOCTYPE robot [<!ENTITY x SYSTEM "http://127.0.0.1:9/x">]>',
+    '<!DOCTYPE robot [<!ENTITY % p SYSTEM "file:///dev/zero"> %p;]>',
+    '<!DOCTYPE robot SYSTEM "fifo.stl">', '<?xml version="1.0" encoding="latin-1"?>',
+    "<xi:include xmlns:xi='http://www.w3.org/2001/XInclude' href='/dev/zero'/>",
+    "<a>" * 300 + "</a>" * 300, "<a>" * 5000 + "</a>" * 5000, "&x;", "&h;", "&undefined;",
+    "<link/>", '<link name=""/>', '<joint name="j" type="revolute"/>',
+    '<joint name="jx" type="revolute"><parent link="tool"/><child link="base_link"/></joint>',
+    '<link name="base_link"/>', '<mimic joint="j1" multiplier="nan"/>', "<![CDATA[x]]>",
+    "<!-- -->", "\x00", "<robot>", "</robot>", '<transmission name="t"/>',
+]
+_ATTR = re.compile(r'([A-Za-z_:]+)="([^"]*)"')
+_NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
+
+
+def mutate_urdf(text: str, rng: random.Random) -> str:
+    """One XML-level mutation of a URDF text: an attribute's value (edge numbers, NaN,
+    huge, paths of special files as meshes), its name, an element removed, doubled or
+    moved (lines), entities (billion laughs, external: /dev/zero, a FIFO), deep nesting,
+    or a text mutation."""
+    op = rng.random()
+    attrs = list(_ATTR.finditer(text))
+    if op < 0.4 and attrs:
+        m = rng.choice(attrs)
+        old = m.group(2)
+        if rng.random() < 0.3 and _NUMBER.search(old):
+            nums = list(_NUMBER.finditer(old))
+            n = rng.choice(nums)
+            new = old[:n.start()] + rng.choice(URDF_VALUES[:20]) + old[n.end():]
+        else:
+            new = rng.choice(URDF_VALUES)
+        return text[:m.start(2)] + new + text[m.end(2):]
+    if op < 0.5 and attrs:
+        m = rng.choice(attrs)
+        if rng.random() < 0.5:              # drop the attribute
+            return text[:m.start()] + text[m.end():]
+        return text[:m.start(1)] + rng.choice(URDF_ATTRS) + text[m.end(1):]
+    if op < 0.65:
+        lines = text.split("\n")
+        k = rng.randrange(1, len(lines) + 1) if rng.random() < 0.7 else 1
+        lines.insert(k, rng.choice(URDF_SNIPPETS))
+        text = "\n".join(lines)
+        if "DOCTYPE" in lines[k] and rng.random() < 0.7:   # and use the entity
+            at = [m.end() for m in _ATTR.finditer(text)]
+            if at:
+                i = rng.choice(at) - 1
+                text = text[:i] + rng.choice(["&x;", "&h;", "&g;"]) + text[i:]
+        if "DOCTYPE" in lines[k] or "<?xml" in lines[k]:   # the prologue goes first
+            rest = [ln for j, ln in enumerate(text.split("\n")) if j != k and
+                    not ln.startswith("<?xml")]
+            text = "\n".join([lines[k]] + rest)
+        return text
+    return mutate_text(text, rng)
+
+
+def mutate_mesh(text: str, rng: random.Random) -> str:
+    """One mutation of a mesh file (latin-1 text of its bytes): a binary STL's triangle
+    count or a float set to an edge value (NaN, inf, 1e38, huge), numbers of a text
+    STL / OBJ replaced (NaN, 1e400, face indices out of range), truncation, bytes
+    flipped, or a text mutation."""
+    import struct
+    binary = not text.lstrip().startswith("solid") and not re.search(r"^[vf] ", text, re.M)
+    op = rng.random()
+    if binary and len(text) >= 84 and op < 0.5:
+        b = bytearray(text.encode("latin-1", "replace"))
+        if rng.random() < 0.4:
+            count = rng.choice([0, 1, 2 ** 31 - 1, 2 ** 32 - 1, 10 ** 6, 10 ** 9,
+                                (len(b) - 84) // 50 + rng.choice([-1, 1])])
+            b[80:84] = struct.pack("<I", count)
+        else:
+            k = rng.randrange(84, max(85, len(b) - 4))
+            v = rng.choice([float("nan"), float("inf"), -float("inf"), 3.4e38, -3.4e38, 0.0,
+                            1e-45, 1e20])
+            b[k:k + 4] = struct.pack("<f", v)
+        return b.decode("latin-1")
+    if not binary and op < 0.5:
+        nums = list(_NUMBER.finditer(text))
+        if nums:
+            n = rng.choice(nums)
+            new = rng.choice(["nan", "inf", "-inf", "1e400", "-1e38", "0", "-1", "-9",
+                              "99999999", "2147483648", "1e12", "", "1.5", "x"])
+            return text[:n.start()] + new + text[n.end():]
+    if op < 0.7 and text:
+        return text[:rng.randrange(len(text))]
+    if op < 0.85 and text:
+        i = rng.randrange(len(text))
+        return text[:i] + chr(rng.randrange(256)) + text[i + 1:]
+    if op < 0.9:
+        return text + text[rng.randrange(len(text) + 1):] if text else text
+    return mutate_text(text, rng)
+
+
+#: The task a mesh case is loaded through: Example 2's plate from mesh_fixture.yaml,
+#: with the case's mesh file as the object and as an obstacle.
+def mesh_task_text(mesh_name: str) -> str:
+    text = (ROOT / "examples/mesh_fixture.yaml").read_text()
+    text = text.replace("meshes/part_plate.stl", mesh_name)
+    return text.replace("meshes/fixture_stand.stl", mesh_name)
+
+
 def dump(kind: str, doc, rng: random.Random) -> str:
     if kind == "plan":
         return json.dumps(doc, allow_nan=rng.random() < 0.3, separators=(",", ":"),
@@ -293,6 +460,9 @@ class Mutator:
         self.seed = seed
         self.parsed = {}          # pickled documents: a fresh copy is one C call
         for kind, items in seeds.items():
+            if kind in ("urdf", "mesh"):
+                self.parsed[kind] = [None] * len(items)
+                continue
             docs = []
             for name, text in items:
                 try:
@@ -301,9 +471,9 @@ class Mutator:
                 except (ValueError, yaml.YAMLError):
                     docs.append(None)
             self.parsed[kind] = docs
-        self.kinds = [k for k in ("task", "model", "plan") if seeds.get(k)]
-        self.weights = [(weights or {"task": 0.7, "model": 0.15, "plan": 0.15})[k]
-                        for k in self.kinds]
+        weights = weights or WEIGHTS
+        self.kinds = [k for k in WEIGHTS if seeds.get(k) and k in weights]
+        self.weights = [weights[k] for k in self.kinds]
 
     def case(self, index: int) -> tuple[str, str]:
         rng = random.Random(f"{self.seed}:{index}")
@@ -312,7 +482,11 @@ class Mutator:
         text = self.seeds[kind][j][1]
         doc = self.parsed[kind][j]
         n = rng.choice([1, 1, 1, 2, 2, 3, 5])
-        if doc is not None and rng.random() < 0.8:
+        if kind in ("urdf", "mesh"):
+            f = mutate_urdf if kind == "urdf" else mutate_mesh
+            for _ in range(n):
+                text = f(text, rng)
+        elif doc is not None and rng.random() < 0.8:
             doc = pickle.loads(doc)
             donors = [d for d in self.parsed[kind] if d is not None]
             for _ in range(n):
@@ -352,6 +526,21 @@ def run_case(kind: str, text: str, plan: bool, workdir: str) -> tuple[str, str]:
         from coopsim.fileio.yamlsrc import load_yaml_text
         data, src = load_yaml_text(text, name)
         model_from_data(data, src)
+    elif kind == "urdf":
+        from coopsim.fileio.model_file import load_model
+        p = os.path.join(workdir, name)
+        with open(p, "w", encoding="utf-8", errors="surrogatepass") as fh:
+            fh.write(text)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")       # a missing mesh warns; the link falls back
+            load_model(p)
+    elif kind == "mesh":
+        from coopsim.fileio.task_file import load_task_text
+        obj = re.search(r"^[vf] ", text, re.M) is not None
+        mesh = "case_mesh.obj" if obj else "case_mesh.stl"
+        with open(os.path.join(workdir, mesh), "wb") as fh:
+            fh.write(text.encode("latin-1", "replace"))
+        load_task_text(mesh_task_text(mesh), name, base_dir=workdir)
     else:
         from coopsim.fileio.export import load_plan_json
         p = os.path.join(workdir, name)
@@ -388,6 +577,8 @@ def _good_message(kind: str, msg: str) -> bool:
     name = CASE_NAMES[kind]
     if kind == "plan":
         return msg.startswith(name) or "case_plan.json" in msg
+    if kind == "urdf":          # the case's path (a file-level problem has no line)
+        return name in msg.split(": ", 1)[0]
     head = msg.split(": ", 1)[0]
     return head.startswith(name + ":") and head[len(name) + 1:].isdigit()
 
@@ -444,10 +635,16 @@ def worker(conn, mem_bytes: int, timeout: float, target: str | None, workdir: st
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
     signal.signal(signal.SIGALRM, _alarm)
     signal.signal(signal.SIGINT, signal.SIG_IGN)     # the parent handles Ctrl-C
+    # warnings (a repaired rotation, a missing mesh) and trimesh's log of the files it
+    # cannot read are not findings: printing them only costs time
+    warnings.simplefilter("ignore")
+    import logging
+    logging.disable(logging.CRITICAL)
     import coopsim.planning.planner as planner
     import coopsim.planning.task as task_mod
     planner.MAX_SAMPLES = task_mod.MAX_SAMPLES = PLAN_SAMPLE_CAP
     _memoised_models()
+    make_fixtures(workdir)
     func = _import_target(target) if target else run_case
     while True:
         try:
@@ -466,6 +663,21 @@ def worker(conn, mem_bytes: int, timeout: float, target: str | None, workdir: st
             conn.send(out)
         except (OSError, ValueError):
             break
+
+
+def make_fixtures(workdir: str) -> None:
+    """The files of :data:`FIXTURES` in a worker's folder."""
+    d = Path(workdir)
+    (d / "cube.stl").write_text(CUBE_STL)
+    (d / "cube.obj").write_text(CUBE_OBJ)
+    (d / "empty.stl").write_bytes(b"")
+    (d / "folder.stl").mkdir(exist_ok=True)
+    for name, make in (("fifo.stl", lambda p: os.mkfifo(p)),
+                       ("zero.stl", lambda p: os.symlink("/dev/zero", p))):
+        try:
+            make(d / name)
+        except (OSError, AttributeError):
+            pass
 
 
 def _import_target(spec: str):
@@ -654,6 +866,8 @@ def main(argv=None) -> int:
                                                                 "worker (MiB)")
     ap.add_argument("--plan-fraction", type=float, default=0.003,
                     help="share of the cases that load which are also planned")
+    ap.add_argument("--kinds", default=",".join(WEIGHTS),
+                    help="kinds of case, comma-separated (default: all: %(default)s)")
     ap.add_argument("--corpus", action="append", default=[], help="more seed folders")
     ap.add_argument("--only-corpus", action="store_true",
                     help="seeds from --corpus only (not the shipped files)")
@@ -666,7 +880,12 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
 
     seeds = load_seeds(args.corpus, defaults=not args.only_corpus)
-    mut = Mutator(seeds, args.seed)
+    kinds = [k.strip() for k in args.kinds.split(",") if k.strip()]
+    bad = [k for k in kinds if k not in WEIGHTS]
+    if bad or not kinds:
+        ap.error(f"--kinds: unknown kind(s) {', '.join(bad) or '(none)'}; choose from "
+                 f"{', '.join(WEIGHTS)}")
+    mut = Mutator(seeds, args.seed, {k: WEIGHTS[k] for k in kinds})
     pool = Pool(args.workers, args.memory_mb * 2 ** 20, args.timeout, args.target)
     counts = {k: 0 for k in OUTCOMES}
     per_kind = {k: {o: 0 for o in OUTCOMES} for k in CASE_NAMES}

@@ -149,6 +149,24 @@ def test_bad_meshes_give_one_line_naming_file_and_field(tmp_path, where, case, m
     assert len(lines) == 1 and field in lines[0] and "bad.stl" in lines[0]
 
 
+CUBE_OBJ = "".join(f"v {x} {y} {z}\n" for x in (0, 1) for y in (0, 1) for z in (0, 1)) + "".join(
+    f"f {a} {b} {c}\n" for a, b, c in [(1, 3, 7), (1, 7, 5), (2, 6, 8), (2, 8, 4), (1, 5, 6),
+                                       (1, 6, 2), (3, 4, 8), (3, 8, 7), (1, 2, 4), (1, 4, 3),
+                                       (5, 7, 8), (5, 8, 6)])
+
+
+@pytest.mark.parametrize("where", ["object", "obstacle"])
+def test_an_obj_with_a_short_vertex_line_is_refused(tmp_path, where):
+    # the cube loads; one vertex line with two numbers made trimesh give 2-D points, and
+    # scaling them raised a bare ValueError
+    load_task(_bad(tmp_path, CUBE_OBJ.encode(), name="c.obj", where=where))
+    task = _bad(tmp_path, CUBE_OBJ.replace("v 0 0 0\n", "v 0 0\n").encode(), name="c.obj",
+                where=where)
+    with pytest.raises(InputError, match="'c.obj' does not hold triangles of 3-D points") as e:
+        load_task(task)
+    assert "\n" not in str(e.value) and "task.yaml:" in str(e.value)
+
+
 def test_mesh_fields_are_checked(tmp_path):
     _box_file(tmp_path)
     cases = [

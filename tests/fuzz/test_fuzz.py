@@ -27,7 +27,10 @@ def test_mutator_is_reproducible_and_changes_the_seeds():
     assert cases == [b.case(i) for i in range(300)]
     originals = {t for items in seeds.values() for _, t in items}
     assert sum(text not in originals for _, text in cases) > 280
-    assert {k for k, _ in cases} == {"task", "model", "plan"}
+    assert {k for k, _ in cases} == {"task", "model", "plan", "urdf", "mesh"}
+    # --kinds task,model,plan: the cases of the fuzzer before URDF and mesh cases
+    c = fuzz.Mutator(seeds, 3, {k: fuzz.WEIGHTS[k] for k in ("task", "model", "plan")})
+    assert {c.case(i)[0] for i in range(300)} == {"task", "model", "plan"}
 
 
 def test_structured_mutations_keep_most_cases_parseable():

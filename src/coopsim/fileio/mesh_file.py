@@ -76,6 +76,12 @@ def load_mesh(path, base_dir, length_factor: float, scale, fail) -> MeshSolid:
         fail(f"mesh file {str(path)!r} has {len(faces)} triangles, more than {MAX_FACES}: "
              "simplify it")
     v = np.asarray(mesh.vertices, dtype=float)
+    # a text file's short vertex line ("v 0 0") makes trimesh give 2-D points
+    if v.ndim != 2 or v.shape[1] != 3 or faces.shape[1] != 3:
+        fail(f"mesh file {str(path)!r} does not hold triangles of 3-D points (vertices of "
+             f"shape {v.shape}, faces of shape {faces.shape})")
+    if faces.min() < 0 or faces.max() >= len(v):
+        fail(f"mesh file {str(path)!r} has faces naming vertices that do not exist")
     if not np.all(np.isfinite(v)):
         fail(f"mesh file {str(path)!r} has vertices that are not finite numbers")
     s = np.ones(3) if scale is None else np.broadcast_to(np.asarray(scale, dtype=float), (3,))

@@ -31,7 +31,7 @@ import numpy as np
 
 from coopsim.errors import InputError
 from coopsim.units import Units
-from coopsim.fileio.yamlsrc import MAX_ABS
+from coopsim.fileio.yamlsrc import MAX_ABS, check_name
 from coopsim.robots.chain import chain_transforms, combine_inertials, inertial_in_frame
 from coopsim.robots.model import CHAIN, PRISMATIC, REVOLUTE, RobotModel
 
@@ -45,6 +45,12 @@ CONTINUOUS_LIMIT = 2 * math.pi
 
 #: Capsule radius of a link whose URDF gives no collision or visual primitive (m).
 DEFAULT_LINK_RADIUS = 0.04
+
+#: Moving joints of one chain at most (the file may hold more links and joints).
+MAX_CHAIN_JOINTS = 64
+
+#: Relative tolerance of the inertia's triangle inequality (values rounded in the file).
+INERTIA_RTOL = 1e-6
 
 #: Units of URDF models for reports: lengths in m, angles in degrees.
 URDF_UNITS = Units(length="m", angle="deg", mass="kg")
@@ -66,6 +72,31 @@ class _Doc:
     def error(self, message: str, element=None, what: str | None = None) -> InputError:
         line = getattr(element, "sourceline", None) if element is not None else None
         return InputError(message, what, self.name, line)
+
+
+def _check_name(doc, el, what):
+    """A robot, link or joint name: no control characters, at most 200 characters."""
+    nm = el.get("name")
+    if nm is None and what == "robot":
+        return
+    try:
+        check_name(nm)
+    except ValueError as exc:
+        raise doc.error(f"{what} name: {exc}", el,
+                        None if what == "robot" else _label(el)) from None
+
+
+class InertiaWarning(UserWarning):
+    """A link's inertial data no rigid body has (kept as given: see _check_elements)."""
+
+
+def _warn(doc, el, link, message):
+    import warnings
+    from coopsim.errors import printable
+    line = getattr(el, "sourceline", None)
+    where = f"{doc.name}:{line}" if line else doc.name
+    warnings.warn(f"{printable(where)}: {printable(_label(link))}: {message}", InertiaWarning,
+                  stacklevel=5)
 
 
 def _label(el) -> str:
@@ -98,8 +129,17 @@ def _number(doc, el, attr, owner, default=None):
     return float(_numbers(doc, el, attr, 1, owner, None if default is None else [default])[0])
 
 
+#: Largest URDF (or xacro) file read (bytes): checked before reading, like the YAML
+#: files' limit; a URDF of a whole robot with inline data is at most a few MB.
+MAX_URDF_BYTES = 32 * 1024 * 1024
+
+
 def _read_text(path: Path) -> str:
     name = str(path)
+    # a regular file of bounded size, checked before reading (a FIFO would block, a
+    # device such as /dev/zero would be read until memory runs out)
+    from coopsim.fileio.yamlsrc import read_bytes_file
+    data = read_bytes_file(path, MAX_URDF_BYTES, "URDF file")
     if name.lower().endswith(".xacro"):
         try:
             from xacrodoc import XacroDoc
@@ -114,9 +154,12 @@ def _read_text(path: Path) -> str:
             msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
             raise InputError(f"xacro expansion failed: {msg}", None, name) from None
     try:
-        return path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read the URDF file: {exc}", None, name) from None
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        raise InputError(f"cannot read the URDF file: not UTF-8 text: byte "
+                         f"0x{data[exc.start]:02x} cannot be decoded", None, name,
+                         line) from None
 
 
 def _parse_xml(text: str, name: str):
@@ -131,16 +174,26 @@ def _parse_xml(text: str, name: str):
     if root.tag != "robot":
         raise InputError(f"the root element is <{root.tag}>, not <robot>", None, name,
                          root.sourceline)
+    # a DTD is no part of URDF: its entities (internal ones that multiply, external ones
+    # that name files or URLs) are refused rather than left to the second parser
+    # (yourdfpy's), which would resolve internal ones
+    docinfo = root.getroottree().docinfo
+    if docinfo.doctype or docinfo.internalDTD is not None:
+        at = text.find("<!DOCTYPE")
+        raise InputError("a <!DOCTYPE> (DTD, entity declarations) is not allowed in a URDF "
+                         "file", None, name, text.count("\n", 0, at) + 1 if at >= 0 else None)
     return _Doc(name, root)
 
 
 def _check_elements(doc: _Doc):
     """Every attribute the yourdfpy parser reads, checked with its line (see module)."""
     links, joints = {}, {}
+    _check_name(doc, doc.root, "robot")
     for el in doc.root.findall("link"):
         nm = el.get("name")
         if not nm:
             raise doc.error("<link> without a name", el)
+        _check_name(doc, el, "link")
         if nm in links:
             raise doc.error(f"duplicate link name {nm!r} (first on line "
                             f"{links[nm].sourceline})", el, _label(el))
@@ -167,8 +220,10 @@ def _check_elements(doc: _Doc):
                 elif shape.tag == "mesh":
                     if not shape.get("filename"):
                         raise doc.error("<mesh> needs filename=\"...\"", shape, _label(el))
-                    if shape.get("scale") is not None:
-                        _numbers(doc, shape, "scale", 3, el)
+                    if shape.get("scale") is not None and not np.all(
+                            _numbers(doc, shape, "scale", 3, el)):
+                        raise doc.error(f"<mesh scale=\"{shape.get('scale')}\">: a zero "
+                                        f"factor flattens the mesh", shape, _label(el))
                 else:
                     raise doc.error(f"unknown geometry <{shape.tag}> (box, cylinder, sphere "
                                     f"or mesh)", shape, _label(el))
@@ -198,10 +253,22 @@ def _check_elements(doc: _Doc):
             if eig.min() < -1e-12 * scale:
                 raise doc.error(f"inertia is not positive semi-definite (eigenvalue "
                                 f"{eig.min():.3g})", I, _label(el))
+            # the principal moments of a body: each at most the sum of the other two
+            # (equal for a flat one; a relative 1e-6 is left for rounded file values).
+            # Published arm data breaks it (the Puma 560's, shipped, and its URDF export:
+            # link 1 is given its axis' moment only, and no mass), where only the moment
+            # about the joint axis matters, so this warns and keeps the file's numbers
+            if eig[0] + eig[1] < eig[2] * (1 - INERTIA_RTOL) - 1e-12 * scale:
+                _warn(doc, I, el, f"inertia violates the triangle inequality: principal "
+                                  f"moments {eig[0]:.4g} + {eig[1]:.4g} < {eig[2]:.4g} (no "
+                                  f"rigid body has them); used as given")
+            if mass == 0 and np.any(M):
+                _warn(doc, m, el, "mass 0 kg with a non-zero inertia; used as given")
     for el in doc.root.findall("joint"):
         nm = el.get("name")
         if not nm:
             raise doc.error("<joint> without a name", el)
+        _check_name(doc, el, "joint")
         if nm in joints:
             raise doc.error(f"duplicate joint name {nm!r} (first on line "
                             f"{joints[nm].sourceline})", el, _label(el))
@@ -333,6 +400,17 @@ def _pick_chain(doc, links, joints, parent_joint, children, roots, base_link, ti
         path.append(parent_joint[ln])
         ln = joints[parent_joint[ln]].find("parent").get("link")
     path.reverse()
+    moving = [j for j in path if joints[j].get("type") in MOVING]
+    if len(moving) > MAX_CHAIN_JOINTS:
+        el = joints[moving[MAX_CHAIN_JOINTS]]
+        raise doc.error(f"the chain from {base_link!r} to {tip_link!r} has {len(moving)} "
+                        f"moving joints, more than {MAX_CHAIN_JOINTS}", el, _label(el))
+    for j in moving:                  # they name trajectory.csv's columns
+        nm = joints[j].get("name")
+        try:
+            check_name(nm, column=True)
+        except ValueError as exc:
+            raise doc.error(f"joint name: {exc}", joints[j], _label(joints[j])) from None
     return base_link, tip_link, path
 
 

@@ -90,7 +90,8 @@ def resolve_mesh_path(filename: str, urdf_path, search_dirs) -> Path | None:
         p = Path(name)
         if not p.is_absolute():
             p = Path(urdf_path).resolve().parent / p
-    return p if p.is_file() else None
+    # a FIFO, a device or a folder is returned too: read_mesh names what it is
+    return p if p.exists() else None
 
 
 class MeshError(Exception):
@@ -100,10 +101,16 @@ class MeshError(Exception):
 def read_mesh(path: Path, scale=None):
     """``(vertices (m, 3), faces (k, 3))`` of a mesh file through trimesh (a scene's
     geometries merged with their transforms), times ``scale``."""
+    import stat
     try:
-        size = path.stat().st_size
+        st = path.stat()
     except OSError as exc:
-        raise MeshError(f"cannot read it: {exc}") from None
+        raise MeshError(f"cannot read it: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(st.st_mode):        # never opened: a FIFO blocks, /dev/zero is endless
+        from coopsim.fileio.yamlsrc import _kind_of
+        raise MeshError(f"is {_kind_of(st.st_mode)}"
+                        f", not a regular file")
+    size = st.st_size
     if size > MAX_MESH_BYTES:
         raise MeshError(f"{size} bytes, more than {MAX_MESH_BYTES}")
     try:
