@@ -156,7 +156,8 @@ def test_every_mutation_of_one_field_is_refused_or_viewed(tmp_path, plan_text):
             assert len(err.splitlines()) <= 1, (path, value, err)
 
 
-@pytest.mark.parametrize("case", ["bad-base64", "short", "dtype", "shape"])
+@pytest.mark.parametrize("case", ["bad-base64", "short", "dtype", "shape", "shape-2e300",
+                                  "shape-wraps", "shape-inf"])
 def test_hostile_version_2_arrays_are_refused(tmp_path, small_plan, case):
     d = json.loads(plan_to_json(small_plan))
     q = d["robots"][0]["q"]
@@ -166,8 +167,15 @@ def test_hostile_version_2_arrays_are_refused(tmp_path, small_plan, case):
         q["base64"] = q["base64"][:-8]
     elif case == "dtype":
         q["dtype"] = "object"
-    else:
+    elif case == "shape":
         q["shape"] = [q["shape"][0], q["shape"][1] + 1]
+    elif case == "shape-2e300":       # past int64: was an OverflowError in the product
+        q["shape"] = [q["shape"][0], 2e300, q["shape"][1]]
+    elif case == "shape-wraps":       # 2^32 x 2^32 wraps to 0 in int64
+        q["shape"] = [2 ** 32, 2 ** 32]
+        q["base64"] = ""
+    else:
+        q["shape"] = [float("inf"), q["shape"][1]]
     rc, err, p = view(tmp_path, json.dumps(d))
     assert rc == EXIT_BAD_INPUT
     assert len(err.splitlines()) == 1 and str(p) in err

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import base64
 import json
+import math
 
 import numpy as np
 
@@ -79,11 +80,16 @@ def decode_array(v, dtype=float) -> np.ndarray:
         dt = str(v["dtype"])
         if dt not in PRECISION:
             raise ValueError(f"unknown array dtype {dt!r}")
-        shape = tuple(int(s) for s in v["shape"])
+        try:
+            shape = tuple(int(s) for s in v["shape"])
+        except OverflowError:          # int(inf)
+            raise ValueError("array shape of numbers that are not finite") from None
         if any(s < 0 for s in shape):
             raise ValueError(f"negative array shape {shape}")
         raw = base64.b64decode(v["base64"], validate=True)
-        n = int(np.prod(shape, dtype=np.int64))
+        # Python integers: a dimension above 2^63 (or a product of dimensions past it,
+        # which int64 would wrap, to 0 for [2^32, 2^32]) is simply a size the bytes lack
+        n = math.prod(shape)
         if dt == "|b1":
             bits = np.unpackbits(np.frombuffer(raw, np.uint8))
             if bits.size < n or bits.size - n >= 8:
