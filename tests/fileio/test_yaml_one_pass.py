@@ -132,15 +132,54 @@ def test_without_libyaml_nesting_limit_the_structure_characters_bound_the_one_pa
 def test_line_table_is_built_only_when_a_line_is_asked_for(monkeypatch):
     walks = []
     real = yamlsrc._walk
-    monkeypatch.setattr(yamlsrc, "_walk", lambda n, path, lines: (path == "" and walks.append(1))
-                        or real(n, path, lines))
+    monkeypatch.setattr(yamlsrc, "_walk", lambda n, path, lines, only=None: (
+        path == "" and walks.append(only)) or real(n, path, lines, only))
     data, src = load_yaml_text("a:\n  b: 1\nc: [1, 2]\n", "f.yaml")
     assert data == {"a": {"b": 1}, "c": [1, 2]} and not walks
     assert src.line("a.b") == 2 and src.line("c[1]") == 3 and src.line("zzz") == 1
     assert src.error("bad", "a.b.q").line == 2
-    assert len(walks) == 1
+    # each line is looked up along its own path: the whole table is not built
+    assert walks == ["a.b", "c[1]", "zzz", "a.b.q"]
+    assert src.lines == {"": 1, "a": 1, "a.b": 2, "c": 3, "c[0]": 3, "c[1]": 3}
+    assert walks[-1] is None
     src.line("c")
-    assert len(walks) == 1                # built once
+    assert len(walks) == 5                # built once, then used
+
+
+def _paths_to_ask(table, rng):
+    for p in table:
+        yield p
+        yield p + ".zz"
+        yield p + "[7]"
+        yield p + "." + rng.choice(["a", "name", "x.y", "[0]"])
+        if len(p) > 1:
+            yield p[:rng.randrange(1, len(p))]       # cut anywhere, also inside a key
+
+
+def test_a_line_looked_up_along_its_path_is_the_tables():
+    # against the whole table (the one built before the lookup along a path), on the
+    # shipped files, their mutants and documents with dotted, bracketed, duplicate,
+    # non-text and merge keys
+    rng = random.Random(8)
+    texts = [p.read_text() for p in FILES[:10]]
+    texts += [t for p in FILES[:4] for t in _mutants(p.read_text(), rng, 15)]
+    texts += ["a.b: 1\na: {b: 2}", "a: {b: 1}\na.b: 2", "'a[0]': 1\na: [5, 6]",
+              "a: 1\na: 2", "? [x]: 1\n'?': 2", "<<: {a: 1}\na: 2", "x:\n- a: 1\n  a: 2"]
+    asked = 0
+    for text in texts:
+        try:
+            node = yaml.compose(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+        except yaml.YAMLError:
+            continue
+        if node is None:
+            continue
+        table = Source("f.yaml", root=node).lines
+        for path in list(_paths_to_ask(table, rng)) + ["", "nothing", "[0]"]:
+            lazy = Source("f.yaml", root=node)
+            full = Source("f.yaml", lines=table)
+            assert lazy.line(path) == full.line(path), (text[:200], path)
+            asked += 1
+    assert asked > 2000
 
 
 def test_a_source_pickles_with_its_lines():

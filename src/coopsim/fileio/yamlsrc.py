@@ -23,9 +23,10 @@ from coopsim.errors import InputError, printable
 class Source:
     """Where a loaded document came from and the line of each field path.
 
-    The table of lines (:attr:`lines`) is built from the document's node tree the first
-    time a line is asked for (an error or a warning): a file that loads cleanly never
-    pays for it."""
+    The table of lines (:attr:`lines`) is built from the document's node tree when it is
+    asked for (pickling, comparison); :meth:`line` before that walks only the nodes along
+    the asked path, so a file that loads cleanly, or stops at its first error, never
+    pays for the whole table."""
 
     __slots__ = ("name", "_lines", "base_dir", "_root")
 
@@ -64,7 +65,13 @@ class Source:
 
     def line(self, path: str) -> int | None:
         """Line of ``path``, of its nearest written parent, or of the document."""
-        lines = self.lines
+        if self._lines is None and self._root is not None:
+            # before the table is built: the entries of the paths that are prefixes of
+            # this one (all that the lookup below reads), the same values as the table's
+            lines: dict[str, int] = {}
+            _walk(self._root, "", lines, path)
+        else:
+            lines = self.lines
         while path:
             if path in lines:
                 return lines[path]
@@ -171,16 +178,24 @@ def join(path: str, key) -> str:
     return f"{path}.{key}" if path else str(key)
 
 
-def _walk(node, path: str, lines: dict[str, int]):
+def _walk(node, path: str, lines: dict[str, int], only: str | None = None):
+    """The line of every path under ``node``; with ``only``, of the paths that are
+    prefixes of it (as text: a subtree whose path is not one holds none), written in
+    the same order, so with the same values as in the whole table."""
     lines.setdefault(path, node.start_mark.line + 1)
     if isinstance(node, yaml.MappingNode):
         for k, v in node.value:
             key = k.value if isinstance(k, yaml.ScalarNode) else "?"   # merge keys, ...
-            lines[join(path, key)] = k.start_mark.line + 1
-            _walk(v, join(path, key), lines)
+            p = join(path, key)
+            if only is not None and not only.startswith(p):
+                continue
+            lines[p] = k.start_mark.line + 1
+            _walk(v, p, lines, only)
     elif isinstance(node, yaml.SequenceNode):
         for i, v in enumerate(node.value):
-            _walk(v, join(path, i), lines)
+            p = join(path, i)
+            if only is None or only.startswith(p):
+                _walk(v, p, lines, only)
 
 
 #: Largest file read (bytes): task, workcell and model files are kilobytes; the limit is
