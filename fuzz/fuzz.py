@@ -156,7 +156,13 @@ def small_plan_json() -> str:
     from coopsim.fileio.task_file import load_task_text
     from coopsim.planning.planner import plan_task
     text = (ROOT / "tests/data/two_rhinos.yaml").read_text().replace("rate: 20", "rate: 1")
-    return plan_to_json(plan_task(load_task_text(text, "t.yaml", ROOT / "tests/data")))
+    plan = plan_task(load_task_text(text, "t.yaml", ROOT / "tests/data"))
+    # the report's stage timings are the clock's: fixed, so that the seed (and every
+    # plan case made from it) is the same in every run
+    timings = plan.report.get("timings") or {}
+    for k in timings:
+        timings[k] = 0.0
+    return plan_to_json(plan)
 
 
 # --- the mutator ----------------------------------------------------------------------

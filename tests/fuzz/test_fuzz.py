@@ -33,6 +33,22 @@ def test_mutator_is_reproducible_and_changes_the_seeds():
     assert {c.case(i)[0] for i in range(300)} == {"task", "model", "plan"}
 
 
+def test_cases_are_the_same_in_every_run():
+    # two processes (different hash seeds, different clocks): the same cases of every
+    # kind; the generated plan.json seed once carried its stage timings, so plan cases
+    # changed from run to run
+    code = ("import hashlib, sys; sys.path.insert(0, %r); import fuzz; "
+            "m = fuzz.Mutator(fuzz.load_seeds(), 5); h = {}\n"
+            "for i in range(400):\n"
+            "    k, t = m.case(i); h.setdefault(k, hashlib.sha1()).update("
+            "t.encode('utf-8', 'surrogatepass'))\n"
+            "print(sorted((k, v.hexdigest()) for k, v in h.items()))" % str(FUZZ.parent))
+    runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           timeout=600, env={**os.environ, "PYTHONHASHSEED": seed},
+                           check=True).stdout for seed in ("1", "2")]
+    assert runs[0] == runs[1] and "'plan'" in runs[0]
+
+
 def test_structured_mutations_keep_most_cases_parseable():
     rng = random.Random(5)
     doc = yaml.safe_load((ROOT / "tests/data/two_rhinos.yaml").read_text())
