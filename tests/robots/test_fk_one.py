@@ -236,3 +236,26 @@ def test_the_switch_is_read_as_the_loader_reads_it(monkeypatch, value):
     assert kinematics._switched_off() == (value == "0")
     if _native.available():
         assert kinematics._switched_off() == (_native.library() is None)
+
+
+@pytest.mark.skipif(not _native.available(), reason="compiled kernels not built")
+@pytest.mark.parametrize("name", MODELS)
+def test_the_ready_calls_write_only_into_buffers_they_keep(name):
+    """The one-configuration calls hand the kernel addresses prepared once: every
+    buffer behind them must live as long as the call does. Freed, its memory goes to
+    the next arrays of its size, which the kernel would then overwrite."""
+    import gc
+
+    from coopsim.robots import kinematics as K
+    m = load_model(name)
+    fk1, jac1 = K._one_calls(m)
+    gc.collect()
+    # arrays of the output buffers' sizes take any freed block of those sizes
+    canaries = [np.full(shape, 7.0) for shape in [(1, 4, 4), (1, 6, m.n), (m.n,)] * 200]
+    q = np.linspace(-0.5, 0.5, m.n)
+    for _ in range(5):
+        J = jac1(q)
+        X = fk1(q)
+    assert all(np.all(c == 7.0) for c in canaries)
+    np.testing.assert_array_equal(J, jacobian(q[None], X_tool=m.X_tool, **m.dh_args()))
+    np.testing.assert_array_equal(X, fk(q[None], X_tool=m.X_tool, **m.dh_args()))

@@ -634,7 +634,11 @@ def _one_calls(model):
                 _kernel_failed(err)
             return J.copy()
 
-    fk_one.keep = jac_one.keep = keep
+    # every buffer whose address is in the ready arguments stays referenced here: a
+    # closure keeps only the names it reads (jac_one never reads XJ, which the kernel
+    # writes; freed with this frame, the kernel would write into freed memory)
+    fk_one.keep = (keep, q_fk, X)
+    jac_one.keep = (keep, q_j, XJ, J)
     return fk_one, jac_one
 
 
