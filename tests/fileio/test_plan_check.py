@@ -179,3 +179,32 @@ def test_hostile_version_2_arrays_are_refused(tmp_path, small_plan, case):
     rc, err, p = view(tmp_path, json.dumps(d))
     assert rc == EXIT_BAD_INPUT
     assert len(err.splitlines()) == 1 and str(p) in err
+
+
+@pytest.fixture(scope="module")
+def checked_plan_text():
+    """plan.json of a plan with its interference check (closest pairs, witness points,
+    threshold)."""
+    text = (DATA / "two_rhinos.yaml").read_text().replace("rate: 20", "rate: 2")
+    return plan_to_json(plan_task(load_task_text(text, "t.yaml", DATA)))
+
+
+@pytest.mark.parametrize("field", ["pair", "witness", "threshold", "min_distance",
+                                   "pair_names", "collision_links"])
+@pytest.mark.parametrize("value", ["huge", "huge-list", 1e300, "x", [1], {}, None, True])
+def test_hostile_closest_pair_data_is_refused_or_viewed(tmp_path, checked_plan_text, field,
+                                                        value):
+    d = json.loads(checked_plan_text)
+    inter = d["interference"]
+    assert inter.get("pair") is not None and inter.get("witness") is not None
+    N = len(d["t"])
+    if value == "huge":
+        value = 10 ** 400
+    elif value == "huge-list":                  # was an OverflowError from numpy
+        value = [10 ** 400] * N
+    inter[field] = value
+    rc, err, p = view(tmp_path, json.dumps(d))
+    assert rc in (EXIT_OK, EXIT_BAD_INPUT), err
+    assert len(err.splitlines()) <= 1, err
+    if rc == EXIT_BAD_INPUT:
+        assert str(p) in err and "Traceback" not in err

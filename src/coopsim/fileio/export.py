@@ -768,7 +768,8 @@ def load_plan_json(path) -> Plan:
             robots.append(rt)
     except InputError as exc:
         raise InputError(exc.message, exc.field, str(path)) from None
-    except (KeyError, TypeError, ValueError, IndexError, np.linalg.LinAlgError) as exc:
+    except (KeyError, TypeError, ValueError, IndexError, OverflowError,
+            np.linalg.LinAlgError) as exc:
         raise InputError(f"malformed plan file: {type(exc).__name__}: {exc}", None,
                          str(path)) from None
     N = len(t)
@@ -825,7 +826,7 @@ def _saved_interference(d, plan: Plan, source: str):
                              "interference.link_names", source)
         names = [list(n) for n in names]
         extra = _saved_closest_pair(d, N, plan.workcell.units.length_factor, source)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, OverflowError) as exc:   # e.g. a 400-digit index
         raise InputError(f"malformed interference data: {exc}", "interference",
                          source) from None
     return SavedInterference(links, names, md, **extra)
