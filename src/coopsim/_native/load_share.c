@@ -34,29 +34,7 @@
 
 enum { LOAD_OK = 0, LOAD_EBADK = -2 };
 
-#define INLINE static inline __attribute__((always_inline))
-
-INLINE void cross(const double *u, const double *v, double *out)
-{
-    const double c0 = u[1] * v[2] - u[2] * v[1];
-    const double c1 = u[2] * v[0] - u[0] * v[2];
-    const double c2 = u[0] * v[1] - u[1] * v[0];
-    out[0] = c0, out[1] = c1, out[2] = c2;
-}
-
-/* R @ v, R row-major at row stride rs */
-INLINE void rot(const double *R, int rs, const double *v, double *out)
-{
-    for (int r = 0; r < 3; ++r)
-        out[r] = R[r * rs] * v[0] + R[r * rs + 1] * v[1] + R[r * rs + 2] * v[2];
-}
-
-/* R^T @ v */
-INLINE void rot_t(const double *R, int rs, const double *v, double *out)
-{
-    for (int c = 0; c < 3; ++c)
-        out[c] = R[c] * v[0] + R[rs + c] * v[1] + R[2 * rs + c] * v[2];
-}
+#include "vec3.h"          /* INLINE, cross, rot, rot_t */
 
 int coopsim_object_load(int64_t B, int32_t k, const double *X_RP, const double *V_RP,
                         const double *A_RP, const double *obj, const double *g,

@@ -200,19 +200,29 @@ def _object_corners(obj) -> np.ndarray:
     return lo + g * (hi - lo)
 
 
-def _interference_data(plan: Plan, shown: np.ndarray, starts: np.ndarray):
-    """The interference check at the shown samples: the smallest distance (m, None where
-    nothing was checked), its pair and the pair's witness points; per shown sample
-    whether any sample it stands for is below the threshold. None without a check."""
+def saved_distances(plan: Plan):
+    """``(min_distance (N,), threshold)`` (m) of the plan's interference check, or None
+    when no check ran (or a saved plan has no distances of the plan's length)."""
     inter = plan.interference
     md = getattr(inter, "min_distance", None) if inter is not None else None
     if md is None:
         return None
     md = np.asarray(md, dtype=float)
-    N = len(plan.t)
-    if md.shape != (N,):
+    if md.shape != (len(plan.t),):
         return None
-    thr = float(getattr(inter, "threshold", 0.0) or 0.0)
+    return md, float(getattr(inter, "threshold", 0.0) or 0.0)
+
+
+def _interference_data(plan: Plan, shown: np.ndarray, starts: np.ndarray):
+    """The interference check at the shown samples: the smallest distance (m, None where
+    nothing was checked), its pair and the pair's witness points; per shown sample
+    whether any sample it stands for is below the threshold. None without a check."""
+    got = saved_distances(plan)
+    if got is None:
+        return None
+    md, thr = got
+    inter = plan.interference
+    N = len(plan.t)
     pair = getattr(inter, "pair", None)
     names = getattr(inter, "pair_names", None)
     W = getattr(inter, "witness", None)

@@ -83,16 +83,13 @@ def object_violations(plan) -> np.ndarray | None:
     below the collision threshold; None when no interference check ran (or a saved plan
     without its distances)."""
     from coopsim.interference.check import check_interference
+    from coopsim.viz._data import saved_distances
 
-    inter = plan.interference
-    md = getattr(inter, "min_distance", None) if inter is not None else None
-    if md is None:
+    got = saved_distances(plan)
+    if got is None:
         return None
-    md = np.asarray(md, dtype=float)
+    md, thr = got
     N = len(plan.t)
-    if md.shape != (N,):
-        return None
-    thr = float(getattr(inter, "threshold", 0.0) or 0.0)
     bits = np.zeros(N, dtype=np.int64)
     idx = np.flatnonzero(md < thr)
     if not idx.size:
