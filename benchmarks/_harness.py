@@ -306,13 +306,17 @@ class Section:
         else:
             self.targets.append(Target(text, fmt_time(r.per_item), r.per_item <= limit_s))
 
-    def target_ratio(self, text, case, tool, baseline, at_least):
+    def target_ratio(self, text, case, tool, baseline, at_least, as_cost=False):
+        """Target met when ``tool``'s time / ``baseline``'s time >= ``at_least`` (how
+        many times faster ``baseline`` is). ``as_cost``: print the inverse, the
+        baseline's time as a multiple of the tool's (for "within 1.5x of" targets)."""
         r, b = self.row(case, tool), self.row(case, baseline)
         if r is None or b is None or r.per_item is None or b.per_item is None:
             self.targets.append(Target(text, "not measured", None))
         else:
             x = r.per_item / b.per_item
-            self.targets.append(Target(text, f"{x:.3g}x", x >= at_least))
+            shown = f"{1 / x:.3g}x the time" if as_cost else f"{x:.3g}x"
+            self.targets.append(Target(text, shown, x >= at_least))
 
 
 def target_lines(section: Section) -> list[str]:

@@ -184,9 +184,9 @@ def run(n: int = 100_000, n_ik: int = 5_000, n_rtb: int = 1_000, repeats: int = 
                      "rtb ETS.ik_LM (C++)", "coopsim ik_dls", 2)
 
     sec.target_ratio("URDF chain FK within 1.5x of the DH kernel", FK, DH_ROW, CHAIN_ROW,
-                     1 / 1.5)
+                     1 / 1.5, as_cost=True)
     sec.target_ratio("URDF chain Jacobian within 1.5x of the DH kernel", JAC, DH_ROW,
-                     CHAIN_ROW, 1 / 1.5)
+                     CHAIN_ROW, 1 / 1.5, as_cost=True)
     sec.target_at_most("closed-form IK <= 300 ns per pose (UR5e)", IKC, "coopsim ur5e",
                        300e-9)
     sec.target_at_most("closed-form IK <= 300 ns per pose (KR 6)", IKC, "coopsim kr6_r700",
