@@ -208,3 +208,41 @@ def test_hostile_closest_pair_data_is_refused_or_viewed(tmp_path, checked_plan_t
     assert len(err.splitlines()) <= 1, err
     if rc == EXIT_BAD_INPUT:
         assert str(p) in err and "Traceback" not in err
+
+
+@pytest.fixture(scope="module")
+def timed_plan_text():
+    """plan.json of a time-scaled plan (its report has time_scaling entries with their
+    binding constraints)."""
+    from coopsim.fileio.task_file import load_task
+    ex = Path(__file__).resolve().parents[2] / "src" / "coopsim" / "examples"
+    plan = plan_task(load_task(ex / "paper_example1_fastest.yaml"), interference=False,
+                     dynamics=False)
+    assert plan.time_scaling and any(e.get("binding") for e in plan.time_scaling)
+    return plan_to_json(plan)
+
+
+def test_a_time_scaled_plan_loads_with_its_bindings(tmp_path, timed_plan_text):
+    from coopsim.fileio.export import load_plan_json
+    p = tmp_path / "plan.json"
+    p.write_text(timed_plan_text)
+    plan = load_plan_json(p)
+    assert plan.time_scaling == json.loads(timed_plan_text)["report"]["time_scaling"]
+
+
+@pytest.mark.parametrize("edit", [
+    lambda r: r.__setitem__("time_scaling", True),           # a fuzzer's find
+    lambda r: r.__setitem__("time_scaling", [1]),
+    lambda r: r["time_scaling"][0].__setitem__("binding", "x"),
+    lambda r: r["time_scaling"][0]["binding"][0].__setitem__("t", [0.0]),
+    lambda r: r["time_scaling"][0]["binding"][0].__setitem__("t", ["a", 1.0]),
+    lambda r: r["time_scaling"][0]["binding"][0].__setitem__("robot", 3),
+    lambda r: r["time_scaling"][0]["binding"][0].pop("kind"),
+])
+def test_hostile_time_scaling_reports_are_refused(tmp_path, timed_plan_text, edit):
+    d = json.loads(timed_plan_text)
+    d["report"]["time_scaling"] = [e for e in d["report"]["time_scaling"] if e.get("binding")]
+    edit(d["report"])
+    rc, err, p = view(tmp_path, json.dumps(d))
+    assert rc == EXIT_BAD_INPUT, err
+    assert len(err.splitlines()) == 1 and str(p) in err and "report.time_scaling" in err

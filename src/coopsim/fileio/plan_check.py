@@ -374,5 +374,23 @@ def check_plan_data(d) -> None:
                 _str(s, "phase", sp, PHASES)
                 _num(s, "start", sp)
                 _num(s, "end", sp)
+        scaled = rep.get("time_scaling")
+        if scaled is not None:            # what the plots read of it: the binding spans
+            for k, e in enumerate(_list(scaled, "report.time_scaling")):
+                ep = f"report.time_scaling[{k}]"
+                _dict(e, ep)
+                if e.get("binding") is None:
+                    continue
+                for j, b in enumerate(_list(e["binding"], f"{ep}.binding")):
+                    bp = f"{ep}.binding[{j}]"
+                    _dict(b, bp)
+                    for key in ("robot", "joint", "kind"):
+                        _str(b, key, bp)
+                    span = _list(_key(b, "t", bp), _j(bp, "t"))
+                    if len(span) != 2:
+                        raise _Bad(f"expected [start, end], got {len(span)} entries",
+                                   _j(bp, "t"))
+                    _num({"start": span[0], "end": span[1]}, "start", _j(bp, "t"))
+                    _num({"start": span[0], "end": span[1]}, "end", _j(bp, "t"))
     if d.get("task") is not None and not isinstance(d["task"], str):
         raise _Bad(f"expected text, got {_kind(d['task'])}", "task")
