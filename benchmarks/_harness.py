@@ -332,3 +332,12 @@ def print_section(sec) -> None:
     con.print(rich_table(sec.title, sec.rows))
     for line in target_lines(sec) + sec.notes:
         con.print(line)
+
+
+def exit_on_help(doc) -> None:
+    """``-h`` / ``--help`` on a script without argparse: print its docstring (what it
+    measures, its modes) and exit, instead of running the benchmark."""
+    import sys
+    if any(a in ("-h", "--help") for a in sys.argv[1:]):
+        print((doc or "").strip() or "no description")
+        raise SystemExit(0)

@@ -113,4 +113,6 @@ def main(quick: bool = False) -> None:
         f"{k.removesuffix('_s')} {v:.3f} s" for k, v in stage_times().items()))
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     main(quick="--quick" in sys.argv)

@@ -271,6 +271,8 @@ def main(quick: bool = False) -> dict:
 
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     if "--stage" in sys.argv[1:]:
         # python bench_interference.py --stage [--sizes 200,27000,275000] [--repeats 3]
         args = sys.argv[1:]

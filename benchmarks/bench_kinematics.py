@@ -383,6 +383,8 @@ def one_configuration(rounds: int = 7, calls: int = 20_000) -> dict:
     return out
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     if "--one" in sys.argv:
         one_configuration()
     else:

@@ -831,6 +831,8 @@ def anchors(rate: float = 1_000.0, rounds: int = 3, use_rtb: bool = True,
 
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     if "--child" in sys.argv:
         _child(int(sys.argv[sys.argv.index("--child") + 1]))
     elif "--anchors" in sys.argv:

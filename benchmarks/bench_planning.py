@@ -45,4 +45,6 @@ def main(quick: bool = False, rate: int = 1000) -> dict[str, float]:
 
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     main()

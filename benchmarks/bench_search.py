@@ -271,6 +271,8 @@ def main(quick: bool = False) -> dict:
 
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     import sys
     if "--grid-once" in sys.argv:
         print(_grid_once(sys.argv[sys.argv.index("--grid-once") + 1] == "1"))

@@ -74,5 +74,7 @@ def _runs(planner, task, quick, runs):
 
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     main()

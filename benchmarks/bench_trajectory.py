@@ -48,4 +48,6 @@ def main() -> dict[str, float]:
 
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     main()

@@ -232,4 +232,6 @@ def main(quick: bool = False) -> Section:
 
 
 if __name__ == "__main__":
+    from _harness import exit_on_help
+    exit_on_help(__doc__)
     main(quick="--quick" in sys.argv)
