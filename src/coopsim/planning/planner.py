@@ -771,6 +771,15 @@ class _Planner:
                                   "where it is: give a positive duration or leave it out",
                                   f"phases[{k}].{kind}.duration")
 
+    def _zero_duration_line(self, ph: Phase, field: str, where: str) -> None:
+        """A given zero duration for a straight line of non-zero length (the approach in
+        to the grasp, the retreat): the line cannot be left out silently (the tools would
+        jump, unchecked, between its ends), so it is an input error."""
+        k = self.task.phases.index(ph)
+        raise self.task.error(f"a duration of 0 cannot move the tools {where} (a line of "
+                              "non-zero length): give a positive duration, leave it out, "
+                              "or make the distance 0", f"phases[{k}].{field}")
+
     def phase_single(self, ph: Phase):
         """Each robot: joint move home -> pre-grasp, then a straight line in to the grasp;
         robots that finish early wait (hold) until all are at their grasps."""
@@ -796,6 +805,8 @@ class _Planner:
                                                                     else 0.0))
             else:
                 atim = _timing(ph.approach_timing, _line_auto_duration(ph.distance))
+                if not atim.Tf > 0 and ph.distance > 0:
+                    self._zero_duration_line(ph, "single.approach_duration", "in to the grasp")
                 pl[1] = (CartesianPath(X_RT_pre, [ViaPoint(X_RT_g, timing=atim)],
                                        rotation="axis") if atim.Tf > 0 else None)
         plans = [tuple(pl[:4]) for pl in plans]
@@ -859,6 +870,8 @@ class _Planner:
                                                ph.time_scaling, "retreat", self.t_now))
                 continue
             tim = _timing(ph.timing, _line_auto_duration(distance))
+            if not tim.Tf > 0 and distance > 0:
+                self._zero_duration_line(ph, "retreat.duration", "back from the grasp")
             paths.append(CartesianPath(X_RT, [ViaPoint(X_RT_back, timing=tim)], rotation="axis")
                          if tim.Tf > 0 else None)
         D = max([p.duration for p in paths if p is not None] + [0.0])
