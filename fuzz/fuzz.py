@@ -415,7 +415,7 @@ def mutate_mesh(text: str, rng: random.Random) -> str:
         if rng.random() < 0.4:
             count = rng.choice([0, 1, 2 ** 31 - 1, 2 ** 32 - 1, 10 ** 6, 10 ** 9,
                                 (len(b) - 84) // 50 + rng.choice([-1, 1])])
-            b[80:84] = struct.pack("<I", count)
+            b[80:84] = struct.pack("<I", count % 2 ** 32)   # -1 for a short file
         else:
             k = rng.randrange(84, max(85, len(b) - 4))
             v = rng.choice([float("nan"), float("inf"), -float("inf"), 3.4e38, -3.4e38, 0.0,
@@ -566,7 +566,7 @@ def classify(func, kind: str, text: str, plan: bool, workdir: str) -> tuple[str,
         return func(kind, text, plan, workdir)
     except InputError as exc:
         msg = str(exc)
-        return ("message" if not _good_message(kind, msg) else "input_error"), msg
+        return ("message" if not _good_message(kind, msg, text) else "input_error"), msg
     except MemoryError:
         return "memory", traceback.format_exc(limit=-8)
     except _Timeout:
@@ -575,12 +575,19 @@ def classify(func, kind: str, text: str, plan: bool, workdir: str) -> tuple[str,
         return "crash", traceback.format_exc(limit=-12)
 
 
-def _good_message(kind: str, msg: str) -> bool:
+def _good_message(kind: str, msg: str, text: str = "") -> bool:
     """One printable line that starts with the file's name (and, for a task or model
-    file, its line: ``case.yaml:12: ...``)."""
+    file, its line: ``case.yaml:12: ...``), or with a file the case names and its line
+    (a task whose ``model:`` a mutation turned into another file's path: the error is
+    that file's, ``../../etc/passwd:1: ...``)."""
     if "\n" in msg or not msg.isprintable() or len(msg) > 2000:
         return False
     name = CASE_NAMES[kind]
+    other, _, rest = msg.partition(": ")
+    path, _, line = other.rpartition(":")
+    if kind == "task" and path and path != name and line.isdigit() and rest \
+            and os.path.basename(path) in text:
+        return True
     if kind == "plan":
         return msg.startswith(name) or "case_plan.json" in msg
     if kind == "urdf":          # the case's path (a file-level problem has no line)

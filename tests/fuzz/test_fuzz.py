@@ -103,3 +103,20 @@ def test_fuzz_slice_finds_no_crash_hang_or_memory_error(tmp_path):
     assert s["cases"] == SLICE
     assert o["crash"] == o["hang"] == o["memory"] == o["message"] == 0
     assert o["input_error"] > 0 and o["plan"] > 0 and s["planned"] > 0
+
+
+def test_mesh_mutations_of_a_short_binary_stl_never_fail():
+    # a binary STL with fewer bytes than one triangle: the "count +- 1" mutation gave
+    # -1, which struct.pack refused (the 1216 run stopped at case 192,000)
+    stl = (b"\0" * 80 + (1).to_bytes(4, "little") + b"\x01" * 20).decode("latin-1")
+    for s in range(400):
+        out = fuzz.mutate_mesh(stl, random.Random(s))
+        assert isinstance(out, str)
+
+
+def test_an_error_in_a_file_the_case_names_is_a_good_message():
+    msg = "../../etc/passwd:1: a robot model file must be a mapping with name, units and joints"
+    assert fuzz._good_message("task", msg, "robots:\n  - model: ../../etc/passwd\n")
+    assert not fuzz._good_message("task", msg, "robots:\n  - model: rhino_xr3\n")
+    assert not fuzz._good_message("task", "../../etc/passwd: no line", "../../etc/passwd")
+    assert fuzz._good_message("task", "case.yaml:3: rate: must be > 0", "")
