@@ -511,6 +511,10 @@ class Mutator:
 
 # --- running one case (in the worker) ---------------------------------------------------
 
+#: A case's wall-time limit as a multiple of its CPU-time limit (``--timeout``).
+WALL_FACTOR = 6.0
+
+
 class _Timeout(BaseException):
     pass
 
@@ -647,6 +651,7 @@ def worker(conn, mem_bytes: int, timeout: float, target: str | None, workdir: st
         resource.setrlimit(resource.RLIMIT_AS, (mem_bytes, mem_bytes))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
     signal.signal(signal.SIGALRM, _alarm)
+    signal.signal(signal.SIGPROF, _alarm)
     signal.signal(signal.SIGINT, signal.SIG_IGN)     # the parent handles Ctrl-C
     # warnings (a repaired rotation, a missing mesh) and trimesh's log of the files it
     # cannot read are not findings: printing them only costs time
@@ -665,13 +670,18 @@ def worker(conn, mem_bytes: int, timeout: float, target: str | None, workdir: st
         except (EOFError, OSError):
             break
         kind, text, plan = msg
-        signal.setitimer(signal.ITIMER_REAL, timeout)
+        # the limit is CPU time (a loaded machine does not turn a slow case into a
+        # hang); wall time, WALL_FACTOR times longer, catches a case blocked without
+        # computing (a FIFO read)
+        signal.setitimer(signal.ITIMER_PROF, timeout)
+        signal.setitimer(signal.ITIMER_REAL, WALL_FACTOR * timeout)
         try:
             out = classify(func, kind, text, plan, workdir)
         except _Timeout:
             out = ("hang", "over the time limit:\n" + traceback.format_exc(limit=-8))
         finally:
             signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.setitimer(signal.ITIMER_PROF, 0)
         try:
             conn.send(out)
         except (OSError, ValueError):
@@ -772,7 +782,7 @@ class Pool:
                     if job is None:
                         break
                     if idle:
-                        w["deadline"] = time.monotonic() + self.timeout + 5.0
+                        w["deadline"] = time.monotonic() + WALL_FACTOR * self.timeout + 5.0
                     w["queue"].append(job)
                     w["conn"].send(job[1:])
             if exhausted and not again and not any(w["queue"] for w in self.workers):
@@ -800,7 +810,7 @@ class Pool:
                             requeue(w)
                             self._restart(w)      # its state cannot be trusted any more
                         elif w["queue"]:          # the next one started just now
-                            w["deadline"] = now + self.timeout + 5.0
+                            w["deadline"] = now + WALL_FACTOR * self.timeout + 5.0
                 elif now > w["deadline"]:          # stuck where the timer cannot reach
                     job = w["queue"].popleft()
                     outcome, detail = "hang", "the worker did not answer: killed"
@@ -874,7 +884,7 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--start", type=int, default=0, help="first case index")
     ap.add_argument("--workers", type=int, default=max(1, min(2, os.cpu_count() or 1)))
-    ap.add_argument("--timeout", type=float, default=20.0, help="seconds per case")
+    ap.add_argument("--timeout", type=float, default=20.0, help="CPU seconds per case (wall time: 6 times that)")
     ap.add_argument("--memory-mb", type=int, default=3072, help="address-space limit per "
                                                                 "worker (MiB)")
     ap.add_argument("--plan-fraction", type=float, default=0.003,

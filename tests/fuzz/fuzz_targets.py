@@ -12,6 +12,8 @@ def faulty(kind, text, plan, workdir):
             pass
     if "sleep" in text:
         time.sleep(3600)
+    if "nap" in text:        # waits (a loaded machine's wall time), computes nothing
+        time.sleep(0.5)
     if "eat" in text:        # like a plan asking for 497 GiB: refused by the limit at once
         import numpy as np
         return "plan", str(np.empty(2 ** 37).size)

@@ -120,3 +120,23 @@ def test_an_error_in_a_file_the_case_names_is_a_good_message():
     assert not fuzz._good_message("task", msg, "robots:\n  - model: rhino_xr3\n")
     assert not fuzz._good_message("task", "../../etc/passwd: no line", "../../etc/passwd")
     assert fuzz._good_message("task", "case.yaml:3: rate: must be > 0", "")
+
+
+def test_the_time_limit_is_cpu_time_and_a_blocked_case_still_stops(tmp_path):
+    # --timeout 0.2 (CPU s; wall 1.2 s): "nap" waits 0.5 s computing nothing (what a
+    # loaded machine does to a slow case): not a hang; "sleep" blocks for an hour:
+    # stopped by the wall limit
+    corpus = tmp_path / "corpus"
+    corpus.mkdir()
+    for word in ("nap", "sleep"):
+        lines = [f"k{i}: {i}" for i in range(40)]
+        lines[17] = f"w: {word}"
+        (corpus / f"{word}.yaml").write_text("\n".join(lines) + "\n")
+    r, s, out = run_fuzz(tmp_path, "--target", "fuzz_targets:faulty", "--cases", "8",
+                         "--corpus", str(corpus), "--only-corpus", "--timeout", "0.2",
+                         "--workers", "2")
+    o = s["outcomes"]
+    assert sum(o.values()) == 8
+    hangs = [p.read_text() for p in out.glob("hang-*.yaml")]
+    assert o["hang"] > 0 and hangs and all("sleep" in h for h in hangs), hangs
+    assert o["input_error"] > 0                    # the naps (and mutants without a word)
