@@ -58,7 +58,10 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     between samples only up to the first violation already known (the planner's, or a
     sample in collision), so a between-sample hit after it may be missed; the plan's
     feasibility, its first violation and every value at the samples are those of the
-    full check. Such a plan has no witness points (``plan.interference.witness`` None).
+    full check; the minima over the plan (``plan.interference.min_clearance``,
+    ``robot_min``, ``categories``) hold only the hits found, so a deeper hit after the
+    first violation is not in them. Such a plan has no witness points
+    (``plan.interference.witness`` None).
     """
     t0 = time.perf_counter()
     scaling: dict = {}

@@ -60,7 +60,12 @@ def test_until_keeps_the_hits_of_the_intervals_it_checks_and_no_later_ones():
         # values at the samples are those of the full check
         np.testing.assert_array_equal(res.min_distance, full.min_distance)
         np.testing.assert_array_equal(res.per_robot_min, full.per_robot_min)
-        assert res.min_clearance == full.min_clearance
+        # the minimum over the plan: the samples' and the hits found (those after T are
+        # not looked for); the full check's counts all its hits
+        at_samples = float(full.min_distance.min())
+        assert full.min_clearance.value == min([at_samples] + [h[2] for h in _hits(full)])
+        assert res.min_clearance.value == min([at_samples] + [h[2] for h in want])
+        assert res.min_clearance.between == bool(want and min(h[2] for h in want) < at_samples)
         # a bit set between samples is on the sample nearest the hit, as in the full check
         first_bit = np.flatnonzero(plan.robots[0].status & int(Status.COLLISION))
         if want:

@@ -89,7 +89,7 @@ from coopsim.interference.blocks import CategoryMinima, evaluate_samples
 from coopsim.interference.continuous import (lever_arms, link_motion, object_motion,
                                              refine)
 from coopsim.interference.geometry import capsule_layout, object_geometry, pedestal_length
-from coopsim.interference.pairs import PairTable
+from coopsim.interference.pairs import KIND_CATEGORY, PairTable
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
 from coopsim.interference.witness import witness_points
 from coopsim.status import Status
@@ -148,8 +148,9 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         needs only the plan's first violation, known to be at that time (a layout
         search screening candidates). The intervals checked get the same hits as in a
         full check (each interval is refined on its own); hits after them are not
-        looked for, so ``between`` and the COLLISION bits after that time may miss
-        some. None (default): every interval.
+        looked for, so ``between``, the COLLISION bits after that time and the minima
+        over the plan (``min_clearance``, ``robot_min``, ``categories``, which include
+        the hits found) may miss some. None (default): every interval.
     witnesses : bool
         Also find each sample's witness points (``result.witness``, for the viewer and
         plan.json); False leaves it None.
@@ -161,7 +162,9 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     Returns
     -------
     InterferenceResult
-        Also stored on ``plan.interference``. Samples below ``clearance + margin``
+        Also stored on ``plan.interference``. Its minima over the plan
+        (``min_clearance``, ``robot_min``, ``categories``) include the hits between
+        samples; its per-sample arrays do not. Samples below ``clearance + margin``
         get :attr:`Status.COLLISION` on the robots involved, with the penetration
         ``(clearance + margin) - distance`` (m) as value.
 
@@ -285,12 +288,29 @@ def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, cl
         b_worst = min(between, key=lambda e: e.value)
         if worst_collision is None or b_worst.value < worst_collision.value:
             worst_collision = b_worst
+        # the smallest distance over the plan is the worst case: a hit between samples
+        # closer than every sample is it (on a tie the sample, the earlier, is kept)
+        if min_clearance is None or b_worst.value < min_clearance.value:
+            min_clearance = b_worst
     categories = {}
     for c, name in enumerate(CATEGORIES):
         k = int(cat.sample[c])
         if k >= 0 and math.isfinite(cat.value[c]):
             categories[name] = ClearanceEvent(float(cat.value[c]), float(t[k]), k,
                                               pair_names[tab.col_pair[cat.col[c]]])
+    if between:
+        # a hit's pair (the closest one there) lowers its category's minimum; a hit that
+        # is only a bound names no pair, so no category
+        cat_of = {}
+        for g in tab.groups:
+            for col in g.cols:
+                cat_of[tab.col_names[int(col)]] = CATEGORIES[KIND_CATEGORY[g.kind]]
+        for ev in between:
+            name = cat_of.get(tuple(ev.pair))
+            if name is not None and (name not in categories
+                                     or ev.value < categories[name].value):
+                categories[name] = ev
+    robot_min = _robot_minima(t, min_distance, pair, pair_names, per_robot_min, hits)
     result = InterferenceResult(
         t=t, min_distance=min_distance, pair=pair, pair_names=pair_names,
         robot_names=tab.names, per_robot_min=per_robot_min, in_collision=in_collision,
@@ -299,6 +319,30 @@ def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, cl
         min_clearance=min_clearance, first_collision=first_collision, clearance=clearance,
         margin=margin, n_pairs_checked=tab.P, worst_collision=worst_collision,
         categories=categories, continuous=bool(continuous), between=between,
-        n_between_evaluated=int(n_between))
+        n_between_evaluated=int(n_between), robot_min=robot_min)
     plan.interference = result
     return result
+
+
+def _robot_minima(t, min_distance, pair, pair_names, per_robot_min, hits):
+    """Per robot the :class:`ClearanceEvent` of its smallest distance over the plan (None
+    when none of its pairs was checked): at the samples (``per_robot_min``, first sample
+    on a tie) or at a hit between samples where it is in collision (``hit.distance``),
+    whichever is smaller. Its pair is the closest pair there when that one is the
+    robot's (its distance equals the robot's), else ``()`` (a sample keeps the robot's
+    smallest distance, not its pair)."""
+    out = []
+    for i, row in enumerate(per_robot_min):
+        ev = None
+        if len(row) and np.any(np.isfinite(row)):
+            k = int(np.argmin(row))
+            p = int(pair[k])
+            same = p >= 0 and float(min_distance[k]) == float(row[k])
+            ev = ClearanceEvent(float(row[k]), float(t[k]), k, pair_names[p] if same else ())
+        for h in hits:
+            d = float(h.distance[i])
+            if h.robots[i] and math.isfinite(d) and (ev is None or d < ev.value):
+                ev = ClearanceEvent(d, h.time, h.k, tuple(h.pair) if d == h.value else (),
+                                    between=True)
+        out.append(ev)
+    return out

@@ -13,7 +13,8 @@ CATEGORIES = ("robot-robot", "robot-object", "environment", "self")
 
 @dataclass(frozen=True)
 class ClearanceEvent:
-    """A distance at one sample: value (m, negative = overlap), time (s), the pair."""
+    """A distance at one sample, or between two (``between``): value (m, negative =
+    overlap), time (s), the pair (``()`` where it is not known)."""
 
     value: float
     time: float
@@ -42,22 +43,32 @@ class InterferenceResult:
     """Result of :func:`check_interference`.
 
     t : ``(N,)`` sample times (s)
-    min_distance : ``(N,)`` smallest distance over all checked pairs (m; inf if none)
+    min_distance : ``(N,)`` smallest distance over all checked pairs at each sample (m;
+        inf if none); per sample only: a collision between samples is not in it (see
+        ``between``, ``min_clearance``)
     pair : ``(N,)`` index into ``pair_names`` of the pair giving it (-1 if none)
     pair_names : list of ``(name_a, name_b)``, e.g. ``("robot1.elbow", "robot2.tool")``
     robot_names : robot names in the workcell's order
     per_robot_min : ``(n_robots, N)`` smallest distance of any pair involving that robot
+        at each sample (per sample only, as ``min_distance``; see ``robot_min``)
     in_collision : ``(n_robots, N)`` bool, distance below ``clearance + margin``
     collision_links : per robot ``(N, n + 1)`` bool, links (last column: the tool) in
         collision
     link_names : per robot the ``n + 1`` link names (joint names, then ``"tool"``)
-    min_clearance : the smallest distance over the plan, or None when nothing is checked
+    min_clearance : the smallest distance over the plan, or None when nothing is checked:
+        over the samples and the hits between samples (``between``), so a collision
+        between samples is the minimum when it is closer than every sample (then the
+        event has ``between=True``, its interpolated time and the pair there)
+    robot_min : per robot the :class:`ClearanceEvent` of its smallest distance over the
+        plan, the hits between samples where it is in collision included (None when none
+        of its pairs is checked); its pair is ``()`` where the robot's pair is not known
     first_collision : the first sample in collision (its smallest pair), or None
     worst_collision : the sample of deepest penetration (smallest distance below
         ``clearance + margin``) and its pair, or None
     categories : ``{category: ClearanceEvent}`` for each of :data:`CATEGORIES` with a
         pair checked: the smallest distance of that category over the plan, its
-        first sample and pair (lowest column on a tie)
+        first sample and pair (lowest column on a tie); a hit between samples closer
+        than that, of a pair of the category, replaces it
     clearance, margin : the thresholds used (m)
     continuous : whether the motion between samples was checked too
     between : ``ClearanceEvent`` (``between=True``) of each collision found between
@@ -90,6 +101,7 @@ class InterferenceResult:
     between: list = field(default_factory=list)
     n_between_evaluated: int = 0
     witness: np.ndarray | None = None
+    robot_min: list | None = None
 
     @property
     def threshold(self) -> float:
@@ -123,6 +135,7 @@ class InterferenceResult:
             "categories": {name: ev.to_dict(f) for name, ev in self.categories.items()},
             "continuous": self.continuous,
             "between_samples": [ev.to_dict(f) for ev in self.between],
+            "robot_min": [None if ev is None else ev.to_dict(f) for ev in self.robot_minima()],
             "n_between_evaluated": self.n_between_evaluated,
             "pair_names": [list(p) for p in self.pair_names],
             "robot_names": list(self.robot_names),
@@ -160,7 +173,8 @@ class InterferenceResult:
 
         The overall minimum, what counts as a collision, one line per category
         (:data:`CATEGORIES`) present, the first and the worst collision, per robot
-        its smallest distance.
+        its smallest distance and where. The minima include the hits between samples
+        (``min_clearance``, ``categories``, ``robot_min``).
         """
         f = 1.0 if units is None else units.length_factor
         u = "m" if units is None else units.length
@@ -198,9 +212,26 @@ class InterferenceResult:
             if self.between:
                 lines.append(f"  {len(self.between)} collision(s) between samples, first "
                              f"at {self.between[0].where()}")
-        for name, row in zip(self.robot_names, self.per_robot_min):
-            lines.append(f"  {name}: smallest distance {np.min(row, initial=np.inf) / f:.4g} {u}")
+        for name, ev in zip(self.robot_names, self.robot_minima()):
+            if ev is None:
+                lines.append(f"  {name}: smallest distance inf {u}")
+            else:
+                lines.append(f"  {name}: smallest distance {length(ev.value)} at {ev.where()}")
         return lines
+
+    def robot_minima(self) -> list:
+        """``robot_min``, or (a result built without it) each robot's smallest distance
+        at the samples, its pair not known."""
+        if self.robot_min is not None:
+            return list(self.robot_min)
+        out = []
+        for row in self.per_robot_min:
+            if len(row) and np.any(np.isfinite(row)):
+                k = int(np.argmin(row))
+                out.append(ClearanceEvent(float(row[k]), float(self.t[k]), k, ()))
+            else:
+                out.append(None)
+        return out
 
 
 def _json_float(v):

@@ -7,7 +7,9 @@ value is a violation (each is at most 1):
 ``limit``         smallest distance of any joint to its nearest limit, as a share of
                   half its range (1: every joint at the middle of its range)
 ``clearance``     (smallest distance between bodies - required clearance - margin)
-                  / clearance scale, at most 1 (no interference check: empty)
+                  / clearance scale, at most 1 (no interference check: empty); the
+                  smallest distance includes the collisions found between samples
+                  (``InterferenceResult.min_clearance``)
 ``manipulability`` 1 - threshold / smallest manipulability (0 at the NEAR_SINGULAR
                   threshold, -1 at a singularity; empty when the threshold is 0)
 ``speed``         1 - highest |qd| / qd_max (empty when no joint has a speed limit)
@@ -38,7 +40,9 @@ from coopsim.planning.report import violations
 from coopsim.status import Status
 
 #: Plan candidates with ``plan_task(..., first_violation_only=True)`` (False: the full
-#: continuous check, for comparisons; the rows are the same).
+#: continuous check, for comparisons; the rows are the same, except an infeasible
+#: candidate's ``min_clearance`` / ``clearance_margin`` when a collision between samples
+#: after its first violation is deeper than every one before: it is not looked for).
 FIRST_VIOLATION_ONLY = True
 
 MARGINS = ("limit", "clearance", "manipulability", "speed", "torque")
