@@ -147,3 +147,38 @@ def test_run_warns_once_and_flags_the_status_when_resampling_overshoots(tmp_path
     col = rows[0].index("left.status")
     status = np.array([int(float(r[col])) for r in rows[1:]])
     assert np.any(status & 256)             # JOINT_ACCEL_LIMIT in the resampled status
+
+
+def _home_duration_zero(tmp_path):
+    """Example 1 with a home phase of duration 0: loads, then fails in planning (the arm
+    is not at home), an input error."""
+    from coopsim.fileio.examples import EXAMPLES_DIR
+
+    text = (EXAMPLES_DIR / "paper_example1.yaml").read_text()
+    assert text.count("- home: {duration: 2.0}") == 1
+    p = tmp_path / "home0.yaml"
+    p.write_text(text.replace("- home: {duration: 2.0}", "- home: {duration: 0}"))
+    return p
+
+
+def test_an_input_error_found_in_planning_leaves_no_output_folder(tmp_path):
+    task = _home_duration_zero(tmp_path)
+    out = tmp_path / "new" / "out"
+    rc, _, err = run_cli(["run", str(task), "-o", str(out), *FAST])
+    assert rc == EXIT_BAD_INPUT
+    assert "home.duration" in err and len(err.strip().splitlines()[-1]) > 0
+    assert not (tmp_path / "new").exists()          # neither the folder nor its parent
+
+
+def test_an_input_error_in_planning_keeps_an_existing_folder_and_its_files(tmp_path):
+    task = _home_duration_zero(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "keep.txt").write_text("mine")
+    rc, _, _ = run_cli(["run", str(task), "-o", str(out), *FAST])
+    assert rc == EXIT_BAD_INPUT
+    assert sorted(p.name for p in out.iterdir()) == ["keep.txt"]
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    rc, _, _ = run_cli(["run", str(task), "-o", str(empty), *FAST])
+    assert rc == EXIT_BAD_INPUT and empty.is_dir()    # not this run's: left as it was

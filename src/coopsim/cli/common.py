@@ -12,8 +12,11 @@ if TYPE_CHECKING:  # pathlib is imported only when a command needs it
 EXIT_OK, EXIT_INFEASIBLE, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
 
-def ensure_writable_dir(out: Path) -> None:
+def ensure_writable_dir(out: Path) -> list:
     """Create ``out`` (and its parents) and check a file can be created in it.
+
+    Returns the folders this call created, ``out`` first (empty when ``out`` existed):
+    on an error before anything is written, :func:`remove_created` takes them away.
 
     Raises
     ------
@@ -29,6 +32,11 @@ def ensure_writable_dir(out: Path) -> None:
         raise NotADirectoryError(20, "the output folder is a file" if folder == Path(out)
                                  else f"a file is in the way of the output folder {out}",
                                  str(folder))
+    created = []                      # the folders before the first that exists
+    for f in (Path(out), *Path(out).parents):
+        if f == folder:
+            break
+        created.append(f)
     try:
         out.mkdir(parents=True, exist_ok=True)
         if not out.is_dir():
@@ -39,4 +47,17 @@ def ensure_writable_dir(out: Path) -> None:
         with tempfile.TemporaryFile(dir=out):
             pass
     except OSError as exc:
+        remove_created(created)
         raise OSError(exc.errno, exc.strerror or str(exc), str(out)) from None
+    return created
+
+
+def remove_created(created) -> None:
+    """Remove the folders :func:`ensure_writable_dir` created (``out`` first, then its
+    new parents), each only if it is still empty: an input error found after the
+    folder was made leaves nothing behind."""
+    for folder in created:
+        try:
+            folder.rmdir()
+        except OSError:     # not empty (or already gone): leave it and its parents
+            break

@@ -35,7 +35,7 @@ import warnings
 from coopsim.errors import InfeasibleError, InputError, printable
 
 from coopsim.cli.common import (EXIT_BAD_INPUT, EXIT_INFEASIBLE, EXIT_INTERNAL,  # noqa: F401
-                                EXIT_OK, ensure_writable_dir)
+                                EXIT_OK, ensure_writable_dir, remove_created)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -221,10 +221,7 @@ def default_out_dir(task_file) -> "Path":
 def cmd_plan(args, console, write: bool, out_default=None) -> int:
     from pathlib import Path
 
-    from rich.console import Console
-
     from coopsim.fileio.examples import resolve_task_file
-    from coopsim.cli.report import print_report
     from coopsim.fileio.task_file import load_task
 
     task_file = resolve_task_file(args.file)
@@ -250,7 +247,20 @@ def cmd_plan(args, console, write: bool, out_default=None) -> int:
         check_rate_out(task, getattr(args, "rate_out", None))
         check_disk_space(out, task=task, outputs=outputs,   # before creating `out`
                          rate_out=getattr(args, "rate_out", None))
-        ensure_writable_dir(out)
+    created = ensure_writable_dir(out) if write else []
+    try:    # an error before a file is written leaves no folder this run created
+        return _plan_and_write(task, args, console, write, out, outputs)
+    except BaseException:
+        remove_created(created)
+        raise
+
+
+def _plan_and_write(task, args, console, write, out, outputs) -> int:
+    from rich.console import Console
+
+    from coopsim.cli.report import print_report
+
+    if write:
         from coopsim.outputs import check_output_folders
         check_output_folders(out, outputs)
     from coopsim.cli.progress import StageProgress
