@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from coopsim.cli.main import EXIT_BAD_INPUT, EXIT_INFEASIBLE, EXIT_OK, main
+from coopsim.errors import InputError
 from coopsim.fileio.task_file import load_task, load_task_text
 from coopsim.layout import search
 from coopsim.layout.evaluate import MARGIN_COLUMNS
@@ -175,7 +176,7 @@ def test_a_worker_killed_mid_search_loses_no_row(local_y, dask_processes):
 
 def test_interrupt_keeps_rows_done_and_writes_them(dask_client, tmp_path, monkeypatch):
     import coopsim.layout.engine as engine
-    real = engine.search
+    real = engine.run_search
 
     def interrupted(*a, **kw):
         def stop(done, total, *rest):
@@ -183,7 +184,7 @@ def test_interrupt_keeps_rows_done_and_writes_them(dask_client, tmp_path, monkey
                 raise KeyboardInterrupt
         kw["progress"] = stop
         return real(*a, **kw)
-    monkeypatch.setattr(engine, "search", interrupted)
+    monkeypatch.setattr(engine, "run_search", interrupted)
     out = tmp_path / "o"
     rc, stdout, err = run_cli(["search", str(SEARCH_TASK), "--vary", VARY_Y, "-o", str(out),
                                "--scheduler", scheduler_of(dask_client), "-q"])
@@ -228,13 +229,56 @@ def test_no_feasible_candidate_exit_1(dask_client, tmp_path):
     (["--vary", "object.x=0:1"], ["no STEP"]),
     ([], ["at least one --vary"]),
     (["--vary", "duration_scale=0.1:3000:1000"], ["duration_scale=3000", "more than the limit"]),
+    (["--vary", "robot1.base.x=0:300000:1"], ["300001 points", "more than the limit"]),
+    (["--vary", "robot1.base.x=0:3", "--samples", "300000"], ["--samples must be within"]),
 ])
 def test_bad_vary_is_one_line_exit_2(tmp_path, args, words):
-    rc, _, err = run_cli(["search", str(SEARCH_TASK), *args, "-o", str(tmp_path / "x")])
+    rc, _, err = run_cli(["search", str(SEARCH_TASK), *args, "-o", str(tmp_path / "x" / "y")])
     assert rc == EXIT_BAD_INPUT
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
     for w in words:
         assert w in err
+    assert not (tmp_path / "x").exists()         # no folder, no results.partial.csv
+    # into a folder of an earlier search: its files as they were, nothing added
+    old = tmp_path / "old"
+    old.mkdir()
+    (old / "results.csv").write_text("earlier\n")
+    rc, _, _ = run_cli(["search", str(SEARCH_TASK), *args, "-o", str(old)])
+    assert rc == EXIT_BAD_INPUT
+    assert [p.name for p in old.iterdir()] == ["results.csv"]
+    assert (old / "results.csv").read_text() == "earlier\n"
+
+
+def test_a_task_every_candidate_refuses_alike_is_bad_input(dask_client, tmp_path):
+    """A file `coopsim run` refuses (exit 2) in planning, whatever the base: the search
+    says that one line and exits 2, not "no candidate is feasible" (exit 1)."""
+    text = SEARCH_TASK.read_text()
+    assert text.count("- home: {duration: 2.0}") == 1
+    bad = tmp_path / "home0.yaml"
+    bad.write_text(text.replace("- home: {duration: 2.0}", "- home: {duration: 0}"))
+    rc, _, run_err = run_cli(["run", str(bad), "-o", str(tmp_path / "run")])
+    assert rc == EXIT_BAD_INPUT
+    out = tmp_path / "s"
+    rc, stdout, err = run_cli(["search", str(bad), "--vary", "robot1.base.y=-6:-3:1", "-o",
+                               str(out), "--scheduler", scheduler_of(dask_client)])
+    assert rc == EXIT_BAD_INPUT, err
+    assert err.strip().splitlines() == [run_err.strip().splitlines()[-1]]
+    assert "home.duration" in err and "No candidate is feasible" not in stdout
+    assert not out.exists()
+
+
+def test_only_one_input_error_shared_by_every_candidate_is_raised():
+    from coopsim.layout.engine import _raise_common_input_error
+
+    def row(kind, msg=""):
+        return {"violation": kind, "message": msg}
+    with pytest.raises(InputError, match="^f.yaml:3: x: bad$"):
+        _raise_common_input_error([row("INPUT_ERROR", "f.yaml:3: x: bad")] * 3)
+    for rows in ([row("INPUT_ERROR", "a"), row("INPUT_ERROR", "b")],      # differ
+                 [row("INPUT_ERROR", "a"), row("JOINT_LIMIT")],           # one planned
+                 [row("INPUT_ERROR", "a"), row("")],                      # one feasible
+                 []):
+        _raise_common_input_error(rows)                                   # no error
 
 
 def test_duration_objective_takes_the_shortest_feasible_timing(dask_client):

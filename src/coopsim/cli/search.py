@@ -186,8 +186,9 @@ class _Bar:
 
 
 def cmd_search(args, console, err) -> int:
-    from coopsim.cli.common import EXIT_INFEASIBLE, EXIT_OK, ensure_writable_dir
-    from coopsim.layout.engine import search
+    from coopsim.cli.common import (EXIT_INFEASIBLE, EXIT_OK, ensure_writable_dir,
+                                    remove_created)
+    from coopsim.layout.engine import check_search, run_search
     from coopsim.layout.outputs import PartialLog, write_search_outputs
     from coopsim.layout.template import load_template
     from coopsim.layout.variables import parse_vary
@@ -197,27 +198,40 @@ def cmd_search(args, console, err) -> int:
     if not args.vary:
         raise InputError("give at least one --vary VAR=LO:HI[:STEP] (see coopsim search -h)")
     variables = parse_vary(args.vary, template.robot_names)
+    # every check that needs no plan before the output folder is made (docs/search.md)
+    checked = check_search(template, variables, samples=args.samples, sampler=args.sampler,
+                           seed=args.seed, refine=args.refine, refine_evals=args.refine_evals,
+                           objective=args.objective, screen_rate=args.screen_rate,
+                           exact=args.exact, clearance=args.clearance, margin=args.margin,
+                           clearance_scale=args.clearance_scale,
+                           interference=not args.no_interference,
+                           dynamics=not args.no_dynamics)
     out = Path(args.out) if args.out else Path.cwd() / f"{Path(args.file).stem}-search"
-    ensure_writable_dir(out)
-    log = PartialLog(out, variables, (template.units, template.workcell_units))
+    created = ensure_writable_dir(out)
+    try:
+        log = PartialLog(out, variables, (template.units, template.workcell_units))
+    except BaseException:
+        remove_created(created)
+        raise
     show = not args.quiet and console.is_terminal
-    kw = dict(samples=args.samples, sampler=args.sampler, seed=args.seed, refine=args.refine,
-              refine_evals=args.refine_evals, objective=args.objective,
-              screen_rate=args.screen_rate, exact=args.exact, clearance=args.clearance,
-              margin=args.margin, clearance_scale=args.clearance_scale,
-              interference=not args.no_interference, dynamics=not args.no_dynamics,
-              scheduler=args.scheduler, workers=args.workers, on_rows=log)
+    kw = dict(scheduler=args.scheduler, workers=args.workers, on_rows=log)
     ok = False
     try:
         if show:
             with _Bar(console) as bar:
-                result = search(template, variables, progress=bar, **kw)
+                result = run_search(checked, progress=bar, **kw)
         else:
-            result = search(template, variables, **kw)
+            result = run_search(checked, **kw)
         files = write_search_outputs(result, out, plot=not args.no_plot)
         ok = True
+    except InputError:
+        # found while searching (a scheduler that cannot be reached, a task every
+        # candidate refuses alike): as one found before, nothing of this run is left
+        log.close(remove=True)
+        remove_created(created)
+        raise
     finally:
-        log.close(remove=ok)
+        log.close(remove=ok)        # (a second close is a no-op)
     console.print(top_table(result, width=console.width))
     _summary(result, files, out, console)
     if result.interrupted:

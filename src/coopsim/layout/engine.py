@@ -326,6 +326,43 @@ def search(task, vary, *, samples: int | None = None, sampler: str = "lhs", seed
     SearchResult
     """
     t_start = time.perf_counter()
+    checked = check_search(task, vary, samples=samples, sampler=sampler, seed=seed,
+                           refine=refine, refine_evals=refine_evals, objective=objective,
+                           screen_rate=screen_rate, exact=exact, clearance=clearance,
+                           margin=margin, clearance_scale=clearance_scale,
+                           interference=interference, dynamics=dynamics)
+    return run_search(checked, scheduler=scheduler, workers=workers, client=client,
+                      batch_size=batch_size, progress=progress, on_rows=on_rows,
+                      t_start=t_start)
+
+
+@dataclass(eq=False)
+class CheckedSearch:
+    """A search whose input :func:`check_search` has validated: what
+    :func:`run_search` plans (``X``: the screening candidates, one row each)."""
+
+    template: TaskTemplate
+    variables: list
+    settings: Settings
+    X: np.ndarray
+    method: str
+    screen_rate: float
+    exact_rate: float
+    refine: int
+    refine_evals: int
+    exact: int
+
+
+def check_search(task, vary, *, samples: int | None = None, sampler: str = "lhs",
+                 seed: int = 0, refine: int = 0, refine_evals: int = DEFAULT_REFINE_EVALS,
+                 objective: str = "margin", screen_rate: float | None = None,
+                 exact: int = DEFAULT_EXACT, clearance: float = 0.0, margin: float = 0.0,
+                 clearance_scale: float | None = None, interference: bool = True,
+                 dynamics: bool = True) -> CheckedSearch:
+    """Everything of a search that can be checked before it runs (arguments as
+    :func:`search`'s): the options, the candidates (how many), the ranges' corners
+    against the file's own checks. Raises :class:`~coopsim.errors.InputError`; the
+    command calls it before it creates the output folder."""
     template = task if isinstance(task, TaskTemplate) else load_template(task)
     variables = (list(vary) if vary and all(isinstance(v, Variable) for v in vary)
                  else parse_vary(vary, template.robot_names))
@@ -364,6 +401,20 @@ def search(task, vary, *, samples: int | None = None, sampler: str = "lhs", seed
     if len(X) + refine * (refine_evals if refine else 0) > MAX_CANDIDATES:
         raise InputError(f"the search would plan more than {MAX_CANDIDATES} candidates")
     _check_bounds(template, variables)
+    return CheckedSearch(template, variables, settings, X, method, screen_rate, exact_rate,
+                         refine, refine_evals, exact)
+
+
+def run_search(checked: CheckedSearch, *, scheduler: str | None = None,
+               workers: int | None = None, client=None, batch_size: int | None = None,
+               progress=None, on_rows=None, t_start: float | None = None) -> SearchResult:
+    """Run a search :func:`check_search` validated (the other arguments as
+    :func:`search`'s)."""
+    t_start = time.perf_counter() if t_start is None else t_start
+    template, variables, settings, X = (checked.template, checked.variables,
+                                        checked.settings, checked.X)
+    method, screen_rate, exact_rate = checked.method, checked.screen_rate, checked.exact_rate
+    refine, refine_evals, exact = checked.refine, checked.refine_evals, checked.exact
 
     with contextlib.ExitStack() as stack:
         if client is None:
@@ -399,6 +450,7 @@ def search(task, vary, *, samples: int | None = None, sampler: str = "lhs", seed
                                   settings, a, method, pure=False)
                     for a in range(0, len(X), bs)]
             _gather(client, futs, take)
+            _raise_common_input_error(rows_by_index.values())
             if refine:
                 seeds = sorted(rows_by_index.values(), key=rank_key, reverse=True)[:refine]
                 state.update(stage="refine", done=0, total=len(seeds) * refine_evals)
@@ -421,6 +473,16 @@ def search(task, vary, *, samples: int | None = None, sampler: str = "lhs", seed
         result.rows = [rows_by_index[k] for k in sorted(rows_by_index)]
     result.elapsed_s = time.perf_counter() - t_start
     return result
+
+
+def _raise_common_input_error(rows) -> None:
+    """Raise the one :class:`~coopsim.errors.InputError` every screened candidate met,
+    when each met the same one: the task as given is refused whatever the variables
+    are (``coopsim run`` of the file exits 2 with that line), so the search is an
+    input error too, not "no candidate is feasible"."""
+    messages = {r["message"] if r["violation"] == "INPUT_ERROR" else None for r in rows}
+    if len(messages) == 1 and None not in messages:
+        raise InputError(messages.pop())
 
 
 def _exact_stage(client, tmpl, variables, rows_by_index, exact, settings, screen_rate,
