@@ -28,6 +28,35 @@ def test_switch_turns_them_off(monkeypatch):
     assert _native.kind() == ("compiled" if _native.available() else "numpy")
 
 
+@pytest.mark.parametrize("value", ["2", "abc", "yes", "true", "00"])
+def test_an_unknown_switch_value_is_warned_about_once_and_means_1(value, monkeypatch):
+    import warnings
+
+    from coopsim import _native
+    monkeypatch.setattr(_native, "_warned_settings", set())
+    monkeypatch.setenv(_native.ENV_SWITCH, value)
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        kinds = [_native.kind() for _ in range(3)]
+        _native.status()
+    assert kinds == ["compiled" if _native.available() else "numpy"] * 3
+    assert [str(w.message) for w in seen] == [
+        f"{_native.ENV_SWITCH}={value}: not 0 (the numpy kernels) or 1 (the compiled ones), "
+        "using 1"]
+    assert seen[0].category is _native.SettingWarning
+
+
+@pytest.mark.parametrize("value", ["0", "1", ""])
+def test_the_known_switch_values_are_silent(value, monkeypatch):
+    import warnings
+
+    monkeypatch.setenv(_native.ENV_SWITCH, value)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert _native.kind() == ("numpy" if value == "0" or not _native.available()
+                                  else "compiled")
+
+
 def test_library_reports_expected_abi(monkeypatch):
     monkeypatch.delenv(_native.ENV_SWITCH, raising=False)
     if not _native.available():

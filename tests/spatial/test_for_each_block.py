@@ -43,8 +43,29 @@ def test_an_error_in_a_block_is_raised_and_nested_calls_run_inline(monkeypatch):
     assert np.all(out == 1.0)
 
 
-def test_a_bad_setting_means_one_thread(monkeypatch):
-    monkeypatch.setenv("COOPSIM_THREADS", "many")
-    assert threads() == 1
-    monkeypatch.setenv("COOPSIM_THREADS", "0")
-    assert threads() == 1
+@pytest.mark.parametrize("value", ["many", "abc", "-1", "0", "1.5", "1000", "65"])
+def test_a_bad_setting_is_warned_about_once_and_means_the_default(value, monkeypatch):
+    import os
+    import warnings
+
+    from coopsim import _native
+    monkeypatch.setattr(_native, "_warned_settings", set())
+    monkeypatch.setenv("COOPSIM_THREADS", value)
+    default = min(2, os.cpu_count() or 1)
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        assert [threads() for _ in range(3)] == [default] * 3
+    assert [str(w.message) for w in seen] == [
+        f"COOPSIM_THREADS={value}: not a whole number from 1 to 64, using {default}"]
+    assert seen[0].category is _native.SettingWarning
+
+
+@pytest.mark.parametrize("value, n", [("", None), ("1", 1), ("64", 64), (" 2 ", 2)])
+def test_good_settings_are_taken_silently(value, n, monkeypatch):
+    import os
+    import warnings
+
+    monkeypatch.setenv("COOPSIM_THREADS", value)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert threads() == (min(2, os.cpu_count() or 1) if n is None else n)

@@ -33,6 +33,28 @@ KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rh
 _cache: dict = {}
 
 
+class SettingWarning(UserWarning):
+    """An environment setting (``COOPSIM_NATIVE``, ``COOPSIM_THREADS``) with a value
+    coopsim does not know: the warning says which value is used instead. (Here, the
+    lowest layer, so that every layer that reads a setting can warn with it.)"""
+
+
+_warned_settings: set = set()
+
+
+def warn_setting(name: str, value: str, why: str, used) -> None:
+    """Warn (a :class:`SettingWarning`, once per process for each name and value) that
+    the environment variable ``name`` has the unusable ``value``: ``why``, and ``used``
+    is taken instead."""
+    if (name, value) in _warned_settings:
+        return
+    _warned_settings.add((name, value))
+    import warnings
+
+    shown = value if value.isprintable() and len(value) <= 40 else repr(value[:40])
+    warnings.warn(f"{name}={shown}: {why}, using {used}", SettingWarning, stacklevel=3)
+
+
 def _load():
     if "lib" in _cache:
         return _cache["lib"], _cache["why"]
@@ -60,9 +82,21 @@ def _load():
     return lib, why
 
 
+def switched_off() -> bool:
+    """``COOPSIM_NATIVE=0`` now. Unset, empty or ``1``: the compiled kernels (when
+    built); any other value is warned about once (:func:`coopsim.errors.warn_setting`)
+    and read as ``1``."""
+    v = os.environ.get(ENV_SWITCH)
+    if v == "0":
+        return True
+    if v not in (None, "", "1"):
+        warn_setting(ENV_SWITCH, v, "not 0 (the numpy kernels) or 1 (the compiled ones)", 1)
+    return False
+
+
 def library():
     """The loaded kernel library, or ``None`` (not built, stale, or switched off)."""
-    if os.environ.get(ENV_SWITCH, "1") == "0":
+    if switched_off():
         return None
     return _load()[0]
 
@@ -77,7 +111,7 @@ def status() -> str:
     lib, why = _load()
     if lib is None:
         return f"numpy kernels ({why})"
-    if os.environ.get(ENV_SWITCH, "1") == "0":
+    if switched_off():
         return f"numpy kernels ({ENV_SWITCH}=0; compiled kernels available)"
     return "compiled kernels (C, vectorised: " + os.path.basename(lib._name) + ")"
 

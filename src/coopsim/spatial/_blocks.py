@@ -51,17 +51,29 @@ _pool: dict = {}
 _inside = threading.local()
 
 
+#: Most threads ``COOPSIM_THREADS`` may ask for.
+MAX_THREADS = 64
+
+
 def threads() -> int:
-    """Threads used by :func:`for_each_block` (``COOPSIM_THREADS``, default
-    ``min(2, cores)``; at least 1)."""
+    """Threads used by :func:`for_each_block` (``COOPSIM_THREADS``, a whole number from
+    1 to :data:`MAX_THREADS`; unset or empty: ``min(2, cores)``, which is also what any
+    other value gets, with a warning once per process)."""
     import os
 
     v = os.environ.get(THREADS_ENV, "")
+    default = min(2, os.cpu_count() or 1)
+    if not v.strip():
+        return default
     try:
-        n = int(v) if v.strip() else min(2, os.cpu_count() or 1)
+        n = int(v)
     except ValueError:
-        n = 1
-    return max(1, n)
+        n = 0
+    if 1 <= n <= MAX_THREADS:
+        return n
+    from coopsim._native import warn_setting
+    warn_setting(THREADS_ENV, v, f"not a whole number from 1 to {MAX_THREADS}", default)
+    return default
 
 
 def for_each_block(fn, n: int, block: int = SAMPLE_BLOCK) -> None:
