@@ -424,3 +424,24 @@ def test_duration_objective_with_time_scaling_takes_the_shortest_plan(dask_clien
     assert rc == EXIT_OK, err
     plan = plan_task(load_task(best))
     assert plan.feasible and float(plan.t[-1]) == pytest.approx(by_hand[-2][1], abs=1e-9)
+
+
+def test_a_bad_setting_is_one_warning_of_the_command_not_one_per_worker(tmp_path):
+    """COOPSIM_THREADS / COOPSIM_NATIVE values coopsim does not know: the command says
+    each once, on one line; the worker processes (same environment) do not repeat them
+    in Python's multi-line form."""
+    import subprocess
+    import sys
+
+    env = dict(os.environ, COOPSIM_THREADS="abc", COOPSIM_NATIVE="yes")
+    p = subprocess.run([sys.executable, "-m", "coopsim.cli.main", "search", str(SEARCH_TASK),
+                        "--vary", "robot1.base.y=-5:-4:1", "-o", str(tmp_path / "s"),
+                        "--workers", "1", "-q", "--no-plot"],
+                       env=env, capture_output=True, text=True, timeout=300)
+    assert p.returncode == EXIT_OK, p.stderr
+    lines = p.stderr.strip().splitlines()
+    assert sorted(lines) == sorted([
+        "coopsim: warning: COOPSIM_NATIVE=yes: not 0 (the numpy kernels) or 1 (the "
+        "compiled ones), using 1",
+        f"coopsim: warning: COOPSIM_THREADS=abc: not a whole number from 1 to 64, using "
+        f"{min(2, os.cpu_count() or 1)}"]), p.stderr

@@ -42,6 +42,19 @@ class SettingWarning(UserWarning):
 _warned_settings: set = set()
 
 
+#: The settings warned about by :func:`warn_setting`.
+SETTINGS = ("COOPSIM_NATIVE", "COOPSIM_THREADS")
+
+
+def settings_warned_elsewhere() -> None:
+    """Count the settings' current values as warned about in this process: a search's
+    worker process, whose command has already checked the same environment and said
+    it on one line (:func:`coopsim.layout.engine.check_search`)."""
+    for name in SETTINGS:
+        if os.environ.get(name) is not None:
+            _warned_settings.add((name, os.environ[name]))
+
+
 def warn_setting(name: str, value: str, why: str, used) -> None:
     """Warn (a :class:`SettingWarning`, once per process for each name and value) that
     the environment variable ``name`` has the unusable ``value``: ``why``, and ``used``

@@ -199,7 +199,8 @@ def default_screen_rate(task) -> float:
 
 def _worker_versions():
     import coopsim
-    from coopsim._native import kind
+    from coopsim._native import kind, settings_warned_elsewhere
+    settings_warned_elsewhere()    # check_search has said a bad one here, on one line
     return coopsim.__version__, kind()
 
 
@@ -401,6 +402,7 @@ def check_search(task, vary, *, samples: int | None = None, sampler: str = "lhs"
     if len(X) + refine * (refine_evals if refine else 0) > MAX_CANDIDATES:
         raise InputError(f"the search would plan more than {MAX_CANDIDATES} candidates")
     _check_bounds(template, variables)
+    _check_settings()
     return CheckedSearch(template, variables, settings, X, method, screen_rate, exact_rate,
                          refine, refine_evals, exact)
 
@@ -473,6 +475,17 @@ def run_search(checked: CheckedSearch, *, scheduler: str | None = None,
         result.rows = [rows_by_index[k] for k in sorted(rows_by_index)]
     result.elapsed_s = time.perf_counter() - t_start
     return result
+
+
+def _check_settings() -> None:
+    """Read COOPSIM_NATIVE and COOPSIM_THREADS here, so that a value coopsim does not
+    know is one warning of the command (the workers, which inherit the environment,
+    do not repeat it: :func:`coopsim._native.settings_warned_elsewhere`)."""
+    from coopsim import _native
+    from coopsim.spatial import threads
+
+    _native.switched_off()
+    threads()
 
 
 def _raise_common_input_error(rows) -> None:

@@ -159,8 +159,10 @@ def evaluate(template, variables, values, rate: float | None, settings: Settings
     ``values``, ``feasible``, the margins, ``objective``, ``duration_s``, the first
     violation (``violation``, ``violation_robot``, ``violation_time_s``), ``rate``,
     ``worker``."""
+    from coopsim import _native
     from coopsim.layout.template import candidate_task
 
+    _native.settings_warned_elsewhere()    # the command said a bad one, on one line
     row = {"values": [float(x) for x in values], "worker": worker_name()}
     # the rate planned at (a row without a plan says it too: its stage follows from it)
     at = float(template.task.rate) if rate is None else float(rate)
