@@ -123,3 +123,13 @@ def test_search_row_has_a_negative_clearance_margin(first_only, monkeypatch):
     assert row["clearance_margin"] < -0.3
     assert row["objective"] <= row["clearance_margin"]
     assert math.isfinite(row["objective"])
+
+
+def test_the_first_violation_is_the_hit_between_samples(plan):
+    # the COLLISION bit is on sample 1 (1 s); the collision itself is at 0.5 s
+    from coopsim.planning.report import violations
+    col = [v for v in violations(plan) if v["status"] == "COLLISION"]
+    assert [v["robot"] for v in col] == ["robot1"]
+    hit = _deepest_hit(plan.interference)
+    assert col[0]["first_time"] == pytest.approx(hit.time) and col[0]["first_time"] < 1.0
+    assert col[0]["first_between_samples"] is True

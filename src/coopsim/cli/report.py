@@ -194,8 +194,9 @@ def print_report(plan: Plan, console: Console | None = None) -> None:
         j = row.get("worst_joint")
         joint = "" if j is None else f"joint {plan.workcell.robots[i].model.joint_names[j]}  "
         worst_at = "" if row["worst_time"] is None else f" at {row['worst_time']:.3f} s"
+        between = " between samples" if row.get("first_between_samples") else ""
         print_plain(console, f"  {row['robot']}  {row['status']}  {joint}first at "
-                    f"{row['first_time']:.3f} s ({row['first_phase']}), {row['count']} "
+                    f"{row['first_time']:.3f} s{between} ({row['first_phase']}), {row['count']} "
                     f"samples; worst "
                     f"{value_text(row['status'], row['worst_value'], plan, i, j)}{worst_at}")
     console.print("[bold red]Infeasible.[/bold red]")

@@ -81,11 +81,20 @@ def _worst_joint(plan: Plan, i: int, bit: Status, k: int) -> int | None:
     return int(np.argmax(np.nan_to_num(v, nan=-np.inf)))
 
 
+def _between_hits(plan: Plan, robot: str) -> list:
+    """The collisions the interference check found between samples that involve
+    ``robot`` (one of its links is in the hit's pair, named ``<robot>.<link>``)."""
+    inter = getattr(plan, "interference", None)
+    return [ev for ev in (getattr(inter, "between", None) or ())
+            if any(str(p).split(".", 1)[0] == robot for p in ev.pair)]
+
+
 def violations(plan: Plan) -> list[dict]:
     """The first occurrence and the worst value of each status kind per robot.
 
     Each entry: ``robot``, ``status`` (the bit's name), ``count`` (samples),
-    ``first_time`` (s), ``first_phase``, ``worst_value`` (SI: m, rad, a ratio or a
+    ``first_time`` (s; for COLLISION a hit between samples when it is earlier, then
+    ``first_between_samples`` is True), ``first_phase``, ``worst_value`` (SI: m, rad, a ratio or a
     manipulability, see :data:`coopsim.status.STATUS_VALUE_UNITS`),
     ``worst_time`` (s), and for joint kinds ``worst_joint`` / ``worst_joint_name``: the
     joint with the worst value at the worst sample (else None).
@@ -108,8 +117,15 @@ def violations(plan: Plan) -> list[dict]:
                                   np.nanargmax(v))
                     worst = float(v[k_worst])
             j = None if k_worst is None else _worst_joint(plan, i, bit, k_worst)
+            t_first, between = float(plan.t[k_first]), False
+            if bit == Status.COLLISION:
+                # a collision found between samples k and k + 1 marks sample k + 1; its
+                # own (interpolated) time is the first one when it is earlier
+                for ev in _between_hits(plan, rt.name):
+                    if ev.time < t_first:
+                        t_first, k_first, between = float(ev.time), int(ev.sample), True
             out.append({"robot": rt.name, "status": bit.name, "count": int(mask.sum()),
-                        "first_time": float(plan.t[k_first]),
+                        "first_time": t_first, "first_between_samples": between,
                         "first_phase": PHASES[plan.phase[k_first]],
                         "worst_value": worst,
                         "worst_time": None if k_worst is None else float(plan.t[k_worst]),
