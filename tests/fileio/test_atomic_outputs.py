@@ -138,8 +138,11 @@ def test_a_killed_run_leaves_nothing_that_survives_the_next_run(tmp_path):
     assert [p.name for p in out.iterdir() if p.name.startswith(".")] == []
 
 
-def test_sigterm_while_running_removes_the_temporaries(tmp_path):
+@pytest.mark.parametrize("existed", [False, True])
+def test_sigterm_while_running_removes_the_temporaries(tmp_path, existed):
     out = tmp_path / "out"
+    if existed:
+        out.mkdir()
     code = (
         "import sys, time, coopsim.fileio.export as e, coopsim.cli.main as m\n"
         "def slow(plan, out, **kw):\n"
@@ -163,7 +166,10 @@ def test_sigterm_while_running_removes_the_temporaries(tmp_path):
     p.send_signal(signal.SIGTERM)
     p.wait(30)
     assert p.returncode == 130
-    assert list(out.iterdir()) == []
+    if existed:                 # the user's folder stays, with nothing of this run
+        assert list(out.iterdir()) == []
+    else:                       # the folder this run made goes with it
+        assert not out.exists()
 
 
 def test_clearance_nan_is_one_line(capsys):
