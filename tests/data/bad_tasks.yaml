@@ -576,7 +576,7 @@
   old: 'pose: {position: [65, -6, 7]}'
   new: 'pose: {position: [65, -6, 7], quaternion: [0, 0, 0, 0]}'
   field: workcell.object.pose.quaternion
-  message: ''
+  message: zero quaternion cannot be normalised
   line: 'pose:'
 - id: pose-zero-axis
   old: 'pose: {position: [65, -6, 7]}'
