@@ -381,63 +381,38 @@ class Viewer {
   buildTimelineStrip() {
     const d = this.data;
     const M = this.M;
+    // a lane's canvas sized to its box and cleared; x(i), dx: sample i's place and width
+    const laneCanvas = (c) => {
+      const w = Math.max(50, c.clientWidth || 600);
+      const h = c.height;
+      c.width = w;
+      const g = c.getContext("2d");
+      g.fillStyle = "#e6e9ee";
+      g.fillRect(0, 0, w, h);
+      const x = (i) => (M > 1 ? (i / (M - 1)) * (w - 1) : 0);
+      const dx = M > 1 ? Math.max(1, w / (M - 1)) : w;
+      return { g, h, x, dx };
+    };
+    // per sample, every kind whose bit is set gets an equal share of the lane's height
+    const drawKinds = (c, bitsOf, kinds) => {
+      const { g, h, x, dx } = laneCanvas(c);
+      for (let i = 0; i < M; i++) {
+        const bits = bitsOf[i];
+        if (!bits) continue;
+        const here = kinds.filter((k) => bits & k.bit);
+        const hk = h / here.length;
+        here.forEach((k, j) => {
+          g.fillStyle = k.color;
+          g.fillRect(x(i) - dx / 2, j * hk, dx + 0.5, hk + 0.5);
+        });
+      }
+    };
     const draw = () => {
-      for (const lane of this.lanes) {
-        const c = lane.canvas;
-        const w = Math.max(50, c.clientWidth || 600);
-        const h = c.height;
-        c.width = w;
-        const g = c.getContext("2d");
-        g.fillStyle = "#e6e9ee";
-        g.fillRect(0, 0, w, h);
-        const x = (i) => (M > 1 ? (i / (M - 1)) * (w - 1) : 0);
-        const dx = M > 1 ? Math.max(1, w / (M - 1)) : w;
-        const st = lane.robot.status;
-        for (let i = 0; i < M; i++) {
-          const bits = st[i];
-          if (!bits) continue;
-          // every kind present at this sample gets an equal share of the lane's height
-          const kinds = d.status_bits.filter((s) => bits & s.bit);
-          const hk = h / kinds.length;
-          kinds.forEach((s, j) => {
-            g.fillStyle = s.color;
-            g.fillRect(x(i) - dx / 2, j * hk, dx + 0.5, hk + 0.5);
-          });
-        }
-      }
-      if (this.objectLane) {
-        const c = this.objectLane;
-        const w = Math.max(50, c.clientWidth || 600);
-        const h = c.height;
-        c.width = w;
-        const g = c.getContext("2d");
-        g.fillStyle = "#e6e9ee";
-        g.fillRect(0, 0, w, h);
-        const x = (i) => (M > 1 ? (i / (M - 1)) * (w - 1) : 0);
-        const dx = M > 1 ? Math.max(1, w / (M - 1)) : w;
-        const ol = d.object_lane;
-        for (let i = 0; i < M; i++) {
-          const bits = ol.bits[i];
-          if (!bits) continue;
-          const kinds = ol.kinds.filter((k) => bits & k.bit);
-          const hk = h / kinds.length;
-          kinds.forEach((k, j) => {
-            g.fillStyle = k.color;
-            g.fillRect(x(i) - dx / 2, j * hk, dx + 0.5, hk + 0.5);
-          });
-        }
-      }
+      for (const lane of this.lanes) drawKinds(lane.canvas, lane.robot.status, d.status_bits);
+      if (this.objectLane) drawKinds(this.objectLane, d.object_lane.bits, d.object_lane.kinds);
       if (this.cellLane) {
-        const c = this.cellLane;
-        const w = Math.max(50, c.clientWidth || 600);
-        const h = c.height;
-        c.width = w;
-        const g = c.getContext("2d");
-        g.fillStyle = "#e6e9ee";
-        g.fillRect(0, 0, w, h);
+        const { g, h, x, dx } = laneCanvas(this.cellLane);
         const it = d.interference;
-        const x = (i) => (M > 1 ? (i / (M - 1)) * (w - 1) : 0);
-        const dx = M > 1 ? Math.max(1, w / (M - 1)) : w;
         const ds = it.min_distance.filter((v) => v !== null);
         const top = Math.max(it.threshold * 2, ...ds.map((v) => Math.max(v, 0)), 1e-9);
         const yOf = (v) => h - 1 - (Math.min(Math.max(v, 0), top) / top) * (h - 2);
