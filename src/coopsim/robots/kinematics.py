@@ -562,9 +562,7 @@ def _one_calls(model):
     Each has its own buffers (``q`` is copied in, the result copied out) whose
     addresses, like the model's table's, are ctypes arguments built here once: taking
     an array's address costs more than the kernel on one configuration. A lock per
-    model keeps threads from sharing the buffers; finiteness is checked on the copy
-    as a sum of Python floats (NaN and infinity propagate, with no floating-point
-    warning; a sum beyond 1e308 of finite values is refused as too large).
+    model keeps threads from sharing the buffers; each call is :func:`_ready_call`.
     """
     arrays = (model.a, model.alpha, model.d, model.theta, model.X_base, model.X_tool,
               model.joint_T)
@@ -597,24 +595,14 @@ def _one_calls(model):
     mod = () if chain else (i32(int(bool(model.modified))),)
     tool_is_eye = np.array_equal(X_tool, np.eye(4))
     lock = threading.Lock()
-    isfinite = math.isfinite
     keep = (nat, X_tool)             # the kernels are given these arrays' addresses
 
     q_fk = np.zeros(n)
     X = np.empty((1, 4, 4))
     args_fk = (i64(1), i32(n), vp(_native.ptr(q_fk))) + table + mod + (
         None if tool_is_eye else vp(_native.ptr(X_tool)), vp(_native.ptr(X)))
-    call_fk = kernel("coopsim_chain_fk" if chain else "coopsim_fk")
-
-    def fk_one(q):
-        with lock:
-            q_fk[:] = q
-            if not isfinite(sum(q_fk.tolist())):
-                _not_finite(q)
-            err = call_fk(*args_fk)
-            if err:
-                _kernel_failed(err)
-            return X.copy()
+    fk_one = _ready_call(kernel("coopsim_chain_fk" if chain else "coopsim_fk"), args_fk,
+                         q_fk, X, lock, keep)
 
     q_j = np.zeros(n)
     XJ = np.empty((1, 4, 4))
@@ -622,24 +610,33 @@ def _one_calls(model):
     rot = i32(int(not np.array_equal(X_tool[:3, :3], np.eye(3))))
     args_j = (i64(1), i32(n), vp(_native.ptr(q_j))) + table + mod + (
         vp(_native.ptr(X_tool)), rot, vp(_native.ptr(XJ)), vp(_native.ptr(J)), None)
-    call_j = kernel("coopsim_chain_fk_jacobian" if chain else "coopsim_fk_jacobian")
+    jac_one = _ready_call(kernel("coopsim_chain_fk_jacobian" if chain else
+                                 "coopsim_fk_jacobian"), args_j, q_j, J, lock, (keep, XJ))
+    return fk_one, jac_one
 
-    def jac_one(q):
+
+def _ready_call(call, args, q_in, out, lock, keep):
+    """``f(q)``: one kernel call with the ready ``args``: ``q`` copied into ``q_in``
+    (checked finite as a sum of Python floats: NaN and infinity propagate, with no
+    floating-point warning; a sum beyond 1e308 is refused as too large), a copy of
+    ``out`` returned. ``f.keep`` holds every other array whose address is in ``args``
+    (a closure keeps only the names it reads: an output buffer the kernel writes but
+    ``f`` never reads, freed with the preparing frame, would be written after its
+    release)."""
+    isfinite = math.isfinite
+
+    def one(q):
         with lock:
-            q_j[:] = q
-            if not isfinite(sum(q_j.tolist())):
+            q_in[:] = q
+            if not isfinite(sum(q_in.tolist())):
                 _not_finite(q)
-            err = call_j(*args_j)
+            err = call(*args)
             if err:
                 _kernel_failed(err)
-            return J.copy()
+            return out.copy()
 
-    # every buffer whose address is in the ready arguments stays referenced here: a
-    # closure keeps only the names it reads (jac_one never reads XJ, which the kernel
-    # writes; freed with this frame, the kernel would write into freed memory)
-    fk_one.keep = (keep, q_fk, X)
-    jac_one.keep = (keep, q_j, XJ, J)
-    return fk_one, jac_one
+    one.keep = keep
+    return one
 
 
 def _not_finite(q):
