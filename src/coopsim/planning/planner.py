@@ -38,8 +38,10 @@ from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTim
 from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
 from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
-from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
-from coopsim.spatial import (SAMPLE_BLOCK, blockwise, for_each_block, invert_transforms,
+from coopsim.robots.kinematics import fk, fk_jacobian
+# joint_rates: importable from here, where earlier versions had it
+from coopsim.robots.rates import joint_rates, resolved_rates, twist_manipulability  # noqa: F401
+from coopsim.spatial import (SAMPLE_BLOCK, for_each_block, invert_transforms,
                              transforms_from)
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
@@ -212,8 +214,7 @@ class _Planner:
 
         def block(sl):
             X[sl], J = fk_jacobian(q[sl], X_tool=m.X_tool, **dh)
-            V[sl] = np.einsum("nij,nj->ni", J, qd[sl])
-            w[sl] = manipulability(J)
+            V[sl], w[sl] = twist_manipulability(J, qd[sl])
         for_each_block(block, N)
         return _Seg(q, qd, qdd, X, V, np.full(N, grasped), np.zeros(N), np.zeros(N),
                     np.zeros(N, bool), np.zeros(N), w)
@@ -238,15 +239,11 @@ class _Planner:
 
         def block(sl):
             _, J, frames = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **dh)
-            w[sl] = wb = manipulability(J)
             # where the arm is (near) singular or out of reach, the exact least-squares
-            # rates grow without bound: damp them there (those samples are flagged anyway)
-            lam = np.where(unreach[sl] | (wb < self.task.manipulability_min),
-                           SINGULAR_DAMPING, 0.0)
-            qd[sl] = qdb = _joint_rates_block(J, V_B[sl], lam ** 2)
-            resid[sl] = np.linalg.norm(np.einsum("nij,nj->ni", J, qdb) - V_B[sl], axis=-1)
-            bias = jacobian_dot_qd(frames, m.X_tool, m.is_revolute, qdb, m.modified)
-            qdd[sl] = _joint_rates_block(J, A_B[sl] - bias, lam ** 2)
+            # rates grow without bound: damped there (those samples are flagged anyway)
+            w[sl], qd[sl], resid[sl], qdd[sl] = resolved_rates(
+                J, frames, V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
+                SINGULAR_DAMPING, m.X_tool, m.is_revolute, m.modified)
         # blocks on both cores (the kernels release the GIL; COOPSIM_THREADS=1: one)
         for_each_block(block, N)
         off = np.asarray(res.orientation_off, dtype=float)
@@ -1039,39 +1036,6 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     plan.set_status(i, Status.NEAR_SINGULAR, rt.manipulability < w_min, rt.manipulability)
     if N > 1:
         plan.set_status(i, Status.DISCONTINUITY, bad, jump)
-
-
-def joint_rates(J, V, damping=0.0) -> np.ndarray:
-    """Least-squares joint rates ``(N, n)`` for task-space rates ``V`` ``(N, 6)``.
-
-    Solves the normal equations ``(J^T J + damping^2 I) qd = J^T V``: with no damping the
-    least-squares solution (for a 5-DOF arm's ``(6, 5)`` Jacobian the residual
-    ``J qd - V`` is the part of the motion the arm cannot follow; a square Jacobian is
-    solved directly); ``damping`` (a scalar or one value per sample, in the Jacobian's
-    units) gives the damped least-squares solution, bounded near singularities.
-    Samples whose undamped system is exactly singular fall back to the pseudo-inverse.
-    """
-    J = np.asarray(J, dtype=float)
-    V = np.asarray(V, dtype=float)
-    lam2 = np.broadcast_to(np.asarray(damping, dtype=float) ** 2, J.shape[:-2])
-    if J.ndim != 3:
-        return _joint_rates_block(J, V, lam2)
-    return blockwise(_joint_rates_block, len(J), J, V, lam2)
-
-
-def _joint_rates_block(J, V, lam2):
-    """:func:`joint_rates` on one block of samples (``lam2`` the squared damping)."""
-    n = J.shape[-1]
-    if J.shape[-2] == n and not np.any(lam2):
-        A, b = J, V
-    else:
-        Jt = np.swapaxes(J, -1, -2)
-        A = Jt @ J + lam2[..., None, None] * np.eye(n)
-        b = np.einsum("nij,nj->ni", Jt, V)
-    try:
-        return np.linalg.solve(A, b[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        return np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
 
 
 def _blocks(N: int, block: int = SAMPLE_BLOCK):

@@ -1,0 +1,172 @@
+"""Joint rates from tool twists: resolved-rate motion along a tool path, batched.
+
+A tool path gives, per sample, the tool twist ``V = [v; omega]`` and its derivative
+``A`` in the robot's base frame; with the geometric Jacobian ``J`` and its bias
+``dJ/dt qd`` (:func:`coopsim.robots.kinematics.jacobian_dot_qd`) the joint rates follow:
+
+* ``qd``: the least-squares solution of ``J qd = V``, damped by ``lambda^2 |qd|^2`` where
+  the arm is (near) singular or out of reach (there the exact rates grow without bound):
+  ``J qd = V`` for a square, undamped ``J``; ``(J^T J + lambda^2 I) qd = J^T V`` for up to
+  six joints; ``qd = J^T (J J^T + lambda^2 I)^-1 V`` (the least-norm rates) for a
+  redundant arm;
+* ``qdd``: the same for ``A - dJ/dt qd``, since ``[a; alpha] = J qdd + dJ/dt qd``.
+
+:func:`resolved_rates` does all of it for a block of samples (with the manipulability
+that decides the damping and the residual ``|J qd - V|``); its compiled twin is
+``coopsim_resolved_rates`` (``_native/rates.c``), which runs unless the compiled kernels
+are absent or ``COOPSIM_NATIVE=0``. The two agree to rounding (about 1e-15 relative),
+not bit for bit: the small systems are solved by different code.
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+
+from coopsim import _native
+from coopsim.robots.kinematics import jacobian_dot_qd, manipulability
+from coopsim.spatial import blockwise
+
+_P = _native.PTR
+_RATES_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P, ctypes.c_int32, _P, _P, _P,
+               ctypes.c_double, ctypes.c_double, _P, _P, _P, _P, _P]
+_TWIST_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P]
+
+
+def joint_rates(J, V, damping=0.0) -> np.ndarray:
+    """Least-squares joint rates ``(N, n)`` for task-space rates ``V`` ``(N, 6)``.
+
+    ``J`` ``(N, 6, n)``. Without damping: for a 5-DOF arm's ``(6, 5)`` Jacobian the
+    least-squares solution (the residual ``J qd - V`` is the part of the motion the arm
+    cannot follow), a square Jacobian solved directly, a redundant arm's least-norm
+    rates. ``damping`` (a scalar or one value per sample, in the Jacobian's units) gives
+    the damped least-squares solution, bounded near singularities. Samples whose
+    undamped system is exactly singular fall back to the pseudo-inverse.
+    """
+    J = np.asarray(J, dtype=float)
+    V = np.asarray(V, dtype=float)
+    lam2 = np.broadcast_to(np.asarray(damping, dtype=float) ** 2, J.shape[:-2])
+    if J.ndim != 3:
+        return joint_rates_block(J, V, lam2)
+    return blockwise(joint_rates_block, len(J), J, V, lam2)
+
+
+def joint_rates_block(J, V, lam2) -> np.ndarray:
+    """:func:`joint_rates` of a block of samples, ``lam2`` ``(N,)`` the squared damping
+    (each sample's system chosen by its own damping, as the compiled kernel does)."""
+    J = np.asarray(J, dtype=float)
+    V = np.asarray(V, dtype=float)
+    lam2 = np.asarray(lam2, dtype=float)
+    n = J.shape[-1]
+    out = np.empty(J.shape[:-2] + (n,))
+    direct = (lam2 == 0.0) if n == 6 else np.zeros(J.shape[:-2], bool)
+    if np.any(direct):
+        Jd, Vd = J[direct], V[direct]
+        out[direct] = _solve_or_pinv(Jd, Vd, Jd, Vd, False)
+    rest = ~direct
+    if np.any(rest):
+        Jr, Vr, l2 = J[rest], V[rest], lam2[rest][..., None, None]
+        Jt = np.swapaxes(Jr, -1, -2)
+        if n > 6:       # least-norm: qd = J^T (J J^T + l I)^-1 V
+            out[rest] = _solve_or_pinv(Jr @ Jt + l2 * np.eye(6), Vr, Jr, Vr, True)
+        else:
+            out[rest] = _solve_or_pinv(Jt @ Jr + l2 * np.eye(n),
+                                       np.einsum("nij,nj->ni", Jt, Vr), Jr, Vr, False)
+    return out
+
+
+def _solve_or_pinv(M, b, J, V, least_norm):
+    """``M^-1 b`` per sample (``least_norm``: ``J^T M^-1 b``); where ``M`` is exactly
+    singular (a zero pivot, the compiled kernel's test) ``pinv(J) V`` instead."""
+    sing = np.linalg.det(M) == 0.0
+    ok = ~sing
+    out = np.empty(J.shape[:-2] + (J.shape[-1],))
+    if np.any(ok):
+        x = np.linalg.solve(M[ok], b[ok][..., None])[..., 0]
+        out[ok] = np.einsum("nji,nj->ni", J[ok], x) if least_norm else x
+    if np.any(sing):
+        out[sing] = np.einsum("nij,nj->ni", np.linalg.pinv(J[sing], rcond=1e-10), V[sing])
+    return out
+
+
+def twist_manipulability(J, qd):
+    """Tool twists ``J qd`` ``(N, 6)`` and manipulability ``(N,)`` of joint motions:
+    ``J`` ``(N, 6, n)``, ``qd`` ``(N, n)`` (compiled: ``coopsim_twist_manip``)."""
+    J = np.asarray(J, dtype=float)
+    qd = np.asarray(qd, dtype=float)
+    N, _, n = J.shape
+    fn = _native.kernel("coopsim_twist_manip", _TWIST_ARGS)
+    if fn is not None and 1 <= n <= 32:
+        J = np.ascontiguousarray(J)
+        qd = np.ascontiguousarray(qd)
+        V, w = np.empty((N, 6)), np.empty(N)
+        _call(fn, N, n, _native.ptr(J), _native.ptr(qd), _native.ptr(V), _native.ptr(w))
+        return V, w
+    return np.einsum("nij,nj->ni", J, qd), manipulability(J)
+
+
+def resolved_rates(J, frames, V, A, unreachable, w_min: float, damping: float, X_tool,
+                   is_revolute, modified=False):
+    """Joint rates along a tool path for a block of samples (see the module's text).
+
+    ``J`` ``(N, 6, n)`` and ``frames`` ``(N, n+1, 4, 4)`` from
+    :func:`coopsim.robots.kinematics.fk_jacobian` (``return_frames=True``) at the path's
+    joint values; ``V``, ``A`` ``(N, 6)`` the asked tool twist and its derivative in the
+    base frame (``A`` None: no accelerations); ``unreachable`` ``(N,)`` bool. The damping
+    ``damping`` applies where ``unreachable`` or the manipulability is below ``w_min``.
+
+    Returns ``(w, qd, residual, qdd)``: manipulability ``(N,)``, joint rates ``(N, n)``,
+    ``|J qd - V|`` ``(N,)`` and joint accelerations ``(N, n)`` (None without ``A``).
+    """
+    J = np.asarray(J, dtype=float)
+    N, _, n = J.shape
+    unreach = np.asarray(unreachable, dtype=bool)
+    fn = _native.kernel("coopsim_resolved_rates", _RATES_ARGS)
+    if fn is None or not 1 <= n <= 32:
+        return _resolved_rates_numpy(J, frames, V, A, unreach, w_min, damping, X_tool,
+                                     is_revolute, modified)
+    J = np.ascontiguousarray(J)
+    F = np.ascontiguousarray(frames, dtype=float)
+    Vc = np.ascontiguousarray(V, dtype=float)
+    Ac = None if A is None else np.ascontiguousarray(A, dtype=float)
+    t = np.ascontiguousarray(np.asarray(X_tool, dtype=float)[:3, 3])
+    rev = np.ascontiguousarray(is_revolute, dtype=float)
+    un = np.ascontiguousarray(unreach, dtype=np.uint8)
+    w, resid, sing = np.empty(N), np.empty(N), np.empty(N, np.uint8)
+    qd = np.empty((N, n))
+    qdd = None if Ac is None else np.empty((N, n))
+    _call(fn, N, n, _native.ptr(J), _native.ptr(F), _native.ptr(t), _native.ptr(rev),
+          int(bool(modified)), _native.ptr(Vc), None if Ac is None else _native.ptr(Ac),
+          _native.ptr(un), float(w_min), float(damping) ** 2, _native.ptr(w),
+          _native.ptr(qd), _native.ptr(resid), None if qdd is None else _native.ptr(qdd),
+          _native.ptr(sing))
+    bad = sing.view(bool)
+    if np.any(bad):             # exactly singular systems: the pseudo-inverse (rare)
+        _, qd[bad], resid[bad], qdd_b = _resolved_rates_numpy(
+            J[bad], F[bad], Vc[bad], None if Ac is None else Ac[bad], unreach[bad], w_min,
+            damping, X_tool, is_revolute, modified)
+        if qdd is not None:
+            qdd[bad] = qdd_b
+    return w, qd, resid, qdd
+
+
+def _resolved_rates_numpy(J, frames, V, A, unreach, w_min, damping, X_tool, is_revolute,
+                          modified):
+    """The numpy twin of ``coopsim_resolved_rates``."""
+    V = np.asarray(V, dtype=float)
+    w = manipulability(J)
+    lam2 = np.where(unreach | (w < w_min), float(damping) ** 2, 0.0)
+    qd = joint_rates_block(J, V, lam2)
+    resid = np.linalg.norm(np.einsum("nij,nj->ni", J, qd) - V, axis=-1)
+    if A is None:
+        return w, qd, resid, None
+    bias = jacobian_dot_qd(frames, X_tool, is_revolute, qd, modified)
+    qdd = joint_rates_block(J, np.asarray(A, dtype=float) - bias, lam2)
+    return w, qd, resid, qdd
+
+
+def _call(fn, *args):
+    err = fn(*args)
+    if err != 0:
+        raise RuntimeError(f"coopsim native rates kernel failed (code {err})")

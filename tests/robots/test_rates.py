@@ -1,0 +1,202 @@
+"""Resolved joint rates (``robots/rates.py``) and their compiled twin (``_native/rates.c``):
+against least squares on the stacked damped system (numpy's lstsq), the pseudo-inverse,
+finite differences of a joint path's tool twist (the dJ/dt qd term), and each other."""
+
+import os
+
+import numpy as np
+import pytest
+
+from coopsim import _native
+from coopsim.robots import load_model
+from coopsim.robots import rates as R
+from coopsim.robots.kinematics import fk_jacobian, manipulability
+from robots_helpers import make_arm
+
+#: a 7-joint arm (Kuka iiwa-like DH table): redundant, its rates are the least-norm ones
+IIWA = make_arm(a=[0] * 7, alpha=[-np.pi / 2, np.pi / 2, np.pi / 2, -np.pi / 2,
+                                  -np.pi / 2, np.pi / 2, 0],
+                d=[0.34, 0, 0.4, 0, 0.4, 0, 0.126], name="iiwa-like")
+#: a 6-joint arm with a prismatic joint and modified DH (the Stanford arm's structure)
+STANFORD = make_arm(a=[0, 0, 0, 0, 0, 0], alpha=[0, -np.pi / 2, np.pi / 2, 0, -np.pi / 2,
+                                                 np.pi / 2],
+                    d=[0.4, 0.15, 0, 0, 0, 0.1], types=["revolute", "revolute", "prismatic",
+                                                        "revolute", "revolute", "revolute"],
+                    convention="modified", X_tool=np.array([[0, 0, 1, 0.02], [1, 0, 0, 0.0],
+                                                            [0, 1, 0, 0.05], [0, 0, 0, 1.0]]))
+MODELS = {"rhino_xr3": None, "puma560": None, "ur5e": None, "iiwa": IIWA,
+          "stanford": STANFORD}
+
+
+def model(name):
+    return MODELS[name] if MODELS[name] is not None else load_model(name)
+
+
+@pytest.fixture
+def native(monkeypatch):
+    if not _native.available():
+        if os.environ.get("CI"):
+            pytest.fail("compiled kernels missing under CI: " + _native.status())
+        pytest.skip(_native.status())
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+
+
+def well_conditioned(m, rng, N, frac=0.3):
+    """N joint vectors of ``m`` away from singularities (manipulability above ``frac`` of
+    the largest of a random sample), their J and frames."""
+    q = rng.uniform(-2.0, 2.0, size=(4 * N, m.n))
+    if m.joint_types[2] == "prismatic":
+        q[:, 2] = rng.uniform(0.2, 0.6, size=4 * N)
+    _, J, F = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
+    w = manipulability(J)
+    keep = np.nonzero(w > frac * w.max())[0][:N]
+    assert len(keep) == N
+    return q[keep], J[keep], F[keep]
+
+
+@pytest.mark.parametrize("name", list(MODELS))
+def test_rates_are_damped_least_squares(name):
+    """qd minimises |J qd - V|^2 + lam^2 |qd|^2 (lstsq on [J; lam I] qd = [V; 0]); for the
+    redundant arm without damping, the least-norm solution (pinv)."""
+    m = model(name)
+    rng = np.random.default_rng(3)
+    N = 40
+    q, J, F = well_conditioned(m, rng, N)
+    V = rng.normal(size=(N, 6))
+    unreach = np.arange(N) % 3 == 0           # damped there
+    lam = 0.05
+    for impl in (R.resolved_rates, R._resolved_rates_numpy):
+        w, qd, res, qdd = impl(J, F, V, None, unreach, 0.0, lam, m.X_tool, m.is_revolute,
+                               m.modified)
+        assert qdd is None
+        for k in range(N):
+            l = lam if unreach[k] else 0.0
+            if m.n > 6 and l == 0.0:
+                ref = np.linalg.pinv(J[k]) @ V[k]
+            else:
+                Aug = np.vstack([J[k], l * np.eye(m.n)])
+                ref = np.linalg.lstsq(Aug, np.r_[V[k], np.zeros(m.n)], rcond=None)[0]
+            np.testing.assert_allclose(qd[k], ref, rtol=1e-8, atol=1e-9)
+            assert res[k] == pytest.approx(np.linalg.norm(J[k] @ qd[k] - V[k]), abs=1e-9)
+        np.testing.assert_allclose(w, manipulability(J), rtol=1e-10)
+        if m.n >= 6:
+            assert np.all(res[~unreach] < 1e-9)       # (redundant / square) arms follow V
+
+
+@pytest.mark.parametrize("name", list(MODELS))
+def test_accelerations_from_a_finite_difference_twist(name):
+    """Along a smooth joint path q(t): the tool twist V = J(q) qd and its derivative A
+    (central differences of V); resolved_rates gives back qd and qdd (so the dJ/dt qd
+    term is right)."""
+    m = model(name)
+    t = np.linspace(0.0, 1.0, 41)
+    h = 1e-5
+    rng = np.random.default_rng(5)
+    q0 = well_conditioned(m, rng, 1, frac=0.5)[0][0]
+    c = rng.uniform(-0.3, 0.3, size=(2, m.n))
+
+    def path(tt):
+        tt = np.asarray(tt)[:, None]
+        return (q0 + c[0] * np.sin(2 * tt) + c[1] * tt ** 2,
+                c[0] * 2 * np.cos(2 * tt) + c[1] * 2 * tt,
+                -c[0] * 4 * np.sin(2 * tt) + c[1] * 2)
+
+    def twist(tt):
+        q, qd, _ = path(tt)
+        _, J = fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())
+        return np.einsum("nij,nj->ni", J, qd)
+
+    q, qd, qdd = path(t)
+    _, J, F = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
+    V = twist(t)
+    A = (twist(t + h) - twist(t - h)) / (2 * h)
+    for impl in (R.resolved_rates, R._resolved_rates_numpy):
+        w, qd_r, res, qdd_r = impl(J, F, V, A, np.zeros(len(t), bool), 0.0, 0.01,
+                                   m.X_tool, m.is_revolute, m.modified)
+        if m.n > 6:     # the least-norm rates, not the path's own: J qd_r = V
+            np.testing.assert_allclose(np.einsum("nij,nj->ni", J, qd_r), V, atol=1e-9)
+            continue
+        np.testing.assert_allclose(qd_r, qd, rtol=1e-8, atol=1e-9)
+        np.testing.assert_allclose(qdd_r, qdd, rtol=1e-5, atol=1e-5)
+
+
+@pytest.mark.parametrize("name", list(MODELS))
+@pytest.mark.parametrize("N", [0, 1, 7, 300])
+def test_compiled_equals_numpy(native, name, N):
+    """The compiled kernel against its numpy twin: damping chosen per sample by reach and
+    by the manipulability threshold (some samples on each side), with accelerations."""
+    m = model(name)
+    rng = np.random.default_rng(11)
+    q = rng.uniform(-2.0, 2.0, size=(N, m.n))
+    _, J, F = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    unreach = rng.random(N) < 0.2
+    # a threshold between two samples' values (one at it exactly could go either way by
+    # rounding: damped in one implementation, not in the other)
+    ws = np.sort(manipulability(J))
+    w_min = float(ws[len(ws) // 2 - 1:len(ws) // 2 + 1].mean()) if N > 1 else 0.0
+    a = R.resolved_rates(J, F, V, A, unreach, w_min, 0.02, m.X_tool, m.is_revolute,
+                         m.modified)
+    b = R._resolved_rates_numpy(J, F, V, A, unreach, w_min, 0.02, m.X_tool, m.is_revolute,
+                                m.modified)
+    np.testing.assert_allclose(a[0], b[0], rtol=1e-9, atol=1e-8)    # sqrt of a det
+    for x, y in zip(a[1:], b[1:]):
+        assert x.shape == y.shape
+        # the systems' conditioning (random configurations, some near singular) scales
+        # the rounding: compare relative to the size of the values
+        np.testing.assert_allclose(x, y, rtol=1e-9, atol=1e-9 * (1 + np.abs(y).max(initial=0)))
+
+
+def test_exactly_singular_samples_take_the_pseudo_inverse(native):
+    """A Jacobian with a zero column and no damping (w_min 0): the normal equations have a
+    zero pivot; both implementations give pinv(J) V there and solve the other samples."""
+    m = load_model("puma560")
+    rng = np.random.default_rng(2)
+    q, J, F = well_conditioned(m, rng, 6)
+    J = J.copy()
+    J[[1, 4], :, 2] = 0.0                      # joint 3 does nothing at samples 1 and 4
+    V = rng.normal(size=(6, 6))
+    A = rng.normal(size=(6, 6))
+    none = np.zeros(6, bool)
+    for impl in (R.resolved_rates, R._resolved_rates_numpy):
+        w, qd, res, qdd = impl(J, F, V, A, none, 0.0, 0.01, m.X_tool, m.is_revolute,
+                               m.modified)
+        assert w[1] < 1e-7 and w[4] < 1e-7         # rank 5: det(J J^T) at rounding level
+        for k in (1, 4):
+            np.testing.assert_allclose(qd[k], np.linalg.pinv(J[k]) @ V[k], atol=1e-10)
+            assert qd[k][2] == pytest.approx(0.0, abs=1e-12)
+        for k in (0, 2, 3, 5):
+            np.testing.assert_allclose(J[k] @ qd[k], V[k], atol=1e-9)
+        assert np.all(np.isfinite(qdd))
+
+
+@pytest.mark.parametrize("name", list(MODELS))
+def test_twist_manipulability(native, monkeypatch, name):
+    m = model(name)
+    rng = np.random.default_rng(4)
+    q = rng.uniform(-2, 2, size=(50, m.n))
+    qd = rng.normal(size=(50, m.n))
+    _, J = fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())
+    V, w = R.twist_manipulability(J, qd)
+    np.testing.assert_allclose(V, np.einsum("nij,nj->ni", J, qd), rtol=1e-13, atol=1e-14)
+    np.testing.assert_allclose(w, manipulability(J), rtol=1e-9, atol=1e-8)
+    monkeypatch.setenv(_native.ENV_SWITCH, "0")
+    V0, w0 = R.twist_manipulability(J, qd)
+    np.testing.assert_array_equal(V0, np.einsum("nij,nj->ni", J, qd))
+
+
+def test_joint_rates_damping_per_sample():
+    """joint_rates (the planner's old name too): a square Jacobian undamped is solved
+    directly, damped samples by the normal equations, each sample by its own damping."""
+    from coopsim.planning.planner import joint_rates as from_planner
+    assert from_planner is R.joint_rates
+    m = load_model("ur5e")
+    rng = np.random.default_rng(8)
+    q, J, _ = well_conditioned(m, rng, 10)
+    V = rng.normal(size=(10, 6))
+    lam = np.where(np.arange(10) < 5, 0.0, 0.1)
+    qd = R.joint_rates(J, V, damping=lam)
+    np.testing.assert_allclose(qd[:5], np.linalg.solve(J[:5], V[:5, :, None])[..., 0],
+                               rtol=1e-10)
+    one = R.joint_rates(J[5:6], V[5:6], damping=0.1)
+    np.testing.assert_allclose(qd[5], one[0], rtol=1e-12)
