@@ -1,4 +1,5 @@
-"""Resolved joint rates (``robots/rates.py``) and their compiled twin (``_native/rates.c``):
+"""Resolved joint rates (``robots/rates.py``) and their compiled twin (``coopsim_fk_rates``
+in ``_native/fk.c``; the joint moves' twists: ``_native/rates.c``):
 against least squares on the stacked damped system (numpy's lstsq), the pseudo-inverse,
 finite differences of a joint path's tool twist (the dJ/dt qd term), and each other."""
 
@@ -30,6 +31,13 @@ MODELS = {"rhino_xr3": None, "puma560": None, "ur5e": None, "iiwa": IIWA,
 
 def model(name):
     return MODELS[name] if MODELS[name] is not None else load_model(name)
+
+
+def compiled(m, q):
+    """path_rates of ``m`` at ``q`` as a resolved_rates-like function (for the loops)."""
+    def impl(J, F, V, A, unreach, w_min, damping, X_tool, rev, modified):
+        return R.path_rates(q, V, A, unreach, w_min, damping, X_tool=X_tool, **m.dh_args())
+    return impl
 
 
 @pytest.fixture
@@ -65,7 +73,7 @@ def test_rates_are_damped_least_squares(name):
     V = rng.normal(size=(N, 6))
     unreach = np.arange(N) % 3 == 0           # damped there
     lam = 0.05
-    for impl in (R.resolved_rates, R._resolved_rates_numpy):
+    for impl in (compiled(m, q), R.resolved_rates):
         w, qd, res, qdd = impl(J, F, V, None, unreach, 0.0, lam, m.X_tool, m.is_revolute,
                                m.modified)
         assert qdd is None
@@ -78,7 +86,7 @@ def test_rates_are_damped_least_squares(name):
                 ref = np.linalg.lstsq(Aug, np.r_[V[k], np.zeros(m.n)], rcond=None)[0]
             np.testing.assert_allclose(qd[k], ref, rtol=1e-8, atol=1e-9)
             assert res[k] == pytest.approx(np.linalg.norm(J[k] @ qd[k] - V[k]), abs=1e-9)
-        np.testing.assert_allclose(w, manipulability(J), rtol=1e-10)
+        np.testing.assert_allclose(w, manipulability(J), rtol=1e-9)
         if m.n >= 6:
             assert np.all(res[~unreach] < 1e-9)       # (redundant / square) arms follow V
 
@@ -110,7 +118,7 @@ def test_accelerations_from_a_finite_difference_twist(name):
     _, J, F = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
     V = twist(t)
     A = (twist(t + h) - twist(t - h)) / (2 * h)
-    for impl in (R.resolved_rates, R._resolved_rates_numpy):
+    for impl in (compiled(m, q), R.resolved_rates):
         w, qd_r, res, qdd_r = impl(J, F, V, A, np.zeros(len(t), bool), 0.0, 0.01,
                                    m.X_tool, m.is_revolute, m.modified)
         if m.n > 6:     # the least-norm rates, not the path's own: J qd_r = V
@@ -135,10 +143,9 @@ def test_compiled_equals_numpy(native, name, N):
     # rounding: damped in one implementation, not in the other)
     ws = np.sort(manipulability(J))
     w_min = float(ws[len(ws) // 2 - 1:len(ws) // 2 + 1].mean()) if N > 1 else 0.0
-    a = R.resolved_rates(J, F, V, A, unreach, w_min, 0.02, m.X_tool, m.is_revolute,
+    a = R.path_rates(q, V, A, unreach, w_min, 0.02, X_tool=m.X_tool, **m.dh_args())
+    b = R.resolved_rates(J, F, V, A, unreach, w_min, 0.02, m.X_tool, m.is_revolute,
                          m.modified)
-    b = R._resolved_rates_numpy(J, F, V, A, unreach, w_min, 0.02, m.X_tool, m.is_revolute,
-                                m.modified)
     np.testing.assert_allclose(a[0], b[0], rtol=1e-9, atol=1e-8)    # sqrt of a det
     for x, y in zip(a[1:], b[1:]):
         assert x.shape == y.shape
@@ -148,26 +155,27 @@ def test_compiled_equals_numpy(native, name, N):
 
 
 def test_exactly_singular_samples_take_the_pseudo_inverse(native):
-    """A Jacobian with a zero column and no damping (w_min 0): the normal equations have a
-    zero pivot; both implementations give pinv(J) V there and solve the other samples."""
-    m = load_model("puma560")
+    """An arm whose first two joints share one axis (a = d = alpha = 0 between them): its
+    Jacobian has two equal columns at every configuration and, undamped (w_min 0), the
+    normal equations an exactly zero pivot. The compiled path flags those samples and
+    gives the pseudo-inverse's rates there, pinv(J) V (the least-norm ones: equal rates
+    of the two joints)."""
+    m = make_arm(a=[0, 0.4, 0.35, 0, 0], alpha=[0, np.pi / 2, 0, np.pi / 2, 0],
+                 d=[0, 0.1, 0, 0.3, 0.1], name="two joints on one axis")
     rng = np.random.default_rng(2)
-    q, J, F = well_conditioned(m, rng, 6)
-    J = J.copy()
-    J[[1, 4], :, 2] = 0.0                      # joint 3 does nothing at samples 1 and 4
-    V = rng.normal(size=(6, 6))
-    A = rng.normal(size=(6, 6))
-    none = np.zeros(6, bool)
-    for impl in (R.resolved_rates, R._resolved_rates_numpy):
-        w, qd, res, qdd = impl(J, F, V, A, none, 0.0, 0.01, m.X_tool, m.is_revolute,
-                               m.modified)
-        assert w[1] < 1e-7 and w[4] < 1e-7         # rank 5: det(J J^T) at rounding level
-        for k in (1, 4):
-            np.testing.assert_allclose(qd[k], np.linalg.pinv(J[k]) @ V[k], atol=1e-10)
-            assert qd[k][2] == pytest.approx(0.0, abs=1e-12)
-        for k in (0, 2, 3, 5):
-            np.testing.assert_allclose(J[k] @ qd[k], V[k], atol=1e-9)
-        assert np.all(np.isfinite(qdd))
+    q = rng.uniform(-2, 2, size=(20, 5))
+    _, J, F = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
+    np.testing.assert_array_equal(J[:, :, 0], J[:, :, 1])
+    V, A = rng.normal(size=(20, 6)), rng.normal(size=(20, 6))
+    w, qd, res, qdd = R.path_rates(q, V, A, np.zeros(20, bool), 0.0, 0.01, X_tool=m.X_tool,
+                                   **m.dh_args())
+    assert np.all(w == 0.0)
+    ref = np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
+    np.testing.assert_allclose(qd, ref, atol=1e-9)
+    np.testing.assert_allclose(qd[:, 0], qd[:, 1], atol=1e-9)
+    np.testing.assert_allclose(res, np.linalg.norm(np.einsum("nij,nj->ni", J, qd) - V,
+                                                   axis=1), atol=1e-9)
+    assert np.all(np.isfinite(qdd))
 
 
 @pytest.mark.parametrize("name", list(MODELS))

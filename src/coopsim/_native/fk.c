@@ -602,3 +602,370 @@ COOPSIM_KERNEL int coopsim_chain_fk_jacobian(int64_t N, int32_t n, const double 
 {
     return frames_jacobian(N, n, q, NULL, ch, X_base, 0, X_tool, rot_tool, X, J, F);
 }
+
+/* ---- joint rates along a tool path, fused with FK + Jacobian ----------------------
+ *
+ * The compiled twin of coopsim.robots.rates.path_rates (numpy: fk_jacobian, then
+ * resolved_rates): per sample, from the tile's Jacobian and joint frames (held
+ * structure-of-arrays, never written out),
+ *   w      manipulability sqrt(det G), G = J^T J (n <= 6) or J J^T (n > 6)
+ *   lam2   damp2 where the sample is out of reach or w < w_min, else 0
+ *   qd     (J^T J + lam2 I) qd = J^T V (n <= 6), or qd = J^T (J J^T + lam2 I)^-1 V (n > 6,
+ *          the least-norm rates)
+ *   resid  |J qd - V|
+ *   bias   dJ/dt qd of the tool point (coopsim.robots.kinematics.jacobian_dot_qd)
+ *   qdd    the same system for A - bias
+ * The systems are symmetric positive (semi-)definite: eliminated without pivoting, the
+ * samples of a tile side by side in vector lanes. A sample with a zero pivot (an exactly
+ * singular, undamped system) is flagged in `singular` and left to the caller (the numpy
+ * twin's pseudo-inverse). The normal equations of a square J agree with numpy's direct
+ * solve to rounding times the condition number, not bit for bit. */
+
+#define RT_M 6                      /* the systems are at most 6 x 6 */
+
+typedef struct {
+    double G[RT_M][RT_M][FK_BLOCK];  /* the Gram matrix, then the system's factors */
+    double S[RT_M][RT_M][FK_BLOCK];
+    double x[FK_MAX_JOINTS][FK_BLOCK], y[RT_M > FK_MAX_JOINTS ? RT_M : FK_MAX_JOINTS][FK_BLOCK];
+    double v[6][FK_BLOCK], b[6][FK_BLOCK];
+    double det[FK_BLOCK], lam2[FK_BLOCK], zero[FK_BLOCK];
+} rates_t;
+
+/* LU without pivoting of the tile's m x m systems S (in place); det and zero (1.0 where a
+ * pivot is exactly zero) per sample */
+INLINE void tile_lu(rates_t *R, int msz, int m, double *restrict det, double *restrict zero)
+{
+#pragma omp simd
+    for (int k = 0; k < m; ++k) det[k] = 1.0, zero[k] = 0.0;
+    for (int c = 0; c < msz; ++c) {
+        double *restrict dc = R->S[c][c];
+#pragma omp simd
+        for (int k = 0; k < m; ++k) {
+            det[k] *= dc[k];
+            zero[k] = dc[k] == 0.0 ? 1.0 : zero[k];
+        }
+        for (int r = c + 1; r < msz; ++r) {
+            double *restrict f = R->S[r][c];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) f[k] = dc[k] == 0.0 ? 0.0 : f[k] / dc[k];
+            for (int e = c + 1; e < msz; ++e) {
+                double *restrict s = R->S[r][e];
+                const double *restrict u = R->S[c][e];
+#pragma omp simd
+                for (int k = 0; k < m; ++k) s[k] -= f[k] * u[k];
+            }
+        }
+    }
+}
+
+/* x <- S^-1 x for the factors of tile_lu (rows x[0..msz)) */
+INLINE void tile_solve(const rates_t *R, int msz, int m, double (*x)[FK_BLOCK])
+{
+    for (int c = 0; c < msz; ++c)
+        for (int r = c + 1; r < msz; ++r) {
+            const double *restrict f = R->S[r][c];
+            double *restrict xr = x[r];
+            const double *restrict xc = x[c];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) xr[k] -= f[k] * xc[k];
+        }
+    for (int r = msz - 1; r >= 0; --r) {
+        double *restrict xr = x[r];
+        for (int e = r + 1; e < msz; ++e) {
+            const double *restrict s = R->S[r][e];
+            const double *restrict xe = x[e];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) xr[k] -= s[k] * xe[k];
+        }
+        const double *restrict d = R->S[r][r];
+#pragma omp simd
+        for (int k = 0; k < m; ++k) xr[k] = d[k] == 0.0 ? 0.0 : xr[k] / d[k];
+    }
+}
+
+/* rates from the right-hand side in R->b (6 rows): qd rows into out[0..n) */
+INLINE void tile_rates(rates_t *R, const double *const *jr, int n, int m,
+                       double (*out)[FK_BLOCK])
+{
+    if (n <= RT_M) {            /* (J^T J + l I) x = J^T b */
+        for (int i = 0; i < n; ++i) {
+            double *restrict o = out[i];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) o[k] = 0.0;
+            for (int e = 0; e < 6; ++e) {
+                const double *restrict je = jr[e * n + i], *restrict be = R->b[e];
+#pragma omp simd
+                for (int k = 0; k < m; ++k) o[k] += je[k] * be[k];
+            }
+        }
+        tile_solve(R, n, m, out);
+        return;
+    }
+    for (int e = 0; e < 6; ++e)     /* x = J^T (J J^T + l I)^-1 b */
+        memcpy(R->y[e], R->b[e], (size_t)m * sizeof(double));
+    tile_solve(R, 6, m, R->y);
+    for (int i = 0; i < n; ++i) {
+        double *restrict o = out[i];
+#pragma omp simd
+        for (int k = 0; k < m; ++k) o[k] = 0.0;
+        for (int e = 0; e < 6; ++e) {
+            const double *restrict je = jr[e * n + i], *restrict ye = R->y[e];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) o[k] += je[k] * ye[k];
+        }
+    }
+}
+
+/* c = a x b over a tile (rows of 3) */
+INLINE void tile_cross(const double *a0, const double *a1, const double *a2, const double *b0,
+                       const double *b1, const double *b2, double *restrict c0,
+                       double *restrict c1, double *restrict c2, int m)
+{
+#pragma omp simd
+    for (int k = 0; k < m; ++k) {
+        c0[k] = a1[k] * b2[k] - a2[k] * b1[k];
+        c1[k] = a2[k] * b0[k] - a0[k] * b2[k];
+        c2[k] = a0[k] * b1[k] - a1[k] * b0[k];
+    }
+}
+
+/* R->b <- A - dJ/dt qd (qd rows in qd[0..n)); z, o of joint i's axis from `axis(i)`,
+ * the tool point pt, Jv rows of the tile's Jacobian jr */
+INLINE void tile_bias(rates_t *R, const frame_t *hist, const frame_t *tool,
+                      const double *const *jr, const double *dh, const double *ch, int n,
+                      int modified, int m, double (*qd)[FK_BLOCK], const double *A, int64_t k0)
+{
+    double w[3][FK_BLOCK] AL, ov[3][FK_BLOCK] AL, ow[3][FK_BLOCK] AL, pd[3][FK_BLOCK] AL;
+    double zd[3][FK_BLOCK] AL, od[3][FK_BLOCK] AL, t1[3][FK_BLOCK] AL, t2[3][FK_BLOCK] AL;
+    const double *pt = tool->v[9];
+    for (int r = 0; r < 3; ++r) {
+#pragma omp simd
+        for (int k = 0; k < m; ++k) w[r][k] = ov[r][k] = ow[r][k] = pd[r][k] = 0.0;
+        for (int i = 0; i < n; ++i) {       /* tool point velocity J_v qd */
+            const double *restrict je = jr[r * n + i], *restrict q = qd[i];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) pd[r][k] += je[k] * q[k];
+        }
+    }
+    (void)pt;
+    for (int kk = 0; kk < n; ++kk) {
+        const frame_t *ak = hist + (modified ? kk + 1 : kk);
+        const double *z0 = ak->v[6], *z1 = ak->v[7], *z2 = ak->v[8];
+        const double *o0 = ak->v[9], *o1 = ak->v[10], *o2 = ak->v[11];
+        const double *qk = qd[kk];
+        tile_cross(w[0], w[1], w[2], z0, z1, z2, zd[0], zd[1], zd[2], m);
+        for (int r = 0; r < 3; ++r)
+#pragma omp simd
+            for (int k = 0; k < m; ++k) od[r][k] = 0.0;
+        for (int j = 0; j < kk; ++j) {      /* velocity of axis kk's origin */
+            const frame_t *aj = hist + (modified ? j + 1 : j);
+            const double *qj = qd[j];
+            if (joint_revolute(dh, ch, n, j)) {
+                for (int r = 0; r < 3; ++r)
+#pragma omp simd
+                    for (int k = 0; k < m; ++k) t1[r][k] = ak->v[9 + r][k] - aj->v[9 + r][k];
+                tile_cross(aj->v[6], aj->v[7], aj->v[8], t1[0], t1[1], t1[2], t2[0], t2[1],
+                           t2[2], m);
+                for (int r = 0; r < 3; ++r)
+#pragma omp simd
+                    for (int k = 0; k < m; ++k) od[r][k] += t2[r][k] * qj[k];
+            } else {
+                for (int r = 0; r < 3; ++r)
+#pragma omp simd
+                    for (int k = 0; k < m; ++k) od[r][k] += aj->v[6 + r][k] * qj[k];
+            }
+        }
+        if (joint_revolute(dh, ch, n, kk)) {
+            /* d/dt [z x (p - o)] = zd x (p - o) + z x (pd - od) */
+#pragma omp simd
+            for (int k = 0; k < m; ++k) {
+                const double r0 = tool->v[9][k] - o0[k], r1 = tool->v[10][k] - o1[k];
+                const double r2 = tool->v[11][k] - o2[k];
+                const double e0 = pd[0][k] - od[0][k], e1 = pd[1][k] - od[1][k];
+                const double e2 = pd[2][k] - od[2][k];
+                const double a0 = zd[1][k] * r2 - zd[2][k] * r1;
+                const double a1 = zd[2][k] * r0 - zd[0][k] * r2;
+                const double a2 = zd[0][k] * r1 - zd[1][k] * r0;
+                const double c0 = z1[k] * e2 - z2[k] * e1;
+                const double c1 = z2[k] * e0 - z0[k] * e2;
+                const double c2 = z0[k] * e1 - z1[k] * e0;
+                ov[0][k] += (a0 + c0) * qk[k];
+                ov[1][k] += (a1 + c1) * qk[k];
+                ov[2][k] += (a2 + c2) * qk[k];
+                ow[0][k] += zd[0][k] * qk[k];
+                ow[1][k] += zd[1][k] * qk[k];
+                ow[2][k] += zd[2][k] * qk[k];
+                w[0][k] += z0[k] * qk[k];
+                w[1][k] += z1[k] * qk[k];
+                w[2][k] += z2[k] * qk[k];
+            }
+        } else {
+            for (int r = 0; r < 3; ++r)
+#pragma omp simd
+                for (int k = 0; k < m; ++k) ov[r][k] += zd[r][k] * qk[k];
+        }
+    }
+    for (int r = 0; r < 3; ++r) {
+        double *restrict b0 = R->b[r], *restrict b1 = R->b[3 + r];
+        const double *a = A + k0 * 6;
+        for (int k = 0; k < m; ++k) {
+            b0[k] = a[k * 6 + r] - ov[r][k];
+            b1[k] = a[k * 6 + 3 + r] - ow[r][k];
+        }
+    }
+}
+
+INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
+                        const double *ch, const double *X_base, int32_t modified,
+                        const double *X_tool, const double *V, const double *A,
+                        const uint8_t *unreach, double w_min, double damp2, double *w,
+                        double *qd, double *resid, double *qdd, uint8_t *singular)
+{
+    if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
+    const size_t nw = (size_t)(n + 2) * sizeof(frame_t) + (size_t)(3 * n + 1) * FK_BLOCK
+                      * sizeof(double) + sizeof(rates_t) + 64;
+    char *work = aligned_alloc(64, (nw + 63) / 64 * 64);
+    if (!work) return FK_ENOMEM;
+    frame_t *hist = (frame_t *)work, *tool = hist + n + 1;
+    double *jv = (double *)(tool + 1);
+    double *zeros = jv + (size_t)3 * n * FK_BLOCK;
+    rates_t *R = (rates_t *)(((uintptr_t)(zeros + FK_BLOCK) + 63) & ~(uintptr_t)63);
+    fill(zeros, 0.0, FK_BLOCK);
+    double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL;
+    const double *jr[6 * FK_MAX_JOINTS];       /* J's rows: jr[e n + i] */
+    for (int i = 0; i < n; ++i) {
+        const frame_t *axis = hist + (modified ? i + 1 : i);
+        const int rev = joint_revolute(dh, ch, n, i);
+        for (int r = 0; r < 3; ++r) {
+            jr[r * n + i] = rev ? jv + (size_t)(3 * i + r) * FK_BLOCK : axis->v[6 + r];
+            jr[(3 + r) * n + i] = rev ? axis->v[6 + r] : zeros;
+        }
+    }
+    const int msz = n <= RT_M ? n : RT_M;
+    for (int64_t k0 = 0; k0 < N; k0 += FK_BLOCK) {
+        const int m = (int)(N - k0 < FK_BLOCK ? N - k0 : FK_BLOCK);
+        const double *qb = q + k0 * n;
+        frame_init(hist, X_base, m);
+        for (int i = 0; i < n; ++i)
+            any_joint_step(hist + i, hist + i + 1, qb, n, i, dh, ch, modified, m, cq, sq, dq);
+        tool_split(hist + n, tool, X_tool, 0, m);
+        const double *pt0 = tool->v[9], *pt1 = tool->v[10], *pt2 = tool->v[11];
+        for (int i = 0; i < n; ++i) {
+            if (!joint_revolute(dh, ch, n, i)) continue;
+            const frame_t *axis = hist + (modified ? i + 1 : i);
+            const double *z0 = axis->v[6], *z1 = axis->v[7], *z2 = axis->v[8];
+            const double *o0 = axis->v[9], *o1 = axis->v[10], *o2 = axis->v[11];
+            double *restrict v0 = jv + (size_t)3 * i * FK_BLOCK;
+            double *restrict v1 = v0 + FK_BLOCK, *restrict v2 = v1 + FK_BLOCK;
+#pragma omp simd
+            for (int k = 0; k < m; ++k) {
+                const double r0 = pt0[k] - o0[k], r1 = pt1[k] - o1[k], r2 = pt2[k] - o2[k];
+                v0[k] = z1[k] * r2 - z2[k] * r1;
+                v1[k] = z2[k] * r0 - z0[k] * r2;
+                v2[k] = z0[k] * r1 - z1[k] * r0;
+            }
+        }
+        /* Gram matrix G: J^T J (n <= 6) or J J^T (n > 6) */
+        for (int a = 0; a < msz; ++a)
+            for (int c = a; c < msz; ++c) {
+                double *restrict g = R->G[a][c];
+#pragma omp simd
+                for (int k = 0; k < m; ++k) g[k] = 0.0;
+                if (n <= RT_M) {
+                    for (int e = 0; e < 6; ++e) {
+                        const double *restrict ja = jr[e * n + a], *restrict jc = jr[e * n + c];
+#pragma omp simd
+                        for (int k = 0; k < m; ++k) g[k] += ja[k] * jc[k];
+                    }
+                } else {
+                    for (int i = 0; i < n; ++i) {
+                        const double *restrict ja = jr[a * n + i], *restrict jc = jr[c * n + i];
+#pragma omp simd
+                        for (int k = 0; k < m; ++k) g[k] += ja[k] * jc[k];
+                    }
+                }
+                if (c != a) memcpy(R->G[c][a], g, (size_t)m * sizeof(double));
+            }
+        /* the manipulability from G's factors; the damping it decides */
+        for (int a = 0; a < msz; ++a)
+            for (int c = 0; c < msz; ++c) memcpy(R->S[a][c], R->G[a][c], (size_t)m * sizeof(double));
+        tile_lu(R, msz, m, R->det, R->zero);
+        int damped = 0;
+        const uint8_t *un = unreach + k0;
+        for (int k = 0; k < m; ++k) {
+            const double wk = sqrt(R->det[k] > 0.0 ? R->det[k] : 0.0);
+            w[k0 + k] = wk;
+            R->lam2[k] = (un[k] || wk < w_min) ? damp2 : 0.0;
+            damped |= R->lam2[k] != 0.0;
+        }
+        if (damped) {           /* the system G + lam2 I (G's factors where lam2 is 0) */
+            for (int a = 0; a < msz; ++a)
+                for (int c = 0; c < msz; ++c) {
+                    double *restrict s = R->S[a][c];
+                    const double *restrict g = R->G[a][c];
+#pragma omp simd
+                    for (int k = 0; k < m; ++k) s[k] = g[k] + (a == c ? R->lam2[k] : 0.0);
+                }
+            tile_lu(R, msz, m, R->det, R->zero);
+        }
+        /* qd for V */
+        for (int e = 0; e < 6; ++e)
+            for (int k = 0; k < m; ++k) R->b[e][k] = V[(k0 + k) * 6 + e];
+        tile_rates(R, jr, n, m, R->x);
+        for (int k = 0; k < m; ++k) singular[k0 + k] = R->zero[k] != 0.0;
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < m; ++k) qd[(k0 + k) * n + i] = R->x[i][k];
+        /* the residual |J qd - V| */
+        double r2[FK_BLOCK] AL;
+#pragma omp simd
+        for (int k = 0; k < m; ++k) r2[k] = 0.0;
+        for (int e = 0; e < 6; ++e) {
+            double s[FK_BLOCK] AL;
+#pragma omp simd
+            for (int k = 0; k < m; ++k) s[k] = -R->b[e][k];
+            for (int i = 0; i < n; ++i) {
+                const double *restrict je = jr[e * n + i], *restrict xi = R->x[i];
+#pragma omp simd
+                for (int k = 0; k < m; ++k) s[k] += je[k] * xi[k];
+            }
+#pragma omp simd
+            for (int k = 0; k < m; ++k) r2[k] += s[k] * s[k];
+        }
+#pragma omp simd
+        for (int k = 0; k < m; ++k) resid[k0 + k] = sqrt(r2[k]);
+        if (!A) continue;
+        tile_bias(R, hist, tool, jr, dh, ch, n, modified, m, R->x, A, k0);
+        double (*xq)[FK_BLOCK] = R->x;      /* qd is written out: reuse its rows */
+        tile_rates(R, jr, n, m, xq);
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < m; ++k) qdd[(k0 + k) * n + i] = xq[i][k];
+    }
+    free(work);
+    return FK_OK;
+}
+
+/* Joint rates qd, accelerations qdd (N, n), manipulability w and residual resid (N,) of
+ * a DH arm along tool twists V and their derivatives A (N, 6) in its base frame (A NULL:
+ * no qdd); see fk_rates_any. */
+COOPSIM_KERNEL int coopsim_fk_rates(int64_t N, int32_t n, const double *q, const double *dh,
+                                    const double *X_base, int32_t modified,
+                                    const double *X_tool, const double *V, const double *A,
+                                    const uint8_t *unreach, double w_min, double damp2,
+                                    double *w, double *qd, double *resid, double *qdd,
+                                    uint8_t *singular)
+{
+    return fk_rates_any(N, n, q, dh, NULL, X_base, modified, X_tool, V, A, unreach, w_min,
+                        damp2, w, qd, resid, qdd, singular);
+}
+
+/* the same for a general chain (table ch, see chain_step) */
+COOPSIM_KERNEL int coopsim_chain_fk_rates(int64_t N, int32_t n, const double *q,
+                                          const double *ch, const double *X_base,
+                                          const double *X_tool, const double *V,
+                                          const double *A, const uint8_t *unreach,
+                                          double w_min, double damp2, double *w, double *qd,
+                                          double *resid, double *qdd, uint8_t *singular)
+{
+    return fk_rates_any(N, n, q, NULL, ch, X_base, 0, X_tool, V, A, unreach, w_min, damp2, w,
+                        qd, resid, qdd, singular);
+}

@@ -40,7 +40,7 @@ from coopsim.robots.ik_6r import BRANCHES_6R
 from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
 from coopsim.robots.kinematics import fk, fk_jacobian
 # joint_rates: importable from here, where earlier versions had it
-from coopsim.robots.rates import joint_rates, resolved_rates, twist_manipulability  # noqa: F401
+from coopsim.robots.rates import joint_rates, path_rates, twist_manipulability  # noqa: F401
 from coopsim.spatial import (SAMPLE_BLOCK, for_each_block, invert_transforms,
                              transforms_from)
 from coopsim.trajectory.joint import JointMove
@@ -238,12 +238,11 @@ class _Planner:
         dh = m.dh_args()
 
         def block(sl):
-            _, J, frames = fk_jacobian(q[sl], X_tool=m.X_tool, return_frames=True, **dh)
             # where the arm is (near) singular or out of reach, the exact least-squares
             # rates grow without bound: damped there (those samples are flagged anyway)
-            w[sl], qd[sl], resid[sl], qdd[sl] = resolved_rates(
-                J, frames, V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
-                SINGULAR_DAMPING, m.X_tool, m.is_revolute, m.modified)
+            w[sl], qd[sl], resid[sl], qdd[sl] = path_rates(
+                q[sl], V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
+                SINGULAR_DAMPING, X_tool=m.X_tool, **dh)
         # blocks on both cores (the kernels release the GIL; COOPSIM_THREADS=1: one)
         for_each_block(block, N)
         off = np.asarray(res.orientation_off, dtype=float)

@@ -11,11 +11,14 @@ A tool path gives, per sample, the tool twist ``V = [v; omega]`` and its derivat
   redundant arm;
 * ``qdd``: the same for ``A - dJ/dt qd``, since ``[a; alpha] = J qdd + dJ/dt qd``.
 
-:func:`resolved_rates` does all of it for a block of samples (with the manipulability
-that decides the damping and the residual ``|J qd - V|``); its compiled twin is
-``coopsim_resolved_rates`` (``_native/rates.c``), which runs unless the compiled kernels
-are absent or ``COOPSIM_NATIVE=0``. The two agree to rounding (about 1e-15 relative),
-not bit for bit: the small systems are solved by different code.
+:func:`resolved_rates` does all of it for a block of samples from their Jacobians and
+joint frames (with the manipulability that decides the damping and the residual
+``|J qd - V|``); :func:`path_rates` from the joint values, FK and Jacobian included. Its
+compiled twin ``coopsim_fk_rates`` (``_native/fk.c``, fused with the chain walk: the
+Jacobians and frames stay in registers and cache, never written out) runs unless the
+compiled kernels are absent or ``COOPSIM_NATIVE=0``. The two agree to rounding times the
+systems' condition, not bit for bit: the kernel solves the symmetric systems without
+pivoting, a square undamped Jacobian through its normal equations too.
 """
 
 from __future__ import annotations
@@ -25,12 +28,17 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.robots.kinematics import jacobian_dot_qd, manipulability
+from coopsim.robots.kinematics import (_as_q, _native_call, _native_chain_table,
+                                       _native_table, fk_jacobian, jacobian_dot_qd,
+                                       manipulability)
 from coopsim.spatial import blockwise
 
 _P = _native.PTR
-_RATES_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P, ctypes.c_int32, _P, _P, _P,
-               ctypes.c_double, ctypes.c_double, _P, _P, _P, _P, _P]
+_D = ctypes.c_double
+_FK_RATES_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, ctypes.c_int32, _P, _P, _P, _P,
+                  _D, _D, _P, _P, _P, _P, _P]
+_CHAIN_RATES_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P, _P, _P, _P, _D, _D,
+                     _P, _P, _P, _P, _P]
 _TWIST_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P]
 
 
@@ -120,41 +128,8 @@ def resolved_rates(J, frames, V, A, unreachable, w_min: float, damping: float, X
     ``|J qd - V|`` ``(N,)`` and joint accelerations ``(N, n)`` (None without ``A``).
     """
     J = np.asarray(J, dtype=float)
-    N, _, n = J.shape
-    unreach = np.asarray(unreachable, dtype=bool)
-    fn = _native.kernel("coopsim_resolved_rates", _RATES_ARGS)
-    if fn is None or not 1 <= n <= 32:
-        return _resolved_rates_numpy(J, frames, V, A, unreach, w_min, damping, X_tool,
-                                     is_revolute, modified)
-    J = np.ascontiguousarray(J)
-    F = np.ascontiguousarray(frames, dtype=float)
-    Vc = np.ascontiguousarray(V, dtype=float)
-    Ac = None if A is None else np.ascontiguousarray(A, dtype=float)
-    t = np.ascontiguousarray(np.asarray(X_tool, dtype=float)[:3, 3])
-    rev = np.ascontiguousarray(is_revolute, dtype=float)
-    un = np.ascontiguousarray(unreach, dtype=np.uint8)
-    w, resid, sing = np.empty(N), np.empty(N), np.empty(N, np.uint8)
-    qd = np.empty((N, n))
-    qdd = None if Ac is None else np.empty((N, n))
-    _call(fn, N, n, _native.ptr(J), _native.ptr(F), _native.ptr(t), _native.ptr(rev),
-          int(bool(modified)), _native.ptr(Vc), None if Ac is None else _native.ptr(Ac),
-          _native.ptr(un), float(w_min), float(damping) ** 2, _native.ptr(w),
-          _native.ptr(qd), _native.ptr(resid), None if qdd is None else _native.ptr(qdd),
-          _native.ptr(sing))
-    bad = sing.view(bool)
-    if np.any(bad):             # exactly singular systems: the pseudo-inverse (rare)
-        _, qd[bad], resid[bad], qdd_b = _resolved_rates_numpy(
-            J[bad], F[bad], Vc[bad], None if Ac is None else Ac[bad], unreach[bad], w_min,
-            damping, X_tool, is_revolute, modified)
-        if qdd is not None:
-            qdd[bad] = qdd_b
-    return w, qd, resid, qdd
-
-
-def _resolved_rates_numpy(J, frames, V, A, unreach, w_min, damping, X_tool, is_revolute,
-                          modified):
-    """The numpy twin of ``coopsim_resolved_rates``."""
     V = np.asarray(V, dtype=float)
+    unreach = np.asarray(unreachable, dtype=bool)
     w = manipulability(J)
     lam2 = np.where(unreach | (w < w_min), float(damping) ** 2, 0.0)
     qd = joint_rates_block(J, V, lam2)
@@ -164,6 +139,74 @@ def _resolved_rates_numpy(J, frames, V, A, unreach, w_min, damping, X_tool, is_r
     bias = jacobian_dot_qd(frames, X_tool, is_revolute, qd, modified)
     qdd = joint_rates_block(J, np.asarray(A, dtype=float) - bias, lam2)
     return w, qd, resid, qdd
+
+
+def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, theta,
+               is_revolute, X_base, modified=False, X_tool=None, T=None):
+    """:func:`resolved_rates` at joint values ``q`` ``(N, n)`` of an arm given as
+    :func:`coopsim.robots.kinematics.fk_jacobian` takes it (``**model.dh_args()``, the
+    tool ``X_tool``): its FK, Jacobians and joint frames computed on the way.
+
+    Returns ``(w, qd, residual, qdd)`` as :func:`resolved_rates` does. Compiled:
+    ``coopsim_fk_rates`` / ``coopsim_chain_fk_rates``; samples whose undamped system is
+    exactly singular are redone by the numpy twin (the pseudo-inverse).
+    """
+    q = _as_q(q, len(a))
+    N, n = q.shape
+    X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
+    unreach = np.asarray(unreachable, dtype=bool)
+    nat = None
+    if T is not None:
+        fn = _native.kernel("coopsim_chain_fk_rates", _CHAIN_RATES_ARGS)
+        nat = fn and X_tool.shape == (4, 4) and _native_chain_table(n, T, is_revolute, X_base)
+    else:
+        fn = _native.kernel("coopsim_fk_rates", _FK_RATES_ARGS)
+        nat = fn and X_tool.shape == (4, 4) and \
+            _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    if not nat or unreach.shape != (N,):
+        return _path_rates_numpy(q, V, A, unreach, w_min, damping, a, alpha, d, theta,
+                                 is_revolute, X_base, modified, X_tool, T)
+    q = np.ascontiguousarray(q, dtype=np.float64)
+    Vc = np.ascontiguousarray(V, dtype=np.float64)
+    Ac = None if A is None else np.ascontiguousarray(A, dtype=np.float64)
+    if Vc.shape != (N, 6) or (Ac is not None and Ac.shape != (N, 6)):
+        raise ValueError(f"path_rates: V and A must be ({N}, 6), got {Vc.shape} and "
+                         f"{None if Ac is None else Ac.shape}")
+    tool = np.ascontiguousarray(X_tool)
+    un = np.ascontiguousarray(unreach, dtype=np.uint8)
+    w, resid, sing = np.empty(N), np.empty(N), np.empty(N, np.uint8)
+    qd = np.empty((N, n))
+    qdd = None if Ac is None else np.empty((N, n))
+    ptr = _native.ptr
+    tail = (ptr(Vc), None if Ac is None else ptr(Ac), ptr(un), float(w_min),
+            float(damping) ** 2, ptr(w), ptr(qd), ptr(resid),
+            None if qdd is None else ptr(qdd), ptr(sing))
+    if T is not None:
+        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), ptr(tool), *tail)
+    else:
+        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), int(bool(modified)),
+                     ptr(tool), *tail)
+    bad = sing.view(bool)
+    if np.any(bad):             # exactly singular systems: the pseudo-inverse (rare)
+        _, J, F = fk_jacobian(q[bad], a, alpha, d, theta, is_revolute, X_base, modified,
+                              X_tool, return_frames=True, T=T)
+        P = np.linalg.pinv(J, rcond=1e-10)
+        qd[bad] = qb = np.einsum("nij,nj->ni", P, Vc[bad])
+        resid[bad] = np.linalg.norm(np.einsum("nij,nj->ni", J, qb) - Vc[bad], axis=-1)
+        if qdd is not None:
+            bias = jacobian_dot_qd(F, X_tool, is_revolute, qb,
+                                   False if T is not None else modified)
+            qdd[bad] = np.einsum("nij,nj->ni", P, Ac[bad] - bias)
+    return w, qd, resid, qdd
+
+
+def _path_rates_numpy(q, V, A, unreach, w_min, damping, a, alpha, d, theta, is_revolute,
+                      X_base, modified, X_tool, T):
+    """The numpy twin of ``coopsim_fk_rates``: FK + Jacobian, then :func:`resolved_rates`."""
+    _, J, F = fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool,
+                          return_frames=True, T=T)
+    return resolved_rates(J, F, V, A, unreach, w_min, damping, X_tool, is_revolute,
+                          False if T is not None else modified)
 
 
 def _call(fn, *args):
