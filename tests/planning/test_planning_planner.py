@@ -271,3 +271,22 @@ def test_joint_rates_long_batch_matches_per_sample_least_squares():
         A = np.vstack([J[k], lam[k] * np.eye(5)])
         b = np.concatenate([V[k], np.zeros(5)])
         np.testing.assert_allclose(qd[k], np.linalg.lstsq(A, b, rcond=None)[0], atol=1e-12)
+
+
+def test_unwrap_to_seed_equals_numpy_unwrap():
+    """_unwrap_to_seed (no shift) is np.unwrap of the path after its seed, for paths
+    with and without steps of pi or more (its shortcut for continuous paths)."""
+    from coopsim.planning.planner import _unwrap_to_seed
+    from coopsim.robots import load_model
+    m = load_model("rhino_xr3")
+    rng = np.random.default_rng(7)
+    for _ in range(300):
+        N = int(rng.integers(1, 40))
+        q = np.cumsum(rng.normal(scale=rng.choice([0.05, 1.0, 3.0]), size=(N, m.n)), axis=0)
+        if rng.random() < 0.5:
+            q = (q + np.pi) % (2 * np.pi) - np.pi          # wrapped: jumps of about 2 pi
+        seed = rng.uniform(-7, 7, size=m.n)
+        ref = q.copy()
+        ref[:, m.is_revolute] = np.unwrap(np.vstack([seed[m.is_revolute],
+                                                     q[:, m.is_revolute]]), axis=0)[1:]
+        np.testing.assert_allclose(_unwrap_to_seed(q, seed, m, shift=False), ref, atol=1e-12)

@@ -1063,7 +1063,15 @@ def _unwrap_to_seed(q, seed, model, shift=True):
         return q
     rev = model.is_revolute
     seed = np.asarray(seed, dtype=float)
-    q[:, rev] = np.unwrap(np.vstack([seed[rev], q[:, rev]]), axis=0)[1:]
+    qr = q[:, rev]
+    if len(q) < 2 or np.all(np.abs(np.diff(qr, axis=0)) < np.pi):
+        # no step of pi or more inside the path (a continuous solver's, the usual case):
+        # np.unwrap's only change is the 2 pi multiple of the step from the seed, the
+        # same for the whole path (the same values, without unwrapping every sample)
+        first = np.unwrap(np.vstack([seed[rev], qr[:1]]), axis=0)[1]
+        q[:, rev] = qr + (first - qr[0])
+    else:
+        q[:, rev] = np.unwrap(np.vstack([seed[rev], qr]), axis=0)[1:]
     for k in np.nonzero(rev)[0] if shift else ():
         lo, hi = q[:, k].min(), q[:, k].max()
         best = None
