@@ -85,3 +85,33 @@ def test_invert_composition_identity(seed):
     rng = np.random.default_rng(seed)
     X = transforms_from(matrices_from_axis_angle(rng.normal(size=(5, 3))), rng.normal(size=(5, 3)))
     assert np.allclose(invert_transforms(X) @ X, np.eye(4), atol=1e-14)
+
+
+@pytest.mark.parametrize("N", [0, 1, 5, 9000])
+def test_compiled_motion_equals_numpy(monkeypatch, N):
+    """tool_motion_from_object and motion_in_base through the compiled kernel
+    (coopsim_rigid_motion) against their numpy bodies (COOPSIM_NATIVE=0), and
+    motion_in_base against the composition of equations (1) and (5)."""
+    from coopsim import _native
+    from coopsim.planning.cooperative import motion_in_base
+    if not _native.available():
+        if __import__("os").environ.get("CI"):
+            pytest.fail("compiled kernels missing under CI: " + _native.status())
+        pytest.skip(_native.status())
+    rng = np.random.default_rng(N)
+    X = _object_motion(np.linspace(0, 3, N))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    X_PT = transforms_from(matrices_from_axis_angle([0.3, -0.2, 0.1]), [0.02, 0.11, -0.05])
+    X_RB = transforms_from(matrices_from_axis_angle([0.0, 0.1, 2.5]), [0.6, -0.4, 0.02])
+    out = {}
+    for flag in ("1", "0"):
+        monkeypatch.setenv(_native.ENV_SWITCH, flag)
+        X_RT, V_RT, A_RT = tool_motion_from_object(X, V, A, X_PT)
+        out[flag] = (X_RT, V_RT, A_RT) + motion_in_base(X_RB, X_RT, V_RT, A_RT)
+    for a, b in zip(out["1"], out["0"]):
+        assert a.shape == b.shape
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-14)
+    X_BT, V_B, A_B = out["1"][3:]
+    np.testing.assert_allclose(X_BT, tool_targets_from_object(X_RB, X, X_PT), atol=1e-14)
+    np.testing.assert_allclose(V_B, twists_in_base(X_RB, out["1"][1]), atol=1e-14)
+    np.testing.assert_allclose(A_B, twists_in_base(X_RB, out["1"][2]), atol=1e-14)

@@ -29,7 +29,7 @@ KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rh
            "coopsim_chain_fk", "coopsim_chain_fk_frames", "coopsim_chain_fk_jacobian",
            "coopsim_ik_6r", "coopsim_rnea", "coopsim_torque_stats", "coopsim_object_load",
            "coopsim_interf_block", "coopsim_ik_dls", "coopsim_twist_manip",
-           "coopsim_fk_rates", "coopsim_chain_fk_rates")
+           "coopsim_fk_rates", "coopsim_chain_fk_rates", "coopsim_rigid_motion")
 
 _cache: dict = {}
 

@@ -7,12 +7,47 @@ Shapes: poses ``(N, 4, 4)``, twists ``[v; omega]`` and accelerations ``[a; alpha
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
+from coopsim import _native
 from coopsim.spatial import blockwise, cross3, invert_transforms, rotation_angle_between
 
 __all__ = ["tool_targets_from_object", "tool_motion_from_object", "twists_in_base",
-           "constraint_residuals"]
+           "motion_in_base", "constraint_residuals"]
+
+# Equations (1) and (4)-(6) for a block of samples are also compiled
+# (``coopsim_rigid_motion``, ``_native/motion.c``): the functions below call it when the
+# compiled kernels are there (the numpy bodies are the reference and the fallback; the
+# two agree to rounding).
+_P = _native.PTR
+_MOTION_ARGS = [ctypes.c_int64, _P, _P, _P, _P, _P, _P, _P, _P]
+_EYE = np.eye(4)
+
+
+def _rigid_motion(L, T, X, V, A):
+    """``(L X T, motion at T's origin in L's frame)`` by the compiled kernel, or None."""
+    fn = _native.kernel("coopsim_rigid_motion", _MOTION_ARGS)
+    if fn is None:
+        return None
+    X = np.ascontiguousarray(X, dtype=np.float64)
+    N = len(X)
+    if X.shape != (N, 4, 4) or np.shape(V) != (N, 6) or (A is not None and
+                                                          np.shape(A) != (N, 6)):
+        return None
+    L = np.ascontiguousarray(L, dtype=np.float64)
+    T = np.ascontiguousarray(T, dtype=np.float64)
+    V = np.ascontiguousarray(V, dtype=np.float64)
+    A = None if A is None else np.ascontiguousarray(A, dtype=np.float64)
+    Xo, Vo = np.empty((N, 4, 4)), np.empty((N, 6))
+    Ao = None if A is None else np.empty((N, 6))
+    p = _native.ptr
+    err = fn(N, p(L), p(T), p(X), p(V), None if A is None else p(A), p(Xo), p(Vo),
+             None if Ao is None else p(Ao))
+    if err != 0:
+        raise RuntimeError(f"coopsim native motion kernel failed (code {err})")
+    return Xo, Vo, Ao
 
 
 def tool_targets_from_object(X_RB, X_RP, X_PT) -> np.ndarray:
@@ -44,6 +79,10 @@ def tool_motion_from_object(X_RP, V_RP, A_RP, X_PT):
     V_RP = np.asarray(V_RP, dtype=float)
     A_RP = np.asarray(A_RP, dtype=float)
     X_PT = np.asarray(X_PT, dtype=float)
+    if X_PT.shape == (4, 4):
+        out = _rigid_motion(_EYE, X_PT, X_RP, V_RP, A_RP)
+        if out is not None:
+            return out
     return blockwise(lambda X, V, A: _tool_motion(X, V, A, X_PT), len(X_RP), X_RP, V_RP, A_RP)
 
 
@@ -68,6 +107,17 @@ def twists_in_base(X_RB, V_R) -> np.ndarray:
     np.matmul(V_R[:, :3], R, out=out[:, :3])
     np.matmul(V_R[:, 3:], R, out=out[:, 3:])
     return out
+
+
+def motion_in_base(X_RB, X_RT, V_RT, A_RT):
+    """Equations (1) and (5): a tool's poses ``X_BT = inv(X_RB) @ X_RT`` ``(N, 4, 4)``, its
+    twists and accelerations (``(N, 6)``, given in R) in the robot's base B."""
+    X_RB = np.asarray(X_RB, dtype=float)
+    out = _rigid_motion(invert_transforms(X_RB), _EYE, X_RT, V_RT, A_RT)
+    if out is not None:
+        return out
+    return (invert_transforms(X_RB) @ np.asarray(X_RT), twists_in_base(X_RB, V_RT),
+            twists_in_base(X_RB, A_RT))
 
 
 def constraint_residuals(X_RB, X_RP, X_PT, X_BT):

@@ -30,7 +30,7 @@ import numpy as np
 
 from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.assemble import robot_trajectory
-from coopsim.planning.cooperative import tool_motion_from_object, twists_in_base
+from coopsim.planning.cooperative import motion_in_base, tool_motion_from_object
 from coopsim.planning.plan import PHASE_CODE, Plan, joint_accel_ratio
 from coopsim.planning import timescale
 from coopsim.status import Status
@@ -227,9 +227,8 @@ class _Planner:
         block's joint frames and Jacobians stay in cache and are not kept."""
         rp = self.wc.robots[i]
         m = rp.model
-        X_BT = invert_transforms(rp.X_RB) @ X_RT
-        V_B = twists_in_base(rp.X_RB, V_RT)                    # equation (5)
-        A_B = twists_in_base(rp.X_RB, A_RT)                    # equation (6), base frame
+        # equations (1), (5) and (6) in the base frame
+        X_BT, V_B, A_B = motion_in_base(rp.X_RB, X_RT, V_RT, A_RT)
         res, q = self._ik_path(i, X_BT, seed)
         N, n = q.shape
         unreach = ~np.asarray(res.reachable, dtype=bool)
