@@ -57,7 +57,11 @@ def test_examples_copy_copies_byte_for_byte_and_refuses_to_overwrite(tmp_path):
     assert sorted(p.name for p in dest.glob("*.yaml")) == [f"{n}.yaml" for n in NAMES]
     for sub in (p for p in PKG_EXAMPLES.iterdir() if p.is_dir() and p.name != "__pycache__"):
         for f in sub.iterdir():                   # meshes the examples refer to
+            if f.name == "__pycache__":           # an installed package's bytecode
+                continue
             assert (dest / sub.name / f.name).read_bytes() == f.read_bytes()
+    # no bytecode copied, whether or not the installed package has any
+    assert not list(dest.rglob("__pycache__")) and not list(dest.rglob("*.pyc"))
     for p in PKG_EXAMPLES.glob("*.yaml"):
         assert (dest / p.name).read_bytes() == p.read_bytes()
     (dest / "three_robots.yaml").write_text("# mine\n")
@@ -225,3 +229,18 @@ def test_unknown_outputs_are_a_one_line_usage_error(bad):
     rc, out, err = run_cli(["run", "paper_example1", "--outputs", bad])
     assert rc == EXIT_BAD_INPUT
     assert err.splitlines()[-1].startswith("coopsim: error: argument --outputs")
+
+
+def test_examples_copy_leaves_out_bytecode(tmp_path, monkeypatch):
+    """An installed package has __pycache__ beside the examples' scripts (pip compiles
+    them): the copy is the examples only."""
+    import shutil
+    from coopsim.fileio import examples as E
+    fake = tmp_path / "pkg"
+    shutil.copytree(E.EXAMPLES_DIR, fake, ignore=shutil.ignore_patterns("__pycache__"))
+    (fake / "meshes" / "__pycache__").mkdir()
+    (fake / "meshes" / "__pycache__" / "make_meshes.cpython-311.pyc").write_bytes(b"x")
+    monkeypatch.setattr(E, "EXAMPLES_DIR", fake)
+    E.copy_examples(tmp_path / "out")
+    assert (tmp_path / "out" / "meshes" / "make_meshes.py").exists()
+    assert not (tmp_path / "out" / "meshes" / "__pycache__").exists()

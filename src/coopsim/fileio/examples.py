@@ -114,5 +114,7 @@ def copy_examples(dest, overwrite: bool = False) -> list[Path]:
         done.append(target)
     for p in folders:
         if (dest / p.name).resolve() != p.resolve():
-            shutil.copytree(p, dest / p.name, dirs_exist_ok=True)
+            # without the bytecode an installed package has beside its scripts
+            shutil.copytree(p, dest / p.name, dirs_exist_ok=True,
+                            ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
     return done
