@@ -136,6 +136,32 @@ INLINE void frame_init(frame_t *f, const double *Xb, int m)
         }
 }
 
+/* cos and sin of th[0..m) (th is scratch: padded with zeros). A block of at most
+ * FK_SMALL samples (one configuration, say) takes FK_SMALL lanes, a larger one the whole
+ * FK_BLOCK: both loops have a constant length, a multiple of every vector width, so every
+ * sample goes through the same vector variant of cos / sin wherever it is in the batch
+ * (a scalar remainder loop would call libm's scalar cos, which can differ in the last
+ * bit), and one configuration does not pay for 64. Separate loops: in one, GCC fuses
+ * cos and sin into a scalar sincos call. */
+#define FK_SMALL 8
+INLINE void block_cos_sin(double *restrict th, double *restrict cq, double *restrict sq,
+                          int m)
+{
+    if (m <= FK_SMALL) {
+        for (int k = m; k < FK_SMALL; ++k) th[k] = 0.0;
+#pragma omp simd
+        for (int k = 0; k < FK_SMALL; ++k) cq[k] = cos(th[k]);
+#pragma omp simd
+        for (int k = 0; k < FK_SMALL; ++k) sq[k] = sin(th[k]);
+        return;
+    }
+    for (int k = m; k < FK_BLOCK; ++k) th[k] = 0.0;
+#pragma omp simd
+    for (int k = 0; k < FK_BLOCK; ++k) cq[k] = cos(th[k]);
+#pragma omp simd
+    for (int k = 0; k < FK_BLOCK; ++k) sq[k] = sin(th[k]);
+}
+
 /* cos/sin of the joint angle and (prismatic) the joint offset d of joint i for the
  * block's samples; dq is scratch for a revolute joint */
 INLINE void joint_values(const double *q, ptrdiff_t n, int i, const double *dh, int m,
@@ -147,19 +173,12 @@ INLINE void joint_values(const double *q, ptrdiff_t n, int i, const double *dh, 
     const double *qi = q + i;
     if (dh[FK_REV * n + i] != 0.0) {
         const double th0 = dh[FK_THETA * n + i];
-        /* cos and sin over the whole block (a partial block padded with zeros): every
-         * sample goes through the same vector variant, so a sample's result does not
-         * depend on its place in the batch (a scalar remainder loop would call libm's
-         * scalar cos, which can differ in the last bit). Separate loops: in one, GCC
-         * fuses cos and sin into a scalar sincos call. */
+        /* cos and sin through the vector variants (block_cos_sin): a sample's result
+         * does not depend on its place in the batch */
         double *restrict th = dq;
 #pragma omp simd
         for (int k = 0; k < m; ++k) th[k] = qi[k * n] + th0;
-        for (int k = m; k < FK_BLOCK; ++k) th[k] = 0.0;
-#pragma omp simd
-        for (int k = 0; k < FK_BLOCK; ++k) cq[k] = cos(th[k]);
-#pragma omp simd
-        for (int k = 0; k < FK_BLOCK; ++k) sq[k] = sin(th[k]);
+        block_cos_sin(th, cq, sq, m);
     } else {
         const double ct = dh[FK_CT * n + i], st = dh[FK_ST * n + i], d0 = dh[FK_D * n + i];
 #pragma omp simd
@@ -364,11 +383,7 @@ INLINE void chain_joint_step(const frame_t *in, frame_t *out, const double *q, p
         double *restrict th = dq;
 #pragma omp simd
         for (int k = 0; k < m; ++k) th[k] = qi[k * n];
-        for (int k = m; k < FK_BLOCK; ++k) th[k] = 0.0;
-#pragma omp simd
-        for (int k = 0; k < FK_BLOCK; ++k) cq[k] = cos(th[k]);
-#pragma omp simd
-        for (int k = 0; k < FK_BLOCK; ++k) sq[k] = sin(th[k]);
+        block_cos_sin(th, cq, sq, m);
         chain_step(in, out, cq, sq, dq, t, 1, m);
     } else {
 #pragma omp simd
