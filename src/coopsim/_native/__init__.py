@@ -22,13 +22,14 @@ ENV_SWITCH = "COOPSIM_NATIVE"
 
 #: Calling-convention version this Python side expects (``coopsim_native_abi()`` in
 #: ``module.c``); a library built from other sources is not used.
-ABI = 5
+ABI = 6
 
 #: Functions the library must export (a library built from older sources lacks some).
 KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rhino_ik",
            "coopsim_chain_fk", "coopsim_chain_fk_frames", "coopsim_chain_fk_jacobian",
            "coopsim_ik_6r", "coopsim_rnea", "coopsim_torque_stats", "coopsim_object_load",
-           "coopsim_interf_block", "coopsim_ik_dls")
+           "coopsim_interf_block", "coopsim_ik_dls", "coopsim_pose_errors",
+           "coopsim_kin_checks", "coopsim_phase_summary", "coopsim_constraint_max")
 
 _cache: dict = {}
 

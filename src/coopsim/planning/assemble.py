@@ -7,8 +7,11 @@ batched over samples.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
+from coopsim import _native
 from coopsim.planning.cooperative import twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
 from coopsim.planning.workcell import Workcell
@@ -46,6 +49,9 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     qd = finite_difference(q, t) if qd is None else np.asarray(qd, dtype=float)
     qdd = finite_difference(qd, t) if qdd is None else np.asarray(qdd, dtype=float)
     given_target = X_BT_target is not None
+    if given_target:
+        X_BT_target = np.asarray(X_BT_target)
+        pos_err, rot_err = np.empty(N), np.empty(N)
     X_BT = np.empty((N, 4, 4))
     V = None if V_BT_target is not None else np.empty((N, 6))
     if manipulability_ is not None and V is None:
@@ -62,8 +68,14 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     X_BR = invert_transforms(rp.X_RB)
     # blocks of samples: the per-sample matrices of a block stay in cache, so the cost
     # per sample does not grow with the length of the plan; blocks run on both cores
-    # (spatial.for_each_block)
+    # (spatial.for_each_block); the pose errors against the target are computed from a
+    # block's tool poses while they are in cache
     def block(sl):
+        fk_block(sl)
+        if given_target:
+            pose_errors_into(X_BT[sl], X_BT_target[sl], pos_err[sl], rot_err[sl])
+
+    def fk_block(sl):
         if not need_J:
             X_BT[sl] = fk(q[sl], X_tool=m.X_tool, **dh)
             return
@@ -82,14 +94,7 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
                 Vb = twists_in_base(rp.X_RB, Vb)
             V[sl] = Vb
     for_each_block(block, N)
-    if given_target:
-        X_BT_target = np.asarray(X_BT_target)
-        pos_err, rot_err = np.empty(N), np.empty(N)
-
-        def errors(sl):
-            pos_err[sl], rot_err[sl] = pose_errors(X_BT[sl], X_BT_target[sl])
-        for_each_block(errors, N)
-    else:
+    if not given_target:
         X_BT_target = X_BT.copy()
         pos_err, rot_err = np.zeros(N), np.zeros(N)
     V_BT_target = V if V is not None else V_BT_target
@@ -102,6 +107,27 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
         orientation_off=np.zeros(N) if orientation_off is None else orientation_off,
         twist_residual=np.zeros(N) if twist_residual is None else twist_residual,
         placement=rp)
+
+
+#: N, X_a, X_b, pos, rot (see _native/plan_pass.c)
+_POSE_ERRORS = [ctypes.c_int64, _native.PTR, _native.PTR, _native.PTR, _native.PTR]
+
+
+def pose_errors_into(X, X_target, pos, rot) -> None:
+    """:func:`coopsim.spatial.pose_errors` of poses ``X`` against ``X_target`` (a block,
+    ``(B, 4, 4)``) written into ``pos`` and ``rot`` ``(B,)``: compiled
+    (``coopsim_pose_errors``, equal to round-off: its sums of products run in another
+    order than numpy's) with :func:`~coopsim.spatial.pose_errors` as its numpy twin."""
+    fn = _native.kernel("coopsim_pose_errors", _POSE_ERRORS)
+    B = len(pos)
+    if fn is not None and X.shape == X_target.shape == (B, 4, 4) and X.dtype == \
+            X_target.dtype == np.float64 and X.flags.c_contiguous and \
+            X_target.flags.c_contiguous and pos.flags.c_contiguous and \
+            rot.flags.c_contiguous and pos.dtype == rot.dtype == np.float64:
+        P = _native.ptr
+        fn(B, P(X), P(X_target), P(pos), P(rot))
+        return
+    pos[...], rot[...] = pose_errors(X, X_target)
 
 
 def plan_from_joint_motion(workcell: Workcell, t, q_per_robot, phase="home", X_RP=None,

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from coopsim import _native
 from coopsim.robots.kinematics import fk_frames
-from coopsim.spatial import SAMPLE_BLOCK
+from coopsim.spatial import SAMPLE_BLOCK, for_each_block
 from coopsim.status import Status
 from coopsim.planning.workcell import RobotPlacement, Workcell
 
@@ -230,3 +232,65 @@ def joint_accel_ratio(t, qd, qdd, qdd_max) -> np.ndarray:
         a = a.copy()
         a[1:] = np.maximum(a[1:], fd)
     return a / np.asarray(qdd_max, dtype=float)
+
+
+_I64, _I32, _P = ctypes.c_int64, ctypes.c_int32, _native.PTR
+#: N, n, k0, k1, t, q, qd, qdd, q_min, q_max, qd_max, qdd_max, jump_tol, excess, ratio,
+#: acc, jump, bad (uint8) (see _native/plan_pass.c)
+_KIN_CHECKS = [_I64, _I32, _I64, _I64, _P, _P, _P, _P, _P, _P, _P, _P, ctypes.c_double,
+               _P, _P, _P, _P, _P]
+
+
+def kinematic_checks(t, q, qd, qdd, q_min, q_max, qd_max, qdd_max, jump_tol):
+    """The worst value over the joints, per sample, of the planner's kinematic checks.
+
+    Returns ``(excess, ratio, acc, jump, bad)``, each ``(N,)``: how far a joint is beyond
+    its limits (``max(q_min - q, q - q_max)``), the largest ``|qd| / qd_max``, the largest
+    acceleration ratio of :func:`joint_accel_ratio`, the largest step of ``q`` from the
+    sample before that the joint rates do not explain (trapezoidal rule:
+    ``|q[k] - q[k-1] - dt (qd[k] + qd[k-1]) / 2|``, 0 at the first sample), and whether
+    a joint's such gap is above ``jump_tol`` plus the trapezoidal rule's own error for a
+    joint within its limits, ``1.02 min(A dt^2 / 4, 2 V dt)`` (``A = qdd_max``,
+    ``V = qd_max``; only where both are finite). One pass over the samples: compiled
+    (``coopsim_kin_checks``, the same operations, so the same bits) with this numpy twin,
+    in blocks of samples on :func:`~coopsim.spatial.for_each_block`'s threads.
+    """
+    t = np.ascontiguousarray(t, dtype=float)
+    q = np.ascontiguousarray(q, dtype=float)
+    qd = np.ascontiguousarray(qd, dtype=float)
+    qdd = np.ascontiguousarray(qdd, dtype=float)
+    N, n = q.shape
+    lim = [np.ascontiguousarray(np.broadcast_to(np.asarray(v, dtype=float), (n,)))
+           for v in (q_min, q_max, qd_max, qdd_max)]
+    q_min, q_max, V, A = lim
+    excess, ratio, acc, jump = np.empty(N), np.empty(N), np.empty(N), np.zeros(N)
+    bad = np.zeros(N, bool)
+    fn = _native.kernel("coopsim_kin_checks", _KIN_CHECKS) if n >= 1 else None
+    if fn is not None and not (qd.shape == qdd.shape == (N, n) and t.shape == (N,)):
+        fn = None
+    P = _native.ptr
+
+    def block(sl):
+        if fn is not None:
+            fn(N, n, sl.start, sl.stop, P(t), P(q), P(qd), P(qdd), P(q_min), P(q_max), P(V),
+               P(A), float(jump_tol), P(excess), P(ratio), P(acc), P(jump), P(bad))
+            return
+        qb, qdb = q[sl], qd[sl]
+        excess[sl] = np.maximum(q_min - qb, qb - q_max).max(axis=1)
+        ratio[sl] = (np.abs(qdb) / V).max(axis=1)
+        # one sample before the block: the finite differences at its first sample
+        lo = max(sl.start - 1, 0)
+        p = slice(lo, sl.stop)
+        acc_b = joint_accel_ratio(t[p], qd[p], qdd[p], A).max(axis=1)
+        acc[sl] = acc_b[sl.start - lo:]
+        if sl.stop - lo > 1:
+            qp, qdp = q[p], qd[p]
+            dt = np.diff(t[p])[:, None]
+            gap = np.abs(np.diff(qp, axis=0) - dt * (qdp[1:] + qdp[:-1]) / 2)
+            with np.errstate(invalid="ignore"):
+                slack = np.minimum(A * dt ** 2 / 4, 2 * V * dt)
+            tol = jump_tol + np.where(np.isfinite(A) & np.isfinite(slack), 1.02 * slack, 0.0)
+            jump[lo + 1:sl.stop] = gap.max(axis=1)
+            bad[lo + 1:sl.stop] = (gap > tol).any(axis=1)
+    for_each_block(block, N)
+    return excess, ratio, acc, jump, bad

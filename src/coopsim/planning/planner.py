@@ -31,7 +31,7 @@ import numpy as np
 from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import tool_motion_from_object, twists_in_base
-from coopsim.planning.plan import PHASE_CODE, Plan, joint_accel_ratio
+from coopsim.planning.plan import PHASE_CODE, Plan, kinematic_checks
 from coopsim.planning import timescale
 from coopsim.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
@@ -39,7 +39,7 @@ from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
 from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
 from coopsim.robots.kinematics import fk, fk_jacobian, jacobian_dot_qd, manipulability
-from coopsim.spatial import (SAMPLE_BLOCK, blockwise, for_each_block, invert_transforms,
+from coopsim.spatial import (blockwise, for_each_block, invert_transforms,
                              transforms_from)
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
@@ -1001,38 +1001,17 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     off = rt.orientation_off > ORIENTATION_TOL
     plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, off | (rt.rot_error > ORIENTATION_TOL),
                     np.where(off, rt.orientation_off, rt.rot_error))
-    # the per-joint tables (N, n) of the checks below in blocks of samples (a block's
-    # temporaries stay in cache); per sample only the worst value is kept
+    # the per-joint tables (N, n) of the checks below in one pass over the samples (per
+    # sample only the worst value is kept). A step of q that the joint rates do not
+    # explain (trapezoidal rule) is a jump. A joint within its limits can still leave a
+    # gap: the trapezoidal rule's error for a rate whose slope is at most A is at most
+    # A dt^2 / 4 (and for a rate of at most V, 2 V dt), e.g. an acceleration that switches
+    # sign between two samples of a time-optimal plan; that much is allowed on top of
+    # JUMP_TOL for a joint with an acceleration limit (none without: a URDF's joints keep
+    # JUMP_TOL).
     N = len(plan.t)
-    excess, ratio, acc, jump = np.empty(N), np.empty(N), np.empty(N), np.zeros(N)
-    bad = np.zeros(N, bool)
-    A = np.asarray(m.qdd_max, float)
-    V = np.asarray(m.qd_max, float)
-    for sl in _blocks(N):
-        q, qd = rt.q[sl], rt.qd[sl]
-        excess[sl] = np.maximum(m.q_min - q, q - m.q_max).max(axis=1)
-        ratio[sl] = (np.abs(qd) / m.qd_max).max(axis=1)
-        # one sample before the block: the finite differences at its first sample
-        lo = max(sl.start - 1, 0)
-        p = slice(lo, sl.stop)
-        acc_b = joint_accel_ratio(plan.t[p], rt.qd[p], rt.qdd[p], m.qdd_max).max(axis=1)
-        acc[sl] = acc_b[sl.start - lo:]
-        if sl.stop - lo > 1:
-            # a step of q that the joint rates do not explain (trapezoidal rule) is a
-            # jump. A joint within its limits can still leave a gap: the trapezoidal
-            # rule's error for a rate whose slope is at most A is at most A dt^2 / 4
-            # (and for a rate of at most V, 2 V dt), e.g. an acceleration that switches
-            # sign between two samples of a time-optimal plan; that much is allowed on
-            # top of JUMP_TOL for a joint with an acceleration limit (none without: a
-            # URDF's joints keep JUMP_TOL).
-            qp, qdp = rt.q[p], rt.qd[p]
-            dt = np.diff(plan.t[p])[:, None]
-            gap = np.abs(np.diff(qp, axis=0) - dt * (qdp[1:] + qdp[:-1]) / 2)
-            with np.errstate(invalid="ignore"):
-                slack = np.minimum(A * dt ** 2 / 4, 2 * V * dt)
-            tol = JUMP_TOL + np.where(np.isfinite(A) & np.isfinite(slack), 1.02 * slack, 0.0)
-            jump[lo + 1:sl.stop] = gap.max(axis=1)
-            bad[lo + 1:sl.stop] = (gap > tol).any(axis=1)
+    excess, ratio, acc, jump, bad = kinematic_checks(plan.t, rt.q, rt.qd, rt.qdd, m.q_min,
+                                                     m.q_max, m.qd_max, m.qdd_max, JUMP_TOL)
     plan.set_status(i, Status.JOINT_LIMIT, excess > 1e-9, excess)
     plan.set_status(i, Status.JOINT_SPEED_LIMIT, ratio > 1.0 + 1e-9, ratio)
     plan.set_status(i, Status.JOINT_ACCEL_LIMIT, acc > 1.0 + ACCEL_TOL, acc)
@@ -1072,11 +1051,6 @@ def _joint_rates_block(J, V, lam2):
         return np.linalg.solve(A, b[..., None])[..., 0]
     except np.linalg.LinAlgError:
         return np.einsum("nij,nj->ni", np.linalg.pinv(J, rcond=1e-10), V)
-
-
-def _blocks(N: int, block: int = SAMPLE_BLOCK):
-    """Consecutive slices of at most ``block`` of ``N`` samples."""
-    return [slice(k0, min(N, k0 + block)) for k0 in range(0, N, block)]
 
 
 def _concat(segs: list[_Seg]) -> _Seg:

@@ -6,11 +6,22 @@ the file's units is done by :mod:`coopsim.cli.report`.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
+from coopsim import _native
 from coopsim.planning.cooperative import constraint_residuals
 from coopsim.planning.plan import PHASES, Plan, joint_accel_ratio
 from coopsim.status import Status
+
+_I64, _I32, _P = ctypes.c_int64, ctypes.c_int32, _native.PTR
+#: N, n, n_codes, phase (int8), q, qd, q_min, q_max, qd_max, use_ratio, w, pos_err,
+#: rot_err, twist_residual, status (uint16), count, vals, idx, bits (see _native/plan_pass.c)
+_PHASE_SUMMARY = [_I64, _I32, _I32, _P, _P, _P, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P,
+                  _P, _P, _P]
+#: N, X_RB, X_PT, X_RP, X_BT, grasped (uint8), out (3,)
+_CONSTRAINT_MAX = [_I64, _P, _P, _P, _P, _P, _P]
 
 
 def _argext(values, fn):
@@ -51,6 +62,93 @@ def phase_summary(plan: Plan, i: int, mask) -> dict:
         "max_twist_residual": float(rt.twist_residual[mask].max()),
         "status_bits": int(np.bitwise_or.reduce(st)) if len(st) else 0,
     }
+
+
+def _f64(a, shape) -> bool:
+    return isinstance(a, np.ndarray) and a.dtype == np.float64 and a.shape == shape and \
+        a.flags.c_contiguous
+
+
+def phase_summaries(plan: Plan, i: int) -> dict:
+    """:func:`phase_summary` of robot ``i`` for every phase in the plan, by name, in the
+    order of the phase codes: one compiled pass over the samples
+    (``coopsim_phase_summary``, which picks the same values as numpy's reductions: equal
+    bit for bit), or :func:`phase_summary` per phase (the numpy twin)."""
+    rt = plan.robots[i]
+    m = plan.workcell.robots[i].model
+    fn = _native.kernel("coopsim_phase_summary", _PHASE_SUMMARY)
+    phase = plan.phase
+    N, n = len(plan.t), m.n
+    lim = [np.asarray(v) for v in (m.q_min, m.q_max, m.qd_max)]
+    if fn is None or n < 1 or not (
+            isinstance(phase, np.ndarray) and phase.dtype == np.int8 and phase.shape == (N,)
+            and phase.flags.c_contiguous and _f64(rt.q, (N, n)) and _f64(rt.qd, (N, n))
+            and all(_f64(v, (n,)) for v in lim)
+            and all(_f64(getattr(rt, k), (N,)) for k in (
+                "manipulability", "pos_error", "rot_error", "twist_residual"))
+            and isinstance(rt.status, np.ndarray) and rt.status.dtype == np.uint16
+            and rt.status.shape == (N,) and rt.status.flags.c_contiguous):
+        return _phase_summaries_numpy(plan, i)
+    K = len(PHASES)
+    count, bits = np.zeros(K, np.int64), np.zeros(K, np.int64)
+    vals, idx = np.zeros((K, 6)), np.zeros((K, 5), np.int64)
+    use_ratio = bool(np.any(np.isfinite(m.qd_max)))
+    P = _native.ptr
+    err = fn(N, n, K, P(phase), P(rt.q), P(rt.qd), P(lim[0]), P(lim[1]), P(lim[2]),
+             int(use_ratio), P(rt.manipulability), P(rt.pos_error), P(rt.rot_error),
+             P(rt.twist_residual), P(rt.status), P(count), P(vals), P(idx), P(bits))
+    if err != 0:            # a phase code outside PHASES: the twin (and its errors)
+        return _phase_summaries_numpy(plan, i)
+    t = plan.t
+    out = {}
+    for c in np.flatnonzero(count):
+        v, (k_m, j_m, k_s, j_s, k_w) = vals[c], idx[c]
+        st = int(bits[c])
+        speed = abs(rt.qd[k_s, j_s])
+        out[PHASES[c]] = {
+            "reachable": bool(not (st & (Status.UNREACHABLE | Status.ORIENTATION_OUT_OF_REACH))),
+            "min_limit_margin": float(v[0]), "min_limit_margin_joint": int(j_m),
+            "min_limit_margin_time": float(t[k_m]),
+            "peak_speed": float(speed), "peak_speed_joint": int(j_s),
+            "peak_speed_limit": float(m.qd_max[j_s]),
+            "peak_speed_ratio": float(speed / m.qd_max[j_s]),
+            "peak_speed_time": float(t[k_s]),
+            "min_manipulability": float(v[2]), "min_manipulability_time": float(t[k_w]),
+            "max_pos_error": float(v[3]), "max_rot_error": float(v[4]),
+            "max_twist_residual": float(v[5]),
+            "status_bits": st,
+        }
+    return out
+
+
+def _phase_summaries_numpy(plan: Plan, i: int) -> dict:
+    return {PHASES[code]: phase_summary(plan, i, plan.phase == code)
+            for code in np.unique(plan.phase)}
+
+
+def worst_constraint_residuals(plan: Plan, i: int) -> tuple[float, float] | None:
+    """The largest residuals of conditions (2) and (3) (position m, rotation rad) of robot
+    ``i``'s achieved tool poses over the samples where it holds the object, or None
+    where it never does: compiled (``coopsim_constraint_max``, equal to round-off: its
+    sums of products run in another order than numpy's matmul) with
+    :func:`~coopsim.planning.cooperative.constraint_residuals` as its numpy twin."""
+    rt = plan.robots[i]
+    g = np.asarray(rt.grasped)
+    if not np.any(g):
+        return None
+    rp = plan.workcell.robots[i]
+    fn = _native.kernel("coopsim_constraint_max", _CONSTRAINT_MAX)
+    N = len(g)
+    X_RB, X_PT = (np.ascontiguousarray(X, dtype=np.float64) for X in (rp.X_RB, rp.X_PT))
+    if fn is not None and g.dtype == np.bool_ and g.shape == (N,) and g.flags.c_contiguous \
+            and _f64(plan.X_RP, (N, 4, 4)) and _f64(rt.X_BT, (N, 4, 4)) \
+            and X_RB.shape == X_PT.shape == (4, 4):
+        out = np.zeros(3)
+        P = _native.ptr
+        fn(N, P(X_RB), P(X_PT), P(plan.X_RP), P(rt.X_BT), P(g), P(out))
+        return float(out[0]), float(out[1])
+    pos, rot = constraint_residuals(rp.X_RB, plan.X_RP[g], rp.X_PT, rt.X_BT[g])
+    return float(pos.max()), float(rot.max())
 
 
 def _worst_joint(plan: Plan, i: int, bit: Status, k: int) -> int | None:
@@ -102,10 +200,11 @@ def violations(plan: Plan) -> list[dict]:
     out = []
     for i, rt in enumerate(plan.robots):
         names = plan.workcell.robots[i].model.joint_names
+        set_bits = int(np.bitwise_or.reduce(rt.status)) if len(rt.status) else 0
         for bit in Status:
-            mask = (rt.status & int(bit)) != 0
-            if not np.any(mask):
+            if not set_bits & int(bit):     # (no pass over the samples for it)
                 continue
+            mask = (rt.status & int(bit)) != 0
             k_first = int(np.argmax(mask))
             vals = rt.values.get(bit)
             worst, k_worst = None, None
@@ -173,16 +272,12 @@ def build_report(plan: Plan, task=None) -> dict:
     robots = []
     worst_pos, worst_rot = 0.0, 0.0
     for i, rt in enumerate(plan.robots):
-        phases = {}
-        for code in np.unique(plan.phase):
-            phases[PHASES[code]] = phase_summary(plan, i, plan.phase == code)
-        g = rt.grasped
-        if np.any(g):
-            # conditions (2) and (3) on the achieved poses while the object is held
-            X_PT = wc.robots[i].X_PT
-            pos, rot = constraint_residuals(wc.robots[i].X_RB, plan.X_RP[g], X_PT, rt.X_BT[g])
-            worst_pos = max(worst_pos, float(pos.max()))
-            worst_rot = max(worst_rot, float(rot.max()))
+        phases = phase_summaries(plan, i)
+        # conditions (2) and (3) on the achieved poses while the object is held
+        res = worst_constraint_residuals(plan, i)
+        if res is not None:
+            worst_pos = max(worst_pos, res[0])
+            worst_rot = max(worst_rot, res[1])
         robots.append({"name": rt.name, "model": wc.robots[i].model.name, "phases": phases,
                        "status_bits": int(np.bitwise_or.reduce(rt.status))})
     rep = {

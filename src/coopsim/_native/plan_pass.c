@@ -1,0 +1,244 @@
+/* One pass over a plan's samples for what the planner and the report derive from them.
+ *
+ * The compiled twins of
+ *   coopsim_pose_errors        coopsim.spatial.pose_errors (the tool's achieved pose
+ *                              against its target: position error and rotation angle),
+ *                              called by coopsim.planning.assemble
+ *   coopsim_kin_checks         the per-sample worst values of the planner's kinematic
+ *                              checks (coopsim.planning.plan.kinematic_checks: joint
+ *                              limits, speed and acceleration ratios, joint-path jumps)
+ *   coopsim_phase_summary      the report's per-phase reductions of one robot
+ *                              (coopsim.planning.report.phase_summary)
+ *   coopsim_constraint_max     the largest residuals of conditions (2) and (3) over the
+ *                              samples where a robot holds the object
+ *                              (coopsim.planning.cooperative.constraint_residuals)
+ *
+ * The checks and the summaries pick or compare values computed with the numpy twin's
+ * operations in its order (no fused multiply-adds: setup.py builds with
+ * -ffp-contract=off), so they are equal bit for bit, NaN included (numpy's maximum,
+ * minimum, max, argmin and argmax propagate NaN: the first NaN wins). The pose errors and
+ * the constraint residuals sum products in another order than numpy's matmul and einsum
+ * (BLAS): they agree to round-off, a few 1e-16 for the angles and distances near 0 that
+ * these are.
+ *
+ * All arrays float64, C order, unless said.
+ */
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* numpy's maximum / minimum: NaN if either is NaN */
+static inline double np_max(double a, double b) { return (a >= b || isnan(a)) ? a : b; }
+static inline double np_min(double a, double b) { return (a <= b || isnan(a)) ? a : b; }
+
+/* Angle (rad) of R_a^T R_b for 3 x 3 blocks with row stride rs (numpy's
+ * coopsim.spatial.rotation_angle_between: atan2 of the skew part's norm and the cosine
+ * from the trace) */
+static inline double angle_between(const double *A, int ra, const double *B, int rb)
+{
+    double tr = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        double r = 0.0;
+        for (int j = 0; j < 3; ++j) r += A[i * ra + j] * B[i * rb + j];
+        tr += r;
+    }
+    double c = (tr - 1.0) / 2.0;
+    c = c < -1.0 ? -1.0 : (c > 1.0 ? 1.0 : c);      /* NaN stays NaN, as np.clip */
+    /* rel = A^T B: rel_ij = sum_k A_ki B_kj; only its skew part is needed */
+#define REL(i, j) (A[(i)] * B[(j)] + A[ra + (i)] * B[rb + (j)] + A[2 * ra + (i)] * B[2 * rb + (j)])
+    const double d0 = REL(2, 1) - REL(1, 2);
+    const double d1 = REL(0, 2) - REL(2, 0);
+    const double d2 = REL(1, 0) - REL(0, 1);
+#undef REL
+    const double s = 0.5 * sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    return atan2(s, c);
+}
+
+/* Position error |p_b - p_a| and rotation angle between poses Xa and Xb (N, 4, 4). */
+int coopsim_pose_errors(int64_t N, const double *Xa, const double *Xb, double *pos,
+                        double *rot)
+{
+    for (int64_t k = 0; k < N; ++k) {
+        const double *a = Xa + 16 * k, *b = Xb + 16 * k;
+        const double dx = b[3] - a[3], dy = b[7] - a[7], dz = b[11] - a[11];
+        pos[k] = sqrt(dx * dx + dy * dy + dz * dz);
+        rot[k] = angle_between(a, 4, b, 4);
+    }
+    return 0;
+}
+
+/* The worst value over the joints, per sample, of the planner's kinematic checks
+ * (coopsim.planning.plan.kinematic_checks, its numpy twin):
+ *   excess[k] = max_j max(q_min - q, q - q_max)
+ *   ratio[k]  = max_j |qd| / qd_max
+ *   acc[k]    = max_j max(|qdd|, |qd[k] - qd[k-1]| / dt) / qdd_max   (k = 0: |qdd|)
+ *   jump[k]   = max_j |q[k] - q[k-1] - dt (qd[k] + qd[k-1]) / 2|    (k = 0: 0)
+ *   bad[k]    = some joint's gap above jump_tol + 1.02 min(A dt^2 / 4, 2 V dt) (the
+ *               slack only where both are finite), uint8 (k = 0: 0)
+ * with dt = t[k] - t[k-1], A = qdd_max, V = qd_max; n >= 1; for the samples
+ * k0 <= k < k1 of the N (a block: the arrays are the whole plan's). */
+int coopsim_kin_checks(int64_t N, int32_t n, int64_t k0, int64_t k1, const double *t,
+                       const double *q,
+                       const double *qd, const double *qdd, const double *q_min,
+                       const double *q_max, const double *qd_max, const double *qdd_max,
+                       double jump_tol, double *excess, double *ratio, double *acc,
+                       double *jump, uint8_t *bad)
+{
+    if (n < 1 || k0 < 0 || k1 > N) return -2;
+    for (int64_t k = k0; k < k1; ++k) {
+        const double *qk = q + k * n, *vk = qd + k * n, *ak = qdd + k * n;
+        double ex = 0.0, ra = 0.0, ac = 0.0, jm = 0.0;
+        int b = 0;
+        const double dt = k > 0 ? t[k] - t[k - 1] : 0.0;
+        for (int j = 0; j < n; ++j) {
+            const double e = np_max(q_min[j] - qk[j], qk[j] - q_max[j]);
+            const double r = fabs(vk[j]) / qd_max[j];
+            double a = fabs(ak[j]);
+            if (k > 0) a = np_max(a, fabs(vk[j] - vk[j - n]) / dt);
+            a = a / qdd_max[j];
+            if (j == 0) {
+                ex = e, ra = r, ac = a;
+            } else {
+                ex = np_max(ex, e), ra = np_max(ra, r), ac = np_max(ac, a);
+            }
+            if (k > 0) {
+                const double A = qdd_max[j], V = qd_max[j];
+                const double gap = fabs((qk[j] - qk[j - n]) - dt * (vk[j] + vk[j - n]) / 2);
+                const double slack = np_min(A * (dt * dt) / 4, 2 * V * dt);
+                const double tol = jump_tol + ((isfinite(A) && isfinite(slack)) ?
+                                               1.02 * slack : 0.0);
+                jm = j == 0 ? gap : np_max(jm, gap);
+                if (gap > tol) b = 1;
+            }
+        }
+        excess[k] = ex;
+        ratio[k] = ra;
+        acc[k] = ac;
+        jump[k] = jm;
+        bad[k] = (uint8_t)b;
+    }
+    return 0;
+}
+
+/* A running argmin / argmax with numpy's rules: the first of equal values, the first NaN
+ * once there is one. */
+typedef struct { double v; int64_t k; int32_t j; int set, nan; } Ext;
+
+static inline void ext_min(Ext *e, double v, int64_t k, int32_t j)
+{
+    if (e->nan) return;
+    if (!e->set || !(v >= e->v)) {
+        e->v = v, e->k = k, e->j = j, e->set = 1;
+        if (isnan(v)) e->nan = 1;
+    }
+}
+
+static inline void ext_max(Ext *e, double v, int64_t k, int32_t j)
+{
+    if (e->nan) return;
+    if (!e->set || !(v <= e->v)) {
+        e->v = v, e->k = k, e->j = j, e->set = 1;
+        if (isnan(v)) e->nan = 1;
+    }
+}
+
+#define SUMMARY_MAX_CODES 64
+
+/* The report's reductions of one robot per phase code c (0 <= c < n_codes), over the
+ * samples k with phase[k] == c (int8), in their order (coopsim.planning.report.
+ * phase_summary, its numpy twin):
+ *   count[c]                  samples (int64)
+ *   margin: the smallest min(q - q_min, q_max - q) and its sample and joint
+ *   speed: the largest |qd| / qd_max (use_ratio) or |qd| (not), its sample and joint
+ *   manip: the smallest manipulability w and its sample
+ *   the largest pos_err, rot_err (argmax: the value at the first NaN) and
+ *   twist residual (numpy's max: NaN if any is NaN), the OR of the status bits (uint16)
+ * Outputs per code: vals (n_codes, 6): the smallest margin, the largest speed (ratio or
+ * |qd|), the smallest w, the largest pos_err, rot_err and twist residual; idx (n_codes,
+ * 5) int64: margin sample, margin joint,
+ * speed sample, speed joint, w sample (global sample numbers); bits (n_codes,) int64.
+ * Returns 0, or -3 for a phase code outside [0, n_codes) (the caller runs the twin). */
+int coopsim_phase_summary(int64_t N, int32_t n, int32_t n_codes, const int8_t *phase,
+                          const double *q, const double *qd, const double *q_min,
+                          const double *q_max, const double *qd_max, int32_t use_ratio,
+                          const double *w, const double *pos_err, const double *rot_err,
+                          const double *tw, const uint16_t *status, int64_t *count,
+                          double *vals, int64_t *idx, int64_t *bits)
+{
+    if (n_codes < 1 || n_codes > SUMMARY_MAX_CODES) return -2;
+    Ext mg[SUMMARY_MAX_CODES], sp[SUMMARY_MAX_CODES], wm[SUMMARY_MAX_CODES];
+    Ext pe[SUMMARY_MAX_CODES], re[SUMMARY_MAX_CODES];
+    double twm[SUMMARY_MAX_CODES];
+    for (int c = 0; c < n_codes; ++c) {
+        mg[c].set = sp[c].set = wm[c].set = pe[c].set = re[c].set = 0;
+        mg[c].nan = sp[c].nan = wm[c].nan = pe[c].nan = re[c].nan = 0;
+        count[c] = 0, bits[c] = 0, twm[c] = 0.0;
+    }
+    for (int64_t k = 0; k < N; ++k)
+        if (phase[k] < 0 || phase[k] >= n_codes) return -3;
+    for (int64_t k = 0; k < N; ++k) {
+        const int c = phase[k];
+        const double *qk = q + k * n, *vk = qd + k * n;
+        for (int32_t j = 0; j < n; ++j) {
+            ext_min(&mg[c], np_min(qk[j] - q_min[j], q_max[j] - qk[j]), k, j);
+            const double s = fabs(vk[j]);
+            ext_max(&sp[c], use_ratio ? s / qd_max[j] : s, k, j);
+        }
+        ext_min(&wm[c], w[k], k, 0);
+        ext_max(&pe[c], pos_err[k], k, 0);
+        ext_max(&re[c], rot_err[k], k, 0);
+        twm[c] = count[c] ? np_max(twm[c], tw[k]) : tw[k];
+        bits[c] |= status[k];
+        count[c] += 1;
+    }
+    for (int c = 0; c < n_codes; ++c) {
+        double *v = vals + 6 * c;
+        int64_t *x = idx + 5 * c;
+        if (!count[c]) continue;
+        v[0] = mg[c].v, v[1] = sp[c].v, v[2] = wm[c].v, v[3] = pe[c].v, v[4] = re[c].v;
+        v[5] = twm[c];
+        x[0] = mg[c].k, x[1] = mg[c].j, x[2] = sp[c].k, x[3] = sp[c].j, x[4] = wm[c].k;
+    }
+    return 0;
+}
+
+/* The largest residuals of conditions (2) and (3) over the samples where grasped[k]
+ * (uint8): position |p(Y) - R(B)^T (R(X) p(C) + p(X) - p(B))| and the angle between R(Y)
+ * and R(B)^T R(X) R(C), with X = X_RP (N, 4, 4) the object, Y = X_BT (N, 4, 4) the tool,
+ * B = X_RB and C = X_PT (4, 4). out[0], out[1]: the maxima (NaN if one is NaN; 0 where
+ * no sample is grasped), out[2]: the grasped samples. */
+int coopsim_constraint_max(int64_t N, const double *X_RB, const double *X_PT,
+                           const double *X_RP, const double *X_BT, const uint8_t *grasped,
+                           double *out)
+{
+    double pmax = 0.0, rmax = 0.0;
+    int64_t m = 0;
+    const double *RB = X_RB, *RC = X_PT;
+    const double pB[3] = {X_RB[3], X_RB[7], X_RB[11]};
+    const double pC[3] = {X_PT[3], X_PT[7], X_PT[11]};
+    for (int64_t k = 0; k < N; ++k) {
+        if (!grasped[k]) continue;
+        const double *X = X_RP + 16 * k, *Y = X_BT + 16 * k;
+        double u[3], pe[3], M[9], Re[9];
+        for (int i = 0; i < 3; ++i)   /* R(X) p(C) + p(X) - p(B) */
+            u[i] = (X[4 * i] * pC[0] + X[4 * i + 1] * pC[1] + X[4 * i + 2] * pC[2])
+                   + X[4 * i + 3] - pB[i];
+        for (int i = 0; i < 3; ++i)   /* R(B)^T u */
+            pe[i] = RB[i] * u[0] + RB[4 + i] * u[1] + RB[8 + i] * u[2];
+        for (int i = 0; i < 3; ++i)   /* R(B)^T R(X) */
+            for (int j = 0; j < 3; ++j)
+                M[3 * i + j] = RB[i] * X[j] + RB[4 + i] * X[4 + j] + RB[8 + i] * X[8 + j];
+        for (int i = 0; i < 3; ++i)   /* ... R(C) */
+            for (int j = 0; j < 3; ++j)
+                Re[3 * i + j] = M[3 * i] * RC[j] + M[3 * i + 1] * RC[4 + j]
+                                + M[3 * i + 2] * RC[8 + j];
+        const double dx = pe[0] - Y[3], dy = pe[1] - Y[7], dz = pe[2] - Y[11];
+        const double p = sqrt(dx * dx + dy * dy + dz * dz);
+        const double r = angle_between(Y, 4, Re, 3);
+        pmax = m ? np_max(pmax, p) : p;
+        rmax = m ? np_max(rmax, r) : r;
+        ++m;
+    }
+    out[0] = pmax, out[1] = rmax, out[2] = (double)m;
+    return 0;
+}
