@@ -908,25 +908,27 @@ class _Planner:
 
     def _assemble(self) -> Plan:
         """The phases one after the other into the plan's arrays, allocated once; each
-        phase's own arrays are let go as soon as they are copied."""
+        phase's own array is let go as soon as it is copied (so that its memory, still
+        mapped in, backs the next part of the plan's arrays instead of fresh pages)."""
         lengths = [len(c) for c in self.phase_codes]
         N = sum(lengths)
         t = np.arange(N) * self.dt
-        phase = _gather(self.phase_codes, N)
-        X_RP = _gather([o[0] for o in self.obj], N)
-        V_RP = _gather([o[1] for o in self.obj], N)
-        A_RP = _gather([o[2] for o in self.obj], N)
+        codes, self.phase_codes = self.phase_codes, []
+        phase = _gather(codes, N)
+        obj = [list(c) for c in zip(*self.obj)] or [[], [], []]
         self.obj = []
-        self.phase_codes = []
         self._last_check = self._coop_cache = None    # may hold views of phase arrays
+        X_RP, V_RP, A_RP = (_gather(parts, N) for parts in obj)
         robots = []
         for i in range(len(self.segs)):
             segs, self.segs[i] = self.segs[i], []
             cols = {}
             for f in _Seg.__dataclass_fields__:
-                cols[f] = _gather([getattr(sg, f) for sg in segs], N)
-                for sg in segs:                # release this field of every phase
+                parts = []
+                for sg in segs:                # this field of every phase, let go here
+                    parts.append(getattr(sg, f))
                     setattr(sg, f, None)
+                cols[f] = _gather(parts, N)
             rt = robot_trajectory(self.wc, i, t, cols["q"], cols["qd"], cols["qdd"],
                                   X_BT_target=cols["X_BT_target"], V_BT_target=cols["V_BT"],
                                   grasped=cols["grasped"],
@@ -944,13 +946,19 @@ class _Planner:
         return plan
 
 
-def _gather(parts, N: int) -> np.ndarray:
-    """Arrays of consecutive samples ``parts`` copied into one array of ``N`` samples."""
-    parts = [np.asarray(p) for p in parts if p is not None]
+def _gather(parts: list, N: int) -> np.ndarray:
+    """Arrays of consecutive samples ``parts`` copied into one array of ``N`` samples.
+
+    ``parts`` is emptied: each part is let go as soon as it is copied (when nothing
+    else holds it, its memory is free for what follows)."""
+    parts[:] = [np.asarray(p) for p in parts if p is not None]
     first = next((p for p in parts if len(p)), parts[0])
     out = np.empty((N,) + first.shape[1:], dtype=first.dtype)
+    del first
+    parts.reverse()
     k = 0
-    for p in parts:
+    while parts:
+        p = parts.pop()
         out[k:k + len(p)] = p
         k += len(p)
     return out
