@@ -33,6 +33,12 @@ Example 1 (all phases, interference and dynamics on, as ``coopsim run``), its ra
 so the plan has 10k, 100k and 995k samples, each run in a fresh process: time per sample
 and peak RSS growth per sample (``ru_maxrss`` after the run minus before it, in a
 process already warmed up on a small plan).
+
+``--assembly [--runs R] [--rate HZ]``: where the whole ``plan_task`` of Example 1 spends
+its time outside the phases' own work: the plan's assembly (the phases' arrays copied
+into the plan's, the tool poses and their errors, the kinematic status bits) and the
+report, per part, wall and CPU time, R repeats in one process after a warm-up
+(:func:`assembly_parts`).
 """
 
 from __future__ import annotations
@@ -684,6 +690,74 @@ def plan_task_scaling(sizes=PLAN_TASK_SIZES, runs: int = 3) -> list[dict]:
     return out
 
 
+#: The parts of the plan's assembly and report timed by ``--assembly``: (module, name).
+ASSEMBLY_PARTS = (("coopsim.planning.planner", "_gather"),
+                  ("coopsim.planning.planner", "robot_trajectory"),
+                  ("coopsim.planning.planner", "set_kinematic_status"),
+                  ("coopsim.pipeline", "build_report"))
+
+
+def assembly_parts(rate: float = 10_000.0, runs: int = 3) -> list[dict]:
+    """Example 1's whole ``plan_task`` at ``rate`` (10 kHz: 275,001 samples), ``runs``
+    times in this process after a warm-up at the file's rate; the assembly
+    (``_Planner._assemble``) and the report (``build_report``) and the parts of
+    :data:`ASSEMBLY_PARTS` timed by wrapping them: wall (``perf_counter``) and CPU of the
+    process (``process_time``, all threads; a wait for a core is not in it, page faults
+    are). One line per run and the range over the runs."""
+    import dataclasses
+    import functools
+    import importlib
+    import os
+
+    from coopsim.fileio.task_file import load_task
+    from coopsim.planning.planner import _Planner
+    import coopsim.pipeline as pipeline
+
+    acc: dict = {}
+
+    def timed(fn, key):
+        @functools.wraps(fn)
+        def call(*a, **k):
+            t0, c0 = time.perf_counter(), time.process_time()
+            try:
+                return fn(*a, **k)
+            finally:
+                w, c = acc.get(key, (0.0, 0.0))
+                acc[key] = (w + time.perf_counter() - t0, c + time.process_time() - c0)
+        return call
+
+    saved = [(_Planner, "_assemble", _Planner._assemble)]
+    _Planner._assemble = timed(_Planner._assemble, "assembly")
+    for mod, name in ASSEMBLY_PARTS:
+        m = importlib.import_module(mod)
+        saved.append((m, name, getattr(m, name)))
+        setattr(m, name, timed(getattr(m, name), "report" if name == "build_report" else name))
+    try:
+        task = load_task(EXAMPLE1)
+        pipeline.plan_task(task)                                # warm-up
+        task = dataclasses.replace(task, rate=rate)
+        out = []
+        for r in range(runs):
+            acc.clear()
+            load = os.getloadavg()[0]
+            plan = pipeline.plan_task(task)
+            row = {"n": plan.n_samples, "load": load, **acc}
+            row["both"] = tuple(a + b for a, b in zip(acc["assembly"], acc["report"]))
+            out.append(row)
+            print(f"run {r}: {plan.n_samples:,} samples, load {load:.2f}: assembly + report "
+                  f"{row['both'][0]:.3f} s wall ({row['both'][1]:.3f} CPU) | " + "  ".join(
+                      f"{k} {w:.3f} ({c:.3f})" for k, (w, c) in acc.items()), flush=True)
+    finally:
+        for obj, name, fn in saved:
+            setattr(obj, name, fn)
+    print("\nover the runs, wall (CPU) s, min-max:")
+    for k in ("both", "assembly", "report") + tuple(n for _, n in ASSEMBLY_PARTS[:3]):
+        w = [r[k][0] for r in out]
+        c = [r[k][1] for r in out]
+        print(f"  {k:22s} {min(w):.3f}-{max(w):.3f}  ({min(c):.3f}-{max(c):.3f})")
+    return out
+
+
 # --- the anchor tools' fastest paths (issue 15), side by side in one process ----------
 
 def rtb_fast_phase(robot, X_BT, V_B, q_seed):
@@ -842,6 +916,11 @@ if __name__ == "__main__":
         rate = float(sys.argv[sys.argv.index("--rate") + 1]) if "--rate" in sys.argv \
             else 1_000.0
         print_section(anchors(rate, rounds))
+    elif "--assembly" in sys.argv:
+        runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 3
+        rate = float(sys.argv[sys.argv.index("--rate") + 1]) if "--rate" in sys.argv \
+            else 10_000.0
+        assembly_parts(rate, runs)
     elif "--plan-task" in sys.argv:
         runs = int(sys.argv[sys.argv.index("--runs") + 1]) if "--runs" in sys.argv else 3
         sizes = (tuple(int(v) for v in sys.argv[sys.argv.index("--sizes") + 1].split(","))
