@@ -737,7 +737,9 @@ def assembly_parts(rate: float = 10_000.0, runs: int = 3) -> list[dict]:
         pipeline.plan_task(task)                                # warm-up
         task = dataclasses.replace(task, rate=rate)
         out = []
+        plan = None
         for r in range(runs):
+            plan = None             # the previous run's plan freed first (see "Fresh memory")
             acc.clear()
             load = os.getloadavg()[0]
             plan = pipeline.plan_task(task)
