@@ -23,9 +23,10 @@
  *
  * All arrays float64, C order, unless said.
  */
-#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+
+#include "simd_math.h"
 
 /* numpy's maximum / minimum: NaN if either is NaN */
 static inline double np_max(double a, double b) { return (a >= b || isnan(a)) ? a : b; }
@@ -54,10 +55,13 @@ static inline double angle_between(const double *A, int ra, const double *B, int
     return atan2(s, c);
 }
 
-/* Position error |p_b - p_a| and rotation angle between poses Xa and Xb (N, 4, 4). */
+/* Position error |p_b - p_a| and rotation angle between poses Xa and Xb (N, 4, 4).
+ * Vectorised over samples (libmvec's atan2, within an ulp or two of libm's). */
+COOPSIM_KERNEL
 int coopsim_pose_errors(int64_t N, const double *Xa, const double *Xb, double *pos,
                         double *rot)
 {
+#pragma omp simd
     for (int64_t k = 0; k < N; ++k) {
         const double *a = Xa + 16 * k, *b = Xb + 16 * k;
         const double dx = b[3] - a[3], dy = b[7] - a[7], dz = b[11] - a[11];
