@@ -37,11 +37,13 @@ def _example1(rate=None):
 
 
 def _both(monkeypatch, fn):
-    """``fn()`` with the compiled kernels, then with the numpy twins."""
+    """``fn()`` with the compiled kernels (when built), then with the numpy twins; the
+    compiled ones are on again afterwards (whatever the environment said before)."""
+    monkeypatch.setenv("COOPSIM_NATIVE", "1")
     got = fn()
     monkeypatch.setenv("COOPSIM_NATIVE", "0")
     want = fn()
-    monkeypatch.delenv("COOPSIM_NATIVE")
+    monkeypatch.setenv("COOPSIM_NATIVE", "1")
     return got, want
 
 
@@ -180,7 +182,9 @@ def test_phase_summaries_are_phase_summary_per_phase_of_a_real_plan():
             assert got[coopsim.planning.plan.PHASES[c]] == want
 
 
-def test_phase_summaries_with_a_code_outside_the_phases_runs_the_twin(need_native):
+def test_phase_summaries_with_a_code_outside_the_phases_runs_the_twin(need_native,
+                                                                     monkeypatch):
+    monkeypatch.setenv("COOPSIM_NATIVE", "1")
     plan = plan_task(_example1(), interference=False, dynamics=False, report=False)
     plan.phase = plan.phase.copy()
     plan.phase[:5] = -1          # as numpy indexes it: PHASES[-1], "return"
