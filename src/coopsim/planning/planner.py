@@ -31,7 +31,7 @@ import numpy as np
 from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import motion_in_base, tool_motion_from_object
-from coopsim.planning.plan import PHASE_CODE, Plan, joint_accel_ratio
+from coopsim.planning.plan import PHASE_CODE, Plan, kinematic_checks
 from coopsim.planning import timescale
 from coopsim.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
@@ -41,7 +41,7 @@ from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
 from coopsim.robots.kinematics import fk, fk_jacobian
 # joint_rates: importable from here, where earlier versions had it
 from coopsim.robots.rates import joint_rates, path_rates, twist_manipulability  # noqa: F401
-from coopsim.spatial import (SAMPLE_BLOCK, for_each_block, invert_transforms,
+from coopsim.spatial import (for_each_block, invert_transforms,
                              transforms_from)
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
@@ -903,25 +903,27 @@ class _Planner:
 
     def _assemble(self) -> Plan:
         """The phases one after the other into the plan's arrays, allocated once; each
-        phase's own arrays are let go as soon as they are copied."""
+        phase's own array is let go as soon as it is copied (so that its memory, still
+        mapped in, backs the next part of the plan's arrays instead of fresh pages)."""
         lengths = [len(c) for c in self.phase_codes]
         N = sum(lengths)
         t = np.arange(N) * self.dt
-        phase = _gather(self.phase_codes, N)
-        X_RP = _gather([o[0] for o in self.obj], N)
-        V_RP = _gather([o[1] for o in self.obj], N)
-        A_RP = _gather([o[2] for o in self.obj], N)
+        codes, self.phase_codes = self.phase_codes, []
+        phase = _gather(codes, N)
+        obj = [list(c) for c in zip(*self.obj)] or [[], [], []]
         self.obj = []
-        self.phase_codes = []
         self._last_check = self._coop_cache = None    # may hold views of phase arrays
+        X_RP, V_RP, A_RP = (_gather(parts, N) for parts in obj)
         robots = []
         for i in range(len(self.segs)):
             segs, self.segs[i] = self.segs[i], []
             cols = {}
             for f in _Seg.__dataclass_fields__:
-                cols[f] = _gather([getattr(sg, f) for sg in segs], N)
-                for sg in segs:                # release this field of every phase
+                parts = []
+                for sg in segs:                # this field of every phase, let go here
+                    parts.append(getattr(sg, f))
                     setattr(sg, f, None)
+                cols[f] = _gather(parts, N)
             rt = robot_trajectory(self.wc, i, t, cols["q"], cols["qd"], cols["qdd"],
                                   X_BT_target=cols["X_BT_target"], V_BT_target=cols["V_BT"],
                                   grasped=cols["grasped"],
@@ -939,13 +941,19 @@ class _Planner:
         return plan
 
 
-def _gather(parts, N: int) -> np.ndarray:
-    """Arrays of consecutive samples ``parts`` copied into one array of ``N`` samples."""
-    parts = [np.asarray(p) for p in parts if p is not None]
+def _gather(parts: list, N: int) -> np.ndarray:
+    """Arrays of consecutive samples ``parts`` copied into one array of ``N`` samples.
+
+    ``parts`` is emptied: each part is let go as soon as it is copied (when nothing
+    else holds it, its memory is free for what follows)."""
+    parts[:] = [np.asarray(p) for p in parts if p is not None]
     first = next((p for p in parts if len(p)), parts[0])
     out = np.empty((N,) + first.shape[1:], dtype=first.dtype)
+    del first
+    parts.reverse()
     k = 0
-    for p in parts:
+    while parts:
+        p = parts.pop()
         out[k:k + len(p)] = p
         k += len(p)
     return out
@@ -996,38 +1004,17 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     off = rt.orientation_off > ORIENTATION_TOL
     plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, off | (rt.rot_error > ORIENTATION_TOL),
                     np.where(off, rt.orientation_off, rt.rot_error))
-    # the per-joint tables (N, n) of the checks below in blocks of samples (a block's
-    # temporaries stay in cache); per sample only the worst value is kept
+    # the per-joint tables (N, n) of the checks below in one pass over the samples (per
+    # sample only the worst value is kept). A step of q that the joint rates do not
+    # explain (trapezoidal rule) is a jump. A joint within its limits can still leave a
+    # gap: the trapezoidal rule's error for a rate whose slope is at most A is at most
+    # A dt^2 / 4 (and for a rate of at most V, 2 V dt), e.g. an acceleration that switches
+    # sign between two samples of a time-optimal plan; that much is allowed on top of
+    # JUMP_TOL for a joint with an acceleration limit (none without: a URDF's joints keep
+    # JUMP_TOL).
     N = len(plan.t)
-    excess, ratio, acc, jump = np.empty(N), np.empty(N), np.empty(N), np.zeros(N)
-    bad = np.zeros(N, bool)
-    A = np.asarray(m.qdd_max, float)
-    V = np.asarray(m.qd_max, float)
-    for sl in _blocks(N):
-        q, qd = rt.q[sl], rt.qd[sl]
-        excess[sl] = np.maximum(m.q_min - q, q - m.q_max).max(axis=1)
-        ratio[sl] = (np.abs(qd) / m.qd_max).max(axis=1)
-        # one sample before the block: the finite differences at its first sample
-        lo = max(sl.start - 1, 0)
-        p = slice(lo, sl.stop)
-        acc_b = joint_accel_ratio(plan.t[p], rt.qd[p], rt.qdd[p], m.qdd_max).max(axis=1)
-        acc[sl] = acc_b[sl.start - lo:]
-        if sl.stop - lo > 1:
-            # a step of q that the joint rates do not explain (trapezoidal rule) is a
-            # jump. A joint within its limits can still leave a gap: the trapezoidal
-            # rule's error for a rate whose slope is at most A is at most A dt^2 / 4
-            # (and for a rate of at most V, 2 V dt), e.g. an acceleration that switches
-            # sign between two samples of a time-optimal plan; that much is allowed on
-            # top of JUMP_TOL for a joint with an acceleration limit (none without: a
-            # URDF's joints keep JUMP_TOL).
-            qp, qdp = rt.q[p], rt.qd[p]
-            dt = np.diff(plan.t[p])[:, None]
-            gap = np.abs(np.diff(qp, axis=0) - dt * (qdp[1:] + qdp[:-1]) / 2)
-            with np.errstate(invalid="ignore"):
-                slack = np.minimum(A * dt ** 2 / 4, 2 * V * dt)
-            tol = JUMP_TOL + np.where(np.isfinite(A) & np.isfinite(slack), 1.02 * slack, 0.0)
-            jump[lo + 1:sl.stop] = gap.max(axis=1)
-            bad[lo + 1:sl.stop] = (gap > tol).any(axis=1)
+    excess, ratio, acc, jump, bad = kinematic_checks(plan.t, rt.q, rt.qd, rt.qdd, m.q_min,
+                                                     m.q_max, m.qd_max, m.qdd_max, JUMP_TOL)
     plan.set_status(i, Status.JOINT_LIMIT, excess > 1e-9, excess)
     plan.set_status(i, Status.JOINT_SPEED_LIMIT, ratio > 1.0 + 1e-9, ratio)
     plan.set_status(i, Status.JOINT_ACCEL_LIMIT, acc > 1.0 + ACCEL_TOL, acc)
@@ -1036,9 +1023,6 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
         plan.set_status(i, Status.DISCONTINUITY, bad, jump)
 
 
-def _blocks(N: int, block: int = SAMPLE_BLOCK):
-    """Consecutive slices of at most ``block`` of ``N`` samples."""
-    return [slice(k0, min(N, k0 + block)) for k0 in range(0, N, block)]
 
 
 def _concat(segs: list[_Seg]) -> _Seg:
