@@ -471,6 +471,55 @@ INLINE void fill(double *dst, double v, int m)
     for (int k = 0; k < m; ++k) dst[k] = v;
 }
 
+/* the tile's joint frames 0..n into hist[0..n] (frame 0 = X_base) */
+INLINE void walk_frames(frame_t *hist, const double *qb, int n, const double *dh,
+                        const double *ch, const double *X_base, int modified, int m,
+                        double *cq, double *sq, double *dq)
+{
+    frame_init(hist, X_base, m);
+    for (int i = 0; i < n; ++i)
+        any_joint_step(hist + i, hist + i + 1, qb, n, i, dh, ch, modified, m, cq, sq, dq);
+}
+
+/* The Jacobian's rows as pointers to a tile's rows: jr[e n + i] is entry (e, i) of every
+ * sample (column i: [z x (p_tool - o); z] revolute, [z; 0] prismatic; the linear rows of
+ * revolute joints in jv, see jacobian_linear; z, o of joint i's axis in hist) */
+INLINE void jacobian_rows(const double **jr, const frame_t *hist, double *jv,
+                          const double *zeros, const double *dh, const double *ch, int n,
+                          int modified)
+{
+    for (int i = 0; i < n; ++i) {
+        const frame_t *axis = hist + (modified ? i + 1 : i);   /* joint i's axis: z */
+        const int rev = joint_revolute(dh, ch, n, i);
+        for (int r = 0; r < 3; ++r) {
+            jr[r * n + i] = rev ? jv + (size_t)(3 * i + r) * FK_BLOCK : axis->v[6 + r];
+            jr[(3 + r) * n + i] = rev ? axis->v[6 + r] : zeros;
+        }
+    }
+}
+
+/* jv's rows 3 i .. 3 i + 2: z x (p_tool - o) of each revolute joint i, for m samples */
+INLINE void jacobian_linear(double *jv, const frame_t *hist, const frame_t *tool,
+                            const double *dh, const double *ch, int n, int modified, int m)
+{
+    const double *pt0 = tool->v[9], *pt1 = tool->v[10], *pt2 = tool->v[11];
+    for (int i = 0; i < n; ++i) {
+        if (!joint_revolute(dh, ch, n, i)) continue;
+        const frame_t *axis = hist + (modified ? i + 1 : i);
+        const double *z0 = axis->v[6], *z1 = axis->v[7], *z2 = axis->v[8];
+        const double *o0 = axis->v[9], *o1 = axis->v[10], *o2 = axis->v[11];
+        double *restrict v0 = jv + (size_t)3 * i * FK_BLOCK;
+        double *restrict v1 = v0 + FK_BLOCK, *restrict v2 = v1 + FK_BLOCK;
+#pragma omp simd
+        for (int k = 0; k < m; ++k) {
+            const double r0 = pt0[k] - o0[k], r1 = pt1[k] - o1[k], r2 = pt2[k] - o2[k];
+            v0[k] = z1[k] * r2 - z2[k] * r1;
+            v1[k] = z2[k] * r0 - z0[k] * r2;
+            v2[k] = z0[k] * r1 - z1[k] * r0;
+        }
+    }
+}
+
 /* ---- exported kernels ---------------------------------------------------------------- */
 
 /* Tool poses X (N, 4, 4) = X_base A_1 ... A_n [@ X_tool]; X_tool NULL: none. */
@@ -535,42 +584,16 @@ INLINE int frames_jacobian(int64_t N, int32_t n, const double *q, const double *
     if (!rot_tool)                          /* tool axes are frame n's */
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) xsrc[r * 4 + c] = hist[n].v[c * 3 + r];
-    for (int i = 0; i < n; ++i) {
-        const frame_t *axis = hist + (modified ? i + 1 : i);   /* joint i's axis: z */
-        const int rev = joint_revolute(dh, ch, n, i);
-        for (int r = 0; r < 3; ++r) {
-            jsrc[r * n + i] = rev ? jv + (size_t)(3 * i + r) * FK_BLOCK : axis->v[6 + r];
-            jsrc[(3 + r) * n + i] = rev ? axis->v[6 + r] : zeros;
-        }
-    }
+    jacobian_rows(jsrc, hist, jv, zeros, dh, ch, n, modified);
 
     const ptrdiff_t fstride = (ptrdiff_t)(n + 1) * 16, jstride = (ptrdiff_t)6 * n;
     for (int64_t k0 = 0; k0 < N; k0 += FK_BLOCK) {
         const int m = (int)(N - k0 < FK_BLOCK ? N - k0 : FK_BLOCK);
-        const double *qb = q + k0 * n;
-        frame_init(hist, X_base, m);
-        for (int i = 0; i < n; ++i)
-            any_joint_step(hist + i, hist + i + 1, qb, n, i, dh, ch, modified, m, cq, sq, dq);
+        walk_frames(hist, q + k0 * n, n, dh, ch, X_base, modified, m, cq, sq, dq);
         if (F) put_rows(F + k0 * fstride, fstride, fsrc, (int)fstride, m);
         if (!J) continue;
         tool_split(hist + n, tool, X_tool, rot_tool, m);
-        /* column i: [z x (p_tool - o); z] (revolute) or [z; 0] (prismatic) */
-        const double *pt0 = tool->v[9], *pt1 = tool->v[10], *pt2 = tool->v[11];
-        for (int i = 0; i < n; ++i) {
-            if (!joint_revolute(dh, ch, n, i)) continue;
-            const frame_t *axis = hist + (modified ? i + 1 : i);
-            const double *z0 = axis->v[6], *z1 = axis->v[7], *z2 = axis->v[8];
-            const double *o0 = axis->v[9], *o1 = axis->v[10], *o2 = axis->v[11];
-            double *restrict v0 = jv + (size_t)3 * i * FK_BLOCK;
-            double *restrict v1 = v0 + FK_BLOCK, *restrict v2 = v1 + FK_BLOCK;
-#pragma omp simd
-            for (int k = 0; k < m; ++k) {
-                const double r0 = pt0[k] - o0[k], r1 = pt1[k] - o1[k], r2 = pt2[k] - o2[k];
-                v0[k] = z1[k] * r2 - z2[k] * r1;
-                v1[k] = z2[k] * r0 - z0[k] * r2;
-                v2[k] = z0[k] * r1 - z1[k] * r0;
-            }
-        }
+        jacobian_linear(jv, hist, tool, dh, ch, n, modified, m);
         put_rows(J + k0 * jstride, jstride, jsrc, (int)jstride, m);
         put_rows(X + k0 * 16, 16, xsrc, 16, m);
     }
@@ -698,37 +721,35 @@ INLINE void tile_solve(const rates_t *R, int msz, int m, double (*x)[FK_BLOCK])
     }
 }
 
+/* out[i] = (J^T b)_i for the tile's samples, b given by its 6 rows */
+INLINE void tile_jt(const double *const *jr, int n, int m, double (*b)[FK_BLOCK],
+                    double (*out)[FK_BLOCK])
+{
+    for (int i = 0; i < n; ++i) {
+        double *restrict o = out[i];
+#pragma omp simd
+        for (int k = 0; k < m; ++k) o[k] = 0.0;
+        for (int e = 0; e < 6; ++e) {
+            const double *restrict je = jr[e * n + i], *restrict be = b[e];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) o[k] += je[k] * be[k];
+        }
+    }
+}
+
 /* rates from the right-hand side in R->b (6 rows): qd rows into out[0..n) */
 INLINE void tile_rates(rates_t *R, const double *const *jr, int n, int m,
                        double (*out)[FK_BLOCK])
 {
     if (n <= RT_M) {            /* (J^T J + l I) x = J^T b */
-        for (int i = 0; i < n; ++i) {
-            double *restrict o = out[i];
-#pragma omp simd
-            for (int k = 0; k < m; ++k) o[k] = 0.0;
-            for (int e = 0; e < 6; ++e) {
-                const double *restrict je = jr[e * n + i], *restrict be = R->b[e];
-#pragma omp simd
-                for (int k = 0; k < m; ++k) o[k] += je[k] * be[k];
-            }
-        }
+        tile_jt(jr, n, m, R->b, out);
         tile_solve(R, n, m, out);
         return;
     }
     for (int e = 0; e < 6; ++e)     /* x = J^T (J J^T + l I)^-1 b */
         memcpy(R->y[e], R->b[e], (size_t)m * sizeof(double));
     tile_solve(R, 6, m, R->y);
-    for (int i = 0; i < n; ++i) {
-        double *restrict o = out[i];
-#pragma omp simd
-        for (int k = 0; k < m; ++k) o[k] = 0.0;
-        for (int e = 0; e < 6; ++e) {
-            const double *restrict je = jr[e * n + i], *restrict ye = R->y[e];
-#pragma omp simd
-            for (int k = 0; k < m; ++k) o[k] += je[k] * ye[k];
-        }
-    }
+    tile_jt(jr, n, m, R->y, out);
 }
 
 /* c = a x b over a tile (rows of 3) */
@@ -848,38 +869,13 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
     fill(zeros, 0.0, FK_BLOCK);
     double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL;
     const double *jr[6 * FK_MAX_JOINTS];       /* J's rows: jr[e n + i] */
-    for (int i = 0; i < n; ++i) {
-        const frame_t *axis = hist + (modified ? i + 1 : i);
-        const int rev = joint_revolute(dh, ch, n, i);
-        for (int r = 0; r < 3; ++r) {
-            jr[r * n + i] = rev ? jv + (size_t)(3 * i + r) * FK_BLOCK : axis->v[6 + r];
-            jr[(3 + r) * n + i] = rev ? axis->v[6 + r] : zeros;
-        }
-    }
+    jacobian_rows(jr, hist, jv, zeros, dh, ch, n, modified);
     const int msz = n <= RT_M ? n : RT_M;
     for (int64_t k0 = 0; k0 < N; k0 += FK_BLOCK) {
         const int m = (int)(N - k0 < FK_BLOCK ? N - k0 : FK_BLOCK);
-        const double *qb = q + k0 * n;
-        frame_init(hist, X_base, m);
-        for (int i = 0; i < n; ++i)
-            any_joint_step(hist + i, hist + i + 1, qb, n, i, dh, ch, modified, m, cq, sq, dq);
+        walk_frames(hist, q + k0 * n, n, dh, ch, X_base, modified, m, cq, sq, dq);
         tool_split(hist + n, tool, X_tool, 0, m);
-        const double *pt0 = tool->v[9], *pt1 = tool->v[10], *pt2 = tool->v[11];
-        for (int i = 0; i < n; ++i) {
-            if (!joint_revolute(dh, ch, n, i)) continue;
-            const frame_t *axis = hist + (modified ? i + 1 : i);
-            const double *z0 = axis->v[6], *z1 = axis->v[7], *z2 = axis->v[8];
-            const double *o0 = axis->v[9], *o1 = axis->v[10], *o2 = axis->v[11];
-            double *restrict v0 = jv + (size_t)3 * i * FK_BLOCK;
-            double *restrict v1 = v0 + FK_BLOCK, *restrict v2 = v1 + FK_BLOCK;
-#pragma omp simd
-            for (int k = 0; k < m; ++k) {
-                const double r0 = pt0[k] - o0[k], r1 = pt1[k] - o1[k], r2 = pt2[k] - o2[k];
-                v0[k] = z1[k] * r2 - z2[k] * r1;
-                v1[k] = z2[k] * r0 - z0[k] * r2;
-                v2[k] = z0[k] * r1 - z1[k] * r0;
-            }
-        }
+        jacobian_linear(jv, hist, tool, dh, ch, n, modified, m);
         /* Gram matrix G: J^T J (n <= 6) or J J^T (n > 6) */
         for (int a = 0; a < msz; ++a)
             for (int c = a; c < msz; ++c) {
