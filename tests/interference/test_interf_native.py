@@ -21,7 +21,7 @@ from coopsim.fileio.model_file import load_model
 from coopsim.fileio.task_file import load_task
 from coopsim.interference import check_interference, native
 from coopsim.interference.geometry import (capsule_layout, object_geometry, pedestal_length,
-                                           robot_capsules)
+                                           robot_capsules, tool_offset)
 from coopsim.interference.pairs import PairTable
 from coopsim.pipeline import plan_task
 from coopsim.planning.assemble import plan_from_joint_motion
@@ -86,7 +86,7 @@ def _kernel_counts(monkeypatch):
 
 @needs_kernel
 @pytest.mark.parametrize("model_name", ["rhino_xr3", "puma560", "ur5e", "kr6_r700"])
-def test_capsule_ends_from_the_kernel_equal_robot_capsules_bit_for_bit(model_name):
+def test_capsule_ends_and_grasp_skips_from_the_kernel_equal_numpy_bit_for_bit(model_name):
     # DH (standard), folded wrists ("far" capsules), a pedestal, a tool; URDF arms with
     # capsules fitted to their collision shapes
     m = load_model(model_name)
@@ -107,8 +107,21 @@ def test_capsule_ends_from_the_kernel_equal_robot_capsules_bit_for_bit(model_nam
     X[:, :3, 3] = rng.normal(size=(b, 3))
     st = blocks._BlockState(tab, b, 0.0, [np.zeros((b, lay.n_links), bool)],
                             blocks.CategoryMinima(tab.P), 0)
+    # the object's origin (the grasp point: X_PT is the identity) near the tool point
+    # at some samples, within the gripper's length at about half of those
+    tool = (fr[:, m.n, :3, :3] @ np.asarray(m.X_tool)[:3, 3]) + fr[:, m.n, :3, 3]
+    reach = lay.link_length[m.n - 1] + tool_offset(m)
+    near = rng.random(b) < 0.5
+    X[near, :3, 3] = tool[near] + rng.normal(size=(int(near.sum()), 3)) * reach * 0.6
+    grasped = rng.random(b) < 0.3
     P, Q = np.empty((3, b, tab.Kc)), np.empty((3, b, tab.Kc))
-    nat.run(st, [fr], X, np.zeros((1, b), np.uint8), blocks.CULL_SLACK, P, Q)
+    skip = np.full((1, b), 7, np.uint8)
+    nat.run(st, [fr], X, [grasped], skip, blocks.CULL_SLACK, P, Q)
+    # the gripper's skip (held, or the tool point within reach of the grasp point)
+    want = tab.grasp_skip(0, fr, X, grasped)
+    np.testing.assert_array_equal(skip[0], want.astype(np.uint8))
+    if reach > 0:                                   # (a gripper of no length is never near)
+        assert 0 < np.count_nonzero(want & ~grasped) < np.count_nonzero(near)
     p, q_ = robot_capsules(m, fr, lay)
     assert {"far", "base", "tool"} & set(lay.kind)
     np.testing.assert_array_equal(P[:, :, :lay.n_capsules], p.transpose(2, 0, 1))
@@ -234,3 +247,80 @@ def test_plan_task_passes_the_interference_progress_on(monkeypatch):
     assert len(mine) == -(-N // 500)                 # one call per block
     assert [d for d, _ in mine] == sorted({d for d, _ in mine}) and mine[-1] == (N, N)
     assert {t for _, t in mine} == {N}
+
+
+@needs_kernel
+@pytest.mark.parametrize("model_name", ["rhino_xr3", "puma560", "ur5e"])
+def test_motion_bounds_compiled_equal_numpy_bit_for_bit(monkeypatch, model_name):
+    # the largest link motion per interval (robot_motion) and the object's (object_motion)
+    # from the compiled pass and from numpy; a prismatic joint (a slider) too
+    from coopsim.interference import continuous
+    m = load_model(model_name)
+    rng = np.random.default_rng(3)
+    lay = capsule_layout(m)
+    L = continuous.lever_arms(m, lay)
+    q = rng.uniform(m.q_min, m.q_max, size=(501, m.n))
+    q[100:200] = q[100]                              # standing still: zero motion
+    got = continuous.robot_motion(m, L, q)
+    assert got.shape == (500,) and np.all(got[100:199] == 0.0) and np.all(got[:99] > 0)
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    want = continuous.robot_motion(m, L, q)
+    np.testing.assert_array_equal(want, continuous.link_motion(m, L, q).max(axis=1))
+    np.testing.assert_array_equal(got, want)
+    monkeypatch.delenv("COOPSIM_NATIVE")
+    rev = np.asarray(m.is_revolute, dtype=bool).copy()
+    rev[1] = False
+    got_s = _motion_with(continuous, m, L, q, rev, native=True, monkeypatch=monkeypatch)
+    want_s = _motion_with(continuous, m, L, q, rev, native=False, monkeypatch=monkeypatch)
+    np.testing.assert_array_equal(got_s, want_s)
+    # against the sum written out: a revolute joint's step times its lever arm, a
+    # prismatic one's step for each link from its own on
+    dq = np.abs(np.diff(q, axis=0))
+    ref = [max(sum(dq[k, i] * L[i, j] if rev[i] else (dq[k, i] if i <= j else 0.0)
+                   for i in range(m.n)) for j in range(m.n + 1)) for k in range(0, 500, 7)]
+    np.testing.assert_allclose(got_s[::7], ref, rtol=1e-14, atol=0)
+    assert not np.allclose(got_s, got)
+    # the object: random rotations and steps, and at rest
+    from scipy.spatial.transform import Rotation
+    X = np.tile(np.eye(4), (400, 1, 1))
+    X[:, :3, :3] = Rotation.random(400, random_state=5).as_matrix()
+    X[:, :3, 3] = rng.normal(size=(400, 3))
+    X[200:] = X[200]
+    got = continuous.object_motion(X, 0.37)
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    np.testing.assert_array_equal(got, continuous.object_motion(X, 0.37))
+    assert np.all(got[200:] == 0.0) and np.all(got[:199] > 0)
+
+
+def _motion_with(continuous, m, L, q, rev, native, monkeypatch):
+    """robot_motion of ``m`` with joint types ``rev`` (compiled or numpy)."""
+    class Model:
+        n = m.n
+        is_revolute = rev
+    if native:
+        monkeypatch.delenv("COOPSIM_NATIVE", raising=False)
+    else:
+        monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    return continuous.robot_motion(Model, L, q)
+
+
+@needs_kernel
+def test_object_at_rest_compiled_equals_numpy(monkeypatch):
+    from coopsim.interference.check import REST_TOL, object_at_rest
+    rng = np.random.default_rng(4)
+    X = np.tile(np.eye(4), (300, 1, 1))
+    X[:, :3, 3] = rng.normal(size=(300, 3))
+    X[:40] = X[0]
+    X[-30:] = X[-1]
+    X[50] = X[0] + REST_TOL * 0.5                    # within the tolerance of the first
+    X[51] = X[0]
+    X[51, 1, 2] += 2 * REST_TOL                      # one entry just outside it
+    X[52] = X[-1]
+    X[52, 3, 3] = np.nan
+    got = object_at_rest(X)
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    want = object_at_rest(X)
+    np.testing.assert_array_equal(got, want)
+    assert got[:40].all() and got[-30:].all() and got[50] and not got[51] and not got[52]
+    assert np.count_nonzero(got) == 71
+    assert object_at_rest(np.zeros((0, 4, 4))).shape == (0,)

@@ -28,7 +28,8 @@ ABI = 5
 KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rhino_ik",
            "coopsim_chain_fk", "coopsim_chain_fk_frames", "coopsim_chain_fk_jacobian",
            "coopsim_ik_6r", "coopsim_rnea", "coopsim_torque_stats", "coopsim_object_load",
-           "coopsim_interf_block", "coopsim_ik_dls")
+           "coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
+           "coopsim_interf_rest", "coopsim_ik_dls")
 
 _cache: dict = {}
 

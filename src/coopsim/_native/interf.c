@@ -36,10 +36,17 @@
  *                     links la / lb, grip robot (kind 3: the robot whose grasp mask skips
  *                     it, or -1), robot pair run (kind 2: index into rp_*, else -1)
  *   rp_i, rp_j        robots of each robot pair (for its bounding-sphere bound)
- *   skip              (n_r, b) uint8: robot r's gripper not checked against the object
+ *   grasped[r]        address of robot r's (b,) uint8 grasp flags (robots with grip_on)
+ *   grip              (n_r, 7): the tool point in the last joint frame (3), the grasp point
+ *                     in the object frame (X_PT's origin, 3), the gripper's length
+ *   grip_on           (n_r,) 1: robot r's skip is computed (it has columns a grasp skips)
  *   box               (n_box, 15): R (9, row-major), o (3), h (3) of each static box;
  *   objh              (3,) the box object's half extents
  *   floor_z, thr, slack
+ * Out:
+ *   skip              (n_r, b) uint8, rows of grip_on robots: the gripper not checked
+ *                     against the object (held, or its tool point within the gripper's
+ *                     length of the grasp point: pairs.grasp_skip, the same bits)
  * In/out:
  *   best (b,), best_col (b,) int64, rmin (n_r, b), links[r] address of (b, nl[r]) uint8,
  *   cat_value (4,), cat_sample (4,) int64 (-1 none), cat_col (4,) int64
@@ -295,7 +302,8 @@ int coopsim_interf_block(
     const int64_t *col_id, const int32_t *col_cat, const int32_t *col_ra,
     const int32_t *col_la, const int32_t *col_rb, const int32_t *col_lb,
     const int32_t *col_grip, const int32_t *col_rp, const int32_t *rp_i,
-    const int32_t *rp_j, const uint8_t *skip, const double *box, const double *objh,
+    const int32_t *rp_j, const int64_t *grasped, const double *grip, const int32_t *grip_on,
+    uint8_t *skip, const double *box, const double *objh,
     double floor_z, double thr, double slack, double *best, int64_t *best_col,
     double *rmin, const int64_t *links, const int32_t *nl, double *cat_value,
     int64_t *cat_sample, int64_t *cat_col, double *P_out, double *Q_out, double *W,
@@ -385,6 +393,20 @@ int coopsim_interf_block(
                 }
                 s[3] = sqrt(far) + rad;
             }
+        }
+        /* the grippers at their grasp (pairs.grasp_skip): held, or the tool point within
+         * the gripper's length of the grasp point */
+        for (int32_t r = 0; r < n_r; ++r) {
+            if (!grip_on[r]) continue;
+            const double *gr = grip + 7 * r;
+            const double *F = (const double *)(intptr_t)frames[r]
+                              + 16 * ((int64_t)nf[r] * k + nf[r] - 1);
+            double pt[3], pg[3];
+            affine(F, gr, pt);
+            affine(X + 16 * k, gr + 3, pg);
+            const double v0 = pt[0] - pg[0], v1 = pt[1] - pg[1], v2 = pt[2] - pg[2];
+            const int near = sqrt((v0 * v0 + v1 * v1) + v2 * v2) < gr[6];
+            skip[r * b + k] = (uint8_t)(((const uint8_t *)(intptr_t)grasped[r])[k] | near);
         }
         /* 2. the columns */
         int32_t run_rp = -1, run_on = 0;
@@ -495,5 +517,74 @@ int coopsim_interf_block(
     counts[0] += n_exact;
     counts[1] += n_skip;
     free(cap), free(ext), free(sph);
+    return IF_OK;
+}
+
+/* ---- once per plan: the motion bounds between samples, the object at rest ---------- */
+
+/* continuous.robot_motion: per interval k (N - 1 of them) the largest motion of any link
+ * of one robot, max_j (sum_i |q_i(k+1) - q_i(k)| L[i, j] over the revolute joints i in
+ * their order, then + |step| of each prismatic joint i <= j in its order); q (N, n),
+ * L (n, n + 1), rev (n,) 1 revolute / 0 prismatic; out (N - 1,). */
+int coopsim_interf_motion(int64_t N, int32_t n, const double *q, const double *L,
+                          const uint8_t *rev, double *out)
+{
+    if (N < 0 || n < 0 || n > 64) return IF_EBAD;
+    double dq[64];
+    for (int64_t k = 0; k + 1 < N; ++k) {
+        const double *q0 = q + (int64_t)n * k, *q1 = q0 + n;
+        for (int32_t i = 0; i < n; ++i) dq[i] = fabs(q1[i] - q0[i]);
+        double m = -INFINITY;
+        for (int32_t j = 0; j <= n; ++j) {
+            double acc = 0.0;
+            for (int32_t i = 0; i < n; ++i)
+                if (rev[i]) acc += dq[i] * L[(int64_t)i * (n + 1) + j];
+            for (int32_t i = 0; i < n && i <= j; ++i)
+                if (!rev[i]) acc += dq[i];
+            m = mx2(m, acc);
+        }
+        out[k] = m;
+    }
+    return IF_OK;
+}
+
+/* continuous.object_motion's parts per interval k of the poses X (N, 4, 4): the origin's
+ * step |p(k+1) - p(k)| and the cosine of the rotation between the two orientations,
+ * clip((trace(R(k)^T R(k+1)) - 1) / 2, -1, 1), summed in numpy's order; dp, cs (N - 1,). */
+int coopsim_interf_object_motion(int64_t N, const double *X, double *dp, double *cs)
+{
+    if (N < 0) return IF_EBAD;
+    for (int64_t k = 0; k + 1 < N; ++k) {
+        const double *A = X + 16 * k, *B = A + 16;
+        const double v0 = B[3] - A[3], v1 = B[7] - A[7], v2 = B[11] - A[11];
+        dp[k] = sqrt((v0 * v0 + v1 * v1) + v2 * v2);
+        double tr = 0.0;
+        for (int i = 0; i < 3; ++i) {
+            double s = A[i] * B[i];
+            s += A[4 + i] * B[4 + i];
+            s += A[8 + i] * B[8 + i];
+            tr = i == 0 ? s : tr + s;
+        }
+        cs[k] = mn2(mx2((tr - 1.0) / 2.0, -1.0), 1.0);
+    }
+    return IF_OK;
+}
+
+/* check.py's object at rest: out[k] = 1 where every entry of X[k] is within tol of the
+ * plan's first pose or of its last (X (N, 4, 4)). */
+int coopsim_interf_rest(int64_t N, const double *X, double tol, uint8_t *out)
+{
+    if (N < 0) return IF_EBAD;
+    if (N == 0) return IF_OK;
+    const double *F = X, *E = X + 16 * (N - 1);
+    for (int64_t k = 0; k < N; ++k) {
+        const double *Y = X + 16 * k;
+        int a = 1, b = 1;
+        for (int e = 0; e < 16; ++e) {
+            a &= fabs(Y[e] - F[e]) <= tol;
+            b &= fabs(Y[e] - E[e]) <= tol;
+        }
+        out[k] = (uint8_t)(a | b);
+    }
     return IF_OK;
 }

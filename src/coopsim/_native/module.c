@@ -19,7 +19,8 @@ static struct PyModuleDef kernels_module = {
 PyMODINIT_FUNC PyInit__kernels(void) { return PyModule_Create(&kernels_module); }
 
 /* --- interference (interf.c) ---------------------------------------------------------
- * The interference kernel's own argument version: coopsim.interference.native uses
- * coopsim_interf_block only when this equals its INTERF_ABI (the library's other kernels
+ * The interference kernels' own argument version: coopsim.interference.native uses
+ * coopsim_interf_block (and coopsim_interf_motion, coopsim_interf_object_motion,
+ * coopsim_interf_rest) only when this equals its INTERF_ABI (the library's other kernels
  * stay usable with an older or newer interference kernel). */
-int coopsim_interf_abi(void) { return 2; }
+int coopsim_interf_abi(void) { return 3; }

@@ -404,7 +404,6 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
     st = _BlockState(tab, b, thr, [c[lo:hi] for c in links], cat, lo)
     st.X = X
     st.rest = rest[lo:hi]
-    skips = _grasp_skips(tab, tab.groups, fr, X, grasped, lo, hi)
     groups = tab.groups
     if native is not None:
         # the object on the floor first (exact, one column: its minimum counts for every
@@ -416,21 +415,22 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
             if g.kind == "objenv" and g.box is None:
                 _objenv(st, g, X)
         rest_groups = [g for g in rest_groups if not (g.kind == "objenv" and g.box is None)]
+        # the grippers' grasp skips come from the kernel (pairs.grasp_skip, the same bits)
         skip = np.zeros((max(1, len(tab.layouts)), b), dtype=np.uint8)
-        for i, m in skips.items():
-            skip[i] = m
         want = any(g.kind != "objenv" for g in rest_groups)
         P = np.empty((3, b, Kc)) if want else None
         Q = np.empty((3, b, Kc)) if want else None
         W = np.full((b, 2, 3), np.nan) if witness else None
         wcol = np.full(b, -1, dtype=np.int64) if witness else None
-        native.run(st, fr, X, skip, CULL_SLACK, P, Q, W, wcol)
+        native.run(st, fr, X, [g[lo:hi] for g in grasped], skip, CULL_SLACK, P, Q, W, wcol)
         st.witness, st.wcol = W, wcol
+        skips = {int(i): skip[i].view(bool) for i in np.flatnonzero(native.grip_on)}
         if not rest_groups:
             return st
         groups = rest_groups
         Dv = Q - P if want else None
     else:
+        skips = _grasp_skips(tab, tab.groups, fr, X, grasped, lo, hi)
         P = np.empty((3, b, Kc))
         Q = np.empty((3, b, Kc))
         Dv = np.empty((3, b, Kc))

@@ -83,11 +83,11 @@ import math
 
 import numpy as np
 
+from coopsim import _native
 from coopsim.errors import InputError
-from coopsim.interference import blocks
+from coopsim.interference import blocks, native
 from coopsim.interference.blocks import CategoryMinima, evaluate_samples
-from coopsim.interference.continuous import (lever_arms, link_motion, object_motion,
-                                             refine)
+from coopsim.interference.continuous import lever_arms, object_motion, refine, robot_motion
 from coopsim.interference.geometry import capsule_layout, object_geometry, pedestal_length
 from coopsim.interference.pairs import KIND_CATEGORY, PairTable
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
@@ -105,6 +105,31 @@ def _check_threshold(value, name):
     if not math.isfinite(v) or v < 0:
         raise InputError(f"must be a finite length >= 0 m, got {value!r}", name)
     return v
+
+
+#: Entries of two object poses that differ by at most this count as the same pose (the
+#: object at rest, see the module notes).
+REST_TOL = 1e-12
+
+
+def object_at_rest(X_RP) -> np.ndarray:
+    """``(N,)`` bool: the object rests at its start or end pose, every entry of its pose
+    ``X_RP`` ``(N, 4, 4)`` within :data:`REST_TOL` of the plan's first or of its last (in
+    one compiled pass where the kernels are built, the same result)."""
+    X_RP = np.ascontiguousarray(X_RP, dtype=float)
+    N = len(X_RP)
+    fn = native.rest_kernel()
+    if fn is not None and X_RP.shape == (N, 4, 4):
+        out = np.zeros(N, dtype=np.bool_)
+        rc = fn(N, _native.ptr(X_RP), REST_TOL, _native.ptr(out))
+        if rc != 0:
+            raise RuntimeError(f"rest kernel failed ({rc})")
+        return out
+    rest = np.zeros(N, dtype=bool)
+    if N:
+        for X0 in (X_RP[0], X_RP[-1]):
+            rest |= np.all(np.abs(X_RP - X0) <= REST_TOL, axis=(1, 2))
+    return rest
 
 
 def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
@@ -199,11 +224,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         raise InputError(f"expected object poses of shape ({N}, 4, 4), got shape {X_RP.shape}",
                          "plan.X_RP")
     grasped = [np.asarray(tr.grasped, dtype=bool) for tr in plan.robots]
-    # the object at rest: its pose is the first or the last one of the plan
-    rest = np.zeros(N, dtype=bool)
-    if N:
-        for X0 in (X_RP[0], X_RP[-1]):
-            rest |= np.all(np.abs(X_RP - X0) <= 1e-12, axis=(1, 2))
+    rest = object_at_rest(X_RP)
     tab = PairTable(wc, layouts, obj, self_collision)
     cat = CategoryMinima(tab.P)
     best_col = np.full(N, tab.P, dtype=int)
@@ -227,7 +248,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         n_c = min(N, int(np.count_nonzero(t[:-1] <= until)) + 1)
     if continuous and tab.P and n_c > 1:
         qs = [np.asarray(tr.q, dtype=float)[:n_c] for tr in plan.robots]
-        rob = np.stack([link_motion(rp.model, lever_arms(rp.model, lay), q).max(axis=1)
+        rob = np.stack([robot_motion(rp.model, lever_arms(rp.model, lay), q)
                         for rp, lay, q in zip(wc.robots, layouts, qs)])
         motion = (rob, object_motion(X_RP[:n_c], obj.extent))
 

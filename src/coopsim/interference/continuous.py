@@ -47,9 +47,12 @@ stay above the threshold there; this needs a pair grazing the threshold within
 
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass
 
 import numpy as np
+
+from coopsim import _native
 
 from coopsim.interference.geometry import tool_offset
 from coopsim.robots.kinematics import fk_frames
@@ -111,25 +114,72 @@ def lever_arms(model, layout) -> np.ndarray:
 
 def link_motion(model, L, q) -> np.ndarray:
     """``(N - 1, n + 1)``: how far any point of each link (and the tool) moves between
-    consecutive samples of ``q`` ``(N, n)`` at most (m)."""
+    consecutive samples of ``q`` ``(N, n)`` at most (m).
+
+    The sums run in a fixed order, the revolute joints' terms ``|dq_i| L[i, j]`` one
+    after the other in joint order, then each prismatic joint's step, so that the
+    compiled twin (:func:`robot_motion`) gives the same bits."""
+    q = np.asarray(q, dtype=float)
     dq = np.abs(np.diff(q, axis=0))
     rev = np.asarray(model.is_revolute, dtype=bool)
-    out = dq[:, rev] @ L[rev]
-    if np.any(~rev):
-        steps = dq[:, ~rev]
-        idx = np.flatnonzero(~rev)
-        for c, i in enumerate(idx):          # a translation moves links i.. and the tool
-            out[:, i:] += steps[:, c:c + 1]
+    out = np.zeros((len(dq), model.n + 1))
+    for i in np.flatnonzero(rev):
+        out += dq[:, i:i + 1] * L[i]
+    for i in np.flatnonzero(~rev):        # a translation moves links i.. and the tool
+        out[:, i:] += dq[:, i:i + 1]
+    return out
+
+
+def robot_motion(model, L, q) -> np.ndarray:
+    """``(N - 1,)``: how far any point of the robot's links moves between consecutive
+    samples of ``q`` at most (m): the largest of :func:`link_motion`'s columns, in one
+    compiled pass where the kernels are built (the same bits)."""
+    q = np.ascontiguousarray(q, dtype=float)
+    fn = _motion_kernel("coopsim_interf_motion")
+    if fn is None or q.ndim != 2 or q.shape[1] != model.n or not 0 <= model.n <= 64:
+        return link_motion(model, L, q).max(axis=1, initial=-np.inf)
+    out = np.empty(max(0, len(q) - 1))
+    Lc = np.ascontiguousarray(L, dtype=float)
+    rev = np.ascontiguousarray(model.is_revolute, dtype=np.uint8)
+    _run(fn, len(q), model.n, _native.ptr(q), _native.ptr(Lc), _native.ptr(rev),
+         _native.ptr(out))
     return out
 
 
 def object_motion(X_RP, rho) -> np.ndarray:
     """``(N - 1,)``: how far any point of the object (within ``rho`` of its origin) moves
-    between consecutive poses ``X_RP`` ``(N, 4, 4)`` at most (m)."""
-    dp = np.linalg.norm(np.diff(X_RP[:, :3, 3], axis=0), axis=1)
-    R_rel = np.einsum("nji,njk->nik", X_RP[:-1, :3, :3], X_RP[1:, :3, :3])
-    cos = np.clip((np.trace(R_rel, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+    between consecutive poses ``X_RP`` ``(N, 4, 4)`` at most (m). The step and the
+    rotation's cosine in one compiled pass where the kernels are built (the same bits)."""
+    X_RP = np.asarray(X_RP, dtype=float)
+    fn = _motion_kernel("coopsim_interf_object_motion")
+    if fn is None or X_RP.ndim != 3 or X_RP.shape[1:] != (4, 4):
+        dp = np.linalg.norm(np.diff(X_RP[:, :3, 3], axis=0), axis=1)
+        R_rel = np.einsum("nji,njk->nik", X_RP[:-1, :3, :3], X_RP[1:, :3, :3])
+        cos = np.clip((np.trace(R_rel, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+    else:
+        X = np.ascontiguousarray(X_RP)
+        dp, cos = np.empty(max(0, len(X) - 1)), np.empty(max(0, len(X) - 1))
+        _run(fn, len(X), _native.ptr(X), _native.ptr(dp), _native.ptr(cos))
     return dp + np.arccos(cos) * rho
+
+
+_P, _I64, _I32 = _native.PTR, ctypes.c_int64, ctypes.c_int32
+_MOTION_ARGS = {"coopsim_interf_motion": [_I64, _I32, _P, _P, _P, _P],
+                "coopsim_interf_object_motion": [_I64, _P, _P, _P]}
+
+
+def _motion_kernel(name):
+    """The compiled motion bound ``name``, or None (not built, off, another version)."""
+    from coopsim.interference import native
+    if native._kernel() is None:
+        return None
+    return _native.kernel(name, _MOTION_ARGS[name])
+
+
+def _run(fn, *args):
+    rc = fn(*args)
+    if rc != 0:
+        raise RuntimeError(f"motion bound kernel failed ({rc})")
 
 
 def _object_at(X_RP, k, frac):

@@ -22,31 +22,42 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.interference.geometry import capsule_ends
+from coopsim.interference.geometry import capsule_ends, tool_offset
 from coopsim.interference.pairs import KIND_CATEGORY
 
 #: Version of ``coopsim_interf_block``'s arguments this module passes (``coopsim_interf_abi``
 #: in ``_native/module.c``).
-INTERF_ABI = 2
+INTERF_ABI = 3
 
 _P = _native.PTR
 _I64, _I32, _F = ctypes.c_int64, ctypes.c_int32, ctypes.c_double
 _ARGS = [_I64, _I64, _I32, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P, _I32,
-         _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
-         _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
+         _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
+         _P, _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
+
+#: The interference kernels (``_native/interf.c``), all of one argument version.
+NAMES = ("coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
+         "coopsim_interf_rest")
 
 KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4}
 
 
 def _kernel():
     lib = _native.library()
-    if lib is None or not hasattr(lib, "coopsim_interf_block") \
-            or not hasattr(lib, "coopsim_interf_abi"):
+    if lib is None or not all(hasattr(lib, x) for x in NAMES + ("coopsim_interf_abi",)):
         return None
     abi = _native.kernel("coopsim_interf_abi", [], ctypes.c_int)
     if abi() != INTERF_ABI:
         return None
     return _native.kernel("coopsim_interf_block", _ARGS)
+
+
+def rest_kernel():
+    """``coopsim_interf_rest`` (the object at rest, :func:`~coopsim.interference.check.object_at_rest`),
+    or None when the compiled interference kernels are not usable."""
+    if _kernel() is None:
+        return None
+    return _native.kernel("coopsim_interf_rest", [_I64, _P, _F, _P])
 
 
 def handles(tab, g) -> bool:
@@ -143,6 +154,18 @@ class NativePlan:
                                          else np.zeros(3), dtype=float)
         self.floor_z = 0.0 if tab.floor_z is None else float(tab.floor_z)
         self.n_r = n_r
+        # the grippers whose grasp skips columns of any group (pairs.grasp_skip's terms)
+        self.grip_on = np.zeros(max(1, n_r), dtype=np.int32)
+        self.grip = np.zeros((max(1, n_r), 7))
+        for g in tab.groups:
+            if g.grip is not None:
+                self.grip_on[np.unique(g.grip[g.grip >= 0])] = 1
+        for i in np.flatnonzero(self.grip_on[:n_r]):
+            rp, lay = tab.robots[i], tab.layouts[i]
+            model = rp.model
+            self.grip[i, :3] = np.asarray(model.X_tool, dtype=float)[:3, 3]
+            self.grip[i, 3:6] = np.asarray(rp.X_PT, dtype=float)[:3, 3]
+            self.grip[i, 6] = lay.link_length[model.n - 1] + tool_offset(model)
         self.counts = np.zeros(2, dtype=np.int64)   # pairs evaluated exactly, skipped
         ptr = _native.ptr
         # the fixed tables' addresses, once (the arrays live as long as this object)
@@ -154,12 +177,16 @@ class NativePlan:
                       ptr(self.col_lb), ptr(self.col_grip), ptr(self.col_rp), ptr(self.rp_i),
                       ptr(self.rp_j))
         self._tables = (ptr(self.box), ptr(self.objh), self.floor_z)
+        self._grip = (ptr(self.grip), ptr(self.grip_on))
 
-    def run(self, st, frames, X, skip, slack, P=None, Q=None, W=None, wcol=None):
+    def run(self, st, frames, X, grasped, skip, slack, P=None, Q=None, W=None, wcol=None):
         """Evaluate the kernel's columns on one block (state ``st`` updated in place).
 
-        ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot ``(b, n+1, 4, 4)``, ``X`` ``(b, 4, 4)``, ``skip`` ``(n_r, b)``
-        uint8; ``P``, ``Q`` ``(3, b, Kc)`` receive the capsule ends when given; ``W``
+        ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot
+        ``(b, n+1, 4, 4)``, ``X`` ``(b, 4, 4)``, ``grasped`` per robot ``(b,)`` bool;
+        ``skip`` ``(n_r, b)`` uint8 receives, in the rows of the robots with a gripper
+        skip (``grip_on``), :meth:`~coopsim.interference.pairs.PairTable.grasp_skip`;
+        ``P``, ``Q`` ``(3, b, Kc)`` receive the capsule ends when given; ``W``
         ``(b, 2, 3)`` and ``wcol`` ``(b,)`` int64 (-1 on entry) the witness points of each
         sample's closest pair found here and its column (-1: a box pair, not given).
         """
@@ -169,6 +196,9 @@ class NativePlan:
         faddr = np.array([f.ctypes.data for f in fr] + [0], dtype=np.int64)
         links = [np.ascontiguousarray(lk) for lk in st.links]
         laddr = np.array([lk.ctypes.data for lk in links] + [0], dtype=np.int64)
+        gr = [np.ascontiguousarray(grasped[i], dtype=np.bool_) if self.grip_on[i] else None
+              for i in range(self.n_r)]
+        gaddr = np.array([0 if g is None else g.ctypes.data for g in gr] + [0], dtype=np.int64)
         # the state's arrays, in the kernel's types (copied back below where converted)
         best_col = st.best_col.astype(np.int64, copy=False)
         cat = st.cat
@@ -176,7 +206,8 @@ class NativePlan:
         cat_col = cat.col.astype(np.int64, copy=False)
         ptr = _native.ptr
         rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf), ptr(X), *self._caps,
-                     ptr(skip), *self._tables, st.thr, slack, ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
+                     ptr(gaddr), *self._grip, ptr(skip), *self._tables, st.thr, slack,
+                     ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
                      ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
                      None if P is None else ptr(P), None if Q is None else ptr(Q),
                      None if W is None else ptr(W), None if wcol is None else ptr(wcol),
