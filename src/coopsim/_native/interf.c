@@ -314,10 +314,48 @@ int coopsim_interf_block(
     double *cap = malloc(sizeof(double) * (size_t)Kc * 12);   /* P, Q, D, mid per capsule */
     double *ext = malloc(sizeof(double) * (size_t)Kc);
     double *sph = malloc(sizeof(double) * (size_t)(n_r > 0 ? n_r : 1) * 4);
-    if (!cap || !ext || !sph) {
-        free(cap), free(ext), free(sph);
+    /* each robot's closest column at the previous sample (-1 none): evaluated first, so
+     * that the robots' minima are close from the start and cull the other columns;
+     * stamp[c] = the sample at which column c was so evaluated */
+    int32_t *hint = malloc(sizeof(int32_t) * (size_t)(2 * (n_r > 0 ? n_r : 1)));
+    int64_t *stamp = malloc(sizeof(int64_t) * (size_t)(C > 0 ? C : 1));
+    /* a capsule pair's bound from the samples before: its distance (or a lower bound)
+     * at an earlier sample minus how far the two capsules have moved since. cum[g] is
+     * how far capsule g has moved since the block's first sample at most (the sum over
+     * the samples of the larger of its two ends' steps: no point of the segment moves
+     * farther), and lbm[c] = that earlier bound + cum[i] + cum[j] then, so that
+     * lbm[c] - cum[i] - cum[j] bounds the pair's distance now (a capsule pair's signed
+     * distance changes no more than its segments move) */
+    double *cum = malloc(sizeof(double) * (size_t)Kc);
+    double *prev = malloc(sizeof(double) * (size_t)Kc * 6);
+    double *lbm = malloc(sizeof(double) * (size_t)(C > 0 ? C : 1));
+    /* the end of each run of robot-robot columns of one pair of robots */
+    int32_t *run_end = malloc(sizeof(int32_t) * (size_t)(C > 0 ? C : 1));
+    if (!cap || !ext || !sph || !hint || !stamp || !cum || !prev || !lbm || !run_end) {
+        free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
+        free(lbm), free(run_end);
         return IF_ENOMEM;
     }
+    for (int32_t g = 0; g < Kc; ++g) cum[g] = 0.0;
+    for (int32_t c = 0; c < C; ++c) lbm[c] = -INFINITY;
+    int has_objbox = 0;
+    for (int32_t c = C - 1; c >= 0; --c) {
+        has_objbox |= col_kind[c] == K_OBJBOX;
+        run_end[c] = c + 1 < C && col_kind[c] == K_ROBOTS && col_kind[c + 1] == K_ROBOTS
+                     && col_rp[c + 1] == col_rp[c] ? run_end[c + 1] : c + 1;
+    }
+    /* how far the box object has moved since the block's first sample at most: per
+     * sample its origin's step plus the Frobenius norm of its rotation's change times
+     * its half diagonal (no point of the box moves farther) */
+    const double obj_rho = sqrt(dot3(objh, objh));
+    double cumobj = 0.0;
+    /* the rounding of those sums, relative: each of the block's b steps rounds once
+     * (and its length once), so a motion since an earlier sample is taken as (its sum
+     * times 1 + eps), above what the rounding can hide */
+    const double eps = 1e-15 * (double)(b + 4);
+    int32_t *hnext = hint + (n_r > 0 ? n_r : 1);
+    for (int32_t r = 0; r < n_r; ++r) hnext[r] = -1;
+    for (int32_t c = 0; c < C; ++c) stamp[c] = -1;
     int need_spheres = 0;
     for (int32_t c = 0; c < C; ++c) need_spheres |= col_kind[c] == K_ROBOTS;
     int64_t n_exact = 0, n_skip = 0;
@@ -350,6 +388,13 @@ int coopsim_interf_block(
             double *pp = cap + 12 * g, *qq = pp + 3, *dd = pp + 6, *mm = pp + 9;
             for (int j = 0; j < 3; ++j) dd[j] = qq[j] - pp[j], mm[j] = pp[j] + 0.5 * dd[j];
             ext[g] = 0.5 * sqrt(dot3(dd, dd)) + radius[g];
+            double *pv = prev + 6 * g;
+            if (k > 0) {
+                const double u[3] = {pp[0] - pv[0], pp[1] - pv[1], pp[2] - pv[2]};
+                const double w[3] = {qq[0] - pv[3], qq[1] - pv[4], qq[2] - pv[5]};
+                cum[g] += sqrt(mx2(dot3(u, u), dot3(w, w)));
+            }
+            for (int j = 0; j < 3; ++j) pv[j] = pp[j], pv[3 + j] = qq[j];
             if (P_out) {
                 for (int j = 0; j < 3; ++j) {
                     P_out[(j * b + k) * Kc + g] = pp[j];
@@ -408,9 +453,30 @@ int coopsim_interf_block(
             const int near = sqrt((v0 * v0 + v1 * v1) + v2 * v2) < gr[6];
             skip[r * b + k] = (uint8_t)(((const uint8_t *)(intptr_t)grasped[r])[k] | near);
         }
-        /* 2. the columns */
+        if (has_objbox && k > 0) {
+            const double *A = X + 16 * (k - 1), *B = X + 16 * k;
+            double dr = 0.0;
+            for (int r = 0; r < 3; ++r)
+                for (int e = 0; e < 3; ++e) dr += (B[4 * r + e] - A[4 * r + e]) * (B[4 * r + e] - A[4 * r + e]);
+            const double v[3] = {B[3] - A[3], B[7] - A[7], B[11] - A[11]};
+            cumobj += sqrt(dot3(v, v)) + sqrt(dr) * obj_rho;
+        }
+        /* 2. the columns: first each robot's closest at the previous sample (exactly,
+         * without bounds), then all the others in their order. The order changes which
+         * columns the bounds skip, never a result: a column is skipped only when it is
+         * farther than what was found for each of its robots and its category, and the
+         * minima's ties are broken by sample and column, not by order */
+        int32_t nh = 0;
+        for (int32_t r = 0; r < n_r; ++r) {
+            const int32_t h = hnext[r];
+            hnext[r] = -1;
+            if (h >= 0 && stamp[h] != k) stamp[h] = k, hint[nh++] = h;
+        }
         int32_t run_rp = -1, run_on = 0;
-        for (int32_t c = 0; c < C; ++c) {
+        for (int32_t x = -nh; x < C; ++x) {
+            const int hinted = x < 0;
+            const int32_t c = hinted ? hint[x + nh] : x;
+            if (!hinted && stamp[c] == k) continue;         /* done first */
             const int32_t kind = col_kind[c], cat = col_cat[c];
             const int32_t ra = col_ra[c], rb = col_rb[c];
             const int32_t i = col_i[c];
@@ -427,7 +493,7 @@ int coopsim_interf_block(
             } else if (kind == K_SELF || kind == K_ROBOTS) {
                 const int32_t j = col_j[c];
                 const double *pj = cap + 12 * j, *dj = pj + 6, *mj = pj + 9;
-                if (kind == K_ROBOTS) {
+                if (kind == K_ROBOTS && !hinted) {
                     if (col_rp[c] != run_rp) {     /* a new pair of robots: its bound */
                         run_rp = col_rp[c];
                         const double *si = sph + 4 * rp_i[run_rp], *sj = sph + 4 * rp_j[run_rp];
@@ -436,19 +502,31 @@ int coopsim_interf_block(
                         run_on = needed(lbr, rp_i[run_rp], rp_j[run_rp], cat, k, b, thr, slack,
                                         rmin, cat_value);
                     }
-                    if (!run_on) {
+                    if (!run_on) {                 /* the whole run of this pair */
+                        n_skip += run_end[c] - c;
+                        x = run_end[c] - 1;
+                        continue;
+                    }
+                }
+                const double moved = cum[i] + cum[j];
+                if (!hinted) {
+                    /* the bound from before, then the capsules' bounding spheres */
+                    const double lbt = lbm[c] - (moved + moved * eps);
+                    if (!needed(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                        ++n_skip;
+                        continue;
+                    }
+                    const double v[3] = {mi[0] - mj[0], mi[1] - mj[1], mi[2] - mj[2]};
+                    const double lbc = sqrt(dot3(v, v)) - ext[i] - ext[j];
+                    if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                        lbm[c] = mx2(lbt, lbc) + moved;
                         ++n_skip;
                         continue;
                     }
                 }
-                const double v[3] = {mi[0] - mj[0], mi[1] - mj[1], mi[2] - mj[2]};
-                const double lbc = sqrt(dot3(v, v)) - ext[i] - ext[j];
-                if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
-                    ++n_skip;
-                    continue;
-                }
                 double sp, tp;
                 d = (sqrt(seg_seg_sq(pi, di, pj, dj, &sp, &tp)) - radius[i]) - radius[j];
+                lbm[c] = d + moved;
                 if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
                     /* the sample's closest pair so far: its witness points */
                     double c1[3], c2[3], gap[3], u[3];
@@ -480,15 +558,26 @@ int coopsim_interf_block(
                     oo[0] = R[3], oo[1] = R[7], oo[2] = R[11];
                     o = oo;
                 }
+                /* the bound from before (while apart: the distance of two sets changes
+                 * no more than they move), then the segment's box against the box */
+                const double moved = cum[i] + (kind == K_OBJBOX ? cumobj : 0.0);
+                const double lbt = lbm[c] - (moved + moved * eps);
+                if (!hinted && !needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                    ++n_skip;
+                    continue;
+                }
                 double pb[3], qb[3];
                 to_box(pi, R, rs, o, pb);
                 to_box(qi, R, rs, o, qb);
                 const double lbb = box_gap(pb, qb, h) - radius[i];
-                if (!needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                if (!hinted && !needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                    lbm[c] = mx2(lbt, lbb) + moved;
                     ++n_skip;
                     continue;
                 }
-                d = segment_aabb(pb, qb, h) - radius[i];
+                const double sd = segment_aabb(pb, qb, h);
+                d = sd - radius[i];
+                lbm[c] = sd >= 0.0 ? d + moved : -INFINITY;
                 if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
                     wcol[k] = -1;                  /* coal's nearest points (numpy) */
             } else {
@@ -504,8 +593,8 @@ int coopsim_interf_block(
             if (d < cv || (d == cv && (cat_sample[cat] < 0 || ks < cat_sample[cat] ||
                                        (ks == cat_sample[cat] && col < cat_col[cat]))))
                 cat_value[cat] = d, cat_sample[cat] = ks, cat_col[cat] = col;
-            if (ra >= 0 && d < rmin[ra * b + k]) rmin[ra * b + k] = d;
-            if (rb >= 0 && d < rmin[rb * b + k]) rmin[rb * b + k] = d;
+            if (ra >= 0 && d < rmin[ra * b + k]) rmin[ra * b + k] = d, hnext[ra] = c;
+            if (rb >= 0 && d < rmin[rb * b + k]) rmin[rb * b + k] = d, hnext[rb] = c;
             if (d < thr) {
                 if (ra >= 0 && col_la[c] >= 0)
                     ((uint8_t *)(intptr_t)links[ra])[k * nl[ra] + col_la[c]] = 1;
@@ -516,7 +605,8 @@ int coopsim_interf_block(
     }
     counts[0] += n_exact;
     counts[1] += n_skip;
-    free(cap), free(ext), free(sph);
+    free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
+    free(lbm), free(run_end);
     return IF_OK;
 }
 
@@ -580,7 +670,7 @@ int coopsim_interf_rest(int64_t N, const double *X, double tol, uint8_t *out)
     for (int64_t k = 0; k < N; ++k) {
         const double *Y = X + 16 * k;
         int a = 1, b = 1;
-        for (int e = 0; e < 16; ++e) {
+        for (int e = 0; e < 16 && (a | b); ++e) {      /* up to the first entry off both */
             a &= fabs(Y[e] - F[e]) <= tol;
             b &= fabs(Y[e] - E[e]) <= tol;
         }

@@ -232,9 +232,9 @@ def _coal():
 
 
 def _transform(coal, X):
-    T = coal.Transform3s()
-    T.setRotation(np.ascontiguousarray(X[:3, :3]))
-    T.setTranslation(np.ascontiguousarray(X[:3, 3]))
+    """The coal transform of pose ``X`` ``(4, 4)`` (its rotation and translation as they
+    are, in one constructor call)."""
+    T = coal.Transform3s(X[:3, :3], X[:3, 3])
     return T
 
 
@@ -257,6 +257,15 @@ def coal_shape(kind, **size):
             pts.append(np.ascontiguousarray(v))
         return coal.Convex.convexHull(pts, False, "")        # the convex hull (qhull)
     raise ValueError(f"unknown shape kind {kind!r}")
+
+
+def transforms(coal, X):
+    """``transform(e)``: the coal transform of pose ``X[e]`` of ``(E, 4, 4)`` poses, built
+    once when every pose is the same array entry (a pose broadcast to the count)."""
+    if X.ndim == 3 and len(X) and X.strides[0] == 0:
+        T = _transform(coal, X[0])
+        return lambda e: T
+    return lambda e: _transform(coal, X[e])
 
 
 def broadcast_poses(X_a, X_b):
@@ -288,10 +297,10 @@ def signed_distance_coal(shape_a, X_a, shape_b, X_b):
     req = distance_request(coal)
     res = coal.DistanceResult()
     out = np.empty(E)
+    Ta, Tb = transforms(coal, X_a), transforms(coal, X_b)
     for e in range(E):
         res.clear()
-        out[e] = coal.distance(shape_a, _transform(coal, X_a[e]), shape_b,
-                               _transform(coal, X_b[e]), req, res)
+        out[e] = coal.distance(shape_a, Ta(e), shape_b, Tb(e), req, res)
     # EPA can fail on degenerate contacts and return a non-physical depth (once seen:
     # -1.8e308): no two shapes overlap deeper than the smaller one's bounding diameter.
     # Such entries are solved again with the second shape moved by 1 nm (what a

@@ -25,8 +25,8 @@ import numpy as np
 
 from coopsim.interference.distance import closest_points_segment_segment
 from coopsim.interference.geometry import _affine, robot_capsules
-from coopsim.interference.solids import (_coal, _transform, broadcast_poses, coal_shape,
-                                         distance_request, segment_pose)
+from coopsim.interference.solids import (_coal, broadcast_poses, coal_shape, distance_request,
+                                         segment_pose, transforms)
 
 def nearest_points_coal(shape_a, X_a, shape_b, X_b):
     """Signed distance and nearest points of coal shapes at poses ``(E, 4, 4)`` (or one
@@ -39,10 +39,10 @@ def nearest_points_coal(shape_a, X_a, shape_b, X_b):
     d = np.empty(E)
     a = np.empty((E, 3))
     b = np.empty((E, 3))
+    Ta, Tb = transforms(coal, X_a), transforms(coal, X_b)
     for e in range(E):
         res.clear()
-        d[e] = coal.distance(shape_a, _transform(coal, X_a[e]), shape_b,
-                             _transform(coal, X_b[e]), req, res)
+        d[e] = coal.distance(shape_a, Ta(e), shape_b, Tb(e), req, res)
         a[e] = res.getNearestPoint1()
         b[e] = res.getNearestPoint2()
     return d, a, b
@@ -60,7 +60,8 @@ def _capsules_vs_shape(p, q, r, shape, X_shape):
     for u, (ru, Lu) in enumerate(uniq):
         sel = np.flatnonzero(inv.ravel() == u)
         cap = coal_shape("capsule", radius=ru, length=Lu)
-        _, a[sel], b[sel] = nearest_points_coal(cap, X_cap[sel], shape, X_s[sel])
+        X_b = X_shape if np.ndim(X_shape) == 2 else X_s[sel]     # one pose: kept broadcast
+        _, a[sel], b[sel] = nearest_points_coal(cap, X_cap[sel], shape, X_b)
     return a, b
 
 
