@@ -74,3 +74,50 @@ def test_witness_points_are_on_both_bodies_at_the_distance(shape, floor_z):
         assert {("r1", "r2"), ("r1", "r1"), ("r1", "object"), ("r2", "obstacle"),
                 ("object", "obstacle"), ("r3", "floor")} <= kinds, kinds
 
+
+
+@pytest.mark.parametrize("mode", ["1", "0"])
+def test_coal_witness_points_come_on_first_read_from_the_configurations_checked(monkeypatch,
+                                                                             mode):
+    # the witness points coal gives (pairs with a box, the cylinder, a mesh) are computed
+    # when result.witness is first read, not in the check: the same points as when read
+    # at once, whatever happens to the plan's joint values in between; a pickled or
+    # copied result carries them
+    import copy
+    import pickle
+
+    import coopsim.interference.check as check_mod
+    from pathlib import Path
+
+    from coopsim.fileio.task_file import load_task
+    from coopsim.pipeline import plan_task
+    monkeypatch.setenv("COOPSIM_NATIVE", mode)
+    ex1 = Path(__file__).resolve().parents[2] / "examples" / "paper_example1.yaml"
+    plan = plan_task(load_task(ex1), interference=False, dynamics=False, report=False)
+    first = check_interference(plan)
+    want = np.array(first.witness)
+    # some samples' closest pair is a robot link against the box object (coal's points)
+    assert any(p >= 0 and first.pair_names[p][1] == "object" for p in first.pair)
+    calls = []
+    orig = check_mod.witness_points
+
+    def counted(*a, **kw):
+        calls.append(1)
+        return orig(*a, **kw)
+
+    monkeypatch.setattr(check_mod, "witness_points", counted)
+    res = check_interference(plan)
+    assert not calls                                  # nothing from coal in the check
+    q_checked = [tr.q for tr in plan.robots]
+    for tr in plan.robots:                            # the plan moves on
+        tr.q = tr.q[::-1].copy()
+    got = res.witness
+    assert len(calls) == 1 and res.witness is got and len(calls) == 1
+    np.testing.assert_array_equal(got, want)
+    assert np.isfinite(got).all()
+    for tr, q in zip(plan.robots, q_checked):
+        tr.q = q
+    later = check_interference(plan)
+    np.testing.assert_array_equal(pickle.loads(pickle.dumps(later)).witness, want)
+    np.testing.assert_array_equal(copy.deepcopy(check_interference(plan)).witness, want)
+    assert check_interference(plan, witnesses=False).witness is None

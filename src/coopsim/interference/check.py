@@ -178,7 +178,8 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         the hits found) may miss some. None (default): every interval.
     witnesses : bool
         Also find each sample's witness points (``result.witness``, for the viewer and
-        plan.json); False leaves it None.
+        plan.json; those that come from coal, of pairs with a box, a cylinder or a mesh,
+        when ``result.witness`` is first read); False leaves it None.
     progress : callable, optional
         ``progress(done, total)``: called after each block of samples with the samples
         checked so far and the plan's number of samples (the last call has
@@ -233,10 +234,15 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     min_distance, pair, per_robot_min, collision_links = evaluate_samples(
         tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress,
         witness=witness, witnessed=witnessed)
+    fill = None
     if witnesses:
-        witness_points(tab, frames, X_RP, np.where(witnessed, tab.P, best_col), out=witness)
-    else:
-        witness = None
+        # the rest of the witness points (coal's nearest points, pairs with a box, a
+        # cylinder or a mesh) on first read: from the frames and poses checked here
+        col = np.where(witnessed, tab.P, best_col)
+        frames_now = _frames_as_checked(plan, frames)
+
+        def fill():
+            return witness_points(tab, frames_now, X_RP, col, out=witness)
     hits, n_between = [], 0
     n_c = N                                  # samples whose intervals are refined
     if continuous_until is not None and N:
@@ -265,8 +271,23 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                                  per_robot_min[:, :n_c], motion, evaluate)
     result = _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
                      clearance, margin, thr, cat, hits, n_between, continuous)
-    result.witness = witness
+    if fill is not None:
+        result.witness_later(fill)
     return result
+
+
+def _frames_as_checked(plan, frames):
+    """``frames(i, lo, hi)`` of the configurations checked now: the plan's own
+    :meth:`~coopsim.planning.plan.Plan.joint_frames` read from the joint values it holds
+    now (a later change of ``plan.robots[i].q`` does not change them), any other source
+    as it is."""
+    from coopsim.planning.plan import Plan, joint_frames_in_reference
+    if getattr(frames, "__func__", None) is Plan.joint_frames \
+            and getattr(frames, "__self__", None) is plan:
+        placements = list(plan.workcell.robots)
+        qs = [tr.q for tr in plan.robots]
+        return lambda i, lo, hi: joint_frames_in_reference(placements[i], qs[i][lo:hi])
+    return frames
 
 
 def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, clearance,

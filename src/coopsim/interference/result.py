@@ -77,7 +77,10 @@ class InterferenceResult:
     n_between_evaluated : configurations between samples the halvings needed
     witness : ``(N, 2, 3)`` per sample the closest point on each body of the closest pair
         (``pair_names[pair]`` order), reference frame (m), NaN where none; their distance
-        is ``|min_distance|`` (:mod:`coopsim.interference.witness`)
+        is ``|min_distance|`` (:mod:`coopsim.interference.witness`). Those of the pairs
+        with a box, a cylinder or a mesh (coal's nearest points) are computed when
+        ``witness`` is first read, from the configurations checked; None when the check
+        was asked for none
     """
 
     t: np.ndarray
@@ -100,8 +103,31 @@ class InterferenceResult:
     continuous: bool = False
     between: list = field(default_factory=list)
     n_between_evaluated: int = 0
-    witness: np.ndarray | None = None
     robot_min: list | None = None
+    #: ``witness`` as set, and what completes it on first read (see ``witness``)
+    _witness: np.ndarray | None = field(default=None, repr=False)
+    _witness_fill: object = field(default=None, repr=False)
+
+    @property
+    def witness(self) -> np.ndarray | None:
+        if self._witness_fill is not None:
+            fill, self._witness_fill = self._witness_fill, None
+            self._witness = fill()
+        return self._witness
+
+    @witness.setter
+    def witness(self, value) -> None:
+        self._witness, self._witness_fill = value, None
+
+    def witness_later(self, fill) -> None:
+        """``witness`` is ``fill()`` (an ``(N, 2, 3)`` array), called on its first read."""
+        self._witness, self._witness_fill = None, fill
+
+    def __getstate__(self):
+        # pickled or copied (a plan sent to or from a worker): the witness points as
+        # arrays, not what computes them
+        self.witness
+        return dict(self.__dict__)
 
     @property
     def threshold(self) -> float:
