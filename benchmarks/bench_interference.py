@@ -17,6 +17,9 @@ Figures:
 * the peak memory (tracemalloc, which numpy reports its buffers to) of the check alone
   at 100,000 samples, the plan being built before tracing starts.
 
+``--examples [--rate 10000] [--repeats 3]``: the interference stage on every shipped
+example at that rate (:func:`bench_examples`; Example 1 at 10 kHz has 275,001 samples).
+
 ``--stage [--sizes 200,27000,275000] [--repeats 3]``: the interference stage as ``coopsim
 run`` runs it on Example 1's whole plan at those sizes, the compiled kernel and the numpy
 twin interleaved in one process, CPU and wall time (:func:`bench_stage`); at 200 samples
@@ -258,6 +261,38 @@ def bench_stage(sizes=(200, 27_000, 275_000), repeats: int = 3) -> dict:
     return out
 
 
+def bench_examples(rate: float = 10_000.0, repeats: int = 3) -> dict:
+    """The interference stage as ``plan_task`` runs it (``check_interference`` with the
+    check between samples and the witness points asked for, not read) on every shipped
+    example at ``rate``: the plan built once without interference, then ``repeats``
+    timed checks after one untimed; wall time, the range over the runs, and the load."""
+    import dataclasses
+    import os
+
+    from coopsim.fileio.task_file import load_task
+    from coopsim.interference import check_interference
+    from coopsim.pipeline import plan_task
+    out = {}
+    for path in sorted((ROOT / "examples").glob("*.yaml")):
+        task = dataclasses.replace(load_task(path), rate=float(rate))
+        plan = plan_task(task, interference=False, dynamics=False, report=False)
+        N = len(plan.t)
+        check_interference(plan)
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            check_interference(plan)
+            times.append(time.perf_counter() - t0)
+        times.sort()
+        print(f"stage, {path.name} at {N} samples: {statistics.median(times):.3f} s "
+              f"({times[0]:.3f}-{times[-1]:.3f}) = {times[0] / N * 1e6:.2f}-"
+              f"{times[-1] / N * 1e6:.2f} us per sample, load {os.getloadavg()[0]:.1f}",
+              flush=True)
+        out[f"examples_{path.stem}_s"] = statistics.median(times)
+        del plan
+    return out
+
+
 def main(quick: bool = False) -> dict:
     repeats = 3 if quick else 7
     M = 200_000 if quick else 2_000_000
@@ -280,5 +315,11 @@ if __name__ == "__main__":
                  if "--sizes" in args else (200, 27_000, 275_000))
         reps = int(args[args.index("--repeats") + 1]) if "--repeats" in args else 3
         bench_stage(sizes, reps)
+    elif "--examples" in sys.argv[1:]:
+        # python bench_interference.py --examples [--rate 10000] [--repeats 3]
+        args = sys.argv[1:]
+        rate = float(args[args.index("--rate") + 1]) if "--rate" in args else 10_000.0
+        reps = int(args[args.index("--repeats") + 1]) if "--repeats" in args else 3
+        bench_examples(rate, reps)
     else:
         main(quick="--quick" in sys.argv[1:])

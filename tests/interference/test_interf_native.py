@@ -116,7 +116,8 @@ def test_capsule_ends_and_grasp_skips_from_the_kernel_equal_numpy_bit_for_bit(mo
     grasped = rng.random(b) < 0.3
     P, Q = np.empty((3, b, tab.Kc)), np.empty((3, b, tab.Kc))
     skip = np.full((1, b), 7, np.uint8)
-    nat.run(st, [fr], X, [grasped], skip, blocks.CULL_SLACK, P, Q)
+    given = np.full(b, np.inf)                      # the object - floor column's distances
+    nat.run(st, [fr], X, [grasped], skip, blocks.CULL_SLACK, P, Q, given=given)
     # the gripper's skip (held, or the tool point within reach of the grasp point)
     want = tab.grasp_skip(0, fr, X, grasped)
     np.testing.assert_array_equal(skip[0], want.astype(np.uint8))

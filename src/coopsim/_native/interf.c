@@ -14,7 +14,9 @@
  *      smallest so far in the pair's category over the plan, and is not below the
  *      threshold. A skipped pair changes no output (check.py's module notes).
  *      Kinds: 0 capsule - floor, 1 self capsule pair, 2 robot - robot capsule pair,
- *      3 capsule - the box object (pose per sample), 4 capsule - a static box.
+ *      3 capsule - the box object (pose per sample), 4 capsule - a static box,
+ *      5 a column whose distances are given (the object against the floor, computed
+ *      in numpy): it counts for every robot, as blocks.py's dense() takes it.
  *   3. the running minima: the sample's smallest distance and its lowest column, each
  *      robot's smallest, the links below the threshold, the per-category minimum over
  *      the plan (value, first sample, lowest column), all updated in place.
@@ -43,6 +45,7 @@
  *   box               (n_box, 15): R (9, row-major), o (3), h (3) of each static box;
  *   objh              (3,) the box object's half extents
  *   floor_z, thr, slack
+ *   given             (b,) the distances of the kind 5 column, or NULL when there is none
  * Out:
  *   skip              (n_r, b) uint8, rows of grip_on robots: the gripper not checked
  *                     against the object (held, or its tool point within the gripper's
@@ -70,7 +73,7 @@
 #define DEGENERATE_SQ 1e-24
 
 enum { IF_OK = 0, IF_ENOMEM = -1, IF_EBAD = -2 };
-enum { K_PLANE = 0, K_SELF = 1, K_ROBOTS = 2, K_OBJBOX = 3, K_BOX = 4 };
+enum { K_PLANE = 0, K_SELF = 1, K_ROBOTS = 2, K_OBJBOX = 3, K_BOX = 4, K_GIVEN = 5 };
 
 /* min / max of two values, inlined (libm's fmin / fmax are calls); numpy's minimum and
  * maximum give the same value for numbers (NaN does not arise from finite frames) */
@@ -304,7 +307,8 @@ int coopsim_interf_block(
     const int32_t *col_grip, const int32_t *col_rp, const int32_t *rp_i,
     const int32_t *rp_j, const int64_t *grasped, const double *grip, const int32_t *grip_on,
     uint8_t *skip, const double *box, const double *objh,
-    double floor_z, double thr, double slack, double *best, int64_t *best_col,
+    double floor_z, double thr, double slack, const double *given, double *best,
+    int64_t *best_col,
     double *rmin, const int64_t *links, const int32_t *nl, double *cat_value,
     int64_t *cat_sample, int64_t *cat_col, double *P_out, double *Q_out, double *W,
     int64_t *wcol, int64_t *counts)
@@ -338,15 +342,21 @@ int coopsim_interf_block(
     }
     for (int32_t g = 0; g < Kc; ++g) cum[g] = 0.0;
     for (int32_t c = 0; c < C; ++c) lbm[c] = -INFINITY;
-    int has_objbox = 0;
+    int has_objbox = 0, has_given = 0;
     for (int32_t c = C - 1; c >= 0; --c) {
         has_objbox |= col_kind[c] == K_OBJBOX;
+        has_given |= col_kind[c] == K_GIVEN;
         run_end[c] = c + 1 < C && col_kind[c] == K_ROBOTS && col_kind[c + 1] == K_ROBOTS
                      && col_rp[c + 1] == col_rp[c] ? run_end[c + 1] : c + 1;
     }
     /* how far the box object has moved since the block's first sample at most: per
      * sample its origin's step plus the Frobenius norm of its rotation's change times
      * its half diagonal (no point of the box moves farther) */
+    if (has_given && !given) {
+        free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
+        free(lbm), free(run_end);
+        return IF_EBAD;
+    }
     const double obj_rho = sqrt(dot3(objh, objh));
     double cumobj = 0.0;
     /* the rounding of those sums, relative: each of the block's b steps rounds once
@@ -482,7 +492,11 @@ int coopsim_interf_block(
             const int32_t i = col_i[c];
             const double *pi = cap + 12 * i, *qi = pi + 3, *di = pi + 6, *mi = pi + 9;
             double d = INFINITY;
-            if (kind == K_PLANE) {
+            if (kind == K_GIVEN) {
+                d = given[k];
+                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
+                    wcol[k] = -1;                  /* its witness points in numpy */
+            } else if (kind == K_PLANE) {
                 d = (mn2(pi[2], qi[2]) - floor_z) - radius[i];
                 if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
                     const double *e = pi[2] <= qi[2] ? pi : qi;    /* the lower end */
@@ -593,6 +607,10 @@ int coopsim_interf_block(
             if (d < cv || (d == cv && (cat_sample[cat] < 0 || ks < cat_sample[cat] ||
                                        (ks == cat_sample[cat] && col < cat_col[cat]))))
                 cat_value[cat] = d, cat_sample[cat] = ks, cat_col[cat] = col;
+            if (kind == K_GIVEN) {                 /* every robot's */
+                for (int32_t r = 0; r < n_r; ++r)
+                    if (d < rmin[r * b + k]) rmin[r * b + k] = d, hnext[r] = c;
+            }
             if (ra >= 0 && d < rmin[ra * b + k]) rmin[ra * b + k] = d, hnext[ra] = c;
             if (rb >= 0 && d < rmin[rb * b + k]) rmin[rb * b + k] = d, hnext[rb] = c;
             if (d < thr) {
@@ -620,19 +638,22 @@ int coopsim_interf_motion(int64_t N, int32_t n, const double *q, const double *L
                           const uint8_t *rev, double *out)
 {
     if (N < 0 || n < 0 || n > 64) return IF_EBAD;
-    double dq[64];
+    double dq[64], acc[65];
     for (int64_t k = 0; k + 1 < N; ++k) {
         const double *q0 = q + (int64_t)n * k, *q1 = q0 + n;
         for (int32_t i = 0; i < n; ++i) dq[i] = fabs(q1[i] - q0[i]);
-        double m = -INFINITY;
-        for (int32_t j = 0; j <= n; ++j) {
-            double acc = 0.0;
-            for (int32_t i = 0; i < n; ++i)
-                if (rev[i]) acc += dq[i] * L[(int64_t)i * (n + 1) + j];
-            for (int32_t i = 0; i < n && i <= j; ++i)
-                if (!rev[i]) acc += dq[i];
-            m = mx2(m, acc);
+        /* per link j the terms in joint order (the loops over j vectorise) */
+        for (int32_t j = 0; j <= n; ++j) acc[j] = 0.0;
+        for (int32_t i = 0; i < n; ++i) {
+            if (!rev[i]) continue;
+            const double *Li = L + (int64_t)i * (n + 1);
+            for (int32_t j = 0; j <= n; ++j) acc[j] += dq[i] * Li[j];
         }
+        for (int32_t i = 0; i < n; ++i)
+            if (!rev[i])
+                for (int32_t j = i; j <= n; ++j) acc[j] += dq[i];
+        double m = -INFINITY;
+        for (int32_t j = 0; j <= n; ++j) m = mx2(m, acc[j]);
         out[k] = m;
     }
     return IF_OK;

@@ -229,19 +229,27 @@ def _mesh_exact(st, A, Dv, fi, ci, k):
     return capsule_shape_distance(p.T, q.T, tab.radius[ci], tab.coal_object(), st.X[k])
 
 
+def _object_floor(st, X):
+    """``(b,)`` the object's distances to the floor at the block's samples (inf where it
+    rests and does not penetrate, :func:`_resting`)."""
+    tab, obj = st.tab, st.tab.obj
+    R, o = X[:, :3, :3], X[:, :3, 3]
+    if obj.kind == "box":
+        D = box_plane_distance(R, o, obj.half_extents, tab.floor_z)
+    elif obj.kind == "mesh":                     # the lowest vertex (of the hull)
+        D = (R[:, 2, :] @ obj.vertices.T).min(axis=1) + o[:, 2] - tab.floor_z
+    else:
+        D = cylinder_plane_distance(R, o, obj.radius, float(obj.q[2]), tab.floor_z)
+    return _resting(st, D)
+
+
 def _objenv(st, g, X):
     """The object against the floor or one obstacle at every sample of the block."""
     tab, obj = st.tab, st.tab.obj
     R, o = X[:, :3, :3], X[:, :3, 3]
     half = None if obj.kind == "box" else float(obj.q[2])
     if g.box is None:                                            # the floor
-        if obj.kind == "box":
-            D = box_plane_distance(R, o, obj.half_extents, tab.floor_z)
-        elif obj.kind == "mesh":                 # the lowest vertex (of the hull)
-            D = (R[:, 2, :] @ obj.vertices.T).min(axis=1) + o[:, 2] - tab.floor_z
-        else:
-            D = cylinder_plane_distance(R, o, obj.radius, half, tab.floor_z)
-        st.dense(g, _resting(st, D)[:, None])
+        st.dense(g, _object_floor(st, X)[:, None])
         return
     Rb, ob, hb = g.box
     Rrel = np.einsum("ji,njk->nik", Rb, R)                        # object in the box frame
@@ -406,15 +414,12 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
     st.rest = rest[lo:hi]
     groups = tab.groups
     if native is not None:
-        # the object on the floor first (exact, one column: its minimum counts for every
-        # robot), then every group of primitive pairs in one compiled pass, then the rest
-        # in numpy (the order changes speed only, never the result)
+        # every group of primitive pairs in one compiled pass (the object on the floor
+        # among them, its distances from numpy), then the rest in numpy (the order
+        # changes speed only, never the result)
         done = {id(g) for g in native.groups}
         rest_groups = [g for g in groups if id(g) not in done]
-        for g in rest_groups:
-            if g.kind == "objenv" and g.box is None:
-                _objenv(st, g, X)
-        rest_groups = [g for g in rest_groups if not (g.kind == "objenv" and g.box is None)]
+        given = None if native.given_group is None else _object_floor(st, X)
         # the grippers' grasp skips come from the kernel (pairs.grasp_skip, the same bits)
         skip = np.zeros((max(1, len(tab.layouts)), b), dtype=np.uint8)
         want = any(g.kind != "objenv" for g in rest_groups)
@@ -422,7 +427,8 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
         Q = np.empty((3, b, Kc)) if want else None
         W = np.full((b, 2, 3), np.nan) if witness else None
         wcol = np.full(b, -1, dtype=np.int64) if witness else None
-        native.run(st, fr, X, [g[lo:hi] for g in grasped], skip, CULL_SLACK, P, Q, W, wcol)
+        native.run(st, fr, X, [g[lo:hi] for g in grasped], skip, CULL_SLACK, P, Q, W, wcol,
+                   np.ascontiguousarray(given, dtype=float) if given is not None else None)
         st.witness, st.wcol = W, wcol
         skips = {int(i): skip[i].view(bool) for i in np.flatnonzero(native.grip_on)}
         if not rest_groups:

@@ -2,14 +2,17 @@
 
 The kernel takes, once per plan, the capsules as joint frames applied to fixed local
 points (:func:`~coopsim.interference.geometry.capsule_ends`) and the columns of the pair
-groups it handles, in the pair table's group order: capsule - floor, self pairs, robot -
+groups it handles, in the pair table's group order: the object - floor column (its
+distances computed in numpy and given per block), capsule - floor, self pairs, robot -
 robot pairs, capsule - box object, capsule - static box obstacle. Per block it computes
-the capsules from the joint frames and every such column with the same bound-first
-culling and the same exact kernels as :mod:`coopsim.interference.blocks` (the same
+the capsules from the joint frames, which grippers are at their grasp, and every such
+column with the same exact kernels as :mod:`coopsim.interference.blocks` (the same
 operations in the same order, so the same bits), updating the block's running minima
-in place. What stays in numpy: the object against the floor and the obstacles, the
-cylinder and mesh objects, mesh obstacles (coal); those groups read the capsules the
-kernel wrote.
+in place. Its culling follows the same rule with more bounds (each robot's closest
+column of the previous sample first; a pair's bound at an earlier sample minus the
+motion since): which pairs are skipped differs from numpy, no output does. What stays in
+numpy: the object against the obstacles, the cylinder and mesh objects, mesh obstacles
+(coal); those groups read the capsules the kernel wrote.
 
 :func:`plan_for` returns ``None`` when the compiled kernels are not built or are off
 (``COOPSIM_NATIVE=0``): the numpy code then runs as before.
@@ -27,19 +30,19 @@ from coopsim.interference.pairs import KIND_CATEGORY
 
 #: Version of ``coopsim_interf_block``'s arguments this module passes (``coopsim_interf_abi``
 #: in ``_native/module.c``).
-INTERF_ABI = 3
+INTERF_ABI = 4
 
 _P = _native.PTR
 _I64, _I32, _F = ctypes.c_int64, ctypes.c_int32, ctypes.c_double
 _ARGS = [_I64, _I64, _I32, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P, _I32,
          _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
-         _P, _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
+         _P, _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
 
 #: The interference kernels (``_native/interf.c``), all of one argument version.
 NAMES = ("coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
          "coopsim_interf_rest")
 
-KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4}
+KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4, "objenv": 5}
 
 
 def _kernel():
@@ -64,6 +67,8 @@ def handles(tab, g) -> bool:
     """True if group ``g`` runs in the compiled kernel."""
     if g.kind in ("plane", "self", "robots"):
         return True
+    if g.kind == "objenv":                    # the object on the floor: its distances given
+        return g.box is None and tab.Kc > 0
     if g.kind == "object":                    # the box object (not a cylinder, a mesh)
         return g.other is None and tab.obj.kind == "box"
     if g.kind == "box":
@@ -105,14 +110,17 @@ class NativePlan:
         kind, ci, cj, cid, cat, grip, rp = [], [], [], [], [], [], []
         boxes, rp_i, rp_j = [], [], []
         self.groups = []                 # the groups the kernel handles, in order
+        self.given_group = None          # the object - floor group (its distances given)
         for g in tab.groups:
             if not handles(tab, g):
                 continue
             self.groups.append(g)
+            if g.kind == "objenv":
+                self.given_group = g
             p = len(g.cols)
             code = KIND_CODE[g.kind]
             kind.append(np.full(p, code))
-            ci.append(g.caps)
+            ci.append(g.caps if len(g.caps) == p else np.zeros(p))
             cid.append(g.cols)
             cat.append(np.full(p, KIND_CATEGORY[g.kind]))
             grip.append(g.grip if g.grip is not None else np.full(p, -1))
@@ -179,7 +187,8 @@ class NativePlan:
         self._tables = (ptr(self.box), ptr(self.objh), self.floor_z)
         self._grip = (ptr(self.grip), ptr(self.grip_on))
 
-    def run(self, st, frames, X, grasped, skip, slack, P=None, Q=None, W=None, wcol=None):
+    def run(self, st, frames, X, grasped, skip, slack, P=None, Q=None, W=None, wcol=None,
+            given=None):
         """Evaluate the kernel's columns on one block (state ``st`` updated in place).
 
         ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot
@@ -188,9 +197,13 @@ class NativePlan:
         skip (``grip_on``), :meth:`~coopsim.interference.pairs.PairTable.grasp_skip`;
         ``P``, ``Q`` ``(3, b, Kc)`` receive the capsule ends when given; ``W``
         ``(b, 2, 3)`` and ``wcol`` ``(b,)`` int64 (-1 on entry) the witness points of each
-        sample's closest pair found here and its column (-1: a box pair, not given).
+        sample's closest pair found here and its column (-1: a box pair, not given);
+        ``given`` ``(b,)`` the distances of the object - floor column (when the kernel
+        handles it, :attr:`given_group`).
         """
         b = st.b
+        if self.given_group is not None and (given is None or np.shape(given) != (b,)):
+            raise ValueError(f"expected the object - floor distances of shape ({b},)")
         fr = [np.ascontiguousarray(f, dtype=float) for f in frames]
         X = np.ascontiguousarray(X, dtype=float)
         faddr = np.array([f.ctypes.data for f in fr] + [0], dtype=np.int64)
@@ -207,7 +220,7 @@ class NativePlan:
         ptr = _native.ptr
         rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf), ptr(X), *self._caps,
                      ptr(gaddr), *self._grip, ptr(skip), *self._tables, st.thr, slack,
-                     ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
+                     None if given is None else ptr(given), ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
                      ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
                      None if P is None else ptr(P), None if Q is None else ptr(Q),
                      None if W is None else ptr(W), None if wcol is None else ptr(wcol),
