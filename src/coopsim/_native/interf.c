@@ -14,7 +14,9 @@
  *      smallest so far in the pair's category over the plan, and is not below the
  *      threshold. A skipped pair changes no output (check.py's module notes).
  *      Kinds: 0 capsule - floor, 1 self capsule pair, 2 robot - robot capsule pair,
- *      3 capsule - the box object (pose per sample), 4 capsule - a static box.
+ *      3 capsule - the box object (pose per sample), 4 capsule - a static box,
+ *      5 a column whose distances are given (the object against the floor, computed
+ *      in numpy): it counts for every robot, as blocks.py's dense() takes it.
  *   3. the running minima: the sample's smallest distance and its lowest column, each
  *      robot's smallest, the links below the threshold, the per-category minimum over
  *      the plan (value, first sample, lowest column), all updated in place.
@@ -36,10 +38,18 @@
  *                     links la / lb, grip robot (kind 3: the robot whose grasp mask skips
  *                     it, or -1), robot pair run (kind 2: index into rp_*, else -1)
  *   rp_i, rp_j        robots of each robot pair (for its bounding-sphere bound)
- *   skip              (n_r, b) uint8: robot r's gripper not checked against the object
+ *   grasped[r]        address of robot r's (b,) uint8 grasp flags (robots with grip_on)
+ *   grip              (n_r, 7): the tool point in the last joint frame (3), the grasp point
+ *                     in the object frame (X_PT's origin, 3), the gripper's length
+ *   grip_on           (n_r,) 1: robot r's skip is computed (it has columns a grasp skips)
  *   box               (n_box, 15): R (9, row-major), o (3), h (3) of each static box;
  *   objh              (3,) the box object's half extents
  *   floor_z, thr, slack
+ *   given             (b,) the distances of the kind 5 column, or NULL when there is none
+ * Out:
+ *   skip              (n_r, b) uint8, rows of grip_on robots: the gripper not checked
+ *                     against the object (held, or its tool point within the gripper's
+ *                     length of the grasp point: pairs.grasp_skip, the same bits)
  * In/out:
  *   best (b,), best_col (b,) int64, rmin (n_r, b), links[r] address of (b, nl[r]) uint8,
  *   cat_value (4,), cat_sample (4,) int64 (-1 none), cat_col (4,) int64
@@ -63,7 +73,7 @@
 #define DEGENERATE_SQ 1e-24
 
 enum { IF_OK = 0, IF_ENOMEM = -1, IF_EBAD = -2 };
-enum { K_PLANE = 0, K_SELF = 1, K_ROBOTS = 2, K_OBJBOX = 3, K_BOX = 4 };
+enum { K_PLANE = 0, K_SELF = 1, K_ROBOTS = 2, K_OBJBOX = 3, K_BOX = 4, K_GIVEN = 5 };
 
 /* min / max of two values, inlined (libm's fmin / fmax are calls); numpy's minimum and
  * maximum give the same value for numbers (NaN does not arise from finite frames) */
@@ -295,8 +305,10 @@ int coopsim_interf_block(
     const int64_t *col_id, const int32_t *col_cat, const int32_t *col_ra,
     const int32_t *col_la, const int32_t *col_rb, const int32_t *col_lb,
     const int32_t *col_grip, const int32_t *col_rp, const int32_t *rp_i,
-    const int32_t *rp_j, const uint8_t *skip, const double *box, const double *objh,
-    double floor_z, double thr, double slack, double *best, int64_t *best_col,
+    const int32_t *rp_j, const int64_t *grasped, const double *grip, const int32_t *grip_on,
+    uint8_t *skip, const double *box, const double *objh,
+    double floor_z, double thr, double slack, const double *given, double *best,
+    int64_t *best_col,
     double *rmin, const int64_t *links, const int32_t *nl, double *cat_value,
     int64_t *cat_sample, int64_t *cat_col, double *P_out, double *Q_out, double *W,
     int64_t *wcol, int64_t *counts)
@@ -306,10 +318,54 @@ int coopsim_interf_block(
     double *cap = malloc(sizeof(double) * (size_t)Kc * 12);   /* P, Q, D, mid per capsule */
     double *ext = malloc(sizeof(double) * (size_t)Kc);
     double *sph = malloc(sizeof(double) * (size_t)(n_r > 0 ? n_r : 1) * 4);
-    if (!cap || !ext || !sph) {
-        free(cap), free(ext), free(sph);
+    /* each robot's closest column at the previous sample (-1 none): evaluated first, so
+     * that the robots' minima are close from the start and cull the other columns;
+     * stamp[c] = the sample at which column c was so evaluated */
+    int32_t *hint = malloc(sizeof(int32_t) * (size_t)(2 * (n_r > 0 ? n_r : 1)));
+    int64_t *stamp = malloc(sizeof(int64_t) * (size_t)(C > 0 ? C : 1));
+    /* a capsule pair's bound from the samples before: its distance (or a lower bound)
+     * at an earlier sample minus how far the two capsules have moved since. cum[g] is
+     * how far capsule g has moved since the block's first sample at most (the sum over
+     * the samples of the larger of its two ends' steps: no point of the segment moves
+     * farther), and lbm[c] = that earlier bound + cum[i] + cum[j] then, so that
+     * lbm[c] - cum[i] - cum[j] bounds the pair's distance now (a capsule pair's signed
+     * distance changes no more than its segments move) */
+    double *cum = malloc(sizeof(double) * (size_t)Kc);
+    double *prev = malloc(sizeof(double) * (size_t)Kc * 6);
+    double *lbm = malloc(sizeof(double) * (size_t)(C > 0 ? C : 1));
+    /* the end of each run of robot-robot columns of one pair of robots */
+    int32_t *run_end = malloc(sizeof(int32_t) * (size_t)(C > 0 ? C : 1));
+    if (!cap || !ext || !sph || !hint || !stamp || !cum || !prev || !lbm || !run_end) {
+        free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
+        free(lbm), free(run_end);
         return IF_ENOMEM;
     }
+    for (int32_t g = 0; g < Kc; ++g) cum[g] = 0.0;
+    for (int32_t c = 0; c < C; ++c) lbm[c] = -INFINITY;
+    int has_objbox = 0, has_given = 0;
+    for (int32_t c = C - 1; c >= 0; --c) {
+        has_objbox |= col_kind[c] == K_OBJBOX;
+        has_given |= col_kind[c] == K_GIVEN;
+        run_end[c] = c + 1 < C && col_kind[c] == K_ROBOTS && col_kind[c + 1] == K_ROBOTS
+                     && col_rp[c + 1] == col_rp[c] ? run_end[c + 1] : c + 1;
+    }
+    /* how far the box object has moved since the block's first sample at most: per
+     * sample its origin's step plus the Frobenius norm of its rotation's change times
+     * its half diagonal (no point of the box moves farther) */
+    if (has_given && !given) {
+        free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
+        free(lbm), free(run_end);
+        return IF_EBAD;
+    }
+    const double obj_rho = sqrt(dot3(objh, objh));
+    double cumobj = 0.0;
+    /* the rounding of those sums, relative: each of the block's b steps rounds once
+     * (and its length once), so a motion since an earlier sample is taken as (its sum
+     * times 1 + eps), above what the rounding can hide */
+    const double eps = 1e-15 * (double)(b + 4);
+    int32_t *hnext = hint + (n_r > 0 ? n_r : 1);
+    for (int32_t r = 0; r < n_r; ++r) hnext[r] = -1;
+    for (int32_t c = 0; c < C; ++c) stamp[c] = -1;
     int need_spheres = 0;
     for (int32_t c = 0; c < C; ++c) need_spheres |= col_kind[c] == K_ROBOTS;
     int64_t n_exact = 0, n_skip = 0;
@@ -342,6 +398,13 @@ int coopsim_interf_block(
             double *pp = cap + 12 * g, *qq = pp + 3, *dd = pp + 6, *mm = pp + 9;
             for (int j = 0; j < 3; ++j) dd[j] = qq[j] - pp[j], mm[j] = pp[j] + 0.5 * dd[j];
             ext[g] = 0.5 * sqrt(dot3(dd, dd)) + radius[g];
+            double *pv = prev + 6 * g;
+            if (k > 0) {
+                const double u[3] = {pp[0] - pv[0], pp[1] - pv[1], pp[2] - pv[2]};
+                const double w[3] = {qq[0] - pv[3], qq[1] - pv[4], qq[2] - pv[5]};
+                cum[g] += sqrt(mx2(dot3(u, u), dot3(w, w)));
+            }
+            for (int j = 0; j < 3; ++j) pv[j] = pp[j], pv[3 + j] = qq[j];
             if (P_out) {
                 for (int j = 0; j < 3; ++j) {
                     P_out[(j * b + k) * Kc + g] = pp[j];
@@ -386,15 +449,54 @@ int coopsim_interf_block(
                 s[3] = sqrt(far) + rad;
             }
         }
-        /* 2. the columns */
+        /* the grippers at their grasp (pairs.grasp_skip): held, or the tool point within
+         * the gripper's length of the grasp point */
+        for (int32_t r = 0; r < n_r; ++r) {
+            if (!grip_on[r]) continue;
+            const double *gr = grip + 7 * r;
+            const double *F = (const double *)(intptr_t)frames[r]
+                              + 16 * ((int64_t)nf[r] * k + nf[r] - 1);
+            double pt[3], pg[3];
+            affine(F, gr, pt);
+            affine(X + 16 * k, gr + 3, pg);
+            const double v0 = pt[0] - pg[0], v1 = pt[1] - pg[1], v2 = pt[2] - pg[2];
+            const int near = sqrt((v0 * v0 + v1 * v1) + v2 * v2) < gr[6];
+            skip[r * b + k] = (uint8_t)(((const uint8_t *)(intptr_t)grasped[r])[k] | near);
+        }
+        if (has_objbox && k > 0) {
+            const double *A = X + 16 * (k - 1), *B = X + 16 * k;
+            double dr = 0.0;
+            for (int r = 0; r < 3; ++r)
+                for (int e = 0; e < 3; ++e) dr += (B[4 * r + e] - A[4 * r + e]) * (B[4 * r + e] - A[4 * r + e]);
+            const double v[3] = {B[3] - A[3], B[7] - A[7], B[11] - A[11]};
+            cumobj += sqrt(dot3(v, v)) + sqrt(dr) * obj_rho;
+        }
+        /* 2. the columns: first each robot's closest at the previous sample (exactly,
+         * without bounds), then all the others in their order. The order changes which
+         * columns the bounds skip, never a result: a column is skipped only when it is
+         * farther than what was found for each of its robots and its category, and the
+         * minima's ties are broken by sample and column, not by order */
+        int32_t nh = 0;
+        for (int32_t r = 0; r < n_r; ++r) {
+            const int32_t h = hnext[r];
+            hnext[r] = -1;
+            if (h >= 0 && stamp[h] != k) stamp[h] = k, hint[nh++] = h;
+        }
         int32_t run_rp = -1, run_on = 0;
-        for (int32_t c = 0; c < C; ++c) {
+        for (int32_t x = -nh; x < C; ++x) {
+            const int hinted = x < 0;
+            const int32_t c = hinted ? hint[x + nh] : x;
+            if (!hinted && stamp[c] == k) continue;         /* done first */
             const int32_t kind = col_kind[c], cat = col_cat[c];
             const int32_t ra = col_ra[c], rb = col_rb[c];
             const int32_t i = col_i[c];
             const double *pi = cap + 12 * i, *qi = pi + 3, *di = pi + 6, *mi = pi + 9;
             double d = INFINITY;
-            if (kind == K_PLANE) {
+            if (kind == K_GIVEN) {
+                d = given[k];
+                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
+                    wcol[k] = -1;                  /* its witness points in numpy */
+            } else if (kind == K_PLANE) {
                 d = (mn2(pi[2], qi[2]) - floor_z) - radius[i];
                 if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
                     const double *e = pi[2] <= qi[2] ? pi : qi;    /* the lower end */
@@ -405,7 +507,7 @@ int coopsim_interf_block(
             } else if (kind == K_SELF || kind == K_ROBOTS) {
                 const int32_t j = col_j[c];
                 const double *pj = cap + 12 * j, *dj = pj + 6, *mj = pj + 9;
-                if (kind == K_ROBOTS) {
+                if (kind == K_ROBOTS && !hinted) {
                     if (col_rp[c] != run_rp) {     /* a new pair of robots: its bound */
                         run_rp = col_rp[c];
                         const double *si = sph + 4 * rp_i[run_rp], *sj = sph + 4 * rp_j[run_rp];
@@ -414,19 +516,31 @@ int coopsim_interf_block(
                         run_on = needed(lbr, rp_i[run_rp], rp_j[run_rp], cat, k, b, thr, slack,
                                         rmin, cat_value);
                     }
-                    if (!run_on) {
+                    if (!run_on) {                 /* the whole run of this pair */
+                        n_skip += run_end[c] - c;
+                        x = run_end[c] - 1;
+                        continue;
+                    }
+                }
+                const double moved = cum[i] + cum[j];
+                if (!hinted) {
+                    /* the bound from before, then the capsules' bounding spheres */
+                    const double lbt = lbm[c] - (moved + moved * eps);
+                    if (!needed(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                        ++n_skip;
+                        continue;
+                    }
+                    const double v[3] = {mi[0] - mj[0], mi[1] - mj[1], mi[2] - mj[2]};
+                    const double lbc = sqrt(dot3(v, v)) - ext[i] - ext[j];
+                    if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                        lbm[c] = mx2(lbt, lbc) + moved;
                         ++n_skip;
                         continue;
                     }
                 }
-                const double v[3] = {mi[0] - mj[0], mi[1] - mj[1], mi[2] - mj[2]};
-                const double lbc = sqrt(dot3(v, v)) - ext[i] - ext[j];
-                if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
-                    ++n_skip;
-                    continue;
-                }
                 double sp, tp;
                 d = (sqrt(seg_seg_sq(pi, di, pj, dj, &sp, &tp)) - radius[i]) - radius[j];
+                lbm[c] = d + moved;
                 if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
                     /* the sample's closest pair so far: its witness points */
                     double c1[3], c2[3], gap[3], u[3];
@@ -458,15 +572,26 @@ int coopsim_interf_block(
                     oo[0] = R[3], oo[1] = R[7], oo[2] = R[11];
                     o = oo;
                 }
+                /* the bound from before (while apart: the distance of two sets changes
+                 * no more than they move), then the segment's box against the box */
+                const double moved = cum[i] + (kind == K_OBJBOX ? cumobj : 0.0);
+                const double lbt = lbm[c] - (moved + moved * eps);
+                if (!hinted && !needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                    ++n_skip;
+                    continue;
+                }
                 double pb[3], qb[3];
                 to_box(pi, R, rs, o, pb);
                 to_box(qi, R, rs, o, qb);
                 const double lbb = box_gap(pb, qb, h) - radius[i];
-                if (!needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                if (!hinted && !needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                    lbm[c] = mx2(lbt, lbb) + moved;
                     ++n_skip;
                     continue;
                 }
-                d = segment_aabb(pb, qb, h) - radius[i];
+                const double sd = segment_aabb(pb, qb, h);
+                d = sd - radius[i];
+                lbm[c] = sd >= 0.0 ? d + moved : -INFINITY;
                 if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
                     wcol[k] = -1;                  /* coal's nearest points (numpy) */
             } else {
@@ -482,8 +607,12 @@ int coopsim_interf_block(
             if (d < cv || (d == cv && (cat_sample[cat] < 0 || ks < cat_sample[cat] ||
                                        (ks == cat_sample[cat] && col < cat_col[cat]))))
                 cat_value[cat] = d, cat_sample[cat] = ks, cat_col[cat] = col;
-            if (ra >= 0 && d < rmin[ra * b + k]) rmin[ra * b + k] = d;
-            if (rb >= 0 && d < rmin[rb * b + k]) rmin[rb * b + k] = d;
+            if (kind == K_GIVEN) {                 /* every robot's */
+                for (int32_t r = 0; r < n_r; ++r)
+                    if (d < rmin[r * b + k]) rmin[r * b + k] = d, hnext[r] = c;
+            }
+            if (ra >= 0 && d < rmin[ra * b + k]) rmin[ra * b + k] = d, hnext[ra] = c;
+            if (rb >= 0 && d < rmin[rb * b + k]) rmin[rb * b + k] = d, hnext[rb] = c;
             if (d < thr) {
                 if (ra >= 0 && col_la[c] >= 0)
                     ((uint8_t *)(intptr_t)links[ra])[k * nl[ra] + col_la[c]] = 1;
@@ -494,6 +623,79 @@ int coopsim_interf_block(
     }
     counts[0] += n_exact;
     counts[1] += n_skip;
-    free(cap), free(ext), free(sph);
+    free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
+    free(lbm), free(run_end);
+    return IF_OK;
+}
+
+/* ---- once per plan: the motion bounds between samples, the object at rest ---------- */
+
+/* continuous.robot_motion: per interval k (N - 1 of them) the largest motion of any link
+ * of one robot, max_j (sum_i |q_i(k+1) - q_i(k)| L[i, j] over the revolute joints i in
+ * their order, then + |step| of each prismatic joint i <= j in its order); q (N, n),
+ * L (n, n + 1), rev (n,) 1 revolute / 0 prismatic; out (N - 1,). */
+int coopsim_interf_motion(int64_t N, int32_t n, const double *q, const double *L,
+                          const uint8_t *rev, double *out)
+{
+    if (N < 0 || n < 0 || n > 64) return IF_EBAD;
+    double dq[64], acc[65];
+    for (int64_t k = 0; k + 1 < N; ++k) {
+        const double *q0 = q + (int64_t)n * k, *q1 = q0 + n;
+        for (int32_t i = 0; i < n; ++i) dq[i] = fabs(q1[i] - q0[i]);
+        /* per link j the terms in joint order (the loops over j vectorise) */
+        for (int32_t j = 0; j <= n; ++j) acc[j] = 0.0;
+        for (int32_t i = 0; i < n; ++i) {
+            if (!rev[i]) continue;
+            const double *Li = L + (int64_t)i * (n + 1);
+            for (int32_t j = 0; j <= n; ++j) acc[j] += dq[i] * Li[j];
+        }
+        for (int32_t i = 0; i < n; ++i)
+            if (!rev[i])
+                for (int32_t j = i; j <= n; ++j) acc[j] += dq[i];
+        double m = -INFINITY;
+        for (int32_t j = 0; j <= n; ++j) m = mx2(m, acc[j]);
+        out[k] = m;
+    }
+    return IF_OK;
+}
+
+/* continuous.object_motion's parts per interval k of the poses X (N, 4, 4): the origin's
+ * step |p(k+1) - p(k)| and the cosine of the rotation between the two orientations,
+ * clip((trace(R(k)^T R(k+1)) - 1) / 2, -1, 1), summed in numpy's order; dp, cs (N - 1,). */
+int coopsim_interf_object_motion(int64_t N, const double *X, double *dp, double *cs)
+{
+    if (N < 0) return IF_EBAD;
+    for (int64_t k = 0; k + 1 < N; ++k) {
+        const double *A = X + 16 * k, *B = A + 16;
+        const double v0 = B[3] - A[3], v1 = B[7] - A[7], v2 = B[11] - A[11];
+        dp[k] = sqrt((v0 * v0 + v1 * v1) + v2 * v2);
+        double tr = 0.0;
+        for (int i = 0; i < 3; ++i) {
+            double s = A[i] * B[i];
+            s += A[4 + i] * B[4 + i];
+            s += A[8 + i] * B[8 + i];
+            tr = i == 0 ? s : tr + s;
+        }
+        cs[k] = mn2(mx2((tr - 1.0) / 2.0, -1.0), 1.0);
+    }
+    return IF_OK;
+}
+
+/* check.py's object at rest: out[k] = 1 where every entry of X[k] is within tol of the
+ * plan's first pose or of its last (X (N, 4, 4)). */
+int coopsim_interf_rest(int64_t N, const double *X, double tol, uint8_t *out)
+{
+    if (N < 0) return IF_EBAD;
+    if (N == 0) return IF_OK;
+    const double *F = X, *E = X + 16 * (N - 1);
+    for (int64_t k = 0; k < N; ++k) {
+        const double *Y = X + 16 * k;
+        int a = 1, b = 1;
+        for (int e = 0; e < 16 && (a | b); ++e) {      /* up to the first entry off both */
+            a &= fabs(Y[e] - F[e]) <= tol;
+            b &= fabs(Y[e] - E[e]) <= tol;
+        }
+        out[k] = (uint8_t)(a | b);
+    }
     return IF_OK;
 }

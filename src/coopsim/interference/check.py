@@ -83,11 +83,11 @@ import math
 
 import numpy as np
 
+from coopsim import _native
 from coopsim.errors import InputError
-from coopsim.interference import blocks
+from coopsim.interference import blocks, native
 from coopsim.interference.blocks import CategoryMinima, evaluate_samples
-from coopsim.interference.continuous import (lever_arms, link_motion, object_motion,
-                                             refine)
+from coopsim.interference.continuous import lever_arms, object_motion, refine, robot_motion
 from coopsim.interference.geometry import capsule_layout, object_geometry, pedestal_length
 from coopsim.interference.pairs import KIND_CATEGORY, PairTable
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
@@ -105,6 +105,31 @@ def _check_threshold(value, name):
     if not math.isfinite(v) or v < 0:
         raise InputError(f"must be a finite length >= 0 m, got {value!r}", name)
     return v
+
+
+#: Entries of two object poses that differ by at most this count as the same pose (the
+#: object at rest, see the module notes).
+REST_TOL = 1e-12
+
+
+def object_at_rest(X_RP) -> np.ndarray:
+    """``(N,)`` bool: the object rests at its start or end pose, every entry of its pose
+    ``X_RP`` ``(N, 4, 4)`` within :data:`REST_TOL` of the plan's first or of its last (in
+    one compiled pass where the kernels are built, the same result)."""
+    X_RP = np.ascontiguousarray(X_RP, dtype=float)
+    N = len(X_RP)
+    fn = native.rest_kernel()
+    if fn is not None and X_RP.shape == (N, 4, 4):
+        out = np.zeros(N, dtype=np.bool_)
+        rc = fn(N, _native.ptr(X_RP), REST_TOL, _native.ptr(out))
+        if rc != 0:
+            raise RuntimeError(f"rest kernel failed ({rc})")
+        return out
+    rest = np.zeros(N, dtype=bool)
+    if N:
+        for X0 in (X_RP[0], X_RP[-1]):
+            rest |= np.all(np.abs(X_RP - X0) <= REST_TOL, axis=(1, 2))
+    return rest
 
 
 def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
@@ -153,7 +178,8 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         the hits found) may miss some. None (default): every interval.
     witnesses : bool
         Also find each sample's witness points (``result.witness``, for the viewer and
-        plan.json); False leaves it None.
+        plan.json; those that come from coal, of pairs with a box, a cylinder or a mesh,
+        when ``result.witness`` is first read); False leaves it None.
     progress : callable, optional
         ``progress(done, total)``: called after each block of samples with the samples
         checked so far and the plan's number of samples (the last call has
@@ -199,11 +225,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         raise InputError(f"expected object poses of shape ({N}, 4, 4), got shape {X_RP.shape}",
                          "plan.X_RP")
     grasped = [np.asarray(tr.grasped, dtype=bool) for tr in plan.robots]
-    # the object at rest: its pose is the first or the last one of the plan
-    rest = np.zeros(N, dtype=bool)
-    if N:
-        for X0 in (X_RP[0], X_RP[-1]):
-            rest |= np.all(np.abs(X_RP - X0) <= 1e-12, axis=(1, 2))
+    rest = object_at_rest(X_RP)
     tab = PairTable(wc, layouts, obj, self_collision)
     cat = CategoryMinima(tab.P)
     best_col = np.full(N, tab.P, dtype=int)
@@ -212,10 +234,15 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     min_distance, pair, per_robot_min, collision_links = evaluate_samples(
         tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress,
         witness=witness, witnessed=witnessed)
+    fill = None
     if witnesses:
-        witness_points(tab, frames, X_RP, np.where(witnessed, tab.P, best_col), out=witness)
-    else:
-        witness = None
+        # the rest of the witness points (coal's nearest points, pairs with a box, a
+        # cylinder or a mesh) on first read: from the frames and poses checked here
+        col = np.where(witnessed, tab.P, best_col)
+        frames_now = _frames_as_checked(plan, frames)
+
+        def fill():
+            return witness_points(tab, frames_now, X_RP, col, out=witness)
     hits, n_between = [], 0
     n_c = N                                  # samples whose intervals are refined
     if continuous_until is not None and N:
@@ -227,7 +254,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         n_c = min(N, int(np.count_nonzero(t[:-1] <= until)) + 1)
     if continuous and tab.P and n_c > 1:
         qs = [np.asarray(tr.q, dtype=float)[:n_c] for tr in plan.robots]
-        rob = np.stack([link_motion(rp.model, lever_arms(rp.model, lay), q).max(axis=1)
+        rob = np.stack([robot_motion(rp.model, lever_arms(rp.model, lay), q)
                         for rp, lay, q in zip(wc.robots, layouts, qs)])
         motion = (rob, object_motion(X_RP[:n_c], obj.extent))
 
@@ -244,8 +271,23 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                                  per_robot_min[:, :n_c], motion, evaluate)
     result = _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links,
                      clearance, margin, thr, cat, hits, n_between, continuous)
-    result.witness = witness
+    if fill is not None:
+        result.witness_later(fill)
     return result
+
+
+def _frames_as_checked(plan, frames):
+    """``frames(i, lo, hi)`` of the configurations checked now: the plan's own
+    :meth:`~coopsim.planning.plan.Plan.joint_frames` read from the joint values it holds
+    now (a later change of ``plan.robots[i].q`` does not change them), any other source
+    as it is."""
+    from coopsim.planning.plan import Plan, joint_frames_in_reference
+    if getattr(frames, "__func__", None) is Plan.joint_frames \
+            and getattr(frames, "__self__", None) is plan:
+        placements = list(plan.workcell.robots)
+        qs = [tr.q for tr in plan.robots]
+        return lambda i, lo, hi: joint_frames_in_reference(placements[i], qs[i][lo:hi])
+    return frames
 
 
 def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, clearance,

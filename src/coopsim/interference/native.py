@@ -2,14 +2,17 @@
 
 The kernel takes, once per plan, the capsules as joint frames applied to fixed local
 points (:func:`~coopsim.interference.geometry.capsule_ends`) and the columns of the pair
-groups it handles, in the pair table's group order: capsule - floor, self pairs, robot -
+groups it handles, in the pair table's group order: the object - floor column (its
+distances computed in numpy and given per block), capsule - floor, self pairs, robot -
 robot pairs, capsule - box object, capsule - static box obstacle. Per block it computes
-the capsules from the joint frames and every such column with the same bound-first
-culling and the same exact kernels as :mod:`coopsim.interference.blocks` (the same
+the capsules from the joint frames, which grippers are at their grasp, and every such
+column with the same exact kernels as :mod:`coopsim.interference.blocks` (the same
 operations in the same order, so the same bits), updating the block's running minima
-in place. What stays in numpy: the object against the floor and the obstacles, the
-cylinder and mesh objects, mesh obstacles (coal); those groups read the capsules the
-kernel wrote.
+in place. Its culling follows the same rule with more bounds (each robot's closest
+column of the previous sample first; a pair's bound at an earlier sample minus the
+motion since): which pairs are skipped differs from numpy, no output does. What stays in
+numpy: the object against the obstacles, the cylinder and mesh objects, mesh obstacles
+(coal); those groups read the capsules the kernel wrote.
 
 :func:`plan_for` returns ``None`` when the compiled kernels are not built or are off
 (``COOPSIM_NATIVE=0``): the numpy code then runs as before.
@@ -22,26 +25,29 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.interference.geometry import capsule_ends
+from coopsim.interference.geometry import capsule_ends, tool_offset
 from coopsim.interference.pairs import KIND_CATEGORY
 
 #: Version of ``coopsim_interf_block``'s arguments this module passes (``coopsim_interf_abi``
 #: in ``_native/module.c``).
-INTERF_ABI = 2
+INTERF_ABI = 4
 
 _P = _native.PTR
 _I64, _I32, _F = ctypes.c_int64, ctypes.c_int32, ctypes.c_double
 _ARGS = [_I64, _I64, _I32, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P, _I32,
-         _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
-         _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
+         _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
+         _P, _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
 
-KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4}
+#: The interference kernels (``_native/interf.c``), all of one argument version.
+NAMES = ("coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
+         "coopsim_interf_rest")
+
+KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4, "objenv": 5}
 
 
 def _kernel():
     lib = _native.library()
-    if lib is None or not hasattr(lib, "coopsim_interf_block") \
-            or not hasattr(lib, "coopsim_interf_abi"):
+    if lib is None or not all(hasattr(lib, x) for x in NAMES + ("coopsim_interf_abi",)):
         return None
     abi = _native.kernel("coopsim_interf_abi", [], ctypes.c_int)
     if abi() != INTERF_ABI:
@@ -49,10 +55,20 @@ def _kernel():
     return _native.kernel("coopsim_interf_block", _ARGS)
 
 
+def rest_kernel():
+    """``coopsim_interf_rest`` (the object at rest, :func:`~coopsim.interference.check.object_at_rest`),
+    or None when the compiled interference kernels are not usable."""
+    if _kernel() is None:
+        return None
+    return _native.kernel("coopsim_interf_rest", [_I64, _P, _F, _P])
+
+
 def handles(tab, g) -> bool:
     """True if group ``g`` runs in the compiled kernel."""
     if g.kind in ("plane", "self", "robots"):
         return True
+    if g.kind == "objenv":                    # the object on the floor: its distances given
+        return g.box is None and tab.Kc > 0
     if g.kind == "object":                    # the box object (not a cylinder, a mesh)
         return g.other is None and tab.obj.kind == "box"
     if g.kind == "box":
@@ -94,14 +110,17 @@ class NativePlan:
         kind, ci, cj, cid, cat, grip, rp = [], [], [], [], [], [], []
         boxes, rp_i, rp_j = [], [], []
         self.groups = []                 # the groups the kernel handles, in order
+        self.given_group = None          # the object - floor group (its distances given)
         for g in tab.groups:
             if not handles(tab, g):
                 continue
             self.groups.append(g)
+            if g.kind == "objenv":
+                self.given_group = g
             p = len(g.cols)
             code = KIND_CODE[g.kind]
             kind.append(np.full(p, code))
-            ci.append(g.caps)
+            ci.append(g.caps if len(g.caps) == p else np.zeros(p))
             cid.append(g.cols)
             cat.append(np.full(p, KIND_CATEGORY[g.kind]))
             grip.append(g.grip if g.grip is not None else np.full(p, -1))
@@ -143,6 +162,18 @@ class NativePlan:
                                          else np.zeros(3), dtype=float)
         self.floor_z = 0.0 if tab.floor_z is None else float(tab.floor_z)
         self.n_r = n_r
+        # the grippers whose grasp skips columns of any group (pairs.grasp_skip's terms)
+        self.grip_on = np.zeros(max(1, n_r), dtype=np.int32)
+        self.grip = np.zeros((max(1, n_r), 7))
+        for g in tab.groups:
+            if g.grip is not None:
+                self.grip_on[np.unique(g.grip[g.grip >= 0])] = 1
+        for i in np.flatnonzero(self.grip_on[:n_r]):
+            rp, lay = tab.robots[i], tab.layouts[i]
+            model = rp.model
+            self.grip[i, :3] = np.asarray(model.X_tool, dtype=float)[:3, 3]
+            self.grip[i, 3:6] = np.asarray(rp.X_PT, dtype=float)[:3, 3]
+            self.grip[i, 6] = lay.link_length[model.n - 1] + tool_offset(model)
         self.counts = np.zeros(2, dtype=np.int64)   # pairs evaluated exactly, skipped
         ptr = _native.ptr
         # the fixed tables' addresses, once (the arrays live as long as this object)
@@ -154,21 +185,33 @@ class NativePlan:
                       ptr(self.col_lb), ptr(self.col_grip), ptr(self.col_rp), ptr(self.rp_i),
                       ptr(self.rp_j))
         self._tables = (ptr(self.box), ptr(self.objh), self.floor_z)
+        self._grip = (ptr(self.grip), ptr(self.grip_on))
 
-    def run(self, st, frames, X, skip, slack, P=None, Q=None, W=None, wcol=None):
+    def run(self, st, frames, X, grasped, skip, slack, P=None, Q=None, W=None, wcol=None,
+            given=None):
         """Evaluate the kernel's columns on one block (state ``st`` updated in place).
 
-        ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot ``(b, n+1, 4, 4)``, ``X`` ``(b, 4, 4)``, ``skip`` ``(n_r, b)``
-        uint8; ``P``, ``Q`` ``(3, b, Kc)`` receive the capsule ends when given; ``W``
+        ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot
+        ``(b, n+1, 4, 4)``, ``X`` ``(b, 4, 4)``, ``grasped`` per robot ``(b,)`` bool;
+        ``skip`` ``(n_r, b)`` uint8 receives, in the rows of the robots with a gripper
+        skip (``grip_on``), :meth:`~coopsim.interference.pairs.PairTable.grasp_skip`;
+        ``P``, ``Q`` ``(3, b, Kc)`` receive the capsule ends when given; ``W``
         ``(b, 2, 3)`` and ``wcol`` ``(b,)`` int64 (-1 on entry) the witness points of each
-        sample's closest pair found here and its column (-1: a box pair, not given).
+        sample's closest pair found here and its column (-1: a box pair, not given);
+        ``given`` ``(b,)`` the distances of the object - floor column (when the kernel
+        handles it, :attr:`given_group`).
         """
         b = st.b
+        if self.given_group is not None and (given is None or np.shape(given) != (b,)):
+            raise ValueError(f"expected the object - floor distances of shape ({b},)")
         fr = [np.ascontiguousarray(f, dtype=float) for f in frames]
         X = np.ascontiguousarray(X, dtype=float)
         faddr = np.array([f.ctypes.data for f in fr] + [0], dtype=np.int64)
         links = [np.ascontiguousarray(lk) for lk in st.links]
         laddr = np.array([lk.ctypes.data for lk in links] + [0], dtype=np.int64)
+        gr = [np.ascontiguousarray(grasped[i], dtype=np.bool_) if self.grip_on[i] else None
+              for i in range(self.n_r)]
+        gaddr = np.array([0 if g is None else g.ctypes.data for g in gr] + [0], dtype=np.int64)
         # the state's arrays, in the kernel's types (copied back below where converted)
         best_col = st.best_col.astype(np.int64, copy=False)
         cat = st.cat
@@ -176,7 +219,8 @@ class NativePlan:
         cat_col = cat.col.astype(np.int64, copy=False)
         ptr = _native.ptr
         rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf), ptr(X), *self._caps,
-                     ptr(skip), *self._tables, st.thr, slack, ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
+                     ptr(gaddr), *self._grip, ptr(skip), *self._tables, st.thr, slack,
+                     None if given is None else ptr(given), ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
                      ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
                      None if P is None else ptr(P), None if Q is None else ptr(Q),
                      None if W is None else ptr(W), None if wcol is None else ptr(wcol),
