@@ -5,7 +5,9 @@ The cooperation phase of ``examples/paper_example1.yaml`` (lift the bar 17 cm, t
 
 (a) coopsim, batched over samples: object path (equations (7), (8)) -> tool poses and
     twists (equations (1), (4), (5)) -> closed-form IK on one branch -> FK + Jacobian ->
-    joint rates ``J^+ V`` -> plan assembly -> interference distances;
+    joint rates ``J^+ V`` (and accelerations) -> the plan assembled as the planner does it
+    (rates and object motion known; tool poses by FK, pose errors) -> interference
+    distances;
 (b) roboticstoolbox-python as a user would assemble it: ``ctraj`` (with the same
     trapezoidal ``S(t)``: rtb's ``trapezoidal`` at peak speed K) for the object path, the
     constraint ``X_BT = inv(X_RB) X_RP X_PT`` in numpy, ``ikine_LM`` with the 5-DOF mask per
@@ -57,7 +59,11 @@ from _harness import (Row, Section, median_time, optional_import, pending,  # no
 from bench_kinematics import RTB_MASK_5DOF, RTB_TOL, pin_model, rtb_robot  # noqa: E402
 
 from coopsim.robots import forward_kinematics, load_model  # noqa: E402
+from coopsim.planning.assemble import robot_trajectory  # noqa: E402
+from coopsim.planning.cooperative import motion_in_base  # noqa: E402
+from coopsim.planning.plan import PHASE_CODE, Plan  # noqa: E402
 from coopsim.planning.planner import joint_rates  # noqa: E402
+from coopsim.robots.rates import path_rates  # noqa: E402
 from coopsim.robots.kinematics import fk_jacobian  # noqa: E402
 from coopsim.spatial import invert_transforms  # noqa: E402
 
@@ -206,10 +212,12 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
     t0 = tick()
     s = path.evaluate(t)
     t0 = lap("object path (eqs 7, 8)", t0)
-    targets = []
+    targets, accels = [], []
     for rp in wc.robots:
-        X_RT, V_RT, _ = api["tool_motion_from_object"](s.X, s.V, s.A, rp.X_PT)
-        targets.append((invert_transforms(rp.X_RB) @ X_RT, api["twists_in_base"](rp.X_RB, V_RT)))
+        X_RT, V_RT, A_RT = api["tool_motion_from_object"](s.X, s.V, s.A, rp.X_PT)
+        X_BT, V_B, A_B = motion_in_base(rp.X_RB, X_RT, V_RT, A_RT)
+        targets.append((X_BT, V_B))
+        accels.append(A_B)
     t0 = lap("tool poses + twists (eqs 1, 4, 5)", t0)
     if branches is None:
         branches = [choose_branch(api, rp.model, X[0], q) for rp, (X, _), q
@@ -226,14 +234,26 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
         m = rp.model
         Js.append(fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())[1])
     t0 = lap(STEPS_FK_J, t0)
-    qds = [joint_rates(J, V) for J, (_, V) in zip(Js, targets)]
+    # the rates (and accelerations) as the planner computes them (path_rates: FK,
+    # Jacobian, least squares and dJ/dt qd in one compiled pass; its own FK + Jacobian, so
+    # the step above is counted twice in the total: it is timed alone for the pinocchio
+    # comparison)
+    rates = [path_rates(q, V, A, np.zeros(len(q), bool), 0.0, 0.0, X_tool=rp.model.X_tool,
+                        **rp.model.dh_args())
+             for rp, q, (_, V), A in zip(wc.robots, qs, targets, accels)]
+    qds = [r[1] for r in rates]
     t0 = lap("joint rates (least squares)", t0)
     plan = None
     if interference:
-        grasped = np.ones((len(t), len(wc.robots)), dtype=bool)
-        plan = api["plan_from_joint_motion"](wc, t, qs, phase="cooperation", X_RP=s.X,
-                                             grasped=grasped)
-        t0 = lap("plan assembly (frames in R)", t0)
+        # the plan as the planner assembles it: the joint rates and the object's motion
+        # known, tool poses by FK, errors against the targets
+        N = len(t)
+        trajs = [robot_trajectory(wc, i, t, q, qd, qdd, X_BT_target=X_BT, V_BT_target=V,
+                                  grasped=np.ones(N, bool), manipulability_=w)
+                 for i, (q, (w, qd, _, qdd), (X_BT, V)) in enumerate(zip(qs, rates, targets))]
+        plan = Plan(t=t, phase=np.full(N, PHASE_CODE["cooperation"], np.int8), X_RP=s.X,
+                    V_RP=s.V, A_RP=s.A, robots=trajs, workcell=wc)
+        t0 = lap("plan assembly", t0)
         api["check_interference"](plan)
         lap("interference distances", t0)
     return qs, qds, targets, plan, branches, oks

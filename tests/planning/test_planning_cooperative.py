@@ -115,3 +115,17 @@ def test_compiled_motion_equals_numpy(monkeypatch, N):
     np.testing.assert_allclose(X_BT, tool_targets_from_object(X_RB, X, X_PT), atol=1e-14)
     np.testing.assert_allclose(V_B, twists_in_base(X_RB, out["1"][1]), atol=1e-14)
     np.testing.assert_allclose(A_B, twists_in_base(X_RB, out["1"][2]), atol=1e-14)
+
+
+def test_motion_in_base_without_accelerations(monkeypatch):
+    from coopsim import _native
+    from coopsim.planning.cooperative import motion_in_base
+    X = _object_motion(np.linspace(0, 1, 6))
+    V = np.random.default_rng(1).normal(size=(6, 6))
+    X_RB = transforms_from(matrices_from_axis_angle([0.0, 0.2, 1.0]), [0.5, 0.1, 0.0])
+    for flag in ("1", "0"):
+        monkeypatch.setenv(_native.ENV_SWITCH, flag)
+        X_BT, V_B, A_B = motion_in_base(X_RB, X, V, None)
+        assert A_B is None
+        np.testing.assert_allclose(X_BT, invert_transforms(X_RB) @ X, atol=1e-14)
+        np.testing.assert_allclose(V_B, twists_in_base(X_RB, V), atol=1e-14)

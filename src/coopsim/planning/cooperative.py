@@ -111,13 +111,14 @@ def twists_in_base(X_RB, V_R) -> np.ndarray:
 
 def motion_in_base(X_RB, X_RT, V_RT, A_RT):
     """Equations (1) and (5): a tool's poses ``X_BT = inv(X_RB) @ X_RT`` ``(N, 4, 4)``, its
-    twists and accelerations (``(N, 6)``, given in R) in the robot's base B."""
+    twists and accelerations (``(N, 6)``, given in R) in the robot's base B (``A_RT``
+    None: the accelerations are None)."""
     X_RB = np.asarray(X_RB, dtype=float)
     out = _rigid_motion(invert_transforms(X_RB), _EYE, X_RT, V_RT, A_RT)
     if out is not None:
         return out
     return (invert_transforms(X_RB) @ np.asarray(X_RT), twists_in_base(X_RB, V_RT),
-            twists_in_base(X_RB, A_RT))
+            None if A_RT is None else twists_in_base(X_RB, A_RT))
 
 
 def constraint_residuals(X_RB, X_RP, X_PT, X_BT):
