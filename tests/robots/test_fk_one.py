@@ -240,11 +240,14 @@ def test_the_switch_is_read_as_the_loader_reads_it(monkeypatch, value):
 
 @pytest.mark.skipif(not _native.available(), reason="compiled kernels not built")
 @pytest.mark.parametrize("name", MODELS)
-def test_the_ready_calls_write_only_into_buffers_they_keep(name):
+def test_the_ready_calls_write_only_into_buffers_they_keep(name, monkeypatch):
     """The one-configuration calls hand the kernel addresses prepared once: every
     buffer behind them must live as long as the call does. Freed, its memory goes to
-    the next arrays of its size, which the kernel would then overwrite."""
+    the next arrays of its size, which the kernel would then overwrite. (Compared with
+    the batch kernels' compiled results, whatever COOPSIM_NATIVE the suite runs with.)"""
     import gc
+
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
 
     from coopsim.robots import kinematics as K
     m = load_model(name)
