@@ -208,3 +208,40 @@ def test_joint_rates_damping_per_sample():
                                rtol=1e-10)
     one = R.joint_rates(J[5:6], V[5:6], damping=0.1)
     np.testing.assert_allclose(qd[5], one[0], rtol=1e-12)
+
+
+@pytest.mark.parametrize("n_joints", [5, 6, 7])
+def test_chain_path_rates_compiled_equals_numpy_and_least_squares(tmp_path, native,
+                                                                  n_joints):
+    """A general chain (a random URDF arm, any joint placement and axis): the compiled
+    coopsim_chain_fk_rates against the numpy twin, and its rates against lstsq."""
+    from coopsim.fileio.urdf import load_urdf
+    from urdf_helpers import random_q, random_urdf
+    for seed in range(100):         # the first random arm that is not singular throughout
+        rng = np.random.default_rng(1000 * n_joints + seed)
+        text, _, _ = random_urdf(rng, n_joints)
+        p = tmp_path / f"arm{seed}.urdf"
+        p.write_text(text)
+        m = load_urdf(p)
+        q = random_q(m, rng, 200)
+        _, J, F = fk_jacobian(q, X_tool=m.X_tool, return_frames=True, **m.dh_args())
+        if manipulability(J).max() > 1e-3:
+            break
+    assert m.joint_T is not None and manipulability(J).max() > 1e-3
+    keep = manipulability(J) > 0.2 * manipulability(J).max()
+    q, J, F = q[keep], J[keep], F[keep]
+    N = len(q)
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    unreach = np.arange(N) % 4 == 0
+    a = R.path_rates(q, V, A, unreach, 0.0, 0.05, X_tool=m.X_tool, **m.dh_args())
+    b = R.resolved_rates(J, F, V, A, unreach, 0.0, 0.05, m.X_tool, m.is_revolute)
+    for x, y in zip(a, b):
+        np.testing.assert_allclose(x, y, rtol=1e-9, atol=1e-9 * (1 + np.abs(y).max()))
+    for k in range(N):
+        lam = 0.05 if unreach[k] else 0.0
+        if m.n > 6 and lam == 0.0:
+            ref = np.linalg.pinv(J[k]) @ V[k]
+        else:
+            ref = np.linalg.lstsq(np.vstack([J[k], lam * np.eye(m.n)]),
+                                  np.r_[V[k], np.zeros(m.n)], rcond=None)[0]
+        np.testing.assert_allclose(a[1][k], ref, rtol=1e-8, atol=1e-9)
