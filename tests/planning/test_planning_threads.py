@@ -1,5 +1,6 @@
-"""The kinematics stage on one thread and on two (COOPSIM_THREADS): the same plan, bit
-for bit (each block of samples is computed alike, whichever thread runs it)."""
+"""The kinematics stage and the interference check on one thread and on two
+(COOPSIM_THREADS): the same plan and result, bit for bit (each block of samples is
+computed alike, whichever thread runs it)."""
 
 import dataclasses
 from pathlib import Path
@@ -24,3 +25,47 @@ def test_two_threads_give_the_same_plan_as_one(monkeypatch):
         for f in ("q", "qd", "qdd", "X_BT", "V_BT_target", "manipulability", "pos_error",
                   "rot_error", "twist_residual", "status"):
             np.testing.assert_array_equal(getattr(ra, f), getattr(rb, f), err_msg=f)
+
+
+def test_interference_on_two_threads_gives_the_one_thread_result(monkeypatch):
+    """The interference check's blocks on two threads (where the compiled kernel does
+    every pair) against one: every array of the result, the COLLISION bits and values,
+    the category minima (the first smallest sample and pair), the progress calls."""
+    from coopsim import _native
+    from coopsim.interference import blocks
+    from coopsim.interference.check import check_interference
+    if not _native.available():
+        import os
+        import pytest
+        if os.environ.get("CI"):
+            pytest.fail("compiled kernels missing under CI: " + _native.status())
+        pytest.skip(_native.status())
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+    task = coopsim.load_task(Path(coopsim.__file__).parent / "examples" / "paper_example1.yaml")
+    task = dataclasses.replace(task, rate=500.0)
+    base = plan_task(task, interference=False, dynamics=False, report=False)
+    monkeypatch.setattr(blocks, "SAMPLE_BLOCK", 256)     # many blocks, several per chunk
+    monkeypatch.setattr(blocks, "MIN_BLOCK", 64)
+    seen, results = {}, {}
+    for k in ("1", "2"):
+        monkeypatch.setenv("COOPSIM_THREADS", k)
+        plan = dataclasses.replace(base, robots=[dataclasses.replace(
+            r, status=r.status.copy(), values={}) for r in base.robots])
+        calls = []
+        results[k] = check_interference(plan, progress=lambda d, n: calls.append((d, n)))
+        seen[k] = (plan, calls)
+    a, b = results["1"], results["2"]
+    assert len(seen["1"][1]) > 8 and seen["1"][1] == seen["2"][1]
+    fields = [f for f, v in vars(a).items() if isinstance(v, np.ndarray)]
+    assert "min_distance" in fields
+    for f in fields:
+        np.testing.assert_array_equal(getattr(a, f), getattr(b, f), err_msg=f)
+    for f in ("min_clearance", "robot_min", "first_collision", "worst_collision",
+              "categories", "collision_links"):
+        assert repr(getattr(a, f)) == repr(getattr(b, f)), f
+    assert len(a.categories) >= 3            # robot-robot, floor, object among them
+    for ra, rb in zip(seen["1"][0].robots, seen["2"][0].robots):
+        np.testing.assert_array_equal(ra.status, rb.status)
+        assert ra.values.keys() == rb.values.keys()
+        for key in ra.values:
+            np.testing.assert_array_equal(ra.values[key], rb.values[key])

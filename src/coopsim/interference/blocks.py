@@ -18,6 +18,7 @@ from coopsim.interference import native
 from coopsim.interference.geometry import _affine, robot_capsules
 from coopsim.interference.pairs import KIND_CATEGORY
 from coopsim.interference.result import CATEGORIES
+from coopsim.spatial import run_blocks, threads
 from coopsim.interference.solids import (box_box_distance, box_plane_distance,
                                          capsule_cylinder_penetration, capsule_shape_distance,
                                          coal_shape, cylinder_plane_distance,
@@ -398,7 +399,7 @@ def _grasp_skips(tab, groups, fr, X, grasped, lo, hi):
 
 
 def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, native=None,
-                 witness=False):
+                 witness=False, counts=None):
     """Evaluate every group on samples ``lo:hi``; returns the block's state (the
     category minima ``cat`` updated in place). ``frames(i, lo, hi)`` gives robot ``i``'s
     joint frames; ``native`` the compiled kernel's tables
@@ -428,7 +429,8 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
         W = np.full((b, 2, 3), np.nan) if witness else None
         wcol = np.full(b, -1, dtype=np.int64) if witness else None
         native.run(st, fr, X, [g[lo:hi] for g in grasped], skip, CULL_SLACK, P, Q, W, wcol,
-                   np.ascontiguousarray(given, dtype=float) if given is not None else None)
+                   np.ascontiguousarray(given, dtype=float) if given is not None else None,
+                   counts)
         st.witness, st.wcol = W, wcol
         skips = {int(i): skip[i].view(bool) for i in np.flatnonzero(native.grip_on)}
         if not rest_groups:
@@ -537,10 +539,16 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     collision_links = [np.zeros((M, lay.n_links), dtype=bool) for lay in tab.layouts]
     if tab.P:
         step = max(1, min(SAMPLE_BLOCK, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
-        for lo in range(0, M, step):
+        starts = list(range(0, M, step))
+
+        def one(lo, own):
+            """Block ``lo``; ``own``: on a pool thread, with category minima and pair
+            counts of its own (folded into the plan's after the block)."""
             hi = min(lo + step, M)
-            st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, cat,
-                              rest, native, witness is not None)
+            c = CategoryMinima(tab.P) if own else cat
+            counts = np.zeros(2, dtype=np.int64) if own and native is not None else None
+            st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, c,
+                              rest, native, witness is not None, counts)
             if witness is not None and getattr(st, "wcol", None) is not None:
                 ok = (st.wcol == st.best_col) & np.isfinite(st.best)
                 witness[lo:hi][ok] = st.witness[ok]
@@ -550,8 +558,33 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             per_robot_min[:, lo:hi] = st.rmin
             if best_col is not None:
                 best_col[lo:hi] = np.where(np.isfinite(st.best), st.best_col, tab.P)
-            if progress is not None:
-                progress(hi, M)
+            return c, counts
+        # threads only where the compiled kernel does every group (the numpy and coal
+        # distances of cylinders and meshes hold the GIL: there a second thread only
+        # waits for it, measured slower)
+        in_kernel = native is not None and {id(g) for g in tab.groups} <= \
+            {id(g) for g in native.groups}
+        n_thr = threads() if in_kernel else 1
+        if n_thr < 2 or len(starts) < 2:
+            for lo in starts:
+                one(lo, False)
+                if progress is not None:
+                    progress(min(lo + step, M), M)
+        else:
+            # the compiled kernel releases the GIL: blocks on the pool's threads, a few at
+            # a time (progress between them). Each block keeps its own category minima
+            # (the smallest (value, sample, column), the same whatever the order) and
+            # writes only its own samples, so the result is the one-thread result.
+            for k0 in range(0, len(starts), 2 * n_thr):
+                chunk = starts[k0:k0 + 2 * n_thr]
+                for lo, (c, counts) in zip(chunk, run_blocks(lambda lo: one(lo, True), chunk)):
+                    for j in range(len(CATEGORIES)):
+                        if c.sample[j] >= 0:
+                            cat.offer(j, float(c.value[j]), int(c.sample[j]), int(c.col[j]))
+                    if counts is not None:
+                        native.counts += counts
+                    if progress is not None:
+                        progress(min(lo + step, M), M)
     elif best_col is not None:
         best_col[:] = tab.P
     if progress is not None and (not tab.P or not M):

@@ -188,7 +188,7 @@ class NativePlan:
         self._grip = (ptr(self.grip), ptr(self.grip_on))
 
     def run(self, st, frames, X, grasped, skip, slack, P=None, Q=None, W=None, wcol=None,
-            given=None):
+            given=None, counts=None):
         """Evaluate the kernel's columns on one block (state ``st`` updated in place).
 
         ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot
@@ -199,7 +199,9 @@ class NativePlan:
         ``(b, 2, 3)`` and ``wcol`` ``(b,)`` int64 (-1 on entry) the witness points of each
         sample's closest pair found here and its column (-1: a box pair, not given);
         ``given`` ``(b,)`` the distances of the object - floor column (when the kernel
-        handles it, :attr:`given_group`).
+        handles it, :attr:`given_group`). ``counts`` ``(2,)`` int64 receives the pairs
+        evaluated exactly and skipped (default: this plan's :attr:`counts`; blocks run on
+        several threads each pass their own).
         """
         b = st.b
         if self.given_group is not None and (given is None or np.shape(given) != (b,)):
@@ -224,7 +226,7 @@ class NativePlan:
                      ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
                      None if P is None else ptr(P), None if Q is None else ptr(Q),
                      None if W is None else ptr(W), None if wcol is None else ptr(wcol),
-                     ptr(self.counts))
+                     ptr(self.counts if counts is None else counts))
         if rc != 0:
             raise MemoryError(f"interference kernel failed ({rc})")
         if best_col is not st.best_col:

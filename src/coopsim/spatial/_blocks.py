@@ -76,6 +76,31 @@ def threads() -> int:
     return default
 
 
+def run_blocks(fn, items) -> list:
+    """``[fn(x) for x in items]`` on :func:`threads` threads (the same pool as
+    :func:`for_each_block`; inline with one thread, one item, or inside a pool thread).
+    The results come in the order of ``items``; an exception in any call is raised here,
+    after the running calls end."""
+    items = list(items)
+    k = threads()
+    if k == 1 or len(items) < 2 or getattr(_inside, "pool", False):
+        return [fn(x) for x in items]
+    from concurrent.futures import wait
+
+    futures = [_executor(k).submit(fn, x) for x in items]
+    wait(futures)
+    return [f.result() for f in futures]
+
+
+def _executor(k: int):
+    ex = _pool.get(k)
+    if ex is None:
+        from concurrent.futures import ThreadPoolExecutor
+        ex = _pool[k] = ThreadPoolExecutor(max_workers=k, thread_name_prefix="coopsim-block",
+                                           initializer=_mark_pool_thread)
+    return ex
+
+
 def for_each_block(fn, n: int, block: int = SAMPLE_BLOCK) -> None:
     """``fn(sl)`` for the consecutive blocks ``sl`` of ``n`` samples, on :func:`threads`
     threads when there is more than one block (``fn`` writes its block's results into
@@ -87,13 +112,9 @@ def for_each_block(fn, n: int, block: int = SAMPLE_BLOCK) -> None:
         for sl in slices:         # (inside a pool thread: inline, never a nested wait)
             fn(sl)
         return
-    from concurrent.futures import ThreadPoolExecutor, wait
+    from concurrent.futures import wait
 
-    ex = _pool.get(k)
-    if ex is None:
-        ex = _pool[k] = ThreadPoolExecutor(max_workers=k, thread_name_prefix="coopsim-block",
-                                           initializer=_mark_pool_thread)
-    futures = [ex.submit(fn, sl) for sl in slices]
+    futures = [_executor(k).submit(fn, sl) for sl in slices]
     wait(futures)
     for f in futures:
         f.result()
