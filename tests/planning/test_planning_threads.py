@@ -55,7 +55,10 @@ def test_interference_on_two_threads_gives_the_one_thread_result(monkeypatch):
         results[k] = check_interference(plan, progress=lambda d, n: calls.append((d, n)))
         seen[k] = (plan, calls)
     a, b = results["1"], results["2"]
-    assert len(seen["1"][1]) > 8 and seen["1"][1] == seen["2"][1]
+    for k in ("1", "2"):          # after each block, in order, up to all samples
+        done = [d for d, _ in seen[k][1]]
+        assert len(done) > 8 and done == sorted(done) and seen[k][1][-1] == (base.n_samples,
+                                                                             base.n_samples)
     fields = [f for f, v in vars(a).items() if isinstance(v, np.ndarray)]
     assert "min_distance" in fields
     for f in fields:

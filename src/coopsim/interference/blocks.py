@@ -539,6 +539,19 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     collision_links = [np.zeros((M, lay.n_links), dtype=bool) for lay in tab.layouts]
     if tab.P:
         step = max(1, min(SAMPLE_BLOCK, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
+        # threads only where the compiled kernel does every group (the numpy and coal
+        # distances of cylinders and meshes hold the GIL: there a second thread only
+        # waits for it, measured slower) and the plan has more than two blocks per thread
+        # (a shorter one gains a few milliseconds and pays the second thread's allocator
+        # arena: 0.3-0.5 KiB more peak memory per sample at 10,000 samples); then blocks
+        # of 1 / threads the size, so that the blocks in flight hold the temporaries of one
+        in_kernel = native is not None and {id(g) for g in tab.groups} <= \
+            {id(g) for g in native.groups}
+        n_thr = threads() if in_kernel else 1
+        if M <= 2 * n_thr * step:
+            n_thr = 1
+        if n_thr > 1:
+            step = max(1, min(step, max(MIN_BLOCK, -(-step // n_thr))))
         starts = list(range(0, M, step))
 
         def one(lo, own):
@@ -559,12 +572,6 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             if best_col is not None:
                 best_col[lo:hi] = np.where(np.isfinite(st.best), st.best_col, tab.P)
             return c, counts
-        # threads only where the compiled kernel does every group (the numpy and coal
-        # distances of cylinders and meshes hold the GIL: there a second thread only
-        # waits for it, measured slower)
-        in_kernel = native is not None and {id(g) for g in tab.groups} <= \
-            {id(g) for g in native.groups}
-        n_thr = threads() if in_kernel else 1
         if n_thr < 2 or len(starts) < 2:
             for lo in starts:
                 one(lo, False)
