@@ -88,16 +88,12 @@ def test_invert_composition_identity(seed):
 
 
 @pytest.mark.parametrize("N", [0, 1, 5, 9000])
-def test_compiled_motion_equals_numpy(monkeypatch, N):
+def test_compiled_motion_equals_numpy(native_on, monkeypatch, N):
     """tool_motion_from_object and motion_in_base through the compiled kernel
     (coopsim_rigid_motion) against their numpy bodies (COOPSIM_NATIVE=0), and
     motion_in_base against the composition of equations (1) and (5)."""
     from coopsim import _native
     from coopsim.planning.cooperative import motion_in_base
-    if not _native.available():
-        if __import__("os").environ.get("CI"):
-            pytest.fail("compiled kernels missing under CI: " + _native.status())
-        pytest.skip(_native.status())
     rng = np.random.default_rng(N)
     X = _object_motion(np.linspace(0, 3, N))
     V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))

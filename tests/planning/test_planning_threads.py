@@ -27,20 +27,12 @@ def test_two_threads_give_the_same_plan_as_one(monkeypatch):
             np.testing.assert_array_equal(getattr(ra, f), getattr(rb, f), err_msg=f)
 
 
-def test_interference_on_two_threads_gives_the_one_thread_result(monkeypatch):
+def test_interference_on_two_threads_gives_the_one_thread_result(native_on, monkeypatch):
     """The interference check's blocks on two threads (where the compiled kernel does
     every pair) against one: every array of the result, the COLLISION bits and values,
     the category minima (the first smallest sample and pair), the progress calls."""
-    from coopsim import _native
     from coopsim.interference import blocks
     from coopsim.interference.check import check_interference
-    if not _native.available():
-        import os
-        import pytest
-        if os.environ.get("CI"):
-            pytest.fail("compiled kernels missing under CI: " + _native.status())
-        pytest.skip(_native.status())
-    monkeypatch.setenv(_native.ENV_SWITCH, "1")
     task = coopsim.load_task(Path(coopsim.__file__).parent / "examples" / "paper_example1.yaml")
     task = dataclasses.replace(task, rate=500.0)
     base = plan_task(task, interference=False, dynamics=False, report=False)

@@ -3,8 +3,6 @@ in ``_native/fk.c``; the joint moves' twists: ``_native/rates.c``):
 against least squares on the stacked damped system (numpy's lstsq), the pseudo-inverse,
 finite differences of a joint path's tool twist (the dJ/dt qd term), and each other."""
 
-import os
-
 import numpy as np
 import pytest
 
@@ -38,15 +36,6 @@ def compiled(m, q):
     def impl(J, F, V, A, unreach, w_min, damping, X_tool, rev, modified):
         return R.path_rates(q, V, A, unreach, w_min, damping, X_tool=X_tool, **m.dh_args())
     return impl
-
-
-@pytest.fixture
-def native(monkeypatch):
-    if not _native.available():
-        if os.environ.get("CI"):
-            pytest.fail("compiled kernels missing under CI: " + _native.status())
-        pytest.skip(_native.status())
-    monkeypatch.setenv(_native.ENV_SWITCH, "1")
 
 
 def well_conditioned(m, rng, N, frac=0.3):
@@ -130,7 +119,7 @@ def test_accelerations_from_a_finite_difference_twist(name):
 
 @pytest.mark.parametrize("name", list(MODELS))
 @pytest.mark.parametrize("N", [0, 1, 7, 300])
-def test_compiled_equals_numpy(native, name, N):
+def test_compiled_equals_numpy(native_on, name, N):
     """The compiled kernel against its numpy twin: damping chosen per sample by reach and
     by the manipulability threshold (some samples on each side), with accelerations."""
     m = model(name)
@@ -154,7 +143,7 @@ def test_compiled_equals_numpy(native, name, N):
         np.testing.assert_allclose(x, y, rtol=1e-9, atol=1e-9 * (1 + np.abs(y).max(initial=0)))
 
 
-def test_exactly_singular_samples_take_the_pseudo_inverse(native):
+def test_exactly_singular_samples_take_the_pseudo_inverse(native_on):
     """An arm whose first two joints share one axis (a = d = alpha = 0 between them): its
     Jacobian has two equal columns at every configuration and, undamped (w_min 0), the
     normal equations an exactly zero pivot. The compiled path flags those samples and
@@ -179,7 +168,7 @@ def test_exactly_singular_samples_take_the_pseudo_inverse(native):
 
 
 @pytest.mark.parametrize("name", list(MODELS))
-def test_twist_manipulability(native, monkeypatch, name):
+def test_twist_manipulability(native_on, monkeypatch, name):
     m = model(name)
     rng = np.random.default_rng(4)
     q = rng.uniform(-2, 2, size=(50, m.n))
@@ -211,7 +200,7 @@ def test_joint_rates_damping_per_sample():
 
 
 @pytest.mark.parametrize("n_joints", [5, 6, 7])
-def test_chain_path_rates_compiled_equals_numpy_and_least_squares(tmp_path, native,
+def test_chain_path_rates_compiled_equals_numpy_and_least_squares(tmp_path, native_on,
                                                                   n_joints):
     """A general chain (a random URDF arm, any joint placement and axis): the compiled
     coopsim_chain_fk_rates against the numpy twin, and its rates against lstsq."""

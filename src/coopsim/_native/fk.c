@@ -662,10 +662,10 @@ COOPSIM_KERNEL int coopsim_chain_fk_jacobian(int64_t N, int32_t n, const double 
 #define RT_M 6                      /* the systems are at most 6 x 6 */
 
 typedef struct {
-    double G[RT_M][RT_M][FK_BLOCK];  /* the Gram matrix, then the system's factors */
-    double S[RT_M][RT_M][FK_BLOCK];
-    double x[FK_MAX_JOINTS][FK_BLOCK], y[RT_M > FK_MAX_JOINTS ? RT_M : FK_MAX_JOINTS][FK_BLOCK];
-    double v[6][FK_BLOCK], b[6][FK_BLOCK];
+    double G[RT_M][RT_M][FK_BLOCK];  /* the Gram matrix */
+    double S[RT_M][RT_M][FK_BLOCK];  /* the system's factors */
+    double x[FK_MAX_JOINTS][FK_BLOCK], y[RT_M][FK_BLOCK];  /* rates; J J^T's unknowns */
+    double b[6][FK_BLOCK];           /* the right-hand side (V, then A - bias) */
     double det[FK_BLOCK], lam2[FK_BLOCK], zero[FK_BLOCK];
 } rates_t;
 
@@ -773,7 +773,6 @@ INLINE void tile_bias(rates_t *R, const frame_t *hist, const frame_t *tool,
 {
     double w[3][FK_BLOCK] AL, ov[3][FK_BLOCK] AL, ow[3][FK_BLOCK] AL, pd[3][FK_BLOCK] AL;
     double zd[3][FK_BLOCK] AL, od[3][FK_BLOCK] AL, t1[3][FK_BLOCK] AL, t2[3][FK_BLOCK] AL;
-    const double *pt = tool->v[9];
     for (int r = 0; r < 3; ++r) {
 #pragma omp simd
         for (int k = 0; k < m; ++k) w[r][k] = ov[r][k] = ow[r][k] = pd[r][k] = 0.0;
@@ -783,7 +782,6 @@ INLINE void tile_bias(rates_t *R, const frame_t *hist, const frame_t *tool,
             for (int k = 0; k < m; ++k) pd[r][k] += je[k] * q[k];
         }
     }
-    (void)pt;
     for (int kk = 0; kk < n; ++kk) {
         const frame_t *ak = hist + (modified ? kk + 1 : kk);
         const double *z0 = ak->v[6], *z1 = ak->v[7], *z2 = ak->v[8];

@@ -63,6 +63,13 @@ class CategoryMinima:
                           self.col[c]):
             self.value[c], self.sample[c], self.col[c] = v, k, col
 
+    def fold(self, other: "CategoryMinima") -> None:
+        """Fold the minima ``other`` found (another block's, say) into these: the
+        smallest (value, sample, column) of each category, whichever came first."""
+        for c in np.flatnonzero(other.sample >= 0):
+            self.offer(int(c), float(other.value[c]), int(other.sample[c]),
+                       int(other.col[c]))
+
 
 class _BlockState:
     """Running minima of one block of ``b`` samples starting at plan sample ``lo``;
@@ -559,7 +566,7 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             counts of its own (folded into the plan's after the block)."""
             hi = min(lo + step, M)
             c = CategoryMinima(tab.P) if own else cat
-            counts = np.zeros(2, dtype=np.int64) if own and native is not None else None
+            counts = np.zeros(2, dtype=np.int64) if own else None
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, c,
                               rest, native, witness is not None, counts)
             if witness is not None and getattr(st, "wcol", None) is not None:
@@ -585,11 +592,8 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             for k0 in range(0, len(starts), 2 * n_thr):
                 chunk = starts[k0:k0 + 2 * n_thr]
                 for lo, (c, counts) in zip(chunk, run_blocks(lambda lo: one(lo, True), chunk)):
-                    for j in range(len(CATEGORIES)):
-                        if c.sample[j] >= 0:
-                            cat.offer(j, float(c.value[j]), int(c.sample[j]), int(c.col[j]))
-                    if counts is not None:
-                        native.counts += counts
+                    cat.fold(c)
+                    native.counts += counts
                     if progress is not None:
                         progress(min(lo + step, M), M)
     elif best_col is not None:

@@ -114,10 +114,11 @@ def motion_in_base(X_RB, X_RT, V_RT, A_RT):
     twists and accelerations (``(N, 6)``, given in R) in the robot's base B (``A_RT``
     None: the accelerations are None)."""
     X_RB = np.asarray(X_RB, dtype=float)
-    out = _rigid_motion(invert_transforms(X_RB), _EYE, X_RT, V_RT, A_RT)
+    X_BR = invert_transforms(X_RB)
+    out = _rigid_motion(X_BR, _EYE, X_RT, V_RT, A_RT)
     if out is not None:
         return out
-    return (invert_transforms(X_RB) @ np.asarray(X_RT), twists_in_base(X_RB, V_RT),
+    return (X_BR @ np.asarray(X_RT), twists_in_base(X_RB, V_RT),
             None if A_RT is None else twists_in_base(X_RB, A_RT))
 
 

@@ -28,9 +28,9 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.robots.kinematics import (_as_q, _native_call, _native_chain_table,
-                                       _native_table, fk_jacobian, jacobian_dot_qd,
-                                       manipulability)
+from coopsim.robots.kinematics import (NATIVE_MAX_JOINTS, _as_q, _native_call,
+                                       _native_chain_table, _native_table, fk_jacobian,
+                                       jacobian_dot_qd, manipulability)
 from coopsim.spatial import blockwise
 
 _P = _native.PTR
@@ -105,11 +105,12 @@ def twist_manipulability(J, qd):
     qd = np.asarray(qd, dtype=float)
     N, _, n = J.shape
     fn = _native.kernel("coopsim_twist_manip", _TWIST_ARGS)
-    if fn is not None and 1 <= n <= 32:
+    if fn is not None and 1 <= n <= NATIVE_MAX_JOINTS:
         J = np.ascontiguousarray(J)
         qd = np.ascontiguousarray(qd)
         V, w = np.empty((N, 6)), np.empty(N)
-        _call(fn, N, n, _native.ptr(J), _native.ptr(qd), _native.ptr(V), _native.ptr(w))
+        _native_call(fn, N, n, _native.ptr(J), _native.ptr(qd), _native.ptr(V),
+                     _native.ptr(w))
         return V, w
     return np.einsum("nij,nj->ni", J, qd), manipulability(J)
 
@@ -149,14 +150,15 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
 
     Returns ``(w, qd, residual, qdd)`` as :func:`resolved_rates` does. Compiled:
     ``coopsim_fk_rates`` / ``coopsim_chain_fk_rates``; samples whose undamped system is
-    exactly singular are redone by the numpy twin (the pseudo-inverse).
+    exactly singular (the kernel flags them) take the pseudo-inverse's rates, as in the
+    numpy twin.
     """
     q = _as_q(q, len(a))
     N, n = q.shape
     X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
     unreach = np.asarray(unreachable, dtype=bool)
-    nat = None
     if T is not None:
+        modified = False            # a general chain (fk_jacobian's convention)
         fn = _native.kernel("coopsim_chain_fk_rates", _CHAIN_RATES_ARGS)
         nat = fn and X_tool.shape == (4, 4) and _native_chain_table(n, T, is_revolute, X_base)
     else:
@@ -194,8 +196,7 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
         qd[bad] = qb = np.einsum("nij,nj->ni", P, Vc[bad])
         resid[bad] = np.linalg.norm(np.einsum("nij,nj->ni", J, qb) - Vc[bad], axis=-1)
         if qdd is not None:
-            bias = jacobian_dot_qd(F, X_tool, is_revolute, qb,
-                                   False if T is not None else modified)
+            bias = jacobian_dot_qd(F, X_tool, is_revolute, qb, modified)
             qdd[bad] = np.einsum("nij,nj->ni", P, Ac[bad] - bias)
     return w, qd, resid, qdd
 
@@ -206,10 +207,5 @@ def _path_rates_numpy(q, V, A, unreach, w_min, damping, a, alpha, d, theta, is_r
     _, J, F = fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool,
                           return_frames=True, T=T)
     return resolved_rates(J, F, V, A, unreach, w_min, damping, X_tool, is_revolute,
-                          False if T is not None else modified)
+                          modified)
 
-
-def _call(fn, *args):
-    err = fn(*args)
-    if err != 0:
-        raise RuntimeError(f"coopsim native rates kernel failed (code {err})")
