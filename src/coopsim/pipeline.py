@@ -10,6 +10,11 @@
    joint torques and TORQUE_LIMIT bits;
 4. :func:`coopsim.planning.report.build_report` - the feasibility report.
 
+With two threads (:func:`coopsim.spatial.threads`) and no progress display, stage 3
+runs on a thread of its own while stage 2 runs: both only read the finished
+kinematics, and the dynamics' status bits are merged into the plan after both
+(:class:`_SideDynamics`), so the plan is the one of one thread.
+
 This is the one module that runs planning, interference and dynamics together: it sits
 a layer above all three (docs/architecture.md), so none of them imports another's
 stage.
@@ -17,7 +22,9 @@ stage.
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import threading
 import time
 
 import numpy as np
@@ -26,8 +33,55 @@ from coopsim.planning.plan import Plan
 from coopsim.planning.planner import plan_phases
 from coopsim.planning.report import build_report
 from coopsim.planning.task import Task
+from coopsim.spatial import threads
 
 __all__ = ["plan_task"]
+
+
+class _SideDynamics:
+    """:func:`~coopsim.dynamics.evaluate.evaluate_dynamics` of ``plan`` on a thread of its
+    own, started at once. It works on a stand-in of the plan whose robots share every
+    array but their status bits and values (the interference stage sets its own bits on
+    the plan meanwhile); :meth:`finish` ORs the dynamics' bits into the plan and stores
+    its results there, as a run on this thread would have."""
+
+    def __init__(self, plan: Plan):
+        from coopsim.dynamics.evaluate import evaluate_dynamics
+
+        self.plan = plan
+        self.proxy = dataclasses.replace(plan, robots=[
+            dataclasses.replace(rt, status=np.zeros_like(rt.status), values={})
+            for rt in plan.robots])
+        self.error = None
+        self.seconds = 0.0
+
+        def run():
+            t1 = time.perf_counter()
+            try:
+                evaluate_dynamics(self.proxy)
+            except BaseException as exc:        # raised again on the caller's thread
+                self.error = exc
+            self.seconds = time.perf_counter() - t1
+        self.thread = threading.Thread(target=run, name="coopsim-dynamics", daemon=True)
+        self.thread.start()
+
+    def wait(self) -> None:
+        self.thread.join()
+
+    def finish(self) -> None:
+        self.wait()
+        if self.error is not None:
+            raise self.error
+        for rt, side in zip(self.plan.robots, self.proxy.robots):
+            rt.tau = side.tau
+            if not np.any(side.status):
+                continue
+            rt.status |= side.status
+            for bit, v in side.values.items():      # as Plan.set_status keeps them
+                old = rt.values.get(bit)
+                rt.values[bit] = v if old is None else \
+                    np.where((side.status & int(bit)) != 0, v, old)
+        self.plan.dynamics = self.proxy.dynamics
 
 
 def within(stage_progress, stage: str):
@@ -68,6 +122,13 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     plan = plan_phases(task, progress, scaling)
     timings = {"kinematics_s": time.perf_counter() - t0, **scaling}  # scaling is part of it
     n_ph = len(task.phases)
+    # dynamics beside interference: the two stages read the same finished kinematics and
+    # write different things, so with two threads the dynamics stage runs on the second
+    # while the interference check runs on this one (its kernels release the GIL)
+    side = None
+    if interference and dynamics and threads() > 1 and progress is None \
+            and stage_progress is None:
+        side = _SideDynamics(plan)
     if interference:
         from coopsim.interference.check import check_interference
 
@@ -79,11 +140,19 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
             bad = [np.flatnonzero(rt.status) for rt in plan.robots]
             ks = [int(b[0]) for b in bad if len(b)]
             until = float(plan.t[min(ks)]) if ks else math.inf
-        check_interference(plan, clearance=clearance, margin=margin, continuous=continuous,
-                           continuous_until=until, witnesses=not first_violation_only,
-                           progress=within(stage_progress, "interference"))
+        try:
+            check_interference(plan, clearance=clearance, margin=margin,
+                               continuous=continuous, continuous_until=until,
+                               witnesses=not first_violation_only,
+                               progress=within(stage_progress, "interference"))
+        finally:
+            if side is not None:
+                side.wait()
         timings["interference_s"] = time.perf_counter() - t1
-    if dynamics:
+    if side is not None:
+        side.finish()
+        timings["dynamics_s"] = side.seconds
+    elif dynamics:
         from coopsim.dynamics.evaluate import evaluate_dynamics
 
         if progress:
