@@ -197,10 +197,13 @@ def choose_branch(api, model, X_BT0, seed):
     return best[1]
 
 
-def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, timer=None):
+def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, timer=None,
+                     fk_step=True):
     """(a): the cooperation phase for all robots; returns per-robot ``(q, qd)`` and the plan.
 
-    ``timer(step_name, seconds)`` is called after each step when given.
+    ``timer(step_name, seconds)`` is called after each step when given. ``fk_step``: also
+    the FK + Jacobian step alone (for the pinocchio row of the steps table; the planner
+    does not run it, its rates pass computes both again), False for the anchor timing.
     """
     tick = time.perf_counter
 
@@ -229,15 +232,15 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
         qs.append(res.q)
         oks.append(res.ok)
     t0 = lap("IK (closed form, one branch)", t0)
-    Js = []
-    for rp, q in zip(wc.robots, qs):
-        m = rp.model
-        Js.append(fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())[1])
-    t0 = lap(STEPS_FK_J, t0)
+    if fk_step:
+        for rp, q in zip(wc.robots, qs):
+            m = rp.model
+            fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())
+        t0 = lap(STEPS_FK_J, t0)
     # the rates (and accelerations) as the planner computes them (path_rates: FK,
     # Jacobian, least squares and dJ/dt qd in one compiled pass; its own FK + Jacobian, so
-    # the step above is counted twice in the total: it is timed alone for the pinocchio
-    # comparison)
+    # with fk_step the step above is counted twice in the total: it is timed alone for the
+    # pinocchio comparison)
     rates = [path_rates(q, V, A, np.zeros(len(q), bool), 0.0, 0.0, X_tool=rp.model.X_tool,
                         **rp.model.dh_args())
              for rp, q, (_, V), A in zip(wc.robots, qs, targets, accels)]
@@ -821,7 +824,8 @@ def anchors(rate: float = 1_000.0, rounds: int = 3, use_rtb: bool = True,
     """The two anchor comparisons of issue 15, interleaved in ``rounds`` rounds:
 
     1. Example 1's cooperation phase at ``rate``: coopsim (a) whole (path, tool poses,
-       closed-form IK, FK + Jacobian, rates, plan assembly, interference) against
+       closed-form IK, the rates with their own FK + Jacobian, plan assembly,
+       interference) against
        roboticstoolbox's fastest path (:func:`rtb_fast_phase`) on every sample; target
        coopsim >= 50x faster per sample.
     2. The whole ``plan_task`` of Example 1 (all phases, interference and dynamics, as
@@ -863,7 +867,8 @@ def anchors(rate: float = 1_000.0, rounds: int = 3, use_rtb: bool = True,
     for r in range(rounds):
         loads.append(os.getloadavg()[0])
         times["coop coopsim"].append(median_time(
-            lambda: coopsim_pipeline(api, wc, path, t, q0, branches), 1, warmup=0) / n)
+            lambda: coopsim_pipeline(api, wc, path, t, q0, branches, fk_step=False), 1,
+            warmup=0) / n)
         if rtb:
             res = []
             t0 = time.perf_counter()
@@ -901,7 +906,8 @@ def anchors(rate: float = 1_000.0, rounds: int = 3, use_rtb: bool = True,
         diff_x = float(np.max(np.abs(np.array(X_pin) - r0.X_BT[ks])))
     med = {k: float(np.median(v)) if v else None for k, v in times.items()}
     sec.rows.append(Row(GROUP, "cooperation phase", A, n, med["coop coopsim"],
-                        note="path, poses, IK, FK + J, rates, assembly, interference"))
+                        note="path, poses, IK, rates (FK + J in the pass), assembly, "
+                             "interference"))
     if rtb:
         sec.rows.append(Row(GROUP, "cooperation phase", "rtb ETS.ik_LM + jacob0", n,
                             med["coop rtb"], A, diff_q, "rad (q)",
