@@ -100,3 +100,24 @@ def test_an_interference_error_wins_and_the_dynamics_thread_ends(monkeypatch):
     with pytest.raises(InputError, match="interference broken"):
         plan_task(task)
     assert not [t for t in threading.enumerate() if t.name == "coopsim-dynamics"]
+
+
+@pytest.mark.parametrize("threads", ["1", "2"])
+def test_progress_is_called_on_the_callers_thread_in_stage_order(threads, monkeypatch):
+    import threading
+
+    monkeypatch.setenv("COOPSIM_THREADS", threads)
+    task = coopsim.load_task(Path(coopsim.__file__).parent / "examples" / "paper_example1.yaml")
+    calls, blocks = [], []
+    me = threading.current_thread()
+    plan = plan_task(task, progress=lambda k, n, kind: calls.append(
+                         (kind, threading.current_thread() is me)),
+                     stage_progress=lambda stage, d, n: blocks.append(
+                         (stage, d, n, threading.current_thread() is me)))
+    late = [c for c in calls if c[0] in ("interference", "dynamics", "report")]
+    assert late == [("interference", True), ("dynamics", True), ("report", True)]
+    assert all(c[1] for c in calls) and all(b[3] for b in blocks)
+    inter = [b for b in blocks if b[0] == "interference"]
+    assert inter and inter[-1][1:3] == (plan.n_samples, plan.n_samples)
+    dyn = [b for b in blocks if b[0] == "dynamics"]
+    assert bool(dyn) == (threads == "1")          # beside interference: not reported

@@ -10,10 +10,11 @@
    joint torques and TORQUE_LIMIT bits;
 4. :func:`coopsim.planning.report.build_report` - the feasibility report.
 
-With two threads (:func:`coopsim.spatial.threads`) and no progress display, stage 3
-runs on a thread of its own while stage 2 runs: both only read the finished
-kinematics, and the dynamics' status bits are merged into the plan after both
-(:class:`_SideDynamics`), so the plan is the one of one thread.
+With two threads (:func:`coopsim.spatial.threads`) stage 3 runs on a thread of its own
+while stage 2 runs: both only read the finished kinematics, and the dynamics' status
+bits are merged into the plan after both (:class:`_SideDynamics`), so the plan is the
+one of one thread. The progress callbacks are called on the caller's thread only: the
+dynamics stage is then announced when interference is done, without its blocks.
 
 This is the one module that runs planning, interference and dynamics together: it sits
 a layer above all three (docs/architecture.md), so none of them imports another's
@@ -107,7 +108,8 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     :func:`coopsim.planning.report.violations`, skips the summaries).
     ``stage_progress(stage, done, total)``, if given, is called by the interference and
     dynamics stages as their blocks of samples are done (``stage`` as above), so that a
-    display can show the time left within a stage.
+    display can show the time left within a stage (on two threads, where the dynamics
+    runs beside the interference check, by the interference check only).
     ``first_violation_only`` (a layout search's candidates): the continuous check looks
     between samples only up to the first violation already known (the planner's, or a
     sample in collision), so a between-sample hit after it may be missed; the plan's
@@ -126,8 +128,7 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     # write different things, so with two threads the dynamics stage runs on the second
     # while the interference check runs on this one (its kernels release the GIL)
     side = None
-    if interference and dynamics and threads() > 1 and progress is None \
-            and stage_progress is None:
+    if interference and dynamics and threads() > 1:
         side = _SideDynamics(plan)
     if interference:
         from coopsim.interference.check import check_interference
@@ -150,6 +151,10 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
                 side.wait()
         timings["interference_s"] = time.perf_counter() - t1
     if side is not None:
+        # the display's dynamics stage is what is left of it once interference is done
+        # (its blocks are not reported: the progress callbacks run on this thread only)
+        if progress:
+            progress(n_ph, n_ph, "dynamics")
         side.finish()
         timings["dynamics_s"] = side.seconds
     elif dynamics:
