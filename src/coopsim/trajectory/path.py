@@ -41,16 +41,19 @@ two gathered time laws: the whole grid at once, no loop over samples or segments
 
 from __future__ import annotations
 
+import ctypes
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.spatial import (DEFAULT_EULER, blockwise, check_finite, check_transform,
                              euler_from_matrices, matrices_from_axis_angle, transforms_from)
-from coopsim.trajectory.cartesian import (_wrap_near, axis_parameters, check_convention,
-                                          check_rotation_option, euler_alternative,
+from coopsim.trajectory.cartesian import (_chain_order, _wrap_near, axis_parameters,
+                                          check_convention, check_rotation_option,
+                                          euler_alternative,
                                           euler_kinematics, nearest_euler_branch,
                                           rotation_chain_kinematics)
 from coopsim.trajectory.sampling import DEFAULT_RATE, time_grid
@@ -206,6 +209,24 @@ class _Segments:
     R_base: np.ndarray     # (m+1, 3, 3) rotation at each segment's start
     r: np.ndarray          # (m+1, 3) equivalent-axis rotation vector of each segment
 
+    def table(self) -> np.ndarray:
+        """The rows ``[start, T1, T2, Tf, x_base (6), dx (6), R_base (9), r (3)]``
+        ``(m+1, 28)`` of the compiled kernel (``_native/path.c``)."""
+        n = len(self.start)
+        return np.ascontiguousarray(np.concatenate(
+            [self.start[:, None], self.T1[:, None], self.T2[:, None], self.Tf[:, None],
+             self.x_base, self.dx, self.R_base.reshape(n, 9), self.r], axis=1))
+
+
+# The whole evaluation of a block of times is also compiled (``coopsim_path_eval``,
+# ``_native/path.c``): :meth:`CartesianPath.evaluate` calls it when the compiled kernels
+# are there; ``_evaluate_block`` is the reference and the fallback (the positions agree
+# bit for bit, the rotations and angular rates to rounding).
+_P = _native.PTR
+_PATH_ARGS = [ctypes.c_int64, _P, ctypes.c_int64, _P, ctypes.c_int64, _P, _P, _P, _P, _P,
+              _P]
+_ROTATION_CODES = {"euler": 0, "axis": 1}
+
 
 class CartesianPath:
     """Straight-line object path through via points, equations (7) and (8).
@@ -356,6 +377,11 @@ class CartesianPath:
             R_base=np.concatenate([R[:1], R[:-1]], axis=0),
             r=np.concatenate([np.zeros((1, 3)), r], axis=0),
         )
+        self._table = self._seg.table()
+        # the Euler chain for the kernel: angle indices outermost first, each angle's axis
+        self._euler_code = np.array(
+            _chain_order(self.convention) + ["XYZ".index(a) for a in self.convention.upper()],
+            dtype=np.int64)
 
     # -- construction helpers -------------------------------------------------
     def _segment_timing(self, k: int, via: ViaPoint, len_pos: float, len_rot: float) -> Timing:
@@ -445,9 +471,28 @@ class CartesianPath:
         if t.ndim > 1:
             raise InputError(f"expected a 1-D array of times, got shape {t.shape}", "t")
         t = np.atleast_1d(t)
+        fn = _native.kernel("coopsim_path_eval", _PATH_ARGS)
+        if fn is not None:
+            return self._evaluate_native(fn, t)
         X, V, A, seg, x = blockwise(self._evaluate_block, len(t), t)
         return PathSamples(t=t, X=X, V=V, A=A, segment=seg,
                            x=x if self.rotation == "euler" else None)
+
+    def _evaluate_native(self, fn, t) -> PathSamples:
+        """:meth:`evaluate` by the compiled kernel: all times in one call, written straight
+        into the outputs."""
+        tc = np.ascontiguousarray(t, dtype=np.float64)
+        N = len(tc)
+        X, V, A = np.empty((N, 4, 4)), np.empty((N, 6)), np.empty((N, 6))
+        seg = np.empty(N, dtype=np.int64)
+        euler = self.rotation == "euler"
+        x = np.empty((N, 6)) if euler else None
+        p = _native.ptr
+        err = fn(N, p(tc), len(self.timings), p(self._table), _ROTATION_CODES[self.rotation],
+                 p(self._euler_code), p(X), p(V), p(A), p(seg), p(x) if euler else None)
+        if err != 0:
+            raise RuntimeError(f"coopsim native path kernel failed (code {err})")
+        return PathSamples(t=t, X=X, V=V, A=A, segment=seg, x=x)
 
     def _evaluate_block(self, t):
         """:meth:`evaluate` on one block of times: ``(X, V, A, segment, x)`` (``x`` holds
