@@ -372,3 +372,28 @@ COOPSIM_KERNEL int coopsim_path_eval(int64_t N, const double *t, int64_t m, cons
     }
     return PATH_OK;
 }
+
+/* coopsim_joint_move: JointMove.evaluate (trajectory/joint.py) for N times t (s from the
+ * move's start): q = q0 + S dq, qd = Sd dq, qdd = Sdd dq, (N, n) each, with S from the
+ * move's timing (T1, T2, Tf), equation (8), as s_profile_kernel. */
+COOPSIM_KERNEL int coopsim_joint_move(int64_t N, const double *t, int64_t n, const double *q0,
+                                      const double *dq, const double *timing, double *q,
+                                      double *qd, double *qdd)
+{
+    if (N < 0) return PATH_EBADN;
+    if (n < 0) return PATH_EBADARG;
+    const double row[PC_TF + 1] = {0.0, timing[0], timing[1], timing[2]};
+    law_t L;
+    law_init(&L, row);
+    for (int64_t g = 0; g < N; ++g) {
+        double S, Sd, Sdd;
+        s_profile(&L, t[g], &S, &Sd, &Sdd);
+        double *qg = q + g * n, *qdg = qd + g * n, *qddg = qdd + g * n;
+        for (int64_t i = 0; i < n; ++i) {
+            qg[i] = q0[i] + S * dq[i];
+            qdg[i] = Sd * dq[i];
+            qddg[i] = Sdd * dq[i];
+        }
+    }
+    return PATH_OK;
+}

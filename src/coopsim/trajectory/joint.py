@@ -11,10 +11,12 @@ one length per joint), i.e. the slowest joint sets the pace.
 
 from __future__ import annotations
 
+import ctypes
 import math
 
 import numpy as np
 
+from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.spatial import check_finite
 from coopsim.trajectory.sampling import DEFAULT_RATE, time_grid
@@ -24,6 +26,12 @@ __all__ = ["JointMove", "JointSequence", "joint_wait"]
 
 #: Largest joint mismatch (rad or m) accepted between consecutive moves of a sequence.
 CONTINUITY_TOL = 1e-9
+
+# JointMove.evaluate is also compiled (``coopsim_joint_move``, ``_native/path.c``): the
+# same operations in the same order as the numpy lines (the reference and the fallback),
+# equal bit for bit.
+_P = _native.PTR
+_MOVE_ARGS = [ctypes.c_int64, _P, ctypes.c_int64, _P, _P, _P, _P, _P, _P]
 
 
 def _joint_vector(q, name: str, n: int | None = None) -> np.ndarray:
@@ -121,9 +129,28 @@ class JointMove:
         t = np.atleast_1d(check_finite(t, "t"))
         if t.ndim != 1:
             raise InputError(f"expected a 1-D array of times, got shape {t.shape}", "t")
+        fn = _native.kernel("coopsim_joint_move", _MOVE_ARGS)
+        if fn is not None:
+            return self._evaluate_native(fn, t)
         S, Sd, Sdd = self.timing.profile(t)
         return (self.q0 + S[:, None] * self.dq, Sd[:, None] * self.dq,
                 Sdd[:, None] * self.dq)
+
+    def _evaluate_native(self, fn, t):
+        """:meth:`evaluate` by the compiled kernel, one call."""
+        tc = np.ascontiguousarray(t, dtype=np.float64)
+        q0 = np.ascontiguousarray(self.q0, dtype=np.float64)
+        dq = np.ascontiguousarray(self.dq, dtype=np.float64)
+        N, n = len(tc), q0.size
+        if dq.shape != (n,):
+            raise ValueError(f"q0 has {n} joints, dq shape {dq.shape}")
+        law = np.array([self.timing.T1, self.timing.T2, self.timing.Tf])
+        q, qd, qdd = np.empty((N, n)), np.empty((N, n)), np.empty((N, n))
+        p = _native.ptr
+        err = fn(N, p(tc), n, p(q0), p(dq), p(law), p(q), p(qd), p(qdd))
+        if err != 0:
+            raise RuntimeError(f"coopsim native joint-move kernel failed (code {err})")
+        return q, qd, qdd
 
 
 def joint_wait(q, duration: float) -> JointMove:
