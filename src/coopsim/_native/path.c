@@ -84,6 +84,17 @@ INLINE void s_profile(const law_t *L, double t, double *S, double *Sd, double *S
     *S = s, *Sd = sd, *Sdd = sdd;
 }
 
+/* cos and sin of x, libm's, in one call where the compiler has one (GCC fuses a cos and
+ * a sin of the same angle into sincos itself when it sees both: the same values) */
+INLINE void cos_sin(double x, double *c, double *s)
+{
+#if defined(__GNUC__) && !defined(__clang__)
+    __builtin_sincos(x, s, c);
+#else
+    *c = cos(x), *s = sin(x);
+#endif
+}
+
 /* the same bits (a value computed again from the same bits gives the same bits: what the
  * kernel reuses from the sample before is exactly what it would compute again) */
 INLINE int same_bits(const double *a, const double *b, int n)
@@ -333,8 +344,7 @@ COOPSIM_KERNEL int coopsim_path_eval(int64_t N, const double *t, int64_t m, cons
             if (x) memcpy(x + g * 6, xs, sizeof xs);
             for (int j = 0; j < 3; ++j)
                 if (!th_valid || !same_bits(xs + 3 + j, th_prev + j, 1)) {
-                    co[j] = cos(xs[3 + j]);
-                    si[j] = sin(xs[3 + j]);
+                    cos_sin(xs[3 + j], co + j, si + j);
                     th_prev[j] = xs[3 + j];
                 }
             th_valid = 1;
