@@ -1,6 +1,8 @@
-/* Object paths through via points, evaluated in one pass over the samples.
+/* Object paths through via points and joint moves, evaluated in one pass over the samples.
  *
- * The compiled twin of coopsim.trajectory.path (`CartesianPath._evaluate_block`): per
+ * coopsim_path_eval is the compiled twin of coopsim.trajectory.path
+ * (`CartesianPath._evaluate_block`), coopsim_joint_move that of
+ * coopsim.trajectory.joint (`JointMove.evaluate`). The path kernel does per
  * sample the segment lookup (np.searchsorted on the segment starts), the two overlapping
  * segments' time laws, equation (8), the parameter vector, equation (7), and the pose,
  * twist and acceleration for both rotation options (Euler angles: `euler_kinematics`;
@@ -12,7 +14,8 @@
  * - the time law is `s_profile_kernel` (trajectory/timelaw.py): the same divisions
  *   guarded by the same comparisons, np.clip as numpy's (a max, then a min, each one
  *   comparison), right-continuous phases, S = 1 from Tf on, a Tf = 0 timing a step;
- * - cos and sin are libm's scalar ones, as numpy's;
+ * - cos and sin are libm's scalar ones, as numpy's (not libmvec's vector variants,
+ *   which differ from them in the last bit for most angles);
  * - numpy's 3-term sums are reproduced as numpy forms them with the wheels' baseline
  *   SIMD: einsum over 3 terms (`"nij,nj->ni"`, `"...i,...i->..."`) adds the first and
  *   the third product, then the second; a 3 x 3 matmul goes to BLAS, which (OpenBLAS on
@@ -28,6 +31,15 @@
 #include "simd_math.h"
 
 #define INLINE static inline __attribute__((always_inline))
+
+/* The kernels' clones: as COOPSIM_KERNEL (simd_math.h), but the AVX2 one replaced by one
+ * for FMA (and AVX), so that the explicit fma() below is one instruction on every CPU
+ * that has it, not a libm call (the loops here do not vectorise: AVX2 adds nothing). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define PATH_KERNEL __attribute__((target_clones("avx512f", "fma", "default")))
+#else
+#define PATH_KERNEL COOPSIM_KERNEL
+#endif
 
 /* Columns of one segment's row of the table (trajectory.path._Segments, padded: row 0 is
  * the null segment before the first). */
@@ -279,9 +291,9 @@ INLINE void chain_step(chain_t *c, const double *u, double sd, double sdd, const
  * time (a clipped grid's end), an Euler angle's cos and sin, the first factor of the
  * axis chain (a segment that has ended: S = 1), the second factor's Rodrigues matrix.
  * Each reuse is keyed on the exact bits of what it was computed from. */
-COOPSIM_KERNEL int coopsim_path_eval(int64_t N, const double *t, int64_t m, const double *tab,
-                                     int64_t rotation, const int64_t *euler, double *X,
-                                     double *V, double *A, int64_t *segment, double *x)
+PATH_KERNEL int coopsim_path_eval(int64_t N, const double *t, int64_t m, const double *tab,
+                                  int64_t rotation, const int64_t *euler, double *X,
+                                  double *V, double *A, int64_t *segment, double *x)
 {
     if (N < 0) return PATH_EBADN;
     if (m < 1 || (rotation != PATH_EULER && rotation != PATH_AXIS)) return PATH_EBADARG;
@@ -386,9 +398,9 @@ COOPSIM_KERNEL int coopsim_path_eval(int64_t N, const double *t, int64_t m, cons
 /* coopsim_joint_move: JointMove.evaluate (trajectory/joint.py) for N times t (s from the
  * move's start): q = q0 + S dq, qd = Sd dq, qdd = Sdd dq, (N, n) each, with S from the
  * move's timing (T1, T2, Tf), equation (8), as s_profile_kernel. */
-COOPSIM_KERNEL int coopsim_joint_move(int64_t N, const double *t, int64_t n, const double *q0,
-                                      const double *dq, const double *timing, double *q,
-                                      double *qd, double *qdd)
+PATH_KERNEL int coopsim_joint_move(int64_t N, const double *t, int64_t n, const double *q0,
+                                   const double *dq, const double *timing, double *q,
+                                   double *qd, double *qdd)
 {
     if (N < 0) return PATH_EBADN;
     if (n < 0) return PATH_EBADARG;

@@ -218,10 +218,12 @@ class _Segments:
              self.x_base, self.dx, self.R_base.reshape(n, 9), self.r], axis=1))
 
 
-# The whole evaluation of a block of times is also compiled (``coopsim_path_eval``,
-# ``_native/path.c``): :meth:`CartesianPath.evaluate` calls it when the compiled kernels
-# are there; ``_evaluate_block`` is the reference and the fallback (the positions agree
-# bit for bit, the rotations and angular rates to rounding).
+# The whole evaluation is also compiled (``coopsim_path_eval``, ``_native/path.c``, all
+# times in one call: it needs no temporaries, so no blocks): :meth:`CartesianPath.evaluate`
+# calls it when the compiled kernels are there; ``_evaluate_block`` is the reference and
+# the fallback. The segment index, the parameter vector and the positions agree bit for
+# bit; the rotations and angular rates too where numpy's BLAS fuses its 3 x 3 products in
+# index order (OpenBLAS on x86-64 with FMA), else to rounding (the file says why).
 _P = _native.PTR
 _PATH_ARGS = [ctypes.c_int64, _P, ctypes.c_int64, _P, ctypes.c_int64, _P, _P, _P, _P, _P,
               _P]
