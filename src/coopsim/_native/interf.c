@@ -27,7 +27,17 @@
  *
  * Inputs (float64 / int32 / uint8, C order):
  *   b                 samples in the block; lo its first plan sample
- *   frames[r]         per robot the address of its (b, nf[r], 4, 4) joint frames
+ *   frames[r]         per robot the address of its (b, nf[r], 4, 4) joint frames, or (fk)
+ *   fk                NULL, or (n_r, 4) int64 per robot: the address of its joint values
+ *                     (b, nf[r] - 1) at the block's samples, of its DH table (fk.c's
+ *                     (FK_ROWS, n)) or chain table ((n, 16)), of its base frame (4, 4), and
+ *                     the mode: 0 its frames given in frames[r], 1 standard DH, 2 modified
+ *                     DH, 3 a general chain. The frames of a robot with mode > 0 are
+ *                     computed here by fk.c's coopsim_fk_frames / coopsim_chain_fk_frames,
+ *                     FK_SUB samples at a time into a buffer that stays in cache (the same
+ *                     kernel and inputs as coopsim.planning.plan.joint_frames_in_reference,
+ *                     whose results do not depend on a sample's place in the batch: the
+ *                     same bits as the frames given)
  *   X                 (b, 4, 4) object poses
  *   Kc; cap_robot     (Kc,) robot of each capsule, -1: the object's capsule (frame X)
  *   cap_fp, cap_fq    (Kc,) frame index of each end; cap_lp, cap_lq (Kc, 3) local points
@@ -73,6 +83,15 @@
 #define DEGENERATE_SQ 1e-24
 
 enum { IF_OK = 0, IF_ENOMEM = -1, IF_EBAD = -2 };
+
+/* the joint frames computed here (fk), this many samples at a time */
+#define FK_SUB 64
+
+/* fk.c's kernels (the same library) */
+int coopsim_fk_frames(int64_t N, int32_t n, const double *q, const double *dh,
+                      const double *X_base, int32_t modified, double *F);
+int coopsim_chain_fk_frames(int64_t N, int32_t n, const double *q, const double *ch,
+                            const double *X_base, double *F);
 enum { K_PLANE = 0, K_SELF = 1, K_ROBOTS = 2, K_OBJBOX = 3, K_BOX = 4, K_GIVEN = 5 };
 
 /* min / max of two values, inlined (libm's fmin / fmax are calls); numpy's minimum and
@@ -296,9 +315,18 @@ INLINE int needed(double lb, int32_t ra, int32_t rb, int32_t c, int64_t k, int64
     return lbs <= cat_value[c];
 }
 
+/* robot r's joint frames (nf[r], 4, 4) at block sample k: given, or computed here (the
+ * buffer of the FK_SUB samples that hold k) */
+INLINE const double *frame_at(const int64_t *frames, double *const *fkbuf, const int32_t *nf,
+                              int32_t r, int64_t k)
+{
+    if (fkbuf && fkbuf[r]) return fkbuf[r] + 16 * (int64_t)nf[r] * (k % FK_SUB);
+    return (const double *)(intptr_t)frames[r] + 16 * (int64_t)nf[r] * k;
+}
+
 int coopsim_interf_block(
     int64_t b, int64_t lo, int32_t n_r, const int64_t *frames, const int32_t *nf,
-    const double *X, int32_t Kc, const int32_t *cap_robot, const int32_t *cap_fp,
+    const int64_t *fk, const double *X, int32_t Kc, const int32_t *cap_robot, const int32_t *cap_fp,
     const int32_t *cap_fq, const double *cap_lp, const double *cap_lq,
     const int32_t *cap_parent, const double *cap_frac, const double *radius, int32_t C,
     const int32_t *col_kind, const int32_t *col_i, const int32_t *col_j,
@@ -340,6 +368,24 @@ int coopsim_interf_block(
         free(lbm), free(run_end);
         return IF_ENOMEM;
     }
+    /* the frames computed here: per robot with fk mode > 0, FK_SUB samples of them */
+    double **fkbuf = NULL;
+    if (fk) {
+        size_t tot = 0;
+        for (int32_t r = 0; r < n_r; ++r)
+            if (fk[4 * r + 3] > 0) tot += (size_t)FK_SUB * 16 * (size_t)nf[r];
+        fkbuf = calloc((size_t)(n_r > 0 ? n_r : 1), sizeof(double *));
+        double *pool = tot ? malloc(sizeof(double) * tot) : NULL;
+        if (!fkbuf || (tot && !pool)) {
+            free(fkbuf), free(pool);
+            free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
+            free(lbm), free(run_end);
+            return IF_ENOMEM;
+        }
+        for (int32_t r = 0; r < n_r; ++r)
+            if (fk[4 * r + 3] > 0) fkbuf[r] = pool, pool += (size_t)FK_SUB * 16 * (size_t)nf[r];
+    }
+    int rc = IF_OK;
     for (int32_t g = 0; g < Kc; ++g) cum[g] = 0.0;
     for (int32_t c = 0; c < C; ++c) lbm[c] = -INFINITY;
     int has_objbox = 0, has_given = 0;
@@ -353,9 +399,8 @@ int coopsim_interf_block(
      * sample its origin's step plus the Frobenius norm of its rotation's change times
      * its half diagonal (no point of the box moves farther) */
     if (has_given && !given) {
-        free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
-        free(lbm), free(run_end);
-        return IF_EBAD;
+        rc = IF_EBAD;
+        goto done;
     }
     const double obj_rho = sqrt(dot3(objh, objh));
     double cumobj = 0.0;
@@ -370,6 +415,25 @@ int coopsim_interf_block(
     for (int32_t c = 0; c < C; ++c) need_spheres |= col_kind[c] == K_ROBOTS;
     int64_t n_exact = 0, n_skip = 0;
     for (int64_t k = 0; k < b; ++k) {
+        /* 0. the frames of the next FK_SUB samples, where computed here */
+        if (fkbuf && k % FK_SUB == 0) {
+            const int64_t m = b - k < FK_SUB ? b - k : FK_SUB;
+            for (int32_t r = 0; r < n_r; ++r) {
+                const int64_t *f = fk + 4 * r;
+                if (f[3] <= 0) continue;
+                const int32_t n = nf[r] - 1;
+                const double *q = (const double *)(intptr_t)f[0] + (int64_t)n * k;
+                const double *tab = (const double *)(intptr_t)f[1];
+                const double *Xb = (const double *)(intptr_t)f[2];
+                const int err = f[3] == 3 ? coopsim_chain_fk_frames(m, n, q, tab, Xb, fkbuf[r])
+                                          : coopsim_fk_frames(m, n, q, tab, Xb, (int32_t)(f[3] == 2),
+                                                              fkbuf[r]);
+                if (err) {
+                    rc = err == -1 ? IF_ENOMEM : IF_EBAD;
+                    goto done;
+                }
+            }
+        }
         /* 1. capsule end points */
         for (int32_t g = 0; g < Kc; ++g) {
             double *pp = cap + 12 * g, *qq = pp + 3;
@@ -379,7 +443,7 @@ int coopsim_interf_block(
             if (r < 0) {
                 Fp = Fq = X + 16 * k;
             } else {
-                const double *F = (const double *)(intptr_t)frames[r] + 16 * (int64_t)nf[r] * k;
+                const double *F = frame_at(frames, fkbuf, nf, r, k);
                 Fp = F + 16 * cap_fp[g];
                 Fq = F + 16 * cap_fq[g];
             }
@@ -454,8 +518,7 @@ int coopsim_interf_block(
         for (int32_t r = 0; r < n_r; ++r) {
             if (!grip_on[r]) continue;
             const double *gr = grip + 7 * r;
-            const double *F = (const double *)(intptr_t)frames[r]
-                              + 16 * ((int64_t)nf[r] * k + nf[r] - 1);
+            const double *F = frame_at(frames, fkbuf, nf, r, k) + 16 * (nf[r] - 1);
             double pt[3], pg[3];
             affine(F, gr, pt);
             affine(X + 16 * k, gr + 3, pg);
@@ -623,9 +686,18 @@ int coopsim_interf_block(
     }
     counts[0] += n_exact;
     counts[1] += n_skip;
+done:
+    if (fkbuf) {
+        for (int32_t r = 0; r < n_r; ++r)
+            if (fkbuf[r]) {             /* the pool starts at the first robot's buffer */
+                free(fkbuf[r]);
+                break;
+            }
+        free(fkbuf);
+    }
     free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
     free(lbm), free(run_end);
-    return IF_OK;
+    return rc;
 }
 
 /* ---- once per plan: the motion bounds between samples, the object at rest ---------- */

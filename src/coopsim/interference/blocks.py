@@ -415,7 +415,14 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
     whose closest pair the kernel found (capsule pairs and the floor)."""
     b = hi - lo
     Kc = tab.Kc
-    fr = [_frames_block(frames, i, lo, hi, tab.models[i].n) for i in range(len(tab.layouts))]
+    # a source that gives the compiled kernel its FK tables (fk_rows, the plan's own
+    # joint frames, see check.PlanFrames): those robots' frames are computed in the
+    # kernel, a few samples at a time in cache, never written out here
+    fk_rows = getattr(frames, "fk_rows", None) if native is not None else None
+    fk = fk_rows(lo, hi) if fk_rows is not None else None
+    fr = [None if fk is not None and fk[i, 3] > 0
+          else _frames_block(frames, i, lo, hi, tab.models[i].n)
+          for i in range(len(tab.layouts))]
     X = X_RP[lo:hi]
     st = _BlockState(tab, b, thr, [c[lo:hi] for c in links], cat, lo)
     st.X = X
@@ -437,7 +444,7 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
         wcol = np.full(b, -1, dtype=np.int64) if witness else None
         native.run(st, fr, X, [g[lo:hi] for g in grasped], skip, CULL_SLACK, P, Q, W, wcol,
                    np.ascontiguousarray(given, dtype=float) if given is not None else None,
-                   counts)
+                   counts, fk)
         st.witness, st.wcol = W, wcol
         skips = {int(i): skip[i].view(bool) for i in np.flatnonzero(native.grip_on)}
         if not rest_groups:

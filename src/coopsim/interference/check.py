@@ -215,10 +215,13 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                              f"shape {shape}", f"plan.robots[{i}].q")
     layouts = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, wc.floor_z))
                for rp in wc.robots]
-    # joint frames block by block (checked per block by blocks._frames_block)
+    # joint frames block by block (checked per block by blocks._frames_block); the
+    # plan's own (from q) through PlanFrames, which the compiled kernel computes itself
     frames = getattr(plan, "joint_frames", None)
     if frames is None:
         frames = blocks.frame_source([tr.frames for tr in plan.robots])
+    else:
+        frames = _frames_as_checked(plan, frames)
     obj = object_geometry(wc.object)
     X_RP = np.asarray(plan.X_RP, dtype=float)
     if X_RP.shape != (N, 4, 4):
@@ -239,7 +242,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         # the rest of the witness points (coal's nearest points, pairs with a box, a
         # cylinder or a mesh) on first read: from the frames and poses checked here
         col = np.where(witnessed, tab.P, best_col)
-        frames_now = _frames_as_checked(plan, frames)
+        frames_now = frames
 
         def fill():
             return witness_points(tab, frames_now, X_RP, col, out=witness)
@@ -279,15 +282,70 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
 def _frames_as_checked(plan, frames):
     """``frames(i, lo, hi)`` of the configurations checked now: the plan's own
     :meth:`~coopsim.planning.plan.Plan.joint_frames` read from the joint values it holds
-    now (a later change of ``plan.robots[i].q`` does not change them), any other source
-    as it is."""
-    from coopsim.planning.plan import Plan, joint_frames_in_reference
+    now (a later change of ``plan.robots[i].q`` does not change them, :class:`PlanFrames`),
+    any other source as it is."""
+    from coopsim.planning.plan import Plan
     if getattr(frames, "__func__", None) is Plan.joint_frames \
             and getattr(frames, "__self__", None) is plan:
-        placements = list(plan.workcell.robots)
-        qs = [tr.q for tr in plan.robots]
-        return lambda i, lo, hi: joint_frames_in_reference(placements[i], qs[i][lo:hi])
+        return PlanFrames(list(plan.workcell.robots), [tr.q for tr in plan.robots])
     return frames
+
+
+class PlanFrames:
+    """``frames(i, lo, hi)``: robot ``i``'s joint frames at samples ``lo:hi`` from the
+    joint values ``qs[i]`` (:func:`~coopsim.planning.plan.joint_frames_in_reference`, what
+    :meth:`~coopsim.planning.plan.Plan.joint_frames` gives). :meth:`fk_rows` hands the
+    compiled interference kernel the same forward kinematics (the compiled FK kernel's
+    tables, the same base frame), so that it computes the frames itself, a few samples
+    at a time in cache (``_native/interf.c``): the same bits, without writing a block's
+    frames to memory and reading them back."""
+
+    def __init__(self, placements, qs):
+        from coopsim.planning.plan import joint_frames_in_reference
+        self._frames = joint_frames_in_reference
+        self.placements = placements
+        self.qs = qs
+        self._fk = None
+
+    def __call__(self, i, lo, hi):
+        return self._frames(self.placements[i], self.qs[i][lo:hi])
+
+    def _tables(self):
+        """Per robot ``(q (N, n) float64, table, X_base, mode)`` for the compiled kernel
+        (mode 0: none, its frames from :meth:`__call__`), built once."""
+        if self._fk is None:
+            from coopsim.robots.kinematics import _native_chain_table, _native_table
+            out = []
+            for pl, q in zip(self.placements, self.qs):
+                m = pl.model
+                # as joint_frames_in_reference and fk_frames pass them
+                args = dict(m.dh_args(), X_base=np.asarray(pl.X_RB, dtype=float) @ m.X_base)
+                q = np.ascontiguousarray(q, dtype=np.float64)
+                n = len(args["a"])
+                nat, mode = None, 0
+                if q.ndim == 2 and q.shape[1] == n == m.n:
+                    if args.get("T") is not None:
+                        nat, mode = _native_chain_table(n, args["T"], args["is_revolute"],
+                                                        args["X_base"]), 3
+                    else:
+                        nat = _native_table(n, args["a"], args["alpha"], args["d"],
+                                            args["theta"], args["is_revolute"],
+                                            args["X_base"])
+                        mode = 2 if args.get("modified") else 1
+                out.append((q, nat, mode if nat else 0))
+            self._fk = out
+        return self._fk
+
+    def fk_rows(self, lo, hi):
+        """``(n_r, 4)`` int64: per robot the addresses of its joint values at sample
+        ``lo``, of its FK table and base frame, and its mode (0: frames from
+        :meth:`__call__`); the arrays live as long as this object."""
+        rows = np.zeros((len(self.placements), 4), dtype=np.int64)
+        for i, (q, nat, mode) in enumerate(self._tables()):
+            if mode and 0 <= lo <= hi <= len(q):
+                rows[i] = (q.ctypes.data + lo * q.strides[0], nat[0].ctypes.data,
+                           nat[1].ctypes.data, mode)
+        return rows
 
 
 def _finish(plan, t, tab, min_distance, pair, per_robot_min, collision_links, clearance,

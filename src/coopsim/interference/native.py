@@ -30,11 +30,11 @@ from coopsim.interference.pairs import KIND_CATEGORY
 
 #: Version of ``coopsim_interf_block``'s arguments this module passes (``coopsim_interf_abi``
 #: in ``_native/module.c``).
-INTERF_ABI = 4
+INTERF_ABI = 5
 
 _P = _native.PTR
 _I64, _I32, _F = ctypes.c_int64, ctypes.c_int32, ctypes.c_double
-_ARGS = [_I64, _I64, _I32, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P, _I32,
+_ARGS = [_I64, _I64, _I32, _P, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P, _I32,
          _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
          _P, _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
 
@@ -188,7 +188,7 @@ class NativePlan:
         self._grip = (ptr(self.grip), ptr(self.grip_on))
 
     def run(self, st, frames, X, grasped, skip, slack, P=None, Q=None, W=None, wcol=None,
-            given=None, counts=None):
+            given=None, counts=None, fk=None):
         """Evaluate the kernel's columns on one block (state ``st`` updated in place).
 
         ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot
@@ -201,14 +201,24 @@ class NativePlan:
         ``given`` ``(b,)`` the distances of the object - floor column (when the kernel
         handles it, :attr:`given_group`). ``counts`` ``(2,)`` int64 receives the pairs
         evaluated exactly and skipped (default: this plan's :attr:`counts`; blocks run on
-        several threads each pass their own).
+        several threads each pass their own). ``fk`` ``(n_r, 4)`` int64 or None: per robot
+        whose frames the kernel computes itself (mode > 0; its entry of ``frames`` is then
+        None) the addresses of its joint values at the block's first sample, of its
+        compiled FK tables and its mode (see ``_native/interf.c``).
         """
         b = st.b
         if self.given_group is not None and (given is None or np.shape(given) != (b,)):
             raise ValueError(f"expected the object - floor distances of shape ({b},)")
-        fr = [np.ascontiguousarray(f, dtype=float) for f in frames]
+        fr = [None if f is None else np.ascontiguousarray(f, dtype=float) for f in frames]
         X = np.ascontiguousarray(X, dtype=float)
-        faddr = np.array([f.ctypes.data for f in fr] + [0], dtype=np.int64)
+        faddr = np.array([0 if f is None else f.ctypes.data for f in fr] + [0], dtype=np.int64)
+        if fk is not None:
+            fk = np.ascontiguousarray(fk, dtype=np.int64)
+            if fk.shape != (self.n_r, 4) or any(f is None and m <= 0
+                                                for f, m in zip(fr, fk[:, 3])):
+                raise ValueError("expected per robot its frames or its FK tables")
+        elif any(f is None for f in fr):
+            raise ValueError("expected the joint frames of every robot")
         links = [np.ascontiguousarray(lk) for lk in st.links]
         laddr = np.array([lk.ctypes.data for lk in links] + [0], dtype=np.int64)
         gr = [np.ascontiguousarray(grasped[i], dtype=np.bool_) if self.grip_on[i] else None
@@ -220,7 +230,8 @@ class NativePlan:
         cat_sample = cat.sample.astype(np.int64, copy=False)
         cat_col = cat.col.astype(np.int64, copy=False)
         ptr = _native.ptr
-        rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf), ptr(X), *self._caps,
+        rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf),
+                     None if fk is None else ptr(fk), ptr(X), *self._caps,
                      ptr(gaddr), *self._grip, ptr(skip), *self._tables, st.thr, slack,
                      None if given is None else ptr(given), ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
                      ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
