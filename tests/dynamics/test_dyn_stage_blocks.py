@@ -296,3 +296,73 @@ def test_result_pickles_with_its_derived_arrays():
     # grasp points: the object's rotation applied to the grasp in P, directly
     p = np.stack([plan.X_RP[:, :3, :3] @ rp.X_PT[:3, 3] for rp in wc.robots], axis=1)
     np.testing.assert_allclose(back.load.grasp_points, p, atol=1e-15)
+
+
+@pytest.mark.parametrize("native", ["1", "0"])
+def test_report_peaks_found_in_the_blocks_equal_the_whole_plan_norms(native, monkeypatch):
+    """The wrench peaks the stage keeps block by block (compiled: the largest squared
+    norms; numpy: each block's norms) are to_dict's norms over the whole arrays, bit for
+    bit, with the largest values in different blocks."""
+    monkeypatch.setenv(_native.ENV_SWITCH, native)
+    monkeypatch.setattr(ev, "BLOCK", 97)
+    n = 1000
+    plan, _ = _moving_pair_plan(n, _grasp_runs(n), seed=3)
+    plan.A_RP[611] *= 40.0                     # a force peak late, in its own block
+    plan.V_RP[105, 3:] *= 30.0                 # a moment peak early
+    res = ev.evaluate_dynamics(plan)
+    assert res.wrench_peaks is not None
+    got = res.to_dict()
+    W, wR = res.object_wrench, res.load.wrench_R
+    assert got["object"]["peak_force"] == float(np.linalg.norm(W[:, :3], axis=1).max())
+    assert got["object"]["peak_moment"] == float(np.linalg.norm(W[:, 3:], axis=1).max())
+    for i, rd in enumerate(got["robots"]):
+        assert rd["peak_grasp_force"] == float(np.linalg.norm(wR[:, i, :3], axis=1).max())
+    import dataclasses
+    assert dataclasses.replace(res, wrench_peaks=None).to_dict() == got
+    assert int(np.argmax(np.linalg.norm(W[:, :3], axis=1))) // 97 != \
+        int(np.argmax(np.linalg.norm(W[:, 3:], axis=1))) // 97
+
+
+def test_wrench_peaks_kernel_keeps_nan_and_the_largest(need_native):
+    fn = ev._peaks_kernel()
+    w = np.random.default_rng(4).normal(size=(50, 3, 6))
+    sq = np.zeros((3, 2))
+    assert fn(50, 3, _native.ptr(w), _native.ptr(sq)) == 0
+    for i in range(3):
+        assert np.sqrt(sq[i, 0]) == np.linalg.norm(w[:, i, :3], axis=1).max()
+        assert np.sqrt(sq[i, 1]) == np.linalg.norm(w[:, i, 3:], axis=1).max()
+    w[7, 1, 4] = np.nan
+    fn(50, 3, _native.ptr(w), _native.ptr(sq))
+    assert np.isnan(sq[1, 1]) and not np.isnan(sq[1, 0]) and not np.isnan(sq[0, 1])
+    # one row of many wrenches: each one's squared norm, numpy's sums bit for bit
+    w = np.random.default_rng(5).normal(size=(1, 20000, 6)) * np.logspace(-3, 3, 6)
+    sq = np.zeros((20000, 2))
+    fn(1, 20000, _native.ptr(w), _native.ptr(sq))
+    np.testing.assert_array_equal(np.sqrt(sq[:, 0]), np.linalg.norm(w[0, :, :3], axis=1))
+    np.testing.assert_array_equal(np.sqrt(sq[:, 1]), np.linalg.norm(w[0, :, 3:], axis=1))
+
+
+@pytest.mark.parametrize("k", [1, 2, 3])
+def test_grasp_sets_from_the_flags_equal_the_rows_compared(k):
+    """Equal weights: the runs found from each robot's flag changes give the same maps
+    in the same order and the same per-sample index as the rows compared as a whole."""
+    rng = np.random.default_rng(k)
+    n = 700
+    g = np.ones((n, k), bool)
+    for _ in range(12):                                   # runs of random lengths
+        a, b = sorted(rng.integers(0, n, 2))
+        g[a:b, rng.integers(0, k)] ^= True
+    g[300:302] = rng.random((2, k)) < 0.5                 # short runs
+    grasped = [g[:, i].copy() for i in range(k)]
+    X_PT = np.tile(np.eye(4), (k, 1, 1))
+    X_PT[:, :3, 3] = rng.normal(size=(k, 3))
+    maps = GraspMaps(list(X_PT))
+    for lo, hi in [(0, n), (0, 97), (250, 350), (299, 301), (400, 401), (650, 700)]:
+        w1, s1 = ev._flag_sets(grasped, lo, hi, maps)
+        w2, s2 = ev._weight_sets(grasped, None, lo, hi, maps)
+        np.testing.assert_array_equal(w1, w2)
+        assert w1.dtype == w2.dtype == np.int64
+        np.testing.assert_array_equal(s1, s2)
+    held = g.any(axis=1)
+    w, _ = ev._flag_sets(grasped, 0, n, maps)
+    np.testing.assert_array_equal(w >= 0, held)

@@ -65,6 +65,10 @@ class DynamicsResult:
     robot_names, joint_names : names, in the workcell's order
     peaks : per robot a list of :class:`JointPeak`, one per joint
     limit_samples : per robot the number of samples over a torque limit
+    wrench_peaks : ``(peak_force, peak_moment, peak_grasp_force per robot)``, the
+        largest ``|f|`` and ``|n|`` of ``object_wrench`` and ``|f|`` of each robot's
+        share, as :meth:`to_dict` reports them (found by :func:`evaluate_dynamics` block
+        by block); None: :meth:`to_dict` computes them from the arrays
     """
 
     t: np.ndarray
@@ -75,19 +79,24 @@ class DynamicsResult:
     joint_names: list
     peaks: list
     limit_samples: list
+    wrench_peaks: tuple | None = None
 
     def to_dict(self) -> dict:
         """JSON-ready summary (no per-sample arrays)."""
-        W = self.object_wrench
+        if self.wrench_peaks is not None:
+            f, n, grasp = self.wrench_peaks
+        else:
+            W = self.object_wrench
+            f = float(np.linalg.norm(W[:, :3], axis=1).max(initial=0.0))
+            n = float(np.linalg.norm(W[:, 3:], axis=1).max(initial=0.0))
+            grasp = [float(np.linalg.norm(self.load.wrench_R[:, i, :3],
+                                          axis=1).max(initial=0.0))
+                     for i in range(len(self.robot_names))]
         return {
-            "object": {
-                "peak_force": float(np.linalg.norm(W[:, :3], axis=1).max(initial=0.0)),
-                "peak_moment": float(np.linalg.norm(W[:, 3:], axis=1).max(initial=0.0)),
-            },
+            "object": {"peak_force": float(f), "peak_moment": float(n)},
             "robots": [
                 {"name": name,
-                 "peak_grasp_force": float(np.linalg.norm(self.load.wrench_R[:, i, :3],
-                                                          axis=1).max(initial=0.0)),
+                 "peak_grasp_force": float(grasp[i]),
                  "torque_limit_samples": int(self.limit_samples[i]),
                  "joints": [p.to_dict() for p in self.peaks[i]]}
                 for i, name in enumerate(self.robot_names)],
@@ -146,8 +155,45 @@ def _check_weights(weights, N, k):
 def _block_sets(grasped, wts, lo, hi, maps):
     """The grasp sets of samples ``lo:hi``: ``(which (B,) int64, S_tab (S, 6k, 6))``, each
     sample's load-sharing map in ``S_tab`` or -1 where nobody holds the object. The runs
-    of equal rows (a grasp held over a phase) are found first, then their distinct rows;
-    each row's map is computed once per plan (:class:`GraspMaps`)."""
+    of equal rows (a grasp held over a phase) are found first, then their distinct rows
+    (in ``np.unique``'s order); each row's map is computed once per plan
+    (:class:`GraspMaps`). Equal weights (``wts`` None): the runs from where each robot's
+    grasp flag changes, the rows of 0 and 1 (:func:`_flag_sets`, the same result)."""
+    if wts is None and grasped:
+        return _flag_sets(grasped, lo, hi, maps)
+    return _weight_sets(grasped, wts, lo, hi, maps)
+
+
+def _flag_sets(grasped, lo, hi, maps):
+    """:func:`_block_sets` with equal weights: a row is each robot's grasp flag (0 / 1).
+    The runs start where a flag changes (found per robot, a few small arrays instead of
+    the ``(B, k)`` rows compared); their rows are ordered as ``np.unique`` orders them
+    (lexicographically, 0 before 1)."""
+    B = hi - lo
+    cuts = [np.flatnonzero(g[lo + 1:hi] != g[lo:hi - 1]) for g in grasped]
+    cuts = [c for c in cuts if len(c)]
+    if not cuts:
+        starts = [0]
+    else:
+        starts = np.concatenate(cuts) if len(cuts) > 1 else cuts[0]
+        if len(cuts) > 1:
+            starts = np.unique(starts)
+        starts = [0] + (starts + 1).tolist()
+    keys = [tuple(bool(g[lo + s_]) for g in grasped) for s_ in starts]
+    distinct = sorted(set(keys))
+    index = {key: j for j, key in enumerate(distinct)}
+    rows = np.array(distinct, dtype=float)
+    run_row = [index[key] if any(key) else -1 for key in keys]
+    if len(starts) == 1:
+        which = np.full(B, run_row[0], dtype=np.int64)
+    else:
+        lengths = np.diff(np.append(starts, B))
+        which = np.repeat(np.array(run_row, dtype=np.int64), lengths)
+    return which, maps.table(rows)
+
+
+def _weight_sets(grasped, wts, lo, hi, maps):
+    """:func:`_block_sets` of any weights (rows compared as a whole)."""
     B, k = hi - lo, len(grasped)
     g = np.empty((B, k), dtype=bool)
     for i, gi in enumerate(grasped):
@@ -185,6 +231,57 @@ def _load_kernel():
         return _native.kernel("coopsim_object_load", _LOAD_SIGNATURE)
     except AttributeError:
         return None
+
+
+#: B, m, w (B, m, 6), sq (m, 2) (see _native/wrench_peaks.c)
+_PEAKS_SIGNATURE = [_I64, _I32, _P, _P]
+
+
+def _peaks_kernel():
+    """``coopsim_wrench_peaks`` (``_native/wrench_peaks.c``), or None (not built, off)."""
+    try:
+        return _native.kernel("coopsim_wrench_peaks", _PEAKS_SIGNATURE)
+    except AttributeError:
+        return None
+
+
+class _WrenchPeaks:
+    """The running peaks of :attr:`DynamicsResult.wrench_peaks`, block by block while the
+    block's wrenches are in cache: ``|f|`` and ``|n|`` of the object wrench, ``|f|`` of
+    each share. The compiled kernel keeps the largest squared norms (numpy's sums, the
+    same order) and takes their square root at the end, numpy the largest norms of each
+    block (``np.linalg.norm(...).max()``, as :meth:`DynamicsResult.to_dict` computes them
+    over the plan): the same values."""
+
+    def __init__(self, k):
+        self.k = k
+        self.fn = _peaks_kernel()
+        self.sq_W = np.zeros((1, 2))
+        self.sq_R = np.zeros((max(k, 1), 2))
+        self.peak = [0.0, 0.0] + [0.0] * k
+
+    def add(self, Wb, wRb):
+        """Fold the block's ``Wb`` ``(B, 6)`` and ``wRb`` ``(B, k, 6)`` (C order) in."""
+        B = len(Wb)
+        if self.fn is not None:
+            self.fn(B, 1, _native.ptr(Wb), _native.ptr(self.sq_W))
+            if self.k:
+                self.fn(B, self.k, _native.ptr(wRb), _native.ptr(self.sq_R))
+            return
+        p = self.peak
+        p[0] = max(p[0], float(np.linalg.norm(Wb[:, :3], axis=1).max(initial=0.0)))
+        p[1] = max(p[1], float(np.linalg.norm(Wb[:, 3:], axis=1).max(initial=0.0)))
+        for i in range(self.k):
+            p[2 + i] = max(p[2 + i],
+                           float(np.linalg.norm(wRb[:, i, :3], axis=1).max(initial=0.0)))
+
+    def result(self):
+        if self.fn is not None:
+            p = [float(np.sqrt(self.sq_W[0, 0])), float(np.sqrt(self.sq_W[0, 1]))] + \
+                [float(np.sqrt(self.sq_R[i, 0])) for i in range(self.k)]
+        else:
+            p = self.peak
+        return p[0], p[1], p[2:]
 
 
 def _f64(a):
@@ -277,6 +374,7 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
     limited = [bool(np.any(np.isfinite(tm))) for tm in tau_max]     # else the ratio is 0
     objv = np.concatenate(([mass], com, inertia.ravel()))
     kern = _load_kernel() if 1 <= k <= 64 else None       # LOAD_MAX_GRASPS
+    wpeaks = _WrenchPeaks(k)
     P = _native.ptr
     for lo in range(0, N, BLOCK):
         hi = min(N, lo + BLOCK)
@@ -302,6 +400,7 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
             _bad_sample("X_RP", Xb[:, :3, :3], lo)
             _bad_sample("V_RP", Vb, lo)
             _bad_sample("A_RP", Ab, lo)
+        wpeaks.add(W[lo:hi], wR[lo:hi])
         for i, (rt, rp) in enumerate(robots):
             n = rp.model.n
             tb = taus[i][lo:hi]
@@ -348,6 +447,7 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
     result = DynamicsResult(t=t, object_wrench=W, load=load, tau=taus,
                             robot_names=[r.name for r in plan.robots],
                             joint_names=[list(rp.model.joint_names) for _, rp in robots],
-                            peaks=peaks, limit_samples=counts)
+                            peaks=peaks, limit_samples=counts,
+                            wrench_peaks=wpeaks.result())
     plan.dynamics = result
     return result
