@@ -366,3 +366,25 @@ def test_grasp_sets_from_the_flags_equal_the_rows_compared(k):
     held = g.any(axis=1)
     w, _ = ev._flag_sets(grasped, 0, n, maps)
     np.testing.assert_array_equal(w >= 0, held)
+
+
+def test_shared_grasp_maps_equal_new_ones_whatever_the_rows_asked_before():
+    """GraspMaps.shared keeps one cell's maps between plans: a map depends on its row
+    only, not on which rows were computed with it, so the values are a new object's."""
+    rng = np.random.default_rng(8)
+    X_PT = np.tile(np.eye(4), (3, 1, 1))
+    X_PT[:, :3, 3] = rng.normal(size=(3, 3))
+    X_PT[1, :3, :3] = Rotation.random(random_state=rng).as_matrix()
+    rows = np.array([[1, 1, 1], [0, 1, 1], [1, 0, 0], [0, 0, 0], [1, 1, 0]], float)
+    a = GraspMaps.shared(list(X_PT))
+    a.table(rows[[2, 4]])                      # some rows first, in a batch of two
+    assert GraspMaps.shared(list(X_PT.copy())) is a
+    np.testing.assert_array_equal(a.table(rows), GraspMaps(list(X_PT)).table(rows))
+    for r in rows:                              # one at a time
+        np.testing.assert_array_equal(GraspMaps(list(X_PT)).table(r[None]),
+                                      a.table(r[None]))
+    other = X_PT.copy()
+    other[0, 0, 3] += 1e-9
+    assert GraspMaps.shared(list(other)) is not a
+    with pytest.raises(InputError):
+        GraspMaps.shared([np.full((4, 4), np.nan)])

@@ -346,7 +346,8 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
     inertia = _vec(obj.inertia, (3, 3), "object.inertia").reshape(3, 3)
     g_R = _vec(wc.gravity, (3,), "gravity").reshape(3)
     robots = list(zip(plan.robots, wc.robots[:k]))
-    maps = GraspMaps([rp.X_PT for _, rp in robots])
+    # equal weights: the maps of each grasp set kept between plans (GraspMaps.shared)
+    maps = (GraspMaps if wts is not None else GraspMaps.shared)([rp.X_PT for _, rp in robots])
     R_BR = np.ascontiguousarray(np.stack(
         [np.asarray(rp.X_RB, dtype=float)[:3, :3].T for _, rp in robots])
         if k else np.zeros((0, 3, 3)))

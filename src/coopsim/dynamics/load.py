@@ -271,6 +271,30 @@ class GraspMaps:
         self.G_P = grasp_matrix(self.p_P[None])[0] if self.k else np.zeros((6, 0))
         self._kept: dict = {}
 
+    #: Grasps whose maps :meth:`shared` keeps between plans (the oldest dropped first).
+    SHARED_KEPT = 16
+    _shared: dict = {}
+
+    @classmethod
+    def shared(cls, X_PT) -> "GraspMaps":
+        """The maps of the grasps ``X_PT``, kept between calls for grasps of equal values
+        (a plan planned again, or plans of one cell: their maps are computed once). For
+        the rows of grasp flags (equal weights: at most ``2**k`` rows) only; each map is
+        a function of its row and the grasps alone, so the values are those of a new
+        :class:`GraspMaps`."""
+        try:
+            X = [np.asarray(x, dtype=float) for x in X_PT]
+        except (TypeError, ValueError):
+            return cls(X_PT)                     # its check names the bad grasp
+        key = (len(X),) + tuple(x.shape for x in X) + (b"".join(x.tobytes() for x in X),)
+        hit = cls._shared.get(key)
+        if hit is None:
+            hit = cls(X_PT)
+            if len(cls._shared) >= cls.SHARED_KEPT:
+                cls._shared.pop(next(iter(cls._shared)))
+            cls._shared[key] = hit
+        return hit
+
     def table(self, rows) -> np.ndarray:
         """``(S, 6k, 6)`` maps of the weight rows ``rows`` ``(S, k)``, in their order."""
         rows = np.asarray(rows, dtype=float)
