@@ -706,27 +706,45 @@ done:
  * of one robot, max_j (sum_i |q_i(k+1) - q_i(k)| L[i, j] over the revolute joints i in
  * their order, then + |step| of each prismatic joint i <= j in its order); q (N, n),
  * L (n, n + 1), rev (n,) 1 revolute / 0 prismatic; out (N - 1,). */
+#define MOTION_TILE 64
+
 int coopsim_interf_motion(int64_t N, int32_t n, const double *q, const double *L,
                           const uint8_t *rev, double *out)
 {
     if (N < 0 || n < 0 || n > 64) return IF_EBAD;
-    double dq[64], acc[65];
-    for (int64_t k = 0; k + 1 < N; ++k) {
-        const double *q0 = q + (int64_t)n * k, *q1 = q0 + n;
-        for (int32_t i = 0; i < n; ++i) dq[i] = fabs(q1[i] - q0[i]);
-        /* per link j the terms in joint order (the loops over j vectorise) */
-        for (int32_t j = 0; j <= n; ++j) acc[j] = 0.0;
+    /* a tile of intervals side by side (the loops over them vectorise); per interval the
+     * same sums in the same order as before: per link j the revolute terms in joint
+     * order, then the prismatic steps, then the largest over the links */
+    double dq[64][MOTION_TILE], acc[65][MOTION_TILE];
+    for (int64_t k0 = 0; k0 + 1 < N; k0 += MOTION_TILE) {
+        const int m = (int)(N - 1 - k0 < MOTION_TILE ? N - 1 - k0 : MOTION_TILE);
+        for (int32_t i = 0; i < n; ++i) {
+            const double *qi = q + (int64_t)n * k0 + i;
+#pragma omp simd
+            for (int s = 0; s < m; ++s) dq[i][s] = fabs(qi[(int64_t)n * (s + 1)] - qi[(int64_t)n * s]);
+        }
+        for (int32_t j = 0; j <= n; ++j)
+            for (int s = 0; s < m; ++s) acc[j][s] = 0.0;
         for (int32_t i = 0; i < n; ++i) {
             if (!rev[i]) continue;
             const double *Li = L + (int64_t)i * (n + 1);
-            for (int32_t j = 0; j <= n; ++j) acc[j] += dq[i] * Li[j];
+            for (int32_t j = 0; j <= n; ++j) {
+                const double l = Li[j];
+#pragma omp simd
+                for (int s = 0; s < m; ++s) acc[j][s] += dq[i][s] * l;
+            }
         }
         for (int32_t i = 0; i < n; ++i)
             if (!rev[i])
-                for (int32_t j = i; j <= n; ++j) acc[j] += dq[i];
-        double m = -INFINITY;
-        for (int32_t j = 0; j <= n; ++j) m = mx2(m, acc[j]);
-        out[k] = m;
+                for (int32_t j = i; j <= n; ++j)
+#pragma omp simd
+                    for (int s = 0; s < m; ++s) acc[j][s] += dq[i][s];
+        double mx[MOTION_TILE];
+        for (int s = 0; s < m; ++s) mx[s] = -INFINITY;
+        for (int32_t j = 0; j <= n; ++j)
+#pragma omp simd
+            for (int s = 0; s < m; ++s) mx[s] = mx2(mx[s], acc[j][s]);
+        for (int s = 0; s < m; ++s) out[k0 + s] = mx[s];
     }
     return IF_OK;
 }

@@ -578,7 +578,7 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
                               rest, native, witness is not None, counts)
             if witness is not None and getattr(st, "wcol", None) is not None:
                 ok = (st.wcol == st.best_col) & np.isfinite(st.best)
-                witness[lo:hi][ok] = st.witness[ok]
+                np.copyto(witness[lo:hi], st.witness, where=ok[:, None, None])
                 witnessed[lo:hi] = ok
             min_distance[lo:hi] = st.best
             pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)

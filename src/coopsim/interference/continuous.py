@@ -273,7 +273,10 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
     first = {}                                   # interval -> fraction of its first hit
     memo = {}                                    # (interval, fraction) -> evaluated values
     for depth in range(MAX_DEPTH + 1):
-        lb = 0.5 * (ma + mb - (b - a)[None, :] * D[:, k])
+        if depth == 0:                   # every interval, whole: the same values
+            lb = 0.5 * (ma + mb - D)
+        else:
+            lb = 0.5 * (ma + mb - (b - a)[None, :] * D[:, k])
         need = (lb < thr) & (ma >= thr) & (mb >= thr)
         open_ = np.flatnonzero(need.any(axis=0))
         if not len(open_):
