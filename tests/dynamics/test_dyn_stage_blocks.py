@@ -323,7 +323,7 @@ def test_report_peaks_found_in_the_blocks_equal_the_whole_plan_norms(native, mon
         int(np.argmax(np.linalg.norm(W[:, 3:], axis=1))) // 97
 
 
-def test_wrench_peaks_kernel_keeps_nan_and_the_largest(need_native):
+def test_wrench_peaks_kernel_keeps_nan_and_the_largest(native_on):
     fn = ev._peaks_kernel()
     w = np.random.default_rng(4).normal(size=(50, 3, 6))
     sq = np.zeros((3, 2))

@@ -325,3 +325,30 @@ def test_object_at_rest_compiled_equals_numpy(monkeypatch):
     assert got[:40].all() and got[-30:].all() and got[50] and not got[51] and not got[52]
     assert np.count_nonzero(got) == 71
     assert object_at_rest(np.zeros((0, 4, 4))).shape == (0,)
+
+
+@needs_kernel
+@pytest.mark.parametrize("name", ["paper_example1", "mixed_cell"])
+def test_frames_computed_in_the_kernel_equal_frames_given(monkeypatch, name):
+    """The plan's own joint frames, computed by the interference kernel from q (its FK
+    tables: check.PlanFrames.fk_rows), give every output the frames computed in Python
+    and passed in give, bit for bit; blocks not a multiple of the kernel's 64 samples."""
+    from coopsim.interference import check as check_mod
+    plan = plan_task(load_task(EXAMPLES / f"{name}.yaml"), interference=False, dynamics=False)
+    monkeypatch.setattr(blocks, "SAMPLE_BLOCK", 333)
+    src = check_mod.PlanFrames(list(plan.workcell.robots), [tr.q for tr in plan.robots])
+    rows = src.fk_rows(5, 50)
+    assert np.all(rows[:, 3] > 0)                       # every arm's frames in the kernel
+    for i, tr in enumerate(plan.robots):
+        np.testing.assert_array_equal(src(i, 5, 50), plan.joint_frames(i, 5, 50))
+    seen = []
+    orig = check_mod.PlanFrames.fk_rows
+    monkeypatch.setattr(check_mod.PlanFrames, "fk_rows",
+                        lambda self, lo, hi: seen.append(lo) or orig(self, lo, hi))
+    a = _check(plan, monkeypatch, "1", clearance=0.01)
+    assert seen                                         # the kernel computed them
+    given = [np.asarray(plan.joint_frames(i)) for i in range(len(plan.robots))]
+    monkeypatch.setattr(check_mod, "_frames_as_checked",
+                        lambda plan, frames: blocks.frame_source(given))
+    b = _check(plan, monkeypatch, "1", clearance=0.01)
+    _assert_identical(a, b)

@@ -446,9 +446,9 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
                    np.ascontiguousarray(given, dtype=float) if given is not None else None,
                    counts, fk)
         st.witness, st.wcol = W, wcol
-        skips = {int(i): skip[i].view(bool) for i in np.flatnonzero(native.grip_on)}
         if not rest_groups:
             return st
+        skips = {int(i): skip[i].view(bool) for i in np.flatnonzero(native.grip_on)}
         groups = rest_groups
         Dv = Q - P if want else None
     else:

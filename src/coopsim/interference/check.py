@@ -311,8 +311,8 @@ class PlanFrames:
         return self._frames(self.placements[i], self.qs[i][lo:hi])
 
     def _tables(self):
-        """Per robot ``(q (N, n) float64, table, X_base, mode)`` for the compiled kernel
-        (mode 0: none, its frames from :meth:`__call__`), built once."""
+        """Per robot ``(q (N, n) float64, (table, X_base), mode, addresses)`` for the
+        compiled kernel (mode 0: none, its frames from :meth:`__call__`), built once."""
         if self._fk is None:
             from coopsim.robots.kinematics import _native_chain_table, _native_table
             out = []
@@ -332,7 +332,9 @@ class PlanFrames:
                                             args["theta"], args["is_revolute"],
                                             args["X_base"])
                         mode = 2 if args.get("modified") else 1
-                out.append((q, nat, mode if nat else 0))
+                out.append((q, nat, mode if nat else 0,
+                            (q.ctypes.data, q.strides[0], nat[0].ctypes.data,
+                             nat[1].ctypes.data) if nat else None))
             self._fk = out
         return self._fk
 
@@ -341,10 +343,9 @@ class PlanFrames:
         ``lo``, of its FK table and base frame, and its mode (0: frames from
         :meth:`__call__`); the arrays live as long as this object."""
         rows = np.zeros((len(self.placements), 4), dtype=np.int64)
-        for i, (q, nat, mode) in enumerate(self._tables()):
+        for i, (q, nat, mode, addr) in enumerate(self._tables()):
             if mode and 0 <= lo <= hi <= len(q):
-                rows[i] = (q.ctypes.data + lo * q.strides[0], nat[0].ctypes.data,
-                           nat[1].ctypes.data, mode)
+                rows[i] = (addr[0] + lo * addr[1], addr[2], addr[3], mode)
         return rows
 
 
