@@ -306,6 +306,7 @@ class PlanFrames:
         self.placements = placements
         self.qs = qs
         self._fk = None
+        self._tables()        # now, before any pool thread reads them (one set of arrays)
 
     def __call__(self, i, lo, hi):
         return self._frames(self.placements[i], self.qs[i][lo:hi])
