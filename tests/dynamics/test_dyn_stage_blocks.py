@@ -388,3 +388,18 @@ def test_shared_grasp_maps_equal_new_ones_whatever_the_rows_asked_before():
     assert GraspMaps.shared(list(other)) is not a
     with pytest.raises(InputError):
         GraspMaps.shared([np.full((4, 4), np.nan)])
+
+
+@pytest.mark.parametrize("native", ["1", "0"])
+def test_wrench_peaks_keep_a_nan_of_an_earlier_block(native, monkeypatch):
+    monkeypatch.setenv(_native.ENV_SWITCH, native)
+    peaks = ev._WrenchPeaks(2)
+    w = np.random.default_rng(6).normal(size=(30, 3, 6))
+    w[4, 2, 1] = np.nan                                 # robot 2's share, first block
+    peaks.add(np.ascontiguousarray(w[:20, 0]), np.ascontiguousarray(w[:20, 1:]))
+    peaks.add(np.ascontiguousarray(w[20:, 0]), np.ascontiguousarray(w[20:, 1:]))
+    f, n, grasp = peaks.result()
+    assert f == np.linalg.norm(w[:, 0, :3], axis=1).max()
+    assert n == np.linalg.norm(w[:, 0, 3:], axis=1).max()
+    assert grasp[0] == np.linalg.norm(w[:, 1, :3], axis=1).max()
+    assert np.isnan(grasp[1])

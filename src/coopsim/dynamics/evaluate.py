@@ -268,12 +268,12 @@ class _WrenchPeaks:
             if self.k:
                 self.fn(B, self.k, _native.ptr(wRb), _native.ptr(self.sq_R))
             return
-        p = self.peak
-        p[0] = max(p[0], float(np.linalg.norm(Wb[:, :3], axis=1).max(initial=0.0)))
-        p[1] = max(p[1], float(np.linalg.norm(Wb[:, 3:], axis=1).max(initial=0.0)))
+        p = self.peak                # np.maximum: a NaN sticks, as in one max over all
+        p[0] = float(np.maximum(p[0], np.linalg.norm(Wb[:, :3], axis=1).max(initial=0.0)))
+        p[1] = float(np.maximum(p[1], np.linalg.norm(Wb[:, 3:], axis=1).max(initial=0.0)))
         for i in range(self.k):
-            p[2 + i] = max(p[2 + i],
-                           float(np.linalg.norm(wRb[:, i, :3], axis=1).max(initial=0.0)))
+            p[2 + i] = float(np.maximum(
+                p[2 + i], np.linalg.norm(wRb[:, i, :3], axis=1).max(initial=0.0)))
 
     def result(self):
         if self.fn is not None:
