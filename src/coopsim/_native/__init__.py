@@ -22,7 +22,7 @@ ENV_SWITCH = "COOPSIM_NATIVE"
 
 #: Calling-convention version this Python side expects (``coopsim_native_abi()`` in
 #: ``module.c``); a library built from other sources is not used.
-ABI = 6
+ABI = 7
 
 #: Functions the library must export (a library built from older sources lacks some).
 KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rhino_ik",
@@ -32,7 +32,7 @@ KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rh
            "coopsim_interf_rest", "coopsim_ik_dls", "coopsim_twist_manip",
            "coopsim_fk_rates", "coopsim_chain_fk_rates", "coopsim_rigid_motion",
            "coopsim_pose_errors", "coopsim_kin_checks", "coopsim_phase_summary",
-           "coopsim_constraint_max")
+           "coopsim_constraint_max", "coopsim_unwrap_seed")
 
 _cache: dict = {}
 

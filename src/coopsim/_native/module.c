@@ -9,7 +9,7 @@
 
 /* Version of the kernels' calling conventions; coopsim._native refuses a library whose
  * number differs from its own (a stale build). Raise it when a signature changes. */
-int coopsim_native_abi(void) { return 6; }
+int coopsim_native_abi(void) { return 7; }
 
 static struct PyModuleDef kernels_module = {
     PyModuleDef_HEAD_INIT, "_kernels",

@@ -22,12 +22,14 @@ and joints.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
+from coopsim import _native
 from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import motion_in_base, tool_motion_from_object
@@ -1036,25 +1038,33 @@ def _concat(segs: list[_Seg]) -> _Seg:
                   for f in _Seg.__dataclass_fields__])
 
 
+#: N, n, q, rev (uint8), seed, out (see _native/unwrap.c)
+_UNWRAP_ARGS = [ctypes.c_int64, ctypes.c_int32, _native.PTR, _native.PTR, _native.PTR,
+                _native.PTR]
+
+
 def _unwrap_to_seed(q, seed, model, shift=True):
     """Make revolute joints continuous along the path, starting nearest ``seed``; with
     ``shift``, then move each joint's whole path by the multiple of 2 pi that fits it
     within the joint limits (nearest the seed among those that fit; unchanged when none
-    fits)."""
-    q = np.array(q, dtype=float)
+    fits). Returns a new array. The unwrapping is compiled (``coopsim_unwrap_seed``: one
+    pass, no temporaries over the path, the same bits) with :func:`_unwrap_numpy` as its
+    numpy twin."""
     if seed is None or len(q) == 0:
-        return q
-    rev = model.is_revolute
+        return np.array(q, dtype=float)
+    fn = _native.kernel("coopsim_unwrap_seed", _UNWRAP_ARGS)
+    qc = np.ascontiguousarray(q, dtype=float)
     seed = np.asarray(seed, dtype=float)
-    qr = q[:, rev]
-    if len(q) < 2 or np.all(np.abs(np.diff(qr, axis=0)) < np.pi):
-        # no step of pi or more inside the path (a continuous solver's, the usual case):
-        # np.unwrap's only change is the 2 pi multiple of the step from the seed, the
-        # same for the whole path (the same values, without unwrapping every sample)
-        first = np.unwrap(np.vstack([seed[rev], qr[:1]]), axis=0)[1]
-        q[:, rev] = qr + (first - qr[0])
+    rev = model.is_revolute
+    if fn is not None and qc.ndim == 2 and seed.shape == (qc.shape[1],) and \
+            1 <= qc.shape[1] <= 64:
+        out = np.empty_like(qc)
+        sd = np.ascontiguousarray(seed)
+        P = _native.ptr
+        fn(len(qc), qc.shape[1], P(qc), P(_rev_bytes(rev)), P(sd), P(out))
+        q = out
     else:
-        q[:, rev] = np.unwrap(np.vstack([seed[rev], qr]), axis=0)[1:]
+        q = _unwrap_numpy(qc, seed, rev)
     for k in np.nonzero(rev)[0] if shift else ():
         lo, hi = q[:, k].min(), q[:, k].max()
         best = None
@@ -1068,6 +1078,28 @@ def _unwrap_to_seed(q, seed, model, shift=True):
                     best = (cost, sh)
         if best is not None:
             q[:, k] += best[1]
+    return q
+
+
+def _rev_bytes(rev) -> np.ndarray:
+    """The revolute-joint mask as the unwrapping kernel reads it (uint8, C order)."""
+    return np.ascontiguousarray(rev, dtype=np.uint8)
+
+
+def _unwrap_numpy(q, seed, rev):
+    """The numpy twin of ``coopsim_unwrap_seed``: a copy of ``q`` ``(N, n)`` with its
+    revolute joints (``rev``) unwrapped from ``seed`` ``(n,)`` (np.unwrap)."""
+    q = np.array(q, dtype=float)
+    seed = np.asarray(seed, dtype=float)
+    qr = q[:, rev]
+    if len(q) < 2 or np.all(np.abs(np.diff(qr, axis=0)) < np.pi):
+        # no step of pi or more inside the path (a continuous solver's, the usual case):
+        # np.unwrap's only change is the 2 pi multiple of the step from the seed, the
+        # same for the whole path (the same values, without unwrapping every sample)
+        first = np.unwrap(np.vstack([seed[rev], qr[:1]]), axis=0)[1]
+        q[:, rev] = qr + (first - qr[0])
+    else:
+        q[:, rev] = np.unwrap(np.vstack([seed[rev], qr]), axis=0)[1:]
     return q
 
 
