@@ -234,3 +234,58 @@ def test_chain_path_rates_compiled_equals_numpy_and_least_squares(tmp_path, nati
             ref = np.linalg.lstsq(np.vstack([J[k], lam * np.eye(m.n)]),
                                   np.r_[V[k], np.zeros(m.n)], rcond=None)[0]
         np.testing.assert_allclose(a[1][k], ref, rtol=1e-8, atol=1e-9)
+
+
+def _chain_model(tmp_path, n_joints=6):
+    from coopsim.fileio.urdf import load_urdf
+    from urdf_helpers import random_urdf
+    text, _, _ = random_urdf(np.random.default_rng(77), n_joints)
+    p = tmp_path / "arm.urdf"
+    p.write_text(text)
+    return load_urdf(p)
+
+
+@pytest.mark.parametrize("name", list(MODELS) + ["chain"])
+@pytest.mark.parametrize("switch", ["1", "0"])
+def test_joint_motion_and_tool_poses_into(native_on, monkeypatch, tmp_path, name, switch):
+    """joint_motion_into / tool_poses_into write what fk_jacobian + twist_manipulability
+    and fk return (the same kernels: the same bits, with either kernel setting) into the
+    given arrays, also into non-contiguous ones (then through the returned arrays); and
+    the twists are J qd and match a central difference of the tool poses."""
+    from coopsim.robots.kinematics import fk
+    from coopsim.spatial import axis_angle_from_matrices
+    monkeypatch.setenv(_native.ENV_SWITCH, switch)
+    m = _chain_model(tmp_path) if name == "chain" else model(name)
+    rng = np.random.default_rng(11)
+    N = 37
+    q = rng.uniform(-2, 2, size=(N, m.n))
+    qd = rng.normal(size=(N, m.n))
+    X_ref, J = fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())
+    V_ref, w_ref = R.twist_manipulability(J, qd)
+    X, V, w = np.full((N, 4, 4), np.nan), np.full((N, 6), np.nan), np.full(N, np.nan)
+    R.joint_motion_into(q, qd, X, V, w, X_tool=m.X_tool, **m.dh_args())
+    np.testing.assert_array_equal(X, X_ref)
+    np.testing.assert_array_equal(V, V_ref)
+    np.testing.assert_array_equal(w, w_ref)
+    # strided outputs (every other sample of bigger arrays): the fallback, same values
+    X2, V2, w2 = np.zeros((2 * N, 4, 4)), np.zeros((2 * N, 6)), np.zeros(2 * N)
+    R.joint_motion_into(q, qd, X2[::2], V2[::2], w2[::2], X_tool=m.X_tool, **m.dh_args())
+    np.testing.assert_array_equal(X2[::2], X_ref)
+    np.testing.assert_array_equal(V2[::2], V_ref)
+    assert not X2[1::2].any() and not V2[1::2].any() and not w2[1::2].any()
+    P = np.full((N, 4, 4), np.nan)
+    R.tool_poses_into(q, P, X_tool=m.X_tool, **m.dh_args())
+    np.testing.assert_array_equal(P, fk(q, X_tool=m.X_tool, **m.dh_args()))
+    np.testing.assert_allclose(P, X_ref, rtol=0, atol=1e-13)
+    P2 = np.zeros((2 * N, 4, 4))
+    R.tool_poses_into(q, P2[::2], X_tool=m.X_tool, **m.dh_args())
+    np.testing.assert_array_equal(P2[::2], P)
+    # independent: the tool's motion over +-h along qd
+    h = 1e-6
+    Xp = fk(q + h * qd, X_tool=m.X_tool, **m.dh_args())
+    Xm = fk(q - h * qd, X_tool=m.X_tool, **m.dh_args())
+    v = (Xp[:, :3, 3] - Xm[:, :3, 3]) / (2 * h)
+    om = axis_angle_from_matrices(Xp[:, :3, :3] @ np.swapaxes(Xm[:, :3, :3], 1, 2),
+                                  continuous=False) / (2 * h)
+    np.testing.assert_allclose(V[:, :3], v, atol=1e-6 * (1 + np.abs(v).max()))
+    np.testing.assert_allclose(V[:, 3:], om, atol=1e-6 * (1 + np.abs(om).max()))

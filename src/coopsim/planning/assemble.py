@@ -16,6 +16,7 @@ from coopsim.planning.cooperative import twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
 from coopsim.planning.workcell import Workcell
 from coopsim.robots.kinematics import fk, fk_jacobian, manipulability
+from coopsim.robots.rates import tool_poses_into
 from coopsim.spatial import for_each_block, invert_transforms, pose_errors
 
 
@@ -77,7 +78,7 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
 
     def fk_block(sl):
         if not need_J:
-            X_BT[sl] = fk(q[sl], X_tool=m.X_tool, **dh)
+            tool_poses_into(q[sl], X_BT[sl], X_tool=m.X_tool, **dh)
             return
         if J is None:
             X_RT, Jb = fk_jacobian(q[sl], X_tool=m.X_tool, **dh_R)

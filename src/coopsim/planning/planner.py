@@ -40,9 +40,9 @@ from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTim
 from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
 from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
-from coopsim.robots.kinematics import fk, fk_jacobian
+from coopsim.robots.kinematics import fk
 # joint_rates: importable from here, where earlier versions had it
-from coopsim.robots.rates import joint_rates, path_rates, twist_manipulability  # noqa: F401
+from coopsim.robots.rates import joint_motion_into, joint_rates, path_rates  # noqa: F401
 from coopsim.spatial import (for_each_block, invert_transforms,
                              transforms_from)
 from coopsim.trajectory.joint import JointMove
@@ -214,9 +214,8 @@ class _Planner:
         X, V, w = np.empty((N, 4, 4)), np.empty((N, 6)), np.empty(N)
         dh = m.dh_args()
 
-        def block(sl):
-            X[sl], J = fk_jacobian(q[sl], X_tool=m.X_tool, **dh)
-            V[sl], w[sl] = twist_manipulability(J, qd[sl])
+        def block(sl):      # straight into the segment's arrays
+            joint_motion_into(q[sl], qd[sl], X[sl], V[sl], w[sl], X_tool=m.X_tool, **dh)
         for_each_block(block, N)
         return _Seg(q, qd, qdd, X, V, np.full(N, grasped), np.zeros(N), np.zeros(N),
                     np.zeros(N, bool), np.zeros(N), w)

@@ -29,8 +29,8 @@ import numpy as np
 
 from coopsim import _native
 from coopsim.robots.kinematics import (NATIVE_MAX_JOINTS, _as_q, _native_call,
-                                       _native_chain_table, _native_table, fk_jacobian,
-                                       jacobian_dot_qd, manipulability)
+                                       _native_chain_table, _native_kernel, _native_table,
+                                       fk, fk_jacobian, jacobian_dot_qd, manipulability)
 from coopsim.spatial import blockwise
 
 _P = _native.PTR
@@ -113,6 +113,90 @@ def twist_manipulability(J, qd):
                      _native.ptr(w))
         return V, w
     return np.einsum("nij,nj->ni", J, qd), manipulability(J)
+
+
+def _out_ok(a, shape) -> bool:
+    """``a`` can take a kernel's output of ``shape`` in place (float64, C order)."""
+    return (isinstance(a, np.ndarray) and a.shape == shape and a.dtype == np.float64
+            and a.flags.c_contiguous and a.flags.writeable)
+
+
+def joint_motion_into(q, qd, X_out, V_out, w_out, a, alpha, d, theta, is_revolute, X_base,
+                      modified=False, X_tool=None, T=None) -> None:
+    """Tool poses ``FK(q)`` into ``X_out`` ``(N, 4, 4)``, twists ``J qd`` into ``V_out``
+    ``(N, 6)`` and the manipulability into ``w_out`` ``(N,)`` for a block of joint
+    motions (the arm as :func:`coopsim.robots.kinematics.fk_jacobian` takes it).
+
+    :func:`~coopsim.robots.kinematics.fk_jacobian` then :func:`twist_manipulability`,
+    the same kernels with the same inputs (the same values), but with the compiled
+    kernels the poses, twists and manipulability are written straight into the given
+    arrays (slices of a plan's arrays, say) and the Jacobians only into a scratch block.
+    """
+    q = _as_q(q, len(a))
+    N, n = q.shape
+    X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
+    tw = _native.kernel("coopsim_twist_manip", _TWIST_ARGS)
+    nat = None
+    if tw is not None and 1 <= n <= NATIVE_MAX_JOINTS and X_tool.shape == (4, 4) and \
+            _out_ok(X_out, (N, 4, 4)) and _out_ok(V_out, (N, 6)) and _out_ok(w_out, (N,)):
+        if T is not None:
+            fn = _native_kernel("coopsim_chain_fk_jacobian")
+            nat = fn and _native_chain_table(n, T, is_revolute, X_base)
+        else:
+            fn = _native_kernel("coopsim_fk_jacobian")
+            nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    if not nat:
+        X, J = fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool,
+                           T=T)
+        X_out[...] = X
+        V_out[...], w_out[...] = twist_manipulability(J, qd)
+        return
+    ptr = _native.ptr
+    q = np.ascontiguousarray(q, dtype=np.float64)
+    qd = np.ascontiguousarray(qd, dtype=np.float64)
+    if qd.shape != (N, n):
+        raise ValueError(f"joint_motion_into: qd must be ({N}, {n}), got {qd.shape}")
+    tool = np.ascontiguousarray(X_tool)
+    J = np.empty((N, 6, n))
+    rot = int(not np.array_equal(X_tool[:3, :3], np.eye(3)))
+    if T is not None:
+        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), ptr(tool), rot, ptr(X_out),
+                     ptr(J), None)
+    else:
+        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), int(bool(modified)),
+                     ptr(tool), rot, ptr(X_out), ptr(J), None)
+    _native_call(tw, N, n, ptr(J), ptr(qd), ptr(V_out), ptr(w_out))
+
+
+def tool_poses_into(q, X_out, a, alpha, d, theta, is_revolute, X_base, modified=False,
+                    X_tool=None, T=None) -> None:
+    """:func:`coopsim.robots.kinematics.fk` of ``q`` ``(N, n)`` written into ``X_out``
+    ``(N, 4, 4)``: with the compiled kernels straight into it (no result array and no
+    copy), the same kernel and so the same values."""
+    q = _as_q(q, len(a))
+    N, n = q.shape
+    nat = None
+    tool = None
+    if X_tool is not None and not np.array_equal(X_tool, np.eye(4)):
+        tool = np.ascontiguousarray(X_tool, dtype=np.float64)
+    if _out_ok(X_out, (N, 4, 4)) and (tool is None or tool.shape == (4, 4)):
+        if T is not None:
+            fn = _native_kernel("coopsim_chain_fk")
+            nat = fn and _native_chain_table(n, T, is_revolute, X_base)
+        else:
+            fn = _native_kernel("coopsim_fk")
+            nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    if not nat:
+        X_out[...] = fk(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool, T)
+        return
+    ptr = _native.ptr
+    q = np.ascontiguousarray(q, dtype=np.float64)
+    tp = None if tool is None else ptr(tool)
+    if T is not None:
+        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), tp, ptr(X_out))
+    else:
+        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), int(bool(modified)), tp,
+                     ptr(X_out))
 
 
 def resolved_rates(J, frames, V, A, unreachable, w_min: float, damping: float, X_tool,
