@@ -202,8 +202,7 @@ class _Planner:
         N = len(tau)
         if move is None or move.duration <= 0:
             q = np.broadcast_to(q_hold, (N, n)).copy()
-            qd = np.zeros((N, n))
-            qdd = np.zeros((N, n))
+            qd = qdd = _const((N, n), 0.0)
         else:
             q, qd, qdd = move.evaluate(tau)
         return self._seg_from_joint(i, q, qd, qdd)
@@ -217,8 +216,9 @@ class _Planner:
         def block(sl):      # straight into the segment's arrays
             joint_motion_into(q[sl], qd[sl], X[sl], V[sl], w[sl], X_tool=m.X_tool, **dh)
         for_each_block(block, N)
-        return _Seg(q, qd, qdd, X, V, np.full(N, grasped), np.zeros(N), np.zeros(N),
-                    np.zeros(N, bool), np.zeros(N), w)
+        zero = _const(N, 0.0)
+        return _Seg(q, qd, qdd, X, V, _const(N, grasped, bool), zero, zero,
+                    _const(N, False, bool), zero, w)
 
     def _cartesian_seg(self, i, X_RT, V_RT, A_RT, seed, grasped) -> _Seg:
         """IK along a tool path given in R, joint rates through the Jacobian.
@@ -247,7 +247,7 @@ class _Planner:
         for_each_block(block, N)
         off = np.asarray(res.orientation_off, dtype=float)
         excess = np.asarray(getattr(res, "reach_excess", np.zeros(N)), dtype=float)
-        return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess,
+        return _Seg(q, qd, qdd, X_BT, V_B, _const(N, grasped, bool), off, resid, unreach, excess,
                     w)
 
     def _ik_path(self, i, X_BT, seed, lookahead=None, free_start=False):
@@ -728,10 +728,13 @@ class _Planner:
 
     # --- phases ------------------------------------------------------------------------
     def _append(self, kind: str, tau, segs, obj):
-        for i, s in enumerate(segs):
-            self.segs[i].append(s)
-            if len(s.q):       # a phase of no samples (a release of 0 s) changes nothing
-                self.q_now[i] = s.q[-1].copy()
+        """A phase's samples: per robot a segment or a list of them (one after the
+        other), and the object's motion."""
+        for i, parts in enumerate(segs):
+            for s in parts if isinstance(parts, list) else [parts]:
+                self.segs[i].append(s)
+                if len(s.q):   # a phase of no samples (a release of 0 s) changes nothing
+                    self.q_now[i] = s.q[-1].copy()
         self.phase_codes.append(np.full(len(tau), PHASE_CODE[kind], dtype=np.int8))
         self.obj.append(obj)
         t0 = self.t_now
@@ -741,8 +744,9 @@ class _Planner:
         self.first = False
 
     def _static_object(self, N):
-        return (np.broadcast_to(self.X_RP_now, (N, 4, 4)).copy(), np.zeros((N, 6)),
-                np.zeros((N, 6)))
+        # read-only stand-ins (no memory per sample), copied into the plan by _assemble
+        zero = _const((N, 6), 0.0)
+        return np.broadcast_to(self.X_RP_now.copy(), (N, 4, 4)), zero, zero
 
     def phase_joint(self, ph: Phase, targets, kind: str, grasped=False):
         if ph.time_scaling:
@@ -819,10 +823,10 @@ class _Planner:
                 s2 = self._cartesian_seg(i, sp.X, sp.V, sp.A, q_pre, grasped=False)
             else:
                 rest = int(np.sum(~in_move))
+                zero = _const((rest, len(q_pre)), 0.0)
                 s2 = self._seg_from_joint(i, np.broadcast_to(q_pre, (rest, len(q_pre))).copy(),
-                                          np.zeros((rest, len(q_pre))),
-                                          np.zeros((rest, len(q_pre))))
-            segs.append(_concat([s1, s2]))
+                                          zero, zero)
+            segs.append([s1, s2])     # one after the other (copied once, by _assemble)
         self._append("single", tau, segs, self._static_object(len(tau)))
 
     def phase_cooperation(self, ph: Phase):
@@ -1026,15 +1030,10 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
 
 
 
-def _concat(segs: list[_Seg]) -> _Seg:
-    """The segments one after the other."""
-    full = [s for s in segs if len(s.q)]
-    if not full:
-        return segs[0]
-    if len(full) == 1:
-        return full[0]
-    return _Seg(*[np.concatenate([getattr(s, f) for s in full])
-                  for f in _Seg.__dataclass_fields__])
+def _const(shape, value, dtype=float) -> np.ndarray:
+    """A read-only array of ``shape`` holding ``value`` everywhere (a broadcast view: no
+    memory per sample), for a segment's fields that are the same at every sample."""
+    return np.broadcast_to(np.array(value, dtype=dtype), shape)
 
 
 #: N, n, q, rev (uint8), seed, out (see _native/unwrap.c)
