@@ -289,3 +289,35 @@ def test_joint_motion_and_tool_poses_into(native_on, monkeypatch, tmp_path, name
                                   continuous=False) / (2 * h)
     np.testing.assert_allclose(V[:, :3], v, atol=1e-6 * (1 + np.abs(v).max()))
     np.testing.assert_allclose(V[:, 3:], om, atol=1e-6 * (1 + np.abs(om).max()))
+
+
+@pytest.mark.parametrize("switch", ["1", "0"])
+@pytest.mark.parametrize("singular", [False, True])
+def test_path_rates_into_given_arrays(native_on, monkeypatch, switch, singular):
+    """path_rates(out=...) writes into the given arrays (slices of bigger ones, strided
+    ones through a copy) exactly what it returns without them, exactly singular samples
+    (the pseudo-inverse's rates) included; the returned arrays are the given ones."""
+    monkeypatch.setenv(_native.ENV_SWITCH, switch)
+    m = make_arm(a=[0, 0.4, 0.35, 0, 0], alpha=[0, np.pi / 2, 0, np.pi / 2, 0],
+                 d=[0, 0.1, 0, 0.3, 0.1], name="two joints on one axis") if singular \
+        else model("rhino_xr3")
+    rng = np.random.default_rng(5)
+    N = 40
+    q = rng.uniform(-2, 2, size=(N, m.n))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    unreach = np.arange(N) % 5 == 0
+    want = R.path_rates(q, V, A, unreach, 1e-3, 0.01, X_tool=m.X_tool, **m.dh_args())
+    big = [np.full(N + 3, np.nan), np.full((N + 3, m.n), np.nan), np.full(N + 3, np.nan),
+           np.full((N + 3, m.n), np.nan)]
+    out = tuple(b[2:N + 2] for b in big)
+    got = R.path_rates(q, V, A, unreach, 1e-3, 0.01, X_tool=m.X_tool, **m.dh_args(), out=out)
+    assert all(g is o for g, o in zip(got, out))
+    for g, w in zip(got, want):
+        np.testing.assert_array_equal(g, w)
+    assert all(np.isnan(b[:2]).all() and np.isnan(b[N + 2:]).all() for b in big)
+    strided = (np.zeros(2 * N)[::2], np.zeros((N, 2 * m.n))[:, ::2], np.zeros(N), None)
+    got = R.path_rates(q, V, None, unreach, 1e-3, 0.01, X_tool=m.X_tool, **m.dh_args(),
+                       out=strided)
+    for g, w in zip(got[:3], want[:3]):
+        np.testing.assert_array_equal(g, w)
+    assert got[3] is None

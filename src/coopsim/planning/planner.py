@@ -240,9 +240,9 @@ class _Planner:
         def block(sl):
             # where the arm is (near) singular or out of reach, the exact least-squares
             # rates grow without bound: damped there (those samples are flagged anyway)
-            w[sl], qd[sl], resid[sl], qdd[sl] = path_rates(
-                q[sl], V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
-                SINGULAR_DAMPING, X_tool=m.X_tool, **dh)
+            path_rates(q[sl], V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
+                       SINGULAR_DAMPING, X_tool=m.X_tool, **dh,
+                       out=(w[sl], qd[sl], resid[sl], qdd[sl]))
         # blocks on both cores (the kernels release the GIL; COOPSIM_THREADS=1: one)
         for_each_block(block, N)
         off = np.asarray(res.orientation_off, dtype=float)

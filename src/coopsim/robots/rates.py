@@ -227,7 +227,7 @@ def resolved_rates(J, frames, V, A, unreachable, w_min: float, damping: float, X
 
 
 def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, theta,
-               is_revolute, X_base, modified=False, X_tool=None, T=None):
+               is_revolute, X_base, modified=False, X_tool=None, T=None, out=None):
     """:func:`resolved_rates` at joint values ``q`` ``(N, n)`` of an arm given as
     :func:`coopsim.robots.kinematics.fk_jacobian` takes it (``**model.dh_args()``, the
     tool ``X_tool``): its FK, Jacobians and joint frames computed on the way.
@@ -235,7 +235,9 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
     Returns ``(w, qd, residual, qdd)`` as :func:`resolved_rates` does. Compiled:
     ``coopsim_fk_rates`` / ``coopsim_chain_fk_rates``; samples whose undamped system is
     exactly singular (the kernel flags them) take the pseudo-inverse's rates, as in the
-    numpy twin.
+    numpy twin. ``out``, optional: arrays ``(w, qd, residual, qdd)`` (``qdd`` None when
+    ``A`` is) to write the results into, and return (slices of a plan's arrays, say);
+    the compiled kernel writes into them directly where they are float64 and C order.
     """
     q = _as_q(q, len(a))
     N, n = q.shape
@@ -249,6 +251,17 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
         fn = _native.kernel("coopsim_fk_rates", _FK_RATES_ARGS)
         nat = fn and X_tool.shape == (4, 4) and \
             _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    if out is not None and not (nat and unreach.shape == (N,) and _out_ok(out[0], (N,))
+                                and _out_ok(out[1], (N, n)) and _out_ok(out[2], (N,))
+                                and (out[3] is None if A is None
+                                     else _out_ok(out[3], (N, n)))):
+        # arrays the kernel cannot write (or the numpy twin): results copied into them
+        res = path_rates(q, V, A, unreach, w_min, damping, a, alpha, d, theta, is_revolute,
+                         X_base, modified, X_tool, T)
+        for o, r in zip(out, res):
+            if o is not None:
+                o[...] = r
+        return tuple(out)
     if not nat or unreach.shape != (N,):
         return _path_rates_numpy(q, V, A, unreach, w_min, damping, a, alpha, d, theta,
                                  is_revolute, X_base, modified, X_tool, T)
@@ -260,9 +273,13 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
                          f"{None if Ac is None else Ac.shape}")
     tool = np.ascontiguousarray(X_tool)
     un = np.ascontiguousarray(unreach, dtype=np.uint8)
-    w, resid, sing = np.empty(N), np.empty(N), np.empty(N, np.uint8)
-    qd = np.empty((N, n))
-    qdd = None if Ac is None else np.empty((N, n))
+    sing = np.empty(N, np.uint8)
+    if out is None:
+        w, resid = np.empty(N), np.empty(N)
+        qd = np.empty((N, n))
+        qdd = None if Ac is None else np.empty((N, n))
+    else:
+        w, qd, resid, qdd = out
     ptr = _native.ptr
     tail = (ptr(Vc), None if Ac is None else ptr(Ac), ptr(un), float(w_min),
             float(damping) ** 2, ptr(w), ptr(qd), ptr(resid),
