@@ -378,3 +378,22 @@ def test_model_constants_computed_once_per_model_and_read_only():
     assert P3 is not P1 and not np.array_equal(P3, P1)
     np.testing.assert_array_equal(P1, ik_rhino._make_native_params(m, 1e-6, 1e-6, 1e-12, 1e-12)[0])
     assert ik_rhino.is_rhino_like(m) and not ik_rhino.is_rhino_like(replace(m, a=m.a * 0))
+
+
+@pytest.mark.parametrize("n", [1, 128, 300])
+def test_one_seed_passed_once_equals_it_per_sample(monkeypatch, rhino, n):
+    """One seed for all targets (handed to the kernel once) against the same seed
+    repeated for every target: the same bits, the padded last block included; shape
+    (1, 5) as (5,); a seed of the wrong length is the dispatcher's InputError."""
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+    rng = np.random.default_rng(800 + n)
+    _, X = mixed_targets(rhino, rng, n)
+    s = np.array([0.3, -0.5, 1.0, 0.2, 3.5])
+    one = rhino_ik(rhino, X, seed=s)
+    every = rhino_ik(rhino, X, seed=np.tile(s, (n, 1)))
+    row = rhino_ik(rhino, X, seed=s[None])
+    for f in EXACT_FIELDS:
+        np.testing.assert_array_equal(getattr(one, f), getattr(every, f), err_msg=f)
+        np.testing.assert_array_equal(getattr(one, f), getattr(row, f), err_msg=f)
+    with pytest.raises(InputError, match=r"seed must have shape \(5,\) or"):
+        rhino_ik(rhino, X, seed=np.zeros((n + 1, 5)))

@@ -13,8 +13,8 @@
  * The helpers shared with ik_6r.c are in ik_closed_form.h. Integers that live next to
  * doubles in those loops are 64-bit, so both use the same number of vector lanes.
  *
- * Layout: targets X (n, 4, 4) row-major, seeds (n, 5) or NULL; outputs q (n, 5) and one
- * value per sample for every other field. P holds the model's constants (P_* offsets,
+ * Layout: targets X (n, 4, 4) row-major, seeds (n, 5), one seed (5,) for all or NULL;
+ * outputs q (n, 5) and one value per sample for every other field. P holds the model's constants (P_* offsets,
  * packed by coopsim.robots.ik_rhino); jf per joint the decisions rhino_ik_kernel makes
  * from the joint limits (JF_* bits).
  */
@@ -419,12 +419,12 @@ INLINE long run_block(long nb, const double *restrict Xb, const double *restrict
     return stage_output(nb, w, q, ok, reachable, excess, off, within, br, converged, flag);
 }
 
-/* rhino_ik on n targets. seed (n, 5) or NULL; branch >= 0 forces that branch for every
- * sample. Returns the number of flagged samples (flag[i] != 0), which the caller redoes
- * with the numpy code. */
+/* rhino_ik on n targets. seed (n, 5), or (5,) for every sample when seed_rows is 1, or
+ * NULL; branch >= 0 forces that branch for every sample. Returns the number of flagged
+ * samples (flag[i] != 0), which the caller redoes with the numpy code. */
 COOPSIM_KERNEL
 long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict seed,
-                      long branch, const double *restrict P, const int32_t *restrict jf,
+                      long seed_rows, long branch, const double *restrict P, const int32_t *restrict jf,
                       double *restrict q, uint8_t *restrict ok, uint8_t *restrict reachable,
                       double *restrict excess, double *restrict off,
                       uint8_t *restrict within, double *restrict pos_err,
@@ -458,8 +458,14 @@ long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict s
     work_t w;
     long nflag = 0;
     long full = n - n % BLK;
+    /* one seed for all samples: a block of copies, read by every block */
+    double s1[5 * BLK];
+    const int shared = seed && seed_rows == 1;
+    if (shared)
+        for (long i = 0; i < BLK; i++) memcpy(s1 + 5 * i, seed, 5 * sizeof(double));
     for (long i0 = 0; i0 < full; i0 += BLK)
-        nflag += run_block(BLK, X + 16 * i0, seed ? seed + 5 * i0 : NULL, branch, &K, &w,
+        nflag += run_block(BLK, X + 16 * i0, shared ? s1 : seed ? seed + 5 * i0 : NULL,
+                           branch, &K, &w,
                            q + 5 * i0, ok + i0, reachable + i0, excess + i0, off + i0,
                            within + i0, pos_err + i0, rot_err + i0, br + i0,
                            converged + i0, flag + i0);
@@ -476,7 +482,7 @@ long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict s
             long src = full + (i < nb ? i : nb - 1);
             memcpy(Xp + 16 * i, X + 16 * src, 16 * sizeof(double));
             if (seed)
-                memcpy(sp + 5 * i, seed + 5 * src, 5 * sizeof(double));
+                memcpy(sp + 5 * i, shared ? seed : seed + 5 * src, 5 * sizeof(double));
         }
         run_block(BLK, Xp, seed ? sp : NULL, branch, &K, &w, qp, okp, rp, ex, of, wp, pe, re,
                   bp, cp, fp);

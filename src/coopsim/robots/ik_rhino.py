@@ -54,7 +54,7 @@ import numpy as np
 
 from coopsim import _native
 from coopsim.errors import InputError
-from coopsim.robots.ik_common import IKResult, seed_vectors, target_poses
+from coopsim.robots.ik_common import IKResult, target_poses
 from coopsim.robots.kinematics import fk
 from coopsim.spatial import ORTHONORMAL_TOL, check_shape, invert_transforms, pose_errors
 
@@ -390,17 +390,18 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
     if X.ndim == 2:
         X = X[None]
     N = len(X)
-    seeds = seed_vectors(seed, N, 5)
+    seeds, seed1 = _seeds(seed, N)
     b_fixed = None if branch is None else _branch_index(branch)
-    out = dict(q=np.empty((N, 5)), ok=np.empty(N, bool), reachable=np.empty(N, bool),
-               reach_excess=np.empty(N), orientation_off=np.empty(N),
-               within_limits=np.empty(N, bool), pos_error=np.empty(N),
-               rot_error=np.empty(N), branch=np.empty(N, np.int64),
-               converged=np.empty(N, bool))
+    # the result's fields: rows of three arrays (fewer to allocate and to hand to C)
+    fl, by = np.empty((4, N)), np.empty((5, N), np.uint8)
+    out = dict(q=np.empty((N, 5)), ok=by[0].view(bool), reachable=by[1].view(bool),
+               reach_excess=fl[0], orientation_off=fl[1], within_limits=by[2].view(bool),
+               pos_error=fl[2], rot_error=fl[3], branch=np.empty(N, np.int64),
+               converged=by[3].view(bool))
     kernel = _native_kernel() if N and X.ndim == 3 else None
     if kernel is not None:
-        flag = _rhino_native(kernel, model, X, seeds, b_fixed, out, plane_tol, accept_tol,
-                             waist_tol, reach_tol)
+        flag = _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by,
+                             plane_tol, accept_tol, waist_tol, reach_tol)
         redo = np.flatnonzero(flag)
         if len(redo) and validate and np.any(flag[redo] & _FLAG_INVALID):
             target_poses(X)  # raises the error the numpy path raises
@@ -432,6 +433,24 @@ def rhino_ik(model, X_BT, seed=None, branch=None, plane_tol: float = 1e-6,
             out[key][sl] = val
     return IKResult(**out, iterations=np.zeros(N, dtype=np.int64), method="closed_form",
                     mask="full")
+
+
+def _seeds(seed, N):
+    """:func:`~coopsim.robots.ik_common.seed_vectors` for :func:`rhino_ik`, without the
+    copies of one seed for every sample: ``(seeds, seed1)``, ``seeds`` ``(N, 5)`` (a
+    read-only broadcast view for one seed) or None, and ``seed1`` the one seed ``(5,)``
+    (C order) or None."""
+    from coopsim.spatial import check_joint_vectors
+
+    if seed is None:
+        return None, None
+    s = check_joint_vectors(seed, 5, "seed")
+    if len(s) == 1:
+        return np.broadcast_to(s, (N, 5)), np.ascontiguousarray(s[0])
+    if len(s) != N:
+        raise InputError(f"seed must have shape (5,) or ({N}, 5), got shape {s.shape}",
+                         "seed")
+    return s, None
 
 
 def _rhino_ik_chain(model, X_BT, seed, branch, plane_tol, accept_tol, waist_tol,
@@ -519,7 +538,7 @@ def _native_kernel():
     """The C function ``coopsim_rhino_ik`` with its signature, or None if not built or
     switched off."""
     P, L = _native.PTR, ctypes.c_long
-    return _native.kernel("coopsim_rhino_ik", [L, P, P, L, P, P] + [P] * 11, ctypes.c_long)
+    return _native.kernel("coopsim_rhino_ik", [L, P, P, L, L, P, P] + [P] * 11, ctypes.c_long)
 
 
 def _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
@@ -574,19 +593,33 @@ def _make_native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
     return P, jf
 
 
-def _rhino_native(kernel, model, X, seeds, b_fixed, out, plane_tol, accept_tol, waist_tol,
-                  reach_tol):
-    """:func:`rhino_ik` on all samples in C, into ``out``; returns the per-sample flags
-    (nonzero: left to the numpy code)."""
+def _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by, plane_tol,
+                  accept_tol, waist_tol, reach_tol):
+    """:func:`rhino_ik` on all samples in C, into ``out`` (whose scalar fields are the rows
+    of ``fl`` ``(4, N)`` and ``by`` ``(5, N)``, the last row of ``by`` the flags); returns
+    the per-sample flags (nonzero: left to the numpy code). ``seed1``: one seed for all
+    samples (passed once, not per sample)."""
     N = len(X)
     Xc = np.ascontiguousarray(X, dtype=float)
-    sc = None if seeds is None else np.ascontiguousarray(seeds, dtype=float)
-    P, jf = _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol)
-    flag = np.empty(N, dtype=np.uint8)
+    if seed1 is not None:
+        sc, rows = seed1, 1
+    else:
+        sc = None if seeds is None else np.ascontiguousarray(seeds, dtype=float)
+        rows = N
+    consts = _native_pointers(model, plane_tol, accept_tol, waist_tol, reach_tol)
     ptr = _native.ptr
-    kernel(N, ptr(Xc), None if sc is None else ptr(sc), -1 if b_fixed is None else b_fixed,
-           ptr(P), ptr(jf), ptr(out["q"]), ptr(out["ok"]), ptr(out["reachable"]),
-           ptr(out["reach_excess"]), ptr(out["orientation_off"]), ptr(out["within_limits"]),
-           ptr(out["pos_error"]), ptr(out["rot_error"]), ptr(out["branch"]),
-           ptr(out["converged"]), ptr(flag))
-    return flag
+    f0, b0, d, u = ptr(fl), ptr(by), 8 * N, N
+    kernel(N, ptr(Xc), None if sc is None else ptr(sc), rows,
+           -1 if b_fixed is None else b_fixed, consts[2], consts[3], ptr(out["q"]), b0, b0 + u,
+           f0, f0 + d, b0 + 2 * u, f0 + 2 * d, f0 + 3 * d, ptr(out["branch"]), b0 + 3 * u,
+           b0 + 4 * u)
+    return by[4]
+
+
+def _native_pointers(model, plane_tol, accept_tol, waist_tol, reach_tol):
+    """:func:`_native_params`'s arrays and their addresses ``(P, jf, &P, &jf)`` (the
+    caller holds the tuple while the kernel runs)."""
+    def make():
+        P, jf = _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol)
+        return P, jf, P.ctypes.data, jf.ctypes.data
+    return _cached(model, ("native_ptrs", plane_tol, accept_tol, waist_tol, reach_tol), make)
