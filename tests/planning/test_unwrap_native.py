@@ -76,3 +76,36 @@ def test_unwrap_kernel_with_shift_and_numpy_twin_directly(monkeypatch):
     k = (got - q)[:, _REV] / (2 * np.pi)
     np.testing.assert_allclose(k, np.rint(k), atol=1e-9)
     assert np.all(got[:, _REV] >= -2 * np.pi - 1e-9) and np.all(got[:, _REV] <= 2 * np.pi + 1e-9)
+
+
+def _shift_one_joint_at_a_time(q, seed, model):
+    """The 2 pi shift of each revolute joint's whole path, written out per joint (the
+    planner's rule: the first multiple in -2..2 that fits the limits, a later one only
+    when it is nearer the seed by more than 1e-9)."""
+    q = q.copy()
+    for k in np.nonzero(model.is_revolute)[0]:
+        lo, hi = q[:, k].min(), q[:, k].max()
+        best = None
+        for m in range(-2, 3):
+            sh = 2 * np.pi * m
+            if lo + sh >= model.q_min[k] - 1e-9 and hi + sh <= model.q_max[k] + 1e-9:
+                cost = abs(q[0, k] + sh - seed[k])
+                if best is None or cost < best[0] - 1e-9:
+                    best = (cost, sh)
+        if best is not None:
+            q[:, k] += best[1]
+    return q
+
+
+@pytest.mark.parametrize("case", range(40))
+def test_shift_equals_the_rule_per_joint(case):
+    rng = np.random.default_rng(100 + case)
+    n = 5
+    q = np.angle(np.exp(1j * np.cumsum(rng.normal(0, 0.2, (int(rng.integers(1, 60)), n)),
+                                       axis=0)))
+    seed = q[0] + 2 * np.pi * rng.integers(-2, 3, n) + rng.choice([0.0, np.pi, -np.pi], n)
+    lim = rng.choice([np.pi, 1.5 * np.pi, 2 * np.pi, 3 * np.pi, 1.0], n)
+    m = SimpleNamespace(is_revolute=_REV, q_min=-lim, q_max=lim)
+    got = _unwrap_to_seed(q, seed, m, shift=True)
+    want = _shift_one_joint_at_a_time(_unwrap_to_seed(q, seed, m, shift=False), seed, m)
+    np.testing.assert_array_equal(got, want)

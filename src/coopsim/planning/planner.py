@@ -1063,19 +1063,27 @@ def _unwrap_to_seed(q, seed, model, shift=True):
         q = out
     else:
         q = _unwrap_numpy(qc, seed, rev)
-    for k in np.nonzero(rev)[0] if shift else ():
-        lo, hi = q[:, k].min(), q[:, k].max()
-        best = None
+    ks = np.flatnonzero(rev) if shift else ()
+    if len(ks):
+        # all revolute joints at once, per joint the same comparisons as one at a time
+        qk = q[:, ks]
+        lo, hi = qk.min(axis=0), qk.max(axis=0)
+        q_min = np.asarray(model.q_min, dtype=float)[ks] - 1e-9
+        q_max = np.asarray(model.q_max, dtype=float)[ks] + 1e-9
+        has = np.zeros(len(ks), bool)
+        best, best_sh = np.zeros(len(ks)), np.zeros(len(ks))
         for m in range(-2, 3):
             sh = 2 * np.pi * m
-            if lo + sh >= model.q_min[k] - 1e-9 and hi + sh <= model.q_max[k] + 1e-9:
-                cost = abs(q[0, k] + sh - seed[k])
-                # near-ties (a joint at pi from its seed, +pi or -pi up to rounding) go
-                # to the lower shift, as exact ties do, whichever solver found the angle
-                if best is None or cost < best[0] - 1e-9:
-                    best = (cost, sh)
-        if best is not None:
-            q[:, k] += best[1]
+            cost = np.abs(qk[0] + sh - seed[ks])
+            # near-ties (a joint at pi from its seed, +pi or -pi up to rounding) go to
+            # the lower shift, as exact ties do, whichever solver found the angle; the
+            # first shift that fits is taken whatever its cost
+            take = (lo + sh >= q_min) & (hi + sh <= q_max) & (~has | (cost < best - 1e-9))
+            best = np.where(take, cost, best)
+            best_sh = np.where(take, sh, best_sh)
+            has |= take
+        if has.any():
+            q[:, ks[has]] += best_sh[has]
     return q
 
 
