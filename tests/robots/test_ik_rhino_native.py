@@ -397,3 +397,25 @@ def test_one_seed_passed_once_equals_it_per_sample(monkeypatch, rhino, n):
         np.testing.assert_array_equal(getattr(one, f), getattr(row, f), err_msg=f)
     with pytest.raises(InputError, match=r"seed must have shape \(5,\) or"):
         rhino_ik(rhino, X, seed=np.zeros((n + 1, 5)))
+
+
+def test_first_branches_equal_the_four_forced_branches(monkeypatch, rhino):
+    """first_branches (the four branches at one pose in one kernel call, per-sample forced
+    branches) against rhino_ik with each branch forced: the same bits, for reachable and
+    unreachable poses, near and far seeds; None where the kernel would leave the pose to
+    numpy (the base axis) and with the compiled kernels off."""
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+    rng = np.random.default_rng(900)
+    q, X = mixed_targets(rhino, rng, 200)
+    for k in range(len(X)):
+        seed = q[k] + rng.normal(0, 2.0, 5) if k % 2 else rng.uniform(-7, 7, 5)
+        got = ik_rhino.first_branches(rhino, X[k], seed)
+        assert got is not None and got.shape == (4, 5)
+        for b in range(4):
+            want = rhino_ik(rhino, X[k], seed=seed, branch=b, validate=False).q[0]
+            np.testing.assert_array_equal(got[b], want)
+    on_axis = X[0].copy()
+    on_axis[:2, 3] = 0.0
+    assert ik_rhino.first_branches(rhino, on_axis, q[0]) is None
+    monkeypatch.setenv(_native.ENV_SWITCH, "0")
+    assert ik_rhino.first_branches(rhino, X[0], q[0]) is None

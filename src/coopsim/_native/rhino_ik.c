@@ -262,14 +262,17 @@ INLINE void stage_joint(long nb, int b, int j, const double *restrict seed,
 }
 
 /* The branch choice (or the forced branch) and the chosen joint values. */
-INLINE void stage_choice(long nb, long branch, const consts_t *restrict K,
+INLINE void stage_choice(long nb, long branch, const int64_t *restrict bsel,
+                         const consts_t *restrict K,
                          work_t *restrict w)
 {
     double th[5];
     for (int j = 0; j < 5; j++)
         th[j] = K->th[j];
-    const double fixed = branch >= 0 ? 1.0 : 0.0;
-    const double bfix = (double)branch;
+    /* per sample the forced branch, or -1: the choice */
+    double bf[BLK];
+    for (long s = 0; s < nb; s++)
+        bf[s] = bsel ? (double)bsel[s] : (double)branch;
 #pragma omp simd
     for (long s = 0; s < nb; s++) {
         /* _rhino_block: cost + big where a branch is not valid, + big again where it is
@@ -293,7 +296,7 @@ INLINE void stage_choice(long nb, long branch, const consts_t *restrict K,
         best = e2 < eb ? 2.0 : best;
         eb = e2 < eb ? e2 : eb;
         best = e3 < eb ? 3.0 : best;
-        double b = fixed != 0.0 ? bfix : best;
+        double b = bf[s] >= 0.0 ? bf[s] : best;
         w->b[s] = b;
 #pragma GCC unroll 5
         for (int j = 0; j < 5; j++) {
@@ -400,7 +403,8 @@ INLINE long stage_output(long nb, const work_t *restrict w, double *restrict q_o
 
 /* One block of nb samples through every stage; returns its number of flagged samples. */
 INLINE long run_block(long nb, const double *restrict Xb, const double *restrict sb,
-                      long branch, const consts_t *restrict K, work_t *restrict w,
+                      long branch, const int64_t *restrict bsel,
+                      const consts_t *restrict K, work_t *restrict w,
                       double *restrict q, uint8_t *restrict ok, uint8_t *restrict reachable,
                       double *restrict excess, double *restrict off,
                       uint8_t *restrict within, double *restrict pos_err,
@@ -413,18 +417,19 @@ INLINE long run_block(long nb, const double *restrict Xb, const double *restrict
     for (int b = 0; b < 4; b++)
         for (int j = 0; j < 5; j++)
             stage_joint(nb, b, j, sb, K, w);
-    stage_choice(nb, branch, K, w);
+    stage_choice(nb, branch, bsel, K, w);
     sincos_rows(nb, 5, w->cq[0], w->sq[0], BLK);
     stage_check(nb, K, w, pos_err, rot_err);
     return stage_output(nb, w, q, ok, reachable, excess, off, within, br, converged, flag);
 }
 
 /* rhino_ik on n targets. seed (n, 5), or (5,) for every sample when seed_rows is 1, or
- * NULL; branch >= 0 forces that branch for every sample. Returns the number of flagged
- * samples (flag[i] != 0), which the caller redoes with the numpy code. */
+ * NULL; branch >= 0 forces that branch for every sample; branches (n,), when not NULL,
+ * one forced branch (0-3) per sample instead. Returns the number of flagged samples
+ * (flag[i] != 0), which the caller redoes with the numpy code. */
 COOPSIM_KERNEL
 long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict seed,
-                      long seed_rows, long branch, const double *restrict P, const int32_t *restrict jf,
+                      long seed_rows, long branch, const int64_t *restrict branches, const double *restrict P, const int32_t *restrict jf,
                       double *restrict q, uint8_t *restrict ok, uint8_t *restrict reachable,
                       double *restrict excess, double *restrict off,
                       uint8_t *restrict within, double *restrict pos_err,
@@ -465,7 +470,7 @@ long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict s
         for (long i = 0; i < BLK; i++) memcpy(s1 + 5 * i, seed, 5 * sizeof(double));
     for (long i0 = 0; i0 < full; i0 += BLK)
         nflag += run_block(BLK, X + 16 * i0, shared ? s1 : seed ? seed + 5 * i0 : NULL,
-                           branch, &K, &w,
+                           branch, branches ? branches + i0 : NULL, &K, &w,
                            q + 5 * i0, ok + i0, reachable + i0, excess + i0, off + i0,
                            within + i0, pos_err + i0, rot_err + i0, br + i0,
                            converged + i0, flag + i0);
@@ -477,15 +482,16 @@ long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict s
         long nb = n - full;
         double Xp[16 * BLK], sp[5 * BLK], qp[5 * BLK], ex[BLK], of[BLK], pe[BLK], re[BLK];
         uint8_t okp[BLK], rp[BLK], wp[BLK], cp[BLK], fp[BLK];
-        int64_t bp[BLK];
+        int64_t bp[BLK], bsp[BLK];
         for (long i = 0; i < BLK; i++) {
             long src = full + (i < nb ? i : nb - 1);
             memcpy(Xp + 16 * i, X + 16 * src, 16 * sizeof(double));
+            bsp[i] = branches ? branches[src] : branch;
             if (seed)
                 memcpy(sp + 5 * i, shared ? seed : seed + 5 * src, 5 * sizeof(double));
         }
-        run_block(BLK, Xp, seed ? sp : NULL, branch, &K, &w, qp, okp, rp, ex, of, wp, pe, re,
-                  bp, cp, fp);
+        run_block(BLK, Xp, seed ? sp : NULL, branch, bsp, &K, &w, qp, okp, rp, ex, of, wp, pe,
+                  re, bp, cp, fp);
         memcpy(q + 5 * full, qp, 5 * nb * sizeof(double));
         memcpy(ok + full, okp, nb);
         memcpy(reachable + full, rp, nb);

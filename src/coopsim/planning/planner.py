@@ -39,7 +39,7 @@ from coopsim.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
-from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
+from coopsim.robots.ik_rhino import BRANCHES, first_branches, is_rhino_like
 from coopsim.robots.kinematics import fk
 # joint_rates: importable from here, where earlier versions had it
 from coopsim.robots.rates import joint_motion_into, joint_rates, path_rates  # noqa: F401
@@ -265,17 +265,21 @@ class _Planner:
         closed form skips re-validating them.
         """
         m = self.wc.robots[i].model
-        if solver_for(m) == "numeric":
+        solver = solver_for(m)
+        if solver == "numeric":
             allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
             res = inverse_kinematics(m, allX, seed=seed, path=True)
             q = _unwrap_to_seed(res.q, seed, m, shift=free_start)
             return res, q[:len(X_BT)]
         if not free_start:
             # continuing: the branch whose start is nearest the current configuration
+            # (a Rhino-like arm: the four branches at the start in one call)
+            q_b = first_branches(m, X_BT[0], seed) if solver == "rhino" else None
             d0 = []
             for b in range(_n_branches(m)):
-                r0 = inverse_kinematics(m, X_BT[:1], seed=seed, branch=b, validate=False)
-                d0.append(float(np.sum((_unwrap_to_seed(r0.q, seed, m, shift=False)[0]
+                q0 = q_b[b:b + 1] if q_b is not None else inverse_kinematics(
+                    m, X_BT[:1], seed=seed, branch=b, validate=False).q
+                d0.append(float(np.sum((_unwrap_to_seed(q0, seed, m, shift=False)[0]
                                         - seed) ** 2)))
             r = inverse_kinematics(m, X_BT, seed=seed, branch=int(np.argmin(d0)), validate=False)
             return r, _unwrap_to_seed(r.q, seed, m, shift=False)

@@ -538,7 +538,8 @@ def _native_kernel():
     """The C function ``coopsim_rhino_ik`` with its signature, or None if not built or
     switched off."""
     P, L = _native.PTR, ctypes.c_long
-    return _native.kernel("coopsim_rhino_ik", [L, P, P, L, L, P, P] + [P] * 11, ctypes.c_long)
+    return _native.kernel("coopsim_rhino_ik", [L, P, P, L, L, P, P, P] + [P] * 11,
+                          ctypes.c_long)
 
 
 def _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
@@ -594,11 +595,12 @@ def _make_native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
 
 
 def _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by, plane_tol,
-                  accept_tol, waist_tol, reach_tol):
+                  accept_tol, waist_tol, reach_tol, branches=None):
     """:func:`rhino_ik` on all samples in C, into ``out`` (whose scalar fields are the rows
     of ``fl`` ``(4, N)`` and ``by`` ``(5, N)``, the last row of ``by`` the flags); returns
     the per-sample flags (nonzero: left to the numpy code). ``seed1``: one seed for all
-    samples (passed once, not per sample)."""
+    samples (passed once, not per sample); ``branches`` (int64 ``(N,)``): a forced branch
+    per sample."""
     N = len(X)
     Xc = np.ascontiguousarray(X, dtype=float)
     if seed1 is not None:
@@ -610,7 +612,8 @@ def _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by, plane_to
     ptr = _native.ptr
     f0, b0, d, u = ptr(fl), ptr(by), 8 * N, N
     kernel(N, ptr(Xc), None if sc is None else ptr(sc), rows,
-           -1 if b_fixed is None else b_fixed, consts[2], consts[3], ptr(out["q"]), b0, b0 + u,
+           -1 if b_fixed is None else b_fixed, None if branches is None else ptr(branches),
+           consts[2], consts[3], ptr(out["q"]), b0, b0 + u,
            f0, f0 + d, b0 + 2 * u, f0 + 2 * d, f0 + 3 * d, ptr(out["branch"]), b0 + 3 * u,
            b0 + 4 * u)
     return by[4]
@@ -623,3 +626,30 @@ def _native_pointers(model, plane_tol, accept_tol, waist_tol, reach_tol):
         P, jf = _native_params(model, plane_tol, accept_tol, waist_tol, reach_tol)
         return P, jf, P.ctypes.data, jf.ctypes.data
     return _cached(model, ("native_ptrs", plane_tol, accept_tol, waist_tol, reach_tol), make)
+
+
+def first_branches(model, X1, seed):
+    """The joint values ``(4, 5)`` of all four branches (:data:`BRANCHES` order) at the
+    one tool pose ``X1`` ``(4, 4)``, seeded with ``seed`` ``(5,)``: the ``q`` of
+    ``rhino_ik(model, X1, seed=seed, branch=b)`` (default tolerances) for b = 0..3, in one
+    call of the compiled kernel (the same per-sample code, so the same bits). None where
+    that call cannot stand in for the four (no compiled kernels, a general chain, a
+    sample the kernel leaves to the numpy code): then solve per branch."""
+    kernel = _native_kernel()
+    if kernel is None or model.is_chain or seed is None or not is_rhino_like(model):
+        return None
+    X = np.ascontiguousarray(np.broadcast_to(np.asarray(X1, dtype=float), (4, 4, 4)))
+    seeds, seed1 = _seeds(seed, 4)
+    if seed1 is None:
+        return None
+    fl, by = np.empty((4, 4)), np.empty((5, 4), np.uint8)
+    out = dict(q=np.empty((4, 5)), branch=np.empty(4, np.int64))
+    flag = _rhino_native(kernel, model, X, seeds, seed1, None, out, fl, by, 1e-6, 1e-6,
+                         1e-12, 1e-12, branches=_FOUR)
+    if flag.any():
+        return None
+    return out["q"]
+
+
+_FOUR = np.arange(4, dtype=np.int64)
+_FOUR.flags.writeable = False
