@@ -1005,14 +1005,19 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     # target: a sample the solver took as met but whose pose is off (a numerical solve
     # ending on the wrong roll, say) is flagged all the same, so the status agrees with
     # the pose errors of the report.
-    unreachable = np.asarray(unreachable, bool) | (rt.pos_error > POSITION_TOL)
-    reach_excess = np.where(rt.pos_error > POSITION_TOL,
-                            np.maximum(np.asarray(reach_excess, float), rt.pos_error),
-                            reach_excess)
+    # (the worst values are only computed where a bit is set somewhere)
+    far = rt.pos_error > POSITION_TOL
+    unreachable = np.asarray(unreachable, bool)
+    if far.any():
+        unreachable = unreachable | far
+        reach_excess = np.where(far, np.maximum(np.asarray(reach_excess, float),
+                                                rt.pos_error), reach_excess)
     plan.set_status(i, Status.UNREACHABLE, unreachable, reach_excess)
     off = rt.orientation_off > ORIENTATION_TOL
-    plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, off | (rt.rot_error > ORIENTATION_TOL),
-                    np.where(off, rt.orientation_off, rt.rot_error))
+    turned = off | (rt.rot_error > ORIENTATION_TOL)
+    if turned.any():
+        plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, turned,
+                        np.where(off, rt.orientation_off, rt.rot_error))
     # the per-joint tables (N, n) of the checks below in one pass over the samples (per
     # sample only the worst value is kept). A step of q that the joint rates do not
     # explain (trapezoidal rule) is a jump. A joint within its limits can still leave a
