@@ -39,7 +39,8 @@ from coopsim.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
-from coopsim.robots.ik_rhino import BRANCHES, first_branches, is_rhino_like
+from coopsim.robots.ik_rhino import (BRANCHES, first_branches, forced_branches,
+                                     is_rhino_like)
 from coopsim.robots.kinematics import fk
 # joint_rates: importable from here, where earlier versions had it
 from coopsim.robots.rates import joint_motion_into, joint_rates, path_rates  # noqa: F401
@@ -284,9 +285,14 @@ class _Planner:
             r = inverse_kinematics(m, X_BT, seed=seed, branch=int(np.argmin(d0)), validate=False)
             return r, _unwrap_to_seed(r.q, seed, m, shift=False)
         allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
+        nb, M = _n_branches(m), len(allX)
+        # (a Rhino-like arm: every branch along the poses in one call)
+        rb = forced_branches(m, np.concatenate([allX] * nb), seed,
+                             np.repeat(np.arange(nb), M)) if solver == "rhino" else None
         best = None
-        for b in range(_n_branches(m)):
-            r = inverse_kinematics(m, allX, seed=seed, branch=b, validate=False)
+        for b in range(nb):
+            r = _ik_rows(rb, b * M, (b + 1) * M) if rb is not None else inverse_kinematics(
+                m, allX, seed=seed, branch=b, validate=False)
             q = _unwrap_to_seed(r.q, seed, m, shift=free_start)
             d0 = float(np.sum((q[0] - seed) ** 2))
             bad = ~np.asarray(r.reachable) | (np.asarray(r.orientation_off) > ORIENTATION_TOL)
@@ -296,7 +302,8 @@ class _Planner:
                 best = (cost, b, r, q)
         _, b, r, q = best
         if len(allX) != len(X_BT):
-            r = inverse_kinematics(m, X_BT, seed=seed, branch=b, validate=False)
+            r = _ik_rows(rb, b * M, b * M + len(X_BT)) if rb is not None else \
+                inverse_kinematics(m, X_BT, seed=seed, branch=b, validate=False)
         return r, q[:len(X_BT)]
 
     def _ik_point(self, i, X_RT, seed, lookahead=None):
@@ -1037,6 +1044,16 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
         plan.set_status(i, Status.DISCONTINUITY, bad, jump)
 
 
+
+
+def _ik_rows(res, lo: int, hi: int):
+    """The samples ``lo:hi`` of an IK result (copies: the parts of one result for several
+    branches do not keep each other's memory)."""
+    import dataclasses
+
+    return dataclasses.replace(res, **{
+        f.name: getattr(res, f.name)[lo:hi].copy() for f in dataclasses.fields(res)
+        if isinstance(getattr(res, f.name), np.ndarray)})
 
 
 def _const(shape, value, dtype=float) -> np.ndarray:

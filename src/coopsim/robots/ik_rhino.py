@@ -628,27 +628,50 @@ def _native_pointers(model, plane_tol, accept_tol, waist_tol, reach_tol):
     return _cached(model, ("native_ptrs", plane_tol, accept_tol, waist_tol, reach_tol), make)
 
 
-def first_branches(model, X1, seed):
-    """The joint values ``(4, 5)`` of all four branches (:data:`BRANCHES` order) at the
-    one tool pose ``X1`` ``(4, 4)``, seeded with ``seed`` ``(5,)``: the ``q`` of
-    ``rhino_ik(model, X1, seed=seed, branch=b)`` (default tolerances) for b = 0..3, in one
-    call of the compiled kernel (the same per-sample code, so the same bits). None where
-    that call cannot stand in for the four (no compiled kernels, a general chain, a
-    sample the kernel leaves to the numpy code): then solve per branch."""
+def forced_branches(model, X, seed, branches):
+    """``rhino_ik(model, X, seed=seed)`` (default tolerances) with the branch
+    ``branches[k]`` forced at target ``k``, in one call of the compiled kernel: each
+    sample the same as ``rhino_ik(model, X[k], seed=seed, branch=branches[k])`` (the
+    kernel's per-sample code does not depend on a sample's place in the batch). For
+    several branches of the same path at once (the planner's branch choice). None where
+    one call cannot stand in for the separate ones (no compiled kernels, a general
+    chain, a sample the kernel leaves to the numpy code): then solve per branch.
+
+    ``X`` ``(N, 4, 4)`` computed poses (not validated), ``seed`` ``(5,)``, ``(N, 5)`` or
+    None, ``branches`` ``(N,)`` indices 0-3.
+    """
     kernel = _native_kernel()
-    if kernel is None or model.is_chain or seed is None or not is_rhino_like(model):
+    X = np.asarray(X, dtype=float)
+    N = len(X)
+    if kernel is None or model.is_chain or not is_rhino_like(model) or N == 0 \
+            or X.shape != (N, 4, 4):
         return None
-    X = np.ascontiguousarray(np.broadcast_to(np.asarray(X1, dtype=float), (4, 4, 4)))
-    seeds, seed1 = _seeds(seed, 4)
-    if seed1 is None:
-        return None
-    fl, by = np.empty((4, 4)), np.empty((5, 4), np.uint8)
-    out = dict(q=np.empty((4, 5)), branch=np.empty(4, np.int64))
+    b = np.ascontiguousarray(branches, dtype=np.int64)
+    if b.shape != (N,) or b.min() < 0 or b.max() > 3:
+        raise InputError(f"branches must be {N} indices 0-3", "branch")
+    seeds, seed1 = _seeds(seed, N)
+    fl, by = np.empty((4, N)), np.empty((5, N), np.uint8)
+    out = dict(q=np.empty((N, 5)), ok=by[0].view(bool), reachable=by[1].view(bool),
+               reach_excess=fl[0], orientation_off=fl[1], within_limits=by[2].view(bool),
+               pos_error=fl[2], rot_error=fl[3], branch=np.empty(N, np.int64),
+               converged=by[3].view(bool))
     flag = _rhino_native(kernel, model, X, seeds, seed1, None, out, fl, by, 1e-6, 1e-6,
-                         1e-12, 1e-12, branches=_FOUR)
+                         1e-12, 1e-12, branches=b)
     if flag.any():
         return None
-    return out["q"]
+    return IKResult(**out, iterations=np.zeros(N, dtype=np.int64), method="closed_form",
+                    mask="full")
+
+
+def first_branches(model, X1, seed):
+    """The joint values ``(4, 5)`` of all four branches (:data:`BRANCHES` order) at the
+    one tool pose ``X1`` ``(4, 4)``: :func:`forced_branches` of the pose four times, or
+    None where it is None."""
+    if seed is None:
+        return None
+    r = forced_branches(model, np.broadcast_to(np.asarray(X1, dtype=float), (4, 4, 4)),
+                        seed, _FOUR)
+    return None if r is None else r.q
 
 
 _FOUR = np.arange(4, dtype=np.int64)
