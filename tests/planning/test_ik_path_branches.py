@@ -10,8 +10,9 @@ pytestmark = pytest.mark.usefixtures("native_on")
 @pytest.mark.parametrize("free_start", [True, False])
 def test_ik_path_branches_in_one_call_equal_one_call_per_branch(monkeypatch, free_start):
     """The planner's IK along a path with the branches solved in one kernel call
-    (forced_branches / first_branches) against one call per branch: the same result and
-    joint values, for seeds near each of the four branches (so that each gets chosen)."""
+    (forced_branches / first_branches, without the FK check) against one call per branch
+    of rhino_ik: the same joint values and answers, for seeds near each of the four
+    branches (so that each gets chosen)."""
     import dataclasses
     from pathlib import Path
 
@@ -33,13 +34,18 @@ def test_ik_path_branches_in_one_call_equal_one_call_per_branch(monkeypatch, fre
         seed = rhino_ik(m, X[0], branch=b).q[0] + 0.01
         got_r, got_q = pl._ik_path(0, X_BT, seed, look, free_start=free_start)
         with monkeypatch.context() as mp:
-            mp.setattr(P, "forced_branches", lambda *a: None)
+            mp.setattr(P, "forced_branches", lambda *a, **k: None)
             mp.setattr(P, "first_branches", lambda *a: None)
             want_r, want_q = pl._ik_path(0, X_BT, seed, look, free_start=free_start)
         np.testing.assert_array_equal(got_q, want_q)
+        # the same answers; only the FK check is skipped (pose errors NaN, ok False)
         for f in dataclasses.fields(want_r):
             a, w = getattr(got_r, f.name), getattr(want_r, f.name)
-            if isinstance(w, np.ndarray):
+            if f.name in ("pos_error", "rot_error"):
+                assert np.isnan(a).all() and np.all(w < 1e-9)
+            elif f.name == "ok":
+                assert not a.any()
+            elif isinstance(w, np.ndarray):
                 np.testing.assert_array_equal(a, w, err_msg=f.name)
         chosen.add(int(got_r.branch[0]))
     assert len(chosen) > 1

@@ -421,28 +421,44 @@ def test_first_branches_equal_the_four_forced_branches(monkeypatch, rhino):
     assert ik_rhino.first_branches(rhino, X[0], q[0]) is None
 
 
+@pytest.mark.parametrize("check", [True, False])
 @pytest.mark.parametrize("n", [1, 41, 300])
-def test_forced_branches_equal_separate_calls(monkeypatch, rhino, n):
+def test_forced_branches_equal_separate_calls(monkeypatch, rhino, n, check):
     """forced_branches (a branch per target, one kernel call) against rhino_ik with that
     branch forced, all the targets of each branch together: every field the same bits;
-    bad branch indices are an InputError; no compiled kernels: None."""
+    bad branch indices are an InputError; no compiled kernels: None. Without the FK
+    check the pose errors are NaN and ok False, all else the same."""
     monkeypatch.setenv(_native.ENV_SWITCH, "1")
     rng = np.random.default_rng(950 + n)
     q, X = mixed_targets(rhino, rng, n)
     b = rng.integers(0, 4, n)
     seed = rng.uniform(-4, 4, 5)
-    got = ik_rhino.forced_branches(rhino, X, seed, b)
+    got = ik_rhino.forced_branches(rhino, X, seed, b, check=check)
     assert got is not None and len(got) == n
+    if not check:
+        assert np.isnan(got.pos_error).all() and np.isnan(got.rot_error).all()
+        assert not got.ok.any()
+    same = ("q", "reachable", "reach_excess", "orientation_off", "within_limits", "branch",
+            "converged", "iterations") + (() if not check else ("ok", "pos_error",
+                                                                 "rot_error"))
     np.testing.assert_array_equal(got.branch, b)
     for k in range(4):
         sel = np.flatnonzero(b == k)
         if not len(sel):
             continue
         want = rhino_ik(rhino, X[sel], seed=seed, branch=k, validate=False)
-        for f in EXACT_FIELDS + ("q", "reach_excess", "orientation_off", "pos_error",
-                                 "rot_error"):
+        for f in same:
             np.testing.assert_array_equal(getattr(got, f)[sel], getattr(want, f), err_msg=f)
+    one = ik_rhino.forced_branches(rhino, X, seed, 2, check=check)
+    want = rhino_ik(rhino, X, seed=seed, branch=2, validate=False)
+    for f in same:
+        np.testing.assert_array_equal(getattr(one, f), getattr(want, f), err_msg=f)
     with pytest.raises(InputError, match="indices 0-3"):
         ik_rhino.forced_branches(rhino, X, seed, np.full(n, 4))
+    with pytest.raises(InputError, match="indices 0-3"):
+        ik_rhino.forced_branches(rhino, X, seed, -1)
+    bad = X.copy()
+    bad[n // 2, 0, 1] = np.nan          # a non-finite target: left to rhino_ik (None)
+    assert ik_rhino.forced_branches(rhino, bad, seed, b, check=check) is None
     monkeypatch.setenv(_native.ENV_SWITCH, "0")
     assert ik_rhino.forced_branches(rhino, X, seed, b) is None

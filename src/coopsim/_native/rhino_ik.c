@@ -377,6 +377,32 @@ INLINE void stage_check(long nb, const consts_t *restrict K, work_t *restrict w,
     }
 }
 
+/* Instead of stage_check, for a caller that uses neither the pose errors nor ok: those
+ * are NaN and 0. A sample is flagged non-finite where its joint values, its target's
+ * rotation and position or its reach excess or plane angle are: wherever stage_check's
+ * pose errors would not be finite (with finite q and targets they are), so a caller that
+ * redoes flagged samples with the check gets the same joint values. */
+INLINE void stage_nocheck(long nb, const consts_t *restrict K, work_t *restrict w,
+                          double *restrict pos_out, double *restrict rot_out)
+{
+    const double nan = NAN, ptol = K->plane_tol;
+#pragma omp simd
+    for (long s = 0; s < nb; s++) {
+        pos_out[s] = nan;
+        rot_out[s] = nan;
+        double off = w->off[s], ex = w->exs[s];
+        int64_t exact = w->reachs[s] & (off <= ptol);
+        w->exact[s] = exact;
+        w->ok[s] = 0;
+        int64_t fin = finite(ex) & finite(off);
+        for (int j = 0; j < 5; j++)
+            fin &= finite(w->qs[j][s]);
+        for (int k = 0; k < 12; k++)
+            fin &= finite(w->X[k][s]);
+        w->flag[s] = w->flag[s] | (fin ? 0 : FLAG_NONFINITE);
+    }
+}
+
 /* The block's results into the caller's arrays; returns the number of flagged samples. */
 INLINE long stage_output(long nb, const work_t *restrict w, double *restrict q_out,
                          uint8_t *restrict ok_out, uint8_t *restrict reach_out,
@@ -403,7 +429,7 @@ INLINE long stage_output(long nb, const work_t *restrict w, double *restrict q_o
 
 /* One block of nb samples through every stage; returns its number of flagged samples. */
 INLINE long run_block(long nb, const double *restrict Xb, const double *restrict sb,
-                      long branch, const int64_t *restrict bsel,
+                      long branch, const int64_t *restrict bsel, long check,
                       const consts_t *restrict K, work_t *restrict w,
                       double *restrict q, uint8_t *restrict ok, uint8_t *restrict reachable,
                       double *restrict excess, double *restrict off,
@@ -418,18 +444,24 @@ INLINE long run_block(long nb, const double *restrict Xb, const double *restrict
         for (int j = 0; j < 5; j++)
             stage_joint(nb, b, j, sb, K, w);
     stage_choice(nb, branch, bsel, K, w);
-    sincos_rows(nb, 5, w->cq[0], w->sq[0], BLK);
-    stage_check(nb, K, w, pos_err, rot_err);
+    if (check) {
+        sincos_rows(nb, 5, w->cq[0], w->sq[0], BLK);
+        stage_check(nb, K, w, pos_err, rot_err);
+    } else {
+        stage_nocheck(nb, K, w, pos_err, rot_err);
+    }
     return stage_output(nb, w, q, ok, reachable, excess, off, within, br, converged, flag);
 }
 
 /* rhino_ik on n targets. seed (n, 5), or (5,) for every sample when seed_rows is 1, or
  * NULL; branch >= 0 forces that branch for every sample; branches (n,), when not NULL,
- * one forced branch (0-3) per sample instead. Returns the number of flagged samples
- * (flag[i] != 0), which the caller redoes with the numpy code. */
+ * one forced branch (0-3) per sample instead; check 0 skips the FK check (stage_nocheck:
+ * pose errors NaN, ok 0). Returns the number of flagged samples (flag[i] != 0), which the
+ * caller redoes with the numpy code. */
 COOPSIM_KERNEL
 long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict seed,
-                      long seed_rows, long branch, const int64_t *restrict branches, const double *restrict P, const int32_t *restrict jf,
+                      long seed_rows, long branch, const int64_t *restrict branches,
+                      long check, const double *restrict P, const int32_t *restrict jf,
                       double *restrict q, uint8_t *restrict ok, uint8_t *restrict reachable,
                       double *restrict excess, double *restrict off,
                       uint8_t *restrict within, double *restrict pos_err,
@@ -470,7 +502,7 @@ long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict s
         for (long i = 0; i < BLK; i++) memcpy(s1 + 5 * i, seed, 5 * sizeof(double));
     for (long i0 = 0; i0 < full; i0 += BLK)
         nflag += run_block(BLK, X + 16 * i0, shared ? s1 : seed ? seed + 5 * i0 : NULL,
-                           branch, branches ? branches + i0 : NULL, &K, &w,
+                           branch, branches ? branches + i0 : NULL, check, &K, &w,
                            q + 5 * i0, ok + i0, reachable + i0, excess + i0, off + i0,
                            within + i0, pos_err + i0, rot_err + i0, br + i0,
                            converged + i0, flag + i0);
@@ -490,8 +522,8 @@ long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict s
             if (seed)
                 memcpy(sp + 5 * i, shared ? seed : seed + 5 * src, 5 * sizeof(double));
         }
-        run_block(BLK, Xp, seed ? sp : NULL, branch, bsp, &K, &w, qp, okp, rp, ex, of, wp, pe,
-                  re, bp, cp, fp);
+        run_block(BLK, Xp, seed ? sp : NULL, branch, bsp, check, &K, &w, qp, okp, rp, ex, of,
+                  wp, pe, re, bp, cp, fp);
         memcpy(q + 5 * full, qp, 5 * nb * sizeof(double));
         memcpy(ok + full, okp, nb);
         memcpy(reachable + full, rp, nb);

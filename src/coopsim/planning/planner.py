@@ -263,7 +263,9 @@ class _Planner:
         the joint limits - and, among those, the one nearest ``seed``.
         The numerical solver is warm-started along the path from the seed.
         The targets are computed poses (proper rigid transforms by construction), so the
-        closed form skips re-validating them.
+        closed form skips re-validating them. A Rhino-like arm's result has no pose errors
+        (NaN) and ``ok`` False: the closed form's FK check is skipped, the plan's pose
+        errors come from the assembly's FK of the final joint values.
         """
         m = self.wc.robots[i].model
         solver = solver_for(m)
@@ -282,13 +284,17 @@ class _Planner:
                     m, X_BT[:1], seed=seed, branch=b, validate=False).q
                 d0.append(float(np.sum((_unwrap_to_seed(q0, seed, m, shift=False)[0]
                                         - seed) ** 2)))
-            r = inverse_kinematics(m, X_BT, seed=seed, branch=int(np.argmin(d0)), validate=False)
+            b = int(np.argmin(d0))
+            r = forced_branches(m, X_BT, seed, b, check=False) if solver == "rhino" else None
+            if r is None:
+                r = inverse_kinematics(m, X_BT, seed=seed, branch=b, validate=False)
             return r, _unwrap_to_seed(r.q, seed, m, shift=False)
         allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
         nb, M = _n_branches(m), len(allX)
         # (a Rhino-like arm: every branch along the poses in one call)
         rb = forced_branches(m, np.concatenate([allX] * nb), seed,
-                             np.repeat(np.arange(nb), M)) if solver == "rhino" else None
+                             np.repeat(np.arange(nb), M), check=False) \
+            if solver == "rhino" else None
         best = None
         for b in range(nb):
             r = _ik_rows(rb, b * M, (b + 1) * M) if rb is not None else inverse_kinematics(

@@ -538,7 +538,7 @@ def _native_kernel():
     """The C function ``coopsim_rhino_ik`` with its signature, or None if not built or
     switched off."""
     P, L = _native.PTR, ctypes.c_long
-    return _native.kernel("coopsim_rhino_ik", [L, P, P, L, L, P, P, P] + [P] * 11,
+    return _native.kernel("coopsim_rhino_ik", [L, P, P, L, L, P, L, P, P] + [P] * 11,
                           ctypes.c_long)
 
 
@@ -595,12 +595,12 @@ def _make_native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
 
 
 def _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by, plane_tol,
-                  accept_tol, waist_tol, reach_tol, branches=None):
+                  accept_tol, waist_tol, reach_tol, branches=None, check=True):
     """:func:`rhino_ik` on all samples in C, into ``out`` (whose scalar fields are the rows
     of ``fl`` ``(4, N)`` and ``by`` ``(5, N)``, the last row of ``by`` the flags); returns
     the per-sample flags (nonzero: left to the numpy code). ``seed1``: one seed for all
     samples (passed once, not per sample); ``branches`` (int64 ``(N,)``): a forced branch
-    per sample."""
+    per sample; ``check`` False: no FK check (pose errors NaN, ``ok`` False)."""
     N = len(X)
     Xc = np.ascontiguousarray(X, dtype=float)
     if seed1 is not None:
@@ -613,7 +613,7 @@ def _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by, plane_to
     f0, b0, d, u = ptr(fl), ptr(by), 8 * N, N
     kernel(N, ptr(Xc), None if sc is None else ptr(sc), rows,
            -1 if b_fixed is None else b_fixed, None if branches is None else ptr(branches),
-           consts[2], consts[3], ptr(out["q"]), b0, b0 + u,
+           int(bool(check)), consts[2], consts[3], ptr(out["q"]), b0, b0 + u,
            f0, f0 + d, b0 + 2 * u, f0 + 2 * d, f0 + 3 * d, ptr(out["branch"]), b0 + 3 * u,
            b0 + 4 * u)
     return by[4]
@@ -628,7 +628,7 @@ def _native_pointers(model, plane_tol, accept_tol, waist_tol, reach_tol):
     return _cached(model, ("native_ptrs", plane_tol, accept_tol, waist_tol, reach_tol), make)
 
 
-def forced_branches(model, X, seed, branches):
+def forced_branches(model, X, seed, branches, check=True):
     """``rhino_ik(model, X, seed=seed)`` (default tolerances) with the branch
     ``branches[k]`` forced at target ``k``, in one call of the compiled kernel: each
     sample the same as ``rhino_ik(model, X[k], seed=seed, branch=branches[k])`` (the
@@ -638,7 +638,10 @@ def forced_branches(model, X, seed, branches):
     chain, a sample the kernel leaves to the numpy code): then solve per branch.
 
     ``X`` ``(N, 4, 4)`` computed poses (not validated), ``seed`` ``(5,)``, ``(N, 5)`` or
-    None, ``branches`` ``(N,)`` indices 0-3.
+    None, ``branches`` ``(N,)`` indices 0-3 or one index for all. ``check`` False skips the FK check of the
+    answers (about a tenth of the kernel's time), for a caller that uses neither the pose
+    errors nor ``ok``: those are then NaN and False (the joint values, reach, plane angle,
+    limits, branch and ``converged`` are the same).
     """
     kernel = _native_kernel()
     X = np.asarray(X, dtype=float)
@@ -646,17 +649,22 @@ def forced_branches(model, X, seed, branches):
     if kernel is None or model.is_chain or not is_rhino_like(model) or N == 0 \
             or X.shape != (N, 4, 4):
         return None
-    b = np.ascontiguousarray(branches, dtype=np.int64)
-    if b.shape != (N,) or b.min() < 0 or b.max() > 3:
-        raise InputError(f"branches must be {N} indices 0-3", "branch")
+    if isinstance(branches, (int, np.integer)):
+        b_fixed, b = int(branches), None
+        if not 0 <= b_fixed <= 3:
+            raise InputError(f"branches must be {N} indices 0-3", "branch")
+    else:
+        b_fixed, b = None, np.ascontiguousarray(branches, dtype=np.int64)
+        if b.shape != (N,) or b.min() < 0 or b.max() > 3:
+            raise InputError(f"branches must be {N} indices 0-3", "branch")
     seeds, seed1 = _seeds(seed, N)
     fl, by = np.empty((4, N)), np.empty((5, N), np.uint8)
     out = dict(q=np.empty((N, 5)), ok=by[0].view(bool), reachable=by[1].view(bool),
                reach_excess=fl[0], orientation_off=fl[1], within_limits=by[2].view(bool),
                pos_error=fl[2], rot_error=fl[3], branch=np.empty(N, np.int64),
                converged=by[3].view(bool))
-    flag = _rhino_native(kernel, model, X, seeds, seed1, None, out, fl, by, 1e-6, 1e-6,
-                         1e-12, 1e-12, branches=b)
+    flag = _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by, 1e-6, 1e-6,
+                         1e-12, 1e-12, branches=b, check=check)
     if flag.any():
         return None
     return IKResult(**out, iterations=np.zeros(N, dtype=np.int64), method="closed_form",
@@ -670,7 +678,7 @@ def first_branches(model, X1, seed):
     if seed is None:
         return None
     r = forced_branches(model, np.broadcast_to(np.asarray(X1, dtype=float), (4, 4, 4)),
-                        seed, _FOUR)
+                        seed, _FOUR, check=False)
     return None if r is None else r.q
 
 
