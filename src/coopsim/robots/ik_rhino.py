@@ -638,10 +638,10 @@ def forced_branches(model, X, seed, branches, check=True):
     chain, a sample the kernel leaves to the numpy code): then solve per branch.
 
     ``X`` ``(N, 4, 4)`` computed poses (not validated), ``seed`` ``(5,)``, ``(N, 5)`` or
-    None, ``branches`` ``(N,)`` indices 0-3 or one index for all. ``check`` False skips the FK check of the
-    answers (about a tenth of the kernel's time), for a caller that uses neither the pose
-    errors nor ``ok``: those are then NaN and False (the joint values, reach, plane angle,
-    limits, branch and ``converged`` are the same).
+    None, ``branches`` ``(N,)`` indices 0-3 or one index for all. ``check`` False skips
+    the FK check of the answers (about a tenth of the kernel's time), for a caller that
+    uses neither the pose errors nor ``ok``: those are then NaN and False (the joint
+    values, reach, plane angle, limits, branch and ``converged`` are the same).
     """
     kernel = _native_kernel()
     X = np.asarray(X, dtype=float)
