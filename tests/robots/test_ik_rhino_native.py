@@ -378,3 +378,87 @@ def test_model_constants_computed_once_per_model_and_read_only():
     assert P3 is not P1 and not np.array_equal(P3, P1)
     np.testing.assert_array_equal(P1, ik_rhino._make_native_params(m, 1e-6, 1e-6, 1e-12, 1e-12)[0])
     assert ik_rhino.is_rhino_like(m) and not ik_rhino.is_rhino_like(replace(m, a=m.a * 0))
+
+
+@pytest.mark.parametrize("n", [1, 128, 300])
+def test_one_seed_passed_once_equals_it_per_sample(monkeypatch, rhino, n):
+    """One seed for all targets (handed to the kernel once) against the same seed
+    repeated for every target: the same bits, the padded last block included; shape
+    (1, 5) as (5,); a seed of the wrong length is the dispatcher's InputError."""
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+    rng = np.random.default_rng(800 + n)
+    _, X = mixed_targets(rhino, rng, n)
+    s = np.array([0.3, -0.5, 1.0, 0.2, 3.5])
+    one = rhino_ik(rhino, X, seed=s)
+    every = rhino_ik(rhino, X, seed=np.tile(s, (n, 1)))
+    row = rhino_ik(rhino, X, seed=s[None])
+    for f in EXACT_FIELDS:
+        np.testing.assert_array_equal(getattr(one, f), getattr(every, f), err_msg=f)
+        np.testing.assert_array_equal(getattr(one, f), getattr(row, f), err_msg=f)
+    with pytest.raises(InputError, match=r"seed must have shape \(5,\) or"):
+        rhino_ik(rhino, X, seed=np.zeros((n + 1, 5)))
+
+
+def test_first_branches_equal_the_four_forced_branches(monkeypatch, rhino):
+    """first_branches (the four branches at one pose in one kernel call, per-sample forced
+    branches) against rhino_ik with each branch forced: the same bits, for reachable and
+    unreachable poses, near and far seeds; None where the kernel would leave the pose to
+    numpy (the base axis) and with the compiled kernels off."""
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+    rng = np.random.default_rng(900)
+    q, X = mixed_targets(rhino, rng, 200)
+    for k in range(len(X)):
+        seed = q[k] + rng.normal(0, 2.0, 5) if k % 2 else rng.uniform(-7, 7, 5)
+        got = ik_rhino.first_branches(rhino, X[k], seed)
+        assert got is not None and got.shape == (4, 5)
+        for b in range(4):
+            want = rhino_ik(rhino, X[k], seed=seed, branch=b, validate=False).q[0]
+            np.testing.assert_array_equal(got[b], want)
+    on_axis = X[0].copy()
+    on_axis[:2, 3] = 0.0
+    assert ik_rhino.first_branches(rhino, on_axis, q[0]) is None
+    monkeypatch.setenv(_native.ENV_SWITCH, "0")
+    assert ik_rhino.first_branches(rhino, X[0], q[0]) is None
+
+
+@pytest.mark.parametrize("check", [True, False])
+@pytest.mark.parametrize("n", [1, 41, 300])
+def test_forced_branches_equal_separate_calls(monkeypatch, rhino, n, check):
+    """forced_branches (a branch per target, one kernel call) against rhino_ik with that
+    branch forced, all the targets of each branch together: every field the same bits;
+    bad branch indices are an InputError; no compiled kernels: None. Without the FK
+    check the pose errors are NaN and ok False, all else the same."""
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+    rng = np.random.default_rng(950 + n)
+    q, X = mixed_targets(rhino, rng, n)
+    b = rng.integers(0, 4, n)
+    seed = rng.uniform(-4, 4, 5)
+    got = ik_rhino.forced_branches(rhino, X, seed, b, check=check)
+    assert got is not None and len(got) == n
+    if not check:
+        assert np.isnan(got.pos_error).all() and np.isnan(got.rot_error).all()
+        assert not got.ok.any()
+    same = ("q", "reachable", "reach_excess", "orientation_off", "within_limits", "branch",
+            "converged", "iterations") + (() if not check else ("ok", "pos_error",
+                                                                 "rot_error"))
+    np.testing.assert_array_equal(got.branch, b)
+    for k in range(4):
+        sel = np.flatnonzero(b == k)
+        if not len(sel):
+            continue
+        want = rhino_ik(rhino, X[sel], seed=seed, branch=k, validate=False)
+        for f in same:
+            np.testing.assert_array_equal(getattr(got, f)[sel], getattr(want, f), err_msg=f)
+    one = ik_rhino.forced_branches(rhino, X, seed, 2, check=check)
+    want = rhino_ik(rhino, X, seed=seed, branch=2, validate=False)
+    for f in same:
+        np.testing.assert_array_equal(getattr(one, f), getattr(want, f), err_msg=f)
+    with pytest.raises(InputError, match="indices 0-3"):
+        ik_rhino.forced_branches(rhino, X, seed, np.full(n, 4))
+    with pytest.raises(InputError, match="indices 0-3"):
+        ik_rhino.forced_branches(rhino, X, seed, -1)
+    bad = X.copy()
+    bad[n // 2, 0, 1] = np.nan          # a non-finite target: left to rhino_ik (None)
+    assert ik_rhino.forced_branches(rhino, bad, seed, b, check=check) is None
+    monkeypatch.setenv(_native.ENV_SWITCH, "0")
+    assert ik_rhino.forced_branches(rhino, X, seed, b) is None

@@ -22,12 +22,14 @@ and joints.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
+from coopsim import _native
 from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import motion_in_base, tool_motion_from_object
@@ -37,10 +39,11 @@ from coopsim.status import Status
 from coopsim.planning.task import DEFAULT_APPROACH, MAX_SAMPLES, Phase, PhaseTiming, Task
 from coopsim.robots.ik import inverse_kinematics, solver_for
 from coopsim.robots.ik_6r import BRANCHES_6R
-from coopsim.robots.ik_rhino import BRANCHES, is_rhino_like
-from coopsim.robots.kinematics import fk, fk_jacobian
+from coopsim.robots.ik_rhino import (BRANCHES, first_branches, forced_branches,
+                                     is_rhino_like)
+from coopsim.robots.kinematics import fk
 # joint_rates: importable from here, where earlier versions had it
-from coopsim.robots.rates import joint_rates, path_rates, twist_manipulability  # noqa: F401
+from coopsim.robots.rates import joint_motion_into, joint_rates, path_rates  # noqa: F401
 from coopsim.spatial import (for_each_block, invert_transforms,
                              transforms_from)
 from coopsim.trajectory.joint import JointMove
@@ -200,8 +203,7 @@ class _Planner:
         N = len(tau)
         if move is None or move.duration <= 0:
             q = np.broadcast_to(q_hold, (N, n)).copy()
-            qd = np.zeros((N, n))
-            qdd = np.zeros((N, n))
+            qd = qdd = _const((N, n), 0.0)
         else:
             q, qd, qdd = move.evaluate(tau)
         return self._seg_from_joint(i, q, qd, qdd)
@@ -212,12 +214,12 @@ class _Planner:
         X, V, w = np.empty((N, 4, 4)), np.empty((N, 6)), np.empty(N)
         dh = m.dh_args()
 
-        def block(sl):
-            X[sl], J = fk_jacobian(q[sl], X_tool=m.X_tool, **dh)
-            V[sl], w[sl] = twist_manipulability(J, qd[sl])
+        def block(sl):      # straight into the segment's arrays
+            joint_motion_into(q[sl], qd[sl], X[sl], V[sl], w[sl], X_tool=m.X_tool, **dh)
         for_each_block(block, N)
-        return _Seg(q, qd, qdd, X, V, np.full(N, grasped), np.zeros(N), np.zeros(N),
-                    np.zeros(N, bool), np.zeros(N), w)
+        zero = _const(N, 0.0)
+        return _Seg(q, qd, qdd, X, V, _const(N, grasped, bool), zero, zero,
+                    _const(N, False, bool), zero, w)
 
     def _cartesian_seg(self, i, X_RT, V_RT, A_RT, seed, grasped) -> _Seg:
         """IK along a tool path given in R, joint rates through the Jacobian.
@@ -239,14 +241,14 @@ class _Planner:
         def block(sl):
             # where the arm is (near) singular or out of reach, the exact least-squares
             # rates grow without bound: damped there (those samples are flagged anyway)
-            w[sl], qd[sl], resid[sl], qdd[sl] = path_rates(
-                q[sl], V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
-                SINGULAR_DAMPING, X_tool=m.X_tool, **dh)
+            path_rates(q[sl], V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
+                       SINGULAR_DAMPING, X_tool=m.X_tool, **dh,
+                       out=(w[sl], qd[sl], resid[sl], qdd[sl]))
         # blocks on both cores (the kernels release the GIL; COOPSIM_THREADS=1: one)
         for_each_block(block, N)
         off = np.asarray(res.orientation_off, dtype=float)
         excess = np.asarray(getattr(res, "reach_excess", np.zeros(N)), dtype=float)
-        return _Seg(q, qd, qdd, X_BT, V_B, np.full(N, grasped), off, resid, unreach, excess,
+        return _Seg(q, qd, qdd, X_BT, V_B, _const(N, grasped, bool), off, resid, unreach, excess,
                     w)
 
     def _ik_path(self, i, X_BT, seed, lookahead=None, free_start=False):
@@ -261,27 +263,42 @@ class _Planner:
         the joint limits - and, among those, the one nearest ``seed``.
         The numerical solver is warm-started along the path from the seed.
         The targets are computed poses (proper rigid transforms by construction), so the
-        closed form skips re-validating them.
+        closed form skips re-validating them. A Rhino-like arm's result has no pose errors
+        (NaN) and ``ok`` False: the closed form's FK check is skipped, the plan's pose
+        errors come from the assembly's FK of the final joint values.
         """
         m = self.wc.robots[i].model
-        if solver_for(m) == "numeric":
+        solver = solver_for(m)
+        if solver == "numeric":
             allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
             res = inverse_kinematics(m, allX, seed=seed, path=True)
             q = _unwrap_to_seed(res.q, seed, m, shift=free_start)
             return res, q[:len(X_BT)]
         if not free_start:
             # continuing: the branch whose start is nearest the current configuration
+            # (a Rhino-like arm: the four branches at the start in one call)
+            q_b = first_branches(m, X_BT[0], seed) if solver == "rhino" else None
             d0 = []
             for b in range(_n_branches(m)):
-                r0 = inverse_kinematics(m, X_BT[:1], seed=seed, branch=b, validate=False)
-                d0.append(float(np.sum((_unwrap_to_seed(r0.q, seed, m, shift=False)[0]
+                q0 = q_b[b:b + 1] if q_b is not None else inverse_kinematics(
+                    m, X_BT[:1], seed=seed, branch=b, validate=False).q
+                d0.append(float(np.sum((_unwrap_to_seed(q0, seed, m, shift=False)[0]
                                         - seed) ** 2)))
-            r = inverse_kinematics(m, X_BT, seed=seed, branch=int(np.argmin(d0)), validate=False)
+            b = int(np.argmin(d0))
+            r = forced_branches(m, X_BT, seed, b, check=False) if solver == "rhino" else None
+            if r is None:
+                r = inverse_kinematics(m, X_BT, seed=seed, branch=b, validate=False)
             return r, _unwrap_to_seed(r.q, seed, m, shift=False)
         allX = X_BT if lookahead is None else np.concatenate([X_BT, lookahead])
+        nb, M = _n_branches(m), len(allX)
+        # (a Rhino-like arm: every branch along the poses in one call)
+        rb = forced_branches(m, np.concatenate([allX] * nb), seed,
+                             np.repeat(np.arange(nb), M), check=False) \
+            if solver == "rhino" else None
         best = None
-        for b in range(_n_branches(m)):
-            r = inverse_kinematics(m, allX, seed=seed, branch=b, validate=False)
+        for b in range(nb):
+            r = _ik_rows(rb, b * M, (b + 1) * M) if rb is not None else inverse_kinematics(
+                m, allX, seed=seed, branch=b, validate=False)
             q = _unwrap_to_seed(r.q, seed, m, shift=free_start)
             d0 = float(np.sum((q[0] - seed) ** 2))
             bad = ~np.asarray(r.reachable) | (np.asarray(r.orientation_off) > ORIENTATION_TOL)
@@ -291,7 +308,8 @@ class _Planner:
                 best = (cost, b, r, q)
         _, b, r, q = best
         if len(allX) != len(X_BT):
-            r = inverse_kinematics(m, X_BT, seed=seed, branch=b, validate=False)
+            r = _ik_rows(rb, b * M, b * M + len(X_BT)) if rb is not None else \
+                inverse_kinematics(m, X_BT, seed=seed, branch=b, validate=False)
         return r, q[:len(X_BT)]
 
     def _ik_point(self, i, X_RT, seed, lookahead=None):
@@ -727,10 +745,13 @@ class _Planner:
 
     # --- phases ------------------------------------------------------------------------
     def _append(self, kind: str, tau, segs, obj):
-        for i, s in enumerate(segs):
-            self.segs[i].append(s)
-            if len(s.q):       # a phase of no samples (a release of 0 s) changes nothing
-                self.q_now[i] = s.q[-1].copy()
+        """A phase's samples: per robot a segment or a list of them (one after the
+        other), and the object's motion."""
+        for i, parts in enumerate(segs):
+            for s in parts if isinstance(parts, list) else [parts]:
+                self.segs[i].append(s)
+                if len(s.q):   # a phase of no samples (a release of 0 s) changes nothing
+                    self.q_now[i] = s.q[-1].copy()
         self.phase_codes.append(np.full(len(tau), PHASE_CODE[kind], dtype=np.int8))
         self.obj.append(obj)
         t0 = self.t_now
@@ -740,8 +761,9 @@ class _Planner:
         self.first = False
 
     def _static_object(self, N):
-        return (np.broadcast_to(self.X_RP_now, (N, 4, 4)).copy(), np.zeros((N, 6)),
-                np.zeros((N, 6)))
+        # read-only stand-ins (no memory per sample), copied into the plan by _assemble
+        zero = _const((N, 6), 0.0)
+        return np.broadcast_to(self.X_RP_now.copy(), (N, 4, 4)), zero, zero
 
     def phase_joint(self, ph: Phase, targets, kind: str, grasped=False):
         if ph.time_scaling:
@@ -818,10 +840,10 @@ class _Planner:
                 s2 = self._cartesian_seg(i, sp.X, sp.V, sp.A, q_pre, grasped=False)
             else:
                 rest = int(np.sum(~in_move))
+                zero = _const((rest, len(q_pre)), 0.0)
                 s2 = self._seg_from_joint(i, np.broadcast_to(q_pre, (rest, len(q_pre))).copy(),
-                                          np.zeros((rest, len(q_pre))),
-                                          np.zeros((rest, len(q_pre))))
-            segs.append(_concat([s1, s2]))
+                                          zero, zero)
+            segs.append([s1, s2])     # one after the other (copied once, by _assemble)
         self._append("single", tau, segs, self._static_object(len(tau)))
 
     def phase_cooperation(self, ph: Phase):
@@ -996,14 +1018,19 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
     # target: a sample the solver took as met but whose pose is off (a numerical solve
     # ending on the wrong roll, say) is flagged all the same, so the status agrees with
     # the pose errors of the report.
-    unreachable = np.asarray(unreachable, bool) | (rt.pos_error > POSITION_TOL)
-    reach_excess = np.where(rt.pos_error > POSITION_TOL,
-                            np.maximum(np.asarray(reach_excess, float), rt.pos_error),
-                            reach_excess)
+    # (the worst values are only computed where a bit is set somewhere)
+    far = rt.pos_error > POSITION_TOL
+    unreachable = np.asarray(unreachable, bool)
+    if far.any():
+        unreachable = unreachable | far
+        reach_excess = np.where(far, np.maximum(np.asarray(reach_excess, float),
+                                                rt.pos_error), reach_excess)
     plan.set_status(i, Status.UNREACHABLE, unreachable, reach_excess)
     off = rt.orientation_off > ORIENTATION_TOL
-    plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, off | (rt.rot_error > ORIENTATION_TOL),
-                    np.where(off, rt.orientation_off, rt.rot_error))
+    turned = off | (rt.rot_error > ORIENTATION_TOL)
+    if turned.any():
+        plan.set_status(i, Status.ORIENTATION_OUT_OF_REACH, turned,
+                        np.where(off, rt.orientation_off, rt.rot_error))
     # the per-joint tables (N, n) of the checks below in one pass over the samples (per
     # sample only the worst value is kept). A step of q that the joint rates do not
     # explain (trapezoidal rule) is a jump. A joint within its limits can still leave a
@@ -1025,26 +1052,82 @@ def set_kinematic_status(plan: Plan, i: int, unreachable, reach_excess, w_min: f
 
 
 
-def _concat(segs: list[_Seg]) -> _Seg:
-    """The segments one after the other."""
-    full = [s for s in segs if len(s.q)]
-    if not full:
-        return segs[0]
-    if len(full) == 1:
-        return full[0]
-    return _Seg(*[np.concatenate([getattr(s, f) for s in full])
-                  for f in _Seg.__dataclass_fields__])
+def _ik_rows(res, lo: int, hi: int):
+    """The samples ``lo:hi`` of an IK result (copies: the parts of one result for several
+    branches do not keep each other's memory)."""
+    import dataclasses
+
+    return dataclasses.replace(res, **{
+        f.name: getattr(res, f.name)[lo:hi].copy() for f in dataclasses.fields(res)
+        if isinstance(getattr(res, f.name), np.ndarray)})
+
+
+def _const(shape, value, dtype=float) -> np.ndarray:
+    """A read-only array of ``shape`` holding ``value`` everywhere (a broadcast view: no
+    memory per sample), for a segment's fields that are the same at every sample."""
+    return np.broadcast_to(np.array(value, dtype=dtype), shape)
+
+
+#: N, n, q, rev (uint8), seed, out (see _native/unwrap.c)
+_UNWRAP_ARGS = [ctypes.c_int64, ctypes.c_int32, _native.PTR, _native.PTR, _native.PTR,
+                _native.PTR]
 
 
 def _unwrap_to_seed(q, seed, model, shift=True):
     """Make revolute joints continuous along the path, starting nearest ``seed``; with
     ``shift``, then move each joint's whole path by the multiple of 2 pi that fits it
     within the joint limits (nearest the seed among those that fit; unchanged when none
-    fits)."""
-    q = np.array(q, dtype=float)
+    fits). Returns a new array. The unwrapping is compiled (``coopsim_unwrap_seed``: one
+    pass, no temporaries over the path, the same bits) with :func:`_unwrap_numpy` as its
+    numpy twin."""
     if seed is None or len(q) == 0:
-        return q
+        return np.array(q, dtype=float)
+    fn = _native.kernel("coopsim_unwrap_seed", _UNWRAP_ARGS)
+    qc = np.ascontiguousarray(q, dtype=float)
+    seed = np.asarray(seed, dtype=float)
     rev = model.is_revolute
+    if fn is not None and qc.ndim == 2 and seed.shape == (qc.shape[1],) and \
+            1 <= qc.shape[1] <= 64:
+        out = np.empty_like(qc)
+        sd = np.ascontiguousarray(seed)
+        P = _native.ptr
+        fn(len(qc), qc.shape[1], P(qc), P(_rev_bytes(rev)), P(sd), P(out))
+        q = out
+    else:
+        q = _unwrap_numpy(qc, seed, rev)
+    ks = np.flatnonzero(rev) if shift else ()
+    if len(ks):
+        # all revolute joints at once, per joint the same comparisons as one at a time
+        qk = q[:, ks]
+        lo, hi = qk.min(axis=0), qk.max(axis=0)
+        q_min = np.asarray(model.q_min, dtype=float)[ks] - 1e-9
+        q_max = np.asarray(model.q_max, dtype=float)[ks] + 1e-9
+        has = np.zeros(len(ks), bool)
+        best, best_sh = np.zeros(len(ks)), np.zeros(len(ks))
+        for m in range(-2, 3):
+            sh = 2 * np.pi * m
+            cost = np.abs(qk[0] + sh - seed[ks])
+            # near-ties (a joint at pi from its seed, +pi or -pi up to rounding) go to
+            # the lower shift, as exact ties do, whichever solver found the angle; the
+            # first shift that fits is taken whatever its cost
+            take = (lo + sh >= q_min) & (hi + sh <= q_max) & (~has | (cost < best - 1e-9))
+            best = np.where(take, cost, best)
+            best_sh = np.where(take, sh, best_sh)
+            has |= take
+        if has.any():
+            q[:, ks[has]] += best_sh[has]
+    return q
+
+
+def _rev_bytes(rev) -> np.ndarray:
+    """The revolute-joint mask as the unwrapping kernel reads it (uint8, C order)."""
+    return np.ascontiguousarray(rev, dtype=np.uint8)
+
+
+def _unwrap_numpy(q, seed, rev):
+    """The numpy twin of ``coopsim_unwrap_seed``: a copy of ``q`` ``(N, n)`` with its
+    revolute joints (``rev``) unwrapped from ``seed`` ``(n,)`` (np.unwrap)."""
+    q = np.array(q, dtype=float)
     seed = np.asarray(seed, dtype=float)
     qr = q[:, rev]
     if len(q) < 2 or np.all(np.abs(np.diff(qr, axis=0)) < np.pi):
@@ -1055,19 +1138,6 @@ def _unwrap_to_seed(q, seed, model, shift=True):
         q[:, rev] = qr + (first - qr[0])
     else:
         q[:, rev] = np.unwrap(np.vstack([seed[rev], qr]), axis=0)[1:]
-    for k in np.nonzero(rev)[0] if shift else ():
-        lo, hi = q[:, k].min(), q[:, k].max()
-        best = None
-        for m in range(-2, 3):
-            sh = 2 * np.pi * m
-            if lo + sh >= model.q_min[k] - 1e-9 and hi + sh <= model.q_max[k] + 1e-9:
-                cost = abs(q[0, k] + sh - seed[k])
-                # near-ties (a joint at pi from its seed, +pi or -pi up to rounding) go
-                # to the lower shift, as exact ties do, whichever solver found the angle
-                if best is None or cost < best[0] - 1e-9:
-                    best = (cost, sh)
-        if best is not None:
-            q[:, k] += best[1]
     return q
 
 
