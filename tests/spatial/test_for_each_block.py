@@ -69,3 +69,31 @@ def test_good_settings_are_taken_silently(value, n, monkeypatch):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         assert threads() == (min(2, os.cpu_count() or 1) if n is None else n)
+
+
+def test_a_forked_child_runs_blocks_after_the_parent_used_the_pool(monkeypatch):
+    """A process forked after the pool's threads started (a multiprocessing worker, a
+    fuzzer's) has none of them: it must make its own pool, not wait forever on the
+    parent's queue."""
+    import multiprocessing
+
+    from coopsim.spatial import _blocks
+
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    assert _blocks.run_blocks(lambda x: x * x, [1, 2, 3]) == [1, 4, 9]    # pool made here
+    assert _blocks._pool
+    ctx = multiprocessing.get_context("fork")
+    out = ctx.Queue()
+
+    def child():
+        seen = []
+        _blocks.for_each_block(lambda sl: seen.append(sl.start), 10, block=3)
+        out.put((_blocks.run_blocks(lambda x: x + 1, [1, 2, 3]), sorted(seen)))
+    p = ctx.Process(target=child)
+    p.start()
+    p.join(20)
+    if p.is_alive():
+        p.kill()
+        pytest.fail("the forked child hung on the parent's pool")
+    assert p.exitcode == 0
+    assert out.get(timeout=5) == ([2, 3, 4], [0, 3, 6, 9])

@@ -8,6 +8,7 @@ batch grows (measured in BENCHMARKS.md). This is the loop over blocks, not over 
 
 from __future__ import annotations
 
+import os
 import threading
 
 import numpy as np
@@ -51,6 +52,17 @@ _pool: dict = {}
 _inside = threading.local()
 
 
+def _forget_pool() -> None:
+    """In a child process made by ``fork``: the parent's pool threads do not exist there,
+    so its executors would queue work that nobody runs (a forked worker would wait
+    forever); the child makes its own on first use."""
+    _pool.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_pool)
+
+
 #: Most threads ``COOPSIM_THREADS`` may ask for.
 MAX_THREADS = 64
 
@@ -59,8 +71,6 @@ def threads() -> int:
     """Threads used by :func:`for_each_block` (``COOPSIM_THREADS``, a whole number from
     1 to :data:`MAX_THREADS`; unset or empty: ``min(2, cores)``, which is also what any
     other value gets, with a warning once per process)."""
-    import os
-
     v = os.environ.get(THREADS_ENV, "")
     default = min(2, os.cpu_count() or 1)
     if not v.strip():
