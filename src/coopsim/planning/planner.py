@@ -44,7 +44,7 @@ from coopsim.robots.ik_rhino import (BRANCHES, first_branches, forced_branches,
 from coopsim.robots.kinematics import fk
 # joint_rates: importable from here, where earlier versions had it
 from coopsim.robots.rates import joint_motion_into, joint_rates, path_rates  # noqa: F401
-from coopsim.spatial import (for_each_block, invert_transforms, run_blocks,
+from coopsim.spatial import (for_each_block, invert_transforms,
                              transforms_from)
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
@@ -760,12 +760,6 @@ class _Planner:
         self.phase_spans.append((kind, t0, self.t_now))
         self.first = False
 
-    def _per_robot(self, fn) -> list:
-        """``[fn(i) for i in robots]`` on the threads of :func:`~coopsim.spatial.run_blocks`
-        (one robot's segments of a phase do not depend on another's, and each writes its
-        own arrays); the first robot's error, if any, as one thread would raise it."""
-        return run_blocks(fn, range(len(self.wc.robots)))
-
     def _static_object(self, N):
         # read-only stand-ins (no memory per sample), copied into the plan by _assemble
         zero = _const((N, 6), 0.0)
@@ -783,7 +777,7 @@ class _Planner:
             self._check_move(ph, kind, i, mv, targets[i])
         D = max([mv.duration for mv in moves if mv is not None] + [0.0])
         tau = self._local_times(D)
-        segs = self._per_robot(lambda i: self._joint_seg(i, moves[i], tau, self.q_now[i]))
+        segs = [self._joint_seg(i, moves[i], tau, self.q_now[i]) for i in range(len(moves))]
         self._append(kind, tau, segs, self._static_object(len(tau)))
 
     def _check_move(self, ph: Phase, kind: str, i: int, move, target) -> None:
@@ -836,9 +830,8 @@ class _Planner:
         D = max((mv.duration if mv else 0.0) + (pa.duration if pa else 0.0)
                 for mv, pa, _, _ in plans)
         tau = self._local_times(D)
-
-        def robot(i):
-            move, path, q_pre, X_RT_g = plans[i]
+        segs = []
+        for i, (move, path, q_pre, X_RT_g) in enumerate(plans):
             D1 = move.duration if move else 0.0
             in_move = tau <= D1 + 1e-12
             s1 = self._joint_seg(i, move, tau[in_move], self.q_now[i])
@@ -850,8 +843,7 @@ class _Planner:
                 zero = _const((rest, len(q_pre)), 0.0)
                 s2 = self._seg_from_joint(i, np.broadcast_to(q_pre, (rest, len(q_pre))).copy(),
                                           zero, zero)
-            return [s1, s2]           # one after the other (copied once, by _assemble)
-        segs = self._per_robot(robot)
+            segs.append([s1, s2])     # one after the other (copied once, by _assemble)
         self._append("single", tau, segs, self._static_object(len(tau)))
 
     def phase_cooperation(self, ph: Phase):
@@ -868,11 +860,11 @@ class _Planner:
                     for sg in lc[2]]
         else:
             s = path.evaluate(tau)
-
-            def robot(i):
+            segs = []
+            for i in range(len(self.wc.robots)):
                 X_RT, V_RT, A_RT = tool_motion_from_object(s.X, s.V, s.A, self.X_PT[i])
-                return self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True)
-            segs = self._per_robot(robot)
+                segs.append(self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i],
+                                                grasped=True))
         # the real object: path frame -> object frame (identity unless leader-follower)
         obj = tool_motion_from_object(s.X, s.V, s.A, self.X_PL)
         self._append("cooperation", tau, segs, obj)
@@ -901,14 +893,13 @@ class _Planner:
                          if tim.Tf > 0 else None)
         D = max([p.duration for p in paths if p is not None] + [0.0])
         tau = self._local_times(D)
-
-        def robot(i):
-            p = paths[i]
+        segs = []
+        for i, p in enumerate(paths):
             if p is None:
-                return self._joint_seg(i, None, tau, self.q_now[i])
-            sp = p.evaluate(np.clip(tau, 0.0, p.duration))
-            return self._cartesian_seg(i, sp.X, sp.V, sp.A, self.q_now[i], False)
-        segs = self._per_robot(robot)
+                segs.append(self._joint_seg(i, None, tau, self.q_now[i]))
+            else:
+                sp = p.evaluate(np.clip(tau, 0.0, p.duration))
+                segs.append(self._cartesian_seg(i, sp.X, sp.V, sp.A, self.q_now[i], False))
         self._append("retreat", tau, segs, self._static_object(len(tau)))
 
     def run(self) -> Plan:
