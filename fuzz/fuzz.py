@@ -17,9 +17,11 @@ with interference and dynamics) and its plan written to plan.json, trajectory.cs
 the viewer, in memory.
 
 Outcomes: ``input_error`` (a clear one-line InputError), ``plan`` (a valid input),
-``crash`` (any other exception, or the worker killed by a signal), ``hang`` (over the
-time limit), ``memory`` (MemoryError or the memory limit), ``message`` (an InputError
-whose text is not one printable line naming the file and the line). The last four are
+``infeasible`` (a valid task no timing can make feasible: a one-line InfeasibleError,
+which the CLI reports with exit status 1), ``crash`` (any other exception, or the worker
+killed by a signal), ``hang`` (over the time limit), ``memory`` (MemoryError or the
+memory limit), ``message`` (an InputError whose text is not one printable line naming
+the file and the line, or an InfeasibleError not on one line). The last four are
 findings: each distinct one (by outcome, exception type and the innermost coopsim
 frame) is minimised (line-wise delta debugging, re-run in the worker) and saved to
 ``--out`` (default fuzz/findings/) as the reproducer plus a ``.txt`` with the error.
@@ -61,7 +63,7 @@ import yaml  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = Path(__file__).resolve().parent / "corpus"
-OUTCOMES = ("input_error", "plan", "crash", "hang", "memory", "message")
+OUTCOMES = ("input_error", "plan", "infeasible", "crash", "hang", "memory", "message")
 FINDINGS = ("crash", "hang", "memory", "message")
 #: The names a case is loaded under (errors must name them with a line).
 CASE_NAMES = {"task": "case.yaml", "model": "case_model.yaml", "plan": "case_plan.json",
@@ -565,12 +567,18 @@ def run_case(kind: str, text: str, plan: bool, workdir: str) -> tuple[str, str]:
 
 def classify(func, kind: str, text: str, plan: bool, workdir: str) -> tuple[str, str]:
     """Run ``func`` on a case; return (outcome, detail). Only the timeout escapes."""
-    from coopsim.errors import InputError
+    from coopsim.errors import InfeasibleError, InputError
     try:
         return func(kind, text, plan, workdir)
     except InputError as exc:
         msg = str(exc)
         return ("message" if not _good_message(kind, msg, text) else "input_error"), msg
+    except InfeasibleError as exc:
+        # a valid task no timing can make feasible: the documented outcome of planning
+        # (the CLI prints the line and exits 1), as long as the reason is one line
+        msg = str(exc)
+        one_line = bool(msg) and "\n" not in msg and msg.isprintable() and len(msg) <= 2000
+        return ("infeasible" if one_line else "message"), msg
     except MemoryError:
         return "memory", traceback.format_exc(limit=-8)
     except _Timeout:

@@ -140,3 +140,21 @@ def test_the_time_limit_is_cpu_time_and_a_blocked_case_still_stops(tmp_path):
     hangs = [p.read_text() for p in out.glob("hang-*.yaml")]
     assert o["hang"] > 0 and hangs and all("sleep" in h for h in hangs), hangs
     assert o["input_error"] > 0                    # the naps (and mutants without a word)
+
+
+def test_an_infeasible_task_is_an_outcome_not_a_crash():
+    """A valid task that no timing can make feasible raises a one-line InfeasibleError
+    (the CLI's exit status 1): its own outcome; a reason over several lines is a bad
+    message; any other exception stays a crash."""
+    from coopsim.errors import InfeasibleError
+
+    def raising(exc):
+        def f(kind, text, plan, workdir):
+            raise exc
+        return f
+    one = InfeasibleError("robot1 cannot follow the approach line: out of reach")
+    assert fuzz.classify(raising(one), "task", "", True, ".") == ("infeasible", str(one))
+    two = InfeasibleError("robot1 cannot follow\nthe approach line")
+    assert fuzz.classify(raising(two), "task", "", True, ".")[0] == "message"
+    assert fuzz.classify(raising(RuntimeError("x")), "task", "", True, ".")[0] == "crash"
+    assert "infeasible" in fuzz.OUTCOMES
