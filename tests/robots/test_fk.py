@@ -125,3 +125,16 @@ def test_batch_equals_loop_fk(puma):
 def test_fk_rejects_wrong_joint_count(puma):
     with pytest.raises(ValueError, match=r"expected shape \(N, 6\) joint vectors, got shape \(2, 5\)"):
         fk(np.zeros((2, 5)), **puma.dh_args())
+
+
+@pytest.mark.parametrize("native", ["0", "1"])
+def test_fk_into_out_gives_the_poses_it_returns(native, monkeypatch):
+    """``fk(..., out=)``: the same poses written into the given array (a C-contiguous
+    one, which the compiled kernel fills in place, and a strided view) and returned."""
+    monkeypatch.setenv("COOPSIM_NATIVE", native)
+    m = load_model("ur5e")
+    q = np.random.default_rng(3).normal(size=(40, m.n))
+    X = fk(q, X_tool=m.X_tool, **m.dh_args())
+    for out in (np.full((40, 4, 4), np.nan), np.full((80, 4, 4), np.nan)[::2]):
+        assert fk(q, X_tool=m.X_tool, out=out, **m.dh_args()) is out
+        np.testing.assert_array_equal(out, X)

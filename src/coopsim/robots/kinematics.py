@@ -259,6 +259,20 @@ def _native_chain_table(n, T, is_revolute, X_base):
     return hit
 
 
+def _native_arm(kind, n, a, alpha, d, theta, is_revolute, X_base, T=None):
+    """``(kernel, (table, X_base))`` of the compiled ``kind`` (``"fk"``, ``"fk_frames"``,
+    ``"fk_jacobian"``) for an arm of ``n`` joints: the general chain's kernel and table
+    when ``T`` is given, the DH table's otherwise; ``(None, None)`` when it runs the
+    numpy kernels (not built, switched off, or a table they do not take)."""
+    if T is not None:
+        fn = _native_kernel("coopsim_chain_" + kind)
+        nat = fn and _native_chain_table(n, T, is_revolute, X_base)
+    else:
+        fn = _native_kernel("coopsim_" + kind)
+        nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    return (fn, nat) if nat else (None, None)
+
+
 def _native_call(fn, *args):
     err = fn(*args)
     if err != 0:
@@ -277,36 +291,53 @@ BLOCK = SAMPLE_BLOCK
 
 
 def fk(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_tool=None,
-       T=None) -> np.ndarray:
+       T=None, out=None) -> np.ndarray:
     """Tool poses ``X_BT`` ``(N, 4, 4)`` for joint vectors ``q`` ``(N, n)``.
 
     ``X_BT = X_base @ A_1(q_1) ... A_n(q_n) @ X_tool`` in the robot's base frame B.
     With ``T`` ``(n, 4, 4)`` (a general chain, see :mod:`coopsim.robots.model`) the
     joints are ``A_i = Rz(q_i) T_i`` or ``Tz(q_i) T_i`` and the DH table is not used.
+    ``out`` ``(N, 4, 4)``, when given, receives the poses and is returned (the compiled
+    kernel writes straight into it when it is float64 and C-contiguous).
     """
     q = _as_q(q, len(a))
     N = len(q)
-    if T is not None:
-        fn = _native_kernel("coopsim_chain_fk")
-        nat = fn and _native_chain_table(q.shape[1], T, is_revolute, X_base)
-    else:
-        fn = _native_kernel("coopsim_fk")
-        nat = fn and _native_table(q.shape[1], a, alpha, d, theta, is_revolute, X_base)
+    fn, nat = _native_arm("fk", q.shape[1], a, alpha, d, theta, is_revolute, X_base, T)
     if nat:
         tool = None
         if X_tool is not None and not np.array_equal(X_tool, np.eye(4)):
             tool = np.ascontiguousarray(X_tool, dtype=np.float64)
         if tool is None or tool.shape == (4, 4):
             q = np.ascontiguousarray(q, dtype=np.float64)
-            out = np.empty((N, 4, 4))
+            direct = out is not None and _writable_f64(out, (N, 4, 4))
+            X = out if direct else np.empty((N, 4, 4))
             tp = None if tool is None else _native.ptr(tool)
             if T is not None:
                 _native_call(fn, N, q.shape[1], _native.ptr(q), _native.ptr(nat[0]),
-                             _native.ptr(nat[1]), tp, _native.ptr(out))
+                             _native.ptr(nat[1]), tp, _native.ptr(X))
             else:
                 _native_call(fn, N, q.shape[1], _native.ptr(q), _native.ptr(nat[0]),
-                             _native.ptr(nat[1]), int(bool(modified)), tp, _native.ptr(out))
-            return out
+                             _native.ptr(nat[1]), int(bool(modified)), tp, _native.ptr(X))
+            if out is not None and not direct:
+                out[...] = X
+                return out
+            return X
+    X = _fk_numpy(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool, T)
+    if out is None:
+        return X
+    out[...] = X
+    return out
+
+
+def _writable_f64(a, shape) -> bool:
+    """``a`` can take a kernel's output of ``shape`` in place (float64, C order)."""
+    return (isinstance(a, np.ndarray) and a.shape == shape and a.dtype == np.float64
+            and a.flags.c_contiguous and a.flags.writeable)
+
+
+def _fk_numpy(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool, T):
+    """:func:`fk` by the numpy kernels, in blocks of samples."""
+    N = len(q)
     out = np.empty((N, 4, 4))
     out[:, 3, :3] = 0.0
     out[:, 3, 3] = 1.0
@@ -332,12 +363,7 @@ def fk_frames(q, a, alpha, d, theta, is_revolute, X_base, modified=False,
     """
     q = _as_q(q, len(a))
     N, n = q.shape
-    if T is not None:
-        fn = _native_kernel("coopsim_chain_fk_frames")
-        nat = fn and _native_chain_table(n, T, is_revolute, X_base)
-    else:
-        fn = _native_kernel("coopsim_fk_frames")
-        nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    fn, nat = _native_arm("fk_frames", n, a, alpha, d, theta, is_revolute, X_base, T)
     if nat:
         q = np.ascontiguousarray(q, dtype=np.float64)
         out = np.empty((N, n + 1, 4, 4))
@@ -394,13 +420,8 @@ def fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified=False, X_to
     X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
     if T is not None:
         modified = False
-        fn = _native_kernel("coopsim_chain_fk_jacobian")
-        nat = fn and X_tool.shape == (4, 4) and \
-            _native_chain_table(n, T, is_revolute, X_base)
-    else:
-        fn = _native_kernel("coopsim_fk_jacobian")
-        nat = fn and X_tool.shape == (4, 4) and \
-            _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+    fn, nat = _native_arm("fk_jacobian", n, a, alpha, d, theta, is_revolute, X_base, T) \
+        if X_tool.shape == (4, 4) else (None, None)
     if nat:
         q = np.ascontiguousarray(q, dtype=np.float64)
         tool = np.ascontiguousarray(X_tool)

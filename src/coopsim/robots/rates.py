@@ -28,8 +28,8 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.robots.kinematics import (NATIVE_MAX_JOINTS, _as_q, _native_call,
-                                       _native_chain_table, _native_kernel, _native_table,
+from coopsim.robots.kinematics import (NATIVE_MAX_JOINTS, _as_q, _native_arm, _native_call,
+                                       _native_chain_table, _native_table, _writable_f64,
                                        fk, fk_jacobian, jacobian_dot_qd, manipulability)
 from coopsim.spatial import blockwise
 
@@ -115,12 +115,6 @@ def twist_manipulability(J, qd):
     return np.einsum("nij,nj->ni", J, qd), manipulability(J)
 
 
-def _out_ok(a, shape) -> bool:
-    """``a`` can take a kernel's output of ``shape`` in place (float64, C order)."""
-    return (isinstance(a, np.ndarray) and a.shape == shape and a.dtype == np.float64
-            and a.flags.c_contiguous and a.flags.writeable)
-
-
 def joint_motion_into(q, qd, X_out, V_out, w_out, a, alpha, d, theta, is_revolute, X_base,
                       modified=False, X_tool=None, T=None) -> None:
     """Tool poses ``FK(q)`` into ``X_out`` ``(N, 4, 4)``, twists ``J qd`` into ``V_out``
@@ -138,13 +132,8 @@ def joint_motion_into(q, qd, X_out, V_out, w_out, a, alpha, d, theta, is_revolut
     tw = _native.kernel("coopsim_twist_manip", _TWIST_ARGS)
     nat = None
     if tw is not None and 1 <= n <= NATIVE_MAX_JOINTS and X_tool.shape == (4, 4) and \
-            _out_ok(X_out, (N, 4, 4)) and _out_ok(V_out, (N, 6)) and _out_ok(w_out, (N,)):
-        if T is not None:
-            fn = _native_kernel("coopsim_chain_fk_jacobian")
-            nat = fn and _native_chain_table(n, T, is_revolute, X_base)
-        else:
-            fn = _native_kernel("coopsim_fk_jacobian")
-            nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
+            _writable_f64(X_out, (N, 4, 4)) and _writable_f64(V_out, (N, 6)) and _writable_f64(w_out, (N,)):
+        fn, nat = _native_arm("fk_jacobian", n, a, alpha, d, theta, is_revolute, X_base, T)
     if not nat:
         X, J = fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool,
                            T=T)
@@ -173,30 +162,7 @@ def tool_poses_into(q, X_out, a, alpha, d, theta, is_revolute, X_base, modified=
     """:func:`coopsim.robots.kinematics.fk` of ``q`` ``(N, n)`` written into ``X_out``
     ``(N, 4, 4)``: with the compiled kernels straight into it (no result array and no
     copy), the same kernel and so the same values."""
-    q = _as_q(q, len(a))
-    N, n = q.shape
-    nat = None
-    tool = None
-    if X_tool is not None and not np.array_equal(X_tool, np.eye(4)):
-        tool = np.ascontiguousarray(X_tool, dtype=np.float64)
-    if _out_ok(X_out, (N, 4, 4)) and (tool is None or tool.shape == (4, 4)):
-        if T is not None:
-            fn = _native_kernel("coopsim_chain_fk")
-            nat = fn and _native_chain_table(n, T, is_revolute, X_base)
-        else:
-            fn = _native_kernel("coopsim_fk")
-            nat = fn and _native_table(n, a, alpha, d, theta, is_revolute, X_base)
-    if not nat:
-        X_out[...] = fk(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool, T)
-        return
-    ptr = _native.ptr
-    q = np.ascontiguousarray(q, dtype=np.float64)
-    tp = None if tool is None else ptr(tool)
-    if T is not None:
-        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), tp, ptr(X_out))
-    else:
-        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), int(bool(modified)), tp,
-                     ptr(X_out))
+    fk(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool, T, out=X_out)
 
 
 def resolved_rates(J, frames, V, A, unreachable, w_min: float, damping: float, X_tool,
@@ -251,10 +217,10 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
         fn = _native.kernel("coopsim_fk_rates", _FK_RATES_ARGS)
         nat = fn and X_tool.shape == (4, 4) and \
             _native_table(n, a, alpha, d, theta, is_revolute, X_base)
-    if out is not None and not (nat and unreach.shape == (N,) and _out_ok(out[0], (N,))
-                                and _out_ok(out[1], (N, n)) and _out_ok(out[2], (N,))
+    if out is not None and not (nat and unreach.shape == (N,) and _writable_f64(out[0], (N,))
+                                and _writable_f64(out[1], (N, n)) and _writable_f64(out[2], (N,))
                                 and (out[3] is None if A is None
-                                     else _out_ok(out[3], (N, n)))):
+                                     else _writable_f64(out[3], (N, n)))):
         # arrays the kernel cannot write (or the numpy twin): results copied into them
         res = path_rates(q, V, A, unreach, w_min, damping, a, alpha, d, theta, is_revolute,
                          X_base, modified, X_tool, T)
