@@ -80,9 +80,9 @@ def test_a_status_bit_the_planner_set_keeps_its_value(monkeypatch):
 
 @pytest.mark.parametrize("threads", ["1", "2"])
 def test_an_error_of_the_dynamics_stage_is_raised(threads, monkeypatch):
-    def broken(plan, **kw):
+    def broken(self, share, lo):
         raise InputError("broken on purpose", "object.mass")
-    monkeypatch.setattr("coopsim.dynamics.evaluate.evaluate_dynamics", broken)
+    monkeypatch.setattr("coopsim.dynamics.evaluate.DynamicsRun._block", broken)
     monkeypatch.setenv("COOPSIM_THREADS", threads)
     task = coopsim.load_task(Path(coopsim.__file__).parent / "examples" / "paper_example1.yaml")
     with pytest.raises(InputError, match="broken on purpose"):

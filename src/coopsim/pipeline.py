@@ -10,11 +10,22 @@
    joint torques and TORQUE_LIMIT bits;
 4. :func:`coopsim.planning.report.build_report` - the feasibility report.
 
-With two threads (:func:`coopsim.spatial.threads`) stage 3 runs on a thread of its own
-while stage 2 runs: both only read the finished kinematics, and the dynamics' status
-bits are merged into the plan after both (:class:`_SideDynamics`), so the plan is the
-one of one thread. The progress callbacks are called on the caller's thread only: the
-dynamics stage is then announced when interference is done, without its blocks.
+With two threads (:func:`coopsim.spatial.threads`) the stages overlap, and the plan is
+the one of one thread:
+
+* while stage 1 makes each phase, the phases it has finished are checked for
+  interference at their samples on a second thread
+  (:class:`coopsim.interference.stream.SampleStream`, fed by ``plan_phases``'
+  ``on_samples``); stage 2 uses what it found where it is provably the plan's and does
+  the rest (the check between samples, the result);
+* stage 3 starts on a thread of its own when stage 1 ends, and the caller's thread
+  joins it when stage 2 is done, the two taking its blocks in turn
+  (:class:`coopsim.dynamics.evaluate.DynamicsRun`); it works on a stand-in of the
+  plan whose status bits are merged after both (:class:`_SideDynamics`).
+
+The progress callbacks are called on the caller's thread only: the samples checked
+while planning are reported at once, and the dynamics stage is announced when
+interference is done, without its blocks.
 
 This is the one module that runs planning, interference and dynamics together: it sits
 a layer above all three (docs/architecture.md), so none of them imports another's
@@ -40,31 +51,44 @@ __all__ = ["plan_task"]
 
 
 class _SideDynamics:
-    """:func:`~coopsim.dynamics.evaluate.evaluate_dynamics` of ``plan`` on a thread of its
-    own, started at once. It works on a stand-in of the plan whose robots share every
-    array but their status bits and values (the interference stage sets its own bits on
-    the plan meanwhile); :meth:`finish` ORs the dynamics' bits into the plan and stores
-    its results there, as a run on this thread would have."""
+    """The dynamics stage of ``plan`` on a thread of its own, started at once; the
+    caller's thread joins in (:meth:`help`) when its own stage is done, the two sharing
+    the blocks (:class:`~coopsim.dynamics.evaluate.DynamicsRun`). It works on a stand-in
+    of the plan whose robots share every array but their status bits and values (the
+    interference stage sets its own bits on the plan meanwhile); :meth:`finish` ORs the
+    dynamics' bits into the plan and stores its results there, as a run on this thread
+    would have."""
 
     def __init__(self, plan: Plan):
-        from coopsim.dynamics.evaluate import evaluate_dynamics
+        from coopsim.dynamics.evaluate import DynamicsRun
 
         self.plan = plan
         self.proxy = dataclasses.replace(plan, robots=[
             dataclasses.replace(rt, status=np.zeros_like(rt.status), values={})
             for rt in plan.robots])
         self.error = None
+        self.run = None
         self.seconds = 0.0
+        self.ready = threading.Event()
+        self.t0 = time.perf_counter()
 
-        def run():
-            t1 = time.perf_counter()
+        def side():
             try:
-                evaluate_dynamics(self.proxy)
+                self.run = DynamicsRun(self.proxy)
             except BaseException as exc:        # raised again on the caller's thread
                 self.error = exc
-            self.seconds = time.perf_counter() - t1
-        self.thread = threading.Thread(target=run, name="coopsim-dynamics", daemon=True)
+            finally:
+                self.ready.set()
+            if self.run is not None:
+                self.run.work()
+        self.thread = threading.Thread(target=side, name="coopsim-dynamics", daemon=True)
         self.thread.start()
+
+    def help(self) -> None:
+        """Take the blocks of the dynamics stage left, on the caller's thread."""
+        self.ready.wait()
+        if self.run is not None:
+            self.run.work()
 
     def wait(self) -> None:
         self.thread.join()
@@ -73,6 +97,8 @@ class _SideDynamics:
         self.wait()
         if self.error is not None:
             raise self.error
+        self.run.finish()                       # the first block's error, if any
+        self.seconds = time.perf_counter() - self.t0
         for rt, side in zip(self.plan.robots, self.proxy.robots):
             rt.tau = side.tau
             if not np.any(side.status):
@@ -121,7 +147,22 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     """
     t0 = time.perf_counter()
     scaling: dict = {}
-    plan = plan_phases(task, progress, scaling)
+    # with two threads the samples of each finished phase are checked for interference
+    # on the second while the planner makes the next (interference.stream); the check
+    # below then uses them where they are the plan's
+    stream = None
+    if interference and threads() > 1:
+        from coopsim.interference.stream import SampleStream
+
+        stream = SampleStream(task.workcell, clearance, margin,
+                              witnesses=not first_violation_only)
+    try:
+        plan = plan_phases(task, progress, scaling,
+                           on_samples=None if stream is None else stream.feed)
+    except BaseException:
+        if stream is not None:
+            stream.close()
+        raise
     timings = {"kinematics_s": time.perf_counter() - t0, **scaling}  # scaling is part of it
     n_ph = len(task.phases)
     # dynamics beside interference: the two stages read the same finished kinematics and
@@ -145,7 +186,10 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
             check_interference(plan, clearance=clearance, margin=margin,
                                continuous=continuous, continuous_until=until,
                                witnesses=not first_violation_only,
-                               progress=within(stage_progress, "interference"))
+                               progress=within(stage_progress, "interference"),
+                               early=stream)
+            if side is not None:
+                side.help()             # the dynamics' blocks left, beside its thread
         finally:
             if side is not None:
                 side.wait()

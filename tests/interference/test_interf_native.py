@@ -238,14 +238,19 @@ def test_progress_counts_samples_up_to_the_total(monkeypatch, mode):
     assert res.min_clearance is not None
 
 
-def test_plan_task_passes_the_interference_progress_on(monkeypatch):
+@pytest.mark.parametrize("threads", ["1", "2"])
+def test_plan_task_passes_the_interference_progress_on(monkeypatch, threads):
     monkeypatch.setattr(blocks, "SAMPLE_BLOCK", 500)
+    monkeypatch.setenv("COOPSIM_THREADS", threads)
     seen = []
     plan = plan_task(load_task(EXAMPLES / "paper_example1.yaml"), dynamics=False,
                      stage_progress=lambda stage, done, total: seen.append((stage, done, total)))
     mine = [(d, t) for s, d, t in seen if s == "interference"]
     N = len(plan.t)
-    assert len(mine) == -(-N // 500)                 # one call per block
+    if threads == "1":
+        assert len(mine) == -(-N // 500)             # one call per block
+    else:                # the samples checked while planning (interference.stream) at once
+        assert mine[0] == (N, N) and len(mine) == 1
     assert [d for d, _ in mine] == sorted({d for d, _ in mine}) and mine[-1] == (N, N)
     assert {t for _, t in mine} == {N}
 

@@ -20,7 +20,7 @@ from coopsim.dynamics.rnea import BlockDynamics, torque_stats
 from coopsim.errors import InputError
 from coopsim.units import SI, Units
 
-__all__ = ["evaluate_dynamics", "DynamicsResult", "JointPeak", "object_wrench"]
+__all__ = ["evaluate_dynamics", "DynamicsResult", "DynamicsRun", "JointPeak", "object_wrench"]
 
 #: Samples per block of :func:`evaluate_dynamics`: the whole stage (object load, its
 #: sharing, RNEA, drive terms, torque limits) runs block by block, its working arrays
@@ -275,6 +275,12 @@ class _WrenchPeaks:
             p[2 + i] = float(np.maximum(
                 p[2 + i], np.linalg.norm(wRb[:, i, :3], axis=1).max(initial=0.0)))
 
+    def fold(self, other: "_WrenchPeaks") -> None:
+        """Fold the peaks ``other`` found (other blocks) into these."""
+        np.maximum(self.sq_W, other.sq_W, out=self.sq_W)
+        np.maximum(self.sq_R, other.sq_R, out=self.sq_R)
+        self.peak = [float(np.maximum(a, b)) for a, b in zip(self.peak, other.peak)]
+
     def result(self):
         if self.fn is not None:
             p = [float(np.sqrt(self.sq_W[0, 0])), float(np.sqrt(self.sq_W[0, 1]))] + \
@@ -331,124 +337,209 @@ def evaluate_dynamics(plan, weights=None, progress=None) -> DynamicsResult:
     -------
     DynamicsResult
     """
-    # Imported here: coopsim.planning (its planner) may import this module.
-    from coopsim.status import Status
+    run = DynamicsRun(plan, weights)
+    run.work(progress)
+    return run.finish()
 
-    wc = plan.workcell
-    obj = wc.object
-    N = plan.n_samples
-    k = len(plan.robots)
-    wts = _check_weights(weights, N, k)
-    mass = float(obj.mass)
-    if not np.isfinite(mass) or mass < 0:
-        raise InputError(f"must be a non-negative number, got {mass}", "object.mass")
-    com = _vec(obj.com, (3,), "object.com").reshape(3)
-    inertia = _vec(obj.inertia, (3, 3), "object.inertia").reshape(3, 3)
-    g_R = _vec(wc.gravity, (3,), "gravity").reshape(3)
-    robots = list(zip(plan.robots, wc.robots[:k]))
-    # equal weights: the maps of each grasp set kept between plans (GraspMaps.shared)
-    maps = (GraspMaps if wts is not None else GraspMaps.shared)([rp.X_PT for _, rp in robots])
-    R_BR = np.ascontiguousarray(np.stack(
-        [np.asarray(rp.X_RB, dtype=float)[:3, :3].T for _, rp in robots])
-        if k else np.zeros((0, 3, 3)))
-    dyn = [BlockDynamics(rp.model, R_BR[i] @ g_R) for i, (_, rp) in enumerate(robots)]
-    grasped = [np.asarray(rt.grasped, dtype=bool).reshape(N) for rt, _ in robots]
-    for i, (rt, rp) in enumerate(robots):
-        for name in ("q", "qd", "qdd"):
-            a = getattr(rt, name)
-            if np.shape(a) != (N, rp.model.n):
-                raise InputError(f"expected shape ({N}, {rp.model.n}) joint vectors, got "
-                                 f"shape {np.shape(a)}", f"robots[{i}].{name}")
-    X_RP, V_RP, A_RP = (np.asarray(a, dtype=float) for a in (plan.X_RP, plan.V_RP, plan.A_RP))
 
-    # the results, allocated once: the object wrench, the shares in R, the torques (the
-    # load's other arrays follow from the shares when read, see derive_share)
-    W = np.empty((N, 6))
-    wR = np.empty((N, k, 6))
-    taus = [np.empty((N, rp.model.n)) for _, rp in robots]
-    f_tool = np.empty((k, min(N, BLOCK), 6))
-    peak = [np.full(rp.model.n, -1.0) for _, rp in robots]
-    peak_at = [np.zeros(rp.model.n, dtype=np.int64) for _, rp in robots]
-    over = [[] for _ in robots]                      # (samples, worst) over the limit
-    tau_max = [np.ascontiguousarray(rp.model.tau_max, dtype=float) for _, rp in robots]
-    worst = np.empty(min(N, BLOCK))
-    limited = [bool(np.any(np.isfinite(tm))) for tm in tau_max]     # else the ratio is 0
-    objv = np.concatenate(([mass], com, inertia.ravel()))
-    kern = _load_kernel() if 1 <= k <= 64 else None       # LOAD_MAX_GRASPS
-    wpeaks = _WrenchPeaks(k)
-    P = _native.ptr
-    for lo in range(0, N, BLOCK):
+def _fold_peaks(peak, peak_at, other, other_at) -> None:
+    """Fold the joints' peaks ``other`` (at samples ``other_at``) into ``peak``,
+    ``peak_at`` in place: the larger value, the earlier sample of equal ones (-1: none)."""
+    up = (other > peak) | ((other == peak) & (other_at < peak_at))
+    peak[up], peak_at[up] = other[up], other_at[up]
+
+
+class _Share:
+    """One worker's running results of :class:`DynamicsRun`: its buffers, the joints'
+    peaks and the samples over the limit of the blocks it did, the wrench peaks."""
+
+    def __init__(self, run):
+        k = len(run.robots)
+        self.f_tool = np.empty((k, min(run.N, BLOCK), 6))
+        self.worst = np.empty(min(run.N, BLOCK))
+        self.peak = [np.full(rp.model.n, -1.0) for _, rp in run.robots]
+        self.peak_at = [np.zeros(rp.model.n, dtype=np.int64) for _, rp in run.robots]
+        self.over = [[] for _ in run.robots]                 # (samples, worst) over the limit
+        self.wpeaks = _WrenchPeaks(k)
+
+
+class DynamicsRun:
+    """:func:`evaluate_dynamics` in three steps, so that several threads can share its
+    blocks: the constructor checks the inputs and allocates the results, :meth:`work`
+    evaluates blocks until none is left (called on any number of threads at once: each
+    takes the next block not taken yet), :meth:`finish` folds what the workers found
+    and stores the result on the plan. Every block is computed as on one thread and
+    written into its own samples; the peaks fold to the largest value, the first sample
+    on a tie; an error is the one of the first block that has one, as on one thread."""
+
+    def __init__(self, plan, weights=None):
+        # Imported here: coopsim.planning (its planner) may import this module.
+        import threading
+
+        self.plan = plan
+        wc = plan.workcell
+        obj = wc.object
+        N = self.N = plan.n_samples
+        k = len(plan.robots)
+        self.wts = wts = _check_weights(weights, N, k)
+        mass = float(obj.mass)
+        if not np.isfinite(mass) or mass < 0:
+            raise InputError(f"must be a non-negative number, got {mass}", "object.mass")
+        com = _vec(obj.com, (3,), "object.com").reshape(3)
+        inertia = _vec(obj.inertia, (3, 3), "object.inertia").reshape(3, 3)
+        self.g_R = g_R = _vec(wc.gravity, (3,), "gravity").reshape(3)
+        self.robots = robots = list(zip(plan.robots, wc.robots[:k]))
+        # equal weights: the maps of each grasp set kept between plans (GraspMaps.shared)
+        self.maps = (GraspMaps if wts is not None else GraspMaps.shared)(
+            [rp.X_PT for _, rp in robots])
+        self.R_BR = R_BR = np.ascontiguousarray(np.stack(
+            [np.asarray(rp.X_RB, dtype=float)[:3, :3].T for _, rp in robots])
+            if k else np.zeros((0, 3, 3)))
+        self.dyn = [BlockDynamics(rp.model, R_BR[i] @ g_R) for i, (_, rp) in enumerate(robots)]
+        self.grasped = [np.asarray(rt.grasped, dtype=bool).reshape(N) for rt, _ in robots]
+        for i, (rt, rp) in enumerate(robots):
+            for name in ("q", "qd", "qdd"):
+                a = getattr(rt, name)
+                if np.shape(a) != (N, rp.model.n):
+                    raise InputError(f"expected shape ({N}, {rp.model.n}) joint vectors, got "
+                                     f"shape {np.shape(a)}", f"robots[{i}].{name}")
+        self.X_RP, self.V_RP, self.A_RP = (np.asarray(a, dtype=float)
+                                           for a in (plan.X_RP, plan.V_RP, plan.A_RP))
+        self.mass, self.com, self.inertia = mass, com, inertia
+        # the results, allocated once: the object wrench, the shares in R, the torques
+        # (the load's other arrays follow from the shares when read, see derive_share)
+        self.W = np.empty((N, 6))
+        self.wR = np.empty((N, k, 6))
+        self.taus = [np.empty((N, rp.model.n)) for _, rp in robots]
+        self.tau_max = [np.ascontiguousarray(rp.model.tau_max, dtype=float) for _, rp in robots]
+        self.limited = [bool(np.any(np.isfinite(tm))) for tm in self.tau_max]  # else ratio 0
+        self.objv = np.concatenate(([mass], com, inertia.ravel()))
+        self.kern = _load_kernel() if 1 <= k <= 64 else None       # LOAD_MAX_GRASPS
+        self._lock = threading.Lock()
+        self._next = 0                     # the first sample of the next block to take
+        self._errors = []                  # (block start, exception)
+        self._shares = []
+
+    def _take(self):
+        with self._lock:
+            lo = self._next
+            if lo >= self.N or (self._errors and lo > min(e[0] for e in self._errors)):
+                return None
+            self._next = lo + BLOCK
+            return lo
+
+    def work(self, progress=None) -> None:
+        """Evaluate blocks until none is left (``progress(done, total)`` after each of
+        this thread's blocks: the end of that block, the plan's samples)."""
+        sh = _Share(self)
+        with self._lock:
+            self._shares.append(sh)
+        while (lo := self._take()) is not None:
+            try:
+                self._block(sh, lo)
+            except Exception as exc:         # the first block's error is raised in finish
+                with self._lock:
+                    self._errors.append((lo, exc))
+                return
+            if progress is not None:
+                progress(min(self.N, lo + BLOCK), self.N)
+
+    def _block(self, sh, lo) -> None:
+        N, robots, maps, P = self.N, self.robots, self.maps, _native.ptr
+        k = len(robots)
+        W, wR, f_tool = self.W, self.wR, sh.f_tool
         hi = min(N, lo + BLOCK)
         B = hi - lo
-        which, S_tab = _block_sets(grasped, wts, lo, hi, maps)
+        which, S_tab = _block_sets(self.grasped, self.wts, lo, hi, maps)
         out = (W[lo:hi], wR[lo:hi], None, None, None, f_tool[:, :B])
-        Xb, Vb, Ab = _f64(X_RP[lo:hi]), _f64(V_RP[lo:hi]), _f64(A_RP[lo:hi])
-        if kern is not None:
+        Xb, Vb, Ab = _f64(self.X_RP[lo:hi]), _f64(self.V_RP[lo:hi]), _f64(self.A_RP[lo:hi])
+        if self.kern is not None:
             S_c = _f64(S_tab)
-            err = kern(B, k, P(Xb), P(Vb), P(Ab), P(objv), P(g_R), P(S_c), P(which),
-                       P(maps.p_P), P(maps.R_PT), P(R_BR), P(out[0]), P(out[1]), None,
-                       None, None, P(f_tool), f_tool.shape[1])
+            err = self.kern(B, k, P(Xb), P(Vb), P(Ab), P(self.objv), P(self.g_R), P(S_c),
+                            P(which), P(maps.p_P), P(maps.R_PT), P(self.R_BR), P(out[0]),
+                            P(out[1]), None, None, None, P(f_tool), f_tool.shape[1])
             if err:
                 raise RuntimeError(f"coopsim native load kernel failed (code {err})")
         elif k:
             Rb = Xb[:, :3, :3]
             with np.errstate(invalid="ignore", over="ignore"):   # non-finite: see below
-                share_block(_object_wrench(mass, com, inertia, Rb, Vb, Ab, g_R), Rb, S_tab,
-                            which, maps, R_BR, out)
+                share_block(_object_wrench(self.mass, self.com, self.inertia, Rb, Vb, Ab,
+                                           self.g_R), Rb, S_tab, which, maps, self.R_BR, out)
         else:
             W[lo:hi] = 0.0
         if not np.all(np.isfinite(W[lo:hi])):
             _bad_sample("X_RP", Xb[:, :3, :3], lo)
             _bad_sample("V_RP", Vb, lo)
             _bad_sample("A_RP", Ab, lo)
-        wpeaks.add(W[lo:hi], wR[lo:hi])
+        sh.wpeaks.add(W[lo:hi], wR[lo:hi])
+        worst = sh.worst
         for i, (rt, rp) in enumerate(robots):
             n = rp.model.n
-            tb = taus[i][lo:hi]
+            tb = self.taus[i][lo:hi]
             if not n:
                 continue
             qs = (rt.q[lo:hi], rt.qd[lo:hi], rt.qdd[lo:hi])
+            pk, at = np.full(n, -1.0), np.zeros(n, dtype=np.int64)
             try:
-                dyn[i](*qs, f_tool[i, :B], out=tb)
-                # |tau| / tau_max per sample, and each joint's peak so far
-                n_bad = torque_stats(tb, tau_max[i], worst, peak[i], peak_at[i], lo)
+                self.dyn[i](*qs, f_tool[i, :B], out=tb)
+                # |tau| / tau_max per sample, and each joint's peak in the block
+                n_bad = torque_stats(tb, self.tau_max[i], worst, pk, at, lo)
             except InputError:                  # the numpy kernels check their inputs
                 n_bad = 1
+            _fold_peaks(sh.peak[i], sh.peak_at[i], pk, at)
             if n_bad:
                 for name, a in zip(("q", "qd", "qdd"), qs):
                     _bad_sample(f"robots[{i}].{name}", a, lo)
                 raise InputError(f"non-finite torque in samples {lo}..{hi - 1}",
                                  f"robots[{i}].tau")
-            if limited[i]:
+            if self.limited[i]:
                 bad = np.flatnonzero(worst[:B] > 1.0)
                 if len(bad):
-                    over[i].append((bad + lo, worst[bad]))
-        if progress is not None:
-            progress(hi, N)
+                    sh.over[i].append((bad + lo, worst[bad]))
 
-    load = LoadShare(wrench_R=wR, derive=_FromShares(X_RP, W, wR, maps))
-    t = np.asarray(plan.t)
-    peaks, counts = [], []
-    for i, (rt, rp) in enumerate(robots):
-        m = rp.model
-        rt.tau = taus[i]
-        n_over = sum(len(s_) for s_, _ in over[i])
-        if n_over:
-            mask = np.zeros(N, dtype=bool)
-            value = np.zeros(N)
-            for s_, v in over[i]:
-                mask[s_] = True
-                value[s_] = v
-            plan.set_status(i, Status.TORQUE_LIMIT, mask, value=value)
-        counts.append(n_over)
-        peaks.append([JointPeak(rt.name, m.joint_names[j],
-                                float(peak[i][j]) if N else 0.0,
-                                float(t[peak_at[i][j]]) if N else 0.0,
-                                float(m.tau_max[j])) for j in range(m.n)])
-    result = DynamicsResult(t=t, object_wrench=W, load=load, tau=taus,
-                            robot_names=[r.name for r in plan.robots],
-                            joint_names=[list(rp.model.joint_names) for _, rp in robots],
-                            peaks=peaks, limit_samples=counts,
-                            wrench_peaks=wpeaks.result())
-    plan.dynamics = result
-    return result
+    def finish(self) -> DynamicsResult:
+        """Fold the workers' results (after every :meth:`work` call ended), set the
+        torques, the TORQUE_LIMIT bits and ``plan.dynamics``; returns the result."""
+        from coopsim.status import Status
+
+        if not self._shares or (self._next < self.N and not self._errors):
+            self.work()                          # blocks no worker took
+        if self._errors:
+            raise min(self._errors, key=lambda e: e[0])[1]
+        plan, N, robots = self.plan, self.N, self.robots
+        shares = self._shares
+        wpeaks = shares[0].wpeaks
+        for sh in shares[1:]:
+            wpeaks.fold(sh.wpeaks)
+        load = LoadShare(wrench_R=self.wR, derive=_FromShares(self.X_RP, self.W, self.wR,
+                                                              self.maps))
+        t = np.asarray(plan.t)
+        peaks, counts = [], []
+        for i, (rt, rp) in enumerate(robots):
+            m = rp.model
+            # the largest of each joint, the first sample of equal ones (as one thread)
+            peak, peak_at = shares[0].peak[i].copy(), shares[0].peak_at[i].copy()
+            for sh in shares[1:]:
+                _fold_peaks(peak, peak_at, sh.peak[i], sh.peak_at[i])
+            rt.tau = self.taus[i]
+            over = [o for sh in shares for o in sh.over[i]]
+            n_over = sum(len(s_) for s_, _ in over)
+            if n_over:
+                mask = np.zeros(N, dtype=bool)
+                value = np.zeros(N)
+                for s_, v in over:
+                    mask[s_] = True
+                    value[s_] = v
+                plan.set_status(i, Status.TORQUE_LIMIT, mask, value=value)
+            counts.append(n_over)
+            peaks.append([JointPeak(rt.name, m.joint_names[j],
+                                    float(peak[j]) if N else 0.0,
+                                    float(t[peak_at[j]]) if N else 0.0,
+                                    float(m.tau_max[j])) for j in range(m.n)])
+        result = DynamicsResult(t=t, object_wrench=self.W, load=load, tau=self.taus,
+                                robot_names=[r.name for r in plan.robots],
+                                joint_names=[list(rp.model.joint_names) for _, rp in robots],
+                                peaks=peaks, limit_samples=counts,
+                                wrench_peaks=wpeaks.result())
+        plan.dynamics = result
+        return result

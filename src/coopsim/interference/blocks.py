@@ -406,9 +406,9 @@ def _grasp_skips(tab, groups, fr, X, grasped, lo, hi):
 
 
 def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, native=None,
-                 witness=False, counts=None):
+                 witness=False, counts=None, offset=0):
     """Evaluate every group on samples ``lo:hi``; returns the block's state (the
-    category minima ``cat`` updated in place). ``frames(i, lo, hi)`` gives robot ``i``'s
+    category minima ``cat`` updated in place, at plan samples ``offset + lo:offset + hi``). ``frames(i, lo, hi)`` gives robot ``i``'s
     joint frames; ``native`` the compiled kernel's tables
     (:class:`~coopsim.interference.native.NativePlan`) or None; with it and ``witness``,
     ``st.witness`` ``(b, 2, 3)`` holds the witness points of the samples ``st.witnessed``
@@ -424,7 +424,7 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
           else _frames_block(frames, i, lo, hi, tab.models[i].n)
           for i in range(len(tab.layouts))]
     X = X_RP[lo:hi]
-    st = _BlockState(tab, b, thr, [c[lo:hi] for c in links], cat, lo)
+    st = _BlockState(tab, b, thr, [c[lo:hi] for c in links], cat, offset + lo)
     st.X = X
     st.rest = rest[lo:hi]
     groups = tab.groups
@@ -530,7 +530,8 @@ def frame_source(frames):
 
 
 def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
-                     progress=None, native="auto", witness=None, witnessed=None):
+                     progress=None, native="auto", witness=None, witnessed=None,
+                     offset=0, threaded=True, block=None):
     """Every pair at every sample of ``frames`` (per robot ``(M, n+1, 4, 4)``, or a callable
     ``frames(i, lo, hi)`` giving robot ``i``'s frames at samples ``lo:hi``), in blocks:
     ``(min_distance, pair, per_robot_min, collision_links)``; ``cat`` updated. When given,
@@ -541,7 +542,10 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     compiled kernels are off; ``None``: numpy only). With the kernel, ``witness``
     ``(M, 2, 3)`` and ``witnessed`` ``(M,)`` bool, when given, receive the witness points
     of the samples whose closest pair the kernel found (the rest are left to
-    :func:`~coopsim.interference.witness.witness_points`)."""
+    :func:`~coopsim.interference.witness.witness_points`). ``offset``: the plan sample of
+    the first of these samples (the category minima name plan samples);
+    ``threaded=False`` keeps every block on the calling thread; ``block`` the samples per
+    block at most (None: :data:`SAMPLE_BLOCK`)."""
     frames = frame_source(frames)
     if isinstance(native, str):
         native = native_plan(tab) if native == "auto" else None
@@ -552,7 +556,8 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     per_robot_min = np.full((n_r, M), np.inf)
     collision_links = [np.zeros((M, lay.n_links), dtype=bool) for lay in tab.layouts]
     if tab.P:
-        step = max(1, min(SAMPLE_BLOCK, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
+        step = SAMPLE_BLOCK if block is None else block
+        step = max(1, min(step, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
         # threads only where the compiled kernel does every group (the numpy and coal
         # distances of cylinders and meshes hold the GIL: there a second thread only
         # waits for it, measured slower) and the plan has more than two blocks per thread
@@ -561,7 +566,7 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
         # of 1 / threads the size, so that the blocks in flight hold the temporaries of one
         in_kernel = native is not None and {id(g) for g in tab.groups} <= \
             {id(g) for g in native.groups}
-        n_thr = threads() if in_kernel else 1
+        n_thr = threads() if in_kernel and threaded else 1
         if M <= 2 * n_thr * step:
             n_thr = 1
         if n_thr > 1:
@@ -575,7 +580,7 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             c = CategoryMinima(tab.P) if own else cat
             counts = np.zeros(2, dtype=np.int64) if own else None
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, c,
-                              rest, native, witness is not None, counts)
+                              rest, native, witness is not None, counts, offset)
             if witness is not None and getattr(st, "wcol", None) is not None:
                 ok = (st.wcol == st.best_col) & np.isfinite(st.best)
                 np.copyto(witness[lo:hi], st.witness, where=ok[:, None, None])

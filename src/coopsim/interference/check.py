@@ -136,7 +136,8 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                        self_collision: bool = True,
                        continuous: bool = True,
                        continuous_until: float | None = None,
-                       witnesses: bool = True, progress=None) -> InterferenceResult:
+                       witnesses: bool = True, progress=None,
+                       early=None) -> InterferenceResult:
     """Check a plan for interference at all its samples and mark collisions.
 
     The samples are processed in blocks of at most :data:`~coopsim.interference.blocks.SAMPLE_BLOCK` (fewer when
@@ -184,6 +185,10 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         ``progress(done, total)``: called after each block of samples with the samples
         checked so far and the plan's number of samples (the last call has
         ``done == total``; the check between samples, when on, follows it).
+    early : SampleStream, optional
+        The samples already checked while the plan was made
+        (:class:`~coopsim.interference.stream.SampleStream`, fed by the planner): used
+        where they are provably the plan's (the same result), the rest checked here.
 
     Returns
     -------
@@ -229,14 +234,20 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
                          "plan.X_RP")
     grasped = [np.asarray(tr.grasped, dtype=bool) for tr in plan.robots]
     rest = object_at_rest(X_RP)
-    tab = PairTable(wc, layouts, obj, self_collision)
-    cat = CategoryMinima(tab.P)
-    best_col = np.full(N, tab.P, dtype=int)
-    witness = np.full((N, 2, 3), np.nan) if witnesses else None
-    witnessed = np.zeros(N, dtype=bool)         # by the compiled kernel, where it ran
-    min_distance, pair, per_robot_min, collision_links = evaluate_samples(
-        tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress,
-        witness=witness, witnessed=witnessed)
+    pre = None if early is None else early.take(plan, thr, self_collision, witnesses, rest)
+    if pre is None:
+        tab = PairTable(wc, layouts, obj, self_collision)
+        cat = CategoryMinima(tab.P)
+        best_col = np.full(N, tab.P, dtype=int)
+        witness = np.full((N, 2, 3), np.nan) if witnesses else None
+        witnessed = np.zeros(N, dtype=bool)         # by the compiled kernel, where it ran
+        min_distance, pair, per_robot_min, collision_links = evaluate_samples(
+            tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress,
+            witness=witness, witnessed=witnessed)
+    else:
+        tab, cat = pre.tab, pre.cat
+        min_distance, pair, per_robot_min, collision_links, best_col, witness, witnessed = \
+            _rest_of_samples(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress)
     fill = None
     if witnesses:
         # the rest of the witness points (coal's nearest points, pairs with a box, a
@@ -277,6 +288,35 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     if fill is not None:
         result.witness_later(fill)
     return result
+
+
+def _rest_of_samples(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress):
+    """The plan's per-sample arrays: samples ``0:pre.m`` from the stream ``pre``
+    (:class:`~coopsim.interference.stream.StreamedSamples`), the others evaluated here."""
+    m = pre.m
+    if m == N:
+        if progress is not None:
+            progress(N, N)
+        return (pre.min_distance, pre.pair, pre.per_robot_min, pre.collision_links,
+                pre.best_col, pre.witness, pre.witnessed)
+    if progress is not None:
+        progress(m, N)
+    witnessed_r = np.zeros(N - m, dtype=bool)
+    best_col_r = np.full(N - m, tab.P, dtype=int)
+    witness_r = None if pre.witness is None else np.full((N - m, 2, 3), np.nan)
+    fr = (PlanFrames(frames.placements, [q[m:] for q in frames.qs])
+          if isinstance(frames, PlanFrames) else
+          (lambda i, lo, hi: frames(i, m + lo, m + hi)))
+    d, p, r, lk = evaluate_samples(
+        tab, fr, X_RP[m:], [g[m:] for g in grasped], rest[m:], thr, cat, best_col_r,
+        progress=None if progress is None else (lambda done, total: progress(m + done, N)),
+        witness=witness_r, witnessed=witnessed_r, offset=m)
+    return (np.concatenate([pre.min_distance, d]), np.concatenate([pre.pair, p]),
+            np.concatenate([pre.per_robot_min, r], axis=1),
+            [np.concatenate([a, b]) for a, b in zip(pre.collision_links, lk)],
+            np.concatenate([pre.best_col, best_col_r]),
+            None if witness_r is None else np.concatenate([pre.witness, witness_r]),
+            np.concatenate([pre.witnessed, witnessed_r]))
 
 
 def _frames_as_checked(plan, frames):

@@ -151,8 +151,9 @@ def _n_steps(duration: float, dt: float) -> int:
 
 
 class _Planner:
-    def __init__(self, task: Task, progress=None):
+    def __init__(self, task: Task, progress=None, on_samples=None):
         self.task = task
+        self.on_samples = on_samples
         self.wc = task.workcell
         self.dt = 1.0 / task.rate
         self.progress = progress
@@ -747,6 +748,11 @@ class _Planner:
     def _append(self, kind: str, tau, segs, obj):
         """A phase's samples: per robot a segment or a list of them (one after the
         other), and the object's motion."""
+        if self.on_samples is not None and len(tau):
+            lo = sum(len(c) for c in self.phase_codes)
+            each = [parts if isinstance(parts, list) else [parts] for parts in segs]
+            self.on_samples(lo, [_joined([s.q for s in ps]) for ps in each], obj[0],
+                            [_joined([s.grasped for s in ps]) for ps in each])
         for i, parts in enumerate(segs):
             for s in parts if isinstance(parts, list) else [parts]:
                 self.segs[i].append(s)
@@ -963,6 +969,11 @@ class _Planner:
         return plan
 
 
+def _joined(parts: list) -> np.ndarray:
+    """One phase's arrays of one robot, one after the other (the one array itself)."""
+    return parts[0] if len(parts) == 1 else np.concatenate(parts)
+
+
 def _gather(parts: list, N: int) -> np.ndarray:
     """Arrays of consecutive samples ``parts`` copied into one array of ``N`` samples.
 
@@ -1141,15 +1152,21 @@ def _unwrap_numpy(q, seed, rev):
     return q
 
 
-def plan_phases(task: Task, progress=None, timings: dict | None = None) -> Plan:
+def plan_phases(task: Task, progress=None, timings: dict | None = None,
+                on_samples=None) -> Plan:
     """Plan ``task``'s phases: all robots on one time base, kinematic status bits set.
 
     The first stage of :func:`coopsim.pipeline.plan_task`, which then runs the
     interference check, the dynamics and the report. ``progress(k, n_phases, kind)`` is
     called before each phase; ``timings`` (a dict), when given, receives
-    ``time_scaling_s`` if the time scaling ran.
+    ``time_scaling_s`` if the time scaling ran. ``on_samples(lo, qs, X_RP, grasped)``,
+    when given, is called as each phase is done with its samples ``lo:lo + m`` of the
+    plan: per robot its joint values ``(m, n)``, the object poses ``(m, 4, 4)`` and per
+    robot its grasp flags ``(m,)`` (arrays the plan's arrays are later copied from: not
+    to be changed; the interference check streams them,
+    :class:`coopsim.interference.stream.SampleStream`).
     """
-    planner = _Planner(task, progress)
+    planner = _Planner(task, progress, on_samples)
     plan = planner.run()
     if timings is not None and planner.time_scaling:
         timings["time_scaling_s"] = planner.scaling_s

@@ -1,0 +1,218 @@
+"""The interference check at the samples while the plan is still being made.
+
+The check at the samples (:func:`~coopsim.interference.blocks.evaluate_samples`) needs,
+sample by sample, only the robots' joint values, the object's pose and the grasp flags,
+and those of a phase do not change once the planner has finished the phase. A
+:class:`SampleStream` takes each finished phase (:meth:`SampleStream.feed`, the
+planner's ``on_samples`` hook) and checks its samples on a thread of its own while the
+planner works on the next phase: the second core, idle while the planner's Python
+drives its kernels, does most of the check. :func:`~coopsim.interference.check.
+check_interference` then takes what was found (:meth:`SampleStream.take`) and checks
+only the samples that are left, between the samples and the result as always.
+
+The result is the one of a check after planning, bit for bit: every sample is
+evaluated by the same kernels on the same values (the blocks start elsewhere, which
+changes which pairs the bounds skip, never a result, as with the blocks on several
+threads), and what was streamed is used only when it is provably what the plan holds:
+
+* the joint values, object poses and grasp flags fed are those of the plan (a CRC-32
+  of each phase's bytes, taken when the phase is checked, against the plan's);
+* where the object rests (:func:`~coopsim.interference.check.object_at_rest`: its pose
+  equal to the plan's first or last) depends on the plan's last pose, unknown while
+  planning; each phase is checked against the last pose fed so far (after the
+  cooperation phases, the pose where the object is put down) and the flags are
+  compared with the plan's;
+* the same workcell, clearance, margin, self-collision switch and witness switch.
+
+The stream checks nothing unless the compiled kernel evaluates every group of pairs
+(no cylinder or mesh object, compiled kernels on): the numpy and coal distances hold
+the interpreter lock and would only slow the planner down; the check after planning
+does those plans whole, as without a stream.
+
+Anything else (a mismatch, an error on the stream's thread) makes :meth:`take` return
+None, and the check evaluates every sample itself (an error is then raised there,
+with its message, as without the stream).
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+import zlib
+
+import numpy as np
+
+from coopsim.interference.blocks import CategoryMinima, evaluate_samples, native_plan
+from coopsim.interference.geometry import capsule_layout, object_geometry, pedestal_length
+from coopsim.interference.pairs import PairTable
+
+__all__ = ["SampleStream", "StreamedSamples"]
+
+#: Samples per block at most on the stream's thread: fewer, longer compiled calls than
+#: the check's own blocks, so that the thread seldom asks for the interpreter lock
+#: while the planner holds it (each hand-over delays the planner's thread).
+STREAM_BLOCK = 1 << 15
+
+
+def _crc(arrays) -> int:
+    """CRC-32 of the bytes of ``arrays`` (C-contiguous copies where they are not)."""
+    c = 0
+    for a in arrays:
+        a = np.ascontiguousarray(a)
+        c = zlib.crc32(memoryview(a).cast("B") if a.size else b"", c)
+    return c
+
+
+def pair_table(workcell, self_collision: bool) -> PairTable:
+    """The pair table of ``workcell`` (as :func:`~coopsim.interference.check.
+    check_interference` builds it)."""
+    layouts = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, workcell.floor_z))
+               for rp in workcell.robots]
+    return PairTable(workcell, layouts, object_geometry(workcell.object), self_collision)
+
+
+class StreamedSamples:
+    """What :meth:`SampleStream.take` hands the check: samples ``0:m`` of the plan."""
+
+    def __init__(self, tab, m, min_distance, pair, per_robot_min, collision_links, best_col,
+                 witness, witnessed, cat):
+        self.tab, self.m = tab, m
+        self.min_distance, self.pair, self.per_robot_min = min_distance, pair, per_robot_min
+        self.collision_links, self.best_col = collision_links, best_col
+        self.witness, self.witnessed, self.cat = witness, witnessed, cat
+
+
+class SampleStream:
+    """Checks the plan's samples phase by phase on a thread of its own (module notes).
+
+    ``clearance + margin`` is the collision threshold, ``self_collision`` and
+    ``witnesses`` as in :func:`~coopsim.interference.check.check_interference`. Feed
+    the phases in order with :meth:`feed`; :meth:`take` ends the thread and gives what
+    was found; :meth:`close` ends it without (after an error in planning).
+    """
+
+    def __init__(self, workcell, clearance: float = 0.0, margin: float = 0.0,
+                 self_collision: bool = True, witnesses: bool = True):
+        self.workcell = workcell
+        self.thr = float(clearance) + float(margin)
+        self.self_collision = bool(self_collision)
+        self.witnesses = bool(witnesses)
+        self.fed = 0                       # samples fed so far
+        self.bad = not np.isfinite(self.thr)
+        self.error = None
+        self.chunks = []                   # per phase: (lo, m, crc, rest, results)
+        self.tab = None
+        self._X0 = None
+        self._jobs: queue.Queue = queue.Queue()
+        self._thread = threading.Thread(target=self._run, name="coopsim-interference",
+                                        daemon=True)
+        self._thread.start()
+
+    # ---- the planner's side --------------------------------------------------------
+    def feed(self, lo: int, qs, X, grasped) -> None:
+        """Phase samples ``lo:lo + len(X)``: per robot its joint values ``(m, n)``, the
+        object poses ``(m, 4, 4)`` and per robot its grasp flags ``(m,)``."""
+        m = len(X)
+        if self.bad or lo != self.fed or any(len(q) != m for q in qs) \
+                or any(len(g) != m for g in grasped):
+            self.bad = True
+            return
+        self.fed += m
+        if m:
+            self._jobs.put((lo, list(qs), X, list(grasped)))
+
+    def close(self) -> None:
+        """End the thread (what it found is dropped)."""
+        self.bad = True
+        self._finish()
+
+    def _finish(self) -> None:
+        if self._thread.is_alive():
+            self._jobs.put(None)
+            self._thread.join()
+
+    # ---- the stream's thread -------------------------------------------------------
+    def _run(self) -> None:
+        from coopsim.interference.check import PlanFrames, object_at_rest
+        while True:
+            job = self._jobs.get()
+            if job is None:
+                return
+            if self.bad or self.error is not None:
+                continue
+            try:
+                self._check(job, PlanFrames, object_at_rest)
+            except BaseException as exc:    # the check after planning raises it again
+                self.error = exc
+
+    def _check(self, job, PlanFrames, object_at_rest) -> None:
+        lo, qs, X, grasped = job
+        wc = self.workcell
+        if self.tab is None:
+            tab = pair_table(wc, self.self_collision)
+            # only where the compiled kernel does every group: the numpy and coal
+            # distances (cylinders, meshes, COOPSIM_NATIVE=0) hold the interpreter lock,
+            # and here they would hold up the planner's thread (they run after it)
+            nat = native_plan(tab)
+            if nat is None or not {id(g) for g in tab.groups} <= {id(g) for g in nat.groups}:
+                self.bad = True
+                return
+            self.tab = tab
+        tab = self.tab
+        qs = [np.ascontiguousarray(q, dtype=float) for q in qs]
+        X = np.ascontiguousarray(X, dtype=float)
+        grasped = [np.ascontiguousarray(g, dtype=bool) for g in grasped]
+        crc = _crc(qs + [X] + grasped)
+        if self._X0 is None:
+            self._X0 = X[0].copy()
+        # at rest against the plan's first pose and the last pose fed so far (checked
+        # against the plan's own flags in take)
+        rest = object_at_rest(np.concatenate([self._X0[None], X, X[-1:]]))[1:-1]
+        m = len(X)
+        cat = CategoryMinima(tab.P)
+        best_col = np.full(m, tab.P, dtype=int)
+        witness = np.full((m, 2, 3), np.nan) if self.witnesses else None
+        witnessed = np.zeros(m, dtype=bool)
+        out = evaluate_samples(tab, PlanFrames(list(wc.robots), qs), X, grasped, rest,
+                               self.thr, cat, best_col, witness=witness, witnessed=witnessed,
+                               offset=lo, threaded=False, block=STREAM_BLOCK)
+        self.chunks.append((lo, m, crc, rest, out + (best_col, witness, witnessed, cat)))
+
+    # ---- the check's side ----------------------------------------------------------
+    def take(self, plan, thr: float, self_collision: bool, witnesses: bool, rest):
+        """The samples checked, as a :class:`StreamedSamples` of the first ``m`` samples
+        of ``plan``, or None when none can be used (module notes): ``thr`` the check's
+        threshold, ``rest`` the plan's flags of :func:`~coopsim.interference.check.
+        object_at_rest`. Ends the thread."""
+        self._finish()
+        if self.bad or self.error is not None or not self.chunks or self.tab is None:
+            return None
+        if plan.workcell is not self.workcell or thr != self.thr \
+                or bool(self_collision) != self.self_collision \
+                or bool(witnesses) != self.witnesses:
+            return None
+        N = len(plan.t)
+        m = sum(c[1] for c in self.chunks)
+        if m > N or m != self.fed:
+            return None
+        robots = plan.robots
+        for lo, k, crc, r, _ in self.chunks:
+            hi = lo + k
+            parts = ([np.asarray(tr.q, dtype=float)[lo:hi] for tr in robots]
+                     + [np.asarray(plan.X_RP, dtype=float)[lo:hi]]
+                     + [np.asarray(tr.grasped, dtype=bool)[lo:hi] for tr in robots])
+            if _crc(parts) != crc or not np.array_equal(r, rest[lo:hi]):
+                return None
+        cat = CategoryMinima(self.tab.P)
+        cols = list(zip(*[c[4] for c in self.chunks]))
+        for c in cols[7]:
+            cat.fold(c)
+        min_distance, pair, per_robot_min = (np.concatenate(x, axis=-1 if i == 2 else 0)
+                                             for i, x in enumerate(cols[:3]))
+        links = [np.concatenate(x) for x in zip(*cols[3])]
+        best_col = np.concatenate(cols[4])
+        witness = np.concatenate(cols[5]) if self.witnesses else None
+        witnessed = np.concatenate(cols[6])
+        self.chunks = []
+        return StreamedSamples(self.tab, m, min_distance, pair, per_robot_min, links,
+                               best_col, witness, witnessed, cat)
