@@ -99,7 +99,8 @@ def test_an_interference_error_wins_and_the_dynamics_thread_ends(monkeypatch):
     task = coopsim.load_task(Path(coopsim.__file__).parent / "examples" / "paper_example1.yaml")
     with pytest.raises(InputError, match="interference broken"):
         plan_task(task)
-    assert not [t for t in threading.enumerate() if t.name == "coopsim-dynamics"]
+    assert not [t for t in threading.enumerate()
+                if t.name in ("coopsim-dynamics", "coopsim-interference")]
 
 
 @pytest.mark.parametrize("threads", ["1", "2"])

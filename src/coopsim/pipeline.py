@@ -166,8 +166,9 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     timings = {"kinematics_s": time.perf_counter() - t0, **scaling}  # scaling is part of it
     n_ph = len(task.phases)
     # dynamics beside interference: the two stages read the same finished kinematics and
-    # write different things, so with two threads the dynamics stage runs on the second
-    # while the interference check runs on this one (its kernels release the GIL)
+    # write different things, so with two threads the dynamics stage starts on the second
+    # while the interference check runs on this one (its kernels release the GIL), which
+    # then takes the dynamics' blocks left
     side = None
     if interference and dynamics and threads() > 1:
         side = _SideDynamics(plan)
@@ -188,12 +189,14 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
                                witnesses=not first_violation_only,
                                progress=within(stage_progress, "interference"),
                                early=stream)
+            timings["interference_s"] = time.perf_counter() - t1
             if side is not None:
                 side.help()             # the dynamics' blocks left, beside its thread
         finally:
+            if stream is not None:
+                stream.close()          # (taken already, unless the check failed early)
             if side is not None:
                 side.wait()
-        timings["interference_s"] = time.perf_counter() - t1
     if side is not None:
         # the display's dynamics stage is what is left of it once interference is done
         # (its blocks are not reported: the progress callbacks run on this thread only)

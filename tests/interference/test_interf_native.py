@@ -247,7 +247,7 @@ def test_plan_task_passes_the_interference_progress_on(monkeypatch, threads):
                      stage_progress=lambda stage, done, total: seen.append((stage, done, total)))
     mine = [(d, t) for s, d, t in seen if s == "interference"]
     N = len(plan.t)
-    if threads == "1":
+    if threads == "1" or _native.library() is None:
         assert len(mine) == -(-N // 500)             # one call per block
     else:                # the samples checked while planning (interference.stream) at once
         assert mine[0] == (N, N) and len(mine) == 1
