@@ -34,6 +34,7 @@ stage.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import threading
@@ -45,7 +46,7 @@ from coopsim.planning.plan import Plan
 from coopsim.planning.planner import plan_phases
 from coopsim.planning.report import build_report
 from coopsim.planning.task import Task
-from coopsim.spatial import threads
+from coopsim.spatial import on_this_thread, threads
 
 __all__ = ["plan_task"]
 
@@ -157,8 +158,10 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
         stream = SampleStream(task.workcell, clearance, margin,
                               witnesses=not first_violation_only)
     try:
-        plan = plan_phases(task, progress, scaling,
-                           on_samples=None if stream is None else stream.feed)
+        # the planner's blocks then stay on this thread: the second is the stream's
+        with on_this_thread() if stream is not None else contextlib.nullcontext():
+            plan = plan_phases(task, progress, scaling,
+                               on_samples=None if stream is None else stream.feed)
     except BaseException:
         if stream is not None:
             stream.close()

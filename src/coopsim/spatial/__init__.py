@@ -4,7 +4,8 @@ Shapes: ``(..., 3, 3)`` rotations, ``(..., 4, 4)`` transforms, ``(..., 3)`` vect
 A single pose is the empty-batch case.
 """
 
-from coopsim.spatial._blocks import SAMPLE_BLOCK, blockwise, for_each_block, run_blocks, threads
+from coopsim.spatial._blocks import (SAMPLE_BLOCK, blockwise, for_each_block, on_this_thread,
+                                     run_blocks, threads)
 from coopsim.spatial._checks import (ORTHONORMAL_TOL, check_finite, check_joint_vectors,
                                      check_rotation, check_shape, check_transform)
 from coopsim.spatial._rotations import (DEFAULT_EULER, axis_angle_from_matrices,
@@ -17,7 +18,7 @@ from coopsim.spatial._transforms import (apply_transforms, compose, cross3, inve
                                          transforms_from, transforms_from_pos_rot)
 
 __all__ = [
-    "SAMPLE_BLOCK", "blockwise", "for_each_block", "run_blocks", "threads",
+    "SAMPLE_BLOCK", "blockwise", "for_each_block", "on_this_thread", "run_blocks", "threads",
     "ORTHONORMAL_TOL", "check_finite", "check_joint_vectors", "check_rotation", "check_shape",
     "check_transform", "DEFAULT_EULER", "axis_angle_from_matrices", "euler_from_matrices",
     "euler_rate_matrices", "matrices_from_axis_angle", "matrices_from_euler",

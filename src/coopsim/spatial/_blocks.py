@@ -67,6 +67,21 @@ if hasattr(os, "register_at_fork"):
 MAX_THREADS = 64
 
 
+class on_this_thread:
+    """``with on_this_thread():`` the blocks of :func:`for_each_block` and
+    :func:`run_blocks` called on this thread run here, one after the other (for a thread
+    whose second core is busy with other work: its blocks would only wait for it)."""
+
+    def __enter__(self):
+        self.before = getattr(_inside, "pool", False)
+        _inside.pool = True
+        return self
+
+    def __exit__(self, *exc):
+        _inside.pool = self.before
+        return False
+
+
 def threads() -> int:
     """Threads used by :func:`for_each_block` (``COOPSIM_THREADS``, a whole number from
     1 to :data:`MAX_THREADS`; unset or empty: ``min(2, cores)``, which is also what any
