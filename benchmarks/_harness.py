@@ -223,7 +223,8 @@ def versions() -> dict[str, str]:
 def machine_info() -> dict:
     env = {k: os.environ[k] for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE",
                                        "OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS",
-                                       "MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_")
+                                       "MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_",
+                                       "NUMPY_MADVISE_HUGEPAGE")
            if k in os.environ}
     return {"date": date.today().isoformat(), "cpu": cpu_model(),
             "cores": os.cpu_count(), "platform": platform.platform(),

@@ -397,3 +397,40 @@ def test_check_says_whether_the_motion_between_samples_was_checked():
     assert rc == EXIT_OK and "no collision, also between samples" in out
     rc, out, _ = run_cli(["check", task, "--no-dynamics", "--samples-only"])
     assert rc == EXIT_OK and "no collision at the samples (not checked between)" in out
+
+
+def _huge_pages_after_command(env_value):
+    """numpy's huge-page setting in a fresh interpreter that runs the command
+    (``coopsim info rhino_xr3``), with ``NUMPY_MADVISE_HUGEPAGE`` set to ``env_value``
+    (None: unset); numpy is imported by the command, after it starts."""
+    import os
+    import subprocess
+    import sys
+    probe = ("import atexit, sys\n"
+             "sys.argv = ['coopsim', 'info', 'rhino_xr3']\n"
+             "import coopsim.cli.main as m\n"
+             "assert 'numpy' not in sys.modules\n"
+             "def show():\n"
+             "    import numpy\n"
+             "    sys.stderr.write('HUGE=%s\\n' % numpy._core.multiarray._get_madvise_hugepage())\n"
+             "atexit.register(show)\n"
+             "sys.exit(m.main())\n")
+    env = dict(os.environ)
+    env.pop("NUMPY_MADVISE_HUGEPAGE", None)
+    if env_value is not None:
+        env["NUMPY_MADVISE_HUGEPAGE"] = env_value
+    res = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                         env=env, timeout=300)
+    assert res.returncode == 0, res.stderr
+    return [ln for ln in res.stderr.splitlines() if ln.startswith("HUGE=")][-1]
+
+
+def test_the_command_asks_numpy_for_no_huge_pages_unless_the_user_chose():
+    import numpy
+    if not hasattr(numpy._core.multiarray, "_get_madvise_hugepage"):
+        pytest.skip("this numpy has no huge-page setting")
+    assert _huge_pages_after_command(None) == "HUGE=False"
+    assert _huge_pages_after_command("0") == "HUGE=False"
+    import platform
+    if platform.system() == "Linux":                   # numpy honours it on Linux only
+        assert _huge_pages_after_command("1") == "HUGE=True"

@@ -387,11 +387,22 @@ def _terminate(signum, frame):
     raise KeyboardInterrupt
 
 
+def _no_huge_pages() -> None:
+    """Ask numpy (imported after this) not to mark its large arrays for transparent huge
+    pages, unless the user's environment says otherwise (``NUMPY_MADVISE_HUGEPAGE``).
+    Where the kernel then compacts memory on the first touch of such an array (THP
+    ``defrag`` set to ``madvise``, a common default), a plan's fresh arrays stall for
+    milliseconds per MiB: plans of 10 kHz ran about 30% slower in a fresh process, and
+    unevenly (BENCHMARKS.md, "Huge pages"). Results do not change."""
+    os.environ.setdefault("NUMPY_MADVISE_HUGEPAGE", "0")
+
+
 def main(argv=None) -> int:
     if (sys.argv[1:] if argv is None else list(argv)) == ["--version"]:
         sys.stdout.write(_version() + "\n")   # the common case, without building the parser
         return EXIT_OK
     if argv is None:    # the command itself (not a call from Python code)
+        _no_huge_pages()
         try:
             import signal
             signal.signal(signal.SIGTERM, _terminate)
