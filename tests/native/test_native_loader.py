@@ -101,3 +101,26 @@ def test_kernel_is_declared_once_and_follows_the_switch(monkeypatch):
     assert _native.kernel("coopsim_native_abi", []) is fn
     monkeypatch.setenv(_native.ENV_SWITCH, "0")
     assert _native.kernel("coopsim_native_abi", []) is None
+
+
+@pytest.mark.parametrize("compiled", [True, False])
+def test_ptr_gives_numpys_address_for_every_kind_of_array(compiled, monkeypatch):
+    # the library's addr (the buffer protocol in C) and the numpy fallback agree with
+    # a.ctypes.data: float, int, bool, read-only, empty, a C-contiguous slice
+    import numpy as np
+    if compiled:
+        if not _native.available():
+            pytest.skip(_native.status())
+        _native._load()
+        assert _native._addr is not None
+    else:
+        monkeypatch.setattr(_native, "_addr", None)
+    base = np.arange(40.0).reshape(8, 5)
+    ro = np.zeros(6)
+    ro.flags.writeable = False
+    for a in (base, base[2:5], np.zeros(7, np.int64), np.ones(3, bool), np.zeros(5, np.uint8),
+              np.zeros((0, 4)), ro, np.zeros(3, np.int32)):
+        assert _native.ptr(a) == a.ctypes.data
+    for bad in (base[:, ::2], base.T, np.broadcast_to(np.eye(4), (3, 4, 4))):
+        with pytest.raises(ValueError, match="C-contiguous"):
+            _native.ptr(bad)

@@ -109,3 +109,23 @@ def test_shift_equals_the_rule_per_joint(case):
     got = _unwrap_to_seed(q, seed, m, shift=True)
     want = _shift_one_joint_at_a_time(_unwrap_to_seed(q, seed, m, shift=False), seed, m)
     np.testing.assert_array_equal(got, want)
+
+
+def test_starts_of_several_branches_at_once_equal_each_unwrapped_alone():
+    # the planner's branch choice: every branch's first configuration unwrapped to the
+    # seed in one call, as _unwrap_to_seed gives each row alone (no shift), bit for bit;
+    # angles near pi from the seed and exact ties among them
+    from coopsim.planning.planner import _starts_to_seed
+    rng = np.random.default_rng(11)
+    m = _model()
+    seed = rng.uniform(-4, 4, 5)
+    Q = rng.uniform(-12, 12, (64, 5))
+    Q[:8] = seed + np.pi                               # the tie: +pi
+    Q[8:16] = seed - np.pi
+    Q[16:24] = seed + np.pi * (1 + 1e-15)
+    got = _starts_to_seed(Q, seed, m)
+    for k in range(len(Q)):
+        np.testing.assert_array_equal(got[k], _unwrap_to_seed(Q[k:k + 1], seed, m,
+                                                              shift=False)[0])
+    assert np.all(np.abs(got - seed)[:, _REV] <= np.pi + 1e-12)
+    np.testing.assert_array_equal(got[:, ~_REV], Q[:, ~_REV])   # prismatic: as given

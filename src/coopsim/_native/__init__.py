@@ -92,6 +92,8 @@ def _load():
             missing = [k for k in KERNELS if not hasattr(cand, k)]
             if abi == ABI and not missing:
                 lib = cand
+                global _addr
+                _addr = getattr(_kernels, "addr", None)
             else:
                 what = f"ABI {abi}, expected {ABI}" if abi != ABI else \
                     "missing " + ", ".join(missing)
@@ -167,8 +169,15 @@ def kernel(name: str, argtypes, restype=ctypes.c_int):
 PTR = ctypes.c_void_p
 
 
+#: the library module's ``addr`` (the buffer protocol in C), once the library is loaded
+_addr = None
+
+
 def ptr(a):
     """Address of a C-contiguous array's data (the caller keeps ``a`` alive)."""
+    f = _addr
+    if f is not None:
+        return f(a)
     if not a.flags.c_contiguous:
         raise ValueError("native kernels need C-contiguous arrays")
     return a.ctypes.data

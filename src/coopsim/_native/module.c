@@ -11,9 +11,35 @@
  * number differs from its own (a stale build). Raise it when a signature changes. */
 int coopsim_native_abi(void) { return 7; }
 
+/* addr(a): the address of a C-contiguous buffer's data (a numpy array's), for the
+ * kernels' pointer arguments: coopsim._native.ptr, about ten times cheaper than numpy's
+ * a.ctypes.data (a kernel call passes a dozen of them). ValueError when `a` is not
+ * C-contiguous. */
+static PyObject *kernels_addr(PyObject *self, PyObject *a)
+{
+    (void)self;
+    Py_buffer v;
+    if (PyObject_GetBuffer(a, &v, PyBUF_C_CONTIGUOUS) < 0) {
+        if (PyErr_ExceptionMatches(PyExc_ValueError) || PyErr_ExceptionMatches(PyExc_BufferError)) {
+            PyErr_Clear();
+            PyErr_SetString(PyExc_ValueError, "native kernels need C-contiguous arrays");
+        }
+        return NULL;
+    }
+    void *p = v.buf;
+    PyBuffer_Release(&v);
+    return PyLong_FromVoidPtr(p);
+}
+
+static PyMethodDef kernels_methods[] = {
+    {"addr", kernels_addr, METH_O, "Address of a C-contiguous buffer's data."},
+    {NULL, NULL, 0, NULL},
+};
+
 static struct PyModuleDef kernels_module = {
     PyModuleDef_HEAD_INIT, "_kernels",
-    "coopsim's compiled kernels (called through ctypes, see coopsim._native).", -1, NULL,
+    "coopsim's compiled kernels (called through ctypes, see coopsim._native).", -1,
+    kernels_methods,
 };
 
 PyMODINIT_FUNC PyInit__kernels(void) { return PyModule_Create(&kernels_module); }

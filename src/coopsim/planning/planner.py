@@ -279,12 +279,11 @@ class _Planner:
             # continuing: the branch whose start is nearest the current configuration
             # (a Rhino-like arm: the four branches at the start in one call)
             q_b = first_branches(m, X_BT[0], seed) if solver == "rhino" else None
-            d0 = []
-            for b in range(_n_branches(m)):
-                q0 = q_b[b:b + 1] if q_b is not None else inverse_kinematics(
-                    m, X_BT[:1], seed=seed, branch=b, validate=False).q
-                d0.append(float(np.sum((_unwrap_to_seed(q0, seed, m, shift=False)[0]
-                                        - seed) ** 2)))
+            if q_b is None:
+                q_b = np.concatenate([inverse_kinematics(m, X_BT[:1], seed=seed, branch=b,
+                                                         validate=False).q
+                                      for b in range(_n_branches(m))])
+            d0 = np.sum((_starts_to_seed(q_b, seed, m) - seed) ** 2, axis=1)
             b = int(np.argmin(d0))
             r = forced_branches(m, X_BT, seed, b, check=False) if solver == "rhino" else None
             if r is None:
@@ -1128,6 +1127,20 @@ def _unwrap_to_seed(q, seed, model, shift=True):
         if has.any():
             q[:, ks[has]] += best_sh[has]
     return q
+
+
+def _starts_to_seed(Q, seed, model) -> np.ndarray:
+    """Each row of ``Q`` ``(k, n)`` as the start of a path unwrapped to ``seed``
+    (:func:`_unwrap_to_seed` of that row alone, without shift): all rows in one
+    ``np.unwrap`` of the pairs (seed, row), the same operations per element."""
+    out = np.array(Q, dtype=float)
+    seed = np.asarray(seed, dtype=float)
+    rev = np.asarray(model.is_revolute, dtype=bool)
+    if len(out) and rev.any():
+        pairs = np.stack([np.broadcast_to(seed[rev], (len(out), int(rev.sum()))),
+                          out[:, rev]])
+        out[:, rev] = np.unwrap(pairs, axis=0)[1]
+    return out
 
 
 def _rev_bytes(rev) -> np.ndarray:
