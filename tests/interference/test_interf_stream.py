@@ -74,7 +74,9 @@ def test_plan_task_on_two_threads_streams_and_gives_the_one_thread_result(
     assert takes == []                                   # one thread: no stream
     monkeypatch.setenv("COOPSIM_THREADS", "2")
     b = plan_task(task, clearance=clearance)
-    assert takes == [b.n_samples]                        # every sample streamed
+    # the phases checked while planning (those not started when planning ends are left
+    # to the check): at least the first phases
+    assert len(takes) == 1 and 0 < takes[0] <= b.n_samples
     _same(a.interference, b.interference)
     for x, y in zip(a.robots, b.robots):
         np.testing.assert_array_equal(x.status, y.status)
@@ -206,3 +208,24 @@ def test_a_stream_closed_after_an_error_in_planning_ends_its_thread(monkeypatch)
     with pytest.raises(RuntimeError, match="planner broken"):
         plan_task(task)
     assert not [t for t in threading.enumerate() if t.name == "coopsim-interference"]
+
+
+@needs_kernel
+def test_phases_not_started_when_the_check_takes_over_are_checked_there(takes, monkeypatch):
+    # the stream's thread held up on its first phase: the check does the others itself
+    import threading
+    gate = threading.Event()
+    real = SampleStream._check
+
+    def slow(self, job, *a):
+        gate.wait(30)
+        return real(self, job, *a)
+    monkeypatch.setattr(SampleStream, "_check", slow)
+    task = _task()
+    plan, st = _streamed(task)
+    first = len(st._jobs.queue)
+    assert first >= 3                                    # phases queued, none started
+    threading.Timer(0.2, gate.set).start()
+    got = check_interference(plan, early=st)
+    assert takes and takes[0] is not None and 0 < takes[0] < plan.n_samples
+    _same(got, check_interference(plan))

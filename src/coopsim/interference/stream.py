@@ -7,8 +7,10 @@ and those of a phase do not change once the planner has finished the phase. A
 planner's ``on_samples`` hook) and checks its samples on a thread of its own while the
 planner works on the next phase: the second core, idle while the planner's Python
 drives its kernels, does most of the check. :func:`~coopsim.interference.check.
-check_interference` then takes what was found (:meth:`SampleStream.take`) and checks
-only the samples that are left, between the samples and the result as always.
+check_interference` then takes what was found (:meth:`SampleStream.take`: the phase
+being checked is finished, the phases not started yet are left to the check, whose
+blocks run on every thread) and checks only the samples that are left, between the
+samples and the result as always.
 
 The result is the one of a check after planning, bit for bit: every sample is
 evaluated by the same kernels on the same values (the blocks start elsewhere, which
@@ -103,6 +105,7 @@ class SampleStream:
         self.chunks = []                   # per phase: (lo, m, crc, rest, results)
         self.tab = None
         self._X0 = None
+        self._stop = False                 # take(): no more phases to start
         self._jobs: queue.Queue = queue.Queue()
         self._thread = threading.Thread(target=self._run, name="coopsim-interference",
                                         daemon=True)
@@ -138,7 +141,7 @@ class SampleStream:
             job = self._jobs.get()
             if job is None:
                 return
-            if self.bad or self.error is not None:
+            if self.bad or self.error is not None or self._stop:
                 continue
             try:
                 self._check(job, PlanFrames, object_at_rest)
@@ -183,26 +186,37 @@ class SampleStream:
         """The samples checked, as a :class:`StreamedSamples` of the first ``m`` samples
         of ``plan``, or None when none can be used (module notes): ``thr`` the check's
         threshold, ``rest`` the plan's flags of :func:`~coopsim.interference.check.
-        object_at_rest`. Ends the thread."""
-        self._finish()
-        if self.bad or self.error is not None or not self.chunks or self.tab is None:
-            return None
-        if plan.workcell is not self.workcell or thr != self.thr \
-                or bool(self_collision) != self.self_collision \
-                or bool(witnesses) != self.witnesses:
-            return None
+        object_at_rest`. Ends the thread: the phase it checks now is finished, those not
+        started are left to the check (its blocks on every thread, instead of this one
+        thread's); the phases checked are compared with the plan meanwhile."""
+        self._stop = True                  # the thread skips the phases not started
+        same = plan.workcell is self.workcell and thr == self.thr \
+            and bool(self_collision) == self.self_collision \
+            and bool(witnesses) == self.witnesses
         N = len(plan.t)
-        m = sum(c[1] for c in self.chunks)
-        if m > N or m != self.fed:
+        done = 0                           # chunks compared with the plan so far
+        while True:
+            chunks = list(self.chunks)     # (the thread appends to it)
+            for lo, k, crc, r, _ in chunks[done:]:
+                if not same or lo != sum(c[1] for c in chunks[:done]) or lo + k > N:
+                    same = False
+                    break
+                hi = lo + k
+                parts = ([np.asarray(tr.q, dtype=float)[lo:hi] for tr in plan.robots]
+                         + [np.asarray(plan.X_RP, dtype=float)[lo:hi]]
+                         + [np.asarray(tr.grasped, dtype=bool)[lo:hi] for tr in plan.robots])
+                same = _crc(parts) == crc and np.array_equal(r, rest[lo:hi])
+                if not same:
+                    break
+                done += 1
+            if not self._thread.is_alive() or not same:
+                break
+            self._finish()                 # then the chunk it was checking, if any
+        self._finish()
+        if not same or self.bad or self.error is not None or not self.chunks \
+                or self.tab is None or done != len(self.chunks):
             return None
-        robots = plan.robots
-        for lo, k, crc, r, _ in self.chunks:
-            hi = lo + k
-            parts = ([np.asarray(tr.q, dtype=float)[lo:hi] for tr in robots]
-                     + [np.asarray(plan.X_RP, dtype=float)[lo:hi]]
-                     + [np.asarray(tr.grasped, dtype=bool)[lo:hi] for tr in robots])
-            if _crc(parts) != crc or not np.array_equal(r, rest[lo:hi]):
-                return None
+        m = sum(c[1] for c in self.chunks)
         cat = CategoryMinima(self.tab.P)
         cols = list(zip(*[c[4] for c in self.chunks]))
         for c in cols[7]:
