@@ -34,7 +34,6 @@ stage.
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import math
 import threading
@@ -46,7 +45,7 @@ from coopsim.planning.plan import Plan
 from coopsim.planning.planner import plan_phases
 from coopsim.planning.report import build_report
 from coopsim.planning.task import Task
-from coopsim.spatial import on_this_thread, threads
+from coopsim.spatial import threads
 
 __all__ = ["plan_task"]
 
@@ -70,24 +69,21 @@ class _SideDynamics:
         self.error = None
         self.run = None
         self.seconds = 0.0
-        self.ready = threading.Event()
         self.t0 = time.perf_counter()
-
-        def side():
-            try:
-                self.run = DynamicsRun(self.proxy)
-            except BaseException as exc:        # raised again on the caller's thread
-                self.error = exc
-            finally:
-                self.ready.set()
-            if self.run is not None:
-                self.run.work()
-        self.thread = threading.Thread(target=side, name="coopsim-dynamics", daemon=True)
+        # its checks and result arrays here, on the caller's thread: its allocator reuses
+        # the memory the planner's phases gave back (a new thread's would not: measured
+        # 0.1 KiB per sample more peak memory); an error is raised after the interference
+        # check, as on one thread
+        try:
+            self.run = DynamicsRun(self.proxy)
+        except Exception as exc:
+            self.error = exc
+        self.thread = threading.Thread(target=self.run.work if self.run else (lambda: None),
+                                       name="coopsim-dynamics", daemon=True)
         self.thread.start()
 
     def help(self) -> None:
         """Take the blocks of the dynamics stage left, on the caller's thread."""
-        self.ready.wait()
         if self.run is not None:
             self.run.work()
 
@@ -130,7 +126,10 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     called before each phase, then as ``progress(n_phases, n_phases, stage)`` before each
     later stage (``"interference"``, ``"dynamics"``, ``"report"``). ``continuous`` also
     checks interference between the samples (``interference.continuous``).
-    ``plan.report["timings"]`` holds each stage's wall time (s). ``report=False`` leaves
+    ``plan.report["timings"]`` holds each stage's wall time (s; with two threads the
+    stages overlap: the interference samples checked while planning count in
+    ``kinematics_s``, and ``dynamics_s`` runs from the end of planning to the last
+    dynamics block, beside ``interference_s``). ``report=False`` leaves
     ``plan.report`` empty (a caller that needs only the violations,
     :func:`coopsim.planning.report.violations`, skips the summaries).
     ``stage_progress(stage, done, total)``, if given, is called by the interference and
@@ -158,10 +157,8 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
         stream = SampleStream(task.workcell, clearance, margin,
                               witnesses=not first_violation_only)
     try:
-        # the planner's blocks then stay on this thread: the second is the stream's
-        with on_this_thread() if stream is not None else contextlib.nullcontext():
-            plan = plan_phases(task, progress, scaling,
-                               on_samples=None if stream is None else stream.feed)
+        plan = plan_phases(task, progress, scaling,
+                           on_samples=None if stream is None else stream.feed)
     except BaseException:
         if stream is not None:
             stream.close()

@@ -246,8 +246,10 @@ def test_planning_and_other_scripts_run_quick(capsys):
     med = bench_planning.main(quick=True)
     out = capsys.readouterr().out
     assert "feasible=True" in out and "plan_task in all" in out
-    # the steps are parts of the whole
-    assert med["kinematics_s"] + med["interference_s"] + med["dynamics_s"] <= med["total_s"] * 1.2
+    # the steps are parts of the whole (with two threads the dynamics stage runs while
+    # the interference check does: the two overlap, each within the time after planning)
+    assert med["kinematics_s"] + max(med["interference_s"], med["dynamics_s"]) \
+        <= med["total_s"] * 1.2
     assert "bench_planning" in run_all.OTHER_SCRIPTS
 
 

@@ -249,8 +249,11 @@ def test_plan_task_passes_the_interference_progress_on(monkeypatch, threads):
     N = len(plan.t)
     if threads == "1" or _native.library() is None:
         assert len(mine) == -(-N // 500)             # one call per block
-    else:                # the samples checked while planning (interference.stream) at once
-        assert mine[0] == (N, N) and len(mine) == 1
+    else:
+        # the samples checked while planning (interference.stream) in one call, then
+        # the check's own blocks
+        m = mine[0][0]
+        assert 0 < m <= N and len(mine) == 1 + -(-(N - m) // 500)
     assert [d for d, _ in mine] == sorted({d for d, _ in mine}) and mine[-1] == (N, N)
     assert {t for _, t in mine} == {N}
 

@@ -24,6 +24,12 @@ def _task(name="paper_example1.yaml", rate=200.0):
     return dataclasses.replace(coopsim.load_task(EXAMPLES / name), rate=rate)
 
 
+@pytest.fixture(autouse=True)
+def every_phase(monkeypatch):
+    """Each phase handed to the stream's thread as it comes (the plans here are short)."""
+    monkeypatch.setattr(stream_mod, "STREAM_MIN", 1)
+
+
 @pytest.fixture
 def takes(monkeypatch):
     """What each SampleStream.take returned: the samples streamed, or None."""
@@ -229,3 +235,42 @@ def test_phases_not_started_when_the_check_takes_over_are_checked_there(takes, m
     got = check_interference(plan, early=st)
     assert takes and takes[0] is not None and 0 < takes[0] < plan.n_samples
     _same(got, check_interference(plan))
+
+
+@needs_kernel
+def test_short_phases_go_to_the_thread_together_and_a_short_plan_starts_none(
+        takes, monkeypatch):
+    import threading
+    task = _task()
+    plan = plan_phases(task)
+    N = plan.n_samples
+    lengths = [int(np.count_nonzero(plan.phase == c)) for c in dict.fromkeys(plan.phase.tolist())]
+    monkeypatch.setattr(stream_mod, "STREAM_MIN", N + 1)    # longer than the plan
+    plan, st = _streamed(task)
+    assert st._thread is None and st._jobs.empty()       # no thread, nothing checked
+    _same(check_interference(plan, early=st), check_interference(plan))
+    assert takes == [None]
+    assert not [t for t in threading.enumerate() if t.name == "coopsim-interference"]
+    # phases shorter than STREAM_MIN join the next ones: the jobs start where a run of
+    # phases reaches it
+    limit = lengths[0] + lengths[1] // 2 + 1          # more than the first phase
+    monkeypatch.setattr(stream_mod, "STREAM_MIN", limit)
+    plan, st = _streamed(task)
+    got = check_interference(plan, early=st)
+    starts = [c for c in np.cumsum([0] + lengths)]
+    assert takes[-1] is not None and takes[-1] in starts and takes[-1] >= limit
+    _same(got, check_interference(plan))
+
+
+def test_rest_flags_of_a_phase_are_those_of_the_plan_with_its_ends_given():
+    # the stream's rest flags (a phase against the plan's first pose and a last one)
+    # are object_at_rest's for the same two poses: here the plan's own ends
+    from coopsim.interference.check import object_at_rest
+    plan = plan_phases(_task(rate=1000.0))
+    X = np.ascontiguousarray(plan.X_RP)
+    got = stream_mod._at_rest(X, X[0], X[-1])
+    np.testing.assert_array_equal(got, object_at_rest(X))
+    assert got.any() and not got.all()                    # at rest, then carried
+    X2 = X.copy()
+    X2[5000, 0, 3] += 2e-12                               # just beyond REST_TOL
+    assert object_at_rest(X2)[5000] == stream_mod._at_rest(X2, X2[0], X2[-1])[5000]

@@ -55,6 +55,12 @@ __all__ = ["SampleStream", "StreamedSamples"]
 #: while the planner holds it (each hand-over delays the planner's thread).
 STREAM_BLOCK = 1 << 15
 
+#: Samples handed to the stream's thread at once at least: shorter phases wait for the
+#: next ones (a plan shorter than this is checked after planning, as without a stream,
+#: and no thread is started: there the thread's hand-overs would cost more than the
+#: samples it could check).
+STREAM_MIN = 2048
+
 
 def _crc(arrays) -> int:
     """CRC-32 of the bytes of ``arrays`` (C-contiguous copies where they are not)."""
@@ -71,6 +77,30 @@ def pair_table(workcell, self_collision: bool) -> PairTable:
     layouts = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, workcell.floor_z))
                for rp in workcell.robots]
     return PairTable(workcell, layouts, object_geometry(workcell.object), self_collision)
+
+
+def _at_rest(X, first, last) -> np.ndarray:
+    """``(m,)`` bool: every entry of pose ``X[k]`` within :data:`~coopsim.interference.
+    check.REST_TOL` of ``first`` or of ``last`` (:func:`~coopsim.interference.check.
+    object_at_rest` with the plan's first and last poses given), a block at a time."""
+    from coopsim.interference.check import REST_TOL
+    out = np.empty(len(X), dtype=bool)
+    for lo in range(0, len(X), 4096):
+        Xb = X[lo:lo + 4096]
+        out[lo:lo + 4096] = np.all(np.abs(Xb - first) <= REST_TOL, axis=(1, 2)) | \
+            np.all(np.abs(Xb - last) <= REST_TOL, axis=(1, 2))
+    return out
+
+
+def _joined(jobs):
+    """Consecutive phases fed as one job: per robot its joint values, the poses, per
+    robot its grasp flags, one after the other (the one phase's arrays themselves)."""
+    if len(jobs) == 1:
+        return jobs[0]
+    lo, k = jobs[0][0], len(jobs[0][1])
+    return (lo, [np.concatenate([j[1][i] for j in jobs]) for i in range(k)],
+            np.concatenate([j[2] for j in jobs]),
+            [np.concatenate([j[3][i] for j in jobs]) for i in range(k)])
 
 
 class StreamedSamples:
@@ -107,9 +137,8 @@ class SampleStream:
         self._X0 = None
         self._stop = False                 # take(): no more phases to start
         self._jobs: queue.Queue = queue.Queue()
-        self._thread = threading.Thread(target=self._run, name="coopsim-interference",
-                                        daemon=True)
-        self._thread.start()
+        self._pending = []                 # phases fed, not handed to the thread yet
+        self._thread = None                # started with the first job
 
     # ---- the planner's side --------------------------------------------------------
     def feed(self, lo: int, qs, X, grasped) -> None:
@@ -121,8 +150,17 @@ class SampleStream:
             self.bad = True
             return
         self.fed += m
-        if m:
-            self._jobs.put((lo, list(qs), X, list(grasped)))
+        if not m:
+            return
+        self._pending.append((lo, list(qs), X, list(grasped)))
+        if self.fed - self._pending[0][0] < STREAM_MIN:
+            return                         # with the next phases (or left to the check)
+        job, self._pending = _joined(self._pending), []
+        if self._thread is None:
+            self._thread = threading.Thread(target=self._run, name="coopsim-interference",
+                                            daemon=True)
+            self._thread.start()
+        self._jobs.put(job)
 
     def close(self) -> None:
         """End the thread (what it found is dropped)."""
@@ -130,13 +168,13 @@ class SampleStream:
         self._finish()
 
     def _finish(self) -> None:
-        if self._thread.is_alive():
+        if self._thread is not None and self._thread.is_alive():
             self._jobs.put(None)
             self._thread.join()
 
     # ---- the stream's thread -------------------------------------------------------
     def _run(self) -> None:
-        from coopsim.interference.check import PlanFrames, object_at_rest
+        from coopsim.interference.check import PlanFrames
         while True:
             job = self._jobs.get()
             if job is None:
@@ -144,11 +182,11 @@ class SampleStream:
             if self.bad or self.error is not None or self._stop:
                 continue
             try:
-                self._check(job, PlanFrames, object_at_rest)
+                self._check(job, PlanFrames)
             except BaseException as exc:    # the check after planning raises it again
                 self.error = exc
 
-    def _check(self, job, PlanFrames, object_at_rest) -> None:
+    def _check(self, job, PlanFrames) -> None:
         lo, qs, X, grasped = job
         wc = self.workcell
         if self.tab is None:
@@ -170,8 +208,8 @@ class SampleStream:
             self._X0 = X[0].copy()
         # at rest against the plan's first pose and the last pose fed so far (checked
         # against the plan's own flags in take)
-        rest = object_at_rest(np.concatenate([self._X0[None], X, X[-1:]]))[1:-1]
         m = len(X)
+        rest = _at_rest(X, self._X0, X[-1])
         cat = CategoryMinima(tab.P)
         best_col = np.full(m, tab.P, dtype=int)
         witness = np.full((m, 2, 3), np.nan) if self.witnesses else None
@@ -209,7 +247,7 @@ class SampleStream:
                 if not same:
                     break
                 done += 1
-            if not self._thread.is_alive() or not same:
+            if self._thread is None or not self._thread.is_alive() or not same:
                 break
             self._finish()                 # then the chunk it was checking, if any
         self._finish()

@@ -22,6 +22,7 @@ and joints.
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import math
 import time
@@ -44,7 +45,7 @@ from coopsim.robots.ik_rhino import (BRANCHES, first_branches, forced_branches,
 from coopsim.robots.kinematics import fk
 # joint_rates: importable from here, where earlier versions had it
 from coopsim.robots.rates import joint_motion_into, joint_rates, path_rates  # noqa: F401
-from coopsim.spatial import (for_each_block, invert_transforms,
+from coopsim.spatial import (for_each_block, invert_transforms, on_this_thread,
                              transforms_from)
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
@@ -908,6 +909,15 @@ class _Planner:
         self._append("retreat", tau, segs, self._static_object(len(tau)))
 
     def run(self) -> Plan:
+        # while a stream checks the finished phases on the second core (on_samples), the
+        # planner's blocks stay on this thread (on the pool they would only wait for it;
+        # the assembly's too: a pool thread's allocator arena costs peak memory, measured
+        # 2.02 against 1.9 KiB per sample at 100,000 samples)
+        with on_this_thread() if self.on_samples is not None else contextlib.nullcontext():
+            self._phases()
+            return self._assemble()
+
+    def _phases(self) -> None:
         approach = DEFAULT_APPROACH
         for k, ph in enumerate(self.task.phases):
             self.k_phase = k
@@ -926,7 +936,6 @@ class _Planner:
                 self.phase_retreat(ph, approach if ph.distance is None else ph.distance)
             elif ph.kind == "return":
                 self.phase_joint(ph, [r.q_home for r in self.wc.robots], "return")
-        return self._assemble()
 
     def _assemble(self) -> Plan:
         """The phases one after the other into the plan's arrays, allocated once; each
@@ -941,9 +950,11 @@ class _Planner:
         self.obj = []
         self._last_check = self._coop_cache = None    # may hold views of phase arrays
         X_RP, V_RP, A_RP = (_gather(parts, N) for parts in obj)
-        robots = []
-        for i in range(len(self.segs)):
-            segs, self.segs[i] = self.segs[i], []
+        all_segs, self.segs = self.segs, [[] for _ in self.segs]
+
+        def robot(i):
+            segs = all_segs[i]
+            all_segs[i] = []
             cols = {}
             for f in _Seg.__dataclass_fields__:
                 parts = []
@@ -957,7 +968,11 @@ class _Planner:
                                   orientation_off=cols["orientation_off"],
                                   twist_residual=cols["twist_residual"],
                                   manipulability_=cols["manip"])
-            robots.append((rt, cols["unreachable"], cols["reach_excess"]))
+            return rt, cols["unreachable"], cols["reach_excess"]
+        # one robot after the other (each robot on a thread of its own was 10-17% faster
+        # at 10,000+ samples, but the second thread's allocator arena raised the peak
+        # memory from 1.9 to 2.4 KiB per sample at 100,000: over the target)
+        robots = [robot(i) for i in range(len(all_segs))]
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                     robots=[r for r, _, _ in robots], workcell=self.wc,
                     task_name=self.task.name)
