@@ -274,3 +274,13 @@ def test_rest_flags_of_a_phase_are_those_of_the_plan_with_its_ends_given():
     X2 = X.copy()
     X2[5000, 0, 3] += 2e-12                               # just beyond REST_TOL
     assert object_at_rest(X2)[5000] == stream_mod._at_rest(X2, X2[0], X2[-1])[5000]
+
+
+@pytest.mark.parametrize("clearance", ["abc", -0.1, float("nan"), None])
+def test_a_bad_clearance_is_the_checks_one_line_error_with_a_stream(clearance, monkeypatch):
+    from coopsim.errors import InputError
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    with pytest.raises(InputError, match="clearance"):
+        plan_task(_task(), clearance=clearance)
+    st = SampleStream(_task().workcell, clearance)
+    assert st.bad

@@ -38,6 +38,7 @@ with its message, as without the stream).
 
 from __future__ import annotations
 
+import math
 import queue
 import threading
 import zlib
@@ -126,11 +127,16 @@ class SampleStream:
     def __init__(self, workcell, clearance: float = 0.0, margin: float = 0.0,
                  self_collision: bool = True, witnesses: bool = True):
         self.workcell = workcell
-        self.thr = float(clearance) + float(margin)
+        try:        # a bad value: nothing streamed (the check refuses it, with its message)
+            c, g = float(clearance), float(margin)
+            self.thr = c + g
+            ok = min(c, g) >= 0 and np.isfinite(self.thr)
+        except (TypeError, ValueError):
+            self.thr, ok = math.nan, False
         self.self_collision = bool(self_collision)
         self.witnesses = bool(witnesses)
         self.fed = 0                       # samples fed so far
-        self.bad = not np.isfinite(self.thr)
+        self.bad = not ok
         self.error = None
         self.chunks = []                   # per phase: (lo, m, crc, rest, results)
         self.tab = None
