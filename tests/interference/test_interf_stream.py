@@ -65,6 +65,7 @@ def _streamed(task, monkeypatch=None, **kw):
     st = SampleStream(task.workcell, kw.get("clearance", 0.0), kw.get("margin", 0.0),
                       witnesses=kw.get("witnesses", True))
     plan = plan_phases(task, on_samples=st.feed)
+    st.drain()                      # every phase fed checked (whatever the timing)
     return plan, st
 
 
@@ -74,15 +75,17 @@ def _streamed(task, monkeypatch=None, **kw):
 @pytest.mark.parametrize("clearance", [0.0, 0.06])
 def test_plan_task_on_two_threads_streams_and_gives_the_one_thread_result(
         name, clearance, takes, monkeypatch):
+    # every phase fed is checked by the stream before the check takes over (drain), so
+    # that the streamed path runs whatever the machine's timing
+    real = SampleStream.take
+    monkeypatch.setattr(SampleStream, "take", lambda self, *a: (self.drain(), real(self, *a))[1])
     task = _task(name)
     monkeypatch.setenv("COOPSIM_THREADS", "1")
     a = plan_task(task, clearance=clearance)
     assert takes == []                                   # one thread: no stream
     monkeypatch.setenv("COOPSIM_THREADS", "2")
     b = plan_task(task, clearance=clearance)
-    # the phases checked while planning (those not started when planning ends are left
-    # to the check): at least the first phases
-    assert len(takes) == 1 and 0 < takes[0] <= b.n_samples
+    assert takes == [b.n_samples]                        # every sample streamed
     _same(a.interference, b.interference)
     for x, y in zip(a.robots, b.robots):
         np.testing.assert_array_equal(x.status, y.status)
@@ -132,6 +135,8 @@ def test_a_rest_pose_guessed_wrong_is_not_taken(takes):
     st = SampleStream(task.workcell)
     st.feed(0, [r.q[:m] for r in plan.robots], plan.X_RP[:m],
             [r.grasped[:m] for r in plan.robots])
+    st.drain()
+    assert len(st.chunks) == 1                           # checked, then refused
     _same(check_interference(plan, early=st), check_interference(plan))
     assert takes == [None]
 
@@ -149,6 +154,7 @@ def test_the_samples_not_fed_are_checked_after_planning(takes, frames, monkeypat
     st = SampleStream(task.workcell, 0.03)
     st.feed(0, [r.q[:m] for r in plan.robots], plan.X_RP[:m],
             [r.grasped[:m] for r in plan.robots])
+    st.drain()
     if frames == "callable":
         pf = PlanFrames(list(plan.workcell.robots), [r.q for r in plan.robots])
         monkeypatch.setattr(plan, "joint_frames", lambda i, lo, hi: pf(i, lo, hi),
@@ -220,17 +226,19 @@ def test_a_stream_closed_after_an_error_in_planning_ends_its_thread(monkeypatch)
 def test_phases_not_started_when_the_check_takes_over_are_checked_there(takes, monkeypatch):
     # the stream's thread held up on its first phase: the check does the others itself
     import threading
-    gate = threading.Event()
+    gate, inside = threading.Event(), threading.Event()
     real = SampleStream._check
 
     def slow(self, job, *a):
+        inside.set()
         gate.wait(30)
         return real(self, job, *a)
     monkeypatch.setattr(SampleStream, "_check", slow)
     task = _task()
-    plan, st = _streamed(task)
-    first = len(st._jobs.queue)
-    assert first >= 3                                    # phases queued, none started
+    st = SampleStream(task.workcell)
+    plan = plan_phases(task, on_samples=st.feed)
+    assert inside.wait(30)                               # the first phase started
+    assert len(st._jobs.queue) >= 3                      # the others queued, not started
     threading.Timer(0.2, gate.set).start()
     got = check_interference(plan, early=st)
     assert takes and takes[0] is not None and 0 < takes[0] < plan.n_samples

@@ -183,14 +183,24 @@ class SampleStream:
         from coopsim.interference.check import PlanFrames
         while True:
             job = self._jobs.get()
-            if job is None:
-                return
-            if self.bad or self.error is not None or self._stop:
-                continue
             try:
-                self._check(job, PlanFrames)
-            except BaseException as exc:    # the check after planning raises it again
-                self.error = exc
+                if job is None:
+                    return
+                if self.bad or self.error is not None or self._stop:
+                    continue
+                try:
+                    self._check(job, PlanFrames)
+                except BaseException as exc:    # the check after planning raises it again
+                    self.error = exc
+            finally:
+                self._jobs.task_done()
+
+    def drain(self) -> None:
+        """Wait until every phase handed to the thread so far is checked (for tests and
+        measurements that need the stream's results whatever the machine's timing;
+        :meth:`take` does not wait for phases the thread has not started)."""
+        if self._thread is not None:
+            self._jobs.join()
 
     def _check(self, job, PlanFrames) -> None:
         lo, qs, X, grasped = job
