@@ -271,17 +271,20 @@ def test_short_phases_go_to_the_thread_together_and_a_short_plan_starts_none(
 
 
 def test_rest_flags_of_a_phase_are_those_of_the_plan_with_its_ends_given():
-    # the stream's rest flags (a phase against the plan's first pose and a last one)
-    # are object_at_rest's for the same two poses: here the plan's own ends
+    # the stream's rest flags (a phase against the plan's first pose and a last one,
+    # given) are object_at_rest's for the same two poses: here the plan's own ends
     from coopsim.interference.check import object_at_rest
     plan = plan_phases(_task(rate=1000.0))
     X = np.ascontiguousarray(plan.X_RP)
-    got = stream_mod._at_rest(X, X[0], X[-1])
+    got = object_at_rest(X, X[0], X[-1])
     np.testing.assert_array_equal(got, object_at_rest(X))
     assert got.any() and not got.all()                    # at rest, then carried
     X2 = X.copy()
     X2[5000, 0, 3] += 2e-12                               # just beyond REST_TOL
-    assert object_at_rest(X2)[5000] == stream_mod._at_rest(X2, X2[0], X2[-1])[5000]
+    assert object_at_rest(X2)[5000] == object_at_rest(X2, X2[0], X2[-1])[5000]
+    # a part of the plan against the plan's ends: the plan's flags there
+    np.testing.assert_array_equal(object_at_rest(X[9000:21000], X[0], X[-1]),
+                                  object_at_rest(X)[9000:21000])
 
 
 @pytest.mark.parametrize("clearance", ["abc", -0.1, float("nan"), None])

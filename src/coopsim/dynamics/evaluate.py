@@ -7,6 +7,7 @@ and stores a :class:`DynamicsResult` on ``plan.dynamics``.
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -373,9 +374,6 @@ class DynamicsRun:
     on a tie; an error is the one of the first block that has one, as on one thread."""
 
     def __init__(self, plan, weights=None):
-        # Imported here: coopsim.planning (its planner) may import this module.
-        import threading
-
         self.plan = plan
         wc = plan.workcell
         obj = wc.object

@@ -408,8 +408,8 @@ def _grasp_skips(tab, groups, fr, X, grasped, lo, hi):
 def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, native=None,
                  witness=False, counts=None, offset=0):
     """Evaluate every group on samples ``lo:hi``; returns the block's state (the
-    category minima ``cat`` updated in place, at plan samples ``offset + lo:offset + hi``). ``frames(i, lo, hi)`` gives robot ``i``'s
-    joint frames; ``native`` the compiled kernel's tables
+    category minima ``cat`` updated in place, naming plan samples ``offset + lo`` on).
+    ``frames(i, lo, hi)`` gives robot ``i``'s joint frames; ``native`` the compiled kernel's tables
     (:class:`~coopsim.interference.native.NativePlan`) or None; with it and ``witness``,
     ``st.witness`` ``(b, 2, 3)`` holds the witness points of the samples ``st.witnessed``
     whose closest pair the kernel found (capsule pairs and the floor)."""

@@ -88,7 +88,7 @@ from coopsim.errors import InputError
 from coopsim.interference import blocks, native
 from coopsim.interference.blocks import CategoryMinima, evaluate_samples
 from coopsim.interference.continuous import lever_arms, object_motion, refine, robot_motion
-from coopsim.interference.geometry import capsule_layout, object_geometry, pedestal_length
+from coopsim.interference.geometry import object_geometry, workcell_layouts
 from coopsim.interference.pairs import KIND_CATEGORY, PairTable
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
 from coopsim.interference.witness import witness_points
@@ -112,13 +112,15 @@ def _check_threshold(value, name):
 REST_TOL = 1e-12
 
 
-def object_at_rest(X_RP) -> np.ndarray:
+def object_at_rest(X_RP, first=None, last=None) -> np.ndarray:
     """``(N,)`` bool: the object rests at its start or end pose, every entry of its pose
     ``X_RP`` ``(N, 4, 4)`` within :data:`REST_TOL` of the plan's first or of its last (in
-    one compiled pass where the kernels are built, the same result)."""
+    one compiled pass where the kernels are built, the same result). ``first`` and
+    ``last`` give those two poses when ``X_RP`` is only a part of the plan (default: its
+    own first and last)."""
     X_RP = np.ascontiguousarray(X_RP, dtype=float)
     N = len(X_RP)
-    fn = native.rest_kernel()
+    fn = native.rest_kernel() if first is None and last is None else None
     if fn is not None and X_RP.shape == (N, 4, 4):
         out = np.zeros(N, dtype=np.bool_)
         rc = fn(N, _native.ptr(X_RP), REST_TOL, _native.ptr(out))
@@ -127,8 +129,11 @@ def object_at_rest(X_RP) -> np.ndarray:
         return out
     rest = np.zeros(N, dtype=bool)
     if N:
-        for X0 in (X_RP[0], X_RP[-1]):
-            rest |= np.all(np.abs(X_RP - X0) <= REST_TOL, axis=(1, 2))
+        ends = (X_RP[0] if first is None else first, X_RP[-1] if last is None else last)
+        for lo in range(0, N, blocks.SAMPLE_BLOCK):     # bounded temporaries
+            Xb = X_RP[lo:lo + blocks.SAMPLE_BLOCK]
+            for X0 in ends:
+                rest[lo:lo + len(Xb)] |= np.all(np.abs(Xb - X0) <= REST_TOL, axis=(1, 2))
     return rest
 
 
@@ -218,8 +223,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         if shape != (N, rp.model.n):
             raise InputError(f"expected joint values of shape ({N}, {rp.model.n}), got "
                              f"shape {shape}", f"plan.robots[{i}].q")
-    layouts = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, wc.floor_z))
-               for rp in wc.robots]
+    layouts = workcell_layouts(wc)
     # joint frames block by block (checked per block by blocks._frames_block); the
     # plan's own (from q) through PlanFrames, which the compiled kernel computes itself
     frames = getattr(plan, "joint_frames", None)
@@ -247,7 +251,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     else:
         tab, cat = pre.tab, pre.cat
         min_distance, pair, per_robot_min, collision_links, best_col, witness, witnessed = \
-            _rest_of_samples(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress)
+            _after_stream(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress)
     fill = None
     if witnesses:
         # the rest of the witness points (coal's nearest points, pairs with a box, a
@@ -290,33 +294,26 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     return result
 
 
-def _rest_of_samples(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress):
+def _after_stream(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress):
     """The plan's per-sample arrays: samples ``0:pre.m`` from the stream ``pre``
-    (:class:`~coopsim.interference.stream.StreamedSamples`), the others evaluated here."""
+    (:class:`~coopsim.interference.stream.StreamedSamples`, its jobs' arrays), the
+    others evaluated here; each array joined once."""
     m = pre.m
-    if m == N:
-        if progress is not None:
-            progress(N, N)
-        return (pre.min_distance, pre.pair, pre.per_robot_min, pre.collision_links,
-                pre.best_col, pre.witness, pre.witnessed)
     if progress is not None:
         progress(m, N)
-    witnessed_r = np.zeros(N - m, dtype=bool)
-    best_col_r = np.full(N - m, tab.P, dtype=int)
-    witness_r = None if pre.witness is None else np.full((N - m, 2, 3), np.nan)
-    fr = (PlanFrames(frames.placements, [q[m:] for q in frames.qs])
-          if isinstance(frames, PlanFrames) else
-          (lambda i, lo, hi: frames(i, m + lo, m + hi)))
-    d, p, r, lk = evaluate_samples(
-        tab, fr, X_RP[m:], [g[m:] for g in grasped], rest[m:], thr, cat, best_col_r,
-        progress=None if progress is None else (lambda done, total: progress(m + done, N)),
-        witness=witness_r, witnessed=witnessed_r, offset=m)
-    return (np.concatenate([pre.min_distance, d]), np.concatenate([pre.pair, p]),
-            np.concatenate([pre.per_robot_min, r], axis=1),
-            [np.concatenate([a, b]) for a, b in zip(pre.collision_links, lk)],
-            np.concatenate([pre.best_col, best_col_r]),
-            None if witness_r is None else np.concatenate([pre.witness, witness_r]),
-            np.concatenate([pre.witnessed, witnessed_r]))
+    if m < N:
+        best_col = np.full(N - m, tab.P, dtype=int)
+        witness = np.full((N - m, 2, 3), np.nan) if pre.has_witness else None
+        witnessed = np.zeros(N - m, dtype=bool)
+        fr = (PlanFrames(frames.placements, [q[m:] for q in frames.qs])
+              if isinstance(frames, PlanFrames) else
+              (lambda i, lo, hi: frames(i, m + lo, m + hi)))
+        d, p, r, lk = evaluate_samples(
+            tab, fr, X_RP[m:], [g[m:] for g in grasped], rest[m:], thr, cat, best_col,
+            progress=None if progress is None else (lambda done, total: progress(m + done, N)),
+            witness=witness, witnessed=witnessed, offset=m)
+        pre.append(d, p, r, lk, best_col, witness, witnessed)
+    return pre.joined()
 
 
 def _frames_as_checked(plan, frames):

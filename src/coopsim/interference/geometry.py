@@ -322,6 +322,13 @@ def capsule_layout(model, pedestal: float = 0.0) -> CapsuleLayout:
                          reach_start=reach_start, self_skip=skip)
 
 
+
+def workcell_layouts(workcell) -> list:
+    """Each robot's :func:`capsule_layout` in ``workcell``, its pedestal down to the floor
+    (:func:`pedestal_length`): the layouts the interference check uses."""
+    return [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, workcell.floor_z))
+            for rp in workcell.robots]
+
 def _touching_at_zero(model, links, kinds, radii, local_p, local_q, parent):
     """Link pairs whose capsules overlap at the zero configuration (see module notes)."""
     from coopsim.interference.distance import segment_segment_distance

@@ -42,11 +42,13 @@ import math
 import queue
 import threading
 import zlib
+from typing import NamedTuple
 
 import numpy as np
 
 from coopsim.interference.blocks import CategoryMinima, evaluate_samples, native_plan
-from coopsim.interference.geometry import capsule_layout, object_geometry, pedestal_length
+from coopsim.interference.check import PlanFrames, object_at_rest
+from coopsim.interference.geometry import object_geometry, workcell_layouts
 from coopsim.interference.pairs import PairTable
 
 __all__ = ["SampleStream", "StreamedSamples"]
@@ -75,44 +77,73 @@ def _crc(arrays) -> int:
 def pair_table(workcell, self_collision: bool) -> PairTable:
     """The pair table of ``workcell`` (as :func:`~coopsim.interference.check.
     check_interference` builds it)."""
-    layouts = [capsule_layout(rp.model, pedestal_length(rp.model, rp.X_RB, workcell.floor_z))
-               for rp in workcell.robots]
-    return PairTable(workcell, layouts, object_geometry(workcell.object), self_collision)
+    return PairTable(workcell, workcell_layouts(workcell), object_geometry(workcell.object),
+                     self_collision)
 
 
-def _at_rest(X, first, last) -> np.ndarray:
-    """``(m,)`` bool: every entry of pose ``X[k]`` within :data:`~coopsim.interference.
-    check.REST_TOL` of ``first`` or of ``last`` (:func:`~coopsim.interference.check.
-    object_at_rest` with the plan's first and last poses given), a block at a time."""
-    from coopsim.interference.check import REST_TOL
-    out = np.empty(len(X), dtype=bool)
-    for lo in range(0, len(X), 4096):
-        Xb = X[lo:lo + 4096]
-        out[lo:lo + 4096] = np.all(np.abs(Xb - first) <= REST_TOL, axis=(1, 2)) | \
-            np.all(np.abs(Xb - last) <= REST_TOL, axis=(1, 2))
-    return out
-
-
-def _joined(jobs):
-    """Consecutive phases fed as one job: per robot its joint values, the poses, per
+def _one_job(phases):
+    """Consecutive phases fed, as one job: per robot its joint values, the poses, per
     robot its grasp flags, one after the other (the one phase's arrays themselves)."""
-    if len(jobs) == 1:
-        return jobs[0]
-    lo, k = jobs[0][0], len(jobs[0][1])
-    return (lo, [np.concatenate([j[1][i] for j in jobs]) for i in range(k)],
-            np.concatenate([j[2] for j in jobs]),
-            [np.concatenate([j[3][i] for j in jobs]) for i in range(k)])
+    if len(phases) == 1:
+        return phases[0]
+    lo, k = phases[0][0], len(phases[0][1])
+    return (lo, [np.concatenate([j[1][i] for j in phases]) for i in range(k)],
+            np.concatenate([j[2] for j in phases]),
+            [np.concatenate([j[3][i] for j in phases]) for i in range(k)])
+
+
+class _Chunk(NamedTuple):
+    """One job checked on the stream's thread: samples ``lo:lo + m``, the CRC-32 of its
+    inputs, its rest flags, and what :func:`~coopsim.interference.blocks.
+    evaluate_samples` found there."""
+
+    lo: int
+    m: int
+    crc: int
+    rest: np.ndarray
+    min_distance: np.ndarray
+    pair: np.ndarray
+    per_robot_min: np.ndarray
+    collision_links: list
+    best_col: np.ndarray
+    witness: np.ndarray | None
+    witnessed: np.ndarray
+    cat: CategoryMinima
+
+
+#: The per-sample fields of a chunk, in the order of check_interference's arrays.
+_FIELDS = ("min_distance", "pair", "per_robot_min", "collision_links", "best_col",
+           "witness", "witnessed")
 
 
 class StreamedSamples:
-    """What :meth:`SampleStream.take` hands the check: samples ``0:m`` of the plan."""
+    """What :meth:`SampleStream.take` hands the check: samples ``0:m`` of the plan, as
+    the arrays of each job (joined once, with the check's own samples after them:
+    :meth:`append`, :meth:`joined`), the tables and the category minima."""
 
-    def __init__(self, tab, m, min_distance, pair, per_robot_min, collision_links, best_col,
-                 witness, witnessed, cat):
-        self.tab, self.m = tab, m
-        self.min_distance, self.pair, self.per_robot_min = min_distance, pair, per_robot_min
-        self.collision_links, self.best_col = collision_links, best_col
-        self.witness, self.witnessed, self.cat = witness, witnessed, cat
+    def __init__(self, tab, chunks, cat):
+        self.tab, self.cat = tab, cat
+        self.m = sum(c.m for c in chunks)
+        self.has_witness = chunks[0].witness is not None
+        self._parts = [[getattr(c, f) for c in chunks] for f in _FIELDS]
+
+    def append(self, *arrays) -> None:
+        """The next samples' arrays, in the order of :data:`_FIELDS`."""
+        for part, a in zip(self._parts, arrays):
+            part.append(a)
+
+    def joined(self) -> tuple:
+        """Every field over all the samples given (per robot for the link flags)."""
+        out = []
+        for f, part in zip(_FIELDS, self._parts):
+            if f == "witness" and not self.has_witness:
+                out.append(None)
+            elif f == "collision_links":
+                out.append([np.concatenate(x) for x in zip(*part)])
+            else:
+                out.append(np.concatenate(part, axis=1 if f == "per_robot_min" else 0))
+        self._parts = []
+        return tuple(out)
 
 
 class SampleStream:
@@ -138,7 +169,7 @@ class SampleStream:
         self.fed = 0                       # samples fed so far
         self.bad = not ok
         self.error = None
-        self.chunks = []                   # per phase: (lo, m, crc, rest, results)
+        self.chunks = []                   # per job checked: a _Chunk
         self.tab = None
         self._X0 = None
         self._stop = False                 # take(): no more phases to start
@@ -161,7 +192,7 @@ class SampleStream:
         self._pending.append((lo, list(qs), X, list(grasped)))
         if self.fed - self._pending[0][0] < STREAM_MIN:
             return                         # with the next phases (or left to the check)
-        job, self._pending = _joined(self._pending), []
+        job, self._pending = _one_job(self._pending), []
         if self._thread is None:
             self._thread = threading.Thread(target=self._run, name="coopsim-interference",
                                             daemon=True)
@@ -180,7 +211,6 @@ class SampleStream:
 
     # ---- the stream's thread -------------------------------------------------------
     def _run(self) -> None:
-        from coopsim.interference.check import PlanFrames
         while True:
             job = self._jobs.get()
             try:
@@ -189,7 +219,7 @@ class SampleStream:
                 if self.bad or self.error is not None or self._stop:
                     continue
                 try:
-                    self._check(job, PlanFrames)
+                    self._check(job)
                 except BaseException as exc:    # the check after planning raises it again
                     self.error = exc
             finally:
@@ -202,7 +232,7 @@ class SampleStream:
         if self._thread is not None:
             self._jobs.join()
 
-    def _check(self, job, PlanFrames) -> None:
+    def _check(self, job) -> None:
         lo, qs, X, grasped = job
         wc = self.workcell
         if self.tab is None:
@@ -225,7 +255,7 @@ class SampleStream:
         # at rest against the plan's first pose and the last pose fed so far (checked
         # against the plan's own flags in take)
         m = len(X)
-        rest = _at_rest(X, self._X0, X[-1])
+        rest = object_at_rest(X, self._X0, X[-1])
         cat = CategoryMinima(tab.P)
         best_col = np.full(m, tab.P, dtype=int)
         witness = np.full((m, 2, 3), np.nan) if self.witnesses else None
@@ -233,7 +263,7 @@ class SampleStream:
         out = evaluate_samples(tab, PlanFrames(list(wc.robots), qs), X, grasped, rest,
                                self.thr, cat, best_col, witness=witness, witnessed=witnessed,
                                offset=lo, threaded=False, block=STREAM_BLOCK)
-        self.chunks.append((lo, m, crc, rest, out + (best_col, witness, witnessed, cat)))
+        self.chunks.append(_Chunk(lo, m, crc, rest, *out, best_col, witness, witnessed, cat))
 
     # ---- the check's side ----------------------------------------------------------
     def take(self, plan, thr: float, self_collision: bool, witnesses: bool, rest):
@@ -251,15 +281,15 @@ class SampleStream:
         done = 0                           # chunks compared with the plan so far
         while True:
             chunks = list(self.chunks)     # (the thread appends to it)
-            for lo, k, crc, r, _ in chunks[done:]:
-                if not same or lo != sum(c[1] for c in chunks[:done]) or lo + k > N:
+            for c in chunks[done:]:
+                lo, hi = c.lo, c.lo + c.m
+                if not same or lo != sum(d.m for d in chunks[:done]) or hi > N:
                     same = False
                     break
-                hi = lo + k
                 parts = ([np.asarray(tr.q, dtype=float)[lo:hi] for tr in plan.robots]
                          + [np.asarray(plan.X_RP, dtype=float)[lo:hi]]
                          + [np.asarray(tr.grasped, dtype=bool)[lo:hi] for tr in plan.robots])
-                same = _crc(parts) == crc and np.array_equal(r, rest[lo:hi])
+                same = _crc(parts) == c.crc and np.array_equal(c.rest, rest[lo:hi])
                 if not same:
                     break
                 done += 1
@@ -270,17 +300,8 @@ class SampleStream:
         if not same or self.bad or self.error is not None or not self.chunks \
                 or self.tab is None or done != len(self.chunks):
             return None
-        m = sum(c[1] for c in self.chunks)
         cat = CategoryMinima(self.tab.P)
-        cols = list(zip(*[c[4] for c in self.chunks]))
-        for c in cols[7]:
-            cat.fold(c)
-        min_distance, pair, per_robot_min = (np.concatenate(x, axis=-1 if i == 2 else 0)
-                                             for i, x in enumerate(cols[:3]))
-        links = [np.concatenate(x) for x in zip(*cols[3])]
-        best_col = np.concatenate(cols[4])
-        witness = np.concatenate(cols[5]) if self.witnesses else None
-        witnessed = np.concatenate(cols[6])
-        self.chunks = []
-        return StreamedSamples(self.tab, m, min_distance, pair, per_robot_min, links,
-                               best_col, witness, witnessed, cat)
+        for c in self.chunks:
+            cat.fold(c.cat)
+        chunks, self.chunks = self.chunks, []
+        return StreamedSamples(self.tab, chunks, cat)

@@ -950,11 +950,12 @@ class _Planner:
         self.obj = []
         self._last_check = self._coop_cache = None    # may hold views of phase arrays
         X_RP, V_RP, A_RP = (_gather(parts, N) for parts in obj)
-        all_segs, self.segs = self.segs, [[] for _ in self.segs]
-
-        def robot(i):
-            segs = all_segs[i]
-            all_segs[i] = []
+        robots = []
+        # one robot after the other (each robot on a thread of its own was 10-17% faster
+        # at 10,000+ samples, but the second thread's allocator arena raised the peak
+        # memory from 1.9 to 2.4 KiB per sample at 100,000: over the target)
+        for i in range(len(self.segs)):
+            segs, self.segs[i] = self.segs[i], []
             cols = {}
             for f in _Seg.__dataclass_fields__:
                 parts = []
@@ -968,11 +969,7 @@ class _Planner:
                                   orientation_off=cols["orientation_off"],
                                   twist_residual=cols["twist_residual"],
                                   manipulability_=cols["manip"])
-            return rt, cols["unreachable"], cols["reach_excess"]
-        # one robot after the other (each robot on a thread of its own was 10-17% faster
-        # at 10,000+ samples, but the second thread's allocator arena raised the peak
-        # memory from 1.9 to 2.4 KiB per sample at 100,000: over the target)
-        robots = [robot(i) for i in range(len(all_segs))]
+            robots.append((rt, cols["unreachable"], cols["reach_excess"]))
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                     robots=[r for r, _, _ in robots], workcell=self.wc,
                     task_name=self.task.name)
