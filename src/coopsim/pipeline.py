@@ -78,9 +78,17 @@ class _SideDynamics:
             self.run = DynamicsRun(self.proxy)
         except Exception as exc:
             self.error = exc
-        self.thread = threading.Thread(target=self.run.work if self.run else (lambda: None),
-                                       name="coopsim-dynamics", daemon=True)
+        self.thread = threading.Thread(target=self._work, name="coopsim-dynamics",
+                                       daemon=True)
         self.thread.start()
+
+    def _work(self) -> None:
+        # first let the caller's thread have the interpreter lock back: it waits for it
+        # in start() and would otherwise wait until this thread's first compiled call
+        # (measured: 1.4 ms at the end of planning)
+        time.sleep(0)
+        if self.run is not None:
+            self.run.work()
 
     def help(self) -> None:
         """Take the blocks of the dynamics stage left, on the caller's thread."""

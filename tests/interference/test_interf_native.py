@@ -336,6 +336,32 @@ def test_object_at_rest_compiled_equals_numpy(monkeypatch):
 
 
 @needs_kernel
+def test_object_at_rest_with_the_ends_given_compiled_equals_numpy(monkeypatch):
+    """A part of the plan's poses with the plan's first and last given (the interference
+    stream's rest flags): the compiled pass against the numpy one, and against the flags
+    of the whole plan; ends not of shape (4, 4) fall back to numpy's broadcasting."""
+    from coopsim.interference.check import REST_TOL, object_at_rest
+    rng = np.random.default_rng(5)
+    X = np.tile(np.eye(4), (400, 1, 1))
+    X[:, :3, 3] = rng.normal(size=(400, 3))
+    X[:60] = X[0]
+    X[-50:] = X[-1]
+    X[200] = X[0] + REST_TOL * 0.5
+    X[201] = X[-1]
+    X[201, 2, 0] += 2 * REST_TOL
+    part = X[150:380]
+    got = object_at_rest(part, X[0], X[-1])
+    got_first = object_at_rest(part, X[0])             # the part's own last
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    want = object_at_rest(part, X[0], X[-1])
+    np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(got_first, object_at_rest(part, X[0]))
+    np.testing.assert_array_equal(got, object_at_rest(X)[150:380])
+    assert got[50] and not got[51] and got[-1] and np.count_nonzero(got) == 31
+    assert not np.array_equal(got, object_at_rest(part))    # the part's own ends differ
+
+
+@needs_kernel
 @pytest.mark.parametrize("name", ["paper_example1", "mixed_cell"])
 def test_frames_computed_in_the_kernel_equal_frames_given(monkeypatch, name):
     """The plan's own joint frames, computed by the interference kernel from q (its FK
@@ -360,3 +386,4 @@ def test_frames_computed_in_the_kernel_equal_frames_given(monkeypatch, name):
                         lambda plan, frames: blocks.frame_source(given))
     b = _check(plan, monkeypatch, "1", clearance=0.01)
     _assert_identical(a, b)
+

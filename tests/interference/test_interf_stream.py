@@ -295,3 +295,44 @@ def test_a_bad_clearance_is_the_checks_one_line_error_with_a_stream(clearance, m
         plan_task(_task(), clearance=clearance)
     st = SampleStream(_task().workcell, clearance)
     assert st.bad
+
+
+@pytest.mark.parametrize("a", [
+    np.random.default_rng(7).normal(size=(1000, 5)),        # a phase's joint values
+    np.random.default_rng(8).normal(size=(37, 4, 4))[:, :3],   # not contiguous
+    np.arange(13, dtype=np.uint8),                          # a tail of 5 bytes
+    np.array([True, False, True]),                          # grasp flags
+    np.zeros(0),
+])
+def test_the_digest_compiled_equals_its_numpy_twin(a, monkeypatch):
+    got = [stream_mod.digest([a]), stream_mod.digest([a, a[::-1]], seed=12345)]
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    assert native.digest_kernel() is None
+    want = [stream_mod.digest([a]), stream_mod.digest([a, a[::-1]], seed=12345)]
+    assert got == want
+    assert want[0] == stream_mod.digest_numpy(a)
+
+
+def test_the_digest_tells_changed_bytes_apart():
+    """Every one-bit change of 16 values (random, and zeros) gives a digest of its own;
+    two samples swapped, a byte more or less, another seed or another order of the
+    arrays give other digests (here, for these inputs); equal bytes the same one."""
+    rng = np.random.default_rng(9)
+    for x in (rng.normal(size=16), np.zeros(16)):
+        seen = {stream_mod.digest([x])}
+        for k in range(8 * x.nbytes):
+            b = x.copy().view(np.uint8)
+            b[k // 8] ^= 1 << (k % 8)
+            seen.add(stream_mod.digest([b]))
+        assert len(seen) == 8 * x.nbytes + 1
+    q = rng.normal(size=(500, 5))
+    X = rng.normal(size=(500, 4, 4))
+    base = stream_mod.digest([q, X])
+    sw = q.copy()
+    sw[[10, 11]] = sw[[11, 10]]                      # two samples swapped
+    u = np.arange(16, dtype=np.uint8)
+    seen = {base, stream_mod.digest([sw, X]), stream_mod.digest([X, q]),
+            stream_mod.digest([q, X], seed=1),
+            *(stream_mod.digest([u[:n]]) for n in (8, 9, 15, 16))}
+    assert len(seen) == 8
+    assert stream_mod.digest([q.copy(), X.copy()]) == base      # the bytes, not the object

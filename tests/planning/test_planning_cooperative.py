@@ -125,3 +125,52 @@ def test_motion_in_base_without_accelerations(monkeypatch):
         assert A_B is None
         np.testing.assert_allclose(X_BT, invert_transforms(X_RB) @ X, atol=1e-14)
         np.testing.assert_allclose(V_B, twists_in_base(X_RB, V), atol=1e-14)
+
+
+@pytest.mark.parametrize("N", [0, 1, 7, 5000])
+def test_tool_motion_in_base_is_the_two_steps_in_one(native_on, monkeypatch, N):
+    """Equations (1), (4)-(6) in one pass (tool_motion_in_base, one compiled call) give
+    motion_in_base of tool_motion_from_object: the same values (== also takes a zero of
+    the other sign as equal), compiled and numpy; and equation (1) as written."""
+    from coopsim import _native
+    from coopsim.planning.cooperative import motion_in_base, tool_motion_in_base
+    rng = np.random.default_rng(N + 3)
+    X = _object_motion(np.linspace(0, 2, N))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    X_PT = transforms_from(matrices_from_axis_angle([-0.4, 0.2, 0.3]), [0.05, -0.12, 0.03])
+    X_RB = transforms_from(matrices_from_axis_angle([0.1, 0.0, -2.0]), [-0.5, 0.3, 0.1])
+    got = {}
+    for flag in ("1", "0"):
+        monkeypatch.setenv(_native.ENV_SWITCH, flag)
+        one = tool_motion_in_base(X_RB, X, V, A, X_PT)
+        two = motion_in_base(X_RB, *tool_motion_from_object(X, V, A, X_PT))
+        for a, b in zip(one, two):
+            assert a.shape == b.shape
+            np.testing.assert_array_equal(a, b)
+        got[flag] = one
+    for a, b in zip(got["1"], got["0"]):
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-14)
+    np.testing.assert_allclose(got["1"][0], tool_targets_from_object(X_RB, X, X_PT),
+                               atol=1e-14)
+
+
+def test_tool_motion_in_base_into_given_arrays(native_on):
+    """out=: the compiled kernel writes into the arrays given and returns them; arrays
+    of another shape or layout are refused."""
+    from coopsim.planning.cooperative import tool_motion_in_base
+    N = 40
+    rng = np.random.default_rng(5)
+    X = _object_motion(np.linspace(0, 1, N))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    X_PT = transforms_from(matrices_from_axis_angle([0.2, 0.1, -0.3]), [0.1, 0.0, 0.02])
+    X_RB = transforms_from(matrices_from_axis_angle([0.0, 0.0, 1.0]), [0.3, 0.2, 0.0])
+    want = tool_motion_in_base(X_RB, X, V, A, X_PT)
+    out = (np.empty((N, 4, 4)), np.empty((N, 6)), np.empty((N, 6)))
+    got = tool_motion_in_base(X_RB, X, V, A, X_PT, out=out)
+    for g, o, w in zip(got, out, want):
+        assert g is o
+        np.testing.assert_array_equal(g, w)
+    with pytest.raises(ValueError, match="out"):
+        tool_motion_in_base(X_RB, X, V, A, X_PT, out=(out[0], out[1], np.empty((N, 3))))
+    with pytest.raises(ValueError, match="out"):
+        tool_motion_in_base(X_RB, X, V, A, X_PT, out=(out[0], np.empty((N, 12))[:, :6], out[2]))

@@ -12,6 +12,7 @@ terms in index order, as OpenBLAS on x86-64 with FMA; einsum's order; libm's cos
 their scale.
 """
 
+import dataclasses
 import functools
 import itertools
 import math
@@ -210,3 +211,34 @@ def test_a_long_grid_past_the_blocks_of_the_numpy_twin(monkeypatch):
     rng = np.random.default_rng(11)
     path = _random_path(rng, "euler", "ZYX")
     _assert_twins(path, np.linspace(path.t0 - 0.1, path.t_end + 0.1, 20000), monkeypatch)
+
+
+@pytest.mark.parametrize("rotation", ["euler", "axis"])
+def test_evaluate_into_given_arrays(rotation, monkeypatch):
+    """evaluate(t, out=) writes the compiled kernel's values into the arrays given (the
+    planner allocates them on its own thread) and returns them; arrays of another shape,
+    type or layout are refused."""
+    from coopsim import _native
+    from coopsim.trajectory.path import PathSamples
+    if _native.library() is None:
+        pytest.skip("compiled kernels not built")
+    rng = np.random.default_rng(21)
+    path = _random_path(rng, rotation, "ZYX")
+    t = _times(rng, path, 50)
+    N = len(t)
+    want = path.evaluate(t)
+    out = PathSamples(t=t, X=np.empty((N, 4, 4)), V=np.empty((N, 6)), A=np.empty((N, 6)),
+                      segment=np.empty(N, dtype=np.int64),
+                      x=np.empty((N, 6)) if rotation == "euler" else None)
+    got = path.evaluate(t, out=out)
+    assert got.X is out.X and got.V is out.V and got.A is out.A and got.segment is out.segment
+    for f in ("X", "V", "A", "segment", "x"):
+        a, b = getattr(got, f), getattr(want, f)
+        assert (a is None) == (b is None)
+        if a is not None:
+            np.testing.assert_array_equal(a, b)
+    bad = dataclasses.replace(out, V=np.empty((N, 6), dtype=np.float32))
+    with pytest.raises(ValueError, match="out"):
+        path.evaluate(t, out=bad)
+    with pytest.raises(ValueError, match="out"):
+        path.evaluate(t, out=dataclasses.replace(out, X=np.empty((N, 4, 4))[::-1]))

@@ -772,12 +772,15 @@ int coopsim_interf_object_motion(int64_t N, const double *X, double *dp, double 
 }
 
 /* check.py's object at rest: out[k] = 1 where every entry of X[k] is within tol of the
- * plan's first pose or of its last (X (N, 4, 4)). */
-int coopsim_interf_rest(int64_t N, const double *X, double tol, uint8_t *out)
+ * pose F or of the pose E (each (4, 4)); F, E NULL: the first and the last of X
+ * (X (N, 4, 4), the plan's poses or a part of them with the plan's two ends given). */
+int coopsim_interf_rest(int64_t N, const double *X, const double *F, const double *E,
+                        double tol, uint8_t *out)
 {
     if (N < 0) return IF_EBAD;
     if (N == 0) return IF_OK;
-    const double *F = X, *E = X + 16 * (N - 1);
+    if (!F) F = X;
+    if (!E) E = X + 16 * (N - 1);
     for (int64_t k = 0; k < N; ++k) {
         const double *Y = X + 16 * k;
         int a = 1, b = 1;

@@ -120,13 +120,18 @@ def object_at_rest(X_RP, first=None, last=None) -> np.ndarray:
     own first and last)."""
     X_RP = np.ascontiguousarray(X_RP, dtype=float)
     N = len(X_RP)
-    fn = native.rest_kernel() if first is None and last is None else None
+    fn = native.rest_kernel()
     if fn is not None and X_RP.shape == (N, 4, 4):
-        out = np.zeros(N, dtype=np.bool_)
-        rc = fn(N, _native.ptr(X_RP), REST_TOL, _native.ptr(out))
-        if rc != 0:
-            raise RuntimeError(f"rest kernel failed ({rc})")
-        return out
+        ends = [None if e is None else np.ascontiguousarray(e, dtype=float)
+                for e in (first, last)]
+        if all(e is None or e.shape == (4, 4) for e in ends):
+            out = np.zeros(N, dtype=np.bool_)
+            P = _native.ptr
+            rc = fn(N, P(X_RP), *(None if e is None else P(e) for e in ends), REST_TOL,
+                    P(out))
+            if rc != 0:
+                raise RuntimeError(f"rest kernel failed ({rc})")
+            return out
     rest = np.zeros(N, dtype=bool)
     if N:
         ends = (X_RP[0] if first is None else first, X_RP[-1] if last is None else last)

@@ -30,7 +30,7 @@ from coopsim.interference.pairs import KIND_CATEGORY
 
 #: Version of ``coopsim_interf_block``'s arguments this module passes (``coopsim_interf_abi``
 #: in ``_native/module.c``).
-INTERF_ABI = 5
+INTERF_ABI = 6
 
 _P = _native.PTR
 _I64, _I32, _F = ctypes.c_int64, ctypes.c_int32, ctypes.c_double
@@ -60,7 +60,13 @@ def rest_kernel():
     or None when the compiled interference kernels are not usable."""
     if _kernel() is None:
         return None
-    return _native.kernel("coopsim_interf_rest", [_I64, _P, _F, _P])
+    return _native.kernel("coopsim_interf_rest", [_I64, _P, _P, _P, _F, _P])
+
+
+def digest_kernel():
+    """``coopsim_digest`` (``_native/digest.c``: the bytes' digest of
+    :func:`coopsim.interference.stream.digest`), or None without the compiled kernels."""
+    return _native.kernel("coopsim_digest", [_I64, _P, ctypes.c_uint64], ctypes.c_uint64)
 
 
 def handles(tab, g) -> bool:

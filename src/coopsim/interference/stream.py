@@ -17,8 +17,9 @@ evaluated by the same kernels on the same values (the blocks start elsewhere, wh
 changes which pairs the bounds skip, never a result, as with the blocks on several
 threads), and what was streamed is used only when it is provably what the plan holds:
 
-* the joint values, object poses and grasp flags fed are those of the plan (a CRC-32
-  of each phase's bytes, taken when the phase is checked, against the plan's);
+* the joint values, object poses and grasp flags fed are those of the plan (a 64-bit
+  digest of each phase's bytes, :func:`digest`, taken when the phase is checked,
+  against the plan's);
 * where the object rests (:func:`~coopsim.interference.check.object_at_rest`: its pose
   equal to the plan's first or last) depends on the plan's last pose, unknown while
   planning; each phase is checked against the last pose fed so far (after the
@@ -41,11 +42,12 @@ from __future__ import annotations
 import math
 import queue
 import threading
-import zlib
 from typing import NamedTuple
 
 import numpy as np
 
+from coopsim import _native
+from coopsim.interference import native
 from coopsim.interference.blocks import CategoryMinima, evaluate_samples, native_plan
 from coopsim.interference.check import PlanFrames, object_at_rest
 from coopsim.interference.geometry import object_geometry, workcell_layouts
@@ -65,13 +67,50 @@ STREAM_BLOCK = 1 << 15
 STREAM_MIN = 2048
 
 
-def _crc(arrays) -> int:
-    """CRC-32 of the bytes of ``arrays`` (C-contiguous copies where they are not)."""
-    c = 0
+_K_PLACE = np.uint64(0x9E3779B97F4A7C15)
+
+
+def _mix64(z: np.ndarray) -> np.ndarray:
+    """splitmix64's finaliser on uint64 words (wrapping arithmetic)."""
+    z = z ^ (z >> np.uint64(30))
+    z = z * np.uint64(0xBF58476D1CE4E5B9)
+    z = z ^ (z >> np.uint64(27))
+    z = z * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
+def _step64(x: np.ndarray) -> np.ndarray:
+    """One word's term of the digest: shifts and an odd multiplier (one-to-one)."""
+    x = (x ^ (x >> np.uint64(32))) * np.uint64(0xFF51AFD7ED558CCD)
+    return x ^ (x >> np.uint64(29))
+
+
+def digest_numpy(a, seed: int = 0) -> int:
+    """The 64-bit digest of the bytes of array ``a`` (C order), keyed by ``seed``: the
+    readable twin of ``_native/digest.c`` (whose notes say what it is), the same value.
+    A check that two arrays hold the same bytes, not a cryptographic hash."""
+    b = np.frombuffer(np.ascontiguousarray(a).tobytes(), dtype=np.uint8)
+    n = len(b)
+    m = -(-n // 8)
+    padded = np.zeros(8 * m, dtype=np.uint8)
+    padded[:n] = b
+    w = padded.view(np.dtype("=u8"))                 # native words, as the C reads them
+    place = np.arange(1, m + 1, dtype=np.uint64) * _K_PLACE + np.uint64(seed)
+    total = np.sum(_step64(w ^ place), dtype=np.uint64)     # modulo 2^64
+    return int(_mix64(np.array([total ^ np.uint64(n)], dtype=np.uint64))[0])
+
+
+def digest(arrays, seed: int = 0) -> int:
+    """The digest of the bytes of ``arrays`` one after the other (each keyed by the
+    previous one's): the compiled kernel where it is built, else :func:`digest_numpy`,
+    the same value. (It replaces zlib's CRC-32 here: twice its speed, and the stream's
+    take-over waits for it.)"""
+    fn = native.digest_kernel()
+    h = int(seed)
     for a in arrays:
         a = np.ascontiguousarray(a)
-        c = zlib.crc32(memoryview(a).cast("B") if a.size else b"", c)
-    return c
+        h = digest_numpy(a, h) if fn is None else int(fn(a.nbytes, _native.ptr(a), h))
+    return h
 
 
 def pair_table(workcell, self_collision: bool) -> PairTable:
@@ -93,13 +132,13 @@ def _one_job(phases):
 
 
 class _Chunk(NamedTuple):
-    """One job checked on the stream's thread: samples ``lo:lo + m``, the CRC-32 of its
+    """One job checked on the stream's thread: samples ``lo:lo + m``, the digest of its
     inputs, its rest flags, and what :func:`~coopsim.interference.blocks.
     evaluate_samples` found there."""
 
     lo: int
     m: int
-    crc: int
+    digest: int
     rest: np.ndarray
     min_distance: np.ndarray
     pair: np.ndarray
@@ -249,7 +288,7 @@ class SampleStream:
         qs = [np.ascontiguousarray(q, dtype=float) for q in qs]
         X = np.ascontiguousarray(X, dtype=float)
         grasped = [np.ascontiguousarray(g, dtype=bool) for g in grasped]
-        crc = _crc(qs + [X] + grasped)
+        dig = digest(qs + [X] + grasped)
         if self._X0 is None:
             self._X0 = X[0].copy()
         # at rest against the plan's first pose and the last pose fed so far (checked
@@ -263,7 +302,7 @@ class SampleStream:
         out = evaluate_samples(tab, PlanFrames(list(wc.robots), qs), X, grasped, rest,
                                self.thr, cat, best_col, witness=witness, witnessed=witnessed,
                                offset=lo, threaded=False, block=STREAM_BLOCK)
-        self.chunks.append(_Chunk(lo, m, crc, rest, *out, best_col, witness, witnessed, cat))
+        self.chunks.append(_Chunk(lo, m, dig, rest, *out, best_col, witness, witnessed, cat))
 
     # ---- the check's side ----------------------------------------------------------
     def take(self, plan, thr: float, self_collision: bool, witnesses: bool, rest):
@@ -289,7 +328,7 @@ class SampleStream:
                 parts = ([np.asarray(tr.q, dtype=float)[lo:hi] for tr in plan.robots]
                          + [np.asarray(plan.X_RP, dtype=float)[lo:hi]]
                          + [np.asarray(tr.grasped, dtype=bool)[lo:hi] for tr in plan.robots])
-                same = _crc(parts) == c.crc and np.array_equal(c.rest, rest[lo:hi])
+                same = digest(parts) == c.digest and np.array_equal(c.rest, rest[lo:hi])
                 if not same:
                     break
                 done += 1

@@ -26,8 +26,9 @@ _MOTION_ARGS = [ctypes.c_int64, _P, _P, _P, _P, _P, _P, _P, _P]
 _EYE = np.eye(4)
 
 
-def _rigid_motion(L, T, X, V, A):
-    """``(L X T, motion at T's origin in L's frame)`` by the compiled kernel, or None."""
+def _rigid_motion(L, T, X, V, A, out=None):
+    """``(L X T, motion at T's origin in L's frame)`` by the compiled kernel, or None;
+    ``out`` ``(Xo, Vo, Ao)``: the arrays written into (C-contiguous float64)."""
     fn = _native.kernel("coopsim_rigid_motion", _MOTION_ARGS)
     if fn is None:
         return None
@@ -40,8 +41,17 @@ def _rigid_motion(L, T, X, V, A):
     T = np.ascontiguousarray(T, dtype=np.float64)
     V = np.ascontiguousarray(V, dtype=np.float64)
     A = None if A is None else np.ascontiguousarray(A, dtype=np.float64)
-    Xo, Vo = np.empty((N, 4, 4)), np.empty((N, 6))
-    Ao = None if A is None else np.empty((N, 6))
+    if out is None:
+        Xo, Vo = np.empty((N, 4, 4)), np.empty((N, 6))
+        Ao = None if A is None else np.empty((N, 6))
+    else:
+        Xo, Vo, Ao = out
+        shapes = ((N, 4, 4), (N, 6)) + (() if A is None else ((N, 6),))
+        if not all(isinstance(o, np.ndarray) and o.shape == sh and o.dtype == np.float64
+                   and o.flags.c_contiguous and o.flags.writeable
+                   for o, sh in zip((Xo, Vo, Ao), shapes)):
+            raise ValueError(f"out: expected C-contiguous arrays for {N} samples")
+        Ao = None if A is None else Ao
     p = _native.ptr
     err = fn(N, p(L), p(T), p(X), p(V), None if A is None else p(A), p(Xo), p(Vo),
              None if Ao is None else p(Ao))
@@ -120,6 +130,24 @@ def motion_in_base(X_RB, X_RT, V_RT, A_RT):
         return out
     return (X_BR @ np.asarray(X_RT), twists_in_base(X_RB, V_RT),
             None if A_RT is None else twists_in_base(X_RB, A_RT))
+
+
+def tool_motion_in_base(X_RB, X_RP, V_RP, A_RP, X_PT, out=None):
+    """Equations (1) and (4)-(6) in one pass: a tool's poses ``X_BT = inv(X_RB) @ X_RP @
+    X_PT`` ``(N, 4, 4)``, its twists and accelerations ``(N, 6)`` in the robot's base B,
+    from the object's motion in R.
+
+    :func:`motion_in_base` of :func:`tool_motion_from_object` without the tool's motion in
+    R in between (one compiled call where the kernels are built: the products are the
+    same, so are the values, but for the sign of a zero). ``out`` ``(X_BT, V_B, A_B)``:
+    arrays the compiled kernel writes into (the numpy body makes its own)."""
+    X_RB = np.asarray(X_RB, dtype=float)
+    X_PT = np.asarray(X_PT, dtype=float)
+    if X_PT.shape == (4, 4) and X_RB.shape == (4, 4):
+        res = _rigid_motion(invert_transforms(X_RB), X_PT, X_RP, V_RP, A_RP, out)
+        if res is not None:
+            return res
+    return motion_in_base(X_RB, *tool_motion_from_object(X_RP, V_RP, A_RP, X_PT))
 
 
 def constraint_residuals(X_RB, X_RP, X_PT, X_BT):

@@ -25,6 +25,7 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import math
+import threading
 import time
 from dataclasses import dataclass
 
@@ -33,7 +34,8 @@ import numpy as np
 from coopsim import _native
 from coopsim.errors import InfeasibleError, InputError
 from coopsim.planning.assemble import robot_trajectory
-from coopsim.planning.cooperative import motion_in_base, tool_motion_from_object
+from coopsim.planning.cooperative import (motion_in_base, tool_motion_from_object,
+                                         tool_motion_in_base)
 from coopsim.planning.plan import PHASE_CODE, Plan, kinematic_checks
 from coopsim.planning import timescale
 from coopsim.status import Status
@@ -151,6 +153,16 @@ def _n_steps(duration: float, dt: float) -> int:
     return max(1, int(math.ceil(duration / dt - 1e-9)))
 
 
+#: Poses of the cooperation path the pre-grasp choice looks ahead to (:meth:`_Planner.
+#: _lookahead`).
+LOOKAHEAD_POSES = 40
+
+#: A cooperation phase of at least this many samples has its object path and tool motions
+#: computed ahead on a second thread (:meth:`_Planner._start_prefetch`); a shorter one is
+#: not worth the thread.
+PREFETCH_MIN = 2048
+
+
 class _Planner:
     def __init__(self, task: Task, progress=None, on_samples=None):
         self.task = task
@@ -173,6 +185,7 @@ class _Planner:
         self.scaling_s = 0.0                   # time spent on it (s, wall clock)
         self._last_check = None                # (path, samples, segs, s) of the last check
         self._coop_cache = None
+        self._prefetch = None                  # see _start_prefetch
         # leader-follower: the object frame is the leader's tool frame
         self.X_PT = [r.X_PT for r in self.wc.robots]
         self.X_PL = np.eye(4)    # leader tool -> object correction (object in leader frame)
@@ -180,6 +193,7 @@ class _Planner:
             X_PT_lead = self.wc.robot(task.leader).X_PT
             self.X_PT = [invert_transforms(X_PT_lead) @ X for X in self.X_PT]
             self.X_PL = invert_transforms(X_PT_lead)   # object frame in leader-tool frame
+        self._pl_identity = bool(np.array_equal(self.X_PL, np.eye(4)))
 
     # --- sampling ------------------------------------------------------------------
     def _local_times(self, duration: float) -> np.ndarray:
@@ -229,10 +243,30 @@ class _Planner:
         IK runs along the whole path (one branch, continuous); the rest (FK, Jacobian,
         joint rates, dJ/dt qd) in blocks of samples into arrays allocated once: a
         block's joint frames and Jacobians stay in cache and are not kept."""
+        # equations (1), (5) and (6) in the base frame
+        X_BT, V_B, A_B = motion_in_base(self.wc.robots[i].X_RB, X_RT, V_RT, A_RT)
+        return self._cartesian_seg_base(i, X_BT, V_B, A_B, seed, grasped)
+
+    def _held_seg(self, i, s) -> _Seg:
+        """:meth:`_cartesian_seg` of robot ``i`` holding the object along the samples
+        ``s`` of its path (equations (1), (4)-(6) in one pass: :func:`~coopsim.planning.
+        cooperative.tool_motion_in_base`)."""
+        X_BT, V_B, A_B = tool_motion_in_base(self.wc.robots[i].X_RB, s.X, s.V, s.A,
+                                             self.X_PT[i])
+        return self._cartesian_seg_base(i, X_BT, V_B, A_B, self.q_now[i], grasped=True)
+
+    def _object_motion(self, s):
+        """The real object's motion along the path samples ``s`` (path frame -> object
+        frame: :attr:`X_PL`); the samples' own arrays where that is the identity (not
+        leader-follower)."""
+        if self._pl_identity:
+            return s.X, s.V, s.A
+        return tool_motion_from_object(s.X, s.V, s.A, self.X_PL)
+
+    def _cartesian_seg_base(self, i, X_BT, V_B, A_B, seed, grasped) -> _Seg:
+        """:meth:`_cartesian_seg` from the tool's motion in the robot's base."""
         rp = self.wc.robots[i]
         m = rp.model
-        # equations (1), (5) and (6) in the base frame
-        X_BT, V_B, A_B = motion_in_base(rp.X_RB, X_RT, V_RT, A_RT)
         res, q = self._ik_path(i, X_BT, seed)
         N, n = q.shape
         unreach = ~np.asarray(res.reachable, dtype=bool)
@@ -319,7 +353,7 @@ class _Planner:
         res, q = self._ik_path(i, X_BT[None], seed, lookahead, free_start=True)
         return q[0], res
 
-    def _lookahead(self, i, X_RT_g, n=40):
+    def _lookahead(self, i, X_RT_g, n=LOOKAHEAD_POSES):
         """Tool poses (base frame) robot ``i`` must reach after the pre-grasp on the same
         branch: the grasp (the end of the approach line) and a coarse sampling of the
         cooperation path."""
@@ -636,12 +670,8 @@ class _Planner:
         starts = geom.segment_times[:, 0]
         u = np.concatenate([starts[k] + np.minimum(s, 1.0 - _END) for k in moving])
         gs = geom.evaluate(u)
-        obj = tool_motion_from_object(gs.X, gs.V, gs.A, self.X_PL)
-        segs = []
-        for i in robots:
-            X_RT, V_RT, A_RT = tool_motion_from_object(gs.X, gs.V, gs.A, self.X_PT[i])
-            sg = self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True)
-            segs.append(sg)
+        obj = self._object_motion(gs)
+        segs = [self._held_seg(i, gs) for i in robots]
         grasped = np.ones((len(u), nR), bool)
         problems = []
         for j, k in enumerate(moving):
@@ -659,11 +689,10 @@ class _Planner:
             t_check = time.perf_counter()
             tau_t = self._sample_times(path.duration)
             sp = path.evaluate(tau_t)
-            ob = tool_motion_from_object(sp.X, sp.V, sp.A, self.X_PL)
+            ob = self._object_motion(sp)
             q, qd, qdd, segs_t = [], [], [], []
             for i in robots:
-                X_RT, V_RT, A_RT = tool_motion_from_object(sp.X, sp.V, sp.A, self.X_PT[i])
-                sg = self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True)
+                sg = self._held_seg(i, sp)
                 segs_t.append(sg)
                 q.append(sg.q)
                 qd.append(sg.qd)
@@ -725,11 +754,10 @@ class _Planner:
         G = SCALING_GRID * len(ref.timings)
         u = np.linspace(ref.t0, ref.t0 + ref.duration, G)
         gs = ref.evaluate(np.minimum(u, ref.t0 + ref.duration * (1 - _END)))
-        obj = tool_motion_from_object(gs.X, gs.V, gs.A, self.X_PL)
+        obj = self._object_motion(gs)
         q, dq, ddq = [], [], []
         for i in robots:
-            X_RT, V_RT, A_RT = tool_motion_from_object(gs.X, gs.V, gs.A, self.X_PT[i])
-            sg = self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i], grasped=True)
+            sg = self._held_seg(i, gs)
             self._check_geometry(i, sg, "the cooperation path", (u - ref.t0) / ref.duration)
             q.append(sg.q)
             dq.append(sg.qd)
@@ -864,15 +892,15 @@ class _Planner:
                             segment=lc[1].segment[j0:])
             segs = [_Seg(*[getattr(sg, f)[j0:] for f in _Seg.__dataclass_fields__])
                     for sg in lc[2]]
+        elif (pre := self._take_prefetch(ph, path, tau)) is not None:
+            s, based = pre              # computed ahead (the same values)
+            segs = [self._cartesian_seg_base(i, *based[i], self.q_now[i], grasped=True)
+                    for i in range(len(self.wc.robots))]
         else:
             s = path.evaluate(tau)
-            segs = []
-            for i in range(len(self.wc.robots)):
-                X_RT, V_RT, A_RT = tool_motion_from_object(s.X, s.V, s.A, self.X_PT[i])
-                segs.append(self._cartesian_seg(i, X_RT, V_RT, A_RT, self.q_now[i],
-                                                grasped=True))
+            segs = [self._held_seg(i, s) for i in range(len(self.wc.robots))]
         # the real object: path frame -> object frame (identity unless leader-follower)
-        obj = tool_motion_from_object(s.X, s.V, s.A, self.X_PL)
+        obj = self._object_motion(s)
         self._append("cooperation", tau, segs, obj)
         self.X_RP_now = obj[0][-1].copy()
 
@@ -914,8 +942,71 @@ class _Planner:
         # the assembly's too: a pool thread's allocator arena costs peak memory, measured
         # 2.02 against 1.9 KiB per sample at 100,000 samples)
         with on_this_thread() if self.on_samples is not None else contextlib.nullcontext():
-            self._phases()
+            self._prefetch = None
+            if self.on_samples is not None:
+                self._start_prefetch()
+            try:
+                self._phases()
+            finally:
+                self._take_prefetch(None, None, None)      # (its thread ended, if unused)
             return self._assemble()
+
+    # --- the cooperation path computed ahead -----------------------------------------
+    def _start_prefetch(self) -> None:
+        """With a second core (the planner's phases are streamed, ``on_samples``): the
+        part of the first cooperation phase that depends on the task alone - its object
+        path at the phase's sample times and each robot's tool motion in its base,
+        equations (1), (4)-(8) - computed on a thread of its own while this one plans the
+        phases before it (the second core waits for the first phase to check until
+        then). :meth:`phase_cooperation` takes it where it is for the same path and the
+        same times: the same kernels on the same inputs, the same values. Its arrays are
+        allocated here, on the planner's thread (a new thread's allocator arena would
+        not give their memory back to the planner's: see :meth:`_assemble`)."""
+        ph = next((p for p in self.task.phases if p.kind == "cooperation"), None)
+        if ph is None or ph.time_scaling or _native.library() is None:
+            return
+        try:        # the path as the pre-grasp's look-ahead builds and keeps it
+            self._coop_samples(LOOKAHEAD_POSES)
+        except Exception:          # raised again where the plan needs the path
+            return
+        path = self._coop_cache[3]
+        m = _n_steps(path.duration, self.dt)
+        if not PREFETCH_MIN <= m < MAX_SAMPLES:
+            return
+        tau = np.arange(1, m + 1) * self.dt   # _local_times of a phase that is not first
+        s = PathSamples(t=tau, X=np.empty((m, 4, 4)), V=np.empty((m, 6)), A=np.empty((m, 6)),
+                        segment=np.empty(m, dtype=np.int64),
+                        x=np.empty((m, 6)) if path.rotation == "euler" else None)
+        based = [(np.empty((m, 4, 4)), np.empty((m, 6)), np.empty((m, 6)))
+                 for _ in self.wc.robots]
+        job = {"ph": ph, "path": path, "tau": tau, "s": s, "based": based, "error": None}
+
+        def work():
+            try:
+                with on_this_thread():
+                    path.evaluate(tau, out=s)
+                    for i, rp in enumerate(self.wc.robots):
+                        tool_motion_in_base(rp.X_RB, s.X, s.V, s.A, self.X_PT[i],
+                                            out=based[i])
+            except BaseException as exc:     # then the phase computes it itself
+                job["error"] = exc
+
+        job["thread"] = threading.Thread(target=work, name="coopsim-prefetch", daemon=True)
+        job["thread"].start()
+        self._prefetch = job
+
+    def _take_prefetch(self, ph, path, tau):
+        """``(samples, per robot (X_BT, V_B, A_B))`` computed ahead for phase ``ph``'s
+        ``path`` at times ``tau``, or None (none, another path or other times, an
+        error); the thread is joined and the arrays let go either way."""
+        job, self._prefetch = self._prefetch, None
+        if job is None:
+            return None
+        job["thread"].join()
+        if job["error"] is not None or ph is None or job["ph"] is not ph \
+                or job["path"] is not path or not np.array_equal(job["tau"], tau):
+            return None
+        return job["s"], job["based"]
 
     def _phases(self) -> None:
         approach = DEFAULT_APPROACH

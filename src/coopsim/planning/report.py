@@ -273,7 +273,8 @@ def build_report(plan: Plan, task=None) -> dict:
     worst_pos, worst_rot = 0.0, 0.0
     for i, rt in enumerate(plan.robots):
         phases = phase_summaries(plan, i)
-        # conditions (2) and (3) on the achieved poses while the object is held
+        # conditions (2) and (3) on the achieved poses while the object is held (the two
+        # passes on two threads were no faster: they wait for memory, measured)
         res = worst_constraint_residuals(plan, i)
         if res is not None:
             worst_pos = max(worst_pos, res[0])

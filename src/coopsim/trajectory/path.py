@@ -151,6 +151,12 @@ def _euler_along_turn(theta0, R_prev, w, convention: str) -> np.ndarray:
     return th
 
 
+def _buffer(a, shape, dtype) -> bool:
+    """``a`` is a C-contiguous writable array of ``shape`` and ``dtype``."""
+    return (isinstance(a, np.ndarray) and a.shape == shape and a.dtype == dtype
+            and a.flags.c_contiguous and a.flags.writeable)
+
+
 @dataclass(frozen=True)
 class PathSamples:
     """A path evaluated on a time grid.
@@ -456,7 +462,7 @@ class CartesianPath:
         """:meth:`evaluate` on :meth:`time_grid`."""
         return self.evaluate(self.time_grid(rate))
 
-    def evaluate(self, t) -> PathSamples:
+    def evaluate(self, t, out=None) -> PathSamples:
         """Poses, twists and accelerations at times ``t``.
 
         Parameters
@@ -464,6 +470,11 @@ class CartesianPath:
         t : array_like, shape (N,)
             Absolute times (s); before ``t0`` the path rests at ``X_start``, after
             the end at the last via point.
+        out : PathSamples, optional
+            Arrays to write into (``X`` ``(N, 4, 4)``, ``V``, ``A`` ``(N, 6)``,
+            ``segment`` ``(N,)`` int64, ``x`` ``(N, 6)`` for the Euler rotation, else
+            None; C-contiguous float64), used by the compiled kernel (for a caller that
+            allocates them on another thread); the numpy body makes its own.
 
         Returns
         -------
@@ -475,20 +486,28 @@ class CartesianPath:
         t = np.atleast_1d(t)
         fn = _native.kernel("coopsim_path_eval", _PATH_ARGS)
         if fn is not None:
-            return self._evaluate_native(fn, t)
+            return self._evaluate_native(fn, t, out)
         X, V, A, seg, x = blockwise(self._evaluate_block, len(t), t)
         return PathSamples(t=t, X=X, V=V, A=A, segment=seg,
                            x=x if self.rotation == "euler" else None)
 
-    def _evaluate_native(self, fn, t) -> PathSamples:
+    def _evaluate_native(self, fn, t, out=None) -> PathSamples:
         """:meth:`evaluate` by the compiled kernel: all times in one call, written straight
-        into the outputs."""
+        into the outputs (``out``'s arrays when given)."""
         tc = np.ascontiguousarray(t, dtype=np.float64)
         N = len(tc)
-        X, V, A = np.empty((N, 4, 4)), np.empty((N, 6)), np.empty((N, 6))
-        seg = np.empty(N, dtype=np.int64)
         euler = self.rotation == "euler"
-        x = np.empty((N, 6)) if euler else None
+        if out is None:
+            X, V, A = np.empty((N, 4, 4)), np.empty((N, 6)), np.empty((N, 6))
+            seg = np.empty(N, dtype=np.int64)
+            x = np.empty((N, 6)) if euler else None
+        else:
+            X, V, A, seg, x = out.X, out.V, out.A, out.segment, out.x
+            if not (_buffer(X, (N, 4, 4), np.float64) and _buffer(V, (N, 6), np.float64)
+                    and _buffer(A, (N, 6), np.float64) and _buffer(seg, (N,), np.int64)
+                    and (not euler or _buffer(x, (N, 6), np.float64))):
+                raise ValueError(f"out: expected C-contiguous arrays for {N} samples")
+            x = x if euler else None
         p = _native.ptr
         err = fn(N, p(tc), len(self.timings), p(self._table), _ROTATION_CODES[self.rotation],
                  p(self._euler_code), p(X), p(V), p(A), p(seg), p(x) if euler else None)
