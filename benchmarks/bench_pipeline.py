@@ -60,7 +60,7 @@ from bench_kinematics import RTB_MASK_5DOF, RTB_TOL, pin_model, rtb_robot  # noq
 
 from coopsim.robots import forward_kinematics, load_model  # noqa: E402
 from coopsim.planning.assemble import robot_trajectory  # noqa: E402
-from coopsim.planning.cooperative import motion_in_base  # noqa: E402
+from coopsim.planning.cooperative import tool_motion_in_base  # noqa: E402
 from coopsim.planning.plan import PHASE_CODE, Plan  # noqa: E402
 from coopsim.planning.planner import joint_rates  # noqa: E402
 from coopsim.robots.rates import path_rates  # noqa: E402
@@ -217,8 +217,8 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
     t0 = lap("object path (eqs 7, 8)", t0)
     targets, accels = [], []
     for rp in wc.robots:
-        X_RT, V_RT, A_RT = api["tool_motion_from_object"](s.X, s.V, s.A, rp.X_PT)
-        X_BT, V_B, A_B = motion_in_base(rp.X_RB, X_RT, V_RT, A_RT)
+        # equations (1), (4)-(6) in one pass, as the planner computes a held tool's
+        X_BT, V_B, A_B = tool_motion_in_base(rp.X_RB, s.X, s.V, s.A, rp.X_PT)
         targets.append((X_BT, V_B))
         accels.append(A_B)
     t0 = lap("tool poses + twists (eqs 1, 4, 5)", t0)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_interf_blocks import _random_plan
+from test_interf_blocks import PUMA, RHINO, _base, _pose, _random_plan
 
 import coopsim.interference.blocks as blocks
 from coopsim import _native
@@ -387,3 +387,67 @@ def test_frames_computed_in_the_kernel_equal_frames_given(monkeypatch, name):
     b = _check(plan, monkeypatch, "1", clearance=0.01)
     _assert_identical(a, b)
 
+
+@needs_kernel
+@pytest.mark.parametrize("name,rate,thr", [("paper_example1", 2000.0, 0.0),
+                                           ("paper_example1", 2000.0, 0.05),
+                                           ("two_ur5e_tray", 1500.0, 0.045),
+                                           ("mixed_cell", 1000.0, 0.02)])
+def test_long_smooth_plans_compiled_equal_numpy(monkeypatch, name, rate, thr):
+    """Plans of many small steps, where the kernel leaves columns asleep for many samples
+    (wake_at: the motion since a bound skipped them is a small part of their margin):
+    every output equal to the numpy twin's, which looks at every column each sample, bit
+    for bit; with a clearance that some samples go below (robots closing in slowly), and
+    blocks of the default size and of an odd one."""
+    import dataclasses
+    task = dataclasses.replace(load_task(EXAMPLES / f"{name}.yaml"), rate=rate)
+    plan = plan_task(task, interference=False, dynamics=False)
+    ran = _kernel_counts(monkeypatch)
+    a = _check(plan, monkeypatch, "1", clearance=thr, continuous=False)
+    assert ran() > 0
+    b = _check(plan, monkeypatch, "0", clearance=thr, continuous=False)
+    _assert_identical(a, b)
+    if thr:
+        assert a.in_collision.any() and not a.in_collision.all()
+    monkeypatch.setattr(blocks, "SAMPLE_BLOCK", 1237)
+    _assert_identical(_check(plan, monkeypatch, "1", clearance=thr, continuous=False), b)
+
+
+def _smooth_plan(seed, N=4000, spread=1.0):
+    """The arms of _random_plan on smooth joint motions (sines), the object still."""
+    rng = np.random.default_rng(seed)
+    models = [RHINO, RHINO, PUMA]
+    bases = [_base(0.0, (0.0, 0.0, 0.0)), _base(np.pi, (0.55 * spread, 0.05, 0.0)),
+             _base(np.pi / 2, (0.3, -0.75 * spread, -0.3))]
+    obj = ObjectSpec("part", 1.0, np.eye(3) * 1e-3, "box", np.array([0.06, 0.3, 0.04]),
+                     _pose(rng, (0.3, 0.0, 0.2), 0.0))
+    robots = [RobotPlacement(f"r{i + 1}", m, X, _pose(rng, (0.0, 0.0, 0.0), 0.1),
+                             np.zeros(m.n), np.zeros(m.n)) for i, (m, X) in enumerate(zip(models, bases))]
+    obstacles = [Obstacle("crate", _pose(rng, (0.3, 0.4 * spread, 0.1), 0.0, angle=1.0),
+                          np.array([0.1, 0.08, 0.1]))]
+    wc = Workcell("smooth", robots, obj, floor_z=0.02, obstacles=obstacles)
+    t = np.arange(N) * 0.001
+    q = []
+    for m in models:
+        mid = 0.5 * (m.q_min + m.q_max)
+        amp = 0.5 * (m.q_max - m.q_min) * rng.uniform(0.2, 0.9, m.n)
+        w = rng.uniform(0.5, 6.0, m.n)
+        ph = rng.uniform(0, 2 * np.pi, m.n)
+        q.append(mid + amp * np.sin(w * t[:, None] + ph))
+    X_RP = np.stack([_pose(rng, (0.3, 0.0, 0.25), 0.25)] * N)
+    grasped = np.zeros((N, 3), bool)
+    return plan_from_joint_motion(wc, t, q, X_RP=X_RP, grasped=grasped)
+
+
+@needs_kernel
+@pytest.mark.parametrize("seed", range(8))
+@pytest.mark.parametrize("thr", [0.0, 0.03])
+def test_smooth_random_motions_compiled_equal_numpy(monkeypatch, seed, thr):
+    """Three arms swinging through their ranges (sines of random speeds and phases) at
+    1 kHz: pairs close in and move apart at many speeds while columns sleep (wake_at);
+    every output equal to the numpy twin's. (Waking columns twice as late as wake_at
+    does fails here.)"""
+    plan = _smooth_plan(seed, spread=1.0 if seed % 2 else 0.8)
+    a = _check(plan, monkeypatch, "1", clearance=thr, continuous=False)
+    b = _check(plan, monkeypatch, "0", clearance=thr, continuous=False)
+    _assert_identical(a, b)

@@ -79,6 +79,9 @@ def test_plan_task_on_two_threads_streams_and_gives_the_one_thread_result(
     # that the streamed path runs whatever the machine's timing
     real = SampleStream.take
     monkeypatch.setattr(SampleStream, "take", lambda self, *a: (self.drain(), real(self, *a))[1])
+    real_prepare = SampleStream.prepare
+    monkeypatch.setattr(SampleStream, "prepare",
+                        lambda self, plan: (self.drain(), real_prepare(self, plan))[1])
     task = _task(name)
     monkeypatch.setenv("COOPSIM_THREADS", "1")
     a = plan_task(task, clearance=clearance)
@@ -336,3 +339,30 @@ def test_the_digest_tells_changed_bytes_apart():
             *(stream_mod.digest([u[:n]]) for n in (8, 9, 15, 16))}
     assert len(seen) == 8
     assert stream_mod.digest([q.copy(), X.copy()]) == base      # the bytes, not the object
+
+
+@needs_kernel
+def test_a_prepared_take_has_the_streams_thread_take_the_plans_digests(takes, monkeypatch):
+    """check_interference calls prepare(): the stream's thread, after its last phase,
+    takes the digests of the plan's samples it checked (the check's thread meanwhile
+    does its own work); take() without prepare() takes them itself. The same result."""
+    import threading
+    seen = []
+    real = stream_mod.digest
+
+    def spy(arrays, seed=0):
+        seen.append(threading.current_thread().name)
+        return real(arrays, seed)
+    task = _task()
+    plan, st = _streamed(task)
+    monkeypatch.setattr(stream_mod, "digest", spy)
+    a = check_interference(plan, early=st)               # prepare, then take
+    assert takes == [plan.n_samples]
+    assert seen and set(seen) == {"coopsim-interference"}
+    plan2, st2 = _streamed(task)
+    seen.clear()
+    from coopsim.interference.check import object_at_rest
+    pre = st2.take(plan2, 0.0, True, True, object_at_rest(plan2.X_RP))   # no prepare
+    assert pre is not None and pre.m == plan2.n_samples
+    assert seen and set(seen) == {threading.current_thread().name}
+    _same(a, check_interference(plan))

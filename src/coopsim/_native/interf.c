@@ -12,7 +12,10 @@
  *      is computed unless a lower bound of it exceeds, by more than CULL_SLACK, the
  *      smallest distance found so far at this sample for each robot of the pair, the
  *      smallest so far in the pair's category over the plan, and is not below the
- *      threshold. A skipped pair changes no output (check.py's module notes).
+ *      threshold. A skipped pair changes no output (check.py's module notes). A column
+ *      so skipped sleeps, not looked at, until the block's motion has grown by a
+ *      quarter of its margin (wake_at, which says why that skips nothing the rule would
+ *      not).
  *      Kinds: 0 capsule - floor, 1 self capsule pair, 2 robot - robot capsule pair,
  *      3 capsule - the box object (pose per sample), 4 capsule - a static box,
  *      5 a column whose distances are given (the object against the floor, computed
@@ -315,6 +318,29 @@ INLINE int needed(double lb, int32_t ra, int32_t rb, int32_t c, int64_t k, int64
     return lbs <= cat_value[c];
 }
 
+/* The motion budget of a column a bound has just skipped at block sample k: the column
+ * stays skipped, without a look, while the block's motion M (the sum over its samples of
+ * the largest step of any capsule or of the box object) has grown by less than a quarter
+ * of its margin B = (lb - slack) - max(thr, its robots' smallest so far, its category's
+ * smallest), returned as the M at which it wakes (-inf: look at the next sample).
+ * Why that is safe: over a motion dM since now the column's distance falls by at most
+ * 2 dM (its two parts move no farther than dM each), and each robot's smallest distance
+ * rises by at most 2 dM (the pair that has it now, or an object - floor column, moves no
+ * farther), thr is fixed and a category's smallest only falls; so while 4 dM < B the
+ * column's lower bound minus the slack stays above everything needed() compares it
+ * with: needed() would skip it too, and a skipped column changes no output. 0.2499
+ * instead of 0.25 and M rounded up below keep it so through the sums' rounding. */
+INLINE double wake_at(double lb, int32_t ra, int32_t rb, int32_t c, int64_t k, int64_t b,
+                      double thr, double slack, const double *rmin, const double *cat_value,
+                      double M)
+{
+    double u = mx2(thr, cat_value[c]);
+    if (ra >= 0) u = mx2(u, rmin[ra * b + k]);
+    if (rb >= 0) u = mx2(u, rmin[rb * b + k]);
+    const double B = (lb - slack) - u;
+    return B > 0.0 ? M + 0.2499 * B : -INFINITY;
+}
+
 /* robot r's joint frames (nf[r], 4, 4) at block sample k: given, or computed here (the
  * buffer of the FK_SUB samples that hold k) */
 INLINE const double *frame_at(const int64_t *frames, double *const *fkbuf, const int32_t *nf,
@@ -361,11 +387,14 @@ int coopsim_interf_block(
     double *cum = malloc(sizeof(double) * (size_t)Kc);
     double *prev = malloc(sizeof(double) * (size_t)Kc * 6);
     double *lbm = malloc(sizeof(double) * (size_t)(C > 0 ? C : 1));
+    /* the block's motion M at which each column skipped by a bound is looked at again
+     * (wake_at; -inf: at every sample) */
+    double *wake = malloc(sizeof(double) * (size_t)(C > 0 ? C : 1));
     /* the end of each run of robot-robot columns of one pair of robots */
     int32_t *run_end = malloc(sizeof(int32_t) * (size_t)(C > 0 ? C : 1));
-    if (!cap || !ext || !sph || !hint || !stamp || !cum || !prev || !lbm || !run_end) {
+    if (!cap || !ext || !sph || !hint || !stamp || !cum || !prev || !lbm || !wake || !run_end) {
         free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
-        free(lbm), free(run_end);
+        free(lbm), free(wake), free(run_end);
         return IF_ENOMEM;
     }
     /* the frames computed here: per robot with fk mode > 0, FK_SUB samples of them */
@@ -379,7 +408,7 @@ int coopsim_interf_block(
         if (!fkbuf || (tot && !pool)) {
             free(fkbuf), free(pool);
             free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
-            free(lbm), free(run_end);
+            free(lbm), free(wake), free(run_end);
             return IF_ENOMEM;
         }
         for (int32_t r = 0; r < n_r; ++r)
@@ -387,7 +416,7 @@ int coopsim_interf_block(
     }
     int rc = IF_OK;
     for (int32_t g = 0; g < Kc; ++g) cum[g] = 0.0;
-    for (int32_t c = 0; c < C; ++c) lbm[c] = -INFINITY;
+    for (int32_t c = 0; c < C; ++c) lbm[c] = -INFINITY, wake[c] = -INFINITY;
     int has_objbox = 0, has_given = 0;
     for (int32_t c = C - 1; c >= 0; --c) {
         has_objbox |= col_kind[c] == K_OBJBOX;
@@ -404,6 +433,7 @@ int coopsim_interf_block(
     }
     const double obj_rho = sqrt(dot3(objh, objh));
     double cumobj = 0.0;
+    double Mtot = 0.0;                     /* the block's motion M (see wake_at) */
     /* the rounding of those sums, relative: each of the block's b steps rounds once
      * (and its length once), so a motion since an earlier sample is taken as (its sum
      * times 1 + eps), above what the rounding can hide */
@@ -415,6 +445,7 @@ int coopsim_interf_block(
     for (int32_t c = 0; c < C; ++c) need_spheres |= col_kind[c] == K_ROBOTS;
     int64_t n_exact = 0, n_skip = 0;
     for (int64_t k = 0; k < b; ++k) {
+        double stepmax = 0.0;              /* the largest step of this sample */
         /* 0. the frames of the next FK_SUB samples, where computed here */
         if (fkbuf && k % FK_SUB == 0) {
             const int64_t m = b - k < FK_SUB ? b - k : FK_SUB;
@@ -466,7 +497,9 @@ int coopsim_interf_block(
             if (k > 0) {
                 const double u[3] = {pp[0] - pv[0], pp[1] - pv[1], pp[2] - pv[2]};
                 const double w[3] = {qq[0] - pv[3], qq[1] - pv[4], qq[2] - pv[5]};
-                cum[g] += sqrt(mx2(dot3(u, u), dot3(w, w)));
+                const double st = sqrt(mx2(dot3(u, u), dot3(w, w)));
+                cum[g] += st;
+                stepmax = mx2(stepmax, st);
             }
             for (int j = 0; j < 3; ++j) pv[j] = pp[j], pv[3 + j] = qq[j];
             if (P_out) {
@@ -532,13 +565,17 @@ int coopsim_interf_block(
             for (int r = 0; r < 3; ++r)
                 for (int e = 0; e < 3; ++e) dr += (B[4 * r + e] - A[4 * r + e]) * (B[4 * r + e] - A[4 * r + e]);
             const double v[3] = {B[3] - A[3], B[7] - A[7], B[11] - A[11]};
-            cumobj += sqrt(dot3(v, v)) + sqrt(dr) * obj_rho;
+            const double st = sqrt(dot3(v, v)) + sqrt(dr) * obj_rho;
+            cumobj += st;
+            stepmax = mx2(stepmax, st);
         }
         /* 2. the columns: first each robot's closest at the previous sample (exactly,
          * without bounds), then all the others in their order. The order changes which
          * columns the bounds skip, never a result: a column is skipped only when it is
          * farther than what was found for each of its robots and its category, and the
          * minima's ties are broken by sample and column, not by order */
+        Mtot += stepmax;
+        const double Mk = Mtot + Mtot * eps;       /* rounded up, as the moves below */
         int32_t nh = 0;
         for (int32_t r = 0; r < n_r; ++r) {
             const int32_t h = hnext[r];
@@ -550,6 +587,10 @@ int coopsim_interf_block(
             const int hinted = x < 0;
             const int32_t c = hinted ? hint[x + nh] : x;
             if (!hinted && stamp[c] == k) continue;         /* done first */
+            if (!hinted && wake[c] > Mk) {                  /* asleep (wake_at) */
+                ++n_skip;
+                continue;
+            }
             const int32_t kind = col_kind[c], cat = col_cat[c];
             const int32_t ra = col_ra[c], rb = col_rb[c];
             const int32_t i = col_i[c];
@@ -590,6 +631,8 @@ int coopsim_interf_block(
                     /* the bound from before, then the capsules' bounding spheres */
                     const double lbt = lbm[c] - (moved + moved * eps);
                     if (!needed(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                        wake[c] = wake_at(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value,
+                                          Mtot);
                         ++n_skip;
                         continue;
                     }
@@ -597,6 +640,8 @@ int coopsim_interf_block(
                     const double lbc = sqrt(dot3(v, v)) - ext[i] - ext[j];
                     if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
                         lbm[c] = mx2(lbt, lbc) + moved;
+                        wake[c] = wake_at(mx2(lbt, lbc), ra, rb, cat, k, b, thr, slack, rmin,
+                                          cat_value, Mtot);
                         ++n_skip;
                         continue;
                     }
@@ -640,6 +685,7 @@ int coopsim_interf_block(
                 const double moved = cum[i] + (kind == K_OBJBOX ? cumobj : 0.0);
                 const double lbt = lbm[c] - (moved + moved * eps);
                 if (!hinted && !needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                    wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value, Mtot);
                     ++n_skip;
                     continue;
                 }
@@ -649,6 +695,8 @@ int coopsim_interf_block(
                 const double lbb = box_gap(pb, qb, h) - radius[i];
                 if (!hinted && !needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
                     lbm[c] = mx2(lbt, lbb) + moved;
+                    wake[c] = wake_at(mx2(lbt, lbb), ra, -1, cat, k, b, thr, slack, rmin,
+                                      cat_value, Mtot);
                     ++n_skip;
                     continue;
                 }
@@ -696,7 +744,7 @@ done:
         free(fkbuf);
     }
     free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
-    free(lbm), free(run_end);
+    free(lbm), free(wake), free(run_end);
     return rc;
 }
 

@@ -242,7 +242,14 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         raise InputError(f"expected object poses of shape ({N}, 4, 4), got shape {X_RP.shape}",
                          "plan.X_RP")
     grasped = [np.asarray(tr.grasped, dtype=bool) for tr in plan.robots]
+    if early is not None:
+        early.prepare(plan)         # its thread compares what it checked with the plan
     rest = object_at_rest(X_RP)
+    motion = None
+    if early is not None and continuous and continuous_until is None and N > 1:
+        # the motion bounds between the samples (all of them: no continuous_until) while
+        # the stream's thread finishes
+        motion = _motion_bounds(wc, layouts, plan, N, X_RP, obj)
     pre = None if early is None else early.take(plan, thr, self_collision, witnesses, rest)
     if pre is None:
         tab = PairTable(wc, layouts, obj, self_collision)
@@ -277,9 +284,8 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         n_c = min(N, int(np.count_nonzero(t[:-1] <= until)) + 1)
     if continuous and tab.P and n_c > 1:
         qs = [np.asarray(tr.q, dtype=float)[:n_c] for tr in plan.robots]
-        rob = np.stack([robot_motion(rp.model, lever_arms(rp.model, lay), q)
-                        for rp, lay, q in zip(wc.robots, layouts, qs)])
-        motion = (rob, object_motion(X_RP[:n_c], obj.extent))
+        if motion is None or n_c != N:
+            motion = _motion_bounds(wc, layouts, plan, n_c, X_RP, obj)
 
         names = np.empty(len(tab.pair_names) + 1, dtype=object)   # the last: no pair
         for c, nm in enumerate(tab.pair_names):         # tuples: one element each
@@ -297,6 +303,15 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     if fill is not None:
         result.witness_later(fill)
     return result
+
+
+def _motion_bounds(wc, layouts, plan, n, X_RP, obj):
+    """The motion bounds between the first ``n`` samples (:mod:`~coopsim.interference.
+    continuous`): per robot its links' (stacked), the object's."""
+    rob = np.stack([robot_motion(rp.model, lever_arms(rp.model, lay),
+                                 np.asarray(tr.q, dtype=float)[:n])
+                    for rp, lay, tr in zip(wc.robots, layouts, plan.robots)])
+    return rob, object_motion(X_RP[:n], obj.extent)
 
 
 def _after_stream(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress):

@@ -19,7 +19,7 @@ threads), and what was streamed is used only when it is provably what the plan h
 
 * the joint values, object poses and grasp flags fed are those of the plan (a 64-bit
   digest of each phase's bytes, :func:`digest`, taken when the phase is checked,
-  against the plan's);
+  against the plan's, on the stream's thread both: :meth:`SampleStream.prepare`);
 * where the object rests (:func:`~coopsim.interference.check.object_at_rest`: its pose
   equal to the plan's first or last) depends on the plan's last pose, unknown while
   planning; each phase is checked against the last pose fed so far (after the
@@ -155,6 +155,23 @@ _FIELDS = ("min_distance", "pair", "per_robot_min", "collision_links", "best_col
            "witness", "witnessed")
 
 
+class _Verify:
+    """The digests of the plan's samples the stream checked, taken on its thread after
+    its last phase (:meth:`SampleStream.prepare`): per chunk ``(lo, m)`` its digest."""
+
+    def __init__(self, plan):
+        self.plan = plan
+        self.digests = None
+        self.error = None
+
+
+def _plan_parts(plan, lo, hi) -> list:
+    """The plan's arrays a chunk's digest covers, samples ``lo:hi``."""
+    return ([np.asarray(tr.q, dtype=float)[lo:hi] for tr in plan.robots]
+            + [np.asarray(plan.X_RP, dtype=float)[lo:hi]]
+            + [np.asarray(tr.grasped, dtype=bool)[lo:hi] for tr in plan.robots])
+
+
 class StreamedSamples:
     """What :meth:`SampleStream.take` hands the check: samples ``0:m`` of the plan, as
     the arrays of each job (joined once, with the check's own samples after them:
@@ -215,6 +232,8 @@ class SampleStream:
         self._jobs: queue.Queue = queue.Queue()
         self._pending = []                 # phases fed, not handed to the thread yet
         self._thread = None                # started with the first job
+        self._verified = None              # a _Verify the thread did (prepare)
+        self._prepared = None              # the plan prepare() queued one for
 
     # ---- the planner's side --------------------------------------------------------
     def feed(self, lo: int, qs, X, grasped) -> None:
@@ -255,6 +274,15 @@ class SampleStream:
             try:
                 if job is None:
                     return
+                if isinstance(job, _Verify):
+                    try:
+                        job.digests = {(c.lo, c.m): digest(_plan_parts(job.plan, c.lo,
+                                                                       c.lo + c.m))
+                                       for c in self.chunks}
+                    except BaseException as exc:     # take() takes them itself then
+                        job.error = exc
+                    self._verified = job
+                    continue
                 if self.bad or self.error is not None or self._stop:
                     continue
                 try:
@@ -305,6 +333,17 @@ class SampleStream:
         self.chunks.append(_Chunk(lo, m, dig, rest, *out, best_col, witness, witnessed, cat))
 
     # ---- the check's side ----------------------------------------------------------
+    def prepare(self, plan) -> None:
+        """The check of ``plan`` is about to take over (:meth:`take` follows): the phases
+        not started are left to it, and the thread, once the phase it checks is done,
+        takes the digests of the plan's samples it checked, while the check's thread
+        does other work (its rest flags, the motion bounds between the samples) instead
+        of waiting for it and then taking them itself."""
+        self._stop = True
+        if self._thread is not None and self._thread.is_alive() and not self.bad:
+            self._prepared = plan
+            self._jobs.put(_Verify(plan))
+
     def take(self, plan, thr: float, self_collision: bool, witnesses: bool, rest):
         """The samples checked, as a :class:`StreamedSamples` of the first ``m`` samples
         of ``plan``, or None when none can be used (module notes): ``thr`` the check's
@@ -317,6 +356,12 @@ class SampleStream:
             and bool(self_collision) == self.self_collision \
             and bool(witnesses) == self.witnesses
         N = len(plan.t)
+        known = {}                         # the digests the thread took (prepare)
+        if self._prepared is plan:
+            self._finish()                 # (it takes them after its phase)
+            v = self._verified
+            if v is not None and v.plan is plan and v.digests is not None:
+                known = v.digests
         done = 0                           # chunks compared with the plan so far
         while True:
             chunks = list(self.chunks)     # (the thread appends to it)
@@ -325,10 +370,10 @@ class SampleStream:
                 if not same or lo != sum(d.m for d in chunks[:done]) or hi > N:
                     same = False
                     break
-                parts = ([np.asarray(tr.q, dtype=float)[lo:hi] for tr in plan.robots]
-                         + [np.asarray(plan.X_RP, dtype=float)[lo:hi]]
-                         + [np.asarray(tr.grasped, dtype=bool)[lo:hi] for tr in plan.robots])
-                same = digest(parts) == c.digest and np.array_equal(c.rest, rest[lo:hi])
+                d = known.get((lo, c.m))
+                if d is None:
+                    d = digest(_plan_parts(plan, lo, hi))
+                same = d == c.digest and np.array_equal(c.rest, rest[lo:hi])
                 if not same:
                     break
                 done += 1
