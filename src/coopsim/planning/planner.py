@@ -1014,19 +1014,32 @@ class _Planner:
             self.k_phase = k
             if self.progress:
                 self.progress(k, len(self.task.phases), ph.kind)
-            if ph.kind == "home":
-                self.phase_joint(ph, [r.q_home for r in self.wc.robots], "home")
-            elif ph.kind == "single":
-                approach = ph.distance
-                self.phase_single(ph)
-            elif ph.kind == "cooperation":
-                self.phase_cooperation(ph)
-            elif ph.kind == "release":
-                self.phase_release(ph)
-            elif ph.kind == "retreat":
-                self.phase_retreat(ph, approach if ph.distance is None else ph.distance)
-            elif ph.kind == "return":
-                self.phase_joint(ph, [r.q_home for r in self.wc.robots], "return")
+            try:
+                approach = self._phase(ph, approach)
+            except InputError as exc:
+                if exc.source or not self.task.source:
+                    raise
+                # a motion the planner made for the phase (a joint move, an approach or
+                # a retreat line) refused: at the phase's line of the task file
+                raise self.task.error(f"{exc.message} ({exc.field})" if exc.field
+                                      else exc.message, f"phases[{k}].{ph.kind}") from None
+
+    def _phase(self, ph: Phase, approach: float) -> float:
+        """Plan phase ``ph``; returns the approach distance the phases after it use."""
+        if ph.kind == "home":
+            self.phase_joint(ph, [r.q_home for r in self.wc.robots], "home")
+        elif ph.kind == "single":
+            approach = ph.distance
+            self.phase_single(ph)
+        elif ph.kind == "cooperation":
+            self.phase_cooperation(ph)
+        elif ph.kind == "release":
+            self.phase_release(ph)
+        elif ph.kind == "retreat":
+            self.phase_retreat(ph, approach if ph.distance is None else ph.distance)
+        elif ph.kind == "return":
+            self.phase_joint(ph, [r.q_home for r in self.wc.robots], "return")
+        return approach
 
     def _assemble(self) -> Plan:
         """The phases one after the other into the plan's arrays, allocated once; each

@@ -20,7 +20,7 @@ from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.spatial import check_finite
 from coopsim.trajectory.sampling import DEFAULT_RATE, time_grid
-from coopsim.trajectory.timelaw import Timing, s_profile_kernel, timing_from_limits
+from coopsim.trajectory.timelaw import Timing, check_rates, s_profile_kernel, timing_from_limits
 
 __all__ = ["JointMove", "JointSequence", "joint_wait"]
 
@@ -99,6 +99,9 @@ class JointMove:
             if self.timing.Tf == 0 and moves:
                 raise InputError("zero duration for a move that changes the joints",
                                  "timing.Tf")
+            if moves:
+                check_rates(self.timing, lengths, "timing.Tf",
+                            f"a joint move of up to {float(lengths.max()):.6g}")
         elif not moves:
             self.timing = timing_from_limits(0.0, min_duration=min_duration)
         elif qdd is None:

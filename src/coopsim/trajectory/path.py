@@ -57,7 +57,7 @@ from coopsim.trajectory.cartesian import (_chain_order, _wrap_near, axis_paramet
                                           euler_kinematics, nearest_euler_branch,
                                           rotation_chain_kinematics)
 from coopsim.trajectory.sampling import DEFAULT_RATE, time_grid
-from coopsim.trajectory.timelaw import Timing, s_profile_kernel, timing_from_limits
+from coopsim.trajectory.timelaw import Timing, check_rates, s_profile_kernel, timing_from_limits
 
 __all__ = ["ViaPoint", "PathSamples", "CartesianPath", "VIA_MODES"]
 
@@ -405,6 +405,9 @@ class CartesianPath:
             if timing.Tf == 0 and moves:
                 raise InputError(f"zero duration for a segment that moves {len_pos:.6g} m "
                                  f"and {len_rot:.6g} rad", f"{f}.timing.Tf")
+            if moves:
+                check_rates(timing, (len_pos, len_rot), f"{f}.timing.Tf",
+                            f"a segment that moves {len_pos:.6g} m and {len_rot:.6g} rad")
             return timing
         if not moves:
             return Timing(0.0, 0.0, 0.0)

@@ -212,6 +212,21 @@ class Timing:
         return Timing(self.T1 * factor, self.T2 * factor, self.Tf * factor)
 
 
+def check_rates(timing: Timing, lengths, field: str, what: str) -> None:
+    """InputError (at ``field``) where ``timing`` is so short for a motion of
+    ``lengths`` (m or rad each) that its peak speed or acceleration, or their squares
+    and products (what rates, accelerations and torques are made of), are not finite
+    numbers: a duration of 1e-300 s for a metre, nothing a plan could hold (without it
+    the plan's values would be infinite or NaN). ``what`` names the motion."""
+    ramps = [float(r) for r in (timing.T1, timing.Tf - timing.T2) if r > 0]
+    for length in np.ravel(np.asarray(lengths, dtype=float)):
+        v = float(length) * float(timing.K)        # Python floats: inf, not a warning
+        a = v / min(ramps) if ramps else 0.0
+        if not (math.isfinite(v * v) and math.isfinite(a * v) and math.isfinite(a * a)):
+            raise InputError(f"a duration of {timing.Tf:g} s is too short for {what}: its "
+                             "speed and acceleration would not be finite numbers", field)
+
+
 def _limit_array(value, name: str, n: int) -> np.ndarray:
     if value is None:
         return np.full(n, np.inf)
