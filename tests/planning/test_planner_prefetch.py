@@ -65,6 +65,16 @@ def _same_plans(a, b):
                 np.testing.assert_array_equal(u, v, err_msg=f)
 
 
+def _left_to_the_phase(taken):
+    """Example 1 planned without a stream and with one: the path computed ahead was
+    started but not taken (the phase computed its own), the same plan."""
+    task = _task()
+    a = plan_phases(task)
+    b = plan_phases(task, on_samples=lambda *args: None)
+    assert taken["started"] == 1 and taken["used"] == [False, False]
+    _same_plans(a, b)
+
+
 @needs_kernel
 @pytest.mark.parametrize("make", [lambda: _task(), lambda: _task("paper_example2.yaml"),
                                   lambda: _task("two_ur5e_tray.yaml"), _leader_task],
@@ -102,11 +112,7 @@ def test_other_times_are_not_taken(taken, monkeypatch):
         tau = real(self, duration)
         return tau + 1e-9 * (self.task.phases[self.k_phase].kind == "cooperation")
     monkeypatch.setattr(planner_mod._Planner, "_local_times", shifted)
-    task = _task()
-    a = plan_phases(task)
-    b = plan_phases(task, on_samples=lambda *args: None)
-    assert taken["started"] == 1 and taken["used"] == [False, False]
-    _same_plans(a, b)
+    _left_to_the_phase(taken)
 
 
 @needs_kernel
@@ -118,11 +124,7 @@ def test_an_error_on_the_prefetch_thread_leaves_the_phase_to_compute_it(taken, m
             raise RuntimeError("kernel failed")
         return real(*args)
     monkeypatch.setattr(planner_mod, "tool_motion_in_base", failing)
-    task = _task()
-    a = plan_phases(task)
-    b = plan_phases(task, on_samples=lambda *args: None)
-    assert taken["started"] == 1 and taken["used"] == [False, False]
-    _same_plans(a, b)
+    _left_to_the_phase(taken)
 
 
 @needs_kernel
