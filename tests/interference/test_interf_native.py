@@ -451,3 +451,43 @@ def test_smooth_random_motions_compiled_equal_numpy(monkeypatch, seed, thr):
     a = _check(plan, monkeypatch, "1", clearance=thr, continuous=False)
     b = _check(plan, monkeypatch, "0", clearance=thr, continuous=False)
     _assert_identical(a, b)
+
+
+def _rolling_object_plan(seed, shape, N=3000):
+    """One slow arm far from a cylinder (or box) that lies near the floor and tips and
+    rolls quickly there: the object - floor distance is every robot's smallest and
+    changes with the object's rotation, while the arm's pairs, asleep, barely move."""
+    rng = np.random.default_rng(seed)
+    size = np.array([0.05, 0.4]) if shape == "cylinder" else np.array([0.05, 0.2, 0.03])
+    obj = ObjectSpec("part", 1.0, np.eye(3) * 1e-3, shape, size, np.eye(4))
+    robots = [RobotPlacement("r1", RHINO, _base(0.0, (0.0, 0.0, 0.0)), np.eye(4),
+                             np.zeros(RHINO.n), np.zeros(RHINO.n))]
+    wc = Workcell("rolling", robots, obj, floor_z=0.0)
+    t = np.arange(N) * 0.001
+    mid = 0.5 * (RHINO.q_min + RHINO.q_max)
+    q = [mid + 0.05 * np.sin(0.3 * t[:, None] + rng.uniform(0, 6, RHINO.n))]
+    a = 1.2 * np.sin(7.0 * t + rng.uniform(0, 6))          # tipping about x
+    b = 3.0 * t                                             # rolling about its axis
+    X = np.tile(np.eye(4), (N, 1, 1))
+    ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
+    X[:, 1, 1], X[:, 1, 2], X[:, 2, 1], X[:, 2, 2] = ca, -sa, sa, ca
+    Rz = np.tile(np.eye(3), (N, 1, 1))
+    Rz[:, 0, 0], Rz[:, 0, 1], Rz[:, 1, 0], Rz[:, 1, 1] = cb, -sb, sb, cb
+    X[:, :3, :3] = X[:, :3, :3] @ Rz
+    X[:, :3, 3] = [0.9, 0.6, 0.26]
+    return plan_from_joint_motion(wc, t, q, X_RP=X, grasped=np.zeros((N, 1), bool))
+
+
+@needs_kernel
+@pytest.mark.parametrize("shape", ["cylinder", "box"])
+@pytest.mark.parametrize("seed", range(3))
+def test_an_object_rolling_at_the_floor_compiled_equal_numpy(monkeypatch, shape, seed):
+    """A cylinder or a box tipping and rolling at the floor beside a slow arm: every
+    output the numpy twin's. (The object - floor column changes with the object's whole
+    motion, which the kernel's motion sum holds only for a box object, so columns sleep
+    only there; this scene does not make a sleeping column the smallest - the arm's own
+    floor pairs are - so it checks the rest of the rolling object's path, not that.)"""
+    plan = _rolling_object_plan(seed, shape)
+    a = _check(plan, monkeypatch, "1", continuous=False)
+    b = _check(plan, monkeypatch, "0", continuous=False)
+    _assert_identical(a, b)

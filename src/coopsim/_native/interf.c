@@ -576,6 +576,11 @@ int coopsim_interf_block(
          * minima's ties are broken by sample and column, not by order */
         Mtot += stepmax;
         const double Mk = Mtot + Mtot * eps;       /* rounded up, as the moves below */
+        /* the M a column skipped now sleeps from; -inf: none sleeps. Only where M bounds
+         * every distance's change: the object - floor column (given) changes with the
+         * object's whole motion, which M holds only for a box object (its step with its
+         * rotation, as the box pairs take it); a cylinder's or a mesh's is not in M */
+        const double Ms = (!has_given || has_objbox) ? Mtot : -INFINITY;
         int32_t nh = 0;
         for (int32_t r = 0; r < n_r; ++r) {
             const int32_t h = hnext[r];
@@ -632,7 +637,7 @@ int coopsim_interf_block(
                     const double lbt = lbm[c] - (moved + moved * eps);
                     if (!needed(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
                         wake[c] = wake_at(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value,
-                                          Mtot);
+                                          Ms);
                         ++n_skip;
                         continue;
                     }
@@ -641,7 +646,7 @@ int coopsim_interf_block(
                     if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
                         lbm[c] = mx2(lbt, lbc) + moved;
                         wake[c] = wake_at(mx2(lbt, lbc), ra, rb, cat, k, b, thr, slack, rmin,
-                                          cat_value, Mtot);
+                                          cat_value, Ms);
                         ++n_skip;
                         continue;
                     }
@@ -685,7 +690,7 @@ int coopsim_interf_block(
                 const double moved = cum[i] + (kind == K_OBJBOX ? cumobj : 0.0);
                 const double lbt = lbm[c] - (moved + moved * eps);
                 if (!hinted && !needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
-                    wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value, Mtot);
+                    wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value, Ms);
                     ++n_skip;
                     continue;
                 }
@@ -696,7 +701,7 @@ int coopsim_interf_block(
                 if (!hinted && !needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
                     lbm[c] = mx2(lbt, lbb) + moved;
                     wake[c] = wake_at(mx2(lbt, lbb), ra, -1, cat, k, b, thr, slack, rmin,
-                                      cat_value, Mtot);
+                                      cat_value, Ms);
                     ++n_skip;
                     continue;
                 }
