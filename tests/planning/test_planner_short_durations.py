@@ -47,9 +47,8 @@ def test_a_cooperation_via_too_short_is_an_error_at_its_line(tf):
     text = _example1_with("timing: {T1: 0.75, T2: 2.25, Tf: 3.0}",
                           f"timing: {{T1: 0.0, T2: {tf}, Tf: {tf}}}")
     line = next(i + 1 for i, ln in enumerate(text.splitlines()) if tf in ln)
-    with pytest.raises(InputError) as info:
-        coopsim.load_task_text(text, "short.yaml") and coopsim.plan_task(
-            coopsim.load_task_text(text, "short.yaml"))
+    with pytest.raises(InputError) as info:       # refused as the file is read
+        coopsim.plan_task(coopsim.load_task_text(text, "short.yaml"))
     assert str(info.value).startswith(f"short.yaml:{line}: phases[2].cooperation.vias[0]")
     assert "too short" in str(info.value)
 

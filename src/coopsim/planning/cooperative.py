@@ -12,7 +12,8 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.spatial import blockwise, cross3, invert_transforms, rotation_angle_between
+from coopsim.spatial import (blockwise, cross3, invert_transforms, is_out_array,
+                             rotation_angle_between)
 
 __all__ = ["tool_targets_from_object", "tool_motion_from_object", "twists_in_base",
            "motion_in_base", "constraint_residuals"]
@@ -47,9 +48,7 @@ def _rigid_motion(L, T, X, V, A, out=None):
     else:
         Xo, Vo, Ao = out
         shapes = ((N, 4, 4), (N, 6)) + (() if A is None else ((N, 6),))
-        if not all(isinstance(o, np.ndarray) and o.shape == sh and o.dtype == np.float64
-                   and o.flags.c_contiguous and o.flags.writeable
-                   for o, sh in zip((Xo, Vo, Ao), shapes)):
+        if not all(is_out_array(o, sh) for o, sh in zip((Xo, Vo, Ao), shapes)):
             raise ValueError(f"out: expected C-contiguous arrays for {N} samples")
         Ao = None if A is None else Ao
     p = _native.ptr

@@ -7,7 +7,8 @@ A single pose is the empty-batch case.
 from coopsim.spatial._blocks import (SAMPLE_BLOCK, blockwise, for_each_block, on_this_thread,
                                      run_blocks, threads)
 from coopsim.spatial._checks import (ORTHONORMAL_TOL, check_finite, check_joint_vectors,
-                                     check_rotation, check_shape, check_transform)
+                                     check_rotation, check_shape, check_transform,
+                                     is_out_array)
 from coopsim.spatial._rotations import (DEFAULT_EULER, axis_angle_from_matrices,
                                         euler_from_matrices, euler_rate_matrices,
                                         matrices_from_axis_angle, matrices_from_euler,
@@ -20,7 +21,8 @@ from coopsim.spatial._transforms import (apply_transforms, compose, cross3, inve
 __all__ = [
     "SAMPLE_BLOCK", "blockwise", "for_each_block", "on_this_thread", "run_blocks", "threads",
     "ORTHONORMAL_TOL", "check_finite", "check_joint_vectors", "check_rotation", "check_shape",
-    "check_transform", "DEFAULT_EULER", "axis_angle_from_matrices", "euler_from_matrices",
+    "check_transform", "is_out_array", "DEFAULT_EULER", "axis_angle_from_matrices",
+    "euler_from_matrices",
     "euler_rate_matrices", "matrices_from_axis_angle", "matrices_from_euler",
     "matrices_from_quaternions", "quaternions_from_matrices", "skew", "unwrap_angles",
     "apply_transforms", "compose", "cross3", "invert_transforms", "pose_errors",

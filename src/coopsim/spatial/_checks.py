@@ -120,6 +120,13 @@ def check_transform(X, name: str | None = None, tol: float = ORTHONORMAL_TOL) ->
     return X
 
 
+def is_out_array(a, shape: tuple[int, ...], dtype=np.float64) -> bool:
+    """``a`` is an array a compiled kernel can write into: a writable, C-contiguous
+    ``np.ndarray`` of exactly ``shape`` and ``dtype`` (the ``out=`` of kernel wrappers)."""
+    return (isinstance(a, np.ndarray) and a.shape == tuple(shape) and a.dtype == dtype
+            and a.flags.c_contiguous and a.flags.writeable)
+
+
 def check_joint_vectors(q, n: int, name: str | None = "q") -> np.ndarray:
     """Validate joint vectors ``(n,)`` or ``(N, n)``; return as ``(N, n)`` float64."""
     arr = check_finite(q, name)

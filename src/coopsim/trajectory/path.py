@@ -50,7 +50,8 @@ import numpy as np
 from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.spatial import (DEFAULT_EULER, blockwise, check_finite, check_transform,
-                             euler_from_matrices, matrices_from_axis_angle, transforms_from)
+                             euler_from_matrices, is_out_array, matrices_from_axis_angle,
+                             transforms_from)
 from coopsim.trajectory.cartesian import (_chain_order, _wrap_near, axis_parameters,
                                           check_convention, check_rotation_option,
                                           euler_alternative,
@@ -149,12 +150,6 @@ def _euler_along_turn(theta0, R_prev, w, convention: str) -> np.ndarray:
         c1, c2 = _wrap_near(a, th), _wrap_near(b, th)
         th = c2 if np.linalg.norm(c2 - th) < np.linalg.norm(c1 - th) - 1e-12 else c1
     return th
-
-
-def _buffer(a, shape, dtype) -> bool:
-    """``a`` is a C-contiguous writable array of ``shape`` and ``dtype``."""
-    return (isinstance(a, np.ndarray) and a.shape == shape and a.dtype == dtype
-            and a.flags.c_contiguous and a.flags.writeable)
 
 
 @dataclass(frozen=True)
@@ -506,9 +501,9 @@ class CartesianPath:
             x = np.empty((N, 6)) if euler else None
         else:
             X, V, A, seg, x = out.X, out.V, out.A, out.segment, out.x
-            if not (_buffer(X, (N, 4, 4), np.float64) and _buffer(V, (N, 6), np.float64)
-                    and _buffer(A, (N, 6), np.float64) and _buffer(seg, (N,), np.int64)
-                    and (not euler or _buffer(x, (N, 6), np.float64))):
+            if not (is_out_array(X, (N, 4, 4)) and is_out_array(V, (N, 6))
+                    and is_out_array(A, (N, 6)) and is_out_array(seg, (N,), np.int64)
+                    and (not euler or is_out_array(x, (N, 6)))):
                 raise ValueError(f"out: expected C-contiguous arrays for {N} samples")
             x = x if euler else None
         p = _native.ptr
