@@ -601,6 +601,25 @@ INLINE int frames_jacobian(int64_t N, int32_t n, const double *q, const double *
     return FK_OK;
 }
 
+/* The joint frames 0..n of one tile of m <= FK_BLOCK samples (q (m, n)), left
+ * structure-of-arrays for rnea.c: component e (see frame_t) of frame j of sample k at
+ * hist[(12 j + e) FK_BLOCK + k]; hist holds (n + 1) frame_t. The same frames as
+ * coopsim_fk_frames. FK_EBADN for a tile larger than FK_BLOCK (coopsim_fk_tile_size). */
+COOPSIM_KERNEL int coopsim_fk_tile(int32_t m, int32_t n, const double *q, const double *dh,
+                                   const double *ch, const double *X_base, int32_t modified,
+                                   double *hist)
+{
+    if (n < 1 || n > FK_MAX_JOINTS || m < 0 || m > FK_BLOCK) return FK_EBADN;
+    double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL;
+    walk_frames((frame_t *)hist, q, n, dh, ch, X_base, ch ? 0 : modified, m, cq, sq, dq);
+    return FK_OK;
+}
+
+int coopsim_fk_tile_size(void)
+{
+    return FK_BLOCK;
+}
+
 /* All joint frames F (N, n+1, 4, 4): frame 0 = X_base, ..., frame n. */
 COOPSIM_KERNEL int coopsim_fk_frames(int64_t N, int32_t n, const double *q, const double *dh,
                                      const double *X_base, int32_t modified, double *F)

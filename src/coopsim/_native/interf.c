@@ -74,7 +74,7 @@
  *                     box pair (its witness points come from coal, in numpy)
  *   counts            (2,) int64 += pairs evaluated exactly, pairs skipped
  */
-#include <math.h>
+#include "simd_math.h"
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -827,19 +827,25 @@ int coopsim_interf_object_motion(int64_t N, const double *X, double *dp, double 
 /* check.py's object at rest: out[k] = 1 where every entry of X[k] is within tol of the
  * pose F or of the pose E (each (4, 4)); F, E NULL: the first and the last of X
  * (X (N, 4, 4), the plan's poses or a part of them with the plan's two ends given). */
-int coopsim_interf_rest(int64_t N, const double *X, const double *F, const double *E,
-                        double tol, uint8_t *out)
+COOPSIM_KERNEL int coopsim_interf_rest(int64_t N, const double *X, const double *F,
+                                       const double *E, double tol, uint8_t *out)
 {
     if (N < 0) return IF_EBAD;
     if (N == 0) return IF_OK;
     if (!F) F = X;
     if (!E) E = X + 16 * (N - 1);
+    double f[16], e[16];
+    memcpy(f, F, sizeof f);
+    memcpy(e, E, sizeof e);
+    /* every entry of a pose compared (no early exit: the 16 entries side by side in
+     * vector lanes); a NaN entry is off both, as in numpy */
     for (int64_t k = 0; k < N; ++k) {
         const double *Y = X + 16 * k;
         int a = 1, b = 1;
-        for (int e = 0; e < 16 && (a | b); ++e) {      /* up to the first entry off both */
-            a &= fabs(Y[e] - F[e]) <= tol;
-            b &= fabs(Y[e] - E[e]) <= tol;
+#pragma omp simd reduction(&: a, b)
+        for (int j = 0; j < 16; ++j) {
+            a &= fabs(Y[j] - f[j]) <= tol;
+            b &= fabs(Y[j] - e[j]) <= tol;
         }
         out[k] = (uint8_t)(a | b);
     }

@@ -52,7 +52,12 @@ def box_plane_distance(R, o, h, floor_z):
     """Signed distance of boxes (pose ``R`` ``(N, 3, 3)``, centre ``o`` ``(N, 3)``, half
     extents ``h`` ``(3,)``) above the floor ``z = floor_z`` (m): the lowest corner's
     height, ``o_z - sum_k h_k |R_zk|``."""
-    return o[:, 2] - np.abs(R[:, 2, :]) @ np.asarray(h, dtype=float) - floor_z
+    h = np.asarray(h, dtype=float)
+    a = np.abs(R[:, 2, :])
+    # the three products summed here, not by a matrix-vector product: BLAS would run
+    # long blocks on threads of its own, which then spin on the core the pipeline's
+    # other thread needs
+    return o[:, 2] - ((a[:, 0] * h[0] + a[:, 1] * h[1]) + a[:, 2] * h[2]) - floor_z
 
 
 def cylinder_plane_distance(R, o, radius, half_length, floor_z):
