@@ -164,3 +164,23 @@ def test_numpy_fallback_without_kernel(monkeypatch):
     q, qd, qdd = rng.normal(size=(3, 10, m.n))
     tau = inverse_dynamics(m, q, qd, qdd, [0, 0, -9.81])
     assert tau.shape == (10, m.n) and np.all(np.isfinite(tau))
+
+
+@pytest.mark.parametrize("modified", [False, True])
+@pytest.mark.parametrize("n, prismatic", [(1, ()), (1, (0,)), (4, (0, 3)), (7, (6,))])
+def test_compiled_rnea_tiles_equal_numpy_at_the_chain_ends(modified, n, prismatic,
+                                                           need_native, monkeypatch):
+    """The compiled recursion runs joint by joint over tiles of samples, each kind of
+    joint its own loop: arms whose first or last joint slides (the tool's wrench and the
+    base's state meet a prismatic step), one-joint arms, and tiles cut anywhere (N not a
+    multiple of the tile), against the numpy kernel."""
+    rng = np.random.default_rng(11 + n + 3 * len(prismatic) + int(modified))
+    m = random_arm(rng, modified=modified, n=n, prismatic=prismatic)
+    for N in (1, 64, 129):
+        q = random_q(m, rng, N)
+        qd = rng.normal(scale=2.0, size=(N, n))
+        qdd = rng.normal(scale=5.0, size=(N, n))
+        f = rng.normal(scale=20.0, size=(N, 6))
+        g = rng.normal(size=3) * 5.0
+        a, b = _both(monkeypatch, lambda: inverse_dynamics(m, q, qd, qdd, g, f_tool=f))
+        _close(a, b)

@@ -220,3 +220,14 @@ def test_mesh_paths_are_relative_to_the_task_file(tmp_path):
 ''')
     task = load_task_text(text, str(tmp_path / "t.yaml"), base_dir=tmp_path)
     assert task.workcell.object.mesh is not None
+
+
+@pytest.mark.parametrize("where", ["object", "obstacle"])
+def test_a_mesh_name_too_long_for_the_file_system_is_not_found(tmp_path, where):
+    """A name the system refuses to look up (longer than a file name may be: the
+    fuzzer's, found as an OSError traceback) is a file not found, on one line."""
+    name = "9" * 400 + ".stl"
+    task = _bad(tmp_path, None, name=name, where=where)
+    with pytest.raises(InputError, match="not found") as exc:
+        load_task(task)
+    assert "\n" not in str(exc.value) and "task.yaml:" in str(exc.value)

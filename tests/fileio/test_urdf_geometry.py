@@ -335,6 +335,12 @@ def test_task_file_geometry_entry_relative_to_the_task_file(tmp_path):
         load_task(tmp_path / "task.yaml")
     assert "workcell.robots[0].geometry: geometry file" in str(exc.value)
     assert "none.yaml" in str(exc.value) and "\n" not in str(exc.value)
+    # and one whose name is too long for the file system to look up
+    (tmp_path / "task.yaml").write_text(text.replace("geo/thin.yaml", "geo/" + "9" * 400))
+    with pytest.raises(InputError) as exc:
+        load_task(tmp_path / "task.yaml")
+    assert "workcell.robots[0].geometry: geometry file" in str(exc.value)
+    assert "not found" in str(exc.value) and "\n" not in str(exc.value)
 
 
 def test_unreadable_collision_mesh_warns_and_falls_back(tmp_path):
@@ -343,3 +349,15 @@ def test_unreadable_collision_mesh_warns_and_falls_back(tmp_path):
     with pytest.warns(GeometryWarning, match="bad.stl"):
         m = load_urdf(path)
     assert m.extras["along_joints"][0] is True
+
+
+def test_a_mesh_name_too_long_for_the_file_system_warns_as_missing(tmp_path):
+    """A mesh name longer than a file name may be (the fuzzer's: an OSError from the
+    look-up) is a mesh not found: the warning, and the link's capsule from the joints."""
+    name = "9" * 400
+    for form in (name, f"file:///{name}", f"package://pkg/{name}"):
+        path = write(tmp_path, arm_urdf(collision(f'<mesh filename="{form}"/>')))
+        with pytest.warns(GeometryWarning, match="not found"):
+            m = load_urdf(path)
+        assert m.extras["along_joints"][0] is True
+        assert resolve_mesh_path(form, path, [tmp_path]) is None

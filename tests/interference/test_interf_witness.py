@@ -121,3 +121,53 @@ def test_coal_witness_points_come_on_first_read_from_the_configurations_checked(
     np.testing.assert_array_equal(pickle.loads(pickle.dumps(later)).witness, want)
     np.testing.assert_array_equal(copy.deepcopy(check_interference(plan)).witness, want)
     assert check_interference(plan, witnesses=False).witness is None
+
+
+class _FailingCoal:
+    """coal, but the distance calls numbered in ``fails`` (from 1) fail as its
+    penetration solver was seen to (a depth of -1.8e308)."""
+
+    def __init__(self, coal, fails):
+        self._coal, self.fails, self.calls = coal, fails, 0
+
+    def __getattr__(self, name):
+        return getattr(self._coal, name)
+
+    def distance(self, *args):
+        self.calls += 1
+        if self.calls in self.fails:
+            return -np.finfo(float).max
+        return self._coal.distance(*args)
+
+
+# the first entry's call fails; then (4: after the other two entries) its second try
+@pytest.mark.parametrize("fails", [{1}, {1, 4}])
+def test_witness_points_where_coal_fails_are_solved_again_or_none(fails, monkeypatch):
+    """A penetration coal's solver fails on (the fuzzer found one: a capsule deep in a
+    cylinder object, nearest points at 1e307 m) is solved again with the second shape
+    moved by 1 nm, as the distances are; when that fails too the witness is none (NaN,
+    not a point anywhere) and the depth the deepest the shapes can overlap."""
+    from coopsim.interference import witness as W
+    from coopsim.interference.solids import _coal, coal_shape, deepest_overlap
+
+    coal = _coal()
+    cap = coal_shape("capsule", radius=0.065, length=0.425)
+    cyl = coal_shape("cylinder", radius=0.025, length=0.5)
+    Xa = np.tile(np.eye(4), (3, 1, 1))
+    Xa[:, :3, 3] = [[0.04, 0.0, 0.01], [0.3, 0.0, 0.0], [0.0, 0.05, 0.0]]
+    Xb = np.eye(4)
+    want_d, want_a, want_b = W.nearest_points_coal(cap, Xa, cyl, Xb)
+    fake = _FailingCoal(coal, fails)
+    monkeypatch.setattr(W, "_coal", lambda: fake)
+    d, a, b = W.nearest_points_coal(cap, Xa, cyl, Xb)
+    deepest = deepest_overlap(cap, cyl)
+    assert fake.calls == 4
+    if fails == {1}:                    # the second try (1 nm off) is coal's answer
+        assert abs(d[0] - want_d[0]) < 1e-6
+        np.testing.assert_allclose(a[0], want_a[0], atol=1e-6)
+        np.testing.assert_allclose(b[0], want_b[0], atol=1e-6)
+    else:
+        assert d[0] == -deepest and np.all(np.isnan(a[0])) and np.all(np.isnan(b[0]))
+    np.testing.assert_array_equal(d[1:], want_d[1:])             # the others untouched
+    np.testing.assert_array_equal(a[1:], want_a[1:])
+    assert want_d[1] > 0 and want_d[0] < 0                       # apart, and overlapping

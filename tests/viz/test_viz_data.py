@@ -231,3 +231,28 @@ def test_modified_model_plan(rhino):
     F = plan.robots[0].frames
     expected = F[:, 1:, :3, 3] - m.d[None, :, None] * F[:, 1:, :3, 2]
     np.testing.assert_allclose(P[:, 1:-1:2], expected, atol=5.1e-5)
+
+
+def test_witness_points_that_are_not_numbers_after_rounding_are_none(rhino):
+    """A witness coordinate that rounding to the micrometre turns into infinity (1e307 m:
+    coal's output where its solver failed, found by the fuzzer) or NaN is shown as no
+    witness, and the viewer's data stays valid JSON; the others are kept."""
+    plan = make_plan(rhino)
+    N = plan.n_samples
+    W = np.zeros((N, 2, 3))
+    W[:, 1, 2] = 0.25
+    W[1] = 1e307
+    W[2, 0, 0] = np.nan
+    plan.interference = SimpleNamespace(min_distance=np.full(N, 0.1), pair=np.zeros(N, int),
+                                        pair_names=[("robot1", "robot2")], witness=W,
+                                        threshold=0.0, clearance=0.0, margin=0.0,
+                                        collision_links=None)
+    data = viewer_data(plan, max_rate=1e6)
+    json.dumps(data, allow_nan=False)
+    inter = data["interference"]
+    shown = list(data["sample_index"])
+    assert inter["has_witness"][shown.index(1)] is False
+    assert inter["has_witness"][shown.index(2)] is False
+    k = shown.index(3)
+    assert inter["has_witness"][k] is True
+    assert inter["witness"][6 * k + 5] == 0.25

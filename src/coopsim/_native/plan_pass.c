@@ -206,11 +206,39 @@ int coopsim_phase_summary(int64_t N, int32_t n, int32_t n_codes, const int8_t *p
     return 0;
 }
 
+/* the residuals of one sample (see coopsim_constraint_max) into *p, *r */
+static inline __attribute__((always_inline)) void
+constraint_sample(const double *RB, const double *RC, const double *pB, const double *pC,
+                  const double *X, const double *Y, double *p, double *r)
+{
+    double u[3], pe[3], M[9], Re[9];
+    for (int i = 0; i < 3; ++i)   /* R(X) p(C) + p(X) - p(B) */
+        u[i] = (X[4 * i] * pC[0] + X[4 * i + 1] * pC[1] + X[4 * i + 2] * pC[2])
+               + X[4 * i + 3] - pB[i];
+    for (int i = 0; i < 3; ++i)   /* R(B)^T u */
+        pe[i] = RB[i] * u[0] + RB[4 + i] * u[1] + RB[8 + i] * u[2];
+    for (int i = 0; i < 3; ++i)   /* R(B)^T R(X) */
+        for (int j = 0; j < 3; ++j)
+            M[3 * i + j] = RB[i] * X[j] + RB[4 + i] * X[4 + j] + RB[8 + i] * X[8 + j];
+    for (int i = 0; i < 3; ++i)   /* ... R(C) */
+        for (int j = 0; j < 3; ++j)
+            Re[3 * i + j] = M[3 * i] * RC[j] + M[3 * i + 1] * RC[4 + j]
+                            + M[3 * i + 2] * RC[8 + j];
+    const double dx = pe[0] - Y[3], dy = pe[1] - Y[7], dz = pe[2] - Y[11];
+    *p = sqrt(dx * dx + dy * dy + dz * dz);
+    *r = angle_between(Y, 4, Re, 3);
+}
+
+#define CM_BLOCK 256
+
 /* The largest residuals of conditions (2) and (3) over the samples where grasped[k]
  * (uint8): position |p(Y) - R(B)^T (R(X) p(C) + p(X) - p(B))| and the angle between R(Y)
  * and R(B)^T R(X) R(C), with X = X_RP (N, 4, 4) the object, Y = X_BT (N, 4, 4) the tool,
  * B = X_RB and C = X_PT (4, 4). out[0], out[1]: the maxima (NaN if one is NaN; 0 where
- * no sample is grasped), out[2]: the grasped samples. */
+ * no sample is grasped), out[2]: the grasped samples.
+ * A block's residuals are computed side by side in vector lanes (libmvec's atan2, as in
+ * coopsim_pose_errors), then the held samples' folded in order. */
+COOPSIM_KERNEL
 int coopsim_constraint_max(int64_t N, const double *X_RB, const double *X_PT,
                            const double *X_RP, const double *X_BT, const uint8_t *grasped,
                            double *out)
@@ -220,28 +248,22 @@ int coopsim_constraint_max(int64_t N, const double *X_RB, const double *X_PT,
     const double *RB = X_RB, *RC = X_PT;
     const double pB[3] = {X_RB[3], X_RB[7], X_RB[11]};
     const double pC[3] = {X_PT[3], X_PT[7], X_PT[11]};
-    for (int64_t k = 0; k < N; ++k) {
-        if (!grasped[k]) continue;
-        const double *X = X_RP + 16 * k, *Y = X_BT + 16 * k;
-        double u[3], pe[3], M[9], Re[9];
-        for (int i = 0; i < 3; ++i)   /* R(X) p(C) + p(X) - p(B) */
-            u[i] = (X[4 * i] * pC[0] + X[4 * i + 1] * pC[1] + X[4 * i + 2] * pC[2])
-                   + X[4 * i + 3] - pB[i];
-        for (int i = 0; i < 3; ++i)   /* R(B)^T u */
-            pe[i] = RB[i] * u[0] + RB[4 + i] * u[1] + RB[8 + i] * u[2];
-        for (int i = 0; i < 3; ++i)   /* R(B)^T R(X) */
-            for (int j = 0; j < 3; ++j)
-                M[3 * i + j] = RB[i] * X[j] + RB[4 + i] * X[4 + j] + RB[8 + i] * X[8 + j];
-        for (int i = 0; i < 3; ++i)   /* ... R(C) */
-            for (int j = 0; j < 3; ++j)
-                Re[3 * i + j] = M[3 * i] * RC[j] + M[3 * i + 1] * RC[4 + j]
-                                + M[3 * i + 2] * RC[8 + j];
-        const double dx = pe[0] - Y[3], dy = pe[1] - Y[7], dz = pe[2] - Y[11];
-        const double p = sqrt(dx * dx + dy * dy + dz * dz);
-        const double r = angle_between(Y, 4, Re, 3);
-        pmax = m ? np_max(pmax, p) : p;
-        rmax = m ? np_max(rmax, r) : r;
-        ++m;
+    double P[CM_BLOCK], R[CM_BLOCK];
+    for (int64_t k0 = 0; k0 < N; k0 += CM_BLOCK) {
+        const int b = (int)(N - k0 < CM_BLOCK ? N - k0 : CM_BLOCK);
+        int held = 0;
+        for (int k = 0; k < b; ++k) held |= grasped[k0 + k];
+        if (!held) continue;
+#pragma omp simd
+        for (int k = 0; k < b; ++k)
+            constraint_sample(RB, RC, pB, pC, X_RP + 16 * (k0 + k), X_BT + 16 * (k0 + k),
+                              &P[k], &R[k]);
+        for (int k = 0; k < b; ++k) {
+            if (!grasped[k0 + k]) continue;
+            pmax = m ? np_max(pmax, P[k]) : P[k];
+            rmax = m ? np_max(rmax, R[k]) : R[k];
+            ++m;
+        }
     }
     out[0] = pmax, out[1] = rmax, out[2] = (double)m;
     return 0;

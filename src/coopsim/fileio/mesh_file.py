@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from coopsim.fileio._paths import is_file
 from coopsim.planning.workcell import MeshShape
 
 #: Triangles of one mesh at most.
@@ -56,7 +57,7 @@ def load_mesh(path, base_dir, length_factor: float, scale, fail) -> MeshSolid:
     p = Path(str(path))
     if not p.is_absolute() and base_dir is not None:
         p = Path(base_dir) / p
-    if not p.is_file():
+    if not is_file(p):
         fail(f"mesh file {str(path)!r} not found" + (f" (looked in {p.parent})"
                                                      if base_dir is not None else ""))
     if p.stat().st_size == 0:

@@ -16,6 +16,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
 from coopsim.errors import InputError, printable
+from coopsim.fileio._paths import exists
 from coopsim.fileio.frames import frame_from_value
 from coopsim.units import Units
 from coopsim.fileio.yamlsrc import (Number, Source, check_name, check_number, load_yaml,
@@ -287,15 +288,6 @@ def builtin_urdf_models() -> dict[str, Path]:
     return {p.name[:-5]: p for p in sorted(MODELS_DIR.glob("*.urdf"))}
 
 
-def _exists(p: Path) -> bool:
-    """``p.exists()`` that is False, not an error, for names the system refuses (too
-    long, a NUL byte, no permission to look)."""
-    try:
-        return p.exists()
-    except (OSError, ValueError):
-        return False
-
-
 def resolve_model_path(name_or_path, base_dir: Path | None = None) -> Path:
     """A model file path from a shipped name or a path (relative to ``base_dir``)."""
     s = str(name_or_path)
@@ -309,9 +301,9 @@ def resolve_model_path(name_or_path, base_dir: Path | None = None) -> Path:
     if "\0" in s:
         raise InputError("the model name contains a NUL byte")
     p = Path(s)
-    if not p.is_absolute() and base_dir is not None and _exists(base_dir / p):
+    if not p.is_absolute() and base_dir is not None and exists(base_dir / p):
         return base_dir / p
-    if _exists(p):
+    if exists(p):
         return p
     raise InputError(f"unknown model {printable(repr(s), 120)}: not a file and not a shipped "
                      f"model ({', '.join(shipped)})")

@@ -19,6 +19,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, StrictBool, ValidationError
 
 from coopsim.errors import InputError
+from coopsim.fileio._paths import is_file
 from coopsim.fileio.frames import frame_from_value
 from coopsim.fileio.model_file import inertia_from_value, load_model
 from coopsim.units import Units
@@ -464,7 +465,7 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
             if r.geometry is not None:      # the side file of a URDF's link capsules
                 g = Path(r.geometry)
                 g = g if g.is_absolute() or src.base_dir is None else Path(src.base_dir) / g
-                if not g.is_file():
+                if not is_file(g):
                     raise src.error(f"geometry file {str(g)!r} not found",
                                     join(p, "geometry"))
             key = model_key(r.model, r.base_link, r.tip_link, pkg, r.geometry)

@@ -55,6 +55,7 @@ from urllib.parse import unquote, urlparse
 import numpy as np
 
 from coopsim.errors import InputError, printable
+from coopsim.fileio._paths import exists, is_file
 
 #: Bytes of one mesh file at most (collision and visual).
 MAX_MESH_BYTES = 256 << 20
@@ -84,7 +85,7 @@ def resolve_mesh_path(filename: str, urdf_path, search_dirs) -> Path | None:
             return None
         for d in search_dirs:
             for cand in (Path(d) / pkg / sub, Path(d) / sub if Path(d).name == pkg else None):
-                if cand is not None and cand.is_file():
+                if cand is not None and is_file(cand):
                     return cand
         return None
     if name.startswith("file://"):
@@ -94,7 +95,7 @@ def resolve_mesh_path(filename: str, urdf_path, search_dirs) -> Path | None:
         if not p.is_absolute():
             p = Path(urdf_path).resolve().parent / p
     # a FIFO, a device or a folder is returned too: read_mesh names what it is
-    return p if p.exists() else None
+    return p if exists(p) else None
 
 
 class MeshError(Exception):
@@ -257,7 +258,7 @@ def side_file_for(urdf_path) -> Path | None:
             stem = stem[: -len(suf)]
             break
     cand = p.with_name(stem + ".geometry.yaml")
-    return cand if cand.is_file() else None
+    return cand if is_file(cand) else None
 
 
 def _vec3(value, src, path):

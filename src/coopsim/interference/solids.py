@@ -306,22 +306,43 @@ def signed_distance_coal(shape_a, X_a, shape_b, X_b):
     for e in range(E):
         res.clear()
         out[e] = coal.distance(shape_a, Ta(e), shape_b, Tb(e), req, res)
-    # EPA can fail on degenerate contacts and return a non-physical depth (once seen:
-    # -1.8e308): no two shapes overlap deeper than the smaller one's bounding diameter.
-    # Such entries are solved again with the second shape moved by 1 nm (what a
-    # degenerate contact needs), and if that fails too, given that bound (a collision,
-    # reported no shallower than it can be).
-    bad = ~np.isfinite(out)
-    if np.any(out < -1.0) or np.any(bad):
-        deepest = 2.0 * min(_bounding_radius(shape_a), _bounding_radius(shape_b))
-        for e in np.flatnonzero(bad | (out < -deepest)):
-            X = np.array(X_b[e])
-            X[:3, 3] += 1e-9
-            res.clear()
-            d = coal.distance(shape_a, _transform(coal, X_a[e]), shape_b,
-                              _transform(coal, X), req, res)
-            out[e] = d if np.isfinite(d) and d >= -deepest else -deepest
+    bad = epa_failures(out, shape_a, shape_b)
+    if len(bad):
+        deepest = deepest_overlap(shape_a, shape_b)
+        for e in bad:
+            d = solve_again(coal, shape_a, X_a[e], shape_b, X_b[e], req, res, deepest)
+            out[e] = -deepest if d is None else d
     return out
+
+
+# EPA can fail on degenerate contacts and return a non-physical depth (once seen:
+# -1.8e308, with nearest points as far out): no two shapes overlap deeper than the
+# smaller one's bounding diameter. Such entries are solved again with the second shape
+# moved by 1 nm (what a degenerate contact needs); the callers decide what a second
+# failure gives (the distances: that bound, a collision reported no shallower than it
+# can be; the witness points: none).
+def epa_failures(d, shape_a, shape_b) -> np.ndarray:
+    """Entries of coal's signed distances ``d`` that are not a physical depth (not finite,
+    or deeper than the two shapes can overlap)."""
+    bad = ~np.isfinite(d)
+    if np.any(d < -1.0):
+        bad |= d < -deepest_overlap(shape_a, shape_b)
+    return np.flatnonzero(bad)
+
+
+def deepest_overlap(shape_a, shape_b) -> float:
+    """The deepest two shapes can overlap: the smaller one's bounding diameter (m)."""
+    return 2.0 * min(_bounding_radius(shape_a), _bounding_radius(shape_b))
+
+
+def solve_again(coal, shape_a, X_a, shape_b, X_b, req, res, deepest):
+    """coal's signed distance of one entry whose first solution failed, with the second
+    shape moved by 1 nm; None if that fails too (``res`` holds its nearest points)."""
+    X = np.array(X_b)
+    X[:3, 3] += 1e-9
+    res.clear()
+    d = coal.distance(shape_a, _transform(coal, X_a), shape_b, _transform(coal, X), req, res)
+    return d if np.isfinite(d) and d >= -deepest else None
 
 
 def _bounding_radius(shape) -> float:

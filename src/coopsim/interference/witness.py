@@ -25,12 +25,17 @@ import numpy as np
 
 from coopsim.interference.distance import closest_points_segment_segment
 from coopsim.interference.geometry import _affine, robot_capsules
-from coopsim.interference.solids import (_coal, broadcast_poses, coal_shape, distance_request,
-                                         segment_pose, transforms)
+from coopsim.interference.solids import (_coal, broadcast_poses, coal_shape, deepest_overlap,
+                                         distance_request, epa_failures, segment_pose,
+                                         solve_again, transforms)
 
 def nearest_points_coal(shape_a, X_a, shape_b, X_b):
     """Signed distance and nearest points of coal shapes at poses ``(E, 4, 4)`` (or one
-    ``(4, 4)`` broadcast): ``(d (E,), a (E, 3), b (E, 3))`` in the poses' frame (m)."""
+    ``(4, 4)`` broadcast): ``(d (E,), a (E, 3), b (E, 3))`` in the poses' frame (m).
+    Where coal's penetration solver fails (``solids.epa_failures``) the entry is solved
+    again as the distances are; if that fails too, its points are NaN (no witness: what
+    coal gives then lies anywhere, once seen at 1e307 m) and its distance the deepest
+    overlap the shapes allow."""
     coal = _coal()
     X_a, X_b = broadcast_poses(X_a, X_b)
     E = len(X_a)
@@ -45,6 +50,15 @@ def nearest_points_coal(shape_a, X_a, shape_b, X_b):
         d[e] = coal.distance(shape_a, Ta(e), shape_b, Tb(e), req, res)
         a[e] = res.getNearestPoint1()
         b[e] = res.getNearestPoint2()
+    bad = epa_failures(d, shape_a, shape_b)
+    if len(bad):
+        deepest = deepest_overlap(shape_a, shape_b)
+        for e in bad:
+            de = solve_again(coal, shape_a, X_a[e], shape_b, X_b[e], req, res, deepest)
+            if de is None:
+                d[e], a[e], b[e] = -deepest, np.nan, np.nan
+            else:
+                d[e], a[e], b[e] = de, res.getNearestPoint1(), res.getNearestPoint2()
     return d, a, b
 
 

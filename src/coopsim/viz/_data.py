@@ -242,9 +242,13 @@ def _interference_data(plan: Plan, shown: np.ndarray, starts: np.ndarray):
     if W is not None:
         W = np.asarray(W, dtype=float)
         if W.shape == (N, 2, 3):
-            w = np.where(fin[:, None, None] & np.isfinite(W[shown]), W[shown], 0.0)
-            out["witness"] = (np.round(w, 6) + 0.0).ravel().tolist()
-            out["has_witness"] = (fin & np.all(np.isfinite(W[shown]), axis=(1, 2))).tolist()
+            # rounded to the micrometre; a coordinate that does not stay a number then
+            # (beyond 1e302 m: no witness point is) is none
+            with np.errstate(over="ignore", invalid="ignore"):
+                w = np.round(W[shown], 6) + 0.0
+            ok = fin & np.all(np.isfinite(w), axis=(1, 2))
+            out["witness"] = np.where(ok[:, None, None], w, 0.0).ravel().tolist()
+            out["has_witness"] = ok.tolist()
     return out
 
 
