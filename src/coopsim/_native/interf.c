@@ -761,8 +761,8 @@ done:
  * L (n, n + 1), rev (n,) 1 revolute / 0 prismatic; out (N - 1,). */
 #define MOTION_TILE 64
 
-int coopsim_interf_motion(int64_t N, int32_t n, const double *q, const double *L,
-                          const uint8_t *rev, double *out)
+COOPSIM_KERNEL int coopsim_interf_motion(int64_t N, int32_t n, const double *q,
+                                         const double *L, const uint8_t *rev, double *out)
 {
     if (N < 0 || n < 0 || n > 64) return IF_EBAD;
     /* a tile of intervals side by side (the loops over them vectorise); per interval the
@@ -805,7 +805,8 @@ int coopsim_interf_motion(int64_t N, int32_t n, const double *q, const double *L
 /* continuous.object_motion's parts per interval k of the poses X (N, 4, 4): the origin's
  * step |p(k+1) - p(k)| and the cosine of the rotation between the two orientations,
  * clip((trace(R(k)^T R(k+1)) - 1) / 2, -1, 1), summed in numpy's order; dp, cs (N - 1,). */
-int coopsim_interf_object_motion(int64_t N, const double *X, double *dp, double *cs)
+COOPSIM_KERNEL int coopsim_interf_object_motion(int64_t N, const double *X, double *dp,
+                                                double *cs)
 {
     if (N < 0) return IF_EBAD;
     for (int64_t k = 0; k + 1 < N; ++k) {
