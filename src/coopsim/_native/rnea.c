@@ -68,23 +68,49 @@ typedef struct {
 
 #define JS(wk, i) ((wk)->base + 1 + (i))
 
-/* a 3-vector of one vector lane, by value (so that the loops below stay vector loops) */
+/* a 3-vector of one vector lane, by value: the helpers below are vec3.h's cross, rot and
+ * rot_t (the same products in the same order) on values, not pointers (with vec3.h's
+ * pointer arguments GCC leaves the sample loops scalar: 193 against 84 ns per
+ * robot-sample, measured) */
 typedef struct {
     double x, y, z;
 } lane3_t;
 
+/* u x v, the products and differences of coopsim.spatial.cross3 */
+INLINE lane3_t cross_l(lane3_t u, lane3_t v)
+{
+    return (lane3_t){u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+}
+
+/* M v for M given by its columns c0, c1, c2 (rnea.py's _rot: a sum of columns) */
+INLINE lane3_t mat_vec(lane3_t c0, lane3_t c1, lane3_t c2, lane3_t v)
+{
+    return (lane3_t){(c0.x * v.x + c1.x * v.y) + c2.x * v.z,
+                     (c0.y * v.x + c1.y * v.y) + c2.y * v.z,
+                     (c0.z * v.x + c1.z * v.y) + c2.z * v.z};
+}
+
+/* M^T v for M given by its columns (rnea.py's _rot_t: a sum of rows) */
+INLINE lane3_t mat_t_vec(lane3_t c0, lane3_t c1, lane3_t c2, lane3_t v)
+{
+    return (lane3_t){(c0.x * v.x + c0.y * v.y) + c0.z * v.z,
+                     (c1.x * v.x + c1.y * v.y) + c1.z * v.z,
+                     (c2.x * v.x + c2.y * v.y) + c2.z * v.z};
+}
+
 /* (a + dw x r) + w x (w x r), the acceleration of the point r from a frame's origin
- * (its acceleration a, the frame's w and dw), the products of rnea.py's cross3 in its
- * order */
+ * (its acceleration a, the frame's w and dw) */
 INLINE lane3_t point_accel(lane3_t w, lane3_t d, lane3_t r, lane3_t a)
 {
-    const double t10 = d.y * r.z - d.z * r.y, t11 = d.z * r.x - d.x * r.z,
-                 t12 = d.x * r.y - d.y * r.x;
-    const double t20 = w.y * r.z - w.z * r.y, t21 = w.z * r.x - w.x * r.z,
-                 t22 = w.x * r.y - w.y * r.x;
-    const double t30 = w.y * t22 - w.z * t21, t31 = w.z * t20 - w.x * t22,
-                 t32 = w.x * t21 - w.y * t20;
-    return (lane3_t){(a.x + t10) + t30, (a.y + t11) + t31, (a.z + t12) + t32};
+    const lane3_t t1 = cross_l(d, r), t3 = cross_l(w, cross_l(w, r));
+    return (lane3_t){(a.x + t1.x) + t3.x, (a.y + t1.y) + t3.y, (a.z + t1.z) + t3.z};
+}
+
+/* the lane k of three rows */
+INLINE lane3_t lane(const double *restrict x, const double *restrict y,
+                    const double *restrict z, int k)
+{
+    return (lane3_t){x[k], y[k], z[k]};
 }
 
 /* forward pass, joint i of the tile: its axis frame's w, dw, ao from the joint's
@@ -116,8 +142,9 @@ INLINE void forward_joint(int m, int i, int is_rev, int modified,
         double a0 = ac.x, a1 = ac.y, a2 = ac.z;
         const double zk0 = z0[k], zk1 = z1[k], zk2 = z2[k], v = qdi[k], dv = qddi[k];
         const double u0 = zk0 * v, u1 = zk1 * v, u2 = zk2 * v;      /* z qd */
-        const double c0 = w1 * u2 - w2 * u1, c1 = w2 * u0 - w0 * u2,
-                     c2 = w0 * u1 - w1 * u0;                       /* w x z qd */
+        /* w x z qd */
+        const lane3_t c = cross_l((lane3_t){w0, w1, w2}, (lane3_t){u0, u1, u2});
+        const double c0 = c.x, c1 = c.y, c2 = c.z;
         /* revolute: dw += z qdd + w x z qd, w += z qd; prismatic: ao += 2 w x z qd
          * + z qdd (is_rev is a constant here: one of the two is kept) */
         const double e0 = (d0 + zk0 * dv) + c0, e1 = (d1 + zk1 * dv) + c1,
@@ -143,15 +170,17 @@ INLINE void backward_joint(int m, int i, int n, int is_rev, int modified,
 {
     const int ja = modified ? i + 1 : i, jl = i + 1;
     const double *lk = link + 13 * i;
-    const double mass = lk[0], cm0 = lk[1], cm1 = lk[2], cm2 = lk[3];
-    const double I00 = lk[4], I01 = lk[5], I02 = lk[6], I10 = lk[7], I11 = lk[8],
-                 I12 = lk[9], I20 = lk[10], I21 = lk[11], I22 = lk[12];
-    /* link i's frame: R[r][c] = component c * 3 + r, origin l */
-    const double *restrict R00 = FR(hist, jl, 0), *restrict R10 = FR(hist, jl, 1),
-                 *restrict R20 = FR(hist, jl, 2), *restrict R01 = FR(hist, jl, 3),
-                 *restrict R11 = FR(hist, jl, 4), *restrict R21 = FR(hist, jl, 5),
-                 *restrict R02 = FR(hist, jl, 6), *restrict R12 = FR(hist, jl, 7),
-                 *restrict R22 = FR(hist, jl, 8), *restrict l0 = FR(hist, jl, 9),
+    const double mass = lk[0];
+    const lane3_t com = {lk[1], lk[2], lk[3]};
+    /* the inertia about the centre of mass (row-major in lk[4..12]) by its columns */
+    const lane3_t Ic0 = {lk[4], lk[7], lk[10]}, Ic1 = {lk[5], lk[8], lk[11]},
+                  Ic2 = {lk[6], lk[9], lk[12]};
+    /* link i's frame: axes x, y, z (the columns of R) and origin l */
+    const double *restrict Rx0 = FR(hist, jl, 0), *restrict Rx1 = FR(hist, jl, 1),
+                 *restrict Rx2 = FR(hist, jl, 2), *restrict Ry0 = FR(hist, jl, 3),
+                 *restrict Ry1 = FR(hist, jl, 4), *restrict Ry2 = FR(hist, jl, 5),
+                 *restrict Rz0 = FR(hist, jl, 6), *restrict Rz1 = FR(hist, jl, 7),
+                 *restrict Rz2 = FR(hist, jl, 8), *restrict l0 = FR(hist, jl, 9),
                  *restrict l1 = FR(hist, jl, 10), *restrict l2 = FR(hist, jl, 11);
     const double *restrict z0 = FR(hist, ja, 6), *restrict z1 = FR(hist, ja, 7),
                  *restrict z2 = FR(hist, ja, 8);
@@ -169,57 +198,35 @@ INLINE void backward_joint(int m, int i, int n, int is_rev, int modified,
     double *ti = tau + i;
 #pragma omp simd
     for (int k = 0; k < m; ++k) {
-        const double r00 = R00[k], r01 = R01[k], r02 = R02[k], r10 = R10[k],
-                     r11 = R11[k], r12 = R12[k], r20 = R20[k], r21 = R21[k],
-                     r22 = R22[k];
-        const double O0 = o0[k], O1 = o1[k], O2 = o2[k];
+        const lane3_t Rx = lane(Rx0, Rx1, Rx2, k), Ry = lane(Ry0, Ry1, Ry2, k),
+                      Rz = lane(Rz0, Rz1, Rz2, k);
+        const lane3_t o = lane(o0, o1, o2, k), l = lane(l0, l1, l2, k);
+        const lane3_t w = lane(js->w[0], js->w[1], js->w[2], k);
+        const lane3_t dw = lane(js->dw[0], js->dw[1], js->dw[2], k);
         /* rc: the centre of mass from joint i's origin, (l + R com) - o */
-        const double rc0 = (l0[k] + ((r00 * cm0 + r01 * cm1) + r02 * cm2)) - O0;
-        const double rc1 = (l1[k] + ((r10 * cm0 + r11 * cm1) + r12 * cm2)) - O1;
-        const double rc2 = (l2[k] + ((r20 * cm0 + r21 * cm1) + r22 * cm2)) - O2;
-        const double w0 = js->w[0][k], w1 = js->w[1][k], w2 = js->w[2][k];
-        const double d0 = js->dw[0][k], d1 = js->dw[1][k], d2 = js->dw[2][k];
+        const lane3_t Rc = mat_vec(Rx, Ry, Rz, com);
+        const lane3_t rc = {(l.x + Rc.x) - o.x, (l.y + Rc.y) - o.y, (l.z + Rc.z) - o.z};
         /* the centre of mass's acceleration ac, Fi = mass ac */
-        const lane3_t ac = point_accel((lane3_t){w0, w1, w2}, (lane3_t){d0, d1, d2},
-                                       (lane3_t){rc0, rc1, rc2},
-                                       (lane3_t){js->ao[0][k], js->ao[1][k], js->ao[2][k]});
-        const double F0 = mass * ac.x, F1 = mass * ac.y, F2 = mass * ac.z;
-        /* wl = R^T w, dwl = R^T dw (rows of R summed, as _rot_t) */
-        const double wl0 = (r00 * w0 + r10 * w1) + r20 * w2;
-        const double wl1 = (r01 * w0 + r11 * w1) + r21 * w2;
-        const double wl2 = (r02 * w0 + r12 * w1) + r22 * w2;
-        const double dl0 = (r00 * d0 + r10 * d1) + r20 * d2;
-        const double dl1 = (r01 * d0 + r11 * d1) + r21 * d2;
-        const double dl2 = (r02 * d0 + r12 * d1) + r22 * d2;
-        /* Euler's equation in the link frame: I dwl + wl x (I wl) */
-        const double Id0 = (I00 * dl0 + I01 * dl1) + I02 * dl2;
-        const double Id1 = (I10 * dl0 + I11 * dl1) + I12 * dl2;
-        const double Id2 = (I20 * dl0 + I21 * dl1) + I22 * dl2;
-        const double Iw0 = (I00 * wl0 + I01 * wl1) + I02 * wl2;
-        const double Iw1 = (I10 * wl0 + I11 * wl1) + I12 * wl2;
-        const double Iw2 = (I20 * wl0 + I21 * wl1) + I22 * wl2;
-        const double e0 = Id0 + (wl1 * Iw2 - wl2 * Iw1);
-        const double e1 = Id1 + (wl2 * Iw0 - wl0 * Iw2);
-        const double e2 = Id2 + (wl0 * Iw1 - wl1 * Iw0);
-        /* back in B: Nm = R eul; rf = rc x Fi; mm = (next - o) x f */
-        const double N0 = (r00 * e0 + r01 * e1) + r02 * e2;
-        const double N1 = (r10 * e0 + r11 * e1) + r12 * e2;
-        const double N2 = (r20 * e0 + r21 * e1) + r22 * e2;
-        const double rf0 = rc1 * F2 - rc2 * F1, rf1 = rc2 * F0 - rc0 * F2,
-                     rf2 = rc0 * F1 - rc1 * F0;
-        const double dd0 = n0[k] - O0, dd1 = n1[k] - O1, dd2 = n2[k] - O2;
-        const double ff0 = f0[k], ff1 = f1[k], ff2 = f2[k];
-        const double mm0 = dd1 * ff2 - dd2 * ff1, mm1 = dd2 * ff0 - dd0 * ff2,
-                     mm2 = dd0 * ff1 - dd1 * ff0;
-        const double M0 = (m0[k] + mm0) + (N0 + rf0);
-        const double M1 = (m1[k] + mm1) + (N1 + rf1);
-        const double M2 = (m2[k] + mm2) + (N2 + rf2);
-        const double G0 = ff0 + F0, G1 = ff1 + F1, G2 = ff2 + F2;
-        m0[k] = M0, m1[k] = M1, m2[k] = M2;
-        f0[k] = G0, f1[k] = G1, f2[k] = G2;
-        const double zk0 = z0[k], zk1 = z1[k], zk2 = z2[k];
-        ti[(ptrdiff_t)k * n] = is_rev ? (zk0 * M0 + zk1 * M1) + zk2 * M2
-                                      : (zk0 * G0 + zk1 * G1) + zk2 * G2;
+        const lane3_t ac = point_accel(w, dw, rc, lane(js->ao[0], js->ao[1], js->ao[2], k));
+        const lane3_t F = {mass * ac.x, mass * ac.y, mass * ac.z};
+        /* Euler's equation in the link frame: I dwl + wl x (I wl), wl = R^T w,
+         * dwl = R^T dw; then back in B: Nm = R eul */
+        const lane3_t wl = mat_t_vec(Rx, Ry, Rz, w), dl = mat_t_vec(Rx, Ry, Rz, dw);
+        const lane3_t Id = mat_vec(Ic0, Ic1, Ic2, dl);
+        const lane3_t gy = cross_l(wl, mat_vec(Ic0, Ic1, Ic2, wl));
+        const lane3_t Nm = mat_vec(Rx, Ry, Rz,
+                                   (lane3_t){Id.x + gy.x, Id.y + gy.y, Id.z + gy.z});
+        /* rf = rc x Fi; mm = (next - o) x f */
+        const lane3_t rf = cross_l(rc, F);
+        const lane3_t f = lane(f0, f1, f2, k);
+        const lane3_t mm = cross_l((lane3_t){n0[k] - o.x, n1[k] - o.y, n2[k] - o.z}, f);
+        const lane3_t M = {(m0[k] + mm.x) + (Nm.x + rf.x), (m1[k] + mm.y) + (Nm.y + rf.y),
+                           (m2[k] + mm.z) + (Nm.z + rf.z)};
+        const lane3_t G = {f.x + F.x, f.y + F.y, f.z + F.z};
+        m0[k] = M.x, m1[k] = M.y, m2[k] = M.z;
+        f0[k] = G.x, f1[k] = G.y, f2[k] = G.z;
+        const lane3_t z = lane(z0, z1, z2, k), v = is_rev ? M : G;
+        ti[(ptrdiff_t)k * n] = (z.x * v.x + z.y * v.y) + z.z * v.z;
     }
 }
 
@@ -235,7 +242,8 @@ INLINE void rnea_tile(int m, int n, const double *restrict hist, const double *q
 {
     for (int i = 0; i < n; ++i) {
         double *restrict a = wk->qd[i], *restrict b = wk->qdd[i];
-        for (int k = 0; k < m; ++k) a[k] = qd[(ptrdiff_t)k * n + i], b[k] = qdd[(ptrdiff_t)k * n + i];
+        for (int k = 0; k < m; ++k)
+            a[k] = qd[(ptrdiff_t)k * n + i], b[k] = qdd[(ptrdiff_t)k * n + i];
     }
 
     /* forward pass: w, dw, ao of each joint's axis frame */
@@ -304,8 +312,8 @@ INLINE void drive_tile(int m, int n, const double *qd, const double *qdd,
             double dt = 0.0;
             if (flags & 2) dt = gi * a;
             if (flags & 1) {
-                const double sg = fabs(v) > deadband ? (v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0))
-                                                     : 0.0;
+                const double sg =
+                    fabs(v) > deadband ? (v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0)) : 0.0;
                 dt = (dt + bi * v) + ci * sg;
             }
             tau[(ptrdiff_t)k * n + i] = tau[(ptrdiff_t)k * n + i] + dt;
@@ -349,8 +357,8 @@ COOPSIM_KERNEL int coopsim_rnea(int64_t N, int32_t n, const double *q, const dou
             return err;
         }
         const double *fe = f_ext ? f_ext + k0 * f_stride : NULL;
-        rnea_tile(m, n, hist, qd + k0 * n, qdd + k0 * n, rev, modified, link, tool, fe, f_stride,
-                  wk, tau + k0 * n);
+        rnea_tile(m, n, hist, qd + k0 * n, qdd + k0 * n, rev, modified, link, tool, fe,
+                  f_stride, wk, tau + k0 * n);
         if (drive) drive_tile(m, n, qd + k0 * n, qdd + k0 * n, drive, flags, deadband,
                               tau + k0 * n);
     }

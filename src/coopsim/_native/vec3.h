@@ -1,7 +1,7 @@
-/* Small 3-vector helpers of the dynamics kernels (load_share.c; rnea.c writes the same
- * products per vector lane): the same products and sums, in the same order, as their
- * numpy twins in dynamics/rnea.py (cross3, _rot, _rot_t), so that the compiled and
- * numpy results agree bit for bit. */
+/* Small 3-vector helpers of the dynamics kernels (load_share.c; rnea.c has the same
+ * products on by-value lane vectors, lane3_t): the same products and sums, in the same
+ * order, as their numpy twins in dynamics/rnea.py (cross3, _rot, _rot_t), so that the
+ * compiled and numpy results agree bit for bit. */
 #ifndef COOPSIM_VEC3_H
 #define COOPSIM_VEC3_H
 
