@@ -453,6 +453,24 @@ def test_smooth_random_motions_compiled_equal_numpy(monkeypatch, seed, thr):
     _assert_identical(a, b)
 
 
+
+@needs_kernel
+@pytest.mark.parametrize("block", [63, 64, 65, 129, 1000])
+def test_blocks_across_the_kernels_tiles_compiled_equal_numpy(monkeypatch, block):
+    """The kernel does the capsules, steps and sleeping columns 64 samples at a time: a
+    block shorter than one tile, exactly one, one sample over, two and a sample, many;
+    what carries from tile to tile (each capsule's motion, the block's motion M, the
+    columns asleep) gives the numpy twin's outputs. (Dropping the capsules' steps across
+    a tile's first sample, or M's carry, or taking a column as asleep through a tile
+    from the tile's first M, fails here.)"""
+    plan = _smooth_plan(3, spread=0.8)
+    monkeypatch.setattr(blocks, "SAMPLE_BLOCK", block)
+    ran = _kernel_counts(monkeypatch)
+    a = _check(plan, monkeypatch, "1", clearance=0.03, continuous=False)
+    assert ran() > 0
+    b = _check(plan, monkeypatch, "0", clearance=0.03, continuous=False)
+    _assert_identical(a, b)
+
 def _rolling_object_plan(seed, shape, N=3000):
     """One slow arm far from a cylinder (or box) that lies near the floor and tips and
     rolls quickly there: the object - floor distance is every robot's smallest and

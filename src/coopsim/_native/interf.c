@@ -23,6 +23,12 @@
  *   3. the running minima: the sample's smallest distance and its lowest column, each
  *      robot's smallest, the links below the threshold, the per-category minimum over
  *      the plan (value, first sample, lowest column), all updated in place.
+ * Step 1 (and the grippers' skips, the box object's steps, the block's motion) is done
+ * a tile of IT samples at a time, the samples side by side in vector lanes
+ * (tile_prepare: per sample the same operations as one sample at a time, each running
+ * sum in sample order); step 2 then walks the tile's samples in order, reading what it
+ * needs of each (a column asleep through the whole tile is not looked at: counted
+ * skipped at each of its samples, as before).
  * The exact distances are those of distance.py with the same operations in the same
  * order (segment_distance_sq_components, segment_aabb_distance_components,
  * segment_aabb_depth), so both agree bit for bit when built without floating-point
@@ -36,11 +42,11 @@
  *                     (FK_ROWS, n)) or chain table ((n, 16)), of its base frame (4, 4), and
  *                     the mode: 0 its frames given in frames[r], 1 standard DH, 2 modified
  *                     DH, 3 a general chain. The frames of a robot with mode > 0 are
- *                     computed here by fk.c's coopsim_fk_frames / coopsim_chain_fk_frames,
- *                     FK_SUB samples at a time into a buffer that stays in cache (the same
- *                     kernel and inputs as coopsim.planning.plan.joint_frames_in_reference,
- *                     whose results do not depend on a sample's place in the batch: the
- *                     same bits as the frames given)
+ *                     computed here by fk.c's coopsim_fk_tile, one tile at a time (the
+ *                     same chain walk and inputs as
+ *                     coopsim.planning.plan.joint_frames_in_reference, whose results do
+ *                     not depend on a sample's place in the batch: the same bits as the
+ *                     frames given)
  *   X                 (b, 4, 4) object poses
  *   Kc; cap_robot     (Kc,) robot of each capsule, -1: the object's capsule (frame X)
  *   cap_fp, cap_fq    (Kc,) frame index of each end; cap_lp, cap_lq (Kc, 3) local points
@@ -87,14 +93,6 @@
 
 enum { IF_OK = 0, IF_ENOMEM = -1, IF_EBAD = -2 };
 
-/* the joint frames computed here (fk), this many samples at a time */
-#define FK_SUB 64
-
-/* fk.c's kernels (the same library) */
-int coopsim_fk_frames(int64_t N, int32_t n, const double *q, const double *dh,
-                      const double *X_base, int32_t modified, double *F);
-int coopsim_chain_fk_frames(int64_t N, int32_t n, const double *q, const double *ch,
-                            const double *X_base, double *F);
 enum { K_PLANE = 0, K_SELF = 1, K_ROBOTS = 2, K_OBJBOX = 3, K_BOX = 4, K_GIVEN = 5 };
 
 /* min / max of two values, inlined (libm's fmin / fmax are calls); numpy's minimum and
@@ -341,13 +339,276 @@ INLINE double wake_at(double lb, int32_t ra, int32_t rb, int32_t c, int64_t k, i
     return B > 0.0 ? M + 0.2499 * B : -INFINITY;
 }
 
-/* robot r's joint frames (nf[r], 4, 4) at block sample k: given, or computed here (the
- * buffer of the FK_SUB samples that hold k) */
-INLINE const double *frame_at(const int64_t *frames, double *const *fkbuf, const int32_t *nf,
-                              int32_t r, int64_t k)
+/* ---- a tile's per-sample quantities, the samples side by side in vector lanes ------ */
+
+#define IT 64                    /* samples per tile: fk.c's FK_BLOCK (checked) */
+
+/* fk.c's SoA frames of one tile: component e (c * 3 + r: row r of axis c, c = 3 the
+ * origin) of frame j of sample s at h[(12 j + e) IT + s] */
+int coopsim_fk_tile(int32_t m, int32_t n, const double *q, const double *dh,
+                    const double *ch, const double *X_base, int32_t modified, double *hist);
+int coopsim_fk_tile_size(void);
+#define FRC(h, j, e) ((h) + ((size_t)12 * (j) + (e)) * IT)
+/* row e of capsule g in the tile's cap (P 0-2, Q 3-5, D 6-8, mid 9-11) */
+#define CAPR(cap, g, e) ((cap) + ((size_t)12 * (g) + (e)) * IT)
+
+/* What the columns read at each sample s of a tile (structure-of-arrays: a column reads
+ * the few entries it needs of sample s, so nothing is scattered per sample), and the
+ * tile's scratch. */
+typedef struct {
+    double *cap;       /* (Kc, 12, IT): P, Q, D = Q - P, mid = P + D / 2 per capsule */
+    double *ext;       /* (Kc, IT): half length + radius */
+    double *cum;       /* (Kc, IT): how far the capsule has moved since the block's start */
+    double *sph;       /* (n_r, 4, IT): each robot's bounding sphere */
+    double *hist;      /* per robot (nf[r], 12, IT): its joint frames, SoA */
+    double obj[12][IT];  /* the object's pose, SoA */
+    double st[IT], smax[IT], Mt[IT], Mk[IT], cumobj[IT];
+} tile_t;
+
+/* the frame (SoA rows v) applied to the local point l, lanes 0..m: the same operations as
+ * affine() on the row-major frame: ((R0 l0 + R1 l1) + R2 l2) + o */
+INLINE void affine_lanes(const double *v, const double *l, double *out, int m)
 {
-    if (fkbuf && fkbuf[r]) return fkbuf[r] + 16 * (int64_t)nf[r] * (k % FK_SUB);
-    return (const double *)(intptr_t)frames[r] + 16 * (int64_t)nf[r] * k;
+    const double l0 = l[0], l1 = l[1], l2 = l[2];
+    for (int j = 0; j < 3; ++j) {
+        const double *a = v + (size_t)j * IT, *b = v + (size_t)(3 + j) * IT;
+        const double *c = v + (size_t)(6 + j) * IT, *o = v + (size_t)(9 + j) * IT;
+        double *restrict d = out + (size_t)j * IT;
+#pragma omp simd
+        for (int s = 0; s < m; ++s) d[s] = ((a[s] * l0 + b[s] * l1) + c[s] * l2) + o[s];
+    }
+}
+
+/* row-major 4 x 4 frames (stride `stride` doubles per sample) into SoA rows v */
+INLINE void frames_to_lanes(const double *F, int64_t stride, double *v, int m)
+{
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) {
+            double *restrict d = v + (size_t)(c * 3 + r) * IT;
+            const double *src = F + r * 4 + c;
+            for (int s = 0; s < m; ++s) d[s] = src[(int64_t)s * stride];
+        }
+}
+
+/* Samples k0 .. k0 + m of the block: the robots' frames (computed or given), the
+ * capsules' ends and their steps, the block's motion M, the robots' bounding spheres,
+ * the grippers' skips and the box object's steps; per sample the same operations in the
+ * same order as the one-sample code this replaces (each sum in its order, each running
+ * sum over the samples in sample order), so the same bits. prev (Kc, 6): the capsule
+ * ends at the sample before k0 (k0 > 0); running (Kc + 3): each capsule's cum, the
+ * object's, M, carried from tile to tile. */
+COOPSIM_KERNEL static int tile_prepare(
+    tile_t *T, int64_t k0, int m, int64_t b, int32_t n_r, const int64_t *frames,
+    const int32_t *nf, const int64_t *fk, const double *X, int32_t Kc,
+    const int32_t *cap_robot, const int32_t *cap_fp, const int32_t *cap_fq,
+    const double *cap_lp, const double *cap_lq, const int32_t *cap_parent,
+    const double *cap_frac, const double *radius, const double *rob_rad, int need_spheres,
+    const int64_t *grasped, const double *grip, const int32_t *grip_on, uint8_t *skip,
+    int has_objbox, double obj_rho, double eps, double *prev, double *running,
+    double *P_out, double *Q_out)
+{
+    /* 0. frames */
+    size_t off = 0;
+    for (int32_t r = 0; r < n_r; ++r) {
+        double *h = T->hist + off;
+        off += (size_t)nf[r] * 12 * IT;
+        const int32_t n = nf[r] - 1;
+        if (fk && fk[4 * r + 3] > 0) {
+            const int64_t *f = fk + 4 * r;
+            const double *q = (const double *)(intptr_t)f[0] + (int64_t)n * k0;
+            const double *tab = (const double *)(intptr_t)f[1];
+            const double *Xb = (const double *)(intptr_t)f[2];
+            const int err = coopsim_fk_tile(m, n, q, f[3] == 3 ? NULL : tab,
+                                            f[3] == 3 ? tab : NULL, Xb, (int32_t)(f[3] == 2), h);
+            if (err) return err == -1 ? IF_ENOMEM : IF_EBAD;
+        } else {
+            const double *F = (const double *)(intptr_t)frames[r] + 16 * (int64_t)nf[r] * k0;
+            for (int32_t j = 0; j < nf[r]; ++j)
+                frames_to_lanes(F + 16 * j, 16 * (int64_t)nf[r], FRC(h, j, 0), m);
+        }
+    }
+    frames_to_lanes(X + 16 * k0, 16, T->obj[0], m);
+    /* 1. capsule ends (E[g]: P rows 0-2, Q rows 3-5), the far ones from their parents */
+    off = 0;
+    const double *hr[n_r > 0 ? n_r : 1];
+    for (int32_t r = 0; r < n_r; ++r) hr[r] = T->hist + off, off += (size_t)nf[r] * 12 * IT;
+    for (int32_t g = 0; g < Kc; ++g) {
+        if (cap_parent[g] >= 0) continue;
+        double *e = CAPR(T->cap, g, 0);
+        const int32_t r = cap_robot[g];
+        const double *vp = r < 0 ? T->obj[0] : FRC(hr[r], cap_fp[g], 0);
+        const double *vq = r < 0 ? T->obj[0] : FRC(hr[r], cap_fq[g], 0);
+        affine_lanes(vp, cap_lp + 3 * g, e, m);
+        affine_lanes(vq, cap_lq + 3 * g, e + 3 * IT, m);
+    }
+    for (int32_t g = 0; g < Kc; ++g) {
+        const int32_t c = cap_parent[g];
+        if (c < 0) continue;
+        double *e = CAPR(T->cap, g, 0);
+        const double *ec = CAPR(T->cap, c, 0);
+        const double f = cap_frac[g];
+        for (int j = 0; j < 3; ++j) {
+            const double *pc = ec + (size_t)j * IT, *qc = ec + (size_t)(3 + j) * IT;
+            double *restrict pp = e + (size_t)j * IT, *restrict qq = e + (size_t)(3 + j) * IT;
+#pragma omp simd
+            for (int s = 0; s < m; ++s) pp[s] = pc[s] + f * (qc[s] - pc[s]), qq[s] = qc[s];
+        }
+    }
+    /* D, mid, ext; each capsule's step (the larger of its two ends'), its cum; the
+     * sample's largest step */
+    const int first = k0 == 0;             /* the block's first sample has no step */
+    for (int s = 0; s < m; ++s) T->smax[s] = 0.0;
+    for (int32_t g = 0; g < Kc; ++g) {
+        const double *e = CAPR(T->cap, g, 0);
+        const double *p0 = e, *p1 = e + IT, *p2 = e + 2 * IT;
+        const double *q0 = e + 3 * IT, *q1 = e + 4 * IT, *q2 = e + 5 * IT;
+        double *restrict dd0 = CAPR(T->cap, g, 6), *restrict dd1 = dd0 + IT;
+        double *restrict dd2 = dd1 + IT, *restrict mm0 = dd2 + IT, *restrict mm1 = mm0 + IT;
+        double *restrict mm2 = mm1 + IT, *restrict ex = T->ext + (size_t)g * IT;
+        const double rg = radius[g];
+#pragma omp simd
+        for (int s = 0; s < m; ++s) {
+            const double d0 = q0[s] - p0[s], d1 = q1[s] - p1[s], d2 = q2[s] - p2[s];
+            dd0[s] = d0, dd1[s] = d1, dd2[s] = d2;
+            mm0[s] = p0[s] + 0.5 * d0, mm1[s] = p1[s] + 0.5 * d1, mm2[s] = p2[s] + 0.5 * d2;
+            ex[s] = 0.5 * sqrt((d0 * d0 + d1 * d1) + d2 * d2) + rg;
+        }
+        double *st = T->st;
+        const double *pv = prev + 6 * g;
+        if (!first) {
+            const double u0 = p0[0] - pv[0], u1 = p1[0] - pv[1], u2 = p2[0] - pv[2];
+            const double w0 = q0[0] - pv[3], w1 = q1[0] - pv[4], w2 = q2[0] - pv[5];
+            st[0] = sqrt(mx2((u0 * u0 + u1 * u1) + u2 * u2, (w0 * w0 + w1 * w1) + w2 * w2));
+        }
+#pragma omp simd
+        for (int s = 1; s < m; ++s) {
+            const double u0 = p0[s] - p0[s - 1], u1 = p1[s] - p1[s - 1], u2 = p2[s] - p2[s - 1];
+            const double w0 = q0[s] - q0[s - 1], w1 = q1[s] - q1[s - 1], w2 = q2[s] - q2[s - 1];
+            st[s] = sqrt(mx2((u0 * u0 + u1 * u1) + u2 * u2, (w0 * w0 + w1 * w1) + w2 * w2));
+        }
+        double cg = running[g], *cu = T->cum + (size_t)g * IT;
+        if (first) cu[0] = cg;
+        for (int s = first; s < m; ++s) {   /* in sample order, as the sums before */
+            cg += st[s];
+            T->smax[s] = mx2(T->smax[s], st[s]);
+            cu[s] = cg;
+        }
+        running[g] = cg;
+        double *pw = prev + 6 * g;
+        pw[0] = p0[m - 1], pw[1] = p1[m - 1], pw[2] = p2[m - 1];
+        pw[3] = q0[m - 1], pw[4] = q1[m - 1], pw[5] = q2[m - 1];
+        if (P_out) {
+            for (int j = 0; j < 3; ++j) {
+                const double *pj = e + (size_t)j * IT, *qj = e + (size_t)(3 + j) * IT;
+                double *po = P_out + (j * b + k0) * Kc + g, *qo = Q_out + (j * b + k0) * Kc + g;
+                for (int s = 0; s < m; ++s) po[(int64_t)s * Kc] = pj[s], qo[(int64_t)s * Kc] = qj[s];
+            }
+        }
+    }
+    /* each robot's bounding sphere (centre of its capsules' end points' box) */
+    if (need_spheres) {
+        for (int32_t r = 0; r < n_r; ++r) {
+            double mn[3][IT], mx[3][IT], far[IT];
+            int any = 0;
+            for (int j = 0; j < 3; ++j)
+                for (int s = 0; s < m; ++s) mn[j][s] = INFINITY, mx[j][s] = -INFINITY;
+            for (int32_t g = 0; g < Kc; ++g) {
+                if (cap_robot[g] != r) continue;
+                any = 1;
+                const double *e = CAPR(T->cap, g, 0);
+                for (int x = 0; x < 2; ++x)
+                    for (int j = 0; j < 3; ++j) {
+                        const double *v = e + (size_t)(3 * x + j) * IT;
+#pragma omp simd
+                        for (int s = 0; s < m; ++s) {
+                            mn[j][s] = mn2(mn[j][s], v[s]);
+                            mx[j][s] = mx2(mx[j][s], v[s]);
+                        }
+                    }
+            }
+            double *sp = T->sph + (size_t)4 * r * IT;
+            if (!any) {
+                for (int s = 0; s < m; ++s)
+                    sp[s] = sp[IT + s] = sp[2 * IT + s] = 0.0, sp[3 * IT + s] = -INFINITY;
+                continue;
+            }
+            for (int j = 0; j < 3; ++j)
+#pragma omp simd
+                for (int s = 0; s < m; ++s) mn[j][s] = 0.5 * (mn[j][s] + mx[j][s]);  /* centre */
+            for (int s = 0; s < m; ++s) far[s] = 0.0;
+            for (int32_t g = 0; g < Kc; ++g) {
+                if (cap_robot[g] != r) continue;
+                const double *e = CAPR(T->cap, g, 0);
+                for (int x = 0; x < 2; ++x) {
+                    const double *v0 = e + (size_t)(3 * x) * IT, *v1 = v0 + IT, *v2 = v1 + IT;
+#pragma omp simd
+                    for (int s = 0; s < m; ++s) {
+                        const double a = v0[s] - mn[0][s], c = v1[s] - mn[1][s];
+                        const double d = v2[s] - mn[2][s];
+                        far[s] = mx2(far[s], (a * a + c * c) + d * d);
+                    }
+                }
+            }
+            const double rad = rob_rad[r];
+#pragma omp simd
+            for (int s = 0; s < m; ++s) {
+                sp[s] = mn[0][s], sp[IT + s] = mn[1][s], sp[2 * IT + s] = mn[2][s];
+                sp[3 * IT + s] = sqrt(far[s]) + rad;
+            }
+        }
+    }
+    /* the grippers at their grasp (pairs.grasp_skip): held, or the tool point within
+     * the gripper's length of the grasp point */
+    for (int32_t r = 0; r < n_r; ++r) {
+        if (!grip_on[r]) continue;
+        const double *gr = grip + 7 * r;
+        double pt[3][IT], pg[3][IT];
+        affine_lanes(FRC(hr[r], nf[r] - 1, 0), gr, pt[0], m);
+        affine_lanes(T->obj[0], gr + 3, pg[0], m);
+        const uint8_t *held = (const uint8_t *)(intptr_t)grasped[r] + k0;
+        uint8_t *sk = skip + r * b + k0;
+        const double len = gr[6];
+#pragma omp simd
+        for (int s = 0; s < m; ++s) {
+            const double v0 = pt[0][s] - pg[0][s], v1 = pt[1][s] - pg[1][s];
+            const double v2 = pt[2][s] - pg[2][s];
+            const int near = sqrt((v0 * v0 + v1 * v1) + v2 * v2) < len;
+            sk[s] = (uint8_t)(held[s] | near);
+        }
+    }
+    /* the box object's steps: its origin's step plus the Frobenius norm of its rotation's
+     * change times its half diagonal (no point of the box moves farther) */
+    double cumobj = running[Kc], Mtot = running[Kc + 1];
+    if (has_objbox) {
+        double *st = T->st;
+#pragma omp simd
+        for (int s = 0; s < m; ++s) {
+            const int64_t k = k0 + s;
+            const double *A = X + 16 * (k > 0 ? k - 1 : 0), *B = X + 16 * k;
+            double dr = 0.0;
+            for (int r = 0; r < 3; ++r)
+                for (int e = 0; e < 3; ++e)
+                    dr += (B[4 * r + e] - A[4 * r + e]) * (B[4 * r + e] - A[4 * r + e]);
+            const double v0 = B[3] - A[3], v1 = B[7] - A[7], v2 = B[11] - A[11];
+            st[s] = sqrt((v0 * v0 + v1 * v1) + v2 * v2) + sqrt(dr) * obj_rho;
+        }
+        if (first) T->cumobj[0] = cumobj;
+        for (int s = first; s < m; ++s) {      /* in sample order */
+            cumobj += st[s];
+            T->cumobj[s] = cumobj;
+            T->smax[s] = mx2(T->smax[s], st[s]);
+        }
+    } else {
+        for (int s = 0; s < m; ++s) T->cumobj[s] = 0.0;
+    }
+    /* the block's motion M at each sample, and M rounded up (see wake_at) */
+    for (int s = 0; s < m; ++s) {
+        Mtot += T->smax[s];
+        T->Mt[s] = Mtot;
+        T->Mk[s] = Mtot + Mtot * eps;
+    }
+    running[Kc] = cumobj, running[Kc + 1] = Mtot;
+    return IF_OK;
 }
 
 int coopsim_interf_block(
@@ -369,14 +630,21 @@ int coopsim_interf_block(
 {
     if (b < 0 || n_r < 0 || Kc < 0 || C < 0) return IF_EBAD;
     if (b == 0 || Kc == 0) return IF_OK;
-    double *cap = malloc(sizeof(double) * (size_t)Kc * 12);   /* P, Q, D, mid per capsule */
-    double *ext = malloc(sizeof(double) * (size_t)Kc);
-    double *sph = malloc(sizeof(double) * (size_t)(n_r > 0 ? n_r : 1) * 4);
+    if (coopsim_fk_tile_size() != IT) return IF_EBAD;
+    const int32_t nr1 = n_r > 0 ? n_r : 1, C1 = C > 0 ? C : 1;
+    size_t nhist = 0;
+    for (int32_t r = 0; r < n_r; ++r) {
+        if (nf[r] < 1) return IF_EBAD;
+        nhist += (size_t)nf[r] * 12 * IT;
+    }
+    tile_t *T = malloc(sizeof(tile_t));
+    double *work = malloc(sizeof(double) * ((size_t)IT * Kc * 14 + (size_t)IT * nr1 * 4
+                                            + (nhist ? nhist : 1)));
     /* each robot's closest column at the previous sample (-1 none): evaluated first, so
      * that the robots' minima are close from the start and cull the other columns;
      * stamp[c] = the sample at which column c was so evaluated */
-    int32_t *hint = malloc(sizeof(int32_t) * (size_t)(2 * (n_r > 0 ? n_r : 1)));
-    int64_t *stamp = malloc(sizeof(int64_t) * (size_t)(C > 0 ? C : 1));
+    int32_t *hint = malloc(sizeof(int32_t) * (size_t)(2 * nr1));
+    int64_t *stamp = malloc(sizeof(int64_t) * (size_t)C1);
     /* a capsule pair's bound from the samples before: its distance (or a lower bound)
      * at an earlier sample minus how far the two capsules have moved since. cum[g] is
      * how far capsule g has moved since the block's first sample at most (the sum over
@@ -384,38 +652,35 @@ int coopsim_interf_block(
      * farther), and lbm[c] = that earlier bound + cum[i] + cum[j] then, so that
      * lbm[c] - cum[i] - cum[j] bounds the pair's distance now (a capsule pair's signed
      * distance changes no more than its segments move) */
-    double *cum = malloc(sizeof(double) * (size_t)Kc);
-    double *prev = malloc(sizeof(double) * (size_t)Kc * 6);
-    double *lbm = malloc(sizeof(double) * (size_t)(C > 0 ? C : 1));
+    double *prev = malloc(sizeof(double) * ((size_t)Kc * 6 + (size_t)Kc + 2 + nr1));
+    double *lbm = malloc(sizeof(double) * (size_t)C1);
     /* the block's motion M at which each column skipped by a bound is looked at again
      * (wake_at; -inf: at every sample) */
-    double *wake = malloc(sizeof(double) * (size_t)(C > 0 ? C : 1));
-    /* the end of each run of robot-robot columns of one pair of robots */
-    int32_t *run_end = malloc(sizeof(int32_t) * (size_t)(C > 0 ? C : 1));
-    if (!cap || !ext || !sph || !hint || !stamp || !cum || !prev || !lbm || !wake || !run_end) {
-        free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
-        free(lbm), free(wake), free(run_end);
+    double *wake = malloc(sizeof(double) * (size_t)C1);
+    /* the end of each run of robot-robot columns of one pair of robots; the columns
+     * awake in a tile (lst) and the end of each one's run among them */
+    int32_t *run_end = malloc(sizeof(int32_t) * (size_t)C1 * 3);
+    if (!T || !work || !hint || !stamp || !prev || !lbm || !wake || !run_end) {
+        free(T), free(work), free(hint), free(stamp), free(prev), free(lbm), free(wake);
+        free(run_end);
         return IF_ENOMEM;
     }
-    /* the frames computed here: per robot with fk mode > 0, FK_SUB samples of them */
-    double **fkbuf = NULL;
-    if (fk) {
-        size_t tot = 0;
-        for (int32_t r = 0; r < n_r; ++r)
-            if (fk[4 * r + 3] > 0) tot += (size_t)FK_SUB * 16 * (size_t)nf[r];
-        fkbuf = calloc((size_t)(n_r > 0 ? n_r : 1), sizeof(double *));
-        double *pool = tot ? malloc(sizeof(double) * tot) : NULL;
-        if (!fkbuf || (tot && !pool)) {
-            free(fkbuf), free(pool);
-            free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
-            free(lbm), free(wake), free(run_end);
-            return IF_ENOMEM;
-        }
-        for (int32_t r = 0; r < n_r; ++r)
-            if (fk[4 * r + 3] > 0) fkbuf[r] = pool, pool += (size_t)FK_SUB * 16 * (size_t)nf[r];
-    }
+    int32_t *lst = run_end + C1, *lrun_end = lst + C1;
+    T->cap = work;
+    T->ext = T->cap + (size_t)IT * Kc * 12;
+    T->cum = T->ext + (size_t)IT * Kc;
+    T->sph = T->cum + (size_t)IT * Kc;
+    T->hist = T->sph + (size_t)IT * nr1 * 4;
+    double *running = prev + (size_t)Kc * 6;      /* Kc cums, the object's, M */
+    double *rob_rad = running + Kc + 2;           /* each robot's largest capsule radius */
     int rc = IF_OK;
-    for (int32_t g = 0; g < Kc; ++g) cum[g] = 0.0;
+    for (int32_t g = 0; g < Kc + 2; ++g) running[g] = 0.0;
+    for (int32_t r = 0; r < n_r; ++r) {
+        double rad = -INFINITY;
+        for (int32_t g = 0; g < Kc; ++g)
+            if (cap_robot[g] == r) rad = mx2(rad, radius[g]);
+        rob_rad[r] = rad;
+    }
     for (int32_t c = 0; c < C; ++c) lbm[c] = -INFINITY, wake[c] = -INFINITY;
     int has_objbox = 0, has_given = 0;
     for (int32_t c = C - 1; c >= 0; --c) {
@@ -424,332 +689,235 @@ int coopsim_interf_block(
         run_end[c] = c + 1 < C && col_kind[c] == K_ROBOTS && col_kind[c + 1] == K_ROBOTS
                      && col_rp[c + 1] == col_rp[c] ? run_end[c + 1] : c + 1;
     }
-    /* how far the box object has moved since the block's first sample at most: per
-     * sample its origin's step plus the Frobenius norm of its rotation's change times
-     * its half diagonal (no point of the box moves farther) */
     if (has_given && !given) {
         rc = IF_EBAD;
         goto done;
     }
     const double obj_rho = sqrt(dot3(objh, objh));
-    double cumobj = 0.0;
-    double Mtot = 0.0;                     /* the block's motion M (see wake_at) */
     /* the rounding of those sums, relative: each of the block's b steps rounds once
      * (and its length once), so a motion since an earlier sample is taken as (its sum
      * times 1 + eps), above what the rounding can hide */
     const double eps = 1e-15 * (double)(b + 4);
-    int32_t *hnext = hint + (n_r > 0 ? n_r : 1);
+    int32_t *hnext = hint + nr1;
     for (int32_t r = 0; r < n_r; ++r) hnext[r] = -1;
     for (int32_t c = 0; c < C; ++c) stamp[c] = -1;
     int need_spheres = 0;
     for (int32_t c = 0; c < C; ++c) need_spheres |= col_kind[c] == K_ROBOTS;
     int64_t n_exact = 0, n_skip = 0;
-    for (int64_t k = 0; k < b; ++k) {
-        double stepmax = 0.0;              /* the largest step of this sample */
-        /* 0. the frames of the next FK_SUB samples, where computed here */
-        if (fkbuf && k % FK_SUB == 0) {
-            const int64_t m = b - k < FK_SUB ? b - k : FK_SUB;
+    for (int64_t k0 = 0; k0 < b; k0 += IT) {
+        const int m = (int)(b - k0 < IT ? b - k0 : IT);
+        rc = tile_prepare(T, k0, m, b, n_r, frames, nf, fk, X, Kc, cap_robot, cap_fp, cap_fq,
+                          cap_lp, cap_lq, cap_parent, cap_frac, radius, rob_rad, need_spheres,
+                          grasped, grip, grip_on, skip, has_objbox, obj_rho, eps, prev,
+                          running, P_out, Q_out);
+        if (rc) goto done;
+        /* the columns awake at some sample of the tile: one asleep at its last sample's
+         * M (which only grows) sleeps through the whole tile, not looked at (each such
+         * sample counted skipped, as below) */
+        int32_t L = 0;
+        for (int32_t c = 0; c < C; ++c) {
+            if (wake[c] > T->Mk[m - 1]) n_skip += m;
+            else lst[L++] = c;
+        }
+        for (int32_t x = L - 1; x >= 0; --x)     /* a run is a range of columns */
+            lrun_end[x] = x + 1 < L && lst[x + 1] < run_end[lst[x]] ? lrun_end[x + 1] : x + 1;
+        for (int s = 0; s < m; ++s) {
+            const int64_t k = k0 + s;
+            /* row e of capsule g at this sample, its ext and cum, robot r's sphere */
+            const double *cap = T->cap + s, *ext = T->ext + s, *cum = T->cum + s;
+            const double *sph = T->sph + s;
+#define CAP(g, e) cap[((size_t)12 * (g) + (e)) * IT]
+#define EXT(g) ext[(size_t)(g) * IT]
+#define CUM(g) cum[(size_t)(g) * IT]
+#define SPH(r, e) sph[((size_t)4 * (r) + (e)) * IT]
+            const double cumobj = T->cumobj[s];
+            /* 2. the columns: first each robot's closest at the previous sample (exactly,
+             * without bounds), then all the others in their order. The order changes
+             * which columns the bounds skip, never a result: a column is skipped only
+             * when it is farther than what was found for each of its robots and its
+             * category, and the minima's ties are broken by sample and column, not by
+             * order */
+            const double Mk = T->Mk[s];            /* rounded up, as the moves below */
+            /* the M a column skipped now sleeps from; -inf: none sleeps. Only where M
+             * bounds every distance's change: the object - floor column (given) changes
+             * with the object's whole motion, which M holds only for a box object (its
+             * step with its rotation, as the box pairs take it); a cylinder's or a
+             * mesh's is not in M */
+            const double Ms = (!has_given || has_objbox) ? T->Mt[s] : -INFINITY;
+            int32_t nh = 0;
             for (int32_t r = 0; r < n_r; ++r) {
-                const int64_t *f = fk + 4 * r;
-                if (f[3] <= 0) continue;
-                const int32_t n = nf[r] - 1;
-                const double *q = (const double *)(intptr_t)f[0] + (int64_t)n * k;
-                const double *tab = (const double *)(intptr_t)f[1];
-                const double *Xb = (const double *)(intptr_t)f[2];
-                const int err = f[3] == 3 ? coopsim_chain_fk_frames(m, n, q, tab, Xb, fkbuf[r])
-                                          : coopsim_fk_frames(m, n, q, tab, Xb, (int32_t)(f[3] == 2),
-                                                              fkbuf[r]);
-                if (err) {
-                    rc = err == -1 ? IF_ENOMEM : IF_EBAD;
-                    goto done;
-                }
+                const int32_t h = hnext[r];
+                hnext[r] = -1;
+                if (h >= 0 && stamp[h] != k) stamp[h] = k, hint[nh++] = h;
             }
-        }
-        /* 1. capsule end points */
-        for (int32_t g = 0; g < Kc; ++g) {
-            double *pp = cap + 12 * g, *qq = pp + 3;
-            if (cap_parent[g] >= 0) continue;
-            const int32_t r = cap_robot[g];
-            const double *Fp, *Fq;
-            if (r < 0) {
-                Fp = Fq = X + 16 * k;
-            } else {
-                const double *F = frame_at(frames, fkbuf, nf, r, k);
-                Fp = F + 16 * cap_fp[g];
-                Fq = F + 16 * cap_fq[g];
-            }
-            affine(Fp, cap_lp + 3 * g, pp);
-            affine(Fq, cap_lq + 3 * g, qq);
-        }
-        for (int32_t g = 0; g < Kc; ++g) {
-            const int32_t c = cap_parent[g];
-            if (c < 0) continue;
-            double *pp = cap + 12 * g, *qq = pp + 3;
-            const double *pc = cap + 12 * c, *qc = pc + 3;
-            const double f = cap_frac[g];
-            for (int j = 0; j < 3; ++j) pp[j] = pc[j] + f * (qc[j] - pc[j]), qq[j] = qc[j];
-        }
-        for (int32_t g = 0; g < Kc; ++g) {
-            double *pp = cap + 12 * g, *qq = pp + 3, *dd = pp + 6, *mm = pp + 9;
-            for (int j = 0; j < 3; ++j) dd[j] = qq[j] - pp[j], mm[j] = pp[j] + 0.5 * dd[j];
-            ext[g] = 0.5 * sqrt(dot3(dd, dd)) + radius[g];
-            double *pv = prev + 6 * g;
-            if (k > 0) {
-                const double u[3] = {pp[0] - pv[0], pp[1] - pv[1], pp[2] - pv[2]};
-                const double w[3] = {qq[0] - pv[3], qq[1] - pv[4], qq[2] - pv[5]};
-                const double st = sqrt(mx2(dot3(u, u), dot3(w, w)));
-                cum[g] += st;
-                stepmax = mx2(stepmax, st);
-            }
-            for (int j = 0; j < 3; ++j) pv[j] = pp[j], pv[3 + j] = qq[j];
-            if (P_out) {
-                for (int j = 0; j < 3; ++j) {
-                    P_out[(j * b + k) * Kc + g] = pp[j];
-                    Q_out[(j * b + k) * Kc + g] = qq[j];
-                }
-            }
-        }
-        /* each robot's bounding sphere (centre of its capsules' end points' box) */
-        if (need_spheres) {
-            for (int32_t r = 0; r < n_r; ++r) {
-                double mn[3] = {INFINITY, INFINITY, INFINITY};
-                double mx[3] = {-INFINITY, -INFINITY, -INFINITY};
-                double rad = -INFINITY;
-                int any = 0;
-                for (int32_t g = 0; g < Kc; ++g) {
-                    if (cap_robot[g] != r) continue;
-                    any = 1;
-                    const double *pp = cap + 12 * g;
-                    for (int e = 0; e < 2; ++e)
-                        for (int j = 0; j < 3; ++j) {
-                            mn[j] = mn2(mn[j], pp[3 * e + j]);
-                            mx[j] = mx2(mx[j], pp[3 * e + j]);
-                        }
-                    rad = mx2(rad, radius[g]);
-                }
-                double *s = sph + 4 * r;
-                if (!any) {
-                    s[0] = s[1] = s[2] = 0.0, s[3] = -INFINITY;
+            int32_t run_rp = -1, run_on = 0;
+            for (int32_t x = -nh; x < L; ++x) {
+                const int hinted = x < 0;
+                const int32_t c = hinted ? hint[x + nh] : lst[x];
+                if (!hinted && stamp[c] == k) continue;         /* done first */
+                if (!hinted && wake[c] > Mk) {                  /* asleep (wake_at) */
+                    ++n_skip;
                     continue;
                 }
-                for (int j = 0; j < 3; ++j) s[j] = 0.5 * (mn[j] + mx[j]);
-                double far = 0.0;
-                for (int32_t g = 0; g < Kc; ++g) {
-                    if (cap_robot[g] != r) continue;
-                    const double *pp = cap + 12 * g;
-                    for (int e = 0; e < 2; ++e) {
-                        const double v[3] = {pp[3 * e] - s[0], pp[3 * e + 1] - s[1],
-                                             pp[3 * e + 2] - s[2]};
-                        far = mx2(far, dot3(v, v));
+                const int32_t kind = col_kind[c], cat = col_cat[c];
+                const int32_t ra = col_ra[c], rb = col_rb[c];
+                const int32_t i = col_i[c];
+                double d = INFINITY;
+                if (kind == K_GIVEN) {
+                    d = given[k];
+                    if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
+                        wcol[k] = -1;                  /* its witness points in numpy */
+                } else if (kind == K_PLANE) {
+                    const double pz = CAP(i, 2), qz = CAP(i, 5);
+                    d = (mn2(pz, qz) - floor_z) - radius[i];
+                    if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
+                        const int e0 = pz <= qz ? 0 : 3;              /* the lower end */
+                        const double e[3] = {CAP(i, e0), CAP(i, e0 + 1), CAP(i, e0 + 2)};
+                        W[6 * k] = e[0], W[6 * k + 1] = e[1], W[6 * k + 2] = e[2] - radius[i];
+                        W[6 * k + 3] = e[0], W[6 * k + 4] = e[1], W[6 * k + 5] = floor_z;
+                        wcol[k] = col_id[c];
                     }
-                }
-                s[3] = sqrt(far) + rad;
-            }
-        }
-        /* the grippers at their grasp (pairs.grasp_skip): held, or the tool point within
-         * the gripper's length of the grasp point */
-        for (int32_t r = 0; r < n_r; ++r) {
-            if (!grip_on[r]) continue;
-            const double *gr = grip + 7 * r;
-            const double *F = frame_at(frames, fkbuf, nf, r, k) + 16 * (nf[r] - 1);
-            double pt[3], pg[3];
-            affine(F, gr, pt);
-            affine(X + 16 * k, gr + 3, pg);
-            const double v0 = pt[0] - pg[0], v1 = pt[1] - pg[1], v2 = pt[2] - pg[2];
-            const int near = sqrt((v0 * v0 + v1 * v1) + v2 * v2) < gr[6];
-            skip[r * b + k] = (uint8_t)(((const uint8_t *)(intptr_t)grasped[r])[k] | near);
-        }
-        if (has_objbox && k > 0) {
-            const double *A = X + 16 * (k - 1), *B = X + 16 * k;
-            double dr = 0.0;
-            for (int r = 0; r < 3; ++r)
-                for (int e = 0; e < 3; ++e) dr += (B[4 * r + e] - A[4 * r + e]) * (B[4 * r + e] - A[4 * r + e]);
-            const double v[3] = {B[3] - A[3], B[7] - A[7], B[11] - A[11]};
-            const double st = sqrt(dot3(v, v)) + sqrt(dr) * obj_rho;
-            cumobj += st;
-            stepmax = mx2(stepmax, st);
-        }
-        /* 2. the columns: first each robot's closest at the previous sample (exactly,
-         * without bounds), then all the others in their order. The order changes which
-         * columns the bounds skip, never a result: a column is skipped only when it is
-         * farther than what was found for each of its robots and its category, and the
-         * minima's ties are broken by sample and column, not by order */
-        Mtot += stepmax;
-        const double Mk = Mtot + Mtot * eps;       /* rounded up, as the moves below */
-        /* the M a column skipped now sleeps from; -inf: none sleeps. Only where M bounds
-         * every distance's change: the object - floor column (given) changes with the
-         * object's whole motion, which M holds only for a box object (its step with its
-         * rotation, as the box pairs take it); a cylinder's or a mesh's is not in M */
-        const double Ms = (!has_given || has_objbox) ? Mtot : -INFINITY;
-        int32_t nh = 0;
-        for (int32_t r = 0; r < n_r; ++r) {
-            const int32_t h = hnext[r];
-            hnext[r] = -1;
-            if (h >= 0 && stamp[h] != k) stamp[h] = k, hint[nh++] = h;
-        }
-        int32_t run_rp = -1, run_on = 0;
-        for (int32_t x = -nh; x < C; ++x) {
-            const int hinted = x < 0;
-            const int32_t c = hinted ? hint[x + nh] : x;
-            if (!hinted && stamp[c] == k) continue;         /* done first */
-            if (!hinted && wake[c] > Mk) {                  /* asleep (wake_at) */
-                ++n_skip;
-                continue;
-            }
-            const int32_t kind = col_kind[c], cat = col_cat[c];
-            const int32_t ra = col_ra[c], rb = col_rb[c];
-            const int32_t i = col_i[c];
-            const double *pi = cap + 12 * i, *qi = pi + 3, *di = pi + 6, *mi = pi + 9;
-            double d = INFINITY;
-            if (kind == K_GIVEN) {
-                d = given[k];
-                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
-                    wcol[k] = -1;                  /* its witness points in numpy */
-            } else if (kind == K_PLANE) {
-                d = (mn2(pi[2], qi[2]) - floor_z) - radius[i];
-                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
-                    const double *e = pi[2] <= qi[2] ? pi : qi;    /* the lower end */
-                    W[6 * k] = e[0], W[6 * k + 1] = e[1], W[6 * k + 2] = e[2] - radius[i];
-                    W[6 * k + 3] = e[0], W[6 * k + 4] = e[1], W[6 * k + 5] = floor_z;
-                    wcol[k] = col_id[c];
-                }
-            } else if (kind == K_SELF || kind == K_ROBOTS) {
-                const int32_t j = col_j[c];
-                const double *pj = cap + 12 * j, *dj = pj + 6, *mj = pj + 9;
-                if (kind == K_ROBOTS && !hinted) {
-                    if (col_rp[c] != run_rp) {     /* a new pair of robots: its bound */
-                        run_rp = col_rp[c];
-                        const double *si = sph + 4 * rp_i[run_rp], *sj = sph + 4 * rp_j[run_rp];
-                        const double v[3] = {si[0] - sj[0], si[1] - sj[1], si[2] - sj[2]};
-                        const double lbr = sqrt(dot3(v, v)) - si[3] - sj[3];
-                        run_on = needed(lbr, rp_i[run_rp], rp_j[run_rp], cat, k, b, thr, slack,
-                                        rmin, cat_value);
+                } else if (kind == K_SELF || kind == K_ROBOTS) {
+                    const int32_t j = col_j[c];
+                    if (kind == K_ROBOTS && !hinted) {
+                        if (col_rp[c] != run_rp) {     /* a new pair of robots: its bound */
+                            run_rp = col_rp[c];
+                            const int32_t a = rp_i[run_rp], e = rp_j[run_rp];
+                            const double v[3] = {SPH(a, 0) - SPH(e, 0), SPH(a, 1) - SPH(e, 1),
+                                                 SPH(a, 2) - SPH(e, 2)};
+                            const double lbr = sqrt(dot3(v, v)) - SPH(a, 3) - SPH(e, 3);
+                            run_on = needed(lbr, rp_i[run_rp], rp_j[run_rp], cat, k, b, thr, slack,
+                                            rmin, cat_value);
+                        }
+                        if (!run_on) {                 /* the whole run of this pair */
+                            n_skip += lrun_end[x] - x;
+                            x = lrun_end[x] - 1;
+                            continue;
+                        }
                     }
-                    if (!run_on) {                 /* the whole run of this pair */
-                        n_skip += run_end[c] - c;
-                        x = run_end[c] - 1;
-                        continue;
+                    const double moved = CUM(i) + CUM(j);
+                    if (!hinted) {
+                        /* the bound from before, then the capsules' bounding spheres */
+                        const double lbt = lbm[c] - (moved + moved * eps);
+                        if (!needed(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                            wake[c] = wake_at(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value,
+                                              Ms);
+                            ++n_skip;
+                            continue;
+                        }
+                        const double v[3] = {CAP(i, 9) - CAP(j, 9), CAP(i, 10) - CAP(j, 10),
+                                             CAP(i, 11) - CAP(j, 11)};
+                        const double lbc = sqrt(dot3(v, v)) - EXT(i) - EXT(j);
+                        if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                            lbm[c] = mx2(lbt, lbc) + moved;
+                            wake[c] = wake_at(mx2(lbt, lbc), ra, rb, cat, k, b, thr, slack, rmin,
+                                              cat_value, Ms);
+                            ++n_skip;
+                            continue;
+                        }
                     }
-                }
-                const double moved = cum[i] + cum[j];
-                if (!hinted) {
-                    /* the bound from before, then the capsules' bounding spheres */
+                    const double pi[3] = {CAP(i, 0), CAP(i, 1), CAP(i, 2)};
+                    const double di[3] = {CAP(i, 6), CAP(i, 7), CAP(i, 8)};
+                    const double pj[3] = {CAP(j, 0), CAP(j, 1), CAP(j, 2)};
+                    const double dj[3] = {CAP(j, 6), CAP(j, 7), CAP(j, 8)};
+                    double sp, tp;
+                    d = (sqrt(seg_seg_sq(pi, di, pj, dj, &sp, &tp)) - radius[i]) - radius[j];
+                    lbm[c] = d + moved;
+                    if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
+                        /* the sample's closest pair so far: its witness points */
+                        double c1[3], c2[3], gap[3], u[3];
+                        for (int x = 0; x < 3; ++x) {
+                            c1[x] = pi[x] + sp * di[x];
+                            c2[x] = pj[x] + tp * dj[x];
+                            gap[x] = c2[x] - c1[x];
+                        }
+                        across(gap, di, dj, u);
+                        for (int x = 0; x < 3; ++x) {
+                            W[6 * k + x] = c1[x] + radius[i] * u[x];
+                            W[6 * k + 3 + x] = c2[x] - radius[j] * u[x];
+                        }
+                        wcol[k] = col_id[c];
+                    }
+                } else if (kind == K_OBJBOX || kind == K_BOX) {
+                    if (kind == K_OBJBOX && col_grip[c] >= 0 && skip[col_grip[c] * b + k])
+                        continue;                       /* the gripper at its grasp */
+                    const double *R, *o, *h;
+                    int rs;
+                    if (kind == K_OBJBOX) {
+                        R = X + 16 * k, rs = 4, o = NULL, h = objh;
+                    } else {
+                        const double *bx = box + 15 * col_j[c];
+                        R = bx, rs = 3, o = bx + 9, h = bx + 12;
+                    }
+                    double oo[3];
+                    if (!o) {
+                        oo[0] = R[3], oo[1] = R[7], oo[2] = R[11];
+                        o = oo;
+                    }
+                    /* the bound from before (while apart: the distance of two sets changes
+                     * no more than they move), then the segment's box against the box */
+                    const double moved = CUM(i) + (kind == K_OBJBOX ? cumobj : 0.0);
                     const double lbt = lbm[c] - (moved + moved * eps);
-                    if (!needed(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
-                        wake[c] = wake_at(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value,
-                                          Ms);
+                    if (!hinted && !needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                        wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value, Ms);
                         ++n_skip;
                         continue;
                     }
-                    const double v[3] = {mi[0] - mj[0], mi[1] - mj[1], mi[2] - mj[2]};
-                    const double lbc = sqrt(dot3(v, v)) - ext[i] - ext[j];
-                    if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
-                        lbm[c] = mx2(lbt, lbc) + moved;
-                        wake[c] = wake_at(mx2(lbt, lbc), ra, rb, cat, k, b, thr, slack, rmin,
+                    double pb[3], qb[3];
+                    const double pi[3] = {CAP(i, 0), CAP(i, 1), CAP(i, 2)};
+                    const double qi[3] = {CAP(i, 3), CAP(i, 4), CAP(i, 5)};
+                    to_box(pi, R, rs, o, pb);
+                    to_box(qi, R, rs, o, qb);
+                    const double lbb = box_gap(pb, qb, h) - radius[i];
+                    if (!hinted && !needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                        lbm[c] = mx2(lbt, lbb) + moved;
+                        wake[c] = wake_at(mx2(lbt, lbb), ra, -1, cat, k, b, thr, slack, rmin,
                                           cat_value, Ms);
                         ++n_skip;
                         continue;
                     }
-                }
-                double sp, tp;
-                d = (sqrt(seg_seg_sq(pi, di, pj, dj, &sp, &tp)) - radius[i]) - radius[j];
-                lbm[c] = d + moved;
-                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
-                    /* the sample's closest pair so far: its witness points */
-                    double c1[3], c2[3], gap[3], u[3];
-                    for (int x = 0; x < 3; ++x) {
-                        c1[x] = pi[x] + sp * di[x];
-                        c2[x] = pj[x] + tp * dj[x];
-                        gap[x] = c2[x] - c1[x];
-                    }
-                    across(gap, di, dj, u);
-                    for (int x = 0; x < 3; ++x) {
-                        W[6 * k + x] = c1[x] + radius[i] * u[x];
-                        W[6 * k + 3 + x] = c2[x] - radius[j] * u[x];
-                    }
-                    wcol[k] = col_id[c];
-                }
-            } else if (kind == K_OBJBOX || kind == K_BOX) {
-                if (kind == K_OBJBOX && col_grip[c] >= 0 && skip[col_grip[c] * b + k])
-                    continue;                       /* the gripper at its grasp */
-                const double *R, *o, *h;
-                int rs;
-                if (kind == K_OBJBOX) {
-                    R = X + 16 * k, rs = 4, o = NULL, h = objh;
+                    const double sd = segment_aabb(pb, qb, h);
+                    d = sd - radius[i];
+                    lbm[c] = sd >= 0.0 ? d + moved : -INFINITY;
+                    if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
+                        wcol[k] = -1;                  /* coal's nearest points (numpy) */
                 } else {
-                    const double *bx = box + 15 * col_j[c];
-                    R = bx, rs = 3, o = bx + 9, h = bx + 12;
-                }
-                double oo[3];
-                if (!o) {
-                    oo[0] = R[3], oo[1] = R[7], oo[2] = R[11];
-                    o = oo;
-                }
-                /* the bound from before (while apart: the distance of two sets changes
-                 * no more than they move), then the segment's box against the box */
-                const double moved = cum[i] + (kind == K_OBJBOX ? cumobj : 0.0);
-                const double lbt = lbm[c] - (moved + moved * eps);
-                if (!hinted && !needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
-                    wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value, Ms);
-                    ++n_skip;
                     continue;
                 }
-                double pb[3], qb[3];
-                to_box(pi, R, rs, o, pb);
-                to_box(qi, R, rs, o, qb);
-                const double lbb = box_gap(pb, qb, h) - radius[i];
-                if (!hinted && !needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
-                    lbm[c] = mx2(lbt, lbb) + moved;
-                    wake[c] = wake_at(mx2(lbt, lbb), ra, -1, cat, k, b, thr, slack, rmin,
-                                      cat_value, Ms);
-                    ++n_skip;
-                    continue;
+                ++n_exact;
+                /* 3. the running minima */
+                const int64_t col = col_id[c];
+                if (d < best[k] || (d == best[k] && col < best_col[k]))
+                    best[k] = d, best_col[k] = col;
+                const int64_t ks = lo + k;
+                const double cv = cat_value[cat];
+                if (d < cv || (d == cv && (cat_sample[cat] < 0 || ks < cat_sample[cat] ||
+                                           (ks == cat_sample[cat] && col < cat_col[cat]))))
+                    cat_value[cat] = d, cat_sample[cat] = ks, cat_col[cat] = col;
+                if (kind == K_GIVEN) {                 /* every robot's */
+                    for (int32_t r = 0; r < n_r; ++r)
+                        if (d < rmin[r * b + k]) rmin[r * b + k] = d, hnext[r] = c;
                 }
-                const double sd = segment_aabb(pb, qb, h);
-                d = sd - radius[i];
-                lbm[c] = sd >= 0.0 ? d + moved : -INFINITY;
-                if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
-                    wcol[k] = -1;                  /* coal's nearest points (numpy) */
-            } else {
-                continue;
+                if (ra >= 0 && d < rmin[ra * b + k]) rmin[ra * b + k] = d, hnext[ra] = c;
+                if (rb >= 0 && d < rmin[rb * b + k]) rmin[rb * b + k] = d, hnext[rb] = c;
+                if (d < thr) {
+                    if (ra >= 0 && col_la[c] >= 0)
+                        ((uint8_t *)(intptr_t)links[ra])[k * nl[ra] + col_la[c]] = 1;
+                    if (rb >= 0 && col_lb[c] >= 0)
+                        ((uint8_t *)(intptr_t)links[rb])[k * nl[rb] + col_lb[c]] = 1;
+                }
             }
-            ++n_exact;
-            /* 3. the running minima */
-            const int64_t col = col_id[c];
-            if (d < best[k] || (d == best[k] && col < best_col[k]))
-                best[k] = d, best_col[k] = col;
-            const int64_t ks = lo + k;
-            const double cv = cat_value[cat];
-            if (d < cv || (d == cv && (cat_sample[cat] < 0 || ks < cat_sample[cat] ||
-                                       (ks == cat_sample[cat] && col < cat_col[cat]))))
-                cat_value[cat] = d, cat_sample[cat] = ks, cat_col[cat] = col;
-            if (kind == K_GIVEN) {                 /* every robot's */
-                for (int32_t r = 0; r < n_r; ++r)
-                    if (d < rmin[r * b + k]) rmin[r * b + k] = d, hnext[r] = c;
-            }
-            if (ra >= 0 && d < rmin[ra * b + k]) rmin[ra * b + k] = d, hnext[ra] = c;
-            if (rb >= 0 && d < rmin[rb * b + k]) rmin[rb * b + k] = d, hnext[rb] = c;
-            if (d < thr) {
-                if (ra >= 0 && col_la[c] >= 0)
-                    ((uint8_t *)(intptr_t)links[ra])[k * nl[ra] + col_la[c]] = 1;
-                if (rb >= 0 && col_lb[c] >= 0)
-                    ((uint8_t *)(intptr_t)links[rb])[k * nl[rb] + col_lb[c]] = 1;
-            }
+#undef CAP
+#undef EXT
+#undef CUM
+#undef SPH
         }
     }
     counts[0] += n_exact;
     counts[1] += n_skip;
 done:
-    if (fkbuf) {
-        for (int32_t r = 0; r < n_r; ++r)
-            if (fkbuf[r]) {             /* the pool starts at the first robot's buffer */
-                free(fkbuf[r]);
-                break;
-            }
-        free(fkbuf);
-    }
-    free(cap), free(ext), free(sph), free(hint), free(stamp), free(cum), free(prev);
-    free(lbm), free(wake), free(run_end);
+    free(T), free(work), free(hint), free(stamp), free(prev), free(lbm), free(wake);
+    free(run_end);
     return rc;
 }
 
