@@ -112,6 +112,10 @@ class _Seg:
     # manipulability (N,): the geometry checks of the time scaling and the plan's
     # NEAR_SINGULAR bits (joint frames and Jacobians are per block, never kept)
     manip: np.ndarray
+    # (N,) bool: X_BT_target is the tool pose of q itself (a joint motion's: FK with
+    # its Jacobian, the chain walk that gives the other samples' achieved poses), which
+    # the plan takes as achieved instead of computing it again
+    fk_of_q: np.ndarray
 
 
 def _timing(pt: PhaseTiming | None, auto_duration: float) -> Timing:
@@ -235,7 +239,7 @@ class _Planner:
         for_each_block(block, N)
         zero = _const(N, 0.0)
         return _Seg(q, qd, qdd, X, V, _const(N, grasped, bool), zero, zero,
-                    _const(N, False, bool), zero, w)
+                    _const(N, False, bool), zero, w, _const(N, True, bool))
 
     def _cartesian_seg(self, i, X_RT, V_RT, A_RT, seed, grasped) -> _Seg:
         """IK along a tool path given in R, joint rates through the Jacobian.
@@ -285,7 +289,7 @@ class _Planner:
         off = np.asarray(res.orientation_off, dtype=float)
         excess = np.asarray(getattr(res, "reach_excess", np.zeros(N)), dtype=float)
         return _Seg(q, qd, qdd, X_BT, V_B, _const(N, grasped, bool), off, resid, unreach, excess,
-                    w)
+                    w, _const(N, False, bool))
 
     def _ik_path(self, i, X_BT, seed, lookahead=None, free_start=False):
         """IK along a path of tool poses in the base frame, on one branch throughout.
@@ -1072,7 +1076,7 @@ class _Planner:
                                   grasped=cols["grasped"],
                                   orientation_off=cols["orientation_off"],
                                   twist_residual=cols["twist_residual"],
-                                  manipulability_=cols["manip"])
+                                  manipulability_=cols["manip"], fk_of_q=cols["fk_of_q"])
             robots.append((rt, cols["unreachable"], cols["reach_excess"]))
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                     robots=[r for r, _, _ in robots], workcell=self.wc,
