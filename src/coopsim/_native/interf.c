@@ -395,7 +395,7 @@ INLINE void frames_to_lanes(const double *F, int64_t stride, double *v, int m)
  * the grippers' skips and the box object's steps; per sample the same operations in the
  * same order as the one-sample code this replaces (each sum in its order, each running
  * sum over the samples in sample order), so the same bits. prev (Kc, 6): the capsule
- * ends at the sample before k0 (k0 > 0); running (Kc + 3): each capsule's cum, the
+ * ends at the sample before k0 (k0 > 0); running (Kc + 2): each capsule's cum, the
  * object's, M, carried from tile to tile. */
 COOPSIM_KERNEL static int tile_prepare(
     tile_t *T, int64_t k0, int m, int64_t b, int32_t n_r, const int64_t *frames,
