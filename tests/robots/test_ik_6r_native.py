@@ -134,3 +134,30 @@ def test_bad_targets(monkeypatch):
     nan[4, 0, 3] = np.nan
     r = ik_6r(m, nan, seed=np.zeros(6), validate=False)
     assert not r.ok[4] and r.ok[np.arange(10) != 4].all()
+
+
+@pytest.mark.skipif(not _native.available(), reason="compiled kernels not built")
+@pytest.mark.parametrize("name", ["puma560", "ur5e"])
+def test_each_forced_branch_with_joint_offsets_equals_numpy(monkeypatch, name):
+    """A branch forced for every sample: the kernel computes only that branch (its
+    shoulder's angles, its joints); the same answers as numpy's, which computes all
+    eight: a DH arm given joint offsets (so the joint values and the FK check's angles
+    differ) and a URDF chain, seeded and not."""
+    m = load_model(name)
+    if not m.is_chain:
+        m = replace(m, theta=np.array([0.3, -np.pi / 2, 0.2, -0.4, 0.5, np.pi]), extras={})
+    rng = np.random.default_rng(11)
+    q = rng.uniform(m.q_min, m.q_max, (700, 6))
+    X = forward_kinematics(m, q)
+    seed = q + rng.normal(0.0, 0.2, q.shape)
+    for b in range(8):
+        for kw in (dict(branch=b), dict(branch=b, seed=seed)):
+            rc = ik_6r(m, X, **kw)
+            rn = _numpy(monkeypatch, lambda: ik_6r(m, X, **kw))
+            assert np.all(rc.branch == b) and np.all(rn.branch == b)
+            for f in ("ok", "reachable", "within_limits"):
+                np.testing.assert_array_equal(getattr(rc, f), getattr(rn, f), err_msg=f)
+            assert _wrapped(rc.q, rn.q).max() < 1e-9
+            np.testing.assert_allclose(rc.pos_error, rn.pos_error, atol=1e-9)
+            np.testing.assert_allclose(rc.reach_excess, rn.reach_excess, atol=1e-9)
+            assert rc.ok.mean() > 0.1           # the branch holds for part of the targets

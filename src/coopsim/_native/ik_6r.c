@@ -452,6 +452,28 @@ INLINE void stage_choice(long nb, long branch, const consts_t *restrict K,
     }
 }
 
+/* stage_choice for one branch b forced at every sample: its values, nothing else read
+ * (the other branches are not computed then, see run_block). */
+INLINE void stage_forced(long nb, int b, const consts_t *restrict K, work_t *restrict w)
+{
+    for (int j = 0; j < 6; j++) {
+        const double off = K->off[j];
+        const double *restrict Q = w->q[b][j];
+        double *restrict QS = w->qs[j], *restrict CQ = w->cq[j];
+#pragma omp simd
+        for (long s = 0; s < nb; s++) {
+            QS[s] = Q[s];
+            CQ[s] = Q[s] + off;
+        }
+    }
+    for (long s = 0; s < nb; s++) {
+        w->b[s] = (double)b;
+        w->reachs[s] = w->reach[b][s];
+        w->withins[s] = w->within[b][s];
+        w->exs[s] = w->ex[b][s];
+    }
+}
+
 /* FK of the chosen q (base, Rz(q_i + off_i) T_i, tool), pose errors, the ok bits. */
 INLINE void stage_check(long nb, const consts_t *restrict K, work_t *restrict w,
                         double *restrict pos_out, double *restrict rot_out)
@@ -541,22 +563,36 @@ INLINE long run_block(long nb, const double *restrict Xb, const double *restrict
                       double *restrict q_all, uint8_t *restrict valid)
 {
     stage_target(nb, Xb, K, w);
-    if (K->family == 0) {
-        stage_opw(nb, 0, K, w);
-        stage_opw(nb, 1, K, w);
+    if (branch >= 0 && branch < 8 && !q_all) {
+        /* one branch forced and the others not asked for: only its shoulder's branches
+         * and its own joints (stage_joint on an angle gives what stage_joint_same copies:
+         * the same operations on the same value) */
+        const int b = (int)branch;
+        if (K->family == 0)
+            stage_opw(nb, b / 4, K, w);
+        else
+            stage_ur(nb, b / 4, K, w);
+        for (int j = 0; j < 6; j++)
+            stage_joint(nb, b, j, sb, K, w);
+        stage_forced(nb, b, K, w);
     } else {
-        stage_ur(nb, 0, K, w);
-        stage_ur(nb, 1, K, w);
-    }
-    for (int b = 0; b < 8; b++)
-        for (int j = 0; j < 6; j++) {
-            const int src = joint_source(K->family, b, j);
-            if (src == b)
-                stage_joint(nb, b, j, sb, K, w);
-            else
-                stage_joint_same(nb, b, src, j, sb, K, w);
+        if (K->family == 0) {
+            stage_opw(nb, 0, K, w);
+            stage_opw(nb, 1, K, w);
+        } else {
+            stage_ur(nb, 0, K, w);
+            stage_ur(nb, 1, K, w);
         }
-    stage_choice(nb, branch, K, w);
+        for (int b = 0; b < 8; b++)
+            for (int j = 0; j < 6; j++) {
+                const int src = joint_source(K->family, b, j);
+                if (src == b)
+                    stage_joint(nb, b, j, sb, K, w);
+                else
+                    stage_joint_same(nb, b, src, j, sb, K, w);
+            }
+        stage_choice(nb, branch, K, w);
+    }
     sincos_rows(nb, 6, w->cq[0], w->sq[0], BLK);
     stage_check(nb, K, w, pos_err, rot_err);
     return stage_output(nb, w, q, ok, reachable, excess, within, br, flag, q_all, valid);

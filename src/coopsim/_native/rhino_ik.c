@@ -317,6 +317,29 @@ INLINE void stage_choice(long nb, long branch, const int64_t *restrict bsel,
     }
 }
 
+/* stage_choice for one branch b forced at every sample: its values, nothing else read
+ * (the other branches are not computed then, see run_block). */
+INLINE void stage_forced(long nb, int b, const consts_t *restrict K, work_t *restrict w)
+{
+    const int wb = b / 2;
+    for (int j = 0; j < 5; j++) {
+        const double th = K->th[j];
+        const double *restrict Q = w->q[b][j];
+        double *restrict QS = w->qs[j], *restrict CQ = w->cq[j];
+#pragma omp simd
+        for (long s = 0; s < nb; s++) {
+            QS[s] = Q[s];
+            CQ[s] = Q[s] + th;            /* the FK's joint angle, kinematics._chain */
+        }
+    }
+    for (long s = 0; s < nb; s++) {
+        w->b[s] = (double)b;
+        w->reachs[s] = w->reach[wb][s];
+        w->exs[s] = w->ex[wb][s];
+        w->withins[s] = w->within[b][s];
+    }
+}
+
 /* FK of the chosen q, pose errors against the target, the ok bits. */
 INLINE void stage_check(long nb, const consts_t *restrict K, work_t *restrict w,
                         double *restrict pos_out, double *restrict rot_out)
@@ -438,12 +461,22 @@ INLINE long run_block(long nb, const double *restrict Xb, const double *restrict
                       uint8_t *restrict converged, uint8_t *restrict flag)
 {
     stage_target(nb, Xb, K, w);
-    stage_waist(nb, 0, K, w);
-    stage_waist(nb, 1, K, w);
-    for (int b = 0; b < 4; b++)
+    if (!bsel && branch >= 0 && branch < 4) {
+        /* one branch forced for every sample: only its waist branch and its joints (the
+         * same operations on its values as when all four are computed) */
+        const int b = (int)branch;
+        stage_waist(nb, b / 2, K, w);
         for (int j = 0; j < 5; j++)
             stage_joint(nb, b, j, sb, K, w);
-    stage_choice(nb, branch, bsel, K, w);
+        stage_forced(nb, b, K, w);
+    } else {
+        stage_waist(nb, 0, K, w);
+        stage_waist(nb, 1, K, w);
+        for (int b = 0; b < 4; b++)
+            for (int j = 0; j < 5; j++)
+                stage_joint(nb, b, j, sb, K, w);
+        stage_choice(nb, branch, bsel, K, w);
+    }
     if (check) {
         sincos_rows(nb, 5, w->cq[0], w->sq[0], BLK);
         stage_check(nb, K, w, pos_err, rot_err);
