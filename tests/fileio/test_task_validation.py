@@ -175,3 +175,34 @@ def test_blend_time_is_accepted_in_blend_mode():
     text = edit(BASE_TASK, "      mode: stop\n", "      mode: blend\n      blend_time: 0.5\n")
     coop = phase(load_task_text(text), "cooperation")
     assert (coop.mode, coop.blend_time) == ("blend", pytest.approx(0.5))
+
+
+# --- sizes: no larger than a mesh may be (the distance solver crashed on 10,000 km) -----
+
+@pytest.mark.parametrize("size, ok", [("[3, 10000, 3]", True), ("[3, 10001, 3]", False),
+                                      ("[3, 1e9, 3]", False)])
+def test_object_sizes_at_most_100_m_in_the_files_units(size, ok):
+    # the base task's lengths are in cm: 10,000 cm is the limit, 100 m
+    text = edit(BASE_TASK, "size: [3, 30, 3]", f"size: {size}")
+    if ok:
+        assert load_task_text(text).workcell.object.size[1] == pytest.approx(100.0)
+        return
+    with pytest.raises(InputError, match=r"object\.size.*at most 100 m"):
+        load_task_text(text)
+
+
+def test_a_cylinder_10000_km_long_is_refused_with_its_line():
+    text = edit(BASE_TASK, "    shape: box\n    size: [3, 30, 3]",
+                "    shape: cylinder\n    size: [2.5, 1e9]")
+    with pytest.raises(InputError) as err:
+        load_task_text(text)
+    msg = str(err.value)
+    assert "workcell.object.size" in msg and "at most 100 m" in msg and ":" in msg.split()[0]
+
+
+def test_obstacle_box_sizes_at_most_100_m():
+    text = edit(BASE_TASK, "  object:\n", "  obstacles:\n    - name: wall\n"
+                "      size: [20000, 10, 10]\n      pose: {position: [0, 200, 0]}\n"
+                "  object:\n")
+    with pytest.raises(InputError, match=r"obstacles\[0\]\.size.*at most 100 m"):
+        load_task_text(text)

@@ -290,6 +290,15 @@ def _check_order(T1, T2, Tf, src, path):
                         join(path, "T2"))
 
 
+def _check_extent(size_m, given, src, where) -> None:
+    """A shape's sizes (m) within :data:`~coopsim.fileio.mesh_file.MAX_EXTENT`, as a mesh
+    file's extent is: larger is no workcell's part or fixture, and the distance solver
+    (coal's GJK / EPA) has crashed the process on a cylinder 10,000 km long."""
+    from coopsim.fileio.mesh_file import MAX_EXTENT
+    if np.any(np.asarray(size_m) > MAX_EXTENT):
+        raise src.error(f"sizes must be at most {MAX_EXTENT:g} m, got {given}", where)
+
+
 def shape_inertia(shape: str, size, mass: float) -> np.ndarray:
     """Inertia about the centre of a uniform solid of the given shape (SI)."""
     if shape in ("box", "plate"):
@@ -363,6 +372,7 @@ def _object(o, units, src, op) -> ObjectSpec:
     if np.any(size <= 0):
         raise src.error(f"sizes must be positive, got {o.size}", join(op, "size"))
     size = size * L
+    _check_extent(size, o.size, src, join(op, "size"))
     inertia = (shape_inertia(o.shape, size, mass) if o.inertia is None else
                inertia_from_value(o.inertia, units, src, join(op, "inertia"), definite=True))
     com = np.zeros(3) if o.com is None else _vector(o.com, 3, src, join(op, "com")) * L
@@ -533,6 +543,7 @@ def workcell_from_data(data, src: Source, units: Units, path: str = "workcell",
         sz = _vector(ob.size, 3, src, join(p, "size"), "sizes ([lx, ly, lz])")
         if np.any(sz <= 0):
             raise src.error(f"sizes must be positive, got {ob.size}", join(p, "size"))
+        _check_extent(sz * L, ob.size, src, join(p, "size"))
         obstacles.append(Obstacle(ob.name, X_RO, sz * L / 2.0))
     g = (np.array([0.0, 0.0, -9.81]) if w.gravity is None else
          _vector(w.gravity, 3, src, join(path, "gravity")) * L / units.time_factor ** 2)
