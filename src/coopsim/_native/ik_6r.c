@@ -456,16 +456,7 @@ INLINE void stage_choice(long nb, long branch, const consts_t *restrict K,
  * (the other branches are not computed then, see run_block). */
 INLINE void stage_forced(long nb, int b, const consts_t *restrict K, work_t *restrict w)
 {
-    for (int j = 0; j < 6; j++) {
-        const double off = K->off[j];
-        const double *restrict Q = w->q[b][j];
-        double *restrict QS = w->qs[j], *restrict CQ = w->cq[j];
-#pragma omp simd
-        for (long s = 0; s < nb; s++) {
-            QS[s] = Q[s];
-            CQ[s] = Q[s] + off;
-        }
-    }
+    forced_rows(nb, 6, w->q[b][0], K->off, w->qs[0], w->cq[0], BLK);
     for (long s = 0; s < nb; s++) {
         w->b[s] = (double)b;
         w->reachs[s] = w->reach[b][s];

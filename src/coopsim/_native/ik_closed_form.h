@@ -1,7 +1,8 @@
 /* What the closed-form IK kernels (rhino_ik.c, ik_6r.c) share: NaN-keeping min / max,
  * branch-free round and floor, the validation of a target (spatial.check_transform), the
- * product with a fixed tool-side transform, the cos / sin of the chosen joints, the
- * tool frame of the FK check and the pose errors (spatial.pose_errors).
+ * product with a fixed tool-side transform, a forced branch's joints as the chosen ones,
+ * the cos / sin of the chosen joints, the tool frame of the FK check and the pose errors
+ * (spatial.pose_errors).
  *
  * Every function is inlined into the kernels' `omp simd` sample loops and is
  * branch-free there. The kernels process samples in blocks, structure-of-arrays: a
@@ -101,6 +102,24 @@ INLINE double times_tool(const double *restrict X, long st, long s, const double
 {
     return T_(4 * r) * wt[c] + T_(4 * r + 1) * wt[4 + c] + T_(4 * r + 2) * wt[8 + c]
            + T_(4 * r + 3) * wt[12 + c];
+}
+
+/* One branch forced at every sample taken as the chosen one (what the kernels'
+ * stage_choice writes for it): its joint rows q[j] (nj rows of nb values, `stride`
+ * apart) into qs, and the FK check's angles q[j] + off[j] into cq (rows alike). */
+INLINE void forced_rows(long nb, int nj, const double *restrict q, const double *off,
+                        double *restrict qs, double *restrict cq, long stride)
+{
+    for (int j = 0; j < nj; j++) {
+        const double o = off[j];
+        const double *restrict Q = q + j * stride;
+        double *restrict QS = qs + j * stride, *restrict CQ = cq + j * stride;
+#pragma omp simd
+        for (long s = 0; s < nb; s++) {
+            QS[s] = Q[s];
+            CQ[s] = Q[s] + o;
+        }
+    }
 }
 
 /* cos and sin of rows[j] (nj rows of nb values, `stride` apart; cosines replace the

@@ -407,10 +407,12 @@ COOPSIM_KERNEL static int tile_prepare(
     int has_objbox, double obj_rho, double eps, double *prev, double *running,
     double *P_out, double *Q_out)
 {
-    /* 0. frames */
+    /* 0. frames (hr[r]: robot r's in T->hist) */
+    const double *hr[n_r > 0 ? n_r : 1];
     size_t off = 0;
     for (int32_t r = 0; r < n_r; ++r) {
         double *h = T->hist + off;
+        hr[r] = h;
         off += (size_t)nf[r] * 12 * IT;
         const int32_t n = nf[r] - 1;
         if (fk && fk[4 * r + 3] > 0) {
@@ -429,9 +431,6 @@ COOPSIM_KERNEL static int tile_prepare(
     }
     frames_to_lanes(X + 16 * k0, 16, T->obj[0], m);
     /* 1. capsule ends (E[g]: P rows 0-2, Q rows 3-5), the far ones from their parents */
-    off = 0;
-    const double *hr[n_r > 0 ? n_r : 1];
-    for (int32_t r = 0; r < n_r; ++r) hr[r] = T->hist + off, off += (size_t)nf[r] * 12 * IT;
     for (int32_t g = 0; g < Kc; ++g) {
         if (cap_parent[g] >= 0) continue;
         double *e = CAPR(T->cap, g, 0);

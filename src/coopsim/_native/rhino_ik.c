@@ -322,16 +322,8 @@ INLINE void stage_choice(long nb, long branch, const int64_t *restrict bsel,
 INLINE void stage_forced(long nb, int b, const consts_t *restrict K, work_t *restrict w)
 {
     const int wb = b / 2;
-    for (int j = 0; j < 5; j++) {
-        const double th = K->th[j];
-        const double *restrict Q = w->q[b][j];
-        double *restrict QS = w->qs[j], *restrict CQ = w->cq[j];
-#pragma omp simd
-        for (long s = 0; s < nb; s++) {
-            QS[s] = Q[s];
-            CQ[s] = Q[s] + th;            /* the FK's joint angle, kinematics._chain */
-        }
-    }
+    /* the FK's joint angles q + theta, kinematics._chain */
+    forced_rows(nb, 5, w->q[b][0], K->th, w->qs[0], w->cq[0], BLK);
     for (long s = 0; s < nb; s++) {
         w->b[s] = (double)b;
         w->reachs[s] = w->reach[wb][s];
