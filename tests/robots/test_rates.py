@@ -245,24 +245,35 @@ def _chain_model(tmp_path, n_joints=6):
     return load_urdf(p)
 
 
+@pytest.mark.parametrize("N", [37, 150])
 @pytest.mark.parametrize("name", list(MODELS) + ["chain"])
 @pytest.mark.parametrize("switch", ["1", "0"])
-def test_joint_motion_and_tool_poses_into(native_on, monkeypatch, tmp_path, name, switch):
+def test_joint_motion_and_tool_poses_into(native_on, monkeypatch, tmp_path, name, switch, N):
     """joint_motion_into / tool_poses_into write what fk_jacobian + twist_manipulability
-    and fk return (the same kernels: the same bits, with either kernel setting) into the
-    given arrays, also into non-contiguous ones (then through the returned arrays); and
-    the twists are J qd and match a central difference of the tool poses."""
+    and fk return (the same bits, with either kernel setting: compiled, one fused kernel
+    against the two, in one tile of samples and across tiles, a sample of NaN joint
+    values included) into the given arrays, also into non-contiguous ones (then through
+    the returned arrays); and the twists are J qd and match a central difference of the
+    tool poses."""
     from coopsim.robots.kinematics import fk
     from coopsim.spatial import axis_angle_from_matrices
     monkeypatch.setenv(_native.ENV_SWITCH, switch)
     m = _chain_model(tmp_path) if name == "chain" else model(name)
     rng = np.random.default_rng(11)
-    N = 37
     q = rng.uniform(-2, 2, size=(N, m.n))
     qd = rng.normal(size=(N, m.n))
+    q[N // 2, 1] = np.nan          # its pose and twist NaN (in both: the same)
     X_ref, J = fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())
     V_ref, w_ref = R.twist_manipulability(J, qd)
     X, V, w = np.full((N, 4, 4), np.nan), np.full((N, 6), np.nan), np.full(N, np.nan)
+    R.joint_motion_into(q, qd, X, V, w, X_tool=m.X_tool, **m.dh_args())
+    np.testing.assert_array_equal(X, X_ref)
+    np.testing.assert_array_equal(V, V_ref)
+    np.testing.assert_array_equal(w, w_ref)
+    assert np.isnan(X[N // 2]).any() and np.isnan(V[N // 2]).any()
+    q[N // 2, 1] = 0.5
+    X_ref, J = fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())
+    V_ref, w_ref = R.twist_manipulability(J, qd)
     R.joint_motion_into(q, qd, X, V, w, X_tool=m.X_tool, **m.dh_args())
     np.testing.assert_array_equal(X, X_ref)
     np.testing.assert_array_equal(V, V_ref)

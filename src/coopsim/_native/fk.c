@@ -972,6 +972,103 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
     return FK_OK;
 }
 
+/* ---- joint motions: tool poses, twists and manipulability in one pass --------------
+ *
+ * Tool poses X (N, 4, 4), twists V = J qd (N, 6) and manipulability w (N,) of joint
+ * values q and rates qd (N, n): coopsim_fk_jacobian's X and J, then rates.c's
+ * coopsim_twist_manip of that J (w = sqrt(det G), G = J^T J for n < 6 and J J^T for
+ * n >= 6, eliminated without pivoting, 0 at an exactly zero pivot), with the same
+ * operations in the same order, so the same bits; but the Jacobian stays in the tile
+ * (not written out and read back) and the samples of a tile are side by side in vector
+ * lanes for the twists and the eliminations as well. */
+INLINE int fk_motion_any(int64_t N, int32_t n, const double *q, const double *dh,
+                         const double *ch, const double *X_base, int32_t modified,
+                         const double *X_tool, int32_t rot_tool, const double *qd, double *X,
+                         double *V, double *w)
+{
+    if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
+    const size_t nw = (size_t)(n + 2) * sizeof(frame_t) + (size_t)(3 * n + 2) * FK_BLOCK
+                      * sizeof(double) + sizeof(rates_t) + 64;
+    char *work = aligned_alloc(64, (nw + 63) / 64 * 64);
+    if (!work) return FK_ENOMEM;
+    frame_t *hist = (frame_t *)work, *tool = hist + n + 1;
+    double *jv = (double *)(tool + 1);
+    double *zeros = jv + (size_t)3 * n * FK_BLOCK, *ones = zeros + FK_BLOCK;
+    rates_t *R = (rates_t *)(((uintptr_t)(ones + FK_BLOCK) + 63) & ~(uintptr_t)63);
+    fill(zeros, 0.0, FK_BLOCK);
+    fill(ones, 1.0, FK_BLOCK);
+    double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL;
+    const double *const lastrow[4] = {zeros, zeros, zeros, ones};
+    const double *xsrc[16], *jr[6 * FK_MAX_JOINTS], *vsrc[6];
+    pose_rows(xsrc, tool, lastrow);
+    if (!rot_tool)                          /* tool axes are frame n's */
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) xsrc[r * 4 + c] = hist[n].v[c * 3 + r];
+    jacobian_rows(jr, hist, jv, zeros, dh, ch, n, modified);
+    for (int e = 0; e < 6; ++e) vsrc[e] = R->b[e];
+    const int msz = n >= 6 ? 6 : n, rows_side = n >= 6;
+    for (int64_t k0 = 0; k0 < N; k0 += FK_BLOCK) {
+        const int m = (int)(N - k0 < FK_BLOCK ? N - k0 : FK_BLOCK);
+        walk_frames(hist, q + k0 * n, n, dh, ch, X_base, modified, m, cq, sq, dq);
+        tool_split(hist + n, tool, X_tool, rot_tool, m);
+        jacobian_linear(jv, hist, tool, dh, ch, n, modified, m);
+        put_rows(X + k0 * 16, 16, xsrc, 16, m);
+        /* V = J qd: per row the joints in order, from 0.0 (twist_loop's sums) */
+        const double *qb = qd + k0 * n;
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < m; ++k) R->x[i][k] = qb[k * n + i];
+        for (int e = 0; e < 6; ++e) {
+            double *restrict v = R->b[e];
+#pragma omp simd
+            for (int k = 0; k < m; ++k) v[k] = 0.0;
+            for (int i = 0; i < n; ++i) {
+                const double *restrict je = jr[e * n + i], *restrict xi = R->x[i];
+#pragma omp simd
+                for (int k = 0; k < m; ++k) v[k] += je[k] * xi[k];
+            }
+        }
+        put_rows(V + k0 * 6, 6, vsrc, 6, m);
+        /* the Gram matrix as rates.c's gram() sums it, then its elimination */
+        for (int a = 0; a < msz; ++a)
+            for (int c = a; c < msz; ++c) {
+                double *restrict g = R->S[a][c];
+#pragma omp simd
+                for (int k = 0; k < m; ++k) g[k] = 0.0;
+                const int terms = rows_side ? n : 6;
+                for (int i = 0; i < terms; ++i) {
+                    const double *restrict ja = rows_side ? jr[a * n + i] : jr[i * n + a];
+                    const double *restrict jc = rows_side ? jr[c * n + i] : jr[i * n + c];
+#pragma omp simd
+                    for (int k = 0; k < m; ++k) g[k] += ja[k] * jc[k];
+                }
+                if (c != a) memcpy(R->S[c][a], g, (size_t)m * sizeof(double));
+            }
+        tile_lu(R, msz, m, R->det, R->zero);
+        double *restrict wo = w + k0;
+#pragma omp simd
+        for (int k = 0; k < m; ++k)
+            wo[k] = R->zero[k] != 0.0 ? 0.0 : sqrt(R->det[k] > 0.0 ? R->det[k] : 0.0);
+    }
+    free(work);
+    return FK_OK;
+}
+
+COOPSIM_KERNEL int coopsim_fk_motion(int64_t N, int32_t n, const double *q, const double *dh,
+                                     const double *X_base, int32_t modified,
+                                     const double *X_tool, int32_t rot_tool,
+                                     const double *qd, double *X, double *V, double *w)
+{
+    return fk_motion_any(N, n, q, dh, NULL, X_base, modified, X_tool, rot_tool, qd, X, V, w);
+}
+
+COOPSIM_KERNEL int coopsim_chain_fk_motion(int64_t N, int32_t n, const double *q,
+                                           const double *ch, const double *X_base,
+                                           const double *X_tool, int32_t rot_tool,
+                                           const double *qd, double *X, double *V, double *w)
+{
+    return fk_motion_any(N, n, q, NULL, ch, X_base, 0, X_tool, rot_tool, qd, X, V, w);
+}
+
 /* Joint rates qd, accelerations qdd (N, n), manipulability w and residual resid (N,) of
  * a DH arm along tool twists V and their derivatives A (N, 6) in its base frame (A NULL:
  * no qdd); see fk_rates_any. */

@@ -80,7 +80,48 @@ int coopsim_pose_errors(int64_t N, const double *Xa, const double *Xb, double *p
  *   bad[k]    = some joint's gap above jump_tol + 1.02 min(A dt^2 / 4, 2 V dt) (the
  *               slack only where both are finite), uint8 (k = 0: 0)
  * with dt = t[k] - t[k-1], A = qdd_max, V = qd_max; n >= 1; for the samples
- * k0 <= k < k1 of the N (a block: the arrays are the whole plan's). */
+ * k0 <= k < k1 of the N (a block: the arrays are the whole plan's). The samples after
+ * the first side by side in vector lanes (each lane the same operations in the same
+ * order as the one-sample loop, so the same bits). */
+static inline __attribute__((always_inline)) void
+kin_sample(int64_t k, int32_t n, int prev, const double *t, const double *q,
+           const double *qd, const double *qdd, const double *q_min, const double *q_max,
+           const double *qd_max, const double *qdd_max, double jump_tol, double *excess,
+           double *ratio, double *acc, double *jump, uint8_t *bad)
+{
+    const double *qk = q + k * n, *vk = qd + k * n, *ak = qdd + k * n;
+    double ex = 0.0, ra = 0.0, ac = 0.0, jm = 0.0;
+    int b = 0;
+    const double dt = prev ? t[k] - t[k - 1] : 0.0;
+    for (int j = 0; j < n; ++j) {
+        const double e = np_max(q_min[j] - qk[j], qk[j] - q_max[j]);
+        const double r = fabs(vk[j]) / qd_max[j];
+        double a = fabs(ak[j]);
+        if (prev) a = np_max(a, fabs(vk[j] - vk[j - n]) / dt);
+        a = a / qdd_max[j];
+        ex = j == 0 ? e : np_max(ex, e);
+        ra = j == 0 ? r : np_max(ra, r);
+        ac = j == 0 ? a : np_max(ac, a);
+        if (prev) {
+            const double A = qdd_max[j], V = qd_max[j];
+            const double gap = fabs((qk[j] - qk[j - n]) - dt * (vk[j] + vk[j - n]) / 2);
+            const double slack = np_min(A * (dt * dt) / 4, 2 * V * dt);
+            const double tol = jump_tol + ((isfinite(A) && isfinite(slack)) ?
+                                           1.02 * slack : 0.0);
+            jm = j == 0 ? gap : np_max(jm, gap);
+            b |= gap > tol;
+        }
+    }
+    excess[k] = ex;
+    ratio[k] = ra;
+    acc[k] = ac;
+    jump[k] = jm;
+    bad[k] = (uint8_t)b;
+}
+
+#define KC_TILE 128
+
+COOPSIM_KERNEL
 int coopsim_kin_checks(int64_t N, int32_t n, int64_t k0, int64_t k1, const double *t,
                        const double *q,
                        const double *qd, const double *qdd, const double *q_min,
@@ -89,37 +130,46 @@ int coopsim_kin_checks(int64_t N, int32_t n, int64_t k0, int64_t k1, const doubl
                        double *jump, uint8_t *bad)
 {
     if (n < 1 || k0 < 0 || k1 > N) return -2;
-    for (int64_t k = k0; k < k1; ++k) {
-        const double *qk = q + k * n, *vk = qd + k * n, *ak = qdd + k * n;
-        double ex = 0.0, ra = 0.0, ac = 0.0, jm = 0.0;
-        int b = 0;
-        const double dt = k > 0 ? t[k] - t[k - 1] : 0.0;
+    if (k0 == 0 && k1 > 0) {            /* the first sample: no step before it */
+        kin_sample(0, n, 0, t, q, qd, qdd, q_min, q_max, qd_max, qdd_max, jump_tol, excess,
+                   ratio, acc, jump, bad);
+        k0 = 1;
+    }
+    /* tiles of samples, the joints outside, each joint's terms for the tile's samples in
+     * vector lanes; per sample the joints are folded in the order of kin_sample */
+    for (int64_t c = k0; c < k1; c += KC_TILE) {
+        const int m = (int)(k1 - c < KC_TILE ? k1 - c : KC_TILE);
+        double dt[KC_TILE], ex[KC_TILE], ra[KC_TILE], ac[KC_TILE], jm[KC_TILE];
+        int b[KC_TILE];
+#pragma omp simd
+        for (int i = 0; i < m; ++i) dt[i] = t[c + i] - t[c + i - 1], b[i] = 0;
         for (int j = 0; j < n; ++j) {
-            const double e = np_max(q_min[j] - qk[j], qk[j] - q_max[j]);
-            const double r = fabs(vk[j]) / qd_max[j];
-            double a = fabs(ak[j]);
-            if (k > 0) a = np_max(a, fabs(vk[j] - vk[j - n]) / dt);
-            a = a / qdd_max[j];
-            if (j == 0) {
-                ex = e, ra = r, ac = a;
-            } else {
-                ex = np_max(ex, e), ra = np_max(ra, r), ac = np_max(ac, a);
-            }
-            if (k > 0) {
-                const double A = qdd_max[j], V = qd_max[j];
-                const double gap = fabs((qk[j] - qk[j - n]) - dt * (vk[j] + vk[j - n]) / 2);
-                const double slack = np_min(A * (dt * dt) / 4, 2 * V * dt);
+            const double lo = q_min[j], hi = q_max[j], A = qdd_max[j], V = qd_max[j];
+            const double *qj = q + c * n + j, *vj = qd + c * n + j, *aj = qdd + c * n + j;
+#pragma omp simd
+            for (int i = 0; i < m; ++i) {
+                const double qk = qj[i * n], qp = qj[i * n - n];
+                const double vk = vj[i * n], vp = vj[i * n - n];
+                const double h = dt[i];
+                const double e = np_max(lo - qk, qk - hi);
+                const double r = fabs(vk) / V;
+                const double a = np_max(fabs(aj[i * n]), fabs(vk - vp) / h) / A;
+                const double gap = fabs((qk - qp) - h * (vk + vp) / 2);
+                const double slack = np_min(A * (h * h) / 4, 2 * V * h);
                 const double tol = jump_tol + ((isfinite(A) && isfinite(slack)) ?
                                                1.02 * slack : 0.0);
-                jm = j == 0 ? gap : np_max(jm, gap);
-                if (gap > tol) b = 1;
+                ex[i] = j == 0 ? e : np_max(ex[i], e);
+                ra[i] = j == 0 ? r : np_max(ra[i], r);
+                ac[i] = j == 0 ? a : np_max(ac[i], a);
+                jm[i] = j == 0 ? gap : np_max(jm[i], gap);
+                b[i] |= gap > tol;
             }
         }
-        excess[k] = ex;
-        ratio[k] = ra;
-        acc[k] = ac;
-        jump[k] = jm;
-        bad[k] = (uint8_t)b;
+#pragma omp simd
+        for (int i = 0; i < m; ++i) {
+            excess[c + i] = ex[i], ratio[c + i] = ra[i], acc[c + i] = ac[i];
+            jump[c + i] = jm[i], bad[c + i] = (uint8_t)b[i];
+        }
     }
     return 0;
 }

@@ -181,6 +181,10 @@ _SIGNATURES = {
     "coopsim_chain_fk": [_I64, _I32, _P, _P, _P, _P, _P],
     "coopsim_chain_fk_frames": [_I64, _I32, _P, _P, _P, _P],
     "coopsim_chain_fk_jacobian": [_I64, _I32, _P, _P, _P, _P, _I32, _P, _P, _P],
+    # N, n, q, DH table, X_base, modified, X_tool, rotate tool, qd (N, n), X, V (N, 6),
+    # w (N,): tool poses, twists J qd and manipulability (robots.rates.joint_motion_into)
+    "coopsim_fk_motion": [_I64, _I32, _P, _P, _P, _I32, _P, _I32, _P, _P, _P, _P],
+    "coopsim_chain_fk_motion": [_I64, _I32, _P, _P, _P, _P, _I32, _P, _P, _P, _P],
 }
 
 

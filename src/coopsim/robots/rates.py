@@ -122,18 +122,19 @@ def joint_motion_into(q, qd, X_out, V_out, w_out, a, alpha, d, theta, is_revolut
     motions (the arm as :func:`coopsim.robots.kinematics.fk_jacobian` takes it).
 
     :func:`~coopsim.robots.kinematics.fk_jacobian` then :func:`twist_manipulability`,
-    the same kernels with the same inputs (the same values), but with the compiled
-    kernels the poses, twists and manipulability are written straight into the given
-    arrays (slices of a plan's arrays, say) and the Jacobians only into a scratch block.
+    the same values, bit for bit: compiled, one kernel (``coopsim_fk_motion``, the same
+    operations as those two) writes the poses, twists and manipulability straight into the
+    given arrays (slices of a plan's arrays, say), its Jacobians staying in a tile of
+    samples in cache.
     """
     q = _as_q(q, len(a))
     N, n = q.shape
     X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
-    tw = _native.kernel("coopsim_twist_manip", _TWIST_ARGS)
-    nat = None
-    if tw is not None and 1 <= n <= NATIVE_MAX_JOINTS and X_tool.shape == (4, 4) and \
-            _writable_f64(X_out, (N, 4, 4)) and _writable_f64(V_out, (N, 6)) and _writable_f64(w_out, (N,)):
-        fn, nat = _native_arm("fk_jacobian", n, a, alpha, d, theta, is_revolute, X_base, T)
+    fn = nat = None
+    if 1 <= n <= NATIVE_MAX_JOINTS and X_tool.shape == (4, 4) and \
+            _writable_f64(X_out, (N, 4, 4)) and _writable_f64(V_out, (N, 6)) and \
+            _writable_f64(w_out, (N,)):
+        fn, nat = _native_arm("fk_motion", n, a, alpha, d, theta, is_revolute, X_base, T)
     if not nat:
         X, J = fk_jacobian(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool,
                            T=T)
@@ -146,15 +147,13 @@ def joint_motion_into(q, qd, X_out, V_out, w_out, a, alpha, d, theta, is_revolut
     if qd.shape != (N, n):
         raise ValueError(f"joint_motion_into: qd must be ({N}, {n}), got {qd.shape}")
     tool = np.ascontiguousarray(X_tool)
-    J = np.empty((N, 6, n))
     rot = int(not np.array_equal(X_tool[:3, :3], np.eye(3)))
     if T is not None:
-        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), ptr(tool), rot, ptr(X_out),
-                     ptr(J), None)
+        _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), ptr(tool), rot, ptr(qd),
+                     ptr(X_out), ptr(V_out), ptr(w_out))
     else:
         _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), int(bool(modified)),
-                     ptr(tool), rot, ptr(X_out), ptr(J), None)
-    _native_call(tw, N, n, ptr(J), ptr(qd), ptr(V_out), ptr(w_out))
+                     ptr(tool), rot, ptr(qd), ptr(X_out), ptr(V_out), ptr(w_out))
 
 
 def tool_poses_into(q, X_out, a, alpha, d, theta, is_revolute, X_base, modified=False,
