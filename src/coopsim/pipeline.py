@@ -21,7 +21,10 @@ the one of one thread:
 * stage 3 starts on a thread of its own when stage 1 ends, and the caller's thread
   joins it when stage 2 is done, the two taking its blocks in turn
   (:class:`coopsim.dynamics.evaluate.DynamicsRun`); it works on a stand-in of the
-  plan whose status bits are merged after both (:class:`_SideDynamics`).
+  plan whose status bits are merged after both (:class:`_SideDynamics`); the report's
+  passes over the samples (:func:`coopsim.planning.report.report_parts`) run on the
+  caller's thread before it joins in, and the report takes each phase's status bits
+  again once the dynamics' are merged.
 
 The progress callbacks are called on the caller's thread only: the samples checked
 while planning are reported at once, and the dynamics stage is announced when
@@ -43,7 +46,7 @@ import numpy as np
 
 from coopsim.planning.plan import Plan
 from coopsim.planning.planner import plan_phases
-from coopsim.planning.report import build_report
+from coopsim.planning.report import build_report, report_parts
 from coopsim.planning.task import Task
 from coopsim.spatial import threads
 
@@ -177,7 +180,7 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
     # write different things, so with two threads the dynamics stage starts on the second
     # while the interference check runs on this one (its kernels release the GIL), which
     # then takes the dynamics' blocks left
-    side = None
+    side = parts = None
     if interference and dynamics and threads() > 1:
         side = _SideDynamics(plan)
     if interference:
@@ -199,6 +202,10 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
                                early=stream)
             timings["interference_s"] = time.perf_counter() - t1
             if side is not None:
+                if report:
+                    # the report's passes over the samples while the dynamics' thread
+                    # works (its status bits are taken again at the end: the same report)
+                    parts = report_parts(plan)
                 side.help()             # the dynamics' blocks left, beside its thread
         finally:
             if stream is not None:
@@ -224,6 +231,6 @@ def plan_task(task: Task, interference: bool = True, dynamics: bool = True,
         return plan
     if progress:
         progress(n_ph, n_ph, "report")
-    plan.report = build_report(plan, task)
+    plan.report = build_report(plan, task, parts)
     plan.report["timings"] = timings
     return plan

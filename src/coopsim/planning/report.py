@@ -262,20 +262,57 @@ def _plain(v):
     return v
 
 
-def build_report(plan: Plan, task=None) -> dict:
+def report_parts_of(plan: Plan, i: int) -> tuple:
+    """Robot ``i``'s part of :func:`report_parts`."""
+    return phase_summaries(plan, i), worst_constraint_residuals(plan, i)
+
+
+def report_parts(plan: Plan) -> list:
+    """Per robot its phase summaries and its worst constraint residuals: the passes over
+    the samples of :func:`build_report`, which may run before the last stage has set its
+    status bits (:func:`coopsim.pipeline.plan_task` computes them while its dynamics
+    stage finishes on another thread): ``build_report(plan, task, parts)`` then takes
+    each phase's status bits again from the plan."""
+    # conditions (2) and (3) on the achieved poses while the object is held (the two
+    # passes on two threads were no faster: they wait for memory, measured)
+    return [report_parts_of(plan, i) for i in range(len(plan.robots))]
+
+
+def _phase_bits(plan: Plan, i: int) -> dict:
+    """Robot ``i``'s status bits ORed over each phase's samples, by phase name."""
+    st, phase = np.asarray(plan.robots[i].status), np.asarray(plan.phase)
+    if not len(st):
+        return {}
+    starts = np.r_[0, np.flatnonzero(np.diff(phase)) + 1]   # runs of one phase code
+    runs = np.bitwise_or.reduceat(st, starts)
+    out: dict = {}
+    for code, bits in zip(phase[starts].tolist(), runs.tolist()):
+        name = PHASES[code]
+        out[name] = out.get(name, 0) | int(bits)
+    return out
+
+
+def build_report(plan: Plan, task=None, parts: list | None = None) -> dict:
     """The report as plain data (SI units: m, rad, s, kg, N, N m).
 
     The interference and dynamics blocks keep only their summary values
     (:func:`summary_only`): per-sample arrays would make ``plan.json`` grow with the rate.
+    ``parts``: :func:`report_parts` of this plan computed earlier (their status bits are
+    taken again from the plan: the same report).
     """
     wc = plan.workcell
     robots = []
     worst_pos, worst_rot = 0.0, 0.0
     for i, rt in enumerate(plan.robots):
-        phases = phase_summaries(plan, i)
-        # conditions (2) and (3) on the achieved poses while the object is held (the two
-        # passes on two threads were no faster: they wait for memory, measured)
-        res = worst_constraint_residuals(plan, i)
+        if parts is None:
+            phases, res = report_parts_of(plan, i)
+        else:
+            phases, res = parts[i]
+            for name, bits in _phase_bits(plan, i).items():
+                ph = phases[name]
+                ph["status_bits"] = bits
+                ph["reachable"] = not bits & (Status.UNREACHABLE |
+                                              Status.ORIENTATION_OUT_OF_REACH)
         if res is not None:
             worst_pos = max(worst_pos, res[0])
             worst_rot = max(worst_rot, res[1])
