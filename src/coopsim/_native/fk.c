@@ -868,6 +868,33 @@ INLINE void tile_bias(rates_t *R, const frame_t *hist, const frame_t *tool,
     }
 }
 
+/* The working memory of a kernel that walks a tile's frames and keeps its Jacobian and
+ * systems (fk_rates_any, fk_motion_any): frames 0..n and the tool, the Jacobian's linear
+ * rows (3 per joint), a row of zeros and one of ones, the systems (64-byte aligned).
+ * Returns the block to free (NULL: out of memory). */
+typedef struct {
+    frame_t *hist, *tool;
+    double *jv, *zeros, *ones;
+    rates_t *R;
+} tile_work_t;
+
+INLINE char *tile_work(int n, tile_work_t *tw)
+{
+    const size_t nw = (size_t)(n + 2) * sizeof(frame_t) + (size_t)(3 * n + 2) * FK_BLOCK
+                      * sizeof(double) + sizeof(rates_t) + 64;
+    char *work = aligned_alloc(64, (nw + 63) / 64 * 64);
+    if (!work) return NULL;
+    tw->hist = (frame_t *)work;
+    tw->tool = tw->hist + n + 1;
+    tw->jv = (double *)(tw->tool + 1);
+    tw->zeros = tw->jv + (size_t)3 * n * FK_BLOCK;
+    tw->ones = tw->zeros + FK_BLOCK;
+    tw->R = (rates_t *)(((uintptr_t)(tw->ones + FK_BLOCK) + 63) & ~(uintptr_t)63);
+    fill(tw->zeros, 0.0, FK_BLOCK);
+    fill(tw->ones, 1.0, FK_BLOCK);
+    return work;
+}
+
 INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
                         const double *ch, const double *X_base, int32_t modified,
                         const double *X_tool, const double *V, const double *A,
@@ -875,15 +902,12 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
                         double *qd, double *resid, double *qdd, uint8_t *singular)
 {
     if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
-    const size_t nw = (size_t)(n + 2) * sizeof(frame_t) + (size_t)(3 * n + 1) * FK_BLOCK
-                      * sizeof(double) + sizeof(rates_t) + 64;
-    char *work = aligned_alloc(64, (nw + 63) / 64 * 64);
+    tile_work_t tw;
+    char *work = tile_work(n, &tw);
     if (!work) return FK_ENOMEM;
-    frame_t *hist = (frame_t *)work, *tool = hist + n + 1;
-    double *jv = (double *)(tool + 1);
-    double *zeros = jv + (size_t)3 * n * FK_BLOCK;
-    rates_t *R = (rates_t *)(((uintptr_t)(zeros + FK_BLOCK) + 63) & ~(uintptr_t)63);
-    fill(zeros, 0.0, FK_BLOCK);
+    frame_t *hist = tw.hist, *tool = tw.tool;
+    double *jv = tw.jv, *zeros = tw.zeros;
+    rates_t *R = tw.R;
     double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL;
     const double *jr[6 * FK_MAX_JOINTS];       /* J's rows: jr[e n + i] */
     jacobian_rows(jr, hist, jv, zeros, dh, ch, n, modified);
@@ -987,16 +1011,12 @@ INLINE int fk_motion_any(int64_t N, int32_t n, const double *q, const double *dh
                          double *V, double *w)
 {
     if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
-    const size_t nw = (size_t)(n + 2) * sizeof(frame_t) + (size_t)(3 * n + 2) * FK_BLOCK
-                      * sizeof(double) + sizeof(rates_t) + 64;
-    char *work = aligned_alloc(64, (nw + 63) / 64 * 64);
+    tile_work_t tw;
+    char *work = tile_work(n, &tw);
     if (!work) return FK_ENOMEM;
-    frame_t *hist = (frame_t *)work, *tool = hist + n + 1;
-    double *jv = (double *)(tool + 1);
-    double *zeros = jv + (size_t)3 * n * FK_BLOCK, *ones = zeros + FK_BLOCK;
-    rates_t *R = (rates_t *)(((uintptr_t)(ones + FK_BLOCK) + 63) & ~(uintptr_t)63);
-    fill(zeros, 0.0, FK_BLOCK);
-    fill(ones, 1.0, FK_BLOCK);
+    frame_t *hist = tw.hist, *tool = tw.tool;
+    double *jv = tw.jv, *zeros = tw.zeros, *ones = tw.ones;
+    rates_t *R = tw.R;
     double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL;
     const double *const lastrow[4] = {zeros, zeros, zeros, ones};
     const double *xsrc[16], *jr[6 * FK_MAX_JOINTS], *vsrc[6];
