@@ -29,13 +29,14 @@ def test_object_angular_velocity_of_a_known_spin():
     assert np.abs(plan.A_RP[5:-5, 3:] - 0.2 * axis).max() < 1e-4
 
 
-def test_tool_poses_taken_from_a_joint_motions_target_equal_forward_kinematics():
-    """robot_trajectory's fk_of_q: where the target is the tool pose of q itself (the
-    planner's joint motions) it is taken as the achieved pose; elsewhere FK and the
-    errors against the target as without it. Checked against FK of q and against the
-    same call without the flag, on runs of known and unknown samples of every length."""
+def test_achieved_tool_poses_given_are_taken_as_computed():
+    """robot_trajectory's X_BT (and pose_errors): the achieved poses a caller has already
+    (the planner's, from its kernels) are taken instead of FK again, and the errors
+    against the target are computed from them unless given: the same trajectory as the
+    call without them (checked against FK of q and a target the arm misses)."""
     from coopsim.planning.assemble import robot_trajectory
     from coopsim.robots.kinematics import fk
+    from coopsim.spatial import pose_errors
 
     wc = load_task(EXAMPLES / "paper_example1.yaml").workcell
     m = wc.robots[0].model
@@ -45,25 +46,27 @@ def test_tool_poses_taken_from_a_joint_motions_target_equal_forward_kinematics()
     t = np.arange(N) * 1e-3
     X = fk(q, X_tool=m.X_tool, **m.dh_args())
     target = X.copy()
-    known = np.zeros(N, bool)
-    known[:700] = known[1000:1001] = known[2990:] = True
-    # where the pose is not known, a target the arm misses (a shifted pose)
-    target[~known, :3, 3] += rng.normal(scale=0.01, size=(int((~known).sum()), 3))
+    miss = np.zeros(N, bool)
+    miss[700:1000] = miss[2000:2990] = True
+    target[miss, :3, 3] += rng.normal(scale=0.01, size=(int(miss.sum()), 3))
     kw = dict(X_BT_target=target, V_BT_target=np.zeros((N, 6)), manipulability_=np.ones(N))
-    a = robot_trajectory(wc, 0, t, q, np.zeros_like(q), np.zeros_like(q), fk_of_q=known,
+    zero = np.zeros_like(q)
+    b = robot_trajectory(wc, 0, t, q, zero, zero, **kw)             # FK here
+    a = robot_trajectory(wc, 0, t, q, zero, zero, X_BT=X.copy(), **kw)
+    pos, rot = pose_errors(X, target)
+    c = robot_trajectory(wc, 0, t, q, zero, zero, X_BT=X.copy(), pose_errors=(pos, rot),
                          **kw)
-    b = robot_trajectory(wc, 0, t, q, np.zeros_like(q), np.zeros_like(q), **kw)
-    np.testing.assert_array_equal(a.X_BT, X)
-    np.testing.assert_array_equal(a.X_BT, b.X_BT)
+    for r in (a, b, c):
+        np.testing.assert_array_equal(r.X_BT, X)
     np.testing.assert_array_equal(a.pos_error, b.pos_error)
     np.testing.assert_array_equal(a.rot_error, b.rot_error)
-    assert np.all(a.pos_error[known] == 0) and np.all(a.pos_error[~known] > 1e-4)
-    # none known, all known: the same as without
-    for flags in (np.zeros(N, bool), np.ones(N, bool)):
-        c = robot_trajectory(wc, 0, t, q, np.zeros_like(q), np.zeros_like(q),
-                             fk_of_q=flags, **dict(kw, X_BT_target=X))
-        np.testing.assert_array_equal(c.X_BT, X)
-        assert not c.pos_error.any()
+    np.testing.assert_array_equal(c.pos_error, pos)
+    np.testing.assert_allclose(c.pos_error, b.pos_error, rtol=0, atol=1e-15)
+    assert np.all(b.pos_error[~miss] == 0) and np.all(b.pos_error[miss] > 1e-4)
+    # poses given that are not FK of q are taken as given (the caller's promise)
+    d = robot_trajectory(wc, 0, t, q, zero, zero, X_BT=target, **kw)
+    np.testing.assert_array_equal(d.X_BT, target)
+    assert not d.pos_error.any()
 
 
 def test_plans_achieved_tool_poses_are_forward_kinematics_of_their_joints():

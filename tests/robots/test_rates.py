@@ -302,6 +302,43 @@ def test_joint_motion_and_tool_poses_into(native_on, monkeypatch, tmp_path, name
     np.testing.assert_allclose(V[:, 3:], om, atol=1e-6 * (1 + np.abs(om).max()))
 
 
+@pytest.mark.parametrize("name", ["rhino_xr3", "puma560", "chain"])
+@pytest.mark.parametrize("tool", [False, True])
+@pytest.mark.parametrize("switch", ["1", "0"])
+def test_path_rates_gives_the_tool_poses_of_fk(native_on, monkeypatch, tmp_path, name, tool,
+                                               switch):
+    """path_rates(X_out=): the tool poses of q, equal bit for bit to fk's (the compiled
+    kernel takes them from its own chain walk: in one tile and across tiles, with the
+    model's tool and with a turned and shifted one), into a given array or a strided one;
+    the rates are those of the call without it."""
+    import dataclasses
+    from coopsim.robots.kinematics import fk
+    from coopsim.spatial import matrices_from_axis_angle, transforms_from
+    monkeypatch.setenv(_native.ENV_SWITCH, switch)
+    m = _chain_model(tmp_path) if name == "chain" else model(name)
+    if tool:
+        m = dataclasses.replace(m, X_tool=transforms_from(
+            matrices_from_axis_angle(np.array([[0.3, -0.2, 0.5]]))[0],
+            np.array([0.01, -0.02, 0.13])))
+    rng = np.random.default_rng(5)
+    N = 150
+    q = rng.uniform(-2, 2, size=(N, m.n))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    un = np.zeros(N, bool)
+    args = (q, V, A, un, 1e-4, 1e-3)
+    ref = fk(q, X_tool=m.X_tool, **m.dh_args())
+    X = np.full((N, 4, 4), np.nan)
+    got = R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), X_out=X)
+    want = R.path_rates(*args, X_tool=m.X_tool, **m.dh_args())
+    np.testing.assert_array_equal(X, ref)
+    for g, w in zip(got, want):
+        np.testing.assert_array_equal(g, w)
+    X2 = np.zeros((2 * N, 4, 4))
+    R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), X_out=X2[::2])
+    np.testing.assert_array_equal(X2[::2], ref)
+    assert not X2[1::2].any()
+
+
 @pytest.mark.parametrize("switch", ["1", "0"])
 @pytest.mark.parametrize("singular", [False, True])
 def test_path_rates_into_given_arrays(native_on, monkeypatch, switch, singular):

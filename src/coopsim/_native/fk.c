@@ -873,20 +873,21 @@ INLINE void tile_bias(rates_t *R, const frame_t *hist, const frame_t *tool,
  * rows (3 per joint), a row of zeros and one of ones, the systems (64-byte aligned).
  * Returns the block to free (NULL: out of memory). */
 typedef struct {
-    frame_t *hist, *tool;
+    frame_t *hist, *tool, *pose;
     double *jv, *zeros, *ones;
     rates_t *R;
 } tile_work_t;
 
 INLINE char *tile_work(int n, tile_work_t *tw)
 {
-    const size_t nw = (size_t)(n + 2) * sizeof(frame_t) + (size_t)(3 * n + 2) * FK_BLOCK
+    const size_t nw = (size_t)(n + 3) * sizeof(frame_t) + (size_t)(3 * n + 2) * FK_BLOCK
                       * sizeof(double) + sizeof(rates_t) + 64;
     char *work = aligned_alloc(64, (nw + 63) / 64 * 64);
     if (!work) return NULL;
     tw->hist = (frame_t *)work;
     tw->tool = tw->hist + n + 1;
-    tw->jv = (double *)(tw->tool + 1);
+    tw->pose = tw->tool + 1;
+    tw->jv = (double *)(tw->pose + 1);
     tw->zeros = tw->jv + (size_t)3 * n * FK_BLOCK;
     tw->ones = tw->zeros + FK_BLOCK;
     tw->R = (rates_t *)(((uintptr_t)(tw->ones + FK_BLOCK) + 63) & ~(uintptr_t)63);
@@ -899,15 +900,24 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
                         const double *ch, const double *X_base, int32_t modified,
                         const double *X_tool, const double *V, const double *A,
                         const uint8_t *unreach, double w_min, double damp2, double *w,
-                        double *qd, double *resid, double *qdd, uint8_t *singular)
+                        double *qd, double *resid, double *qdd, uint8_t *singular,
+                        int32_t full_tool, double *X)
 {
     if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
     tile_work_t tw;
     char *work = tile_work(n, &tw);
     if (!work) return FK_ENOMEM;
-    frame_t *hist = tw.hist, *tool = tw.tool;
+    frame_t *hist = tw.hist, *tool = tw.tool, *pose = tw.pose;
     double *jv = tw.jv, *zeros = tw.zeros;
     rates_t *R = tw.R;
+    /* the tool poses X, when asked for: fk_any's (the last frame times X_tool, the full
+     * 4 x 4 product, when full_tool; else the last frame), the same bits as coopsim_fk */
+    double last[4] = {0.0, 0.0, 0.0, 1.0}, bottom[4][FK_BLOCK] AL;
+    if (X && full_tool) tool_full(pose, X_tool, last, 0);
+    for (int c = 0; c < 4; ++c) fill(bottom[c], last[c], FK_BLOCK);
+    const double *const lastrow[4] = {bottom[0], bottom[1], bottom[2], bottom[3]};
+    const double *psrc[16];
+    pose_rows(psrc, pose, lastrow);
     double cq[FK_BLOCK] AL, sq[FK_BLOCK] AL, dq[FK_BLOCK] AL;
     const double *jr[6 * FK_MAX_JOINTS];       /* J's rows: jr[e n + i] */
     jacobian_rows(jr, hist, jv, zeros, dh, ch, n, modified);
@@ -916,6 +926,12 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
         const int m = (int)(N - k0 < FK_BLOCK ? N - k0 : FK_BLOCK);
         walk_frames(hist, q + k0 * n, n, dh, ch, X_base, modified, m, cq, sq, dq);
         tool_split(hist + n, tool, X_tool, 0, m);
+        if (X) {
+            for (int e = 0; e < 12; ++e)
+                memcpy(pose->v[e], hist[n].v[e], (size_t)m * sizeof(double));
+            if (full_tool) tool_full(pose, X_tool, last, m);
+            put_rows(X + k0 * 16, 16, psrc, 16, m);
+        }
         jacobian_linear(jv, hist, tool, dh, ch, n, modified, m);
         /* Gram matrix G: J^T J (n <= 6) or J J^T (n > 6) */
         for (int a = 0; a < msz; ++a)
@@ -1091,16 +1107,18 @@ COOPSIM_KERNEL int coopsim_chain_fk_motion(int64_t N, int32_t n, const double *q
 
 /* Joint rates qd, accelerations qdd (N, n), manipulability w and residual resid (N,) of
  * a DH arm along tool twists V and their derivatives A (N, 6) in its base frame (A NULL:
- * no qdd); see fk_rates_any. */
+ * no qdd); see fk_rates_any. X (N, 4, 4), when not NULL, receives the tool poses of q,
+ * coopsim_fk's (the same bits): the last frame times X_tool when full_tool, else the last
+ * frame (coopsim_fk's X_tool NULL). */
 COOPSIM_KERNEL int coopsim_fk_rates(int64_t N, int32_t n, const double *q, const double *dh,
                                     const double *X_base, int32_t modified,
                                     const double *X_tool, const double *V, const double *A,
                                     const uint8_t *unreach, double w_min, double damp2,
                                     double *w, double *qd, double *resid, double *qdd,
-                                    uint8_t *singular)
+                                    uint8_t *singular, int32_t full_tool, double *X)
 {
     return fk_rates_any(N, n, q, dh, NULL, X_base, modified, X_tool, V, A, unreach, w_min,
-                        damp2, w, qd, resid, qdd, singular);
+                        damp2, w, qd, resid, qdd, singular, full_tool, X);
 }
 
 /* the same for a general chain (table ch, see chain_step) */
@@ -1109,8 +1127,9 @@ COOPSIM_KERNEL int coopsim_chain_fk_rates(int64_t N, int32_t n, const double *q,
                                           const double *X_tool, const double *V,
                                           const double *A, const uint8_t *unreach,
                                           double w_min, double damp2, double *w, double *qd,
-                                          double *resid, double *qdd, uint8_t *singular)
+                                          double *resid, double *qdd, uint8_t *singular,
+                                          int32_t full_tool, double *X)
 {
     return fk_rates_any(N, n, q, NULL, ch, X_base, 0, X_tool, V, A, unreach, w_min, damp2, w,
-                        qd, resid, qdd, singular);
+                        qd, resid, qdd, singular, full_tool, X);
 }

@@ -32,16 +32,20 @@ def finite_difference(y, t) -> np.ndarray:
 def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
                      X_BT_target=None, V_BT_target=None, grasped=None,
                      orientation_off=None, twist_residual=None, frames_B=None,
-                     J=None, manipulability_=None, fk_of_q=None) -> RobotTrajectory:
+                     J=None, manipulability_=None, X_BT=None,
+                     pose_errors=None) -> RobotTrajectory:
     """A :class:`RobotTrajectory` from joint positions ``q`` ``(N, n)``.
 
     Missing velocities/accelerations are finite differences of ``q``; a missing
     target is the achieved pose (no error). ``J`` (Jacobians in the base frame) may be
     passed when the caller has them already, or ``manipulability_`` ``(N,)`` with
     ``V_BT_target``: then only the tool poses are computed (forward kinematics, no
-    Jacobian). ``fk_of_q`` ``(N,)`` bool, with a target and ``manipulability_``: the
-    samples whose target is the tool pose of ``q`` itself (a joint motion's), taken as
-    the achieved pose there (no pose error) instead of computing it again. ``frames_B``
+    Jacobian). ``X_BT`` ``(N, 4, 4)``, with ``manipulability_`` and ``V_BT_target``: the
+    achieved tool poses, FK of ``q``, when the caller has them already (the planner's,
+    from the kernels that walk the chain for a path's joint rates or a joint move's
+    twists), used instead of computing them again; ``pose_errors`` ``(pos, rot)``, each
+    ``(N,)``, with them and a target: their errors against it (default: computed here
+    from them). ``frames_B``
     is not used any more (the joint frames are not stored, see :meth:`Plan.joint_frames`)
     and kept for callers that pass it.
     Everything is computed in blocks of samples into arrays allocated once.
@@ -56,7 +60,13 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     if given_target:
         X_BT_target = np.asarray(X_BT_target)
         pos_err, rot_err = np.empty(N), np.empty(N)
-    X_BT = np.empty((N, 4, 4))
+    known = X_BT is not None and manipulability_ is not None and V_BT_target is not None
+    if known:
+        X_BT = np.asarray(X_BT, dtype=float)
+        if X_BT.shape != (N, 4, 4):
+            raise ValueError(f"robot_trajectory: X_BT must be ({N}, 4, 4), got {X_BT.shape}")
+    else:
+        X_BT = np.empty((N, 4, 4))
     V = None if V_BT_target is not None else np.empty((N, 6))
     if manipulability_ is not None and V is None:
         w = np.asarray(manipulability_, dtype=float)
@@ -79,12 +89,6 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
         if given_target:
             pose_errors_into(X_BT[sl], X_BT_target[sl], pos_err[sl], rot_err[sl])
 
-    known = None
-    if fk_of_q is not None and given_target and not need_J:
-        known = np.asarray(fk_of_q, dtype=bool)
-        if known.shape != (N,) or not known.any():
-            known = None
-
     def fk_block(sl):
         if not need_J:
             tool_poses_into(q[sl], X_BT[sl], X_tool=m.X_tool, **dh)
@@ -103,21 +107,15 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
             if in_R:        # [v; w] in R -> in B, equation (5)
                 Vb = twists_in_base(rp.X_RB, Vb)
             V[sl] = Vb
-    if known is None:
+    if not known:
         for_each_block(block, N)
-    else:
-        # the runs of samples with the tool pose known (copied, no error) and the others
-        # (FK and the errors against the target, in blocks as above)
-        edges = np.flatnonzero(np.diff(known.view(np.int8))) + 1
-        for lo, hi in zip(np.r_[0, edges], np.r_[edges, N]):
-            lo, hi = int(lo), int(hi)
-            if known[lo]:
-                X_BT[lo:hi] = X_BT_target[lo:hi]
-                pos_err[lo:hi] = 0.0
-                rot_err[lo:hi] = 0.0
-            else:
-                for_each_block(lambda sl, lo=lo: block(slice(lo + sl.start, lo + sl.stop)),
-                               hi - lo)
+    elif given_target and pose_errors is not None:
+        pos_err, rot_err = (np.asarray(e, dtype=float) for e in pose_errors)
+        if pos_err.shape != (N,) or rot_err.shape != (N,):
+            raise ValueError(f"robot_trajectory: pose_errors must be two ({N},) arrays")
+    elif given_target:
+        for_each_block(lambda sl: pose_errors_into(X_BT[sl], X_BT_target[sl], pos_err[sl],
+                                                   rot_err[sl]), N)
     if not given_target:
         X_BT_target = X_BT.copy()
         pos_err, rot_err = np.zeros(N), np.zeros(N)

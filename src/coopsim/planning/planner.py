@@ -33,7 +33,7 @@ import numpy as np
 
 from coopsim import _native
 from coopsim.errors import InfeasibleError, InputError
-from coopsim.planning.assemble import robot_trajectory
+from coopsim.planning.assemble import pose_errors_into, robot_trajectory
 from coopsim.planning.cooperative import (motion_in_base, tool_motion_from_object,
                                          tool_motion_in_base)
 from coopsim.planning.plan import PHASE_CODE, Plan, kinematic_checks
@@ -112,10 +112,13 @@ class _Seg:
     # manipulability (N,): the geometry checks of the time scaling and the plan's
     # NEAR_SINGULAR bits (joint frames and Jacobians are per block, never kept)
     manip: np.ndarray
-    # (N,) bool: X_BT_target is the tool pose of q itself (a joint motion's: FK with
-    # its Jacobian, the chain walk that gives the other samples' achieved poses), which
-    # the plan takes as achieved instead of computing it again
-    fk_of_q: np.ndarray
+    # the achieved tool poses, FK of q (N, 4, 4), and their position and rotation errors
+    # against X_BT_target (N,) each: from the kernels that walk the chain for the rates
+    # (a path's) or the twists (a joint motion's, whose target is its own pose: the same
+    # array, no error), taken by the plan instead of computing them again
+    X_BT: np.ndarray
+    pos_error: np.ndarray
+    rot_error: np.ndarray
 
 
 def _timing(pt: PhaseTiming | None, auto_duration: float) -> Timing:
@@ -239,7 +242,7 @@ class _Planner:
         for_each_block(block, N)
         zero = _const(N, 0.0)
         return _Seg(q, qd, qdd, X, V, _const(N, grasped, bool), zero, zero,
-                    _const(N, False, bool), zero, w, _const(N, True, bool))
+                    _const(N, False, bool), zero, w, X, zero, zero)
 
     def _cartesian_seg(self, i, X_RT, V_RT, A_RT, seed, grasped) -> _Seg:
         """IK along a tool path given in R, joint rates through the Jacobian.
@@ -276,20 +279,25 @@ class _Planner:
         unreach = ~np.asarray(res.reachable, dtype=bool)
         qd, qdd = np.empty((N, n)), np.empty((N, n))
         resid, w = np.empty(N), np.empty(N)
+        X_ach, pos, rot = np.empty((N, 4, 4)), np.empty(N), np.empty(N)
+        X_tgt = np.ascontiguousarray(X_BT, dtype=float)
         dh = m.dh_args()
 
         def block(sl):
             # where the arm is (near) singular or out of reach, the exact least-squares
-            # rates grow without bound: damped there (those samples are flagged anyway)
+            # rates grow without bound: damped there (those samples are flagged anyway);
+            # the kernel's chain walk gives the achieved tool poses too (FK's values),
+            # and their errors against the targets follow while they are in cache
             path_rates(q[sl], V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
                        SINGULAR_DAMPING, X_tool=m.X_tool, **dh,
-                       out=(w[sl], qd[sl], resid[sl], qdd[sl]))
+                       out=(w[sl], qd[sl], resid[sl], qdd[sl]), X_out=X_ach[sl])
+            pose_errors_into(X_ach[sl], X_tgt[sl], pos[sl], rot[sl])
         # blocks on both cores (the kernels release the GIL; COOPSIM_THREADS=1: one)
         for_each_block(block, N)
         off = np.asarray(res.orientation_off, dtype=float)
         excess = np.asarray(getattr(res, "reach_excess", np.zeros(N)), dtype=float)
         return _Seg(q, qd, qdd, X_BT, V_B, _const(N, grasped, bool), off, resid, unreach, excess,
-                    w, _const(N, False, bool))
+                    w, X_ach, pos, rot)
 
     def _ik_path(self, i, X_BT, seed, lookahead=None, free_start=False):
         """IK along a path of tool poses in the base frame, on one branch throughout.
@@ -1076,7 +1084,8 @@ class _Planner:
                                   grasped=cols["grasped"],
                                   orientation_off=cols["orientation_off"],
                                   twist_residual=cols["twist_residual"],
-                                  manipulability_=cols["manip"], fk_of_q=cols["fk_of_q"])
+                                  manipulability_=cols["manip"], X_BT=cols["X_BT"],
+                                  pose_errors=(cols["pos_error"], cols["rot_error"]))
             robots.append((rt, cols["unreachable"], cols["reach_excess"]))
         plan = Plan(t=t, phase=phase, X_RP=X_RP, V_RP=V_RP, A_RP=A_RP,
                     robots=[r for r, _, _ in robots], workcell=self.wc,

@@ -35,10 +35,11 @@ from coopsim.spatial import blockwise
 
 _P = _native.PTR
 _D = ctypes.c_double
+# (the last two: whether the tool pose is the last frame times X_tool, the poses' array)
 _FK_RATES_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, ctypes.c_int32, _P, _P, _P, _P,
-                  _D, _D, _P, _P, _P, _P, _P]
+                  _D, _D, _P, _P, _P, _P, _P, ctypes.c_int32, _P]
 _CHAIN_RATES_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P, _P, _P, _P, _D, _D,
-                     _P, _P, _P, _P, _P]
+                     _P, _P, _P, _P, _P, ctypes.c_int32, _P]
 _TWIST_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P]
 
 
@@ -192,7 +193,8 @@ def resolved_rates(J, frames, V, A, unreachable, w_min: float, damping: float, X
 
 
 def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, theta,
-               is_revolute, X_base, modified=False, X_tool=None, T=None, out=None):
+               is_revolute, X_base, modified=False, X_tool=None, T=None, out=None,
+               X_out=None):
     """:func:`resolved_rates` at joint values ``q`` ``(N, n)`` of an arm given as
     :func:`coopsim.robots.kinematics.fk_jacobian` takes it (``**model.dh_args()``, the
     tool ``X_tool``): its FK, Jacobians and joint frames computed on the way.
@@ -203,9 +205,20 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
     numpy twin. ``out``, optional: arrays ``(w, qd, residual, qdd)`` (``qdd`` None when
     ``A`` is) to write the results into, and return (slices of a plan's arrays, say);
     the compiled kernel writes into them directly where they are float64 and C order.
+    ``X_out``, optional, ``(N, 4, 4)``: receives the tool poses of ``q``, the values of
+    :func:`coopsim.robots.kinematics.fk` (the compiled kernel takes them from its own chain
+    walk, the same operations: the same bits).
     """
     q = _as_q(q, len(a))
     N, n = q.shape
+    X_tool_in = X_tool                 # as fk takes it (None: none)
+    if X_out is not None:
+        if not _writable_f64(X_out, (N, 4, 4)):
+            res = path_rates(q, V, A, unreachable, w_min, damping, a, alpha, d, theta,
+                             is_revolute, X_base, modified, X_tool, T, out)
+            X_out[...] = fk(q, a, alpha, d, theta, is_revolute, X_base, modified,
+                            X_tool_in, T)
+            return res
     X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
     unreach = np.asarray(unreachable, dtype=bool)
     if T is not None:
@@ -222,14 +235,18 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
                                      else _writable_f64(out[3], (N, n)))):
         # arrays the kernel cannot write (or the numpy twin): results copied into them
         res = path_rates(q, V, A, unreach, w_min, damping, a, alpha, d, theta, is_revolute,
-                         X_base, modified, X_tool, T)
+                         X_base, modified, X_tool, T, X_out=X_out)
         for o, r in zip(out, res):
             if o is not None:
                 o[...] = r
         return tuple(out)
     if not nat or unreach.shape != (N,):
-        return _path_rates_numpy(q, V, A, unreach, w_min, damping, a, alpha, d, theta,
-                                 is_revolute, X_base, modified, X_tool, T)
+        res = _path_rates_numpy(q, V, A, unreach, w_min, damping, a, alpha, d, theta,
+                                is_revolute, X_base, modified, X_tool, T)
+        if X_out is not None:
+            fk(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool_in, T,
+               out=X_out)
+        return res
     q = np.ascontiguousarray(q, dtype=np.float64)
     Vc = np.ascontiguousarray(V, dtype=np.float64)
     Ac = None if A is None else np.ascontiguousarray(A, dtype=np.float64)
@@ -246,9 +263,12 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
     else:
         w, qd, resid, qdd = out
     ptr = _native.ptr
+    # the tool poses as fk computes them: X_tool applied unless it is the identity
+    full_tool = int(not np.array_equal(X_tool, np.eye(4)))
     tail = (ptr(Vc), None if Ac is None else ptr(Ac), ptr(un), float(w_min),
             float(damping) ** 2, ptr(w), ptr(qd), ptr(resid),
-            None if qdd is None else ptr(qdd), ptr(sing))
+            None if qdd is None else ptr(qdd), ptr(sing), full_tool,
+            None if X_out is None else ptr(X_out))
     if T is not None:
         _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), ptr(tool), *tail)
     else:
