@@ -81,3 +81,36 @@ def test_plans_achieved_tool_poses_are_forward_kinematics_of_their_joints():
         m = rp.model
         np.testing.assert_allclose(r.X_BT, fk(r.q, X_tool=m.X_tool, **m.dh_args()),
                                    rtol=0, atol=1e-14)
+
+
+def test_joint_motions_poses_twists_and_manipulability_in_the_plan():
+    """The joint motions' samples of a planned task (home, the move to the pre-grasp,
+    release, return), whose poses, twists and manipulability the assembly computes into
+    the plan's arrays: target and achieved pose FK of q, the twist J qd, the
+    manipulability of J, each against fk_jacobian and twist_manipulability on those
+    samples; the Cartesian samples keep their own targets."""
+    from coopsim.pipeline import plan_task
+    from coopsim.planning.plan import PHASE_CODE
+    from coopsim.robots.kinematics import fk_jacobian
+    from coopsim.robots.rates import twist_manipulability
+
+    plan = plan_task(load_task(EXAMPLES / "paper_example1.yaml"), dynamics=False,
+                     interference=False)
+    codes = [PHASE_CODE[k] for k in ("home", "release", "return")]
+    for r, rp in zip(plan.robots, plan.workcell.robots):
+        m = rp.model
+        joint = np.isin(plan.phase, codes)
+        # the single phase's joint move: its samples whose target is their own pose
+        single = plan.phase == PHASE_CODE["single"]
+        assert joint.sum() > 500 and single.sum() > 500
+        X, J = fk_jacobian(r.q[joint], X_tool=m.X_tool, **m.dh_args())
+        V, w = twist_manipulability(J, r.qd[joint])
+        np.testing.assert_array_equal(r.X_BT_target[joint], X)
+        np.testing.assert_array_equal(r.X_BT[joint], X)
+        np.testing.assert_array_equal(r.V_BT_target[joint], V)
+        np.testing.assert_array_equal(r.manipulability[joint], w)
+        assert not r.pos_error[joint].any() and not r.rot_error[joint].any()
+        coop = plan.phase == PHASE_CODE["cooperation"]
+        # a path's targets are its own (the IK's), not FK of q: the errors small, not 0
+        assert np.abs(r.X_BT_target[coop] - r.X_BT[coop]).max() < 1e-9
+        assert r.pos_error[coop].max() < 1e-9

@@ -232,17 +232,13 @@ class _Planner:
         return self._seg_from_joint(i, q, qd, qdd)
 
     def _seg_from_joint(self, i, q, qd, qdd, grasped=False) -> _Seg:
-        m = self.wc.robots[i].model
-        N, n = q.shape
-        X, V, w = np.empty((N, 4, 4)), np.empty((N, 6)), np.empty(N)
-        dh = m.dh_args()
-
-        def block(sl):      # straight into the segment's arrays
-            joint_motion_into(q[sl], qd[sl], X[sl], V[sl], w[sl], X_tool=m.X_tool, **dh)
-        for_each_block(block, N)
+        """A joint motion's segment: its tool poses, twists and manipulability are left
+        to the plan's assembly (None: :func:`_joint_motion_into_plan`, straight into the
+        plan's arrays), the pose being the target and the achieved one (no error)."""
+        N = len(q)
         zero = _const(N, 0.0)
-        return _Seg(q, qd, qdd, X, V, _const(N, grasped, bool), zero, zero,
-                    _const(N, False, bool), zero, w, X, zero, zero)
+        return _Seg(q, qd, qdd, None, None, _const(N, grasped, bool), zero, zero,
+                    _const(N, False, bool), zero, None, None, zero, zero)
 
     def _cartesian_seg(self, i, X_RT, V_RT, A_RT, seed, grasped) -> _Seg:
         """IK along a tool path given in R, joint rates through the Jacobian.
@@ -1072,13 +1068,17 @@ class _Planner:
         # memory from 1.9 to 2.4 KiB per sample at 100,000: over the target)
         for i in range(len(self.segs)):
             segs, self.segs[i] = self.segs[i], []
+            lens = [len(sg.q) for sg in segs]
+            deferred = [sg.X_BT_target is None for sg in segs]     # joint motions
             cols = {}
             for f in _Seg.__dataclass_fields__:
                 parts = []
                 for sg in segs:                # this field of every phase, let go here
                     parts.append(getattr(sg, f))
                     setattr(sg, f, None)
-                cols[f] = _gather(parts, N)
+                cols[f] = _gather(parts, N) if f not in _DEFERRED else \
+                    _gather_into(parts, lens, N, _DEFERRED[f])
+            _joint_motion_into_plan(self.wc.robots[i].model, cols, lens, deferred)
             rt = robot_trajectory(self.wc, i, t, cols["q"], cols["qd"], cols["qdd"],
                                   X_BT_target=cols["X_BT_target"], V_BT_target=cols["V_BT"],
                                   grasped=cols["grasped"],
@@ -1095,6 +1095,49 @@ class _Planner:
         for i, (rt, unreach, excess) in enumerate(robots):
             set_kinematic_status(plan, i, unreach, excess, self.task.manipulability_min)
         return plan
+
+
+#: The fields of a joint motion's segment left to the plan's assembly (None in the
+#: segment, :meth:`_Planner._seg_from_joint`), with the shape of one sample.
+_DEFERRED = {"X_BT_target": (4, 4), "V_BT": (6,), "manip": (), "X_BT": (4, 4)}
+
+
+def _gather_into(parts: list, lens: list, N: int, shape: tuple) -> np.ndarray:
+    """:func:`_gather` of a field that some parts leave to the assembly (None): an array
+    of ``N`` samples (float) with each given part copied in at its place (``lens``: every
+    part's length) and the others' samples not set yet (:func:`_joint_motion_into_plan`
+    fills them). ``parts`` is emptied as it is copied."""
+    out = np.empty((N,) + shape)
+    k = 0
+    parts.reverse()
+    lens = list(lens)
+    while parts:
+        p = parts.pop()
+        m = lens.pop(0)
+        if p is not None:
+            out[k:k + m] = p
+        k += m
+    return out
+
+
+def _joint_motion_into_plan(model, cols: dict, lens: list, deferred: list) -> None:
+    """The tool poses (target and achieved: the same), twists and manipulability of the
+    joint motions' samples (``deferred`` per part, of lengths ``lens``) computed from the
+    plan's own q and qd straight into the plan's arrays ``cols`` (the kernel of a joint
+    motion's segment, :func:`~coopsim.robots.rates.joint_motion_into`: the same values)."""
+    q, qd = cols["q"], cols["qd"]
+    X, V, w, X_ach = cols["X_BT_target"], cols["V_BT"], cols["manip"], cols["X_BT"]
+    dh = model.dh_args()
+    lo = 0
+    for m, todo in zip(lens, deferred):
+        if todo and m:
+            def block(sl, lo=lo):
+                sl = slice(lo + sl.start, lo + sl.stop)
+                joint_motion_into(q[sl], qd[sl], X[sl], V[sl], w[sl], X_tool=model.X_tool,
+                                  **dh)
+                X_ach[sl] = X[sl]
+            for_each_block(block, m)
+        lo += m
 
 
 def _joined(parts: list) -> np.ndarray:
