@@ -67,6 +67,10 @@ def test_achieved_tool_poses_given_are_taken_as_computed():
     d = robot_trajectory(wc, 0, t, q, zero, zero, X_BT=target, **kw)
     np.testing.assert_array_equal(d.X_BT, target)
     assert not d.pos_error.any()
+    # without their manipulability and twists the poses are not taken silently
+    import pytest
+    with pytest.raises(ValueError, match="X_BT"):
+        robot_trajectory(wc, 0, t, q, zero, zero, X_BT=X, X_BT_target=target)
 
 
 def test_plans_achieved_tool_poses_are_forward_kinematics_of_their_joints():

@@ -82,41 +82,24 @@ int coopsim_pose_errors(int64_t N, const double *Xa, const double *Xb, double *p
  * with dt = t[k] - t[k-1], A = qdd_max, V = qd_max; n >= 1; for the samples
  * k0 <= k < k1 of the N (a block: the arrays are the whole plan's). The samples after
  * the first side by side in vector lanes (each lane the same operations in the same
- * order as the one-sample loop, so the same bits). */
-static inline __attribute__((always_inline)) void
-kin_sample(int64_t k, int32_t n, int prev, const double *t, const double *q,
-           const double *qd, const double *qdd, const double *q_min, const double *q_max,
-           const double *qd_max, const double *qdd_max, double jump_tol, double *excess,
-           double *ratio, double *acc, double *jump, uint8_t *bad)
+ * order as one sample at a time, so the same bits). */
+
+/* the plan's first sample: no step before it (its jump 0, its acceleration |qdd| alone) */
+static inline void kin_first(int32_t n, const double *q, const double *qd, const double *qdd,
+                             const double *q_min, const double *q_max, const double *qd_max,
+                             const double *qdd_max, double *excess, double *ratio,
+                             double *acc, double *jump, uint8_t *bad)
 {
-    const double *qk = q + k * n, *vk = qd + k * n, *ak = qdd + k * n;
-    double ex = 0.0, ra = 0.0, ac = 0.0, jm = 0.0;
-    int b = 0;
-    const double dt = prev ? t[k] - t[k - 1] : 0.0;
+    double ex = 0.0, ra = 0.0, ac = 0.0;
     for (int j = 0; j < n; ++j) {
-        const double e = np_max(q_min[j] - qk[j], qk[j] - q_max[j]);
-        const double r = fabs(vk[j]) / qd_max[j];
-        double a = fabs(ak[j]);
-        if (prev) a = np_max(a, fabs(vk[j] - vk[j - n]) / dt);
-        a = a / qdd_max[j];
+        const double e = np_max(q_min[j] - q[j], q[j] - q_max[j]);
+        const double r = fabs(qd[j]) / qd_max[j];
+        const double a = fabs(qdd[j]) / qdd_max[j];
         ex = j == 0 ? e : np_max(ex, e);
         ra = j == 0 ? r : np_max(ra, r);
         ac = j == 0 ? a : np_max(ac, a);
-        if (prev) {
-            const double A = qdd_max[j], V = qd_max[j];
-            const double gap = fabs((qk[j] - qk[j - n]) - dt * (vk[j] + vk[j - n]) / 2);
-            const double slack = np_min(A * (dt * dt) / 4, 2 * V * dt);
-            const double tol = jump_tol + ((isfinite(A) && isfinite(slack)) ?
-                                           1.02 * slack : 0.0);
-            jm = j == 0 ? gap : np_max(jm, gap);
-            b |= gap > tol;
-        }
     }
-    excess[k] = ex;
-    ratio[k] = ra;
-    acc[k] = ac;
-    jump[k] = jm;
-    bad[k] = (uint8_t)b;
+    excess[0] = ex, ratio[0] = ra, acc[0] = ac, jump[0] = 0.0, bad[0] = 0;
 }
 
 #define KC_TILE 128
@@ -131,12 +114,12 @@ int coopsim_kin_checks(int64_t N, int32_t n, int64_t k0, int64_t k1, const doubl
 {
     if (n < 1 || k0 < 0 || k1 > N) return -2;
     if (k0 == 0 && k1 > 0) {            /* the first sample: no step before it */
-        kin_sample(0, n, 0, t, q, qd, qdd, q_min, q_max, qd_max, qdd_max, jump_tol, excess,
-                   ratio, acc, jump, bad);
+        kin_first(n, q, qd, qdd, q_min, q_max, qd_max, qdd_max, excess, ratio, acc, jump,
+                  bad);
         k0 = 1;
     }
     /* tiles of samples, the joints outside, each joint's terms for the tile's samples in
-     * vector lanes; per sample the joints are folded in the order of kin_sample */
+     * vector lanes; per sample the joints are folded in their order */
     for (int64_t c = k0; c < k1; c += KC_TILE) {
         const int m = (int)(k1 - c < KC_TILE ? k1 - c : KC_TILE);
         double dt[KC_TILE], ex[KC_TILE], ra[KC_TILE], ac[KC_TILE], jm[KC_TILE];

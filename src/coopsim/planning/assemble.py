@@ -60,7 +60,10 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
     if given_target:
         X_BT_target = np.asarray(X_BT_target)
         pos_err, rot_err = np.empty(N), np.empty(N)
-    known = X_BT is not None and manipulability_ is not None and V_BT_target is not None
+    known = X_BT is not None
+    if known and (manipulability_ is None or V_BT_target is None):
+        raise ValueError("robot_trajectory: X_BT is taken with manipulability_ and "
+                         "V_BT_target (else the Jacobian's chain walk gives the poses)")
     if known:
         X_BT = np.asarray(X_BT, dtype=float)
         if X_BT.shape != (N, 4, 4):

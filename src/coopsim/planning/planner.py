@@ -1109,14 +1109,12 @@ def _gather_into(parts: list, lens: list, N: int, shape: tuple) -> np.ndarray:
     fills them). ``parts`` is emptied as it is copied."""
     out = np.empty((N,) + shape)
     k = 0
-    parts.reverse()
-    lens = list(lens)
-    while parts:
-        p = parts.pop()
-        m = lens.pop(0)
+    for j, m in enumerate(lens):
+        p, parts[j] = parts[j], None           # let go once copied
         if p is not None:
             out[k:k + m] = p
         k += m
+    parts.clear()
     return out
 
 

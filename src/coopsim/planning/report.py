@@ -31,6 +31,11 @@ def _argext(values, fn):
     return float(values[k]), k
 
 
+def _reachable(bits: int) -> bool:
+    """A phase's status bits (ORed over its samples) hold no unreachable pose."""
+    return not bits & (Status.UNREACHABLE | Status.ORIENTATION_OUT_OF_REACH)
+
+
 def phase_summary(plan: Plan, i: int, mask) -> dict:
     """Per robot and phase: reachable, smallest joint-limit margin, peak speed against
     its limit, smallest manipulability, worst constraint residual."""
@@ -48,10 +53,11 @@ def phase_summary(plan: Plan, i: int, mask) -> dict:
                                 ratio.shape)
     w, kw = _argext(rt.manipulability[mask], np.argmin)
     st = rt.status[mask]
+    bits = int(np.bitwise_or.reduce(st)) if len(st) else 0
     pe, ke = _argext(rt.pos_error[mask], np.argmax)
     re, kr = _argext(rt.rot_error[mask], np.argmax)
     return {
-        "reachable": bool(not np.any(st & (Status.UNREACHABLE | Status.ORIENTATION_OUT_OF_REACH))),
+        "reachable": _reachable(bits),
         "min_limit_margin": float(margin[k_s, k_j]), "min_limit_margin_joint": int(k_j),
         "min_limit_margin_time": float(t[k_s]),
         "peak_speed": float(speed[s_s, s_j]), "peak_speed_joint": int(s_j),
@@ -60,7 +66,7 @@ def phase_summary(plan: Plan, i: int, mask) -> dict:
         "min_manipulability": w, "min_manipulability_time": float(t[kw]),
         "max_pos_error": pe, "max_rot_error": re,
         "max_twist_residual": float(rt.twist_residual[mask].max()),
-        "status_bits": int(np.bitwise_or.reduce(st)) if len(st) else 0,
+        "status_bits": bits,
     }
 
 
@@ -106,7 +112,7 @@ def phase_summaries(plan: Plan, i: int) -> dict:
         st = int(bits[c])
         speed = abs(rt.qd[k_s, j_s])
         out[PHASES[c]] = {
-            "reachable": bool(not (st & (Status.UNREACHABLE | Status.ORIENTATION_OUT_OF_REACH))),
+            "reachable": _reachable(st),
             "min_limit_margin": float(v[0]), "min_limit_margin_joint": int(j_m),
             "min_limit_margin_time": float(t[k_m]),
             "peak_speed": float(speed), "peak_speed_joint": int(j_s),
@@ -311,8 +317,7 @@ def build_report(plan: Plan, task=None, parts: list | None = None) -> dict:
             for name, bits in _phase_bits(plan, i).items():
                 ph = phases[name]
                 ph["status_bits"] = bits
-                ph["reachable"] = not bits & (Status.UNREACHABLE |
-                                              Status.ORIENTATION_OUT_OF_REACH)
+                ph["reachable"] = _reachable(bits)
         if res is not None:
             worst_pos = max(worst_pos, res[0])
             worst_rot = max(worst_rot, res[1])
