@@ -42,11 +42,12 @@ $(BSTAMP): pyproject.toml benchmarks/requirements.txt $(NATIVE_SRC)
 # the BLAS kernel in use). The MALLOC_ settings keep freed memory in the process instead
 # of returning it to the system: on a virtual machine, memory returned and touched again
 # costs up to ~3 ms per MiB, which would be timed as computation (BENCHMARKS.md shows
-# first runs, which pay it, beside repeat runs). NUMPY_MADVISE_HUGEPAGE=0 is what the
-# coopsim command sets for itself (cli.main._no_huge_pages): the timed API calls run as
-# the command does. BENCH_ARGS e.g. --quick or --write-md BENCHMARKS.md
+# first runs, which pay it, beside repeat runs). They and NUMPY_MADVISE_HUGEPAGE=0 are
+# what the coopsim command sets for itself (cli.main._keep_freed_memory, _no_huge_pages):
+# the timed API calls run as the command does. BENCH_ARGS e.g. --quick or --write-md
+# BENCHMARKS.md
 BENCH_ARGS ?=
-BENCH_MALLOC = MALLOC_MMAP_THRESHOLD_=4294967296 MALLOC_TRIM_THRESHOLD_=17179869184 NUMPY_MADVISE_HUGEPAGE=0
+BENCH_MALLOC = MALLOC_MMAP_THRESHOLD_=1073741824 MALLOC_TRIM_THRESHOLD_=17179869184 NUMPY_MADVISE_HUGEPAGE=0
 bench: $(BSTAMP)
 	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(BENCH_MALLOC) $(BPY) benchmarks/run_all.py $(BENCH_ARGS)
 

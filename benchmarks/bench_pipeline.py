@@ -59,13 +59,13 @@ from _harness import (Row, Section, median_time, optional_import, pending,  # no
 from bench_kinematics import RTB_MASK_5DOF, RTB_TOL, pin_model, rtb_robot  # noqa: E402
 
 from coopsim.robots import forward_kinematics, load_model  # noqa: E402
-from coopsim.planning.assemble import robot_trajectory  # noqa: E402
+from coopsim.planning.assemble import pose_errors_into, robot_trajectory  # noqa: E402
 from coopsim.planning.cooperative import tool_motion_in_base  # noqa: E402
 from coopsim.planning.plan import PHASE_CODE, Plan  # noqa: E402
 from coopsim.planning.planner import joint_rates  # noqa: E402
 from coopsim.robots.rates import path_rates  # noqa: E402
 from coopsim.robots.kinematics import fk_jacobian  # noqa: E402
-from coopsim.spatial import invert_transforms  # noqa: E402
+from coopsim.spatial import for_each_block, invert_transforms  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLE1 = ROOT / "examples" / "paper_example1.yaml"
@@ -237,23 +237,41 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
             m = rp.model
             fk_jacobian(q, X_tool=m.X_tool, **m.dh_args())
         t0 = lap(STEPS_FK_J, t0)
-    # the rates (and accelerations) as the planner computes them (path_rates: FK,
-    # Jacobian, least squares and dJ/dt qd in one compiled pass; its own FK + Jacobian, so
-    # with fk_step the step above is counted twice in the total: it is timed alone for the
-    # pinocchio comparison)
-    rates = [path_rates(q, V, A, np.zeros(len(q), bool), 0.0, 0.0, X_tool=rp.model.X_tool,
-                        **rp.model.dh_args())
-             for rp, q, (_, V), A in zip(wc.robots, qs, targets, accels)]
+    # the rates (and accelerations) as the planner computes them (planner.
+    # _cartesian_seg_base): path_rates' one compiled pass (FK, Jacobian, least squares,
+    # dJ/dt qd, and the achieved tool poses from its chain walk) in blocks on both cores,
+    # each block's pose errors against the targets while in cache. Its own FK + Jacobian,
+    # so with fk_step the step above is counted twice in the total (it is timed alone for
+    # the pinocchio comparison)
+    rates = []
+    for rp, q, (X_BT, V), A in zip(wc.robots, qs, targets, accels):
+        m = rp.model
+        N, n = q.shape
+        w, qd, resid, qdd = np.empty(N), np.empty((N, n)), np.empty(N), np.empty((N, n))
+        X_ach, pos, rot = np.empty((N, 4, 4)), np.empty(N), np.empty(N)
+        unreach = np.zeros(N, bool)
+        X_tgt = np.ascontiguousarray(X_BT, dtype=float)
+
+        def block(sl, q=q, V=V, A=A, m=m, w=w, qd=qd, resid=resid, qdd=qdd, X_ach=X_ach,
+                  pos=pos, rot=rot, unreach=unreach, X_tgt=X_tgt):
+            path_rates(q[sl], V[sl], A[sl], unreach[sl], 0.0, 0.0, X_tool=m.X_tool,
+                       **m.dh_args(), out=(w[sl], qd[sl], resid[sl], qdd[sl]),
+                       X_out=X_ach[sl])
+            pose_errors_into(X_ach[sl], X_tgt[sl], pos[sl], rot[sl])
+        for_each_block(block, N)
+        rates.append((w, qd, resid, qdd, X_ach, pos, rot))
     qds = [r[1] for r in rates]
     t0 = lap("joint rates (least squares)", t0)
     plan = None
     if interference:
-        # the plan as the planner assembles it: the joint rates and the object's motion
-        # known, tool poses by FK, errors against the targets
+        # the plan as the planner assembles it: the joint rates, the achieved tool poses
+        # and their errors and the object's motion known
         N = len(t)
         trajs = [robot_trajectory(wc, i, t, q, qd, qdd, X_BT_target=X_BT, V_BT_target=V,
-                                  grasped=np.ones(N, bool), manipulability_=w)
-                 for i, (q, (w, qd, _, qdd), (X_BT, V)) in enumerate(zip(qs, rates, targets))]
+                                  grasped=np.ones(N, bool), manipulability_=w, X_BT=X_ach,
+                                  pose_errors=(pos, rot))
+                 for i, (q, (w, qd, _, qdd, X_ach, pos, rot), (X_BT, V))
+                 in enumerate(zip(qs, rates, targets))]
         plan = Plan(t=t, phase=np.full(N, PHASE_CODE["cooperation"], np.int8), X_RP=s.X,
                     V_RP=s.V, A_RP=s.A, robots=trajs, workcell=wc)
         t0 = lap("plan assembly", t0)
@@ -785,6 +803,10 @@ def assembly_parts(rate: float = 10_000.0, runs: int = 3) -> list[dict]:
 
 # --- the anchor tools' fastest paths (issue 15), side by side in one process ----------
 
+#: Samples per slice of rtb's loop in the anchors' cooperation comparison (:func:`anchors`).
+RTB_SLICE = 1000
+
+
 def rtb_fast_phase(robot, X_BT, V_B, q_seed):
     """roboticstoolbox's fastest path for the cooperation phase of one robot: the C++
     ``ETS.ik_LM`` (5-DOF mask, ``RTB_TOL``) warm-started from the previous sample, the
@@ -864,17 +886,33 @@ def anchors(rate: float = 1_000.0, rounds: int = 3, use_rtb: bool = True,
     loads = []
     diff_q = diff_qd = diff_x = float("nan")
     ok_rtb = float("nan")
+    # the cooperation phase: rtb's warm-started loop over slices of about RTB_SLICE
+    # samples (the phase in order, each slice seeded with the previous one's last q),
+    # each slice followed by one whole coopsim phase, so that both tools are timed in the
+    # same windows of a few tenths of a second: the host's speed moves by up to 2x
+    # between windows of seconds, and one rtb pass over the whole phase (about 2 s)
+    # would meet different host states than coopsim's 30 ms (rounds of 2026-12-17:
+    # rtb 80-195 us per sample from round to round, in the same process)
+    slices = np.array_split(np.arange(n), max(1, n // RTB_SLICE))
     for r in range(rounds):
         loads.append(os.getloadavg()[0])
-        times["coop coopsim"].append(median_time(
-            lambda: coopsim_pipeline(api, wc, path, t, q0, branches, fk_step=False), 1,
-            warmup=0) / n)
+        t_coop, t_rtb, res = [], [], [[] for _ in robots]
+        prev = [np.asarray(q, dtype=float) for q in q0]
+        for sl in slices if rtb else slices[:1]:
+            t_coop.append(median_time(
+                lambda: coopsim_pipeline(api, wc, path, t, q0, branches, fk_step=False), 1,
+                warmup=0) / n)
+            if rtb:
+                t0 = time.perf_counter()
+                for j, (rb, (X_BT, V_B)) in enumerate(zip(robots, targets)):
+                    res[j].append(rtb_fast_phase(rb, X_BT[sl], V_B[sl], prev[j]))
+                t_rtb.append((time.perf_counter() - t0) / len(sl))
+                prev = [part[-1][0][-1] for part in res]
+        times["coop coopsim"].append(float(np.median(t_coop)))
         if rtb:
-            res = []
-            t0 = time.perf_counter()
-            for rb, (X_BT, V_B), q_start in zip(robots, targets, q0):
-                res.append(rtb_fast_phase(rb, X_BT, V_B, q_start))
-            times["coop rtb"].append((time.perf_counter() - t0) / n)
+            times["coop rtb"].append(float(np.median(t_rtb)))
+            res = [tuple(np.concatenate([part[k] for part in parts]) for k in range(3))
+                   for parts in res]
             diff_q = max(float(np.max(np.abs(_wrap(qb - q)))) for (qb, _, _), q
                          in zip(res, qs))
             diff_qd = max(float(np.max(np.abs(qdb - qd))) for (_, qdb, _), qd

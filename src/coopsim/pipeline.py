@@ -48,7 +48,7 @@ from coopsim.planning.plan import Plan
 from coopsim.planning.planner import plan_phases
 from coopsim.planning.report import build_report, report_parts
 from coopsim.planning.task import Task
-from coopsim.spatial import threads
+from coopsim.spatial import signals_to_main_thread, threads
 
 __all__ = ["plan_task"]
 
@@ -89,6 +89,7 @@ class _SideDynamics:
         # first let the caller's thread have the interpreter lock back: it waits for it
         # in start() and would otherwise wait until this thread's first compiled call
         # (measured: 1.4 ms at the end of planning)
+        signals_to_main_thread()
         time.sleep(0)
         if self.run is not None:
             self.run.work()

@@ -16,6 +16,7 @@ import pytest
 from test_interf_blocks import PUMA, RHINO, _base, _pose, _random_plan
 
 import coopsim.interference.blocks as blocks
+import coopsim.interference.pairs as pairs
 from coopsim import _native
 from coopsim.fileio.model_file import load_model
 from coopsim.fileio.task_file import load_task
@@ -72,7 +73,9 @@ def _assert_identical(a, b, exact=True):
 
 
 def _kernel_counts(monkeypatch):
-    """Counts of the pairs the kernel evaluated (all plans), for asserting that it ran."""
+    """Counts of the pairs the kernel evaluated (all plans), for asserting that it ran
+    (the kept pair tables are forgotten: each check builds its kernel tables anew)."""
+    pairs.clear_tables()
     made = []
     orig = native.NativePlan.__init__
 

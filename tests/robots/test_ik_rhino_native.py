@@ -462,3 +462,32 @@ def test_forced_branches_equal_separate_calls(monkeypatch, rhino, n, check):
     assert ik_rhino.forced_branches(rhino, bad, seed, b, check=check) is None
     monkeypatch.setenv(_native.ENV_SWITCH, "0")
     assert ik_rhino.forced_branches(rhino, X, seed, b) is None
+
+
+@pytest.mark.parametrize("seeds", ["one", "per sample", "none"])
+def test_long_paths_in_blocks_on_two_threads_equal_one_call_bit_for_bit(monkeypatch, general,
+                                                                         seeds):
+    # more samples than ik_rhino.IK_BLOCK: blocks on the pool, every pointer moved to its
+    # block's first sample; the results the same bits as one call on one thread (and a
+    # forced branch per sample, the planner's branch choice, too)
+    rng = np.random.default_rng(7)
+    N = ik_rhino.IK_BLOCK + 3 * 128 + 37
+    q = random_q(general, rng, N)
+    X = forward_kinematics(general, q)
+    seed = {"one": q[0] + 0.1, "per sample": q + 0.05, "none": None}[seeds]
+    kw = {} if seed is None else {"seed": seed}
+    monkeypatch.setenv("COOPSIM_THREADS", "1")
+    one = rhino_ik(general, X, **kw)
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    two = rhino_ik(general, X, **kw)
+    for f in EXACT_FIELDS + FLOAT_FIELDS:
+        np.testing.assert_array_equal(getattr(two, f), getattr(one, f), err_msg=f)
+    branches = rng.integers(0, 4, N)
+    monkeypatch.setenv("COOPSIM_THREADS", "1")
+    b1 = ik_rhino.forced_branches(general, X, q[0], branches)
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    b2 = ik_rhino.forced_branches(general, X, q[0], branches)
+    assert (b1 is None) == (b2 is None)
+    if b1 is not None:
+        for f in EXACT_FIELDS + FLOAT_FIELDS:
+            np.testing.assert_array_equal(getattr(b2, f), getattr(b1, f), err_msg=f)

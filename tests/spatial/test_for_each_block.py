@@ -97,3 +97,47 @@ def test_a_forked_child_runs_blocks_after_the_parent_used_the_pool(monkeypatch):
         pytest.fail("the forked child hung on the parent's pool")
     assert p.exitcode == 0
     assert out.get(timeout=5) == ([2, 3, 4], [0, 3, 6, 9])
+
+
+@pytest.mark.parametrize("n, block", [(11001, 8192), (8193, 8192), (27501, 8192),
+                                      (100000, 8192), (150, 100), (10, 3), (16384, 8192)])
+def test_blocks_on_two_threads_are_even_and_cover_every_sample_once(monkeypatch, n, block):
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    seen = np.zeros(n, dtype=int)
+    sizes = []
+
+    def fn(sl):
+        seen[sl] += 1
+        sizes.append(sl.stop - sl.start)
+    for_each_block(fn, n, block=block)
+    assert np.all(seen == 1)
+    assert max(sizes) <= block
+    nb = -(-n // block)
+    assert len(sizes) == -(-nb // 2) * 2            # as many as before, even
+    # equal sizes but for the last block (the rest), each at most the even share rounded
+    # up to the kernels' tiles of 64 samples (where that is not more than asked)
+    sizes.sort(reverse=True)
+    assert len(set(sizes[:-1])) <= 1 and sizes[-1] <= sizes[0]
+    even = -(-n // len(sizes))
+    assert sizes[0] <= max(even, min(block, -(-even // 64) * 64))
+
+
+def test_one_thread_keeps_the_blocks_asked_for(monkeypatch):
+    monkeypatch.setenv("COOPSIM_THREADS", "1")
+    sizes = []
+    for_each_block(lambda sl: sizes.append(sl.stop - sl.start), 11001, block=8192)
+    assert sizes == [8192, 2809]
+
+
+@pytest.mark.skipif(not hasattr(__import__("signal"), "pthread_sigmask"), reason="POSIX only")
+def test_pool_threads_leave_ctrl_c_and_sigterm_to_the_main_thread(monkeypatch):
+    import signal
+
+    from coopsim.spatial import _blocks
+
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    masks = _blocks.run_blocks(lambda _: signal.pthread_sigmask(signal.SIG_BLOCK, []),
+                               range(4))
+    assert all({signal.SIGINT, signal.SIGTERM} <= set(m) for m in masks)
+    # the caller's own mask is untouched
+    assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])

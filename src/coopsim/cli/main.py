@@ -397,18 +397,79 @@ def _no_huge_pages() -> None:
     os.environ.setdefault("NUMPY_MADVISE_HUGEPAGE", "0")
 
 
+#: glibc ``mallopt`` parameters (malloc.h) and the values the command sets for itself.
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+#: Freed memory kept at the top of the heap at most before it is given back: -1, never
+#: (glibc's mallopt: "disables trimming completely"; a threshold of 1 GiB, say, made the
+#: cooperation pipeline at 1,000,000 samples 1.7-2.3x slower per added sample than at
+#: 100,000: each run's freed gigabytes given back, then faulted in again).
+KEEP_FREED = -1
+#: Allocations from this size on are mapped on their own (and unmapped when freed):
+#: above a plan's arrays (a 10 kHz plan's poses are 35 MiB; at 32 MiB, glibc's default
+#: largest, those were faulted in again at every plan: 5-25% slower).
+MMAP_FROM = 1 << 30
+
+
+def _keep_freed_memory() -> bool:
+    """Ask glibc's malloc to keep the memory a stage frees for the next stage's arrays,
+    instead of giving it back to the system at once and faulting fresh pages in again
+    (a plan's arrays are freed and allocated again many times: with glibc's defaults a
+    1 kHz plan faults in about 25 MiB of fresh pages; ``coopsim run`` at 10 kHz took
+    0.74-1.0x the time with this, BENCHMARKS.md "The command's malloc").
+    Only for the command's own process, only where the C library is glibc, and never
+    over the user's own settings (any ``MALLOC_*`` variable or ``GLIBC_TUNABLES``).
+    Results do not change. True when set."""
+    if os.environ.get("GLIBC_TUNABLES") or any(k.startswith("MALLOC_") for k in os.environ):
+        return False
+    try:
+        if not os.confstr("CS_GNU_LIBC_VERSION").startswith("glibc"):
+            return False
+    except (ValueError, OSError, AttributeError):      # not glibc (musl, macOS, Windows)
+        return False
+    import ctypes
+
+    try:
+        mallopt = ctypes.CDLL(None).mallopt
+    except (OSError, AttributeError):
+        return False
+    mallopt.argtypes, mallopt.restype = (ctypes.c_int, ctypes.c_int), ctypes.c_int
+    return bool(mallopt(_M_MMAP_THRESHOLD, MMAP_FROM)) and \
+        bool(mallopt(_M_TRIM_THRESHOLD, KEEP_FREED))
+
+
+def _blas_threads_without_signals() -> None:
+    """Import numpy with SIGINT and SIGTERM blocked on this thread, so that the threads
+    its BLAS library starts at load time inherit them blocked: the system then delivers
+    Ctrl-C and ``kill`` to the main thread, which Python's handlers need (delivered to a
+    BLAS thread, they left a sleep or a wait of the main thread running to its end).
+    coopsim's own worker threads block them themselves
+    (:func:`coopsim.spatial.signals_to_main_thread`)."""
+    import signal
+
+    if not hasattr(signal, "pthread_sigmask") or "numpy" in sys.modules:
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        import numpy  # noqa: F401
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
 def main(argv=None) -> int:
     if (sys.argv[1:] if argv is None else list(argv)) == ["--version"]:
         sys.stdout.write(_version() + "\n")   # the common case, without building the parser
         return EXIT_OK
     if argv is None:    # the command itself (not a call from Python code)
         _no_huge_pages()
+        _keep_freed_memory()
         try:
             import signal
             signal.signal(signal.SIGTERM, _terminate)
         except (ValueError, OSError):   # not the main thread
             pass
     args = _parser().parse_args(argv)
+    if argv is None and args.cmd != "examples":     # past the usage errors, and the
+        _blas_threads_without_signals()              # one command without numpy
     from rich.console import Console   # after parsing: --version and usage errors skip it
 
     # the terminal's width (or COLUMNS); piped or redirected, rich's 80 columns, which

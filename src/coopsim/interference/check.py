@@ -88,8 +88,7 @@ from coopsim.errors import InputError
 from coopsim.interference import blocks, native
 from coopsim.interference.blocks import CategoryMinima, evaluate_samples
 from coopsim.interference.continuous import lever_arms, object_motion, refine, robot_motion
-from coopsim.interference.geometry import object_geometry, workcell_layouts
-from coopsim.interference.pairs import KIND_CATEGORY, PairTable
+from coopsim.interference.pairs import KIND_CATEGORY, pair_table
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
 from coopsim.interference.witness import witness_points
 from coopsim.status import Status
@@ -228,7 +227,9 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         if shape != (N, rp.model.n):
             raise InputError(f"expected joint values of shape ({N}, {rp.model.n}), got "
                              f"shape {shape}", f"plan.robots[{i}].q")
-    layouts = workcell_layouts(wc)
+    # the capsule layouts, the object's shape and the pair columns (kept between checks
+    # of the same cell: pairs.pair_table)
+    tab0 = pair_table(wc, self_collision)
     # joint frames block by block (checked per block by blocks._frames_block); the
     # plan's own (from q) through PlanFrames, which the compiled kernel computes itself
     frames = getattr(plan, "joint_frames", None)
@@ -236,7 +237,6 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         frames = blocks.frame_source([tr.frames for tr in plan.robots])
     else:
         frames = _frames_as_checked(plan, frames)
-    obj = object_geometry(wc.object)
     X_RP = np.asarray(plan.X_RP, dtype=float)
     if X_RP.shape != (N, 4, 4):
         raise InputError(f"expected object poses of shape ({N}, 4, 4), got shape {X_RP.shape}",
@@ -249,10 +249,10 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     if early is not None and continuous and continuous_until is None and N > 1:
         # the motion bounds between the samples (all of them: no continuous_until) while
         # the stream's thread finishes
-        motion = _motion_bounds(wc, layouts, plan, N, X_RP, obj)
+        motion = _motion_bounds(tab0, plan, N, X_RP)
     pre = None if early is None else early.take(plan, thr, self_collision, witnesses, rest)
     if pre is None:
-        tab = PairTable(wc, layouts, obj, self_collision)
+        tab = tab0
         cat = CategoryMinima(tab.P)
         best_col = np.full(N, tab.P, dtype=int)
         witness = np.full((N, 2, 3), np.nan) if witnesses else None
@@ -285,7 +285,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     if continuous and tab.P and n_c > 1:
         qs = [np.asarray(tr.q, dtype=float)[:n_c] for tr in plan.robots]
         if motion is None or n_c != N:
-            motion = _motion_bounds(wc, layouts, plan, n_c, X_RP, obj)
+            motion = _motion_bounds(tab0, plan, n_c, X_RP)
 
         names = np.empty(len(tab.pair_names) + 1, dtype=object)   # the last: no pair
         for c, nm in enumerate(tab.pair_names):         # tuples: one element each
@@ -305,13 +305,16 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     return result
 
 
-def _motion_bounds(wc, layouts, plan, n, X_RP, obj):
+def _motion_bounds(tab, plan, n, X_RP):
     """The motion bounds between the first ``n`` samples (:mod:`~coopsim.interference.
     continuous`): per robot its links' (stacked), the object's."""
-    rob = np.stack([robot_motion(rp.model, lever_arms(rp.model, lay),
-                                 np.asarray(tr.q, dtype=float)[:n])
-                    for rp, lay, tr in zip(wc.robots, layouts, plan.robots)])
-    return rob, object_motion(X_RP[:n], obj.extent)
+    levers = tab.derived.get("lever_arms")
+    if levers is None:              # once per table (tables are kept: pairs.pair_table)
+        levers = tab.derived["lever_arms"] = [lever_arms(m, lay) for m, lay
+                                              in zip(tab.models, tab.layouts)]
+    rob = np.stack([robot_motion(m, L, np.asarray(tr.q, dtype=float)[:n])
+                    for m, L, tr in zip(tab.models, levers, plan.robots)])
+    return rob, object_motion(X_RP[:n], tab.obj.extent)
 
 
 def _after_stream(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress):

@@ -3,11 +3,14 @@ against which, built once per plan (see :mod:`coopsim.interference.check` for th
 
 from __future__ import annotations
 
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from coopsim.interference.geometry import _affine, tool_offset
+from coopsim.interference.geometry import (_affine, object_geometry, pedestal_length,
+                                           tool_offset, workcell_layouts)
 from coopsim.interference.solids import coal_shape
 
 OBJECT = "object"
@@ -109,6 +112,9 @@ class PairTable:
         self.obj = obj
         self.object_capsule = obj.kind in ("cylinder", "mesh")     # bounded by a capsule
         self._coal_object = None
+        # what the check derives from the table alone (the lever arms of the motion
+        # bounds), kept with it
+        self.derived = {}
         # the cylinder's capsule comes after the robots' capsules
         radius = [lay.radius for lay in layouts]
         self.robot_of = np.concatenate([np.full(lay.n_capsules, i) for i, lay in
@@ -283,3 +289,100 @@ class PairTable:
         reach = lay.link_length[n - 1] + tool_offset(model)
         near = np.linalg.norm(p_tool - p_grasp, axis=-1) < reach
         return grasped | near
+
+
+# --- the tables of a cell, kept between checks -----------------------------------------
+
+#: Pair tables kept for the cells checked last (:func:`pair_table`), the least recently
+#: used dropped first: a plan's check after the stream's, or a caller's checks of one
+#: cell in a loop, build them once (about 2.5 ms for two six-link arms, a tenth of a
+#: 1 kHz cooperation phase's check).
+TABLE_CACHE = 8
+
+_tables: OrderedDict = OrderedDict()
+_tables_lock = threading.Lock()
+
+
+def pair_table(workcell, self_collision: bool) -> PairTable:
+    """The pair table of ``workcell`` (capsule layouts, object shape, columns; and, built
+    on first use, the compiled kernel's tables and the lever arms), the one kept from an
+    earlier call when every value it is built from is the same (:func:`_cell_key`): the
+    robots' names, models and their radii and limits, grasps and pedestals, the floor,
+    the obstacles and the object. A model's kinematic arrays and a mesh's arrays are
+    read-only (:class:`~coopsim.robots.model.RobotModel`,
+    :class:`~coopsim.planning.workcell.MeshShape`): a table keeps the model and mesh it
+    was built from, and is reused for those same objects only."""
+    held = []
+    try:
+        key = _cell_key(workcell, self_collision, held)
+    except Exception:          # values the builders reject: their error, not a key's
+        key = None
+    if key is not None:
+        with _tables_lock:
+            entry = _tables.get(key)
+            if entry is not None:
+                _tables.move_to_end(key)
+                return entry[0]
+    tab = PairTable(workcell, workcell_layouts(workcell), object_geometry(workcell.object),
+                    self_collision)
+    if key is not None:
+        with _tables_lock:
+            # the objects whose ids the key holds, held with the table: while the entry
+            # lives, no other object can have their ids
+            _tables[key] = (tab, held)
+            while len(_tables) > TABLE_CACHE:
+                _tables.popitem(last=False)
+    return tab
+
+
+def clear_tables() -> None:
+    """Forget the kept pair tables (:func:`pair_table`)."""
+    with _tables_lock:
+        _tables.clear()
+
+
+def _values(a) -> tuple:
+    v = np.asarray(a, dtype=float)
+    return v.shape, v.tobytes()
+
+
+def _mesh_key(mesh, held):
+    """A mesh by identity: its arrays are read-only (MeshShape), so the same object holds
+    the same values; a mesh whose arrays were made writable again is not kept."""
+    if mesh is None:
+        return None
+    v, f = mesh.vertices, mesh.faces
+    if not (isinstance(v, np.ndarray) and isinstance(f, np.ndarray)) or v.flags.writeable \
+            or f.flags.writeable:
+        raise ValueError("a writable mesh: not kept")
+    held.append((mesh, v, f))
+    return id(mesh), id(v), id(f)
+
+
+def _model_key(model, held):
+    """What the capsule layout and lever arms read of a model beyond its read-only
+    kinematic arrays (those are the model's own: kept by identity)."""
+    ex = model.extras or {}
+    for name in ("a", "alpha", "d", "theta", "X_tool"):
+        if getattr(model, name).flags.writeable:
+            raise ValueError("a writable kinematic array: not kept")
+    held.append((model, [ex.get(k) for k in ("link_capsules", "along_joints",
+                                               "base_capsules")]))
+    return (id(model), _values(model.link_radius), float(model.tool_radius),
+            float(model.tool_length), _values(model.q_min), _values(model.q_max),
+            tuple(id(ex.get(k)) for k in ("link_capsules", "along_joints", "base_capsules")))
+
+
+def _cell_key(wc, self_collision, held: list) -> tuple:
+    """The values :class:`PairTable` (and the compiled kernel's tables built from it) are
+    built from, as a hashable key; the objects whose identity it holds (models, their
+    extras, meshes and their arrays) are appended to ``held``, which the entry keeps
+    alive so that their ids stay theirs."""
+    floor = None if wc.floor_z is None else float(wc.floor_z)
+    robots = tuple((rp.name, _model_key(rp.model, held), _values(rp.X_PT),
+                    pedestal_length(rp.model, rp.X_RB, wc.floor_z)) for rp in wc.robots)
+    obstacles = tuple((ob.name, _values(ob.X_RO), _values(ob.half_extents),
+                       _mesh_key(getattr(ob, "mesh", None), held)) for ob in wc.obstacles)
+    o = wc.object
+    obj = (str(o.shape), _values(o.size), _mesh_key(getattr(o, "mesh", None), held))
+    return bool(self_collision), floor, robots, obstacles, obj

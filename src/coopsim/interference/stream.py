@@ -50,8 +50,8 @@ from coopsim import _native
 from coopsim.interference import native
 from coopsim.interference.blocks import CategoryMinima, evaluate_samples, native_plan
 from coopsim.interference.check import PlanFrames, object_at_rest
-from coopsim.interference.geometry import object_geometry, workcell_layouts
-from coopsim.interference.pairs import PairTable
+from coopsim.interference.pairs import pair_table
+from coopsim.spatial import signals_to_main_thread
 
 __all__ = ["SampleStream", "StreamedSamples"]
 
@@ -111,13 +111,6 @@ def digest(arrays, seed: int = 0) -> int:
         a = np.ascontiguousarray(a)
         h = digest_numpy(a, h) if fn is None else int(fn(a.nbytes, _native.ptr(a), h))
     return h
-
-
-def pair_table(workcell, self_collision: bool) -> PairTable:
-    """The pair table of ``workcell`` (as :func:`~coopsim.interference.check.
-    check_interference` builds it)."""
-    return PairTable(workcell, workcell_layouts(workcell), object_geometry(workcell.object),
-                     self_collision)
 
 
 def _one_job(phases):
@@ -269,6 +262,7 @@ class SampleStream:
 
     # ---- the stream's thread -------------------------------------------------------
     def _run(self) -> None:
+        signals_to_main_thread()
         while True:
             job = self._jobs.get()
             try:

@@ -48,7 +48,7 @@ from coopsim.robots.kinematics import fk
 # joint_rates: importable from here, where earlier versions had it
 from coopsim.robots.rates import joint_motion_into, joint_rates, path_rates  # noqa: F401
 from coopsim.spatial import (for_each_block, invert_transforms, on_this_thread,
-                             transforms_from)
+                             signals_to_main_thread, transforms_from)
 from coopsim.trajectory.joint import JointMove
 from coopsim.trajectory.path import CartesianPath, PathSamples, ViaPoint
 from coopsim.trajectory.timelaw import Timing
@@ -990,6 +990,7 @@ class _Planner:
         job = {"ph": ph, "path": path, "tau": tau, "s": s, "based": based, "error": None}
 
         def work():
+            signals_to_main_thread()
             try:
                 with on_this_thread():
                     path.evaluate(tau, out=s)

@@ -46,6 +46,15 @@ class MeshShape:
     faces: np.ndarray
     source: str = ""
 
+    def __post_init__(self):
+        # read-only copies (the caller's arrays are not touched), as a model's kinematic
+        # arrays: what the interference check derives from a mesh (its convex hull, the
+        # pair tables kept between checks) stays true for as long as the mesh lives
+        for name, dtype in (("vertices", float), ("faces", np.int64)):
+            v = np.array(getattr(self, name), dtype=dtype)
+            v.setflags(write=False)
+            setattr(self, name, v)
+
     @property
     def lower(self) -> np.ndarray:
         return self.vertices.min(axis=0)

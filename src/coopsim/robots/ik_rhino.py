@@ -56,7 +56,8 @@ from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.robots.ik_common import IKResult, target_poses
 from coopsim.robots.kinematics import fk
-from coopsim.spatial import ORTHONORMAL_TOL, check_shape, invert_transforms, pose_errors
+from coopsim.spatial import (ORTHONORMAL_TOL, check_shape, for_each_block, invert_transforms,
+                             pose_errors)
 
 #: Branch names, in the order of the kernel's branch axis: waist facing the target
 #: ("front", theta1 = atan2(p_y, p_x)) or turned by pi ("back"), elbow up (q3 > 0 with
@@ -594,6 +595,11 @@ def _make_native_params(model, plane_tol, accept_tol, waist_tol, reach_tol):
     return P, jf
 
 
+#: Samples per call of the compiled kernel at most (:func:`_rhino_native`): longer paths
+#: are split, their blocks run on both cores.
+IK_BLOCK = 8192
+
+
 def _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by, plane_tol,
                   accept_tol, waist_tol, reach_tol, branches=None, check=True):
     """:func:`rhino_ik` on all samples in C, into ``out`` (whose scalar fields are the rows
@@ -611,11 +617,23 @@ def _rhino_native(kernel, model, X, seeds, seed1, b_fixed, out, fl, by, plane_to
     consts = _native_pointers(model, plane_tol, accept_tol, waist_tol, reach_tol)
     ptr = _native.ptr
     f0, b0, d, u = ptr(fl), ptr(by), 8 * N, N
-    kernel(N, ptr(Xc), None if sc is None else ptr(sc), rows,
-           -1 if b_fixed is None else b_fixed, None if branches is None else ptr(branches),
-           int(bool(check)), consts[2], consts[3], ptr(out["q"]), b0, b0 + u,
-           f0, f0 + d, b0 + 2 * u, f0 + 2 * d, f0 + 3 * d, ptr(out["branch"]), b0 + 3 * u,
-           b0 + 4 * u)
+    X0, s0, q0 = ptr(Xc), None if sc is None else ptr(sc), ptr(out["q"])
+    br0 = None if branches is None else ptr(branches)
+    o0 = ptr(out["branch"])
+
+    def block(sl):
+        # samples sl.start:sl.stop, every pointer moved to its first (a sample's result
+        # does not depend on its place in the batch: the kernel pads its last block)
+        k, m = sl.start, sl.stop - sl.start
+        kernel(m, X0 + 128 * k, None if s0 is None else s0 + (0 if rows == 1 else 40 * k),
+               rows if rows == 1 else m, -1 if b_fixed is None else b_fixed,
+               None if br0 is None else br0 + 8 * k, int(bool(check)), consts[2],
+               consts[3], q0 + 40 * k, b0 + k, b0 + u + k, f0 + 8 * k, f0 + d + 8 * k,
+               b0 + 2 * u + k, f0 + 2 * d + 8 * k, f0 + 3 * d + 8 * k, o0 + 8 * k,
+               b0 + 3 * u + k, b0 + 4 * u + k)
+    # long paths in blocks on both cores (the kernel releases the GIL; COOPSIM_THREADS=1
+    # or a thread whose blocks stay on it: one call)
+    for_each_block(block, N, block=IK_BLOCK)
     return by[4]
 
 

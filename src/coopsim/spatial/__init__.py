@@ -5,7 +5,7 @@ A single pose is the empty-batch case.
 """
 
 from coopsim.spatial._blocks import (SAMPLE_BLOCK, blockwise, for_each_block, on_this_thread,
-                                     run_blocks, threads)
+                                     run_blocks, signals_to_main_thread, threads)
 from coopsim.spatial._checks import (ORTHONORMAL_TOL, check_finite, check_joint_vectors,
                                      check_rotation, check_shape, check_transform,
                                      is_out_array)
@@ -19,7 +19,8 @@ from coopsim.spatial._transforms import (apply_transforms, compose, cross3, inve
                                          transforms_from, transforms_from_pos_rot)
 
 __all__ = [
-    "SAMPLE_BLOCK", "blockwise", "for_each_block", "on_this_thread", "run_blocks", "threads",
+    "SAMPLE_BLOCK", "blockwise", "for_each_block", "on_this_thread", "run_blocks",
+    "signals_to_main_thread", "threads",
     "ORTHONORMAL_TOL", "check_finite", "check_joint_vectors", "check_rotation", "check_shape",
     "check_transform", "is_out_array", "DEFAULT_EULER", "axis_angle_from_matrices",
     "euler_from_matrices",

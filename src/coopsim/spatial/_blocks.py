@@ -131,9 +131,21 @@ def for_each_block(fn, n: int, block: int = SAMPLE_BLOCK) -> None:
     threads when there is more than one block (``fn`` writes its block's results into
     arrays allocated by the caller; blocks must not depend on each other). An
     exception in any block is raised here, after the running blocks end."""
-    slices = [slice(k0, min(n, k0 + block)) for k0 in range(0, n, block)]
     k = threads()
-    if k == 1 or len(slices) < 2 or getattr(_inside, "pool", False):
+    inline = k == 1 or getattr(_inside, "pool", False)
+    if not inline and n > block:
+        # as many blocks as before, rounded up to a multiple of the threads, of equal
+        # sizes (a multiple of 64 samples where larger, the compiled kernels' tiles; never
+        # larger than asked): 11,001 samples on two threads are two blocks of 5,504 and
+        # 5,497, not 8,192 and 2,809 (the first thread's block would be the time of the
+        # whole call)
+        nb = -(-n // block)
+        nb = -(-nb // k) * k
+        even = -(-n // nb)
+        tiles = -(-even // 64) * 64
+        block = tiles if tiles <= block else even
+    slices = [slice(k0, min(n, k0 + block)) for k0 in range(0, n, block)]
+    if inline or len(slices) < 2:
         for sl in slices:         # (inside a pool thread: inline, never a nested wait)
             fn(sl)
         return
@@ -145,5 +157,18 @@ def for_each_block(fn, n: int, block: int = SAMPLE_BLOCK) -> None:
         f.result()
 
 
+def signals_to_main_thread() -> None:
+    """Block SIGINT and SIGTERM on the calling thread (one of coopsim's worker threads):
+    the system then delivers them to the main thread, where Python runs its handlers.
+    Delivered to a worker, they would leave a blocking call of the main thread (a sleep,
+    a wait for the workers) running until it returns: Ctrl-C or a ``kill`` would seem to
+    be ignored."""
+    import signal
+
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+
+
 def _mark_pool_thread() -> None:
+    signals_to_main_thread()
     _inside.pool = True
