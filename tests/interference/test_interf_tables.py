@@ -189,3 +189,21 @@ def test_a_cell_with_meshes_keeps_its_table_and_holds_what_its_key_names():
             dataclasses.replace(o, mesh=MeshShape(o.mesh.vertices, o.mesh.faces))
             if o is ob else o for o in wc.obstacles])
         assert pairs.pair_table(other, True) is not tab
+
+
+def test_a_robot_moved_on_the_floor_shares_the_table_and_gets_its_own_results(plan):
+    # the table does not depend on where a base stands, only on its pedestal's length:
+    # a base moved along the floor reuses it, and the check (its frames from the
+    # workcell checked now) gives the results of a table built anew
+    check_interference(plan)
+    kept = pairs.pair_table(plan.workcell, True)
+    wc = plan.workcell
+    rp = wc.robots[1]
+    X_RB = rp.X_RB.copy()
+    X_RB[0, 3] += 0.03
+    moved = _with(plan, dataclasses.replace(
+        wc, robots=wc.robots[:1] + [dataclasses.replace(rp, X_RB=X_RB)]))
+    assert pairs.pair_table(moved.workcell, True) is kept
+    got = check_interference(moved)
+    _same(got, _fresh(moved))
+    assert not np.array_equal(got.min_distance, check_interference(plan).min_distance)

@@ -161,3 +161,36 @@ def test_each_forced_branch_with_joint_offsets_equals_numpy(monkeypatch, name):
             np.testing.assert_allclose(rc.pos_error, rn.pos_error, atol=1e-9)
             np.testing.assert_allclose(rc.reach_excess, rn.reach_excess, atol=1e-9)
             assert rc.ok.mean() > 0.1           # the branch holds for part of the targets
+
+
+@pytest.mark.parametrize("name", ["ur5e", "kr6_r700"])
+@pytest.mark.parametrize("seeded, branch, all_branches", [(True, None, False),
+                                                          (False, 3, False),
+                                                          (True, None, True)])
+def test_long_paths_in_blocks_on_two_threads_equal_one_call_bit_for_bit(
+        monkeypatch, name, seeded, branch, all_branches):
+    # more samples than ik_6r.IK_BLOCK: blocks on the pool, every pointer moved to its
+    # block's first sample; the results the same bits as one call on one thread
+    from coopsim.robots import ik_6r as mod
+
+    m = load_model(name)
+    rng = np.random.default_rng(11)
+    N = mod.IK_BLOCK + 5 * 64 + 29
+    q = rng.uniform(m.q_min, m.q_max, (N, 6))
+    X = forward_kinematics(m, q)
+    kw = dict(branch=branch, all_branches=all_branches)
+    if seeded:
+        kw["seed"] = q + rng.normal(0, 0.05, q.shape)
+    monkeypatch.setenv("COOPSIM_THREADS", "1")
+    one = ik_6r(m, X, **kw)
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    two = ik_6r(m, X, **kw)
+    if all_branches:                 # (every branch's q, which are valid)
+        assert isinstance(one, tuple) and len(one) == len(two) == 2
+        for x, y in zip(two, one):
+            np.testing.assert_array_equal(x, y)
+        assert np.any(one[1]) and not np.all(np.isnan(one[0]))
+        return
+    for f in ["q", "ok", "reachable", "reach_excess", "within_limits", "pos_error",
+              "rot_error", "branch"]:
+        np.testing.assert_array_equal(getattr(two, f), getattr(one, f), err_msg=f)

@@ -45,7 +45,7 @@ import numpy as np
 from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.robots.ik_common import IKResult, seed_vectors, target_poses
-from coopsim.spatial import invert_transforms, pose_errors
+from coopsim.spatial import for_each_block, invert_transforms, pose_errors
 
 #: Branch index bits: 4 = shoulder back (second t1), 2 = elbow down (second t3 for OPW,
 #: second t5 for UR's wrist), 1 = wrist flipped (OPW: second t5; UR: second t3).
@@ -571,6 +571,11 @@ def _native_params(model, p, accept_tol):
     return P
 
 
+#: Samples per call of the compiled kernel at most (:func:`_ik_6r_native`): longer paths
+#: are split, their blocks run on both cores.
+IK_BLOCK = 8192
+
+
 def _ik_6r_native(kernel, model, p, X, seeds, branch, accept_tol, all_branches):
     """:func:`ik_6r` on all samples in C; returns the outputs and the per-sample flags
     (nonzero: left to the numpy code)."""
@@ -585,10 +590,21 @@ def _ik_6r_native(kernel, model, p, X, seeds, branch, accept_tol, all_branches):
         out["q_all"], out["valid"] = np.empty((N, 8, 6)), np.empty((N, 8), bool)
     flag = np.empty(N, dtype=np.uint8)
     ptr = _native.ptr
-    kernel(N, ptr(Xc), None if sc is None else ptr(sc), -1 if branch is None else int(branch),
-           ptr(P), ptr(out["q"]), ptr(out["ok"]), ptr(out["reachable"]),
-           ptr(out["reach_excess"]), ptr(out["within_limits"]), ptr(out["pos_error"]),
-           ptr(out["rot_error"]), ptr(out["branch"]), ptr(flag),
-           ptr(out["q_all"]) if all_branches else None,
-           ptr(out["valid"]) if all_branches else None)
+    # each output's address and its bytes per sample
+    outs = [(ptr(out[k]), out[k].strides[0]) for k in
+            ("q", "ok", "reachable", "reach_excess", "within_limits", "pos_error",
+             "rot_error", "branch")] + [(ptr(flag), 1)]
+    tail = [(ptr(out["q_all"]), 8 * 48), (ptr(out["valid"]), 8)] if all_branches else None
+    X0, s0, b = ptr(Xc), None if sc is None else ptr(sc), -1 if branch is None else int(branch)
+
+    def block(sl):
+        # samples sl.start:sl.stop, every pointer moved to its first (a sample's result
+        # does not depend on its place in the batch: the kernel pads its last block)
+        k = sl.start
+        extra = (None, None) if tail is None else tuple(a + st * k for a, st in tail)
+        kernel(sl.stop - k, X0 + 128 * k, None if s0 is None else s0 + 48 * k, b, ptr(P),
+               *(a + st * k for a, st in outs), *extra)
+    # long paths in blocks on both cores (the kernel releases the GIL; COOPSIM_THREADS=1
+    # or a thread whose blocks stay on it: one call)
+    for_each_block(block, N, block=IK_BLOCK)
     return out, flag
