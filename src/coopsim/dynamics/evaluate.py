@@ -176,10 +176,8 @@ def _flag_sets(grasped, lo, hi, maps):
     if not cuts:
         starts = [0]
     else:
-        starts = np.concatenate(cuts) if len(cuts) > 1 else cuts[0]
-        if len(cuts) > 1:
-            starts = np.unique(starts)
-        starts = [0] + (starts + 1).tolist()
+        # sorted and distinct (np.unique, the same, loads numpy.ma on first use: 28 ms)
+        starts = [0] + [c + 1 for c in sorted({c for part in cuts for c in part.tolist()})]
     keys = [tuple(bool(g[lo + s_]) for g in grasped) for s_ in starts]
     distinct = sorted(set(keys))
     index = {key: j for j, key in enumerate(distinct)}

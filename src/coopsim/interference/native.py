@@ -173,7 +173,7 @@ class NativePlan:
         self.grip = np.zeros((max(1, n_r), 7))
         for g in tab.groups:
             if g.grip is not None:
-                self.grip_on[np.unique(g.grip[g.grip >= 0])] = 1
+                self.grip_on[g.grip[g.grip >= 0]] = 1    # (np.unique would load numpy.ma: 28 ms)
         for i in np.flatnonzero(self.grip_on[:n_r]):
             rp, lay = tab.robots[i], tab.layouts[i]
             model = rp.model
