@@ -1,5 +1,6 @@
 """The pair table of the interference check: which capsule, solid or plane is checked
-against which, built once per plan (see :mod:`coopsim.interference.check` for the rules)."""
+against which, built once per cell and kept for the next checks of it (:func:`pair_table`;
+see :mod:`coopsim.interference.check` for the rules)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import numpy as np
 from coopsim.interference.geometry import (_affine, object_geometry, pedestal_length,
                                            tool_offset, workcell_layouts)
 from coopsim.interference.solids import coal_shape
+from coopsim.robots.model import KINEMATIC_ARRAYS
 
 OBJECT = "object"
 FLOOR = "floor"
@@ -363,8 +365,9 @@ def _model_key(model, held):
     """What the capsule layout and lever arms read of a model beyond its read-only
     kinematic arrays (those are the model's own: kept by identity)."""
     ex = model.extras or {}
-    for name in ("a", "alpha", "d", "theta", "X_tool"):
-        if getattr(model, name).flags.writeable:
+    for name in KINEMATIC_ARRAYS:
+        v = getattr(model, name)
+        if v is not None and v.flags.writeable:
             raise ValueError("a writable kinematic array: not kept")
     held.append((model, [ex.get(k) for k in ("link_capsules", "along_joints",
                                                "base_capsules")]))

@@ -44,7 +44,7 @@ CHAIN = "chain"
 
 
 #: The arrays the kinematics kernels read (read-only in a model).
-_KINEMATIC_ARRAYS = ("a", "alpha", "d", "theta", "X_base", "X_tool", "joint_T")
+KINEMATIC_ARRAYS = ("a", "alpha", "d", "theta", "X_base", "X_tool", "joint_T")
 
 
 @dataclass(frozen=True, eq=False)
@@ -126,7 +126,7 @@ class RobotModel:
         # The kinematic arrays as read-only copies (the caller's arrays are not touched):
         # the model is frozen, and the kernels may keep what they derive from a model
         # (robots.kinematics' one-configuration fast path) for as long as it lives.
-        for name in _KINEMATIC_ARRAYS:
+        for name in KINEMATIC_ARRAYS:
             v = getattr(self, name)
             if v is not None:
                 v = np.array(v, dtype=float)
