@@ -62,7 +62,8 @@ from coopsim.robots import forward_kinematics, load_model  # noqa: E402
 from coopsim.planning.assemble import pose_errors_into, robot_trajectory  # noqa: E402
 from coopsim.planning.cooperative import tool_motion_in_base  # noqa: E402
 from coopsim.planning.plan import PHASE_CODE, Plan  # noqa: E402
-from coopsim.planning.planner import joint_rates  # noqa: E402
+from coopsim.planning.planner import _unwrap_to_seed, joint_rates  # noqa: E402
+from coopsim.robots.ik_rhino import forced_branches  # noqa: E402
 from coopsim.robots.rates import path_rates  # noqa: E402
 from coopsim.robots.kinematics import fk_jacobian  # noqa: E402
 from coopsim.spatial import for_each_block, invert_transforms  # noqa: E402
@@ -227,10 +228,15 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
                     in zip(wc.robots, targets, q0)]
     qs, oks = [], []
     for rp, (X_BT, _), q, b in zip(wc.robots, targets, q0, branches):
-        kw = {} if b is None else {"branch": b}
-        res = api["inverse_kinematics"](rp.model, X_BT, seed=q, **kw)
-        qs.append(res.q)
-        oks.append(res.ok)
+        # as the planner's _ik_path continues a path on its branch: the closed form on
+        # that branch without its own FK check (the rates pass below computes the
+        # achieved poses and their errors), the joints made continuous from the seed
+        res = forced_branches(rp.model, X_BT, q, b, check=False) if b is not None else None
+        if res is None:
+            kw = {} if b is None else {"branch": b}
+            res = api["inverse_kinematics"](rp.model, X_BT, seed=q, validate=False, **kw)
+        qs.append(_unwrap_to_seed(res.q, q, rp.model, shift=False))
+        oks.append(res.reachable)
     t0 = lap("IK (closed form, one branch)", t0)
     if fk_step:
         for rp, q in zip(wc.robots, qs):
@@ -391,7 +397,7 @@ def run(rates=(1_000, 10_000), n_block: int = 300, repeats: int = 3,
                             note="the steps (b) has: no plan assembly, no interference"))
         err = max(float(np.max(np.abs(forward_kinematics(rp.model, q) - X_BT)))
                   for rp, q, (X_BT, _) in zip(wc.robots, qs, targets))
-        sec.notes.append(f"{pre}: {n:,} samples; coopsim IK ok on "
+        sec.notes.append(f"{pre}: {n:,} samples; coopsim IK reaches the target on "
                          f"{min(float(np.mean(o)) for o in oks):.1%} of samples, FK(q) vs "
                          f"target max {err:.1e} (pose entries, m); min clearance "
                          f"{float(np.min(plan.interference.min_distance)):.4f} m")
@@ -627,7 +633,7 @@ def scaling_robots(api, counts, n_samples, rounds=ROBOT_ROUNDS):
                         note=f"{k} robots: {secs:.3g} s, {secs / n_samples / k * 1e6:.3g} us "
                              f"per sample per robot (rounds {spread}, first run "
                              f"{first / n_samples / k * 1e6:.3g}), interference {share:.0%}; "
-                             f"peak {peak:.0f} MiB; IK ok "
+                             f"peak {peak:.0f} MiB; IK reached "
                              f"{min(float(np.mean(o)) for o in oks):.0%}",
                         extra={"robots": k, "seconds": secs, "first_seconds": first,
                                "peak_mib": peak, "interference_s": inter}))

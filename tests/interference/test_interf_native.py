@@ -185,6 +185,26 @@ def test_shipped_examples_compiled_equal_numpy_with_the_continuous_check(monkeyp
 
 
 @needs_kernel
+def test_floor_pairs_of_links_far_above_it_are_skipped_by_their_motion_bound(monkeypatch):
+    """A link's height above the floor changes no more than its ends move: the kernel
+    looks at its floor pair again only when that motion could bring it down to what the
+    outputs need, so over Example 1 it evaluates fewer pairs exactly than there are
+    floor pairs alone (each robot's closest pair, its hint, every sample); the result
+    is the numpy twin's, which evaluates every floor pair at every sample."""
+    plan = plan_task(load_task(EXAMPLES / "paper_example1.yaml"), interference=False,
+                     dynamics=False)
+    ran = _kernel_counts(monkeypatch)
+    a = _check(plan, monkeypatch, "1", continuous=False)
+    tab = pairs.pair_table(plan.workcell, True)
+    floor = sum(len(g.cols) for g in tab.groups if g.kind == "plane")
+    N = len(plan.t)
+    assert floor >= 2 * len(plan.robots) and ran() > 0
+    assert ran() < floor * N
+    b = _check(plan, monkeypatch, "0", continuous=False)
+    _assert_identical(a, b)
+
+
+@needs_kernel
 def test_colliding_scene_robots_through_each_other(monkeypatch):
     # two Rhinos whose bases stand 20 cm apart: their arms pass through each other; the
     # object (a box) is carried through the second robot's links

@@ -26,3 +26,26 @@ def test_local_workers_start_preloaded_and_ignore_sigint():
         assert len(engine._check_workers(client)) == 1
     # this process's environment is as it was
     assert {k: os.environ.get(k) for k in engine._ONE_THREAD} == before
+
+
+@pytest.mark.parametrize("setting", [None, "2"])
+def test_workers_that_fill_the_cores_plan_on_one_thread_unless_told(setting, monkeypatch):
+    """As many worker processes as cores: each plans with one block thread
+    (COOPSIM_THREADS=1 in the workers), unless the user set COOPSIM_THREADS."""
+    if setting is None:
+        monkeypatch.delenv("COOPSIM_THREADS", raising=False)
+    else:
+        monkeypatch.setenv("COOPSIM_THREADS", setting)
+    n = os.cpu_count() or 1
+    with engine.dask_client(None, n) as client:
+        seen = client.run(lambda: (__import__("os").environ.get("COOPSIM_THREADS"),
+                                   __import__("coopsim.spatial", fromlist=["threads"])
+                                   .threads()))
+    assert len(seen) == n
+    if setting is None:
+        assert set(seen.values()) == {("1", 1)}
+    else:
+        # not set by the search: the workers' own environment (the user's value, or none
+        # where the server they fork from started before it was set)
+        assert {env for env, _ in seen.values()} <= {"2", None}
+    assert os.environ.get("COOPSIM_THREADS") == setting        # this process: untouched

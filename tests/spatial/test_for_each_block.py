@@ -1,6 +1,7 @@
 """spatial.for_each_block: every block once, on a pool of threads, errors raised."""
 
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -136,8 +137,117 @@ def test_pool_threads_leave_ctrl_c_and_sigterm_to_the_main_thread(monkeypatch):
     from coopsim.spatial import _blocks
 
     monkeypatch.setenv("COOPSIM_THREADS", "2")
-    masks = _blocks.run_blocks(lambda _: signal.pthread_sigmask(signal.SIG_BLOCK, []),
-                               range(4))
-    assert all({signal.SIGINT, signal.SIGTERM} <= set(m) for m in masks)
+    main = threading.get_ident()
+
+    def mask(_):
+        time.sleep(0.01)                  # long enough for the pool's thread to take some
+        return threading.get_ident(), signal.pthread_sigmask(signal.SIG_BLOCK, [])
+    seen = _blocks.run_blocks(mask, range(8))
+    workers = [m for ident, m in seen if ident != main]
+    assert workers                                  # the pool's thread ran some of them
+    assert all({signal.SIGINT, signal.SIGTERM} <= set(m) for m in workers)
     # the caller's own mask is untouched
     assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])
+
+
+# --- the pool's threads: they wait on their core a while, then sleep -------------------
+
+def _meet(pool_run):
+    """Two items that each wait (10 s at most) for the other to start: they finish only
+    when two threads run them at once. Returns the threads that ran them."""
+    started = [threading.Event(), threading.Event()]
+
+    def item(i):
+        started[i].set()
+        assert started[1 - i].wait(10), "the other item never ran beside this one"
+        return threading.get_ident()
+    return pool_run(item, [0, 1])
+
+
+def test_the_caller_and_a_pool_thread_run_blocks_at_once(monkeypatch):
+    from coopsim.spatial import _blocks
+
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    ran = _meet(_blocks.run_blocks)
+    assert len(set(ran)) == 2 and threading.get_ident() in ran
+
+
+@pytest.mark.parametrize("native", ["1", "0"])
+def test_a_pool_thread_that_fell_asleep_is_woken_for_new_blocks(native, monkeypatch):
+    """After its time of waiting on the core (here 1 ms) a pool thread sleeps; new work
+    wakes it. Without the compiled kernels (COOPSIM_NATIVE=0) it sleeps at once."""
+    from coopsim import _native
+    from coopsim.spatial import _blocks
+
+    monkeypatch.setenv("COOPSIM_NATIVE", native)
+    pool = _blocks._HotPool(2)
+    assert (pool.spin is None) == (native == "0" or _native.library() is None)
+    pool.ns = 1_000_000
+    for _ in range(3):
+        assert len(set(_meet(pool.run))) == 2
+        time.sleep(0.05)                            # long past the 1 ms: asleep
+        assert pool.sleeping == 1
+
+
+def test_errors_of_several_blocks_raise_the_first_in_order_after_all_ran(monkeypatch):
+    from coopsim.spatial import _blocks
+
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    done = []
+
+    def fn(i):
+        time.sleep(0.002)
+        done.append(i)
+        if i in (3, 1):
+            raise KeyError(f"item {i}")
+        return i
+    with pytest.raises(KeyError, match="item 1"):
+        _blocks.run_blocks(fn, range(6))
+    assert sorted(done) == list(range(6))
+
+
+def test_several_callers_share_the_pool_without_losing_a_block(monkeypatch):
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    errors = []
+
+    def caller(c):
+        try:
+            for rep in range(30):
+                out = np.zeros(700, int)
+
+                def fn(sl):
+                    out[sl] += np.arange(sl.start, sl.stop) + c
+                for_each_block(fn, 700, block=64)
+                assert np.array_equal(out, np.arange(700) + c)
+        except BaseException as exc:          # pragma: no cover - reported below
+            errors.append(exc)
+    ts = [threading.Thread(target=caller, args=(c,)) for c in range(4)]
+    for t in ts:
+        t.start()
+    for t in ts:
+        t.join(60)
+    assert not any(t.is_alive() for t in ts), "a caller hung"
+    assert not errors, errors
+
+
+def test_the_compiled_wait_returns_on_a_change_or_after_its_time(native_on):
+    from coopsim.spatial import _blocks
+
+    spin = _blocks._spin_kernel()
+    word = np.zeros(1, dtype=np.int64)
+    p = word.ctypes.data
+    assert spin(p, 5, 10**9) == 0                      # not the value seen: at once
+    t0 = time.perf_counter()
+    assert spin(p, 0, 20_000_000) == 0                 # unchanged: after its 20 ms
+    assert time.perf_counter() - t0 >= 0.019
+    assert spin(p, 0, 0) == 0
+
+    def later():
+        time.sleep(0.03)
+        word[0] = 7
+    t = threading.Thread(target=later)
+    t.start()
+    t0 = time.perf_counter()
+    assert spin(p, 0, 10 * 10**9) == 7                 # another thread's store, seen
+    assert time.perf_counter() - t0 < 5.0
+    t.join()

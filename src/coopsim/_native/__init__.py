@@ -34,7 +34,7 @@ KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rh
            "coopsim_pose_errors", "coopsim_kin_checks", "coopsim_phase_summary",
            "coopsim_constraint_max", "coopsim_path_eval", "coopsim_joint_move",
            "coopsim_wrench_peaks", "coopsim_unwrap_seed", "coopsim_digest",
-           "coopsim_fk_motion", "coopsim_chain_fk_motion")
+           "coopsim_fk_motion", "coopsim_chain_fk_motion", "coopsim_spin_while")
 
 _cache: dict = {}
 

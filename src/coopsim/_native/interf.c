@@ -341,6 +341,9 @@ INLINE double wake_at(double lb, int32_t ra, int32_t rb, int32_t c, int64_t k, i
 
 /* ---- a tile's per-sample quantities, the samples side by side in vector lanes ------ */
 
+/* the categories of the columns (col_cat): result.CATEGORIES */
+#define N_CATEGORIES 4
+
 #define IT 64                    /* samples per tile: fk.c's FK_BLOCK (checked) */
 
 /* fk.c's SoA frames of one tile: component e (c * 3 + r: row r of axis c, c = 3 the
@@ -623,12 +626,23 @@ int coopsim_interf_block(
     uint8_t *skip, const double *box, const double *objh,
     double floor_z, double thr, double slack, const double *given, double *best,
     int64_t *best_col,
-    double *rmin, const int64_t *links, const int32_t *nl, double *cat_value,
-    int64_t *cat_sample, int64_t *cat_col, double *P_out, double *Q_out, double *W,
+    double *rmin, const int64_t *links, const int32_t *nl, double *cat_value_io,
+    int64_t *cat_sample_io, int64_t *cat_col_io, double *P_out, double *Q_out, double *W,
     int64_t *wcol, int64_t *counts)
 {
     if (b < 0 || n_r < 0 || Kc < 0 || C < 0) return IF_EBAD;
     if (b == 0 || Kc == 0) return IF_OK;
+    for (int32_t c = 0; c < C; ++c)
+        if (col_cat[c] < 0 || col_cat[c] >= N_CATEGORIES) return IF_EBAD;
+    /* the category minima in this call's own memory while it runs, written back at the
+     * end: every column reads them, and the caller's are small arrays that can share a
+     * cache line with those of a block another thread runs at the same time (two
+     * blocks on two threads ran 1.7x slower each while they did) */
+    double cat_value[N_CATEGORIES];
+    int64_t cat_sample[N_CATEGORIES], cat_col[N_CATEGORIES];
+    memcpy(cat_value, cat_value_io, sizeof cat_value);
+    memcpy(cat_sample, cat_sample_io, sizeof cat_sample);
+    memcpy(cat_col, cat_col_io, sizeof cat_col);
     if (coopsim_fk_tile_size() != IT) return IF_EBAD;
     const int32_t nr1 = n_r > 0 ? n_r : 1, C1 = C > 0 ? C : 1;
     size_t nhist = 0;
@@ -767,8 +781,21 @@ int coopsim_interf_block(
                     if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k])))
                         wcol[k] = -1;                  /* its witness points in numpy */
                 } else if (kind == K_PLANE) {
+                    /* the bound from before: a capsule's height above the floor changes
+                     * no more than its ends move */
+                    const double moved = CUM(i);
+                    if (!hinted) {
+                        const double lbt = lbm[c] - (moved + moved * eps);
+                        if (!needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                            wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin,
+                                              cat_value, Ms);
+                            ++n_skip;
+                            continue;
+                        }
+                    }
                     const double pz = CAP(i, 2), qz = CAP(i, 5);
                     d = (mn2(pz, qz) - floor_z) - radius[i];
+                    lbm[c] = d + moved;
                     if (W && (d < best[k] || (d == best[k] && col_id[c] < best_col[k]))) {
                         const int e0 = pz <= qz ? 0 : 3;              /* the lower end */
                         const double e[3] = {CAP(i, e0), CAP(i, e0 + 1), CAP(i, e0 + 2)};
@@ -915,6 +942,9 @@ int coopsim_interf_block(
     counts[0] += n_exact;
     counts[1] += n_skip;
 done:
+    memcpy(cat_value_io, cat_value, sizeof cat_value);
+    memcpy(cat_sample_io, cat_sample, sizeof cat_sample);
+    memcpy(cat_col_io, cat_col, sizeof cat_col);
     free(T), free(work), free(hint), free(stamp), free(prev), free(lbm), free(wake);
     free(run_end);
     return rc;

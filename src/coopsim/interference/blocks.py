@@ -26,7 +26,7 @@ from coopsim.interference.solids import (box_box_distance, box_plane_distance,
 
 #: Samples per block: the check works through the plan this many samples at a time, so
 #: its intermediates stay bounded (a few MiB) whatever the plan's length.
-SAMPLE_BLOCK = 4096
+SAMPLE_BLOCK = 8192
 
 #: Pair-samples per block at most: with many pairs (many robots) a block has fewer
 #: samples, ``min(SAMPLE_BLOCK, PAIR_BLOCK // pairs)``, counting the pairs a block holds
@@ -38,6 +38,9 @@ PAIR_BLOCK = 1 << 18
 #: numpy calls per robot whatever its length, so blocks that shrank with the number of
 #: pairs would make that overhead grow with the square of the robots.
 MIN_BLOCK = 512
+
+#: Threads only for plans of at least this many samples (two blocks of MIN_BLOCK or more).
+THREAD_MIN_SAMPLES = 2048
 
 #: A pair is skipped only when its lower bound exceeds what it is compared with by more
 #: than this (m): far above the rounding of the bounds and of the exact kernels.
@@ -557,20 +560,29 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     collision_links = [np.zeros((M, lay.n_links), dtype=bool) for lay in tab.layouts]
     if tab.P:
         step = SAMPLE_BLOCK if block is None else block
-        step = max(1, min(step, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
-        # threads only where the compiled kernel does every group (the numpy and coal
-        # distances of cylinders and meshes hold the GIL: there a second thread only
-        # waits for it, measured slower) and the plan has more than two blocks per thread
-        # (a shorter one gains a few milliseconds and pays the second thread's allocator
-        # arena: 0.3-0.5 KiB more peak memory per sample at 10,000 samples); then blocks
-        # of 1 / threads the size, so that the blocks in flight hold the temporaries of one
         in_kernel = native is not None and {id(g) for g in tab.groups} <= \
             {id(g) for g in native.groups}
+        if not in_kernel:
+            # numpy's temporaries grow with the pairs: fewer samples per block with many
+            # (the compiled kernel's with its tiles of 64 samples only)
+            step = max(1, min(step, max(MIN_BLOCK, PAIR_BLOCK // max(1, tab.P_dense))))
+        # threads only where the compiled kernel does every group (the numpy and coal
+        # distances of cylinders and meshes hold the GIL: there a second thread only
+        # waits for it, measured slower) and the plan has THREAD_MIN_SAMPLES or more (the
+        # pool's threads take the blocks as they come free and wait on their core
+        # between calls, spatial._blocks, so two blocks of a short plan gain too); the
+        # compiled kernel's blocks hold few temporaries (its tiles of 64 samples), so
+        # two in flight need little more memory than one
         n_thr = threads() if in_kernel and threaded else 1
-        if M <= 2 * n_thr * step:
+        if M < THREAD_MIN_SAMPLES:
             n_thr = 1
         if n_thr > 1:
-            step = max(1, min(step, max(MIN_BLOCK, -(-step // n_thr))))
+            # as many blocks as one thread has, rounded up to a multiple of the threads,
+            # of equal sizes (at least MIN_BLOCK): each block costs its numpy set-up on
+            # the GIL, which the other thread's block then waits for
+            nb = -(-M // step)
+            nb = -(-nb // n_thr) * n_thr
+            step = max(1, min(step, max(MIN_BLOCK, -(-M // nb))))
         starts = list(range(0, M, step))
 
         def one(lo, own):

@@ -36,6 +36,7 @@ from coopsim.layout.evaluate import (OBJECTIVES, Settings, evaluate, evaluate_ba
                                      objective_margin, rank_key)
 from coopsim.layout.template import TaskTemplate, candidate_task, load_template
 from coopsim.layout.variables import MAX_CANDIDATES, Variable, grid, parse_vary, sample
+from coopsim.spatial import THREADS_ENV
 
 #: Screening rate when none is given (samples/s), or the file's rate when lower.
 DEFAULT_SCREEN_RATE = 10.0
@@ -138,6 +139,11 @@ def _forked_workers():
                 os.environ[k] = v
 
 
+def _plan_on_one_thread() -> None:
+    """In a local cluster's worker: plan with one block thread (:func:`dask_client`)."""
+    os.environ[THREADS_ENV] = "1"
+
+
 @contextlib.contextmanager
 def dask_client(scheduler: str | None = None, workers: int | None = None):
     """A ``dask.distributed`` client: of the running scheduler at ``scheduler``, or of a
@@ -183,6 +189,11 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
             signal.signal(signal.SIGINT, restore)
     client = Client(cluster)
     try:
+        if n >= (os.cpu_count() or 1) and not os.environ.get(THREADS_ENV, "").strip():
+            # the processes fill the cores: each plans on one thread (COOPSIM_THREADS=1),
+            # as each does BLAS; a second block thread per process would wait on its
+            # core (spatial._blocks) for blocks of time the other processes need
+            client.run(_plan_on_one_thread)
         yield client
     finally:
         client.close()

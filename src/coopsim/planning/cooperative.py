@@ -12,8 +12,8 @@ import ctypes
 import numpy as np
 
 from coopsim import _native
-from coopsim.spatial import (blockwise, cross3, invert_transforms, is_out_array,
-                             rotation_angle_between)
+from coopsim.spatial import (blockwise, cross3, for_each_block, invert_transforms,
+                             is_out_array, rotation_angle_between)
 
 __all__ = ["tool_targets_from_object", "tool_motion_from_object", "twists_in_base",
            "motion_in_base", "constraint_residuals"]
@@ -52,10 +52,22 @@ def _rigid_motion(L, T, X, V, A, out=None):
             raise ValueError(f"out: expected C-contiguous arrays for {N} samples")
         Ao = None if A is None else Ao
     p = _native.ptr
-    err = fn(N, p(L), p(T), p(X), p(V), None if A is None else p(A), p(Xo), p(Vo),
-             None if Ao is None else p(Ao))
-    if err != 0:
-        raise RuntimeError(f"coopsim native motion kernel failed (code {err})")
+    L0, T0, X0, V0, Xo0, Vo0 = p(L), p(T), p(X), p(V), p(Xo), p(Vo)
+    A0 = None if A is None else p(A)
+    Ao0 = None if Ao is None else p(Ao)
+    errs = []
+
+    def block(sl):
+        # samples sl (each sample's motion from its own pose, twist and acceleration)
+        k, n = sl.start, sl.stop - sl.start
+        err = fn(n, L0, T0, X0 + 128 * k, V0 + 48 * k, None if A0 is None else A0 + 48 * k,
+                 Xo0 + 128 * k, Vo0 + 48 * k, None if Ao0 is None else Ao0 + 48 * k)
+        if err != 0:
+            errs.append(err)
+    # long paths in blocks on both cores (the kernel releases the GIL)
+    for_each_block(block, N)
+    if errs:
+        raise RuntimeError(f"coopsim native motion kernel failed (code {errs[0]})")
     return Xo, Vo, Ao
 
 

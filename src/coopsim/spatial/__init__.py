@@ -4,8 +4,9 @@ Shapes: ``(..., 3, 3)`` rotations, ``(..., 4, 4)`` transforms, ``(..., 3)`` vect
 A single pose is the empty-batch case.
 """
 
-from coopsim.spatial._blocks import (SAMPLE_BLOCK, blockwise, for_each_block, on_this_thread,
-                                     run_blocks, signals_to_main_thread, threads)
+from coopsim.spatial._blocks import (SAMPLE_BLOCK, THREADS_ENV, blockwise, for_each_block,
+                                     on_this_thread, run_blocks, signals_to_main_thread,
+                                     threads)
 from coopsim.spatial._checks import (ORTHONORMAL_TOL, check_finite, check_joint_vectors,
                                      check_rotation, check_shape, check_transform,
                                      is_out_array)
@@ -19,8 +20,8 @@ from coopsim.spatial._transforms import (apply_transforms, compose, cross3, inve
                                          transforms_from, transforms_from_pos_rot)
 
 __all__ = [
-    "SAMPLE_BLOCK", "blockwise", "for_each_block", "on_this_thread", "run_blocks",
-    "signals_to_main_thread", "threads",
+    "SAMPLE_BLOCK", "THREADS_ENV", "blockwise", "for_each_block", "on_this_thread",
+    "run_blocks", "signals_to_main_thread", "threads",
     "ORTHONORMAL_TOL", "check_finite", "check_joint_vectors", "check_rotation", "check_shape",
     "check_transform", "is_out_array", "DEFAULT_EULER", "axis_angle_from_matrices",
     "euler_from_matrices",

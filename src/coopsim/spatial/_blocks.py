@@ -56,7 +56,9 @@ def _forget_pool() -> None:
     """In a child process made by ``fork``: the parent's pool threads do not exist there,
     so its executors would queue work that nobody runs (a forked worker would wait
     forever); the child makes its own on first use."""
+    global _pool_lock
     _pool.clear()
+    _pool_lock = threading.Lock()         # (held by another thread at the fork, maybe)
 
 
 if hasattr(os, "register_at_fork"):
@@ -82,12 +84,24 @@ class on_this_thread:
         return False
 
 
+def _cores() -> int:
+    """``os.cpu_count()``, read once (it reads the system's CPU list each call, about
+    35 us on a virtual machine, and :func:`threads` is asked before every batch)."""
+    n = _cores_seen.get("n")
+    if n is None:
+        n = _cores_seen["n"] = os.cpu_count() or 1
+    return n
+
+
+_cores_seen: dict = {}
+
+
 def threads() -> int:
     """Threads used by :func:`for_each_block` (``COOPSIM_THREADS``, a whole number from
     1 to :data:`MAX_THREADS`; unset or empty: ``min(2, cores)``, which is also what any
     other value gets, with a warning once per process)."""
     v = os.environ.get(THREADS_ENV, "")
-    default = min(2, os.cpu_count() or 1)
+    default = min(2, _cores())
     if not v.strip():
         return default
     try:
@@ -104,26 +118,13 @@ def threads() -> int:
 def run_blocks(fn, items) -> list:
     """``[fn(x) for x in items]`` on :func:`threads` threads (the same pool as
     :func:`for_each_block`; inline with one thread, one item, or inside a pool thread).
-    The results come in the order of ``items``; an exception in any call is raised here,
-    after the running calls end."""
+    The results come in the order of ``items``; an exception in any call is raised here
+    (the first in the order of ``items``), after the running calls end."""
     items = list(items)
     k = threads()
     if k == 1 or len(items) < 2 or getattr(_inside, "pool", False):
         return [fn(x) for x in items]
-    from concurrent.futures import wait
-
-    futures = [_executor(k).submit(fn, x) for x in items]
-    wait(futures)
-    return [f.result() for f in futures]
-
-
-def _executor(k: int):
-    ex = _pool.get(k)
-    if ex is None:
-        from concurrent.futures import ThreadPoolExecutor
-        ex = _pool[k] = ThreadPoolExecutor(max_workers=k, thread_name_prefix="coopsim-block",
-                                           initializer=_mark_pool_thread)
-    return ex
+    return _hot_pool(k).run(fn, items)
 
 
 def for_each_block(fn, n: int, block: int = SAMPLE_BLOCK) -> None:
@@ -149,12 +150,165 @@ def for_each_block(fn, n: int, block: int = SAMPLE_BLOCK) -> None:
         for sl in slices:         # (inside a pool thread: inline, never a nested wait)
             fn(sl)
         return
-    from concurrent.futures import wait
+    _hot_pool(k).run(fn, slices)
 
-    futures = [_executor(k).submit(fn, sl) for sl in slices]
-    wait(futures)
-    for f in futures:
-        f.result()
+
+#: How long (s) a pool thread that has run out of blocks waits for the next one on its
+#: core (:func:`coopsim._native` ``coopsim_spin_while``, the GIL released) before it
+#: sleeps, and how long a caller waits so for the blocks the pool's threads still run.
+#: A pipeline's stages hand out blocks a few milliseconds apart: this keeps the second
+#: core awake between them (a halted virtual core takes 0.1 to over 1 ms to wake, see
+#: ``_native/pool.c``), and costs at most this much CPU after the last block.
+SPIN_S = 0.005
+
+
+def _spin_kernel():
+    """``coopsim_spin_while(word, seen, max_ns)`` or None (no compiled kernels, or
+    ``COOPSIM_NATIVE=0``: the pool's threads then sleep at once, as any pool)."""
+    import ctypes
+
+    from coopsim import _native
+    return _native.kernel("coopsim_spin_while",
+                          [_native.PTR, ctypes.c_int64, ctypes.c_int64], ctypes.c_int64)
+
+
+class _Batch:
+    """One call's items: claimed one at a time by whichever thread is free (the caller
+    and the pool's threads), so a pool thread that wakes late takes fewer of them
+    instead of holding the caller up; results and errors kept in the items' order."""
+
+    def __init__(self, fn, items):
+        self.fn, self.items = fn, items
+        self.results = [None] * len(items)
+        self.errors = [None] * len(items)
+        self.lock = threading.Lock()
+        self.next = 0
+        self.left = len(items)
+        self.finished = np.zeros(1, dtype=np.int64)     # items done (read by the spin)
+        self.event = threading.Event()
+
+    def claim(self) -> int:
+        """The next item's index, or -1 when every item is taken."""
+        with self.lock:
+            i = self.next
+            if i >= len(self.items):
+                return -1
+            self.next = i + 1
+            return i
+
+    def work(self, i: int) -> None:
+        try:
+            self.results[i] = self.fn(self.items[i])
+        except BaseException as exc:            # raised by the caller (run)
+            self.errors[i] = exc
+        with self.lock:
+            self.left -= 1
+            self.finished[0] += 1
+            last = self.left == 0
+        if last:
+            self.event.set()
+
+
+class _HotPool:
+    """``k - 1`` worker threads; the caller of :meth:`run` is the k-th. Workers wait
+    :data:`SPIN_S` on their core for new work (the compiled ``coopsim_spin_while``), then
+    sleep on a condition variable."""
+
+    def __init__(self, k: int):
+        self.spin = _spin_kernel()
+        self.ns = int(SPIN_S * 1e9)
+        self.posted = np.zeros(1, dtype=np.int64)      # changed whenever work is posted
+        self.active: list = []                          # batches with items left
+        self.cond = threading.Condition(threading.Lock())
+        self.sleeping = 0
+        for j in range(k - 1):
+            threading.Thread(target=self._worker, name=f"coopsim-block_{j}",
+                             daemon=True).start()
+
+    def _take(self):
+        """A batch with an item left and that item's index, or (None, -1)."""
+        while self.active:
+            try:
+                b = self.active[0]
+            except IndexError:
+                break
+            i = b.claim()
+            if i >= 0:
+                return b, i
+            try:
+                self.active.remove(b)
+            except ValueError:
+                pass
+        return None, -1
+
+    def _worker(self):
+        _mark_pool_thread()
+        ptr = self.posted.ctypes.data
+        while True:
+            seen = int(self.posted[0])
+            b, i = self._take()
+            if b is not None:
+                b.work(i)
+                continue
+            if self.spin is not None and self.spin(ptr, seen, self.ns) != seen:
+                continue                                # new work while waiting
+            with self.cond:
+                self.sleeping += 1
+                while not self.active:
+                    self.cond.wait()
+                self.sleeping -= 1
+
+    def run(self, fn, items) -> list:
+        b = _Batch(fn, items)
+        self.active.append(b)
+        self.posted[0] += 1
+        if self.sleeping:
+            with self.cond:
+                self.cond.notify_all()
+        before = getattr(_inside, "pool", False)
+        _inside.pool = True                  # blocks run here call their blocks inline
+        try:
+            while True:
+                i = b.claim()
+                if i < 0:
+                    break
+                b.work(i)
+        finally:
+            _inside.pool = before
+        try:
+            self.active.remove(b)            # every item taken (the workers may be asleep)
+        except ValueError:
+            pass
+        if b.left:
+            # the blocks the workers still run: on this core a while, then asleep
+            n = len(items)
+            if self.spin is not None:
+                ptr = b.finished.ctypes.data
+                seen = int(b.finished[0])
+                while seen < n:
+                    now = self.spin(ptr, seen, self.ns)
+                    if now == seen:
+                        break
+                    seen = now
+            b.event.wait()
+        for e in b.errors:
+            if e is not None:
+                raise e
+        return b.results
+
+
+
+def _hot_pool(k: int) -> _HotPool:
+    pool = _pool.get(k)
+    if pool is None:
+        with _pool_lock:
+            pool = _pool.get(k)
+            if pool is None:
+                pool = _pool[k] = _HotPool(k)
+    return pool
+
+
+_pool_lock = threading.Lock()
 
 
 def signals_to_main_thread() -> None:

@@ -50,8 +50,8 @@ import numpy as np
 from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.spatial import (DEFAULT_EULER, blockwise, check_finite, check_transform,
-                             euler_from_matrices, is_out_array, matrices_from_axis_angle,
-                             transforms_from)
+                             euler_from_matrices, for_each_block, is_out_array,
+                             matrices_from_axis_angle, transforms_from)
 from coopsim.trajectory.cartesian import (_chain_order, _wrap_near, axis_parameters,
                                           check_convention, check_rotation_option,
                                           euler_alternative,
@@ -507,10 +507,24 @@ class CartesianPath:
                 raise ValueError(f"out: expected C-contiguous arrays for {N} samples")
             x = x if euler else None
         p = _native.ptr
-        err = fn(N, p(tc), len(self.timings), p(self._table), _ROTATION_CODES[self.rotation],
-                 p(self._euler_code), p(X), p(V), p(A), p(seg), p(x) if euler else None)
-        if err != 0:
-            raise RuntimeError(f"coopsim native path kernel failed (code {err})")
+        t0, X0, V0, A0, s0 = p(tc), p(X), p(V), p(A), p(seg)
+        x0 = p(x) if euler else None
+        m, tab, rot, eul = len(self.timings), p(self._table), _ROTATION_CODES[self.rotation], \
+            p(self._euler_code)
+        errs = []
+
+        def block(sl):
+            # samples sl, every pointer moved to the first (a sample's pose depends on its
+            # time alone: the kernel reuses a value only where its inputs are the same bits)
+            k, n = sl.start, sl.stop - sl.start
+            err = fn(n, t0 + 8 * k, m, tab, rot, eul, X0 + 128 * k, V0 + 48 * k, A0 + 48 * k,
+                     s0 + 8 * k, None if x0 is None else x0 + 48 * k)
+            if err != 0:
+                errs.append(err)
+        # long paths in blocks on both cores (the kernel releases the GIL)
+        for_each_block(block, N)
+        if errs:
+            raise RuntimeError(f"coopsim native path kernel failed (code {errs[0]})")
         return PathSamples(t=t, X=X, V=V, A=A, segment=seg, x=x)
 
     def _evaluate_block(self, t):
