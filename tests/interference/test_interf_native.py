@@ -205,6 +205,27 @@ def test_floor_pairs_of_links_far_above_it_are_skipped_by_their_motion_bound(mon
 
 
 @needs_kernel
+def test_blocks_on_two_threads_cull_against_each_others_category_minima(monkeypatch):
+    """A block on a thread of its own starts with no category minima of its own; the
+    blocks that run at the same time share theirs (the kernel's cat_bound), so that two
+    threads evaluate about as many pairs exactly as one (without it, 1.23x as many on
+    Example 1 at 1 kHz); the result is the one-thread result."""
+    import dataclasses
+
+    task = load_task(EXAMPLES / "paper_example1.yaml")
+    plan = plan_task(dataclasses.replace(task, rate=1000.0), interference=False,
+                     dynamics=False)
+    assert len(plan.t) >= 2 * blocks.THREAD_MIN_SAMPLES
+    got = {}
+    for k in ("1", "2"):
+        monkeypatch.setenv("COOPSIM_THREADS", k)
+        ran = _kernel_counts(monkeypatch)
+        got[k] = (_check(plan, monkeypatch, "1", continuous=False), ran())
+    _assert_identical(got["1"][0], got["2"][0])
+    assert 0 < got["2"][1] <= 1.1 * got["1"][1]
+
+
+@needs_kernel
 def test_colliding_scene_robots_through_each_other(monkeypatch):
     # two Rhinos whose bases stand 20 cm apart: their arms pass through each other; the
     # object (a box) is carried through the second robot's links

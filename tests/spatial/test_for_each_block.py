@@ -251,3 +251,78 @@ def test_the_compiled_wait_returns_on_a_change_or_after_its_time(native_on):
     assert spin(p, 0, 10 * 10**9) == 7                 # another thread's store, seen
     assert time.perf_counter() - t0 < 5.0
     t.join()
+
+
+def test_ctrl_c_in_a_block_of_the_caller_stops_the_call_and_wins_over_block_errors(
+        monkeypatch):
+    """A KeyboardInterrupt (Ctrl-C, or SIGTERM as the command raises it) in a block the
+    caller runs: no block starts after it, the pool's running blocks end first, and it
+    is what the call raises, not an earlier block's error."""
+    from coopsim.spatial import _blocks
+
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    main = threading.get_ident()
+    started, running = [], [0]
+    lock = threading.Lock()
+
+    def fn(i):
+        with lock:
+            started.append(i)
+            running[0] += 1
+        try:
+            if threading.get_ident() == main:
+                time.sleep(0.01)
+                raise KeyboardInterrupt
+            time.sleep(0.05)
+            raise ValueError(f"block {i}")             # an error of the pool's thread
+        finally:
+            with lock:
+                running[0] -= 1
+    with pytest.raises(KeyboardInterrupt):
+        _blocks.run_blocks(fn, range(40))
+    assert running[0] == 0                             # nothing still writing
+    assert len(started) < 40                           # the rest never started
+
+
+@pytest.mark.skipif(not hasattr(__import__("signal"), "setitimer"), reason="POSIX only")
+def test_an_interrupt_while_waiting_for_the_pool_lets_its_blocks_end_first(monkeypatch):
+    """A signal whose handler raises while the caller waits for the pool's blocks: the
+    blocks not started are dropped and the running ones end (they write into the
+    caller's arrays) before the call raises."""
+    import signal
+
+    from coopsim.spatial import _blocks
+
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    main = threading.get_ident()
+    running = [0]
+    lock = threading.Lock()
+    pool_started = threading.Event()
+
+    def fn(i):
+        with lock:
+            running[0] += 1
+        try:
+            if threading.get_ident() != main:
+                pool_started.set()
+                time.sleep(0.4)                        # the caller waits for this one
+            else:
+                assert pool_started.wait(10)           # (so that the pool has one)
+        finally:
+            with lock:
+                running[0] -= 1
+
+    def stop(signum, frame):
+        raise KeyboardInterrupt
+    old = signal.signal(signal.SIGALRM, stop)
+    try:
+        signal.setitimer(signal.ITIMER_REAL, 0.15)
+        t0 = time.perf_counter()
+        with pytest.raises(KeyboardInterrupt):
+            _blocks.run_blocks(fn, range(3))
+        waited = time.perf_counter() - t0
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+    assert running[0] == 0
+    assert waited >= 0.35                              # the pool's block ended first

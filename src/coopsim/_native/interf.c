@@ -613,6 +613,29 @@ COOPSIM_KERNEL static int tile_prepare(
     return IF_OK;
 }
 
+/* Lower the shared category bounds `shared` to `mine` where smaller, and `mine` to
+ * `shared` (each entry an atomic minimum: other threads' blocks do the same) */
+static void share_minima(double *shared, double *mine)
+{
+    for (int c = 0; c < N_CATEGORIES; ++c) {
+        int64_t *w = (int64_t *)(shared + c);
+        int64_t old = __atomic_load_n(w, __ATOMIC_RELAXED);
+        for (;;) {
+            double v;
+            memcpy(&v, &old, sizeof v);
+            if (!(mine[c] < v)) {
+                if (v < mine[c]) mine[c] = v;
+                break;
+            }
+            int64_t nw;
+            memcpy(&nw, mine + c, sizeof nw);
+            if (__atomic_compare_exchange_n(w, &old, nw, 0, __ATOMIC_RELAXED,
+                                            __ATOMIC_RELAXED))
+                break;
+        }
+    }
+}
+
 int coopsim_interf_block(
     int64_t b, int64_t lo, int32_t n_r, const int64_t *frames, const int32_t *nf,
     const int64_t *fk, const double *X, int32_t Kc, const int32_t *cap_robot, const int32_t *cap_fp,
@@ -627,8 +650,8 @@ int coopsim_interf_block(
     double floor_z, double thr, double slack, const double *given, double *best,
     int64_t *best_col,
     double *rmin, const int64_t *links, const int32_t *nl, double *cat_value_io,
-    int64_t *cat_sample_io, int64_t *cat_col_io, double *P_out, double *Q_out, double *W,
-    int64_t *wcol, int64_t *counts)
+    int64_t *cat_sample_io, int64_t *cat_col_io, double *cat_bound, double *P_out,
+    double *Q_out, double *W, int64_t *wcol, int64_t *counts)
 {
     if (b < 0 || n_r < 0 || Kc < 0 || C < 0) return IF_EBAD;
     if (b == 0 || Kc == 0) return IF_OK;
@@ -643,6 +666,15 @@ int coopsim_interf_block(
     memcpy(cat_value, cat_value_io, sizeof cat_value);
     memcpy(cat_sample, cat_sample_io, sizeof cat_sample);
     memcpy(cat_col, cat_col_io, sizeof cat_col);
+    /* what the bounds compare with (needed, wake_at): each category's smallest distance
+     * found so far by this call or, through cat_bound (shared, NULL: none), by the
+     * blocks of the same plan that run at the same time on other threads, read and
+     * lowered once per tile. The plan's smallest is at most either, so a column
+     * above it is not the category's smallest (nor tied with it: the bounds skip
+     * only what is strictly above); the category minima this call returns stay its
+     * own columns' (folded with the other blocks' by the caller) */
+    double cat_cull[N_CATEGORIES];
+    memcpy(cat_cull, cat_value, sizeof cat_cull);
     if (coopsim_fk_tile_size() != IT) return IF_EBAD;
     const int32_t nr1 = n_r > 0 ? n_r : 1, C1 = C > 0 ? C : 1;
     size_t nhist = 0;
@@ -724,6 +756,7 @@ int coopsim_interf_block(
                           grasped, grip, grip_on, skip, has_objbox, obj_rho, eps, prev,
                           running, P_out, Q_out);
         if (rc) goto done;
+        if (cat_bound) share_minima(cat_bound, cat_cull);
         /* the columns awake at some sample of the tile: one asleep at its last sample's
          * M (which only grows) sleeps through the whole tile, not looked at (each such
          * sample counted skipped, as below) */
@@ -786,9 +819,9 @@ int coopsim_interf_block(
                     const double moved = CUM(i);
                     if (!hinted) {
                         const double lbt = lbm[c] - (moved + moved * eps);
-                        if (!needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                        if (!needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_cull)) {
                             wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin,
-                                              cat_value, Ms);
+                                              cat_cull, Ms);
                             ++n_skip;
                             continue;
                         }
@@ -813,7 +846,7 @@ int coopsim_interf_block(
                                                  SPH(a, 2) - SPH(e, 2)};
                             const double lbr = sqrt(dot3(v, v)) - SPH(a, 3) - SPH(e, 3);
                             run_on = needed(lbr, rp_i[run_rp], rp_j[run_rp], cat, k, b, thr, slack,
-                                            rmin, cat_value);
+                                            rmin, cat_cull);
                         }
                         if (!run_on) {                 /* the whole run of this pair */
                             n_skip += lrun_end[x] - x;
@@ -825,8 +858,8 @@ int coopsim_interf_block(
                     if (!hinted) {
                         /* the bound from before, then the capsules' bounding spheres */
                         const double lbt = lbm[c] - (moved + moved * eps);
-                        if (!needed(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
-                            wake[c] = wake_at(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_value,
+                        if (!needed(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_cull)) {
+                            wake[c] = wake_at(lbt, ra, rb, cat, k, b, thr, slack, rmin, cat_cull,
                                               Ms);
                             ++n_skip;
                             continue;
@@ -834,10 +867,10 @@ int coopsim_interf_block(
                         const double v[3] = {CAP(i, 9) - CAP(j, 9), CAP(i, 10) - CAP(j, 10),
                                              CAP(i, 11) - CAP(j, 11)};
                         const double lbc = sqrt(dot3(v, v)) - EXT(i) - EXT(j);
-                        if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_value)) {
+                        if (!needed(lbc, ra, rb, cat, k, b, thr, slack, rmin, cat_cull)) {
                             lbm[c] = mx2(lbt, lbc) + moved;
                             wake[c] = wake_at(mx2(lbt, lbc), ra, rb, cat, k, b, thr, slack, rmin,
-                                              cat_value, Ms);
+                                              cat_cull, Ms);
                             ++n_skip;
                             continue;
                         }
@@ -884,8 +917,8 @@ int coopsim_interf_block(
                      * no more than they move), then the segment's box against the box */
                     const double moved = CUM(i) + (kind == K_OBJBOX ? cumobj : 0.0);
                     const double lbt = lbm[c] - (moved + moved * eps);
-                    if (!hinted && !needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
-                        wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_value, Ms);
+                    if (!hinted && !needed(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_cull)) {
+                        wake[c] = wake_at(lbt, ra, -1, cat, k, b, thr, slack, rmin, cat_cull, Ms);
                         ++n_skip;
                         continue;
                     }
@@ -895,10 +928,10 @@ int coopsim_interf_block(
                     to_box(pi, R, rs, o, pb);
                     to_box(qi, R, rs, o, qb);
                     const double lbb = box_gap(pb, qb, h) - radius[i];
-                    if (!hinted && !needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_value)) {
+                    if (!hinted && !needed(lbb, ra, -1, cat, k, b, thr, slack, rmin, cat_cull)) {
                         lbm[c] = mx2(lbt, lbb) + moved;
                         wake[c] = wake_at(mx2(lbt, lbb), ra, -1, cat, k, b, thr, slack, rmin,
-                                          cat_value, Ms);
+                                          cat_cull, Ms);
                         ++n_skip;
                         continue;
                     }
@@ -920,6 +953,7 @@ int coopsim_interf_block(
                 if (d < cv || (d == cv && (cat_sample[cat] < 0 || ks < cat_sample[cat] ||
                                            (ks == cat_sample[cat] && col < cat_col[cat]))))
                     cat_value[cat] = d, cat_sample[cat] = ks, cat_col[cat] = col;
+                if (d < cat_cull[cat]) cat_cull[cat] = d;
                 if (kind == K_GIVEN) {                 /* every robot's */
                     for (int32_t r = 0; r < n_r; ++r)
                         if (d < rmin[r * b + k]) rmin[r * b + k] = d, hnext[r] = c;
@@ -942,6 +976,7 @@ int coopsim_interf_block(
     counts[0] += n_exact;
     counts[1] += n_skip;
 done:
+    if (cat_bound) share_minima(cat_bound, cat_cull);
     memcpy(cat_value_io, cat_value, sizeof cat_value);
     memcpy(cat_sample_io, cat_sample, sizeof cat_sample);
     memcpy(cat_col_io, cat_col, sizeof cat_col);

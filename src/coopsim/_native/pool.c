@@ -18,8 +18,10 @@
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define CPU_RELAX() _mm_pause()
-#elif defined(__aarch64__)
+#elif defined(__aarch64__) || (defined(__arm__) && defined(__ARM_ARCH) && __ARM_ARCH >= 7)
 #define CPU_RELAX() __asm__ __volatile__("yield" ::: "memory")
+#elif defined(__powerpc__) || defined(__powerpc64__)
+#define CPU_RELAX() __asm__ __volatile__("or 27,27,27" ::: "memory")
 #else
 #define CPU_RELAX() ((void)0)
 #endif
@@ -38,7 +40,8 @@ int64_t coopsim_spin_while(const int64_t *word, int64_t seen, int64_t max_ns)
 {
     int64_t v = __atomic_load_n(word, __ATOMIC_ACQUIRE);
     if (v != seen || max_ns <= 0) return v;
-    const int64_t end = now_ns() + max_ns;
+    const int64_t t0 = now_ns();
+    const int64_t end = max_ns > INT64_MAX - t0 ? INT64_MAX : t0 + max_ns;
     for (;;) {
         for (int i = 0; i < 128; ++i) {
             CPU_RELAX();

@@ -409,7 +409,7 @@ def _grasp_skips(tab, groups, fr, X, grasped, lo, hi):
 
 
 def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, native=None,
-                 witness=False, counts=None, offset=0):
+                 witness=False, counts=None, offset=0, bound=None):
     """Evaluate every group on samples ``lo:hi``; returns the block's state (the
     category minima ``cat`` updated in place, naming plan samples ``offset + lo`` on).
     ``frames(i, lo, hi)`` gives robot ``i``'s joint frames; ``native`` the compiled kernel's tables
@@ -447,7 +447,7 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
         wcol = np.full(b, -1, dtype=np.int64) if witness else None
         native.run(st, fr, X, [g[lo:hi] for g in grasped], skip, CULL_SLACK, P, Q, W, wcol,
                    np.ascontiguousarray(given, dtype=float) if given is not None else None,
-                   counts, fk)
+                   counts, fk, bound)
         st.witness, st.wcol = W, wcol
         if not rest_groups:
             return st
@@ -559,7 +559,7 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     per_robot_min = np.full((n_r, M), np.inf)
     collision_links = [np.zeros((M, lay.n_links), dtype=bool) for lay in tab.layouts]
     if tab.P:
-        step = SAMPLE_BLOCK if block is None else block
+        step = max(1, SAMPLE_BLOCK if block is None else block)
         in_kernel = native is not None and {id(g) for g in tab.groups} <= \
             {id(g) for g in native.groups}
         if not in_kernel:
@@ -584,6 +584,9 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             nb = -(-nb // n_thr) * n_thr
             step = max(1, min(step, max(MIN_BLOCK, -(-M // nb))))
         starts = list(range(0, M, step))
+        # the category minima found so far by any block (the compiled kernel culls against
+        # them: a block on a thread of its own starts with its own minima at inf)
+        bound = np.array(cat.value, dtype=np.float64) if native is not None else None
 
         def one(lo, own):
             """Block ``lo``; ``own``: on a pool thread, with category minima and pair
@@ -592,7 +595,7 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             c = CategoryMinima(tab.P) if own else cat
             counts = np.zeros(2, dtype=np.int64) if own else None
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, c,
-                              rest, native, witness is not None, counts, offset)
+                              rest, native, witness is not None, counts, offset, bound)
             if witness is not None and getattr(st, "wcol", None) is not None:
                 ok = (st.wcol == st.best_col) & np.isfinite(st.best)
                 np.copyto(witness[lo:hi], st.witness, where=ok[:, None, None])

@@ -68,6 +68,14 @@ are exactly those of evaluating every pair at every sample (the tests compare wi
 such a dense reference). Only the distances of skipped pairs are never known; the
 result does not hold them.
 
+The compiled kernel (:mod:`coopsim.interference.native`) also bounds each pair by its
+distance at an earlier sample of the block minus how far its two parts have moved
+since (a link's height above the floor likewise), and lets a pair sleep while the
+block's motion cannot bring it down to what the outputs need; the floor pairs too.
+Blocks that run at the same time on two threads share their category minima as
+they find them (each block's own are folded in afterwards), so that a block on a
+thread of its own culls by the category term from its first samples on.
+
 Categories (:data:`CATEGORIES`): ``"robot-robot"`` links of two different robots,
 ``"robot-object"`` a robot against the carried object, ``"environment"`` the floor
 and the obstacles (against robots or the object), ``"self"`` two links of one robot. So that the category term

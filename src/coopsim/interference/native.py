@@ -27,20 +27,25 @@ import numpy as np
 from coopsim import _native
 from coopsim.interference.geometry import capsule_ends, tool_offset
 from coopsim.interference.pairs import KIND_CATEGORY
+from coopsim.interference.result import CATEGORIES
 
 #: Version of ``coopsim_interf_block``'s arguments this module passes (``coopsim_interf_abi``
 #: in ``_native/module.c``).
-INTERF_ABI = 6
+INTERF_ABI = 7
 
 _P = _native.PTR
 _I64, _I32, _F = ctypes.c_int64, ctypes.c_int32, ctypes.c_double
 _ARGS = [_I64, _I64, _I32, _P, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P, _I32,
          _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P,
-         _P, _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
+         _P, _F, _F, _F, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P, _P]
 
 #: The interference kernels (``_native/interf.c``), all of one argument version.
 NAMES = ("coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
          "coopsim_interf_rest")
+
+#: The kernel's number of categories (``N_CATEGORIES`` in ``_native/interf.c``).
+N_CATEGORIES = 4
+assert len(CATEGORIES) == N_CATEGORIES
 
 KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4, "objenv": 5}
 
@@ -194,7 +199,7 @@ class NativePlan:
         self._grip = (ptr(self.grip), ptr(self.grip_on))
 
     def run(self, st, frames, X, grasped, skip, slack, P=None, Q=None, W=None, wcol=None,
-            given=None, counts=None, fk=None):
+            given=None, counts=None, fk=None, bound=None):
         """Evaluate the kernel's columns on one block (state ``st`` updated in place).
 
         ``slack`` the culling allowance (``blocks.CULL_SLACK``); ``frames`` per robot
@@ -210,7 +215,10 @@ class NativePlan:
         several threads each pass their own). ``fk`` ``(n_r, 4)`` int64 or None: per robot
         whose frames the kernel computes itself (mode > 0; its entry of ``frames`` is then
         None) the addresses of its joint values at the block's first sample, of its
-        compiled FK tables and its mode (see ``_native/interf.c``).
+        compiled FK tables and its mode (see ``_native/interf.c``). ``bound``
+        ``(len(CATEGORIES),)`` float64 or None: per category the smallest distance found
+        so far by any block of the plan, shared by the blocks that run at the same time
+        (the kernel lowers it, and culls against it as well as against its own minima).
         """
         b = st.b
         if self.given_group is not None and (given is None or np.shape(given) != (b,)):
@@ -235,13 +243,16 @@ class NativePlan:
         cat = st.cat
         cat_sample = cat.sample.astype(np.int64, copy=False)
         cat_col = cat.col.astype(np.int64, copy=False)
+        if len(cat.value) != N_CATEGORIES or (bound is not None and (
+                bound.dtype != np.float64 or bound.shape != (N_CATEGORIES,))):
+            raise ValueError(f"expected {N_CATEGORIES} category minima")
         ptr = _native.ptr
         rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf),
                      None if fk is None else ptr(fk), ptr(X), *self._caps,
                      ptr(gaddr), *self._grip, ptr(skip), *self._tables, st.thr, slack,
                      None if given is None else ptr(given), ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
                      ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
-                     None if P is None else ptr(P), None if Q is None else ptr(Q),
+                     None if bound is None else ptr(bound), None if P is None else ptr(P), None if Q is None else ptr(Q),
                      None if W is None else ptr(W), None if wcol is None else ptr(wcol),
                      ptr(self.counts if counts is None else counts))
         if rc != 0:

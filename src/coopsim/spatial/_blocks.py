@@ -178,7 +178,7 @@ class _Batch:
     instead of holding the caller up; results and errors kept in the items' order."""
 
     def __init__(self, fn, items):
-        self.fn, self.items = fn, items
+        self.fn, self.items, self.n = fn, items, len(items)
         self.results = [None] * len(items)
         self.errors = [None] * len(items)
         self.lock = threading.Lock()
@@ -186,12 +186,13 @@ class _Batch:
         self.left = len(items)
         self.finished = np.zeros(1, dtype=np.int64)     # items done (read by the spin)
         self.event = threading.Event()
+        self.stop = None              # an interrupt in one of the caller's items
 
     def claim(self) -> int:
         """The next item's index, or -1 when every item is taken."""
         with self.lock:
             i = self.next
-            if i >= len(self.items):
+            if i >= self.n:
                 return -1
             self.next = i + 1
             return i
@@ -199,11 +200,28 @@ class _Batch:
     def work(self, i: int) -> None:
         try:
             self.results[i] = self.fn(self.items[i])
-        except BaseException as exc:            # raised by the caller (run)
+        except Exception as exc:                # raised by the caller (run), in order
             self.errors[i] = exc
+        except BaseException as exc:
+            # Ctrl-C or SIGTERM (the command raises KeyboardInterrupt) in a block the
+            # caller runs: no further item starts, and run() raises it first
+            self.stop = exc
+            self.cancel()
+        finally:
+            self._done(1)
+
+    def cancel(self) -> None:
+        """Take the items not yet claimed out of the batch: they will not run."""
         with self.lock:
-            self.left -= 1
-            self.finished[0] += 1
+            untaken = self.n - self.next
+            self.next = self.n
+        if untaken:
+            self._done(untaken)
+
+    def _done(self, n: int) -> None:
+        with self.lock:
+            self.left -= n
+            self.finished[0] += n
             last = self.left == 0
         if last:
             self.event.set()
@@ -268,34 +286,56 @@ class _HotPool:
         before = getattr(_inside, "pool", False)
         _inside.pool = True                  # blocks run here call their blocks inline
         try:
-            while True:
+            while b.stop is None:
                 i = b.claim()
                 if i < 0:
                     break
                 b.work(i)
-        finally:
             _inside.pool = before
-        try:
-            self.active.remove(b)            # every item taken (the workers may be asleep)
-        except ValueError:
-            pass
-        if b.left:
-            # the blocks the workers still run: on this core a while, then asleep
-            n = len(items)
-            if self.spin is not None:
-                ptr = b.finished.ctypes.data
-                seen = int(b.finished[0])
-                while seen < n:
-                    now = self.spin(ptr, seen, self.ns)
-                    if now == seen:
-                        break
-                    seen = now
-            b.event.wait()
-        for e in b.errors:
+            self._forget(b)                  # every item taken (the workers may be asleep)
+            if b.left:
+                self._wait(b)
+        except BaseException as exc:
+            # interrupted while taking or waiting (a signal arrives on this thread): the
+            # items not started are dropped, the running ones end before this returns
+            # (they write into the caller's arrays), then the interrupt goes on
+            _inside.pool = before
+            b.cancel()
+            self._forget(b)
+            while b.left:
+                try:
+                    b.event.wait()
+                except BaseException:        # a second Ctrl-C: the blocks still end first
+                    pass
+            raise exc
+        stop, errors, results = b.stop, b.errors, b.results
+        b.errors = b.stop = None             # no cycle through the raised traceback
+        if stop is not None:
+            raise stop
+        for e in errors:
             if e is not None:
                 raise e
-        return b.results
+        return results
 
+    def _forget(self, b: _Batch) -> None:
+        try:
+            self.active.remove(b)
+        except ValueError:
+            pass
+
+    def _wait(self, b: _Batch) -> None:
+        """Until the items the workers still run end: on this core a while (the compiled
+        spin), then asleep."""
+        n = b.n
+        if self.spin is not None:
+            ptr = b.finished.ctypes.data
+            seen = int(b.finished[0])
+            while seen < n:
+                now = self.spin(ptr, seen, self.ns)
+                if now == seen:
+                    break
+                seen = now
+        b.event.wait()
 
 
 def _hot_pool(k: int) -> _HotPool:
