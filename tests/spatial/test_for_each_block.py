@@ -181,12 +181,17 @@ def test_a_pool_thread_that_fell_asleep_is_woken_for_new_blocks(native, monkeypa
 
     monkeypatch.setenv("COOPSIM_NATIVE", native)
     pool = _blocks._HotPool(2)
-    assert (pool.spin is None) == (native == "0" or _native.library() is None)
-    pool.ns = 1_000_000
-    for _ in range(3):
-        assert len(set(_meet(pool.run))) == 2
-        time.sleep(0.05)                            # long past the 1 ms: asleep
-        assert pool.sleeping == 1
+    try:
+        assert (pool.spin is None) == (native == "0" or _native.library() is None)
+        pool.ns = 1_000_000
+        for _ in range(3):
+            assert len(set(_meet(pool.run))) == 2
+            time.sleep(0.05)                        # long past the 1 ms: asleep
+            assert pool.sleeping == 1
+    finally:
+        pool.close()
+    assert not any(t.is_alive() for t in pool.threads)
+    assert pool.run(lambda x: x + 1, [1, 2]) == [2, 3]          # on the caller now
 
 
 def test_errors_of_several_blocks_raise_the_first_in_order_after_all_ran(monkeypatch):

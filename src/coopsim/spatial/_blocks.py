@@ -239,9 +239,12 @@ class _HotPool:
         self.active: list = []                          # batches with items left
         self.cond = threading.Condition(threading.Lock())
         self.sleeping = 0
+        self.closed = False
+        self.threads = []
         for j in range(k - 1):
-            threading.Thread(target=self._worker, name=f"coopsim-block_{j}",
-                             daemon=True).start()
+            t = threading.Thread(target=self._worker, name=f"coopsim-block_{j}", daemon=True)
+            t.start()
+            self.threads.append(t)
 
     def _take(self):
         """A batch with an item left and that item's index, or (None, -1)."""
@@ -262,7 +265,7 @@ class _HotPool:
     def _worker(self):
         _mark_pool_thread()
         ptr = self.posted.ctypes.data
-        while True:
+        while not self.closed:
             seen = int(self.posted[0])
             b, i = self._take()
             if b is not None:
@@ -272,11 +275,23 @@ class _HotPool:
                 continue                                # new work while waiting
             with self.cond:
                 self.sleeping += 1
-                while not self.active:
+                while not self.active and not self.closed:
                     self.cond.wait()
                 self.sleeping -= 1
 
+    def close(self) -> None:
+        """End the pool's threads once they finish their blocks (a pool made apart from
+        the process's own, :func:`_hot_pool`; calls after this run on the caller)."""
+        self.closed = True
+        self.posted[0] += 1
+        with self.cond:
+            self.cond.notify_all()
+        for t in self.threads:
+            t.join()
+
     def run(self, fn, items) -> list:
+        if self.closed:
+            return [fn(x) for x in items]
         b = _Batch(fn, items)
         self.active.append(b)
         self.posted[0] += 1
