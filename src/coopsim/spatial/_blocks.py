@@ -54,8 +54,8 @@ _inside = threading.local()
 
 def _forget_pool() -> None:
     """In a child process made by ``fork``: the parent's pool threads do not exist there,
-    so its executors would queue work that nobody runs (a forked worker would wait
-    forever); the child makes its own on first use."""
+    so its pools would post blocks that nobody takes but the caller (and a lock held at
+    the fork would stay held); the child makes its own on first use."""
     global _pool_lock
     _pool.clear()
     _pool_lock = threading.Lock()         # (held by another thread at the fork, maybe)
