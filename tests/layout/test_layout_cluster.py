@@ -49,3 +49,21 @@ def test_workers_that_fill_the_cores_plan_on_one_thread_unless_told(setting, mon
         # where the server they fork from started before it was set)
         assert {env for env, _ in seen.values()} <= {"2", None}
     assert os.environ.get("COOPSIM_THREADS") == setting        # this process: untouched
+
+
+def test_a_worker_started_again_plans_on_one_thread_too(monkeypatch):
+    """The one-thread setting is a worker plugin: a worker the nanny starts again (after
+    a crash, past its memory limit) gets it as well."""
+    monkeypatch.delenv("COOPSIM_THREADS", raising=False)
+    n = os.cpu_count() or 1
+    probe = lambda: (__import__("os").getpid(),                          # noqa: E731
+                     __import__("os").environ.get("COOPSIM_THREADS"))
+    with engine.dask_client(None, n) as client:
+        before = client.run(probe)
+        client.restart()
+        client.wait_for_workers(n, timeout=60)
+        after = client.run(probe)
+    assert {env for _, env in before.values()} == {"1"}
+    assert {env for _, env in after.values()} == {"1"}
+    # new worker processes
+    assert not {pid for pid, _ in before.values()} & {pid for pid, _ in after.values()}

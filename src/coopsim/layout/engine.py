@@ -139,11 +139,6 @@ def _forked_workers():
                 os.environ[k] = v
 
 
-def _plan_on_one_thread() -> None:
-    """In a local cluster's worker: plan with one block thread (:func:`dask_client`)."""
-    os.environ[THREADS_ENV] = "1"
-
-
 @contextlib.contextmanager
 def dask_client(scheduler: str | None = None, workers: int | None = None):
     """A ``dask.distributed`` client: of the running scheduler at ``scheduler``, or of a
@@ -191,9 +186,9 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     try:
         if n >= (os.cpu_count() or 1) and not os.environ.get(THREADS_ENV, "").strip():
             # the processes fill the cores: each plans on one thread (COOPSIM_THREADS=1),
-            # as each does BLAS; a second block thread per process would wait on its
-            # core (spatial._blocks) for blocks of time the other processes need
-            client.run(_plan_on_one_thread)
+            # as each does BLAS (layout.workers.OneBlockThread)
+            from coopsim.layout.workers import OneBlockThread
+            client.register_plugin(OneBlockThread())
         yield client
     finally:
         client.close()
