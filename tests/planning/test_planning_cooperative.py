@@ -154,6 +154,27 @@ def test_tool_motion_in_base_is_the_two_steps_in_one(native_on, monkeypatch, N):
                                atol=1e-14)
 
 
+def test_tool_motions_in_blocks_on_two_threads_equal_one_thread_bit_for_bit(native_on,
+                                                                            monkeypatch):
+    """Equations (1), (4)-(6) through the compiled kernel over blocks on the pool
+    (pointers moved to each block's first sample): the bits of one thread."""
+    from coopsim.planning.cooperative import tool_motion_in_base
+    N = 20000
+    rng = np.random.default_rng(9)
+    X = _object_motion(np.linspace(0, 3, N))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    X_PT = transforms_from(matrices_from_axis_angle([0.3, 0.1, -0.2]), [0.04, -0.1, 0.02])
+    X_RB = transforms_from(matrices_from_axis_angle([0.0, 0.2, 1.5]), [0.4, -0.3, 0.05])
+    got = {}
+    for k in ("1", "2"):
+        monkeypatch.setenv("COOPSIM_THREADS", k)
+        got[k] = tool_motion_in_base(X_RB, X, V, A, X_PT)
+    for a, b in zip(got["1"], got["2"]):
+        np.testing.assert_array_equal(b, a)
+    np.testing.assert_allclose(got["2"][0], tool_targets_from_object(X_RB, X, X_PT),
+                               atol=1e-14)
+
+
 def test_tool_motion_in_base_into_given_arrays(native_on):
     """out=: the compiled kernel writes into the arrays given and returns them; arrays
     of another shape or layout are refused."""

@@ -207,10 +207,40 @@ def test_the_probes_fma_rounds_once():
 
 @pytest.mark.usefixtures("native_on")
 def test_a_long_grid_past_the_blocks_of_the_numpy_twin(monkeypatch):
-    # the numpy twin runs in blocks of 8,192 samples, the compiled kernel in one call
+    # the numpy twin runs in blocks of 8,192 samples, the compiled kernel in blocks too
+    # (on both cores)
     rng = np.random.default_rng(11)
     path = _random_path(rng, "euler", "ZYX")
     _assert_twins(path, np.linspace(path.t0 - 0.1, path.t_end + 0.1, 20000), monkeypatch)
+
+
+@pytest.mark.usefixtures("native_on")
+@pytest.mark.parametrize("rotation", ["euler", "axis"])
+def test_long_grids_in_blocks_on_two_threads_equal_one_thread_bit_for_bit(rotation,
+                                                                          monkeypatch):
+    """The compiled kernel over blocks on the pool (every pointer moved to the block's
+    first sample) gives the bits of one thread, also where a block starts on a time
+    repeated from the block before (the kernel copies a repeated time's values)."""
+    from coopsim.spatial import for_each_block
+    rng = np.random.default_rng(12)
+    path = _random_path(rng, rotation, "ZYX")
+    t = np.linspace(path.t0 - 0.1, path.t_end + 0.1, 20000)
+    starts = []
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    for_each_block(lambda sl: starts.append(sl.start), len(t))
+    starts = sorted(starts)[1:]
+    assert starts                                   # more than one block
+    for k in starts:
+        t[k - 2:k + 2] = t[k - 2]                   # repeated across the boundary
+    got = {}
+    for k in ("1", "2"):
+        monkeypatch.setenv("COOPSIM_THREADS", k)
+        got[k] = path.evaluate(t)
+    for f in ("X", "V", "A", "segment", "x"):
+        a, b = getattr(got["1"], f), getattr(got["2"], f)
+        assert (a is None) == (b is None)
+        if a is not None:
+            np.testing.assert_array_equal(b, a, err_msg=f)
 
 
 @pytest.mark.parametrize("rotation", ["euler", "axis"])

@@ -657,10 +657,8 @@ int coopsim_interf_block(
     if (b == 0 || Kc == 0) return IF_OK;
     for (int32_t c = 0; c < C; ++c)
         if (col_cat[c] < 0 || col_cat[c] >= N_CATEGORIES) return IF_EBAD;
-    /* the category minima in this call's own memory while it runs, written back at the
-     * end: every column reads them, and the caller's are small arrays that can share a
-     * cache line with those of a block another thread runs at the same time (two
-     * blocks on two threads ran 1.7x slower each while they did) */
+    /* the category minima: this call works on copies, written back at the end (so the
+     * caller's arrays are written once, whatever the return path below) */
     double cat_value[N_CATEGORIES];
     int64_t cat_sample[N_CATEGORIES], cat_col[N_CATEGORIES];
     memcpy(cat_value, cat_value_io, sizeof cat_value);

@@ -39,7 +39,8 @@ PAIR_BLOCK = 1 << 18
 #: pairs would make that overhead grow with the square of the robots.
 MIN_BLOCK = 512
 
-#: Threads only for plans of at least this many samples (two blocks of MIN_BLOCK or more).
+#: Threads only for plans of at least this many samples (on two threads, blocks of 1,024
+#: or more).
 THREAD_MIN_SAMPLES = 2048
 
 #: A pair is skipped only when its lower bound exceeds what it is compared with by more

@@ -250,9 +250,10 @@ class NativePlan:
         rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf),
                      None if fk is None else ptr(fk), ptr(X), *self._caps,
                      ptr(gaddr), *self._grip, ptr(skip), *self._tables, st.thr, slack,
-                     None if given is None else ptr(given), ptr(st.best), ptr(best_col), ptr(st.rmin), ptr(laddr),
-                     ptr(self.nl), ptr(cat.value), ptr(cat_sample), ptr(cat_col),
-                     None if bound is None else ptr(bound), None if P is None else ptr(P), None if Q is None else ptr(Q),
+                     None if given is None else ptr(given), ptr(st.best), ptr(best_col),
+                     ptr(st.rmin), ptr(laddr), ptr(self.nl), ptr(cat.value), ptr(cat_sample),
+                     ptr(cat_col), None if bound is None else ptr(bound),
+                     None if P is None else ptr(P), None if Q is None else ptr(Q),
                      None if W is None else ptr(W), None if wcol is None else ptr(wcol),
                      ptr(self.counts if counts is None else counts))
         if rc != 0:

@@ -8,6 +8,7 @@ batch grows (measured in BENCHMARKS.md). This is the loop over blocks, not over 
 
 from __future__ import annotations
 
+import functools
 import os
 import threading
 
@@ -84,16 +85,11 @@ class on_this_thread:
         return False
 
 
+@functools.cache
 def _cores() -> int:
     """``os.cpu_count()``, read once (it reads the system's CPU list each call, about
     35 us on a virtual machine, and :func:`threads` is asked before every batch)."""
-    n = _cores_seen.get("n")
-    if n is None:
-        n = _cores_seen["n"] = os.cpu_count() or 1
-    return n
-
-
-_cores_seen: dict = {}
+    return os.cpu_count() or 1
 
 
 def threads() -> int:
@@ -298,15 +294,17 @@ class _HotPool:
         if self.sleeping:
             with self.cond:
                 self.cond.notify_all()
-        before = getattr(_inside, "pool", False)
-        _inside.pool = True                  # blocks run here call their blocks inline
         try:
-            while b.stop is None:
-                i = b.claim()
-                if i < 0:
-                    break
-                b.work(i)
-            _inside.pool = before
+            before = getattr(_inside, "pool", False)
+            _inside.pool = True              # blocks run here call their blocks inline
+            try:
+                while b.stop is None:
+                    i = b.claim()
+                    if i < 0:
+                        break
+                    b.work(i)
+            finally:
+                _inside.pool = before
             self._forget(b)                  # every item taken (the workers may be asleep)
             if b.left:
                 self._wait(b)
@@ -314,7 +312,6 @@ class _HotPool:
             # interrupted while taking or waiting (a signal arrives on this thread): the
             # items not started are dropped, the running ones end before this returns
             # (they write into the caller's arrays), then the interrupt goes on
-            _inside.pool = before
             b.cancel()
             self._forget(b)
             while b.left:
