@@ -211,3 +211,54 @@ def test_partial_rotation_equals_scipy_rotation_vectors():
     got = _partial_rotation(R.as_matrix(), frac)
     np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
     np.testing.assert_allclose(got[5:10], R.as_matrix()[5:10], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("native", ["1", "0"])
+def test_rest_and_motion_in_blocks_equal_one_pass_bit_for_bit(native, monkeypatch):
+    """The check's rest flags and motion bounds in blocks on two threads (blocks of 64
+    samples: many of them, each interval at a block's edge included) are the bits of
+    object_at_rest and the motion bounds over the whole plan in one pass, compiled and
+    numpy: the object resting at both ends, still in the middle too (not at rest there:
+    neither end's pose)."""
+    from coopsim import _native
+    from coopsim.interference import check as ck
+    from coopsim.interference.pairs import pair_table
+    from coopsim.spatial import _blocks
+    monkeypatch.setenv(_native.ENV_SWITCH, native)
+    rng = np.random.default_rng(11)
+    wc = _cell([_X((0.0, 0.0, 0.0)), _X((0.6, 0.0, 0.0), np.pi)])
+    N = 1000
+    t = np.linspace(0.0, 2.0, N)
+    qs = [np.cumsum(rng.normal(scale=0.01, size=(N, 5)), axis=0) for _ in range(2)]
+    X = np.tile(_X((0.3, 0.0, 0.2)), (N, 1, 1))
+    move = slice(200, 800)
+    X[move, :3, 3] += np.linspace(0.0, 0.3, 600)[:, None] * [1.0, 0.5, 0.2]
+    X[move, :3, :3] = Rotation.from_rotvec(
+        np.linspace(0.0, 0.8, 600)[:, None] * [0.0, 0.6, 0.8]).as_matrix()
+    X[800:, :3, 3] += [0.3, 0.15, 0.06]           # put down elsewhere
+    X[800:, :3, :3] = X[799, :3, :3]
+    X[450:470] = X[449]                           # still for a moment in the air
+    plan = plan_from_joint_motion(wc, t, qs, phase="cooperation", X_RP=X)
+    tab = pair_table(wc, True)
+    monkeypatch.setenv("COOPSIM_THREADS", "2")
+    monkeypatch.setattr(_blocks, "SAMPLE_BLOCK", 64)
+    calls = []
+    real = ck.for_each_block
+
+    def counted(fn, n, block=64):
+        calls.append(n)
+        return real(fn, n, block)
+    monkeypatch.setattr(ck, "for_each_block", counted)
+    rest, (rob, obj) = ck._rest_and_motion(tab, plan, N, plan.X_RP)
+    assert calls == [N]
+    want_rob, want_obj = ck._motion_bounds(tab, plan, N, plan.X_RP)
+    want_rest = ck.object_at_rest(plan.X_RP)
+    np.testing.assert_array_equal(rest, want_rest)
+    np.testing.assert_array_equal(rob, want_rob)
+    np.testing.assert_array_equal(obj, want_obj)
+    assert rob.shape == (2, N - 1) and obj.shape == (N - 1,)
+    # what the flags mean: at rest at the two ends only, not while still in the air
+    # (sample 200 is still the start pose, 799 already the end pose)
+    assert rest[:201].all() and rest[799:].all() and not rest[201:799].any()
+    assert np.all(obj[200:449] > 0.0) and np.all(obj[449:469] == 0.0)
+    assert np.all(obj[469:799] > 0.0) and np.all(obj[799:] == 0.0)

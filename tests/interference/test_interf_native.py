@@ -380,6 +380,49 @@ def test_object_at_rest_compiled_equals_numpy(monkeypatch):
 
 
 @needs_kernel
+def test_box_object_floor_distances_compiled_equal_numpy_bit_for_bit(monkeypatch):
+    """The box object's distances to the floor (the check's object - floor column): the
+    compiled pass against box_plane_distance and _resting in numpy, bit for bit, on
+    random rotations and heights; a resting sample above the floor gets inf, a resting
+    one that penetrates keeps its depth, a NaN entry stays NaN; and the lowest corner's
+    height by brute force over the eight corners."""
+    from scipy.spatial.transform import Rotation
+
+    from coopsim.interference.solids import _CORNERS
+    rng = np.random.default_rng(8)
+    N = 700
+    X = np.tile(np.eye(4), (N, 1, 1))
+    X[:, :3, :3] = Rotation.random(N, random_state=9).as_matrix()
+    X[:, :3, 3] = rng.normal(scale=0.2, size=(N, 3))
+    h = np.array([0.12, 0.05, 0.3])
+    X[600, 2, 1] = np.nan
+    rest = rng.random(N) < 0.3
+    rest[600] = True
+
+    class St:                        # what _object_floor reads of a block's state
+        pass
+    st = St()
+    st.tab = type("Tab", (), {})()
+    st.tab.obj = type("Obj", (), {"kind": "box", "half_extents": h})()
+    st.tab.floor_z = -0.05
+    st.rest = rest
+    got = blocks._object_floor(st, X)
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    assert native.box_floor_kernel() is None
+    want = blocks._object_floor(st, X)
+    np.testing.assert_array_equal(got, want)
+    corners = np.einsum("nij,cj->nci", X[:, :3, :3], _CORNERS * h) + X[:, None, :3, 3]
+    low = corners[:, :, 2].min(axis=1) - st.tab.floor_z
+    ok = np.isfinite(low)
+    shown = np.where(rest & (low >= 0.0), np.inf, low)
+    np.testing.assert_allclose(got[ok], shown[ok], rtol=0, atol=1e-15)
+    assert np.isnan(got[600])
+    pen = rest & ok & (low < 0.0)
+    assert pen.sum() > 20 and np.all(got[pen] < 0.0)
+    assert np.all(np.isinf(got[rest & ok & (low >= 0.0)]))
+
+
+@needs_kernel
 def test_object_at_rest_with_the_ends_given_compiled_equals_numpy(monkeypatch):
     """A part of the plan's poses with the plan's first and last given (the interference
     stream's rest flags): the compiled pass against the numpy one, and against the flags

@@ -29,7 +29,7 @@ KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rh
            "coopsim_chain_fk", "coopsim_chain_fk_frames", "coopsim_chain_fk_jacobian",
            "coopsim_ik_6r", "coopsim_rnea", "coopsim_torque_stats", "coopsim_object_load",
            "coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
-           "coopsim_interf_rest", "coopsim_ik_dls", "coopsim_twist_manip",
+           "coopsim_interf_rest", "coopsim_interf_box_floor", "coopsim_ik_dls", "coopsim_twist_manip",
            "coopsim_fk_rates", "coopsim_chain_fk_rates", "coopsim_rigid_motion",
            "coopsim_pose_errors", "coopsim_kin_checks", "coopsim_phase_summary",
            "coopsim_constraint_max", "coopsim_path_eval", "coopsim_joint_move",

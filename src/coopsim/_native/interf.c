@@ -1055,6 +1055,26 @@ COOPSIM_KERNEL int coopsim_interf_object_motion(int64_t N, const double *X, doub
     return IF_OK;
 }
 
+/* blocks._object_floor of a box object (half extents h) above the floor z = floor_z:
+ * solids.box_plane_distance, its lowest corner's height o_z - sum_j h_j |R_zj| (the same
+ * operations in the same order: ((|R20| h0 + |R21| h1) + |R22| h2), subtracted from o_z,
+ * then floor_z), and blocks._resting: inf where rest[k] (NULL: none) and the distance
+ * is >= 0 (a NaN stays NaN, as numpy's where). X (N, 4, 4), out (N,). */
+COOPSIM_KERNEL int coopsim_interf_box_floor(int64_t N, const double *X, const double *h,
+                                            double floor_z, const uint8_t *rest, double *out)
+{
+    if (N < 0) return IF_EBAD;
+    const double h0 = h[0], h1 = h[1], h2 = h[2];
+#pragma omp simd
+    for (int64_t k = 0; k < N; ++k) {
+        const double *Y = X + 16 * k;
+        const double s = (fabs(Y[8]) * h0 + fabs(Y[9]) * h1) + fabs(Y[10]) * h2;
+        const double d = (Y[11] - s) - floor_z;
+        out[k] = (rest && rest[k] && d >= 0.0) ? INFINITY : d;
+    }
+    return IF_OK;
+}
+
 /* check.py's object at rest: out[k] = 1 where every entry of X[k] is within tol of the
  * pose F or of the pose E (each (4, 4)); F, E NULL: the first and the last of X
  * (X (N, 4, 4), the plan's poses or a part of them with the plan's two ends given). */

@@ -245,6 +245,20 @@ def _object_floor(st, X):
     """``(b,)`` the object's distances to the floor at the block's samples (inf where it
     rests and does not penetrate, :func:`_resting`)."""
     tab, obj = st.tab, st.tab.obj
+    if obj.kind == "box":
+        fn = native.box_floor_kernel()
+        if fn is not None and X.shape == (len(X), 4, 4):
+            # box_plane_distance and _resting in one compiled pass (the same bits), the
+            # GIL released: the blocks of two threads do not wait for each other here
+            X = np.ascontiguousarray(X, dtype=float)
+            h = np.ascontiguousarray(obj.half_extents, dtype=float)
+            rest = np.ascontiguousarray(st.rest, dtype=np.bool_)
+            D = np.empty(len(X))
+            P = _native_lib.ptr
+            rc = fn(len(X), P(X), P(h), float(tab.floor_z), P(rest), P(D))
+            if rc != 0:
+                raise RuntimeError(f"box floor kernel failed ({rc})")
+            return D
     R, o = X[:, :3, :3], X[:, :3, 3]
     if obj.kind == "box":
         D = box_plane_distance(R, o, obj.half_extents, tab.floor_z)

@@ -98,6 +98,7 @@ from coopsim.interference.blocks import CategoryMinima, evaluate_samples
 from coopsim.interference.continuous import lever_arms, object_motion, refine, robot_motion
 from coopsim.interference.pairs import KIND_CATEGORY, pair_table
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
+from coopsim.spatial import for_each_block
 from coopsim.interference.witness import witness_points
 from coopsim.status import Status
 
@@ -252,12 +253,14 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     grasped = [np.asarray(tr.grasped, dtype=bool) for tr in plan.robots]
     if early is not None:
         early.prepare(plan)         # its thread compares what it checked with the plan
-    rest = object_at_rest(X_RP)
     motion = None
-    if early is not None and continuous and continuous_until is None and N > 1:
-        # the motion bounds between the samples (all of them: no continuous_until) while
-        # the stream's thread finishes
-        motion = _motion_bounds(tab0, plan, N, X_RP)
+    if continuous and continuous_until is None and N > 1 and tab0.P:
+        # the rest flags and the motion bounds between all the samples (no
+        # continuous_until: every interval is refined), in one pass of blocks on the
+        # pool's threads (with a stream, while its thread finishes)
+        rest, motion = _rest_and_motion(tab0, plan, N, X_RP)
+    else:
+        rest = object_at_rest(X_RP)
     pre = None if early is None else early.take(plan, thr, self_collision, witnesses, rest)
     if pre is None:
         tab = tab0
@@ -313,16 +316,48 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     return result
 
 
+def _levers(tab):
+    """Per robot its links' lever arms (:func:`~coopsim.interference.continuous.
+    lever_arms`), once per table (tables are kept: pairs.pair_table)."""
+    levers = tab.derived.get("lever_arms")
+    if levers is None:
+        levers = tab.derived["lever_arms"] = [lever_arms(m, lay) for m, lay
+                                              in zip(tab.models, tab.layouts)]
+    return levers
+
+
 def _motion_bounds(tab, plan, n, X_RP):
     """The motion bounds between the first ``n`` samples (:mod:`~coopsim.interference.
     continuous`): per robot its links' (stacked), the object's."""
-    levers = tab.derived.get("lever_arms")
-    if levers is None:              # once per table (tables are kept: pairs.pair_table)
-        levers = tab.derived["lever_arms"] = [lever_arms(m, lay) for m, lay
-                                              in zip(tab.models, tab.layouts)]
+    levers = _levers(tab)
     rob = np.stack([robot_motion(m, L, np.asarray(tr.q, dtype=float)[:n])
                     for m, L, tr in zip(tab.models, levers, plan.robots)])
     return rob, object_motion(X_RP[:n], tab.obj.extent)
+
+
+def _rest_and_motion(tab, plan, n, X_RP):
+    """:func:`object_at_rest` of the ``n`` poses and :func:`_motion_bounds` between
+    them, in blocks of samples on the pool's threads: each sample's rest flag and each
+    interval's bounds depend on that sample (and the plan's first and last pose) or on
+    the interval's two samples only, so the blocks give the same bits as one pass."""
+    levers = _levers(tab)
+    X_RP = np.ascontiguousarray(X_RP[:n], dtype=float)
+    qs = [np.ascontiguousarray(np.asarray(tr.q, dtype=float)[:n]) for tr in plan.robots]
+    first, last = X_RP[0], X_RP[-1]
+    rest = np.empty(n, dtype=bool)
+    rob = np.empty((len(qs), n - 1))
+    obj = np.empty(n - 1)
+
+    def block(sl):
+        lo, hi = sl.start, sl.stop
+        rest[lo:hi] = object_at_rest(X_RP[lo:hi], first, last)
+        if lo < n - 1:        # intervals lo .. hi - 1 (the last sample starts none)
+            top = min(hi, n - 1)
+            for r, (m, L, q) in enumerate(zip(tab.models, levers, qs)):
+                rob[r, lo:top] = robot_motion(m, L, q[lo:top + 1])
+            obj[lo:top] = object_motion(X_RP[lo:top + 1], tab.obj.extent)
+    for_each_block(block, n)
+    return rest, (rob, obj)
 
 
 def _after_stream(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress):

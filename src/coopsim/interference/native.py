@@ -41,7 +41,7 @@ _ARGS = [_I64, _I64, _I32, _P, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P,
 
 #: The interference kernels (``_native/interf.c``), all of one argument version.
 NAMES = ("coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
-         "coopsim_interf_rest")
+         "coopsim_interf_rest", "coopsim_interf_box_floor")
 
 #: The kernel's number of categories (``N_CATEGORIES`` in ``_native/interf.c``).
 N_CATEGORIES = 4
@@ -66,6 +66,15 @@ def rest_kernel():
     if _kernel() is None:
         return None
     return _native.kernel("coopsim_interf_rest", [_I64, _P, _P, _P, _F, _P])
+
+
+def box_floor_kernel():
+    """``coopsim_interf_box_floor`` (a box object's distances to the floor, as
+    :func:`~coopsim.interference.blocks._object_floor` computes them), or None when the
+    compiled interference kernels are not usable."""
+    if _kernel() is None:
+        return None
+    return _native.kernel("coopsim_interf_box_floor", [_I64, _P, _P, _F, _P, _P])
 
 
 def digest_kernel():
