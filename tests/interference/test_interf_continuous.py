@@ -214,20 +214,21 @@ def test_partial_rotation_equals_scipy_rotation_vectors():
 
 
 @pytest.mark.parametrize("native", ["1", "0"])
-def test_rest_and_motion_in_blocks_equal_one_pass_bit_for_bit(native, monkeypatch):
-    """The check's rest flags and motion bounds in blocks on two threads (blocks of 64
-    samples: many of them, each interval at a block's edge included) are the bits of
-    object_at_rest and the motion bounds over the whole plan in one pass, compiled and
-    numpy: the object resting at both ends, still in the middle too (not at rest there:
-    neither end's pose)."""
+@pytest.mark.parametrize("threads, N", [("2", 1000), ("1", 1025)])
+def test_rest_and_motion_in_blocks_equal_one_pass_bit_for_bit(native, threads, N,
+                                                              monkeypatch):
+    """The check's rest flags and motion bounds in blocks of 64 samples (many of them,
+    each interval at a block's edge included; on two threads, and on one with a last
+    block of one sample, which starts no interval) are the bits of object_at_rest and
+    the motion bounds over the whole plan in one pass, compiled and numpy: the object
+    resting at both ends, still in the middle too (not at rest there: neither end's
+    pose)."""
     from coopsim import _native
     from coopsim.interference import check as ck
     from coopsim.interference.pairs import pair_table
-    from coopsim.spatial import _blocks
     monkeypatch.setenv(_native.ENV_SWITCH, native)
     rng = np.random.default_rng(11)
     wc = _cell([_X((0.0, 0.0, 0.0)), _X((0.6, 0.0, 0.0), np.pi)])
-    N = 1000
     t = np.linspace(0.0, 2.0, N)
     qs = [np.cumsum(rng.normal(scale=0.01, size=(N, 5)), axis=0) for _ in range(2)]
     X = np.tile(_X((0.3, 0.0, 0.2)), (N, 1, 1))
@@ -240,12 +241,11 @@ def test_rest_and_motion_in_blocks_equal_one_pass_bit_for_bit(native, monkeypatc
     X[450:470] = X[449]                           # still for a moment in the air
     plan = plan_from_joint_motion(wc, t, qs, phase="cooperation", X_RP=X)
     tab = pair_table(wc, True)
-    monkeypatch.setenv("COOPSIM_THREADS", "2")
-    monkeypatch.setattr(_blocks, "SAMPLE_BLOCK", 64)
+    monkeypatch.setenv("COOPSIM_THREADS", threads)
     calls = []
     real = ck.for_each_block
 
-    def counted(fn, n, block=64):
+    def counted(fn, n, block=64):           # blocks of 64 samples
         calls.append(n)
         return real(fn, n, block)
     monkeypatch.setattr(ck, "for_each_block", counted)

@@ -407,6 +407,14 @@ def test_box_object_floor_distances_compiled_equal_numpy_bit_for_bit(monkeypatch
     st.tab.floor_z = -0.05
     st.rest = rest
     got = blocks._object_floor(st, X)
+    # without rest flags (NULL): box_plane_distance alone
+    from coopsim.interference.solids import box_plane_distance
+    fn, P = native.box_floor_kernel(), _native.ptr
+    Xc = np.ascontiguousarray(X)
+    bare = np.empty(N)
+    assert fn(N, P(Xc), P(h), st.tab.floor_z, None, P(bare)) == 0
+    np.testing.assert_array_equal(bare, box_plane_distance(X[:, :3, :3], X[:, :3, 3], h,
+                                                           st.tab.floor_z))
     monkeypatch.setenv("COOPSIM_NATIVE", "0")
     assert native.box_floor_kernel() is None
     want = blocks._object_floor(st, X)

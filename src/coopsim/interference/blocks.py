@@ -247,7 +247,8 @@ def _object_floor(st, X):
     tab, obj = st.tab, st.tab.obj
     if obj.kind == "box":
         fn = native.box_floor_kernel()
-        if fn is not None and X.shape == (len(X), 4, 4):
+        if fn is not None and X.shape == (len(X), 4, 4) \
+                and np.shape(st.rest) == (len(X),):
             # box_plane_distance and _resting in one compiled pass (the same bits), the
             # GIL released: the blocks of two threads do not wait for each other here
             X = np.ascontiguousarray(X, dtype=float)
@@ -448,8 +449,8 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
     groups = tab.groups
     if native is not None:
         # every group of primitive pairs in one compiled pass (the object on the floor
-        # among them, its distances from numpy), then the rest in numpy (the order
-        # changes speed only, never the result)
+        # among them, its distances given: _object_floor's), then the rest in numpy (the
+        # order changes speed only, never the result)
         done = {id(g) for g in native.groups}
         rest_groups = [g for g in groups if id(g) not in done]
         given = None if native.given_group is None else _object_floor(st, X)

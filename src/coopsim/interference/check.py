@@ -98,8 +98,8 @@ from coopsim.interference.blocks import CategoryMinima, evaluate_samples
 from coopsim.interference.continuous import lever_arms, object_motion, refine, robot_motion
 from coopsim.interference.pairs import KIND_CATEGORY, pair_table
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
-from coopsim.spatial import for_each_block
 from coopsim.interference.witness import witness_points
+from coopsim.spatial import for_each_block
 from coopsim.status import Status
 
 __all__ = ["CATEGORIES", "ClearanceEvent", "InterferenceResult", "check_interference", "blocks"]

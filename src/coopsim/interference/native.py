@@ -3,8 +3,9 @@
 The kernel takes, once per plan, the capsules as joint frames applied to fixed local
 points (:func:`~coopsim.interference.geometry.capsule_ends`) and the columns of the pair
 groups it handles, in the pair table's group order: the object - floor column (its
-distances computed in numpy and given per block), capsule - floor, self pairs, robot -
-robot pairs, capsule - box object, capsule - static box obstacle. Per block it computes
+distances given per block: :func:`~coopsim.interference.blocks._object_floor`, compiled
+for a box object), capsule - floor, self pairs, robot - robot pairs, capsule - box
+object, capsule - static box obstacle. Per block it computes
 the capsules from the joint frames, which grippers are at their grasp, and every such
 column with the same exact kernels as :mod:`coopsim.interference.blocks` (the same
 operations in the same order, so the same bits), updating the block's running minima
