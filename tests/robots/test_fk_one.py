@@ -262,3 +262,73 @@ def test_the_ready_calls_write_only_into_buffers_they_keep(name, monkeypatch):
     assert all(np.all(c == 7.0) for c in canaries)
     np.testing.assert_array_equal(J, jacobian(q[None], X_tool=m.X_tool, **m.dh_args()))
     np.testing.assert_array_equal(X, fk(q[None], X_tool=m.X_tool, **m.dh_args()))
+
+
+def _module_path():
+    return _native.module_function("fk_one")
+
+
+@pytest.mark.skipif(_native.module_function("fk_one") is None,
+                    reason="compiled kernels not built")
+@pytest.mark.parametrize("name", MODELS)
+@pytest.mark.parametrize("tooled", [False, True])
+def test_one_configuration_through_the_module_call(name, tooled):
+    """forward_kinematics' one-configuration call through module.c's fk_one (the kernel
+    on the caller's q into a new array, no shared buffer): the batched kernels' bits for
+    DH tables and general chains (ur5e, kr6_r700 come from URDFs), with their own tool
+    and a turned and shifted one; a strided view of q; a sum of joint values beyond
+    1e308 refused, huge finite ones accepted."""
+    from coopsim.errors import InputError
+    from coopsim.robots import kinematics as K
+    m = _tooled(name) if tooled else load_model(name)
+    rng = np.random.default_rng(12)
+    fk1 = K._one_calls(m)[0]
+    assert fk1 is not None and fk1.__code__ is K._module_call(None, b"", None).__code__
+    for _ in range(5):
+        q = rng.uniform(-2.0, 2.0, m.n)
+        X = forward_kinematics(m, q)
+        np.testing.assert_array_equal(X, _batched(m, q))
+        np.testing.assert_array_equal(fk1(q), X)
+        wide = np.zeros((m.n, 3))
+        wide[:, 1] = q
+        np.testing.assert_array_equal(forward_kinematics(m, wide[:, 1]), X)  # strided
+    with pytest.raises(InputError, match="too large"):
+        forward_kinematics(m, np.full(m.n, 1e308))
+    big = np.full(m.n, 1e300)
+    np.testing.assert_array_equal(forward_kinematics(m, big), _batched(m, big))
+
+
+@pytest.mark.skipif(_native.module_function("fk_one") is None,
+                    reason="compiled kernels not built")
+def test_the_module_call_refuses_what_is_not_its_spec_or_buffers():
+    """fk_one checks its arguments: a spec of another size, q of the wrong length or type,
+    an output of the wrong size or read-only: ValueError or TypeError, nothing written."""
+    import struct
+    fast = _module_path()
+    m = load_model("rhino_xr3")
+    from coopsim.robots import kinematics as K
+    nat = K._native_table(m.n, m.a, m.alpha, m.d, m.theta, m.is_revolute, m.X_base)
+    spec = struct.pack("=qqqQQQ", 0, m.n, 0, _native.ptr(nat[0]), _native.ptr(nat[1]), 0)
+    q, X = np.zeros(m.n), np.full((1, 4, 4), 7.0)
+    assert fast(spec, q, X) == 0
+    np.testing.assert_array_equal(X, fk(q[None], **m.dh_args()))
+    X[:] = 7.0
+    for args in [(spec[:-8], q, X), (spec, np.zeros(m.n + 1), X),
+                 (spec, q.astype(np.float32), X), (spec, q, np.zeros((1, 4, 3))),
+                 (spec, q, np.zeros((1, 4, 4), np.float32))]:
+        with pytest.raises(ValueError):
+            fast(*args)
+    ro = np.zeros((1, 4, 4))
+    ro.setflags(write=False)
+    with pytest.raises((ValueError, BufferError)):
+        fast(spec, q, ro)
+    with pytest.raises(TypeError):
+        fast(spec, q)
+    with pytest.raises(TypeError):
+        fast("not bytes", q, X)
+    assert np.all(X == 7.0)
+    bad = struct.pack("=qqqQQQ", 0, 0, 0, _native.ptr(nat[0]), _native.ptr(nat[1]), 0)
+    with pytest.raises(ValueError):
+        fast(bad, q, X)
+    q[1] = np.nan
+    assert fast(spec, q, X) == 1000 and np.all(X == 7.0)

@@ -29,9 +29,10 @@ KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rh
            "coopsim_chain_fk", "coopsim_chain_fk_frames", "coopsim_chain_fk_jacobian",
            "coopsim_ik_6r", "coopsim_rnea", "coopsim_torque_stats", "coopsim_object_load",
            "coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
-           "coopsim_interf_rest", "coopsim_interf_box_floor", "coopsim_ik_dls", "coopsim_twist_manip",
-           "coopsim_fk_rates", "coopsim_chain_fk_rates", "coopsim_rigid_motion",
-           "coopsim_pose_errors", "coopsim_kin_checks", "coopsim_phase_summary",
+           "coopsim_interf_rest", "coopsim_interf_box_floor", "coopsim_ik_dls",
+           "coopsim_twist_manip", "coopsim_fk_rates", "coopsim_chain_fk_rates",
+           "coopsim_rigid_motion", "coopsim_pose_errors", "coopsim_kin_checks",
+           "coopsim_phase_summary",
            "coopsim_constraint_max", "coopsim_path_eval", "coopsim_joint_move",
            "coopsim_wrench_peaks", "coopsim_unwrap_seed", "coopsim_digest",
            "coopsim_fk_motion", "coopsim_chain_fk_motion", "coopsim_spin_while")
@@ -93,8 +94,9 @@ def _load():
             missing = [k for k in KERNELS if not hasattr(cand, k)]
             if abi == ABI and not missing:
                 lib = cand
-                global _addr
+                global _addr, _module
                 _addr = getattr(_kernels, "addr", None)
+                _module = _kernels
             else:
                 what = f"ABI {abi}, expected {ABI}" if abi != ABI else \
                     "missing " + ", ".join(missing)
@@ -172,6 +174,17 @@ PTR = ctypes.c_void_p
 
 #: the library module's ``addr`` (the buffer protocol in C), once the library is loaded
 _addr = None
+#: the library as a Python module (its functions called as Python functions, not
+#: through ctypes: ``module_function``), once it is loaded and current
+_module = None
+
+
+def module_function(name):
+    """The library module's Python-callable function ``name`` (``module.c``), or None:
+    the library not built, stale, or without it. Not switched off by COOPSIM_NATIVE
+    (callers read the switch themselves, as for :func:`_load`'s library)."""
+    _load()
+    return getattr(_module, name, None)
 
 
 def ptr(a):

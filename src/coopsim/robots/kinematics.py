@@ -20,6 +20,7 @@ from __future__ import annotations
 import ctypes
 import math
 import os
+import struct
 import threading
 import weakref
 
@@ -584,10 +585,13 @@ def _one_calls(model):
     """``(fk(q), jacobian(q))`` for one configuration of ``model``, each one kernel
     call, or ``(None, None)``.
 
-    Each has its own buffers (``q`` is copied in, the result copied out) whose
-    addresses, like the model's table's, are ctypes arguments built here once: taking
-    an array's address costs more than the kernel on one configuration. A lock per
-    model keeps threads from sharing the buffers; each call is :func:`_ready_call`.
+    The FK, where the library module has ``fk_one`` (``_native/module.c``), is
+    :func:`_module_call`: the kernel on the caller's ``q`` into a new array, the model's
+    table addresses packed here once. Otherwise, and for the Jacobian, each has its own
+    buffers (``q`` is copied in, the result copied out) whose addresses, like the
+    model's table's, are ctypes arguments built here once: taking an array's address
+    costs more than the kernel on one configuration. A lock per model keeps threads
+    from sharing the buffers; each call is :func:`_ready_call`.
     """
     arrays = (model.a, model.alpha, model.d, model.theta, model.X_base, model.X_tool,
               model.joint_T)
@@ -622,12 +626,20 @@ def _one_calls(model):
     lock = threading.Lock()
     keep = (nat, X_tool)             # the kernels are given these arrays' addresses
 
-    q_fk = np.zeros(n)
-    X = np.empty((1, 4, 4))
-    args_fk = (i64(1), i32(n), vp(_native.ptr(q_fk))) + table + mod + (
-        None if tool_is_eye else vp(_native.ptr(X_tool)), vp(_native.ptr(X)))
-    fk_one = _ready_call(kernel("coopsim_chain_fk" if chain else "coopsim_fk"), args_fk,
-                         q_fk, X, lock, keep)
+    fast = _native.module_function("fk_one")
+    if fast is not None:
+        # module.c's fk_one: the kernel on the caller's q and a new X, no shared buffers
+        spec = struct.pack("=qqqQQQ", int(chain), n,
+                           0 if chain else int(bool(model.modified)), _native.ptr(nat[0]),
+                           _native.ptr(nat[1]), 0 if tool_is_eye else _native.ptr(X_tool))
+        fk_one = _module_call(fast, spec, keep)
+    else:
+        q_fk = np.zeros(n)
+        X = np.empty((1, 4, 4))
+        args_fk = (i64(1), i32(n), vp(_native.ptr(q_fk))) + table + mod + (
+            None if tool_is_eye else vp(_native.ptr(X_tool)), vp(_native.ptr(X)))
+        fk_one = _ready_call(kernel("coopsim_chain_fk" if chain else "coopsim_fk"),
+                             args_fk, q_fk, X, lock, keep)
 
     q_j = np.zeros(n)
     XJ = np.empty((1, 4, 4))
@@ -659,6 +671,32 @@ def _ready_call(call, args, q_in, out, lock, keep):
             if err:
                 _kernel_failed(err)
             return out.copy()
+
+    one.keep = keep
+    return one
+
+
+#: ``fk_one``'s status for joint values whose sum is not finite (``module.c``)
+_FK_ONE_NOT_FINITE = 1000
+
+
+def _module_call(fast, spec, keep):
+    """``f(q)``: ``module.c``'s ``fk_one`` on ``q`` (float64, ``(n,)``) into a new
+    ``(1, 4, 4)`` array; ``q`` checked finite as in :func:`_ready_call`. ``f.keep`` holds
+    the arrays whose addresses ``spec`` packs."""
+    empty = np.empty
+
+    def one(q):
+        X = empty((1, 4, 4))
+        try:
+            err = fast(spec, q, X)
+        except (ValueError, BufferError):     # a strided view: its values side by side
+            err = fast(spec, np.ascontiguousarray(q, dtype=np.float64), X)
+        if err:
+            if err == _FK_ONE_NOT_FINITE:
+                _not_finite(q)
+            _kernel_failed(err)
+        return X
 
     one.keep = keep
     return one
