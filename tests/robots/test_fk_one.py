@@ -273,29 +273,37 @@ def _module_path():
 @pytest.mark.parametrize("name", MODELS)
 @pytest.mark.parametrize("tooled", [False, True])
 def test_one_configuration_through_the_module_call(name, tooled):
-    """forward_kinematics' one-configuration call through module.c's fk_one (the kernel
-    on the caller's q into a new array, no shared buffer): the batched kernels' bits for
-    DH tables and general chains (ur5e, kr6_r700 come from URDFs), with their own tool
-    and a turned and shifted one; a strided view of q; a sum of joint values beyond
-    1e308 refused, huge finite ones accepted."""
+    """forward_kinematics' and geometric_jacobian's one-configuration calls through
+    module.c's fk_one and jacobian_one (the kernel on the caller's q into a new array, no
+    shared buffer): the batched kernels' bits for DH tables and general chains (ur5e,
+    kr6_r700 come from URDFs), with their own tool and a turned and shifted one; a
+    strided view of q; a sum of joint values beyond 1e308 refused, huge finite ones
+    accepted."""
     from coopsim.errors import InputError
     from coopsim.robots import kinematics as K
     m = _tooled(name) if tooled else load_model(name)
     rng = np.random.default_rng(12)
-    fk1 = K._one_calls(m)[0]
-    assert fk1 is not None and fk1.__code__ is K._module_call(None, b"", None).__code__
+    fk1, jac1 = K._one_calls(m)
+    code = K._module_call(None, b"", (1,), None).__code__
+    assert fk1.__code__ is code and jac1.__code__ is code
     for _ in range(5):
         q = rng.uniform(-2.0, 2.0, m.n)
-        X = forward_kinematics(m, q)
+        X, J = forward_kinematics(m, q), geometric_jacobian(m, q)
         np.testing.assert_array_equal(X, _batched(m, q))
+        np.testing.assert_array_equal(J, jacobian(q[None], X_tool=m.X_tool, **m.dh_args()))
         np.testing.assert_array_equal(fk1(q), X)
+        np.testing.assert_array_equal(jac1(q), J)
         wide = np.zeros((m.n, 3))
         wide[:, 1] = q
         np.testing.assert_array_equal(forward_kinematics(m, wide[:, 1]), X)  # strided
-    with pytest.raises(InputError, match="too large"):
-        forward_kinematics(m, np.full(m.n, 1e308))
+        np.testing.assert_array_equal(geometric_jacobian(m, wide[:, 1]), J)
+    for fn in (forward_kinematics, geometric_jacobian):
+        with pytest.raises(InputError, match="too large"):
+            fn(m, np.full(m.n, 1e308))
     big = np.full(m.n, 1e300)
     np.testing.assert_array_equal(forward_kinematics(m, big), _batched(m, big))
+    np.testing.assert_array_equal(geometric_jacobian(m, big),
+                                  jacobian(big[None], X_tool=m.X_tool, **m.dh_args()))
 
 
 @pytest.mark.skipif(_native.module_function("fk_one") is None,
@@ -308,7 +316,8 @@ def test_the_module_call_refuses_what_is_not_its_spec_or_buffers():
     m = load_model("rhino_xr3")
     from coopsim.robots import kinematics as K
     nat = K._native_table(m.n, m.a, m.alpha, m.d, m.theta, m.is_revolute, m.X_base)
-    spec = struct.pack("=qqqQQQ", 0, m.n, 0, _native.ptr(nat[0]), _native.ptr(nat[1]), 0)
+    spec = struct.pack("=qqqqQQQ", 0, m.n, 0, 0, _native.ptr(nat[0]), _native.ptr(nat[1]),
+                       0)
     q, X = np.zeros(m.n), np.full((1, 4, 4), 7.0)
     assert fast(spec, q, X) == 0
     np.testing.assert_array_equal(X, fk(q[None], **m.dh_args()))
@@ -327,8 +336,20 @@ def test_the_module_call_refuses_what_is_not_its_spec_or_buffers():
     with pytest.raises(TypeError):
         fast("not bytes", q, X)
     assert np.all(X == 7.0)
-    bad = struct.pack("=qqqQQQ", 0, 0, 0, _native.ptr(nat[0]), _native.ptr(nat[1]), 0)
+    bad = struct.pack("=qqqqQQQ", 0, 0, 0, 0, _native.ptr(nat[0]), _native.ptr(nat[1]), 0)
     with pytest.raises(ValueError):
         fast(bad, q, X)
+    jac = _native.module_function("jacobian_one")
+    J = np.full((1, 6, m.n), 7.0)
+    with pytest.raises(ValueError):          # the Jacobian needs the tool's address
+        jac(spec, q, J)
+    tool = np.ascontiguousarray(m.X_tool, dtype=float)
+    spec_j = spec[:-8] + struct.pack("=Q", _native.ptr(tool))
+    with pytest.raises(ValueError):          # an output of the pose's size
+        jac(spec_j, q, X)
+    assert jac(spec_j, q, J) == 0
+    np.testing.assert_array_equal(J, jacobian(q[None], X_tool=m.X_tool, **m.dh_args()))
     q[1] = np.nan
+    J[:] = 7.0
     assert fast(spec, q, X) == 1000 and np.all(X == 7.0)
+    assert jac(spec_j, q, J) == 1000 and np.all(J == 7.0)

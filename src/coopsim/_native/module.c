@@ -34,32 +34,39 @@ static PyObject *kernels_addr(PyObject *self, PyObject *a)
     return PyLong_FromVoidPtr(p);
 }
 
-/* fk_one(spec, q, X): one configuration's tool pose, coopsim_fk or coopsim_chain_fk
- * with N = 1 on q (C-contiguous float64 of n values) into X (C-contiguous, writable, 16
- * float64), the model's tables described by spec (bytes of one_spec_t, packed once per
- * model by coopsim.robots.kinematics: their arrays live as long as its entry). The
- * ctypes call with its prepared arguments took about 0.9 us of a 3.3 us call, copying
- * q in and out of shared buffers (which needed a lock) 0.7 more; here the buffers are
- * the caller's. Returns the kernel's status, FK_ONE_NOT_FINITE when the sum of q's
- * values (in order, as Python's sum of floats) is not finite (NaN, infinity, or beyond
- * 1e308: the caller names the entry). */
+/* fk_one(spec, q, X) and jacobian_one(spec, q, J): one configuration's tool pose X (16
+ * float64) or geometric Jacobian J (6 n float64), coopsim_fk / coopsim_chain_fk or
+ * coopsim_fk_jacobian / coopsim_chain_fk_jacobian with N = 1 on q (C-contiguous float64,
+ * n values), written into the caller's C-contiguous writable array; the model's tables
+ * described by spec (bytes of one_spec_t, packed once per model by
+ * coopsim.robots.kinematics, whose entry keeps their arrays alive). Through ctypes with
+ * prepared arguments the call took about 0.9 us of a 3.3 us FK, copying q in and out of
+ * shared buffers (which needed a lock) 0.7 more; here the buffers are the caller's.
+ * Return the kernel's status, or ONE_NOT_FINITE when the sum of q's values (in order, as
+ * Python's sum of floats) is not finite (NaN, infinity, or beyond 1e308: the caller
+ * names the entry). */
 typedef struct {
-    int64_t chain, n, modified;
-    const double *table, *X_base, *X_tool;      /* X_tool NULL: the identity */
+    int64_t chain, n, modified, rot_tool;
+    const double *table, *X_base, *X_tool;      /* X_tool NULL: the identity (FK only) */
 } one_spec_t;
 
-#define FK_ONE_NOT_FINITE 1000
+#define ONE_NOT_FINITE 1000
 
 int coopsim_fk(int64_t N, int32_t n, const double *q, const double *dh,
                const double *X_base, int32_t modified, const double *X_tool, double *X);
 int coopsim_chain_fk(int64_t N, int32_t n, const double *q, const double *ch,
                      const double *X_base, const double *X_tool, double *X);
+int coopsim_fk_jacobian(int64_t N, int32_t n, const double *q, const double *dh,
+                        const double *X_base, int32_t modified, const double *X_tool,
+                        int32_t rot_tool, double *X, double *J, double *F);
+int coopsim_chain_fk_jacobian(int64_t N, int32_t n, const double *q, const double *ch,
+                              const double *X_base, const double *X_tool, int32_t rot_tool,
+                              double *X, double *J, double *F);
 
-static PyObject *kernels_fk_one(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+static PyObject *one_call(PyObject *const *args, Py_ssize_t nargs, int jac)
 {
-    (void)self;
     if (nargs != 3) {
-        PyErr_SetString(PyExc_TypeError, "fk_one(spec, q, X) takes 3 arguments");
+        PyErr_SetString(PyExc_TypeError, "takes 3 arguments: (spec, q, out)");
         return NULL;
     }
     char *sp;
@@ -67,55 +74,78 @@ static PyObject *kernels_fk_one(PyObject *self, PyObject *const *args, Py_ssize_
     if (PyBytes_AsStringAndSize(args[0], &sp, &sl) < 0) return NULL;
     one_spec_t s;
     if (sl != (Py_ssize_t)sizeof s) {
-        PyErr_SetString(PyExc_ValueError, "fk_one: not a one-configuration spec");
+        PyErr_SetString(PyExc_ValueError, "not a one-configuration spec");
         return NULL;
     }
     memcpy(&s, sp, sizeof s);
-    if (s.n < 1 || s.n > 64 || !s.table || !s.X_base) {
-        PyErr_SetString(PyExc_ValueError, "fk_one: not a one-configuration spec");
+    if (s.n < 1 || s.n > 64 || !s.table || !s.X_base || (jac && !s.X_tool)) {
+        PyErr_SetString(PyExc_ValueError, "not a one-configuration spec");
         return NULL;
     }
-    Py_buffer qb, xb;
+    Py_buffer qb, ob;
     if (PyObject_GetBuffer(args[1], &qb, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) return NULL;
     if (qb.len != (Py_ssize_t)(s.n * (int64_t)sizeof(double)) || qb.itemsize != sizeof(double)
             || (qb.format && strcmp(qb.format, "d") != 0)) {
         PyBuffer_Release(&qb);
-        PyErr_SetString(PyExc_ValueError, "fk_one: q must be n float64 values");
+        PyErr_SetString(PyExc_ValueError, "q must be n float64 values");
         return NULL;
     }
-    if (PyObject_GetBuffer(args[2], &xb, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE | PyBUF_FORMAT)
+    if (PyObject_GetBuffer(args[2], &ob, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE | PyBUF_FORMAT)
             < 0) {
         PyBuffer_Release(&qb);
         return NULL;
     }
-    if (xb.len != (Py_ssize_t)(16 * sizeof(double)) || xb.itemsize != sizeof(double)
-            || (xb.format && strcmp(xb.format, "d") != 0)) {
+    const int64_t want = jac ? 6 * s.n : 16;
+    if (ob.len != (Py_ssize_t)(want * (int64_t)sizeof(double)) || ob.itemsize != sizeof(double)
+            || (ob.format && strcmp(ob.format, "d") != 0)) {
         PyBuffer_Release(&qb);
-        PyBuffer_Release(&xb);
-        PyErr_SetString(PyExc_ValueError, "fk_one: X must be 16 writable float64 values");
+        PyBuffer_Release(&ob);
+        PyErr_SetString(PyExc_ValueError, "the output must be writable float64 values of "
+                                          "the result's size");
         return NULL;
     }
     const double *q = (const double *)qb.buf;
+    double *out = (double *)ob.buf;
     double sum = 0.0;
     for (int64_t i = 0; i < s.n; ++i) sum += q[i];
+    const int32_t n = (int32_t)s.n, rot = (int32_t)(s.rot_tool != 0);
     int rc;
+    double X[16];                 /* the Jacobian kernels' tool pose, not returned */
     if (!isfinite(sum))
-        rc = FK_ONE_NOT_FINITE;
-    else if (s.chain)
-        rc = coopsim_chain_fk(1, (int32_t)s.n, q, s.table, s.X_base, s.X_tool,
-                              (double *)xb.buf);
+        rc = ONE_NOT_FINITE;
+    else if (jac)
+        rc = s.chain ? coopsim_chain_fk_jacobian(1, n, q, s.table, s.X_base, s.X_tool, rot, X,
+                                                 out, NULL)
+                     : coopsim_fk_jacobian(1, n, q, s.table, s.X_base, (int32_t)s.modified,
+                                           s.X_tool, rot, X, out, NULL);
     else
-        rc = coopsim_fk(1, (int32_t)s.n, q, s.table, s.X_base, (int32_t)s.modified,
-                        s.X_tool, (double *)xb.buf);
+        rc = s.chain ? coopsim_chain_fk(1, n, q, s.table, s.X_base, s.X_tool, out)
+                     : coopsim_fk(1, n, q, s.table, s.X_base, (int32_t)s.modified, s.X_tool,
+                                  out);
     PyBuffer_Release(&qb);
-    PyBuffer_Release(&xb);
+    PyBuffer_Release(&ob);
     return PyLong_FromLong(rc);
+}
+
+static PyObject *kernels_fk_one(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    return one_call(args, nargs, 0);
+}
+
+static PyObject *kernels_jacobian_one(PyObject *self, PyObject *const *args,
+                                      Py_ssize_t nargs)
+{
+    (void)self;
+    return one_call(args, nargs, 1);
 }
 
 static PyMethodDef kernels_methods[] = {
     {"addr", kernels_addr, METH_O, "Address of a C-contiguous buffer's data."},
     {"fk_one", (PyCFunction)(void (*)(void))kernels_fk_one, METH_FASTCALL,
      "One configuration's tool pose: fk_one(spec, q, X) -> status."},
+    {"jacobian_one", (PyCFunction)(void (*)(void))kernels_jacobian_one, METH_FASTCALL,
+     "One configuration's geometric Jacobian: jacobian_one(spec, q, J) -> status."},
     {NULL, NULL, 0, NULL},
 };
 

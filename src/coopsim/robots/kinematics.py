@@ -585,10 +585,9 @@ def _one_calls(model):
     """``(fk(q), jacobian(q))`` for one configuration of ``model``, each one kernel
     call, or ``(None, None)``.
 
-    The FK, where the library module has ``fk_one`` (``_native/module.c``), is
-    :func:`_module_call`: the kernel on the caller's ``q`` into a new array, the model's
-    table addresses packed here once. Otherwise, and for the Jacobian, each has its own
-    buffers (``q`` is copied in, the result copied out) whose addresses, like the
+    Where the library module has ``fk_one`` and ``jacobian_one`` (``_native/module.c``),
+    each is :func:`_module_call`: the kernel on the caller's ``q`` into a new array, the
+    model's table addresses packed here once. Otherwise each has its own buffers (``q`` is copied in, the result copied out) whose addresses, like the
     model's table's, are ctypes arguments built here once: taking an array's address
     costs more than the kernel on one configuration. A lock per model keeps threads
     from sharing the buffers; each call is :func:`_ready_call`.
@@ -626,25 +625,34 @@ def _one_calls(model):
     lock = threading.Lock()
     keep = (nat, X_tool)             # the kernels are given these arrays' addresses
 
-    fast = _native.module_function("fk_one")
-    if fast is not None:
-        # module.c's fk_one: the kernel on the caller's q and a new X, no shared buffers
-        spec = struct.pack("=qqqQQQ", int(chain), n,
-                           0 if chain else int(bool(model.modified)), _native.ptr(nat[0]),
-                           _native.ptr(nat[1]), 0 if tool_is_eye else _native.ptr(X_tool))
-        fk_one = _module_call(fast, spec, keep)
-    else:
-        q_fk = np.zeros(n)
-        X = np.empty((1, 4, 4))
-        args_fk = (i64(1), i32(n), vp(_native.ptr(q_fk))) + table + mod + (
-            None if tool_is_eye else vp(_native.ptr(X_tool)), vp(_native.ptr(X)))
-        fk_one = _ready_call(kernel("coopsim_chain_fk" if chain else "coopsim_fk"),
-                             args_fk, q_fk, X, lock, keep)
+    rot_tool = int(not np.array_equal(X_tool[:3, :3], np.eye(3)))
+
+    def spec(tool):
+        # module.c's one_spec_t: the model's table addresses, packed once
+        return struct.pack("=qqqqQQQ", int(chain), n,
+                           0 if chain else int(bool(model.modified)), rot_tool,
+                           _native.ptr(nat[0]), _native.ptr(nat[1]), tool)
+
+    fast_fk, fast_jac = _native.module_function("fk_one"), \
+        _native.module_function("jacobian_one")
+    if fast_fk is not None and fast_jac is not None:
+        # module.c's calls: the kernel on the caller's q into a new array, no shared
+        # buffers (the FK without a tool when it is the identity, as coopsim_fk takes it)
+        return (_module_call(fast_fk, spec(0 if tool_is_eye else _native.ptr(X_tool)),
+                             (1, 4, 4), keep),
+                _module_call(fast_jac, spec(_native.ptr(X_tool)), (1, 6, n), keep))
+    # a library without them: ctypes calls with ready arguments on buffers of their own
+    q_fk = np.zeros(n)
+    X = np.empty((1, 4, 4))
+    args_fk = (i64(1), i32(n), vp(_native.ptr(q_fk))) + table + mod + (
+        None if tool_is_eye else vp(_native.ptr(X_tool)), vp(_native.ptr(X)))
+    fk_one = _ready_call(kernel("coopsim_chain_fk" if chain else "coopsim_fk"), args_fk,
+                         q_fk, X, lock, keep)
 
     q_j = np.zeros(n)
     XJ = np.empty((1, 4, 4))
     J = np.empty((1, 6, n))
-    rot = i32(int(not np.array_equal(X_tool[:3, :3], np.eye(3))))
+    rot = i32(rot_tool)
     args_j = (i64(1), i32(n), vp(_native.ptr(q_j))) + table + mod + (
         vp(_native.ptr(X_tool)), rot, vp(_native.ptr(XJ)), vp(_native.ptr(J)), None)
     jac_one = _ready_call(kernel("coopsim_chain_fk_jacobian" if chain else
@@ -680,14 +688,14 @@ def _ready_call(call, args, q_in, out, lock, keep):
 _FK_ONE_NOT_FINITE = 1000
 
 
-def _module_call(fast, spec, keep):
-    """``f(q)``: ``module.c``'s ``fk_one`` on ``q`` (float64, ``(n,)``) into a new
-    ``(1, 4, 4)`` array; ``q`` checked finite as in :func:`_ready_call`. ``f.keep`` holds
-    the arrays whose addresses ``spec`` packs."""
+def _module_call(fast, spec, shape, keep):
+    """``f(q)``: ``module.c``'s ``fk_one`` or ``jacobian_one`` (``fast``) on ``q``
+    (float64, ``(n,)``) into a new array of ``shape``; ``q`` checked finite as in
+    :func:`_ready_call`. ``f.keep`` holds the arrays whose addresses ``spec`` packs."""
     empty = np.empty
 
     def one(q):
-        X = empty((1, 4, 4))
+        X = empty(shape)
         try:
             err = fast(spec, q, X)
         except (ValueError, BufferError):     # a strided view: its values side by side
