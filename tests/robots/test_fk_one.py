@@ -176,10 +176,17 @@ def test_one_configuration_results_are_fresh_arrays():
                                   _batched(m, np.zeros(m.n)))
 
 
-def test_one_configuration_from_threads():
+@pytest.mark.parametrize("module_calls", [True, False])
+def test_one_configuration_from_threads(module_calls, monkeypatch):
+    """Four threads at once, through module.c's calls and through the ctypes calls (their
+    shared buffers behind a lock) that a library without them gets."""
     from concurrent.futures import ThreadPoolExecutor
 
+    from coopsim.robots import kinematics as K
     m = load_model("ur5e")
+    if not module_calls:
+        monkeypatch.setattr(_native, "module_function", lambda name: None)
+        monkeypatch.delitem(K._one, id(m), raising=False)    # made again, restored after
     rng = np.random.default_rng(5)
     qs = rng.uniform(m.q_min, m.q_max, (400, m.n))
     want_X = fk(qs, X_tool=m.X_tool, **m.dh_args())
@@ -240,18 +247,26 @@ def test_the_switch_is_read_as_the_loader_reads_it(monkeypatch, value):
 
 @pytest.mark.skipif(not _native.available(), reason="compiled kernels not built")
 @pytest.mark.parametrize("name", MODELS)
-def test_the_ready_calls_write_only_into_buffers_they_keep(name, monkeypatch):
+@pytest.mark.parametrize("module_calls", [True, False])
+def test_the_ready_calls_write_only_into_buffers_they_keep(name, module_calls, monkeypatch):
     """The one-configuration calls hand the kernel addresses prepared once: every
     buffer behind them must live as long as the call does. Freed, its memory goes to
     the next arrays of its size, which the kernel would then overwrite. (Compared with
-    the batch kernels' compiled results, whatever COOPSIM_NATIVE the suite runs with.)"""
+    the batch kernels' compiled results, whatever COOPSIM_NATIVE the suite runs with.)
+    Both ways: module.c's fk_one / jacobian_one, and the ctypes calls a library
+    without them gets."""
     import gc
 
     monkeypatch.setenv(_native.ENV_SWITCH, "1")
 
     from coopsim.robots import kinematics as K
+    if not module_calls:
+        monkeypatch.setattr(_native, "module_function", lambda name: None)
     m = load_model(name)
     fk1, jac1 = K._one_calls(m)
+    code = K._module_call(None, b"", (1,), None).__code__
+    assert (fk1.__code__ is code) == module_calls
+    assert (jac1.__code__ is code) == module_calls
     gc.collect()
     # arrays of the output buffers' sizes take any freed block of those sizes
     canaries = [np.full(shape, 7.0) for shape in [(1, 4, 4), (1, 6, m.n), (m.n,)] * 200]

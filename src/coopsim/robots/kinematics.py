@@ -587,10 +587,11 @@ def _one_calls(model):
 
     Where the library module has ``fk_one`` and ``jacobian_one`` (``_native/module.c``),
     each is :func:`_module_call`: the kernel on the caller's ``q`` into a new array, the
-    model's table addresses packed here once. Otherwise each has its own buffers (``q`` is copied in, the result copied out) whose addresses, like the
-    model's table's, are ctypes arguments built here once: taking an array's address
-    costs more than the kernel on one configuration. A lock per model keeps threads
-    from sharing the buffers; each call is :func:`_ready_call`.
+    model's table addresses packed here once. Otherwise each has its own buffers (``q``
+    is copied in, the result copied out) whose addresses, like the model's table's, are
+    ctypes arguments built here once: taking an array's address costs more than the
+    kernel on one configuration. A lock per model keeps threads from sharing the
+    buffers; each call is :func:`_ready_call`.
     """
     arrays = (model.a, model.alpha, model.d, model.theta, model.X_base, model.X_tool,
               model.joint_T)
@@ -608,6 +609,25 @@ def _one_calls(model):
     X_tool = np.ascontiguousarray(model.X_tool, dtype=np.float64)
     if not nat or X_tool.shape != (4, 4):
         return None, None
+    tool_is_eye = np.array_equal(X_tool, np.eye(4))
+    rot_tool = int(not np.array_equal(X_tool[:3, :3], np.eye(3)))
+    keep = (nat, X_tool)             # the kernels are given these arrays' addresses
+
+    fast_fk, fast_jac = _native.module_function("fk_one"), \
+        _native.module_function("jacobian_one")
+    if fast_fk is not None and fast_jac is not None:
+        def spec(tool):
+            # module.c's one_spec_t: the model's table addresses, packed once
+            return struct.pack("=qqqqQQQ", int(chain), n,
+                               0 if chain else int(bool(model.modified)), rot_tool,
+                               _native.ptr(nat[0]), _native.ptr(nat[1]), tool)
+        # the kernel on the caller's q into a new array, no shared buffers (the FK
+        # without a tool when it is the identity, as coopsim_fk takes it)
+        return (_module_call(fast_fk, spec(0 if tool_is_eye else _native.ptr(X_tool)),
+                             (1, 4, 4), keep),
+                _module_call(fast_jac, spec(_native.ptr(X_tool)), (1, 6, n), keep))
+
+    # a library without them: ctypes calls with ready arguments on buffers of their own
     lib = _native._load()[0]          # the library, whatever the switch says now
     vp, i32, i64 = ctypes.c_void_p, ctypes.c_int32, ctypes.c_int64
 
@@ -621,27 +641,7 @@ def _one_calls(model):
 
     table = (vp(_native.ptr(nat[0])), vp(_native.ptr(nat[1])))
     mod = () if chain else (i32(int(bool(model.modified))),)
-    tool_is_eye = np.array_equal(X_tool, np.eye(4))
     lock = threading.Lock()
-    keep = (nat, X_tool)             # the kernels are given these arrays' addresses
-
-    rot_tool = int(not np.array_equal(X_tool[:3, :3], np.eye(3)))
-
-    def spec(tool):
-        # module.c's one_spec_t: the model's table addresses, packed once
-        return struct.pack("=qqqqQQQ", int(chain), n,
-                           0 if chain else int(bool(model.modified)), rot_tool,
-                           _native.ptr(nat[0]), _native.ptr(nat[1]), tool)
-
-    fast_fk, fast_jac = _native.module_function("fk_one"), \
-        _native.module_function("jacobian_one")
-    if fast_fk is not None and fast_jac is not None:
-        # module.c's calls: the kernel on the caller's q into a new array, no shared
-        # buffers (the FK without a tool when it is the identity, as coopsim_fk takes it)
-        return (_module_call(fast_fk, spec(0 if tool_is_eye else _native.ptr(X_tool)),
-                             (1, 4, 4), keep),
-                _module_call(fast_jac, spec(_native.ptr(X_tool)), (1, 6, n), keep))
-    # a library without them: ctypes calls with ready arguments on buffers of their own
     q_fk = np.zeros(n)
     X = np.empty((1, 4, 4))
     args_fk = (i64(1), i32(n), vp(_native.ptr(q_fk))) + table + mod + (
@@ -684,8 +684,9 @@ def _ready_call(call, args, q_in, out, lock, keep):
     return one
 
 
-#: ``fk_one``'s status for joint values whose sum is not finite (``module.c``)
-_FK_ONE_NOT_FINITE = 1000
+#: ``fk_one``'s and ``jacobian_one``'s status for joint values whose sum is not finite
+#: (``ONE_NOT_FINITE`` in ``module.c``)
+_ONE_NOT_FINITE = 1000
 
 
 def _module_call(fast, spec, shape, keep):
@@ -701,7 +702,7 @@ def _module_call(fast, spec, shape, keep):
         except (ValueError, BufferError):     # a strided view: its values side by side
             err = fast(spec, np.ascontiguousarray(q, dtype=np.float64), X)
         if err:
-            if err == _FK_ONE_NOT_FINITE:
+            if err == _ONE_NOT_FINITE:
                 _not_finite(q)
             _kernel_failed(err)
         return X
