@@ -604,3 +604,22 @@ def test_an_object_rolling_at_the_floor_compiled_equal_numpy(monkeypatch, shape,
     a = _check(plan, monkeypatch, "1", continuous=False)
     b = _check(plan, monkeypatch, "0", continuous=False)
     _assert_identical(a, b)
+
+
+@pytest.mark.skipif(not _native.available(), reason="compiled kernels not built")
+def test_the_kept_kernel_answer_still_follows_the_switch_and_the_library(monkeypatch):
+    """native._kernel keeps its answer per loaded library: COOPSIM_NATIVE=0 still turns
+    the compiled check off at once, and a library loaded again (another object) is
+    looked at again, not answered from the last one."""
+    fn = native._kernel()
+    assert fn is not None and native._kernel() is fn
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    assert native._kernel() is None and native.rest_kernel() is None
+    monkeypatch.setenv("COOPSIM_NATIVE", "1")
+    assert native._kernel() is fn
+    # a library object the kernel was not looked up in: asked again (here: one without
+    # the interference kernels, so None)
+    class NoInterf:
+        pass
+    monkeypatch.setattr(_native, "library", lambda: NoInterf())
+    assert native._kernel() is None

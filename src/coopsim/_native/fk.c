@@ -685,21 +685,26 @@ typedef struct {
     double S[RT_M][RT_M][FK_BLOCK];  /* the system's factors */
     double x[FK_MAX_JOINTS][FK_BLOCK], y[RT_M][FK_BLOCK];  /* rates; J J^T's unknowns */
     double b[6][FK_BLOCK];           /* the right-hand side (V, then A - bias) */
+    double inv[RT_M][FK_BLOCK];      /* 1 / the pivots (0 where a pivot is 0) */
     double det[FK_BLOCK], lam2[FK_BLOCK], zero[FK_BLOCK];
 } rates_t;
 
 /* LU without pivoting of the tile's m x m systems S (in place); det and zero (1.0 where a
- * pivot is exactly zero) per sample */
+ * pivot is exactly zero) per sample; R->inv the pivots' reciprocals (0 for a zero pivot),
+ * by which the solves multiply. The multipliers divide: an exactly singular system
+ * (two equal columns of J) then has an exactly zero pivot, which multiplying by the
+ * reciprocal would round away */
 INLINE void tile_lu(rates_t *R, int msz, int m, double *restrict det, double *restrict zero)
 {
 #pragma omp simd
     for (int k = 0; k < m; ++k) det[k] = 1.0, zero[k] = 0.0;
     for (int c = 0; c < msz; ++c) {
-        double *restrict dc = R->S[c][c];
+        double *restrict dc = R->S[c][c], *restrict iv = R->inv[c];
 #pragma omp simd
         for (int k = 0; k < m; ++k) {
             det[k] *= dc[k];
             zero[k] = dc[k] == 0.0 ? 1.0 : zero[k];
+            iv[k] = dc[k] == 0.0 ? 0.0 : 1.0 / dc[k];
         }
         for (int r = c + 1; r < msz; ++r) {
             double *restrict f = R->S[r][c];
@@ -734,9 +739,9 @@ INLINE void tile_solve(const rates_t *R, int msz, int m, double (*x)[FK_BLOCK])
 #pragma omp simd
             for (int k = 0; k < m; ++k) xr[k] -= s[k] * xe[k];
         }
-        const double *restrict d = R->S[r][r];
+        const double *restrict iv = R->inv[r];
 #pragma omp simd
-        for (int k = 0; k < m; ++k) xr[k] = d[k] == 0.0 ? 0.0 : xr[k] / d[k];
+        for (int k = 0; k < m; ++k) xr[k] *= iv[k];
     }
 }
 
@@ -959,12 +964,16 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
             for (int c = 0; c < msz; ++c) memcpy(R->S[a][c], R->G[a][c], (size_t)m * sizeof(double));
         tile_lu(R, msz, m, R->det, R->zero);
         int damped = 0;
-        const uint8_t *un = unreach + k0;
+        const uint8_t *restrict un = unreach + k0;
+        double *restrict wo = w + k0, *restrict l2 = R->lam2;
+        const double *restrict dt = R->det;
+#pragma omp simd reduction(|:damped)
         for (int k = 0; k < m; ++k) {
-            const double wk = sqrt(R->det[k] > 0.0 ? R->det[k] : 0.0);
-            w[k0 + k] = wk;
-            R->lam2[k] = (un[k] || wk < w_min) ? damp2 : 0.0;
-            damped |= R->lam2[k] != 0.0;
+            const double wk = sqrt(dt[k] > 0.0 ? dt[k] : 0.0);
+            wo[k] = wk;
+            const double l = (un[k] != 0) | (wk < w_min) ? damp2 : 0.0;
+            l2[k] = l;
+            damped |= l != 0.0;
         }
         if (damped) {           /* the system G + lam2 I (G's factors where lam2 is 0) */
             for (int a = 0; a < msz; ++a)

@@ -51,14 +51,27 @@ assert len(CATEGORIES) == N_CATEGORIES
 KIND_CODE = {"plane": 0, "self": 1, "robots": 2, "object": 3, "box": 4, "objenv": 5}
 
 
+#: ``(library, its block kernel or None)`` of the last library looked at by :func:`_kernel`
+_checked = (None, None)
+
+
 def _kernel():
+    """The compiled block kernel, or None (no library, switched off, or one without this
+    version of the interference kernels). The library's answer is kept: a check asks
+    some ten times, and the switch (``COOPSIM_NATIVE``) is still read at each."""
+    global _checked
     lib = _native.library()
-    if lib is None or not all(hasattr(lib, x) for x in NAMES + ("coopsim_interf_abi",)):
+    if lib is None:
         return None
-    abi = _native.kernel("coopsim_interf_abi", [], ctypes.c_int)
-    if abi() != INTERF_ABI:
-        return None
-    return _native.kernel("coopsim_interf_block", _ARGS)
+    if _checked[0] is lib:
+        return _checked[1]
+    fn = None
+    if all(hasattr(lib, x) for x in NAMES + ("coopsim_interf_abi",)):
+        abi = _native.kernel("coopsim_interf_abi", [], ctypes.c_int)
+        if abi() == INTERF_ABI:
+            fn = _native.kernel("coopsim_interf_block", _ARGS)
+    _checked = (lib, fn)
+    return fn
 
 
 def rest_kernel():
