@@ -611,6 +611,7 @@ def test_the_kept_kernel_answer_still_follows_the_switch_and_the_library(monkeyp
     """native._kernel keeps its answer per loaded library: COOPSIM_NATIVE=0 still turns
     the compiled check off at once, and a library loaded again (another object) is
     looked at again, not answered from the last one."""
+    monkeypatch.setenv("COOPSIM_NATIVE", "1")
     fn = native._kernel()
     assert fn is not None and native._kernel() is fn
     monkeypatch.setenv("COOPSIM_NATIVE", "0")

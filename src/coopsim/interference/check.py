@@ -436,9 +436,10 @@ class PlanFrames:
                                             args["theta"], args["is_revolute"],
                                             args["X_base"])
                         mode = 2 if args.get("modified") else 1
+                ptr = _native.ptr       # (not .ctypes.data: some 3 us each)
                 out.append((q, nat, mode if nat else 0,
-                            (q.ctypes.data, q.strides[0], nat[0].ctypes.data,
-                             nat[1].ctypes.data) if nat else None))
+                            (ptr(q), q.strides[0], ptr(nat[0]), ptr(nat[1])) if nat
+                            else None))
             self._fk = out
         return self._fk
 

@@ -248,7 +248,8 @@ class NativePlan:
             raise ValueError(f"expected the object - floor distances of shape ({b},)")
         fr = [None if f is None else np.ascontiguousarray(f, dtype=float) for f in frames]
         X = np.ascontiguousarray(X, dtype=float)
-        faddr = np.array([0 if f is None else f.ctypes.data for f in fr] + [0], dtype=np.int64)
+        ptr = _native.ptr        # (an array's .ctypes.data costs some 3 us: a ctypes object)
+        faddr = np.array([0 if f is None else ptr(f) for f in fr] + [0], dtype=np.int64)
         if fk is not None:
             fk = np.ascontiguousarray(fk, dtype=np.int64)
             if fk.shape != (self.n_r, 4) or any(f is None and m <= 0
@@ -257,10 +258,10 @@ class NativePlan:
         elif any(f is None for f in fr):
             raise ValueError("expected the joint frames of every robot")
         links = [np.ascontiguousarray(lk) for lk in st.links]
-        laddr = np.array([lk.ctypes.data for lk in links] + [0], dtype=np.int64)
+        laddr = np.array([ptr(lk) for lk in links] + [0], dtype=np.int64)
         gr = [np.ascontiguousarray(grasped[i], dtype=np.bool_) if self.grip_on[i] else None
               for i in range(self.n_r)]
-        gaddr = np.array([0 if g is None else g.ctypes.data for g in gr] + [0], dtype=np.int64)
+        gaddr = np.array([0 if g is None else ptr(g) for g in gr] + [0], dtype=np.int64)
         # the state's arrays, in the kernel's types (copied back below where converted)
         best_col = st.best_col.astype(np.int64, copy=False)
         cat = st.cat
@@ -269,7 +270,6 @@ class NativePlan:
         if len(cat.value) != N_CATEGORIES or (bound is not None and (
                 bound.dtype != np.float64 or bound.shape != (N_CATEGORIES,))):
             raise ValueError(f"expected {N_CATEGORIES} category minima")
-        ptr = _native.ptr
         rc = self.fn(b, st.lo, self.n_r, ptr(faddr), ptr(self.nf),
                      None if fk is None else ptr(fk), ptr(X), *self._caps,
                      ptr(gaddr), *self._grip, ptr(skip), *self._tables, st.thr, slack,
