@@ -618,6 +618,11 @@ def test_the_kept_kernel_answer_still_follows_the_switch_and_the_library(monkeyp
     assert native._kernel() is None and native.rest_kernel() is None
     monkeypatch.setenv("COOPSIM_NATIVE", "1")
     assert native._kernel() is fn
+    # looked up again (nothing kept) while the switch reads 0 at the lookup's own second
+    # read: the kept answer is still the kernel, not a None kept for good
+    monkeypatch.setattr(native, "_checked", (None, None))
+    monkeypatch.setattr(_native, "kernel", lambda *a, **k: None)
+    assert native._kernel() is fn
     # a library object the kernel was not looked up in: asked again (here: one without
     # the interference kernels, so None)
     class NoInterf:

@@ -19,6 +19,7 @@
  * sin of alpha are the numpy kernel's (exact 0 and +-1 for the common twists) and cos/sin
  * of theta (used by prismatic joints) are computed by numpy as well.
  */
+#include <float.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -690,7 +691,7 @@ typedef struct {
 } rates_t;
 
 /* LU without pivoting of the tile's m x m systems S (in place); det and zero (1.0 where a
- * pivot is exactly zero) per sample; R->inv the pivots' reciprocals (0 for a zero pivot),
+ * pivot is zero or subnormal) per sample; R->inv the pivots' reciprocals (0 for those),
  * by which the solves multiply. The multipliers divide: an exactly singular system
  * (two equal columns of J) then has an exactly zero pivot, which multiplying by the
  * reciprocal would round away */
@@ -702,9 +703,13 @@ INLINE void tile_lu(rates_t *R, int msz, int m, double *restrict det, double *re
         double *restrict dc = R->S[c][c], *restrict iv = R->inv[c];
 #pragma omp simd
         for (int k = 0; k < m; ++k) {
+            /* a pivot below the smallest normal number counts as zero: its reciprocal
+             * would be infinite (0 times it NaN), the sample goes to the caller's
+             * pseudo-inverse like an exactly singular one */
+            const int tiny = fabs(dc[k]) < DBL_MIN;
             det[k] *= dc[k];
-            zero[k] = dc[k] == 0.0 ? 1.0 : zero[k];
-            iv[k] = dc[k] == 0.0 ? 0.0 : 1.0 / dc[k];
+            zero[k] = tiny ? 1.0 : zero[k];
+            iv[k] = tiny ? 0.0 : 1.0 / dc[k];
         }
         for (int r = c + 1; r < msz; ++r) {
             double *restrict f = R->S[r][c];

@@ -66,10 +66,12 @@ def _kernel():
     if _checked[0] is lib:
         return _checked[1]
     fn = None
+    # declare, not kernel: the switch read again here could flip between the two reads
+    # and leave None kept for this library
     if all(hasattr(lib, x) for x in NAMES + ("coopsim_interf_abi",)):
-        abi = _native.kernel("coopsim_interf_abi", [], ctypes.c_int)
-        if abi() == INTERF_ABI:
-            fn = _native.kernel("coopsim_interf_block", _ARGS)
+        abi = _native.declare("coopsim_interf_abi", [], ctypes.c_int)
+        if abi is not None and abi() == INTERF_ABI:
+            fn = _native.declare("coopsim_interf_block", _ARGS)
     _checked = (lib, fn)
     return fn
 
