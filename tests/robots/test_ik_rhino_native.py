@@ -491,3 +491,27 @@ def test_long_paths_in_blocks_on_two_threads_equal_one_call_bit_for_bit(monkeypa
     if b1 is not None:
         for f in EXACT_FIELDS + FLOAT_FIELDS:
             np.testing.assert_array_equal(getattr(b2, f), getattr(b1, f), err_msg=f)
+
+
+@pytest.mark.parametrize("start,count", [(0, 5), (120, 20), (250, 50)])
+def test_a_forced_branch_is_the_same_in_a_full_block_and_in_the_last_one(monkeypatch, rhino,
+                                                                          start, count):
+    """One branch forced for all targets: a target solved in a full block of the kernel
+    and in the padded last block of a shorter batch gives the same bits (joint values,
+    pose errors and flags), for each branch (the last block takes the one-branch stages
+    as the full ones do)."""
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
+    rng = np.random.default_rng(950 + start)
+    q, X = mixed_targets(rhino, rng, 300)
+    seed = np.array([0.1, -0.4, 0.9, 0.3, -2.0])
+    for b in range(4):
+        whole = rhino_ik(rhino, X, seed=seed, branch=b, validate=False)
+        part = rhino_ik(rhino, X[start:start + count], seed=seed, branch=b, validate=False)
+        sl = slice(start, start + count)
+        np.testing.assert_array_equal(part.q, whole.q[sl])
+        np.testing.assert_array_equal(part.pos_error, whole.pos_error[sl])
+        np.testing.assert_array_equal(part.rot_error, whole.rot_error[sl])
+        for f in EXACT_FIELDS:
+            np.testing.assert_array_equal(getattr(part, f), getattr(whole, f)[sl], err_msg=f)
+        # the branch reported is the forced one
+        assert np.all(part.branch == b)

@@ -547,8 +547,12 @@ long coopsim_rhino_ik(long n, const double *restrict X, const double *restrict s
             if (seed)
                 memcpy(sp + 5 * i, shared ? seed : seed + 5 * src, 5 * sizeof(double));
         }
-        run_block(BLK, Xp, seed ? sp : NULL, branch, bsp, check, &K, &w, qp, okp, rp, ex, of,
-                  wp, pe, re, bp, cp, fp);
+        /* the per-sample branches only where they were given: one branch forced for
+         * every sample takes the one-branch stages, as in the full blocks (bsp holds
+         * it at every sample, which run_block would solve as four branches and a
+         * choice: the same values, four times the work) */
+        run_block(BLK, Xp, seed ? sp : NULL, branch, branches ? bsp : NULL, check, &K, &w,
+                  qp, okp, rp, ex, of, wp, pe, re, bp, cp, fp);
         memcpy(q + 5 * full, qp, 5 * nb * sizeof(double));
         memcpy(ok + full, okp, nb);
         memcpy(reachable + full, rp, nb);
