@@ -686,7 +686,7 @@ typedef struct {
     double S[RT_M][RT_M][FK_BLOCK];  /* the system's factors */
     double x[FK_MAX_JOINTS][FK_BLOCK], y[RT_M][FK_BLOCK];  /* rates; J J^T's unknowns */
     double b[6][FK_BLOCK];           /* the right-hand side (V, then A - bias) */
-    double inv[RT_M][FK_BLOCK];      /* 1 / the pivots (0 where a pivot is 0) */
+    double inv[RT_M][FK_BLOCK];      /* 1 / the pivots (0 where one counts as zero) */
     double det[FK_BLOCK], lam2[FK_BLOCK], zero[FK_BLOCK];
 } rates_t;
 
