@@ -726,27 +726,50 @@ INLINE void tile_lu(rates_t *R, int msz, int m, double *restrict det, double *re
 }
 
 /* x <- S^-1 x for the factors of tile_lu (rows x[0..msz)) */
+/* four lanes in a vector register (GCC's vector extension: SSE2 pairs, AVX2 or AVX-512
+ * as the target clone has them); with -ffp-contract=off each operation rounds as the
+ * scalar one does */
+typedef double v4d __attribute__((vector_size(32)));
+/* (macros, not functions: a function returning v4d would change the ABI of the target
+ * clone without AVX, -Wpsabi) */
+#define ld4(p) (*(const v4d_u *)(const void *)(p))
+#define st4(p, v) (*(v4d_u *)(void *)(p) = (v))
+typedef double v4d_u __attribute__((vector_size(32), aligned(8), may_alias));
+
+/* x <- S^-1 x for the factors of tile_lu (rows x[0..msz)): row by row, each row's sum in
+ * a register, four lanes at a time (the rest one by one); per entry the same operations in
+ * the same order as column by column (x[c] is final when a row below takes it) */
 INLINE void tile_solve(const rates_t *R, int msz, int m, double (*x)[FK_BLOCK])
 {
-    for (int c = 0; c < msz; ++c)
-        for (int r = c + 1; r < msz; ++r) {
-            const double *restrict f = R->S[r][c];
-            double *restrict xr = x[r];
-            const double *restrict xc = x[c];
-#pragma omp simd
-            for (int k = 0; k < m; ++k) xr[k] -= f[k] * xc[k];
+    const int m4 = m & ~3;
+    for (int r = 1; r < msz; ++r) {
+        const double (*Sr)[FK_BLOCK] = R->S[r];
+        int k = 0;
+        for (; k < m4; k += 4) {
+            v4d v = ld4(x[r] + k);
+            for (int c = 0; c < r; ++c) v -= ld4(Sr[c] + k) * ld4(x[c] + k);
+            st4(x[r] + k, v);
         }
+        for (; k < m; ++k) {
+            double v = x[r][k];
+            for (int c = 0; c < r; ++c) v -= Sr[c][k] * x[c][k];
+            x[r][k] = v;
+        }
+    }
     for (int r = msz - 1; r >= 0; --r) {
-        double *restrict xr = x[r];
-        for (int e = r + 1; e < msz; ++e) {
-            const double *restrict s = R->S[r][e];
-            const double *restrict xe = x[e];
-#pragma omp simd
-            for (int k = 0; k < m; ++k) xr[k] -= s[k] * xe[k];
+        const double (*Sr)[FK_BLOCK] = R->S[r];
+        const double *iv = R->inv[r];
+        int k = 0;
+        for (; k < m4; k += 4) {
+            v4d v = ld4(x[r] + k);
+            for (int e = r + 1; e < msz; ++e) v -= ld4(Sr[e] + k) * ld4(x[e] + k);
+            st4(x[r] + k, v * ld4(iv + k));
         }
-        const double *restrict iv = R->inv[r];
-#pragma omp simd
-        for (int k = 0; k < m; ++k) xr[k] *= iv[k];
+        for (; k < m; ++k) {
+            double v = x[r][k];
+            for (int e = r + 1; e < msz; ++e) v -= Sr[e][k] * x[e][k];
+            x[r][k] = v * iv[k];
+        }
     }
 }
 
@@ -755,14 +778,14 @@ INLINE void tile_jt(const double *const *jr, int n, int m, double (*b)[FK_BLOCK]
                     double (*out)[FK_BLOCK])
 {
     for (int i = 0; i < n; ++i) {
+        const double *restrict j0 = jr[i], *restrict j1 = jr[n + i], *restrict j2 = jr[2 * n + i];
+        const double *restrict j3 = jr[3 * n + i], *restrict j4 = jr[4 * n + i];
+        const double *restrict j5 = jr[5 * n + i];
         double *restrict o = out[i];
 #pragma omp simd
-        for (int k = 0; k < m; ++k) o[k] = 0.0;
-        for (int e = 0; e < 6; ++e) {
-            const double *restrict je = jr[e * n + i], *restrict be = b[e];
-#pragma omp simd
-            for (int k = 0; k < m; ++k) o[k] += je[k] * be[k];
-        }
+        for (int k = 0; k < m; ++k)          /* the sum from 0.0 in row order */
+            o[k] = (((((0.0 + j0[k] * b[0][k]) + j1[k] * b[1][k]) + j2[k] * b[2][k])
+                     + j3[k] * b[3][k]) + j4[k] * b[4][k]) + j5[k] * b[5][k];
     }
 }
 
@@ -781,92 +804,74 @@ INLINE void tile_rates(rates_t *R, const double *const *jr, int n, int m,
     tile_jt(jr, n, m, R->y, out);
 }
 
-/* c = a x b over a tile (rows of 3) */
-INLINE void tile_cross(const double *a0, const double *a1, const double *a2, const double *b0,
-                       const double *b1, const double *b2, double *restrict c0,
-                       double *restrict c1, double *restrict c2, int m)
-{
-#pragma omp simd
-    for (int k = 0; k < m; ++k) {
-        c0[k] = a1[k] * b2[k] - a2[k] * b1[k];
-        c1[k] = a2[k] * b0[k] - a0[k] * b2[k];
-        c2[k] = a0[k] * b1[k] - a1[k] * b0[k];
-    }
-}
-
 /* R->b <- A - dJ/dt qd (qd rows in qd[0..n)); z, o of joint i's axis from `axis(i)`,
- * the tool point pt, Jv rows of the tile's Jacobian jr */
+ * the tool point pt, Jv rows of the tile's Jacobian jr. Four lanes at a time, every
+ * running sum (w, the origins' velocities, ov, ow, pd) in registers; per lane the same
+ * operations in the same order as row by row. The lanes past m up to the next multiple
+ * of four compute on the tile's other entries (finite values of an earlier tile or the
+ * zeros the work block starts with) and are not written out. */
 INLINE void tile_bias(rates_t *R, const frame_t *hist, const frame_t *tool,
                       const double *const *jr, const double *dh, const double *ch, int n,
                       int modified, int m, double (*qd)[FK_BLOCK], const double *A, int64_t k0)
 {
-    double w[3][FK_BLOCK] AL, ov[3][FK_BLOCK] AL, ow[3][FK_BLOCK] AL, pd[3][FK_BLOCK] AL;
-    double zd[3][FK_BLOCK] AL, od[3][FK_BLOCK] AL, t1[3][FK_BLOCK] AL, t2[3][FK_BLOCK] AL;
-    for (int r = 0; r < 3; ++r) {
-#pragma omp simd
-        for (int k = 0; k < m; ++k) w[r][k] = ov[r][k] = ow[r][k] = pd[r][k] = 0.0;
+    double ov[3][FK_BLOCK] AL, ow[3][FK_BLOCK] AL;
+    int rev[FK_MAX_JOINTS];
+    for (int i = 0; i < n; ++i) rev[i] = joint_revolute(dh, ch, n, i);
+    const frame_t *ax = hist + (modified ? 1 : 0);       /* joint i's axis: ax + i */
+    const int mu = (m + 3) & ~3;
+    for (int k = 0; k < mu; k += 4) {
+        const v4d zero = {0.0, 0.0, 0.0, 0.0};
+        v4d w0 = zero, w1 = zero, w2 = zero, v0 = zero, v1 = zero, v2 = zero;
+        v4d u0 = zero, u1 = zero, u2 = zero, pd0 = zero, pd1 = zero, pd2 = zero;
         for (int i = 0; i < n; ++i) {       /* tool point velocity J_v qd */
-            const double *restrict je = jr[r * n + i], *restrict q = qd[i];
-#pragma omp simd
-            for (int k = 0; k < m; ++k) pd[r][k] += je[k] * q[k];
+            const v4d qi = ld4(qd[i] + k);
+            pd0 += ld4(jr[i] + k) * qi;
+            pd1 += ld4(jr[n + i] + k) * qi;
+            pd2 += ld4(jr[2 * n + i] + k) * qi;
         }
-    }
-    for (int kk = 0; kk < n; ++kk) {
-        const frame_t *ak = hist + (modified ? kk + 1 : kk);
-        const double *z0 = ak->v[6], *z1 = ak->v[7], *z2 = ak->v[8];
-        const double *o0 = ak->v[9], *o1 = ak->v[10], *o2 = ak->v[11];
-        const double *qk = qd[kk];
-        tile_cross(w[0], w[1], w[2], z0, z1, z2, zd[0], zd[1], zd[2], m);
-        for (int r = 0; r < 3; ++r)
-#pragma omp simd
-            for (int k = 0; k < m; ++k) od[r][k] = 0.0;
-        for (int j = 0; j < kk; ++j) {      /* velocity of axis kk's origin */
-            const frame_t *aj = hist + (modified ? j + 1 : j);
-            const double *qj = qd[j];
-            if (joint_revolute(dh, ch, n, j)) {
-                for (int r = 0; r < 3; ++r)
-#pragma omp simd
-                    for (int k = 0; k < m; ++k) t1[r][k] = ak->v[9 + r][k] - aj->v[9 + r][k];
-                tile_cross(aj->v[6], aj->v[7], aj->v[8], t1[0], t1[1], t1[2], t2[0], t2[1],
-                           t2[2], m);
-                for (int r = 0; r < 3; ++r)
-#pragma omp simd
-                    for (int k = 0; k < m; ++k) od[r][k] += t2[r][k] * qj[k];
+        const v4d p0 = ld4(tool->v[9] + k), p1 = ld4(tool->v[10] + k);
+        const v4d p2 = ld4(tool->v[11] + k);
+        for (int kk = 0; kk < n; ++kk) {
+            const frame_t *ak = ax + kk;
+            const v4d z0 = ld4(ak->v[6] + k), z1 = ld4(ak->v[7] + k), z2 = ld4(ak->v[8] + k);
+            const v4d o0 = ld4(ak->v[9] + k), o1 = ld4(ak->v[10] + k);
+            const v4d o2 = ld4(ak->v[11] + k);
+            const v4d qk = ld4(qd[kk] + k);
+            const v4d zd0 = w1 * z2 - w2 * z1, zd1 = w2 * z0 - w0 * z2;   /* w x z */
+            const v4d zd2 = w0 * z1 - w1 * z0;
+            v4d od0 = zero, od1 = zero, od2 = zero;
+            for (int j = 0; j < kk; ++j) {      /* velocity of axis kk's origin */
+                const frame_t *aj = ax + j;
+                const v4d qj = ld4(qd[j] + k);
+                const v4d y0 = ld4(aj->v[6] + k), y1 = ld4(aj->v[7] + k);
+                const v4d y2 = ld4(aj->v[8] + k);
+                if (rev[j]) {
+                    const v4d t0 = o0 - ld4(aj->v[9] + k), t1 = o1 - ld4(aj->v[10] + k);
+                    const v4d t2 = o2 - ld4(aj->v[11] + k);
+                    od0 += (y1 * t2 - y2 * t1) * qj;
+                    od1 += (y2 * t0 - y0 * t2) * qj;
+                    od2 += (y0 * t1 - y1 * t0) * qj;
+                } else {
+                    od0 += y0 * qj, od1 += y1 * qj, od2 += y2 * qj;
+                }
+            }
+            if (rev[kk]) {
+                /* d/dt [z x (p - o)] = zd x (p - o) + z x (pd - od) */
+                const v4d r0 = p0 - o0, r1 = p1 - o1, r2 = p2 - o2;
+                const v4d e0 = pd0 - od0, e1 = pd1 - od1, e2 = pd2 - od2;
+                const v4d a0 = zd1 * r2 - zd2 * r1, a1 = zd2 * r0 - zd0 * r2;
+                const v4d a2 = zd0 * r1 - zd1 * r0;
+                const v4d c0 = z1 * e2 - z2 * e1, c1 = z2 * e0 - z0 * e2;
+                const v4d c2 = z0 * e1 - z1 * e0;
+                v0 += (a0 + c0) * qk, v1 += (a1 + c1) * qk, v2 += (a2 + c2) * qk;
+                u0 += zd0 * qk, u1 += zd1 * qk, u2 += zd2 * qk;
+                w0 += z0 * qk, w1 += z1 * qk, w2 += z2 * qk;
             } else {
-                for (int r = 0; r < 3; ++r)
-#pragma omp simd
-                    for (int k = 0; k < m; ++k) od[r][k] += aj->v[6 + r][k] * qj[k];
+                v0 += zd0 * qk, v1 += zd1 * qk, v2 += zd2 * qk;
             }
         }
-        if (joint_revolute(dh, ch, n, kk)) {
-            /* d/dt [z x (p - o)] = zd x (p - o) + z x (pd - od) */
-#pragma omp simd
-            for (int k = 0; k < m; ++k) {
-                const double r0 = tool->v[9][k] - o0[k], r1 = tool->v[10][k] - o1[k];
-                const double r2 = tool->v[11][k] - o2[k];
-                const double e0 = pd[0][k] - od[0][k], e1 = pd[1][k] - od[1][k];
-                const double e2 = pd[2][k] - od[2][k];
-                const double a0 = zd[1][k] * r2 - zd[2][k] * r1;
-                const double a1 = zd[2][k] * r0 - zd[0][k] * r2;
-                const double a2 = zd[0][k] * r1 - zd[1][k] * r0;
-                const double c0 = z1[k] * e2 - z2[k] * e1;
-                const double c1 = z2[k] * e0 - z0[k] * e2;
-                const double c2 = z0[k] * e1 - z1[k] * e0;
-                ov[0][k] += (a0 + c0) * qk[k];
-                ov[1][k] += (a1 + c1) * qk[k];
-                ov[2][k] += (a2 + c2) * qk[k];
-                ow[0][k] += zd[0][k] * qk[k];
-                ow[1][k] += zd[1][k] * qk[k];
-                ow[2][k] += zd[2][k] * qk[k];
-                w[0][k] += z0[k] * qk[k];
-                w[1][k] += z1[k] * qk[k];
-                w[2][k] += z2[k] * qk[k];
-            }
-        } else {
-            for (int r = 0; r < 3; ++r)
-#pragma omp simd
-                for (int k = 0; k < m; ++k) ov[r][k] += zd[r][k] * qk[k];
-        }
+        st4(ov[0] + k, v0), st4(ov[1] + k, v1), st4(ov[2] + k, v2);
+        st4(ow[0] + k, u0), st4(ow[1] + k, u1), st4(ow[2] + k, u2);
     }
     for (int r = 0; r < 3; ++r) {
         double *restrict b0 = R->b[r], *restrict b1 = R->b[3 + r];
@@ -894,6 +899,9 @@ INLINE char *tile_work(int n, tile_work_t *tw)
                       * sizeof(double) + sizeof(rates_t) + 64;
     char *work = aligned_alloc(64, (nw + 63) / 64 * 64);
     if (!work) return NULL;
+    /* zeros to start with: the lanes of a tile past its samples are then finite values
+     * (tile_bias computes on them, four lanes at a time, and discards them) */
+    memset(work, 0, (nw + 63) / 64 * 64);
     tw->hist = (frame_t *)work;
     tw->tool = tw->hist + n + 1;
     tw->pose = tw->tool + 1;
@@ -947,15 +955,20 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
         for (int a = 0; a < msz; ++a)
             for (int c = a; c < msz; ++c) {
                 double *restrict g = R->G[a][c];
+                if (n <= RT_M) {         /* the sum from 0.0 in row order, in a register */
+                    const double *restrict a0 = jr[a], *restrict c0 = jr[c];
+                    const double *restrict a1 = jr[n + a], *restrict c1 = jr[n + c];
+                    const double *restrict a2 = jr[2 * n + a], *restrict c2 = jr[2 * n + c];
+                    const double *restrict a3 = jr[3 * n + a], *restrict c3 = jr[3 * n + c];
+                    const double *restrict a4 = jr[4 * n + a], *restrict c4 = jr[4 * n + c];
+                    const double *restrict a5 = jr[5 * n + a], *restrict c5 = jr[5 * n + c];
 #pragma omp simd
-                for (int k = 0; k < m; ++k) g[k] = 0.0;
-                if (n <= RT_M) {
-                    for (int e = 0; e < 6; ++e) {
-                        const double *restrict ja = jr[e * n + a], *restrict jc = jr[e * n + c];
-#pragma omp simd
-                        for (int k = 0; k < m; ++k) g[k] += ja[k] * jc[k];
-                    }
+                    for (int k = 0; k < m; ++k)
+                        g[k] = (((((0.0 + a0[k] * c0[k]) + a1[k] * c1[k]) + a2[k] * c2[k])
+                                 + a3[k] * c3[k]) + a4[k] * c4[k]) + a5[k] * c5[k];
                 } else {
+#pragma omp simd
+                    for (int k = 0; k < m; ++k) g[k] = 0.0;
                     for (int i = 0; i < n; ++i) {
                         const double *restrict ja = jr[a * n + i], *restrict jc = jr[c * n + i];
 #pragma omp simd
@@ -995,23 +1008,26 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
             for (int k = 0; k < m; ++k) R->b[e][k] = V[(k0 + k) * 6 + e];
         tile_rates(R, jr, n, m, R->x);
         for (int k = 0; k < m; ++k) singular[k0 + k] = R->zero[k] != 0.0;
-        for (int i = 0; i < n; ++i)
-            for (int k = 0; k < m; ++k) qd[(k0 + k) * n + i] = R->x[i][k];
+        for (int k = 0; k < m; ++k)          /* each sample's row in order */
+            for (int i = 0; i < n; ++i) qd[(k0 + k) * n + i] = R->x[i][k];
         /* the residual |J qd - V| */
         double r2[FK_BLOCK] AL;
 #pragma omp simd
         for (int k = 0; k < m; ++k) r2[k] = 0.0;
-        for (int e = 0; e < 6; ++e) {
-            double s[FK_BLOCK] AL;
-#pragma omp simd
-            for (int k = 0; k < m; ++k) s[k] = -R->b[e][k];
-            for (int i = 0; i < n; ++i) {
-                const double *restrict je = jr[e * n + i], *restrict xi = R->x[i];
-#pragma omp simd
-                for (int k = 0; k < m; ++k) s[k] += je[k] * xi[k];
+        const int m4 = m & ~3;
+        for (int e = 0; e < 6; ++e) {          /* each row's sum in a register (tile_solve) */
+            const double *const *je = jr + e * n;
+            int k = 0;
+            for (; k < m4; k += 4) {
+                v4d v = -ld4(R->b[e] + k);
+                for (int i = 0; i < n; ++i) v += ld4(je[i] + k) * ld4(R->x[i] + k);
+                st4(r2 + k, ld4(r2 + k) + v * v);
             }
-#pragma omp simd
-            for (int k = 0; k < m; ++k) r2[k] += s[k] * s[k];
+            for (; k < m; ++k) {
+                double v = -R->b[e][k];
+                for (int i = 0; i < n; ++i) v += je[i][k] * R->x[i][k];
+                r2[k] += v * v;
+            }
         }
 #pragma omp simd
         for (int k = 0; k < m; ++k) resid[k0 + k] = sqrt(r2[k]);
@@ -1019,8 +1035,8 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
         tile_bias(R, hist, tool, jr, dh, ch, n, modified, m, R->x, A, k0);
         double (*xq)[FK_BLOCK] = R->x;      /* qd is written out: reuse its rows */
         tile_rates(R, jr, n, m, xq);
-        for (int i = 0; i < n; ++i)
-            for (int k = 0; k < m; ++k) qdd[(k0 + k) * n + i] = xq[i][k];
+        for (int k = 0; k < m; ++k)
+            for (int i = 0; i < n; ++i) qdd[(k0 + k) * n + i] = xq[i][k];
     }
     free(work);
     return FK_OK;

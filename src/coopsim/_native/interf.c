@@ -382,14 +382,38 @@ INLINE void affine_lanes(const double *v, const double *l, double *out, int m)
     }
 }
 
-/* row-major 4 x 4 frames (stride `stride` doubles per sample) into SoA rows v */
+#if defined(__GNUC__) && !defined(__clang__)
+typedef double v4d_u __attribute__((vector_size(32), aligned(8), may_alias));
+typedef int64_t v4i __attribute__((vector_size(32)));
+#endif
+
+/* row-major 4 x 4 frames (stride `stride` doubles per sample) into SoA rows v: four
+ * samples at a time, each row of theirs (4 samples x 4 entries) transposed in registers
+ * (GCC's vector shuffles; copies, the same values), the rest one sample at a time */
 INLINE void frames_to_lanes(const double *F, int64_t stride, double *v, int m)
 {
+    int s0 = 0;
+#if defined(__GNUC__) && !defined(__clang__)
+    const v4i lo = {0, 4, 2, 6}, hi = {1, 5, 3, 7}, lo2 = {0, 1, 4, 5}, hi2 = {2, 3, 6, 7};
+    for (; s0 + 4 <= m; s0 += 4)
+        for (int r = 0; r < 3; ++r) {
+            const double *x = F + (int64_t)s0 * stride + 4 * r;
+            const v4d_u a0 = *(const v4d_u *)x, a1 = *(const v4d_u *)(x + stride);
+            const v4d_u a2 = *(const v4d_u *)(x + 2 * stride);
+            const v4d_u a3 = *(const v4d_u *)(x + 3 * stride);
+            const v4d_u t0 = __builtin_shuffle(a0, a1, lo), t1 = __builtin_shuffle(a0, a1, hi);
+            const v4d_u t2 = __builtin_shuffle(a2, a3, lo), t3 = __builtin_shuffle(a2, a3, hi);
+            *(v4d_u *)(v + (size_t)r * IT + s0) = __builtin_shuffle(t0, t2, lo2);        /* c 0 */
+            *(v4d_u *)(v + (size_t)(3 + r) * IT + s0) = __builtin_shuffle(t1, t3, lo2);  /* c 1 */
+            *(v4d_u *)(v + (size_t)(6 + r) * IT + s0) = __builtin_shuffle(t0, t2, hi2);  /* c 2 */
+            *(v4d_u *)(v + (size_t)(9 + r) * IT + s0) = __builtin_shuffle(t1, t3, hi2);  /* c 3 */
+        }
+#endif
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 4; ++c) {
             double *restrict d = v + (size_t)(c * 3 + r) * IT;
             const double *src = F + r * 4 + c;
-            for (int s = 0; s < m; ++s) d[s] = src[(int64_t)s * stride];
+            for (int s = s0; s < m; ++s) d[s] = src[(int64_t)s * stride];
         }
 }
 
@@ -475,7 +499,8 @@ COOPSIM_KERNEL static int tile_prepare(
             mm0[s] = p0[s] + 0.5 * d0, mm1[s] = p1[s] + 0.5 * d1, mm2[s] = p2[s] + 0.5 * d2;
             ex[s] = 0.5 * sqrt((d0 * d0 + d1 * d1) + d2 * d2) + rg;
         }
-        double *st = T->st;
+        /* the steps go into the capsule's cum row, summed below */
+        double *st = T->cum + (size_t)g * IT;
         const double *pv = prev + 6 * g;
         if (!first) {
             const double u0 = p0[0] - pv[0], u1 = p1[0] - pv[1], u2 = p2[0] - pv[2];
@@ -488,14 +513,10 @@ COOPSIM_KERNEL static int tile_prepare(
             const double w0 = q0[s] - q0[s - 1], w1 = q1[s] - q1[s - 1], w2 = q2[s] - q2[s - 1];
             st[s] = sqrt(mx2((u0 * u0 + u1 * u1) + u2 * u2, (w0 * w0 + w1 * w1) + w2 * w2));
         }
-        double cg = running[g], *cu = T->cum + (size_t)g * IT;
-        if (first) cu[0] = cg;
-        for (int s = first; s < m; ++s) {   /* in sample order, as the sums before */
-            cg += st[s];
-            T->smax[s] = mx2(T->smax[s], st[s]);
-            cu[s] = cg;
-        }
-        running[g] = cg;
+        if (first) st[0] = running[g];
+        double *restrict smax = T->smax;
+#pragma omp simd
+        for (int s = first; s < m; ++s) smax[s] = mx2(smax[s], st[s]);
         double *pw = prev + 6 * g;
         pw[0] = p0[m - 1], pw[1] = p1[m - 1], pw[2] = p2[m - 1];
         pw[3] = q0[m - 1], pw[4] = q1[m - 1], pw[5] = q2[m - 1];
@@ -507,6 +528,14 @@ COOPSIM_KERNEL static int tile_prepare(
             }
         }
     }
+    /* each capsule's cum: the running sum of its steps in sample order, the capsules side
+     * by side (independent sums, not one after the other) */
+    for (int s = first; s < m; ++s)
+        for (int32_t g = 0; g < Kc; ++g) {
+            double *cu = T->cum + (size_t)g * IT + s;
+            running[g] += *cu;
+            *cu = running[g];
+        }
     /* each robot's bounding sphere (centre of its capsules' end points' box) */
     if (need_spheres) {
         for (int32_t r = 0; r < n_r; ++r) {
