@@ -35,13 +35,29 @@ static inline void rot(const double *M, const double *x, double *o)
     for (int r = 0; r < 3; ++r) o[r] = M[r * 4] * x[0] + M[r * 4 + 1] * x[1] + M[r * 4 + 2] * x[2];
 }
 
-/* o = a b for row-major 4 x 4 a, b (rigid transforms: the bottom row set to 0 0 0 1) */
+#if defined(__GNUC__)
+/* a row of four doubles in a vector register (GCC's and clang's vector extension) */
+typedef double row4 __attribute__((vector_size(32), aligned(8), may_alias));
+#endif
+
+/* o = a b for row-major 4 x 4 a, b (rigid transforms: the bottom row set to 0 0 0 1): each
+ * row of o as the rows of b scaled by a's entries and summed left to right, four columns
+ * at a time (per entry the same operations in the same order as one at a time) */
 static inline void mul44(const double *a, const double *b, double *o)
 {
+#if defined(__GNUC__)
+    const row4 b0 = *(const row4 *)b, b1 = *(const row4 *)(b + 4);
+    const row4 b2 = *(const row4 *)(b + 8), b3 = *(const row4 *)(b + 12);
+    for (int r = 0; r < 3; ++r) {
+        const double *ar = a + 4 * r;
+        *(row4 *)(o + 4 * r) = ((ar[0] * b0 + ar[1] * b1) + ar[2] * b2) + ar[3] * b3;
+    }
+#else
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 4; ++c)
             o[r * 4 + c] = a[r * 4] * b[c] + a[r * 4 + 1] * b[4 + c] + a[r * 4 + 2] * b[8 + c]
                            + a[r * 4 + 3] * b[12 + c];
+#endif
     o[12] = o[13] = o[14] = 0.0;
     o[15] = 1.0;
 }
