@@ -59,7 +59,7 @@ from _harness import (Row, Section, median_time, optional_import, pending,  # no
 from bench_kinematics import RTB_MASK_5DOF, RTB_TOL, pin_model, rtb_robot  # noqa: E402
 
 from coopsim.robots import forward_kinematics, load_model  # noqa: E402
-from coopsim.planning.assemble import pose_errors_into, robot_trajectory  # noqa: E402
+from coopsim.planning.assemble import robot_trajectory  # noqa: E402
 from coopsim.planning.cooperative import tool_motion_in_base  # noqa: E402
 from coopsim.planning.plan import PHASE_CODE, Plan  # noqa: E402
 from coopsim.planning.planner import _unwrap_to_seed, joint_rates  # noqa: E402
@@ -246,7 +246,7 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
     # the rates (and accelerations) as the planner computes them (planner.
     # _cartesian_seg_base): path_rates' one compiled pass (FK, Jacobian, least squares,
     # dJ/dt qd, and the achieved tool poses from its chain walk) in blocks on both cores,
-    # each block's pose errors against the targets while in cache. Its own FK + Jacobian,
+    # and their pose errors against the targets a tile at a time. Its own FK + Jacobian,
     # so with fk_step the step above is counted twice in the total (it is timed alone for
     # the pinocchio comparison)
     rates = []
@@ -262,8 +262,7 @@ def coopsim_pipeline(api, wc, path, t, q0, branches=None, interference=True, tim
                   pos=pos, rot=rot, unreach=unreach, X_tgt=X_tgt):
             path_rates(q[sl], V[sl], A[sl], unreach[sl], 0.0, 0.0, X_tool=m.X_tool,
                        **m.dh_args(), out=(w[sl], qd[sl], resid[sl], qdd[sl]),
-                       X_out=X_ach[sl])
-            pose_errors_into(X_ach[sl], X_tgt[sl], pos[sl], rot[sl])
+                       X_out=X_ach[sl], errors=(X_tgt[sl], pos[sl], rot[sl]))
         for_each_block(block, N)
         rates.append((w, qd, resid, qdd, X_ach, pos, rot))
     qds = [r[1] for r in rates]

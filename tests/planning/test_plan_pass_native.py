@@ -13,11 +13,10 @@ import pytest
 import coopsim
 from coopsim import _native
 from coopsim.pipeline import plan_task
-from coopsim.planning.assemble import pose_errors_into
 from coopsim.planning.plan import PHASE_CODE, kinematic_checks
 from coopsim.planning.report import (build_report, phase_summaries, phase_summary,
                                      worst_constraint_residuals)
-from coopsim.spatial import SAMPLE_BLOCK, pose_errors, transforms_from
+from coopsim.spatial import SAMPLE_BLOCK, pose_errors, pose_errors_into, transforms_from
 from coopsim.spatial import matrices_from_axis_angle
 from coopsim.status import Status
 
@@ -129,6 +128,33 @@ def test_pose_errors_compiled_to_round_off_and_known_values(need_native, monkeyp
     pose_errors_into(X, Y, pos, rot)
     np.testing.assert_array_equal(pos, pos_n)
     np.testing.assert_array_equal(rot, rot_n)
+
+
+@pytest.mark.parametrize("B", [1, 3, 7, 8, 64])
+def test_compiled_pose_errors_do_not_depend_on_the_block_or_the_layout(need_native, B):
+    """Each sample's compiled pose errors are the same bits whether the poses come in one
+    array or in blocks of B (the last samples of a block padded to the vector loop's
+    length, not left to a scalar atan2 that can differ in the last bit), and whether the
+    outputs are contiguous or strided (computed compiled, then copied)."""
+    rng = np.random.default_rng(8)
+    N = 203
+    X = transforms_from(matrices_from_axis_angle(rng.normal(size=(N, 3))),
+                        rng.normal(size=(N, 3)))
+    Y = transforms_from(matrices_from_axis_angle(rng.normal(size=(N, 3))),
+                        rng.normal(size=(N, 3)))
+    pos, rot = np.empty(N), np.empty(N)
+    pose_errors_into(X, Y, pos, rot)
+    pb, rb = np.empty(N), np.empty(N)
+    for lo in range(0, N, B):
+        pose_errors_into(X[lo:lo + B], Y[lo:lo + B], pb[lo:lo + B], rb[lo:lo + B])
+    np.testing.assert_array_equal(pb, pos)
+    np.testing.assert_array_equal(rb, rot)
+    ps, rs = np.zeros(2 * N)[::2], np.zeros((N, 3))[:, 1]
+    pose_errors_into(X, Y, ps, rs)
+    np.testing.assert_array_equal(ps, pos)
+    np.testing.assert_array_equal(rs, rot)
+    _, rot_n = pose_errors(X, Y)
+    assert not np.array_equal(rot, rot_n)      # the compiled values, not numpy's
 
 
 def _plan_with_edge_cases():

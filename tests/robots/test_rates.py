@@ -369,3 +369,46 @@ def test_path_rates_into_given_arrays(native_on, monkeypatch, switch, singular):
     for g, w in zip(got[:3], want[:3]):
         np.testing.assert_array_equal(g, w)
     assert got[3] is None
+
+
+@pytest.mark.parametrize("name", ["rhino_xr3", "puma560", "chain"])
+@pytest.mark.parametrize("switch", ["1", "0"])
+def test_path_rates_gives_the_pose_errors(native_on, monkeypatch, tmp_path, name, switch):
+    """path_rates(errors=(X_target, pos, rot)): the errors of its tool poses against the
+    targets, equal bit for bit to spatial.pose_errors_into of those poses (the compiled
+    pass computes them tile by tile: 150 samples are three tiles, a wrong tile offset
+    puts a sample's error at another's place); into given arrays, slices and strided
+    ones (through the pass after it); the rates and poses those of the call without it;
+    errors without X_out refused."""
+    from coopsim.spatial import pose_errors_into
+    monkeypatch.setenv(_native.ENV_SWITCH, switch)
+    m = _chain_model(tmp_path) if name == "chain" else model(name)
+    rng = np.random.default_rng(11)
+    N = 150
+    q = rng.uniform(-2, 2, size=(N, m.n))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    un = np.zeros(N, bool)
+    args = (q, V, A, un, 1e-4, 1e-3)
+    X_ref = np.empty((N, 4, 4))
+    want = R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), X_out=X_ref)
+    # targets near the poses, each sample's own error
+    dq = rng.normal(scale=0.05, size=(N, m.n))
+    X_tgt = np.empty((N, 4, 4))
+    R.path_rates(q + dq, V, A, un, 1e-4, 1e-3, X_tool=m.X_tool, **m.dh_args(), X_out=X_tgt)
+    pos_ref, rot_ref = np.empty(N), np.empty(N)
+    pose_errors_into(X_ref, X_tgt, pos_ref, rot_ref)
+    assert np.ptp(pos_ref) > 0 and np.ptp(rot_ref) > 0       # samples differ
+    big_p, big_r = np.full(N + 2, np.nan), np.full(N + 2, np.nan)
+    for pos, rot in ((np.full(N, np.nan), np.full(N, np.nan)), (big_p[1:-1], big_r[1:-1]),
+                     (np.zeros(2 * N)[::2], np.zeros(2 * N)[1::2])):
+        X = np.full((N, 4, 4), np.nan)
+        got = R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), X_out=X,
+                           errors=(X_tgt, pos, rot))
+        np.testing.assert_array_equal(X, X_ref)
+        np.testing.assert_array_equal(pos, pos_ref)
+        np.testing.assert_array_equal(rot, rot_ref)
+        for g, w in zip(got, want):
+            np.testing.assert_array_equal(g, w)
+    assert np.isnan(big_p[[0, -1]]).all() and np.isnan(big_r[[0, -1]]).all()
+    with pytest.raises(ValueError, match="X_out"):
+        R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), errors=(X_tgt, pos, rot))

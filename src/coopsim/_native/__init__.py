@@ -22,7 +22,7 @@ ENV_SWITCH = "COOPSIM_NATIVE"
 
 #: Calling-convention version this Python side expects (``coopsim_native_abi()`` in
 #: ``module.c``); a library built from other sources is not used.
-ABI = 8
+ABI = 9
 
 #: Functions the library must export (a library built from older sources lacks some).
 KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rhino_ik",

@@ -914,14 +914,20 @@ INLINE char *tile_work(int n, tile_work_t *tw)
     return work;
 }
 
+/* plan_pass.c: position error and rotation angle of poses Xa against Xb (N, 4, 4) */
+int coopsim_pose_errors(int64_t N, const double *Xa, const double *Xb, double *pos,
+                        double *rot);
+
 INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
                         const double *ch, const double *X_base, int32_t modified,
                         const double *X_tool, const double *V, const double *A,
                         const uint8_t *unreach, double w_min, double damp2, double *w,
                         double *qd, double *resid, double *qdd, uint8_t *singular,
-                        int32_t full_tool, double *X)
+                        int32_t full_tool, double *X, const double *X_target, double *pos,
+                        double *rot)
 {
     if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
+    if (X_target && (!X || !pos || !rot)) return FK_EBADN;
     tile_work_t tw;
     char *work = tile_work(n, &tw);
     if (!work) return FK_ENOMEM;
@@ -949,6 +955,10 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
                 memcpy(pose->v[e], hist[n].v[e], (size_t)m * sizeof(double));
             if (full_tool) tool_full(pose, X_tool, last, m);
             put_rows(X + k0 * 16, 16, psrc, 16, m);
+            /* their errors against the targets while the tile's poses are in cache
+             * (plan_pass.c's function: the same values as a pass of its own) */
+            if (X_target)
+                coopsim_pose_errors(m, X + k0 * 16, X_target + k0 * 16, pos + k0, rot + k0);
         }
         jacobian_linear(jv, hist, tool, dh, ch, n, modified, m);
         /* Gram matrix G: J^T J (n <= 6) or J J^T (n > 6) */
@@ -1139,16 +1149,19 @@ COOPSIM_KERNEL int coopsim_chain_fk_motion(int64_t N, int32_t n, const double *q
  * a DH arm along tool twists V and their derivatives A (N, 6) in its base frame (A NULL:
  * no qdd); see fk_rates_any. X (N, 4, 4), when not NULL, receives the tool poses of q,
  * coopsim_fk's (the same bits): the last frame times X_tool when full_tool, else the last
- * frame (coopsim_fk's X_tool NULL). */
+ * frame (coopsim_fk's X_tool NULL). X_target (N, 4, 4), when not NULL (X then given),
+ * the poses asked for: pos and rot (N,) receive coopsim_pose_errors of X against them. */
 COOPSIM_KERNEL int coopsim_fk_rates(int64_t N, int32_t n, const double *q, const double *dh,
                                     const double *X_base, int32_t modified,
                                     const double *X_tool, const double *V, const double *A,
                                     const uint8_t *unreach, double w_min, double damp2,
                                     double *w, double *qd, double *resid, double *qdd,
-                                    uint8_t *singular, int32_t full_tool, double *X)
+                                    uint8_t *singular, int32_t full_tool, double *X,
+                                    const double *X_target, double *pos, double *rot)
 {
     return fk_rates_any(N, n, q, dh, NULL, X_base, modified, X_tool, V, A, unreach, w_min,
-                        damp2, w, qd, resid, qdd, singular, full_tool, X);
+                        damp2, w, qd, resid, qdd, singular, full_tool, X, X_target, pos,
+                        rot);
 }
 
 /* the same for a general chain (table ch, see chain_step) */
@@ -1158,8 +1171,9 @@ COOPSIM_KERNEL int coopsim_chain_fk_rates(int64_t N, int32_t n, const double *q,
                                           const double *A, const uint8_t *unreach,
                                           double w_min, double damp2, double *w, double *qd,
                                           double *resid, double *qdd, uint8_t *singular,
-                                          int32_t full_tool, double *X)
+                                          int32_t full_tool, double *X,
+                                          const double *X_target, double *pos, double *rot)
 {
     return fk_rates_any(N, n, q, NULL, ch, X_base, 0, X_tool, V, A, unreach, w_min, damp2, w,
-                        qd, resid, qdd, singular, full_tool, X);
+                        qd, resid, qdd, singular, full_tool, X, X_target, pos, rot);
 }

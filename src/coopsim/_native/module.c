@@ -12,7 +12,7 @@
 
 /* Version of the kernels' calling conventions; coopsim._native refuses a library whose
  * number differs from its own (a stale build). Raise it when a signature changes. */
-int coopsim_native_abi(void) { return 8; }
+int coopsim_native_abi(void) { return 9; }
 
 /* addr(a): the address of a C-contiguous buffer's data (a numpy array's), for the
  * kernels' pointer arguments: coopsim._native.ptr, about ten times cheaper than numpy's

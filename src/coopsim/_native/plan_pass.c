@@ -25,6 +25,7 @@
  */
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "simd_math.h"
 
@@ -32,10 +33,11 @@
 static inline double np_max(double a, double b) { return (a >= b || isnan(a)) ? a : b; }
 static inline double np_min(double a, double b) { return (a <= b || isnan(a)) ? a : b; }
 
-/* Angle (rad) of R_a^T R_b for 3 x 3 blocks with row stride rs (numpy's
- * coopsim.spatial.rotation_angle_between: atan2 of the skew part's norm and the cosine
+/* The sine and cosine parts of the angle of R_a^T R_b for 3 x 3 blocks with row stride
+ * rs (numpy's coopsim.spatial.rotation_angle_between: the skew part's norm, the cosine
  * from the trace) */
-static inline double angle_between(const double *A, int ra, const double *B, int rb)
+static inline void angle_parts(const double *A, int ra, const double *B, int rb,
+                               double *s_out, double *c_out)
 {
     double tr = 0.0;
     for (int i = 0; i < 3; ++i) {
@@ -51,22 +53,70 @@ static inline double angle_between(const double *A, int ra, const double *B, int
     const double d1 = REL(0, 2) - REL(2, 0);
     const double d2 = REL(1, 0) - REL(0, 1);
 #undef REL
-    const double s = 0.5 * sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    *s_out = 0.5 * sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    *c_out = c;
+}
+
+/* Angle (rad) of R_a^T R_b: atan2 of angle_parts */
+static inline double angle_between(const double *A, int ra, const double *B, int rb)
+{
+    double s, c;
+    angle_parts(A, ra, B, rb, &s, &c);
     return atan2(s, c);
 }
 
 /* Position error |p_b - p_a| and rotation angle between poses Xa and Xb (N, 4, 4).
- * Vectorised over samples (libmvec's atan2, within an ulp or two of libm's). */
+ * Vectorised over samples (libmvec's atan2, within an ulp or two of libm's), PE_LANES
+ * at a time in loops of that constant length, the last few samples padded to it (with
+ * identities): every sample goes through the same vector variant of atan2 wherever it
+ * is in the batch (a scalar remainder would call libm's, which can differ in the last
+ * bit), so a block's values are those of the whole array's (fk.c's coopsim_fk_rates
+ * calls this on its tiles of 64 samples). */
+#define PE_LANES 8
+/* the position error of one pair of poses and its angle's parts (angle_parts) */
+static inline void pose_error_parts(const double *A, const double *B, double *pos,
+                                    double *s_out, double *c_out)
+{
+    const double dx = B[3] - A[3], dy = B[7] - A[7], dz = B[11] - A[11];
+    *pos = sqrt(dx * dx + dy * dy + dz * dz);
+    angle_parts(A, 4, B, 4, s_out, c_out);
+}
+
+/* PE_LANES pairs of poses (row-major, 16 doubles each) into pos and rot: angle_between's
+ * operations, its atan2 in a loop of its own over local lanes (as fk.c's block_cos_sin
+ * takes cos and sin), so that it is always the vector variant */
+static inline void pose_errors_lanes(const double *restrict Xa, const double *restrict Xb,
+                                     double *restrict pos, double *restrict rot)
+{
+    double S[PE_LANES], C[PE_LANES];
+#pragma omp simd
+    for (int k = 0; k < PE_LANES; ++k)
+        pose_error_parts(Xa + 16 * k, Xb + 16 * k, pos + k, S + k, C + k);
+#pragma omp simd
+    for (int k = 0; k < PE_LANES; ++k) rot[k] = atan2(S[k], C[k]);
+}
+
 COOPSIM_KERNEL
 int coopsim_pose_errors(int64_t N, const double *Xa, const double *Xb, double *pos,
                         double *rot)
 {
-#pragma omp simd
-    for (int64_t k = 0; k < N; ++k) {
-        const double *a = Xa + 16 * k, *b = Xb + 16 * k;
-        const double dx = b[3] - a[3], dy = b[7] - a[7], dz = b[11] - a[11];
-        pos[k] = sqrt(dx * dx + dy * dy + dz * dz);
-        rot[k] = angle_between(a, 4, b, 4);
+    int64_t k0 = 0;
+    double P[PE_LANES], R[PE_LANES];
+    for (; k0 + PE_LANES <= N; k0 += PE_LANES) {
+        pose_errors_lanes(Xa + 16 * k0, Xb + 16 * k0, P, R);
+        memcpy(pos + k0, P, sizeof P);
+        memcpy(rot + k0, R, sizeof R);
+    }
+    if (k0 < N) {
+        const int m = (int)(N - k0);
+        double A[16 * PE_LANES], B[16 * PE_LANES];
+        memcpy(A, Xa + 16 * k0, sizeof(double) * 16 * (size_t)m);
+        memcpy(B, Xb + 16 * k0, sizeof(double) * 16 * (size_t)m);
+        for (int k = m; k < PE_LANES; ++k)
+            for (int e = 0; e < 16; ++e) A[16 * k + e] = B[16 * k + e] = e % 5 == 0;
+        pose_errors_lanes(A, B, P, R);
+        memcpy(pos + k0, P, sizeof(double) * (size_t)m);
+        memcpy(rot + k0, R, sizeof(double) * (size_t)m);
     }
     return 0;
 }

@@ -426,15 +426,19 @@ INLINE long stage_output(long nb, const work_t *restrict w, double *restrict q_o
                          uint8_t *restrict conv_out, uint8_t *restrict flag_out)
 {
     long nflag = 0;
-    for (long s = 0; s < nb; s++) {
+    for (long s = 0; s < nb; s++)
         for (int j = 0; j < 5; j++)
             q_out[5 * s + j] = w->qs[j][s];
+    /* each output in a loop of its own (copies and conversions, in vector lanes) */
+#pragma omp simd
+    for (long s = 0; s < nb; s++) excess_out[s] = w->exs[s], off_out[s] = w->off[s];
+#pragma omp simd
+    for (long s = 0; s < nb; s++) br_out[s] = (int64_t)w->b[s];
+#pragma omp simd reduction(+:nflag)
+    for (long s = 0; s < nb; s++) {
         ok_out[s] = (uint8_t)w->ok[s];
         reach_out[s] = (uint8_t)w->reachs[s];
-        excess_out[s] = w->exs[s];
-        off_out[s] = w->off[s];
         within_out[s] = (uint8_t)w->withins[s];
-        br_out[s] = (int64_t)w->b[s];
         conv_out[s] = (uint8_t)w->exact[s];
         flag_out[s] = (uint8_t)w->flag[s];
         nflag += w->flag[s] != 0;

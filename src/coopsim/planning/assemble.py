@@ -7,17 +7,14 @@ batched over samples.
 
 from __future__ import annotations
 
-import ctypes
-
 import numpy as np
 
-from coopsim import _native
 from coopsim.planning.cooperative import twists_in_base
 from coopsim.planning.plan import PHASE_CODE, Plan, RobotTrajectory
 from coopsim.planning.workcell import Workcell
 from coopsim.robots.kinematics import fk, fk_jacobian, manipulability
 from coopsim.robots.rates import tool_poses_into
-from coopsim.spatial import for_each_block, invert_transforms, pose_errors
+from coopsim.spatial import for_each_block, invert_transforms, pose_errors_into
 
 
 
@@ -132,27 +129,6 @@ def robot_trajectory(workcell: Workcell, index: int, t, q, qd=None, qdd=None,
         orientation_off=np.zeros(N) if orientation_off is None else orientation_off,
         twist_residual=np.zeros(N) if twist_residual is None else twist_residual,
         placement=rp)
-
-
-#: N, X_a, X_b, pos, rot (see _native/plan_pass.c)
-_POSE_ERRORS = [ctypes.c_int64, _native.PTR, _native.PTR, _native.PTR, _native.PTR]
-
-
-def pose_errors_into(X, X_target, pos, rot) -> None:
-    """:func:`coopsim.spatial.pose_errors` of poses ``X`` against ``X_target`` (a block,
-    ``(B, 4, 4)``) written into ``pos`` and ``rot`` ``(B,)``: compiled
-    (``coopsim_pose_errors``, equal to round-off: its sums of products run in another
-    order than numpy's) with :func:`~coopsim.spatial.pose_errors` as its numpy twin."""
-    fn = _native.kernel("coopsim_pose_errors", _POSE_ERRORS)
-    B = len(pos)
-    if fn is not None and X.shape == X_target.shape == (B, 4, 4) and X.dtype == \
-            X_target.dtype == np.float64 and X.flags.c_contiguous and \
-            X_target.flags.c_contiguous and pos.flags.c_contiguous and \
-            rot.flags.c_contiguous and pos.dtype == rot.dtype == np.float64:
-        P = _native.ptr
-        fn(B, P(X), P(X_target), P(pos), P(rot))
-        return
-    pos[...], rot[...] = pose_errors(X, X_target)
 
 
 def plan_from_joint_motion(workcell: Workcell, t, q_per_robot, phase="home", X_RP=None,

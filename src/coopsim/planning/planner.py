@@ -33,7 +33,7 @@ import numpy as np
 
 from coopsim import _native
 from coopsim.errors import InfeasibleError, InputError
-from coopsim.planning.assemble import pose_errors_into, robot_trajectory
+from coopsim.planning.assemble import robot_trajectory
 from coopsim.planning.cooperative import (motion_in_base, tool_motion_from_object,
                                          tool_motion_in_base)
 from coopsim.planning.plan import PHASE_CODE, Plan, kinematic_checks
@@ -283,11 +283,11 @@ class _Planner:
             # where the arm is (near) singular or out of reach, the exact least-squares
             # rates grow without bound: damped there (those samples are flagged anyway);
             # the kernel's chain walk gives the achieved tool poses too (FK's values),
-            # and their errors against the targets follow while they are in cache
+            # and their errors against the targets, a tile at a time while in cache
             path_rates(q[sl], V_B[sl], A_B[sl], unreach[sl], self.task.manipulability_min,
                        SINGULAR_DAMPING, X_tool=m.X_tool, **dh,
-                       out=(w[sl], qd[sl], resid[sl], qdd[sl]), X_out=X_ach[sl])
-            pose_errors_into(X_ach[sl], X_tgt[sl], pos[sl], rot[sl])
+                       out=(w[sl], qd[sl], resid[sl], qdd[sl]), X_out=X_ach[sl],
+                       errors=(X_tgt[sl], pos[sl], rot[sl]))
         # blocks on both cores (the kernels release the GIL; COOPSIM_THREADS=1: one)
         for_each_block(block, N)
         off = np.asarray(res.orientation_off, dtype=float)

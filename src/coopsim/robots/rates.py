@@ -31,15 +31,16 @@ from coopsim import _native
 from coopsim.robots.kinematics import (NATIVE_MAX_JOINTS, _as_q, _native_arm, _native_call,
                                        _native_chain_table, _native_table, _writable_f64,
                                        fk, fk_jacobian, jacobian_dot_qd, manipulability)
-from coopsim.spatial import blockwise
+from coopsim.spatial import blockwise, pose_errors_into
 
 _P = _native.PTR
 _D = ctypes.c_double
-# (the last two: whether the tool pose is the last frame times X_tool, the poses' array)
+# (the last five: whether the tool pose is the last frame times X_tool, the poses' array,
+# the target poses and the two error arrays: NULL for none)
 _FK_RATES_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, ctypes.c_int32, _P, _P, _P, _P,
-                  _D, _D, _P, _P, _P, _P, _P, ctypes.c_int32, _P]
+                  _D, _D, _P, _P, _P, _P, _P, ctypes.c_int32, _P, _P, _P, _P]
 _CHAIN_RATES_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P, _P, _P, _P, _D, _D,
-                     _P, _P, _P, _P, _P, ctypes.c_int32, _P]
+                     _P, _P, _P, _P, _P, ctypes.c_int32, _P, _P, _P, _P]
 _TWIST_ARGS = [ctypes.c_int64, ctypes.c_int32, _P, _P, _P, _P]
 
 
@@ -194,7 +195,7 @@ def resolved_rates(J, frames, V, A, unreachable, w_min: float, damping: float, X
 
 def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, theta,
                is_revolute, X_base, modified=False, X_tool=None, T=None, out=None,
-               X_out=None):
+               X_out=None, errors=None):
     """:func:`resolved_rates` at joint values ``q`` ``(N, n)`` of an arm given as
     :func:`coopsim.robots.kinematics.fk_jacobian` takes it (``**model.dh_args()``, the
     tool ``X_tool``): its FK, Jacobians and joint frames computed on the way.
@@ -207,17 +208,25 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
     the compiled kernel writes into them directly where they are float64 and C order.
     ``X_out``, optional, ``(N, 4, 4)``: receives the tool poses of ``q``, the values of
     :func:`coopsim.robots.kinematics.fk` (the compiled kernel takes them from its own chain
-    walk, the same operations: the same bits).
+    walk, the same operations: the same bits). ``errors``, optional, ``(X_target, pos,
+    rot)`` (``X_out`` then given): the errors of those poses against ``X_target`` ``(N, 4,
+    4)`` written into ``pos`` and ``rot`` ``(N,)``, the values of
+    :func:`coopsim.spatial.pose_errors_into` (the compiled kernel computes them a tile at a
+    time, while its poses are in cache, with the same compiled function).
     """
     q = _as_q(q, len(a))
     N, n = q.shape
     X_tool_in = X_tool                 # as fk takes it (None: none)
+    if errors is not None and X_out is None:
+        raise ValueError("path_rates: errors= needs X_out (the poses they are of)")
     if X_out is not None:
         if not _writable_f64(X_out, (N, 4, 4)):
             res = path_rates(q, V, A, unreachable, w_min, damping, a, alpha, d, theta,
                              is_revolute, X_base, modified, X_tool, T, out)
             X_out[...] = fk(q, a, alpha, d, theta, is_revolute, X_base, modified,
                             X_tool_in, T)
+            if errors is not None:
+                pose_errors_into(X_out, *errors)
             return res
     X_tool = np.eye(4) if X_tool is None else np.asarray(X_tool, dtype=float)
     unreach = np.asarray(unreachable, dtype=bool)
@@ -235,7 +244,7 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
                                      else _writable_f64(out[3], (N, n)))):
         # arrays the kernel cannot write (or the numpy twin): results copied into them
         res = path_rates(q, V, A, unreach, w_min, damping, a, alpha, d, theta, is_revolute,
-                         X_base, modified, X_tool, T, X_out=X_out)
+                         X_base, modified, X_tool, T, X_out=X_out, errors=errors)
         for o, r in zip(out, res):
             if o is not None:
                 o[...] = r
@@ -246,6 +255,8 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
         if X_out is not None:
             fk(q, a, alpha, d, theta, is_revolute, X_base, modified, X_tool_in, T,
                out=X_out)
+        if errors is not None:
+            pose_errors_into(X_out, *errors)
         return res
     q = np.ascontiguousarray(q, dtype=np.float64)
     Vc = np.ascontiguousarray(V, dtype=np.float64)
@@ -265,10 +276,13 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
     ptr = _native.ptr
     # the tool poses as fk computes them: X_tool applied unless it is the identity
     full_tool = int(not np.array_equal(X_tool, np.eye(4)))
+    # the pose errors in the kernel's pass where it can write them (else after it)
+    err_in_pass = errors is not None and _pose_error_arrays(errors, N)
     tail = (ptr(Vc), None if Ac is None else ptr(Ac), ptr(un), float(w_min),
             float(damping) ** 2, ptr(w), ptr(qd), ptr(resid),
             None if qdd is None else ptr(qdd), ptr(sing), full_tool,
-            None if X_out is None else ptr(X_out))
+            None if X_out is None else ptr(X_out),
+            *((ptr(e) for e in errors) if err_in_pass else (None, None, None)))
     if T is not None:
         _native_call(fn, N, n, ptr(q), ptr(nat[0]), ptr(nat[1]), ptr(tool), *tail)
     else:
@@ -284,7 +298,18 @@ def path_rates(q, V, A, unreachable, w_min: float, damping: float, a, alpha, d, 
         if qdd is not None:
             bias = jacobian_dot_qd(F, X_tool, is_revolute, qb, modified)
             qdd[bad] = np.einsum("nij,nj->ni", P, Ac[bad] - bias)
+    if errors is not None and not err_in_pass:
+        pose_errors_into(X_out, *errors)
     return w, qd, resid, qdd
+
+
+def _pose_error_arrays(errors, N) -> bool:
+    """``errors`` ``(X_target, pos, rot)`` as the compiled pass writes them: float64, C
+    order, ``(N, 4, 4)`` and two writable ``(N,)``."""
+    X_t, pos, rot = errors
+    return isinstance(X_t, np.ndarray) and X_t.shape == (N, 4, 4) and \
+        X_t.dtype == np.float64 and X_t.flags.c_contiguous and \
+        _writable_f64(pos, (N,)) and _writable_f64(rot, (N,))
 
 
 def _path_rates_numpy(q, V, A, unreach, w_min, damping, a, alpha, d, theta, is_revolute,

@@ -16,7 +16,7 @@ from coopsim.spatial._rotations import (DEFAULT_EULER, axis_angle_from_matrices,
                                         matrices_from_quaternions, quaternions_from_matrices,
                                         skew, unwrap_angles)
 from coopsim.spatial._transforms import (apply_transforms, compose, cross3, invert_transforms,
-                                         pose_errors, rotation_angle_between,
+                                         pose_errors, pose_errors_into, rotation_angle_between,
                                          transforms_from, transforms_from_pos_rot)
 
 __all__ = [
@@ -28,5 +28,6 @@ __all__ = [
     "euler_rate_matrices", "matrices_from_axis_angle", "matrices_from_euler",
     "matrices_from_quaternions", "quaternions_from_matrices", "skew", "unwrap_angles",
     "apply_transforms", "compose", "cross3", "invert_transforms", "pose_errors",
+    "pose_errors_into",
     "rotation_angle_between", "transforms_from", "transforms_from_pos_rot",
 ]

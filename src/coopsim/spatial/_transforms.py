@@ -6,6 +6,8 @@ A, so compositions chain the inner letters: ``X_AC = X_AB @ X_BC``.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from coopsim.spatial._rotations import (DEFAULT_EULER, matrices_from_axis_angle,
@@ -97,6 +99,36 @@ def pose_errors(X_a, X_b) -> tuple[np.ndarray, np.ndarray]:
     X_b = np.asarray(X_b, dtype=float)
     dp = np.linalg.norm(X_b[..., :3, 3] - X_a[..., :3, 3], axis=-1)
     return dp, rotation_angle_between(X_a[..., :3, :3], X_b[..., :3, :3])
+
+
+def pose_errors_into(X, X_target, pos, rot) -> None:
+    """:func:`pose_errors` of poses ``X`` against ``X_target`` (a block, ``(B, 4, 4)``)
+    written into ``pos`` and ``rot`` ``(B,)``: compiled (``coopsim_pose_errors`` in
+    ``_native/plan_pass.c``, equal to round-off: its sums of products run in another order
+    than numpy's) with :func:`pose_errors` as its numpy twin. The joint-rates pass of
+    :func:`coopsim.robots.rates.path_rates` calls the same compiled function on its tiles
+    (``errors=``)."""
+    from coopsim import _native         # (lazily: the spatial layer loads no library)
+    fn = _native.kernel("coopsim_pose_errors", _POSE_ERRORS)
+    B = len(pos)
+    if fn is not None and np.shape(X) == np.shape(X_target) == (B, 4, 4) and \
+            np.shape(rot) == (B,):
+        # the compiled values whatever the arrays' layout (copies where it needs them)
+        Xc = np.ascontiguousarray(X, dtype=np.float64)
+        Yc = np.ascontiguousarray(X_target, dtype=np.float64)
+        direct = all(isinstance(a, np.ndarray) and a.dtype == np.float64 and
+                     a.flags.c_contiguous and a.flags.writeable for a in (pos, rot))
+        p, r = (pos, rot) if direct else (np.empty(B), np.empty(B))
+        P = _native.ptr
+        fn(B, P(Xc), P(Yc), P(p), P(r))
+        if not direct:
+            pos[...], rot[...] = p, r
+        return
+    pos[...], rot[...] = pose_errors(X, X_target)
+
+
+#: its arguments: N, X_a, X_b, pos, rot (ctypes: int64 and four addresses)
+_POSE_ERRORS = [ctypes.c_int64] + [ctypes.c_void_p] * 4
 
 
 def cross3(u, v) -> np.ndarray:
