@@ -131,11 +131,13 @@ def test_pose_errors_compiled_to_round_off_and_known_values(need_native, monkeyp
 
 
 @pytest.mark.parametrize("B", [1, 3, 7, 8, 64])
-def test_compiled_pose_errors_do_not_depend_on_the_block_or_the_layout(need_native, B):
+def test_compiled_pose_errors_do_not_depend_on_the_block_or_the_layout(need_native,
+                                                                       monkeypatch, B):
     """Each sample's compiled pose errors are the same bits whether the poses come in one
     array or in blocks of B (the last samples of a block padded to the vector loop's
     length, not left to a scalar atan2 that can differ in the last bit), and whether the
     outputs are contiguous or strided (computed compiled, then copied)."""
+    monkeypatch.setenv(_native.ENV_SWITCH, "1")
     rng = np.random.default_rng(8)
     N = 203
     X = transforms_from(matrices_from_axis_angle(rng.normal(size=(N, 3))),

@@ -410,5 +410,42 @@ def test_path_rates_gives_the_pose_errors(native_on, monkeypatch, tmp_path, name
         for g, w in zip(got, want):
             np.testing.assert_array_equal(g, w)
     assert np.isnan(big_p[[0, -1]]).all() and np.isnan(big_r[[0, -1]]).all()
+    # poses into a strided array, results into arrays the kernel cannot write: the
+    # errors after the pass, the same values
+    X2 = np.zeros((2 * N, 4, 4))
+    out = (np.zeros(2 * N)[::2], np.zeros((N, 2 * m.n))[:, ::2], np.zeros(N),
+           np.zeros((N, m.n)))
+    for kw in ({"X_out": X2[::2]}, {"X_out": np.empty((N, 4, 4)), "out": out}):
+        pos, rot = np.full(N, np.nan), np.full(N, np.nan)
+        R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), errors=(X_tgt, pos, rot), **kw)
+        np.testing.assert_array_equal(kw["X_out"], X_ref)
+        np.testing.assert_array_equal(pos, pos_ref)
+        np.testing.assert_array_equal(rot, rot_ref)
     with pytest.raises(ValueError, match="X_out"):
         R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), errors=(X_tgt, pos, rot))
+
+
+@pytest.mark.parametrize("switch", ["1", "0"])
+def test_path_rates_pose_errors_with_exactly_singular_samples(native_on, monkeypatch, switch):
+    """An arm with two joints on one axis (every undamped system exactly singular: the
+    pseudo-inverse's rates after the compiled pass): its pose errors are still those of
+    its tool poses."""
+    from coopsim.spatial import pose_errors_into
+    monkeypatch.setenv(_native.ENV_SWITCH, switch)
+    m = make_arm(a=[0, 0.4, 0.35, 0, 0], alpha=[0, np.pi / 2, 0, np.pi / 2, 0],
+                 d=[0, 0.1, 0, 0.3, 0.1], name="two joints on one axis")
+    rng = np.random.default_rng(3)
+    N = 90
+    q = rng.uniform(-2, 2, size=(N, m.n))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    X_tgt = np.empty((N, 4, 4))
+    R.path_rates(q + 0.1, V, A, np.zeros(N, bool), 0.0, 0.0, X_tool=m.X_tool, **m.dh_args(),
+                 X_out=X_tgt)
+    X, pos, rot = np.empty((N, 4, 4)), np.full(N, np.nan), np.full(N, np.nan)
+    R.path_rates(q, V, A, np.zeros(N, bool), 0.0, 0.0, X_tool=m.X_tool, **m.dh_args(),
+                 X_out=X, errors=(X_tgt, pos, rot))
+    pr, rr = np.empty(N), np.empty(N)
+    pose_errors_into(X, X_tgt, pr, rr)
+    np.testing.assert_array_equal(pos, pr)
+    np.testing.assert_array_equal(rot, rr)
+    assert (pos > 0).all()

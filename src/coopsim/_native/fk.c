@@ -34,7 +34,7 @@
 
 enum { FK_THETA, FK_D, FK_A, FK_CA, FK_SA, FK_CT, FK_ST, FK_REV, FK_ROWS };
 
-enum { FK_OK = 0, FK_ENOMEM = -1, FK_EBADN = -2 };
+enum { FK_OK = 0, FK_ENOMEM = -1, FK_EBADN = -2, FK_EBADARG = -3 };
 
 /* how the twist Rx(alpha) acts on (y, z) in standard DH: the numpy kernel's four cases */
 enum { TW_NONE, TW_PLUS90, TW_MINUS90, TW_GENERAL };
@@ -725,10 +725,9 @@ INLINE void tile_lu(rates_t *R, int msz, int m, double *restrict det, double *re
     }
 }
 
-/* x <- S^-1 x for the factors of tile_lu (rows x[0..msz)) */
-/* four lanes in a vector register (GCC's vector extension: SSE2 pairs, AVX2 or AVX-512
- * as the target clone has them); with -ffp-contract=off each operation rounds as the
- * scalar one does */
+/* four lanes in a vector register (GCC's vector extension: two SSE2 registers in the
+ * clone without AVX, one 256-bit register in the AVX2 and AVX-512 clones; always four
+ * lanes); with -ffp-contract=off each operation rounds as the scalar one does */
 typedef double v4d __attribute__((vector_size(32)));
 /* (macros, not functions: a function returning v4d would change the ABI of the target
  * clone without AVX, -Wpsabi) */
@@ -804,12 +803,14 @@ INLINE void tile_rates(rates_t *R, const double *const *jr, int n, int m,
     tile_jt(jr, n, m, R->y, out);
 }
 
-/* R->b <- A - dJ/dt qd (qd rows in qd[0..n)); z, o of joint i's axis from `axis(i)`,
- * the tool point pt, Jv rows of the tile's Jacobian jr. Four lanes at a time, every
- * running sum (w, the origins' velocities, ov, ow, pd) in registers; per lane the same
- * operations in the same order as row by row. The lanes past m up to the next multiple
- * of four compute on the tile's other entries (finite values of an earlier tile or the
- * zeros the work block starts with) and are not written out. */
+/* R->b <- A - dJ/dt qd (qd rows in qd[0..n)); z, o of joint i's axis from its frame
+ * (ax + i: hist, one frame on for modified DH), the tool point from `tool`, Jv rows of
+ * the tile's Jacobian jr. Four lanes at a time, every running sum (w, the origins'
+ * velocities, ov, ow, pd) in registers; per lane the same operations in the same order
+ * as row by row. The lanes past m up to the next multiple of four compute on the tile's
+ * other entries (initialised: an earlier tile's values, NaN or infinite ones included,
+ * or the zeros the work block starts with; each lane on its own) and are discarded. */
+_Static_assert(FK_BLOCK % 4 == 0, "tile_bias takes the tile's lanes four at a time");
 INLINE void tile_bias(rates_t *R, const frame_t *hist, const frame_t *tool,
                       const double *const *jr, const double *dh, const double *ch, int n,
                       int modified, int m, double (*qd)[FK_BLOCK], const double *A, int64_t k0)
@@ -899,7 +900,7 @@ INLINE char *tile_work(int n, tile_work_t *tw)
                       * sizeof(double) + sizeof(rates_t) + 64;
     char *work = aligned_alloc(64, (nw + 63) / 64 * 64);
     if (!work) return NULL;
-    /* zeros to start with: the lanes of a tile past its samples are then finite values
+    /* zeros to start with: the lanes of a tile past its samples are then initialised
      * (tile_bias computes on them, four lanes at a time, and discards them) */
     memset(work, 0, (nw + 63) / 64 * 64);
     tw->hist = (frame_t *)work;
@@ -927,7 +928,7 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
                         double *rot)
 {
     if (n < 1 || n > FK_MAX_JOINTS) return FK_EBADN;
-    if (X_target && (!X || !pos || !rot)) return FK_EBADN;
+    if (X_target && (!X || !pos || !rot)) return FK_EBADARG;   /* errors need the poses */
     tile_work_t tw;
     char *work = tile_work(n, &tw);
     if (!work) return FK_ENOMEM;
