@@ -612,15 +612,21 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             counts = np.zeros(2, dtype=np.int64) if own else None
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, c,
                               rest, native, witness is not None, counts, offset, bound)
+            fin = np.isfinite(st.best)
             if witness is not None and getattr(st, "wcol", None) is not None:
-                ok = (st.wcol == st.best_col) & np.isfinite(st.best)
-                np.copyto(witness[lo:hi], st.witness, where=ok[:, None, None])
+                ok = (st.wcol == st.best_col) & fin
+                # the kernel's witness points where it found the closest pair, the rows
+                # there were before elsewhere: those few put into the block's array, then
+                # one plain copy (a masked copy of every row costs several times more)
+                keep = np.flatnonzero(~ok)
+                st.witness[keep] = witness[lo + keep]
+                witness[lo:hi] = st.witness
                 witnessed[lo:hi] = ok
             min_distance[lo:hi] = st.best
-            pair[lo:hi] = np.where(np.isfinite(st.best), tab.col_pair[st.best_col], -1)
+            pair[lo:hi] = np.where(fin, tab.col_pair[st.best_col], -1)
             per_robot_min[:, lo:hi] = st.rmin
             if best_col is not None:
-                best_col[lo:hi] = np.where(np.isfinite(st.best), st.best_col, tab.P)
+                best_col[lo:hi] = np.where(fin, st.best_col, tab.P)
             return c, counts
         if n_thr < 2 or len(starts) < 2:
             for lo in starts:
