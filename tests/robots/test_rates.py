@@ -302,6 +302,15 @@ def test_joint_motion_and_tool_poses_into(native_on, monkeypatch, tmp_path, name
     np.testing.assert_allclose(V[:, 3:], om, atol=1e-6 * (1 + np.abs(om).max()))
 
 
+def _random_path(m, seed, N):
+    """path_rates' first arguments for N random samples of arm m: q, V, A, no sample
+    out of reach, w_min 1e-4, damping 1e-3 (``seed`` a seed or a generator)."""
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(-2, 2, size=(N, m.n))
+    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
+    return q, V, A, np.zeros(N, bool), 1e-4, 1e-3
+
+
 @pytest.mark.parametrize("name", ["rhino_xr3", "puma560", "chain"])
 @pytest.mark.parametrize("tool", [False, True])
 @pytest.mark.parametrize("switch", ["1", "0"])
@@ -320,12 +329,9 @@ def test_path_rates_gives_the_tool_poses_of_fk(native_on, monkeypatch, tmp_path,
         m = dataclasses.replace(m, X_tool=transforms_from(
             matrices_from_axis_angle(np.array([[0.3, -0.2, 0.5]]))[0],
             np.array([0.01, -0.02, 0.13])))
-    rng = np.random.default_rng(5)
     N = 150
-    q = rng.uniform(-2, 2, size=(N, m.n))
-    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
-    un = np.zeros(N, bool)
-    args = (q, V, A, un, 1e-4, 1e-3)
+    args = _random_path(m, 5, N)
+    q = args[0]
     ref = fk(q, X_tool=m.X_tool, **m.dh_args())
     X = np.full((N, 4, 4), np.nan)
     got = R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), X_out=X)
@@ -385,10 +391,8 @@ def test_path_rates_gives_the_pose_errors(native_on, monkeypatch, tmp_path, name
     m = _chain_model(tmp_path) if name == "chain" else model(name)
     rng = np.random.default_rng(11)
     N = 150
-    q = rng.uniform(-2, 2, size=(N, m.n))
-    V, A = rng.normal(size=(N, 6)), rng.normal(size=(N, 6))
-    un = np.zeros(N, bool)
-    args = (q, V, A, un, 1e-4, 1e-3)
+    args = _random_path(m, rng, N)
+    q, V, A, un = args[:4]
     X_ref = np.empty((N, 4, 4))
     want = R.path_rates(*args, X_tool=m.X_tool, **m.dh_args(), X_out=X_ref)
     # targets near the poses, each sample's own error
