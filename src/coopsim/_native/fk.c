@@ -725,15 +725,11 @@ INLINE void tile_lu(rates_t *R, int msz, int m, double *restrict det, double *re
     }
 }
 
-/* four lanes in a vector register (GCC's vector extension: two SSE2 registers in the
- * clone without AVX, one 256-bit register in the AVX2 and AVX-512 clones; always four
- * lanes); with -ffp-contract=off each operation rounds as the scalar one does */
-typedef double v4d __attribute__((vector_size(32)));
-/* (macros, not functions: a function returning v4d would change the ABI of the target
- * clone without AVX, -Wpsabi) */
-#define ld4(p) (*(const v4d_u *)(const void *)(p))
-#define st4(p, v) (*(v4d_u *)(void *)(p) = (v))
-typedef double v4d_u __attribute__((vector_size(32), aligned(8), may_alias));
+/* four lanes in a vector register (simd_math.h's coopsim_v4d), loaded and stored through
+ * macros (a function returning one would change the ABI of the clone without AVX) */
+typedef coopsim_v4d v4d;
+#define ld4(p) (*(const coopsim_v4d *)(const void *)(p))
+#define st4(p, v) (*(coopsim_v4d *)(void *)(p) = (v))
 
 /* x <- S^-1 x for the factors of tile_lu (rows x[0..msz)): row by row, each row's sum in
  * a register, four lanes at a time (the rest one by one); per entry the same operations in

@@ -58,33 +58,21 @@ INLINE double nfloor(double x)
 
 /* rows[k][s] = X[16 s + k] for the nb targets of a block (row-major 4 x 4 each), rows
  * `stride` doubles apart: the block's targets structure-of-arrays. */
-#if defined(__GNUC__) && !defined(__clang__)
-typedef double ikcf_v4d __attribute__((vector_size(32), aligned(8), may_alias));
-typedef int64_t ikcf_v4i __attribute__((vector_size(32)));
-#endif
 INLINE void load_targets(long nb, const double *restrict X, double *restrict rows,
                          long stride)
 {
     const int n = (int)nb;     /* a block's samples (BLK at most) */
     int s = 0;
-#if defined(__GNUC__) && !defined(__clang__)
+#ifdef COOPSIM_TRANSPOSE4
     /* four samples at a time, each 4 x 4 piece (4 samples x 4 entries) transposed in
-     * registers: four loads and four stores instead of sixteen each (copies: the same
-     * values) */
-    const ikcf_v4i lo = {0, 4, 2, 6}, hi = {1, 5, 3, 7};
-    const ikcf_v4i lo2 = {0, 1, 4, 5}, hi2 = {2, 3, 6, 7};
+     * registers (coopsim_transpose4): four loads and four stores instead of sixteen each
+     * (copies: the same values) */
     for (; s + 4 <= n; s += 4)
         for (int r = 0; r < 4; r++) {
             const double *x = X + 16 * s + 4 * r;
-            const ikcf_v4d a0 = *(const ikcf_v4d *)x, a1 = *(const ikcf_v4d *)(x + 16);
-            const ikcf_v4d a2 = *(const ikcf_v4d *)(x + 32), a3 = *(const ikcf_v4d *)(x + 48);
-            const ikcf_v4d t0 = __builtin_shuffle(a0, a1, lo), t1 = __builtin_shuffle(a0, a1, hi);
-            const ikcf_v4d t2 = __builtin_shuffle(a2, a3, lo), t3 = __builtin_shuffle(a2, a3, hi);
             double *o = rows + 4 * r * stride + s;
-            *(ikcf_v4d *)o = __builtin_shuffle(t0, t2, lo2);
-            *(ikcf_v4d *)(o + stride) = __builtin_shuffle(t1, t3, lo2);
-            *(ikcf_v4d *)(o + 2 * stride) = __builtin_shuffle(t0, t2, hi2);
-            *(ikcf_v4d *)(o + 3 * stride) = __builtin_shuffle(t1, t3, hi2);
+            coopsim_transpose4(x, x + 16, x + 32, x + 48, o, o + stride, o + 2 * stride,
+                               o + 3 * stride);
         }
 #endif
     for (; s < n; s++)

@@ -382,31 +382,19 @@ INLINE void affine_lanes(const double *v, const double *l, double *out, int m)
     }
 }
 
-#if defined(__GNUC__) && !defined(__clang__)
-typedef double v4d_u __attribute__((vector_size(32), aligned(8), may_alias));
-typedef int64_t v4i __attribute__((vector_size(32)));
-#endif
-
 /* row-major 4 x 4 frames (stride `stride` doubles per sample) into SoA rows v: four
  * samples at a time, each row of theirs (4 samples x 4 entries) transposed in registers
- * (GCC's vector shuffles; copies, the same values), the rest one sample at a time */
+ * (coopsim_transpose4; copies, the same values), the rest one sample at a time */
 INLINE void frames_to_lanes(const double *F, int64_t stride, double *v, int m)
 {
     int s0 = 0;
-#if defined(__GNUC__) && !defined(__clang__)
-    const v4i lo = {0, 4, 2, 6}, hi = {1, 5, 3, 7}, lo2 = {0, 1, 4, 5}, hi2 = {2, 3, 6, 7};
+#ifdef COOPSIM_TRANSPOSE4
     for (; s0 + 4 <= m; s0 += 4)
         for (int r = 0; r < 3; ++r) {
             const double *x = F + (int64_t)s0 * stride + 4 * r;
-            const v4d_u a0 = *(const v4d_u *)x, a1 = *(const v4d_u *)(x + stride);
-            const v4d_u a2 = *(const v4d_u *)(x + 2 * stride);
-            const v4d_u a3 = *(const v4d_u *)(x + 3 * stride);
-            const v4d_u t0 = __builtin_shuffle(a0, a1, lo), t1 = __builtin_shuffle(a0, a1, hi);
-            const v4d_u t2 = __builtin_shuffle(a2, a3, lo), t3 = __builtin_shuffle(a2, a3, hi);
-            *(v4d_u *)(v + (size_t)r * IT + s0) = __builtin_shuffle(t0, t2, lo2);        /* c 0 */
-            *(v4d_u *)(v + (size_t)(3 + r) * IT + s0) = __builtin_shuffle(t1, t3, lo2);  /* c 1 */
-            *(v4d_u *)(v + (size_t)(6 + r) * IT + s0) = __builtin_shuffle(t0, t2, hi2);  /* c 2 */
-            *(v4d_u *)(v + (size_t)(9 + r) * IT + s0) = __builtin_shuffle(t1, t3, hi2);  /* c 3 */
+            coopsim_transpose4(x, x + stride, x + 2 * stride, x + 3 * stride,
+                               v + (size_t)r * IT + s0, v + (size_t)(3 + r) * IT + s0,
+                               v + (size_t)(6 + r) * IT + s0, v + (size_t)(9 + r) * IT + s0);
         }
 #endif
     for (int r = 0; r < 3; ++r)

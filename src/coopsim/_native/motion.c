@@ -35,17 +35,13 @@ static inline void rot(const double *M, const double *x, double *o)
     for (int r = 0; r < 3; ++r) o[r] = M[r * 4] * x[0] + M[r * 4 + 1] * x[1] + M[r * 4 + 2] * x[2];
 }
 
-#if defined(__GNUC__)
-/* a row of four doubles in a vector register (GCC's and clang's vector extension) */
-typedef double row4 __attribute__((vector_size(32), aligned(8), may_alias));
-#endif
-
 /* o = a b for row-major 4 x 4 a, b (rigid transforms: the bottom row set to 0 0 0 1): each
  * row of o as the rows of b scaled by a's entries and summed left to right, four columns
  * at a time (per entry the same operations in the same order as one at a time) */
 static inline void mul44(const double *a, const double *b, double *o)
 {
 #if defined(__GNUC__)
+    typedef coopsim_v4d row4;            /* a row of four doubles (simd_math.h) */
     const row4 b0 = *(const row4 *)b, b1 = *(const row4 *)(b + 4);
     const row4 b2 = *(const row4 *)(b + 8), b3 = *(const row4 *)(b + 12);
     for (int r = 0; r < 3; ++r) {
