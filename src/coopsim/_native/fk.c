@@ -958,10 +958,13 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
                 coopsim_pose_errors(m, X + k0 * 16, X_target + k0 * 16, pos + k0, rot + k0);
         }
         jacobian_linear(jv, hist, tool, dh, ch, n, modified, m);
-        /* Gram matrix G: J^T J (n <= 6) or J J^T (n > 6) */
+        /* Gram matrix G: J^T J (n <= 6) or J J^T (n > 6), each entry stored at once into
+         * both its places of G and of S (the system the LU factors in place) */
         for (int a = 0; a < msz; ++a)
             for (int c = a; c < msz; ++c) {
-                double *restrict g = R->G[a][c];
+                /* not restrict: for c == a, gt is g and st is sg */
+                double *g = R->G[a][c], *gt = R->G[c][a];
+                double *sg = R->S[a][c], *st = R->S[c][a];
                 if (n <= RT_M) {         /* the sum from 0.0 in row order, in a register */
                     const double *restrict a0 = jr[a], *restrict c0 = jr[c];
                     const double *restrict a1 = jr[n + a], *restrict c1 = jr[n + c];
@@ -969,10 +972,15 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
                     const double *restrict a3 = jr[3 * n + a], *restrict c3 = jr[3 * n + c];
                     const double *restrict a4 = jr[4 * n + a], *restrict c4 = jr[4 * n + c];
                     const double *restrict a5 = jr[5 * n + a], *restrict c5 = jr[5 * n + c];
+                    /* (c == a: the same value stored twice in each place) */
 #pragma omp simd
-                    for (int k = 0; k < m; ++k)
-                        g[k] = (((((0.0 + a0[k] * c0[k]) + a1[k] * c1[k]) + a2[k] * c2[k])
-                                 + a3[k] * c3[k]) + a4[k] * c4[k]) + a5[k] * c5[k];
+                    for (int k = 0; k < m; ++k) {
+                        const double v = (((((0.0 + a0[k] * c0[k]) + a1[k] * c1[k])
+                                            + a2[k] * c2[k]) + a3[k] * c3[k]) + a4[k] * c4[k])
+                                         + a5[k] * c5[k];
+                        g[k] = v, sg[k] = v;
+                        gt[k] = v, st[k] = v;
+                    }
                 } else {
 #pragma omp simd
                     for (int k = 0; k < m; ++k) g[k] = 0.0;
@@ -981,12 +989,14 @@ INLINE int fk_rates_any(int64_t N, int32_t n, const double *q, const double *dh,
 #pragma omp simd
                         for (int k = 0; k < m; ++k) g[k] += ja[k] * jc[k];
                     }
+                    memcpy(sg, g, (size_t)m * sizeof(double));
+                    if (c != a) {
+                        memcpy(gt, g, (size_t)m * sizeof(double));
+                        memcpy(st, g, (size_t)m * sizeof(double));
+                    }
                 }
-                if (c != a) memcpy(R->G[c][a], g, (size_t)m * sizeof(double));
             }
         /* the manipulability from G's factors; the damping it decides */
-        for (int a = 0; a < msz; ++a)
-            for (int c = 0; c < msz; ++c) memcpy(R->S[a][c], R->G[a][c], (size_t)m * sizeof(double));
         tile_lu(R, msz, m, R->det, R->zero);
         int damped = 0;
         const uint8_t *restrict un = unreach + k0;

@@ -431,7 +431,9 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
     ``frames(i, lo, hi)`` gives robot ``i``'s joint frames; ``native`` the compiled kernel's tables
     (:class:`~coopsim.interference.native.NativePlan`) or None; with it and ``witness``,
     ``st.witness`` ``(b, 2, 3)`` holds the witness points of the samples ``st.witnessed``
-    whose closest pair the kernel found (capsule pairs and the floor)."""
+    whose closest pair the kernel found (capsule pairs and the floor): ``witness`` True,
+    or the caller's rows of such an array (NaN on entry), which the kernel then writes
+    into directly (no array of the block's own to fill and copy)."""
     b = hi - lo
     Kc = tab.Kc
     # a source that gives the compiled kernel its FK tables (fk_rows, the plan's own
@@ -459,8 +461,9 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
         want = any(g.kind != "objenv" for g in rest_groups)
         P = np.empty((3, b, Kc)) if want else None
         Q = np.empty((3, b, Kc)) if want else None
-        W = np.full((b, 2, 3), np.nan) if witness else None
-        wcol = np.full(b, -1, dtype=np.int64) if witness else None
+        given_rows = isinstance(witness, np.ndarray)
+        W = witness if given_rows else np.full((b, 2, 3), np.nan) if witness else None
+        wcol = np.full(b, -1, dtype=np.int64) if W is not None else None
         native.run(st, fr, X, [g[lo:hi] for g in grasped], skip, CULL_SLACK, P, Q, W, wcol,
                    np.ascontiguousarray(given, dtype=float) if given is not None else None,
                    counts, fk, bound)
@@ -559,9 +562,9 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     total)`` is called after each block with the samples done. ``native``: the compiled
     kernel's tables (``"auto"``: :func:`coopsim.interference.native.plan_for`, None when the
     compiled kernels are off; ``None``: numpy only). With the kernel, ``witness``
-    ``(M, 2, 3)`` and ``witnessed`` ``(M,)`` bool, when given, receive the witness points
-    of the samples whose closest pair the kernel found (the rest are left to
-    :func:`~coopsim.interference.witness.witness_points`). ``offset``: the plan sample of
+    ``(M, 2, 3)`` (NaN on entry) and ``witnessed`` ``(M,)`` bool, when given, receive the
+    witness points of the samples whose closest pair the kernel found (the other rows
+    are left NaN, for :func:`~coopsim.interference.witness.witness_points`). ``offset``: the plan sample of
     the first of these samples (the category minima name plan samples);
     ``threaded=False`` keeps every block on the calling thread; ``block`` the samples per
     block at most (None: :data:`SAMPLE_BLOCK`)."""
@@ -610,17 +613,27 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
             hi = min(lo + step, M)
             c = CategoryMinima(tab.P) if own else cat
             counts = np.zeros(2, dtype=np.int64) if own else None
+            # the kernel writes the witness points straight into the caller's rows where
+            # it can (C order, float64), else into an array of the block's own
+            rows = None if witness is None else witness[lo:hi]
+            direct = rows is not None and native is not None and \
+                rows.dtype == np.float64 and rows.flags.c_contiguous and rows.flags.writeable
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, c,
-                              rest, native, witness is not None, counts, offset, bound)
+                              rest, native, rows if direct else witness is not None, counts,
+                              offset, bound)
             fin = np.isfinite(st.best)
             if witness is not None and getattr(st, "wcol", None) is not None:
                 ok = (st.wcol == st.best_col) & fin
-                # the kernel's witness points where it found the closest pair, the rows
-                # there were before elsewhere: those few put into the block's array, then
-                # one plain copy (a masked copy of every row costs several times more)
+                # the kernel's witness points where it found the closest pair, NaN
+                # elsewhere: the few rows it wrote there and then found closer pairs for
+                # set back; from the block's own array, the caller's rows put into it and
+                # then one plain copy (a masked copy of every row costs several times more)
                 keep = np.flatnonzero(~ok)
-                st.witness[keep] = witness[lo + keep]
-                witness[lo:hi] = st.witness
+                if direct:
+                    rows[keep] = np.nan
+                else:
+                    st.witness[keep] = witness[lo + keep]
+                    witness[lo:hi] = st.witness
                 witnessed[lo:hi] = ok
             min_distance[lo:hi] = st.best
             pair[lo:hi] = np.where(fin, tab.col_pair[st.best_col], -1)
