@@ -379,6 +379,62 @@ def test_object_at_rest_compiled_equals_numpy(monkeypatch):
     assert object_at_rest(np.zeros((0, 4, 4))).shape == (0,)
 
 
+def _open_by_hand(rob, obj, m, thr):
+    """refine's first pass written out per interval: the intervals where some robot clear
+    at both ends has (m_a + m_b - D) / 2 < thr, D its motion plus the fastest body's
+    (any NaN among the bodies' motions makes every bound NaN: not open)."""
+    out = []
+    for k in range(rob.shape[1]):
+        vals = list(rob[:, k]) + [obj[k]]
+        f = np.nan if any(np.isnan(vals)) else max(vals)
+        if any(m[r, k] >= thr and m[r, k + 1] >= thr
+               and 0.5 * ((m[r, k] + m[r, k + 1]) - (rob[r, k] + f)) < thr
+               for r in range(rob.shape[0])):
+            out.append(k)
+    return out
+
+
+@needs_kernel
+@pytest.mark.parametrize("n_r", [1, 2, 3])
+def test_open_intervals_compiled_equal_numpy(monkeypatch, n_r):
+    """refine's first pass (which intervals it halves) in C and in numpy: the same
+    intervals as the pass written out, with NaN and infinite motions and distances, and
+    bounds exactly at the threshold; the distances as the view refine gets (a row
+    stride larger than the row, the plan's first samples only)."""
+    from coopsim.interference import continuous
+    rng = np.random.default_rng(11 + n_r)
+    N = 3000
+    full = rng.uniform(0.0, 0.3, size=(n_r, N + 7))
+    full[:, 5:40] = 0.001                       # in collision: never open
+    m = full[:, :N]                             # a view: row stride N + 7
+    rob = rng.uniform(0.0, 0.2, size=(n_r, N - 1))
+    obj = rng.uniform(0.0, 0.2, size=N - 1)
+    rob[0, 100] = np.nan
+    obj[200] = np.nan
+    rob[-1, 300] = np.inf
+    m[0, 400] = np.nan
+    m[-1, 500] = np.inf
+    m[:, 600:602] = 0.05
+    rob[:, 600] = 0.0
+    obj[600] = 0.02                            # the bound 0.5 (0.1 - 0.02) = 0.04 = thr
+    rob[:, 700] = -0.0
+    obj[700] = 0.0
+    thr = 0.04
+    got = continuous._open_intervals(rob, obj, m, thr)
+    monkeypatch.setenv("COOPSIM_NATIVE", "0")
+    want = continuous._open_intervals(rob, obj, m, thr)
+    np.testing.assert_array_equal(got, want)
+    assert got.dtype == want.dtype == np.int64 or got.dtype.kind == want.dtype.kind == "i"
+    assert list(got) == _open_by_hand(rob, obj, m, thr)
+    assert 0 < len(got) < N - 1 and 100 not in got and 200 not in got and 600 not in got
+    monkeypatch.delenv("COOPSIM_NATIVE")
+    # the motions where they are given per interval: the values refine's later passes use
+    k = np.asarray(got)
+    D = continuous._motion_at(rob, obj, k)
+    whole = rob + np.maximum(rob.max(axis=0), obj)[None, :]
+    np.testing.assert_array_equal(D, whole[:, k])
+
+
 @needs_kernel
 def test_box_object_floor_distances_compiled_equal_numpy_bit_for_bit(monkeypatch):
     """The box object's distances to the floor (the check's object - floor column): the

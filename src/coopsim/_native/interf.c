@@ -1049,6 +1049,56 @@ COOPSIM_KERNEL int coopsim_interf_motion(int64_t N, int32_t n, const double *q,
     return IF_OK;
 }
 
+/* continuous.refine's first pass over the N1 = N - 1 intervals of a plan: robot r's bound
+ * over the whole interval k, lb = 0.5 * ((m[r, k] + m[r, k + 1]) - (rob[r, k] + f[k])) with
+ * f[k] = max(max_r rob[r, k], obj[k]) (numpy's maximum, over the robots in their order:
+ * a NaN wins), is below thr while the robot is clear at both ends (m >= thr): the
+ * interval is open. The open intervals' indices into idx (N1,) in order; returns their
+ * count (IF_EBAD: bad sizes). rob (n_r, N1), obj (N1,), m (n_r, N) each robot's smallest
+ * distance at the samples (row stride ms doubles). The same operations as refine's numpy
+ * on every interval, so the same intervals (its later passes take only these). */
+INLINE double max_nan(double a, double b) { return (a >= b || a != a) ? a : b; }
+
+COOPSIM_KERNEL int64_t coopsim_interf_open_intervals(int64_t N1, int32_t n_r, const double *rob,
+                                                     const double *obj, const double *m,
+                                                     int64_t ms, double thr, int64_t *idx)
+{
+    if (N1 < 0 || n_r < 0 || (n_r > 1 && ms < N1 + 1)) return IF_EBAD;
+    int64_t cnt = 0;
+    if (n_r == 0) return 0;
+    enum { CH = 256 };
+    double f[CH];
+    uint8_t flag[CH];
+    for (int64_t k0 = 0; k0 < N1; k0 += CH) {  /* a chunk's flags, then its indices */
+        const int c = (int)(N1 - k0 < CH ? N1 - k0 : CH);
+        /* the fastest body per interval: the robots in their order, then the object */
+        const double *r0 = rob + k0, *ob = obj + k0;
+#pragma omp simd
+        for (int s = 0; s < c; ++s) f[s] = r0[s], flag[s] = 0;
+        for (int32_t r = 1; r < n_r; ++r) {
+            const double *rr = rob + (int64_t)r * N1 + k0;
+#pragma omp simd
+            for (int s = 0; s < c; ++s) f[s] = max_nan(f[s], rr[s]);
+        }
+#pragma omp simd
+        for (int s = 0; s < c; ++s) f[s] = max_nan(f[s], ob[s]);
+        for (int32_t r = 0; r < n_r; ++r) {
+            const double *rr = rob + (int64_t)r * N1 + k0, *mr = m + (int64_t)r * ms + k0;
+#pragma omp simd
+            for (int s = 0; s < c; ++s) {
+                const double ma = mr[s], mb = mr[s + 1];
+                const double lb = 0.5 * ((ma + mb) - (rr[s] + f[s]));
+                flag[s] |= (uint8_t)((lb < thr) & (ma >= thr) & (mb >= thr));
+            }
+        }
+        for (int s = 0; s < c; ++s) {
+            idx[cnt] = k0 + s;
+            cnt += flag[s];
+        }
+    }
+    return cnt;
+}
+
 /* continuous.object_motion's parts per interval k of the poses X (N, 4, 4): the origin's
  * step |p(k+1) - p(k)| and the cosine of the rotation between the two orientations,
  * clip((trace(R(k)^T R(k+1)) - 1) / 2, -1, 1), summed in numpy's order; dp, cs (N - 1,). */

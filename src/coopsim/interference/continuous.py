@@ -165,7 +165,10 @@ def object_motion(X_RP, rho) -> np.ndarray:
 
 _P, _I64, _I32 = _native.PTR, ctypes.c_int64, ctypes.c_int32
 _MOTION_ARGS = {"coopsim_interf_motion": [_I64, _I32, _P, _P, _P, _P],
-                "coopsim_interf_object_motion": [_I64, _P, _P, _P]}
+                "coopsim_interf_object_motion": [_I64, _P, _P, _P],
+                "coopsim_interf_open_intervals": [_I64, _I32, _P, _P, _P, _I64,
+                                                  ctypes.c_double, _P]}
+_MOTION_RESTYPE = {"coopsim_interf_open_intervals": ctypes.c_int64}
 
 
 def _motion_kernel(name):
@@ -173,7 +176,7 @@ def _motion_kernel(name):
     from coopsim.interference import native
     if native._kernel() is None:
         return None
-    return _native.kernel(name, _MOTION_ARGS[name])
+    return _native.kernel(name, _MOTION_ARGS[name], _MOTION_RESTYPE.get(name, ctypes.c_int))
 
 
 def _run(fn, *args):
@@ -264,11 +267,13 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
     if N < 2 or n_r == 0:
         return hits, n_eval
     rob, obj = motion
-    fastest = np.maximum(rob.max(axis=0), obj)
-    D = rob + fastest[None, :]                               # (n_r, N - 1)
-    k = np.arange(N - 1)
-    a, b = np.zeros(N - 1), np.ones(N - 1)
-    ma, mb = per_robot_min[:, :-1], per_robot_min[:, 1:]
+    # the intervals open over their whole length (the first pass), then their values only
+    k = _open_intervals(rob, obj, per_robot_min, thr)
+    if not len(k):
+        return hits, n_eval
+    D = _motion_at(rob, obj, k)                  # each robot's D of the intervals k
+    a, b = np.zeros(len(k)), np.ones(len(k))
+    ma, mb = per_robot_min[:, k], per_robot_min[:, k + 1]
     dh = [dict(rp.model.dh_args(), X_base=rp.X_RB @ rp.model.X_base) for rp in placements]
     first = {}                                   # interval -> fraction of its first hit
     memo = {}                                    # (interval, fraction) -> evaluated values
@@ -276,13 +281,14 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
         if depth == 0:                   # every interval, whole: the same values
             lb = 0.5 * (ma + mb - D)
         else:
-            lb = 0.5 * (ma + mb - (b - a)[None, :] * D[:, k])
+            lb = 0.5 * (ma + mb - (b - a)[None, :] * D)
         need = (lb < thr) & (ma >= thr) & (mb >= thr)
         open_ = np.flatnonzero(need.any(axis=0))
         if not len(open_):
             break
-        k, a, b, ma, mb, need, lb = (k[open_], a[open_], b[open_], ma[:, open_],
-                                     mb[:, open_], need[:, open_], lb[:, open_])
+        k, a, b, ma, mb, need, lb, D = (k[open_], a[open_], b[open_], ma[:, open_],
+                                        mb[:, open_], need[:, open_], lb[:, open_],
+                                        D[:, open_])
         mid = 0.5 * (a + b)
         if depth == MAX_DEPTH:                   # unresolved: report the bound
             for e in range(len(k)):
@@ -309,6 +315,7 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
         # go on only where an earlier hit in the same interval may still be found
         go = np.flatnonzero(~hit & (a < np.array([first.get(x, 2.0) for x in k])))
         k = np.concatenate([k[go], k[go]])
+        D = np.concatenate([D[:, go], D[:, go]], axis=1)
         a, b = np.concatenate([a[go], mid[go]]), np.concatenate([mid[go], b[go]])
         ma = np.concatenate([ma[:, go], mm[:, go]], axis=1)
         mb = np.concatenate([mm[:, go], mb[:, go]], axis=1)
@@ -317,6 +324,42 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
     for h in sorted(hits, key=lambda h: (h.bound, h.time)):
         best.setdefault(h.k, h)
     return sorted(best.values(), key=lambda h: h.time), n_eval
+
+
+def _motion_at(rob, obj, k):
+    """``(n_r, len(k))``: each robot's motion bound ``D`` over the intervals ``k``, its
+    fastest link plus the fastest other body (a link of any robot, or the object): the
+    values of ``rob + max(max_r rob, obj)`` at those intervals, computed there only."""
+    rk = rob[:, k]
+    return rk + np.maximum(rk.max(axis=0), obj[k])[None, :]
+
+
+def _open_intervals(rob, obj, per_robot_min, thr):
+    """The intervals (indices, in order) that :func:`refine`'s first pass opens: some
+    robot clear at both ends whose bound over the whole interval, ``(m_a + m_b - D) /
+    2``, is below ``thr``. In one compiled pass where the kernels are built
+    (``coopsim_interf_open_intervals``: the same operations, so the same intervals),
+    without the passes of numpy's temporaries over every interval."""
+    n_r, N1 = rob.shape
+    m = per_robot_min
+    fn = _motion_kernel("coopsim_interf_open_intervals")
+    if fn is not None and n_r and m.shape == (n_r, N1 + 1) and m.dtype == np.float64 \
+            and m.strides[1] == 8 and m.strides[0] % 8 == 0 \
+            and (n_r == 1 or m.strides[0] >= 8 * (N1 + 1)):
+        rob_c = np.ascontiguousarray(rob, dtype=np.float64)
+        obj_c = np.ascontiguousarray(obj, dtype=np.float64)
+        idx = np.empty(N1, dtype=np.int64)
+        base = m.__array_interface__["data"][0]          # a view's own first element
+        cnt = fn(N1, n_r, _native.ptr(rob_c), _native.ptr(obj_c), base,
+                 m.strides[0] // 8, float(thr), _native.ptr(idx))
+        if cnt < 0:
+            raise RuntimeError(f"open intervals kernel failed ({cnt})")
+        return idx[:cnt]
+    D = rob + np.maximum(rob.max(axis=0), obj)[None, :]
+    ma, mb = m[:, :-1], m[:, 1:]
+    lb = 0.5 * (ma + mb - D)
+    need = (lb < thr) & (ma >= thr) & (mb >= thr)
+    return np.flatnonzero(need.any(axis=0))
 
 
 def _keys(k, frac):
