@@ -5,6 +5,8 @@ object along the straight line) planned again at a much higher rate and checked 
 its samples only.
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -214,8 +216,9 @@ def test_partial_rotation_equals_scipy_rotation_vectors():
 
 
 @pytest.mark.parametrize("native", ["1", "0"])
-@pytest.mark.parametrize("threads, N", [("2", 1000), ("1", 1025)])
-def test_rest_and_motion_in_blocks_equal_one_pass_bit_for_bit(native, threads, N,
+@pytest.mark.parametrize("threads, N, floor_z", [("2", 1000, None), ("1", 1025, -0.5),
+                                                 ("2", 1000, -0.5)])
+def test_rest_and_motion_in_blocks_equal_one_pass_bit_for_bit(native, threads, N, floor_z,
                                                               monkeypatch):
     """The check's rest flags and motion bounds in blocks of 64 samples (many of them,
     each interval at a block's edge included; on two threads, and on one with a last
@@ -239,6 +242,8 @@ def test_rest_and_motion_in_blocks_equal_one_pass_bit_for_bit(native, threads, N
     X[800:, :3, 3] += [0.3, 0.15, 0.06]           # put down elsewhere
     X[800:, :3, :3] = X[799, :3, :3]
     X[450:470] = X[449]                           # still for a moment in the air
+    wc = dataclasses.replace(wc, floor_z=floor_z)
+    X[300:320, 2, 3] = -0.6                       # through the floor for a moment
     plan = plan_from_joint_motion(wc, t, qs, phase="cooperation", X_RP=X)
     tab = pair_table(wc, True)
     monkeypatch.setenv("COOPSIM_THREADS", threads)
@@ -249,13 +254,28 @@ def test_rest_and_motion_in_blocks_equal_one_pass_bit_for_bit(native, threads, N
         calls.append(n)
         return real(fn, n, block)
     monkeypatch.setattr(ck, "for_each_block", counted)
-    rest, (rob, obj) = ck._rest_and_motion(tab, plan, N, plan.X_RP)
+    rest, (rob, obj), floor = ck._rest_and_motion(tab, plan, N, plan.X_RP)
     assert calls == [N]
     want_rob, want_obj = ck._motion_bounds(tab, plan, N, plan.X_RP)
     want_rest = ck.object_at_rest(plan.X_RP)
     np.testing.assert_array_equal(rest, want_rest)
     np.testing.assert_array_equal(rob, want_rob)
     np.testing.assert_array_equal(obj, want_obj)
+    # compiled, the box object's floor distances come with them (the kernel's object -
+    # floor column reads them): the values each block's own computes
+    from types import SimpleNamespace
+
+    from coopsim.interference import blocks
+    assert tab.obj.kind == "box"
+    if native == "1" and floor_z is not None and blocks.native_plan(tab) is not None:
+        want_floor = blocks._object_floor(SimpleNamespace(tab=tab, rest=want_rest),
+                                          np.asarray(plan.X_RP))
+        np.testing.assert_array_equal(floor, want_floor)
+        # inf where it rests (at both ends) above the floor; below it at 300-319
+        assert np.isinf(floor[:201]).all() and np.isfinite(floor[201:799]).all()
+        assert (floor[300:320] < 0).all() and (floor[201:300] > 0).all()
+    else:
+        assert floor is None
     assert rob.shape == (2, N - 1) and obj.shape == (N - 1,)
     # what the flags mean: at rest at the two ends only, not while still in the air
     # (sample 200 is still the start pose, 799 already the end pose)

@@ -30,6 +30,7 @@ KERNELS = ("coopsim_fk", "coopsim_fk_frames", "coopsim_fk_jacobian", "coopsim_rh
            "coopsim_ik_6r", "coopsim_rnea", "coopsim_torque_stats", "coopsim_object_load",
            "coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
            "coopsim_interf_rest", "coopsim_interf_box_floor", "coopsim_interf_open_intervals",
+           "coopsim_interf_object_pass",
            "coopsim_ik_dls",
            "coopsim_twist_manip", "coopsim_fk_rates", "coopsim_chain_fk_rates",
            "coopsim_rigid_motion", "coopsim_pose_errors", "coopsim_kin_checks",

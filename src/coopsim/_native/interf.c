@@ -1099,52 +1099,78 @@ COOPSIM_KERNEL int64_t coopsim_interf_open_intervals(int64_t N1, int32_t n_r, co
     return cnt;
 }
 
-/* continuous.object_motion's parts per interval k of the poses X (N, 4, 4): the origin's
- * step |p(k+1) - p(k)| and the cosine of the rotation between the two orientations,
- * clip((trace(R(k)^T R(k+1)) - 1) / 2, -1, 1), summed in numpy's order; dp, cs (N - 1,). */
+/* The object's quantities per sample or interval, each once: the object motion's step and
+ * cosine, a box object's floor distance, the rest flag; the kernels below run them over
+ * a plan's poses one kind at a time, or all in one pass (coopsim_interf_object_pass). */
+
+/* continuous.object_motion's parts of the interval from pose A to pose B (row-major
+ * 4 x 4): the origin's step |p(B) - p(A)| and the cosine of the rotation between the two
+ * orientations, clip((trace(R(A)^T R(B)) - 1) / 2, -1, 1), summed in numpy's order */
+INLINE void object_step(const double *A, const double *B, double *dp, double *cs)
+{
+    const double v0 = B[3] - A[3], v1 = B[7] - A[7], v2 = B[11] - A[11];
+    *dp = sqrt((v0 * v0 + v1 * v1) + v2 * v2);
+    double tr = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        double s = A[i] * B[i];
+        s += A[4 + i] * B[4 + i];
+        s += A[8 + i] * B[8 + i];
+        tr = i == 0 ? s : tr + s;
+    }
+    *cs = mn2(mx2((tr - 1.0) / 2.0, -1.0), 1.0);
+}
+
+/* blocks._object_floor of a box object (half extents h) at pose Y above the floor z =
+ * floor_z: solids.box_plane_distance, its lowest corner's height o_z - sum_j h_j |R_zj|
+ * (the same operations in the same order: ((|R20| h0 + |R21| h1) + |R22| h2), subtracted
+ * from o_z, then floor_z), and blocks._resting: inf where the object rests and the
+ * distance is >= 0 (a NaN stays NaN, as numpy's where) */
+INLINE double box_floor(const double *Y, const double *h, double floor_z, int rest)
+{
+    const double s = (fabs(Y[8]) * h[0] + fabs(Y[9]) * h[1]) + fabs(Y[10]) * h[2];
+    const double d = (Y[11] - s) - floor_z;
+    return (rest && d >= 0.0) ? INFINITY : d;
+}
+
+/* check.py's object at rest: 1 where every entry of pose Y is within tol of pose f or
+ * of pose e; every entry compared (no early exit: the 16 entries side by side in vector
+ * lanes); a NaN entry is off both, as in numpy */
+INLINE uint8_t at_rest(const double *Y, const double *f, const double *e, double tol)
+{
+    int a = 1, b = 1;
+#pragma omp simd reduction(&: a, b)
+    for (int j = 0; j < 16; ++j) {
+        a &= fabs(Y[j] - f[j]) <= tol;
+        b &= fabs(Y[j] - e[j]) <= tol;
+    }
+    return (uint8_t)(a | b);
+}
+
+/* object_step of the intervals k -> k + 1 of the poses X (N, 4, 4); dp, cs (N - 1,) */
 COOPSIM_KERNEL int coopsim_interf_object_motion(int64_t N, const double *X, double *dp,
                                                 double *cs)
 {
     if (N < 0) return IF_EBAD;
-    for (int64_t k = 0; k + 1 < N; ++k) {
-        const double *A = X + 16 * k, *B = A + 16;
-        const double v0 = B[3] - A[3], v1 = B[7] - A[7], v2 = B[11] - A[11];
-        dp[k] = sqrt((v0 * v0 + v1 * v1) + v2 * v2);
-        double tr = 0.0;
-        for (int i = 0; i < 3; ++i) {
-            double s = A[i] * B[i];
-            s += A[4 + i] * B[4 + i];
-            s += A[8 + i] * B[8 + i];
-            tr = i == 0 ? s : tr + s;
-        }
-        cs[k] = mn2(mx2((tr - 1.0) / 2.0, -1.0), 1.0);
-    }
+    for (int64_t k = 0; k + 1 < N; ++k)
+        object_step(X + 16 * k, X + 16 * (k + 1), dp + k, cs + k);
     return IF_OK;
 }
 
-/* blocks._object_floor of a box object (half extents h) above the floor z = floor_z:
- * solids.box_plane_distance, its lowest corner's height o_z - sum_j h_j |R_zj| (the same
- * operations in the same order: ((|R20| h0 + |R21| h1) + |R22| h2), subtracted from o_z,
- * then floor_z), and blocks._resting: inf where rest[k] (NULL: none) and the distance
- * is >= 0 (a NaN stays NaN, as numpy's where). X (N, 4, 4), out (N,). */
+/* box_floor at every pose of X (N, 4, 4), rest[k] (NULL: none) the rest flags; out (N,) */
 COOPSIM_KERNEL int coopsim_interf_box_floor(int64_t N, const double *X, const double *h,
                                             double floor_z, const uint8_t *rest, double *out)
 {
     if (N < 0) return IF_EBAD;
-    const double h0 = h[0], h1 = h[1], h2 = h[2];
+    const double hh[3] = {h[0], h[1], h[2]};
 #pragma omp simd
-    for (int64_t k = 0; k < N; ++k) {
-        const double *Y = X + 16 * k;
-        const double s = (fabs(Y[8]) * h0 + fabs(Y[9]) * h1) + fabs(Y[10]) * h2;
-        const double d = (Y[11] - s) - floor_z;
-        out[k] = (rest && rest[k] && d >= 0.0) ? INFINITY : d;
-    }
+    for (int64_t k = 0; k < N; ++k)
+        out[k] = box_floor(X + 16 * k, hh, floor_z, rest && rest[k]);
     return IF_OK;
 }
 
-/* check.py's object at rest: out[k] = 1 where every entry of X[k] is within tol of the
- * pose F or of the pose E (each (4, 4)); F, E NULL: the first and the last of X
- * (X (N, 4, 4), the plan's poses or a part of them with the plan's two ends given). */
+/* at_rest of every pose of X (N, 4, 4) against the poses F and E (each (4, 4); NULL: the
+ * first and the last of X: the plan's poses, or a part of them with the plan's two ends
+ * given); out (N,) */
 COOPSIM_KERNEL int coopsim_interf_rest(int64_t N, const double *X, const double *F,
                                        const double *E, double tol, uint8_t *out)
 {
@@ -1155,17 +1181,32 @@ COOPSIM_KERNEL int coopsim_interf_rest(int64_t N, const double *X, const double 
     double f[16], e[16];
     memcpy(f, F, sizeof f);
     memcpy(e, E, sizeof e);
-    /* every entry of a pose compared (no early exit: the 16 entries side by side in
-     * vector lanes); a NaN entry is off both, as in numpy */
-    for (int64_t k = 0; k < N; ++k) {
+    for (int64_t k = 0; k < N; ++k) out[k] = at_rest(X + 16 * k, f, e, tol);
+    return IF_OK;
+}
+
+/* The three above in one pass over the poses (each read once, not once per kernel): for
+ * k < n the rest flag rest[k] against F and E (each (4, 4), given) and, when h is given
+ * (a box object), given[k] = box_floor with that flag; for k < n1 the step and cosine of
+ * the interval k -> k + 1 into dp[k], cs[k] (X holds n1 + 1 poses or more: the interval
+ * from a block's last sample reads the next block's first). The same bits as the three
+ * kernels. */
+COOPSIM_KERNEL int coopsim_interf_object_pass(int64_t n, int64_t n1, const double *X,
+                                              const double *F, const double *E, double tol,
+                                              uint8_t *rest, double *dp, double *cs,
+                                              const double *h, double floor_z, double *given)
+{
+    if (n < 0 || n1 < 0 || n1 > n || !F || !E || (h && !given)) return IF_EBAD;
+    double f[16], e[16];
+    memcpy(f, F, sizeof f);
+    memcpy(e, E, sizeof e);
+    const double hh[3] = {h ? h[0] : 0.0, h ? h[1] : 0.0, h ? h[2] : 0.0};
+    for (int64_t k = 0; k < n; ++k) {
         const double *Y = X + 16 * k;
-        int a = 1, b = 1;
-#pragma omp simd reduction(&: a, b)
-        for (int j = 0; j < 16; ++j) {
-            a &= fabs(Y[j] - f[j]) <= tol;
-            b &= fabs(Y[j] - e[j]) <= tol;
-        }
-        out[k] = (uint8_t)(a | b);
+        const uint8_t r = at_rest(Y, f, e, tol);
+        rest[k] = r;
+        if (h) given[k] = box_floor(Y, hh, floor_z, r);
+        if (k < n1) object_step(Y, Y + 16, dp + k, cs + k);
     }
     return IF_OK;
 }

@@ -160,8 +160,8 @@ PyMODINIT_FUNC PyInit__kernels(void) { return PyModule_Create(&kernels_module); 
 /* --- interference (interf.c) ---------------------------------------------------------
  * The interference kernels' own argument version: coopsim.interference.native uses
  * coopsim_interf_block (and coopsim_interf_motion, coopsim_interf_object_motion,
- * coopsim_interf_rest, coopsim_interf_box_floor, coopsim_interf_open_intervals) only when
- * this equals its INTERF_ABI
+ * coopsim_interf_rest, coopsim_interf_box_floor, coopsim_interf_open_intervals,
+ * coopsim_interf_object_pass) only when this equals its INTERF_ABI
  * (the library's other kernels stay usable with an older or newer interference
  * kernel). */
 int coopsim_interf_abi(void) { return 8; }

@@ -425,7 +425,7 @@ def _grasp_skips(tab, groups, fr, X, grasped, lo, hi):
 
 
 def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, native=None,
-                 witness=False, counts=None, offset=0, bound=None):
+                 witness=False, counts=None, offset=0, bound=None, object_floor=None):
     """Evaluate every group on samples ``lo:hi``; returns the block's state (the
     category minima ``cat`` updated in place, naming plan samples ``offset + lo`` on).
     ``frames(i, lo, hi)`` gives robot ``i``'s joint frames; ``native`` the compiled kernel's tables
@@ -433,7 +433,10 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
     ``st.witness`` ``(b, 2, 3)`` holds the witness points of the samples ``st.witnessed``
     whose closest pair the kernel found (capsule pairs and the floor): ``witness`` True,
     or the caller's rows of such an array (NaN on entry), which the kernel then writes
-    into directly (no array of the block's own to fill and copy)."""
+    into directly (no array of the block's own to fill and copy). ``object_floor``
+    ``(M,)``, optional: the object's distances to the floor at the samples of
+    ``X_RP``, :func:`_object_floor`'s values computed ahead for the whole plan (the
+    kernel's object - floor column reads them; None: computed here)."""
     b = hi - lo
     Kc = tab.Kc
     # a source that gives the compiled kernel its FK tables (fk_rows, the plan's own
@@ -455,7 +458,8 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
         # order changes speed only, never the result)
         done = {id(g) for g in native.groups}
         rest_groups = [g for g in groups if id(g) not in done]
-        given = None if native.given_group is None else _object_floor(st, X)
+        given = None if native.given_group is None else \
+            _object_floor(st, X) if object_floor is None else object_floor[lo:hi]
         # the grippers' grasp skips come from the kernel (pairs.grasp_skip, the same bits)
         skip = np.zeros((max(1, len(tab.layouts)), b), dtype=np.uint8)
         want = any(g.kind != "objenv" for g in rest_groups)
@@ -553,7 +557,7 @@ def frame_source(frames):
 
 def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
                      progress=None, native="auto", witness=None, witnessed=None,
-                     offset=0, threaded=True, block=None):
+                     offset=0, threaded=True, block=None, object_floor=None):
     """Every pair at every sample of ``frames`` (per robot ``(M, n+1, 4, 4)``, or a callable
     ``frames(i, lo, hi)`` giving robot ``i``'s frames at samples ``lo:hi``), in blocks:
     ``(min_distance, pair, per_robot_min, collision_links)``; ``cat`` updated. When given,
@@ -567,7 +571,10 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
     are left NaN, for :func:`~coopsim.interference.witness.witness_points`). ``offset``: the plan sample of
     the first of these samples (the category minima name plan samples);
     ``threaded=False`` keeps every block on the calling thread; ``block`` the samples per
-    block at most (None: :data:`SAMPLE_BLOCK`)."""
+    block at most (None: :data:`SAMPLE_BLOCK`); ``object_floor`` ``(M,)``, optional, the
+    object's distances to the floor at the samples as :func:`_object_floor` gives them
+    (with ``rest``), computed ahead (:func:`coopsim.interference.check._rest_and_motion`):
+    the compiled kernel's object - floor column reads them instead."""
     frames = frame_source(frames)
     if isinstance(native, str):
         native = native_plan(tab) if native == "auto" else None
@@ -620,7 +627,7 @@ def evaluate_samples(tab, frames, X_RP, grasped, rest, thr, cat, best_col=None,
                 rows.dtype == np.float64 and rows.flags.c_contiguous and rows.flags.writeable
             st = _check_block(tab, lo, hi, frames, X_RP, grasped, thr, collision_links, c,
                               rest, native, rows if direct else witness is not None, counts,
-                              offset, bound)
+                              offset, bound, object_floor)
             fin = np.isfinite(st.best)
             if witness is not None and getattr(st, "wcol", None) is not None:
                 ok = (st.wcol == st.best_col) & fin

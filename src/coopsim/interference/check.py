@@ -95,7 +95,8 @@ from coopsim import _native
 from coopsim.errors import InputError
 from coopsim.interference import blocks, native
 from coopsim.interference.blocks import CategoryMinima, evaluate_samples
-from coopsim.interference.continuous import lever_arms, object_motion, refine, robot_motion
+from coopsim.interference.continuous import (lever_arms, object_bound, object_motion, refine,
+                                             robot_motion)
 from coopsim.interference.pairs import KIND_CATEGORY, pair_table
 from coopsim.interference.result import CATEGORIES, ClearanceEvent, InterferenceResult
 from coopsim.interference.witness import witness_points
@@ -253,12 +254,13 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
     grasped = [np.asarray(tr.grasped, dtype=bool) for tr in plan.robots]
     if early is not None:
         early.prepare(plan)         # its thread compares what it checked with the plan
-    motion = None
+    motion = given = None
     if continuous and continuous_until is None and N > 1 and tab0.P:
         # the rest flags and the motion bounds between all the samples (no
         # continuous_until: every interval is refined), in one pass of blocks on the
-        # pool's threads (with a stream, while its thread finishes)
-        rest, motion = _rest_and_motion(tab0, plan, N, X_RP)
+        # pool's threads (with a stream, while its thread finishes); with them, where the
+        # compiled kernel takes a box object's floor distances, those
+        rest, motion, given = _rest_and_motion(tab0, plan, N, X_RP)
     else:
         rest = object_at_rest(X_RP)
     pre = None if early is None else early.take(plan, thr, self_collision, witnesses, rest)
@@ -270,7 +272,7 @@ def check_interference(plan, clearance: float = 0.0, margin: float = 0.0,
         witnessed = np.zeros(N, dtype=bool)         # by the compiled kernel, where it ran
         min_distance, pair, per_robot_min, collision_links = evaluate_samples(
             tab, frames, X_RP, grasped, rest, thr, cat, best_col, progress=progress,
-            witness=witness, witnessed=witnessed)
+            witness=witness, witnessed=witnessed, object_floor=given)
     else:
         tab, cat = pre.tab, pre.cat
         min_distance, pair, per_robot_min, collision_links, best_col, witness, witnessed = \
@@ -339,7 +341,12 @@ def _rest_and_motion(tab, plan, n, X_RP):
     """:func:`object_at_rest` of the ``n`` poses and :func:`_motion_bounds` between
     them, in blocks of samples on the pool's threads: each sample's rest flag and each
     interval's bounds depend on that sample (and the plan's first and last pose) or on
-    the interval's two samples only, so the blocks give the same bits as one pass."""
+    the interval's two samples only, so the blocks give the same bits as one pass.
+    Returns ``(rest, motion, floor)``: ``floor`` ``(n,)`` a box object's distances to
+    the floor (as :func:`~coopsim.interference.blocks._object_floor` gives them) where
+    the compiled kernel takes them (its object - floor column), else None. Compiled: the
+    rest flags, the object's steps and those distances in one pass over the poses
+    (``coopsim_interf_object_pass``, each pose read once)."""
     levers = _levers(tab)
     X_RP = np.ascontiguousarray(X_RP[:n], dtype=float)
     qs = [np.ascontiguousarray(np.asarray(tr.q, dtype=float)[:n]) for tr in plan.robots]
@@ -347,17 +354,39 @@ def _rest_and_motion(tab, plan, n, X_RP):
     rest = np.empty(n, dtype=bool)
     rob = np.empty((len(qs), n - 1))
     obj = np.empty(n - 1)
+    fused = native.object_pass_kernel()
+    floor = None
+    if fused is not None:
+        nat = blocks.native_plan(tab)
+        if nat is not None and nat.given_group is not None and tab.obj.kind == "box":
+            floor = np.empty(n)
+        h = np.ascontiguousarray(tab.obj.half_extents, dtype=float) if floor is not None \
+            else None
+        dp, cs = np.empty(n - 1), np.empty(n - 1)
+        P = _native.ptr
+        px, pf, pl, pr, pd, pc = P(X_RP), P(first), P(last), P(rest), P(dp), P(cs)
+        ph, pg = (P(h), P(floor)) if floor is not None else (None, None)
+        fz = 0.0 if tab.floor_z is None else float(tab.floor_z)
 
     def block(sl):
         lo, hi = sl.start, sl.stop
-        rest[lo:hi] = object_at_rest(X_RP[lo:hi], first, last)
-        if lo < n - 1:        # intervals lo .. hi - 1 (the last sample starts none)
-            top = min(hi, n - 1)
+        top = min(hi, n - 1)          # intervals lo .. top - 1 (the last sample starts none)
+        if fused is not None:
+            rc = fused(hi - lo, max(0, top - lo), px + 128 * lo, pf, pl, REST_TOL, pr + lo,
+                       pd + 8 * lo, pc + 8 * lo, ph, fz, None if pg is None else pg + 8 * lo)
+            if rc != 0:
+                raise RuntimeError(f"object pass kernel failed ({rc})")
+        else:
+            rest[lo:hi] = object_at_rest(X_RP[lo:hi], first, last)
+        if lo < n - 1:
             for r, (m, L, q) in enumerate(zip(tab.models, levers, qs)):
                 rob[r, lo:top] = robot_motion(m, L, q[lo:top + 1])
-            obj[lo:top] = object_motion(X_RP[lo:top + 1], tab.obj.extent)
+            if fused is not None:
+                obj[lo:top] = object_bound(dp[lo:top], cs[lo:top], tab.obj.extent)
+            else:
+                obj[lo:top] = object_motion(X_RP[lo:top + 1], tab.obj.extent)
     for_each_block(block, n)
-    return rest, (rob, obj)
+    return rest, (rob, obj), floor
 
 
 def _after_stream(pre, tab, frames, X_RP, grasped, rest, thr, cat, N, progress):

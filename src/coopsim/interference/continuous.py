@@ -160,6 +160,12 @@ def object_motion(X_RP, rho) -> np.ndarray:
         X = np.ascontiguousarray(X_RP)
         dp, cos = np.empty(max(0, len(X) - 1)), np.empty(max(0, len(X) - 1))
         _run(fn, len(X), _native.ptr(X), _native.ptr(dp), _native.ptr(cos))
+    return object_bound(dp, cos, rho)
+
+
+def object_bound(dp, cos, rho) -> np.ndarray:
+    """:func:`object_motion` from its parts: the origin's steps ``dp`` plus the rotation
+    angles (of their cosines ``cos``) times ``rho``."""
     return dp + np.arccos(cos) * rho
 
 

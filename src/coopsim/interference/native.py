@@ -93,6 +93,17 @@ def box_floor_kernel():
     return _native.kernel("coopsim_interf_box_floor", [_I64, _P, _P, _F, _P, _P])
 
 
+def object_pass_kernel():
+    """``coopsim_interf_object_pass`` (the object at rest, its motion's step and cosine and
+    a box object's floor distances in one pass over its poses, the same bits as
+    :func:`rest_kernel`, ``coopsim_interf_object_motion`` and :func:`box_floor_kernel`),
+    or None when the compiled interference kernels are not usable."""
+    if _kernel() is None:
+        return None
+    return _native.kernel("coopsim_interf_object_pass",
+                          [_I64, _I64, _P, _P, _P, _F, _P, _P, _P, _P, _F, _P])
+
+
 def digest_kernel():
     """``coopsim_digest`` (``_native/digest.c``: the bytes' digest of
     :func:`coopsim.interference.stream.digest`), or None without the compiled kernels."""
