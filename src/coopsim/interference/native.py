@@ -42,7 +42,8 @@ _ARGS = [_I64, _I64, _I32, _P, _P, _P, _P, _I32, _P, _P, _P, _P, _P, _P, _P, _P,
 
 #: The interference kernels (``_native/interf.c``), all of one argument version.
 NAMES = ("coopsim_interf_block", "coopsim_interf_motion", "coopsim_interf_object_motion",
-         "coopsim_interf_rest", "coopsim_interf_box_floor")
+         "coopsim_interf_rest", "coopsim_interf_box_floor", "coopsim_interf_open_intervals",
+         "coopsim_interf_object_pass")
 
 #: The kernel's number of categories (``N_CATEGORIES`` in ``_native/interf.c``).
 N_CATEGORIES = 4
