@@ -465,8 +465,8 @@ def _check_block(tab, lo, hi, frames, X_RP, grasped, thr, links, cat, rest, nati
         want = any(g.kind != "objenv" for g in rest_groups)
         P = np.empty((3, b, Kc)) if want else None
         Q = np.empty((3, b, Kc)) if want else None
-        given_rows = isinstance(witness, np.ndarray)
-        W = witness if given_rows else np.full((b, 2, 3), np.nan) if witness else None
+        W = witness if isinstance(witness, np.ndarray) else \
+            np.full((b, 2, 3), np.nan) if witness else None
         wcol = np.full(b, -1, dtype=np.int64) if W is not None else None
         native.run(st, fr, X, [g[lo:hi] for g in grasped], skip, CULL_SLACK, P, Q, W, wcol,
                    np.ascontiguousarray(given, dtype=float) if given is not None else None,

@@ -284,7 +284,7 @@ def refine(t, placements, qs, X_RP, grasped, rest, thr, per_robot_min, motion, e
     first = {}                                   # interval -> fraction of its first hit
     memo = {}                                    # (interval, fraction) -> evaluated values
     for depth in range(MAX_DEPTH + 1):
-        if depth == 0:                   # every interval, whole: the same values
+        if depth == 0:                   # the open intervals, whole: their values again
             lb = 0.5 * (ma + mb - D)
         else:
             lb = 0.5 * (ma + mb - (b - a)[None, :] * D)
